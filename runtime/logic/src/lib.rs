@@ -1,0 +1,1 @@
+//! The Horn-clause engine (work in progress).

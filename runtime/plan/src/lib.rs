@@ -1,0 +1,1 @@
+//! The STRIPS planner (work in progress).
