@@ -26,5 +26,5 @@ pub fn lookup(code: &str) -> Option<&'static CodeInfo> {
 
 /// Every registered code.
 pub fn all() -> impl Iterator<Item = &'static CodeInfo> {
-    LANGUAGE.iter()
+    LANGUAGE.iter().chain(crate::pddl::CODES.iter())
 }

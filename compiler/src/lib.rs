@@ -6,9 +6,11 @@
 //! canonical source. Nothing in this crate does IO: files come in through a
 //! [`resolve::Loader`] supplied by the caller.
 
+pub mod ast;
 pub mod codes;
 pub mod diag;
 pub mod ir;
+pub mod pddl;
 pub mod span;
 
 pub use diag::{Diagnostic, Diagnostics, Severity};

@@ -1,0 +1,693 @@
+//! The untyped syntax tree of a faber file, with spans.
+//!
+//! This is what [`crate::syntax::parse`] returns and what [`crate::print`]
+//! prints. It says nothing about whether names resolve or sorts agree: that
+//! is [`crate::check`]'s job, which turns a resolved set of modules into an
+//! [`crate::ir::Domain`]. Equality of trees ignores nothing; use
+//! [`Module::without_spans`] to compare trees modulo positions.
+
+use crate::span::{FileId, Span};
+
+/// A name as written, with its span.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Ident {
+    /// The text.
+    pub name: String,
+    /// Where.
+    pub span: Span,
+}
+
+/// A comment (`% …` or `/* … */`), kept for the printer.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Comment {
+    /// The text including its markers.
+    pub text: String,
+    /// Where.
+    pub span: Span,
+}
+
+/// One parsed file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Module {
+    /// The file it came from.
+    pub file: FileId,
+    /// Its items in order.
+    pub items: Vec<Item>,
+    /// Its comments in order.
+    pub comments: Vec<Comment>,
+}
+
+/// A top-level item.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Item {
+    /// `module name;`
+    Module(Ident),
+    /// `use std::geometry;` or `use "file.fab";`
+    Use(Use),
+    /// `sort …;`
+    Sort(SortDecl),
+    /// `object a, b: block;`
+    Object(ObjectDecl),
+    /// `structural|spatial|derived p(…) …`
+    Pred(PredDecl),
+    /// A Horn clause or fact.
+    Clause(Clause),
+    /// `tool name { … }` or `tool name(params) { … }`
+    Tool(ToolDecl),
+    /// `tool name = family(args);`
+    ToolInstance(ToolInstance),
+    /// `behaviour name(params);`
+    Behaviour(BehaviourDecl),
+    /// `action name(params) { … }`
+    Action(ActionDecl),
+    /// `scene name { … }`
+    Scene(SceneDecl),
+    /// `state name { … }`
+    State(StateDecl),
+    /// `demo name { … }`
+    Demo(DemoDecl),
+    /// `learn concept from demo { … }`
+    Learn(LearnDecl),
+    /// `hypothesis concept { … }`
+    Hypothesis(HypothesisDecl),
+    /// `problem name { … }`
+    Problem(ProblemDecl),
+}
+
+impl Item {
+    /// The span of the whole item.
+    pub fn span(&self) -> Span {
+        match self {
+            Item::Module(i) => i.span,
+            Item::Use(u) => u.span,
+            Item::Sort(s) => s.span,
+            Item::Object(o) => o.span,
+            Item::Pred(p) => p.span,
+            Item::Clause(c) => c.span,
+            Item::Tool(t) => t.span,
+            Item::ToolInstance(t) => t.span,
+            Item::Behaviour(b) => b.span,
+            Item::Action(a) => a.span,
+            Item::Scene(s) => s.span,
+            Item::State(s) => s.span,
+            Item::Demo(d) => d.span,
+            Item::Learn(l) => l.span,
+            Item::Hypothesis(h) => h.span,
+            Item::Problem(p) => p.span,
+        }
+    }
+}
+
+/// What a `use` names.
+#[derive(Debug, Clone, PartialEq)]
+pub enum UseTarget {
+    /// `std::a::b`: the path segments after `std`.
+    Std(Vec<Ident>),
+    /// `"relative/path.fab"`.
+    File(String),
+}
+
+/// `use …;`
+#[derive(Debug, Clone, PartialEq)]
+pub struct Use {
+    /// What is loaded.
+    pub target: UseTarget,
+    /// The whole item.
+    pub span: Span,
+}
+
+/// The shape of a sort declaration.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SortKind {
+    /// `sort a;` or `sort a <: b, c;`
+    Plain {
+        /// Supersorts.
+        parents: Vec<Ident>,
+    },
+    /// `sort side = left | right;`
+    Enum {
+        /// The values.
+        values: Vec<Ident>,
+    },
+}
+
+/// `sort …;`
+#[derive(Debug, Clone, PartialEq)]
+pub struct SortDecl {
+    /// The sort's name.
+    pub name: Ident,
+    /// Plain or enumerated.
+    pub kind: SortKind,
+    /// The whole item.
+    pub span: Span,
+}
+
+/// `object a, b: block;`
+#[derive(Debug, Clone, PartialEq)]
+pub struct ObjectDecl {
+    /// The names declared.
+    pub names: Vec<Ident>,
+    /// Their sort.
+    pub sort: Ident,
+    /// The whole item.
+    pub span: Span,
+}
+
+/// A typed parameter `name: sort` (the name is optional in predicate declarations).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Param {
+    /// Name, if given.
+    pub name: Option<Ident>,
+    /// Sort.
+    pub sort: Ident,
+}
+
+/// Which kind of predicate a declaration introduces.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PredKind {
+    /// `structural`
+    Structural,
+    /// `spatial`
+    Spatial,
+    /// `derived`
+    Derived,
+}
+
+/// `structural p(a: s, …);`, `derived p(…);` or `spatial p(…) [tolerance n] { … }`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PredDecl {
+    /// Kind.
+    pub kind: PredKind,
+    /// Name.
+    pub name: Ident,
+    /// Arguments.
+    pub params: Vec<Param>,
+    /// `tolerance n` (spatial only).
+    pub tolerance: Option<Number>,
+    /// The constraints (spatial only; a spatial declaration without a body is an error).
+    pub body: Option<SpatialBody>,
+    /// The whole item.
+    pub span: Span,
+}
+
+/// A number literal with its span.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Number {
+    /// Its value.
+    pub value: f64,
+    /// Its text as written (for printing).
+    pub text: String,
+    /// Where.
+    pub span: Span,
+}
+
+/// The body of a spatial definition.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SpatialBody {
+    /// `c1, c2, …;`
+    All(Vec<Constraint>),
+    /// `match s { left => …; right => …; }`
+    Match {
+        /// The parameter matched on.
+        param: Ident,
+        /// The cases in order.
+        cases: Vec<Case>,
+    },
+}
+
+/// `value => c1, c2;`
+#[derive(Debug, Clone, PartialEq)]
+pub struct Case {
+    /// The enum value.
+    pub value: Ident,
+    /// Its constraints.
+    pub constraints: Vec<Constraint>,
+    /// The whole case.
+    pub span: Span,
+}
+
+/// A comparison operator of a constraint.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CmpOp {
+    /// `<=`
+    Le,
+    /// `<`
+    Lt,
+    /// `>=`
+    Ge,
+    /// `>`
+    Gt,
+    /// `=`
+    Eq,
+    /// `~=` (equal within the tolerance)
+    Approx,
+}
+
+impl CmpOp {
+    /// The operator's text.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            CmpOp::Le => "<=",
+            CmpOp::Lt => "<",
+            CmpOp::Ge => ">=",
+            CmpOp::Gt => ">",
+            CmpOp::Eq => "=",
+            CmpOp::Approx => "~=",
+        }
+    }
+}
+
+/// `lhs op rhs`
+#[derive(Debug, Clone, PartialEq)]
+pub struct Constraint {
+    /// Left side.
+    pub lhs: Expr,
+    /// Operator.
+    pub op: CmpOp,
+    /// Right side.
+    pub rhs: Expr,
+    /// The whole constraint.
+    pub span: Span,
+}
+
+/// A binary arithmetic operator of an [`Expr`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BinOp {
+    /// `+`
+    Add,
+    /// `-`
+    Sub,
+    /// `*`
+    Mul,
+    /// `/`
+    Div,
+}
+
+impl BinOp {
+    /// The operator's text.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            BinOp::Add => "+",
+            BinOp::Sub => "-",
+            BinOp::Mul => "*",
+            BinOp::Div => "/",
+        }
+    }
+}
+
+/// Numeric expressions of spatial constraints and tool dimensions.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Expr {
+    /// A literal.
+    Num(Number),
+    /// A parameter name (tool families).
+    Name(Ident),
+    /// `o.xmin`
+    Attr {
+        /// The object parameter.
+        object: Ident,
+        /// The attribute.
+        attr: Ident,
+    },
+    /// `-e`
+    Neg(Box<Expr>, Span),
+    /// `a op b`
+    Bin(BinOp, Box<Expr>, Box<Expr>),
+}
+
+impl Expr {
+    /// The span of the expression.
+    pub fn span(&self) -> Span {
+        match self {
+            Expr::Num(n) => n.span,
+            Expr::Name(i) => i.span,
+            Expr::Attr { object, attr } => object.span.to(attr.span),
+            Expr::Neg(_, s) => *s,
+            Expr::Bin(_, a, b) => a.span().to(b.span()),
+        }
+    }
+}
+
+/// A Prolog term.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Term {
+    /// What it is.
+    pub kind: TermKind,
+    /// Where.
+    pub span: Span,
+}
+
+/// The kinds of terms.
+#[derive(Debug, Clone, PartialEq)]
+pub enum TermKind {
+    /// `X`, `_Foo` (named variables).
+    Var(String),
+    /// `_`
+    Anon,
+    /// `a`, `'hello world'`, `[]`
+    Atom(String),
+    /// `42`, `-3`
+    Int(i64),
+    /// `1.5`, `-2.0e3`
+    Float(f64),
+    /// `"text"`
+    Str(String),
+    /// `f(a, b)` and operator terms (`a + b` is `+`/2).
+    Compound {
+        /// The functor's name.
+        functor: String,
+        /// Its arguments (at least one).
+        args: Vec<Term>,
+    },
+    /// `[a, b | T]`
+    List {
+        /// The elements.
+        items: Vec<Term>,
+        /// The tail after `|`, if any.
+        tail: Option<Box<Term>>,
+    },
+}
+
+/// `head.` or `head :- body.`
+#[derive(Debug, Clone, PartialEq)]
+pub struct Clause {
+    /// The head.
+    pub head: Term,
+    /// The body (`None` for a fact).
+    pub body: Option<Term>,
+    /// The whole clause.
+    pub span: Span,
+}
+
+/// `part name: bar(l, w, h) [attached to p at end, side s, angle a];`
+#[derive(Debug, Clone, PartialEq)]
+pub struct PartDecl {
+    /// The part's name.
+    pub name: Ident,
+    /// Its shape's name (`bar`).
+    pub shape: Ident,
+    /// Length, width, height.
+    pub dims: Vec<Expr>,
+    /// How it hangs on another part.
+    pub attach: Option<AttachDecl>,
+    /// The whole part.
+    pub span: Span,
+}
+
+/// `attached to handle at back, side right, angle 90`
+#[derive(Debug, Clone, PartialEq)]
+pub struct AttachDecl {
+    /// The part it is attached to.
+    pub to: Ident,
+    /// Which end.
+    pub end: Ident,
+    /// Which side.
+    pub side: Ident,
+    /// The angle: a class (`right_angle`) or degrees.
+    pub angle: AngleSpec,
+}
+
+/// An attachment angle.
+#[derive(Debug, Clone, PartialEq)]
+pub enum AngleSpec {
+    /// `right_angle`, `acute`, `obtuse`.
+    Class(Ident),
+    /// Degrees.
+    Degrees(Expr),
+}
+
+/// `tool name[(params)] { parts }`
+#[derive(Debug, Clone, PartialEq)]
+pub struct ToolDecl {
+    /// Name of the tool (or of the family, when it has parameters).
+    pub name: Ident,
+    /// Family parameters (all numbers).
+    pub params: Vec<Param>,
+    /// Parts; the first is the root.
+    pub parts: Vec<PartDecl>,
+    /// The whole item.
+    pub span: Span,
+}
+
+/// `tool name = family(args);`
+#[derive(Debug, Clone, PartialEq)]
+pub struct ToolInstance {
+    /// The new tool.
+    pub name: Ident,
+    /// The family.
+    pub family: Ident,
+    /// Its arguments.
+    pub args: Vec<Expr>,
+    /// The whole item.
+    pub span: Span,
+}
+
+/// `behaviour name(params);`
+#[derive(Debug, Clone, PartialEq)]
+pub struct BehaviourDecl {
+    /// Name.
+    pub name: Ident,
+    /// Parameters.
+    pub params: Vec<Param>,
+    /// The whole item.
+    pub span: Span,
+}
+
+/// A possibly negated literal of a precondition or goal.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Literal {
+    /// `not …`
+    pub negated: bool,
+    /// The atom (or `a = b`, `a \= b`).
+    pub term: Term,
+    /// The whole literal.
+    pub span: Span,
+}
+
+/// An argument of a behaviour call.
+#[derive(Debug, Clone, PartialEq)]
+pub enum CallArg {
+    /// A parameter, constant or number.
+    Term(Term),
+    /// `solve p(…)`
+    Solve(Term, Span),
+}
+
+/// A behaviour call in `does:`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Call {
+    /// The behaviour.
+    pub name: Ident,
+    /// Its arguments.
+    pub args: Vec<CallArg>,
+    /// The whole call.
+    pub span: Span,
+}
+
+/// `action name(params) { pre: …; add: …; del: …; does: …; }`
+#[derive(Debug, Clone, PartialEq)]
+pub struct ActionDecl {
+    /// Name.
+    pub name: Ident,
+    /// Parameters.
+    pub params: Vec<Param>,
+    /// Preconditions.
+    pub pre: Vec<Literal>,
+    /// Add effects.
+    pub add: Vec<Term>,
+    /// Delete effects.
+    pub del: Vec<Term>,
+    /// Behaviour calls.
+    pub does: Vec<Call>,
+    /// The whole item.
+    pub span: Span,
+}
+
+/// A value of a property (`at (1, 2, 3)`, `yaw 90`, `shape tube(0.01)`, …).
+#[derive(Debug, Clone, PartialEq)]
+pub enum PropValue {
+    /// A number.
+    Num(Number),
+    /// `(a, b, c)`
+    Tuple(Vec<Number>, Span),
+    /// A name.
+    Name(Ident),
+    /// `f(a, b)`
+    Call(Ident, Vec<Number>, Span),
+    /// A string.
+    Str(String, Span),
+}
+
+impl PropValue {
+    /// The value's span.
+    pub fn span(&self) -> Span {
+        match self {
+            PropValue::Num(n) => n.span,
+            PropValue::Tuple(_, s) | PropValue::Call(_, _, s) | PropValue::Str(_, s) => *s,
+            PropValue::Name(i) => i.span,
+        }
+    }
+}
+
+/// `key value`
+#[derive(Debug, Clone, PartialEq)]
+pub struct Prop {
+    /// The key.
+    pub key: Ident,
+    /// The value.
+    pub value: PropValue,
+}
+
+/// One line of a scene.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SceneEntry {
+    /// `robot "baxter.urdf";`
+    Robot(String, Span),
+    /// `camera name prop…;`
+    Camera {
+        /// Its name.
+        name: Ident,
+        /// Its properties.
+        props: Vec<Prop>,
+        /// The whole entry.
+        span: Span,
+    },
+    /// `object prop…;`: an object placed in the scene.
+    Place {
+        /// The object.
+        object: Ident,
+        /// Its properties.
+        props: Vec<Prop>,
+        /// The whole entry.
+        span: Span,
+    },
+}
+
+impl SceneEntry {
+    /// The entry's span.
+    pub fn span(&self) -> Span {
+        match self {
+            SceneEntry::Robot(_, s) => *s,
+            SceneEntry::Camera { span, .. } | SceneEntry::Place { span, .. } => *span,
+        }
+    }
+}
+
+/// `scene name { entries }`
+#[derive(Debug, Clone, PartialEq)]
+pub struct SceneDecl {
+    /// Name.
+    pub name: Ident,
+    /// Entries.
+    pub entries: Vec<SceneEntry>,
+    /// The whole item.
+    pub span: Span,
+}
+
+/// `object: (xmin, ymin, xmax, ymax);`
+#[derive(Debug, Clone, PartialEq)]
+pub struct ExtentEntry {
+    /// The object.
+    pub object: Ident,
+    /// The four numbers.
+    pub values: Vec<Number>,
+    /// The whole entry.
+    pub span: Span,
+}
+
+/// `state name { extents }`
+#[derive(Debug, Clone, PartialEq)]
+pub struct StateDecl {
+    /// Name.
+    pub name: Ident,
+    /// Extents.
+    pub entries: Vec<ExtentEntry>,
+    /// The whole item.
+    pub span: Span,
+}
+
+/// A state given inline (`state { … }`) or by name (`state s;`).
+#[derive(Debug, Clone, PartialEq)]
+pub enum StateRef {
+    /// Inline extents.
+    Inline(Vec<ExtentEntry>, Span),
+    /// A named state item.
+    Named(Ident),
+}
+
+/// `demo name { scene s; action a(…); state …; }`
+#[derive(Debug, Clone, PartialEq)]
+pub struct DemoDecl {
+    /// Name.
+    pub name: Ident,
+    /// The scene.
+    pub scene: Option<Ident>,
+    /// The ground action shown.
+    pub action: Option<Term>,
+    /// The observed state.
+    pub state: Option<StateRef>,
+    /// The whole item.
+    pub span: Span,
+}
+
+/// `learn concept from demo { settings }`
+#[derive(Debug, Clone, PartialEq)]
+pub struct LearnDecl {
+    /// The concept.
+    pub concept: Ident,
+    /// The demonstration.
+    pub demo: Ident,
+    /// `media sim then real;`
+    pub media: Vec<Ident>,
+    /// Other settings (`trials 30;`, `camera noise gaussian(0, 0.21);` is key `camera_noise`).
+    pub settings: Vec<Prop>,
+    /// The whole item.
+    pub span: Span,
+}
+
+/// `example 3 negative sim: atom state { … };`
+#[derive(Debug, Clone, PartialEq)]
+pub struct ExampleDecl {
+    /// Trial number.
+    pub trial: Number,
+    /// `positive` or `negative`.
+    pub label: Ident,
+    /// `sim` or `real`.
+    pub medium: Ident,
+    /// The ground concept atom.
+    pub atom: Term,
+    /// Its state.
+    pub state: StateRef,
+    /// The whole entry.
+    pub span: Span,
+}
+
+/// `hypothesis concept { hg: clause hs: clause examples }`
+#[derive(Debug, Clone, PartialEq)]
+pub struct HypothesisDecl {
+    /// The concept.
+    pub concept: Ident,
+    /// Most general clause.
+    pub hg: Clause,
+    /// Most specific clause.
+    pub hs: Clause,
+    /// Examples.
+    pub examples: Vec<ExampleDecl>,
+    /// The whole item.
+    pub span: Span,
+}
+
+/// `problem name { object …; init: …; goal: …; }`
+#[derive(Debug, Clone, PartialEq)]
+pub struct ProblemDecl {
+    /// Name.
+    pub name: Ident,
+    /// Problem-local objects.
+    pub objects: Vec<ObjectDecl>,
+    /// Initial atoms.
+    pub init: Vec<Term>,
+    /// Goal literals.
+    pub goal: Vec<Literal>,
+    /// The whole item.
+    pub span: Span,
+}
