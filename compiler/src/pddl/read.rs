@@ -1,0 +1,834 @@
+//! PDDL text → [`model`](super::model) values, with diagnostics at file:line:col.
+//!
+//! The fragment read is STRIPS with `:typing`, `:negative-preconditions` and
+//! `:equality`, plus domain constants. Anything outside it (`either`,
+//! quantifiers, conditional effects, numeric fluents, durative actions) is
+//! reported as `E0802` at its span rather than silently dropped. The reader
+//! goes on after an error where it can, so one run reports many.
+
+use super::mangle;
+use super::model::{Action, Arg, Atom, Domain, Lit, Name, PredSig, Problem, Typed};
+use super::sexp::{self, Sexp, SexpKind};
+use crate::diag::Diagnostic;
+use crate::span::{FileId, Span};
+use std::collections::HashMap;
+
+/// Requirements faber implements.
+pub const SUPPORTED_REQUIREMENTS: &[&str] =
+    &[":strips", ":typing", ":negative-preconditions", ":equality"];
+
+/// What a PDDL file holds.
+#[derive(Debug, Clone, PartialEq)]
+pub enum PddlFile {
+    /// `(define (domain …) …)`
+    Domain(Domain),
+    /// `(define (problem …) …)`, kept unresolved until its domain is known.
+    Problem(Vec<Sexp>),
+}
+
+/// Reads a domain file.
+pub fn read_domain(file: FileId, text: &str) -> Result<(Domain, Vec<Diagnostic>), Vec<Diagnostic>> {
+    let top = sexp::parse(file, text).map_err(|d| vec![d])?;
+    let define = single_define(file, text, &top, "domain")?;
+    let mut r = Reader::default();
+    let d = r.domain(define);
+    r.finish(d)
+}
+
+/// Reads a problem file against its (already read) domain.
+pub fn read_problem(
+    file: FileId,
+    text: &str,
+    domain: &Domain,
+) -> Result<(Problem, Vec<Diagnostic>), Vec<Diagnostic>> {
+    let top = sexp::parse(file, text).map_err(|d| vec![d])?;
+    let define = single_define(file, text, &top, "problem")?;
+    let mut r = Reader::default();
+    let p = r.problem(define, domain);
+    r.finish(p)
+}
+
+/// Tells a domain file from a problem file: `Some("domain")`, `Some("problem")` or `None`.
+pub fn kind_of(text: &str) -> Option<&'static str> {
+    let top = sexp::parse(FileId(0), text).ok()?;
+    let define = top.iter().find(|s| s.is_form("define"))?;
+    let head = define.list()?.get(1)?;
+    if head.is_form("domain") {
+        Some("domain")
+    } else if head.is_form("problem") {
+        Some("problem")
+    } else {
+        None
+    }
+}
+
+fn single_define<'a>(
+    file: FileId,
+    text: &str,
+    top: &'a [Sexp],
+    what: &str,
+) -> Result<&'a [Sexp], Vec<Diagnostic>> {
+    for s in top {
+        if s.is_form("define") {
+            let l = s.list().unwrap_or(&[]);
+            if l.get(1).is_some_and(|h| h.is_form(what)) {
+                return Ok(l);
+            }
+            let found = if l.get(1).is_some_and(|h| h.is_form("domain")) {
+                "a domain"
+            } else if l.get(1).is_some_and(|h| h.is_form("problem")) {
+                "a problem"
+            } else {
+                "something else"
+            };
+            return Err(vec![
+                Diagnostic::error(
+                    "E0806",
+                    s.span,
+                    format!("expected a PDDL {what} definition, found {found}"),
+                )
+                .with_primary_label(format!("this should be `(define ({what} NAME) …)`")),
+            ]);
+        }
+    }
+    let span = top
+        .first()
+        .map_or(Span::new(file, 0, text.len().min(1)), |s| s.span);
+    Err(vec![
+        Diagnostic::error(
+            "E0806",
+            span,
+            format!("no `(define ({what} …))` in this file"),
+        )
+        .with_help(format!(
+            "a PDDL {what} file is one `(define ({what} NAME) …)` form"
+        )),
+    ])
+}
+
+#[derive(Default)]
+struct Reader {
+    diags: Vec<Diagnostic>,
+}
+
+fn name_of(s: &Sexp) -> Option<Name> {
+    let a = s.atom()?;
+    Some(Name {
+        name: mangle(a.trim_start_matches('?')),
+        original: a.to_string(),
+        span: s.span,
+    })
+}
+
+impl Reader {
+    fn finish<T>(self, value: T) -> Result<(T, Vec<Diagnostic>), Vec<Diagnostic>> {
+        if self.diags.iter().any(Diagnostic::is_error) {
+            Err(self.diags)
+        } else {
+            Ok((value, self.diags))
+        }
+    }
+
+    fn err(&mut self, code: &'static str, span: Span, msg: impl Into<String>) -> &mut Diagnostic {
+        self.diags.push(Diagnostic::error(code, span, msg));
+        let n = self.diags.len() - 1;
+        &mut self.diags[n]
+    }
+
+    fn unsupported(&mut self, s: &Sexp, what: &str) {
+        let d = Diagnostic::error(
+            "E0802",
+            s.span,
+            format!("{what} is outside the PDDL fragment faber reads"),
+        )
+        .with_note("faber reads STRIPS with :typing, :negative-preconditions and :equality")
+        .with_help("rewrite the domain without it (compile it away, e.g. with a PDDL normaliser)");
+        self.diags.push(d);
+    }
+
+    fn expect_name(&mut self, s: Option<&Sexp>, at: Span, what: &str) -> Option<Name> {
+        match s.and_then(name_of) {
+            Some(n) if !n.original.starts_with('?') && !n.original.starts_with(':') => Some(n),
+            _ => {
+                let span = s.map_or(at, |s| s.span);
+                self.err("E0806", span, format!("expected {what}"))
+                    .primary_label = format!("{what} goes here");
+                None
+            }
+        }
+    }
+
+    /// Parses `a b - t c - u d` (variables allowed when `vars`).
+    fn typed_list(&mut self, items: &[Sexp], vars: bool) -> Vec<Typed> {
+        let mut out = Vec::new();
+        let mut pending: Vec<Name> = Vec::new();
+        let mut i = 0;
+        while i < items.len() {
+            let s = &items[i];
+            match &s.kind {
+                SexpKind::Atom(a) if a == "-" => {
+                    let ty = items.get(i + 1);
+                    match ty {
+                        Some(t) if t.is_form("either") => {
+                            self.unsupported(t, "`either` (a union type)");
+                        }
+                        Some(t) => {
+                            if let Some(tn) = self.expect_name(Some(t), s.span, "a type name") {
+                                for n in pending.drain(..) {
+                                    out.push(Typed {
+                                        name: n,
+                                        ty: tn.clone(),
+                                    });
+                                }
+                            }
+                        }
+                        None => {
+                            self.err("E0806", s.span, "expected a type name after `-`");
+                        }
+                    }
+                    pending.clear();
+                    i += 2;
+                    continue;
+                }
+                SexpKind::Atom(a) => {
+                    let is_var = a.starts_with('?');
+                    if is_var != vars || a.starts_with(':') {
+                        let what = if vars { "a variable `?x`" } else { "a name" };
+                        self.err("E0806", s.span, format!("expected {what}, found `{a}`"));
+                    } else if let Some(n) = name_of(s) {
+                        pending.push(n);
+                    }
+                }
+                SexpKind::List(_) => {
+                    self.err("E0806", s.span, "expected a name, found a list");
+                }
+            }
+            i += 1;
+        }
+        for n in pending {
+            let ty = Name {
+                name: "object".into(),
+                original: "object".into(),
+                span: n.span,
+            };
+            out.push(Typed { name: n, ty });
+        }
+        out
+    }
+
+    fn check_unique(&mut self, what: &str, names: &[&Name]) {
+        let mut seen: HashMap<&str, &Name> = HashMap::new();
+        for n in names {
+            if let Some(prev) = seen.get(n.name.as_str()) {
+                let d = if prev.original == n.original {
+                    Diagnostic::error(
+                        "E0805",
+                        n.span,
+                        format!("{what} `{}` is declared twice", n.original),
+                    )
+                    .with_label(prev.span, "first declared here")
+                } else {
+                    Diagnostic::error(
+                        "E0805",
+                        n.span,
+                        format!(
+                            "{what} `{}` and `{}` both become the faber name `{}`",
+                            prev.original, n.original, n.name
+                        ),
+                    )
+                    .with_label(prev.span, "the other one")
+                    .with_help("rename one of them in the PDDL file")
+                };
+                self.diags.push(d);
+            } else {
+                seen.insert(&n.name, n);
+            }
+        }
+    }
+
+    fn domain(&mut self, define: &[Sexp]) -> Domain {
+        let whole = define[0].span.to(define[define.len() - 1].span);
+        let head = &define[1];
+        let name = self
+            .expect_name(
+                head.list().and_then(|l| l.get(1)),
+                head.span,
+                "the domain's name",
+            )
+            .unwrap_or(Name {
+                name: "domain".into(),
+                original: "domain".into(),
+                span: head.span,
+            });
+        let mut d = Domain {
+            name,
+            requirements: Vec::new(),
+            types: Vec::new(),
+            constants: Vec::new(),
+            predicates: Vec::new(),
+            actions: Vec::new(),
+            span: whole,
+        };
+        let mut action_forms = Vec::new();
+        for sec in &define[2..] {
+            let Some(items) = sec.list() else {
+                self.err("E0806", sec.span, "expected a `(:section …)` form");
+                continue;
+            };
+            let key = items.first().and_then(Sexp::atom).unwrap_or("");
+            match key {
+                ":requirements" => {
+                    for r in &items[1..] {
+                        if let Some(n) = name_of(r) {
+                            if !SUPPORTED_REQUIREMENTS.contains(&n.original.as_str()) {
+                                self.diags.push(
+                                    Diagnostic::warning(
+                                        "W0801",
+                                        r.span,
+                                        format!("requirement `{}` is not implemented by faber", n.original),
+                                    )
+                                    .with_note("the domain is still read; constructs outside STRIPS with typing, negative preconditions and equality are errors where they occur"),
+                                );
+                            }
+                            d.requirements.push(n);
+                        }
+                    }
+                }
+                ":types" => {
+                    for t in self.typed_list(&items[1..], false) {
+                        if t.name.name != "object" {
+                            d.types.push(t);
+                        }
+                    }
+                }
+                ":constants" => d.constants = self.typed_list(&items[1..], false),
+                ":predicates" => {
+                    for p in &items[1..] {
+                        let Some(pl) = p.list() else {
+                            self.err("E0806", p.span, "expected a predicate `(name ?x …)`");
+                            continue;
+                        };
+                        let Some(name) = self.expect_name(pl.first(), p.span, "a predicate name")
+                        else {
+                            continue;
+                        };
+                        let params = self.typed_list(&pl[1..], true);
+                        d.predicates.push(PredSig {
+                            name,
+                            params,
+                            is_static: true,
+                        });
+                    }
+                }
+                ":action" => action_forms.push(sec),
+                ":functions" => self.unsupported(sec, "`:functions` (numeric fluents)"),
+                ":derived" => self.unsupported(sec, "`:derived` (axioms)"),
+                ":durative-action" => self.unsupported(sec, "`:durative-action`"),
+                ":constraints" => self.unsupported(sec, "`:constraints`"),
+                _ => {
+                    self.err("E0806", sec.span, format!("unknown domain section `{key}`"))
+                        .help = Some(
+                        "expected :requirements, :types, :constants, :predicates or :action".into(),
+                    );
+                }
+            }
+        }
+        // Types must exist; `object` is the root.
+        let known: Vec<String> = d.types.iter().map(|t| t.name.name.clone()).collect();
+        let check_ty = |r: &mut Reader, t: &Name| {
+            if t.name != "object" && !known.contains(&t.name) {
+                r.err("E0803", t.span, format!("unknown type `{}`", t.original))
+                    .help = Some("declare it in `(:types …)`".into());
+            }
+        };
+        for t in &d.types {
+            check_ty(self, &t.ty);
+        }
+        for c in &d.constants {
+            check_ty(self, &c.ty);
+        }
+        for p in &d.predicates {
+            for a in &p.params {
+                check_ty(self, &a.ty);
+            }
+        }
+        // Cycles in the type hierarchy.
+        for t in &d.types {
+            let mut cur = t.ty.name.clone();
+            for _ in 0..=d.types.len() {
+                if cur == t.name.name {
+                    self.err(
+                        "E0806",
+                        t.name.span,
+                        format!("type `{}` is its own ancestor", t.name.original),
+                    );
+                    break;
+                }
+                match d.types.iter().find(|u| u.name.name == cur) {
+                    Some(u) => cur = u.ty.name.clone(),
+                    None => break,
+                }
+            }
+        }
+        let names: Vec<&Name> = d.types.iter().map(|t| &t.name).collect();
+        self.check_unique("type", &names);
+        let names: Vec<&Name> = d.constants.iter().map(|t| &t.name).collect();
+        self.check_unique("constant", &names);
+        let names: Vec<&Name> = d.predicates.iter().map(|t| &t.name).collect();
+        self.check_unique("predicate", &names);
+        for sec in action_forms {
+            if let Some(a) = self.action(sec, &d) {
+                for t in &a.params {
+                    check_ty(self, &t.ty);
+                }
+                d.actions.push(a);
+            }
+        }
+        let names: Vec<&Name> = d.actions.iter().map(|t| &t.name).collect();
+        self.check_unique("action", &names);
+        let changed: Vec<String> = d
+            .actions
+            .iter()
+            .flat_map(|a| a.add.iter().chain(&a.del))
+            .map(|a| a.pred.name.clone())
+            .collect();
+        for p in &mut d.predicates {
+            p.is_static = !changed.contains(&p.name.name);
+        }
+        d
+    }
+
+    fn action(&mut self, sec: &Sexp, d: &Domain) -> Option<Action> {
+        let items = sec.list().unwrap_or(&[]);
+        let name = self.expect_name(items.get(1), sec.span, "the action's name")?;
+        let mut params = Vec::new();
+        let mut pre_form = None;
+        let mut eff_form = None;
+        let mut i = 2;
+        while i < items.len() {
+            let key = items[i].atom().unwrap_or("");
+            let val = items.get(i + 1);
+            match (key, val) {
+                (":parameters", Some(v)) => match v.list() {
+                    Some(l) => params = self.typed_list(l, true),
+                    None => {
+                        self.err("E0806", v.span, "expected a parameter list `(?x - type …)`");
+                    }
+                },
+                (":precondition", Some(v)) => pre_form = Some(v),
+                (":effect", Some(v)) => eff_form = Some(v),
+                (_, None) if key.starts_with(':') => {
+                    self.err("E0806", items[i].span, format!("`{key}` has no value"));
+                }
+                _ => {
+                    self.err(
+                        "E0806",
+                        items[i].span,
+                        format!("unexpected `{key}` in an action"),
+                    )
+                    .help = Some("expected :parameters, :precondition or :effect".into());
+                }
+            }
+            i += 2;
+        }
+        let names: Vec<&Name> = params.iter().map(|t| &t.name).collect();
+        self.check_unique("parameter", &names);
+        let scope = Scope {
+            params: &params,
+            domain: d,
+            objects: None,
+        };
+        let mut pre = Vec::new();
+        if let Some(f) = pre_form {
+            self.condition(f, &scope, &mut pre);
+        }
+        let mut add = Vec::new();
+        let mut del = Vec::new();
+        if let Some(f) = eff_form {
+            self.effect(f, &scope, &mut add, &mut del);
+        }
+        Some(Action {
+            name,
+            params,
+            pre,
+            add,
+            del,
+            span: sec.span,
+        })
+    }
+
+    fn condition(&mut self, f: &Sexp, scope: &Scope, out: &mut Vec<Lit>) {
+        let Some(items) = f.list() else {
+            self.err("E0806", f.span, "expected a condition `(…)`");
+            return;
+        };
+        let head = items.first().and_then(Sexp::atom).unwrap_or("");
+        match head {
+            "" if items.is_empty() => {}
+            "and" => {
+                for c in &items[1..] {
+                    self.condition(c, scope, out);
+                }
+            }
+            "not" => {
+                let inner = items.get(1);
+                match inner {
+                    Some(a) if items.len() == 2 && a.list().is_some() => {
+                        if let Some(atom) = self.atom(a, scope) {
+                            out.push(Lit {
+                                positive: false,
+                                atom,
+                                span: f.span,
+                            });
+                        }
+                    }
+                    _ => {
+                        self.err("E0806", f.span, "`not` takes one atom");
+                    }
+                }
+            }
+            "or" | "imply" => self.unsupported(f, &format!("`{head}` in a condition")),
+            "exists" | "forall" => self.unsupported(f, &format!("a quantifier (`{head}`)")),
+            "when" => self.unsupported(f, "a conditional effect (`when`)"),
+            _ => {
+                if let Some(atom) = self.atom(f, scope) {
+                    out.push(Lit {
+                        positive: true,
+                        atom,
+                        span: f.span,
+                    });
+                }
+            }
+        }
+    }
+
+    fn effect(&mut self, f: &Sexp, scope: &Scope, add: &mut Vec<Atom>, del: &mut Vec<Atom>) {
+        let Some(items) = f.list() else {
+            self.err("E0806", f.span, "expected an effect `(…)`");
+            return;
+        };
+        let head = items.first().and_then(Sexp::atom).unwrap_or("");
+        match head {
+            "" if items.is_empty() => {}
+            "and" => {
+                for c in &items[1..] {
+                    self.effect(c, scope, add, del);
+                }
+            }
+            "not" => match items.get(1) {
+                Some(a) if items.len() == 2 && a.list().is_some() => {
+                    if let Some(atom) = self.atom(a, scope) {
+                        del.push(atom);
+                    }
+                }
+                _ => {
+                    self.err("E0806", f.span, "`not` takes one atom");
+                }
+            },
+            "forall" => self.unsupported(f, "a universal effect (`forall`)"),
+            "when" => self.unsupported(f, "a conditional effect (`when`)"),
+            "increase" | "decrease" | "assign" | "scale-up" | "scale-down" => {
+                self.unsupported(f, &format!("a numeric effect (`{head}`)"))
+            }
+            _ => {
+                if let Some(atom) = self.atom(f, scope) {
+                    if atom.pred.name == "=" {
+                        self.err("E0806", f.span, "equality cannot be an effect");
+                    } else {
+                        add.push(atom);
+                    }
+                }
+            }
+        }
+    }
+
+    fn atom(&mut self, f: &Sexp, scope: &Scope) -> Option<Atom> {
+        let items = f.list()?;
+        let Some(pred) = items.first().and_then(name_of) else {
+            self.err(
+                "E0806",
+                f.span,
+                "expected a predicate name at the head of this atom",
+            );
+            return None;
+        };
+        let mut ok = true;
+        let arity = if pred.original == "=" {
+            if !scope
+                .domain
+                .requirements
+                .iter()
+                .any(|r| r.original == ":equality")
+            {
+                // Tolerated (many domains forget it), like other planners do.
+            }
+            Some(2)
+        } else {
+            match scope.domain.predicate(&pred.name) {
+                Some(p) => Some(p.params.len()),
+                None => {
+                    self.err(
+                        "E0803",
+                        pred.span,
+                        format!("unknown predicate `{}`", pred.original),
+                    )
+                    .help = Some("declare it in `(:predicates …)`".into());
+                    ok = false;
+                    None
+                }
+            }
+        };
+        let pred = if pred.original == "=" {
+            Name {
+                name: "=".into(),
+                ..pred
+            }
+        } else {
+            pred
+        };
+        let mut args = Vec::new();
+        for a in &items[1..] {
+            let Some(n) = name_of(a) else {
+                self.unsupported(a, "a nested term (function application)");
+                ok = false;
+                continue;
+            };
+            if n.original.starts_with('?') {
+                match scope
+                    .params
+                    .iter()
+                    .position(|p| p.name.original == n.original)
+                {
+                    Some(i) => args.push(Arg::Param(i, a.span)),
+                    None => {
+                        let what = if scope.objects.is_some() {
+                            "a ground atom cannot have variables"
+                        } else {
+                            "it is not a parameter of this action"
+                        };
+                        self.err(
+                            "E0803",
+                            a.span,
+                            format!("unknown variable `{}`", n.original),
+                        )
+                        .notes
+                        .push(what.into());
+                        ok = false;
+                    }
+                }
+            } else {
+                let known = scope.domain.constants.iter().any(|c| c.name.name == n.name)
+                    || scope
+                        .objects
+                        .is_some_and(|o| o.iter().any(|c| c.name.name == n.name));
+                if !known {
+                    let where_ = if scope.objects.is_some() {
+                        "`(:objects …)` of the problem or `(:constants …)` of the domain"
+                    } else {
+                        "`(:constants …)` of the domain"
+                    };
+                    self.err("E0803", a.span, format!("unknown object `{}`", n.original))
+                        .help = Some(format!("declare it in {where_}"));
+                    ok = false;
+                }
+                args.push(Arg::Const(n));
+            }
+        }
+        if let (Some(k), true) = (arity, ok) {
+            if k != args.len() {
+                self.err(
+                    "E0804",
+                    f.span,
+                    format!(
+                        "`{}` takes {k} argument(s), {} given",
+                        pred.original,
+                        args.len()
+                    ),
+                );
+                ok = false;
+            }
+        }
+        ok.then_some(Atom {
+            pred,
+            args,
+            span: f.span,
+        })
+    }
+
+    fn problem(&mut self, define: &[Sexp], domain: &Domain) -> Problem {
+        let whole = define[0].span.to(define[define.len() - 1].span);
+        let head = &define[1];
+        let name = self
+            .expect_name(
+                head.list().and_then(|l| l.get(1)),
+                head.span,
+                "the problem's name",
+            )
+            .unwrap_or(Name {
+                name: "problem".into(),
+                original: "problem".into(),
+                span: head.span,
+            });
+        let mut p = Problem {
+            name,
+            domain: domain.name.clone(),
+            objects: Vec::new(),
+            init: Vec::new(),
+            goal: Vec::new(),
+            span: whole,
+        };
+        let mut init_form = None;
+        let mut goal_form = None;
+        for sec in &define[2..] {
+            let Some(items) = sec.list() else {
+                self.err("E0806", sec.span, "expected a `(:section …)` form");
+                continue;
+            };
+            let key = items.first().and_then(Sexp::atom).unwrap_or("");
+            match key {
+                ":domain" => {
+                    if let Some(n) = self.expect_name(items.get(1), sec.span, "the domain's name") {
+                        if n.name != domain.name.name {
+                            self.diags.push(
+                                Diagnostic::warning(
+                                    "W0802",
+                                    n.span,
+                                    format!(
+                                        "problem is for domain `{}`, read with domain `{}`",
+                                        n.original, domain.name.original
+                                    ),
+                                )
+                                .with_label(domain.name.span, "the domain given"),
+                            );
+                        }
+                        p.domain = n;
+                    }
+                }
+                ":requirements" => {}
+                ":objects" => p.objects = self.typed_list(&items[1..], false),
+                ":init" => init_form = Some(sec),
+                ":goal" => goal_form = items.get(1).or(Some(sec)),
+                ":metric" => {
+                    self.diags.push(Diagnostic::warning(
+                        "W0803",
+                        sec.span,
+                        "`:metric` is ignored: faber plans with unit action costs",
+                    ));
+                }
+                _ => {
+                    self.err(
+                        "E0806",
+                        sec.span,
+                        format!("unknown problem section `{key}`"),
+                    )
+                    .help = Some("expected :domain, :objects, :init or :goal".into());
+                }
+            }
+        }
+        for o in &p.objects {
+            if o.ty.name != "object" && !domain.types.iter().any(|t| t.name.name == o.ty.name) {
+                self.err(
+                    "E0803",
+                    o.ty.span,
+                    format!("unknown type `{}`", o.ty.original),
+                )
+                .help = Some("declare it in the domain's `(:types …)`".into());
+            }
+        }
+        let mut names: Vec<&Name> = domain.constants.iter().map(|t| &t.name).collect();
+        names.extend(p.objects.iter().map(|t| &t.name));
+        self.check_unique("object", &names);
+        let scope = Scope {
+            params: &[],
+            domain,
+            objects: Some(&p.objects),
+        };
+        let mut init = Vec::new();
+        if let Some(sec) = init_form {
+            for a in &sec.list().unwrap_or(&[])[1..] {
+                if a.is_form("=") {
+                    self.unsupported(a, "a numeric fluent in `:init`");
+                } else if a.is_form("not") {
+                    // Closed world: negative init atoms are redundant.
+                } else if a.list().is_some() {
+                    if let Some(atom) = self.atom(a, &scope) {
+                        init.push(atom);
+                    }
+                } else {
+                    self.err("E0806", a.span, "expected an atom `(p a b)`");
+                }
+            }
+        }
+        let mut goal = Vec::new();
+        match goal_form {
+            Some(g) if g.list().is_some() => self.condition(g, &scope, &mut goal),
+            Some(g) => {
+                self.err("E0806", g.span, "expected a goal condition `(and …)`");
+            }
+            None => {
+                self.err("E0806", whole, "the problem has no `(:goal …)`");
+            }
+        }
+        p.init = init;
+        p.goal = goal;
+        p
+    }
+}
+
+struct Scope<'a> {
+    params: &'a [Typed],
+    domain: &'a Domain,
+    objects: Option<&'a [Typed]>,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const DOMAIN: &str = "(define (domain bw) (:requirements :strips :typing)
+  (:types block)
+  (:predicates (on ?x - block ?y - block) (clear ?x - block) (handempty) (holding ?x - block))
+  (:action pick-up :parameters (?x - block)
+    :precondition (and (clear ?x) (handempty))
+    :effect (and (holding ?x) (not (clear ?x)) (not (handempty)))))";
+
+    #[test]
+    fn reads_a_typed_domain_with_mangled_names() {
+        let (d, warns) = read_domain(FileId(0), DOMAIN).expect("reads");
+        assert!(warns.is_empty());
+        assert_eq!(d.actions[0].name.name, "pick_up");
+        assert_eq!(d.actions[0].name.original, "pick-up");
+        assert_eq!(d.actions[0].params[0].ty.name, "block");
+        assert_eq!(d.actions[0].pre.len(), 2);
+        assert_eq!(d.actions[0].del.len(), 2);
+        assert!(!d.predicate("clear").expect("clear").is_static);
+        assert!(d.predicate("on").expect("on").is_static);
+    }
+
+    #[test]
+    fn unknown_predicates_and_either_are_errors_at_their_span() {
+        let text = DOMAIN.replace("(handempty))\n    :effect", "(hand))\n    :effect");
+        let errs = read_domain(FileId(0), &text).expect_err("unknown predicate");
+        let e = &errs[0];
+        assert_eq!(e.code, "E0803");
+        assert_eq!(&text[e.primary.range()], "hand");
+        let text = DOMAIN.replace("(clear ?x - block)", "(clear ?x - (either block table))");
+        let errs = read_domain(FileId(0), &text).expect_err("either");
+        assert_eq!(errs[0].code, "E0802");
+        assert!(text[errs[0].primary.range()].starts_with("(either"));
+    }
+
+    #[test]
+    fn problems_resolve_objects_and_report_unknown_ones() {
+        let (d, _) = read_domain(FileId(0), DOMAIN).expect("reads");
+        let p = "(define (problem p) (:domain bw) (:objects a b - block)
+          (:init (clear a) (handempty)) (:goal (and (holding a))))";
+        let (p, _) = read_problem(FileId(1), p, &d).expect("reads");
+        assert_eq!((p.objects.len(), p.init.len(), p.goal.len()), (2, 2, 1));
+        let bad = "(define (problem p) (:domain bw) (:objects a - block)
+          (:init (clear c)) (:goal (holding a)))";
+        let errs = read_problem(FileId(1), bad, &d).expect_err("unknown object");
+        assert_eq!(errs[0].code, "E0803");
+        assert_eq!(&bad[errs[0].primary.range()], "c");
+    }
+}

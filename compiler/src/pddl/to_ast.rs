@@ -1,0 +1,1 @@
+//! Read PDDL ([`model`](super::model)) → faber's untyped [`ast::Module`].

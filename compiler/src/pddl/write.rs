@@ -1,0 +1,447 @@
+//! Compiled [`ir::Domain`] → PDDL domain and problem text.
+//!
+//! What STRIPS PDDL can say is written: sorts as types (enumerated sorts as
+//! types whose values are constants), objects named in action schemas as
+//! `:constants`, other objects in the problem's `:objects`, structural facts
+//! of the domain into each problem's `:init`. What it cannot say is an error
+//! naming the item: spatial predicates or rule-defined derived predicates in
+//! an action or goal, a sort with two parents, behaviours are dropped
+//! silently (they have no PDDL meaning; the plan is the same).
+
+use crate::ir::{self, Domain, PredKind, SortId, Term};
+use std::collections::BTreeSet;
+use std::fmt::Write as _;
+
+/// Why a domain cannot be written as PDDL.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ExportError {
+    /// One line, lowercase.
+    pub message: String,
+    /// Where the item was declared, if known.
+    pub span: Option<crate::span::Span>,
+}
+
+fn err(message: String, span: Option<crate::span::Span>) -> ExportError {
+    ExportError { message, span }
+}
+
+struct Writer<'a> {
+    d: &'a Domain,
+    typed: bool,
+}
+
+impl Writer<'_> {
+    fn name(&self, s: ir::Symbol) -> &str {
+        self.d.name(s)
+    }
+
+    fn sort_name(&self, s: SortId) -> &str {
+        self.d.name(self.d.sort(s).name)
+    }
+
+    fn term(&self, t: &Term, params: &[String]) -> Result<String, ExportError> {
+        Ok(match t {
+            Term::Var(i) => params
+                .get(*i as usize)
+                .cloned()
+                .unwrap_or_else(|| format!("?v{i}")),
+            Term::Atom(a) => self.name(*a).to_string(),
+            Term::Compound(f, args) => {
+                let mut s = format!("({}", self.name(*f));
+                for a in args {
+                    s.push(' ');
+                    s.push_str(&self.term(a, params)?);
+                }
+                s.push(')');
+                s
+            }
+            other => {
+                return Err(err(
+                    format!("the term {other:?} has no PDDL form (PDDL atoms take objects only)"),
+                    None,
+                ));
+            }
+        })
+    }
+
+    fn atom(&self, t: &Term, params: &[String]) -> Result<String, ExportError> {
+        match t {
+            Term::Atom(a) => Ok(format!("({})", self.name(*a))),
+            _ => self.term(t, params),
+        }
+    }
+
+    fn lit(&self, l: &ir::Literal, params: &[String]) -> Result<String, ExportError> {
+        let a = self.atom(&l.atom, params)?;
+        Ok(if l.positive { a } else { format!("(not {a})") })
+    }
+
+    fn check_pred(&self, t: &Term, what: &str) -> Result<(), ExportError> {
+        let (f, n) = match t {
+            Term::Atom(a) => (*a, 0),
+            Term::Compound(f, args) => (*f, args.len()),
+            _ => return Ok(()),
+        };
+        let name = self.name(f);
+        if name == "=" && n == 2 {
+            return Ok(());
+        }
+        let Some(p) = self.d.predicate(name, n) else {
+            return Err(err(
+                format!("{what} uses `{name}/{n}`, which is not a declared predicate"),
+                None,
+            ));
+        };
+        let def = self.d.pred(p);
+        match def.kind {
+            PredKind::Spatial => Err(err(
+                format!(
+                    "{what} uses the spatial predicate `{name}`, which has no STRIPS PDDL form"
+                ),
+                def.span,
+            )),
+            PredKind::Derived if has_rules(self.d, f, n) => Err(err(
+                format!(
+                    "{what} uses `{name}`, which is defined by rules; STRIPS PDDL has no derived predicates"
+                ),
+                def.span,
+            )),
+            _ => Ok(()),
+        }
+    }
+
+    fn params(&self, a: &ir::ActionSchema) -> Vec<String> {
+        let mut out: Vec<String> = Vec::new();
+        for (i, p) in a.params.iter().enumerate() {
+            let mut n = format!("?{}", self.name(p.name));
+            if out.contains(&n) {
+                n = format!("{n}_{i}");
+            }
+            out.push(n);
+        }
+        out
+    }
+
+    fn typed_params(&self, names: &[String], sorts: &[SortId]) -> String {
+        names
+            .iter()
+            .zip(sorts)
+            .map(|(n, s)| {
+                if self.typed {
+                    format!("{n} - {}", self.sort_name(*s))
+                } else {
+                    n.clone()
+                }
+            })
+            .collect::<Vec<_>>()
+            .join(" ")
+    }
+}
+
+fn has_rules(d: &Domain, f: ir::Symbol, n: usize) -> bool {
+    d.clauses.iter().any(|c| {
+        let head_matches = match &c.head {
+            Term::Atom(a) => *a == f && n == 0,
+            Term::Compound(g, args) => *g == f && args.len() == n,
+            _ => false,
+        };
+        head_matches && !body_is_true(d, &c.body)
+    })
+}
+
+fn body_is_true(d: &Domain, t: &Term) -> bool {
+    matches!(t, Term::Atom(a) if d.name(*a) == "true")
+}
+
+fn atoms_of(t: &Term, out: &mut BTreeSet<ir::Symbol>) {
+    match t {
+        Term::Atom(a) => {
+            out.insert(*a);
+        }
+        Term::Compound(_, args) => {
+            for a in args {
+                atoms_of(a, out);
+            }
+        }
+        _ => {}
+    }
+}
+
+/// Sorts that need a PDDL type (not built in, or object-like built-ins left out).
+fn exported_sorts(d: &Domain) -> Vec<SortId> {
+    (0..d.sorts.len() as u32)
+        .map(SortId)
+        .filter(|s| !d.sort(*s).builtin)
+        .collect()
+}
+
+/// Writes the domain part: types, constants, predicates and actions.
+pub fn write_domain(d: &Domain) -> Result<String, ExportError> {
+    let sorts = exported_sorts(d);
+    let w = Writer {
+        d,
+        typed: !sorts.is_empty(),
+    };
+    let mut neg = false;
+    let mut eq = false;
+    let mut constants = BTreeSet::new();
+    for a in &d.actions {
+        let what = format!("action `{}`", d.name(a.name));
+        for l in &a.pre {
+            w.check_pred(&l.atom, &what)?;
+            let is_eq =
+                matches!(&l.atom, Term::Compound(f, args) if d.name(*f) == "=" && args.len() == 2);
+            eq |= is_eq;
+            neg |= !l.positive && !is_eq;
+            atoms_of(&l.atom, &mut constants);
+        }
+        for t in a.add.iter().chain(&a.del) {
+            w.check_pred(t, &what)?;
+            atoms_of(t, &mut constants);
+        }
+    }
+    let mut s = String::new();
+    let _ = writeln!(s, "(define (domain {})", pddl_name(&d.name));
+    let mut req = vec![":strips"];
+    if w.typed {
+        req.push(":typing");
+    }
+    if neg {
+        req.push(":negative-preconditions");
+    }
+    if eq {
+        req.push(":equality");
+    }
+    let _ = writeln!(s, "  (:requirements {})", req.join(" "));
+    if w.typed {
+        let _ = writeln!(s, "  (:types");
+        for id in &sorts {
+            let def = d.sort(*id);
+            let parent = match def.parents.as_slice() {
+                [] => "object".to_string(),
+                [p] => w.sort_name(*p).to_string(),
+                _ => {
+                    return Err(err(
+                        format!(
+                            "sort `{}` has more than one parent; PDDL types have one",
+                            d.name(def.name)
+                        ),
+                        def.span,
+                    ));
+                }
+            };
+            let _ = writeln!(s, "    {} - {parent}", d.name(def.name));
+        }
+        let _ = writeln!(s, "  )");
+    }
+    // Constants: objects and enum values named in action schemas.
+    let mut consts = Vec::new();
+    for o in &d.objects {
+        if constants.contains(&o.name) {
+            consts.push((d.name(o.name).to_string(), o.sort));
+        }
+    }
+    for id in &sorts {
+        if let Some(vals) = &d.sort(*id).values {
+            for v in vals {
+                consts.push((d.name(*v).to_string(), *id));
+            }
+        }
+    }
+    if !consts.is_empty() {
+        let _ = writeln!(s, "  (:constants");
+        for (n, sort) in &consts {
+            if w.typed {
+                let _ = writeln!(s, "    {n} - {}", w.sort_name(*sort));
+            } else {
+                let _ = writeln!(s, "    {n}");
+            }
+        }
+        let _ = writeln!(s, "  )");
+    }
+    let _ = writeln!(s, "  (:predicates");
+    for p in &d.predicates {
+        if p.kind == PredKind::Spatial {
+            continue;
+        }
+        let names: Vec<String> = (0..p.args.len())
+            .map(|i| match p.arg_names.get(i).copied().flatten() {
+                Some(n) if !d.name(n).is_empty() => format!("?{}", d.name(n)),
+                _ => format!("?a{i}"),
+            })
+            .collect();
+        let names = dedupe_vars(names);
+        let args = w.typed_params(&names, &p.args);
+        if args.is_empty() {
+            let _ = writeln!(s, "    ({})", d.name(p.name));
+        } else {
+            let _ = writeln!(s, "    ({} {args})", d.name(p.name));
+        }
+    }
+    let _ = writeln!(s, "  )");
+    for a in &d.actions {
+        let names = w.params(a);
+        let sorts: Vec<SortId> = a.params.iter().map(|p| p.sort).collect();
+        let _ = writeln!(s, "  (:action {}", d.name(a.name));
+        let _ = writeln!(s, "    :parameters ({})", w.typed_params(&names, &sorts));
+        let pre: Vec<String> = a
+            .pre
+            .iter()
+            .map(|l| w.lit(l, &names))
+            .collect::<Result<_, _>>()?;
+        let _ = writeln!(s, "    :precondition (and {})", pre.join(" "));
+        let mut eff: Vec<String> = Vec::new();
+        for t in &a.add {
+            eff.push(w.atom(t, &names)?);
+        }
+        for t in &a.del {
+            eff.push(format!("(not {})", w.atom(t, &names)?));
+        }
+        let _ = writeln!(s, "    :effect (and {}))", eff.join(" "));
+    }
+    s.push_str(")\n");
+    Ok(s)
+}
+
+/// Predicate argument names with an `_i` suffix where two are the same.
+fn dedupe_vars(base: Vec<String>) -> Vec<String> {
+    base.iter()
+        .enumerate()
+        .map(|(i, n)| {
+            if base.iter().filter(|m| *m == n).count() > 1 {
+                format!("{n}_{i}")
+            } else {
+                n.clone()
+            }
+        })
+        .collect()
+}
+
+fn pddl_name(s: &str) -> String {
+    if s.is_empty() {
+        "faber".to_string()
+    } else {
+        s.replace(
+            |c: char| !(c.is_ascii_alphanumeric() || c == '_' || c == '-'),
+            "_",
+        )
+    }
+}
+
+/// Writes one problem of the domain.
+pub fn write_problem(d: &Domain, p: &ir::Problem) -> Result<String, ExportError> {
+    let sorts = exported_sorts(d);
+    let w = Writer {
+        d,
+        typed: !sorts.is_empty(),
+    };
+    let mut constants = BTreeSet::new();
+    for a in &d.actions {
+        for l in &a.pre {
+            atoms_of(&l.atom, &mut constants);
+        }
+        for t in a.add.iter().chain(&a.del) {
+            atoms_of(t, &mut constants);
+        }
+    }
+    let what = format!("problem `{}`", d.name(p.name));
+    let mut s = String::new();
+    let _ = writeln!(s, "(define (problem {})", d.name(p.name));
+    let _ = writeln!(s, "  (:domain {})", pddl_name(&d.name));
+    let _ = writeln!(s, "  (:objects");
+    for id in &p.objects {
+        let Some(o) = d.objects.get(id.0 as usize) else {
+            continue;
+        };
+        if constants.contains(&o.name) {
+            continue;
+        }
+        if w.typed {
+            let _ = writeln!(s, "    {} - {}", d.name(o.name), w.sort_name(o.sort));
+        } else {
+            let _ = writeln!(s, "    {}", d.name(o.name));
+        }
+    }
+    let _ = writeln!(s, "  )");
+    let _ = writeln!(s, "  (:init");
+    let mut seen = Vec::new();
+    for t in &p.init {
+        w.check_pred(t, &what)?;
+        if !seen.contains(&t) {
+            seen.push(t);
+            let _ = writeln!(s, "    {}", w.atom(t, &[])?);
+        }
+    }
+    // Structural facts written as clauses of the domain.
+    for c in &d.clauses {
+        if !body_is_true(d, &c.body) {
+            continue;
+        }
+        let (f, n) = match &c.head {
+            Term::Atom(a) => (*a, 0),
+            Term::Compound(f, args) => (*f, args.len()),
+            _ => continue,
+        };
+        let Some(pid) = d.predicate(d.name(f), n) else {
+            continue;
+        };
+        if d.pred(pid).kind == PredKind::Spatial || !is_ground(&c.head) || seen.contains(&&c.head) {
+            continue;
+        }
+        seen.push(&c.head);
+        let _ = writeln!(s, "    {}", w.atom(&c.head, &[])?);
+    }
+    let _ = writeln!(s, "  )");
+    let mut goal = Vec::new();
+    for l in &p.goal {
+        w.check_pred(&l.atom, &what)?;
+        goal.push(w.lit(l, &[])?);
+    }
+    let _ = writeln!(s, "  (:goal (and {}))", goal.join(" "));
+    s.push_str(")\n");
+    Ok(s)
+}
+
+fn is_ground(t: &Term) -> bool {
+    match t {
+        Term::Var(_) => false,
+        Term::Compound(_, args) => args.iter().all(is_ground),
+        _ => true,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::{lower, read};
+    use super::*;
+    use crate::span::FileId;
+
+    const DOMAIN: &str = "(define (domain bw) (:requirements :strips :typing :equality)
+  (:types block)
+  (:predicates (on ?x - block ?y - block) (clear ?x - block) (handempty) (holding ?x - block))
+  (:action stack :parameters (?x - block ?y - block)
+    :precondition (and (holding ?x) (clear ?y) (not (= ?x ?y)))
+    :effect (and (on ?x ?y) (not (holding ?x)))))";
+    const PROBLEM: &str = "(define (problem p) (:domain bw) (:objects a b - block)
+  (:init (holding a) (clear b)) (:goal (on a b)))";
+
+    #[test]
+    fn written_pddl_reads_back_to_the_same_ir_shape() {
+        let (md, _) = read::read_domain(FileId(0), DOMAIN).expect("domain");
+        let (mp, _) = read::read_problem(FileId(1), PROBLEM, &md).expect("problem");
+        let ir1 = lower::lower(&md, Some(&mp));
+        let dt = write_domain(&ir1).expect("writes");
+        let pt = write_problem(&ir1, &ir1.problems[0]).expect("writes");
+        assert!(
+            dt.contains(":equality") && dt.contains("(not (= ?x ?y))"),
+            "{dt}"
+        );
+        let (md2, _) = read::read_domain(FileId(0), &dt).expect("re-reads domain");
+        let (mp2, _) = read::read_problem(FileId(1), &pt, &md2).expect("re-reads problem");
+        let ir2 = lower::lower(&md2, Some(&mp2));
+        assert_eq!(ir1.actions.len(), ir2.actions.len());
+        assert_eq!(ir1.actions[0].pre.len(), ir2.actions[0].pre.len());
+        assert_eq!(write_domain(&ir2).expect("writes"), dt);
+        assert_eq!(write_problem(&ir2, &ir2.problems[0]).expect("writes"), pt);
+    }
+}
