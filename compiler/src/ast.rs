@@ -116,28 +116,16 @@ pub struct Use {
     pub span: Span,
 }
 
-/// The shape of a sort declaration.
-#[derive(Debug, Clone, PartialEq)]
-pub enum SortKind {
-    /// `sort a;` or `sort a <: b, c;`
-    Plain {
-        /// Supersorts.
-        parents: Vec<Ident>,
-    },
-    /// `sort side = left | right;`
-    Enum {
-        /// The values.
-        values: Vec<Ident>,
-    },
-}
-
-/// `sort …;`
+/// `sort a;`, `sort a <: b, c;`, `sort side = left | right;` or
+/// `sort side <: face = left | right;`
 #[derive(Debug, Clone, PartialEq)]
 pub struct SortDecl {
     /// The sort's name.
     pub name: Ident,
-    /// Plain or enumerated.
-    pub kind: SortKind,
+    /// Supersorts.
+    pub parents: Vec<Ident>,
+    /// For an enumerated sort, its values.
+    pub values: Option<Vec<Ident>>,
     /// The whole item.
     pub span: Span,
 }

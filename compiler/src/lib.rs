@@ -11,7 +11,10 @@ pub mod codes;
 pub mod diag;
 pub mod ir;
 pub mod pddl;
+pub mod prolog;
 pub mod span;
+pub mod syntax;
+pub mod terms;
 
 pub use diag::{Diagnostic, Diagnostics, Severity};
 pub use span::{FileId, SourceMap, Span};

@@ -1,0 +1,941 @@
+//! Lowers pest's tree to the AST. Every function here takes a pair of a
+//! known rule; the grammar guarantees the shape of its children, and a shape
+//! that does not match (which would be a grammar bug) yields `None` rather
+//! than a panic.
+
+use super::grammar::Rule;
+use crate::ast::*;
+use crate::diag::Diagnostic;
+use crate::span::{FileId, Span};
+use pest::iterators::{Pair, Pairs};
+use pest::pratt_parser::{Assoc, Op, PrattParser};
+use std::sync::LazyLock;
+
+type P<'i> = Pair<'i, Rule>;
+
+/// Lowering context: where the pairs' text sits in the file.
+pub(super) struct Cx<'d> {
+    pub file: FileId,
+    pub offset: usize,
+    pub diags: &'d mut Vec<Diagnostic>,
+}
+
+static TERM_PRATT: LazyLock<PrattParser<Rule>> = LazyLock::new(|| {
+    PrattParser::new()
+        .op(Op::infix(Rule::op_neck, Assoc::Left))
+        .op(Op::infix(Rule::op_semi, Assoc::Right))
+        .op(Op::infix(Rule::op_arrow, Assoc::Right))
+        .op(Op::infix(Rule::op_comma, Assoc::Right))
+        .op(Op::prefix(Rule::op_not))
+        .op(Op::infix(Rule::op_700, Assoc::Left))
+        .op(Op::infix(Rule::op_colon, Assoc::Right))
+        .op(Op::infix(Rule::op_500, Assoc::Left))
+        .op(Op::infix(Rule::op_400, Assoc::Left))
+        .op(Op::prefix(Rule::op_minus) | Op::prefix(Rule::op_plus) | Op::prefix(Rule::op_bslash))
+        .op(Op::infix(Rule::op_pow, Assoc::Left) | Op::infix(Rule::op_caret, Assoc::Right))
+});
+
+static EXPR_PRATT: LazyLock<PrattParser<Rule>> = LazyLock::new(|| {
+    PrattParser::new()
+        .op(Op::infix(Rule::expr_add, Assoc::Left) | Op::infix(Rule::expr_sub, Assoc::Left))
+        .op(Op::infix(Rule::expr_mul, Assoc::Left) | Op::infix(Rule::expr_div, Assoc::Left))
+        .op(Op::prefix(Rule::expr_neg))
+});
+
+impl Cx<'_> {
+    fn span(&self, p: &P) -> Span {
+        let s = p.as_span();
+        Span::new(self.file, self.offset + s.start(), self.offset + s.end())
+    }
+
+    fn ident(&self, p: P) -> Ident {
+        Ident {
+            name: p.as_str().to_string(),
+            span: self.span(&p),
+        }
+    }
+
+    fn error(&mut self, code: &'static str, span: Span, msg: impl Into<String>) {
+        self.diags.push(Diagnostic::error(code, span, msg));
+    }
+
+    /// One top-level item.
+    pub fn item(&mut self, p: P) -> Option<Item> {
+        let span = self.span(&p);
+        let rule = p.as_rule();
+        let mut it = p.into_inner();
+        Some(match rule {
+            Rule::module_item => {
+                skip(&mut it);
+                Item::Module(self.ident(it.next()?))
+            }
+            Rule::use_item => {
+                skip(&mut it);
+                let t = it.next()?;
+                let target = match t.as_rule() {
+                    Rule::use_path => UseTarget::Std(t.into_inner().map(|i| self.ident(i)).collect()),
+                    _ => UseTarget::File(self.string(&t)),
+                };
+                Item::Use(Use { target, span })
+            }
+            Rule::sort_item => {
+                skip(&mut it);
+                let name = self.ident(it.next()?);
+                let mut parents = vec![];
+                let mut values = None;
+                for k in it {
+                    let ids: Vec<Ident> = k.clone().into_inner().map(|i| self.ident(i)).collect();
+                    if k.as_rule() == Rule::sort_enum {
+                        values = Some(ids);
+                    } else {
+                        parents = ids;
+                    }
+                }
+                Item::Sort(SortDecl {
+                    name,
+                    parents,
+                    values,
+                    span,
+                })
+            }
+            Rule::object_item => Item::Object(self.object_decl(span, it)?),
+            Rule::pred_item => {
+                let kind = match it.next()?.into_inner().next()?.as_rule() {
+                    Rule::kw_structural => PredKind::Structural,
+                    Rule::kw_spatial => PredKind::Spatial,
+                    _ => PredKind::Derived,
+                };
+                let name = self.ident(it.next()?);
+                let mut params = vec![];
+                let (mut tolerance, mut body) = (None, None);
+                for c in it {
+                    if c.as_rule() == Rule::params {
+                        params = self.params(c);
+                    } else {
+                        (tolerance, body) = self.spatial_def(c)?;
+                    }
+                }
+                Item::Pred(PredDecl {
+                    kind,
+                    name,
+                    params,
+                    tolerance,
+                    body,
+                    span,
+                })
+            }
+            Rule::tool_instance => {
+                skip(&mut it);
+                let name = self.ident(it.next()?);
+                let family = self.ident(it.next()?);
+                let args = it.map(|e| self.expr(e)).collect::<Option<_>>()?;
+                Item::ToolInstance(ToolInstance {
+                    name,
+                    family,
+                    args,
+                    span,
+                })
+            }
+            Rule::tool_item => {
+                skip(&mut it);
+                let name = self.ident(it.next()?);
+                let mut params = vec![];
+                let mut parts = vec![];
+                for c in it {
+                    match c.as_rule() {
+                        Rule::params => params = self.params(c),
+                        _ => parts.push(self.part(c)?),
+                    }
+                }
+                Item::Tool(ToolDecl {
+                    name,
+                    params,
+                    parts,
+                    span,
+                })
+            }
+            Rule::behaviour_item => {
+                skip(&mut it);
+                let name = self.ident(it.next()?);
+                let params = self.params(it.next()?);
+                Item::Behaviour(BehaviourDecl { name, params, span })
+            }
+            Rule::action_item => Item::Action(self.action(span, it)?),
+            Rule::scene_item => {
+                skip(&mut it);
+                let name = self.ident(it.next()?);
+                let entries = it.map(|e| self.scene_entry(e)).collect::<Option<_>>()?;
+                Item::Scene(SceneDecl {
+                    name,
+                    entries,
+                    span,
+                })
+            }
+            Rule::state_item => {
+                skip(&mut it);
+                let name = self.ident(it.next()?);
+                let entries = self.state_block(it.next()?)?;
+                Item::State(StateDecl {
+                    name,
+                    entries,
+                    span,
+                })
+            }
+            Rule::demo_item => {
+                skip(&mut it);
+                let name = self.ident(it.next()?);
+                let mut d = DemoDecl {
+                    name,
+                    scene: None,
+                    action: None,
+                    state: None,
+                    span,
+                };
+                for f in it {
+                    let fspan = self.span(&f);
+                    let rule = f.as_rule();
+                    let mut fi = f.into_inner();
+                    skip(&mut fi);
+                    let v = fi.next()?;
+                    let dup = match rule {
+                        Rule::demo_scene => d.scene.replace(self.ident(v)).is_some(),
+                        Rule::demo_action => d.action.replace(self.term(v)).is_some(),
+                        _ => d.state.replace(self.state_ref(v)?).is_some(),
+                    };
+                    if dup {
+                        self.error("E0002", fspan, "this field is given twice in the demo");
+                    }
+                }
+                Item::Demo(d)
+            }
+            Rule::learn_item => {
+                skip(&mut it);
+                let concept = self.ident(it.next()?);
+                skip(&mut it);
+                let demo = self.ident(it.next()?);
+                let mut media = vec![];
+                let mut settings = vec![];
+                for f in it {
+                    match f.as_rule() {
+                        Rule::media_field => {
+                            media.extend(
+                                f.into_inner()
+                                    .filter(|p| p.as_rule() == Rule::ident)
+                                    .map(|p| self.ident(p)),
+                            );
+                        }
+                        _ => {
+                            let mut fi = f.into_inner();
+                            let mut key = self.ident(fi.next()?);
+                            let mut v = fi.next()?;
+                            if v.as_rule() == Rule::ident && fi.peek().is_some() {
+                                let second = self.ident(v);
+                                key = Ident {
+                                    name: format!("{}_{}", key.name, second.name),
+                                    span: key.span.to(second.span),
+                                };
+                                v = fi.next()?;
+                            }
+                            let value = self.prop_value(v)?;
+                            settings.push(Prop { key, value });
+                        }
+                    }
+                }
+                Item::Learn(LearnDecl {
+                    concept,
+                    demo,
+                    media,
+                    settings,
+                    span,
+                })
+            }
+            Rule::hypothesis_item => {
+                skip(&mut it);
+                let concept = self.ident(it.next()?);
+                let hg = self.clause(field_inner(it.next()?)?)?;
+                let hs = self.clause(field_inner(it.next()?)?)?;
+                let examples = it.map(|e| self.example(e)).collect::<Option<_>>()?;
+                Item::Hypothesis(HypothesisDecl {
+                    concept,
+                    hg,
+                    hs,
+                    examples,
+                    span,
+                })
+            }
+            Rule::problem_item => {
+                skip(&mut it);
+                let name = self.ident(it.next()?);
+                let mut pr = ProblemDecl {
+                    name,
+                    objects: vec![],
+                    init: vec![],
+                    goal: vec![],
+                    span,
+                };
+                for f in it {
+                    let fspan = self.span(&f);
+                    match f.as_rule() {
+                        Rule::object_item => pr.objects.push(self.object_decl(fspan, f.into_inner())?),
+                        Rule::init_field => {
+                            let mut fi = f.into_inner();
+                            skip(&mut fi);
+                            if let Some(a) = fi.next() {
+                                pr.init.extend(self.args(a));
+                            }
+                        }
+                        _ => {
+                            let mut fi = f.into_inner();
+                            skip(&mut fi);
+                            if let Some(l) = fi.next() {
+                                pr.goal.extend(self.literals(l)?);
+                            }
+                        }
+                    }
+                }
+                Item::Problem(pr)
+            }
+            Rule::directive => {
+                let t = self.term(it.next()?);
+                Item::Clause(Clause {
+                    head: Term {
+                        kind: TermKind::Atom(":-".into()),
+                        span,
+                    },
+                    body: Some(t),
+                    span,
+                })
+            }
+            Rule::clause => {
+                let t = self.term(it.next()?);
+                Item::Clause(split_clause(t, span))
+            }
+            _ => return None,
+        })
+    }
+
+    fn object_decl(&mut self, span: Span, mut it: Pairs<Rule>) -> Option<ObjectDecl> {
+        skip(&mut it);
+        let mut names: Vec<Ident> = it.map(|i| self.ident(i)).collect();
+        let sort = names.pop()?;
+        Some(ObjectDecl { names, sort, span })
+    }
+
+    fn params(&mut self, p: P) -> Vec<Param> {
+        p.into_inner()
+            .map(|param| {
+                let mut ids: Vec<Ident> = param.into_inner().map(|i| self.ident(i)).collect();
+                let sort = ids.pop().unwrap_or_else(|| Ident {
+                    name: String::new(),
+                    span: Span::new(self.file, self.offset, self.offset),
+                });
+                Param {
+                    name: ids.pop(),
+                    sort,
+                }
+            })
+            .collect()
+    }
+
+    fn spatial_def(&mut self, p: P) -> Option<(Option<Number>, Option<SpatialBody>)> {
+        let mut tolerance = None;
+        let mut body = None;
+        for c in p.into_inner() {
+            match c.as_rule() {
+                Rule::tolerance => {
+                    let mut ti = c.into_inner();
+                    skip(&mut ti);
+                    tolerance = Some(self.number(ti.next()?));
+                }
+                Rule::match_body => {
+                    let mut mi = c.into_inner();
+                    skip(&mut mi);
+                    let param = self.ident(mi.next()?);
+                    let mut cases = vec![];
+                    for case in mi {
+                        let span = self.span(&case);
+                        let mut ci = case.into_inner();
+                        let value = self.ident(ci.next()?);
+                        let constraints = self.constraints(ci.next()?)?;
+                        cases.push(Case {
+                            value,
+                            constraints,
+                            span,
+                        });
+                    }
+                    body = Some(SpatialBody::Match { param, cases });
+                }
+                _ => body = Some(SpatialBody::All(self.constraints(c)?)),
+            }
+        }
+        Some((tolerance, body))
+    }
+
+    fn constraints(&mut self, p: P) -> Option<Vec<Constraint>> {
+        p.into_inner()
+            .map(|c| {
+                let span = self.span(&c);
+                let mut ci = c.into_inner();
+                let lhs = self.expr(ci.next()?)?;
+                let op = match ci.next()?.as_str() {
+                    "<=" => CmpOp::Le,
+                    ">=" => CmpOp::Ge,
+                    "<" => CmpOp::Lt,
+                    ">" => CmpOp::Gt,
+                    "~=" => CmpOp::Approx,
+                    _ => CmpOp::Eq,
+                };
+                let rhs = self.expr(ci.next()?)?;
+                Some(Constraint { lhs, op, rhs, span })
+            })
+            .collect()
+    }
+
+    fn expr(&mut self, p: P) -> Option<Expr> {
+        let file = self.file;
+        let offset = self.offset;
+        let sp = |p: &P| {
+            let s = p.as_span();
+            Span::new(file, offset + s.start(), offset + s.end())
+        };
+        EXPR_PRATT
+            .map_primary(|prim| match prim.as_rule() {
+                Rule::unsigned => Some(Expr::Num(self.number(prim))),
+                Rule::attr_ref => {
+                    let mut ai = prim.into_inner();
+                    let object = self.ident(ai.next()?);
+                    let attr = self.ident(ai.next()?);
+                    Some(Expr::Attr { object, attr })
+                }
+                Rule::ident => Some(Expr::Name(self.ident(prim))),
+                _ => self.expr(prim),
+            })
+            .map_prefix(|op, e| {
+                let e = e?;
+                Some(Expr::Neg(Box::new(e.clone()), sp(&op).to(e.span())))
+            })
+            .map_infix(|l, op, r| {
+                let o = match op.as_rule() {
+                    Rule::expr_add => BinOp::Add,
+                    Rule::expr_sub => BinOp::Sub,
+                    Rule::expr_mul => BinOp::Mul,
+                    _ => BinOp::Div,
+                };
+                Some(Expr::Bin(o, Box::new(l?), Box::new(r?)))
+            })
+            .parse(p.into_inner())
+    }
+
+    fn number(&mut self, p: P) -> Number {
+        let span = self.span(&p);
+        let text = p.as_str().to_string();
+        let value = text.parse::<f64>().unwrap_or_else(|_| {
+            self.error("E0003", span, format!("`{text}` is not a valid number"));
+            0.0
+        });
+        Number { value, text, span }
+    }
+
+    fn part(&mut self, p: P) -> Option<PartDecl> {
+        let span = self.span(&p);
+        let mut it = p.into_inner();
+        skip(&mut it);
+        let name = self.ident(it.next()?);
+        let shape = self.ident(it.next()?);
+        let mut dims = vec![];
+        let mut attach = None;
+        for c in it {
+            match c.as_rule() {
+                Rule::expr => dims.push(self.expr(c)?),
+                _ => {
+                    let ids: Vec<P> = c.into_inner().collect();
+                    // attached to X at E, side S, angle A
+                    let get = |i: usize| ids.get(i).cloned();
+                    let to = self.ident(get(2)?);
+                    let end = self.ident(get(4)?);
+                    let side = self.ident(get(6)?);
+                    let a = get(8)?.into_inner().next()?;
+                    let angle = match a.as_rule() {
+                        Rule::ident => AngleSpec::Class(self.ident(a)),
+                        _ => AngleSpec::Degrees(self.expr(a)?),
+                    };
+                    attach = Some(AttachDecl {
+                        to,
+                        end,
+                        side,
+                        angle,
+                    });
+                }
+            }
+        }
+        Some(PartDecl {
+            name,
+            shape,
+            dims,
+            attach,
+            span,
+        })
+    }
+
+    fn action(&mut self, span: Span, mut it: Pairs<Rule>) -> Option<ActionDecl> {
+        skip(&mut it);
+        let name = self.ident(it.next()?);
+        let params = self.params(it.next()?);
+        let mut a = ActionDecl {
+            name,
+            params,
+            pre: vec![],
+            add: vec![],
+            del: vec![],
+            does: vec![],
+            span,
+        };
+        let mut seen: Vec<Rule> = vec![];
+        for f in it {
+            let rule = f.as_rule();
+            let fspan = self.span(&f);
+            if seen.contains(&rule) {
+                self.error("E0002", fspan, "this field is given twice in the action");
+            }
+            seen.push(rule);
+            let mut fi = f.into_inner();
+            skip(&mut fi);
+            match rule {
+                Rule::pre_field => {
+                    if let Some(l) = fi.next() {
+                        a.pre.extend(self.literals(l)?);
+                    }
+                }
+                Rule::add_field => {
+                    if let Some(l) = fi.next() {
+                        a.add.extend(self.args(l));
+                    }
+                }
+                Rule::del_field => {
+                    if let Some(l) = fi.next() {
+                        a.del.extend(self.args(l));
+                    }
+                }
+                _ => {
+                    for c in fi {
+                        let cspan = self.span(&c);
+                        let mut ci = c.into_inner();
+                        let name = self.ident(ci.next()?);
+                        let mut args = vec![];
+                        for arg in ci {
+                            let inner = arg.into_inner().next()?;
+                            args.push(match inner.as_rule() {
+                                Rule::solve_arg => {
+                                    let sspan = self.span(&inner);
+                                    let mut si = inner.into_inner();
+                                    skip(&mut si);
+                                    CallArg::Solve(self.term(si.next()?), sspan)
+                                }
+                                _ => CallArg::Term(self.term(inner)),
+                            });
+                        }
+                        a.does.push(Call {
+                            name,
+                            args,
+                            span: cspan,
+                        });
+                    }
+                }
+            }
+        }
+        Some(a)
+    }
+
+    fn literals(&mut self, p: P) -> Option<Vec<Literal>> {
+        p.into_inner()
+            .map(|l| {
+                let span = self.span(&l);
+                let mut li = l.into_inner();
+                let first = li.next()?;
+                let (negated, t) = if first.as_rule() == Rule::kw_not {
+                    (true, li.next()?)
+                } else {
+                    (false, first)
+                };
+                Some(Literal {
+                    negated,
+                    term: self.term(t),
+                    span,
+                })
+            })
+            .collect()
+    }
+
+    fn args(&mut self, p: P) -> Vec<Term> {
+        p.into_inner().map(|a| self.term(a)).collect()
+    }
+
+    fn scene_entry(&mut self, p: P) -> Option<SceneEntry> {
+        let span = self.span(&p);
+        let rule = p.as_rule();
+        let mut it = p.into_inner();
+        Some(match rule {
+            Rule::robot_entry => {
+                skip(&mut it);
+                SceneEntry::Robot(self.string(&it.next()?), span)
+            }
+            Rule::camera_entry => {
+                skip(&mut it);
+                let name = self.ident(it.next()?);
+                let props = it.map(|p| self.prop(p)).collect::<Option<_>>()?;
+                SceneEntry::Camera { name, props, span }
+            }
+            _ => {
+                let object = self.ident(it.next()?);
+                let props = it.map(|p| self.prop(p)).collect::<Option<_>>()?;
+                SceneEntry::Place {
+                    object,
+                    props,
+                    span,
+                }
+            }
+        })
+    }
+
+    fn prop(&mut self, p: P) -> Option<Prop> {
+        let mut it = p.into_inner();
+        let key = self.ident(it.next()?);
+        let value = self.prop_value(it.next()?)?;
+        Some(Prop { key, value })
+    }
+
+    fn prop_value(&mut self, p: P) -> Option<PropValue> {
+        let span = self.span(&p);
+        Some(match p.as_rule() {
+            Rule::number => PropValue::Num(self.number(p)),
+            Rule::string => PropValue::Str(self.string(&p), span),
+            Rule::ident => PropValue::Name(self.ident(p)),
+            Rule::tuple => PropValue::Tuple(p.into_inner().map(|n| self.number(n)).collect(), span),
+            _ => {
+                let mut it = p.into_inner();
+                let f = self.ident(it.next()?);
+                PropValue::Call(f, it.map(|n| self.number(n)).collect(), span)
+            }
+        })
+    }
+
+    fn state_block(&mut self, p: P) -> Option<Vec<ExtentEntry>> {
+        p.into_inner()
+            .map(|e| {
+                let span = self.span(&e);
+                let mut it = e.into_inner();
+                let object = self.ident(it.next()?);
+                let values = it.next()?.into_inner().map(|n| self.number(n)).collect();
+                Some(ExtentEntry {
+                    object,
+                    values,
+                    span,
+                })
+            })
+            .collect()
+    }
+
+    fn state_ref(&mut self, p: P) -> Option<StateRef> {
+        let inner = p.into_inner().next()?;
+        Some(match inner.as_rule() {
+            Rule::state_block => {
+                let span = self.span(&inner);
+                StateRef::Inline(self.state_block(inner)?, span)
+            }
+            _ => StateRef::Named(self.ident(inner)),
+        })
+    }
+
+    fn example(&mut self, p: P) -> Option<ExampleDecl> {
+        let span = self.span(&p);
+        let mut it = p.into_inner();
+        skip(&mut it);
+        let trial = self.number(it.next()?);
+        let label = self.ident(it.next()?);
+        let medium = self.ident(it.next()?);
+        let atom = self.term(it.next()?);
+        skip(&mut it);
+        let state = self.state_ref(it.next()?)?;
+        Some(ExampleDecl {
+            trial,
+            label,
+            medium,
+            atom,
+            state,
+            span,
+        })
+    }
+
+    fn clause(&mut self, p: P) -> Option<Clause> {
+        let span = self.span(&p);
+        let t = self.term(p.into_inner().next()?);
+        Some(split_clause(t, span))
+    }
+
+    fn string(&mut self, p: &P) -> String {
+        let s = p.as_str();
+        let inner = s.get(1..s.len().saturating_sub(1)).unwrap_or("");
+        let span = self.span(p);
+        unescape(inner, '"').unwrap_or_else(|bad| {
+            self.error("E0004", span, format!("unknown escape sequence `\\{bad}`"));
+            inner.to_string()
+        })
+    }
+
+    /// A term (rule `term` or `arg`, or any primary).
+    pub fn term(&mut self, p: P) -> Term {
+        match p.as_rule() {
+            Rule::term | Rule::arg => {
+                let span = self.span(&p);
+                self.pratt(p.into_inner()).unwrap_or(Term {
+                    kind: TermKind::Atom("[]".into()),
+                    span,
+                })
+            }
+            _ => self.primary(p),
+        }
+    }
+
+    fn pratt(&mut self, pairs: Pairs<Rule>) -> Option<Term> {
+        let file = self.file;
+        let offset = self.offset;
+        let sp = move |p: &P| {
+            let s = p.as_span();
+            Span::new(file, offset + s.start(), offset + s.end())
+        };
+        TERM_PRATT
+            .map_primary(|prim| Some(self.primary(prim)))
+            .map_prefix(|op, t| {
+                let t = t?;
+                let span = sp(&op).to(t.span);
+                Some(Term {
+                    kind: TermKind::Compound {
+                        functor: op.as_str().to_string(),
+                        args: vec![t],
+                    },
+                    span,
+                })
+            })
+            .map_infix(|l, op, r| {
+                let (l, r) = (l?, r?);
+                let functor = match op.as_str() {
+                    "|" => ";".to_string(),
+                    s => s.to_string(),
+                };
+                let span = l.span.to(r.span);
+                Some(Term {
+                    kind: TermKind::Compound {
+                        functor,
+                        args: vec![l, r],
+                    },
+                    span,
+                })
+            })
+            .parse(pairs)
+    }
+
+    fn primary(&mut self, p: P) -> Term {
+        let span = self.span(&p);
+        let text = p.as_str();
+        let kind = match p.as_rule() {
+            Rule::paren => {
+                return p
+                    .into_inner()
+                    .next()
+                    .map(|t| {
+                        let mut t = self.term(t);
+                        t.span = span;
+                        t
+                    })
+                    .unwrap_or(Term {
+                        kind: TermKind::Atom("[]".into()),
+                        span,
+                    });
+            }
+            Rule::curly => {
+                let inner: Vec<Term> = p.into_inner().map(|t| self.term(t)).collect();
+                TermKind::Compound {
+                    functor: "{}".into(),
+                    args: inner,
+                }
+            }
+            Rule::list => {
+                let mut items = vec![];
+                let mut tail = None;
+                for c in p.into_inner() {
+                    if c.as_rule() == Rule::list_tail {
+                        if let Some(t) = c.into_inner().next() {
+                            tail = Some(Box::new(self.term(t)));
+                        }
+                    } else {
+                        items.push(self.term(c));
+                    }
+                }
+                if items.is_empty() && tail.is_none() {
+                    TermKind::Atom("[]".into())
+                } else {
+                    TermKind::List { items, tail }
+                }
+            }
+            Rule::string => TermKind::Str(self.string(&p)),
+            Rule::float | Rule::neg_float => match text.parse::<f64>() {
+                Ok(v) => TermKind::Float(v),
+                Err(_) => {
+                    self.error("E0003", span, format!("`{text}` is not a valid number"));
+                    TermKind::Float(0.0)
+                }
+            },
+            Rule::integer | Rule::neg_integer => match parse_int(text) {
+                Some(v) => TermKind::Int(v),
+                None => {
+                    self.error(
+                        "E0003",
+                        span,
+                        format!("integer `{text}` does not fit in 64 bits"),
+                    );
+                    TermKind::Int(0)
+                }
+            },
+            Rule::var => {
+                if text == "_" {
+                    TermKind::Anon
+                } else {
+                    TermKind::Var(text.to_string())
+                }
+            }
+            Rule::compound => {
+                let mut it = p.into_inner();
+                let functor = it.next().map(|f| self.atom_name(&f)).unwrap_or_default();
+                let args = it.map(|a| self.term(a)).collect();
+                TermKind::Compound { functor, args }
+            }
+            Rule::atom => TermKind::Atom(self.atom_name(&p)),
+            _ => TermKind::Atom(text.to_string()),
+        };
+        Term { kind, span }
+    }
+
+    fn atom_name(&mut self, p: &P) -> String {
+        let s = p.as_str();
+        if s.starts_with('\'') && s.len() >= 2 {
+            let inner = &s[1..s.len() - 1];
+            let span = self.span(p);
+            unescape(inner, '\'').unwrap_or_else(|bad| {
+                self.error("E0004", span, format!("unknown escape sequence `\\{bad}`"));
+                inner.to_string()
+            })
+        } else {
+            s.to_string()
+        }
+    }
+}
+
+/// Skips the leading keyword pair of an item.
+fn skip(it: &mut Pairs<Rule>) {
+    if it
+        .peek()
+        .is_some_and(|p| format!("{:?}", p.as_rule()).starts_with("kw_"))
+    {
+        it.next();
+    }
+}
+
+fn field_inner(p: P) -> Option<P> {
+    p.into_inner().find(|c| c.as_rule() == Rule::clause)
+}
+
+/// `H :- B` becomes a clause with a body; anything else is a fact.
+fn split_clause(t: Term, span: Span) -> Clause {
+    match t.kind {
+        TermKind::Compound { functor, mut args } if functor == ":-" && args.len() == 2 => {
+            let body = args.pop();
+            let head = args.pop();
+            match (head, body) {
+                (Some(head), Some(body)) => Clause {
+                    head,
+                    body: Some(body),
+                    span,
+                },
+                _ => unreachable_fact(span),
+            }
+        }
+        kind => Clause {
+            head: Term { kind, span: t.span },
+            body: None,
+            span,
+        },
+    }
+}
+
+fn unreachable_fact(span: Span) -> Clause {
+    Clause {
+        head: Term {
+            kind: TermKind::Atom("true".into()),
+            span,
+        },
+        body: None,
+        span,
+    }
+}
+
+fn parse_int(text: &str) -> Option<i64> {
+    let (neg, t) = match text.strip_prefix('-') {
+        Some(t) => (true, t),
+        None => (false, text),
+    };
+    let v: i64 = if let Some(c) = t.strip_prefix("0'") {
+        let mut chars = c.chars();
+        match (chars.next(), chars.next()) {
+            (Some('\\'), Some(e)) => escape_char(e)? as i64,
+            (Some(ch), _) => ch as i64,
+            _ => return None,
+        }
+    } else if let Some(h) = t.strip_prefix("0x") {
+        i64::from_str_radix(h, 16).ok()?
+    } else if let Some(o) = t.strip_prefix("0o") {
+        i64::from_str_radix(o, 8).ok()?
+    } else if let Some(b) = t.strip_prefix("0b") {
+        i64::from_str_radix(b, 2).ok()?
+    } else {
+        t.parse().ok()?
+    };
+    Some(if neg { -v } else { v })
+}
+
+fn escape_char(c: char) -> Option<char> {
+    Some(match c {
+        'n' => '\n',
+        't' => '\t',
+        'r' => '\r',
+        'a' => '\u{7}',
+        'b' => '\u{8}',
+        'f' => '\u{c}',
+        'v' => '\u{b}',
+        '0' => '\0',
+        'e' => '\u{1b}',
+        's' => ' ',
+        '\\' | '\'' | '"' | '`' => c,
+        _ => return None,
+    })
+}
+
+/// Resolves escapes in a quoted text; `Err` holds the bad escape character.
+pub(crate) fn unescape(s: &str, quote: char) -> Result<String, char> {
+    let mut out = String::with_capacity(s.len());
+    let mut chars = s.chars().peekable();
+    while let Some(c) = chars.next() {
+        if c == '\\' {
+            match chars.next() {
+                Some('\n') => {}
+                Some(e) => out.push(escape_char(e).ok_or(e)?),
+                None => return Err('\\'),
+            }
+        } else if c == quote && chars.peek() == Some(&quote) {
+            chars.next();
+            out.push(quote);
+        } else {
+            out.push(c);
+        }
+    }
+    Ok(out)
+}

@@ -1,0 +1,276 @@
+//! The parser: faber source text to [`crate::ast`].
+//!
+//! pest lives here and nowhere else: the grammar is `faber.pest`, the pest
+//! tree is lowered to the AST at once (`lower.rs`), and pest's errors become
+//! [`Diagnostic`]s that say what was expected in words. Items are parsed one
+//! at a time; after a syntax error the parser skips to the next line that
+//! starts an item (a lowercase letter or `:-` in the first column) and goes
+//! on, so one run reports several errors.
+
+mod comments;
+mod lower;
+
+use crate::ast::{Module, Term};
+use crate::diag::Diagnostic;
+use crate::span::{FileId, Span};
+use pest::Parser;
+use pest::error::InputLocation;
+
+mod grammar {
+    //! The pest parser generated from `faber.pest`.
+    #![allow(missing_docs)]
+    #[derive(pest_derive::Parser)]
+    #[grammar = "syntax/faber.pest"]
+    pub(super) struct FaberParser;
+}
+use grammar::{FaberParser, Rule};
+
+/// Parses a whole file. Always returns a module (with the items that parsed)
+/// and the syntax errors found.
+pub fn parse(file: FileId, text: &str) -> (Module, Vec<Diagnostic>) {
+    pest::set_error_detail(true);
+    let mut items = Vec::new();
+    let mut diags = Vec::new();
+    let mut pos = 0;
+    while pos < text.len() {
+        let rest = &text[pos..];
+        match FaberParser::parse(Rule::next_item, rest) {
+            Ok(mut pairs) => {
+                let Some(next) = pairs.next() else { break };
+                let Some(child) = next.into_inner().next() else {
+                    break;
+                };
+                if child.as_rule() == Rule::EOI {
+                    break;
+                }
+                let end = child.as_span().end();
+                let mut cx = lower::Cx {
+                    file,
+                    offset: pos,
+                    diags: &mut diags,
+                };
+                if let Some(item) = cx.item(child) {
+                    items.push(item);
+                }
+                pos += end.max(1);
+            }
+            Err(e) => {
+                let d = syntax_error(&e, file, text, pos);
+                let at = d.primary.start as usize;
+                diags.push(d);
+                match recover(text, at) {
+                    Some(next) if next > pos => pos = next,
+                    _ => break,
+                }
+            }
+        }
+    }
+    let comments = comments::scan(file, text);
+    (
+        Module {
+            file,
+            items,
+            comments,
+        },
+        diags,
+    )
+}
+
+/// Parses one term, e.g. a query goal (`member(X, [1,2])`); a final `.` is allowed.
+pub fn parse_term(file: FileId, text: &str) -> Result<Term, Vec<Diagnostic>> {
+    pest::set_error_detail(true);
+    match FaberParser::parse(Rule::goal_text, text) {
+        Ok(mut pairs) => {
+            let mut diags = Vec::new();
+            let term = pairs
+                .next()
+                .and_then(|p| p.into_inner().next())
+                .map(|p| {
+                    let mut cx = lower::Cx {
+                        file,
+                        offset: 0,
+                        diags: &mut diags,
+                    };
+                    cx.term(p)
+                });
+            match term {
+                Some(t) if diags.is_empty() => Ok(t),
+                _ => Err(diags),
+            }
+        }
+        Err(e) => Err(vec![syntax_error(&e, file, text, 0)]),
+    }
+}
+
+/// The next place after `at` where an item may start: the start of a line
+/// whose first column holds a lowercase letter or `:-`.
+fn recover(text: &str, at: usize) -> Option<usize> {
+    let bytes = text.as_bytes();
+    let mut i = at;
+    while i < bytes.len() {
+        if bytes[i] == b'\n' {
+            let j = i + 1;
+            if j < bytes.len() && (bytes[j].is_ascii_lowercase() || text[j..].starts_with(":-")) {
+                return Some(j);
+            }
+        }
+        i += 1;
+    }
+    None
+}
+
+fn syntax_error(e: &pest::error::Error<Rule>, file: FileId, text: &str, offset: usize) -> Diagnostic {
+    let (mut at, mut expected) = match e.location {
+        InputLocation::Pos(p) => (p, Vec::new()),
+        InputLocation::Span((s, _)) => (s, Vec::new()),
+    };
+    if let Some(attempts) = e.parse_attempts() {
+        at = attempts.max_position;
+        for t in attempts.expected_tokens() {
+            let w = match t.to_string().as_str() {
+                "BUILTIN_RULE" => continue,
+                "0..9" => "a digit".to_string(),
+                "a..z" => "a name".to_string(),
+                "A..Z" => "a variable".to_string(),
+                tok => format!("`{tok}`"),
+            };
+            push_unique(&mut expected, w);
+        }
+        for stack in attempts.call_stacks() {
+            let rule = stack.deepest.get_rule().copied().or(stack.parent);
+            if let Some(w) = rule.and_then(describe) {
+                push_unique(&mut expected, w.to_string());
+            }
+        }
+    }
+    let abs = (offset + at).min(text.len());
+    let found = found_at(text, abs);
+    let end = (abs + found.1).min(text.len());
+    let mut expected_words = expected;
+    // Keep messages short: names of things first, then punctuation.
+    expected_words.sort_by_key(|w| (w.starts_with('`'), w.clone()));
+    let list = join_or(&expected_words);
+    let message = if list.is_empty() {
+        format!("unexpected {}", found.0)
+    } else {
+        format!("expected {list}, found {}", found.0)
+    };
+    Diagnostic::error("E0001", Span::new(file, abs, end), message)
+        .with_primary_label(if list.is_empty() {
+            "not valid here".to_string()
+        } else {
+            format!("expected {list}")
+        })
+}
+
+fn push_unique(v: &mut Vec<String>, w: String) {
+    if !v.contains(&w) {
+        v.push(w);
+    }
+}
+
+fn join_or(words: &[String]) -> String {
+    match words.len() {
+        0 => String::new(),
+        1 => words[0].clone(),
+        n => {
+            let shown: Vec<&str> = words.iter().take(8).map(String::as_str).collect();
+            let more = if n > 8 { ", …" } else { "" };
+            let (last, init) = shown.split_last().map_or(("", &[][..]), |(l, i)| (*l, i));
+            format!("{} or {last}{more}", init.join(", "))
+        }
+    }
+}
+
+/// What stands at a byte offset, in words, and its length in bytes.
+fn found_at(text: &str, at: usize) -> (String, usize) {
+    let rest = &text[at.min(text.len())..];
+    match rest.chars().next() {
+        None => ("end of file".to_string(), 0),
+        Some(c) if c.is_whitespace() => {
+            if c == '\n' {
+                ("end of line".to_string(), 1)
+            } else {
+                ("whitespace".to_string(), c.len_utf8())
+            }
+        }
+        Some(c) if c.is_alphanumeric() || c == '_' => {
+            let len = rest
+                .find(|ch: char| !(ch.is_alphanumeric() || ch == '_'))
+                .unwrap_or(rest.len());
+            (format!("`{}`", &rest[..len]), len)
+        }
+        Some(c) => (format!("`{c}`"), c.len_utf8()),
+    }
+}
+
+/// Rules described in words for error messages; `None` hides a rule.
+fn describe(rule: Rule) -> Option<&'static str> {
+    Some(match rule {
+        Rule::ident => "a name",
+        Rule::var => "a variable",
+        Rule::number | Rule::unsigned | Rule::integer | Rule::float => "a number",
+        Rule::string => "a string",
+        Rule::term | Rule::arg | Rule::atom | Rule::compound | Rule::list | Rule::paren => "a term",
+        Rule::expr | Rule::attr_ref => "an expression",
+        Rule::constraint | Rule::constraints => "a constraint",
+        Rule::cmp_op => "a comparison (`<=`, `>=`, `<`, `>`, `=`, `~=`)",
+        Rule::end_dot => "`.` ending the clause",
+        Rule::tuple => "a tuple such as `(0.1, 0.2, 0.3)`",
+        Rule::params | Rule::param => "a parameter list",
+        Rule::literal | Rule::literals => "a literal",
+        Rule::call => "a behaviour call",
+        Rule::prop => "a property",
+        Rule::state_block | Rule::state_ref => "a state (`{ object: (xmin, ymin, xmax, ymax); … }` or a name)",
+        Rule::clause => "a clause",
+        Rule::item | Rule::next_item => "an item",
+        Rule::case | Rule::match_body => "a case",
+        Rule::part => "`part`",
+        Rule::attach => "`attached to`",
+        Rule::kw_not => "`not`",
+        Rule::kw_solve => "`solve`",
+        Rule::kw_in => "`in`",
+        Rule::kw_hg => "`hg`",
+        Rule::kw_hs => "`hs`",
+        Rule::kw_example => "`example`",
+        Rule::kw_then => "`then`",
+        Rule::kw_tolerance => "`tolerance`",
+        Rule::kw_match => "`match`",
+        Rule::kw_pre => "`pre`",
+        Rule::kw_add => "`add`",
+        Rule::kw_del => "`del`",
+        Rule::kw_does => "`does`",
+        Rule::kw_init => "`init`",
+        Rule::kw_goal => "`goal`",
+        Rule::kw_object => "`object`",
+        Rule::kw_robot => "`robot`",
+        Rule::kw_camera => "`camera`",
+        Rule::kw_scene => "`scene`",
+        Rule::kw_action => "`action`",
+        Rule::kw_state => "`state`",
+        Rule::kw_media => "`media`",
+        Rule::kw_attached => "`attached`",
+        Rule::kw_to => "`to`",
+        Rule::kw_at => "`at`",
+        Rule::kw_side => "`side`",
+        Rule::kw_angle => "`angle`",
+        Rule::op_neck
+        | Rule::op_semi
+        | Rule::op_arrow
+        | Rule::op_comma
+        | Rule::op_700
+        | Rule::op_colon
+        | Rule::op_500
+        | Rule::op_400
+        | Rule::op_pow
+        | Rule::op_caret
+        | Rule::expr_add
+        | Rule::expr_sub
+        | Rule::expr_mul
+        | Rule::expr_div => "an operator",
+        _ => return None,
+    })
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,133 @@
+//! Parser tests: the shipped files parse cleanly, operators bind as in
+//! standard Prolog, and errors say what was expected in words.
+
+use super::*;
+use crate::ast::{Item, TermKind};
+
+fn parse_ok(text: &str) -> Module {
+    let (m, d) = parse(FileId(0), text);
+    assert!(d.is_empty(), "unexpected diagnostics: {d:#?}");
+    m
+}
+
+fn read(path: &str) -> String {
+    let p = format!("{}/../{path}", env!("CARGO_MANIFEST_DIR"));
+    std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("{p}: {e}"))
+}
+
+#[test]
+fn shipped_files_parse() {
+    for f in [
+        "stdlib/geometry.fab",
+        "stdlib/tools.fab",
+        "stdlib/gripper.fab",
+        "domains/tube_pull/tube_pull.fab",
+        "domains/tube_pull/expected/initial.fab",
+        "domains/tube_pull/expected/final.fab",
+        "domains/blocks/blocks.fab",
+    ] {
+        let m = parse_ok(&read(f));
+        assert!(m.items.len() > 1, "{f}");
+    }
+}
+
+fn term(text: &str) -> Term {
+    match parse_term(FileId(0), text) {
+        Ok(t) => t,
+        Err(d) => panic!("{text}: {d:#?}"),
+    }
+}
+
+fn shape(t: &Term) -> String {
+    match &t.kind {
+        TermKind::Compound { functor, args } => format!(
+            "{functor}({})",
+            args.iter().map(shape).collect::<Vec<_>>().join(",")
+        ),
+        TermKind::Atom(a) => a.clone(),
+        TermKind::Var(v) => v.clone(),
+        TermKind::Anon => "_".into(),
+        TermKind::Int(i) => i.to_string(),
+        TermKind::Float(f) => format!("{f:?}"),
+        TermKind::Str(s) => format!("{s:?}"),
+        TermKind::List { items, tail } => format!(
+            "[{}{}]",
+            items.iter().map(shape).collect::<Vec<_>>().join(","),
+            tail.as_ref().map(|t| format!("|{}", shape(t))).unwrap_or_default()
+        ),
+    }
+}
+
+#[test]
+fn operators_bind_as_in_prolog() {
+    let cases = [
+        ("a :- b, c ; d", ":-(a,;(,(b,c),d))"),
+        ("X is 1 + 2 * 3", "is(X,+(1,*(2,3)))"),
+        ("X is 1 - 2 - 3", "is(X,-(-(1,2),3))"),
+        ("X = -1", "=(X,-1)"),
+        ("X is 3 - -2", "is(X,-(3,-2))"),
+        ("X is 3 -1", "is(X,-(3,1))"),
+        ("\\+ a = b", "\\+(=(a,b))"),
+        ("(a -> b ; c)", ";(->(a,b),c)"),
+        ("X = [1, 2 | T]", "=(X,[1,2|T])"),
+        ("X = []", "=(X,[])"),
+        ("X = 'hello world'", "=(X,hello world)"),
+        ("a ^ b ^ c", "^(a,^(b,c))"),
+        ("X = f(- a)", "=(X,f(-(a)))"),
+        ("X = 0'a", "=(X,97)"),
+        ("X == Y, X \\== Z", ",(==(X,Y),\\==(X,Z))"),
+        ("X =.. [f, 1]", "=..(X,[f,1])"),
+        ("X is 7 mod 3", "is(X,mod(7,3))"),
+        ("X = 1.5e3", "=(X,1500.0)"),
+        ("!", "!"),
+        ("foo(A, _, \"s\")", "foo(A,_,\"s\")"),
+    ];
+    for (src, want) in cases {
+        assert_eq!(shape(&term(src)), want, "{src}");
+    }
+}
+
+#[test]
+fn items_of_every_kind_parse() {
+    let m = parse_ok(&read("domains/tube_pull/tube_pull.fab"));
+    let kinds: Vec<&str> = m
+        .items
+        .iter()
+        .map(|i| match i {
+            Item::Module(_) => "module",
+            Item::Use(_) => "use",
+            Item::Sort(_) => "sort",
+            Item::Object(_) => "object",
+            Item::Pred(_) => "pred",
+            Item::Clause(_) => "clause",
+            Item::Tool(_) => "tool",
+            Item::ToolInstance(_) => "instance",
+            Item::Behaviour(_) => "behaviour",
+            Item::Action(_) => "action",
+            Item::Scene(_) => "scene",
+            Item::State(_) => "state",
+            Item::Demo(_) => "demo",
+            Item::Learn(_) => "learn",
+            Item::Hypothesis(_) => "hypothesis",
+            Item::Problem(_) => "problem",
+        })
+        .collect();
+    for k in [
+        "module", "use", "sort", "object", "pred", "tool", "instance", "behaviour", "action",
+        "scene", "state", "demo", "learn", "problem",
+    ] {
+        assert!(kinds.contains(&k), "no {k} item in {kinds:?}");
+    }
+    assert!(!m.comments.is_empty());
+}
+
+#[test]
+fn errors_are_in_words_and_recovery_finds_more() {
+    let src = "sort side = left | ;\nfoo(X) :- bar(X\nbaz(1).\nsort ok;\nobject a b: c;\n";
+    let (m, d) = parse(FileId(0), src);
+    assert_eq!(d.len(), 3, "{d:#?}");
+    assert!(d[0].message.contains("expected a name"), "{}", d[0].message);
+    assert!(!d.iter().any(|x| x.message.contains("ident")), "{d:#?}");
+    // `sort ok;` still parsed.
+    assert!(m.items.iter().any(|i| matches!(i, Item::Sort(s) if s.name.name == "ok")));
+}
