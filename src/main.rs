@@ -1,1 +1,44 @@
-fn main() {}
+//! The `faber` command line: the only part of faber that does terminal IO.
+//!
+//! Each subcommand lives in `cmd/`; diagnostics are rendered in `render.rs`;
+//! files are found and written (atomically) in `loader.rs`.
+
+mod cmd;
+mod loader;
+mod render;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+/// faber: write, check, plan and learn robot tool use.
+#[derive(Parser, Debug)]
+#[command(name = "faber", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Check files for errors (exit 0 clean, 1 errors, 2 usage).
+    Check(cmd::check::Args),
+    /// Compile a file to its IR as JSON.
+    Compile(cmd::compile::Args),
+    /// Explain a diagnostic code.
+    Explain(cmd::explain::Args),
+}
+
+fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => {
+            let _ = e.print();
+            return if e.use_stderr() { ExitCode::from(2) } else { ExitCode::SUCCESS };
+        }
+    };
+    match &cli.command {
+        Command::Check(a) => cmd::check::run(a),
+        Command::Compile(a) => cmd::compile::run(a),
+        Command::Explain(a) => cmd::explain::run(a),
+    }
+}

@@ -1,0 +1,415 @@
+//! Horn clauses: predicates exist with the right arity, arguments have the
+//! right sorts, each variable's uses agree on a sort, singletons are
+//! reported; and the shared machinery for checking atoms in actions,
+//! problems and hypotheses.
+
+use super::{ANY, ATOM, Checker, Const, INTEGER, NUMBER, STRING};
+use crate::ast::{Clause, Item, Term, TermKind};
+use crate::builtins;
+use crate::diag::{Diagnostic, Severity};
+use crate::ir::{self, PredId, SortId};
+use crate::span::Span;
+use crate::terms::TermLowerer;
+use std::collections::HashMap;
+
+/// How names inside an atom are read.
+#[derive(Clone, Copy)]
+pub(super) enum Mode<'a> {
+    /// A clause: variables are variables.
+    Clause,
+    /// An action schema: lowercase names of parameters are parameters.
+    Action(&'a [(String, SortId)]),
+    /// A ground atom (problems, demonstrations, examples).
+    Ground,
+}
+
+/// What a predicate name resolves to.
+pub(super) enum Lookup {
+    Declared(PredId),
+    Builtin,
+    Implicit,
+    Missing,
+}
+
+/// Sorts each variable was used at, in order.
+#[derive(Default)]
+pub(super) struct VarUses {
+    pub uses: Vec<(String, SortId, Span)>,
+}
+
+impl Checker<'_> {
+    pub(super) fn check_clauses(&mut self) {
+        let clauses: Vec<&Clause> = self
+            .items()
+            .filter_map(|i| match i {
+                Item::Clause(c) => Some(c),
+                _ => None,
+            })
+            .collect();
+        // Heads first: predicates defined by clauses alone are implicitly derived.
+        for c in &clauses {
+            if is_directive(c) {
+                continue;
+            }
+            if let Some((name, arity)) = callable(&c.head) {
+                let key = (name.to_string(), arity);
+                if builtins::is_builtin(name, arity) {
+                    self.err(
+                        "E0306",
+                        c.head.span,
+                        format!("`{name}/{arity}` is a built-in predicate and cannot be redefined"),
+                    );
+                } else if !self.preds.contains_key(&key) {
+                    self.implicit.entry(key).or_insert(c.head.span);
+                }
+            }
+        }
+        for c in clauses {
+            if is_directive(c) {
+                self.push(
+                    Diagnostic::error("E0307", c.span, "directives (`:- goal.`) are not part of faber")
+                        .with_help("state facts and rules as clauses; run goals with `faber query`"),
+                );
+                continue;
+            }
+            if let Some(clause) = self.clause(c, true, None) {
+                self.domain.clauses.push(clause);
+            }
+        }
+        let facts: Vec<ir::Term> = self.domain.tools.iter().flat_map(|t| t.facts.clone()).collect();
+        let truth = ir::Term::Atom(self.sym("true"));
+        for f in facts {
+            self.domain.clauses.push(ir::Clause {
+                head: f,
+                body: truth.clone(),
+                var_names: vec![],
+                span: None,
+            });
+        }
+    }
+
+    /// Checks one clause and lowers it. `head_pred`, when given, is the
+    /// predicate the head must be (hypotheses).
+    pub(super) fn clause(&mut self, c: &Clause, singletons: bool, head_pred: Option<&str>) -> Option<ir::Clause> {
+        let before = self.error_count();
+        let mut uses = VarUses::default();
+        match callable(&c.head) {
+            None => {
+                if let Some(d) = crate::prolog::head_error(&c.head) {
+                    self.push(d);
+                }
+                return None;
+            }
+            Some((name, arity)) => {
+                if let Some(want) = head_pred {
+                    if name != want {
+                        self.err(
+                            "E0721",
+                            c.head.span,
+                            format!("this clause defines `{name}`, but the hypothesis is about `{want}`"),
+                        );
+                    }
+                }
+                match self.lookup(name, arity, c.head.span, true) {
+                    Lookup::Declared(p) => {
+                        if self.domain.pred(p).kind == ir::PredKind::Spatial {
+                            self.push(
+                                Diagnostic::error(
+                                    "E0303",
+                                    c.head.span,
+                                    format!("`{name}/{arity}` is spatial: it is defined by constraints, not clauses"),
+                                )
+                                .with_help("give its meaning in the `spatial` declaration's `{ … }` block"),
+                            );
+                        } else {
+                            self.atom_args(p, args_of(&c.head), Mode::Clause, &mut uses);
+                        }
+                    }
+                    Lookup::Builtin | Lookup::Implicit | Lookup::Missing => {}
+                }
+            }
+        }
+        if let Some(b) = &c.body {
+            self.goal(b, &mut uses);
+        }
+        self.infer(&uses);
+        if singletons {
+            self.singletons(c);
+        }
+        if self.error_count() > before {
+            return None;
+        }
+        let mut lw = TermLowerer::new(&mut self.domain.symbols);
+        let head = lw.lower(&c.head);
+        let body = match &c.body {
+            Some(b) => lw.lower(b),
+            None => ir::Term::Atom(lw.intern("true")),
+        };
+        Some(ir::Clause {
+            head,
+            body,
+            var_names: lw.finish(),
+            span: Some(c.span),
+        })
+    }
+
+    pub(super) fn error_count(&self) -> usize {
+        self.diags.iter().filter(|d| d.severity == Severity::Error).count()
+    }
+
+    /// Checks a goal of a clause body.
+    pub(super) fn goal(&mut self, t: &Term, uses: &mut VarUses) {
+        match &t.kind {
+            TermKind::Var(_) | TermKind::Anon => {}
+            TermKind::Atom(_) | TermKind::Compound { .. } => {
+                let Some((name, arity)) = callable(t) else { return };
+                match self.lookup(name, arity, t.span, false) {
+                    Lookup::Declared(p) => self.atom_args(p, args_of(t), Mode::Clause, uses),
+                    Lookup::Builtin => {
+                        let goals = builtins::goal_args(name, arity);
+                        for (i, a) in args_of(t).iter().enumerate() {
+                            if goals.contains(&i) {
+                                self.goal(a, uses);
+                            }
+                        }
+                    }
+                    Lookup::Implicit | Lookup::Missing => {}
+                }
+            }
+            _ => {
+                self.err("E0305", t.span, "this is not a goal: numbers, strings and lists cannot be called")
+                    .primary_label = "not callable".into();
+            }
+        }
+    }
+
+    /// Resolves `name/arity`, reporting an unknown predicate.
+    pub(super) fn lookup(&mut self, name: &str, arity: usize, span: Span, is_head: bool) -> Lookup {
+        if let Some(p) = self.preds.get(&(name.to_string(), arity)) {
+            return Lookup::Declared(*p);
+        }
+        if builtins::is_builtin(name, arity) {
+            return Lookup::Builtin;
+        }
+        if self.implicit.contains_key(&(name.to_string(), arity)) {
+            return Lookup::Implicit;
+        }
+        if is_head {
+            return Lookup::Implicit;
+        }
+        let mut arities: Vec<usize> = self
+            .preds
+            .keys()
+            .chain(self.implicit.keys())
+            .filter(|(n, _)| n == name)
+            .map(|(_, a)| *a)
+            .collect();
+        arities.sort_unstable();
+        arities.dedup();
+        if !arities.is_empty() {
+            let list: Vec<String> = arities.iter().map(|a| format!("`{name}/{a}`")).collect();
+            self.push(
+                Diagnostic::error(
+                    "E0304",
+                    span,
+                    format!("`{name}` takes {}, found {arity} argument{}", plural_args(&arities), if arity == 1 { "" } else { "s" }),
+                )
+                .with_primary_label(format!("{arity} argument{}", if arity == 1 { "" } else { "s" }))
+                .with_note(format!("defined: {}", list.join(", "))),
+            );
+            return Lookup::Missing;
+        }
+        let mut d = Diagnostic::error("E0302", span, format!("unknown predicate `{name}/{arity}`"))
+            .with_primary_label("not declared or defined");
+        let names: Vec<String> = self
+            .preds
+            .keys()
+            .chain(self.implicit.keys())
+            .map(|(n, _)| n.clone())
+            .collect();
+        if let Some(n) = super::closest(name, names.iter().map(String::as_str)) {
+            d = d.with_help(format!("a predicate with a similar name exists: `{n}`"));
+        } else {
+            d = d.with_help(format!("declare it (`derived {name}(…);`) or define it with clauses"));
+        }
+        self.push(d);
+        Lookup::Missing
+    }
+
+    /// Checks the arguments of an atom of a declared predicate against its sorts.
+    pub(super) fn atom_args(&mut self, p: PredId, args: &[Term], mode: Mode, uses: &mut VarUses) {
+        let sorts = self.domain.pred(p).args.clone();
+        let pname = self.domain.name(self.domain.pred(p).name).to_string();
+        for (i, (a, s)) in args.iter().zip(sorts).enumerate() {
+            self.arg(a, s, mode, uses, &pname, i);
+        }
+    }
+
+    /// Checks one argument against its expected sort.
+    pub(super) fn arg(&mut self, a: &Term, s: SortId, mode: Mode, uses: &mut VarUses, pred: &str, index: usize) {
+        let want = self.sort_name(s);
+        let at = || format!("argument {} of `{pred}` is a `{want}`", index + 1);
+        match (&a.kind, mode) {
+            (TermKind::Var(v), Mode::Clause) => uses.uses.push((v.clone(), s, a.span)),
+            (TermKind::Anon, Mode::Clause) => {}
+            (TermKind::Var(v), Mode::Action(_)) => {
+                self.err("E0602", a.span, format!("`{v}` is a variable; actions name their parameters"))
+                    .help = Some(format!("declare it as a parameter (`{}: {want}`) and write it in lowercase", v.to_lowercase()));
+            }
+            (TermKind::Var(_) | TermKind::Anon, _) => {
+                self.err("E0610", a.span, "this atom must be ground, but holds a variable");
+            }
+            (TermKind::Atom(name), Mode::Action(params)) if params.iter().any(|(n, _)| n == name) => {
+                let Some((_, ps)) = params.iter().find(|(n, _)| n == name) else { return };
+                let ps = *ps;
+                if !self.subsort(ps, s) && !self.subsort(s, ps) {
+                    let have = self.sort_name(ps);
+                    self.err(
+                        "E0206",
+                        a.span,
+                        format!("the parameter `{name}` is a `{have}`, but {}", at()),
+                    );
+                }
+            }
+            (TermKind::Atom(name), _) => {
+                if self.atom_fits(name, s) {
+                    return;
+                }
+                if self.constant(name) == Const::Unknown {
+                    let mut d = Diagnostic::error("E0205", a.span, format!("unknown object `{name}`"))
+                        .with_primary_label(format!("expected a `{want}`"));
+                    let names: Vec<String> = self.objects.keys().chain(self.enum_values.keys()).cloned().collect();
+                    if let Some(n) = super::closest(name, names.iter().map(String::as_str)) {
+                        d = d.with_help(format!("an object or value with a similar name exists: `{n}`"));
+                    } else if let Mode::Action(_) = mode {
+                        d = d.with_help("parameters must be declared in the action's parameter list");
+                    }
+                    self.push(d);
+                } else {
+                    let desc = self.describe_atom(name);
+                    self.err("E0206", a.span, format!("{desc}, but {}", at()));
+                }
+            }
+            (TermKind::Int(_), _) if s == ANY || self.subsort(INTEGER, s) => {}
+            (TermKind::Float(_), _) if s == ANY || self.subsort(NUMBER, s) => {}
+            (TermKind::Str(_), _) if s == ANY || s == STRING => {}
+            (TermKind::Compound { .. } | TermKind::List { .. }, _) if s == ANY => {}
+            (TermKind::Compound { .. } | TermKind::List { .. }, _) if s == ATOM => {
+                self.err("E0206", a.span, format!("a compound term is not an atom, but {}", at()));
+            }
+            (kind, _) => {
+                let what = match kind {
+                    TermKind::Int(_) => "an integer",
+                    TermKind::Float(_) => "a float",
+                    TermKind::Str(_) => "a string",
+                    TermKind::List { .. } => "a list",
+                    _ => "a compound term",
+                };
+                self.err("E0206", a.span, format!("{what} cannot be a `{want}`, but {}", at()));
+            }
+        }
+    }
+
+    /// Each variable's uses must agree on one sort.
+    pub(super) fn infer(&mut self, uses: &VarUses) {
+        let mut cur: HashMap<&str, (SortId, Span)> = HashMap::new();
+        let mut reported: Vec<&str> = vec![];
+        for (v, s, span) in &uses.uses {
+            if *s == ANY {
+                continue;
+            }
+            match cur.get(v.as_str()).copied() {
+                None => {
+                    cur.insert(v, (*s, *span));
+                }
+                Some((c, cspan)) => {
+                    if self.subsort(*s, c) {
+                        cur.insert(v, (*s, *span));
+                    } else if self.subsort(c, *s) {
+                    } else if let Some(m) = self.common_subsort(c, *s) {
+                        cur.insert(v, (m, *span));
+                    } else if !reported.contains(&v.as_str()) {
+                        reported.push(v);
+                        let (cn, sn) = (self.sort_name(c), self.sort_name(*s));
+                        self.push(
+                            Diagnostic::error(
+                                "E0204",
+                                *span,
+                                format!("the variable `{v}` cannot be both a `{cn}` and a `{sn}`"),
+                            )
+                            .with_primary_label(format!("used as a `{sn}` here"))
+                            .with_label(cspan, format!("used as a `{cn}` here"))
+                            .with_note(format!("no sort lies below both `{cn}` and `{sn}`")),
+                        );
+                    }
+                }
+            }
+        }
+    }
+
+    fn common_subsort(&self, a: SortId, b: SortId) -> Option<SortId> {
+        (0..self.domain.sorts.len() as u32)
+            .map(SortId)
+            .find(|x| self.subsort(*x, a) && self.subsort(*x, b))
+    }
+
+    fn singletons(&mut self, c: &Clause) {
+        let mut seen: Vec<(String, usize, Span)> = vec![];
+        walk_vars(&c.head, &mut seen);
+        if let Some(b) = &c.body {
+            walk_vars(b, &mut seen);
+        }
+        for (v, n, span) in seen {
+            if n == 1 && !v.starts_with('_') {
+                self.push(
+                    Diagnostic::warning("W0001", span, format!("the variable `{v}` appears only once"))
+                        .with_help(format!("write `_` or `_{v}` if it is meant to be anonymous")),
+                );
+            }
+        }
+    }
+}
+
+fn walk_vars(t: &Term, seen: &mut Vec<(String, usize, Span)>) {
+    match &t.kind {
+        TermKind::Var(v) => match seen.iter_mut().find(|(n, _, _)| n == v) {
+            Some(e) => e.1 += 1,
+            None => seen.push((v.clone(), 1, t.span)),
+        },
+        TermKind::Compound { args, .. } => args.iter().for_each(|a| walk_vars(a, seen)),
+        TermKind::List { items, tail } => {
+            items.iter().for_each(|a| walk_vars(a, seen));
+            if let Some(t) = tail {
+                walk_vars(t, seen);
+            }
+        }
+        _ => {}
+    }
+}
+
+fn plural_args(arities: &[usize]) -> String {
+    let words: Vec<String> = arities.iter().map(|a| a.to_string()).collect();
+    let n = words.join(" or ");
+    if arities == [1] { format!("{n} argument") } else { format!("{n} arguments") }
+}
+
+fn is_directive(c: &Clause) -> bool {
+    matches!(&c.head.kind, TermKind::Atom(a) if a == ":-") && c.body.is_some() && c.head.span == c.span
+}
+
+/// The name and arity of a callable term.
+pub(super) fn callable(t: &Term) -> Option<(&str, usize)> {
+    match &t.kind {
+        TermKind::Atom(a) => Some((a, 0)),
+        TermKind::Compound { functor, args } => Some((functor, args.len())),
+        _ => None,
+    }
+}
+
+/// The arguments of a callable term.
+pub(super) fn args_of(t: &Term) -> &[Term] {
+    match &t.kind {
+        TermKind::Compound { args, .. } => args,
+        _ => &[],
+    }
+}

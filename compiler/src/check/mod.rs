@@ -1,0 +1,268 @@
+//! The checker: a resolved [`Program`] in, an [`ir::Domain`] and
+//! diagnostics out.
+//!
+//! It runs in passes over all modules, so that order of declaration never
+//! matters: sorts (`sorts.rs`), then predicates, objects and tools
+//! (`tools.rs`, which also derives the structural facts of each tool), then
+//! behaviours, clauses (`clauses.rs`: arity, sorts, variable sort inference,
+//! singletons), spatial definitions (`spatial.rs`: linearity and case
+//! coverage), actions (`actions.rs`) and the world items: scenes, states,
+//! demonstrations, learning tasks, hypotheses and problems (`world.rs`).
+//! Every pass reports what it finds and goes on; IR is returned only when no
+//! error was found.
+
+mod actions;
+mod clauses;
+mod sorts;
+mod spatial;
+mod tools;
+mod world;
+
+use crate::ast::{self, Ident, Item};
+use crate::diag::Diagnostic;
+use crate::ir::{self, ObjectId, PredId, SortId};
+use crate::resolve::Program;
+use crate::span::Span;
+use std::collections::HashMap;
+
+/// Checks a program and builds its IR. The IR is `None` when there are errors.
+pub fn check(program: &Program) -> (Option<ir::Domain>, Vec<Diagnostic>) {
+    let mut cx = Checker::new(program);
+    cx.run();
+    let has_errors = cx.diags.iter().any(Diagnostic::is_error);
+    let Checker { domain, diags, .. } = cx;
+    (if has_errors { None } else { Some(domain) }, diags)
+}
+
+/// Names of the built-in sorts, in the order they get their ids.
+pub const BUILTIN_SORTS: &[&str] = &["any", "object", "number", "integer", "atom", "string", "pose"];
+
+/// The id of a built-in sort (they come first, in [`BUILTIN_SORTS`] order).
+pub fn builtin_sort(name: &str) -> Option<SortId> {
+    BUILTIN_SORTS
+        .iter()
+        .position(|n| *n == name)
+        .map(|i| SortId(i as u32))
+}
+
+const ANY: SortId = SortId(0);
+const OBJECT: SortId = SortId(1);
+const NUMBER: SortId = SortId(2);
+const INTEGER: SortId = SortId(3);
+const ATOM: SortId = SortId(4);
+const STRING: SortId = SortId(5);
+const POSE: SortId = SortId(6);
+
+/// What a constant atom names.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Const {
+    Object(ObjectId),
+    Enum,
+    Unknown,
+}
+
+pub(crate) struct Checker<'p> {
+    program: &'p Program,
+    domain: ir::Domain,
+    diags: Vec<Diagnostic>,
+    sort_ids: HashMap<String, SortId>,
+    /// Enum value → the enum sorts that list it.
+    enum_values: HashMap<String, Vec<SortId>>,
+    preds: HashMap<(String, usize), PredId>,
+    /// Predicates with clauses but no declaration: (name, arity) → first clause head.
+    implicit: HashMap<(String, usize), Span>,
+    objects: HashMap<String, ObjectId>,
+    /// Every item-level name, for duplicate detection per namespace.
+    defined: HashMap<(&'static str, String), Span>,
+    families: HashMap<String, &'p ast::ToolDecl>,
+    behaviours: HashMap<String, usize>,
+    actions: HashMap<String, usize>,
+    scenes: HashMap<String, usize>,
+    states: HashMap<String, usize>,
+    demos: HashMap<String, usize>,
+}
+
+impl<'p> Checker<'p> {
+    fn new(program: &'p Program) -> Checker<'p> {
+        let mut domain = ir::Domain {
+            format_version: ir::FORMAT_VERSION,
+            ..ir::Domain::default()
+        };
+        if let Some(root) = program.root() {
+            domain.name = root
+                .ast
+                .items
+                .iter()
+                .find_map(|i| match i {
+                    Item::Module(m) => Some(m.name.clone()),
+                    _ => None,
+                })
+                .unwrap_or_else(|| "main".to_string());
+        }
+        Checker {
+            program,
+            domain,
+            diags: Vec::new(),
+            sort_ids: HashMap::new(),
+            enum_values: HashMap::new(),
+            preds: HashMap::new(),
+            implicit: HashMap::new(),
+            objects: HashMap::new(),
+            defined: HashMap::new(),
+            families: HashMap::new(),
+            behaviours: HashMap::new(),
+            actions: HashMap::new(),
+            scenes: HashMap::new(),
+            states: HashMap::new(),
+            demos: HashMap::new(),
+        }
+    }
+
+    fn items(&self) -> impl Iterator<Item = &'p Item> + use<'p> {
+        let program: &'p Program = self.program;
+        program.modules.iter().flat_map(|m| m.ast.items.iter())
+    }
+
+    fn run(&mut self) {
+        self.collect_sorts();
+        self.collect_predicates();
+        self.collect_objects();
+        self.collect_tools();
+        self.collect_behaviours();
+        self.check_clauses();
+        self.check_spatial();
+        self.check_actions();
+        self.check_world();
+    }
+
+    fn err(&mut self, code: &'static str, span: Span, msg: impl Into<String>) -> &mut Diagnostic {
+        self.diags.push(Diagnostic::error(code, span, msg));
+        let n = self.diags.len() - 1;
+        &mut self.diags[n]
+    }
+
+    fn push(&mut self, d: Diagnostic) {
+        self.diags.push(d);
+    }
+
+    /// Records a name in a namespace; reports a duplicate.
+    fn define(&mut self, ns: &'static str, id: &Ident) -> bool {
+        match self.defined.get(&(ns, id.name.clone())) {
+            Some(&prev) => {
+                self.push(
+                    Diagnostic::error(
+                        "E0103",
+                        id.span,
+                        format!("the {ns} `{}` is defined twice", id.name),
+                    )
+                    .with_primary_label("defined again here")
+                    .with_label(prev, "first defined here"),
+                );
+                false
+            }
+            None => {
+                self.defined.insert((ns, id.name.clone()), id.span);
+                true
+            }
+        }
+    }
+
+    fn sym(&mut self, name: &str) -> ir::Symbol {
+        self.domain.symbols.intern(name)
+    }
+
+    /// Resolves a sort name, reporting an unknown one.
+    fn sort(&mut self, id: &Ident) -> Option<SortId> {
+        if let Some(s) = self.sort_ids.get(&id.name) {
+            return Some(*s);
+        }
+        let mut d = Diagnostic::error("E0201", id.span, format!("unknown sort `{}`", id.name))
+            .with_primary_label("not a sort");
+        if let Some(near) = closest(&id.name, self.sort_ids.keys().map(String::as_str)) {
+            d = d.with_help(format!("a sort with a similar name exists: `{near}`"));
+        } else if matches!(id.name.as_str(), "tool" | "part" | "side" | "end" | "face" | "tube") {
+            d = d.with_help("this sort is declared in the stdlib: add `use std::tools;` or `use std::geometry;`");
+        }
+        self.push(d);
+        None
+    }
+
+    fn sort_name(&self, s: SortId) -> String {
+        self.domain.name(self.domain.sort(s).name).to_string()
+    }
+
+    /// `sub` lies below `sup` (or `sup` is `any`).
+    fn subsort(&self, sub: SortId, sup: SortId) -> bool {
+        sup == ANY || self.domain.is_subsort(sub, sup)
+    }
+
+    fn constant(&self, name: &str) -> Const {
+        if let Some(o) = self.objects.get(name) {
+            Const::Object(*o)
+        } else if self.enum_values.contains_key(name) {
+            Const::Enum
+        } else {
+            Const::Unknown
+        }
+    }
+
+    /// Does the atom `name` fit sort `s`?
+    fn atom_fits(&self, name: &str, s: SortId) -> bool {
+        if s == ANY || s == ATOM {
+            return true;
+        }
+        match self.constant(name) {
+            Const::Object(o) => self.subsort(self.domain.objects[o.0 as usize].sort, s),
+            Const::Enum => self.enum_values[name].iter().any(|e| self.subsort(*e, s)),
+            Const::Unknown => false,
+        }
+    }
+
+    /// The sort a constant atom is known by, for messages.
+    fn describe_atom(&self, name: &str) -> String {
+        match self.constant(name) {
+            Const::Object(o) => format!(
+                "`{name}` is a `{}`",
+                self.sort_name(self.domain.objects[o.0 as usize].sort)
+            ),
+            Const::Enum => {
+                let sorts: Vec<String> = self.enum_values[name]
+                    .iter()
+                    .map(|s| format!("`{}`", self.sort_name(*s)))
+                    .collect();
+                format!("`{name}` is a value of {}", sorts.join(" and "))
+            }
+            Const::Unknown => format!("`{name}` is not a declared object or value"),
+        }
+    }
+}
+
+/// The name in `names` closest to `name` (edit distance ≤ 2), if any.
+pub(crate) fn closest<'a>(name: &str, names: impl Iterator<Item = &'a str>) -> Option<&'a str> {
+    let mut best: Option<(usize, &str)> = None;
+    for n in names {
+        if n == name {
+            continue;
+        }
+        let d = edit_distance(name, n);
+        if d <= 2 && d < name.len() && best.is_none_or(|(bd, bn)| (d, n) < (bd, bn)) {
+            best = Some((d, n));
+        }
+    }
+    best.map(|(_, n)| n)
+}
+
+fn edit_distance(a: &str, b: &str) -> usize {
+    let a: Vec<char> = a.chars().collect();
+    let b: Vec<char> = b.chars().collect();
+    let mut prev: Vec<usize> = (0..=b.len()).collect();
+    for i in 1..=a.len() {
+        let mut cur = vec![i; b.len() + 1];
+        for j in 1..=b.len() {
+            let cost = usize::from(a[i - 1] != b[j - 1]);
+            cur[j] = (prev[j] + 1).min(cur[j - 1] + 1).min(prev[j - 1] + cost);
+        }
+        prev = cur;
+    }
+    prev[b.len()]
+}

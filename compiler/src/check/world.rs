@@ -1,0 +1,592 @@
+//! The world items: scenes, primitive states, demonstrations, learning
+//! tasks, hypotheses and planning problems.
+
+use super::Checker;
+use super::clauses::{Lookup, Mode, VarUses, args_of, callable};
+use crate::ast::{
+    ExampleDecl, ExtentEntry, HypothesisDecl, Ident, Item, LearnDecl, ProblemDecl, Prop, PropValue, SceneDecl,
+    SceneEntry, StateRef, Term,
+};
+use crate::diag::Diagnostic;
+use crate::ir::{self, Medium};
+use crate::span::Span;
+use crate::terms::TermLowerer;
+
+impl<'p> Checker<'p> {
+    pub(super) fn check_world(&mut self) {
+        let items: Vec<&'p Item> = self.items().collect();
+        for i in &items {
+            match i {
+                Item::Scene(s) => self.scene(s),
+                Item::State(s) => {
+                    if self.define("state", &s.name) {
+                        if let Some(st) = self.extents(&s.entries, Some(&s.name.name)) {
+                            self.states.insert(s.name.name.clone(), self.domain.states.len());
+                            self.domain.states.push(st);
+                        }
+                    }
+                }
+                _ => {}
+            }
+        }
+        for i in &items {
+            if let Item::Demo(d) = i {
+                self.demo(d);
+            }
+        }
+        for i in items {
+            match i {
+                Item::Learn(l) => self.learn(l),
+                Item::Hypothesis(h) => self.hypothesis(h),
+                Item::Problem(p) => self.problem(p),
+                _ => {}
+            }
+        }
+    }
+
+    fn scene(&mut self, s: &SceneDecl) {
+        if !self.define("scene", &s.name) {
+            return;
+        }
+        let before = self.error_count();
+        let mut scene = ir::Scene {
+            name: self.sym(&s.name.name),
+            robot: None,
+            camera: None,
+            placements: vec![],
+            span: Some(s.span),
+        };
+        let mut placed: Vec<(String, Span)> = vec![];
+        for e in &s.entries {
+            match e {
+                SceneEntry::Robot(path, span) => {
+                    if scene.robot.replace(path.clone()).is_some() {
+                        self.err("E0517", *span, "a scene has one robot");
+                    }
+                }
+                SceneEntry::Camera { name, props, span } => {
+                    let cam = self.camera(name, props);
+                    if scene.camera.is_some() {
+                        self.err("E0517", *span, "a scene has one camera");
+                    }
+                    scene.camera = cam;
+                }
+                SceneEntry::Place { object, props, span } => {
+                    if let Some((_, prev)) = placed.iter().find(|(n, _)| *n == object.name) {
+                        let prev = *prev;
+                        self.push(
+                            Diagnostic::error("E0516", *span, format!("`{}` is placed twice in this scene", object.name))
+                                .with_label(prev, "first placed here"),
+                        );
+                        continue;
+                    }
+                    placed.push((object.name.clone(), *span));
+                    if let Some(p) = self.placement(object, props) {
+                        scene.placements.push(p);
+                    }
+                }
+            }
+        }
+        if self.error_count() == before {
+            self.scenes.insert(s.name.name.clone(), self.domain.scenes.len());
+            self.domain.scenes.push(scene);
+        }
+    }
+
+    fn camera(&mut self, name: &Ident, props: &[Prop]) -> Option<ir::Camera> {
+        let mut cam = ir::Camera {
+            name: self.sym(&name.name),
+            position: [0.0, 0.0, 1.0],
+            resolution: [320, 240],
+            noise: None,
+        };
+        for p in props {
+            match p.key.name.as_str() {
+                "at" => cam.position = self.tuple3(&p.value, "a position (x, y, z)")?,
+                "resolution" => {
+                    let v = self.tuple(&p.value, 2, "a resolution (width, height)")?;
+                    if v.iter().any(|x| *x < 1.0 || x.fract() != 0.0 || *x > 8192.0) {
+                        self.err("E0512", p.value.span(), "a resolution is two whole numbers of pixels between 1 and 8192");
+                        return None;
+                    }
+                    cam.resolution = [v[0] as u32, v[1] as u32];
+                }
+                "noise" => cam.noise = Some(self.noise(&p.value)?),
+                _ => {
+                    self.unknown_key(&p.key, &["at", "resolution", "noise"]);
+                    return None;
+                }
+            }
+        }
+        Some(cam)
+    }
+
+    fn placement(&mut self, object: &Ident, props: &[Prop]) -> Option<ir::Placement> {
+        let Some(&oid) = self.objects.get(&object.name) else {
+            self.err("E0511", object.span, format!("unknown object `{}`", object.name))
+                .help = Some("declare it (`object name: sort;`) or define it as a tool".into());
+            return None;
+        };
+        let name = self.domain.objects[oid.0 as usize].name;
+        let is_tool = self.domain.tools.iter().any(|t| t.name == name);
+        let mut p = ir::Placement {
+            object: name,
+            position: [0.0; 3],
+            size: None,
+            yaw: 0.0,
+            shape: if is_tool { ir::Shape::Tool } else { ir::Shape::Box },
+            mass: None,
+        };
+        let mut has_at = false;
+        for prop in props {
+            match prop.key.name.as_str() {
+                "at" => {
+                    p.position = self.tuple3(&prop.value, "a position (x, y, z)")?;
+                    has_at = true;
+                }
+                "size" => {
+                    if is_tool {
+                        self.err("E0514", prop.key.span, format!("`{}` is a tool: its size comes from its definition", object.name));
+                        return None;
+                    }
+                    let s = self.tuple3(&prop.value, "a size (x, y, z)")?;
+                    if s.iter().any(|v| *v <= 0.0) {
+                        self.err("E0509", prop.value.span(), "sizes must be positive");
+                        return None;
+                    }
+                    p.size = Some(s);
+                }
+                "yaw" => p.yaw = self.num(&prop.value, "an angle in degrees")?,
+                "mass" => {
+                    let m = self.num(&prop.value, "a mass in kilograms")?;
+                    if m <= 0.0 {
+                        self.err("E0512", prop.value.span(), "a mass must be positive");
+                        return None;
+                    }
+                    p.mass = Some(m);
+                }
+                "shape" => {
+                    p.shape = match &prop.value {
+                        PropValue::Name(n) if n.name == "box" => ir::Shape::Box,
+                        PropValue::Call(f, args, _) if f.name == "tube" && args.len() == 1 && args[0].value > 0.0 => {
+                            ir::Shape::Tube { wall: args[0].value }
+                        }
+                        v => {
+                            self.err("E0512", v.span(), "a shape is `box` or `tube(wall_thickness)`");
+                            return None;
+                        }
+                    }
+                }
+                _ => {
+                    self.unknown_key(&prop.key, &["at", "size", "yaw", "mass", "shape"]);
+                    return None;
+                }
+            }
+        }
+        if !has_at {
+            self.err("E0515", object.span, format!("`{}` needs a position: `at (x, y, z)`", object.name));
+            return None;
+        }
+        if !is_tool && p.size.is_none() {
+            self.err("E0515", object.span, format!("`{}` needs a size: `size (x, y, z)`", object.name));
+            return None;
+        }
+        Some(p)
+    }
+
+    fn unknown_key(&mut self, key: &Ident, valid: &[&str]) {
+        let list: Vec<String> = valid.iter().map(|v| format!("`{v}`")).collect();
+        self.err("E0513", key.span, format!("unknown property `{}`", key.name)).help =
+            Some(format!("the properties here are {}", list.join(", ")));
+    }
+
+    fn num(&mut self, v: &PropValue, what: &str) -> Option<f64> {
+        match v {
+            PropValue::Num(n) => Some(n.value),
+            _ => {
+                self.err("E0512", v.span(), format!("expected {what}"));
+                None
+            }
+        }
+    }
+
+    fn tuple(&mut self, v: &PropValue, n: usize, what: &str) -> Option<Vec<f64>> {
+        match v {
+            PropValue::Tuple(xs, _) if xs.len() == n => Some(xs.iter().map(|x| x.value).collect()),
+            _ => {
+                self.err("E0512", v.span(), format!("expected {what}"));
+                None
+            }
+        }
+    }
+
+    fn tuple3(&mut self, v: &PropValue, what: &str) -> Option<[f64; 3]> {
+        let t = self.tuple(v, 3, what)?;
+        Some([t[0], t[1], t[2]])
+    }
+
+    fn noise(&mut self, v: &PropValue) -> Option<ir::Noise> {
+        match v {
+            PropValue::Call(f, args, _) if f.name == "gaussian" && args.len() == 2 => {
+                if args[1].value < 0.0 {
+                    self.err("E0512", args[1].span, "a standard deviation cannot be negative");
+                    return None;
+                }
+                Some(ir::Noise {
+                    mean: args[0].value,
+                    std_dev: args[1].value,
+                })
+            }
+            _ => {
+                self.err("E0512", v.span(), "noise is `gaussian(mean, standard_deviation)`");
+                None
+            }
+        }
+    }
+
+    /// A primitive state from extent entries.
+    fn extents(&mut self, entries: &[ExtentEntry], name: Option<&str>) -> Option<ir::State> {
+        let before = self.error_count();
+        let mut st = ir::State {
+            name: self.sym(name.unwrap_or("_")),
+            extents: vec![],
+        };
+        let mut seen: Vec<(&str, Span)> = vec![];
+        for e in entries {
+            if let Some((_, prev)) = seen.iter().find(|(n, _)| *n == e.object.name) {
+                let prev = *prev;
+                self.push(
+                    Diagnostic::error("E0523", e.object.span, format!("`{}` has two extents in this state", e.object.name))
+                        .with_label(prev, "first given here"),
+                );
+                continue;
+            }
+            seen.push((&e.object.name, e.object.span));
+            if !self.objects.contains_key(&e.object.name) {
+                let mut d = Diagnostic::error("E0511", e.object.span, format!("unknown object `{}`", e.object.name));
+                if let Some(n) = super::closest(&e.object.name, self.objects.keys().map(String::as_str)) {
+                    d = d.with_help(format!("an object with a similar name exists: `{n}`"));
+                }
+                self.push(d);
+                continue;
+            }
+            if e.values.len() != 4 {
+                self.err("E0521", e.span, format!("an extent is (xmin, ymin, xmax, ymax), found {} numbers", e.values.len()));
+                continue;
+            }
+            let v: Vec<f64> = e.values.iter().map(|n| n.value).collect();
+            if v[0] > v[2] || v[1] > v[3] {
+                self.err("E0522", e.span, "an extent's minimum lies beyond its maximum")
+                    .help = Some("write (xmin, ymin, xmax, ymax)".into());
+                continue;
+            }
+            let o = self.sym(&e.object.name);
+            st.extents.push((
+                o,
+                ir::Extent {
+                    xmin: v[0],
+                    ymin: v[1],
+                    xmax: v[2],
+                    ymax: v[3],
+                },
+            ));
+        }
+        (self.error_count() == before).then_some(st)
+    }
+
+    fn state_ref(&mut self, r: &StateRef) -> Option<ir::State> {
+        match r {
+            StateRef::Inline(entries, _) => self.extents(entries, None),
+            StateRef::Named(n) => match self.states.get(&n.name) {
+                Some(&i) => Some(self.domain.states[i].clone()),
+                None => {
+                    self.err("E0703", n.span, format!("unknown state `{}`", n.name));
+                    None
+                }
+            },
+        }
+    }
+
+    /// A ground atom of a declared predicate (or a ground action call when `action`).
+    fn ground_atom(&mut self, t: &Term) -> Option<ir::Term> {
+        let before = self.error_count();
+        let mut uses = VarUses::default();
+        let Some((name, arity)) = callable(t) else {
+            self.err("E0305", t.span, "expected an atom such as `p(a)`");
+            return None;
+        };
+        match self.lookup(name, arity, t.span, false) {
+            Lookup::Declared(p) => self.atom_args(p, args_of(t), Mode::Ground, &mut uses),
+            Lookup::Builtin => {
+                self.err("E0608", t.span, format!("the built-in `{name}/{arity}` is not a fact"));
+            }
+            Lookup::Implicit | Lookup::Missing => {}
+        }
+        (self.error_count() == before).then(|| TermLowerer::new(&mut self.domain.symbols).lower(t))
+    }
+
+    fn demo(&mut self, d: &crate::ast::DemoDecl) {
+        if !self.define("demo", &d.name) {
+            return;
+        }
+        let before = self.error_count();
+        let scene = match &d.scene {
+            Some(s) if self.scenes.contains_key(&s.name) => Some(self.sym(&s.name)),
+            Some(s) => {
+                self.err("E0701", s.span, format!("unknown scene `{}`", s.name));
+                None
+            }
+            None => None,
+        };
+        let Some(action) = &d.action else {
+            self.err("E0704", d.name.span, "a demo needs `action name(args);`: the action the teacher showed");
+            return;
+        };
+        let Some(state) = &d.state else {
+            self.err("E0704", d.name.span, "a demo needs `state …`: what was observed when the action's effect held");
+            return;
+        };
+        let action_term = self.action_call(action);
+        let state = self.state_ref(state);
+        if self.error_count() > before {
+            return;
+        }
+        if let (Some(action), Some(state)) = (action_term, state) {
+            self.demos.insert(d.name.name.clone(), self.domain.demos.len());
+            let name = self.sym(&d.name.name);
+            self.domain.demos.push(ir::Demo {
+                name,
+                scene,
+                action,
+                state,
+                span: Some(d.span),
+            });
+        }
+    }
+
+    /// A ground call of a declared action.
+    fn action_call(&mut self, t: &Term) -> Option<ir::Term> {
+        let Some((name, arity)) = callable(t) else {
+            self.err("E0702", t.span, "expected an action call such as `position_tool(hook_a, cube)`");
+            return None;
+        };
+        let Some(&ai) = self.actions.get(name) else {
+            self.err("E0702", t.span, format!("unknown action `{name}`"));
+            return None;
+        };
+        let params = self.domain.actions[ai].params.clone();
+        if params.len() != arity {
+            self.err("E0702", t.span, format!("the action `{name}` takes {} arguments, found {arity}", params.len()));
+            return None;
+        }
+        let mut uses = VarUses::default();
+        for (i, (a, p)) in args_of(t).iter().zip(params).enumerate() {
+            self.arg(a, p.sort, Mode::Ground, &mut uses, name, i);
+        }
+        Some(TermLowerer::new(&mut self.domain.symbols).lower(t))
+    }
+
+    fn medium(&mut self, m: &Ident) -> Option<Medium> {
+        match m.name.as_str() {
+            "sim" => Some(Medium::Sim),
+            "real" => Some(Medium::Real),
+            _ => {
+                self.err("E0713", m.span, format!("`{}` is not a medium", m.name)).help =
+                    Some("the media are `sim` (the simulator) and `real` (the robot, or a second simulated world)".into());
+                None
+            }
+        }
+    }
+
+    /// The concept a learning task or hypothesis is about: a derived predicate.
+    fn concept(&mut self, c: &Ident) -> Option<ir::PredId> {
+        let found: Vec<ir::PredId> = self
+            .preds
+            .iter()
+            .filter(|((n, _), _)| *n == c.name)
+            .map(|(_, p)| *p)
+            .collect();
+        match found.as_slice() {
+            [p] if self.domain.pred(*p).kind == ir::PredKind::Derived => Some(*p),
+            [p] => {
+                let kind = format!("{:?}", self.domain.pred(*p).kind).to_lowercase();
+                self.err("E0711", c.span, format!("`{}` is {kind}; a concept to learn must be a derived predicate", c.name));
+                None
+            }
+            [] => {
+                self.err("E0711", c.span, format!("unknown concept `{}`", c.name)).help =
+                    Some(format!("declare it: `derived {}(…);`", c.name));
+                None
+            }
+            _ => {
+                self.err("E0711", c.span, format!("`{}` is declared with several arities", c.name));
+                None
+            }
+        }
+    }
+
+    fn learn(&mut self, l: &LearnDecl) {
+        let before = self.error_count();
+        let concept = self.concept(&l.concept);
+        if !self.demos.contains_key(&l.demo.name) {
+            self.err("E0712", l.demo.span, format!("unknown demo `{}`", l.demo.name));
+        }
+        let mut media = vec![];
+        for m in &l.media {
+            if let Some(m) = self.medium(m) {
+                media.push(m);
+            }
+        }
+        if l.media.is_empty() {
+            media = vec![Medium::Sim, Medium::Real];
+        }
+        let mut task = ir::LearnTask {
+            concept: concept.unwrap_or(ir::PredId(0)),
+            demo: self.sym(&l.demo.name),
+            media,
+            trials: 30,
+            consecutive: 4,
+            repeats: 5,
+            camera_noise: None,
+            actuator_noise: None,
+            seed: None,
+            span: Some(l.span),
+        };
+        let mut seen: Vec<&str> = vec![];
+        for s in &l.settings {
+            if seen.contains(&s.key.name.as_str()) {
+                self.err("E0714", s.key.span, format!("`{}` is set twice", s.key.name.replace('_', " ")));
+                continue;
+            }
+            seen.push(&s.key.name);
+            let count = |cx: &mut Self, v: &PropValue| -> Option<u32> {
+                match v {
+                    PropValue::Num(n) if n.value >= 1.0 && n.value.fract() == 0.0 && n.value <= 1e6 => Some(n.value as u32),
+                    _ => {
+                        cx.err("E0714", v.span(), "expected a whole number of at least 1");
+                        None
+                    }
+                }
+            };
+            match s.key.name.as_str() {
+                "trials" => task.trials = count(self, &s.value).unwrap_or(0),
+                "consecutive" => task.consecutive = count(self, &s.value).unwrap_or(0),
+                "repeats" => task.repeats = count(self, &s.value).unwrap_or(0),
+                "seed" => match &s.value {
+                    PropValue::Num(n) if n.value >= 0.0 && n.value.fract() == 0.0 => task.seed = Some(n.value as u64),
+                    v => {
+                        self.err("E0714", v.span(), "a seed is a whole number");
+                    }
+                },
+                "camera_noise" => task.camera_noise = self.noise(&s.value),
+                "actuator_noise" => task.actuator_noise = self.noise(&s.value),
+                _ => {
+                    self.err("E0714", s.key.span, format!("unknown setting `{}`", s.key.name.replace('_', " ")))
+                        .help = Some("the settings are `media`, `trials`, `consecutive`, `repeats`, `camera noise`, `actuator noise` and `seed`".into());
+                }
+            }
+        }
+        if task.consecutive > task.trials && task.trials > 0 {
+            self.err("E0715", l.span, format!("{} consecutive successes can never happen in {} trials", task.consecutive, task.trials));
+        }
+        if self.error_count() == before {
+            self.domain.learning.push(task);
+        }
+    }
+
+    fn hypothesis(&mut self, h: &HypothesisDecl) {
+        let before = self.error_count();
+        let Some(concept) = self.concept(&h.concept) else { return };
+        let cname = h.concept.name.clone();
+        let hg = self.clause(&h.hg, false, Some(&cname));
+        let hs = self.clause(&h.hs, false, Some(&cname));
+        let mut examples = vec![];
+        for e in &h.examples {
+            if let Some(ex) = self.example(e, concept) {
+                examples.push(ex);
+            }
+        }
+        if let (Some(hg), Some(hs)) = (hg, hs) {
+            if self.error_count() == before {
+                let concept = self.sym(&cname);
+                self.domain.hypotheses.push(ir::Hypothesis {
+                    concept,
+                    hg,
+                    hs,
+                    examples,
+                    span: Some(h.span),
+                });
+            }
+        }
+    }
+
+    fn example(&mut self, e: &ExampleDecl, concept: ir::PredId) -> Option<ir::Example> {
+        let label = match e.label.name.as_str() {
+            "positive" => ir::Label::Positive,
+            "negative" => ir::Label::Negative,
+            _ => {
+                self.err("E0722", e.label.span, format!("`{}` is not a label", e.label.name)).help =
+                    Some("an example is `positive` or `negative`".into());
+                return None;
+            }
+        };
+        let medium = self.medium(&e.medium)?;
+        if e.trial.value < 1.0 || e.trial.value.fract() != 0.0 {
+            self.err("E0722", e.trial.span, "a trial number is a whole number from 1");
+            return None;
+        }
+        let cname = self.domain.name(self.domain.pred(concept).name).to_string();
+        if callable(&e.atom).is_none_or(|(n, a)| n != cname || a != self.domain.pred(concept).args.len()) {
+            self.err("E0723", e.atom.span, format!("an example of `{cname}` must be a `{cname}(…)` atom"));
+            return None;
+        }
+        let atom = self.ground_atom(&e.atom)?;
+        let state = self.state_ref(&e.state)?;
+        Some(ir::Example {
+            label,
+            trial: e.trial.value as u32,
+            medium,
+            atom,
+            state,
+        })
+    }
+
+    fn problem(&mut self, p: &ProblemDecl) {
+        if !self.define("problem", &p.name) {
+            return;
+        }
+        let before = self.error_count();
+        for o in &p.objects {
+            let Some(s) = self.sort(&o.sort) else { continue };
+            for n in &o.names {
+                self.add_object(n, s);
+            }
+        }
+        let mut init = vec![];
+        for t in &p.init {
+            if let Some(a) = self.ground_atom(t) {
+                init.push(a);
+            }
+        }
+        let mut goal = vec![];
+        for l in &p.goal {
+            if let Some(a) = self.ground_atom(&l.term) {
+                goal.push(ir::Literal {
+                    positive: !l.negated,
+                    atom: a,
+                });
+            }
+        }
+        if self.error_count() == before {
+            let name = self.sym(&p.name.name);
+            let objects = (0..self.domain.objects.len() as u32).map(ir::ObjectId).collect();
+            self.domain.problems.push(ir::Problem {
+                name,
+                objects,
+                init,
+                goal,
+                span: Some(p.span),
+            });
+        }
+    }
+}

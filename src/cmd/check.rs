@@ -1,0 +1,64 @@
+//! `faber check FILES…`: parse, resolve and type-check, report every finding.
+
+use crate::loader::fab_files;
+use crate::render;
+use faber_compiler::SourceMap;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+/// Arguments of `faber check`.
+#[derive(clap::Args, Debug)]
+#[command(after_help = "Examples:\n  faber check domains/tube_pull\n  faber check --json stdlib/geometry.fab")]
+pub struct Args {
+    /// Files or directories (searched recursively for `.fab` files).
+    #[arg(required = true)]
+    pub paths: Vec<PathBuf>,
+    /// Print diagnostics as JSON on standard output.
+    #[arg(long)]
+    pub json: bool,
+    /// Treat warnings as errors.
+    #[arg(long)]
+    pub deny_warnings: bool,
+}
+
+/// Runs `faber check`.
+pub fn run(args: &Args) -> ExitCode {
+    let files = match fab_files(&args.paths) {
+        Ok(f) if f.is_empty() => return super::fail("no `.fab` files found"),
+        Ok(f) => f,
+        Err(e) => return super::fail(e),
+    };
+    let mut sources = SourceMap::new();
+    let mut all = vec![];
+    for f in &files {
+        match super::compile_file(&mut sources, f) {
+            Ok((_, diags)) => {
+                for d in diags {
+                    // A module used by several roots is checked with each: report once.
+                    let name = &sources.get(d.primary.file).name;
+                    if !all.iter().any(|(n, e): &(String, faber_compiler::Diagnostic)| {
+                        n == name && e.code == d.code && e.primary.range() == d.primary.range() && e.message == d.message
+                    }) {
+                        all.push((name.clone(), d));
+                    }
+                }
+            }
+            Err(e) => return super::fail(e),
+        }
+    }
+    let diags: Vec<_> = all.into_iter().map(|(_, d)| d).collect();
+    render::emit(&sources, &diags, args.json);
+    let errors = diags.iter().filter(|d| d.is_error()).count();
+    if errors > 0 || (args.deny_warnings && !diags.is_empty()) {
+        ExitCode::from(1)
+    } else {
+        if !args.json && diags.is_empty() {
+            eprintln!(
+                "checked {} file{}: no problems",
+                files.len(),
+                if files.len() == 1 { "" } else { "s" }
+            );
+        }
+        ExitCode::SUCCESS
+    }
+}

@@ -1,0 +1,25 @@
+//! The subcommands, one module each. Each has an `Args` type (clap) and a
+//! `run` function returning the process exit code: 0 success, 1 a finding
+//! (errors, an unformatted file, no answer), 2 a usage or input problem.
+
+pub mod check;
+pub mod compile;
+pub mod explain;
+
+use crate::loader::FsLoader;
+use faber_compiler::diag::Diagnostic;
+use faber_compiler::{ir, SourceMap};
+use std::path::Path;
+
+/// Compiles one root file; returns its IR (when clean) and diagnostics.
+pub fn compile_file(sources: &mut SourceMap, path: &Path) -> Result<(Option<ir::Domain>, Vec<Diagnostic>), String> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let root = sources.add(path.display().to_string(), text);
+    Ok(faber_compiler::compile(sources, root, &mut FsLoader))
+}
+
+/// Prints a usage or IO problem and returns exit code 2.
+pub fn fail(msg: impl std::fmt::Display) -> std::process::ExitCode {
+    eprintln!("faber: {msg}");
+    std::process::ExitCode::from(2)
+}
