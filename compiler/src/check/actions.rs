@@ -124,8 +124,8 @@ impl Checker<'_> {
                 match arg {
                     CallArg::Solve(t, span) => {
                         if s != POSE {
-                            let sn = self.sort_name(s);
-                            self.err("E0607", *span, format!("`solve` gives a `pose`, but this argument is a `{sn}`"));
+                            let sn_a = super::a(&self.sort_name(s));
+                            self.err("E0607", *span, format!("`solve` gives a `pose`, but this argument is {sn_a}"));
                         }
                         self.schema_atom(t, &params, &mut uses, false);
                         args.push(ir::BehaviourArg::Solve(self.lower_schema(t, &params)));

@@ -248,7 +248,8 @@ impl Checker<'_> {
     /// Checks one argument against its expected sort.
     pub(super) fn arg(&mut self, a: &Term, s: SortId, mode: Mode, uses: &mut VarUses, pred: &str, index: usize) {
         let want = self.sort_name(s);
-        let at = || format!("argument {} of `{pred}` is a `{want}`", index + 1);
+        let want_a = super::a(&want);
+        let at = || format!("argument {} of `{pred}` is {want_a}", index + 1);
         match (&a.kind, mode) {
             (TermKind::Var(v), Mode::Clause) => uses.uses.push((v.clone(), s, a.span)),
             (TermKind::Anon, Mode::Clause) => {}
@@ -263,11 +264,11 @@ impl Checker<'_> {
                 let Some((_, ps)) = params.iter().find(|(n, _)| n == name) else { return };
                 let ps = *ps;
                 if !self.subsort(ps, s) && !self.subsort(s, ps) {
-                    let have = self.sort_name(ps);
+                    let have_a = super::a(&self.sort_name(ps));
                     self.err(
                         "E0206",
                         a.span,
-                        format!("the parameter `{name}` is a `{have}`, but {}", at()),
+                        format!("the parameter `{name}` is {have_a}, but {}", at()),
                     );
                 }
             }
@@ -277,7 +278,7 @@ impl Checker<'_> {
                 }
                 if self.constant(name) == Const::Unknown {
                     let mut d = Diagnostic::error("E0205", a.span, format!("unknown object `{name}`"))
-                        .with_primary_label(format!("expected a `{want}`"));
+                        .with_primary_label(format!("expected {want_a}"));
                     let names: Vec<String> = self.objects.keys().chain(self.enum_values.keys()).cloned().collect();
                     if let Some(n) = super::closest(name, names.iter().map(String::as_str)) {
                         d = d.with_help(format!("an object or value with a similar name exists: `{n}`"));
@@ -305,7 +306,7 @@ impl Checker<'_> {
                     TermKind::List { .. } => "a list",
                     _ => "a compound term",
                 };
-                self.err("E0206", a.span, format!("{what} cannot be a `{want}`, but {}", at()));
+                self.err("E0206", a.span, format!("{what} cannot be {want_a}, but {}", at()));
             }
         }
     }
@@ -331,14 +332,15 @@ impl Checker<'_> {
                     } else if !reported.contains(&v.as_str()) {
                         reported.push(v);
                         let (cn, sn) = (self.sort_name(c), self.sort_name(*s));
+                        let (cn_a, sn_a) = (super::a(&cn), super::a(&sn));
                         self.push(
                             Diagnostic::error(
                                 "E0204",
                                 *span,
-                                format!("the variable `{v}` cannot be both a `{cn}` and a `{sn}`"),
+                                format!("the variable `{v}` cannot be both {cn_a} and {sn_a}"),
                             )
-                            .with_primary_label(format!("used as a `{sn}` here"))
-                            .with_label(cspan, format!("used as a `{cn}` here"))
+                            .with_primary_label(format!("used as {sn_a} here"))
+                            .with_label(cspan, format!("used as {cn_a} here"))
                             .with_note(format!("no sort lies below both `{cn}` and `{sn}`")),
                         );
                     }

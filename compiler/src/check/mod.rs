@@ -222,8 +222,8 @@ impl<'p> Checker<'p> {
     fn describe_atom(&self, name: &str) -> String {
         match self.constant(name) {
             Const::Object(o) => format!(
-                "`{name}` is a `{}`",
-                self.sort_name(self.domain.objects[o.0 as usize].sort)
+                "`{name}` is {}",
+                a(&self.sort_name(self.domain.objects[o.0 as usize].sort))
             ),
             Const::Enum => {
                 let sorts: Vec<String> = self.enum_values[name]
@@ -235,6 +235,12 @@ impl<'p> Checker<'p> {
             Const::Unknown => format!("`{name}` is not a declared object or value"),
         }
     }
+}
+
+/// "a `name`" or "an `name`".
+pub(crate) fn a(name: &str) -> String {
+    let article = if name.starts_with(['a', 'e', 'i', 'o', 'u']) { "an" } else { "a" };
+    format!("{article} `{name}`")
 }
 
 /// The name in `names` closest to `name` (edit distance ≤ 2), if any.

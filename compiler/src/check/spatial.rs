@@ -88,8 +88,8 @@ impl Checker<'_> {
                     };
                     let s = params[pi].1;
                     let Some(values) = self.domain.sort(s).values.clone() else {
-                        let sn = self.sort_name(s);
-                        self.err("E0407", param.span, format!("`match` needs an enumerated parameter, but `{}` is a `{sn}`", param.name))
+                        let sn_a = super::a(&self.sort_name(s));
+                        self.err("E0407", param.span, format!("`match` needs an enumerated parameter, but `{}` is {sn_a}", param.name))
                             .help = Some("declare the parameter with a sort like `sort side = left | right;`".into());
                         continue;
                     };
