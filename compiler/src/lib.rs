@@ -7,12 +7,14 @@
 //! [`resolve::Loader`] supplied by the caller.
 
 pub mod ast;
+pub mod ast_eq;
 pub mod builtins;
 pub mod check;
 pub mod codes;
 pub mod diag;
 pub mod ir;
 pub mod pddl;
+pub mod print;
 pub mod prolog;
 pub mod resolve;
 pub mod span;

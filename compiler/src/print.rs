@@ -1,0 +1,1278 @@
+//! The canonical printer: an AST back to faber source, with comments kept.
+//!
+//! One layout for everything (`faber fmt`, learned hypotheses, tests): items
+//! in source order, four-space indents, one block entry per line, clauses on
+//! one line when they fit in [`WIDTH`] columns and one body literal per line
+//! otherwise. Blank lines between items are kept where the source had them
+//! (several collapse to one) and always surround items that span several
+//! lines.
+//!
+//! Comments are placed by position. Every output line remembers the source
+//! range it prints; a comment on the same source line as (or inside) the
+//! range of a line becomes a trailing comment of that line, any other comment
+//! goes on its own line before the next line. No comment is ever dropped.
+//!
+//! Terms are printed with the operator table of the parser (`syntax/lower.rs`),
+//! parenthesised only where the parser would otherwise read something else,
+//! and atoms quoted only when they must be, so that `parse(print(ast))` gives
+//! `ast` back (modulo spans).
+
+use crate::ast::*;
+
+/// The column limit for clauses and field lists.
+pub const WIDTH: usize = 100;
+const INDENT: usize = 4;
+
+/// Prints a whole module. `text` is the source the module was parsed from;
+/// it is used to place comments and keep blank lines, and may be empty for a
+/// module built in memory (then comments are placed by their spans as far as
+/// they make sense, and none is lost). The result ends with a newline unless
+/// it is empty.
+pub fn module(m: &Module, text: &str) -> String {
+    let mut p = Printer::new(text, &m.comments);
+    let mut groups = Vec::with_capacity(m.items.len());
+    for it in &m.items {
+        let first = p.lines.len();
+        p.item(it);
+        // Block items stand apart; clauses of one predicate may stay together.
+        let block = p.lines.len() - first > 1 && !matches!(it, Item::Clause(_));
+        groups.push((first, block));
+    }
+    p.finish(&groups)
+}
+
+/// Prints one item without comments, in the canonical layout (several lines
+/// for block items), without a final newline.
+pub fn item(i: &Item) -> String {
+    let mut p = Printer::new("", &[]);
+    p.item(i);
+    p.plain()
+}
+
+/// Prints a clause (`head.` or `head :- body.`), broken over several lines if
+/// it does not fit, without a final newline.
+pub fn clause(c: &Clause) -> String {
+    let mut p = Printer::new("", &[]);
+    p.clause(c, "", 0);
+    p.plain()
+}
+
+/// Prints a term on one line, as it would be read back by
+/// [`crate::syntax::parse_term`].
+pub fn term(t: &Term) -> String {
+    term_at(t, Ctx::Top)
+}
+
+/// Prints a numeric expression (spatial constraints, tool dimensions).
+pub fn expr(e: &Expr) -> String {
+    expr_text(e).0
+}
+
+// ---------------------------------------------------------------- lines
+
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Kind {
+    /// An ordinary line.
+    Normal,
+    /// A line that opens a block or a broken list: no blank line after it.
+    Open,
+    /// A closing `}`: no blank line before it; comments before it are
+    /// indented one level deeper.
+    Close,
+}
+
+struct Line {
+    indent: usize,
+    text: String,
+    /// The source range the line prints.
+    start: usize,
+    end: usize,
+    kind: Kind,
+}
+
+struct Printer<'a> {
+    text: &'a str,
+    comments: &'a [Comment],
+    lines: Vec<Line>,
+}
+
+impl<'a> Printer<'a> {
+    fn new(text: &'a str, comments: &'a [Comment]) -> Printer<'a> {
+        Printer {
+            text,
+            comments,
+            lines: Vec::new(),
+        }
+    }
+
+    fn push(&mut self, indent: usize, text: String, start: usize, end: usize, kind: Kind) {
+        self.lines.push(Line {
+            indent,
+            text,
+            start,
+            end,
+            kind,
+        });
+    }
+
+    /// The lines joined, without comments.
+    fn plain(&self) -> String {
+        let mut out = String::new();
+        for (i, l) in self.lines.iter().enumerate() {
+            if i > 0 {
+                out.push('\n');
+            }
+            push_indent(&mut out, l.indent);
+            out.push_str(&l.text);
+        }
+        out
+    }
+
+    /// Whether a comment starts inside `start..end`.
+    fn has_comment(&self, start: usize, end: usize) -> bool {
+        let i = self
+            .comments
+            .partition_point(|c| (c.span.start as usize) < start);
+        self.comments
+            .get(i)
+            .is_some_and(|c| (c.span.start as usize) < end)
+    }
+
+    /// The offset of the first non-blank, non-comment byte at or after `pos`.
+    fn skip_trivia(&self, mut pos: usize) -> usize {
+        let b = self.text.as_bytes();
+        loop {
+            while pos < b.len() && b[pos].is_ascii_whitespace() {
+                pos += 1;
+            }
+            if b.get(pos) == Some(&b'%') {
+                while pos < b.len() && b[pos] != b'\n' {
+                    pos += 1;
+                }
+            } else if b.get(pos) == Some(&b'/') && b.get(pos + 1) == Some(&b'*') {
+                pos = self
+                    .text
+                    .get(pos + 2..)
+                    .and_then(|r| r.find("*/"))
+                    .map_or(b.len(), |n| pos + 2 + n + 2);
+            } else {
+                return pos.min(b.len());
+            }
+        }
+    }
+
+    /// The offset just after the first `{` at or after `from` that is not
+    /// inside a comment, string or quoted atom; `from` if there is none
+    /// before `limit`.
+    fn open_brace(&self, from: usize, limit: usize) -> usize {
+        let b = self.text.as_bytes();
+        let limit = limit.min(b.len());
+        let mut i = from;
+        while i < limit {
+            match b[i] {
+                b'{' => return i + 1,
+                b'%' | b'/' if b[i] == b'%' || b.get(i + 1) == Some(&b'*') => {
+                    i = self.skip_trivia(i).max(i + 1);
+                }
+                q @ (b'"' | b'\'') => {
+                    i += 1;
+                    while i < limit && b[i] != q {
+                        i += if b[i] == b'\\' { 2 } else { 1 };
+                    }
+                    i += 1;
+                }
+                _ => i += 1,
+            }
+        }
+        from
+    }
+
+    /// The offset of the `}` closing a block whose last content ends at
+    /// `after` (or `after` itself if the text has no `}` there).
+    fn close_brace(&self, after: usize) -> usize {
+        let p = self.skip_trivia(after);
+        if self.text.as_bytes().get(p) == Some(&b'}') {
+            p
+        } else {
+            after
+        }
+    }
+
+    /// The offset of the item-closing `}` of a block item.
+    fn item_close(&self, span: crate::span::Span) -> usize {
+        let end = span.end as usize;
+        if end > 0 && self.text.as_bytes().get(end - 1) == Some(&b'}') {
+            end - 1
+        } else {
+            end
+        }
+    }
+
+    /// The last occurrence of `word` in `lo..hi`, or `hi`.
+    fn find_back(&self, word: &str, lo: usize, hi: usize) -> usize {
+        self.text
+            .get(lo.min(hi)..hi)
+            .and_then(|s| s.rfind(word))
+            .map_or(hi, |n| lo + n)
+    }
+
+    fn fits(indent: usize, text: &str) -> bool {
+        indent + text.chars().count() <= WIDTH
+    }
+
+    // ------------------------------------------------------------ items
+
+    fn item(&mut self, it: &Item) {
+        let sp = it.span();
+        let (s, e) = (sp.start as usize, sp.end as usize);
+        match it {
+            Item::Module(name) => {
+                self.push(0, format!("module {};", name.name), s, e, Kind::Normal)
+            }
+            Item::Use(u) => {
+                let t = match &u.target {
+                    UseTarget::Std(path) => path
+                        .iter()
+                        .map(|i| i.name.as_str())
+                        .collect::<Vec<_>>()
+                        .join("::"),
+                    UseTarget::File(f) => quote_string(f),
+                };
+                self.push(0, format!("use {t};"), s, e, Kind::Normal);
+            }
+            Item::Sort(d) => {
+                let mut t = format!("sort {}", d.name.name);
+                if !d.parents.is_empty() {
+                    t.push_str(" <: ");
+                    t.push_str(&names(&d.parents, ", "));
+                }
+                if let Some(v) = &d.values {
+                    t.push_str(" = ");
+                    t.push_str(&names(v, " | "));
+                }
+                t.push(';');
+                self.push(0, t, s, e, Kind::Normal);
+            }
+            Item::Object(o) => self.push(0, object_text(o), s, e, Kind::Normal),
+            Item::Pred(p) => self.pred(p),
+            Item::Clause(c) => self.clause(c, "", 0),
+            Item::Tool(t) => self.tool(t),
+            Item::ToolInstance(t) => {
+                let args: Vec<String> = t.args.iter().map(expr).collect();
+                let text = format!(
+                    "tool {} = {}({});",
+                    t.name.name,
+                    t.family.name,
+                    args.join(", ")
+                );
+                self.push(0, text, s, e, Kind::Normal);
+            }
+            Item::Behaviour(b) => {
+                let text = format!("behaviour {}({});", b.name.name, params(&b.params));
+                self.push(0, text, s, e, Kind::Normal);
+            }
+            Item::Action(a) => self.action(a),
+            Item::Scene(sc) => {
+                let head = format!("scene {}", sc.name.name);
+                let empty = sc.entries.is_empty();
+                if self.open(head, sp, empty) {
+                    for en in &sc.entries {
+                        let span = en.span();
+                        let text = scene_entry_text(en);
+                        self.push(
+                            INDENT,
+                            text,
+                            span.start as usize,
+                            span.end as usize,
+                            Kind::Normal,
+                        );
+                    }
+                    self.close(0, self.item_close(sp));
+                }
+            }
+            Item::State(st) => {
+                let head = format!("state {}", st.name.name);
+                if self.open(head, sp, st.entries.is_empty()) {
+                    self.extents(&st.entries, INDENT);
+                    self.close(0, self.item_close(sp));
+                }
+            }
+            Item::Demo(d) => self.demo(d),
+            Item::Learn(l) => self.learn(l),
+            Item::Hypothesis(h) => self.hypothesis(h),
+            Item::Problem(p) => self.problem(p),
+        }
+    }
+
+    /// Pushes the header line `head {` of a block item. Returns `false` (and
+    /// pushes `head {}`) when the block is empty and holds no comment.
+    fn open(&mut self, head: String, span: crate::span::Span, empty: bool) -> bool {
+        let (s, e) = (span.start as usize, span.end as usize);
+        if empty && !self.has_comment(s, e) {
+            self.push(0, format!("{head} {{}}"), s, e, Kind::Normal);
+            return false;
+        }
+        let brace = self.open_brace(s, e);
+        self.push(0, format!("{head} {{"), s, brace, Kind::Open);
+        true
+    }
+
+    fn close(&mut self, indent: usize, at: usize) {
+        self.push(indent, "}".to_string(), at, at + 1, Kind::Close);
+    }
+
+    fn pred(&mut self, p: &PredDecl) {
+        let (s, e) = (p.span.start as usize, p.span.end as usize);
+        let kind = match p.kind {
+            PredKind::Structural => "structural",
+            PredKind::Spatial => "spatial",
+            PredKind::Derived => "derived",
+        };
+        let mut head = format!("{kind} {}", p.name.name);
+        if !p.params.is_empty() {
+            head.push_str(&format!("({})", params(&p.params)));
+        }
+        if let Some(t) = &p.tolerance {
+            head.push_str(&format!(" tolerance {}", t.text));
+        }
+        let Some(body) = &p.body else {
+            head.push(';');
+            self.push(0, head, s, e, Kind::Normal);
+            return;
+        };
+        let brace = self.open_brace(s, e);
+        self.push(0, format!("{head} {{"), s, brace, Kind::Open);
+        match body {
+            SpatialBody::All(cs) => self.constraints("", cs, INDENT, brace),
+            SpatialBody::Match { param, cases } => {
+                let m_start = self.skip_trivia(brace).min(param.span.start as usize);
+                let m_brace = self.open_brace(param.span.end as usize, e);
+                self.push(
+                    INDENT,
+                    format!("match {} {{", param.name),
+                    m_start,
+                    m_brace,
+                    Kind::Open,
+                );
+                let mut last = m_brace;
+                for c in cases {
+                    let prefix = format!("{} => ", c.value.name);
+                    self.constraints(&prefix, &c.constraints, 2 * INDENT, c.span.start as usize);
+                    last = c.span.end as usize;
+                }
+                self.close(INDENT, self.close_brace(last));
+            }
+        }
+        self.close(0, self.item_close(p.span));
+    }
+
+    /// `prefix c1, c2;` on one line, or broken one constraint per line.
+    fn constraints(&mut self, prefix: &str, cs: &[Constraint], indent: usize, start: usize) {
+        let texts: Vec<String> = cs.iter().map(constraint_text).collect();
+        let (first, last) = match (cs.first(), cs.last()) {
+            (Some(f), Some(l)) => (f.span.start as usize, l.span.end as usize),
+            _ => (start, start),
+        };
+        let one = format!("{prefix}{};", texts.join(", "));
+        let start = start.min(first);
+        if Self::fits(indent, &one) && !self.has_comment(first, last) {
+            self.push(indent, one, start, last, Kind::Normal);
+            return;
+        }
+        let mut ind = indent;
+        if !prefix.is_empty() {
+            self.push(
+                indent,
+                prefix.trim_end().to_string(),
+                start,
+                first,
+                Kind::Open,
+            );
+            ind += INDENT;
+        }
+        self.list_lines(cs.iter().map(|c| c.span).zip(texts), ind, ";");
+    }
+
+    /// One entry per line, `,` after each but the last, which gets `end`.
+    fn list_lines(
+        &mut self,
+        entries: impl Iterator<Item = (crate::span::Span, String)>,
+        indent: usize,
+        end: &str,
+    ) {
+        let entries: Vec<_> = entries.collect();
+        let n = entries.len();
+        for (i, (span, mut text)) in entries.into_iter().enumerate() {
+            text.push_str(if i + 1 == n { end } else { "," });
+            self.push(
+                indent,
+                text,
+                span.start as usize,
+                span.end as usize,
+                Kind::Normal,
+            );
+        }
+    }
+
+    fn tool(&mut self, t: &ToolDecl) {
+        let mut head = format!("tool {}", t.name.name);
+        if !t.params.is_empty() {
+            head.push_str(&format!("({})", params(&t.params)));
+        }
+        if self.open(head, t.span, t.parts.is_empty()) {
+            for part in &t.parts {
+                let dims: Vec<String> = part.dims.iter().map(expr).collect();
+                let mut text = format!(
+                    "part {}: {}({})",
+                    part.name.name,
+                    part.shape.name,
+                    dims.join(", ")
+                );
+                if let Some(a) = &part.attach {
+                    let angle = match &a.angle {
+                        AngleSpec::Class(c) => c.name.clone(),
+                        AngleSpec::Degrees(e) => {
+                            let s = expr(e);
+                            // A leading name would be read as an angle class.
+                            if s.starts_with(|c: char| c.is_ascii_lowercase()) {
+                                format!("({s})")
+                            } else {
+                                s
+                            }
+                        }
+                    };
+                    text.push_str(&format!(
+                        " attached to {} at {}, side {}, angle {angle}",
+                        a.to.name, a.end.name, a.side.name
+                    ));
+                }
+                text.push(';');
+                let sp = part.span;
+                self.push(
+                    INDENT,
+                    text,
+                    sp.start as usize,
+                    sp.end as usize,
+                    Kind::Normal,
+                );
+            }
+            self.close(0, self.item_close(t.span));
+        }
+    }
+
+    /// A field `key: a, b, c;` on one line or broken one entry per line.
+    fn field(
+        &mut self,
+        key: &str,
+        entries: Vec<(crate::span::Span, String)>,
+        indent: usize,
+        lo: usize,
+    ) {
+        let (Some(first), Some(last)) = (entries.first(), entries.last()) else {
+            return;
+        };
+        let (first, last) = (first.0.start as usize, last.0.end as usize);
+        let start = self.find_back(key, lo, first);
+        let texts: Vec<&str> = entries.iter().map(|(_, t)| t.as_str()).collect();
+        let one = format!("{key}: {};", texts.join(", "));
+        if Self::fits(indent, &one) && !self.has_comment(first, last) {
+            self.push(indent, one, start, last, Kind::Normal);
+        } else {
+            self.push(indent, format!("{key}:"), start, first, Kind::Open);
+            self.list_lines(entries.into_iter(), indent + INDENT, ";");
+        }
+    }
+
+    fn last_end(&self) -> usize {
+        self.lines.last().map_or(0, |l| l.end)
+    }
+
+    fn action(&mut self, a: &ActionDecl) {
+        let head = format!("action {}({})", a.name.name, params(&a.params));
+        let empty = a.pre.is_empty() && a.add.is_empty() && a.del.is_empty() && a.does.is_empty();
+        if !self.open(head, a.span, empty) {
+            return;
+        }
+        let pre = a.pre.iter().map(|l| (l.span, literal_text(l))).collect();
+        let lo = self.last_end();
+        self.field("pre", pre, INDENT, lo);
+        let add = a
+            .add
+            .iter()
+            .map(|t| (t.span, term_at(t, Ctx::Arg)))
+            .collect();
+        let lo = self.last_end();
+        self.field("add", add, INDENT, lo);
+        let del = a
+            .del
+            .iter()
+            .map(|t| (t.span, term_at(t, Ctx::Arg)))
+            .collect();
+        let lo = self.last_end();
+        self.field("del", del, INDENT, lo);
+        let does = a.does.iter().map(|c| (c.span, call_text(c))).collect();
+        let lo = self.last_end();
+        self.field("does", does, INDENT, lo);
+        self.close(0, self.item_close(a.span));
+    }
+
+    fn extents(&mut self, entries: &[ExtentEntry], indent: usize) {
+        for en in entries {
+            let text = format!("{}: {};", en.object.name, tuple(&en.values));
+            self.push(
+                indent,
+                text,
+                en.span.start as usize,
+                en.span.end as usize,
+                Kind::Normal,
+            );
+        }
+    }
+
+    /// `lead` followed by a state reference: `lead name;` or `lead {` … `}`.
+    fn state_ref(&mut self, lead: String, r: &StateRef, indent: usize, start: usize) {
+        match r {
+            StateRef::Named(n) => {
+                self.push(
+                    indent,
+                    format!("{lead} {};", n.name),
+                    start,
+                    n.span.end as usize,
+                    Kind::Normal,
+                );
+            }
+            StateRef::Inline(entries, span) => {
+                let (s, e) = (span.start as usize, span.end as usize);
+                if entries.is_empty() && !self.has_comment(s, e) {
+                    self.push(indent, format!("{lead} {{}}"), start, e, Kind::Normal);
+                    return;
+                }
+                self.push(indent, format!("{lead} {{"), start, s + 1, Kind::Open);
+                self.extents(entries, indent + INDENT);
+                self.close(indent, self.item_close(*span));
+            }
+        }
+    }
+
+    fn demo(&mut self, d: &DemoDecl) {
+        let head = format!("demo {}", d.name.name);
+        let empty = d.scene.is_none() && d.action.is_none() && d.state.is_none();
+        if !self.open(head, d.span, empty) {
+            return;
+        }
+        if let Some(s) = &d.scene {
+            let start = self.find_back("scene", self.last_end(), s.span.start as usize);
+            self.push(
+                INDENT,
+                format!("scene {};", s.name),
+                start,
+                s.span.end as usize,
+                Kind::Normal,
+            );
+        }
+        if let Some(a) = &d.action {
+            let start = self.find_back("action", self.last_end(), a.span.start as usize);
+            let text = format!("action {};", term_at(a, Ctx::Arg));
+            self.push(INDENT, text, start, a.span.end as usize, Kind::Normal);
+        }
+        if let Some(r) = &d.state {
+            let at = match r {
+                StateRef::Named(n) => n.span.start as usize,
+                StateRef::Inline(_, s) => s.start as usize,
+            };
+            let start = self.find_back("state", self.last_end(), at);
+            self.state_ref("state".to_string(), r, INDENT, start);
+        }
+        self.close(0, self.item_close(d.span));
+    }
+
+    fn learn(&mut self, l: &LearnDecl) {
+        let head = format!("learn {} from {}", l.concept.name, l.demo.name);
+        if !self.open(head, l.span, l.media.is_empty() && l.settings.is_empty()) {
+            return;
+        }
+        if let (Some(f), Some(z)) = (l.media.first(), l.media.last()) {
+            let start = self.find_back("media", self.last_end(), f.span.start as usize);
+            let text = format!("media {};", names(&l.media, " then "));
+            self.push(INDENT, text, start, z.span.end as usize, Kind::Normal);
+        }
+        for s in &l.settings {
+            let text = format!("{} {};", setting_key(&s.key.name), prop_value(&s.value));
+            let (a, b) = (s.key.span.start as usize, s.value.span().end as usize);
+            self.push(INDENT, text, a, b, Kind::Normal);
+        }
+        self.close(0, self.item_close(l.span));
+    }
+
+    fn hypothesis(&mut self, h: &HypothesisDecl) {
+        let brace = self.open_brace(h.span.start as usize, h.span.end as usize);
+        let head = format!("hypothesis {} {{", h.concept.name);
+        self.push(0, head, h.span.start as usize, brace, Kind::Open);
+        self.clause(&h.hg, "hg: ", INDENT);
+        self.clause(&h.hs, "hs: ", INDENT);
+        for ex in &h.examples {
+            let lead = format!(
+                "example {} {} {}: {} in",
+                ex.trial.text,
+                ex.label.name,
+                ex.medium.name,
+                term_at(&ex.atom, Ctx::Arg)
+            );
+            self.state_ref(lead, &ex.state, INDENT, ex.span.start as usize);
+        }
+        self.close(0, self.item_close(h.span));
+    }
+
+    fn problem(&mut self, p: &ProblemDecl) {
+        let head = format!("problem {}", p.name.name);
+        let empty = p.objects.is_empty() && p.init.is_empty() && p.goal.is_empty();
+        if !self.open(head, p.span, empty) {
+            return;
+        }
+        for o in &p.objects {
+            let (s, e) = (o.span.start as usize, o.span.end as usize);
+            self.push(INDENT, object_text(o), s, e, Kind::Normal);
+        }
+        let init = p
+            .init
+            .iter()
+            .map(|t| (t.span, term_at(t, Ctx::Arg)))
+            .collect();
+        let lo = self.last_end();
+        self.field("init", init, INDENT, lo);
+        let goal = p.goal.iter().map(|l| (l.span, literal_text(l))).collect();
+        let lo = self.last_end();
+        self.field("goal", goal, INDENT, lo);
+        self.close(0, self.item_close(p.span));
+    }
+
+    /// A clause `prefix head :- body.`: on one line if it fits and holds no
+    /// comment, else the head line and one body literal per line.
+    fn clause(&mut self, c: &Clause, prefix: &str, indent: usize) {
+        let (s, e) = (c.span.start as usize, c.span.end as usize);
+        let directive = c.body.is_some() && matches!(&c.head.kind, TermKind::Atom(a) if a == ":-");
+        let head = if directive {
+            ":-".to_string()
+        } else if c.body.is_some() {
+            operand(&c.head, 1, Assoc::Left, Side::Left)
+        } else {
+            term_at(&c.head, Ctx::Top)
+        };
+        let Some(body) = &c.body else {
+            self.push(
+                indent,
+                format!("{prefix}{head}{}", end_dot(&head)),
+                s,
+                e,
+                Kind::Normal,
+            );
+            return;
+        };
+        let body_text = if directive {
+            term_at(body, Ctx::Top)
+        } else {
+            operand(body, 1, Assoc::Left, Side::Right)
+        };
+        let sep = if directive { " " } else { " :- " };
+        let one = format!("{prefix}{head}{sep}{body_text}");
+        let one = format!("{one}{}", end_dot(&one));
+        let (bs, be) = (c.head.span.end as usize, body.span.end as usize);
+        if Self::fits(indent, &one) && !self.has_comment(bs, be) {
+            self.push(indent, one, s, e, Kind::Normal);
+            return;
+        }
+        let head_line = if directive {
+            ":-".to_string()
+        } else {
+            format!("{prefix}{head} :-")
+        };
+        let head_end = if directive {
+            s + 2
+        } else {
+            c.head.span.end as usize
+        };
+        self.push(indent, head_line, s, head_end, Kind::Open);
+        let mut goals = Vec::new();
+        conjuncts(body, &mut goals);
+        let n = goals.len();
+        for (i, g) in goals.into_iter().enumerate() {
+            let mut text = term_at(g, Ctx::Arg);
+            if i + 1 == n {
+                let d = end_dot(&text);
+                text.push_str(d);
+            } else {
+                text.push(',');
+            }
+            let (gs, ge) = (g.span.start as usize, g.span.end as usize);
+            self.push(indent + INDENT, text, gs, ge, Kind::Normal);
+        }
+    }
+
+    // ------------------------------------------------------------ comments
+
+    /// Places the comments and joins the lines. `groups` are the first lines
+    /// of the top-level items, and whether each must have blank lines around it.
+    fn finish(self, groups: &[(usize, bool)]) -> String {
+        let n = self.lines.len();
+        let mut leading: Vec<Vec<&Comment>> = (0..n).map(|_| Vec::new()).collect();
+        let mut trailing: Vec<Vec<&Comment>> = (0..n).map(|_| Vec::new()).collect();
+        let mut tail: Vec<&Comment> = Vec::new();
+        let mut order: Vec<(usize, usize)> = self
+            .lines
+            .iter()
+            .enumerate()
+            .map(|(i, l)| (l.start, i))
+            .collect();
+        order.sort_unstable();
+        for c in self.comments {
+            let cs = c.span.start as usize;
+            let k = order.partition_point(|&(s, _)| s <= cs);
+            let before = k.checked_sub(1).map(|j| order[j].1);
+            let mut next = order.get(k).map(|&(_, i)| i);
+            if let Some(b) = before {
+                let l = &self.lines[b];
+                let same_line =
+                    cs < l.end || self.text.get(l.end..cs).is_some_and(|g| !g.contains('\n'));
+                if same_line {
+                    let after_line_comment =
+                        trailing[b].last().is_some_and(|t| t.text.starts_with('%'));
+                    if !after_line_comment {
+                        trailing[b].push(c);
+                        continue;
+                    }
+                    // Nothing may follow a `%` comment on its line.
+                    next = (b + 1 < n).then_some(b + 1);
+                }
+            }
+            match next {
+                Some(i) => leading[i].push(c),
+                None => tail.push(c),
+            }
+        }
+
+        let mut starts = vec![None; n];
+        for (g, &(a, _)) in groups.iter().enumerate() {
+            if a < n {
+                starts[a] = Some(g);
+            }
+        }
+        let multi = |g: usize| groups.get(g).is_some_and(|&(_, block)| block);
+
+        let mut out = String::new();
+        let mut prev_end: Option<usize> = None;
+        let mut prev_kind = Kind::Normal;
+        let blank =
+            |prev: Option<usize>, at: usize| prev.is_some_and(|p| has_blank(self.text, p, at));
+        for (i, l) in self.lines.iter().enumerate() {
+            let mut want = match starts[i] {
+                Some(g) if g > 0 => multi(g) || multi(g - 1),
+                _ => false,
+            };
+            for c in &leading[i] {
+                let cs = c.span.start as usize;
+                want |= blank(prev_end, cs);
+                if want && !out.is_empty() && prev_kind != Kind::Open {
+                    out.push('\n');
+                }
+                want = false;
+                let extra = if l.kind == Kind::Close { INDENT } else { 0 };
+                push_indent(&mut out, l.indent + extra);
+                out.push_str(&c.text);
+                out.push('\n');
+                prev_end = Some(c.span.end as usize);
+                prev_kind = Kind::Normal;
+            }
+            want |= blank(prev_end, l.start);
+            if want && !out.is_empty() && prev_kind != Kind::Open && l.kind != Kind::Close {
+                out.push('\n');
+            }
+            push_indent(&mut out, l.indent);
+            out.push_str(&l.text);
+            let mut end = l.end;
+            for c in &trailing[i] {
+                out.push(' ');
+                out.push_str(&c.text);
+                end = end.max(c.span.end as usize);
+            }
+            out.push('\n');
+            prev_end = Some(end);
+            prev_kind = l.kind;
+        }
+        for c in tail {
+            if blank(prev_end, c.span.start as usize) && !out.is_empty() {
+                out.push('\n');
+            }
+            out.push_str(&c.text);
+            out.push('\n');
+            prev_end = Some(c.span.end as usize);
+        }
+        out
+    }
+}
+
+/// Whether the source between `a` and `b` holds an empty line.
+fn has_blank(text: &str, a: usize, b: usize) -> bool {
+    let Some(gap) = text.get(a..b) else {
+        return false;
+    };
+    let parts: Vec<&str> = gap.split('\n').collect();
+    parts.len() > 2
+        && parts[1..parts.len() - 1]
+            .iter()
+            .any(|p| p.trim().is_empty())
+}
+
+fn push_indent(out: &mut String, n: usize) {
+    out.extend(std::iter::repeat_n(' ', n));
+}
+
+/// The `.` ending a clause: a space first if the text ends in a symbol
+/// character that would run into it.
+fn end_dot(text: &str) -> &'static str {
+    if text.ends_with(is_sym_char) {
+        " ."
+    } else {
+        "."
+    }
+}
+
+// ---------------------------------------------------------------- small pieces
+
+fn names(ids: &[Ident], sep: &str) -> String {
+    ids.iter()
+        .map(|i| i.name.as_str())
+        .collect::<Vec<_>>()
+        .join(sep)
+}
+
+fn params(ps: &[Param]) -> String {
+    ps.iter()
+        .map(|p| match &p.name {
+            Some(n) => format!("{}: {}", n.name, p.sort.name),
+            None => p.sort.name.clone(),
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+fn object_text(o: &ObjectDecl) -> String {
+    format!("object {}: {};", names(&o.names, ", "), o.sort.name)
+}
+
+fn tuple(ns: &[Number]) -> String {
+    let v: Vec<&str> = ns.iter().map(|n| n.text.as_str()).collect();
+    format!("({})", v.join(", "))
+}
+
+fn prop_value(v: &PropValue) -> String {
+    match v {
+        PropValue::Num(n) => n.text.clone(),
+        PropValue::Tuple(ns, _) => tuple(ns),
+        PropValue::Name(i) => i.name.clone(),
+        PropValue::Call(f, ns, _) => format!("{}{}", f.name, tuple(ns)),
+        PropValue::Str(s, _) => quote_string(s),
+    }
+}
+
+fn props(ps: &[Prop]) -> String {
+    ps.iter()
+        .map(|p| format!(" {} {}", p.key.name, prop_value(&p.value)))
+        .collect()
+}
+
+/// Settings the parser reads from two words (`camera noise …`) are written so.
+fn setting_key(key: &str) -> String {
+    const TWO_WORDS: [&str; 2] = ["camera_noise", "actuator_noise"];
+    if TWO_WORDS.contains(&key) {
+        key.replacen('_', " ", 1)
+    } else {
+        key.to_string()
+    }
+}
+
+fn scene_entry_text(e: &SceneEntry) -> String {
+    match e {
+        SceneEntry::Robot(path, _) => format!("robot {};", quote_string(path)),
+        SceneEntry::Camera {
+            name, props: ps, ..
+        } => format!("camera {}{};", name.name, props(ps)),
+        SceneEntry::Place {
+            object, props: ps, ..
+        } => format!("{}{};", object.name, props(ps)),
+    }
+}
+
+fn constraint_text(c: &Constraint) -> String {
+    format!("{} {} {}", expr(&c.lhs), c.op.as_str(), expr(&c.rhs))
+}
+
+/// Wraps `s` in parentheses if it begins with the keyword `kw` (which the
+/// grammar would take as the keyword rather than the start of a term).
+fn guard_keyword(s: String, kw: &str) -> String {
+    match s.strip_prefix(kw) {
+        Some(rest)
+            if !rest.starts_with(|c: char| c.is_ascii_alphanumeric() || c == '_' || c == '(') =>
+        {
+            format!("({s})")
+        }
+        _ => s,
+    }
+}
+
+fn literal_text(l: &Literal) -> String {
+    let t = guard_keyword(term_at(&l.term, Ctx::Arg), "not");
+    if l.negated { format!("not {t}") } else { t }
+}
+
+fn call_text(c: &Call) -> String {
+    let args: Vec<String> = c
+        .args
+        .iter()
+        .map(|a| match a {
+            CallArg::Term(t) => guard_keyword(term_at(t, Ctx::Arg), "solve"),
+            CallArg::Solve(t, _) => format!("solve {}", term_at(t, Ctx::Arg)),
+        })
+        .collect();
+    format!("{}({})", c.name.name, args.join(", "))
+}
+
+// ---------------------------------------------------------------- expressions
+
+/// The text of an expression and its binding level: 1 `+ -`, 2 `* /`,
+/// 3 prefix `-`, 4 primary.
+fn expr_text(e: &Expr) -> (String, u8) {
+    match e {
+        Expr::Num(n) => (n.text.clone(), 4),
+        Expr::Name(i) => (i.name.clone(), 4),
+        Expr::Attr { object, attr } => (format!("{}.{}", object.name, attr.name), 4),
+        Expr::Neg(inner, _) => {
+            let (t, l) = expr_text(inner);
+            let t = if l < 4 { format!("({t})") } else { t };
+            (format!("-{t}"), 3)
+        }
+        Expr::Bin(op, a, b) => {
+            let level = match op {
+                BinOp::Add | BinOp::Sub => 1,
+                BinOp::Mul | BinOp::Div => 2,
+            };
+            let (at, al) = expr_text(a);
+            let (bt, bl) = expr_text(b);
+            let at = if al < level { format!("({at})") } else { at };
+            let bt = if bl <= level { format!("({bt})") } else { bt };
+            (format!("{at} {} {bt}", op.as_str()), level)
+        }
+    }
+}
+
+// ---------------------------------------------------------------- terms
+
+/// Where a term stands: at the top (any operator) or as an argument (no
+/// operator of priority 1000 or more, i.e. level 4 or less).
+#[derive(Clone, Copy)]
+enum Ctx {
+    Top,
+    Arg,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Side {
+    Left,
+    Right,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Assoc {
+    Left,
+    Right,
+    Prefix,
+    None,
+}
+
+/// Binding levels, as in the Pratt table of the parser (higher binds
+/// tighter): 1 `:-`, 2 `;`, 3 `->`, 4 `,`, 5 `\+`, 6 the 700 comparisons,
+/// 7 `:`, 8 the 500 additions, 9 the 400 multiplications, 10 prefix
+/// `- + \`, 11 `**` `^`, 12 a primary.
+const PRIMARY: u8 = 12;
+
+fn infix(op: &str) -> Option<(u8, Assoc)> {
+    Some(match op {
+        ":-" | "-->" => (1, Assoc::Left),
+        ";" => (2, Assoc::Right),
+        "->" | "*->" => (3, Assoc::Right),
+        "," => (4, Assoc::Right),
+        "=.." | "=:=" | "=\\=" | "==" | "=<" | "=@=" | "\\=@=" | "\\==" | "\\=" | "@=<" | "@>="
+        | "@<" | "@>" | "<" | ">=" | ">" | "=" | "is" => (6, Assoc::Left),
+        ":" => (7, Assoc::Right),
+        "+" | "-" | "/\\" | "\\/" | "xor" => (8, Assoc::Left),
+        "*" | "//" | "/" | "<<" | ">>" | "mod" | "rem" | "div" => (9, Assoc::Left),
+        "**" => (11, Assoc::Left),
+        "^" => (11, Assoc::Right),
+        _ => return None,
+    })
+}
+
+fn prefix(op: &str) -> Option<u8> {
+    match op {
+        "\\+" => Some(5),
+        "-" | "+" | "\\" => Some(10),
+        _ => None,
+    }
+}
+
+fn term_at(t: &Term, cx: Ctx) -> String {
+    let (s, level, _) = term_text(t);
+    match cx {
+        Ctx::Arg if level <= 4 => format!("({s})"),
+        _ => s,
+    }
+}
+
+/// An operand of an infix operator of level `level` and associativity
+/// `assoc`, on side `side`: bare when the parser would group it so.
+fn operand(t: &Term, level: u8, assoc: Assoc, side: Side) -> String {
+    let (s, l, a) = term_text(t);
+    let same = match side {
+        Side::Left => assoc == Assoc::Left && a == Assoc::Left,
+        Side::Right => assoc == Assoc::Right && a == Assoc::Right,
+    };
+    if l > level || (l == level && same) {
+        s
+    } else {
+        format!("({s})")
+    }
+}
+
+/// A term's text, its level and the associativity of its principal operator.
+fn term_text(t: &Term) -> (String, u8, Assoc) {
+    match &t.kind {
+        TermKind::Var(v) => (v.clone(), PRIMARY, Assoc::None),
+        TermKind::Anon => ("_".to_string(), PRIMARY, Assoc::None),
+        TermKind::Atom(a) => (atom(a), PRIMARY, Assoc::None),
+        TermKind::Int(i) => (i.to_string(), PRIMARY, Assoc::None),
+        TermKind::Float(f) => (float(*f), PRIMARY, Assoc::None),
+        TermKind::Str(s) => (quote_string(s), PRIMARY, Assoc::None),
+        TermKind::List { items, tail } => {
+            let mut s = String::from("[");
+            let v: Vec<String> = items.iter().map(|i| term_at(i, Ctx::Arg)).collect();
+            s.push_str(&v.join(", "));
+            if let Some(t) = tail {
+                s.push('|');
+                s.push_str(&term_at(t, Ctx::Arg));
+            }
+            s.push(']');
+            (s, PRIMARY, Assoc::None)
+        }
+        TermKind::Compound { functor, args } => compound(functor, args),
+    }
+}
+
+fn compound(functor: &str, args: &[Term]) -> (String, u8, Assoc) {
+    if functor == "{}" && args.len() == 1 {
+        return (
+            format!("{{{}}}", term_at(&args[0], Ctx::Top)),
+            PRIMARY,
+            Assoc::None,
+        );
+    }
+    if let ([a, b], Some((level, assoc))) = (args, infix(functor)) {
+        let l = operand(a, level, assoc, Side::Left);
+        let r = operand(b, level, assoc, Side::Right);
+        let s = if functor == "," {
+            format!("{l}, {r}")
+        } else {
+            format!("{l} {functor} {r}")
+        };
+        return (s, level, assoc);
+    }
+    if let ([a], Some(level)) = (args, prefix(functor)) {
+        let (s, l, _) = term_text(a);
+        let s = if l < level || s.starts_with(|c: char| c.is_ascii_digit() || c == '(') {
+            format!("({s})")
+        } else {
+            s
+        };
+        let sep = if functor == "\\+" || s.starts_with(is_sym_char) {
+            " "
+        } else {
+            ""
+        };
+        return (format!("{functor}{sep}{s}"), level, Assoc::Prefix);
+    }
+    let f = if is_plain_atom(functor) {
+        functor.to_string()
+    } else {
+        quote_atom(functor)
+    };
+    let v: Vec<String> = args.iter().map(|a| term_at(a, Ctx::Arg)).collect();
+    (format!("{f}({})", v.join(", ")), PRIMARY, Assoc::None)
+}
+
+fn is_sym_char(c: char) -> bool {
+    "+-*/\\^<>=~:.?@#&$".contains(c)
+}
+
+/// A name the grammar reads as an atom without quotes.
+fn is_plain_atom(a: &str) -> bool {
+    let mut cs = a.chars();
+    cs.next().is_some_and(|c| c.is_ascii_lowercase())
+        && cs.all(|c| c.is_ascii_alphanumeric() || c == '_')
+}
+
+/// An atom as written: bare when possible, otherwise quoted.
+pub fn atom(a: &str) -> String {
+    if is_plain_atom(a) || matches!(a, "[]" | "{}" | "!") {
+        a.to_string()
+    } else {
+        quote_atom(a)
+    }
+}
+
+fn quote_atom(a: &str) -> String {
+    quote(a, '\'')
+}
+
+fn quote_string(s: &str) -> String {
+    quote(s, '"')
+}
+
+fn quote(s: &str, q: char) -> String {
+    let mut out = String::with_capacity(s.len() + 2);
+    out.push(q);
+    for c in s.chars() {
+        match c {
+            '\\' => out.push_str("\\\\"),
+            '\n' => out.push_str("\\n"),
+            '\t' => out.push_str("\\t"),
+            '\r' => out.push_str("\\r"),
+            '\0' => out.push_str("\\0"),
+            '\u{7}' => out.push_str("\\a"),
+            '\u{8}' => out.push_str("\\b"),
+            '\u{b}' => out.push_str("\\v"),
+            '\u{c}' => out.push_str("\\f"),
+            '\u{1b}' => out.push_str("\\e"),
+            c if c == q => {
+                out.push('\\');
+                out.push(c);
+            }
+            c => out.push(c),
+        }
+    }
+    out.push(q);
+    out
+}
+
+/// A float that reads back as the same float: always with a `.`.
+fn float(f: f64) -> String {
+    if f.is_nan() {
+        return "nan".to_string();
+    }
+    if f.is_infinite() {
+        return if f > 0.0 { "1.0e999" } else { "-1.0e999" }.to_string();
+    }
+    let s = format!("{f:?}");
+    if s.contains('.') {
+        s
+    } else if let Some(i) = s.find('e') {
+        format!("{}.0{}", &s[..i], &s[i..])
+    } else {
+        format!("{s}.0")
+    }
+}
+
+/// The goals of a conjunction, in order.
+fn conjuncts<'t>(t: &'t Term, out: &mut Vec<&'t Term>) {
+    match &t.kind {
+        TermKind::Compound { functor, args } if functor == "," && args.len() == 2 => {
+            out.push(&args[0]);
+            conjuncts(&args[1], out);
+        }
+        _ => out.push(t),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    //! Unit tests of the printer's term and layout rules; the round trips
+    //! over generated trees and shipped files are in `tests/roundtrip.rs`.
+
+    use super::*;
+    use crate::span::FileId;
+    use crate::syntax::{parse, parse_term};
+
+    fn rt(src: &str) -> String {
+        let t = parse_term(FileId(0), src).unwrap_or_else(|d| panic!("{src}: {d:?}"));
+        term(&t)
+    }
+
+    #[test]
+    fn terms_print_canonically() {
+        for (src, want) in [
+            ("a:-b,c;d", "a :- b, c ; d"),
+            ("X is 1+2*3", "X is 1 + 2 * 3"),
+            ("X is (1+2)*3", "X is (1 + 2) * 3"),
+            ("X is 1-(2-3)", "X is 1 - (2 - 3)"),
+            ("X is 3 - -2", "X is 3 - -2"),
+            ("X = -(1)", "X = -(1)"),
+            ("X = - 1", "X = -(1)"),
+            ("X = -a", "X = -a"),
+            ("X = - (-a)", "X = - -a"),
+            ("\\+a=b", "\\+ a = b"),
+            ("(\\+a)=b", "(\\+ a) = b"),
+            ("f((a,b))", "f((a, b))"),
+            ("f((a:-b))", "f((a :- b))"),
+            ("X = 'hello world'", "X = 'hello world'"),
+            ("X = 'Abc'", "X = 'Abc'"),
+            ("X = ''", "X = ''"),
+            ("X = '[|]'", "X = '[|]'"),
+            ("X = 'it''s'", "X = 'it\\'s'"),
+            ("X = \"a\\\"b\\n\"", "X = \"a\\\"b\\n\""),
+            ("X = [1, 2|T]", "X = [1, 2|T]"),
+            ("X = {a, b}", "X = {a, b}"),
+            ("X = 1.0e10", "X = 10000000000.0"),
+            ("X = 1.5e-7", "X = 1.5e-7"),
+            ("X = f('+')", "X = f('+')"),
+            ("X = '+'(a, b, c)", "X = '+'(a, b, c)"),
+            ("X = a ^ b ^ c", "X = a ^ b ^ c"),
+            ("X = (a ^ b) ^ c", "X = (a ^ b) ^ c"),
+            ("X = a ** b ** c", "X = a ** b ** c"),
+            ("X = a ** (b ** c)", "X = a ** (b ** c)"),
+            ("X = -(a ** b)", "X = -a ** b"),
+            ("X = (-a) ** b", "X = (-a) ** b"),
+            ("X is 7 mod 3", "X is 7 mod 3"),
+            ("X = a:b:c", "X = a : b : c"),
+            ("X = (a;b)", "X = (a ; b)"),
+            ("X = (a|b)", "X = (a ; b)"),
+            ("X = '|'(a, b)", "X = '|'(a, b)"),
+        ] {
+            assert_eq!(rt(src), want, "{src}");
+        }
+    }
+
+    #[test]
+    fn floats_keep_a_point() {
+        assert_eq!(float(1.0), "1.0");
+        assert_eq!(float(-2.5), "-2.5");
+        assert_eq!(float(1e100), "1.0e100");
+        assert_eq!(float(1.5e-7), "1.5e-7");
+    }
+
+    #[test]
+    fn comments_are_kept_in_place() {
+        let src = "% head\nsort a; % trailing\n\n/* block */\nfoo(X) :-\n    % why\n    bar(X),\n    baz(X).\n\nscene s {\n    a at (1, 2, 3); % here\n    % last\n}\n% end\n";
+        let (m, d) = parse(FileId(0), src);
+        assert!(d.is_empty(), "{d:?}");
+        assert_eq!(module(&m, src), src);
+    }
+
+    #[test]
+    fn long_clauses_break_and_short_ones_do_not() {
+        let src = "p(X) :- q(X), r(X).\n";
+        let (m, _) = parse(FileId(0), src);
+        assert_eq!(module(&m, src), src);
+        let long = format!("p(X) :- {}.\n", ["qqqqqqqqqqqqqqqqqqqq(X)"; 5].join(", "));
+        let (m, _) = parse(FileId(0), &long);
+        let out = module(&m, &long);
+        assert_eq!(out.lines().count(), 6, "{out}");
+        assert!(out.starts_with("p(X) :-\n    qqqq"), "{out}");
+    }
+}
