@@ -28,7 +28,7 @@ pub enum PddlFile {
 
 /// Reads a domain file.
 pub fn read_domain(file: FileId, text: &str) -> Result<(Domain, Vec<Diagnostic>), Vec<Diagnostic>> {
-    let top = sexp::parse(file, text).map_err(|d| vec![d])?;
+    let top = sexp::parse(file, text).map_err(|d| vec![*d])?;
     let define = single_define(file, text, &top, "domain")?;
     let mut r = Reader::default();
     let d = r.domain(define);
@@ -41,7 +41,7 @@ pub fn read_problem(
     text: &str,
     domain: &Domain,
 ) -> Result<(Problem, Vec<Diagnostic>), Vec<Diagnostic>> {
-    let top = sexp::parse(file, text).map_err(|d| vec![d])?;
+    let top = sexp::parse(file, text).map_err(|d| vec![*d])?;
     let define = single_define(file, text, &top, "problem")?;
     let mut r = Reader::default();
     let p = r.problem(define, domain);
@@ -634,8 +634,10 @@ impl Reader {
                 args.push(Arg::Const(n));
             }
         }
-        if let (Some(k), true) = (arity, ok) {
-            if k != args.len() {
+        if let (Some(k), true) = (arity, ok)
+            && k != args.len()
+        {
+            {
                 self.err(
                     "E0804",
                     f.span,

@@ -53,7 +53,7 @@ impl Sexp {
 }
 
 /// Reads every top-level s-expression of a text.
-pub fn parse(file: FileId, text: &str) -> Result<Vec<Sexp>, Diagnostic> {
+pub fn parse(file: FileId, text: &str) -> Result<Vec<Sexp>, Box<Diagnostic>> {
     let bytes = text.as_bytes();
     let mut stack: Vec<(usize, Vec<Sexp>)> = Vec::new();
     let mut top = Vec::new();
@@ -71,13 +71,15 @@ pub fn parse(file: FileId, text: &str) -> Result<Vec<Sexp>, Diagnostic> {
             i += 1;
         } else if c == b')' {
             let Some((start, items)) = stack.pop() else {
-                return Err(Diagnostic::error(
-                    "E0801",
-                    Span::new(file, i, i + 1),
-                    "unmatched closing parenthesis",
-                )
-                .with_primary_label("no list is open here")
-                .with_help("remove this `)` or add the `(` it was meant to close"));
+                return Err(Box::new(
+                    Diagnostic::error(
+                        "E0801",
+                        Span::new(file, i, i + 1),
+                        "unmatched closing parenthesis",
+                    )
+                    .with_primary_label("no list is open here")
+                    .with_help("remove this `)` or add the `(` it was meant to close"),
+                ));
             };
             i += 1;
             let s = Sexp {
@@ -92,7 +94,10 @@ pub fn parse(file: FileId, text: &str) -> Result<Vec<Sexp>, Diagnostic> {
             let start = i;
             while i < bytes.len() {
                 let b = bytes[i];
-                if b.is_ascii_whitespace() || b == b'(' || b == b')' || b == b';' {
+                // `?` starts a variable even without a space before it:
+                // `(aircraft?a)` is `(aircraft ?a)`, as other PDDL readers take it.
+                let var_start = b == b'?' && i > start;
+                if b.is_ascii_whitespace() || b == b'(' || b == b')' || b == b';' || var_start {
                     break;
                 }
                 i += 1;
@@ -108,13 +113,15 @@ pub fn parse(file: FileId, text: &str) -> Result<Vec<Sexp>, Diagnostic> {
         }
     }
     if let Some((start, _)) = stack.last() {
-        return Err(Diagnostic::error(
-            "E0801",
-            Span::new(file, *start, *start + 1),
-            "unclosed parenthesis",
-        )
-        .with_primary_label("this list is never closed")
-        .with_help("add the missing `)` before the end of the file"));
+        return Err(Box::new(
+            Diagnostic::error(
+                "E0801",
+                Span::new(file, *start, *start + 1),
+                "unclosed parenthesis",
+            )
+            .with_primary_label("this list is never closed")
+            .with_help("add the missing `)` before the end of the file"),
+        ));
     }
     Ok(top)
 }
@@ -133,6 +140,8 @@ mod tests {
         assert_eq!(l[1].list().map(<[Sexp]>::len), Some(2));
         assert_eq!(l[1].list().and_then(|x| x[1].atom()), Some("?y"));
         assert_eq!(s[0].span, Span::new(f, 0, 20));
+        let s = parse(f, "(p?x)").expect("parses");
+        assert_eq!(s[0].list().map(<[Sexp]>::len), Some(2));
     }
 
     #[test]
