@@ -4,6 +4,10 @@
 //! `E03xx` predicates and clauses, `E04xx` spatial definitions, `E05xx`
 //! tools and scenes, `E06xx` actions and problems, `E07xx` learning and
 //! hypotheses, `E08xx` PDDL import, `E09xx` runtime errors; `W…` warnings.
+//!
+//! Each explanation is plain text for a terminal: what is wrong and why,
+//! an erroneous example, the corrected example (both indented four spaces,
+//! and checked by the tests below), and related codes.
 
 /// One code with its explanation.
 #[derive(Debug, Clone, Copy)]
@@ -16,8 +20,1781 @@ pub struct CodeInfo {
     pub explanation: &'static str,
 }
 
-/// All codes of the language.
-pub const LANGUAGE: &[CodeInfo] = &[];
+/// All codes of the language (sorted by code).
+pub const LANGUAGE: &[CodeInfo] = &[
+    CodeInfo {
+        code: "E0001",
+        title: "syntax error",
+        explanation: r#"The text cannot be read as faber: at the marked place the parser
+expected something else, and the message lists what it would have
+accepted. After a syntax error the parser skips to the next line that
+starts an item in the first column and goes on, so one run can report
+several; later errors are sometimes caused by the first.
+
+Erroneous example:
+
+    sort side = left | right
+    derived facing(s: side);
+
+The sort declaration is missing its final `;`, so `derived` is read where
+`;` or `|` was expected.
+
+Corrected example:
+
+    sort side = left | right;
+    derived facing(s: side);
+
+Every item ends with `;`, a `}` block, or (for clauses) `.`."#,
+    },
+    CodeInfo {
+        code: "E0002",
+        title: "a field is given twice",
+        explanation: r#"A field of an action (`pre:`, `add:`, `del:`, `does:`) or of a demo
+(`scene`, `action`, `state`) appears more than once. faber does not merge
+the two, because a second `pre:` is usually a copy-and-paste slip and
+silently joining them could hide it.
+
+Erroneous example:
+
+    sort block <: object;
+    derived clear(x: block);
+    derived holding(x: block);
+    action grab(x: block) {
+        add: holding(x);
+        add: clear(x);
+    }
+
+Corrected example:
+
+    sort block <: object;
+    derived clear(x: block);
+    derived holding(x: block);
+    action grab(x: block) {
+        add: holding(x), clear(x);
+    }"#,
+    },
+    CodeInfo {
+        code: "E0003",
+        title: "a number cannot be represented",
+        explanation: r#"A number literal is out of range: an integer in a clause or term
+must fit in a signed 64-bit integer (from -9223372036854775808 to
+9223372036854775807), and a decimal number must be a valid floating-point
+value. faber reports it rather than wrapping or rounding it silently.
+
+Erroneous example:
+
+    limit(99999999999999999999).
+
+Corrected example:
+
+    limit(9223372036854775807).
+
+For a large magnitude that need not be exact, write a float instead, e.g.
+`limit(1.0e20).`."#,
+    },
+    CodeInfo {
+        code: "E0004",
+        title: "unknown escape sequence",
+        explanation: r#"A string ("…") or a quoted atom ('…') contains a backslash followed by
+a character that is not an escape. The escapes are those of ISO and
+SWI-Prolog: \n \t \r \a \b \f \v \0 \e \s, and \\ \' \" \` for the
+characters themselves; a backslash at the end of a line continues the
+text on the next line.
+
+Erroneous example:
+
+    path("C:\data").
+
+`\d` is not an escape.
+
+Corrected example:
+
+    path("C:\\data").
+
+Write `\\` for a literal backslash."#,
+    },
+    CodeInfo {
+        code: "E0005",
+        title: "faber declarations in a Prolog file",
+        explanation: r#"A plain Prolog file (`.pl`, read by `faber query` and the engine's
+Prolog reader) holds only clauses and directives. It was found to contain
+a faber item (`sort`, `derived`, `action`, `scene`, …), which only a
+`.fab` file may hold: a `.pl` file is not checked, so its declarations
+would have no meaning.
+
+Erroneous example (in `colours.pl`):
+
+    sort colour = red | green;
+    colour_of(grass, green).
+
+Corrected example:
+
+    colour(red).
+    colour(green).
+    colour_of(grass, green).
+
+Or rename the file to `colours.fab` to use faber's declarations."#,
+    },
+    CodeInfo {
+        code: "E0101",
+        title: "unknown module",
+        explanation: r#"A `use` names a module that does not exist. `use std::NAME;` loads a
+module of faber's standard library, which has `std::geometry` (extents,
+sides, ends and the spatial relations), `std::tools` (the structural
+predicates of tools) and `std::gripper` (the standard gripper actions).
+Any other path with `::` is an error; a file is used by its path in
+quotes, `use "file.fab";`.
+
+Erroneous example:
+
+    use std::geometri;
+
+Corrected example:
+
+    use std::geometry;
+
+See also E0102 (a file named in `use` cannot be loaded)."#,
+    },
+    CodeInfo {
+        code: "E0102",
+        title: "cannot load a used file",
+        explanation: r#"A `use "path";` names a file that cannot be read: it does not exist,
+or it cannot be opened. The path is relative to the directory of the file
+that contains the `use`, not to the current directory; the message gives
+the full path that was tried and the reason.
+
+Erroneous example (in `domains/shop/shop.fab`):
+
+    use "shapes.fab";
+
+The file is `domains/shop/lib/shapes.fab`, so this looks for
+`domains/shop/shapes.fab`.
+
+Corrected example:
+
+    use "lib/shapes.fab";
+
+See also E0101 (an unknown `std::` module)."#,
+    },
+    CodeInfo {
+        code: "E0103",
+        title: "a name is defined twice",
+        explanation: r#"The same name is defined twice where names must be unique. This covers
+sorts (including the built-in ones such as `object` and `number`),
+predicates with the same name and arity, objects (also tools and their
+parts, whose objects are named `TOOL_PART`, and names that are already
+values of an enumerated sort), behaviours, actions, scenes, states, demos,
+problems, the parameters of one action and the parts of one tool. All
+modules share one namespace, so a clash may be with a `use`d module.
+
+Erroneous example:
+
+    sort block <: object;
+    object a, b: block;
+    object a: block;
+
+Corrected example:
+
+    sort block <: object;
+    object a, b: block;
+
+The second label of the diagnostic points at the first definition."#,
+    },
+    CodeInfo {
+        code: "E0201",
+        title: "unknown sort",
+        explanation: r#"A sort is used (as a supersort, a parameter's sort, an object's sort)
+but never declared. The built-in sorts are `any`, `object`, `number`,
+`integer`, `atom`, `string` and `pose`; `tool`, `part`, `side`, `end`,
+`face` and `tube` come from the stdlib and need `use std::tools;` or
+`use std::geometry;`.
+
+Erroneous example:
+
+    sort cube <: objct;
+
+Corrected example:
+
+    sort cube <: object;
+
+When a declared sort has a similar name, the help line suggests it."#,
+    },
+    CodeInfo {
+        code: "E0202",
+        title: "a sort is its own supersort",
+        explanation: r#"The subsort declarations form a cycle: following `<:` from the sort
+leads back to it. Sorts must form a lattice without cycles, so that
+"every `a` is a `b`" has one meaning and sort inference terminates.
+
+Erroneous example:
+
+    sort vessel <: container;
+    sort container <: vessel;
+
+Corrected example:
+
+    sort container <: object;
+    sort vessel <: container;
+
+A sort declared without `<:` lies directly below `object`."#,
+    },
+    CodeInfo {
+        code: "E0203",
+        title: "invalid value of an enumerated sort",
+        explanation: r#"A value of an enumerated sort is wrong in one of two ways: it is listed
+twice in the same sort, or the sort is a subsort of an enumerated sort
+that does not have this value. A subsort's values are a subset of its
+supersort's, as `side <: face = left | right` is in `std::geometry`.
+
+Erroneous example:
+
+    sort face = left | right | front | back;
+    sort side <: face = left | right | up;
+
+`up` is not a value of `face`.
+
+Corrected example:
+
+    sort face = left | right | front | back;
+    sort side <: face = left | right;
+
+Add the value to the supersort, or remove it from the subsort."#,
+    },
+    CodeInfo {
+        code: "E0204",
+        title: "conflicting sorts for a variable",
+        explanation: r#"A variable of a clause is used at two argument places whose sorts have
+nothing in common: no sort lies below both. A variable stands for one
+thing, so such a clause could never succeed; this is almost always a
+mix-up of variables or of argument order.
+
+Erroneous example:
+
+    sort block <: object;
+    sort table <: object;
+    derived on(x: block, y: block);
+    derived rests_on(x: block, t: table);
+    grounded(X) :- on(X, _), rests_on(_, X).
+
+`X` is a `block` in `on/2` and a `table` in `rests_on/2`.
+
+Corrected example:
+
+    sort block <: object;
+    sort table <: object;
+    derived on(x: block, y: block);
+    derived rests_on(x: block, t: table);
+    grounded(X) :- on(X, _), rests_on(X, _).
+
+Uses at a sort and its subsort are fine: the variable gets the lower one."#,
+    },
+    CodeInfo {
+        code: "E0205",
+        title: "unknown object",
+        explanation: r#"A lowercase name stands at an argument place whose sort is a declared
+sort, but it is neither a declared object nor a value of an enumerated
+sort. In faber a lowercase name in an atom is a constant (in actions, a
+parameter), so a misspelt object would otherwise make the atom silently
+false.
+
+Erroneous example:
+
+    sort block <: object;
+    object a, b: block;
+    derived on(x: block, y: block);
+    on(a, c).
+
+Corrected example:
+
+    sort block <: object;
+    object a, b, c: block;
+    derived on(x: block, y: block);
+    on(a, c).
+
+Arguments of sort `any` or `atom` take any atom and are not checked."#,
+    },
+    CodeInfo {
+        code: "E0206",
+        title: "an argument has the wrong sort",
+        explanation: r#"An argument does not belong to the sort that its predicate (or action,
+or behaviour) declares for that place: an object of another sort, a
+value of another enumerated sort, a number or string where an object is
+expected, a compound term where an atom is expected, or an action
+parameter whose sort is unrelated to the expected one.
+
+Erroneous example:
+
+    use std::geometry;
+    sort cube <: object;
+    object box1: cube;
+    derived reachable(s: side);
+    reachable(box1).
+
+`box1` is a `cube`, but `reachable` takes a `side`.
+
+Corrected example:
+
+    use std::geometry;
+    derived reachable(s: side);
+    reachable(left).
+
+See also E0204 (a variable used at two unrelated sorts)."#,
+    },
+    CodeInfo {
+        code: "E0301",
+        title: "a clause head is not callable",
+        explanation: r#"The head of a clause (the part before `:-`, or the whole fact) must be
+an atom such as `ready` or a compound term such as `on(a, b)`: it names
+the predicate the clause defines. A variable, number, string or list
+names no predicate.
+
+Erroneous example:
+
+    X :- member(X, [a, b]).
+
+Corrected example:
+
+    choice(X) :- member(X, [a, b]).
+
+See also E0305 (a body goal that is not callable)."#,
+    },
+    CodeInfo {
+        code: "E0302",
+        title: "unknown predicate",
+        explanation: r#"A goal calls a predicate that is not declared (`structural`, `spatial`,
+`derived`), not defined by any clause and not built in. Calling it would
+simply fail at run time, so faber reports it; the help line suggests a
+declared predicate with a similar name.
+
+Erroneous example:
+
+    sort block <: object;
+    derived clear(x: block);
+    free(X) :- clera(X).
+
+Corrected example:
+
+    sort block <: object;
+    derived clear(x: block);
+    free(X) :- clear(X).
+
+See also E0304 (the predicate exists with another number of arguments)."#,
+    },
+    CodeInfo {
+        code: "E0303",
+        title: "clauses for a spatial predicate",
+        explanation: r#"A clause defines a predicate that is declared `spatial`. A spatial
+predicate's meaning is its constraints over object extents, given in the
+declaration's `{ … }` block, and the runtime evaluates it on each
+primitive state; it cannot also be given by clauses. Define a new
+`derived` predicate in terms of it instead.
+
+Erroneous example:
+
+    use std::geometry;
+    sort cube <: object;
+    object c1, c2: cube;
+    behind(c1, c2).
+
+Corrected example:
+
+    use std::geometry;
+    derived hidden(a: object, b: object);
+    hidden(A, B) :- behind(A, B).
+
+See also E0402 (constraints on a predicate that is not spatial)."#,
+    },
+    CodeInfo {
+        code: "E0304",
+        title: "wrong number of arguments",
+        explanation: r#"A goal calls a predicate with a number of arguments for which it is not
+defined, while the same name is defined with other arities. In Prolog
+`on/1` and `on/2` are different predicates, so the call would fail; the
+note lists the arities that exist.
+
+Erroneous example:
+
+    sort block <: object;
+    derived on(x: block, y: block);
+    above(X) :- on(X).
+
+Corrected example:
+
+    sort block <: object;
+    derived on(x: block, y: block);
+    above(X) :- on(X, _).
+
+See also E0302 (no predicate of that name at all)."#,
+    },
+    CodeInfo {
+        code: "E0305",
+        title: "not an atom or goal",
+        explanation: r#"A number, string or list stands where a goal or an atom is needed: in
+a clause body, in an action's precondition or effect, or in a problem's
+`init:` or `goal:`. These places hold atoms of predicates such as
+`clear(x)`; a number or a list cannot be called or be a fact.
+
+Erroneous example:
+
+    sort block <: object;
+    derived clear(x: block);
+    ready(X) :- clear(X), 42.
+
+Corrected example:
+
+    sort block <: object;
+    derived clear(x: block);
+    ready(X) :- clear(X), X \= 42.
+
+See also E0301 (a clause head that is not callable)."#,
+    },
+    CodeInfo {
+        code: "E0306",
+        title: "a built-in predicate is redefined",
+        explanation: r#"A declaration or a clause defines a predicate that is built into the
+Horn-clause engine (`length/2`, `is/2`, `findall/3`, …) or one of the list
+predicates of the stdlib's `lists.fab`, which the engine loads itself
+(`member/2`, `append/3`, …). Clauses for it would clash with the engine's.
+
+Erroneous example:
+
+    length([], 0).
+    length([_|T], N) :- length(T, M), N is M + 1.
+
+Corrected example:
+
+    size([], 0).
+    size([_|T], N) :- size(T, M), N is M + 1.
+
+Choose a name of your own for the predicate."#,
+    },
+    CodeInfo {
+        code: "E0307",
+        title: "directives are not part of faber",
+        explanation: r#"A `.fab` file contains a directive, `:- goal.`. Directives run goals
+while a Prolog file is loaded; a faber file is a declarative description
+that is checked and compiled, never executed on loading, so there is no
+time at which the goal could run.
+
+Erroneous example:
+
+    :- initialization(main).
+    main :- true.
+
+Corrected example:
+
+    main :- true.
+
+State facts and rules as clauses and run goals with `faber query`.
+Directives are accepted in plain Prolog (`.pl`) files."#,
+    },
+    CodeInfo {
+        code: "E0401",
+        title: "a spatial predicate has no definition",
+        explanation: r#"A predicate is declared `spatial` but has no `{ … }` block. A spatial
+predicate is true of a state when its linear constraints over the
+parameters' extents hold; without constraints the runtime cannot decide
+it, and `solve` cannot compute a target pose from it.
+
+Erroneous example:
+
+    spatial left_of(a: object, b: object);
+
+Corrected example:
+
+    spatial left_of(a: object, b: object) {
+        a.xmax <= b.xmin;
+    }
+
+If the predicate is meant to be given by clauses, declare it `derived`."#,
+    },
+    CodeInfo {
+        code: "E0402",
+        title: "constraints on a predicate that is not spatial",
+        explanation: r#"A `structural` or `derived` predicate has a `{ … }` block of
+constraints or a `tolerance`. Only spatial predicates are defined by
+constraints over object extents; structural facts are derived from tool
+definitions, and derived predicates are defined by clauses.
+
+Erroneous example:
+
+    derived left_of(a: object, b: object) {
+        a.xmax <= b.xmin;
+    }
+
+Corrected example:
+
+    spatial left_of(a: object, b: object) {
+        a.xmax <= b.xmin;
+    }
+
+See also E0303 (clauses for a spatial predicate)."#,
+    },
+    CodeInfo {
+        code: "E0403",
+        title: "a spatial parameter has no name",
+        explanation: r#"A parameter of a spatial predicate is given only by its sort. The
+constraints refer to parameters by name (`a.xmin`), so every parameter
+of a spatial predicate needs one, even if the constraints happen not to
+use it.
+
+Erroneous example:
+
+    spatial far_back(a: object, object) {
+        a.ymin >= 0.5;
+    }
+
+Corrected example:
+
+    spatial far_back(a: object, b: object) {
+        a.ymin >= b.ymax + 0.5;
+    }
+
+See also E0601 (the same for actions)."#,
+    },
+    CodeInfo {
+        code: "E0404",
+        title: "not a parameter of the spatial predicate",
+        explanation: r#"A spatial constraint (or a `match`) refers to a name that is not one
+of the predicate's parameters, or uses a parameter alone where a number
+is needed. Constraints are linear in the parameters' extents: each
+name must be a parameter followed by an attribute, as in `a.xmin`.
+
+Erroneous example:
+
+    spatial left_of(a: object, b: object) {
+        a.xmax <= c.xmin;
+    }
+
+Corrected example:
+
+    spatial left_of(a: object, b: object) {
+        a.xmax <= b.xmin;
+    }
+
+See also E0405 (an unknown attribute after the `.`)."#,
+    },
+    CodeInfo {
+        code: "E0405",
+        title: "unknown extent attribute",
+        explanation: r#"A spatial constraint names an attribute that an extent does not have.
+A primitive state gives each object its extent in the table plane, and
+the attributes are `xmin`, `xmax`, `ymin`, `ymax` (the corners), `xmid`,
+`ymid` (the centre) and `xsize`, `ysize` (the sizes).
+
+Erroneous example:
+
+    spatial centred(a: object, b: object) {
+        a.xcentre = b.xcentre;
+    }
+
+Corrected example:
+
+    spatial centred(a: object, b: object) tolerance 0.01 {
+        a.xmid ~= b.xmid;
+    }"#,
+    },
+    CodeInfo {
+        code: "E0406",
+        title: "a spatial constraint is not linear",
+        explanation: r#"A spatial constraint multiplies two extents, divides by an extent, or
+divides by zero. Spatial definitions must be linear in the extents so
+that the runtime can test them exactly and `solve` can find a target pose
+with a linear program. Multiply and divide extents only by numbers.
+
+Erroneous example:
+
+    spatial much_wider(a: object, b: object) {
+        a.xsize >= b.xsize * b.xsize;
+    }
+
+Corrected example:
+
+    spatial much_wider(a: object, b: object) {
+        a.xsize >= 2 * b.xsize;
+    }"#,
+    },
+    CodeInfo {
+        code: "E0407",
+        title: "match on a parameter that is not enumerated",
+        explanation: r#"A spatial definition uses `match p { … }` on a parameter whose sort is
+not enumerated. A match gives one set of constraints per value of the
+parameter's sort, so the sort must list its values, as `side = left |
+right` does in `std::geometry`.
+
+Erroneous example:
+
+    spatial beside(a: object, b: object) {
+        match b {
+            left => a.xmax <= b.xmin;
+        }
+    }
+
+Corrected example:
+
+    use std::geometry;
+    spatial beside(a: object, b: object, s: side) {
+        match s {
+            left => a.xmax <= b.xmin;
+            right => a.xmin >= b.xmax;
+        }
+    }"#,
+    },
+    CodeInfo {
+        code: "E0408",
+        title: "a case is not a value of the matched sort",
+        explanation: r#"A case of a `match` in a spatial definition names a value that the
+matched parameter's sort does not have (here `side` is `left | right`).
+The case could never be chosen: a misspelt value, or the wrong parameter.
+
+Erroneous example:
+
+    use std::geometry;
+    spatial beside(a: object, b: object, s: side) {
+        match s {
+            left => a.xmax <= b.xmin;
+            right => a.xmin >= b.xmax;
+            up => a.ymin >= b.ymax;
+        }
+    }
+
+Corrected example:
+
+    use std::geometry;
+    spatial beside(a: object, b: object, s: side) {
+        match s {
+            left => a.xmax <= b.xmin;
+            right => a.xmin >= b.xmax;
+        }
+    }"#,
+    },
+    CodeInfo {
+        code: "E0409",
+        title: "a case is given twice",
+        explanation: r#"A `match` in a spatial definition has two cases for the same value.
+Each value has exactly one set of constraints; to require several
+constraints for a value, list them in its one case, separated by `,`.
+
+Erroneous example:
+
+    use std::geometry;
+    spatial beside(a: object, b: object, s: side) {
+        match s {
+            left => a.xmax <= b.xmin;
+            right => a.xmin >= b.xmax;
+            left => a.ymid ~= b.ymid;
+        }
+    }
+
+Corrected example:
+
+    use std::geometry;
+    spatial beside(a: object, b: object, s: side) {
+        match s {
+            left => a.xmax <= b.xmin, a.ymid ~= b.ymid;
+            right => a.xmin >= b.xmax;
+        }
+    }"#,
+    },
+    CodeInfo {
+        code: "E0410",
+        title: "the cases do not cover the sort",
+        explanation: r#"A `match` in a spatial definition has no case for some values of the
+matched sort. The predicate would have no meaning for those values, and
+`solve` could not compute a pose for them. The message lists the
+missing values.
+
+Erroneous example:
+
+    use std::geometry;
+    spatial beside(a: object, b: object, s: side) {
+        match s {
+            left => a.xmax <= b.xmin;
+        }
+    }
+
+Corrected example:
+
+    use std::geometry;
+    spatial beside(a: object, b: object, s: side) {
+        match s {
+            left => a.xmax <= b.xmin;
+            right => a.xmin >= b.xmax;
+        }
+    }"#,
+    },
+    CodeInfo {
+        code: "E0411",
+        title: "negative tolerance",
+        explanation: r#"The `tolerance` of a spatial definition is negative. The tolerance is
+how far apart (in metres) the two sides of `~=` may be and still count as
+equal; a negative one would make every `~=` unsatisfiable. Without a
+`tolerance`, `~=` allows 0.001.
+
+Erroneous example:
+
+    spatial level(a: object, b: object) tolerance -0.01 {
+        a.ymin ~= b.ymin;
+    }
+
+Corrected example:
+
+    spatial level(a: object, b: object) tolerance 0.01 {
+        a.ymin ~= b.ymin;
+    }"#,
+    },
+    CodeInfo {
+        code: "E0501",
+        title: "tools need the sorts `tool` and `part`",
+        explanation: r#"The file defines a tool, but the sorts `tool` and `part` are not
+declared. Every tool becomes an object of sort `tool` and each of its
+parts an object of sort `part`, and the structural facts derived from it
+(`attached`, `handle_of`, …) are predicates of `std::tools`.
+
+Erroneous example:
+
+    tool stick {
+        part handle: bar(0.30, 0.02, 0.02);
+    }
+
+Corrected example:
+
+    use std::tools;
+    tool stick {
+        part handle: bar(0.30, 0.02, 0.02);
+    }"#,
+    },
+    CodeInfo {
+        code: "E0502",
+        title: "invalid size expression in a tool",
+        explanation: r#"A size or angle of a tool part, or an argument of a tool instance,
+cannot be evaluated: it names something that is not a parameter of the
+tool family, refers to an object's extent (`x.xmin`), or divides by
+zero. Tool sizes are arithmetic over numbers and the family's parameters,
+evaluated when each instance is made.
+
+Erroneous example:
+
+    use std::tools;
+    tool hook(reach: number) {
+        part handle: bar(0.40, 0.02, 0.02);
+        part hook: bar(width, 0.02, 0.02) attached to handle at back, side right, angle right_angle;
+    }
+    tool hook_a = hook(0.05);
+
+Corrected example:
+
+    use std::tools;
+    tool hook(reach: number) {
+        part handle: bar(0.40, 0.02, 0.02);
+        part hook: bar(reach, 0.02, 0.02) attached to handle at back, side right, angle right_angle;
+    }
+    tool hook_a = hook(0.05);"#,
+    },
+    CodeInfo {
+        code: "E0503",
+        title: "wrong number of arguments for a tool family",
+        explanation: r#"A tool instance (`tool NAME = FAMILY(…);`) gives a different number of
+arguments than the family has parameters. Each argument is the value of
+the parameter at the same place.
+
+Erroneous example:
+
+    use std::tools;
+    tool stick(length: number) {
+        part handle: bar(length, 0.02, 0.02);
+    }
+    tool long_stick = stick(0.5, 0.02);
+
+Corrected example:
+
+    use std::tools;
+    tool stick(length: number) {
+        part handle: bar(length, 0.02, 0.02);
+    }
+    tool long_stick = stick(0.5);
+
+See also E0504 (an unknown family)."#,
+    },
+    CodeInfo {
+        code: "E0504",
+        title: "unknown tool family",
+        explanation: r#"A tool instance (`tool NAME = FAMILY(…);`) names a family that is not
+defined. A family is a `tool` definition with parameters, such as
+`tool right_hook(reach: number, thickness: number) { … }`; a tool
+without parameters is a single tool and cannot be instantiated.
+
+Erroneous example:
+
+    use std::tools;
+    tool stick(length: number) {
+        part handle: bar(length, 0.02, 0.02);
+    }
+    tool long_stick = stik(0.5);
+
+Corrected example:
+
+    use std::tools;
+    tool stick(length: number) {
+        part handle: bar(length, 0.02, 0.02);
+    }
+    tool long_stick = stick(0.5);"#,
+    },
+    CodeInfo {
+        code: "E0505",
+        title: "attached to an unknown or later part",
+        explanation: r#"A part is `attached to` a name that is not a part listed before it in
+the same tool. Parts are attached in order, starting from the handle (the
+first part), so that every tool is a tree hanging from its handle.
+
+Erroneous example:
+
+    use std::tools;
+    tool hook {
+        part handle: bar(0.40, 0.02, 0.02);
+        part hook: bar(0.05, 0.02, 0.02) attached to shaft at back, side right, angle right_angle;
+    }
+
+Corrected example:
+
+    use std::tools;
+    tool hook {
+        part handle: bar(0.40, 0.02, 0.02);
+        part hook: bar(0.05, 0.02, 0.02) attached to handle at back, side right, angle right_angle;
+    }"#,
+    },
+    CodeInfo {
+        code: "E0506",
+        title: "invalid tool structure",
+        explanation: r#"A tool's parts do not form a handle with parts hanging from it: the
+tool has no parts at all, its first part (the handle) is attached to
+something, or a later part is attached to nothing. The first part is the
+handle; every other part needs `attached to PART at END, side SIDE,
+angle ANGLE`, which is what the structural facts are derived from.
+
+Erroneous example:
+
+    use std::tools;
+    tool hook {
+        part handle: bar(0.40, 0.02, 0.02);
+        part hook: bar(0.05, 0.02, 0.02);
+    }
+
+Corrected example:
+
+    use std::tools;
+    tool hook {
+        part handle: bar(0.40, 0.02, 0.02);
+        part hook: bar(0.05, 0.02, 0.02) attached to handle at back, side right, angle right_angle;
+    }"#,
+    },
+    CodeInfo {
+        code: "E0507",
+        title: "invalid end, side or angle of an attachment",
+        explanation: r#"An attachment of a tool part names an end that is not `front` or
+`back`, a side that is not `left` or `right`, or an angle that is not
+`right_angle`, `acute`, `obtuse` or a number of degrees strictly between
+0 and 180. These become the `attached_end`, `attached_side` and
+`attached_angle` facts that the learner reasons with.
+
+Erroneous example:
+
+    use std::tools;
+    tool hook {
+        part handle: bar(0.40, 0.02, 0.02);
+        part hook: bar(0.05, 0.02, 0.02) attached to handle at top, side right, angle 90;
+    }
+
+Corrected example:
+
+    use std::tools;
+    tool hook {
+        part handle: bar(0.40, 0.02, 0.02);
+        part hook: bar(0.05, 0.02, 0.02) attached to handle at back, side right, angle 90;
+    }"#,
+    },
+    CodeInfo {
+        code: "E0508",
+        title: "invalid part shape or tool parameter",
+        explanation: r#"A tool definition is malformed: a part has a shape other than `bar`, a
+`bar` does not have exactly three sizes (length, width, height in
+metres), or a parameter of a tool family is unnamed or not of sort
+`number`. The simulator builds each part as a box from its three sizes.
+
+Erroneous example:
+
+    use std::tools;
+    tool stick {
+        part handle: rod(0.30, 0.02);
+    }
+
+Corrected example:
+
+    use std::tools;
+    tool stick {
+        part handle: bar(0.30, 0.02, 0.02);
+    }"#,
+    },
+    CodeInfo {
+        code: "E0509",
+        title: "a size is not positive",
+        explanation: r#"A size of a tool part, or the `size` of an object placed in a scene, is
+zero or negative. Sizes are in metres and every object must take up
+space: the simulator builds a collision shape from them, and the
+structural `narrower` facts compare them.
+
+Erroneous example:
+
+    use std::tools;
+    tool stick {
+        part handle: bar(0.30, 0.0, 0.02);
+    }
+
+Corrected example:
+
+    use std::tools;
+    tool stick {
+        part handle: bar(0.30, 0.02, 0.02);
+    }"#,
+    },
+    CodeInfo {
+        code: "E0511",
+        title: "unknown object in a scene or state",
+        explanation: r#"A scene places, or a state gives an extent to, a name that is not a
+declared object or tool. Scenes and states describe the objects of the
+domain; a misspelt name would otherwise leave the real object unplaced.
+The objects of a tool's parts are named `TOOL_PART`, e.g. `hook_a_handle`.
+
+Erroneous example:
+
+    sort cube <: object;
+    object cube1: cube;
+    state seen {
+        cube2: (0.0, 0.5, 0.05, 0.55);
+    }
+
+Corrected example:
+
+    sort cube <: object;
+    object cube1: cube;
+    state seen {
+        cube1: (0.0, 0.5, 0.05, 0.55);
+    }"#,
+    },
+    CodeInfo {
+        code: "E0512",
+        title: "invalid property value",
+        explanation: r#"A property in a scene, or a noise setting of a learning task, has a
+value of the wrong form or out of range. The forms are: `at (x, y, z)`,
+`size (x, y, z)`, `yaw DEGREES`, `mass KG` (positive), `shape box` or
+`shape tube(WALL)`; for a camera `at (x, y, z)`, `resolution (W, H)`
+(whole numbers from 1 to 8192) and `noise gaussian(MEAN, SD)` with a
+non-negative standard deviation.
+
+Erroneous example:
+
+    sort cube <: object;
+    object cube1: cube;
+    scene world {
+        cube1 at (0.0, 0.5) size (0.05, 0.05, 0.05);
+    }
+
+Corrected example:
+
+    sort cube <: object;
+    object cube1: cube;
+    scene world {
+        cube1 at (0.0, 0.5, 0.025) size (0.05, 0.05, 0.05);
+    }"#,
+    },
+    CodeInfo {
+        code: "E0513",
+        title: "unknown property",
+        explanation: r#"A scene entry has a property faber does not know. An object placed in a
+scene takes `at`, `size`, `yaw`, `mass` and `shape`; a camera takes `at`,
+`resolution` and `noise`. An unknown property is reported rather than
+ignored so that a misspelling does not silently lose a setting.
+
+Erroneous example:
+
+    sort cube <: object;
+    object cube1: cube;
+    scene world {
+        cube1 at (0.0, 0.5, 0.025) size (0.05, 0.05, 0.05) weight 0.1;
+    }
+
+Corrected example:
+
+    sort cube <: object;
+    object cube1: cube;
+    scene world {
+        cube1 at (0.0, 0.5, 0.025) size (0.05, 0.05, 0.05) mass 0.1;
+    }"#,
+    },
+    CodeInfo {
+        code: "E0514",
+        title: "a tool is given a size",
+        explanation: r#"A scene gives a `size` to a tool. A tool's shape and size come from its
+definition (its parts' bars), so a second size in the scene could only
+contradict it. Give a tool just its position (and optionally `yaw`).
+
+Erroneous example:
+
+    use std::tools;
+    tool stick {
+        part handle: bar(0.30, 0.02, 0.02);
+    }
+    scene world {
+        stick at (0.3, 0.3, 0.01) size (0.30, 0.02, 0.02);
+    }
+
+Corrected example:
+
+    use std::tools;
+    tool stick {
+        part handle: bar(0.30, 0.02, 0.02);
+    }
+    scene world {
+        stick at (0.3, 0.3, 0.01);
+    }"#,
+    },
+    CodeInfo {
+        code: "E0515",
+        title: "a placed object lacks a position or size",
+        explanation: r#"An object placed in a scene has no `at (x, y, z)`, or (for an object
+that is not a tool) no `size (x, y, z)`. The simulator needs both to put
+the object into the world; a tool's size comes from its definition.
+
+Erroneous example:
+
+    sort cube <: object;
+    object cube1: cube;
+    scene world {
+        cube1 at (0.0, 0.5, 0.025);
+    }
+
+Corrected example:
+
+    sort cube <: object;
+    object cube1: cube;
+    scene world {
+        cube1 at (0.0, 0.5, 0.025) size (0.05, 0.05, 0.05);
+    }"#,
+    },
+    CodeInfo {
+        code: "E0516",
+        title: "an object is placed twice in a scene",
+        explanation: r#"The same object appears in two entries of one scene. An object is in
+one place at a time; give all its properties in a single entry.
+
+Erroneous example:
+
+    sort cube <: object;
+    object cube1: cube;
+    scene world {
+        cube1 at (0.0, 0.5, 0.025) size (0.05, 0.05, 0.05);
+        cube1 mass 0.1;
+    }
+
+Corrected example:
+
+    sort cube <: object;
+    object cube1: cube;
+    scene world {
+        cube1 at (0.0, 0.5, 0.025) size (0.05, 0.05, 0.05) mass 0.1;
+    }"#,
+    },
+    CodeInfo {
+        code: "E0517",
+        title: "a scene has more than one robot or camera",
+        explanation: r#"A scene has two `robot` entries or two `camera` entries. A scene
+describes one robot (its URDF file) seen by one camera, as in the
+paper's set-up; the runtime has a single observation per state.
+
+Erroneous example:
+
+    scene world {
+        camera overhead at (0.0, 0.6, 1.5);
+        camera side at (1.0, 0.6, 0.5);
+    }
+
+Corrected example:
+
+    scene world {
+        camera overhead at (0.0, 0.6, 1.5);
+    }"#,
+    },
+    CodeInfo {
+        code: "E0521",
+        title: "an extent does not have four numbers",
+        explanation: r#"An entry of a state gives an object an extent with other than four
+numbers. A primitive state gives each object its extent in the table
+plane as the two corners `(xmin, ymin, xmax, ymax)`, in metres.
+
+Erroneous example:
+
+    sort cube <: object;
+    object cube1: cube;
+    state seen {
+        cube1: (0.0, 0.5, 0.05);
+    }
+
+Corrected example:
+
+    sort cube <: object;
+    object cube1: cube;
+    state seen {
+        cube1: (0.0, 0.5, 0.05, 0.55);
+    }
+
+See also E0522 (the corners in the wrong order)."#,
+    },
+    CodeInfo {
+        code: "E0522",
+        title: "an extent's minimum lies beyond its maximum",
+        explanation: r#"An extent in a state has `xmin > xmax` or `ymin > ymax`. The four
+numbers are `(xmin, ymin, xmax, ymax)`: both minima first, then both
+maxima. A common slip is giving the far corner first.
+
+Erroneous example:
+
+    sort cube <: object;
+    object cube1: cube;
+    state seen {
+        cube1: (0.05, 0.55, 0.0, 0.5);
+    }
+
+Corrected example:
+
+    sort cube <: object;
+    object cube1: cube;
+    state seen {
+        cube1: (0.0, 0.5, 0.05, 0.55);
+    }"#,
+    },
+    CodeInfo {
+        code: "E0523",
+        title: "an object has two extents in a state",
+        explanation: r#"A state gives the same object two extents. A primitive state is a
+snapshot: each object has one extent in it.
+
+Erroneous example:
+
+    sort cube <: object;
+    object cube1: cube;
+    state seen {
+        cube1: (0.0, 0.5, 0.05, 0.55);
+        cube1: (0.1, 0.5, 0.15, 0.55);
+    }
+
+Corrected example:
+
+    sort cube <: object;
+    object cube1: cube;
+    state seen {
+        cube1: (0.0, 0.5, 0.05, 0.55);
+    }"#,
+    },
+    CodeInfo {
+        code: "E0601",
+        title: "an action parameter has no name",
+        explanation: r#"A parameter of an action is given only by its sort. The preconditions,
+effects and behaviour calls refer to parameters by name, so every
+parameter of an action needs one: `x: block`.
+
+Erroneous example:
+
+    sort block <: object;
+    derived handempty;
+    action rest(block) {
+        add: handempty;
+    }
+
+Corrected example:
+
+    sort block <: object;
+    derived handempty;
+    action rest(x: block) {
+        add: handempty;
+    }
+
+See also E0403 (the same for spatial predicates)."#,
+    },
+    CodeInfo {
+        code: "E0602",
+        title: "a variable in an action",
+        explanation: r#"An action's precondition, effect or behaviour call contains a Prolog
+variable (an uppercase name). Action schemas are STRIPS: every name in
+them is a declared parameter, written in lowercase, or a constant, so
+that each grounding of the parameters gives a ground action.
+
+Erroneous example:
+
+    sort block <: object;
+    derived clear(x: block);
+    derived holding(x: block);
+    action grab(x: block) {
+        pre: clear(X);
+        add: holding(x);
+    }
+
+Corrected example:
+
+    sort block <: object;
+    derived clear(x: block);
+    derived holding(x: block);
+    action grab(x: block) {
+        pre: clear(x);
+        add: holding(x);
+    }"#,
+    },
+    CodeInfo {
+        code: "E0603",
+        title: "an action changes a structural fact",
+        explanation: r#"An action adds or deletes an atom of a `structural` predicate.
+Structural facts describe what objects are (how a tool's parts are
+attached, which part is narrower) and are derived from tool definitions;
+no action changes them, and the planner relies on that. Declare the
+predicate `derived` if actions are meant to change it.
+
+Erroneous example:
+
+    use std::tools;
+    action weld(a: part, b: part) {
+        add: attached(a, b);
+    }
+
+Corrected example:
+
+    use std::tools;
+    derived welded(a: part, b: part);
+    action weld(a: part, b: part) {
+        add: welded(a, b);
+    }"#,
+    },
+    CodeInfo {
+        code: "E0604",
+        title: "a built-in predicate as an effect",
+        explanation: r#"An action's `add:` or `del:` holds an atom of a built-in predicate.
+Effects change the state, which is a set of atoms of declared predicates;
+a built-in such as `=/2` or `true/0` is computed, not stored, so it
+cannot be added or deleted. (E0608 is reported for the same atom.)
+
+Erroneous example:
+
+    sort block <: object;
+    derived clear(x: block);
+    action wipe(x: block, y: block) {
+        add: clear(x), x = y;
+    }
+
+Corrected example:
+
+    sort block <: object;
+    derived clear(x: block);
+    action wipe(x: block, y: block) {
+        pre: x = y;
+        add: clear(x);
+    }"#,
+    },
+    CodeInfo {
+        code: "E0605",
+        title: "unknown behaviour",
+        explanation: r#"An action's `does:` calls a behaviour that is not declared. Behaviours
+are the skills of the sequencing layer that run an action (`grasp`,
+`move_held`, …); each is declared with its parameters, as in
+`behaviour grasp(o: object);`, and implemented by the backend.
+
+Erroneous example:
+
+    derived holding(o: object);
+    behaviour grasp(o: object);
+    action pick(o: object) {
+        add: holding(o);
+        does: grab(o);
+    }
+
+Corrected example:
+
+    derived holding(o: object);
+    behaviour grasp(o: object);
+    action pick(o: object) {
+        add: holding(o);
+        does: grasp(o);
+    }"#,
+    },
+    CodeInfo {
+        code: "E0606",
+        title: "wrong number of arguments for a behaviour",
+        explanation: r#"A behaviour call in an action's `does:` gives a different number of
+arguments than the behaviour declares. The second label points at the
+declaration.
+
+Erroneous example:
+
+    derived holding(o: object);
+    behaviour grasp(o: object);
+    action pick(o: object, p: object) {
+        add: holding(o);
+        does: grasp(o, p);
+    }
+
+Corrected example:
+
+    derived holding(o: object);
+    behaviour grasp(o: object);
+    action pick(o: object, p: object) {
+        add: holding(o);
+        does: grasp(o);
+    }"#,
+    },
+    CodeInfo {
+        code: "E0607",
+        title: "`solve` and `pose` arguments do not match",
+        explanation: r#"A behaviour argument declared with sort `pose` is given a plain term,
+or `solve LITERAL` is given for an argument of another sort. `solve`
+computes a numeric target pose from the spatial literals of its atom, so
+it fits exactly the parameters of sort `pose`.
+
+Erroneous example:
+
+    use std::geometry;
+    derived placed(o: object);
+    behaviour move_to(o: object, target: object);
+    action place(o: object, b: object) {
+        add: placed(o);
+        does: move_to(o, solve behind(o, b));
+    }
+
+Corrected example:
+
+    use std::geometry;
+    derived placed(o: object);
+    behaviour move_to(o: object, target: pose);
+    action place(o: object, b: object) {
+        add: placed(o);
+        does: move_to(o, solve behind(o, b));
+    }"#,
+    },
+    CodeInfo {
+        code: "E0608",
+        title: "a built-in predicate in an action or fact",
+        explanation: r#"An action's precondition or effect, or an atom of a problem, demo or
+example, uses a built-in predicate. Actions and facts are about declared
+predicates; the only built-ins allowed in preconditions are `x = y` and
+`x \= y` between parameters.
+
+Erroneous example:
+
+    sort block <: object;
+    derived on(x: block, y: block);
+    action split(x: block, y: block) {
+        pre: on(x, y), x \== y;
+        del: on(x, y);
+    }
+
+Corrected example:
+
+    sort block <: object;
+    derived on(x: block, y: block);
+    action split(x: block, y: block) {
+        pre: on(x, y), x \= y;
+        del: on(x, y);
+    }"#,
+    },
+    CodeInfo {
+        code: "E0610",
+        title: "a variable in a ground atom",
+        explanation: r#"An atom that must be ground (in a problem's `init:` or `goal:`, a
+demo's action, or an example of a hypothesis) contains a variable. These
+atoms are facts about particular objects; name the objects.
+
+Erroneous example:
+
+    sort block <: object;
+    object a: block;
+    derived clear(x: block);
+    problem tidy {
+        init: clear(X);
+        goal: clear(a);
+    }
+
+Corrected example:
+
+    sort block <: object;
+    object a: block;
+    derived clear(x: block);
+    problem tidy {
+        init: clear(a);
+        goal: clear(a);
+    }"#,
+    },
+    CodeInfo {
+        code: "E0701",
+        title: "unknown scene in a demo",
+        explanation: r#"A demo's `scene NAME;` names a scene that is not defined (or that has
+errors of its own). The scene is the world in which the teacher's
+demonstration is replayed.
+
+Erroneous example:
+
+    sort block <: object;
+    object a: block;
+    derived clear(x: block);
+    action wipe(x: block) { add: clear(x); }
+    demo shown {
+        scene desk; action wipe(a); state { a: (0.0, 0.5, 0.1, 0.6); }
+    }
+
+Corrected example:
+
+    sort block <: object;
+    object a: block;
+    derived clear(x: block);
+    action wipe(x: block) { add: clear(x); }
+    scene desk { a at (0.0, 0.5, 0.025) size (0.05, 0.05, 0.05); }
+    demo shown {
+        scene desk; action wipe(a); state { a: (0.0, 0.5, 0.1, 0.6); }
+    }"#,
+    },
+    CodeInfo {
+        code: "E0702",
+        title: "invalid action call in a demo",
+        explanation: r#"A demo's `action …;` is not a call of a declared action with the right
+number of arguments. The demo's action is the one the teacher showed; its
+ground arguments say which objects were involved.
+
+Erroneous example:
+
+    sort block <: object;
+    object a: block;
+    derived clear(x: block);
+    action wipe(x: block) { add: clear(x); }
+    demo shown {
+        action wpe(a);
+        state { a: (0.0, 0.5, 0.05, 0.55); }
+    }
+
+Corrected example:
+
+    sort block <: object;
+    object a: block;
+    derived clear(x: block);
+    action wipe(x: block) { add: clear(x); }
+    demo shown {
+        action wipe(a);
+        state { a: (0.0, 0.5, 0.05, 0.55); }
+    }"#,
+    },
+    CodeInfo {
+        code: "E0703",
+        title: "unknown state",
+        explanation: r#"A demo's `state NAME;` or an example's `in NAME;` names a state that is
+not defined (or that has errors of its own). Define it with
+`state NAME { OBJECT: (xmin, ymin, xmax, ymax); … }`, or write the state
+inline in braces.
+
+Erroneous example:
+
+    sort block <: object;
+    object a: block;
+    derived clear(x: block);
+    action wipe(x: block) { add: clear(x); }
+    demo shown { action wipe(a); state seen; }
+
+Corrected example:
+
+    sort block <: object;
+    object a: block;
+    derived clear(x: block);
+    action wipe(x: block) { add: clear(x); }
+    state seen { a: (0.0, 0.5, 0.05, 0.55); }
+    demo shown { action wipe(a); state seen; }"#,
+    },
+    CodeInfo {
+        code: "E0704",
+        title: "a demo lacks its action or state",
+        explanation: r#"A demo has no `action …;` or no `state …`. A demonstration is the action
+the teacher showed together with the primitive state observed when its
+effect held; the learner builds its first hypothesis from the two.
+
+Erroneous example:
+
+    sort block <: object;
+    object a: block;
+    derived clear(x: block);
+    action wipe(x: block) { add: clear(x); }
+    demo shown {
+        action wipe(a);
+    }
+
+Corrected example:
+
+    sort block <: object;
+    object a: block;
+    derived clear(x: block);
+    action wipe(x: block) { add: clear(x); }
+    demo shown {
+        action wipe(a);
+        state { a: (0.0, 0.5, 0.05, 0.55); }
+    }"#,
+    },
+    CodeInfo {
+        code: "E0711",
+        title: "invalid concept to learn",
+        explanation: r#"A `learn` task or a `hypothesis` names a concept that is not a declared
+`derived` predicate: it is unknown, it is structural or spatial, or it is
+declared with several arities. The learner produces clauses for the
+concept, so it must be a derived predicate with one arity.
+
+Erroneous example:
+
+    sort block <: object;
+    object a: block;
+    derived clear(x: block);
+    action wipe(x: block) { add: clear(x); }
+    demo shown { action wipe(a); state { a: (0.0, 0.5, 0.05, 0.55); } }
+    learn clean from shown { trials 10; }
+
+Corrected example:
+
+    sort block <: object;
+    object a: block;
+    derived clear(x: block);
+    action wipe(x: block) { add: clear(x); }
+    demo shown { action wipe(a); state { a: (0.0, 0.5, 0.05, 0.55); } }
+    learn clear from shown { trials 10; }"#,
+    },
+    CodeInfo {
+        code: "E0712",
+        title: "unknown demo",
+        explanation: r#"A `learn CONCEPT from DEMO` task names a demo that is not defined (or
+that has errors of its own). Learning starts from the teacher's
+demonstration, so the demo must exist.
+
+Erroneous example:
+
+    sort block <: object;
+    object a: block;
+    derived clear(x: block);
+    action wipe(x: block) { add: clear(x); }
+    demo shown { action wipe(a); state { a: (0.0, 0.5, 0.05, 0.55); } }
+    learn clear from show { trials 10; }
+
+Corrected example:
+
+    sort block <: object;
+    object a: block;
+    derived clear(x: block);
+    action wipe(x: block) { add: clear(x); }
+    demo shown { action wipe(a); state { a: (0.0, 0.5, 0.05, 0.55); } }
+    learn clear from shown { trials 10; }"#,
+    },
+    CodeInfo {
+        code: "E0713",
+        title: "unknown medium",
+        explanation: r#"A `media` list of a learning task, or an example of a hypothesis, names
+a medium other than `sim` (the simulator) and `real` (the robot, or a
+second simulated world standing in for it). Learning runs its trials in
+the media in the order given.
+
+Erroneous example:
+
+    sort block <: object;
+    object a: block;
+    derived clear(x: block);
+    action wipe(x: block) { add: clear(x); }
+    demo shown { action wipe(a); state { a: (0.0, 0.5, 0.05, 0.55); } }
+    learn clear from shown { media sim then lab; }
+
+Corrected example:
+
+    sort block <: object;
+    object a: block;
+    derived clear(x: block);
+    action wipe(x: block) { add: clear(x); }
+    demo shown { action wipe(a); state { a: (0.0, 0.5, 0.05, 0.55); } }
+    learn clear from shown { media sim then real; }"#,
+    },
+    CodeInfo {
+        code: "E0714",
+        title: "invalid learning setting",
+        explanation: r#"A setting of a learning task is unknown, given twice, or has a value
+of the wrong form. The settings are `media`, `trials`, `consecutive`,
+`repeats` (whole numbers of at least 1), `seed` (a whole number),
+`camera noise` and `actuator noise` (`gaussian(MEAN, SD)`).
+
+Erroneous example:
+
+    sort block <: object;
+    object a: block;
+    derived clear(x: block);
+    action wipe(x: block) { add: clear(x); }
+    demo shown { action wipe(a); state { a: (0.0, 0.5, 0.05, 0.55); } }
+    learn clear from shown { tirals 10; }
+
+Corrected example:
+
+    sort block <: object;
+    object a: block;
+    derived clear(x: block);
+    action wipe(x: block) { add: clear(x); }
+    demo shown { action wipe(a); state { a: (0.0, 0.5, 0.05, 0.55); } }
+    learn clear from shown { trials 10; }"#,
+    },
+    CodeInfo {
+        code: "E0715",
+        title: "more consecutive successes than trials",
+        explanation: r#"A learning task asks for more consecutive successes than it has
+trials. Learning stops when `consecutive` trials in a row succeed, or
+after `trials` trials; with more required successes than trials it could
+never succeed. The defaults are 30 trials and 4 consecutive successes.
+
+Erroneous example:
+
+    sort block <: object;
+    object a: block;
+    derived clear(x: block);
+    action wipe(x: block) { add: clear(x); }
+    demo shown { action wipe(a); state { a: (0.0, 0.5, 0.05, 0.55); } }
+    learn clear from shown { trials 3; consecutive 4; }
+
+Corrected example:
+
+    sort block <: object;
+    object a: block;
+    derived clear(x: block);
+    action wipe(x: block) { add: clear(x); }
+    demo shown { action wipe(a); state { a: (0.0, 0.5, 0.05, 0.55); } }
+    learn clear from shown { trials 10; consecutive 4; }"#,
+    },
+    CodeInfo {
+        code: "E0721",
+        title: "a hypothesis clause defines another predicate",
+        explanation: r#"The `hg:` or `hs:` clause of a hypothesis has a head that is not the
+hypothesis's concept. A hypothesis is the learner's most-general (hg)
+and most-specific (hs) clause for one concept, so both must define it.
+
+Erroneous example:
+
+    sort block <: object;
+    derived clear(x: block);
+    derived free(x: block);
+    hypothesis clear {
+        hg: free(X).
+        hs: clear(X) :- free(X).
+    }
+
+Corrected example:
+
+    sort block <: object;
+    derived clear(x: block);
+    derived free(x: block);
+    hypothesis clear {
+        hg: clear(X).
+        hs: clear(X) :- free(X).
+    }"#,
+    },
+    CodeInfo {
+        code: "E0722",
+        title: "invalid label or trial of an example",
+        explanation: r#"An example of a hypothesis has a label other than `positive` or
+`negative`, or a trial number that is not a whole number from 1. An
+example reads `example TRIAL LABEL MEDIUM: ATOM in STATE`, recording the
+outcome of one trial that justified the hypothesis.
+
+Erroneous example:
+
+    sort block <: object;
+    object a: block;
+    derived clear(x: block);
+    hypothesis clear {
+        hg: clear(X). hs: clear(X).
+        example 1 good sim: clear(a) in { a: (0.0, 0.5, 0.05, 0.55); }
+    }
+
+Corrected example:
+
+    sort block <: object;
+    object a: block;
+    derived clear(x: block);
+    hypothesis clear {
+        hg: clear(X). hs: clear(X).
+        example 1 positive sim: clear(a) in { a: (0.0, 0.5, 0.05, 0.55); }
+    }"#,
+    },
+    CodeInfo {
+        code: "E0723",
+        title: "an example is not an atom of the concept",
+        explanation: r#"An example of a hypothesis has an atom that is not of the hypothesis's
+concept with its arity. Examples are labelled instances of the concept
+being learned, e.g. `tool_pose(hook_a_handle, cube)` for `tool_pose`.
+
+Erroneous example:
+
+    sort block <: object;
+    object a: block;
+    derived clear(x: block);
+    derived free(x: block);
+    hypothesis clear {
+        hg: clear(X). hs: clear(X).
+        example 1 positive sim: free(a) in { a: (0.0, 0.5, 0.05, 0.55); }
+    }
+
+Corrected example:
+
+    sort block <: object;
+    object a: block;
+    derived clear(x: block);
+    derived free(x: block);
+    hypothesis clear {
+        hg: clear(X). hs: clear(X).
+        example 1 positive sim: clear(a) in { a: (0.0, 0.5, 0.05, 0.55); }
+    }"#,
+    },
+    CodeInfo {
+        code: "W0001",
+        title: "a variable appears only once",
+        explanation: r#"A named variable occurs only once in a clause (a singleton). It binds
+nothing and constrains nothing, so it is usually a misspelling of another
+variable. If it is meant to be anonymous, write `_` or begin its name
+with `_`, which also documents the intent.
+
+Erroneous example:
+
+    sort block <: object;
+    derived on(x: block, y: block);
+    stacked(X) :- on(X, Y).
+
+Corrected example:
+
+    sort block <: object;
+    derived on(x: block, y: block);
+    stacked(X) :- on(X, _).
+
+Hypothesis clauses are not checked for singletons."#,
+    },
+    CodeInfo {
+        code: "W0004",
+        title: "a spatial constraint mentions no extent",
+        explanation: r#"After simplification a spatial constraint has no object extent in it,
+so it is a comparison of numbers: always true or always false, whatever
+the state. This is usually a typing slip such as subtracting an
+attribute from itself.
+
+Erroneous example:
+
+    spatial wide(a: object) {
+        a.xmin - a.xmin >= 0.1;
+    }
+
+Corrected example:
+
+    spatial wide(a: object) {
+        a.xmax - a.xmin >= 0.1;
+    }"#,
+    },
+];
 
 /// Looks a code up (case-insensitive).
 pub fn lookup(code: &str) -> Option<&'static CodeInfo> {
@@ -27,4 +1804,216 @@ pub fn lookup(code: &str) -> Option<&'static CodeInfo> {
 /// Every registered code.
 pub fn all() -> impl Iterator<Item = &'static CodeInfo> {
     LANGUAGE.iter().chain(crate::pddl::CODES.iter())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::resolve::Loader;
+    use crate::span::SourceMap;
+    use std::path::Path;
+
+    fn is_code(s: &str) -> bool {
+        let b = s.as_bytes();
+        b.len() == 5 && (b[0] == b'E' || b[0] == b'W') && b[1..].iter().all(u8::is_ascii_digit)
+    }
+
+    /// A code of the language's ranges: `E0000`–`E0799` or `W0000`–`W0799`.
+    fn in_language_range(s: &str) -> bool {
+        is_code(s) && s.as_bytes()[1] == b'0' && s.as_bytes()[2] <= b'7'
+    }
+
+    #[test]
+    fn codes_are_unique_sorted_and_well_formed() {
+        for w in LANGUAGE.windows(2) {
+            assert!(
+                w[0].code < w[1].code,
+                "{} must come before {}",
+                w[0].code,
+                w[1].code
+            );
+        }
+        for c in LANGUAGE {
+            assert!(
+                in_language_range(c.code),
+                "`{}` is not an E0000–E0799/W0000–W0799 code",
+                c.code
+            );
+            assert!(!c.title.is_empty(), "{} has no title", c.code);
+            assert!(
+                !c.title.ends_with('.'),
+                "{}: the title ends with a period",
+                c.code
+            );
+            assert!(
+                c.title.chars().next().is_some_and(|ch| !ch.is_uppercase()),
+                "{}: the title must start in lowercase",
+                c.code
+            );
+            assert!(
+                !c.explanation.trim().is_empty(),
+                "{} has no explanation",
+                c.code
+            );
+            let lines = c.explanation.lines().count();
+            assert!(
+                (8..=25).contains(&lines),
+                "{}: {lines} lines, expected 8 to 25",
+                c.code
+            );
+            assert!(
+                c.explanation.lines().all(|l| l.trim_end() == l),
+                "{}: trailing whitespace",
+                c.code
+            );
+        }
+        let mut every: Vec<&str> = all().map(|c| c.code).collect();
+        let n = every.len();
+        every.sort_unstable();
+        every.dedup();
+        assert_eq!(every.len(), n, "a code is registered twice");
+    }
+
+    #[test]
+    fn lookup_ignores_case() {
+        assert_eq!(lookup("e0204").map(|c| c.code), Some("E0204"));
+        assert!(lookup("E0000").is_none());
+    }
+
+    /// The `"E0…"`/`"W0…"` string literals of one source text, in the language's ranges.
+    fn literals(text: &str) -> Vec<String> {
+        text.as_bytes()
+            .windows(7)
+            .filter(|w| w[0] == b'"' && w[6] == b'"')
+            .filter_map(|w| std::str::from_utf8(&w[1..6]).ok())
+            .filter(|s| in_language_range(s))
+            .map(str::to_string)
+            .collect()
+    }
+
+    fn rust_files(dir: &Path, out: &mut Vec<std::path::PathBuf>) {
+        let Ok(entries) = std::fs::read_dir(dir) else {
+            return;
+        };
+        for e in entries.flatten() {
+            let p = e.path();
+            if p.is_dir() {
+                rust_files(&p, out);
+            } else if p.extension().is_some_and(|x| x == "rs") {
+                out.push(p);
+            }
+        }
+    }
+
+    /// Every code the compiler emits has an explanation: a new code without
+    /// one fails here.
+    #[test]
+    fn every_emitted_code_is_explained() {
+        let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+        let mut files = vec![];
+        rust_files(&src, &mut files);
+        assert!(files.len() > 5, "found no sources under {}", src.display());
+        let mut missing = vec![];
+        let mut found = 0;
+        for f in files {
+            if f.file_name().is_some_and(|n| n == "codes.rs") {
+                continue;
+            }
+            let Ok(text) = std::fs::read_to_string(&f) else {
+                continue;
+            };
+            for code in literals(&text) {
+                found += 1;
+                if !LANGUAGE.iter().any(|c| c.code == code) {
+                    missing.push(format!("{code} ({})", f.display()));
+                }
+            }
+        }
+        assert!(found > 50, "the scan found only {found} code literals");
+        missing.sort();
+        missing.dedup();
+        assert!(
+            missing.is_empty(),
+            "codes without an explanation in codes.rs: {}",
+            missing.join(", ")
+        );
+    }
+
+    /// The example blocks of an explanation: runs of lines indented four
+    /// spaces (blank lines inside a run belong to it), indentation removed.
+    fn examples(explanation: &str) -> Vec<String> {
+        let mut blocks = vec![];
+        let mut cur: Option<String> = None;
+        let mut blanks = 0;
+        for line in explanation.lines() {
+            if let Some(code) = line.strip_prefix("    ") {
+                let b = cur.get_or_insert_with(String::new);
+                for _ in 0..blanks {
+                    b.push('\n');
+                }
+                blanks = 0;
+                b.push_str(code);
+                b.push('\n');
+            } else if line.trim().is_empty() && cur.is_some() {
+                blanks += 1;
+            } else if let Some(b) = cur.take() {
+                blocks.push(b);
+                blanks = 0;
+            }
+        }
+        blocks.extend(cur);
+        blocks
+    }
+
+    /// Serves the one file the E0102 example's fix names.
+    struct ExampleFiles;
+
+    impl Loader for ExampleFiles {
+        fn load(&mut self, _from: &str, path: &str) -> Result<(String, String), String> {
+            match path {
+                "lib/shapes.fab" => Ok((path.to_string(), "module shapes;\n".to_string())),
+                _ => Err(format!("{path}: no such file")),
+            }
+        }
+    }
+
+    /// The codes reported for an example (E0005's are Prolog files).
+    fn reported(code: &str, text: &str) -> Vec<&'static str> {
+        let mut sources = SourceMap::new();
+        if code == "E0005" {
+            let file = sources.add("example.pl", text);
+            let mut symbols = crate::ir::Interner::default();
+            let (_, diags) = crate::prolog::parse_program(&sources, file, &mut symbols);
+            return diags.iter().map(|d| d.code).collect();
+        }
+        let root = sources.add("example.fab", text);
+        let (_, diags) = crate::compile(&mut sources, root, &mut ExampleFiles);
+        diags.iter().map(|d| d.code).collect()
+    }
+
+    /// The first example of each explanation reports its code; the second
+    /// (the corrected one) reports nothing at all.
+    #[test]
+    fn examples_report_their_code_and_fixes_are_clean() {
+        let mut wrong = vec![];
+        for c in LANGUAGE {
+            let blocks = examples(c.explanation);
+            let [bad, good, ..] = blocks.as_slice() else {
+                wrong.push(format!(
+                    "{}: needs an erroneous and a corrected example",
+                    c.code
+                ));
+                continue;
+            };
+            let got = reported(c.code, bad);
+            if !got.contains(&c.code) {
+                wrong.push(format!("{}: the erroneous example reports {got:?}", c.code));
+            }
+            let got = reported(c.code, good);
+            if !got.is_empty() {
+                wrong.push(format!("{}: the corrected example reports {got:?}", c.code));
+            }
+        }
+        assert!(wrong.is_empty(), "{}", wrong.join("\n"));
+    }
 }
