@@ -1,1 +1,385 @@
-//! The Horn-clause engine (work in progress).
+//! faber's Horn-clause engine.
+//!
+//! Code map (pipeline order):
+//! * [`db`]: the clause store — IR clauses compiled to flat code, goal
+//!   sequences for bodies, first-argument indexes, assert/retract.
+//! * `machine`: iterative SLD resolution (heap, trail, environments,
+//!   continuation frames, choicepoints), cut barriers, `findall`, `catch`.
+//! * `builtins`, `textbi`, `arith`: built-in predicates and arithmetic.
+//! * [`spatial`]: spatial predicates evaluated on a primitive state.
+//! * [`write`]: terms as text, as SWI-Prolog's `print/1` writes them.
+//! * [`toplevel`]: answers as a Prolog top level prints them.
+//! * [`stdlib`]: `stdlib/lists.fab`, loaded into every database.
+//!
+//! Architecture invariant: this crate depends on the compiler's IR and its
+//! Prolog reader only — no physics, no ROS, no terminal IO. A query borrows
+//! the database immutably; the database changes only between queries.
+//!
+//! ```
+//! use faber_logic::{Database, Options};
+//! let mut db = Database::new();
+//! db.consult_text("t.pl", "p(1). p(2).").unwrap();
+//! let q = db.query_text("p(X), X > 1").unwrap();
+//! let answers: Vec<_> = db.solve(&q, Options::default(), None).collect();
+//! assert_eq!(answers.len(), 1);
+//! ```
+
+mod arith;
+mod builtins;
+pub mod db;
+pub mod error;
+mod machine;
+pub mod spatial;
+pub mod stdlib;
+pub mod term;
+mod textbi;
+pub mod toplevel;
+pub mod write;
+
+pub use db::{Database, Query};
+pub use error::{EngineError, Result};
+pub use machine::Options;
+pub use spatial::StateIndex;
+pub use term::{Node, Value};
+
+use faber_compiler::ir::{self, Symbol};
+use faber_compiler::{Diagnostic, SourceMap};
+use machine::Machine;
+use term::Cell;
+
+/// One variable binding of an answer.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Binding {
+    /// The query variable's name.
+    pub name: String,
+    /// Its value; variables are numbered across the whole answer.
+    pub value: Value,
+}
+
+/// One answer: the bindings of the query's named variables, in order.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Answer {
+    /// Bindings in order of first appearance in the query.
+    pub bindings: Vec<Binding>,
+    /// The names atoms of the answer had (atoms made by the query itself
+    /// are not in the database's symbol table).
+    names: Vec<(Symbol, String)>,
+}
+
+impl Answer {
+    /// The name of an atom in this answer.
+    pub fn name<'a>(&'a self, db: &'a Database, s: Symbol) -> &'a str {
+        match self.names.iter().find(|(k, _)| *k == s) {
+            Some((_, n)) => n,
+            None => db.symbols().name(s),
+        }
+    }
+
+    /// The binding of a variable.
+    pub fn get(&self, name: &str) -> Option<&Value> {
+        self.bindings
+            .iter()
+            .find(|b| b.name == name)
+            .map(|b| &b.value)
+    }
+}
+
+/// The lazy sequence of answers of one query.
+pub struct Solutions<'d> {
+    m: Machine<'d>,
+    env: u32,
+    names: Vec<(String, u32)>,
+    started: bool,
+    done: bool,
+}
+
+impl Solutions<'_> {
+    /// Text written by `write/1`, `format/2`, … so far.
+    pub fn output(&self) -> &str {
+        &self.m.out
+    }
+
+    /// Takes the text written so far.
+    pub fn take_output(&mut self) -> String {
+        std::mem::take(&mut self.m.out)
+    }
+
+    /// Inferences used so far.
+    pub fn steps(&self) -> u64 {
+        self.m.steps
+    }
+
+    fn answer(&mut self) -> Answer {
+        let mut vars = Default::default();
+        let mut bindings = Vec::with_capacity(self.names.len());
+        for (name, slot) in &self.names {
+            let c = self.m.envs[(self.env + slot) as usize];
+            let value = self.m.extract(c, &mut vars);
+            bindings.push(Binding {
+                name: name.clone(),
+                value,
+            });
+        }
+        let n = self.m.db.symbols().len() as u32;
+        let mut names = Vec::new();
+        for b in &bindings {
+            for node in &b.value.nodes {
+                let s = match node {
+                    Node::Atom(s) => *s,
+                    Node::Compound { name, .. } => *name,
+                    _ => continue,
+                };
+                if s.0 >= n && !names.iter().any(|(k, _)| *k == s) {
+                    names.push((s, self.m.atom_name(s).to_string()));
+                }
+            }
+        }
+        Answer { bindings, names }
+    }
+}
+
+impl Iterator for Solutions<'_> {
+    type Item = Result<Answer>;
+
+    fn next(&mut self) -> Option<Result<Answer>> {
+        if self.done {
+            return None;
+        }
+        if self.started {
+            self.m.failing = true;
+        }
+        self.started = true;
+        match self.m.run() {
+            Ok(true) => Some(Ok(self.answer())),
+            Ok(false) => {
+                self.done = true;
+                None
+            }
+            Err(e) => {
+                self.done = true;
+                Some(Err(e))
+            }
+        }
+    }
+}
+
+/// A clause prepared for coverage tests ([`Coverer::covers`]).
+#[derive(Debug, Clone)]
+pub struct Coverage {
+    query: Query,
+    head: ir::Term,
+}
+
+/// Runs coverage tests, reusing one machine.
+pub struct Coverer<'d> {
+    db: &'d Database,
+    opts: Options,
+    m: Option<Machine<'d>>,
+}
+
+impl Coverer<'_> {
+    /// True when the clause covers `example` in `state`: the example unifies
+    /// with the clause's head and the body then succeeds (against the
+    /// database's background knowledge and the state's spatial facts).
+    pub fn covers(&mut self, cov: &Coverage, example: &ir::Term, state: &StateIndex) -> Result<bool> {
+        let mut m = match self.m.take() {
+            Some(mut m) => {
+                m.reset(Some(state.clone()));
+                m
+            }
+            None => Machine::new(self.db, self.opts.clone(), Some(state.clone())),
+        };
+        let env = m.start_query(cov.query.seq, cov.query.nvars);
+        let mut vars: Vec<Option<Cell>> = (0..cov.query.nvars)
+            .map(|i| Some(m.envs[(env + i) as usize]))
+            .collect();
+        let h = m.build_ir(&cov.head, &mut vars);
+        let e = m.build_ir(example, &mut Vec::new());
+        let r = if m.unify(h, e) { m.run() } else { Ok(false) };
+        self.m = Some(m);
+        r
+    }
+}
+
+/// What loading a `.pl` text produced besides clauses.
+#[derive(Debug, Default)]
+pub struct LoadReport {
+    /// Syntax errors (the other clauses are loaded).
+    pub diagnostics: Vec<Diagnostic>,
+    /// Clauses that could not be loaded, directives that failed or raised.
+    pub errors: Vec<String>,
+    /// Output of directives.
+    pub output: String,
+}
+
+impl Database {
+    /// Solves a prepared query; answers come lazily, in SLD order.
+    pub fn solve<'d>(&'d self, q: &Query, opts: Options, state: Option<StateIndex>) -> Solutions<'d> {
+        let mut m = Machine::new(self, opts, state);
+        let env = m.start_query(q.seq, q.nvars);
+        Solutions {
+            m,
+            env,
+            names: q.names.clone(),
+            started: false,
+            done: false,
+        }
+    }
+
+    /// Reads and prepares a query goal in Edinburgh syntax.
+    pub fn query_text(&mut self, text: &str) -> std::result::Result<Query, String> {
+        let (goal, names) = faber_compiler::prolog::parse_query(text, self.symbols_mut())
+            .map_err(|d| format!("{}: {}", d.code, d.message))?;
+        self.prepare(&goal, &names).map_err(|e| e.to_string())
+    }
+
+    /// Loads a Prolog program's text. Directives (`:- G.`) run when they are
+    /// read, as in SWI-Prolog; `:- dynamic p/1.` declares `p/1`.
+    pub fn consult_text(&mut self, name: &str, text: &str) -> std::result::Result<LoadReport, LoadReport> {
+        let mut sources = SourceMap::new();
+        let file = sources.add(name, text);
+        self.consult_source(&sources, file)
+    }
+
+    /// Loads a Prolog file from a source map (spans of diagnostics point into it).
+    pub fn consult_source(
+        &mut self,
+        sources: &SourceMap,
+        file: faber_compiler::FileId,
+    ) -> std::result::Result<LoadReport, LoadReport> {
+        let (clauses, diagnostics) =
+            faber_compiler::prolog::parse_program(sources, file, self.symbols_mut());
+        let mut report = LoadReport {
+            diagnostics,
+            ..LoadReport::default()
+        };
+        let neck = self.atoms.neck;
+        let mut batch = Vec::new();
+        for c in clauses {
+            if c.head == ir::Term::Atom(neck) {
+                for e in self.consult(&batch) {
+                    report.errors.push(e.to_string());
+                }
+                batch.clear();
+                self.directive(&c, &mut report);
+            } else {
+                batch.push(c);
+            }
+        }
+        for e in self.consult(&batch) {
+            report.errors.push(e.to_string());
+        }
+        if report.diagnostics.is_empty() && report.errors.is_empty() {
+            Ok(report)
+        } else {
+            Err(report)
+        }
+    }
+
+    fn directive(&mut self, c: &ir::Clause, report: &mut LoadReport) {
+        let dynamic = self.intern("dynamic");
+        if let ir::Term::Compound(f, args) = &c.body {
+            if *f == dynamic && args.len() == 1 {
+                let mut stack = vec![&args[0]];
+                while let Some(t) = stack.pop() {
+                    match t {
+                        ir::Term::Compound(op, a) if a.len() == 2 && self.syms.name(*op) == "," => {
+                            stack.push(&a[1]);
+                            stack.push(&a[0]);
+                        }
+                        ir::Term::Compound(op, a) if a.len() == 2 && self.syms.name(*op) == "/" => {
+                            if let (ir::Term::Atom(n), ir::Term::Int(k)) = (&a[0], &a[1]) {
+                                self.declare(*n, *k as u32);
+                            }
+                        }
+                        _ => {}
+                    }
+                }
+                return;
+            }
+        }
+        let q = match self.prepare(&c.body, &c.var_names) {
+            Ok(q) => q,
+            Err(e) => {
+                report.errors.push(e.to_string());
+                return;
+            }
+        };
+        let mut sols = self.solve(&q, Options::default(), None);
+        match sols.next() {
+            Some(Ok(_)) => {}
+            Some(Err(e)) => report.errors.push(format!("directive raised: {e}")),
+            None => report.errors.push("directive failed".into()),
+        }
+        report.output.push_str(sols.output());
+    }
+
+    /// Loads a compiled domain: its clauses (derived clauses and structural
+    /// facts), its declared predicates (so that one with no clauses fails
+    /// rather than being unknown) and its spatial definitions.
+    pub fn from_domain(d: &ir::Domain) -> std::result::Result<Database, Vec<EngineError>> {
+        let mut db = Database::with_symbols(d.symbols.clone());
+        for def in &d.spatial {
+            let Some(p) = d.predicates.get(def.pred.0 as usize) else {
+                continue;
+            };
+            db.add_spatial(p.name, def.clone());
+        }
+        for p in &d.predicates {
+            if p.kind != ir::PredKind::Spatial {
+                db.declare(p.name, p.args.len() as u32);
+            }
+        }
+        let errors = db.consult(&d.clauses);
+        if errors.is_empty() { Ok(db) } else { Err(errors) }
+    }
+
+    /// Prepares a clause for coverage tests: its body becomes a query over
+    /// the clause's variables.
+    pub fn prepare_coverage(&mut self, clause: &ir::Clause) -> Result<Coverage> {
+        let query = self.prepare(&clause.body, &[])?;
+        let mut n = query.nvars;
+        let mut stack = vec![&clause.head];
+        while let Some(t) = stack.pop() {
+            match t {
+                ir::Term::Var(v) => n = n.max(v + 1),
+                ir::Term::Compound(_, a) => stack.extend(a.iter()),
+                _ => {}
+            }
+        }
+        let query = if n > query.nvars {
+            Query { nvars: n, ..query }
+        } else {
+            query
+        };
+        Ok(Coverage {
+            query,
+            head: clause.head.clone(),
+        })
+    }
+
+    /// A coverage tester with these limits.
+    pub fn coverer(&self, opts: Options) -> Coverer<'_> {
+        Coverer {
+            db: self,
+            opts,
+            m: None,
+        }
+    }
+
+    /// One coverage test (see [`Coverer::covers`]).
+    pub fn covers(&mut self, clause: &ir::Clause, example: &ir::Term, state: &StateIndex) -> Result<bool> {
+        let cov = self.prepare_coverage(clause)?;
+        self.coverer(Options::default()).covers(&cov, example, state)
+    }
+
+    /// Writes a value as `print/1` does (atoms of `answer`, if given, named
+    /// from it; variables as `_G<n>`).
+    pub fn write(&self, v: &Value, answer: Option<&Answer>) -> String {
+        let names = |s: Symbol| match answer {
+            Some(a) => a.name(self, s).to_string(),
+            None => self.symbols().name(s).to_string(),
+        };
+        write::Writer::new(&names, true).write(v)
+    }
+}

@@ -1,0 +1,1505 @@
+//! The resolution machine: iterative SLD resolution with a trail and
+//! choicepoints.
+//!
+//! Architecture: one heap of [`Cell`]s (terms built by calls), an environment
+//! stack (one slot per clause variable; slots are write-once so never
+//! trailed), a continuation arena of [`Frame`]s (what to run after the current
+//! goal: a position in a compiled goal sequence, a goal term from the heap, or
+//! a control marker), and a choicepoint stack. Nothing recurses in Rust on
+//! goals or on term depth: unification, copying and comparison use explicit
+//! work stacks, so a million-deep recursion and a million-element list run in
+//! bounded Rust stack.
+//!
+//! Cut: every frame carries the choicepoint height at which its clause was
+//! called (its barrier); `!` truncates the choicepoint stack to it. The
+//! condition of `->` and the goal of `\+`, `call/N` and `findall/3` get a
+//! barrier of their own (they are opaque to cut), as in ISO Prolog.
+//!
+//! Memory: heap, environments and frames are reclaimed on backtracking; a
+//! frame that no choicepoint can see is reused in place, so deterministic
+//! tail-recursive loops run in constant continuation space. There is no
+//! garbage collector: a long deterministic run grows the heap until the
+//! query ends or the cell limit stops it with an error.
+
+use crate::db::{Database, Goal, Key, PredKind};
+use crate::error::{EngineError, Result};
+use crate::spatial::StateIndex;
+use crate::term::{Cell, Node, T, Value};
+use faber_compiler::ir::{self, Symbol};
+use std::time::{Duration, Instant};
+
+/// Limits and switches of one query.
+#[derive(Debug, Clone)]
+pub struct Options {
+    /// Maximum number of inferences (predicate calls), `None` for no limit.
+    pub max_steps: Option<u64>,
+    /// Wall-clock limit.
+    pub timeout: Option<Duration>,
+    /// Maximum number of heap cells (16 bytes each).
+    pub max_cells: usize,
+    /// Unify with the occurs check.
+    pub occurs_check: bool,
+    /// Let calls of unknown procedures fail instead of raising an error.
+    pub unknown_fails: bool,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            max_steps: Some(100_000_000),
+            timeout: None,
+            max_cells: 128 << 20,
+            occurs_check: false,
+            unknown_fails: false,
+        }
+    }
+}
+
+pub(crate) const DONE: u32 = 0;
+
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum FK {
+    Done,
+    Seq(u32, u32),
+    Goal(Cell),
+    IteCut(u32),
+    NotCut(u32),
+    Collect(Cell),
+    PopCatch(u32),
+}
+
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Frame {
+    pub kind: FK,
+    pub env: u32,
+    pub cutb: u32,
+    pub next: u32,
+}
+
+/// How a `findall`-like collection ends.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) enum BagMode {
+    List,
+    /// `findall/4`: the list ends in this tail.
+    ListTail(Cell),
+    Count,
+    Sum,
+    Max,
+    Min,
+    Set,
+}
+
+#[derive(Debug, Clone)]
+pub(crate) enum Alt {
+    Clauses { pred: u32, list: u32, pos: u32, args: u32 },
+    Resume(u32),
+    Findall { result: Cell, mode: BagMode, goal: Cell },
+    Between { var: u32, next: i64, hi: Option<i64> },
+    Cells { args: Vec<Cell>, alts: Vec<Vec<Cell>>, pos: usize },
+    Length { tail: u32, n: Cell, prefix: i64, extra: i64 },
+    Catch { catcher: Cell, recovery: Cell, cutb: u32 },
+}
+
+#[derive(Debug, Clone)]
+pub(crate) struct Cp {
+    pub alt: Alt,
+    pub trail: u32,
+    pub heap: u32,
+    pub envs: u32,
+    pub conts: u32,
+    pub argtop: u32,
+    pub k: u32,
+}
+
+/// Copied-out terms of one `findall`.
+#[derive(Debug, Default)]
+pub(crate) struct Bag {
+    pub cells: Vec<Cell>,
+    pub starts: Vec<u32>,
+}
+
+/// The machine state of one query.
+pub(crate) struct Machine<'d> {
+    pub db: &'d Database,
+    pub opts: Options,
+    pub heap: Vec<Cell>,
+    pub trail: Vec<u32>,
+    pub envs: Vec<Cell>,
+    pub conts: Vec<Frame>,
+    pub cps: Vec<Cp>,
+    pub argstack: Vec<Cell>,
+    pub args: Vec<Cell>,
+    pub hb: u32,
+    pub k: u32,
+    pub failing: bool,
+    pub steps: u64,
+    pub start: Instant,
+    pub bags: Vec<Bag>,
+    pub local_atoms: Vec<String>,
+    pub local_functors: Vec<(Symbol, u32)>,
+    pub local_strings: Vec<String>,
+    pub state: Option<StateIndex>,
+    pub out: String,
+    pub ustack: Vec<(Cell, Cell)>,
+    pub hstack: Vec<(u32, Cell)>,
+    pub bstack: Vec<(u32, u32)>,
+}
+
+impl<'d> Machine<'d> {
+    pub fn new(db: &'d Database, opts: Options, state: Option<StateIndex>) -> Machine<'d> {
+        Machine {
+            db,
+            opts,
+            heap: Vec::with_capacity(1 << 12),
+            trail: Vec::new(),
+            envs: Vec::new(),
+            conts: vec![Frame {
+                kind: FK::Done,
+                env: 0,
+                cutb: 0,
+                next: DONE,
+            }],
+            cps: Vec::new(),
+            argstack: Vec::new(),
+            args: Vec::with_capacity(16),
+            hb: 0,
+            k: DONE,
+            failing: false,
+            steps: 0,
+            start: Instant::now(),
+            bags: Vec::new(),
+            local_atoms: Vec::new(),
+            local_functors: Vec::new(),
+            local_strings: Vec::new(),
+            state,
+            out: String::new(),
+            ustack: Vec::new(),
+            hstack: Vec::new(),
+            bstack: Vec::new(),
+        }
+    }
+
+    /// Clears the machine for another query, keeping its allocations.
+    pub fn reset(&mut self, state: Option<StateIndex>) {
+        self.heap.clear();
+        self.trail.clear();
+        self.envs.clear();
+        self.conts.truncate(1);
+        self.cps.clear();
+        self.argstack.clear();
+        self.args.clear();
+        self.hb = 0;
+        self.k = DONE;
+        self.failing = false;
+        self.steps = 0;
+        self.start = Instant::now();
+        self.bags.clear();
+        self.local_strings.clear();
+        self.state = state;
+        self.out.clear();
+    }
+
+    /// Sets up a query: its environment (all slots fresh variables) and frame.
+    pub fn start_query(&mut self, seq: u32, nvars: u32) -> u32 {
+        let base = self.envs.len() as u32;
+        for _ in 0..nvars {
+            let v = self.new_var();
+            self.envs.push(v);
+        }
+        self.k = self.push_frame(Frame {
+            kind: FK::Seq(seq, 0),
+            env: base,
+            cutb: 0,
+            next: DONE,
+        });
+        base
+    }
+
+    // ----- names ---------------------------------------------------------
+
+    pub fn atom_name(&self, s: Symbol) -> &str {
+        let n = self.db.syms.len();
+        let i = s.0 as usize;
+        if i < n {
+            self.db.syms.name(s)
+        } else {
+            self.local_atoms.get(i - n).map_or("?", String::as_str)
+        }
+    }
+
+    pub fn intern(&mut self, name: &str) -> Symbol {
+        if let Some(s) = self.db.syms.get(name) {
+            return s;
+        }
+        let n = self.db.syms.len();
+        if let Some(i) = self.local_atoms.iter().position(|a| a == name) {
+            return Symbol((n + i) as u32);
+        }
+        self.local_atoms.push(name.to_string());
+        Symbol((n + self.local_atoms.len() - 1) as u32)
+    }
+
+    pub fn functor_of(&self, f: u32) -> (Symbol, u32) {
+        let n = self.db.functors.len();
+        let i = f as usize;
+        if i < n {
+            self.db.functors[i]
+        } else {
+            self.local_functors[i - n]
+        }
+    }
+
+    pub fn functor_id(&mut self, name: Symbol, arity: u32) -> u32 {
+        if let Some(f) = self.db.functor_id(name, arity) {
+            return f;
+        }
+        let n = self.db.functors.len();
+        if let Some(i) = self
+            .local_functors
+            .iter()
+            .position(|&(s, a)| s == name && a == arity)
+        {
+            return (n + i) as u32;
+        }
+        self.local_functors.push((name, arity));
+        (n + self.local_functors.len() - 1) as u32
+    }
+
+    pub fn text(&self, i: u32) -> &str {
+        let n = self.db.strings.len();
+        let i = i as usize;
+        if i < n {
+            &self.db.strings[i]
+        } else {
+            self.local_strings.get(i - n).map_or("", String::as_str)
+        }
+    }
+
+    pub fn new_text(&mut self, s: String) -> Cell {
+        self.local_strings.push(s);
+        Cell::Text((self.db.strings.len() + self.local_strings.len() - 1) as u32)
+    }
+
+    // ----- heap ----------------------------------------------------------
+
+    #[inline]
+    pub fn new_var(&mut self) -> Cell {
+        let h = self.heap.len() as u32;
+        self.heap.push(Cell::Ref(h));
+        Cell::Ref(h)
+    }
+
+    #[inline]
+    pub fn deref(&self, mut c: Cell) -> Cell {
+        while let Cell::Ref(a) = c {
+            let v = self.heap[a as usize];
+            if v == Cell::Ref(a) {
+                return c;
+            }
+            c = v;
+        }
+        c
+    }
+
+    #[inline]
+    pub fn bind(&mut self, a: u32, c: Cell) {
+        self.heap[a as usize] = c;
+        if a < self.hb {
+            self.trail.push(a);
+        }
+    }
+
+    /// Unifies two heap cells.
+    pub fn unify(&mut self, a: Cell, b: Cell) -> bool {
+        let base = self.ustack.len();
+        self.ustack.push((a, b));
+        while self.ustack.len() > base {
+            let Some((a, b)) = self.ustack.pop() else {
+                break;
+            };
+            let a = self.deref(a);
+            let b = self.deref(b);
+            if a == b {
+                continue;
+            }
+            let ok = match (a, b) {
+                (Cell::Ref(x), Cell::Ref(y)) => {
+                    if x < y {
+                        self.bind(y, a);
+                    } else {
+                        self.bind(x, b);
+                    }
+                    true
+                }
+                (Cell::Ref(x), _) => self.bind_checked(x, b),
+                (_, Cell::Ref(y)) => self.bind_checked(y, a),
+                (Cell::Str(p), Cell::Str(q)) => {
+                    let (fp, fq) = (self.heap[p as usize], self.heap[q as usize]);
+                    if fp != fq {
+                        false
+                    } else {
+                        let Cell::Fun(f) = fp else { return false };
+                        let n = self.functor_of(f).1;
+                        for i in (1..=n).rev() {
+                            self.ustack.push((
+                                self.heap[(p + i) as usize],
+                                self.heap[(q + i) as usize],
+                            ));
+                        }
+                        true
+                    }
+                }
+                (Cell::Lis(p), Cell::Lis(q)) => {
+                    self.ustack
+                        .push((self.heap[p as usize + 1], self.heap[q as usize + 1]));
+                    self.ustack
+                        .push((self.heap[p as usize], self.heap[q as usize]));
+                    true
+                }
+                (Cell::Flt(x), Cell::Flt(y)) => x.to_bits() == y.to_bits(),
+                (Cell::Text(x), Cell::Text(y)) => self.text(x) == self.text(y),
+                _ => false,
+            };
+            if !ok {
+                self.ustack.truncate(base);
+                return false;
+            }
+        }
+        true
+    }
+
+    fn bind_checked(&mut self, v: u32, t: Cell) -> bool {
+        if self.opts.occurs_check && self.occurs(v, t) {
+            return false;
+        }
+        self.bind(v, t);
+        true
+    }
+
+    /// True when variable `v` occurs in `t`.
+    pub fn occurs(&self, v: u32, t: Cell) -> bool {
+        let mut stack = vec![t];
+        while let Some(c) = stack.pop() {
+            match self.deref(c) {
+                Cell::Ref(a) if a == v => return true,
+                Cell::Str(p) => {
+                    if let Cell::Fun(f) = self.heap[p as usize] {
+                        let n = self.functor_of(f).1;
+                        for i in 1..=n {
+                            stack.push(self.heap[(p + i) as usize]);
+                        }
+                    }
+                }
+                Cell::Lis(p) => {
+                    stack.push(self.heap[p as usize]);
+                    stack.push(self.heap[p as usize + 1]);
+                }
+                _ => {}
+            }
+        }
+        false
+    }
+
+    /// Builds a code node on the heap, with environment `env`.
+    pub fn build(&mut self, t: u32, env: u32) -> Cell {
+        let code = &self.db.code;
+        match code[t as usize] {
+            T::Var(v) => {
+                let slot = (env + v) as usize;
+                let c = self.envs[slot];
+                if c == Cell::Unset {
+                    let nv = self.new_var();
+                    self.envs[slot] = nv;
+                    nv
+                } else {
+                    c
+                }
+            }
+            T::Void => self.new_var(),
+            T::Atom(a) => Cell::Atom(a),
+            T::Int(i) => Cell::Int(i),
+            T::Flt(x) => Cell::Flt(x),
+            T::Text(s) => Cell::Text(s),
+            T::Str(..) | T::Lis(_) => {
+                let slot = self.heap.len() as u32;
+                self.heap.push(Cell::Unset);
+                self.build_into(t, slot, env);
+                self.heap[slot as usize]
+            }
+        }
+    }
+
+    /// Builds code node `t` into heap cell `slot` (iteratively).
+    fn build_into(&mut self, t: u32, slot: u32, env: u32) {
+        let base = self.bstack.len();
+        self.bstack.push((t, slot));
+        while self.bstack.len() > base {
+            let Some((t, slot)) = self.bstack.pop() else {
+                break;
+            };
+            let cell = match self.db.code[t as usize] {
+                T::Var(v) => {
+                    let e = (env + v) as usize;
+                    let c = self.envs[e];
+                    if c == Cell::Unset {
+                        self.envs[e] = Cell::Ref(slot);
+                        Cell::Ref(slot)
+                    } else {
+                        c
+                    }
+                }
+                T::Void => Cell::Ref(slot),
+                T::Atom(a) => Cell::Atom(a),
+                T::Int(i) => Cell::Int(i),
+                T::Flt(x) => Cell::Flt(x),
+                T::Text(s) => Cell::Text(s),
+                T::Str(f, at) => {
+                    let n = self.db.functors[f as usize].1;
+                    let p = self.heap.len() as u32;
+                    self.heap.push(Cell::Fun(f));
+                    for i in 0..n {
+                        self.heap.push(Cell::Unset);
+                        self.bstack.push((at + i, p + 1 + i));
+                    }
+                    Cell::Str(p)
+                }
+                T::Lis(at) => {
+                    let p = self.heap.len() as u32;
+                    self.heap.push(Cell::Unset);
+                    self.heap.push(Cell::Unset);
+                    self.bstack.push((at + 1, p + 1));
+                    self.bstack.push((at, p));
+                    Cell::Lis(p)
+                }
+            };
+            self.heap[slot as usize] = cell;
+        }
+    }
+
+    /// Unifies head code node `t` (environment `env`) with heap cell `c`.
+    fn unify_head(&mut self, t: u32, c: Cell, env: u32) -> bool {
+        let base = self.hstack.len();
+        self.hstack.push((t, c));
+        while self.hstack.len() > base {
+            let Some((t, c)) = self.hstack.pop() else {
+                break;
+            };
+            let ok = match self.db.code[t as usize] {
+                T::Void => true,
+                T::Var(v) => {
+                    let e = (env + v) as usize;
+                    let old = self.envs[e];
+                    if old == Cell::Unset {
+                        self.envs[e] = c;
+                        true
+                    } else {
+                        self.unify(old, c)
+                    }
+                }
+                T::Atom(a) => match self.deref(c) {
+                    Cell::Atom(b) => a == b,
+                    Cell::Ref(r) => {
+                        self.bind(r, Cell::Atom(a));
+                        true
+                    }
+                    _ => false,
+                },
+                T::Int(i) => match self.deref(c) {
+                    Cell::Int(j) => i == j,
+                    Cell::Ref(r) => {
+                        self.bind(r, Cell::Int(i));
+                        true
+                    }
+                    _ => false,
+                },
+                T::Flt(_) | T::Text(_) => {
+                    let b = self.build(t, env);
+                    self.unify(b, c)
+                }
+                T::Str(f, at) => match self.deref(c) {
+                    Cell::Str(p) => {
+                        if self.heap[p as usize] != Cell::Fun(f) {
+                            false
+                        } else {
+                            let n = self.db.functors[f as usize].1;
+                            for i in (0..n).rev() {
+                                self.hstack
+                                    .push((at + i, self.heap[(p + 1 + i) as usize]));
+                            }
+                            true
+                        }
+                    }
+                    Cell::Ref(r) => {
+                        let b = self.build(t, env);
+                        self.bind_checked(r, b)
+                    }
+                    _ => false,
+                },
+                T::Lis(at) => match self.deref(c) {
+                    Cell::Lis(p) => {
+                        self.hstack.push((at + 1, self.heap[p as usize + 1]));
+                        self.hstack.push((at, self.heap[p as usize]));
+                        true
+                    }
+                    Cell::Ref(r) => {
+                        let b = self.build(t, env);
+                        self.bind_checked(r, b)
+                    }
+                    _ => false,
+                },
+            };
+            if !ok {
+                self.hstack.truncate(base);
+                return false;
+            }
+        }
+        true
+    }
+
+    // ----- frames and choicepoints ----------------------------------------
+
+    #[inline]
+    pub fn push_frame(&mut self, f: Frame) -> u32 {
+        self.conts.push(f);
+        self.conts.len() as u32 - 1
+    }
+
+    #[inline]
+    fn floor(&self) -> u32 {
+        self.cps.last().map_or(1, |c| c.conts)
+    }
+
+    #[inline]
+    fn release(&mut self, fi: u32) {
+        if fi as usize + 1 == self.conts.len() && fi >= self.floor() {
+            self.conts.pop();
+        }
+    }
+
+    pub fn push_cp(&mut self, alt: Alt, k: u32) {
+        self.hb = self.heap.len() as u32;
+        self.cps.push(Cp {
+            alt,
+            trail: self.trail.len() as u32,
+            heap: self.heap.len() as u32,
+            envs: self.envs.len() as u32,
+            conts: self.conts.len() as u32,
+            argtop: self.argstack.len() as u32,
+            k,
+        });
+    }
+
+    pub fn cut(&mut self, b: u32) {
+        if (b as usize) < self.cps.len() {
+            self.cps.truncate(b as usize);
+            self.after_pop();
+        }
+    }
+
+    fn after_pop(&mut self) {
+        match self.cps.last() {
+            Some(c) => {
+                self.hb = c.heap;
+                self.argstack.truncate(c.argtop as usize);
+            }
+            None => {
+                self.hb = 0;
+                self.argstack.clear();
+            }
+        }
+    }
+
+    pub fn restore(&mut self, i: usize) {
+        let cp = &self.cps[i];
+        let (tr, hp, ev, ct) = (
+            cp.trail as usize,
+            cp.heap as usize,
+            cp.envs as usize,
+            cp.conts as usize,
+        );
+        for j in tr..self.trail.len() {
+            let a = self.trail[j] as usize;
+            if a < hp {
+                self.heap[a] = Cell::Ref(a as u32);
+            }
+        }
+        self.trail.truncate(tr);
+        self.heap.truncate(hp);
+        self.envs.truncate(ev);
+        self.conts.truncate(ct);
+        self.hb = hp as u32;
+    }
+
+    pub fn pop_cp(&mut self) {
+        self.cps.pop();
+        self.after_pop();
+    }
+
+    // ----- the main loop ---------------------------------------------------
+
+    /// Runs until an answer (`Ok(true)`) or until no alternatives are left.
+    /// Catchable errors unwind to an active `catch/3`.
+    pub fn run(&mut self) -> Result<bool> {
+        loop {
+            match self.run_inner() {
+                Err(e) => {
+                    if !self.cps.iter().any(|c| matches!(c.alt, Alt::Catch { .. })) {
+                        return Err(e);
+                    }
+                    let Some(ball) = self.error_ball(&e) else {
+                        return Err(e);
+                    };
+                    match self.throw(ball) {
+                        Ok(()) => continue,
+                        Err(EngineError::Uncaught { .. }) => return Err(e),
+                        Err(other) => return Err(other),
+                    }
+                }
+                ok => return ok,
+            }
+        }
+    }
+
+    fn run_inner(&mut self) -> Result<bool> {
+        loop {
+            if self.failing {
+                self.failing = false;
+                if !self.backtrack()? {
+                    return Ok(false);
+                }
+            }
+            let fi = self.k;
+            let fr = self.conts[fi as usize];
+            match fr.kind {
+                FK::Done => return Ok(true),
+                FK::Seq(s, pc) => {
+                    let goals = &self.db.seqs[s as usize];
+                    let g = goals[pc as usize];
+                    let after = if pc as usize + 1 == goals.len() {
+                        self.release(fi);
+                        fr.next
+                    } else if fi as usize + 1 == self.conts.len() && fi >= self.floor() {
+                        self.conts[fi as usize].kind = FK::Seq(s, pc + 1);
+                        fi
+                    } else {
+                        self.push_frame(Frame {
+                            kind: FK::Seq(s, pc + 1),
+                            ..fr
+                        })
+                    };
+                    self.exec(g, fr.env, fr.cutb, after)?;
+                }
+                FK::Goal(c) => {
+                    self.release(fi);
+                    self.call_term(c, fr.cutb, fr.next)?;
+                }
+                FK::IteCut(b) => {
+                    self.release(fi);
+                    self.cut(b);
+                    self.k = fr.next;
+                }
+                FK::NotCut(b) => {
+                    self.cut(b);
+                    self.failing = true;
+                }
+                FK::Collect(t) => {
+                    self.collect(t);
+                    self.failing = true;
+                }
+                FK::PopCatch(idx) => {
+                    // The catch goal succeeded: its catch choicepoint stays
+                    // (so that errors on backtracking into the goal are
+                    // caught) unless the goal left no choicepoints of its own.
+                    self.release(fi);
+                    if self.cps.len() == idx as usize + 1
+                        && matches!(self.cps[idx as usize].alt, Alt::Catch { .. })
+                    {
+                        self.pop_cp();
+                    }
+                    self.k = fr.next;
+                }
+            }
+        }
+    }
+
+    fn exec(&mut self, g: Goal, env: u32, cutb: u32, after: u32) -> Result<()> {
+        match g {
+            Goal::Call(f, at) => {
+                let arity = self.db.functors[f as usize].1;
+                self.args.clear();
+                for i in 0..arity {
+                    let c = self.build(at + i, env);
+                    self.args.push(c);
+                }
+                self.call_pred(f, after)
+            }
+            Goal::Cut => {
+                self.cut(cutb);
+                self.k = after;
+                Ok(())
+            }
+            Goal::True => {
+                self.k = after;
+                Ok(())
+            }
+            Goal::Fail => {
+                self.failing = true;
+                Ok(())
+            }
+            Goal::Disj(a, b) => {
+                let e = self.push_frame(Frame {
+                    kind: FK::Seq(b, 0),
+                    env,
+                    cutb,
+                    next: after,
+                });
+                self.push_cp(Alt::Resume(e), after);
+                self.k = self.push_frame(Frame {
+                    kind: FK::Seq(a, 0),
+                    env,
+                    cutb,
+                    next: after,
+                });
+                Ok(())
+            }
+            Goal::Ite(c, t, e) => {
+                let ef = self.push_frame(Frame {
+                    kind: FK::Seq(e, 0),
+                    env,
+                    cutb,
+                    next: after,
+                });
+                let b = self.cps.len() as u32;
+                self.push_cp(Alt::Resume(ef), after);
+                let tf = self.push_frame(Frame {
+                    kind: FK::Seq(t, 0),
+                    env,
+                    cutb,
+                    next: after,
+                });
+                let ic = self.push_frame(Frame {
+                    kind: FK::IteCut(b),
+                    env,
+                    cutb,
+                    next: tf,
+                });
+                self.k = self.push_frame(Frame {
+                    kind: FK::Seq(c, 0),
+                    env,
+                    cutb: b + 1,
+                    next: ic,
+                });
+                Ok(())
+            }
+            Goal::Not(s) => {
+                let b = self.cps.len() as u32;
+                self.push_cp(Alt::Resume(after), after);
+                let nc = self.push_frame(Frame {
+                    kind: FK::NotCut(b),
+                    env,
+                    cutb,
+                    next: after,
+                });
+                self.k = self.push_frame(Frame {
+                    kind: FK::Seq(s, 0),
+                    env,
+                    cutb: b + 1,
+                    next: nc,
+                });
+                Ok(())
+            }
+            Goal::CallT(t) => {
+                let c = self.build(t, env);
+                let b = self.cps.len() as u32;
+                self.call_term(c, b, after)
+            }
+        }
+    }
+
+    #[inline]
+    fn count_step(&mut self) -> Result<()> {
+        self.steps += 1;
+        if let Some(max) = self.opts.max_steps {
+            if self.steps > max {
+                return Err(EngineError::StepLimit { limit: max });
+            }
+        }
+        if self.steps & 0xfff == 0 {
+            self.check_resources()?;
+        }
+        Ok(())
+    }
+
+    pub fn check_resources(&self) -> Result<()> {
+        if let Some(t) = self.opts.timeout {
+            if self.start.elapsed() > t {
+                return Err(EngineError::TimeLimit {
+                    millis: t.as_millis() as u64,
+                });
+            }
+        }
+        if self.heap.len() > self.opts.max_cells {
+            return Err(EngineError::MemoryLimit {
+                cells: self.opts.max_cells,
+            });
+        }
+        Ok(())
+    }
+
+    /// Calls predicate `f` with `self.args`; continues at `after`.
+    pub fn call_pred(&mut self, f: u32, after: u32) -> Result<()> {
+        self.count_step()?;
+        let kind = match self.db.preds.get(f as usize) {
+            Some(p) => p.kind,
+            None => PredKind::Undefined,
+        };
+        match kind {
+            PredKind::User => {
+                self.call_user(f, after);
+                Ok(())
+            }
+            PredKind::Builtin(b) => self.builtin(b, f, after),
+            PredKind::Spatial(i) => self.call_spatial(i, f, after),
+            PredKind::Undefined => {
+                if self.opts.unknown_fails {
+                    self.failing = true;
+                    Ok(())
+                } else {
+                    let (n, a) = self.functor_of(f);
+                    Err(EngineError::UnknownProcedure {
+                        indicator: format!("{}/{a}", crate::write::quote_atom(self.atom_name(n))),
+                    })
+                }
+            }
+        }
+    }
+
+    fn key(&self, c: Cell) -> Option<Key> {
+        match self.deref(c) {
+            Cell::Atom(a) => Some(Key::Atom(a)),
+            Cell::Int(i) => Some(Key::Int(i)),
+            Cell::Flt(x) => Some(Key::Flt(x.to_bits())),
+            Cell::Str(p) => match self.heap[p as usize] {
+                Cell::Fun(f) => Some(Key::Fun(f)),
+                _ => None,
+            },
+            Cell::Lis(_) => Some(Key::Lis),
+            _ => None,
+        }
+    }
+
+    fn call_user(&mut self, f: u32, after: u32) {
+        let db = self.db;
+        let pred = &db.preds[f as usize];
+        let lid = if self.args.is_empty() {
+            0
+        } else {
+            pred.index.select(self.key(self.args[0]))
+        };
+        let list = &pred.index.lists[lid as usize];
+        match list.len() {
+            0 => self.failing = true,
+            1 => {
+                let cutb = self.cps.len() as u32;
+                if !self.try_clause(f, list[0], cutb, after) {
+                    self.failing = true;
+                }
+            }
+            _ => {
+                let cutb = self.cps.len() as u32;
+                let off = self.argstack.len() as u32;
+                self.argstack.extend_from_slice(&self.args);
+                self.push_cp(
+                    Alt::Clauses {
+                        pred: f,
+                        list: lid,
+                        pos: 1,
+                        args: off,
+                    },
+                    after,
+                );
+                if !self.try_clause(f, list[0], cutb, after) {
+                    self.failing = true;
+                }
+            }
+        }
+    }
+
+    fn try_clause(&mut self, f: u32, ci: u32, cutb: u32, after: u32) -> bool {
+        let db = self.db;
+        let c = &db.preds[f as usize].clauses[ci as usize];
+        let env = self.envs.len() as u32;
+        self.envs
+            .resize(self.envs.len() + c.nvars as usize, Cell::Unset);
+        for i in 0..self.args.len() {
+            let a = self.args[i];
+            if !self.unify_head(c.head + i as u32, a, env) {
+                return false;
+            }
+        }
+        match c.body {
+            Some(b) => {
+                self.k = self.push_frame(Frame {
+                    kind: FK::Seq(b, 0),
+                    env,
+                    cutb,
+                    next: after,
+                });
+            }
+            None => self.k = after,
+        }
+        true
+    }
+
+    /// Backtracks to the newest choicepoint that yields an alternative;
+    /// `Ok(false)` when none is left.
+    fn backtrack(&mut self) -> Result<bool> {
+        loop {
+            let Some(top) = self.cps.len().checked_sub(1) else {
+                return Ok(false);
+            };
+            self.restore(top);
+            let k = self.cps[top].k;
+            match self.cps[top].alt.clone() {
+                Alt::Clauses {
+                    pred,
+                    list,
+                    pos,
+                    args,
+                } => {
+                    let db = self.db;
+                    let l = &db.preds[pred as usize].index.lists[list as usize];
+                    let ci = l[pos as usize];
+                    let arity = db.functors[pred as usize].1 as usize;
+                    self.args.clear();
+                    let a = args as usize;
+                    self.args.extend_from_slice(&self.argstack[a..a + arity]);
+                    let cutb = top as u32;
+                    if pos as usize + 1 == l.len() {
+                        self.pop_cp();
+                    } else if let Alt::Clauses { pos: p, .. } = &mut self.cps[top].alt {
+                        *p += 1;
+                    }
+                    if self.try_clause(pred, ci, cutb, k) {
+                        return Ok(true);
+                    }
+                }
+                Alt::Resume(frame) => {
+                    self.pop_cp();
+                    self.k = frame;
+                    return Ok(true);
+                }
+                Alt::Findall { result, mode, goal } => {
+                    self.pop_cp();
+                    if self.finish_bag(result, mode, goal)? {
+                        self.k = k;
+                        return Ok(true);
+                    }
+                }
+                Alt::Between { var, next, hi } => {
+                    if hi == Some(next) {
+                        self.pop_cp();
+                    } else if let Alt::Between { next: n, .. } = &mut self.cps[top].alt {
+                        *n += 1;
+                    }
+                    self.bind(var, Cell::Int(next));
+                    self.k = k;
+                    return Ok(true);
+                }
+                Alt::Cells { args, alts, pos } => {
+                    if pos + 1 == alts.len() {
+                        self.pop_cp();
+                    } else if let Alt::Cells { pos: p, .. } = &mut self.cps[top].alt {
+                        *p += 1;
+                    }
+                    let mut ok = true;
+                    for (a, b) in args.iter().zip(&alts[pos]) {
+                        if !self.unify(*a, *b) {
+                            ok = false;
+                            break;
+                        }
+                    }
+                    if ok {
+                        self.k = k;
+                        return Ok(true);
+                    }
+                }
+                Alt::Length {
+                    tail,
+                    n,
+                    prefix,
+                    extra,
+                } => {
+                    if let Alt::Length { extra: e, .. } = &mut self.cps[top].alt {
+                        *e += 1;
+                    }
+                    let list = self.fresh_list(extra as usize);
+                    self.bind(tail, list);
+                    if self.unify(n, Cell::Int(prefix + extra)) {
+                        self.k = k;
+                        return Ok(true);
+                    }
+                }
+                Alt::Catch { .. } => {
+                    self.pop_cp();
+                }
+            }
+        }
+    }
+
+    /// A list of `n` fresh variables.
+    pub fn fresh_list(&mut self, n: usize) -> Cell {
+        let mut tail = Cell::Atom(self.db.atoms.nil);
+        for _ in 0..n {
+            let p = self.heap.len() as u32;
+            self.heap.push(Cell::Ref(p));
+            self.heap.push(tail);
+            tail = Cell::Lis(p);
+        }
+        tail
+    }
+
+    /// Runs a goal term from the heap with barrier `cutb`, then `after`.
+    pub fn call_term(&mut self, goal: Cell, cutb: u32, after: u32) -> Result<()> {
+        let a = self.db.atoms;
+        let mut goal = self.deref(goal);
+        let mut next = after;
+        let mut cutb = cutb;
+        loop {
+            match goal {
+                Cell::Ref(_) => {
+                    return Err(EngineError::Instantiation {
+                        goal: "call(_)".into(),
+                    });
+                }
+                Cell::Atom(s) => {
+                    if s == a.cut {
+                        self.cut(cutb);
+                        self.k = next;
+                        return Ok(());
+                    }
+                    if s == a.true_ {
+                        self.k = next;
+                        return Ok(());
+                    }
+                    if s == a.fail || s == a.false_ {
+                        self.failing = true;
+                        return Ok(());
+                    }
+                    let f = self.functor_id(s, 0);
+                    self.args.clear();
+                    return self.call_pred(f, next);
+                }
+                Cell::Str(p) => {
+                    let Cell::Fun(f) = self.heap[p as usize] else {
+                        return Err(self.type_error("callable", goal, "call/1"));
+                    };
+                    let (name, n) = self.functor_of(f);
+                    let arg = |m: &Self, i: u32| m.heap[(p + i) as usize];
+                    if n == 2 && name == a.comma {
+                        next = self.push_frame(Frame {
+                            kind: FK::Goal(arg(self, 2)),
+                            env: 0,
+                            cutb,
+                            next,
+                        });
+                        goal = self.deref(arg(self, 1));
+                        continue;
+                    }
+                    if n == 2 && name == a.semicolon {
+                        let left = self.deref(arg(self, 1));
+                        if let Some((c, t)) = self.as_binary(left, a.arrow) {
+                            let ef = self.push_frame(Frame {
+                                kind: FK::Goal(arg(self, 2)),
+                                env: 0,
+                                cutb,
+                                next,
+                            });
+                            let b = self.cps.len() as u32;
+                            self.push_cp(Alt::Resume(ef), next);
+                            let tf = self.push_frame(Frame {
+                                kind: FK::Goal(t),
+                                env: 0,
+                                cutb,
+                                next,
+                            });
+                            next = self.push_frame(Frame {
+                                kind: FK::IteCut(b),
+                                env: 0,
+                                cutb,
+                                next: tf,
+                            });
+                            cutb = b + 1;
+                            goal = self.deref(c);
+                            continue;
+                        }
+                        let ef = self.push_frame(Frame {
+                            kind: FK::Goal(arg(self, 2)),
+                            env: 0,
+                            cutb,
+                            next,
+                        });
+                        self.push_cp(Alt::Resume(ef), next);
+                        goal = left;
+                        continue;
+                    }
+                    if n == 2 && name == a.arrow {
+                        let b = self.cps.len() as u32;
+                        // a choicepoint that just fails stands for the missing else
+                        let ff = self.push_frame(Frame {
+                            kind: FK::Goal(Cell::Atom(a.fail)),
+                            env: 0,
+                            cutb,
+                            next,
+                        });
+                        self.push_cp(Alt::Resume(ff), next);
+                        let tf = self.push_frame(Frame {
+                            kind: FK::Goal(arg(self, 2)),
+                            env: 0,
+                            cutb,
+                            next,
+                        });
+                        next = self.push_frame(Frame {
+                            kind: FK::IteCut(b),
+                            env: 0,
+                            cutb,
+                            next: tf,
+                        });
+                        cutb = b + 1;
+                        goal = self.deref(arg(self, 1));
+                        continue;
+                    }
+                    if n == 1 && name == a.not {
+                        let b = self.cps.len() as u32;
+                        self.push_cp(Alt::Resume(next), next);
+                        next = self.push_frame(Frame {
+                            kind: FK::NotCut(b),
+                            env: 0,
+                            cutb,
+                            next,
+                        });
+                        cutb = b + 1;
+                        goal = self.deref(arg(self, 1));
+                        continue;
+                    }
+                    self.args.clear();
+                    for i in 1..=n {
+                        let c = self.heap[(p + i) as usize];
+                        self.args.push(c);
+                    }
+                    return self.call_pred(f, next);
+                }
+                Cell::Lis(_) => {
+                    // `[H|T]` as a goal: a list, which SWI would consult
+                    return Err(self.type_error("callable", goal, "call/1"));
+                }
+                _ => return Err(self.type_error("callable", goal, "call/1")),
+            }
+        }
+    }
+
+    pub fn as_binary(&self, c: Cell, name: Symbol) -> Option<(Cell, Cell)> {
+        if let Cell::Str(p) = self.deref(c) {
+            if let Cell::Fun(f) = self.heap[p as usize] {
+                if self.functor_of(f) == (name, 2) {
+                    return Some((self.heap[p as usize + 1], self.heap[p as usize + 2]));
+                }
+            }
+        }
+        None
+    }
+
+    // ----- findall ---------------------------------------------------------
+
+    /// Starts collecting instances of `template` for each solution of `goal`.
+    pub fn start_bag(
+        &mut self,
+        template: Cell,
+        goal: Cell,
+        result: Cell,
+        mode: BagMode,
+        after: u32,
+    ) -> Result<()> {
+        self.bags.push(Bag::default());
+        self.push_cp(Alt::Findall { result, mode, goal }, after);
+        let b = self.cps.len() as u32;
+        let col = self.push_frame(Frame {
+            kind: FK::Collect(template),
+            env: 0,
+            cutb: b,
+            next: DONE,
+        });
+        self.call_term(goal, b, col)
+    }
+
+    fn collect(&mut self, t: Cell) {
+        let mut bag = self.bags.pop().unwrap_or_default();
+        bag.starts.push(bag.cells.len() as u32);
+        self.copy_out(t, &mut bag.cells);
+        self.bags.push(bag);
+    }
+
+    fn finish_bag(&mut self, result: Cell, mode: BagMode, goal: Cell) -> Result<bool> {
+        let bag = self.bags.pop().unwrap_or_default();
+        let mut items = Vec::with_capacity(bag.starts.len());
+        for (i, &s) in bag.starts.iter().enumerate() {
+            let end = bag
+                .starts
+                .get(i + 1)
+                .map_or(bag.cells.len(), |&e| e as usize);
+            items.push(self.copy_in(&bag.cells[s as usize..end]));
+        }
+        let value = match mode {
+            BagMode::List => self.make_list(&items, Cell::Atom(self.db.atoms.nil)),
+            BagMode::ListTail(t) => self.make_list(&items, t),
+            BagMode::Count => Cell::Int(items.len() as i64),
+            BagMode::Set => {
+                let mut v = items;
+                self.sort_cells(&mut v, true);
+                self.make_list(&v, Cell::Atom(self.db.atoms.nil))
+            }
+            BagMode::Sum | BagMode::Max | BagMode::Min => {
+                let g = self.show(goal);
+                let mut acc: Option<crate::arith::Num> = None;
+                for c in items {
+                    let v = self.eval(c, &g)?;
+                    acc = Some(match (acc, mode) {
+                        (None, _) => v,
+                        (Some(a), BagMode::Sum) => crate::arith::add(a, v, &g)?,
+                        (Some(a), BagMode::Max) => {
+                            if crate::arith::cmp_num(v, a).is_gt() {
+                                v
+                            } else {
+                                a
+                            }
+                        }
+                        (Some(a), _) => {
+                            if crate::arith::cmp_num(v, a).is_lt() {
+                                v
+                            } else {
+                                a
+                            }
+                        }
+                    });
+                }
+                match (acc, mode) {
+                    (Some(n), _) => n.cell(),
+                    (None, BagMode::Sum) => Cell::Int(0),
+                    (None, _) => return Ok(false),
+                }
+            }
+        };
+        Ok(self.unify(result, value))
+    }
+
+    /// A proper list of `items` ending in `tail`.
+    pub fn make_list(&mut self, items: &[Cell], tail: Cell) -> Cell {
+        let mut t = tail;
+        for &c in items.iter().rev() {
+            let p = self.heap.len() as u32;
+            self.heap.push(c);
+            self.heap.push(t);
+            t = Cell::Lis(p);
+        }
+        t
+    }
+
+    /// Copies a term out of the heap into `out` (addresses relative to the
+    /// start of `out`'s block); unbound variables become fresh ones.
+    pub fn copy_out(&self, t: Cell, out: &mut Vec<Cell>) {
+        let base = out.len() as u32;
+        let mut map: crate::db::FxMap<u32, u32> = Default::default();
+        out.push(Cell::Unset);
+        let mut work = vec![(t, base)];
+        while let Some((c, slot)) = work.pop() {
+            let v = match self.deref(c) {
+                Cell::Ref(a) => {
+                    let r = *map.entry(a).or_insert(slot - base);
+                    Cell::Ref(r)
+                }
+                Cell::Str(p) => {
+                    let Cell::Fun(f) = self.heap[p as usize] else {
+                        continue;
+                    };
+                    let n = self.functor_of(f).1;
+                    let q = out.len() as u32;
+                    out.push(Cell::Fun(f));
+                    for i in 1..=n {
+                        out.push(Cell::Unset);
+                        work.push((self.heap[(p + i) as usize], q + i));
+                    }
+                    Cell::Str(q - base)
+                }
+                Cell::Lis(p) => {
+                    let q = out.len() as u32;
+                    out.push(Cell::Unset);
+                    out.push(Cell::Unset);
+                    work.push((self.heap[p as usize + 1], q + 1));
+                    work.push((self.heap[p as usize], q));
+                    Cell::Lis(q - base)
+                }
+                other => other,
+            };
+            out[slot as usize] = v;
+        }
+    }
+
+    /// Copies a block made by [`Machine::copy_out`] onto the heap.
+    pub fn copy_in(&mut self, block: &[Cell]) -> Cell {
+        let base = self.heap.len() as u32;
+        for &c in block {
+            let moved = match c {
+                Cell::Ref(a) => Cell::Ref(a + base),
+                Cell::Str(p) => Cell::Str(p + base),
+                Cell::Lis(p) => Cell::Lis(p + base),
+                other => other,
+            };
+            self.heap.push(moved);
+        }
+        // a variable's first occurrence points at itself (relative index of its slot)
+        self.heap[base as usize]
+    }
+
+    /// A fresh copy of `t` on the heap.
+    pub fn copy_term(&mut self, t: Cell) -> Cell {
+        let mut block = Vec::new();
+        self.copy_out(t, &mut block);
+        self.copy_in(&block)
+    }
+
+    // ----- answers ---------------------------------------------------------
+
+    /// Copies a heap term into an owned [`Value`]; `vars` numbers unbound
+    /// variables across the terms of one answer.
+    pub fn extract(&self, t: Cell, vars: &mut crate::db::FxMap<u32, u32>) -> Value {
+        let mut nodes = vec![Node::Int(0)];
+        let mut work = vec![(t, 0usize)];
+        while let Some((c, slot)) = work.pop() {
+            let node = match self.deref(c) {
+                Cell::Ref(a) => {
+                    let n = vars.len() as u32;
+                    Node::Var(*vars.entry(a).or_insert(n))
+                }
+                Cell::Atom(s) => Node::Atom(s),
+                Cell::Int(i) => Node::Int(i),
+                Cell::Flt(x) => Node::Float(x),
+                Cell::Text(s) => Node::Str(self.text(s).to_string()),
+                Cell::Str(p) => {
+                    let Cell::Fun(f) = self.heap[p as usize] else {
+                        continue;
+                    };
+                    let (name, n) = self.functor_of(f);
+                    let first = nodes.len();
+                    for i in 1..=n {
+                        nodes.push(Node::Int(0));
+                        work.push((self.heap[(p + i) as usize], first + i as usize - 1));
+                    }
+                    Node::Compound {
+                        name,
+                        first: first as u32,
+                        arity: n,
+                    }
+                }
+                Cell::Lis(p) => {
+                    let first = nodes.len();
+                    nodes.push(Node::Int(0));
+                    nodes.push(Node::Int(0));
+                    work.push((self.heap[p as usize + 1], first + 1));
+                    work.push((self.heap[p as usize], first));
+                    Node::Compound {
+                        name: self.db.atoms.dot,
+                        first: first as u32,
+                        arity: 2,
+                    }
+                }
+                Cell::Fun(_) | Cell::Unset => Node::Int(0),
+            };
+            nodes[slot] = node;
+        }
+        Value { nodes }
+    }
+
+    /// A term as text (quoted, operators), for error messages.
+    pub fn show(&self, t: Cell) -> String {
+        let v = self.extract(t, &mut Default::default());
+        let names = |s: Symbol| self.atom_name(s).to_string();
+        let mut w = crate::write::Writer::new(&names, true);
+        w.limit = Some(200);
+        w.write(&v)
+    }
+
+    /// The goal `f(args)` as text.
+    pub fn show_goal(&mut self, f: u32) -> String {
+        let (name, n) = self.functor_of(f);
+        if n == 0 {
+            return self.show(Cell::Atom(name));
+        }
+        let p = self.heap.len() as u32;
+        self.heap.push(Cell::Fun(f));
+        for i in 0..n as usize {
+            let a = self.args[i];
+            self.heap.push(a);
+        }
+        let s = self.show(Cell::Str(p));
+        self.heap.truncate(p as usize);
+        s
+    }
+
+    pub fn type_error(&self, expected: &'static str, culprit: Cell, goal: &str) -> EngineError {
+        EngineError::Type {
+            kind: "type_error",
+            expected,
+            culprit: self.show(culprit),
+            goal: goal.to_string(),
+        }
+    }
+
+    /// Builds an IR term onto the heap; `vars` maps IR variables to cells.
+    pub fn build_ir(&mut self, t: &ir::Term, vars: &mut Vec<Option<Cell>>) -> Cell {
+        let slot = self.heap.len() as u32;
+        self.heap.push(Cell::Unset);
+        let mut work = vec![(t, slot)];
+        while let Some((t, slot)) = work.pop() {
+            let c = match t {
+                ir::Term::Var(v) => {
+                    let v = *v as usize;
+                    if vars.len() <= v {
+                        vars.resize(v + 1, None);
+                    }
+                    match vars[v] {
+                        Some(c) => c,
+                        None => {
+                            vars[v] = Some(Cell::Ref(slot));
+                            Cell::Ref(slot)
+                        }
+                    }
+                }
+                ir::Term::Atom(a) => Cell::Atom(*a),
+                ir::Term::Int(i) => Cell::Int(*i),
+                ir::Term::Float(x) => Cell::Flt(*x),
+                ir::Term::Str(s) => self.new_text(s.clone()),
+                ir::Term::Compound(f, args) => {
+                    if *f == self.db.atoms.dot && args.len() == 2 {
+                        let p = self.heap.len() as u32;
+                        self.heap.push(Cell::Unset);
+                        self.heap.push(Cell::Unset);
+                        work.push((&args[1], p + 1));
+                        work.push((&args[0], p));
+                        Cell::Lis(p)
+                    } else {
+                        let fid = self.functor_id(*f, args.len() as u32);
+                        let p = self.heap.len() as u32;
+                        self.heap.push(Cell::Fun(fid));
+                        for (i, a) in args.iter().enumerate() {
+                            self.heap.push(Cell::Unset);
+                            work.push((a, p + 1 + i as u32));
+                        }
+                        Cell::Str(p)
+                    }
+                }
+            };
+            self.heap[slot as usize] = c;
+        }
+        self.heap[slot as usize]
+    }
+}
