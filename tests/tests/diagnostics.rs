@@ -1,0 +1,105 @@
+//! The data-driven diagnostics folder: every case in `tests/diagnostics/`
+//! must report exactly the diagnostics its `%~` comments expect (same
+//! severity, code and position; the message containing the given text), and
+//! together the cases must cover every language code the compiler emits.
+
+use faber_tests::{
+    case_name, cases, codes_in_source, compare, diagnostics_dir, expectations, run_case,
+    workspace_root,
+};
+use std::collections::BTreeSet;
+
+/// Cases the folder must hold at the least.
+const MIN_CASES: usize = 40;
+
+#[test]
+fn every_case_reports_exactly_what_it_expects() {
+    let cases = cases();
+    assert!(
+        cases.len() >= MIN_CASES,
+        "{} holds {} cases, fewer than {MIN_CASES}",
+        diagnostics_dir().display(),
+        cases.len()
+    );
+    let mut failures = vec![];
+    for path in &cases {
+        let name = path
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        let text = std::fs::read_to_string(path).unwrap_or_default();
+        let expected = match expectations(&text) {
+            Ok(e) => e,
+            Err(e) => {
+                failures.push(format!("{name}: {e}"));
+                continue;
+            }
+        };
+        if expected.is_empty() {
+            failures.push(format!(
+                "{name}: expects nothing; a case is a failing input with `%~` lines"
+            ));
+            continue;
+        }
+        let got = match run_case(path) {
+            Ok(g) => g,
+            Err(e) => {
+                failures.push(format!("{name}: {e}"));
+                continue;
+            }
+        };
+        if let Some(report) = compare(&expected, &got) {
+            let all: Vec<String> = got.iter().map(ToString::to_string).collect();
+            failures.push(format!(
+                "{name}:\n{report}\n  all reported:\n    {}",
+                all.join("\n    ")
+            ));
+        }
+    }
+    assert!(
+        failures.is_empty(),
+        "{} of {} diagnostics cases failed:\n\n{}",
+        failures.len(),
+        cases.len(),
+        failures.join("\n\n")
+    );
+}
+
+#[test]
+fn every_language_code_in_the_compiler_has_a_case() {
+    let emitted = codes_in_source(&workspace_root().join("compiler").join("src"));
+    assert!(
+        !emitted.is_empty(),
+        "found no codes in compiler/src: is the scan broken?"
+    );
+    let mut covered = BTreeSet::new();
+    for path in cases() {
+        let text = std::fs::read_to_string(&path).unwrap_or_default();
+        for e in expectations(&text).unwrap_or_default() {
+            covered.insert(e.code);
+        }
+    }
+    let missing: Vec<&String> = emitted.difference(&covered).collect();
+    assert!(
+        missing.is_empty(),
+        "codes emitted in compiler/src with no case in tests/diagnostics/: {missing:?}"
+    );
+}
+
+#[test]
+fn case_names_say_what_they_catch() {
+    let bad: Vec<String> = cases()
+        .iter()
+        .map(|p| case_name(p))
+        .filter(|n| {
+            n.len() < 8
+                || !n.contains('_')
+                || n.chars()
+                    .any(|c| !(c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_'))
+        })
+        .collect();
+    assert!(
+        bad.is_empty(),
+        "case names must be snake_case phrases: {bad:?}"
+    );
+}
