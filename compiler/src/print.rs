@@ -597,7 +597,11 @@ impl<'a> Printer<'a> {
             self.push(INDENT, text, start, z.span.end as usize, Kind::Normal);
         }
         for s in &l.settings {
-            let text = format!("{} {};", setting_key(&s.key.name), prop_value(&s.value));
+            let text = format!(
+                "{} {};",
+                setting_key(&s.key.name, &s.value),
+                prop_value(&s.value)
+            );
             let (a, b) = (s.key.span.start as usize, s.value.span().end as usize);
             self.push(INDENT, text, a, b, Kind::Normal);
         }
@@ -880,10 +884,11 @@ fn props(ps: &[Prop]) -> String {
         .collect()
 }
 
-/// Settings the parser reads from two words (`camera noise …`) are written so.
-fn setting_key(key: &str) -> String {
+/// Settings the parser reads from two words (`camera noise …`) are written
+/// so, except before a tuple, where the second word would be read as a call.
+fn setting_key(key: &str, value: &PropValue) -> String {
     const TWO_WORDS: [&str; 2] = ["camera_noise", "actuator_noise"];
-    if TWO_WORDS.contains(&key) {
+    if TWO_WORDS.contains(&key) && !matches!(value, PropValue::Tuple(..)) {
         key.replacen('_', " ", 1)
     } else {
         key.to_string()
@@ -906,12 +911,16 @@ fn constraint_text(c: &Constraint) -> String {
     format!("{} {} {}", expr(&c.lhs), c.op.as_str(), expr(&c.rhs))
 }
 
-/// Wraps `s` in parentheses if it begins with the keyword `kw` (which the
-/// grammar would take as the keyword rather than the start of a term).
+/// Wraps `s` in parentheses if it begins with the keyword `kw`, which the
+/// grammar would take as the keyword rather than the start of a term
+/// (`not` is no keyword before `(`, `solve` is).
 fn guard_keyword(s: String, kw: &str) -> String {
+    let paren_ok = kw == "not";
     match s.strip_prefix(kw) {
         Some(rest)
-            if !rest.starts_with(|c: char| c.is_ascii_alphanumeric() || c == '_' || c == '(') =>
+            if !rest.starts_with(|c: char| {
+                c.is_ascii_alphanumeric() || c == '_' || (paren_ok && c == '(')
+            }) =>
         {
             format!("({s})")
         }
