@@ -75,6 +75,7 @@ pub fn head_error(head: &crate::ast::Term) -> Option<Diagnostic> {
 }
 
 /// Reads one goal (a final `.` is optional); spans point into `text` as file `file`.
+#[allow(clippy::result_large_err)] // a diagnostic is the error value; goals are parsed once
 pub fn parse_query_at(
     file: FileId,
     text: &str,
@@ -94,6 +95,7 @@ pub fn parse_query_at(
 
 /// Reads one goal with spans in file id 0 (add the text to a [`SourceMap`]
 /// first and use [`parse_query_at`] to render errors against it).
+#[allow(clippy::result_large_err)] // as above
 pub fn parse_query(text: &str, symbols: &mut Interner) -> Result<(Term, Vec<Symbol>), Diagnostic> {
     parse_query_at(FileId(0), text, symbols)
 }

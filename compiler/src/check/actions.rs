@@ -190,9 +190,11 @@ impl Checker<'_> {
         }
         match self.lookup(name, arity, t.span, false) {
             Lookup::Declared(p) => self.atom_args(p, args_of(t), Mode::Action(params), uses),
+            // An effect on a built-in is reported once, as E0604, by the caller.
+            Lookup::Builtin if effect => {}
             Lookup::Builtin => {
                 self.err("E0608", t.span, format!("the built-in `{name}/{arity}` cannot appear in an action"))
-                    .help = Some("preconditions and effects are atoms of declared predicates, `x = y` or `x \\= y`".into());
+                    .help = Some("preconditions are atoms of declared predicates, `x = y` or `x \\= y`".into());
             }
             Lookup::Implicit | Lookup::Missing => {}
         }
@@ -200,8 +202,8 @@ impl Checker<'_> {
 
     /// Lowers a literal of an action; `x \= y` becomes a negated `=`.
     fn schema_literal(&mut self, t: &Term, negated: bool, params: &[(String, SortId)]) -> (bool, ir::Term) {
-        if let TermKind::Compound { functor, args } = &t.kind {
-            if functor == "\\=" && args.len() == 2 {
+        if let TermKind::Compound { functor, args } = &t.kind
+            && functor == "\\=" && args.len() == 2 {
                 let eq = Term {
                     kind: TermKind::Compound {
                         functor: "=".into(),
@@ -211,7 +213,6 @@ impl Checker<'_> {
                 };
                 return (negated, self.lower_schema(&eq, params));
             }
-        }
         (!negated, self.lower_schema(t, params))
     }
 

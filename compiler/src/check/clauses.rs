@@ -101,15 +101,14 @@ impl Checker<'_> {
                 return None;
             }
             Some((name, arity)) => {
-                if let Some(want) = head_pred {
-                    if name != want {
+                if let Some(want) = head_pred
+                    && name != want {
                         self.err(
                             "E0721",
                             c.head.span,
                             format!("this clause defines `{name}`, but the hypothesis is about `{want}`"),
                         );
                     }
-                }
                 match self.lookup(name, arity, c.head.span, true) {
                     Lookup::Declared(p) => {
                         if self.domain.pred(p).kind == ir::PredKind::Spatial {

@@ -69,10 +69,11 @@ impl<'p> Checker<'p> {
             return;
         };
         for item in &items {
-            if let Item::Tool(t) = item {
-                if !t.params.is_empty() {
+            if let Item::Tool(t) = item
+                && !t.params.is_empty() {
                     if self.define("tool", &t.name) {
                         self.families.insert(t.name.name.clone(), t);
+                        self.check_family(t);
                     }
                     for p in &t.params {
                         if p.sort.name != "number" {
@@ -88,7 +89,6 @@ impl<'p> Checker<'p> {
                         }
                     }
                 }
-            }
         }
         for item in items {
             match item {
@@ -136,10 +136,39 @@ impl<'p> Checker<'p> {
                     }
                     if args.len() == inst.args.len() {
                         let family = Some((self.sym(&fam.name.name), args.clone()));
+                        // The family's shape was checked once where it is
+                        // defined; here only what depends on the values.
+                        let mark = self.diags.len();
                         self.instantiate(fam, &args, &inst.name, inst.span, family, tool_sort, part_sort);
+                        let new = self.diags.split_off(mark);
+                        for d in new {
+                            if d.code == "E0509" || d.code == "E0103" {
+                                self.push(d.with_label(inst.span, "in this instance"));
+                            }
+                        }
                     }
                 }
                 _ => {}
+            }
+        }
+    }
+
+    /// Checks a family's parts once, with every parameter set to 1.
+    fn check_family(&mut self, t: &ToolDecl) {
+        let env: Vec<(String, f64)> = t
+            .params
+            .iter()
+            .filter_map(|p| p.name.as_ref().map(|n| (n.name.clone(), 1.0)))
+            .collect();
+        if t.parts.is_empty() {
+            self.err("E0506", t.name.span, "a tool needs at least one part (its handle)");
+            return;
+        }
+        let mut parts: Vec<ir::Part> = vec![];
+        for (i, p) in t.parts.iter().enumerate() {
+            match self.part(p, i, &parts, &env, &t.name.name) {
+                Some(part) => parts.push(part),
+                None => return,
             }
         }
     }
@@ -338,11 +367,10 @@ impl<'p> Checker<'p> {
             if let Some(f) = self.fact("part_of", vec![atom(p.object), atom(tool_sym)]) {
                 facts.push(f);
             }
-            if i == 0 {
-                if let Some(f) = self.fact("handle_of", vec![atom(p.object), atom(tool_sym)]) {
+            if i == 0
+                && let Some(f) = self.fact("handle_of", vec![atom(p.object), atom(tool_sym)]) {
                     facts.push(f);
                 }
-            }
         }
         for p in parts {
             let Some(a) = &p.attachment else { continue };
@@ -372,11 +400,10 @@ impl<'p> Checker<'p> {
         }
         for a in parts {
             for b in parts {
-                if a.bar.width < b.bar.width {
-                    if let Some(f) = self.fact("narrower", vec![atom(a.object), atom(b.object)]) {
+                if a.bar.width < b.bar.width
+                    && let Some(f) = self.fact("narrower", vec![atom(a.object), atom(b.object)]) {
                         facts.push(f);
                     }
-                }
             }
         }
         facts

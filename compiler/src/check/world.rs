@@ -19,12 +19,11 @@ impl<'p> Checker<'p> {
             match i {
                 Item::Scene(s) => self.scene(s),
                 Item::State(s) => {
-                    if self.define("state", &s.name) {
-                        if let Some(st) = self.extents(&s.entries, Some(&s.name.name)) {
+                    if self.define("state", &s.name)
+                        && let Some(st) = self.extents(&s.entries, Some(&s.name.name)) {
                             self.states.insert(s.name.name.clone(), self.domain.states.len());
                             self.domain.states.push(st);
                         }
-                    }
                 }
                 _ => {}
             }
@@ -376,7 +375,7 @@ impl<'p> Checker<'p> {
         };
         let params = self.domain.actions[ai].params.clone();
         if params.len() != arity {
-            self.err("E0702", t.span, format!("the action `{name}` takes {} arguments, found {arity}", params.len()));
+            self.err("E0702", t.span, format!("the action `{name}` takes {} argument{}, found {arity}", params.len(), if params.len() == 1 { "" } else { "s" }));
             return None;
         }
         let mut uses = VarUses::default();
@@ -506,8 +505,8 @@ impl<'p> Checker<'p> {
                 examples.push(ex);
             }
         }
-        if let (Some(hg), Some(hs)) = (hg, hs) {
-            if self.error_count() == before {
+        if let (Some(hg), Some(hs)) = (hg, hs)
+            && self.error_count() == before {
                 let concept = self.sym(&cname);
                 self.domain.hypotheses.push(ir::Hypothesis {
                     concept,
@@ -517,7 +516,6 @@ impl<'p> Checker<'p> {
                     span: Some(h.span),
                 });
             }
-        }
     }
 
     fn example(&mut self, e: &ExampleDecl, concept: ir::PredId) -> Option<ir::Example> {

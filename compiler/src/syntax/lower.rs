@@ -218,6 +218,10 @@ impl Cx<'_> {
                 for f in it {
                     match f.as_rule() {
                         Rule::media_field => {
+                            if !media.is_empty() {
+                                let span = self.span(&f);
+                                self.error("E0002", span, "`media` is given twice in the learning task");
+                            }
                             media.extend(
                                 f.into_inner()
                                     .filter(|p| p.as_rule() == Rule::ident)

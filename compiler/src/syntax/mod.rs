@@ -28,13 +28,13 @@ use grammar::{FaberParser, Rule};
 /// Parses a whole file. Always returns a module (with the items that parsed)
 /// and the syntax errors found.
 pub fn parse(file: FileId, text: &str) -> (Module, Vec<Diagnostic>) {
-    pest::set_error_detail(true);
     let mut items = Vec::new();
     let mut diags = Vec::new();
-    let mut pos = 0;
+    // A byte-order mark is not part of the text.
+    let mut pos = if text.starts_with('\u{feff}') { 3 } else { 0 };
     while pos < text.len() {
         let rest = &text[pos..];
-        match FaberParser::parse(Rule::next_item, rest) {
+        match parse_detailed(Rule::next_item, rest) {
             Ok(mut pairs) => {
                 let Some(next) = pairs.next() else { break };
                 let Some(child) = next.into_inner().next() else {
@@ -58,7 +58,7 @@ pub fn parse(file: FileId, text: &str) -> (Module, Vec<Diagnostic>) {
                 let d = syntax_error(&e, file, text, pos);
                 let at = d.primary.start as usize;
                 diags.push(d);
-                match recover(text, at) {
+                match recover(text, at, pos) {
                     Some(next) if next > pos => pos = next,
                     _ => break,
                 }
@@ -78,8 +78,7 @@ pub fn parse(file: FileId, text: &str) -> (Module, Vec<Diagnostic>) {
 
 /// Parses one term, e.g. a query goal (`member(X, [1,2])`); a final `.` is allowed.
 pub fn parse_term(file: FileId, text: &str) -> Result<Term, Vec<Diagnostic>> {
-    pest::set_error_detail(true);
-    match FaberParser::parse(Rule::goal_text, text) {
+    match parse_detailed(Rule::goal_text, text) {
         Ok(mut pairs) => {
             let mut diags = Vec::new();
             let term = pairs
@@ -102,10 +101,37 @@ pub fn parse_term(file: FileId, text: &str) -> Result<Term, Vec<Diagnostic>> {
     }
 }
 
-/// The next place after `at` where an item may start: the start of a line
+/// Parses with pest; on an error, parses again with pest's error detail on
+/// (five times slower, so off until needed) for a message that says what
+/// was expected. Detail is only ever switched on, never off, so concurrent
+/// parses never lose it halfway.
+fn parse_detailed(
+    rule: Rule,
+    text: &str,
+) -> Result<pest::iterators::Pairs<'_, Rule>, Box<pest::error::Error<Rule>>> {
+    match FaberParser::parse(rule, text) {
+        Ok(p) => Ok(p),
+        Err(e) if e.parse_attempts().is_some() => Err(Box::new(e)),
+        Err(_) => {
+            pest::set_error_detail(true);
+            FaberParser::parse(rule, text).map_err(Box::new)
+        }
+    }
+}
+
+/// The next place from `at` on (but after `item_start`, where the failed
+/// item began) where an item may start: the start of a line
 /// whose first column holds a lowercase letter or `:-`.
-fn recover(text: &str, at: usize) -> Option<usize> {
+fn recover(text: &str, at: usize, item_start: usize) -> Option<usize> {
     let bytes = text.as_bytes();
+    let line_start = |j: usize| j == 0 || bytes.get(j - 1) == Some(&b'\n');
+    if at > item_start
+        && at < bytes.len()
+        && line_start(at)
+        && (bytes[at].is_ascii_lowercase() || text[at..].starts_with(":-"))
+    {
+        return Some(at);
+    }
     let mut i = at;
     while i < bytes.len() {
         if bytes[i] == b'\n' {
@@ -128,7 +154,8 @@ fn syntax_error(e: &pest::error::Error<Rule>, file: FileId, text: &str, offset: 
         at = attempts.max_position;
         for t in attempts.expected_tokens() {
             let w = match t.to_string().as_str() {
-                "BUILTIN_RULE" => continue,
+                // Layout is allowed everywhere: never worth naming.
+                "BUILTIN_RULE" | " " | "\t" | "\n" | "\r" | "\t..\r" | "%" | "/*" => continue,
                 "0..9" => "a digit".to_string(),
                 "a..z" => "a name".to_string(),
                 "A..Z" => "a variable".to_string(),
@@ -274,3 +301,4 @@ fn describe(rule: Rule) -> Option<&'static str> {
 
 #[cfg(test)]
 mod tests;
+
