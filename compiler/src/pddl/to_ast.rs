@@ -1,1 +1,262 @@
 //! Read PDDL ([`model`](super::model)) → faber's untyped [`ast::Module`].
+//!
+//! The module is what `faber pddl import` prints (through [`crate::print`])
+//! and what the checker turns into the same IR as [`super::lower`] gives.
+//! Spans point into the PDDL files, so a checker error on an imported module
+//! still lands at the PDDL text. PDDL types become `sort t <: parent;`
+//! (`object` is faber's root sort), constants and objects `object a, b: t;`,
+//! static predicates `structural`, fluents `derived`, `(= a b)` and
+//! `(not (= a b))` become `a = b` and `a \= b`. Every rename (mangled names,
+//! parameters renamed because a constant has the same name) is listed in
+//! [`Imported::renames`] and as a comment at the top of the module.
+
+use super::model::{self, Arg, Atom, Lit, Name, Typed};
+use crate::ast::{
+    ActionDecl, Comment, Ident, Item, Literal, Module, ObjectDecl, Param, PredDecl, PredKind,
+    ProblemDecl, SortDecl, Term, TermKind,
+};
+use crate::span::{FileId, Span};
+
+/// An imported module with the renames it needed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Imported {
+    /// The module.
+    pub module: Module,
+    /// `(PDDL name, faber name)` for every name that changed, in order.
+    pub renames: Vec<(String, String)>,
+}
+
+fn ident(n: &Name) -> Ident {
+    Ident {
+        name: n.name.clone(),
+        span: n.span,
+    }
+}
+
+struct Conv<'a> {
+    renames: Vec<(String, String)>,
+    params: Vec<String>,
+    domain: &'a model::Domain,
+}
+
+impl Conv<'_> {
+    fn note(&mut self, n: &Name) {
+        let orig = n.original.trim_start_matches('?');
+        if orig != n.name && !self.renames.iter().any(|(o, _)| o == orig) {
+            self.renames.push((orig.to_string(), n.name.clone()));
+        }
+    }
+
+    fn arg(&mut self, a: &Arg) -> Term {
+        match a {
+            Arg::Param(i, span) => Term {
+                kind: TermKind::Atom(self.params.get(*i).cloned().unwrap_or_default()),
+                span: *span,
+            },
+            Arg::Const(n) => {
+                self.note(n);
+                Term {
+                    kind: TermKind::Atom(n.name.clone()),
+                    span: n.span,
+                }
+            }
+        }
+    }
+
+    fn atom(&mut self, a: &Atom, negated_eq: bool) -> Term {
+        if a.pred.name != "=" {
+            self.note(&a.pred);
+        }
+        let args: Vec<Term> = a.args.iter().map(|x| self.arg(x)).collect();
+        let kind = if args.is_empty() {
+            TermKind::Atom(a.pred.name.clone())
+        } else {
+            let functor = if a.pred.name == "=" && negated_eq {
+                "\\=".to_string()
+            } else {
+                a.pred.name.clone()
+            };
+            TermKind::Compound { functor, args }
+        };
+        Term { kind, span: a.span }
+    }
+
+    fn lit(&mut self, l: &Lit) -> Literal {
+        let is_eq = l.atom.pred.name == "=";
+        Literal {
+            negated: !l.positive && !is_eq,
+            term: self.atom(&l.atom, is_eq && !l.positive),
+            span: l.span,
+        }
+    }
+
+    fn objects(&mut self, list: &[Typed], span: Span) -> Vec<ObjectDecl> {
+        let mut out: Vec<ObjectDecl> = Vec::new();
+        for t in list {
+            self.note(&t.name);
+            match out.last_mut() {
+                Some(d) if d.sort.name == t.ty.name => {
+                    d.names.push(ident(&t.name));
+                    d.span = d.span.to(t.name.span);
+                }
+                _ => out.push(ObjectDecl {
+                    names: vec![ident(&t.name)],
+                    sort: ident(&t.ty),
+                    span: if t.name.span.file == span.file {
+                        t.name.span.to(t.ty.span)
+                    } else {
+                        span
+                    },
+                }),
+            }
+        }
+        out
+    }
+
+    /// Parameter names that are legal and distinct from every constant.
+    fn param_names(&mut self, params: &[Typed]) -> Vec<String> {
+        let mut out: Vec<String> = Vec::new();
+        for p in params {
+            let mut n = p.name.name.clone();
+            while self.domain.constants.iter().any(|c| c.name.name == n) || out.contains(&n) {
+                n.push('_');
+            }
+            let orig = p.name.original.trim_start_matches('?').to_string();
+            if n != orig && !self.renames.iter().any(|(o, f)| *o == orig && *f == n) {
+                self.renames.push((format!("?{orig}"), n.clone()));
+            }
+            out.push(n);
+        }
+        out
+    }
+}
+
+/// Converts a domain (and any of its problems) into one faber module.
+pub fn to_ast(file: FileId, d: &model::Domain, problems: &[model::Problem]) -> Imported {
+    let mut c = Conv {
+        renames: Vec::new(),
+        params: Vec::new(),
+        domain: d,
+    };
+    let mut items = vec![Item::Module(ident(&d.name))];
+    c.note(&d.name);
+    for t in &d.types {
+        c.note(&t.name);
+        items.push(Item::Sort(SortDecl {
+            name: ident(&t.name),
+            parents: vec![ident(&t.ty)],
+            values: None,
+            span: t.name.span.to(t.ty.span),
+        }));
+    }
+    for o in c.objects(&d.constants, d.span) {
+        items.push(Item::Object(o));
+    }
+    for p in &d.predicates {
+        c.note(&p.name);
+        let names = c.param_names(&p.params);
+        items.push(Item::Pred(PredDecl {
+            kind: if p.is_static {
+                PredKind::Structural
+            } else {
+                PredKind::Derived
+            },
+            name: ident(&p.name),
+            params: p
+                .params
+                .iter()
+                .zip(names)
+                .map(|(t, n)| Param {
+                    name: Some(Ident {
+                        name: n,
+                        span: t.name.span,
+                    }),
+                    sort: ident(&t.ty),
+                })
+                .collect(),
+            tolerance: None,
+            body: None,
+            span: p.name.span,
+        }));
+    }
+    for a in &d.actions {
+        c.note(&a.name);
+        c.params = c.param_names(&a.params);
+        let params = a
+            .params
+            .iter()
+            .zip(c.params.clone())
+            .map(|(t, n)| Param {
+                name: Some(Ident {
+                    name: n,
+                    span: t.name.span,
+                }),
+                sort: ident(&t.ty),
+            })
+            .collect();
+        let pre = a.pre.iter().map(|l| c.lit(l)).collect();
+        let add = a.add.iter().map(|x| c.atom(x, false)).collect();
+        let del = a.del.iter().map(|x| c.atom(x, false)).collect();
+        items.push(Item::Action(ActionDecl {
+            name: ident(&a.name),
+            params,
+            pre,
+            add,
+            del,
+            does: vec![],
+            span: a.span,
+        }));
+    }
+    c.params.clear();
+    for p in problems {
+        c.note(&p.name);
+        let objects = c.objects(&p.objects, p.span);
+        let init = p.init.iter().map(|x| c.atom(x, false)).collect();
+        let goal = p.goal.iter().map(|l| c.lit(l)).collect();
+        items.push(Item::Problem(ProblemDecl {
+            name: ident(&p.name),
+            objects,
+            init,
+            goal,
+            span: p.span,
+        }));
+    }
+    let mut comments = vec![Comment {
+        text: format!("% Imported from PDDL domain `{}`.", d.name.original),
+        span: Span::new(file, 0, 0),
+    }];
+    if !c.renames.is_empty() {
+        let list: Vec<String> = c
+            .renames
+            .iter()
+            .map(|(o, f)| format!("{o} -> {f}"))
+            .collect();
+        let mut line = String::from("% Renamed (PDDL -> faber):");
+        for (i, r) in list.iter().enumerate() {
+            if line.len() + r.len() > 95 {
+                comments.push(Comment {
+                    text: line,
+                    span: Span::new(file, 0, 0),
+                });
+                line = String::from("%  ");
+            }
+            line.push(' ');
+            line.push_str(r);
+            if i + 1 < list.len() {
+                line.push(',');
+            }
+        }
+        comments.push(Comment {
+            text: line,
+            span: Span::new(file, 0, 0),
+        });
+    }
+    Imported {
+        module: Module {
+            file,
+            items,
+            comments,
+        },
+        renames: c.renames,
+    }
+}

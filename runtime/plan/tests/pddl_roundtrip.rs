@@ -1,0 +1,101 @@
+//! PDDL round trips over every benchmark domain.
+//!
+//! * PDDL → faber → PDDL keeps meaning: the imported module is printed as
+//!   faber source, checked by faber's own checker, exported back to PDDL and
+//!   read again; a plan found on any of the three IRs is valid on the others.
+//! * faber → PDDL → faber is the identity after formatting: the faber source
+//!   of an import, exported and imported again, prints the same.
+
+mod common;
+
+use faber_compiler::pddl::{self, read, to_ast, write};
+use faber_compiler::resolve::NoFiles;
+use faber_compiler::span::{FileId, SourceMap};
+use faber_compiler::{ir, print};
+use faber_plan::{Options, Step, plan, validate};
+
+fn faber_source(dt: &str, pt: &str) -> String {
+    let (d, _) = read::read_domain(FileId(0), dt).expect("domain");
+    let (p, _) = read::read_problem(FileId(1), pt, &d).expect("problem");
+    let imported = to_ast::to_ast(FileId(0), &d, &[p]);
+    print::module(&imported.module, "")
+}
+
+fn without_comments(s: &str) -> String {
+    s.lines()
+        .filter(|l| !l.trim_start().starts_with('%'))
+        .collect::<Vec<_>>()
+        .join("\n")
+        .trim()
+        .to_string()
+}
+
+fn compile(text: &str) -> ir::Domain {
+    let mut map = SourceMap::new();
+    let root = map.add("imported.fab", text.to_string());
+    let (ir, diags) = faber_compiler::compile(&mut map, root, &mut NoFiles);
+    let errors: Vec<_> = diags.iter().filter(|d| d.is_error()).collect();
+    assert!(
+        errors.is_empty(),
+        "imported module does not check:\n{text}\n{errors:#?}"
+    );
+    ir.expect("IR")
+}
+
+fn export(d: &ir::Domain) -> (String, String) {
+    let dt = write::write_domain(d).expect("exports domain");
+    let pt = write::write_problem(d, &d.problems[0]).expect("exports problem");
+    (dt, pt)
+}
+
+fn solve(d: &ir::Domain) -> Vec<Step> {
+    let r = plan(d, &d.problems[0], &Options::default()).expect("grounds");
+    assert_eq!(r.status, "solved", "{:?}", r.reason);
+    r.steps
+}
+
+#[test]
+fn pddl_to_faber_to_pddl_keeps_plans_valid_on_every_benchmark_domain() {
+    let mut seen_domains = Vec::new();
+    for c in common::cases() {
+        // Two problems per domain keep the debug run short; all domains are covered.
+        if seen_domains.iter().filter(|d| **d == c.domain).count() >= 2 {
+            continue;
+        }
+        seen_domains.push(c.domain.clone());
+        let dt = std::fs::read_to_string(&c.domain_path).expect("domain");
+        let pt = std::fs::read_to_string(&c.problem_path).expect("problem");
+        let ir_a = common::load(&c);
+        let fab = faber_source(&dt, &pt);
+        let ir_b = compile(&fab);
+        let (dt2, pt2) = export(&ir_b);
+        let (ir_c, _) = pddl::read_ir(FileId(0), &dt2, FileId(1), &pt2)
+            .unwrap_or_else(|e| panic!("exported PDDL does not read:\n{dt2}\n{e:#?}"));
+        let irs = [&ir_a, &ir_b, &ir_c];
+        for (i, from) in irs.iter().enumerate() {
+            let steps = solve(from);
+            for (j, on) in irs.iter().enumerate() {
+                if let Err(f) = validate(on, &on.problems[0], &steps) {
+                    panic!(
+                        "{}/{}: plan from IR {i} invalid on IR {j}: {}",
+                        c.domain,
+                        c.problem,
+                        f.message(&steps)
+                    );
+                }
+            }
+        }
+        // Exporting the re-read PDDL gives the same text: a fixpoint.
+        assert_eq!(export(&ir_c), (dt2.clone(), pt2.clone()), "{}", c.domain);
+        // faber → PDDL → faber: the same source after formatting.
+        let fab2 = faber_source(&dt2, &pt2);
+        assert_eq!(
+            without_comments(&fab2),
+            without_comments(&fab),
+            "{}/{}",
+            c.domain,
+            c.problem
+        );
+    }
+    assert_eq!(seen_domains.len(), 18, "9 domains × 2 problems");
+}
