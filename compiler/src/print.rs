@@ -128,6 +128,20 @@ impl<'a> Printer<'a> {
         out
     }
 
+    /// Whether a comment starts inside `lo..hi` but not inside any of
+    /// `spans`: such a comment stands between entries, which then go one
+    /// per line so that it keeps its place.
+    fn comment_between(&self, lo: usize, hi: usize, spans: &[crate::span::Span]) -> bool {
+        let i = self
+            .comments
+            .partition_point(|c| (c.span.start as usize) < lo);
+        self.comments[i..]
+            .iter()
+            .map(|c| c.span.start)
+            .take_while(|&cs| (cs as usize) < hi)
+            .any(|cs| !spans.iter().any(|sp| sp.start <= cs && cs < sp.end))
+    }
+
     /// Whether a comment starts inside `start..end`.
     fn has_comment(&self, start: usize, end: usize) -> bool {
         let i = self
@@ -374,8 +388,14 @@ impl<'a> Printer<'a> {
             _ => (start, start),
         };
         let one = format!("{prefix}{};", texts.join(", "));
-        let start = start.min(first);
-        if Self::fits(indent, &one) && !self.has_comment(first, last) {
+        // A line starts at its own first token, never before.
+        let start = if prefix.is_empty() {
+            first
+        } else {
+            start.min(first)
+        };
+        let spans: Vec<_> = cs.iter().map(|c| c.span).collect();
+        if Self::fits(indent, &one) && !self.comment_between(first, last, &spans) {
             self.push(indent, one, start, last, Kind::Normal);
             return;
         }
@@ -475,7 +495,8 @@ impl<'a> Printer<'a> {
         let start = self.find_back(key, lo, first);
         let texts: Vec<&str> = entries.iter().map(|(_, t)| t.as_str()).collect();
         let one = format!("{key}: {};", texts.join(", "));
-        if Self::fits(indent, &one) && !self.has_comment(first, last) {
+        let spans: Vec<_> = entries.iter().map(|(sp, _)| *sp).collect();
+        if Self::fits(indent, &one) && !self.comment_between(first, last, &spans) {
             self.push(indent, one, start, last, Kind::Normal);
         } else {
             self.push(indent, format!("{key}:"), start, first, Kind::Open);
@@ -680,8 +701,16 @@ impl<'a> Printer<'a> {
         let sep = if directive { " " } else { " :- " };
         let one = format!("{prefix}{head}{sep}{body_text}");
         let one = format!("{one}{}", end_dot(&one));
-        let (bs, be) = (c.head.span.end as usize, body.span.end as usize);
-        if Self::fits(indent, &one) && !self.has_comment(bs, be) {
+        let head_end = if directive {
+            s + 2
+        } else {
+            c.head.span.end as usize
+        };
+        let mut goals = Vec::new();
+        conjuncts(body, &mut goals);
+        let spans: Vec<_> = goals.iter().map(|g| g.span).collect();
+        let body_end = body.span.end as usize;
+        if Self::fits(indent, &one) && !self.comment_between(head_end, body_end, &spans) {
             self.push(indent, one, s, e, Kind::Normal);
             return;
         }
@@ -690,14 +719,7 @@ impl<'a> Printer<'a> {
         } else {
             format!("{prefix}{head} :-")
         };
-        let head_end = if directive {
-            s + 2
-        } else {
-            c.head.span.end as usize
-        };
         self.push(indent, head_line, s, head_end, Kind::Open);
-        let mut goals = Vec::new();
-        conjuncts(body, &mut goals);
         let n = goals.len();
         for (i, g) in goals.into_iter().enumerate() {
             let mut text = term_at(g, Ctx::Arg);
