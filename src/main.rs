@@ -26,6 +26,8 @@ enum Command {
     Compile(cmd::compile::Args),
     /// Explain a diagnostic code.
     Explain(cmd::explain::Args),
+    /// Rewrite files in the canonical layout (`--check` to only look).
+    Fmt(cmd::fmt::Args),
 }
 
 fn main() -> ExitCode {
@@ -40,5 +42,6 @@ fn main() -> ExitCode {
         Command::Check(a) => cmd::check::run(a),
         Command::Compile(a) => cmd::compile::run(a),
         Command::Explain(a) => cmd::explain::run(a),
+        Command::Fmt(a) => cmd::fmt::run(a),
     }
 }

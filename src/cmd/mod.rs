@@ -5,6 +5,7 @@
 pub mod check;
 pub mod compile;
 pub mod explain;
+pub mod fmt;
 
 use crate::loader::FsLoader;
 use faber_compiler::diag::Diagnostic;
