@@ -28,6 +28,12 @@ enum Command {
     Explain(cmd::explain::Args),
     /// Rewrite files in the canonical layout (`--check` to only look).
     Fmt(cmd::fmt::Args),
+    /// Find a plan for a problem (faber or PDDL inputs).
+    Plan(cmd::plan::Args),
+    /// Check a plan step by step against a domain and problem.
+    Validate(cmd::validate::Args),
+    /// Import PDDL into faber, or export faber to PDDL.
+    Pddl(cmd::pddl::Args),
 }
 
 fn main() -> ExitCode {
@@ -43,5 +49,8 @@ fn main() -> ExitCode {
         Command::Compile(a) => cmd::compile::run(a),
         Command::Explain(a) => cmd::explain::run(a),
         Command::Fmt(a) => cmd::fmt::run(a),
+        Command::Plan(a) => cmd::plan::run(a),
+        Command::Validate(a) => cmd::validate::run(a),
+        Command::Pddl(a) => cmd::pddl::run(a),
     }
 }

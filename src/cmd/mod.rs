@@ -6,6 +6,9 @@ pub mod check;
 pub mod compile;
 pub mod explain;
 pub mod fmt;
+pub mod pddl;
+pub mod plan;
+pub mod validate;
 
 use crate::loader::FsLoader;
 use faber_compiler::diag::Diagnostic;
