@@ -74,7 +74,8 @@ pub fn run(args: &Args) -> ExitCode {
 
 fn import(args: &ImportArgs) -> ExitCode {
     let mut sources = SourceMap::new();
-    let read_file = |p: &PathBuf| std::fs::read_to_string(p).map_err(|e| format!("{}: {e}", p.display()));
+    let read_file =
+        |p: &PathBuf| std::fs::read_to_string(p).map_err(|e| format!("{}: {e}", p.display()));
     let dt = match read_file(&args.domain) {
         Ok(t) => t,
         Err(e) => return super::fail(e),

@@ -82,7 +82,8 @@ pub struct Loaded {
 }
 
 fn is_pddl(p: &Path) -> bool {
-    p.extension().is_some_and(|e| e.eq_ignore_ascii_case("pddl"))
+    p.extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("pddl"))
 }
 
 /// Shows diagnostics (the one place `plan`, `validate` and `pddl` render them).
@@ -97,9 +98,13 @@ pub fn load(domain: &Path, problem: Option<&str>, json: bool) -> Result<Loaded, 
     let mut sources = SourceMap::new();
     if is_pddl(domain) {
         let Some(prob) = problem else {
-            return Err(super::fail("a PDDL domain needs a PDDL problem file as PROBLEM"));
+            return Err(super::fail(
+                "a PDDL domain needs a PDDL problem file as PROBLEM",
+            ));
         };
-        let read = |p: &Path| std::fs::read_to_string(p).map_err(|e| super::fail(format!("{}: {e}", p.display())));
+        let read = |p: &Path| {
+            std::fs::read_to_string(p).map_err(|e| super::fail(format!("{}: {e}", p.display())))
+        };
         let dt = read(domain)?;
         let pt = read(Path::new(prob))?;
         let df = sources.add(domain.display().to_string(), dt.clone());
@@ -132,7 +137,11 @@ pub fn load(domain: &Path, problem: Option<&str>, json: bool) -> Result<Loaded, 
     let Some(ir) = ir else {
         return Err(ExitCode::from(2));
     };
-    let names: Vec<String> = ir.problems.iter().map(|p| ir.name(p.name).to_string()).collect();
+    let names: Vec<String> = ir
+        .problems
+        .iter()
+        .map(|p| ir.name(p.name).to_string())
+        .collect();
     let index = match name {
         Some(n) => names.iter().position(|m| m == n),
         None if names.len() == 1 => Some(0),
@@ -236,7 +245,10 @@ fn print_report(problem: &str, r: &faber_plan::Report) {
             }
             println!("length: {}", r.steps.len());
         }
-        _ => println!("no plan for `{problem}`: {}", r.reason.as_deref().unwrap_or("")),
+        _ => println!(
+            "no plan for `{problem}`: {}",
+            r.reason.as_deref().unwrap_or("")
+        ),
     }
     println!(
         "search: {} with {}; {} expanded, {} generated, {} evaluated, {} states, {} dead ends{}; initial h {}",
@@ -252,7 +264,8 @@ fn print_report(problem: &str, r: &faber_plan::Report) {
         } else {
             String::new()
         },
-        s.initial_h.map_or("∞ (dead end)".to_string(), |h| h.to_string()),
+        s.initial_h
+            .map_or("∞ (dead end)".to_string(), |h| h.to_string()),
     );
     println!(
         "time: grounding {:.1} ms ({} facts, {} operators), search {:.1} ms",
