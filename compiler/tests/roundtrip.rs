@@ -107,6 +107,53 @@ fn shipped_files_are_fixed_points() {
     }
 }
 
+/// Comments at the end of every line, on a line of their own before every
+/// third line and inside every fifth: all kept, and the result a fixed point.
+#[test]
+fn sprinkled_comments_are_kept_and_stable() {
+    for (name, text) in shipped() {
+        let mut src = String::new();
+        for (i, line) in text.lines().enumerate() {
+            if i % 3 == 0 {
+                src.push_str(&format!("% own {i}\n"));
+            }
+            match line.find(", ") {
+                Some(k) if i % 5 == 0 => {
+                    src.push_str(&line[..k + 2]);
+                    src.push_str(&format!("/* in {i} */ "));
+                    src.push_str(&line[k + 2..]);
+                }
+                _ => src.push_str(line),
+            }
+            if !line.trim().is_empty() && !line.contains('%') {
+                src.push_str(&format!(" % end {i}"));
+            }
+            src.push('\n');
+        }
+        let m = parse_clean(&name, &src);
+        let once = print::module(&m, &src);
+        for c in &m.comments {
+            assert!(once.contains(&c.text), "{name}: lost {:?}\n{once}", c.text);
+        }
+        let back = parse_clean(&name, &once);
+        assert_eq!(
+            back.without_spans().items,
+            m.without_spans().items,
+            "{name}"
+        );
+        assert_eq!(
+            comment_texts(&back),
+            comment_texts(&m),
+            "{name}: comments reordered"
+        );
+        assert_eq!(
+            print::module(&back, &once),
+            once,
+            "{name}: not a fixed point"
+        );
+    }
+}
+
 fn comment_texts(m: &Module) -> Vec<&str> {
     m.comments.iter().map(|c| c.text.as_str()).collect()
 }
