@@ -217,3 +217,141 @@ proptest! {
         let _ = pddl::plan::read_plan(FileId(0), &text);
     }
 }
+
+#[test]
+fn an_exhausted_search_space_is_reported_as_no_plan_not_as_a_limit() {
+    // p0 can become p1 or p2 but not both: relaxed reachable, really unsolvable.
+    let d = domain(
+        3,
+        &[(0b001, 0b010, 0b001), (0b001, 0b100, 0b001)],
+        0b001,
+        0b110,
+    );
+    for (a, h) in [
+        (Algorithm::Gbfs, Heuristic::Ff),
+        (Algorithm::Astar, Heuristic::LmCut),
+    ] {
+        let r = plan(
+            &d,
+            &d.problems[0],
+            &Options {
+                algorithm: a,
+                heuristic: h,
+                limits: Limits::default(),
+            },
+        )
+        .expect("grounds");
+        assert_eq!(r.status, "unsolvable");
+        assert!(
+            r.reason
+                .as_deref()
+                .is_some_and(|m| m.starts_with("no plan exists")),
+            "{:?}",
+            r.reason
+        );
+    }
+    // A goal no action can reach is found during grounding.
+    let d = domain(3, &[(0b001, 0b010, 0)], 0b001, 0b100);
+    let r = plan(&d, &d.problems[0], &Options::default()).expect("grounds");
+    assert_eq!(r.status, "unsolvable");
+    assert!(
+        r.reason.as_deref().is_some_and(|m| m.contains("p2")),
+        "{:?}",
+        r.reason
+    );
+}
+
+#[test]
+fn limits_end_the_search_with_a_message_naming_the_limit() {
+    // All six blocks on the table, the goal one tower: blind A* needs thousands of expansions.
+    let text = blocks_problem(
+        6,
+        &towers(6, &[0, 1, 2, 3, 4, 5]),
+        &towers(6, &[0, 0, 1, 2, 3, 4]),
+    );
+    let (d, _) = pddl::read_ir(FileId(0), BLOCKS, FileId(1), &text).expect("reads");
+    let p = &d.problems[0];
+    let opts = |limits| Options {
+        algorithm: Algorithm::Astar,
+        heuristic: Heuristic::Blind,
+        limits,
+    };
+    let r = plan(
+        &d,
+        p,
+        &opts(Limits {
+            expansions: Some(10),
+            ..Limits::default()
+        }),
+    )
+    .expect("grounds");
+    assert_eq!(r.status, "limit");
+    assert!(
+        r.reason
+            .as_deref()
+            .is_some_and(|m| m.contains("expansion limit of 10")),
+        "{:?}",
+        r.reason
+    );
+    let r = plan(
+        &d,
+        p,
+        &opts(Limits {
+            time: Some(std::time::Duration::ZERO),
+            ..Limits::default()
+        }),
+    )
+    .expect("grounds");
+    assert_eq!(r.status, "limit");
+    assert!(
+        r.reason
+            .as_deref()
+            .is_some_and(|m| m.contains("time limit")),
+        "{:?}",
+        r.reason
+    );
+    let r = plan(
+        &d,
+        p,
+        &opts(Limits {
+            memory: Some(1),
+            ..Limits::default()
+        }),
+    )
+    .expect("grounds");
+    assert_eq!(r.status, "limit");
+    assert!(
+        r.reason
+            .as_deref()
+            .is_some_and(|m| m.contains("memory limit")),
+        "{:?}",
+        r.reason
+    );
+}
+
+#[test]
+fn planning_is_deterministic() {
+    let text = blocks_problem(
+        5,
+        &towers(5, &[0, 0, 1, 0, 3]),
+        &towers(5, &[0, 0, 0, 2, 1]),
+    );
+    let (d, _) = pddl::read_ir(FileId(0), BLOCKS, FileId(1), &text).expect("reads");
+    for (a, h) in [
+        (Algorithm::Gbfs, Heuristic::Ff),
+        (Algorithm::Astar, Heuristic::LmCut),
+        (Algorithm::Gbfs, Heuristic::Add),
+    ] {
+        let o = Options {
+            algorithm: a,
+            heuristic: h,
+            limits: Limits::default(),
+        };
+        let first = plan(&d, &d.problems[0], &o).expect("grounds");
+        for _ in 0..3 {
+            let again = plan(&d, &d.problems[0], &o).expect("grounds");
+            assert_eq!(again.plan, first.plan);
+            assert_eq!(again.stats.expanded, first.stats.expanded);
+        }
+    }
+}
