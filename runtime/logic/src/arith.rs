@@ -130,7 +130,6 @@ fn lookup(name: &str, arity: u32) -> Option<&'static str> {
         ("atan", 2),
         ("copysign", 2),
         ("gcd", 2),
-        ("log", 2),
         ("truncate", 1),
         ("-", 1),
         ("+", 1),
@@ -152,7 +151,6 @@ fn lookup(name: &str, arity: u32) -> Option<&'static str> {
         ("atan", 1),
         ("exp", 1),
         ("log", 1),
-        ("log2", 1),
         ("\\", 1),
         ("msb", 1),
         ("succ", 1),
@@ -302,18 +300,7 @@ fn apply1(op: &str, a: Num, g: &str) -> Result<Num> {
         ("acos", _) => check_float(a.f().acos(), g)?,
         ("atan", _) => F(a.f().atan()),
         ("exp", _) => check_float(a.f().exp(), g)?,
-        ("log", _) => {
-            if a.f() <= 0.0 {
-                return Err(undefined(g));
-            }
-            F(a.f().ln())
-        }
-        ("log2", _) => {
-            if a.f() <= 0.0 {
-                return Err(undefined(g));
-            }
-            F(a.f().log2())
-        }
+        ("log", _) => check_float(a.f().ln(), g)?,
         ("\\", _) => I(!int_of(a, g)?),
         ("msb", _) => {
             let x = int_of(a, g)?;
@@ -395,18 +382,19 @@ fn apply2(op: &str, a: Num, b: Num, g: &str) -> Result<Num> {
             let q = x.checked_div(y).ok_or_else(|| overflow(g))?;
             I(if (x % y != 0) && ((x < 0) != (y < 0)) { q - 1 } else { q })
         }
+        // on a tie SWI-Prolog returns the second argument
         ("min", _, _) => {
-            if cmp_num(b, a).is_lt() {
-                b
-            } else {
+            if cmp_num(a, b).is_lt() {
                 a
+            } else {
+                b
             }
         }
         ("max", _, _) => {
-            if cmp_num(b, a).is_gt() {
-                b
-            } else {
+            if cmp_num(a, b).is_gt() {
                 a
+            } else {
+                b
             }
         }
         ("**", I(x), I(y)) => {
@@ -426,11 +414,7 @@ fn apply2(op: &str, a: Num, b: Num, g: &str) -> Result<Num> {
             } else if x == 0 {
                 return Err(zero_div(g));
             } else {
-                return Err(EngineError::ArithType {
-                    expected: "float",
-                    culprit: x.to_string(),
-                    goal: g.to_string(),
-                });
+                check_float((x as f64).powf(y as f64), g)?
             }
         }
         ("**", _, _) | ("^", _, _) => check_float(a.f().powf(b.f()), g)?,
@@ -460,12 +444,6 @@ fn apply2(op: &str, a: Num, b: Num, g: &str) -> Result<Num> {
                 (x, y) = (y, x % y);
             }
             I(i64::try_from(x).map_err(|_| overflow(g))?)
-        }
-        ("log", _, _) => {
-            if a.f() <= 0.0 || b.f() <= 0.0 {
-                return Err(undefined(g));
-            }
-            F(b.f().ln() / a.f().ln())
         }
         _ => return Err(undefined(g)),
     })

@@ -215,6 +215,28 @@ pub(crate) enum ListShape {
 
 impl Machine<'_> {
     pub(crate) fn builtin(&mut self, b: Builtin, f: u32, after: u32) -> Result<()> {
+        match self.builtin_inner(b, f, after) {
+            Err(e) => Err(self.fill_goal(e, f)),
+            ok => ok,
+        }
+    }
+
+    /// Names the goal in an error raised without one.
+    fn fill_goal(&mut self, mut e: EngineError, f: u32) -> EngineError {
+        let goal = match &mut e {
+            EngineError::ArithType { goal, .. }
+            | EngineError::Instantiation { goal }
+            | EngineError::Evaluation { goal, .. }
+            | EngineError::Type { goal, .. } => goal,
+            _ => return e,
+        };
+        if goal.is_empty() && self.args.len() == self.functor_of(f).1 as usize {
+            *goal = self.show_goal(f);
+        }
+        e
+    }
+
+    fn builtin_inner(&mut self, b: Builtin, f: u32, after: u32) -> Result<()> {
         use Builtin as B;
         let a0 = self.args.first().copied().unwrap_or(Cell::Unset);
         let a1 = self.args.get(1).copied().unwrap_or(Cell::Unset);
@@ -248,7 +270,7 @@ impl Machine<'_> {
                 match self.deref(a0) {
                     Cell::Ref(_) | Cell::Atom(_) => {}
                     other => {
-                        let g = self.show_goal(f);
+                        let g = String::new();
                         return Err(self.type_error("atom", other, &g));
                     }
                 }
@@ -256,7 +278,8 @@ impl Machine<'_> {
             }
             B::Var => matches!(self.deref(a0), Cell::Ref(_)),
             B::Nonvar => !matches!(self.deref(a0), Cell::Ref(_)),
-            B::Atom => matches!(self.deref(a0), Cell::Atom(_)),
+            // in SWI-Prolog 7+ `[]` is a reserved symbol, not an atom
+            B::Atom => matches!(self.deref(a0), Cell::Atom(s) if s != self.db.atoms.nil),
             B::Number => matches!(self.deref(a0), Cell::Int(_) | Cell::Flt(_)),
             B::Integer => matches!(self.deref(a0), Cell::Int(_)),
             B::Float => matches!(self.deref(a0), Cell::Flt(_)),
@@ -270,12 +293,12 @@ impl Machine<'_> {
             B::Ground => self.is_ground(a0),
             B::String => matches!(self.deref(a0), Cell::Text(_)),
             B::Is => {
-                let g = self.show_goal(f);
+                let g = String::new();
                 let v = self.eval(a1, &g)?;
                 self.unify(a0, v.cell())
             }
             B::NumEq | B::NumNe | B::NumLt | B::NumGt | B::NumLe | B::NumGe => {
-                let g = self.show_goal(f);
+                let g = String::new();
                 let x = self.eval(a0, &g)?;
                 let y = self.eval(a1, &g)?;
                 let nan = matches!(x, Num::F(v) if v.is_nan()) || matches!(y, Num::F(v) if v.is_nan());
@@ -294,7 +317,7 @@ impl Machine<'_> {
                 }
             }
             B::Succ => {
-                let g = self.show_goal(f);
+                let g = String::new();
                 match (self.int_arg(a0, &g)?, self.int_arg(a1, &g)?) {
                     (Some(x), _) => {
                         if x < 0 {
@@ -312,7 +335,7 @@ impl Machine<'_> {
                 }
             }
             B::Plus => {
-                let g = self.show_goal(f);
+                let g = String::new();
                 match (
                     self.int_arg(a0, &g)?,
                     self.int_arg(a1, &g)?,
@@ -332,7 +355,7 @@ impl Machine<'_> {
                 self.unify(a1, c)
             }
             B::Numbervars => {
-                let g = self.show_goal(f);
+                let g = String::new();
                 let Some(start) = self.int_arg(a1, &g)? else {
                     return Err(EngineError::Instantiation { goal: g });
                 };
@@ -371,7 +394,7 @@ impl Machine<'_> {
             B::Between => return self.bi_between(f, a0, a1, a2, after),
             B::Length => return self.bi_length(f, a0, a1, after),
             B::Msort | B::Sort | B::Keysort => {
-                let g = self.show_goal(f);
+                let g = String::new();
                 let mut items = self.proper_list(a0, &g)?;
                 match b {
                     B::Msort => self.sort_cells(&mut items, false),
@@ -399,7 +422,7 @@ impl Machine<'_> {
                 self.unify(a1, l)
             }
             B::Sort4 => {
-                let g = self.show_goal(f);
+                let g = String::new();
                 let key = match self.int_arg(a0, &g)? {
                     Some(k) if k >= 0 => k as u32,
                     Some(_) => return Err(self.domain_error("not_less_than_zero", a0, &g)),
@@ -449,6 +472,10 @@ impl Machine<'_> {
             }
             B::Call => {
                 let extra: Vec<Cell> = self.args[1..].to_vec();
+                if let Some(g) = self.lambda(a0, &extra)? {
+                    let b = self.cps.len() as u32;
+                    return self.call_term(g, b, after);
+                }
                 let g = self.add_args(a0, &extra)?;
                 let b = self.cps.len() as u32;
                 return self.call_term(g, b, after);
@@ -509,7 +536,7 @@ impl Machine<'_> {
                 true
             }
             B::Tab => {
-                let g = self.show_goal(f);
+                let g = String::new();
                 let n = self.eval(a0, &g)?;
                 if let Num::I(n) = n {
                     for _ in 0..n.max(0) {
@@ -519,7 +546,7 @@ impl Machine<'_> {
                 true
             }
             B::Format1 | B::Format2 => {
-                let g = self.show_goal(f);
+                let g = String::new();
                 let fmt = self
                     .text_of(a0)
                     .ok_or_else(|| self.type_error("text", a0, &g))?;
@@ -550,7 +577,7 @@ impl Machine<'_> {
                         self.make_list(&[t, Cell::Int(0)], nil)
                     }
                     _ => {
-                        let g = self.show_goal(f);
+                        let g = String::new();
                         return Err(self.domain_error("statistics_key", a0, &g));
                     }
                 };
@@ -656,6 +683,50 @@ impl Machine<'_> {
         }
     }
 
+    /// A `library(yall)` lambda called with `extra` arguments: `Params>>Body`
+    /// or `Free/Params>>Body`. The lambda is copied (except `Free`), its
+    /// parameters unified with the arguments, and the body called with the
+    /// arguments left over. `None` when `g` is not a lambda.
+    fn lambda(&mut self, g: Cell, extra: &[Cell]) -> Result<Option<Cell>> {
+        let yall = self.intern_existing(">>");
+        let slash = self.db.atoms.slash;
+        let (free, lam) = match self.as_binary(g, slash) {
+            Some((free, lam)) if self.as_binary(lam, yall).is_some() => (Some(free), lam),
+            _ => (None, g),
+        };
+        if self.as_binary(lam, yall).is_none() {
+            return Ok(None);
+        }
+        let whole = match free {
+            Some(f) => self.compound("/", &[f, lam]),
+            None => lam,
+        };
+        let copy = self.copy_term(whole);
+        let lam = match (free, self.as_binary(copy, slash)) {
+            (Some(f), Some((cf, cl))) => {
+                if !self.unify(f, cf) {
+                    return Ok(Some(Cell::Atom(self.db.atoms.fail)));
+                }
+                cl
+            }
+            _ => copy,
+        };
+        let Some((params, body)) = self.as_binary(lam, yall) else {
+            return Ok(None);
+        };
+        let ps = match self.list_shape(params) {
+            ListShape::Proper(v) => v,
+            _ => return Err(self.type_error("lambda_parameters", params, "call/N")),
+        };
+        let n = ps.len().min(extra.len());
+        for i in 0..n {
+            if !self.unify(ps[i], extra[i]) {
+                return Ok(Some(Cell::Atom(self.db.atoms.fail)));
+            }
+        }
+        Ok(Some(self.add_args(body, &extra[n..])?))
+    }
+
     /// Throws a ball: unwinds to the newest `catch/3` whose catcher unifies.
     pub(crate) fn throw(&mut self, ball: Cell) -> Result<()> {
         let mut block = Vec::new();
@@ -740,9 +811,10 @@ impl Machine<'_> {
     fn rank(&self, c: Cell) -> u8 {
         match c {
             Cell::Ref(_) => 0,
+            // SWI-Prolog 9 puts strings before atoms
             Cell::Int(_) | Cell::Flt(_) => 1,
+            Cell::Text(_) => 2,
             Cell::Atom(_) => 3,
-            Cell::Text(_) => 4,
             _ => 5,
         }
     }
@@ -840,7 +912,7 @@ impl Machine<'_> {
         let t = self.deref(t);
         match t {
             Cell::Ref(_) => {
-                let g = self.show_goal(f);
+                let g = String::new();
                 let name = self.deref(n);
                 let Some(arity) = self.int_arg(a, &g)? else {
                     return Err(EngineError::Instantiation { goal: g });
@@ -888,7 +960,7 @@ impl Machine<'_> {
     }
 
     fn bi_arg(&mut self, f: u32, n: Cell, t: Cell, a: Cell, after: u32) -> Result<()> {
-        let g = self.show_goal(f);
+        let g = String::new();
         let t = self.deref(t);
         if !matches!(t, Cell::Str(_) | Cell::Lis(_)) {
             if matches!(t, Cell::Ref(_)) {
@@ -965,7 +1037,7 @@ impl Machine<'_> {
                 Ok(self.unify(l, lst))
             }
             Cell::Ref(_) => {
-                let g = self.show_goal(f);
+                let g = String::new();
                 let items = match self.list_shape(l) {
                     ListShape::Proper(v) => v,
                     ListShape::Partial(..) => return Err(EngineError::Instantiation { goal: g }),
@@ -1009,7 +1081,7 @@ impl Machine<'_> {
     }
 
     fn bi_between(&mut self, f: u32, lo: Cell, hi: Cell, x: Cell, after: u32) -> Result<()> {
-        let g = self.show_goal(f);
+        let g = String::new();
         let Some(l) = self.int_arg(lo, &g)? else {
             return Err(EngineError::Instantiation { goal: g });
         };
@@ -1048,7 +1120,7 @@ impl Machine<'_> {
     }
 
     fn bi_length(&mut self, f: u32, l: Cell, n: Cell, after: u32) -> Result<()> {
-        let g = self.show_goal(f);
+        let g = String::new();
         let want = self.int_arg(n, &g)?;
         if let Some(w) = want {
             if w < 0 {
@@ -1103,7 +1175,7 @@ impl Machine<'_> {
     }
 
     fn bi_aggregate(&mut self, f: u32, spec: Cell, goal: Cell, r: Cell, after: u32) -> Result<()> {
-        let g = self.show_goal(f);
+        let g = String::new();
         let at = self.db.atoms;
         let spec = self.deref(spec);
         let (mode, template) = match spec {
@@ -1141,7 +1213,7 @@ impl Machine<'_> {
     }
 
     fn bi_must_be(&mut self, f: u32, ty: Cell, v: Cell) -> Result<bool> {
-        let g = self.show_goal(f);
+        let g = String::new();
         let ty_name = match self.deref(ty) {
             Cell::Atom(s) => self.atom_name(s).to_string(),
             _ => return Err(EngineError::Instantiation { goal: g }),

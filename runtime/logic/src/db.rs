@@ -67,6 +67,9 @@ pub(crate) enum Key {
 pub(crate) enum Goal {
     /// Call a predicate: functor id, start of its argument block in the code.
     Call(u32, u32),
+    /// The last call of a clause body: as `Call`, and the clause's
+    /// environment is dead once the arguments are built.
+    CallLast(u32, u32),
     /// `!`: cut to the clause's barrier.
     Cut,
     /// `true`.
@@ -194,6 +197,7 @@ pub(crate) struct Pred {
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Atoms {
     pub nil: Symbol,
+    pub ellipsis: Symbol,
     pub dot: Symbol,
     pub true_: Symbol,
     pub fail: Symbol,
@@ -235,6 +239,7 @@ impl Atoms {
     fn new(s: &mut Interner) -> Atoms {
         Atoms {
             nil: s.intern("[]"),
+            ellipsis: s.intern("..."),
             dot: s.intern("[|]"),
             true_: s.intern("true"),
             fail: s.intern("fail"),
@@ -487,7 +492,14 @@ impl Database {
         let mut errors = Vec::new();
         for c in clauses {
             if let Some(f) = self.head_functor(&c.head) {
+                let (name, _) = self.functors[f as usize];
                 let p = &mut self.preds[f as usize];
+                // SWI-Prolog lets a program redefine these system predicates
+                if let PredKind::Builtin(_) = p.kind {
+                    if matches!(self.syms.name(name), "plus" | "succ" | "must_be" | "aggregate_all") {
+                        p.kind = PredKind::User;
+                    }
+                }
                 if p.library {
                     p.library = false;
                     p.clauses.clear();
@@ -604,7 +616,13 @@ impl Database {
         let body = if matches!(&c.body, ir::Term::Atom(a) if *a == self.atoms.true_) {
             None
         } else {
-            Some(self.compile_seq(&c.body, &vars)?)
+            let s = self.compile_seq(&c.body, &vars)?;
+            if let Some(Goal::Call(f, at)) = self.seqs[s as usize].last().copied() {
+                if let Some(g) = self.seqs[s as usize].last_mut() {
+                    *g = Goal::CallLast(f, at);
+                }
+            }
+            Some(s)
         };
         let key = match args.first() {
             None => None,

@@ -108,6 +108,7 @@ pub(crate) struct Cp {
     pub envs: u32,
     pub conts: u32,
     pub argtop: u32,
+    pub etrail: u32,
     pub k: u32,
 }
 
@@ -130,6 +131,10 @@ pub(crate) struct Machine<'d> {
     pub argstack: Vec<Cell>,
     pub args: Vec<Cell>,
     pub hb: u32,
+    /// Environment length at the newest choicepoint: slots below it that
+    /// get their first value are trailed in `etrail`.
+    pub eb: u32,
+    pub etrail: Vec<u32>,
     pub k: u32,
     pub failing: bool,
     pub steps: u64,
@@ -145,14 +150,39 @@ pub(crate) struct Machine<'d> {
     pub bstack: Vec<(u32, u32)>,
 }
 
+thread_local! {
+    /// Heap and environment buffers of finished queries, kept so that the
+    /// next query on this thread writes to memory that is already mapped.
+    static POOL: std::cell::RefCell<Vec<(Vec<Cell>, Vec<Cell>)>> =
+        const { std::cell::RefCell::new(Vec::new()) };
+}
+
+impl Drop for Machine<'_> {
+    fn drop(&mut self) {
+        let mut heap = std::mem::take(&mut self.heap);
+        let mut envs = std::mem::take(&mut self.envs);
+        heap.clear();
+        envs.clear();
+        POOL.with(|p| {
+            let mut p = p.borrow_mut();
+            if p.len() < 2 {
+                p.push((heap, envs));
+            }
+        });
+    }
+}
+
 impl<'d> Machine<'d> {
     pub fn new(db: &'d Database, opts: Options, state: Option<StateIndex>) -> Machine<'d> {
+        let (heap, envs) = POOL
+            .with(|p| p.borrow_mut().pop())
+            .unwrap_or_else(|| (Vec::with_capacity(1 << 12), Vec::with_capacity(1 << 10)));
         Machine {
             db,
             opts,
-            heap: Vec::with_capacity(1 << 12),
+            heap,
             trail: Vec::new(),
-            envs: Vec::new(),
+            envs,
             conts: vec![Frame {
                 kind: FK::Done,
                 env: 0,
@@ -163,6 +193,8 @@ impl<'d> Machine<'d> {
             argstack: Vec::new(),
             args: Vec::with_capacity(16),
             hb: 0,
+            eb: 0,
+            etrail: Vec::new(),
             k: DONE,
             failing: false,
             steps: 0,
@@ -189,6 +221,8 @@ impl<'d> Machine<'d> {
         self.argstack.clear();
         self.args.clear();
         self.hb = 0;
+        self.eb = 0;
+        self.etrail.clear();
         self.k = DONE;
         self.failing = false;
         self.steps = 0;
@@ -225,6 +259,11 @@ impl<'d> Machine<'d> {
         } else {
             self.local_atoms.get(i - n).map_or("?", String::as_str)
         }
+    }
+
+    /// A symbol for a name without interning (`[]` when it is unknown).
+    pub fn intern_existing(&self, name: &str) -> Symbol {
+        self.db.syms.get(name).unwrap_or(self.db.atoms.nil)
     }
 
     pub fn intern(&mut self, name: &str) -> Symbol {
@@ -287,6 +326,16 @@ impl<'d> Machine<'d> {
         let h = self.heap.len() as u32;
         self.heap.push(Cell::Ref(h));
         Cell::Ref(h)
+    }
+
+    /// Gives an environment slot its first value (trailed when a
+    /// choicepoint may come back to a time before it had one).
+    #[inline]
+    fn set_env(&mut self, e: usize, c: Cell) {
+        self.envs[e] = c;
+        if (e as u32) < self.eb {
+            self.etrail.push(e as u32);
+        }
     }
 
     #[inline]
@@ -409,7 +458,7 @@ impl<'d> Machine<'d> {
                 let c = self.envs[slot];
                 if c == Cell::Unset {
                     let nv = self.new_var();
-                    self.envs[slot] = nv;
+                    self.set_env(slot, nv);
                     nv
                 } else {
                     c
@@ -429,104 +478,168 @@ impl<'d> Machine<'d> {
         }
     }
 
+    /// The cell for a simple code node placed at heap index `slot`, or
+    /// `None` for a compound.
+    #[inline]
+    fn simple_cell(&mut self, t: T, slot: u32, env: u32) -> Option<Cell> {
+        Some(match t {
+            T::Var(v) => {
+                let e = (env + v) as usize;
+                let c = self.envs[e];
+                if c == Cell::Unset {
+                    self.set_env(e, Cell::Ref(slot));
+                    Cell::Ref(slot)
+                } else {
+                    c
+                }
+            }
+            T::Void => Cell::Ref(slot),
+            T::Atom(a) => Cell::Atom(a),
+            T::Int(i) => Cell::Int(i),
+            T::Flt(x) => Cell::Flt(x),
+            T::Text(s) => Cell::Text(s),
+            T::Str(..) | T::Lis(_) => return None,
+        })
+    }
+
+    /// Pushes the cells of `n` code nodes starting at `at` (simple ones
+    /// directly, compounds as placeholders queued on the build stack).
+    #[inline]
+    fn build_children(&mut self, at: u32, n: u32, env: u32) {
+        for i in 0..n {
+            let slot = self.heap.len() as u32;
+            let t = self.db.code[(at + i) as usize];
+            match self.simple_cell(t, slot, env) {
+                Some(c) => self.heap.push(c),
+                None => {
+                    self.heap.push(Cell::Unset);
+                    self.bstack.push((at + i, slot));
+                }
+            }
+        }
+    }
+
     /// Builds code node `t` into heap cell `slot` (iteratively).
     fn build_into(&mut self, t: u32, slot: u32, env: u32) {
         let base = self.bstack.len();
-        self.bstack.push((t, slot));
-        while self.bstack.len() > base {
-            let Some((t, slot)) = self.bstack.pop() else {
-                break;
-            };
-            let cell = match self.db.code[t as usize] {
-                T::Var(v) => {
-                    let e = (env + v) as usize;
-                    let c = self.envs[e];
-                    if c == Cell::Unset {
-                        self.envs[e] = Cell::Ref(slot);
-                        Cell::Ref(slot)
-                    } else {
-                        c
+        let mut cur = Some((t, slot));
+        loop {
+            let (t, slot) = match cur.take() {
+                Some(x) => x,
+                None => {
+                    if self.bstack.len() <= base {
+                        break;
+                    }
+                    match self.bstack.pop() {
+                        Some(x) => x,
+                        None => break,
                     }
                 }
-                T::Void => Cell::Ref(slot),
-                T::Atom(a) => Cell::Atom(a),
-                T::Int(i) => Cell::Int(i),
-                T::Flt(x) => Cell::Flt(x),
-                T::Text(s) => Cell::Text(s),
+            };
+            let cell = match self.db.code[t as usize] {
                 T::Str(f, at) => {
                     let n = self.db.functors[f as usize].1;
                     let p = self.heap.len() as u32;
                     self.heap.push(Cell::Fun(f));
-                    for i in 0..n {
-                        self.heap.push(Cell::Unset);
-                        self.bstack.push((at + i, p + 1 + i));
-                    }
+                    self.build_children(at, n, env);
                     Cell::Str(p)
                 }
                 T::Lis(at) => {
                     let p = self.heap.len() as u32;
-                    self.heap.push(Cell::Unset);
-                    self.heap.push(Cell::Unset);
-                    self.bstack.push((at + 1, p + 1));
-                    self.bstack.push((at, p));
+                    self.build_children(at, 2, env);
                     Cell::Lis(p)
                 }
+                other => match self.simple_cell(other, slot, env) {
+                    Some(c) => c,
+                    None => continue,
+                },
             };
             self.heap[slot as usize] = cell;
         }
     }
 
+    /// Unifies a simple head node with a cell; `None` for a compound node.
+    #[inline]
+    fn head_simple(&mut self, t: T, c: Cell, env: u32) -> Option<bool> {
+        Some(match t {
+            T::Void => true,
+            T::Var(v) => {
+                let e = (env + v) as usize;
+                let old = self.envs[e];
+                if old == Cell::Unset {
+                    self.set_env(e, c);
+                    true
+                } else {
+                    self.unify(old, c)
+                }
+            }
+            T::Atom(a) => match self.deref(c) {
+                Cell::Atom(b) => a == b,
+                Cell::Ref(r) => {
+                    self.bind(r, Cell::Atom(a));
+                    true
+                }
+                _ => false,
+            },
+            T::Int(i) => match self.deref(c) {
+                Cell::Int(j) => i == j,
+                Cell::Ref(r) => {
+                    self.bind(r, Cell::Int(i));
+                    true
+                }
+                _ => false,
+            },
+            T::Flt(_) | T::Text(_) => {
+                let b = match t {
+                    T::Flt(x) => Cell::Flt(x),
+                    T::Text(s) => Cell::Text(s),
+                    _ => return None,
+                };
+                self.unify(b, c)
+            }
+            T::Str(..) | T::Lis(_) => return None,
+        })
+    }
+
     /// Unifies head code node `t` (environment `env`) with heap cell `c`.
     fn unify_head(&mut self, t: u32, c: Cell, env: u32) -> bool {
         let base = self.hstack.len();
-        self.hstack.push((t, c));
-        while self.hstack.len() > base {
-            let Some((t, c)) = self.hstack.pop() else {
-                break;
+        let mut cur = Some((t, c));
+        loop {
+            let (t, c) = match cur.take() {
+                Some(x) => x,
+                None => {
+                    if self.hstack.len() <= base {
+                        return true;
+                    }
+                    match self.hstack.pop() {
+                        Some(x) => x,
+                        None => return true,
+                    }
+                }
             };
-            let ok = match self.db.code[t as usize] {
-                T::Void => true,
-                T::Var(v) => {
-                    let e = (env + v) as usize;
-                    let old = self.envs[e];
-                    if old == Cell::Unset {
-                        self.envs[e] = c;
-                        true
-                    } else {
-                        self.unify(old, c)
-                    }
-                }
-                T::Atom(a) => match self.deref(c) {
-                    Cell::Atom(b) => a == b,
-                    Cell::Ref(r) => {
-                        self.bind(r, Cell::Atom(a));
-                        true
-                    }
-                    _ => false,
-                },
-                T::Int(i) => match self.deref(c) {
-                    Cell::Int(j) => i == j,
-                    Cell::Ref(r) => {
-                        self.bind(r, Cell::Int(i));
-                        true
-                    }
-                    _ => false,
-                },
-                T::Flt(_) | T::Text(_) => {
-                    let b = self.build(t, env);
-                    self.unify(b, c)
-                }
+            let node = self.db.code[t as usize];
+            let ok = match node {
                 T::Str(f, at) => match self.deref(c) {
                     Cell::Str(p) => {
                         if self.heap[p as usize] != Cell::Fun(f) {
                             false
                         } else {
                             let n = self.db.functors[f as usize].1;
-                            for i in (0..n).rev() {
-                                self.hstack
-                                    .push((at + i, self.heap[(p + 1 + i) as usize]));
+                            let mut ok = true;
+                            for i in 0..n {
+                                let sub = self.heap[(p + 1 + i) as usize];
+                                let st = self.db.code[(at + i) as usize];
+                                match self.head_simple(st, sub, env) {
+                                    Some(true) => {}
+                                    Some(false) => {
+                                        ok = false;
+                                        break;
+                                    }
+                                    None => self.hstack.push((at + i, sub)),
+                                }
                             }
-                            true
+                            ok
                         }
                     }
                     Cell::Ref(r) => {
@@ -537,9 +650,26 @@ impl<'d> Machine<'d> {
                 },
                 T::Lis(at) => match self.deref(c) {
                     Cell::Lis(p) => {
-                        self.hstack.push((at + 1, self.heap[p as usize + 1]));
-                        self.hstack.push((at, self.heap[p as usize]));
-                        true
+                        let (h, tl) = (self.heap[p as usize], self.heap[p as usize + 1]);
+                        let ht = self.db.code[at as usize];
+                        match self.head_simple(ht, h, env) {
+                            Some(true) => {
+                                let tt = self.db.code[at as usize + 1];
+                                match self.head_simple(tt, tl, env) {
+                                    Some(ok) => ok,
+                                    None => {
+                                        cur = Some((at + 1, tl));
+                                        true
+                                    }
+                                }
+                            }
+                            Some(false) => false,
+                            None => {
+                                self.hstack.push((at, h));
+                                cur = Some((at + 1, tl));
+                                true
+                            }
+                        }
                     }
                     Cell::Ref(r) => {
                         let b = self.build(t, env);
@@ -547,13 +677,13 @@ impl<'d> Machine<'d> {
                     }
                     _ => false,
                 },
+                other => self.head_simple(other, c, env).unwrap_or(false),
             };
             if !ok {
                 self.hstack.truncate(base);
                 return false;
             }
         }
-        true
     }
 
     // ----- frames and choicepoints ----------------------------------------
@@ -578,6 +708,7 @@ impl<'d> Machine<'d> {
 
     pub fn push_cp(&mut self, alt: Alt, k: u32) {
         self.hb = self.heap.len() as u32;
+        self.eb = self.envs.len() as u32;
         self.cps.push(Cp {
             alt,
             trail: self.trail.len() as u32,
@@ -585,6 +716,7 @@ impl<'d> Machine<'d> {
             envs: self.envs.len() as u32,
             conts: self.conts.len() as u32,
             argtop: self.argstack.len() as u32,
+            etrail: self.etrail.len() as u32,
             k,
         });
     }
@@ -600,10 +732,12 @@ impl<'d> Machine<'d> {
         match self.cps.last() {
             Some(c) => {
                 self.hb = c.heap;
+                self.eb = c.envs;
                 self.argstack.truncate(c.argtop as usize);
             }
             None => {
                 self.hb = 0;
+                self.eb = 0;
                 self.argstack.clear();
             }
         }
@@ -611,6 +745,7 @@ impl<'d> Machine<'d> {
 
     pub fn restore(&mut self, i: usize) {
         let cp = &self.cps[i];
+        let et = cp.etrail as usize;
         let (tr, hp, ev, ct) = (
             cp.trail as usize,
             cp.heap as usize,
@@ -624,10 +759,18 @@ impl<'d> Machine<'d> {
             }
         }
         self.trail.truncate(tr);
+        for j in et..self.etrail.len() {
+            let e = self.etrail[j] as usize;
+            if e < ev {
+                self.envs[e] = Cell::Unset;
+            }
+        }
+        self.etrail.truncate(et);
         self.heap.truncate(hp);
         self.envs.truncate(ev);
         self.conts.truncate(ct);
         self.hb = hp as u32;
+        self.eb = ev as u32;
     }
 
     pub fn pop_cp(&mut self) {
@@ -730,6 +873,21 @@ impl<'d> Machine<'d> {
                 for i in 0..arity {
                     let c = self.build(at + i, env);
                     self.args.push(c);
+                }
+                self.call_pred(f, after)
+            }
+            Goal::CallLast(f, at) => {
+                let arity = self.db.functors[f as usize].1;
+                self.args.clear();
+                for i in 0..arity {
+                    let c = self.build(at + i, env);
+                    self.args.push(c);
+                }
+                // No frame refers to this environment any more; unless a
+                // choicepoint may come back to it, its slots are free.
+                let mark = self.cps.last().map_or(0, |c| c.envs);
+                if mark <= env {
+                    self.envs.truncate(env as usize);
                 }
                 self.call_pred(f, after)
             }
@@ -933,7 +1091,30 @@ impl<'d> Machine<'d> {
             .resize(self.envs.len() + c.nvars as usize, Cell::Unset);
         for i in 0..self.args.len() {
             let a = self.args[i];
-            if !self.unify_head(c.head + i as u32, a, env) {
+            let t = c.head + i as u32;
+            let ok = match db.code[t as usize] {
+                T::Void => true,
+                T::Var(v) => {
+                    let e = (env + v) as usize;
+                    let old = self.envs[e];
+                    if old == Cell::Unset {
+                        self.set_env(e, a);
+                        true
+                    } else {
+                        self.unify(old, a)
+                    }
+                }
+                T::Atom(s) => match self.deref(a) {
+                    Cell::Atom(b) => s == b,
+                    Cell::Ref(r) => {
+                        self.bind(r, Cell::Atom(s));
+                        true
+                    }
+                    _ => false,
+                },
+                _ => self.unify_head(t, a, env),
+            };
+            if !ok {
                 return false;
             }
         }
@@ -1375,6 +1556,11 @@ impl<'d> Machine<'d> {
         let mut nodes = vec![Node::Int(0)];
         let mut work = vec![(t, 0usize)];
         while let Some((c, slot)) = work.pop() {
+            if nodes.len() > self.opts.max_cells {
+                // a cyclic term (made without the occurs check): cut it off
+                nodes[slot] = Node::Atom(self.intern_existing("..."));
+                continue;
+            }
             let node = match self.deref(c) {
                 Cell::Ref(a) => {
                     let n = vars.len() as u32;
@@ -1390,8 +1576,10 @@ impl<'d> Machine<'d> {
                     };
                     let (name, n) = self.functor_of(f);
                     let first = nodes.len();
-                    for i in 1..=n {
+                    for _ in 1..=n {
                         nodes.push(Node::Int(0));
+                    }
+                    for i in (1..=n).rev() {
                         work.push((self.heap[(p + i) as usize], first + i as usize - 1));
                     }
                     Node::Compound {

@@ -161,7 +161,7 @@ impl Machine<'_> {
         _after: u32,
     ) -> Result<bool> {
         use Builtin as B;
-        let g = self.show_goal(f);
+        let g = String::new();
         Ok(match b {
             B::AtomCodes | B::AtomChars | B::StringChars | B::StringCodes => {
                 let string = matches!(b, B::StringChars | B::StringCodes);
@@ -323,7 +323,7 @@ impl Machine<'_> {
     }
 
     pub(crate) fn bi_text_nondet(&mut self, b: Builtin, f: u32, after: u32) -> Result<()> {
-        let g = self.show_goal(f);
+        let g = String::new();
         let args: Vec<Cell> = self.args.clone();
         if b == Builtin::AtomConcat {
             let (x, y, z) = (args[0], args[1], args[2]);

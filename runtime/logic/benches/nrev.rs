@@ -1,0 +1,107 @@
+//! Naive reverse of 30 elements: faber's LIPS beside SWI-Prolog's, in one run.
+//!
+//! `cargo bench -p faber-logic --bench nrev` loads
+//! `../shared/bench/prolog/nrev.pl` (or `$FABER_NREV`), times
+//! `loop_nrev(N, L)` minus `loop_dummy(N, L)` as the file's own `bench/1`
+//! does (496 logical inferences per nrev30), and alternates with
+//! `swipl -O -g 'bench(300000)' -t halt nrev.pl`, parsing SWI's printed LIPS.
+//! Prints the medians and the ratio. No assertions: figures only.
+
+use faber_logic::{Database, Options};
+use std::process::Command;
+use std::time::Instant;
+
+fn nrev_path() -> String {
+    std::env::var("FABER_NREV").unwrap_or_else(|_| {
+        format!(
+            "{}/../../../shared/bench/prolog/nrev.pl",
+            env!("CARGO_MANIFEST_DIR")
+        )
+    })
+}
+
+fn time_query(db: &mut Database, goal: &str) -> f64 {
+    let q = match db.query_text(goal) {
+        Ok(q) => q,
+        Err(e) => {
+            eprintln!("cannot read {goal}: {e}");
+            return f64::NAN;
+        }
+    };
+    let opts = Options {
+        max_steps: None,
+        ..Options::default()
+    };
+    let t = Instant::now();
+    let mut sols = db.solve(&q, opts, None);
+    match sols.next() {
+        Some(Ok(_)) => {}
+        other => eprintln!("{goal}: unexpected {other:?}"),
+    }
+    t.elapsed().as_secs_f64()
+}
+
+/// LIPS of faber for `iters` nrev30 calls, in queries of `chunk` calls.
+fn faber_lips(db: &mut Database, iters: u64, chunk: u64) -> f64 {
+    let mut tn = 0.0;
+    let mut td = 0.0;
+    let mut done = 0;
+    while done < iters {
+        let n = chunk.min(iters - done);
+        tn += time_query(db, &format!("range(1, 30, L), loop_nrev({n}, L)"));
+        td += time_query(db, &format!("range(1, 30, L), loop_dummy({n}, L)"));
+        done += n;
+    }
+    (496 * iters) as f64 / (tn - td)
+}
+
+fn swi_lips(path: &str, iters: u64) -> Option<f64> {
+    let out = Command::new("swipl")
+        .args(["-O", "-g", &format!("bench({iters})"), "-t", "halt", path])
+        .output()
+        .ok()?;
+    let text = String::from_utf8_lossy(&out.stdout);
+    let line = text.lines().find(|l| l.contains("LIPS="))?;
+    let v = line.split("LIPS=").nth(1)?.split_whitespace().next()?;
+    v.parse().ok()
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+fn main() {
+    let path = nrev_path();
+    let Ok(text) = std::fs::read_to_string(&path) else {
+        eprintln!("nrev bench: cannot read {path} (set FABER_NREV)");
+        return;
+    };
+    let mut db = Database::new();
+    if let Err(r) = db.consult_text(&path, &text) {
+        eprintln!("nrev.pl: {:?}", r.errors);
+    }
+    let runs = 3;
+    let (iters, chunk) = (300_000, 5_000);
+    let mut faber = Vec::new();
+    let mut swi = Vec::new();
+    for i in 0..runs {
+        let f = faber_lips(&mut db, iters, chunk);
+        println!("run {}: faber {:.2} MLIPS", i + 1, f / 1e6);
+        faber.push(f);
+        match swi_lips(&path, iters) {
+            Some(s) => {
+                println!("run {}: swipl {:.2} MLIPS", i + 1, s / 1e6);
+                swi.push(s);
+            }
+            None => println!("run {}: swipl not available", i + 1),
+        }
+    }
+    let f = median(faber);
+    println!("nrev30: faber median {:.2} MLIPS", f / 1e6);
+    if !swi.is_empty() {
+        let s = median(swi);
+        println!("nrev30: swipl -O median {:.2} MLIPS", s / 1e6);
+        println!("nrev30: ratio faber/swipl = {:.2}", f / s);
+    }
+}

@@ -1,0 +1,325 @@
+//! Differential tests against SWI-Prolog: the corpus in `tests/prolog/` and
+//! 200+ random Horn programs, answer for answer and in order.
+//!
+//! Each corpus file is a program with goals on `%? GOAL` lines. Both systems
+//! print every answer of every goal (at most 50) as the list of bindings
+//! `['X'=…,…]` after `numbervars/3` (so fresh variables are `A`, `B`, … on
+//! both sides), with `print/1`; an error prints `error(Formal)`; each goal
+//! ends with `end`. SWI runs `swipl -q -g main -t halt driver.pl`; faber runs
+//! in-process. The texts must be identical.
+//!
+//! Where faber and SWI must differ (none in the corpus): integers are 64-bit
+//! (SWI has unbounded integers, faber raises `evaluation_error(int_overflow)`),
+//! and faber's resource limits have no SWI counterpart; goals that would show
+//! either are not in the corpus.
+//!
+//! When `swipl` is missing the tests say so loudly and pass, except in CI
+//! (`CI=true`), where a missing `swipl` fails them.
+
+use faber_logic::{Database, Options, toplevel};
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+const MAX_ANSWERS: usize = 50;
+
+fn swipl_available() -> bool {
+    let ok = Command::new("swipl")
+        .arg("--version")
+        .output()
+        .map(|o| o.status.success())
+        .unwrap_or(false);
+    if !ok {
+        if std::env::var("CI").is_ok_and(|v| v == "true") {
+            panic!("swipl is not installed, and CI=true: the differential tests must run in CI");
+        }
+        eprintln!("==================================================================");
+        eprintln!("SKIPPING differential tests: swipl not found (apt-get install swi-prolog-nox)");
+        eprintln!("==================================================================");
+    }
+    ok
+}
+
+fn corpus_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/prolog")
+}
+
+fn goals_of(text: &str) -> Vec<String> {
+    text.lines()
+        .filter_map(|l| l.strip_prefix("%? "))
+        .map(|g| g.trim().to_string())
+        .collect()
+}
+
+/// Runs the goals in SWI-Prolog; the program is in `prog`.
+fn run_swi(prog: &Path, goals: &[String], tag: &str) -> String {
+    let dir = std::env::temp_dir().join(format!("faber_swi_{}_{tag}", std::process::id()));
+    let _ = std::fs::create_dir_all(&dir);
+    let driver = dir.join("driver.pl");
+    let mut d = String::new();
+    let _ = writeln!(d, ":- style_check(-singleton).");
+    let _ = writeln!(d, ":- style_check(-discontiguous).");
+    let _ = writeln!(d, ":- consult('{}').", prog.display().to_string().replace('\'', "\\'"));
+    for g in goals {
+        let _ = writeln!(d, "goal({}).", swi_quote(g));
+    }
+    let _ = writeln!(
+        d,
+        r#"
+main :- forall(goal(A), run(A)).
+run(A) :-
+    (   catch(read_term_from_atom(A, G, [variable_names(Bs0)]), _, fail)
+    ->  exclude([N=_]>>sub_atom(N, 0, 1, _, '_'), Bs0, Bs),
+        catch(forall(limit({MAX_ANSWERS}, G), (copy_term(Bs, B), numbervars(B, 0, _), print(B), nl)),
+              E, (E = error(F, _) -> print(error(F)), nl ; print(error(E)), nl))
+    ;   writeln(syntax_error)
+    ),
+    writeln(end).
+"#
+    );
+    let _ = std::fs::write(&driver, d);
+    let out = Command::new("swipl")
+        .args(["-q", "-g", "main", "-t", "halt"])
+        .arg(&driver)
+        .output()
+        .expect("swipl runs");
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+fn swi_quote(s: &str) -> String {
+    let mut o = String::from("'");
+    for c in s.chars() {
+        match c {
+            '\'' => o.push_str("\\'"),
+            '\\' => o.push_str("\\\\"),
+            '\n' => o.push_str("\\n"),
+            c => o.push(c),
+        }
+    }
+    o.push('\'');
+    o
+}
+
+/// Runs the goals in faber.
+fn run_faber(program: &str, goals: &[String]) -> String {
+    let mut db = Database::new();
+    if let Err(r) = db.consult_text("program.pl", program) {
+        let mut out = String::new();
+        for d in &r.diagnostics {
+            let _ = writeln!(out, "load: {} {}", d.code, d.message);
+        }
+        for e in &r.errors {
+            let _ = writeln!(out, "load: {e}");
+        }
+        if !r.diagnostics.is_empty() {
+            return out;
+        }
+    }
+    let mut out = String::new();
+    for g in goals {
+        let q = match db.query_text(g) {
+            Ok(q) => q,
+            Err(e) => {
+                let _ = e;
+                let _ = writeln!(out, "syntax_error\nend");
+                continue;
+            }
+        };
+        let opts = Options {
+            max_steps: Some(50_000_000),
+            max_cells: 1 << 24,
+            ..Options::default()
+        };
+        let mut sols = db.solve(&q, opts, None);
+        let mut n = 0;
+        while n < MAX_ANSWERS {
+            let next = sols.next();
+            out.push_str(&sols.take_output());
+            match next {
+                Some(Ok(a)) => {
+                    let _ = writeln!(out, "{}", toplevel::format_bindings_list(&db, &a));
+                    n += 1;
+                }
+                Some(Err(e)) => {
+                    let _ = writeln!(out, "error({})", e.formal());
+                    break;
+                }
+                None => break,
+            }
+        }
+        let _ = writeln!(out, "end");
+    }
+    out
+}
+
+/// Compares goal by goal; returns a report of the differences.
+fn compare(name: &str, goals: &[String], swi: &str, faber: &str) -> Option<String> {
+    let split = |s: &str| -> Vec<String> {
+        let mut v = Vec::new();
+        let mut cur = String::new();
+        for line in s.lines() {
+            if line == "end" {
+                v.push(std::mem::take(&mut cur));
+            } else {
+                cur.push_str(line);
+                cur.push('\n');
+            }
+        }
+        v
+    };
+    let (s, f) = (split(swi), split(faber));
+    let mut report = String::new();
+    for (i, g) in goals.iter().enumerate() {
+        let sv = s.get(i).map_or("<missing>", String::as_str);
+        let fv = f.get(i).map_or("<missing>", String::as_str);
+        if sv != fv {
+            let _ = writeln!(report, "{name}: ?- {g}\n  swipl:\n{}  faber:\n{}", indent(sv), indent(fv));
+        }
+    }
+    (!report.is_empty()).then_some(report)
+}
+
+fn indent(s: &str) -> String {
+    s.lines().map(|l| format!("    {l}\n")).collect()
+}
+
+#[test]
+fn corpus_matches_swi() {
+    if !swipl_available() {
+        return;
+    }
+    let mut files: Vec<PathBuf> = std::fs::read_dir(corpus_dir())
+        .expect("tests/prolog exists")
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "pl"))
+        .collect();
+    files.sort();
+    assert!(files.len() >= 30, "the corpus has {} programs, fewer than 30", files.len());
+    let mut failures = String::new();
+    let mut total_goals = 0;
+    for f in &files {
+        let text = std::fs::read_to_string(f).expect("readable");
+        let goals = goals_of(&text);
+        assert!(!goals.is_empty(), "{} has no %? goals", f.display());
+        total_goals += goals.len();
+        let name = f.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+        let swi = run_swi(f, &goals, &name);
+        let faber = run_faber(&text, &goals);
+        if let Some(r) = compare(&name, &goals, &swi, &faber) {
+            failures.push_str(&r);
+        }
+    }
+    assert!(failures.is_empty(), "differences from SWI-Prolog:\n{failures}");
+    eprintln!("{} programs, {total_goals} goals: identical to SWI-Prolog", files.len());
+}
+
+/// A small deterministic generator (xorshift).
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        self.0
+    }
+    fn below(&mut self, n: usize) -> usize {
+        (self.next() % n as u64) as usize
+    }
+    fn pick<'a>(&mut self, xs: &[&'a str]) -> &'a str {
+        xs[self.below(xs.len())]
+    }
+}
+
+const CONSTS: &[&str] = &["a", "b", "c", "0", "1", "2", "f(a)", "[]", "[a]"];
+const VARS: &[&str] = &["X", "Y", "Z", "W"];
+
+/// A random stratified program (predicate `p{i}` calls only `p{j}`, j < i,
+/// so every goal terminates) with a few goals.
+fn random_program(rng: &mut Rng, id: usize) -> (String, Vec<String>) {
+    let npred = 3 + rng.below(3);
+    let arity: Vec<usize> = (0..npred).map(|_| 1 + rng.below(2)).collect();
+    let name = |i: usize| format!("g{id}_p{i}");
+    let mut prog = String::new();
+    let term = |rng: &mut Rng, vars: bool| -> String {
+        if vars && rng.below(3) > 0 {
+            rng.pick(VARS).to_string()
+        } else {
+            rng.pick(CONSTS).to_string()
+        }
+    };
+    for i in 0..npred {
+        let nfacts = 1 + rng.below(3);
+        for _ in 0..nfacts {
+            let args: Vec<String> = (0..arity[i]).map(|_| term(rng, false)).collect();
+            let _ = writeln!(prog, "{}({}).", name(i), args.join(", "));
+        }
+        if i == 0 {
+            continue;
+        }
+        for _ in 0..1 + rng.below(2) {
+            let head: Vec<String> = (0..arity[i]).map(|_| term(rng, true)).collect();
+            let mut body = Vec::new();
+            for _ in 0..1 + rng.below(3) {
+                let j = rng.below(i);
+                let args: Vec<String> = (0..arity[j]).map(|_| term(rng, true)).collect();
+                let call = format!("{}({})", name(j), args.join(", "));
+                let g = match rng.below(10) {
+                    0 => format!("\\+ {call}"),
+                    1 => "!".to_string(),
+                    2 => {
+                        let k = rng.below(i);
+                        let a2: Vec<String> = (0..arity[k]).map(|_| term(rng, true)).collect();
+                        format!("( {call} -> {}({}) ; true )", name(k), a2.join(", "))
+                    }
+                    3 => {
+                        let v = rng.pick(VARS);
+                        format!("( {call} ; {v} = {} )", term(rng, false))
+                    }
+                    4 => format!("{} = {}", rng.pick(VARS), term(rng, true)),
+                    5 => format!("{} \\= {}", rng.pick(VARS), term(rng, true)),
+                    6 => format!("findall({v}, {call}, {w})", v = rng.pick(VARS), w = rng.pick(VARS)),
+                    _ => call,
+                };
+                body.push(g);
+            }
+            let _ = writeln!(prog, "{}({}) :- {}.", name(i), head.join(", "), body.join(", "));
+        }
+    }
+    let mut goals = Vec::new();
+    for _ in 0..2 {
+        let i = rng.below(npred);
+        let args: Vec<String> = (0..arity[i]).map(|_| term(rng, true)).collect();
+        goals.push(format!("{}({})", name(i), args.join(", ")));
+    }
+    let i = npred - 1;
+    let args: Vec<String> = (0..arity[i]).map(|_| term(rng, true)).collect();
+    goals.push(format!("findall({}, {}({}), L)", args.join("-"), name(i), args.join(", ")));
+    (prog, goals)
+}
+
+#[test]
+fn random_programs_match_swi() {
+    if !swipl_available() {
+        return;
+    }
+    let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+    let n = 240;
+    let mut all = String::new();
+    let mut goals = Vec::new();
+    for id in 0..n {
+        let (p, g) = random_program(&mut rng, id);
+        all.push_str(&p);
+        goals.extend(g);
+    }
+    let dir = std::env::temp_dir().join(format!("faber_random_{}", std::process::id()));
+    let _ = std::fs::create_dir_all(&dir);
+    let prog = dir.join("random.pl");
+    std::fs::write(&prog, &all).expect("writable temp dir");
+    let swi = run_swi(&prog, &goals, "random");
+    let faber = run_faber(&all, &goals);
+    if let Some(r) = compare("random", &goals, &swi, &faber) {
+        panic!("random programs differ from SWI-Prolog (program in {}):\n{r}", prog.display());
+    }
+    eprintln!("{n} random programs, {} goals: identical to SWI-Prolog", goals.len());
+}

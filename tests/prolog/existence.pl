@@ -1,0 +1,7 @@
+% differential test: existence
+known(a).
+
+%? known(X)
+%? unknown_thing(X)
+%? call(unknown_thing)
+%? known(X), nope(X)
