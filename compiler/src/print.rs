@@ -722,15 +722,69 @@ impl<'a> Printer<'a> {
         self.push(indent, head_line, s, head_end, Kind::Open);
         let n = goals.len();
         for (i, g) in goals.into_iter().enumerate() {
-            let mut text = term_at(g, Ctx::Arg);
-            if i + 1 == n {
-                let d = end_dot(&text);
-                text.push_str(d);
+            let suffix = if i + 1 == n { "." } else { "," };
+            self.goal(g, indent + INDENT, suffix);
+        }
+    }
+
+    /// One goal of a broken body, followed by `suffix`. A disjunction or
+    /// if-then-else too long for its line is laid out as
+    /// `(   Cond` / `->  Then` / `;   Else` / `)`.
+    fn goal(&mut self, g: &Term, indent: usize, suffix: &str) {
+        let mut text = term_at(g, Ctx::Arg);
+        let (gs, ge) = (g.span.start as usize, g.span.end as usize);
+        let branchy = matches!(&g.kind, TermKind::Compound { functor, args }
+            if args.len() == 2 && (functor == ";" || functor == "->"));
+        if !branchy || Self::fits(indent, &text) {
+            text.push_str(if suffix == "." {
+                end_dot(&text)
             } else {
+                suffix
+            });
+            self.push(indent, text, gs, ge, Kind::Normal);
+            return;
+        }
+        let mut alts = Vec::new();
+        disjuncts(g, &mut alts);
+        for (k, alt) in alts.into_iter().enumerate() {
+            let lead = if k == 0 { "(   " } else { ";   " };
+            match &alt.kind {
+                TermKind::Compound { functor, args } if functor == "->" && args.len() == 2 => {
+                    self.branch(lead, &args[0], indent);
+                    self.branch("->  ", &args[1], indent);
+                }
+                _ => self.branch(lead, alt, indent),
+            }
+        }
+        let close = format!("){suffix}");
+        self.push(indent, close, ge.saturating_sub(1), ge, Kind::Normal);
+    }
+
+    /// A branch of a laid-out disjunction: `lead` and its goals, one per line
+    /// (after the first) when they do not fit on one.
+    fn branch(&mut self, lead: &str, t: &Term, indent: usize) {
+        // Level 4 (`,`) is the loosest that needs no parentheses here.
+        let (one, level, _) = term_text(t);
+        let one = if level < 4 { format!("({one})") } else { one };
+        let (ts, te) = (t.span.start as usize, t.span.end as usize);
+        if Self::fits(indent + INDENT, &one) {
+            self.push(indent, format!("{lead}{one}"), ts, te, Kind::Normal);
+            return;
+        }
+        let mut goals = Vec::new();
+        conjuncts(t, &mut goals);
+        let n = goals.len();
+        for (i, g) in goals.into_iter().enumerate() {
+            let mut text = term_at(g, Ctx::Arg);
+            if i + 1 < n {
                 text.push(',');
             }
-            let (gs, ge) = (g.span.start as usize, g.span.end as usize);
-            self.push(indent + INDENT, text, gs, ge, Kind::Normal);
+            let (a, b) = (g.span.start as usize, g.span.end as usize);
+            if i == 0 {
+                self.push(indent, format!("{lead}{text}"), a, b, Kind::Normal);
+            } else {
+                self.push(indent + INDENT, text, a, b, Kind::Normal);
+            }
         }
     }
 
@@ -1207,6 +1261,17 @@ fn float(f: f64) -> String {
         format!("{}.0{}", &s[..i], &s[i..])
     } else {
         format!("{s}.0")
+    }
+}
+
+/// The alternatives of a disjunction, in order.
+fn disjuncts<'t>(t: &'t Term, out: &mut Vec<&'t Term>) {
+    match &t.kind {
+        TermKind::Compound { functor, args } if functor == ";" && args.len() == 2 => {
+            out.push(&args[0]);
+            disjuncts(&args[1], out);
+        }
+        _ => out.push(t),
     }
 }
 
