@@ -9,7 +9,7 @@ use std::collections::HashMap;
 
 /// Formats one answer's bindings (`true` when there are none to show).
 pub fn format_answer(db: &Database, a: &Answer) -> String {
-    // variable numbers that are some query variable's whole value
+    // an unbound query variable is named by the first query variable bound to it
     let mut alias: HashMap<u32, String> = HashMap::new();
     let mut counts: HashMap<u32, usize> = HashMap::new();
     for b in &a.bindings {
@@ -18,41 +18,35 @@ pub fn format_answer(db: &Database, a: &Answer) -> String {
                 *counts.entry(*v).or_insert(0) += 1;
             }
         }
-    }
-    let mut shown = Vec::new();
-    for b in &a.bindings {
         if let Node::Var(v) = b.value.root() {
-            if let Some(first) = alias.get(v) {
-                shown.push(format!("{} = {first}", b.name));
-            } else {
-                alias.insert(*v, b.name.clone());
-            }
-            continue;
+            alias.entry(*v).or_insert_with(|| b.name.clone());
         }
-        shown.push(String::new());
     }
     let mut fresh: HashMap<u32, String> = HashMap::new();
-    let mut next = 0usize;
+    let mut last: HashMap<u32, String> = HashMap::new();
     let mut out = Vec::new();
-    let mut si = 0;
     for b in &a.bindings {
         if let Node::Var(v) = b.value.root() {
-            if alias.get(v) != Some(&b.name) {
-                out.push(shown[si].clone());
+            // `X = Y, Y = Z` for three aliased query variables, as SWI prints
+            match last.get(v) {
+                Some(prev) => {
+                    out.push(format!("{prev} = {}", b.name));
+                    last.insert(*v, b.name.clone());
+                }
+                None => {
+                    last.insert(*v, b.name.clone());
+                }
             }
-            si += 1;
             continue;
         }
-        si += 1;
-        // assign fresh names in order of appearance
         for node in &b.value.nodes {
             if let Node::Var(v) = node {
                 if !alias.contains_key(v)
                     && counts.get(v).copied().unwrap_or(0) > 1
                     && !fresh.contains_key(v)
                 {
-                    fresh.insert(*v, format!("_{}", letters(next)));
-                    next += 1;
+                    let name = format!("_{}", letters(fresh.len()));
+                    fresh.insert(*v, name);
                 }
             }
         }
@@ -60,15 +54,11 @@ pub fn format_answer(db: &Database, a: &Answer) -> String {
             if let Some(q) = alias.get(&n) {
                 return q.clone();
             }
-            if counts.get(&n).copied().unwrap_or(0) <= 1 {
-                return "_".into();
-            }
-            fresh.get(&n).cloned().unwrap_or_default()
+            fresh.get(&n).cloned().unwrap_or_else(|| "_".into())
         };
         let text = write_with(db, a, &b.value, &var_name);
         out.push(format!("{} = {}", b.name, text));
     }
-    out.retain(|s| !s.is_empty());
     if out.is_empty() {
         "true".into()
     } else {
