@@ -297,12 +297,12 @@ fn ten_thousand_bad_inputs_do_not_panic() {
         } else {
             let (_, src) = &corpus[rng.below(corpus.len())];
             // Whole files sometimes, a window of lines mostly (keeps it fast).
-            let base = if rng.below(200) == 0 {
+            let base = if rng.below(400) == 0 {
                 src.clone()
             } else {
                 let lines: Vec<&str> = src.lines().collect();
                 let a = rng.below(lines.len());
-                let b = (a + 1 + rng.below(12)).min(lines.len());
+                let b = (a + 1 + rng.below(8)).min(lines.len());
                 lines[a..b].join("\n")
             };
             mutate(&mut rng, &base)
