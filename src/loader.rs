@@ -12,10 +12,14 @@ impl Loader for FsLoader {
         let base = if from.starts_with("std::") {
             PathBuf::new()
         } else {
-            Path::new(from).parent().map(Path::to_path_buf).unwrap_or_default()
+            Path::new(from)
+                .parent()
+                .map(Path::to_path_buf)
+                .unwrap_or_default()
         };
         let full = normalise(&base.join(path));
-        let text = std::fs::read_to_string(&full).map_err(|e| format!("{}: {e}", full.display()))?;
+        let text =
+            std::fs::read_to_string(&full).map_err(|e| format!("{}: {e}", full.display()))?;
         Ok((full.display().to_string(), text))
     }
 }
@@ -70,8 +74,14 @@ fn walk(dir: &Path, out: &mut Vec<PathBuf>) -> std::io::Result<()> {
 /// that a failure never leaves a half-written file.
 pub fn write_atomic(path: &Path, text: &str) -> std::io::Result<()> {
     use std::io::Write;
-    let dir = path.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let dir = path
+        .parent()
+        .filter(|d| !d.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
     let tmp = dir.join(format!(".{name}.faber-tmp-{}", std::process::id()));
     let result = (|| {
         let mut f = std::fs::File::create(&tmp)?;

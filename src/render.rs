@@ -36,10 +36,16 @@ pub fn render(sources: &SourceMap, diags: &[Diagnostic], colour: bool) -> String
     if errors + warnings > 0 {
         let mut parts = vec![];
         if errors > 0 {
-            parts.push(format!("{errors} error{}", if errors == 1 { "" } else { "s" }));
+            parts.push(format!(
+                "{errors} error{}",
+                if errors == 1 { "" } else { "s" }
+            ));
         }
         if warnings > 0 {
-            parts.push(format!("{warnings} warning{}", if warnings == 1 { "" } else { "s" }));
+            parts.push(format!(
+                "{warnings} warning{}",
+                if warnings == 1 { "" } else { "s" }
+            ));
         }
         let _ = writeln!(out, "{}", parts.join(", "));
     }
@@ -67,7 +73,11 @@ fn render_one(sources: &SourceMap, d: &Diagnostic, colour: bool, out: &mut Vec<u
         .with_code(d.code)
         .with_message(&d.message);
     let mut label = Label::new((name.clone(), primary)).with_color(col);
-    label = label.with_message(if d.primary_label.is_empty() { "here" } else { &d.primary_label });
+    label = label.with_message(if d.primary_label.is_empty() {
+        "here"
+    } else {
+        &d.primary_label
+    });
     report = report.with_label(label);
     let mut extra_files = vec![];
     for l in &d.labels {

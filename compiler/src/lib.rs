@@ -40,5 +40,8 @@ pub fn compile(
     let has_syntax_errors = diags.iter().any(Diagnostic::is_error);
     let mut sink = Diagnostics::new();
     sink.extend(diags);
-    (if has_syntax_errors { None } else { domain }, sink.into_sorted())
+    (
+        if has_syntax_errors { None } else { domain },
+        sink.into_sorted(),
+    )
 }

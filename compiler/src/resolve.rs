@@ -65,7 +65,15 @@ pub fn resolve(
 ) -> Program {
     let mut program = Program::default();
     let mut state: Vec<(FileId, bool)> = Vec::new(); // (file, finished)
-    visit(sources, root, false, loader, diags, &mut program, &mut state);
+    visit(
+        sources,
+        root,
+        false,
+        loader,
+        diags,
+        &mut program,
+        &mut state,
+    );
     program
 }
 

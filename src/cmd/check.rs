@@ -8,7 +8,9 @@ use std::process::ExitCode;
 
 /// Arguments of `faber check`.
 #[derive(clap::Args, Debug)]
-#[command(after_help = "Examples:\n  faber check domains/tube_pull\n  faber check --json stdlib/geometry.fab")]
+#[command(
+    after_help = "Examples:\n  faber check domains/tube_pull\n  faber check --json stdlib/geometry.fab"
+)]
 pub struct Args {
     /// Files or directories (searched recursively for `.fab` files).
     #[arg(required = true)]
@@ -36,9 +38,15 @@ pub fn run(args: &Args) -> ExitCode {
                 for d in diags {
                     // A module used by several roots is checked with each: report once.
                     let name = &sources.get(d.primary.file).name;
-                    if !all.iter().any(|(n, e): &(String, faber_compiler::Diagnostic)| {
-                        n == name && e.code == d.code && e.primary.range() == d.primary.range() && e.message == d.message
-                    }) {
+                    if !all
+                        .iter()
+                        .any(|(n, e): &(String, faber_compiler::Diagnostic)| {
+                            n == name
+                                && e.code == d.code
+                                && e.primary.range() == d.primary.range()
+                                && e.message == d.message
+                        })
+                    {
                         all.push((name.clone(), d));
                     }
                 }

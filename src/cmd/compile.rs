@@ -8,7 +8,9 @@ use std::process::ExitCode;
 
 /// Arguments of `faber compile`.
 #[derive(clap::Args, Debug)]
-#[command(after_help = "Example:\n  faber compile domains/tube_pull/tube_pull.fab -o tube_pull.json")]
+#[command(
+    after_help = "Example:\n  faber compile domains/tube_pull/tube_pull.fab -o tube_pull.json"
+)]
 pub struct Args {
     /// The root file.
     pub file: PathBuf,

@@ -29,6 +29,8 @@ pub fn run(args: &Args) -> ExitCode {
             println!("{}: {}\n\n{}", c.code, c.title, c.explanation.trim_end());
             ExitCode::SUCCESS
         }
-        None => super::fail(format!("unknown code `{code}`; `faber explain --list` lists them")),
+        None => super::fail(format!(
+            "unknown code `{code}`; `faber explain --list` lists them"
+        )),
     }
 }

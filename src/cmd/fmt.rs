@@ -14,7 +14,9 @@ use std::process::ExitCode;
 
 /// Arguments of `faber fmt`.
 #[derive(clap::Args, Debug)]
-#[command(after_help = "Examples:\n  faber fmt domains stdlib\n  faber fmt --check domains/tube_pull/tube_pull.fab\n  faber fmt - < in.fab > out.fab")]
+#[command(
+    after_help = "Examples:\n  faber fmt domains stdlib\n  faber fmt --check domains/tube_pull/tube_pull.fab\n  faber fmt - < in.fab > out.fab"
+)]
 pub struct Args {
     /// Files or directories (searched recursively for `.fab` files); `-` reads standard input and writes standard output.
     #[arg(required = true)]
@@ -46,7 +48,11 @@ pub fn run(args: &Args) -> ExitCode {
         return match format(&mut sources, "<stdin>", text.clone()) {
             Some(out) => {
                 print!("{out}");
-                if args.check && out != text { ExitCode::from(1) } else { ExitCode::SUCCESS }
+                if args.check && out != text {
+                    ExitCode::from(1)
+                } else {
+                    ExitCode::SUCCESS
+                }
             }
             None => ExitCode::from(1),
         };
@@ -80,7 +86,10 @@ pub fn run(args: &Args) -> ExitCode {
         }
     }
     if args.check && changed > 0 {
-        eprintln!("{changed} file{} would be reformatted", if changed == 1 { "" } else { "s" });
+        eprintln!(
+            "{changed} file{} would be reformatted",
+            if changed == 1 { "" } else { "s" }
+        );
     }
     if failed > 0 || (args.check && changed > 0) {
         ExitCode::from(1)

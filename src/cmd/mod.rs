@@ -12,11 +12,14 @@ pub mod validate;
 
 use crate::loader::FsLoader;
 use faber_compiler::diag::Diagnostic;
-use faber_compiler::{ir, SourceMap};
+use faber_compiler::{SourceMap, ir};
 use std::path::Path;
 
 /// Compiles one root file; returns its IR (when clean) and diagnostics.
-pub fn compile_file(sources: &mut SourceMap, path: &Path) -> Result<(Option<ir::Domain>, Vec<Diagnostic>), String> {
+pub fn compile_file(
+    sources: &mut SourceMap,
+    path: &Path,
+) -> Result<(Option<ir::Domain>, Vec<Diagnostic>), String> {
     let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
     let root = sources.add(path.display().to_string(), text);
     Ok(faber_compiler::compile(sources, root, &mut FsLoader))

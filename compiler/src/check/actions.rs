@@ -22,9 +22,14 @@ impl Checker<'_> {
             if !self.define("behaviour", &b.name) {
                 continue;
             }
-            let params = b.params.iter().map(|p| self.sort(&p.sort).unwrap_or(super::ANY)).collect();
+            let params = b
+                .params
+                .iter()
+                .map(|p| self.sort(&p.sort).unwrap_or(super::ANY))
+                .collect();
             let name = self.sym(&b.name.name);
-            self.behaviours.insert(b.name.name.clone(), self.domain.behaviours.len());
+            self.behaviours
+                .insert(b.name.name.clone(), self.domain.behaviours.len());
             self.domain.behaviours.push(ir::BehaviourDef {
                 name,
                 params,
@@ -46,7 +51,8 @@ impl Checker<'_> {
                 continue;
             }
             if let Some(schema) = self.action(a) {
-                self.actions.insert(a.name.name.clone(), self.domain.actions.len());
+                self.actions
+                    .insert(a.name.name.clone(), self.domain.actions.len());
                 self.domain.actions.push(schema);
             }
         }
@@ -62,7 +68,11 @@ impl Checker<'_> {
                 continue;
             };
             if params.iter().any(|(m, _)| *m == n.name) {
-                self.err("E0103", n.span, format!("the parameter `{}` is declared twice", n.name));
+                self.err(
+                    "E0103",
+                    n.span,
+                    format!("the parameter `{}` is declared twice", n.name),
+                );
                 continue;
             }
             let s = self.sort(&p.sort).unwrap_or(super::ANY);
@@ -76,8 +86,8 @@ impl Checker<'_> {
             for t in list {
                 self.schema_atom(t, &params, &mut uses, true);
                 if let Some((name, arity)) = callable(t) {
-                    if let Some(p) = self.preds.get(&(name.to_string(), arity)) {
-                        if self.domain.pred(*p).kind == ir::PredKind::Structural {
+                    if let Some(p) = self.pred_id(name, arity) {
+                        if self.domain.pred(p).kind == ir::PredKind::Structural {
                             self.push(
                                 Diagnostic::error(
                                     "E0603",
@@ -89,7 +99,11 @@ impl Checker<'_> {
                             );
                         }
                     } else if crate::builtins::is_builtin(name, arity) {
-                        self.err("E0604", t.span, format!("the built-in `{name}/{arity}` cannot be an effect"));
+                        self.err(
+                            "E0604",
+                            t.span,
+                            format!("the built-in `{name}/{arity}` cannot be an effect"),
+                        );
                     }
                 }
             }
@@ -97,8 +111,14 @@ impl Checker<'_> {
         let mut does = vec![];
         for c in &a.does {
             let Some(&bi) = self.behaviours.get(&c.name.name) else {
-                let mut d = Diagnostic::error("E0605", c.name.span, format!("unknown behaviour `{}`", c.name.name));
-                if let Some(n) = super::closest(&c.name.name, self.behaviours.keys().map(String::as_str)) {
+                let mut d = Diagnostic::error(
+                    "E0605",
+                    c.name.span,
+                    format!("unknown behaviour `{}`", c.name.name),
+                );
+                if let Some(n) =
+                    super::closest(&c.name.name, self.behaviours.keys().map(String::as_str))
+                {
                     d = d.with_help(format!("a behaviour with a similar name exists: `{n}`"));
                 } else {
                     d = d.with_help(format!("declare it: `behaviour {}(…);`", c.name.name));
@@ -111,7 +131,13 @@ impl Checker<'_> {
                 let mut d = Diagnostic::error(
                     "E0606",
                     c.span,
-                    format!("the behaviour `{}` takes {} argument{}, found {}", c.name.name, bsorts.len(), if bsorts.len() == 1 { "" } else { "s" }, c.args.len()),
+                    format!(
+                        "the behaviour `{}` takes {} argument{}, found {}",
+                        c.name.name,
+                        bsorts.len(),
+                        if bsorts.len() == 1 { "" } else { "s" },
+                        c.args.len()
+                    ),
                 );
                 if let Some(s) = self.domain.behaviours[bi].span {
                     d = d.with_label(s, "declared here");
@@ -125,14 +151,22 @@ impl Checker<'_> {
                     CallArg::Solve(t, span) => {
                         if s != POSE {
                             let sn_a = super::a(&self.sort_name(s));
-                            self.err("E0607", *span, format!("`solve` gives a `pose`, but this argument is {sn_a}"));
+                            self.err(
+                                "E0607",
+                                *span,
+                                format!("`solve` gives a `pose`, but this argument is {sn_a}"),
+                            );
                         }
                         self.schema_atom(t, &params, &mut uses, false);
                         args.push(ir::BehaviourArg::Solve(self.lower_schema(t, &params)));
                     }
                     CallArg::Term(t) => {
                         if s == POSE {
-                            self.err("E0607", t.span, "this argument is a `pose`: give it as `solve literal`");
+                            self.err(
+                                "E0607",
+                                t.span,
+                                "this argument is a `pose`: give it as `solve literal`",
+                            );
                         } else {
                             let bname = c.name.name.clone();
                             self.arg(t, s, Mode::Action(&params), &mut uses, &bname, 0);
@@ -157,8 +191,16 @@ impl Checker<'_> {
                 ir::Literal { positive, atom }
             })
             .collect();
-        let add = a.add.iter().map(|t| self.lower_schema(t, &params)).collect();
-        let del = a.del.iter().map(|t| self.lower_schema(t, &params)).collect();
+        let add = a
+            .add
+            .iter()
+            .map(|t| self.lower_schema(t, &params))
+            .collect();
+        let del = a
+            .del
+            .iter()
+            .map(|t| self.lower_schema(t, &params))
+            .collect();
         Some(ir::ActionSchema {
             name: self.sym(&a.name.name),
             params: params
@@ -177,7 +219,13 @@ impl Checker<'_> {
     }
 
     /// Checks an atom of an action (precondition, effect or `solve` target).
-    fn schema_atom(&mut self, t: &Term, params: &[(String, SortId)], uses: &mut VarUses, effect: bool) {
+    fn schema_atom(
+        &mut self,
+        t: &Term,
+        params: &[(String, SortId)],
+        uses: &mut VarUses,
+        effect: bool,
+    ) {
         let Some((name, arity)) = callable(t) else {
             self.err("E0305", t.span, "expected an atom such as `p(x)`");
             return;
@@ -193,26 +241,39 @@ impl Checker<'_> {
             // An effect on a built-in is reported once, as E0604, by the caller.
             Lookup::Builtin if effect => {}
             Lookup::Builtin => {
-                self.err("E0608", t.span, format!("the built-in `{name}/{arity}` cannot appear in an action"))
-                    .help = Some("preconditions are atoms of declared predicates, `x = y` or `x \\= y`".into());
+                self.err(
+                    "E0608",
+                    t.span,
+                    format!("the built-in `{name}/{arity}` cannot appear in an action"),
+                )
+                .help = Some(
+                    "preconditions are atoms of declared predicates, `x = y` or `x \\= y`".into(),
+                );
             }
             Lookup::Implicit | Lookup::Missing => {}
         }
     }
 
     /// Lowers a literal of an action; `x \= y` becomes a negated `=`.
-    fn schema_literal(&mut self, t: &Term, negated: bool, params: &[(String, SortId)]) -> (bool, ir::Term) {
+    fn schema_literal(
+        &mut self,
+        t: &Term,
+        negated: bool,
+        params: &[(String, SortId)],
+    ) -> (bool, ir::Term) {
         if let TermKind::Compound { functor, args } = &t.kind
-            && functor == "\\=" && args.len() == 2 {
-                let eq = Term {
-                    kind: TermKind::Compound {
-                        functor: "=".into(),
-                        args: args.clone(),
-                    },
-                    span: t.span,
-                };
-                return (negated, self.lower_schema(&eq, params));
-            }
+            && functor == "\\="
+            && args.len() == 2
+        {
+            let eq = Term {
+                kind: TermKind::Compound {
+                    functor: "=".into(),
+                    args: args.clone(),
+                },
+                span: t.span,
+            };
+            return (negated, self.lower_schema(&eq, params));
+        }
         (!negated, self.lower_schema(t, params))
     }
 

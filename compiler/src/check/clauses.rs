@@ -52,7 +52,7 @@ impl Checker<'_> {
                 continue;
             }
             if let Some((name, arity)) = callable(&c.head) {
-                let key = (name.to_string(), arity);
+                let key = (self.domain.symbols.intern(name), arity);
                 if builtins::is_builtin(name, arity) {
                     self.err(
                         "E0306",
@@ -67,8 +67,12 @@ impl Checker<'_> {
         for c in clauses {
             if is_directive(c) {
                 self.push(
-                    Diagnostic::error("E0307", c.span, "directives (`:- goal.`) are not part of faber")
-                        .with_help("state facts and rules as clauses; run goals with `faber query`"),
+                    Diagnostic::error(
+                        "E0307",
+                        c.span,
+                        "directives (`:- goal.`) are not part of faber",
+                    )
+                    .with_help("state facts and rules as clauses; run goals with `faber query`"),
                 );
                 continue;
             }
@@ -76,7 +80,12 @@ impl Checker<'_> {
                 self.domain.clauses.push(clause);
             }
         }
-        let facts: Vec<ir::Term> = self.domain.tools.iter().flat_map(|t| t.facts.clone()).collect();
+        let facts: Vec<ir::Term> = self
+            .domain
+            .tools
+            .iter()
+            .flat_map(|t| t.facts.clone())
+            .collect();
         let truth = ir::Term::Atom(self.sym("true"));
         for f in facts {
             self.domain.clauses.push(ir::Clause {
@@ -90,7 +99,12 @@ impl Checker<'_> {
 
     /// Checks one clause and lowers it. `head_pred`, when given, is the
     /// predicate the head must be (hypotheses).
-    pub(super) fn clause(&mut self, c: &Clause, singletons: bool, head_pred: Option<&str>) -> Option<ir::Clause> {
+    pub(super) fn clause(
+        &mut self,
+        c: &Clause,
+        singletons: bool,
+        head_pred: Option<&str>,
+    ) -> Option<ir::Clause> {
         let before = self.error_count();
         let mut uses = VarUses::default();
         match callable(&c.head) {
@@ -102,13 +116,16 @@ impl Checker<'_> {
             }
             Some((name, arity)) => {
                 if let Some(want) = head_pred
-                    && name != want {
-                        self.err(
-                            "E0721",
-                            c.head.span,
-                            format!("this clause defines `{name}`, but the hypothesis is about `{want}`"),
-                        );
-                    }
+                    && name != want
+                {
+                    self.err(
+                        "E0721",
+                        c.head.span,
+                        format!(
+                            "this clause defines `{name}`, but the hypothesis is about `{want}`"
+                        ),
+                    );
+                }
                 match self.lookup(name, arity, c.head.span, true) {
                     Lookup::Declared(p) => {
                         if self.domain.pred(p).kind == ir::PredKind::Spatial {
@@ -153,7 +170,10 @@ impl Checker<'_> {
     }
 
     pub(super) fn error_count(&self) -> usize {
-        self.diags.iter().filter(|d| d.severity == Severity::Error).count()
+        self.diags
+            .iter()
+            .filter(|d| d.severity == Severity::Error)
+            .count()
     }
 
     /// Checks a goal of a clause body.
@@ -161,7 +181,9 @@ impl Checker<'_> {
         match &t.kind {
             TermKind::Var(_) | TermKind::Anon => {}
             TermKind::Atom(_) | TermKind::Compound { .. } => {
-                let Some((name, arity)) = callable(t) else { return };
+                let Some((name, arity)) = callable(t) else {
+                    return;
+                };
                 match self.lookup(name, arity, t.span, false) {
                     Lookup::Declared(p) => self.atom_args(p, args_of(t), Mode::Clause, uses),
                     Lookup::Builtin => {
@@ -176,31 +198,36 @@ impl Checker<'_> {
                 }
             }
             _ => {
-                self.err("E0305", t.span, "this is not a goal: numbers, strings and lists cannot be called")
-                    .primary_label = "not callable".into();
+                self.err(
+                    "E0305",
+                    t.span,
+                    "this is not a goal: numbers, strings and lists cannot be called",
+                )
+                .primary_label = "not callable".into();
             }
         }
     }
 
     /// Resolves `name/arity`, reporting an unknown predicate.
     pub(super) fn lookup(&mut self, name: &str, arity: usize, span: Span, is_head: bool) -> Lookup {
-        if let Some(p) = self.preds.get(&(name.to_string(), arity)) {
-            return Lookup::Declared(*p);
+        if let Some(p) = self.pred_id(name, arity) {
+            return Lookup::Declared(p);
         }
         if builtins::is_builtin(name, arity) {
             return Lookup::Builtin;
         }
-        if self.implicit.contains_key(&(name.to_string(), arity)) {
+        if self.is_implicit(name, arity) {
             return Lookup::Implicit;
         }
         if is_head {
             return Lookup::Implicit;
         }
+        let sym = self.domain.symbols.get(name);
         let mut arities: Vec<usize> = self
             .preds
             .keys()
             .chain(self.implicit.keys())
-            .filter(|(n, _)| n == name)
+            .filter(|(n, _)| Some(*n) == sym)
             .map(|(_, a)| *a)
             .collect();
         arities.sort_unstable();
@@ -211,9 +238,16 @@ impl Checker<'_> {
                 Diagnostic::error(
                     "E0304",
                     span,
-                    format!("`{name}` takes {}, found {arity} argument{}", plural_args(&arities), if arity == 1 { "" } else { "s" }),
+                    format!(
+                        "`{name}` takes {}, found {arity} argument{}",
+                        plural_args(&arities),
+                        if arity == 1 { "" } else { "s" }
+                    ),
                 )
-                .with_primary_label(format!("{arity} argument{}", if arity == 1 { "" } else { "s" }))
+                .with_primary_label(format!(
+                    "{arity} argument{}",
+                    if arity == 1 { "" } else { "s" }
+                ))
                 .with_note(format!("defined: {}", list.join(", "))),
             );
             return Lookup::Missing;
@@ -224,12 +258,14 @@ impl Checker<'_> {
             .preds
             .keys()
             .chain(self.implicit.keys())
-            .map(|(n, _)| n.clone())
+            .map(|(n, _)| self.domain.name(*n).to_string())
             .collect();
         if let Some(n) = super::closest(name, names.iter().map(String::as_str)) {
             d = d.with_help(format!("a predicate with a similar name exists: `{n}`"));
         } else {
-            d = d.with_help(format!("declare it (`derived {name}(…);`) or define it with clauses"));
+            d = d.with_help(format!(
+                "declare it (`derived {name}(…);`) or define it with clauses"
+            ));
         }
         self.push(d);
         Lookup::Missing
@@ -237,15 +273,42 @@ impl Checker<'_> {
 
     /// Checks the arguments of an atom of a declared predicate against its sorts.
     pub(super) fn atom_args(&mut self, p: PredId, args: &[Term], mode: Mode, uses: &mut VarUses) {
-        let sorts = self.domain.pred(p).args.clone();
-        let pname = self.domain.name(self.domain.pred(p).name).to_string();
-        for (i, (a, s)) in args.iter().zip(sorts).enumerate() {
+        for (i, a) in args.iter().enumerate() {
+            let Some(&s) = self.domain.pred(p).args.get(i) else {
+                break;
+            };
+            // Variables of clauses, the common case, need no names for messages.
+            if let (TermKind::Var(v), Mode::Clause) = (&a.kind, mode) {
+                uses.uses.push((v.clone(), s, a.span));
+                continue;
+            }
+            if matches!((&a.kind, mode), (TermKind::Anon, Mode::Clause)) {
+                continue;
+            }
+            let pname = self.domain.name(self.domain.pred(p).name).to_string();
             self.arg(a, s, mode, uses, &pname, i);
         }
     }
 
     /// Checks one argument against its expected sort.
-    pub(super) fn arg(&mut self, a: &Term, s: SortId, mode: Mode, uses: &mut VarUses, pred: &str, index: usize) {
+    pub(super) fn arg(
+        &mut self,
+        a: &Term,
+        s: SortId,
+        mode: Mode,
+        uses: &mut VarUses,
+        pred: &str,
+        index: usize,
+    ) {
+        // The common cases first, before any message is built.
+        match (&a.kind, mode) {
+            (TermKind::Var(v), Mode::Clause) => return uses.uses.push((v.clone(), s, a.span)),
+            (TermKind::Anon, Mode::Clause) => return,
+            (TermKind::Atom(name), Mode::Clause | Mode::Ground) if self.atom_fits(name, s) => {
+                return;
+            }
+            _ => {}
+        }
         let want = self.sort_name(s);
         let want_a = super::a(&want);
         let at = || format!("argument {} of `{pred}` is {want_a}", index + 1);
@@ -253,14 +316,29 @@ impl Checker<'_> {
             (TermKind::Var(v), Mode::Clause) => uses.uses.push((v.clone(), s, a.span)),
             (TermKind::Anon, Mode::Clause) => {}
             (TermKind::Var(v), Mode::Action(_)) => {
-                self.err("E0602", a.span, format!("`{v}` is a variable; actions name their parameters"))
-                    .help = Some(format!("declare it as a parameter (`{}: {want}`) and write it in lowercase", v.to_lowercase()));
+                self.err(
+                    "E0602",
+                    a.span,
+                    format!("`{v}` is a variable; actions name their parameters"),
+                )
+                .help = Some(format!(
+                    "declare it as a parameter (`{}: {want}`) and write it in lowercase",
+                    v.to_lowercase()
+                ));
             }
             (TermKind::Var(_) | TermKind::Anon, _) => {
-                self.err("E0610", a.span, "this atom must be ground, but holds a variable");
+                self.err(
+                    "E0610",
+                    a.span,
+                    "this atom must be ground, but holds a variable",
+                );
             }
-            (TermKind::Atom(name), Mode::Action(params)) if params.iter().any(|(n, _)| n == name) => {
-                let Some((_, ps)) = params.iter().find(|(n, _)| n == name) else { return };
+            (TermKind::Atom(name), Mode::Action(params))
+                if params.iter().any(|(n, _)| n == name) =>
+            {
+                let Some((_, ps)) = params.iter().find(|(n, _)| n == name) else {
+                    return;
+                };
                 let ps = *ps;
                 if !self.subsort(ps, s) && !self.subsort(s, ps) {
                     let have_a = super::a(&self.sort_name(ps));
@@ -276,13 +354,23 @@ impl Checker<'_> {
                     return;
                 }
                 if self.constant(name) == Const::Unknown {
-                    let mut d = Diagnostic::error("E0205", a.span, format!("unknown object `{name}`"))
-                        .with_primary_label(format!("expected {want_a}"));
-                    let names: Vec<String> = self.objects.keys().chain(self.enum_values.keys()).cloned().collect();
+                    let mut d =
+                        Diagnostic::error("E0205", a.span, format!("unknown object `{name}`"))
+                            .with_primary_label(format!("expected {want_a}"));
+                    let names: Vec<String> = self
+                        .objects
+                        .keys()
+                        .chain(self.enum_values.keys())
+                        .cloned()
+                        .collect();
                     if let Some(n) = super::closest(name, names.iter().map(String::as_str)) {
-                        d = d.with_help(format!("an object or value with a similar name exists: `{n}`"));
+                        d = d.with_help(format!(
+                            "an object or value with a similar name exists: `{n}`"
+                        ));
                     } else if let Mode::Action(_) = mode {
-                        d = d.with_help("parameters must be declared in the action's parameter list");
+                        d = d.with_help(
+                            "parameters must be declared in the action's parameter list",
+                        );
                     }
                     self.push(d);
                 } else {
@@ -295,7 +383,11 @@ impl Checker<'_> {
             (TermKind::Str(_), _) if s == ANY || s == STRING => {}
             (TermKind::Compound { .. } | TermKind::List { .. }, _) if s == ANY => {}
             (TermKind::Compound { .. } | TermKind::List { .. }, _) if s == ATOM => {
-                self.err("E0206", a.span, format!("a compound term is not an atom, but {}", at()));
+                self.err(
+                    "E0206",
+                    a.span,
+                    format!("a compound term is not an atom, but {}", at()),
+                );
             }
             (kind, _) => {
                 let what = match kind {
@@ -305,7 +397,11 @@ impl Checker<'_> {
                     TermKind::List { .. } => "a list",
                     _ => "a compound term",
                 };
-                self.err("E0206", a.span, format!("{what} cannot be {want_a}, but {}", at()));
+                self.err(
+                    "E0206",
+                    a.span,
+                    format!("{what} cannot be {want_a}, but {}", at()),
+                );
             }
         }
     }
@@ -363,8 +459,14 @@ impl Checker<'_> {
         for (v, n, span) in seen {
             if n == 1 && !v.starts_with('_') {
                 self.push(
-                    Diagnostic::warning("W0001", span, format!("the variable `{v}` appears only once"))
-                        .with_help(format!("write `_` or `_{v}` if it is meant to be anonymous")),
+                    Diagnostic::warning(
+                        "W0001",
+                        span,
+                        format!("the variable `{v}` appears only once"),
+                    )
+                    .with_help(format!(
+                        "write `_` or `_{v}` if it is meant to be anonymous"
+                    )),
                 );
             }
         }
@@ -391,11 +493,17 @@ fn walk_vars(t: &Term, seen: &mut Vec<(String, usize, Span)>) {
 fn plural_args(arities: &[usize]) -> String {
     let words: Vec<String> = arities.iter().map(|a| a.to_string()).collect();
     let n = words.join(" or ");
-    if arities == [1] { format!("{n} argument") } else { format!("{n} arguments") }
+    if arities == [1] {
+        format!("{n} argument")
+    } else {
+        format!("{n} arguments")
+    }
 }
 
 fn is_directive(c: &Clause) -> bool {
-    matches!(&c.head.kind, TermKind::Atom(a) if a == ":-") && c.body.is_some() && c.head.span == c.span
+    matches!(&c.head.kind, TermKind::Atom(a) if a == ":-")
+        && c.body.is_some()
+        && c.head.span == c.span
 }
 
 /// The name and arity of a callable term.

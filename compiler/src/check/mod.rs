@@ -35,7 +35,9 @@ pub fn check(program: &Program) -> (Option<ir::Domain>, Vec<Diagnostic>) {
 }
 
 /// Names of the built-in sorts, in the order they get their ids.
-pub const BUILTIN_SORTS: &[&str] = &["any", "object", "number", "integer", "atom", "string", "pose"];
+pub const BUILTIN_SORTS: &[&str] = &[
+    "any", "object", "number", "integer", "atom", "string", "pose",
+];
 
 /// The id of a built-in sort (they come first, in [`BUILTIN_SORTS`] order).
 pub fn builtin_sort(name: &str) -> Option<SortId> {
@@ -68,9 +70,11 @@ pub(crate) struct Checker<'p> {
     sort_ids: HashMap<String, SortId>,
     /// Enum value → the enum sorts that list it.
     enum_values: HashMap<String, Vec<SortId>>,
-    preds: HashMap<(String, usize), PredId>,
+    preds: HashMap<(ir::Symbol, usize), PredId>,
     /// Predicates with clauses but no declaration: (name, arity) → first clause head.
-    implicit: HashMap<(String, usize), Span>,
+    implicit: HashMap<(ir::Symbol, usize), Span>,
+    /// `lattice[a][b]`: sort `a` lies below (or is) sort `b`.
+    lattice: Vec<Vec<bool>>,
     objects: HashMap<String, ObjectId>,
     /// Every item-level name, for duplicate detection per namespace.
     defined: HashMap<(&'static str, String), Span>,
@@ -107,6 +111,7 @@ impl<'p> Checker<'p> {
             enum_values: HashMap::new(),
             preds: HashMap::new(),
             implicit: HashMap::new(),
+            lattice: Vec::new(),
             objects: HashMap::new(),
             defined: HashMap::new(),
             families: HashMap::new(),
@@ -125,6 +130,7 @@ impl<'p> Checker<'p> {
 
     fn run(&mut self) {
         self.collect_sorts();
+        self.build_lattice();
         self.collect_predicates();
         self.collect_objects();
         self.collect_tools();
@@ -180,7 +186,10 @@ impl<'p> Checker<'p> {
             .with_primary_label("not a sort");
         if let Some(near) = closest(&id.name, self.sort_ids.keys().map(String::as_str)) {
             d = d.with_help(format!("a sort with a similar name exists: `{near}`"));
-        } else if matches!(id.name.as_str(), "tool" | "part" | "side" | "end" | "face" | "tube") {
+        } else if matches!(
+            id.name.as_str(),
+            "tool" | "part" | "side" | "end" | "face" | "tube"
+        ) {
             d = d.with_help("this sort is declared in the stdlib: add `use std::tools;` or `use std::geometry;`");
         }
         self.push(d);
@@ -193,7 +202,37 @@ impl<'p> Checker<'p> {
 
     /// `sub` lies below `sup` (or `sup` is `any`).
     fn subsort(&self, sub: SortId, sup: SortId) -> bool {
-        sup == ANY || self.domain.is_subsort(sub, sup)
+        sup == ANY
+            || match self.lattice.get(sub.0 as usize) {
+                Some(row) => row.get(sup.0 as usize).copied().unwrap_or(false),
+                None => self.domain.is_subsort(sub, sup),
+            }
+    }
+
+    /// Fixes the subsort relation once the sorts are known.
+    fn build_lattice(&mut self) {
+        let n = self.domain.sorts.len();
+        self.lattice = (0..n)
+            .map(|a| {
+                (0..n)
+                    .map(|b| self.domain.is_subsort(SortId(a as u32), SortId(b as u32)))
+                    .collect()
+            })
+            .collect();
+    }
+
+    /// The declared predicate `name/arity`, if any.
+    fn pred_id(&self, name: &str, arity: usize) -> Option<PredId> {
+        let s = self.domain.symbols.get(name)?;
+        self.preds.get(&(s, arity)).copied()
+    }
+
+    /// Is `name/arity` defined by clauses without a declaration?
+    fn is_implicit(&self, name: &str, arity: usize) -> bool {
+        self.domain
+            .symbols
+            .get(name)
+            .is_some_and(|s| self.implicit.contains_key(&(s, arity)))
     }
 
     fn constant(&self, name: &str) -> Const {
@@ -239,7 +278,11 @@ impl<'p> Checker<'p> {
 
 /// "a `name`" or "an `name`".
 pub(crate) fn a(name: &str) -> String {
-    let article = if name.starts_with(['a', 'e', 'i', 'o', 'u']) { "an" } else { "a" };
+    let article = if name.starts_with(['a', 'e', 'i', 'o', 'u']) {
+        "an"
+    } else {
+        "a"
+    };
     format!("{article} `{name}`")
 }
 

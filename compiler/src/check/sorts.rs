@@ -96,12 +96,18 @@ impl Checker<'_> {
         // An enumerated parent must hold every value of an enumerated child;
         // the lattice must have no cycles.
         for d in &decls {
-            let Some(&id) = self.sort_ids.get(&d.name.name) else { continue };
+            let Some(&id) = self.sort_ids.get(&d.name.name) else {
+                continue;
+            };
             if self.domain.sort(id).span != Some(d.span) {
                 continue;
             }
             let parents = self.domain.sort(id).parents.clone();
-            if parents.iter().any(|p| *p != id && self.domain.is_subsort(*p, id)) || parents.contains(&id) {
+            if parents
+                .iter()
+                .any(|p| *p != id && self.domain.is_subsort(*p, id))
+                || parents.contains(&id)
+            {
                 self.err(
                     "E0202",
                     d.name.span,
@@ -114,7 +120,9 @@ impl Checker<'_> {
             }
             if let Some(values) = &d.values {
                 for p in parents {
-                    let Some(pvals) = self.domain.sort(p).values.clone() else { continue };
+                    let Some(pvals) = self.domain.sort(p).values.clone() else {
+                        continue;
+                    };
                     for v in values {
                         let s = self.sym(&v.name);
                         if !pvals.contains(&s) {
@@ -124,7 +132,8 @@ impl Checker<'_> {
                                 v.span,
                                 format!("`{}` is not a value of the supersort `{pname}`", v.name),
                             )
-                            .help = Some(format!("add `{}` to `{pname}` or remove it here", v.name));
+                            .help =
+                                Some(format!("add `{}` to `{pname}` or remove it here", v.name));
                         }
                     }
                 }
@@ -141,13 +150,16 @@ impl Checker<'_> {
             })
             .collect();
         for p in decls {
-            let key = (p.name.name.clone(), p.params.len());
+            let key = (self.domain.symbols.intern(&p.name.name), p.params.len());
             if let Some(prev) = self.preds.get(&key) {
                 let prev_span = self.domain.pred(*prev).span;
                 let mut d = Diagnostic::error(
                     "E0103",
                     p.name.span,
-                    format!("the predicate `{}/{}` is declared twice", key.0, key.1),
+                    format!(
+                        "the predicate `{}/{}` is declared twice",
+                        p.name.name, key.1
+                    ),
                 )
                 .with_primary_label("declared again here");
                 if let Some(s) = prev_span {
@@ -156,11 +168,14 @@ impl Checker<'_> {
                 self.push(d);
                 continue;
             }
-            if crate::builtins::is_builtin(&key.0, key.1) {
+            if crate::builtins::is_builtin(&p.name.name, key.1) {
                 self.err(
                     "E0306",
                     p.name.span,
-                    format!("`{}/{}` is a built-in predicate and cannot be declared", key.0, key.1),
+                    format!(
+                        "`{}/{}` is a built-in predicate and cannot be declared",
+                        p.name.name, key.1
+                    ),
                 );
                 continue;
             }
@@ -170,7 +185,10 @@ impl Checker<'_> {
                 args.push(self.sort(&param.sort).unwrap_or(super::ANY));
                 names.push(param.name.as_ref().map(|n| n.name.clone()));
             }
-            let arg_names = names.iter().map(|n| n.as_deref().map(|n| self.sym(n))).collect();
+            let arg_names = names
+                .iter()
+                .map(|n| n.as_deref().map(|n| self.sym(n)))
+                .collect();
             let kind = match p.kind {
                 PredKind::Structural => ir::PredKind::Structural,
                 PredKind::Spatial => ir::PredKind::Spatial,
@@ -198,7 +216,9 @@ impl Checker<'_> {
             })
             .collect();
         for o in decls {
-            let Some(sort) = self.sort(&o.sort) else { continue };
+            let Some(sort) = self.sort(&o.sort) else {
+                continue;
+            };
             for n in &o.names {
                 self.add_object(n, sort);
             }

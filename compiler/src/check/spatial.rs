@@ -34,7 +34,9 @@ impl Checker<'_> {
             })
             .collect();
         for p in decls {
-            let Some(&pid) = self.preds.get(&(p.name.name.clone(), p.params.len())) else { continue };
+            let Some(pid) = self.pred_id(&p.name.name, p.params.len()) else {
+                continue;
+            };
             if self.domain.pred(pid).span != Some(p.name.span) {
                 continue;
             }
@@ -45,13 +47,23 @@ impl Checker<'_> {
                         p.name.span,
                         "only spatial predicates have constraint definitions",
                     )
-                    .help = Some(format!("declare it as `spatial {}(…) {{ … }}`", p.name.name));
+                    .help = Some(format!(
+                        "declare it as `spatial {}(…) {{ … }}`",
+                        p.name.name
+                    ));
                 }
                 continue;
             }
             let Some(body) = &p.body else {
-                self.err("E0401", p.span, format!("the spatial predicate `{}` has no definition", p.name.name))
-                    .help = Some("add constraints over the parameters' extents, e.g. `{ a.xmax <= b.xmin; }`".into());
+                self.err(
+                    "E0401",
+                    p.span,
+                    format!("the spatial predicate `{}` has no definition", p.name.name),
+                )
+                .help = Some(
+                    "add constraints over the parameters' extents, e.g. `{ a.xmax <= b.xmin; }`"
+                        .into(),
+                );
                 continue;
             };
             let mut params: Vec<(String, SortId)> = vec![];
@@ -60,8 +72,12 @@ impl Checker<'_> {
                 match &param.name {
                     Some(n) => params.push((n.name.clone(), *s)),
                     None => {
-                        self.err("E0403", param.sort.span, "parameters of a spatial predicate need names")
-                            .help = Some(format!("write `x: {}`", param.sort.name));
+                        self.err(
+                            "E0403",
+                            param.sort.span,
+                            "parameters of a spatial predicate need names",
+                        )
+                        .help = Some(format!("write `x: {}`", param.sort.name));
                     }
                 }
             }
@@ -83,14 +99,28 @@ impl Checker<'_> {
                 },
                 SpatialBody::Match { param, cases } => {
                     let Some(pi) = params.iter().position(|(n, _)| *n == param.name) else {
-                        self.err("E0404", param.span, format!("`{}` is not a parameter of `{}`", param.name, p.name.name));
+                        self.err(
+                            "E0404",
+                            param.span,
+                            format!("`{}` is not a parameter of `{}`", param.name, p.name.name),
+                        );
                         continue;
                     };
                     let s = params[pi].1;
                     let Some(values) = self.domain.sort(s).values.clone() else {
                         let sn_a = super::a(&self.sort_name(s));
-                        self.err("E0407", param.span, format!("`match` needs an enumerated parameter, but `{}` is {sn_a}", param.name))
-                            .help = Some("declare the parameter with a sort like `sort side = left | right;`".into());
+                        self.err(
+                            "E0407",
+                            param.span,
+                            format!(
+                                "`match` needs an enumerated parameter, but `{}` is {sn_a}",
+                                param.name
+                            ),
+                        )
+                        .help = Some(
+                            "declare the parameter with a sort like `sort side = left | right;`"
+                                .into(),
+                        );
                         continue;
                     };
                     let mut out: Vec<(ir::Symbol, Vec<ir::Constraint>)> = vec![];
@@ -99,12 +129,20 @@ impl Checker<'_> {
                         let v = self.sym(&c.value.name);
                         if !values.contains(&v) {
                             let sn = self.sort_name(s);
-                            self.err("E0408", c.value.span, format!("`{}` is not a value of `{sn}`", c.value.name));
+                            self.err(
+                                "E0408",
+                                c.value.span,
+                                format!("`{}` is not a value of `{sn}`", c.value.name),
+                            );
                             failed = true;
                             continue;
                         }
                         if out.iter().any(|(x, _)| *x == v) {
-                            self.err("E0409", c.value.span, format!("the case `{}` is given twice", c.value.name));
+                            self.err(
+                                "E0409",
+                                c.value.span,
+                                format!("the case `{}` is given twice", c.value.name),
+                            );
                             failed = true;
                             continue;
                         }
@@ -137,7 +175,10 @@ impl Checker<'_> {
                     }
                     // In the sort's order.
                     out.sort_by_key(|(v, _)| values.iter().position(|x| x == v));
-                    ir::SpatialBody::Cases { param: pi as u32, cases: out }
+                    ir::SpatialBody::Cases {
+                        param: pi as u32,
+                        cases: out,
+                    }
                 }
             };
             self.domain.spatial.push(ir::SpatialDef {
@@ -149,7 +190,12 @@ impl Checker<'_> {
         }
     }
 
-    fn constraints(&mut self, cs: &[Constraint], params: &[(String, SortId)], tol: f64) -> Option<Vec<ir::Constraint>> {
+    fn constraints(
+        &mut self,
+        cs: &[Constraint],
+        params: &[(String, SortId)],
+        tol: f64,
+    ) -> Option<Vec<ir::Constraint>> {
         let mut out = vec![];
         let mut ok = true;
         for c in cs {
@@ -169,8 +215,12 @@ impl Checker<'_> {
             };
             if e.terms.is_empty() {
                 self.push(
-                    Diagnostic::warning("W0004", c.span, "this constraint mentions no object's extent")
-                        .with_note("it is always true or always false"),
+                    Diagnostic::warning(
+                        "W0004",
+                        c.span,
+                        "this constraint mentions no object's extent",
+                    )
+                    .with_note("it is always true or always false"),
                 );
             }
             out.push(ir::Constraint {
@@ -190,19 +240,31 @@ impl Checker<'_> {
                 constant: n.value,
             },
             Expr::Name(i) => {
-                self.err("E0404", i.span, format!("`{}` alone is not a number", i.name)).help =
-                    Some(format!("constraints use the parameters' extents, e.g. `{}.xmin`", i.name));
+                self.err(
+                    "E0404",
+                    i.span,
+                    format!("`{}` alone is not a number", i.name),
+                )
+                .help = Some(format!(
+                    "constraints use the parameters' extents, e.g. `{}.xmin`",
+                    i.name
+                ));
                 return None;
             }
             Expr::Attr { object, attr: a } => {
                 let Some(pi) = params.iter().position(|(n, _)| *n == object.name) else {
                     let names: Vec<String> = params.iter().map(|(n, _)| format!("`{n}`")).collect();
-                    self.err("E0404", object.span, format!("`{}` is not a parameter", object.name))
-                        .help = Some(format!("the parameters are {}", names.join(", ")));
+                    self.err(
+                        "E0404",
+                        object.span,
+                        format!("`{}` is not a parameter", object.name),
+                    )
+                    .help = Some(format!("the parameters are {}", names.join(", ")));
                     return None;
                 };
                 let Some(at) = attr(&a.name) else {
-                    self.err("E0405", a.span, format!("unknown attribute `{}`", a.name)).help = Some(
+                    self.err("E0405", a.span, format!("unknown attribute `{}`", a.name))
+                        .help = Some(
                         "an extent has xmin, xmax, ymin, ymax, xmid, ymid, xsize and ysize".into(),
                     );
                     return None;

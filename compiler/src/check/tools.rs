@@ -20,7 +20,10 @@ pub(super) fn eval(e: &Expr, env: &[(String, f64)]) -> Result<f64, (Span, String
         Expr::Attr { object, .. } => {
             return Err((
                 e.span(),
-                format!("`{}.…` refers to an object's extent, which a tool's size cannot use", object.name),
+                format!(
+                    "`{}.…` refers to an object's extent, which a tool's size cannot use",
+                    object.name
+                ),
             ));
         }
         Expr::Neg(x, _) => -eval(x, env)?,
@@ -70,25 +73,30 @@ impl<'p> Checker<'p> {
         };
         for item in &items {
             if let Item::Tool(t) = item
-                && !t.params.is_empty() {
-                    if self.define("tool", &t.name) {
-                        self.families.insert(t.name.name.clone(), t);
-                        self.check_family(t);
+                && !t.params.is_empty()
+            {
+                if self.define("tool", &t.name) {
+                    self.families.insert(t.name.name.clone(), t);
+                    self.check_family(t);
+                }
+                for p in &t.params {
+                    if p.sort.name != "number" {
+                        self.err(
+                            "E0508",
+                            p.sort.span,
+                            "parameters of a tool family must be numbers",
+                        )
+                        .primary_label = format!("`{}` is not `number`", p.sort.name);
                     }
-                    for p in &t.params {
-                        if p.sort.name != "number" {
-                            self.err(
-                                "E0508",
-                                p.sort.span,
-                                "parameters of a tool family must be numbers",
-                            )
-                            .primary_label = format!("`{}` is not `number`", p.sort.name);
-                        }
-                        if p.name.is_none() {
-                            self.err("E0508", p.sort.span, "parameters of a tool family need names");
-                        }
+                    if p.name.is_none() {
+                        self.err(
+                            "E0508",
+                            p.sort.span,
+                            "parameters of a tool family need names",
+                        );
                     }
                 }
+            }
         }
         for item in items {
             match item {
@@ -102,7 +110,10 @@ impl<'p> Checker<'p> {
                             inst.family.span,
                             format!("unknown tool family `{}`", inst.family.name),
                         );
-                        if let Some(n) = super::closest(&inst.family.name, self.families.keys().map(String::as_str)) {
+                        if let Some(n) = super::closest(
+                            &inst.family.name,
+                            self.families.keys().map(String::as_str),
+                        ) {
                             d = d.with_help(format!("a family with a similar name exists: `{n}`"));
                         }
                         self.push(d);
@@ -139,7 +150,9 @@ impl<'p> Checker<'p> {
                         // The family's shape was checked once where it is
                         // defined; here only what depends on the values.
                         let mark = self.diags.len();
-                        self.instantiate(fam, &args, &inst.name, inst.span, family, tool_sort, part_sort);
+                        self.instantiate(
+                            fam, &args, &inst.name, inst.span, family, tool_sort, part_sort,
+                        );
                         let new = self.diags.split_off(mark);
                         for d in new {
                             if d.code == "E0509" || d.code == "E0103" {
@@ -161,7 +174,11 @@ impl<'p> Checker<'p> {
             .filter_map(|p| p.name.as_ref().map(|n| (n.name.clone(), 1.0)))
             .collect();
         if t.parts.is_empty() {
-            self.err("E0506", t.name.span, "a tool needs at least one part (its handle)");
+            self.err(
+                "E0506",
+                t.name.span,
+                "a tool needs at least one part (its handle)",
+            );
             return;
         }
         let mut parts: Vec<ir::Part> = vec![];
@@ -191,7 +208,11 @@ impl<'p> Checker<'p> {
             .filter_map(|(p, v)| p.name.as_ref().map(|n| (n.name.clone(), *v)))
             .collect();
         if decl.parts.is_empty() {
-            self.err("E0506", decl.name.span, "a tool needs at least one part (its handle)");
+            self.err(
+                "E0506",
+                decl.name.span,
+                "a tool needs at least one part (its handle)",
+            );
             return;
         }
         if self.add_object(name, tool_sort).is_none() {
@@ -203,7 +224,11 @@ impl<'p> Checker<'p> {
             match self.part(p, i, &parts, &env, &name.name) {
                 Some(part) => {
                     if parts.iter().any(|q| q.name == part.name) {
-                        self.err("E0103", p.name.span, format!("the part `{}` is defined twice", p.name.name));
+                        self.err(
+                            "E0103",
+                            p.name.span,
+                            format!("the part `{}` is defined twice", p.name.name),
+                        );
                         ok = false;
                         continue;
                     }
@@ -242,15 +267,22 @@ impl<'p> Checker<'p> {
         tool: &str,
     ) -> Option<ir::Part> {
         if p.shape.name != "bar" {
-            self.err("E0508", p.shape.span, format!("unknown part shape `{}`", p.shape.name))
-                .help = Some("parts are bars: `bar(length, width, height)` in metres".into());
+            self.err(
+                "E0508",
+                p.shape.span,
+                format!("unknown part shape `{}`", p.shape.name),
+            )
+            .help = Some("parts are bars: `bar(length, width, height)` in metres".into());
             return None;
         }
         if p.dims.len() != 3 {
             self.err(
                 "E0508",
                 p.span,
-                format!("`bar` takes 3 sizes (length, width, height), found {}", p.dims.len()),
+                format!(
+                    "`bar` takes 3 sizes (length, width, height), found {}",
+                    p.dims.len()
+                ),
             );
             return None;
         }
@@ -259,9 +291,13 @@ impl<'p> Checker<'p> {
             match eval(e, env) {
                 Ok(v) if v > 0.0 && v.is_finite() => dims[k] = v,
                 Ok(v) => {
-                    self.err("E0509", e.span(), format!("sizes must be positive, this one is {v}"))
-                        .notes
-                        .push(format!("in tool `{tool}`"));
+                    self.err(
+                        "E0509",
+                        e.span(),
+                        format!("sizes must be positive, this one is {v}"),
+                    )
+                    .notes
+                    .push(format!("in tool `{tool}`"));
                     return None;
                 }
                 Err((s, m)) => {
@@ -278,29 +314,53 @@ impl<'p> Checker<'p> {
         let attachment = match (&p.attach, index) {
             (None, 0) => None,
             (Some(a), 0) => {
-                self.err("E0506", a.to.span, "the first part of a tool is its handle and hangs on nothing")
-                    .help = Some("list the handle first, then the parts attached to it".into());
+                self.err(
+                    "E0506",
+                    a.to.span,
+                    "the first part of a tool is its handle and hangs on nothing",
+                )
+                .help = Some("list the handle first, then the parts attached to it".into());
                 return None;
             }
             (None, _) => {
-                self.err("E0506", p.name.span, format!("the part `{}` is not attached to anything", p.name.name))
-                    .help = Some("add `attached to handle at back, side right, angle right_angle`".into());
+                self.err(
+                    "E0506",
+                    p.name.span,
+                    format!("the part `{}` is not attached to anything", p.name.name),
+                )
+                .help =
+                    Some("add `attached to handle at back, side right, angle right_angle`".into());
                 return None;
             }
             (Some(a), _) => {
-                let Some(to) = earlier.iter().position(|q| self.domain.name(q.name) == a.to.name) else {
-                    self.err("E0505", a.to.span, format!("no earlier part is called `{}`", a.to.name))
-                        .help = Some("a part can be attached only to a part listed before it".into());
+                let Some(to) = earlier
+                    .iter()
+                    .position(|q| self.domain.name(q.name) == a.to.name)
+                else {
+                    self.err(
+                        "E0505",
+                        a.to.span,
+                        format!("no earlier part is called `{}`", a.to.name),
+                    )
+                    .help = Some("a part can be attached only to a part listed before it".into());
                     return None;
                 };
                 if !matches!(a.end.name.as_str(), "front" | "back") {
-                    self.err("E0507", a.end.span, format!("`{}` is not an end", a.end.name)).help =
-                        Some("an end is `front` or `back`".into());
+                    self.err(
+                        "E0507",
+                        a.end.span,
+                        format!("`{}` is not an end", a.end.name),
+                    )
+                    .help = Some("an end is `front` or `back`".into());
                     return None;
                 }
                 if !matches!(a.side.name.as_str(), "left" | "right") {
-                    self.err("E0507", a.side.span, format!("`{}` is not a side", a.side.name)).help =
-                        Some("a side is `left` or `right`".into());
+                    self.err(
+                        "E0507",
+                        a.side.span,
+                        format!("`{}` is not a side", a.side.name),
+                    )
+                    .help = Some("a side is `left` or `right`".into());
                     return None;
                 }
                 let (class, degrees) = match &a.angle {
@@ -326,7 +386,11 @@ impl<'p> Checker<'p> {
                             (class, v)
                         }
                         Ok(v) => {
-                            self.err("E0507", e.span(), format!("an angle must lie in (0, 180) degrees, this one is {v}"));
+                            self.err(
+                                "E0507",
+                                e.span(),
+                                format!("an angle must lie in (0, 180) degrees, this one is {v}"),
+                            );
                             return None;
                         }
                         Err((s, m)) => {
@@ -353,9 +417,7 @@ impl<'p> Checker<'p> {
     }
 
     fn fact(&mut self, pred: &str, args: Vec<Term>) -> Option<Term> {
-        if !self.preds.contains_key(&(pred.to_string(), args.len())) {
-            return None;
-        }
+        self.pred_id(pred, args.len())?;
         Some(Term::Compound(self.sym(pred), args))
     }
 
@@ -368,9 +430,10 @@ impl<'p> Checker<'p> {
                 facts.push(f);
             }
             if i == 0
-                && let Some(f) = self.fact("handle_of", vec![atom(p.object), atom(tool_sym)]) {
-                    facts.push(f);
-                }
+                && let Some(f) = self.fact("handle_of", vec![atom(p.object), atom(tool_sym)])
+            {
+                facts.push(f);
+            }
         }
         for p in parts {
             let Some(a) = &p.attachment else { continue };
@@ -394,16 +457,18 @@ impl<'p> Checker<'p> {
                 .iter()
                 .filter(|q| q.attachment.as_ref().is_some_and(|a| a.to as usize == i))
                 .count();
-            if let Some(f) = self.fact("num_attachment", vec![atom(p.object), Term::Int(n as i64)]) {
+            if let Some(f) = self.fact("num_attachment", vec![atom(p.object), Term::Int(n as i64)])
+            {
                 facts.push(f);
             }
         }
         for a in parts {
             for b in parts {
                 if a.bar.width < b.bar.width
-                    && let Some(f) = self.fact("narrower", vec![atom(a.object), atom(b.object)]) {
-                        facts.push(f);
-                    }
+                    && let Some(f) = self.fact("narrower", vec![atom(a.object), atom(b.object)])
+                {
+                    facts.push(f);
+                }
             }
         }
         facts

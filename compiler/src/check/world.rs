@@ -4,8 +4,8 @@
 use super::Checker;
 use super::clauses::{Lookup, Mode, VarUses, args_of, callable};
 use crate::ast::{
-    ExampleDecl, ExtentEntry, HypothesisDecl, Ident, Item, LearnDecl, ProblemDecl, Prop, PropValue, SceneDecl,
-    SceneEntry, StateRef, Term,
+    ExampleDecl, ExtentEntry, HypothesisDecl, Ident, Item, LearnDecl, ProblemDecl, Prop, PropValue,
+    SceneDecl, SceneEntry, StateRef, Term,
 };
 use crate::diag::Diagnostic;
 use crate::ir::{self, Medium};
@@ -20,10 +20,12 @@ impl<'p> Checker<'p> {
                 Item::Scene(s) => self.scene(s),
                 Item::State(s) => {
                     if self.define("state", &s.name)
-                        && let Some(st) = self.extents(&s.entries, Some(&s.name.name)) {
-                            self.states.insert(s.name.name.clone(), self.domain.states.len());
-                            self.domain.states.push(st);
-                        }
+                        && let Some(st) = self.extents(&s.entries, Some(&s.name.name))
+                    {
+                        self.states
+                            .insert(s.name.name.clone(), self.domain.states.len());
+                        self.domain.states.push(st);
+                    }
                 }
                 _ => {}
             }
@@ -70,12 +72,20 @@ impl<'p> Checker<'p> {
                     }
                     scene.camera = cam;
                 }
-                SceneEntry::Place { object, props, span } => {
+                SceneEntry::Place {
+                    object,
+                    props,
+                    span,
+                } => {
                     if let Some((_, prev)) = placed.iter().find(|(n, _)| *n == object.name) {
                         let prev = *prev;
                         self.push(
-                            Diagnostic::error("E0516", *span, format!("`{}` is placed twice in this scene", object.name))
-                                .with_label(prev, "first placed here"),
+                            Diagnostic::error(
+                                "E0516",
+                                *span,
+                                format!("`{}` is placed twice in this scene", object.name),
+                            )
+                            .with_label(prev, "first placed here"),
                         );
                         continue;
                     }
@@ -87,7 +97,8 @@ impl<'p> Checker<'p> {
             }
         }
         if self.error_count() == before {
-            self.scenes.insert(s.name.name.clone(), self.domain.scenes.len());
+            self.scenes
+                .insert(s.name.name.clone(), self.domain.scenes.len());
             self.domain.scenes.push(scene);
         }
     }
@@ -104,8 +115,14 @@ impl<'p> Checker<'p> {
                 "at" => cam.position = self.tuple3(&p.value, "a position (x, y, z)")?,
                 "resolution" => {
                     let v = self.tuple(&p.value, 2, "a resolution (width, height)")?;
-                    if v.iter().any(|x| *x < 1.0 || x.fract() != 0.0 || *x > 8192.0) {
-                        self.err("E0512", p.value.span(), "a resolution is two whole numbers of pixels between 1 and 8192");
+                    if v.iter()
+                        .any(|x| *x < 1.0 || x.fract() != 0.0 || *x > 8192.0)
+                    {
+                        self.err(
+                            "E0512",
+                            p.value.span(),
+                            "a resolution is two whole numbers of pixels between 1 and 8192",
+                        );
                         return None;
                     }
                     cam.resolution = [v[0] as u32, v[1] as u32];
@@ -122,8 +139,12 @@ impl<'p> Checker<'p> {
 
     fn placement(&mut self, object: &Ident, props: &[Prop]) -> Option<ir::Placement> {
         let Some(&oid) = self.objects.get(&object.name) else {
-            self.err("E0511", object.span, format!("unknown object `{}`", object.name))
-                .help = Some("declare it (`object name: sort;`) or define it as a tool".into());
+            self.err(
+                "E0511",
+                object.span,
+                format!("unknown object `{}`", object.name),
+            )
+            .help = Some("declare it (`object name: sort;`) or define it as a tool".into());
             return None;
         };
         let name = self.domain.objects[oid.0 as usize].name;
@@ -133,7 +154,11 @@ impl<'p> Checker<'p> {
             position: [0.0; 3],
             size: None,
             yaw: 0.0,
-            shape: if is_tool { ir::Shape::Tool } else { ir::Shape::Box },
+            shape: if is_tool {
+                ir::Shape::Tool
+            } else {
+                ir::Shape::Box
+            },
             mass: None,
         };
         let mut has_at = false;
@@ -145,7 +170,14 @@ impl<'p> Checker<'p> {
                 }
                 "size" => {
                     if is_tool {
-                        self.err("E0514", prop.key.span, format!("`{}` is a tool: its size comes from its definition", object.name));
+                        self.err(
+                            "E0514",
+                            prop.key.span,
+                            format!(
+                                "`{}` is a tool: its size comes from its definition",
+                                object.name
+                            ),
+                        );
                         return None;
                     }
                     let s = self.tuple3(&prop.value, "a size (x, y, z)")?;
@@ -167,11 +199,19 @@ impl<'p> Checker<'p> {
                 "shape" => {
                     p.shape = match &prop.value {
                         PropValue::Name(n) if n.name == "box" => ir::Shape::Box,
-                        PropValue::Call(f, args, _) if f.name == "tube" && args.len() == 1 && args[0].value > 0.0 => {
-                            ir::Shape::Tube { wall: args[0].value }
+                        PropValue::Call(f, args, _)
+                            if f.name == "tube" && args.len() == 1 && args[0].value > 0.0 =>
+                        {
+                            ir::Shape::Tube {
+                                wall: args[0].value,
+                            }
                         }
                         v => {
-                            self.err("E0512", v.span(), "a shape is `box` or `tube(wall_thickness)`");
+                            self.err(
+                                "E0512",
+                                v.span(),
+                                "a shape is `box` or `tube(wall_thickness)`",
+                            );
                             return None;
                         }
                     }
@@ -183,11 +223,19 @@ impl<'p> Checker<'p> {
             }
         }
         if !has_at {
-            self.err("E0515", object.span, format!("`{}` needs a position: `at (x, y, z)`", object.name));
+            self.err(
+                "E0515",
+                object.span,
+                format!("`{}` needs a position: `at (x, y, z)`", object.name),
+            );
             return None;
         }
         if !is_tool && p.size.is_none() {
-            self.err("E0515", object.span, format!("`{}` needs a size: `size (x, y, z)`", object.name));
+            self.err(
+                "E0515",
+                object.span,
+                format!("`{}` needs a size: `size (x, y, z)`", object.name),
+            );
             return None;
         }
         Some(p)
@@ -195,8 +243,12 @@ impl<'p> Checker<'p> {
 
     fn unknown_key(&mut self, key: &Ident, valid: &[&str]) {
         let list: Vec<String> = valid.iter().map(|v| format!("`{v}`")).collect();
-        self.err("E0513", key.span, format!("unknown property `{}`", key.name)).help =
-            Some(format!("the properties here are {}", list.join(", ")));
+        self.err(
+            "E0513",
+            key.span,
+            format!("unknown property `{}`", key.name),
+        )
+        .help = Some(format!("the properties here are {}", list.join(", ")));
     }
 
     fn num(&mut self, v: &PropValue, what: &str) -> Option<f64> {
@@ -228,7 +280,11 @@ impl<'p> Checker<'p> {
         match v {
             PropValue::Call(f, args, _) if f.name == "gaussian" && args.len() == 2 => {
                 if args[1].value < 0.0 {
-                    self.err("E0512", args[1].span, "a standard deviation cannot be negative");
+                    self.err(
+                        "E0512",
+                        args[1].span,
+                        "a standard deviation cannot be negative",
+                    );
                     return None;
                 }
                 Some(ir::Noise {
@@ -237,7 +293,11 @@ impl<'p> Checker<'p> {
                 })
             }
             _ => {
-                self.err("E0512", v.span(), "noise is `gaussian(mean, standard_deviation)`");
+                self.err(
+                    "E0512",
+                    v.span(),
+                    "noise is `gaussian(mean, standard_deviation)`",
+                );
                 None
             }
         }
@@ -255,28 +315,49 @@ impl<'p> Checker<'p> {
             if let Some((_, prev)) = seen.iter().find(|(n, _)| *n == e.object.name) {
                 let prev = *prev;
                 self.push(
-                    Diagnostic::error("E0523", e.object.span, format!("`{}` has two extents in this state", e.object.name))
-                        .with_label(prev, "first given here"),
+                    Diagnostic::error(
+                        "E0523",
+                        e.object.span,
+                        format!("`{}` has two extents in this state", e.object.name),
+                    )
+                    .with_label(prev, "first given here"),
                 );
                 continue;
             }
             seen.push((&e.object.name, e.object.span));
             if !self.objects.contains_key(&e.object.name) {
-                let mut d = Diagnostic::error("E0511", e.object.span, format!("unknown object `{}`", e.object.name));
-                if let Some(n) = super::closest(&e.object.name, self.objects.keys().map(String::as_str)) {
+                let mut d = Diagnostic::error(
+                    "E0511",
+                    e.object.span,
+                    format!("unknown object `{}`", e.object.name),
+                );
+                if let Some(n) =
+                    super::closest(&e.object.name, self.objects.keys().map(String::as_str))
+                {
                     d = d.with_help(format!("an object with a similar name exists: `{n}`"));
                 }
                 self.push(d);
                 continue;
             }
             if e.values.len() != 4 {
-                self.err("E0521", e.span, format!("an extent is (xmin, ymin, xmax, ymax), found {} numbers", e.values.len()));
+                self.err(
+                    "E0521",
+                    e.span,
+                    format!(
+                        "an extent is (xmin, ymin, xmax, ymax), found {} numbers",
+                        e.values.len()
+                    ),
+                );
                 continue;
             }
             let v: Vec<f64> = e.values.iter().map(|n| n.value).collect();
             if v[0] > v[2] || v[1] > v[3] {
-                self.err("E0522", e.span, "an extent's minimum lies beyond its maximum")
-                    .help = Some("write (xmin, ymin, xmax, ymax)".into());
+                self.err(
+                    "E0522",
+                    e.span,
+                    "an extent's minimum lies beyond its maximum",
+                )
+                .help = Some("write (xmin, ymin, xmax, ymax)".into());
                 continue;
             }
             let o = self.sym(&e.object.name);
@@ -317,7 +398,11 @@ impl<'p> Checker<'p> {
         match self.lookup(name, arity, t.span, false) {
             Lookup::Declared(p) => self.atom_args(p, args_of(t), Mode::Ground, &mut uses),
             Lookup::Builtin => {
-                self.err("E0608", t.span, format!("the built-in `{name}/{arity}` is not a fact"));
+                self.err(
+                    "E0608",
+                    t.span,
+                    format!("the built-in `{name}/{arity}` is not a fact"),
+                );
             }
             Lookup::Implicit | Lookup::Missing => {}
         }
@@ -338,11 +423,19 @@ impl<'p> Checker<'p> {
             None => None,
         };
         let Some(action) = &d.action else {
-            self.err("E0704", d.name.span, "a demo needs `action name(args);`: the action the teacher showed");
+            self.err(
+                "E0704",
+                d.name.span,
+                "a demo needs `action name(args);`: the action the teacher showed",
+            );
             return;
         };
         let Some(state) = &d.state else {
-            self.err("E0704", d.name.span, "a demo needs `state …`: what was observed when the action's effect held");
+            self.err(
+                "E0704",
+                d.name.span,
+                "a demo needs `state …`: what was observed when the action's effect held",
+            );
             return;
         };
         let action_term = self.action_call(action);
@@ -351,7 +444,8 @@ impl<'p> Checker<'p> {
             return;
         }
         if let (Some(action), Some(state)) = (action_term, state) {
-            self.demos.insert(d.name.name.clone(), self.domain.demos.len());
+            self.demos
+                .insert(d.name.name.clone(), self.domain.demos.len());
             let name = self.sym(&d.name.name);
             self.domain.demos.push(ir::Demo {
                 name,
@@ -366,7 +460,11 @@ impl<'p> Checker<'p> {
     /// A ground call of a declared action.
     fn action_call(&mut self, t: &Term) -> Option<ir::Term> {
         let Some((name, arity)) = callable(t) else {
-            self.err("E0702", t.span, "expected an action call such as `position_tool(hook_a, cube)`");
+            self.err(
+                "E0702",
+                t.span,
+                "expected an action call such as `position_tool(hook_a, cube)`",
+            );
             return None;
         };
         let Some(&ai) = self.actions.get(name) else {
@@ -375,7 +473,15 @@ impl<'p> Checker<'p> {
         };
         let params = self.domain.actions[ai].params.clone();
         if params.len() != arity {
-            self.err("E0702", t.span, format!("the action `{name}` takes {} argument{}, found {arity}", params.len(), if params.len() == 1 { "" } else { "s" }));
+            self.err(
+                "E0702",
+                t.span,
+                format!(
+                    "the action `{name}` takes {} argument{}, found {arity}",
+                    params.len(),
+                    if params.len() == 1 { "" } else { "s" }
+                ),
+            );
             return None;
         }
         let mut uses = VarUses::default();
@@ -402,23 +508,34 @@ impl<'p> Checker<'p> {
         let found: Vec<ir::PredId> = self
             .preds
             .iter()
-            .filter(|((n, _), _)| *n == c.name)
+            .filter(|((n, _), _)| self.domain.name(*n) == c.name)
             .map(|(_, p)| *p)
             .collect();
         match found.as_slice() {
             [p] if self.domain.pred(*p).kind == ir::PredKind::Derived => Some(*p),
             [p] => {
                 let kind = format!("{:?}", self.domain.pred(*p).kind).to_lowercase();
-                self.err("E0711", c.span, format!("`{}` is {kind}; a concept to learn must be a derived predicate", c.name));
+                self.err(
+                    "E0711",
+                    c.span,
+                    format!(
+                        "`{}` is {kind}; a concept to learn must be a derived predicate",
+                        c.name
+                    ),
+                );
                 None
             }
             [] => {
-                self.err("E0711", c.span, format!("unknown concept `{}`", c.name)).help =
-                    Some(format!("declare it: `derived {}(…);`", c.name));
+                self.err("E0711", c.span, format!("unknown concept `{}`", c.name))
+                    .help = Some(format!("declare it: `derived {}(…);`", c.name));
                 None
             }
             _ => {
-                self.err("E0711", c.span, format!("`{}` is declared with several arities", c.name));
+                self.err(
+                    "E0711",
+                    c.span,
+                    format!("`{}` is declared with several arities", c.name),
+                );
                 None
             }
         }
@@ -428,7 +545,11 @@ impl<'p> Checker<'p> {
         let before = self.error_count();
         let concept = self.concept(&l.concept);
         if !self.demos.contains_key(&l.demo.name) {
-            self.err("E0712", l.demo.span, format!("unknown demo `{}`", l.demo.name));
+            self.err(
+                "E0712",
+                l.demo.span,
+                format!("unknown demo `{}`", l.demo.name),
+            );
         }
         let mut media = vec![];
         for m in &l.media {
@@ -454,13 +575,21 @@ impl<'p> Checker<'p> {
         let mut seen: Vec<&str> = vec![];
         for s in &l.settings {
             if seen.contains(&s.key.name.as_str()) {
-                self.err("E0714", s.key.span, format!("`{}` is set twice", s.key.name.replace('_', " ")));
+                self.err(
+                    "E0714",
+                    s.key.span,
+                    format!("`{}` is set twice", s.key.name.replace('_', " ")),
+                );
                 continue;
             }
             seen.push(&s.key.name);
             let count = |cx: &mut Self, v: &PropValue| -> Option<u32> {
                 match v {
-                    PropValue::Num(n) if n.value >= 1.0 && n.value.fract() == 0.0 && n.value <= 1e6 => Some(n.value as u32),
+                    PropValue::Num(n)
+                        if n.value >= 1.0 && n.value.fract() == 0.0 && n.value <= 1e6 =>
+                    {
+                        Some(n.value as u32)
+                    }
                     _ => {
                         cx.err("E0714", v.span(), "expected a whole number of at least 1");
                         None
@@ -472,7 +601,9 @@ impl<'p> Checker<'p> {
                 "consecutive" => task.consecutive = count(self, &s.value).unwrap_or(0),
                 "repeats" => task.repeats = count(self, &s.value).unwrap_or(0),
                 "seed" => match &s.value {
-                    PropValue::Num(n) if n.value >= 0.0 && n.value.fract() == 0.0 => task.seed = Some(n.value as u64),
+                    PropValue::Num(n) if n.value >= 0.0 && n.value.fract() == 0.0 => {
+                        task.seed = Some(n.value as u64)
+                    }
                     v => {
                         self.err("E0714", v.span(), "a seed is a whole number");
                     }
@@ -486,7 +617,14 @@ impl<'p> Checker<'p> {
             }
         }
         if task.consecutive > task.trials && task.trials > 0 {
-            self.err("E0715", l.span, format!("{} consecutive successes can never happen in {} trials", task.consecutive, task.trials));
+            self.err(
+                "E0715",
+                l.span,
+                format!(
+                    "{} consecutive successes can never happen in {} trials",
+                    task.consecutive, task.trials
+                ),
+            );
         }
         if self.error_count() == before {
             self.domain.learning.push(task);
@@ -495,7 +633,9 @@ impl<'p> Checker<'p> {
 
     fn hypothesis(&mut self, h: &HypothesisDecl) {
         let before = self.error_count();
-        let Some(concept) = self.concept(&h.concept) else { return };
+        let Some(concept) = self.concept(&h.concept) else {
+            return;
+        };
         let cname = h.concept.name.clone();
         let hg = self.clause(&h.hg, false, Some(&cname));
         let hs = self.clause(&h.hs, false, Some(&cname));
@@ -506,16 +646,17 @@ impl<'p> Checker<'p> {
             }
         }
         if let (Some(hg), Some(hs)) = (hg, hs)
-            && self.error_count() == before {
-                let concept = self.sym(&cname);
-                self.domain.hypotheses.push(ir::Hypothesis {
-                    concept,
-                    hg,
-                    hs,
-                    examples,
-                    span: Some(h.span),
-                });
-            }
+            && self.error_count() == before
+        {
+            let concept = self.sym(&cname);
+            self.domain.hypotheses.push(ir::Hypothesis {
+                concept,
+                hg,
+                hs,
+                examples,
+                span: Some(h.span),
+            });
+        }
     }
 
     fn example(&mut self, e: &ExampleDecl, concept: ir::PredId) -> Option<ir::Example> {
@@ -523,19 +664,33 @@ impl<'p> Checker<'p> {
             "positive" => ir::Label::Positive,
             "negative" => ir::Label::Negative,
             _ => {
-                self.err("E0722", e.label.span, format!("`{}` is not a label", e.label.name)).help =
-                    Some("an example is `positive` or `negative`".into());
+                self.err(
+                    "E0722",
+                    e.label.span,
+                    format!("`{}` is not a label", e.label.name),
+                )
+                .help = Some("an example is `positive` or `negative`".into());
                 return None;
             }
         };
         let medium = self.medium(&e.medium)?;
         if e.trial.value < 1.0 || e.trial.value.fract() != 0.0 {
-            self.err("E0722", e.trial.span, "a trial number is a whole number from 1");
+            self.err(
+                "E0722",
+                e.trial.span,
+                "a trial number is a whole number from 1",
+            );
             return None;
         }
         let cname = self.domain.name(self.domain.pred(concept).name).to_string();
-        if callable(&e.atom).is_none_or(|(n, a)| n != cname || a != self.domain.pred(concept).args.len()) {
-            self.err("E0723", e.atom.span, format!("an example of `{cname}` must be a `{cname}(…)` atom"));
+        if callable(&e.atom)
+            .is_none_or(|(n, a)| n != cname || a != self.domain.pred(concept).args.len())
+        {
+            self.err(
+                "E0723",
+                e.atom.span,
+                format!("an example of `{cname}` must be a `{cname}(…)` atom"),
+            );
             return None;
         }
         let atom = self.ground_atom(&e.atom)?;
@@ -555,7 +710,9 @@ impl<'p> Checker<'p> {
         }
         let before = self.error_count();
         for o in &p.objects {
-            let Some(s) = self.sort(&o.sort) else { continue };
+            let Some(s) = self.sort(&o.sort) else {
+                continue;
+            };
             for n in &o.names {
                 self.add_object(n, s);
             }
@@ -577,7 +734,9 @@ impl<'p> Checker<'p> {
         }
         if self.error_count() == before {
             let name = self.sym(&p.name.name);
-            let objects = (0..self.domain.objects.len() as u32).map(ir::ObjectId).collect();
+            let objects = (0..self.domain.objects.len() as u32)
+                .map(ir::ObjectId)
+                .collect();
             self.domain.problems.push(ir::Problem {
                 name,
                 objects,

@@ -73,7 +73,9 @@ impl Cx<'_> {
                 skip(&mut it);
                 let t = it.next()?;
                 let target = match t.as_rule() {
-                    Rule::use_path => UseTarget::Std(t.into_inner().map(|i| self.ident(i)).collect()),
+                    Rule::use_path => {
+                        UseTarget::Std(t.into_inner().map(|i| self.ident(i)).collect())
+                    }
                     _ => UseTarget::File(self.string(&t)),
                 };
                 Item::Use(Use { target, span })
@@ -220,7 +222,11 @@ impl Cx<'_> {
                         Rule::media_field => {
                             if !media.is_empty() {
                                 let span = self.span(&f);
-                                self.error("E0002", span, "`media` is given twice in the learning task");
+                                self.error(
+                                    "E0002",
+                                    span,
+                                    "`media` is given twice in the learning task",
+                                );
                             }
                             media.extend(
                                 f.into_inner()
@@ -280,7 +286,9 @@ impl Cx<'_> {
                 for f in it {
                     let fspan = self.span(&f);
                     match f.as_rule() {
-                        Rule::object_item => pr.objects.push(self.object_decl(fspan, f.into_inner())?),
+                        Rule::object_item => {
+                            pr.objects.push(self.object_decl(fspan, f.into_inner())?)
+                        }
                         Rule::init_field => {
                             let mut fi = f.into_inner();
                             skip(&mut fi);

@@ -30,6 +30,33 @@ use grammar::{FaberParser, Rule};
 pub fn parse(file: FileId, text: &str) -> (Module, Vec<Diagnostic>) {
     let mut items = Vec::new();
     let mut diags = Vec::new();
+    // Fast path: one pest run over the whole file; only a file with a syntax
+    // error is parsed again item by item, to recover and report every error.
+    if let Ok(mut pairs) = FaberParser::parse(Rule::file, text)
+        && let Some(all) = pairs.next()
+    {
+        let mut cx = lower::Cx {
+            file,
+            offset: 0,
+            diags: &mut diags,
+        };
+        for p in all.into_inner() {
+            if p.as_rule() != Rule::EOI
+                && let Some(item) = cx.item(p)
+            {
+                items.push(item);
+            }
+        }
+        let comments = comments::scan(file, text);
+        return (
+            Module {
+                file,
+                items,
+                comments,
+            },
+            diags,
+        );
+    }
     // A byte-order mark is not part of the text.
     let mut pos = if text.starts_with('\u{feff}') { 3 } else { 0 };
     while pos < text.len() {
@@ -81,17 +108,14 @@ pub fn parse_term(file: FileId, text: &str) -> Result<Term, Vec<Diagnostic>> {
     match parse_detailed(Rule::goal_text, text) {
         Ok(mut pairs) => {
             let mut diags = Vec::new();
-            let term = pairs
-                .next()
-                .and_then(|p| p.into_inner().next())
-                .map(|p| {
-                    let mut cx = lower::Cx {
-                        file,
-                        offset: 0,
-                        diags: &mut diags,
-                    };
-                    cx.term(p)
-                });
+            let term = pairs.next().and_then(|p| p.into_inner().next()).map(|p| {
+                let mut cx = lower::Cx {
+                    file,
+                    offset: 0,
+                    diags: &mut diags,
+                };
+                cx.term(p)
+            });
             match term {
                 Some(t) if diags.is_empty() => Ok(t),
                 _ => Err(diags),
@@ -145,7 +169,12 @@ fn recover(text: &str, at: usize, item_start: usize) -> Option<usize> {
     None
 }
 
-fn syntax_error(e: &pest::error::Error<Rule>, file: FileId, text: &str, offset: usize) -> Diagnostic {
+fn syntax_error(
+    e: &pest::error::Error<Rule>,
+    file: FileId,
+    text: &str,
+    offset: usize,
+) -> Diagnostic {
     let (mut at, mut expected) = match e.location {
         InputLocation::Pos(p) => (p, Vec::new()),
         InputLocation::Span((s, _)) => (s, Vec::new()),
@@ -182,12 +211,13 @@ fn syntax_error(e: &pest::error::Error<Rule>, file: FileId, text: &str, offset: 
     } else {
         format!("expected {list}, found {}", found.0)
     };
-    Diagnostic::error("E0001", Span::new(file, abs, end), message)
-        .with_primary_label(if list.is_empty() {
+    Diagnostic::error("E0001", Span::new(file, abs, end), message).with_primary_label(
+        if list.is_empty() {
             "not valid here".to_string()
         } else {
             format!("expected {list}")
-        })
+        },
+    )
 }
 
 fn push_unique(v: &mut Vec<String>, w: String) {
@@ -248,7 +278,9 @@ fn describe(rule: Rule) -> Option<&'static str> {
         Rule::literal | Rule::literals => "a literal",
         Rule::call => "a behaviour call",
         Rule::prop => "a property",
-        Rule::state_block | Rule::state_ref => "a state (`{ object: (xmin, ymin, xmax, ymax); … }` or a name)",
+        Rule::state_block | Rule::state_ref => {
+            "a state (`{ object: (xmin, ymin, xmax, ymax); … }` or a name)"
+        }
         Rule::clause => "a clause",
         Rule::item | Rule::next_item => "an item",
         Rule::case | Rule::match_body => "a case",
@@ -301,4 +333,3 @@ fn describe(rule: Rule) -> Option<&'static str> {
 
 #[cfg(test)]
 mod tests;
-

@@ -53,7 +53,9 @@ fn shape(t: &Term) -> String {
         TermKind::List { items, tail } => format!(
             "[{}{}]",
             items.iter().map(shape).collect::<Vec<_>>().join(","),
-            tail.as_ref().map(|t| format!("|{}", shape(t))).unwrap_or_default()
+            tail.as_ref()
+                .map(|t| format!("|{}", shape(t)))
+                .unwrap_or_default()
         ),
     }
 }
@@ -113,8 +115,20 @@ fn items_of_every_kind_parse() {
         })
         .collect();
     for k in [
-        "module", "use", "sort", "object", "pred", "tool", "instance", "behaviour", "action",
-        "scene", "state", "demo", "learn", "problem",
+        "module",
+        "use",
+        "sort",
+        "object",
+        "pred",
+        "tool",
+        "instance",
+        "behaviour",
+        "action",
+        "scene",
+        "state",
+        "demo",
+        "learn",
+        "problem",
     ] {
         assert!(kinds.contains(&k), "no {k} item in {kinds:?}");
     }
@@ -129,5 +143,9 @@ fn errors_are_in_words_and_recovery_finds_more() {
     assert!(d[0].message.contains("expected a name"), "{}", d[0].message);
     assert!(!d.iter().any(|x| x.message.contains("ident")), "{d:#?}");
     // `sort ok;` still parsed.
-    assert!(m.items.iter().any(|i| matches!(i, Item::Sort(s) if s.name.name == "ok")));
+    assert!(
+        m.items
+            .iter()
+            .any(|i| matches!(i, Item::Sort(s) if s.name.name == "ok"))
+    );
 }
