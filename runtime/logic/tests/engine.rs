@@ -58,7 +58,7 @@ fn first_argument_indexing_selects_clauses_in_order() {
     assert_eq!(ask(&mut d, "p([x], N)"), ["['N'=5]"].map(String::from));
     assert_eq!(ask(&mut d, "p(f(y), N)"), ["['N'=6]"].map(String::from));
     assert!(ask(&mut d, "p(zzz, N)").is_empty());
-    assert_eq!(ask(&mut d, "findall(N, p(_, N), L)")[0], "['L'=[1,2,3,4,5,6]]");
+    assert_eq!(ask(&mut d, "findall(N, p(_, N), L)")[0], "['N'=A,'L'=[1,2,3,4,5,6]]");
 }
 
 #[test]
