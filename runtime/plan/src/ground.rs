@@ -252,12 +252,13 @@ pub fn ground(d: &Domain, problem: &Problem) -> Result<Task, GroundError> {
             s.del.push(g.pat(t, n, &what)?);
         }
         for l in &a.pre {
-            if let Term::Compound(f, args) = &l.atom {
-                if d.name(*f) == "=" && args.len() == 2 {
-                    let p = g.pat(&l.atom, n, &what)?;
-                    s.eq.push((p.args[0], p.args[1], l.positive));
-                    continue;
-                }
+            if let Term::Compound(f, args) = &l.atom
+                && d.name(*f) == "="
+                && args.len() == 2
+            {
+                let p = g.pat(&l.atom, n, &what)?;
+                s.eq.push((p.args[0], p.args[1], l.positive));
+                continue;
             }
             let p = g.pat(&l.atom, n, &what)?;
             if l.positive {
@@ -289,17 +290,17 @@ pub fn ground(d: &Domain, problem: &Problem) -> Result<Task, GroundError> {
         }
     }
     for c in &d.clauses {
-        if matches!(&c.body, Term::Atom(a) if d.name(*a) == "true") {
-            if let Some(a) = g.ground_atom(&c.head) {
-                init_atoms.push(a);
-            }
+        if matches!(&c.body, Term::Atom(a) if d.name(*a) == "true")
+            && let Some(a) = g.ground_atom(&c.head)
+        {
+            init_atoms.push(a);
         }
     }
     let nconst = g.consts.len();
     g.in_sort = vec![vec![false; nconst]; nsorts];
     for &(c, s) in &typed {
-        for sup in 0..nsorts {
-            if below[s.0 as usize][sup] && !g.in_sort[sup][c as usize] {
+        for (sup, &is_below) in below[s.0 as usize].iter().enumerate() {
+            if is_below && !g.in_sort[sup][c as usize] {
                 g.in_sort[sup][c as usize] = true;
                 g.of_sort[sup].push(c);
             }

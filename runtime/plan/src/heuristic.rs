@@ -24,15 +24,32 @@ pub enum Kind {
 
 const INF: u32 = u32::MAX;
 
+/// Lists of lists as offsets and one flat array (compressed sparse rows).
+fn csr(lists: &[Vec<u32>]) -> (Vec<u32>, Vec<u32>) {
+    let mut start = Vec::with_capacity(lists.len() + 1);
+    let mut data = Vec::new();
+    start.push(0);
+    for l in lists {
+        data.extend_from_slice(l);
+        start.push(data.len() as u32);
+    }
+    (start, data)
+}
+
 /// Precomputed structure and scratch space for relaxed exploration.
 #[derive(Debug, Clone)]
 pub struct Relaxed {
     pre_count: Vec<u32>,
     op_pre: Vec<Vec<u32>>,
-    op_add: Vec<Vec<u32>>,
-    pre_of: Vec<Vec<u32>>,
+    /// Add effects of operator `o`: `add_data[add_start[o]..add_start[o + 1]]`.
+    add_start: Vec<u32>,
+    add_data: Vec<u32>,
+    /// Operators with fact `f` as precondition: `pre_of_data[pre_of_start[f]..pre_of_start[f + 1]]`.
+    pre_of_start: Vec<u32>,
+    pre_of_data: Vec<u32>,
     no_pre: Vec<u32>,
     goal: Vec<u32>,
+    is_goal: Vec<bool>,
     cost: Vec<u32>,
     unsat: Vec<u32>,
     acc: Vec<u32>,
@@ -58,13 +75,23 @@ impl Relaxed {
                 pre_of[f as usize].push(i as u32);
             }
         }
+        let (pre_of_start, pre_of_data) = csr(&pre_of);
+        let adds: Vec<Vec<u32>> = task.ops.iter().map(|o| o.add.clone()).collect();
+        let (add_start, add_data) = csr(&adds);
+        let mut is_goal = vec![false; nf];
+        for &g in &task.goal {
+            is_goal[g as usize] = true;
+        }
         Relaxed {
             pre_count: task.ops.iter().map(|o| o.pre.len() as u32).collect(),
             op_pre: task.ops.iter().map(|o| o.pre.clone()).collect(),
-            op_add: task.ops.iter().map(|o| o.add.clone()).collect(),
-            pre_of,
+            add_start,
+            add_data,
+            pre_of_start,
+            pre_of_data,
             no_pre,
             goal: task.goal.clone(),
+            is_goal,
             cost: vec![INF; nf],
             unsat: vec![0; no],
             acc: vec![0; no],
@@ -106,19 +133,19 @@ impl Relaxed {
             pending += 1;
         }
         for i in 0..self.no_pre.len() {
-            let o = self.no_pre[i];
-            for j in 0..self.op_add[o as usize].len() {
-                let g = self.op_add[o as usize][j];
+            let o = self.no_pre[i] as usize;
+            for j in self.add_start[o]..self.add_start[o + 1] {
+                let g = self.add_data[j as usize];
                 if self.cost[g as usize] > 1 {
                     self.cost[g as usize] = 1;
-                    self.supp[g as usize] = o;
+                    self.supp[g as usize] = o as u32;
                     self.push(g, 1);
                     pending += 1;
                 }
             }
         }
         let mut goals_left = self.goal.len();
-        let is_goal = |f: u32, goal: &[u32]| goal.binary_search(&f).is_ok();
+        let max = kind == Kind::Max;
         let mut c = 0usize;
         while pending > 0 && goals_left > 0 {
             if c >= self.buckets.len() {
@@ -129,31 +156,40 @@ impl Relaxed {
                 continue;
             };
             pending -= 1;
-            if self.cost[f as usize] as usize != c {
+            let f = f as usize;
+            if self.cost[f] as usize != c {
                 continue;
             }
-            if is_goal(f, &self.goal) {
+            if self.is_goal[f] {
                 goals_left -= 1;
                 if goals_left == 0 {
                     break;
                 }
             }
             let fc = c as u32;
-            for k in 0..self.pre_of[f as usize].len() {
-                let o = self.pre_of[f as usize][k] as usize;
-                self.acc[o] = match kind {
-                    Kind::Max => self.acc[o].max(fc),
-                    Kind::Add | Kind::Ff => self.acc[o].saturating_add(fc),
+            let (a, b) = (
+                self.pre_of_start[f] as usize,
+                self.pre_of_start[f + 1] as usize,
+            );
+            for k in a..b {
+                let o = self.pre_of_data[k] as usize;
+                let acc = &mut self.acc[o];
+                *acc = if max {
+                    (*acc).max(fc)
+                } else {
+                    acc.saturating_add(fc)
                 };
-                self.unsat[o] -= 1;
-                if self.unsat[o] == 0 {
+                let unsat = &mut self.unsat[o];
+                *unsat -= 1;
+                if *unsat == 0 {
                     let v = self.acc[o].saturating_add(1);
-                    for j in 0..self.op_add[o].len() {
-                        let g = self.op_add[o][j];
-                        if v < self.cost[g as usize] {
-                            self.cost[g as usize] = v;
-                            self.supp[g as usize] = o as u32;
-                            self.push(g, v);
+                    let (x, y) = (self.add_start[o] as usize, self.add_start[o + 1] as usize);
+                    for j in x..y {
+                        let g = self.add_data[j] as usize;
+                        if v < self.cost[g] {
+                            self.cost[g] = v;
+                            self.supp[g] = o as u32;
+                            self.push(g as u32, v);
                             pending += 1;
                         }
                     }

@@ -340,6 +340,15 @@ fn run(
         return Outcome::Unsolvable("the goal is unreachable even ignoring delete effects".into());
     };
     stats.initial_h = Some(h0);
+    // Helpful actions of each evaluated node (h_FF in GBFS), stored when the
+    // node is evaluated: node `i`'s are `help_data[help_start[i]..help_start[i + 1]]`.
+    let keep_helpful = algo == Algorithm::Gbfs && heuristic == Heuristic::Ff;
+    let mut help_start: Vec<u32> = vec![0];
+    let mut help_data: Vec<u32> = Vec::new();
+    if keep_helpful {
+        help_data.extend_from_slice(eval.helpful());
+        help_start.push(help_data.len() as u32);
+    }
     nodes.push(Node {
         parent: u32::MAX,
         op: u32::MAX,
@@ -388,33 +397,36 @@ fn run(
             return Outcome::Plan(extract(&nodes, id));
         }
         stats.expanded += 1;
-        if let Some(n) = limits.expansions {
-            if stats.expanded > n {
-                stats.states = store.len as u64;
-                return Outcome::Limit(Limit::Expansions(n));
-            }
+        if let Some(n) = limits.expansions
+            && stats.expanded > n
+        {
+            stats.states = store.len as u64;
+            return Outcome::Limit(Limit::Expansions(n));
         }
-        if stats.expanded % 64 == 0 {
-            if let Some(t) = limits.time {
-                if start.elapsed() > t {
-                    stats.states = store.len as u64;
-                    return Outcome::Limit(Limit::Time(t));
-                }
+        if stats.expanded.is_multiple_of(64) {
+            if let Some(t) = limits.time
+                && start.elapsed() > t
+            {
+                stats.states = store.len as u64;
+                return Outcome::Limit(Limit::Time(t));
             }
             if let Some(m) = limits.memory {
                 let used = store.bytes()
                     + (nodes.capacity() * std::mem::size_of::<Node>()) as u64
-                    + ((open.capacity() + preferred.capacity()) * 24) as u64;
+                    + ((open.capacity() + preferred.capacity()) * 24) as u64
+                    + ((help_start.capacity() + help_data.capacity()) * 4) as u64;
                 if used > m {
                     stats.states = store.len as u64;
                     return Outcome::Limit(Limit::Memory(m));
                 }
             }
         }
-        // Helpful actions of this state (h_FF): re-evaluate to get them.
-        let helpful: Vec<u32> = if algo == Algorithm::Gbfs && heuristic == Heuristic::Ff {
-            eval.eval(&cur);
-            eval.helpful().to_vec()
+        let helpful: Vec<u32> = if keep_helpful {
+            let (a, b) = (
+                help_start[id as usize] as usize,
+                help_start[id as usize + 1] as usize,
+            );
+            help_data[a..b].to_vec()
         } else {
             Vec::new()
         };
@@ -444,6 +456,12 @@ fn run(
             }
             stats.evaluated += 1;
             let hv = eval.eval(&next);
+            if keep_helpful {
+                if hv.is_some() {
+                    help_data.extend_from_slice(eval.helpful());
+                }
+                help_start.push(help_data.len() as u32);
+            }
             let hval = hv.unwrap_or(u32::MAX);
             nodes.push(Node {
                 parent: id,

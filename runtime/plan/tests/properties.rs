@@ -124,16 +124,15 @@ fn blocks_problem(n: usize, init: &[usize], goal: &[usize]) -> String {
             s.push_str(&format!(" (ontable {})", name(i)));
         }
     }
-    // Two blocks on one block: keep only the first, put the rest on the table.
-    for i in 0..n {
-        if !covered[i] {
+    for (i, &c) in covered.iter().enumerate() {
+        if !c {
             s.push_str(&format!(" (clear {})", name(i)));
         }
     }
     s.push_str(") (:goal (and");
-    for i in 0..n {
-        if goal[i] < i {
-            s.push_str(&format!(" (on {} {})", name(i), name(goal[i])));
+    for (i, &g) in goal.iter().enumerate().take(n) {
+        if g < i {
+            s.push_str(&format!(" (on {} {})", name(i), name(g)));
         }
     }
     s.push_str(")))");
@@ -145,8 +144,8 @@ fn blocks_problem(n: usize, init: &[usize], goal: &[usize]) -> String {
 fn towers(n: usize, choice: &[usize]) -> Vec<usize> {
     let mut top_taken = vec![false; n];
     let mut out = Vec::with_capacity(n);
-    for i in 0..n {
-        let c = choice[i] % (i + 1);
+    for (i, &ch) in choice.iter().enumerate().take(n) {
+        let c = ch % (i + 1);
         if c < i && !top_taken[c] {
             top_taken[c] = true;
             out.push(c);

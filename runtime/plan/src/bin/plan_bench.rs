@@ -245,17 +245,8 @@ fn suite(args: &[String]) -> ExitCode {
         timeout.as_secs_f64()
     );
     println!(
-        "{:<12} {:<20} {:>4} | {:>8} {:>4} | {:>8} {:>4} | {:>8} {:>4} | {}",
-        "domain",
-        "problem",
-        "opt",
-        "faber s",
-        "len",
-        "pyper s",
-        "len",
-        "FD s",
-        "len",
-        "second opinion"
+        "{:<12} {:<20} {:>4} | {:>8} {:>4} | {:>8} {:>4} | {:>8} {:>4} | second opinion",
+        "domain", "problem", "opt", "faber s", "len", "pyper s", "len", "FD s", "len",
     );
     let mut tot = [0.0f64; 3];
     let mut cov = [0usize; 3];
