@@ -21,7 +21,9 @@ use std::time::Duration;
 
 /// Arguments of `faber query`.
 #[derive(clap::Args, Debug)]
-#[command(after_help = "Examples:\n  faber query family.pl 'ancestor(tom, X)'\n  faber query domains/tube_pull/tube_pull.fab 'in_tube_side(cube, tube, S)' --state demo_state.fab\n  faber query lists.pl 'member(X, [a,b,c])' --limit 2 --json")]
+#[command(
+    after_help = "Examples:\n  faber query family.pl 'ancestor(tom, X)'\n  faber query domains/tube_pull/tube_pull.fab 'in_tube_side(cube, tube, S)' --state demo_state.fab\n  faber query lists.pl 'member(X, [a,b,c])' --limit 2 --json"
+)]
 pub struct QueryArgs {
     /// A Prolog program (`.pl`) or a faber domain (`.fab`).
     pub file: PathBuf,
@@ -48,7 +50,8 @@ pub struct QueryArgs {
 }
 
 fn is_prolog(p: &std::path::Path) -> bool {
-    p.extension().is_some_and(|e| e == "pl" || e == "pro" || e == "prolog")
+    p.extension()
+        .is_some_and(|e| e == "pl" || e == "pro" || e == "prolog")
 }
 
 /// Loads FILE into a database.
@@ -103,10 +106,10 @@ fn load_state(args: &QueryArgs, db: &mut Database) -> Result<Option<StateIndex>,
         None => d.states.first(),
     };
     let Some(state) = state else {
-        let what = args
-            .state_name
-            .as_deref()
-            .map_or_else(|| "no `state` item".to_string(), |n| format!("no state named `{n}`"));
+        let what = args.state_name.as_deref().map_or_else(
+            || "no `state` item".to_string(),
+            |n| format!("no state named `{n}`"),
+        );
         return Err(super::fail(format!("{}: {what}", path.display())));
     };
     let extents: Vec<_> = state
@@ -219,5 +222,9 @@ pub fn run(args: &QueryArgs) -> ExitCode {
         }
         return ExitCode::from(2);
     }
-    if answers.is_empty() { ExitCode::from(1) } else { ExitCode::SUCCESS }
+    if answers.is_empty() {
+        ExitCode::from(1)
+    } else {
+        ExitCode::SUCCESS
+    }
 }

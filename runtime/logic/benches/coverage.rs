@@ -84,15 +84,27 @@ fn setup(db: &mut Database) {
     let side = || SpatialBody::Cases {
         param: 2,
         cases: vec![
-            (left, vec![c(vec![(1.0, 0, Xmax), (-1.0, 1, Xmid)], Rel::Le)]),
-            (right, vec![c(vec![(-1.0, 0, Xmin), (1.0, 1, Xmid)], Rel::Le)]),
+            (
+                left,
+                vec![c(vec![(1.0, 0, Xmax), (-1.0, 1, Xmid)], Rel::Le)],
+            ),
+            (
+                right,
+                vec![c(vec![(-1.0, 0, Xmin), (1.0, 1, Xmid)], Rel::Le)],
+            ),
         ],
     };
     let end = || SpatialBody::Cases {
         param: 2,
         cases: vec![
-            (front, vec![c(vec![(1.0, 0, Ymax), (-1.0, 1, Ymid)], Rel::Le)]),
-            (back, vec![c(vec![(-1.0, 0, Ymin), (1.0, 1, Ymid)], Rel::Le)]),
+            (
+                front,
+                vec![c(vec![(1.0, 0, Ymax), (-1.0, 1, Ymid)], Rel::Le)],
+            ),
+            (
+                back,
+                vec![c(vec![(-1.0, 0, Ymin), (1.0, 1, Ymid)], Rel::Le)],
+            ),
         ],
     };
     for (name, body) in [
@@ -115,8 +127,14 @@ fn setup(db: &mut Database) {
             SpatialBody::Cases {
                 param: 2,
                 cases: vec![
-                    (back, vec![c(vec![(1.0, 0, Ymin), (-1.0, 1, Ymax)], Rel::Eq)]),
-                    (front, vec![c(vec![(1.0, 0, Ymax), (-1.0, 1, Ymin)], Rel::Eq)]),
+                    (
+                        back,
+                        vec![c(vec![(1.0, 0, Ymin), (-1.0, 1, Ymax)], Rel::Eq)],
+                    ),
+                    (
+                        front,
+                        vec![c(vec![(1.0, 0, Ymax), (-1.0, 1, Ymin)], Rel::Eq)],
+                    ),
                 ],
             },
         ),
@@ -129,8 +147,14 @@ fn setup(db: &mut Database) {
             SpatialBody::Cases {
                 param: 2,
                 cases: vec![
-                    (right, vec![c(vec![(1.0, 0, Xmin), (-1.0, 1, Xmax)], Rel::Eq)]),
-                    (left, vec![c(vec![(1.0, 0, Xmax), (-1.0, 1, Xmin)], Rel::Eq)]),
+                    (
+                        right,
+                        vec![c(vec![(1.0, 0, Xmin), (-1.0, 1, Xmax)], Rel::Eq)],
+                    ),
+                    (
+                        left,
+                        vec![c(vec![(1.0, 0, Xmax), (-1.0, 1, Xmin)], Rel::Eq)],
+                    ),
                 ],
             },
         ),
@@ -160,15 +184,40 @@ fn states(db: &mut Database, n: usize) -> Vec<StateIndex> {
     let mut rng = Rng(0x2545_f491_4f6c_dd1d);
     (0..n)
         .map(|_| {
-            let tube = Extent { xmin: 0.0, ymin: 0.0, xmax: 0.2, ymax: 1.0 };
+            let tube = Extent {
+                xmin: 0.0,
+                ymin: 0.0,
+                xmax: 0.2,
+                ymax: 1.0,
+            };
             let cx = 0.02 + rng.f() * 0.13;
             let cy = 0.05 + rng.f() * 0.85;
-            let cube = Extent { xmin: cx, ymin: cy, xmax: cx + 0.05, ymax: cy + 0.05 };
+            let cube = Extent {
+                xmin: cx,
+                ymin: cy,
+                xmax: cx + 0.05,
+                ymax: cy + 0.05,
+            };
             let hy = cube.ymax + (rng.f() - 0.5) * 0.03;
-            let hook = Extent { xmin: cube.xmin, ymin: hy, xmax: cube.xmax + 0.02, ymax: hy + 0.02 };
+            let hook = Extent {
+                xmin: cube.xmin,
+                ymin: hy,
+                xmax: cube.xmax + 0.02,
+                ymax: hy + 0.02,
+            };
             let hx = cube.xmax + (rng.f() - 0.5) * 0.03;
-            let handle = Extent { xmin: hx, ymin: 0.0, xmax: hx + 0.02, ymax: hook.ymax };
-            let other = Extent { xmin: 0.5, ymin: 0.5, xmax: 0.6, ymax: 0.6 };
+            let handle = Extent {
+                xmin: hx,
+                ymin: 0.0,
+                xmax: hx + 0.02,
+                ymax: hook.ymax,
+            };
+            let other = Extent {
+                xmin: 0.5,
+                ymin: 0.5,
+                xmax: 0.6,
+                ymax: 0.6,
+            };
             StateIndex::from_extents(vec![
                 (names[0], tube),
                 (names[1], cube),
@@ -200,10 +249,11 @@ fn main() {
         let mut n = 0;
         let mut t = &hs.body;
         while let ir::Term::Compound(_, a) = t {
-            if a.len() == 2 && db.symbols().name(match t {
-                ir::Term::Compound(f, _) => *f,
-                _ => break,
-            }) == ","
+            if a.len() == 2
+                && db.symbols().name(match t {
+                    ir::Term::Compound(f, _) => *f,
+                    _ => break,
+                }) == ","
             {
                 n += 1;
                 t = &a[1];

@@ -27,7 +27,7 @@ fn main() {
         }
     };
     let mut sols = db.solve(&q, Options::default(), None);
-    while let Some(a) = sols.next() {
+    for a in sols.by_ref() {
         match a {
             Ok(a) => println!("{}", toplevel::format_bindings_list(&db, &a)),
             Err(e) => {

@@ -372,7 +372,11 @@ fn apply2(op: &str, a: Num, b: Num, g: &str) -> Result<Num> {
                 return Err(zero_div(g));
             }
             let m = x.checked_rem(y).unwrap_or(0);
-            I(if m != 0 && (m < 0) != (y < 0) { m + y } else { m })
+            I(if m != 0 && (m < 0) != (y < 0) {
+                m + y
+            } else {
+                m
+            })
         }
         ("div", _, _) => {
             let (x, y) = (int_of(a, g)?, int_of(b, g)?);
@@ -380,7 +384,11 @@ fn apply2(op: &str, a: Num, b: Num, g: &str) -> Result<Num> {
                 return Err(zero_div(g));
             }
             let q = x.checked_div(y).ok_or_else(|| overflow(g))?;
-            I(if (x % y != 0) && ((x < 0) != (y < 0)) { q - 1 } else { q })
+            I(if (x % y != 0) && ((x < 0) != (y < 0)) {
+                q - 1
+            } else {
+                q
+            })
         }
         // on a tie SWI-Prolog returns the second argument
         ("min", _, _) => {
@@ -420,7 +428,11 @@ fn apply2(op: &str, a: Num, b: Num, g: &str) -> Result<Num> {
         ("**", _, _) | ("^", _, _) => check_float(a.f().powf(b.f()), g)?,
         (">>", _, _) => {
             let (x, y) = (int_of(a, g)?, int_of(b, g)?);
-            I(if y >= 64 { if x < 0 { -1 } else { 0 } } else { x >> y.max(0) })
+            I(if y >= 64 {
+                if x < 0 { -1 } else { 0 }
+            } else {
+                x >> y.max(0)
+            })
         }
         ("<<", _, _) => {
             let (x, y) = (int_of(a, g)?, int_of(b, g)?);

@@ -301,7 +301,8 @@ impl Machine<'_> {
                 let g = String::new();
                 let x = self.eval(a0, &g)?;
                 let y = self.eval(a1, &g)?;
-                let nan = matches!(x, Num::F(v) if v.is_nan()) || matches!(y, Num::F(v) if v.is_nan());
+                let nan =
+                    matches!(x, Num::F(v) if v.is_nan()) || matches!(y, Num::F(v) if v.is_nan());
                 let o = cmp_num(x, y);
                 if nan {
                     b == B::NumNe
@@ -441,7 +442,9 @@ impl Machine<'_> {
                     } else {
                         match self.deref(it) {
                             Cell::Str(p) => {
-                                let Cell::Fun(fi) = self.heap[p as usize] else { continue };
+                                let Cell::Fun(fi) = self.heap[p as usize] else {
+                                    continue;
+                                };
                                 if self.functor_of(fi).1 < key {
                                     return Err(self.type_error("compound", it, &g));
                                 }
@@ -795,7 +798,8 @@ impl Machine<'_> {
                         .then_with(|| self.atom_name(fa).cmp(self.atom_name(fb)));
                     if o == Ordering::Equal {
                         for i in (0..na).rev() {
-                            stack.push((self.heap[(pa + i) as usize], self.heap[(pb + i) as usize]));
+                            stack
+                                .push((self.heap[(pa + i) as usize], self.heap[(pb + i) as usize]));
                         }
                     }
                     o
@@ -891,10 +895,8 @@ impl Machine<'_> {
         let mut stack = vec![c];
         while let Some(c) = stack.pop() {
             match self.deref(c) {
-                Cell::Ref(v) => {
-                    if seen.insert(v, ()).is_none() {
-                        out.push(v);
-                    }
+                Cell::Ref(v) if seen.insert(v, ()).is_none() => {
+                    out.push(v);
                 }
                 t @ (Cell::Str(_) | Cell::Lis(_)) => {
                     let (_, n, p) = self.compound_parts(t);
@@ -908,7 +910,7 @@ impl Machine<'_> {
         out
     }
 
-    fn bi_functor(&mut self, f: u32, t: Cell, n: Cell, a: Cell) -> Result<bool> {
+    fn bi_functor(&mut self, _f: u32, t: Cell, n: Cell, a: Cell) -> Result<bool> {
         let t = self.deref(t);
         match t {
             Cell::Ref(_) => {
@@ -959,7 +961,7 @@ impl Machine<'_> {
         }
     }
 
-    fn bi_arg(&mut self, f: u32, n: Cell, t: Cell, a: Cell, after: u32) -> Result<()> {
+    fn bi_arg(&mut self, _f: u32, n: Cell, t: Cell, a: Cell, after: u32) -> Result<()> {
         let g = String::new();
         let t = self.deref(t);
         if !matches!(t, Cell::Str(_) | Cell::Lis(_)) {
@@ -1023,7 +1025,7 @@ impl Machine<'_> {
         }
     }
 
-    fn bi_univ(&mut self, f: u32, t: Cell, l: Cell) -> Result<bool> {
+    fn bi_univ(&mut self, _f: u32, t: Cell, l: Cell) -> Result<bool> {
         let t = self.deref(t);
         let nil = Cell::Atom(self.db.atoms.nil);
         match t {
@@ -1080,7 +1082,7 @@ impl Machine<'_> {
         }
     }
 
-    fn bi_between(&mut self, f: u32, lo: Cell, hi: Cell, x: Cell, after: u32) -> Result<()> {
+    fn bi_between(&mut self, _f: u32, lo: Cell, hi: Cell, x: Cell, after: u32) -> Result<()> {
         let g = String::new();
         let Some(l) = self.int_arg(lo, &g)? else {
             return Err(EngineError::Instantiation { goal: g });
@@ -1119,13 +1121,13 @@ impl Machine<'_> {
         Ok(())
     }
 
-    fn bi_length(&mut self, f: u32, l: Cell, n: Cell, after: u32) -> Result<()> {
+    fn bi_length(&mut self, _f: u32, l: Cell, n: Cell, after: u32) -> Result<()> {
         let g = String::new();
         let want = self.int_arg(n, &g)?;
-        if let Some(w) = want {
-            if w < 0 {
-                return Err(self.domain_error("not_less_than_zero", n, &g));
-            }
+        if let Some(w) = want
+            && w < 0
+        {
+            return Err(self.domain_error("not_less_than_zero", n, &g));
         }
         match self.list_shape(l) {
             ListShape::Proper(items) => {
@@ -1146,10 +1148,10 @@ impl Machine<'_> {
                         }
                     }
                     None => {
-                        if let Cell::Ref(nv) = self.deref(n) {
-                            if nv == tail {
-                                return Err(self.domain_error("list", l, &g));
-                            }
+                        if let Cell::Ref(nv) = self.deref(n)
+                            && nv == tail
+                        {
+                            return Err(self.domain_error("list", l, &g));
                         }
                         self.push_cp(
                             Alt::Length {
@@ -1174,7 +1176,7 @@ impl Machine<'_> {
         Ok(())
     }
 
-    fn bi_aggregate(&mut self, f: u32, spec: Cell, goal: Cell, r: Cell, after: u32) -> Result<()> {
+    fn bi_aggregate(&mut self, _f: u32, spec: Cell, goal: Cell, r: Cell, after: u32) -> Result<()> {
         let g = String::new();
         let at = self.db.atoms;
         let spec = self.deref(spec);
@@ -1212,7 +1214,7 @@ impl Machine<'_> {
         self.start_bag(template, goal, r, mode, after)
     }
 
-    fn bi_must_be(&mut self, f: u32, ty: Cell, v: Cell) -> Result<bool> {
+    fn bi_must_be(&mut self, _f: u32, ty: Cell, v: Cell) -> Result<bool> {
         let g = String::new();
         let ty_name = match self.deref(ty) {
             Cell::Atom(s) => self.atom_name(s).to_string(),
@@ -1225,7 +1227,10 @@ impl Machine<'_> {
         let (ok, expected): (bool, &'static str) = match ty_name.as_str() {
             "integer" => (matches!(c, Cell::Int(_)), "integer"),
             "atom" => (matches!(c, Cell::Atom(_)), "atom"),
-            "callable" => (matches!(c, Cell::Atom(_) | Cell::Str(_) | Cell::Lis(_)), "callable"),
+            "callable" => (
+                matches!(c, Cell::Atom(_) | Cell::Str(_) | Cell::Lis(_)),
+                "callable",
+            ),
             "var" => (matches!(c, Cell::Ref(_)), "var"),
             "boolean" => (
                 matches!(c, Cell::Atom(s) if s == self.db.atoms.true_ || s == self.db.atoms.false_),

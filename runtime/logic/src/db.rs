@@ -197,7 +197,8 @@ pub(crate) struct Pred {
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Atoms {
     pub nil: Symbol,
-    pub ellipsis: Symbol,
+    pub slash: Symbol,
+    pub error: Symbol,
     pub dot: Symbol,
     pub true_: Symbol,
     pub fail: Symbol,
@@ -205,20 +206,14 @@ pub(crate) struct Atoms {
     pub comma: Symbol,
     pub semicolon: Symbol,
     pub arrow: Symbol,
-    pub soft_arrow: Symbol,
     pub not: Symbol,
     pub cut: Symbol,
     pub neck: Symbol,
-    pub call: Symbol,
     pub minus: Symbol,
-    pub slash: Symbol,
     pub eq: Symbol,
     pub lt: Symbol,
     pub gt: Symbol,
     pub var_: Symbol,
-    pub curly: Symbol,
-    pub error: Symbol,
-    pub empty: Symbol,
     pub inf: Symbol,
     pub infinite: Symbol,
     pub count: Symbol,
@@ -227,19 +222,14 @@ pub(crate) struct Atoms {
     pub min: Symbol,
     pub bag: Symbol,
     pub set: Symbol,
-    pub le: Symbol,
-    pub ge: Symbol,
-    pub at_lt: Symbol,
-    pub at_gt: Symbol,
-    pub at_le: Symbol,
-    pub at_ge: Symbol,
 }
 
 impl Atoms {
     fn new(s: &mut Interner) -> Atoms {
         Atoms {
             nil: s.intern("[]"),
-            ellipsis: s.intern("..."),
+            slash: s.intern("/"),
+            error: s.intern("error"),
             dot: s.intern("[|]"),
             true_: s.intern("true"),
             fail: s.intern("fail"),
@@ -247,20 +237,14 @@ impl Atoms {
             comma: s.intern(","),
             semicolon: s.intern(";"),
             arrow: s.intern("->"),
-            soft_arrow: s.intern("*->"),
             not: s.intern("\\+"),
             cut: s.intern("!"),
             neck: s.intern(":-"),
-            call: s.intern("call"),
             minus: s.intern("-"),
-            slash: s.intern("/"),
             eq: s.intern("="),
             lt: s.intern("<"),
             gt: s.intern(">"),
             var_: s.intern("$VAR"),
-            curly: s.intern("{}"),
-            error: s.intern("error"),
-            empty: s.intern(""),
             inf: s.intern("inf"),
             infinite: s.intern("infinite"),
             count: s.intern("count"),
@@ -269,12 +253,6 @@ impl Atoms {
             min: s.intern("min"),
             bag: s.intern("bag"),
             set: s.intern("set"),
-            le: s.intern("=<"),
-            ge: s.intern(">="),
-            at_lt: s.intern("@<"),
-            at_gt: s.intern("@>"),
-            at_le: s.intern("@=<"),
-            at_ge: s.intern("@>="),
         }
     }
 }
@@ -409,6 +387,7 @@ impl Database {
         db.comma_f = db.functor(comma, 2);
         let err = db.atoms.error;
         db.error_f = db.functor(err, 2);
+        db.syms.intern("...");
         db.seqs.push(vec![Goal::Fail]);
         db.fail_seq = 0;
         db
@@ -495,10 +474,13 @@ impl Database {
                 let (name, _) = self.functors[f as usize];
                 let p = &mut self.preds[f as usize];
                 // SWI-Prolog lets a program redefine these system predicates
-                if let PredKind::Builtin(_) = p.kind {
-                    if matches!(self.syms.name(name), "plus" | "succ" | "must_be" | "aggregate_all") {
-                        p.kind = PredKind::User;
-                    }
+                if let PredKind::Builtin(_) = p.kind
+                    && matches!(
+                        self.syms.name(name),
+                        "plus" | "succ" | "must_be" | "aggregate_all"
+                    )
+                {
+                    p.kind = PredKind::User;
                 }
                 if p.library {
                     p.library = false;
@@ -617,10 +599,10 @@ impl Database {
             None
         } else {
             let s = self.compile_seq(&c.body, &vars)?;
-            if let Some(Goal::Call(f, at)) = self.seqs[s as usize].last().copied() {
-                if let Some(g) = self.seqs[s as usize].last_mut() {
-                    *g = Goal::CallLast(f, at);
-                }
+            if let Some(Goal::Call(f, at)) = self.seqs[s as usize].last().copied()
+                && let Some(g) = self.seqs[s as usize].last_mut()
+            {
+                *g = Goal::CallLast(f, at);
             }
             Some(s)
         };
@@ -675,11 +657,9 @@ impl Database {
         let mut stack = vec![goal];
         while let Some(t) = stack.pop() {
             match t {
-                ir::Term::Var(v) => {
-                    if !seen[*v as usize] {
-                        seen[*v as usize] = true;
-                        order.push(*v);
-                    }
+                ir::Term::Var(v) if !seen[*v as usize] => {
+                    seen[*v as usize] = true;
+                    order.push(*v);
                 }
                 ir::Term::Compound(_, a) => stack.extend(a.iter().rev()),
                 _ => {}
@@ -769,13 +749,11 @@ impl Database {
             ir::Term::Compound(f, args) => {
                 if *f == a.semicolon && args.len() == 2 {
                     match &args[0] {
-                        ir::Term::Compound(f2, ct) if *f2 == a.arrow && ct.len() == 2 => {
-                            Goal::Ite(
-                                self.compile_seq(&ct[0], vars)?,
-                                self.compile_seq(&ct[1], vars)?,
-                                self.compile_seq(&args[1], vars)?,
-                            )
-                        }
+                        ir::Term::Compound(f2, ct) if *f2 == a.arrow && ct.len() == 2 => Goal::Ite(
+                            self.compile_seq(&ct[0], vars)?,
+                            self.compile_seq(&ct[1], vars)?,
+                            self.compile_seq(&args[1], vars)?,
+                        ),
                         _ => Goal::Disj(
                             self.compile_seq(&args[0], vars)?,
                             self.compile_seq(&args[1], vars)?,

@@ -130,10 +130,16 @@ impl fmt::Display for EngineError {
         let code = self.code();
         match self {
             EngineError::StepLimit { limit } => {
-                write!(f, "{code}: step limit exceeded: more than {limit} inferences")
+                write!(
+                    f,
+                    "{code}: step limit exceeded: more than {limit} inferences"
+                )
             }
             EngineError::TimeLimit { millis } => {
-                write!(f, "{code}: time limit exceeded: the query ran longer than {millis} ms")
+                write!(
+                    f,
+                    "{code}: time limit exceeded: the query ran longer than {millis} ms"
+                )
             }
             EngineError::ArithType {
                 expected,
@@ -151,7 +157,10 @@ impl fmt::Display for EngineError {
                 "{code}: instantiation error in `{goal}`: arguments are not sufficiently instantiated"
             ),
             EngineError::MemoryLimit { cells } => {
-                write!(f, "{code}: memory limit exceeded: more than {cells} term cells")
+                write!(
+                    f,
+                    "{code}: memory limit exceeded: more than {cells} term cells"
+                )
             }
             EngineError::NoState { indicator } => write!(
                 f,
@@ -166,7 +175,11 @@ impl fmt::Display for EngineError {
                 culprit,
                 goal,
             } => {
-                let what = if *kind == "domain_error" { "domain" } else { "type" };
+                let what = if *kind == "domain_error" {
+                    "domain"
+                } else {
+                    "type"
+                };
                 write!(
                     f,
                     "{code}: {what} error in `{goal}`: expected {expected}, found `{culprit}`"

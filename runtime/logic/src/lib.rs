@@ -181,7 +181,12 @@ impl Coverer<'_> {
     /// True when the clause covers `example` in `state`: the example unifies
     /// with the clause's head and the body then succeeds (against the
     /// database's background knowledge and the state's spatial facts).
-    pub fn covers(&mut self, cov: &Coverage, example: &ir::Term, state: &StateIndex) -> Result<bool> {
+    pub fn covers(
+        &mut self,
+        cov: &Coverage,
+        example: &ir::Term,
+        state: &StateIndex,
+    ) -> Result<bool> {
         let mut m = match self.m.take() {
             Some(mut m) => {
                 m.reset(Some(state.clone()));
@@ -214,7 +219,12 @@ pub struct LoadReport {
 
 impl Database {
     /// Solves a prepared query; answers come lazily, in SLD order.
-    pub fn solve<'d>(&'d self, q: &Query, opts: Options, state: Option<StateIndex>) -> Solutions<'d> {
+    pub fn solve<'d>(
+        &'d self,
+        q: &Query,
+        opts: Options,
+        state: Option<StateIndex>,
+    ) -> Solutions<'d> {
         let mut m = Machine::new(self, opts, state);
         let env = m.start_query(q.seq, q.nvars);
         Solutions {
@@ -235,7 +245,11 @@ impl Database {
 
     /// Loads a Prolog program's text. Directives (`:- G.`) run when they are
     /// read, as in SWI-Prolog; `:- dynamic p/1.` declares `p/1`.
-    pub fn consult_text(&mut self, name: &str, text: &str) -> std::result::Result<LoadReport, LoadReport> {
+    pub fn consult_text(
+        &mut self,
+        name: &str,
+        text: &str,
+    ) -> std::result::Result<LoadReport, LoadReport> {
         let mut sources = SourceMap::new();
         let file = sources.add(name, text);
         self.consult_source(&sources, file)
@@ -278,25 +292,26 @@ impl Database {
 
     fn directive(&mut self, c: &ir::Clause, report: &mut LoadReport) {
         let dynamic = self.intern("dynamic");
-        if let ir::Term::Compound(f, args) = &c.body {
-            if *f == dynamic && args.len() == 1 {
-                let mut stack = vec![&args[0]];
-                while let Some(t) = stack.pop() {
-                    match t {
-                        ir::Term::Compound(op, a) if a.len() == 2 && self.syms.name(*op) == "," => {
-                            stack.push(&a[1]);
-                            stack.push(&a[0]);
-                        }
-                        ir::Term::Compound(op, a) if a.len() == 2 && self.syms.name(*op) == "/" => {
-                            if let (ir::Term::Atom(n), ir::Term::Int(k)) = (&a[0], &a[1]) {
-                                self.declare(*n, *k as u32);
-                            }
-                        }
-                        _ => {}
+        if let ir::Term::Compound(f, args) = &c.body
+            && *f == dynamic
+            && args.len() == 1
+        {
+            let mut stack = vec![&args[0]];
+            while let Some(t) = stack.pop() {
+                match t {
+                    ir::Term::Compound(op, a) if a.len() == 2 && self.syms.name(*op) == "," => {
+                        stack.push(&a[1]);
+                        stack.push(&a[0]);
                     }
+                    ir::Term::Compound(op, a) if a.len() == 2 && self.syms.name(*op) == "/" => {
+                        if let (ir::Term::Atom(n), ir::Term::Int(k)) = (&a[0], &a[1]) {
+                            self.declare(*n, *k as u32);
+                        }
+                    }
+                    _ => {}
                 }
-                return;
             }
+            return;
         }
         let q = match self.prepare(&c.body, &c.var_names) {
             Ok(q) => q,
@@ -331,7 +346,11 @@ impl Database {
             }
         }
         let errors = db.consult(&d.clauses);
-        if errors.is_empty() { Ok(db) } else { Err(errors) }
+        if errors.is_empty() {
+            Ok(db)
+        } else {
+            Err(errors)
+        }
     }
 
     /// Prepares a clause for coverage tests: its body becomes a query over
@@ -368,9 +387,15 @@ impl Database {
     }
 
     /// One coverage test (see [`Coverer::covers`]).
-    pub fn covers(&mut self, clause: &ir::Clause, example: &ir::Term, state: &StateIndex) -> Result<bool> {
+    pub fn covers(
+        &mut self,
+        clause: &ir::Clause,
+        example: &ir::Term,
+        state: &StateIndex,
+    ) -> Result<bool> {
         let cov = self.prepare_coverage(clause)?;
-        self.coverer(Options::default()).covers(&cov, example, state)
+        self.coverer(Options::default())
+            .covers(&cov, example, state)
     }
 
     /// Writes a value as `print/1` does (atoms of `answer`, if given, named

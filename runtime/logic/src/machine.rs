@@ -91,13 +91,39 @@ pub(crate) enum BagMode {
 
 #[derive(Debug, Clone)]
 pub(crate) enum Alt {
-    Clauses { pred: u32, list: u32, pos: u32, args: u32 },
+    Clauses {
+        pred: u32,
+        list: u32,
+        pos: u32,
+        args: u32,
+    },
     Resume(u32),
-    Findall { result: Cell, mode: BagMode, goal: Cell },
-    Between { var: u32, next: i64, hi: Option<i64> },
-    Cells { args: Vec<Cell>, alts: Vec<Vec<Cell>>, pos: usize },
-    Length { tail: u32, n: Cell, prefix: i64, extra: i64 },
-    Catch { catcher: Cell, recovery: Cell, cutb: u32 },
+    Findall {
+        result: Cell,
+        mode: BagMode,
+        goal: Cell,
+    },
+    Between {
+        var: u32,
+        next: i64,
+        hi: Option<i64>,
+    },
+    Cells {
+        args: Vec<Cell>,
+        alts: Vec<Vec<Cell>>,
+        pos: usize,
+    },
+    Length {
+        tail: u32,
+        n: Cell,
+        prefix: i64,
+        extra: i64,
+    },
+    Catch {
+        catcher: Cell,
+        recovery: Cell,
+        cutb: u32,
+    },
 }
 
 #[derive(Debug, Clone)]
@@ -390,10 +416,8 @@ impl<'d> Machine<'d> {
                         let Cell::Fun(f) = fp else { return false };
                         let n = self.functor_of(f).1;
                         for i in (1..=n).rev() {
-                            self.ustack.push((
-                                self.heap[(p + i) as usize],
-                                self.heap[(q + i) as usize],
-                            ));
+                            self.ustack
+                                .push((self.heap[(p + i) as usize], self.heap[(q + i) as usize]));
                         }
                         true
                     }
@@ -977,10 +1001,10 @@ impl<'d> Machine<'d> {
     #[inline]
     fn count_step(&mut self) -> Result<()> {
         self.steps += 1;
-        if let Some(max) = self.opts.max_steps {
-            if self.steps > max {
-                return Err(EngineError::StepLimit { limit: max });
-            }
+        if let Some(max) = self.opts.max_steps
+            && self.steps > max
+        {
+            return Err(EngineError::StepLimit { limit: max });
         }
         if self.steps & 0xfff == 0 {
             self.check_resources()?;
@@ -989,12 +1013,12 @@ impl<'d> Machine<'d> {
     }
 
     pub fn check_resources(&self) -> Result<()> {
-        if let Some(t) = self.opts.timeout {
-            if self.start.elapsed() > t {
-                return Err(EngineError::TimeLimit {
-                    millis: t.as_millis() as u64,
-                });
-            }
+        if let Some(t) = self.opts.timeout
+            && self.start.elapsed() > t
+        {
+            return Err(EngineError::TimeLimit {
+                millis: t.as_millis() as u64,
+            });
         }
         if self.heap.len() > self.opts.max_cells {
             return Err(EngineError::MemoryLimit {
@@ -1380,12 +1404,11 @@ impl<'d> Machine<'d> {
     }
 
     pub fn as_binary(&self, c: Cell, name: Symbol) -> Option<(Cell, Cell)> {
-        if let Cell::Str(p) = self.deref(c) {
-            if let Cell::Fun(f) = self.heap[p as usize] {
-                if self.functor_of(f) == (name, 2) {
-                    return Some((self.heap[p as usize + 1], self.heap[p as usize + 2]));
-                }
-            }
+        if let Cell::Str(p) = self.deref(c)
+            && let Cell::Fun(f) = self.heap[p as usize]
+            && self.functor_of(f) == (name, 2)
+        {
+            return Some((self.heap[p as usize + 1], self.heap[p as usize + 2]));
         }
         None
     }

@@ -149,7 +149,11 @@ impl Machine<'_> {
             }
         }
         let mut alts = Vec::new();
-        if !dead && choices.iter().all(|c| c.as_ref().is_none_or(|v| !v.is_empty())) {
+        if !dead
+            && choices
+                .iter()
+                .all(|c| c.as_ref().is_none_or(|v| !v.is_empty()))
+        {
             let mut pos = vec![0usize; n];
             'outer: loop {
                 let pick = |p: usize| choices[p].as_ref().map(|v| v[pos[p]]);
@@ -169,14 +173,15 @@ impl Machine<'_> {
                         .map(|(_, cs)| cs.as_slice()),
                 };
                 let objects_known = (0..n).all(|p| !sp.object_param[p] || extents[p].is_some());
-                if let Some(cs) = constraints {
-                    if objects_known && holds(cs, &extents) {
-                        alts.push(
-                            (0..n)
-                                .map(|p| pick(p).map_or(args[p], Cell::Atom))
-                                .collect::<Vec<Cell>>(),
-                        );
-                    }
+                if let Some(cs) = constraints
+                    && objects_known
+                    && holds(cs, &extents)
+                {
+                    alts.push(
+                        (0..n)
+                            .map(|p| pick(p).map_or(args[p], Cell::Atom))
+                            .collect::<Vec<Cell>>(),
+                    );
                 }
                 // odometer, last parameter fastest
                 let mut p = n;

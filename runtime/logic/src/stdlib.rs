@@ -24,7 +24,10 @@ pub fn check() -> Vec<String> {
     let mut sources = SourceMap::new();
     let file = sources.add("stdlib/lists.fab", LISTS);
     let (clauses, diags) = faber_compiler::prolog::parse_program(&sources, file, db.symbols_mut());
-    let mut out: Vec<String> = diags.iter().map(|d| format!("{}: {}", d.code, d.message)).collect();
+    let mut out: Vec<String> = diags
+        .iter()
+        .map(|d| format!("{}: {}", d.code, d.message))
+        .collect();
     out.extend(db.consult(&clauses).iter().map(|e| e.to_string()));
     out
 }

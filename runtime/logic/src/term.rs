@@ -110,9 +110,7 @@ impl Value {
     /// The index of a node inside the arena: arguments are addressed by index.
     pub fn arg_indices(&self, i: usize) -> std::ops::Range<usize> {
         match &self.nodes[i] {
-            Node::Compound { first, arity, .. } => {
-                *first as usize..(*first + *arity) as usize
-            }
+            Node::Compound { first, arity, .. } => *first as usize..(*first + *arity) as usize,
             _ => 0..0,
         }
     }

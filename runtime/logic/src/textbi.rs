@@ -36,7 +36,11 @@ pub(crate) fn parse_number(s: &str) -> Option<Cell> {
         return clean.parse::<i64>().ok().and_then(int);
     }
     if clean == "1.0Inf" || clean == "1.5NaN" {
-        let x = if clean.ends_with("Inf") { f64::INFINITY } else { f64::NAN };
+        let x = if clean.ends_with("Inf") {
+            f64::INFINITY
+        } else {
+            f64::NAN
+        };
         return Some(Cell::Flt(if neg { -x } else { x }));
     }
     // digits [. digits] [e [+-] digits], with a fraction or an exponent
@@ -154,7 +158,7 @@ impl Machine<'_> {
     pub(crate) fn bi_text(
         &mut self,
         b: Builtin,
-        f: u32,
+        _f: u32,
         a0: Cell,
         a1: Cell,
         a2: Cell,
@@ -168,7 +172,11 @@ impl Machine<'_> {
                 let as_codes = matches!(b, B::AtomCodes | B::StringCodes);
                 if self.bound(a0) {
                     let s = self.need_text(a0, &g)?;
-                    let l = if as_codes { self.codes(&s) } else { self.chars(&s) };
+                    let l = if as_codes {
+                        self.codes(&s)
+                    } else {
+                        self.chars(&s)
+                    };
                     self.unify(a1, l)
                 } else {
                     let s = self.need_text(a1, &g)?;
@@ -201,7 +209,7 @@ impl Machine<'_> {
             },
             B::AtomLength | B::StringLength => {
                 let s = self.need_text(a0, &g)?;
-                if let Some(_) = self.int_arg(a1, &g)? {}
+                let _ = self.int_arg(a1, &g)?;
                 self.unify(a1, Cell::Int(s.chars().count() as i64))
             }
             B::AtomNumber => {
@@ -290,7 +298,11 @@ impl Machine<'_> {
                 self.unify(a1, at)
             }
             B::AtomString | B::StringToAtom => {
-                let (atom, string) = if b == B::AtomString { (a0, a1) } else { (a1, a0) };
+                let (atom, string) = if b == B::AtomString {
+                    (a0, a1)
+                } else {
+                    (a1, a0)
+                };
                 if self.bound(atom) {
                     let s = self.need_text(atom, &g)?;
                     let t = self.new_text(s);
@@ -322,7 +334,7 @@ impl Machine<'_> {
         })
     }
 
-    pub(crate) fn bi_text_nondet(&mut self, b: Builtin, f: u32, after: u32) -> Result<()> {
+    pub(crate) fn bi_text_nondet(&mut self, b: Builtin, _f: u32, after: u32) -> Result<()> {
         let g = String::new();
         let args: Vec<Cell> = self.args.clone();
         if b == Builtin::AtomConcat {
@@ -375,10 +387,10 @@ impl Machine<'_> {
                     continue;
                 }
                 let sub: String = chars[start..start + len].iter().collect();
-                if let Some(fs) = &fixed_sub {
-                    if *fs != sub {
-                        continue;
-                    }
+                if let Some(fs) = &fixed_sub
+                    && *fs != sub
+                {
+                    continue;
                 }
                 let sc = self.atom_cell(&sub);
                 alts.push(vec![
@@ -421,17 +433,21 @@ impl Machine<'_> {
             }
             if cs.peek() == Some(&'*') {
                 cs.next();
-                if let Some(&a) = it.next() {
-                    if let Cell::Int(n) = self.deref(a) {
-                        num = n.to_string();
-                    }
+                if let Some(&a) = it.next()
+                    && let Cell::Int(n) = self.deref(a)
+                {
+                    num = n.to_string();
                 }
             }
             let Some(d) = cs.next() else {
                 break;
             };
             let n: Option<usize> = num.parse().ok();
-            let mut next = || it.next().copied().ok_or_else(|| fmt_err("not enough arguments"));
+            let mut next = || {
+                it.next()
+                    .copied()
+                    .ok_or_else(|| fmt_err("not enough arguments"))
+            };
             match d {
                 '~' => out.push('~'),
                 'n' => {
@@ -467,7 +483,7 @@ impl Machine<'_> {
                         let digits: Vec<char> = s.chars().collect();
                         let mut t = String::new();
                         for (i, ch) in digits.iter().enumerate() {
-                            if i > 0 && (digits.len() - i) % 3 == 0 {
+                            if i > 0 && (digits.len() - i).is_multiple_of(3) {
                                 t.push(',');
                             }
                             t.push(*ch);
@@ -505,11 +521,11 @@ impl Machine<'_> {
                 }
                 'c' => {
                     let a = next()?;
-                    if let Cell::Int(code) = self.deref(a) {
-                        if let Some(ch) = u32::try_from(code).ok().and_then(char::from_u32) {
-                            for _ in 0..n.unwrap_or(1) {
-                                out.push(ch);
-                            }
+                    if let Cell::Int(code) = self.deref(a)
+                        && let Some(ch) = u32::try_from(code).ok().and_then(char::from_u32)
+                    {
+                        for _ in 0..n.unwrap_or(1) {
+                            out.push(ch);
                         }
                     }
                 }
@@ -565,7 +581,9 @@ impl Machine<'_> {
             | EngineError::MemoryLimit { .. }
             | EngineError::Uncaught { .. }
             | EngineError::Load { .. } => None,
-            _ => self.parse_term_text(&format!("error({},_)", e.formal())).ok(),
+            _ => self
+                .parse_term_text(&format!("error({},_)", e.formal()))
+                .ok(),
         }
     }
 }

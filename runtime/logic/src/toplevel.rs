@@ -40,14 +40,13 @@ pub fn format_answer(db: &Database, a: &Answer) -> String {
             continue;
         }
         for node in &b.value.nodes {
-            if let Node::Var(v) = node {
-                if !alias.contains_key(v)
-                    && counts.get(v).copied().unwrap_or(0) > 1
-                    && !fresh.contains_key(v)
-                {
-                    let name = format!("_{}", letters(fresh.len()));
-                    fresh.insert(*v, name);
-                }
+            if let Node::Var(v) = node
+                && !alias.contains_key(v)
+                && counts.get(v).copied().unwrap_or(0) > 1
+                && !fresh.contains_key(v)
+            {
+                let name = format!("_{}", letters(fresh.len()));
+                fresh.insert(*v, name);
             }
         }
         let var_name = |n: u32| -> String {
@@ -76,7 +75,12 @@ fn letters(n: usize) -> String {
 }
 
 /// Writes a value with a variable-naming function.
-pub fn write_with(db: &Database, a: &Answer, v: &Value, var_name: &dyn Fn(u32) -> String) -> String {
+pub fn write_with(
+    db: &Database,
+    a: &Answer,
+    v: &Value,
+    var_name: &dyn Fn(u32) -> String,
+) -> String {
     let names = |s| a.name(db, s).to_string();
     let mut w = crate::write::Writer::new(&names, true);
     w.var_name = Some(var_name);
@@ -118,15 +122,46 @@ fn binding_needs_parens(db: &Database, a: &Answer, v: &Value) -> bool {
             let n = a.name(db, *name);
             let high_infix = matches!(
                 n,
-                ":-" | "-->" | ";" | "|" | "->" | "*->" | "," | ":=" | "=" | "\\=" | "==" | "\\=="
-                    | "@<" | "@>" | "@=<" | "@>=" | "=.." | "is" | "=:=" | "=\\=" | "<" | ">"
-                    | "=<" | ">=" | ">:<" | ":<" | "as"
+                ":-" | "-->"
+                    | ";"
+                    | "|"
+                    | "->"
+                    | "*->"
+                    | ","
+                    | ":="
+                    | "="
+                    | "\\="
+                    | "=="
+                    | "\\=="
+                    | "@<"
+                    | "@>"
+                    | "@=<"
+                    | "@>="
+                    | "=.."
+                    | "is"
+                    | "=:="
+                    | "=\\="
+                    | "<"
+                    | ">"
+                    | "=<"
+                    | ">="
+                    | ">:<"
+                    | ":<"
+                    | "as"
             );
             let high_prefix = matches!(
                 n,
-                ":-" | "?-" | "\\+" | "dynamic" | "discontiguous" | "initialization"
-                    | "meta_predicate" | "module_transparent" | "multifile" | "public"
-                    | "thread_local" | "table"
+                ":-" | "?-"
+                    | "\\+"
+                    | "dynamic"
+                    | "discontiguous"
+                    | "initialization"
+                    | "meta_predicate"
+                    | "module_transparent"
+                    | "multifile"
+                    | "public"
+                    | "thread_local"
+                    | "table"
             );
             (*arity == 2 && high_infix) || (*arity == 1 && high_prefix)
         }

@@ -134,7 +134,11 @@ pub fn format_float(x: f64) -> String {
         return "1.5NaN".into();
     }
     if x.is_infinite() {
-        return if x > 0.0 { "1.0Inf".into() } else { "-1.0Inf".into() };
+        return if x > 0.0 {
+            "1.0Inf".into()
+        } else {
+            "-1.0Inf".into()
+        };
     }
     let sci = format!("{x:e}");
     let (mant, exp) = sci.split_once('e').unwrap_or((sci.as_str(), "0"));
@@ -242,11 +246,11 @@ impl<'a> Writer<'a> {
         self.out.clear();
         let mut tasks = vec![Task::Term(0, 1200)];
         while let Some(t) = tasks.pop() {
-            if let Some(l) = self.limit {
-                if self.out.len() > l {
-                    self.out.push_str("...");
-                    break;
-                }
+            if let Some(l) = self.limit
+                && self.out.len() > l
+            {
+                self.out.push_str("...");
+                break;
             }
             match t {
                 Task::Text(s) => self.emit(&s),
@@ -325,58 +329,56 @@ impl<'a> Writer<'a> {
                         _ => {}
                     }
                 }
-                if arity == 2 {
-                    if let Some((p, fix)) = infix_op(&name_s) {
-                        let (lp, rp) = match fix {
-                            Fix::Xfx => (p - 1, p - 1),
-                            Fix::Xfy => (p - 1, p),
-                            _ => (p, p - 1),
-                        };
+                if arity == 2
+                    && let Some((p, fix)) = infix_op(&name_s)
+                {
+                    let (lp, rp) = match fix {
+                        Fix::Xfx => (p - 1, p - 1),
+                        Fix::Xfy => (p - 1, p),
+                        _ => (p, p - 1),
+                    };
+                    let paren = p > prec;
+                    if paren {
+                        tasks.push(Task::Text(")".into()));
+                    }
+                    tasks.push(Task::Term(first + 1, rp));
+                    let op = if name_s == "," {
+                        ",".to_string()
+                    } else {
+                        self.atom_text(&name_s)
+                    };
+                    if op.chars().next().is_some_and(is_alnum) {
+                        tasks.push(Task::Text(format!(" {op} ")));
+                    } else {
+                        tasks.push(Task::Text(op));
+                    }
+                    tasks.push(Task::Term(first, lp));
+                    if paren {
+                        tasks.push(Task::Open);
+                    }
+                    return;
+                }
+                if arity == 1
+                    && let Some((p, fix)) = prefix_op(&name_s)
+                {
+                    {
+                        let ap = if fix == Fix::Fy { p } else { p - 1 };
                         let paren = p > prec;
                         if paren {
                             tasks.push(Task::Text(")".into()));
                         }
-                        tasks.push(Task::Term(first + 1, rp));
-                        let op = if name_s == "," {
-                            ",".to_string()
-                        } else {
-                            self.atom_text(&name_s)
-                        };
-                        if op.chars().next().is_some_and(is_alnum) {
-                            tasks.push(Task::Text(format!(" {op} ")));
-                        } else {
-                            tasks.push(Task::Text(op));
-                        }
-                        tasks.push(Task::Term(first, lp));
+                        tasks.push(Task::Term(first, ap));
+                        let op = self.atom_text(&name_s);
                         if paren {
-                            tasks.push(Task::Open);
+                            self.emit("(");
+                        }
+                        self.emit(&op);
+                        let arg = &v.nodes[first];
+                        match arg {
+                            Node::Atom(a) if is_op(&(self.names)(*a)) => self.out.push(' '),
+                            _ => self.after_prefix = Some(name_s == "-" || name_s == "+"),
                         }
                         return;
-                    }
-                }
-                if arity == 1 {
-                    if let Some((p, fix)) = prefix_op(&name_s) {
-                        {
-                            let ap = if fix == Fix::Fy { p } else { p - 1 };
-                            let paren = p > prec;
-                            if paren {
-                                tasks.push(Task::Text(")".into()));
-                            }
-                            tasks.push(Task::Term(first, ap));
-                            let op = self.atom_text(&name_s);
-                            if paren {
-                                self.emit("(");
-                            }
-                            self.emit(&op);
-                            let arg = &v.nodes[first];
-                            match arg {
-                                Node::Atom(a) if is_op(&(self.names)(*a)) => {
-                                    self.out.push(' ')
-                                }
-                                _ => self.after_prefix = Some(name_s == "-" || name_s == "+"),
-                            }
-                            return;
-                        }
                     }
                 }
                 // canonical f(a1,...,an)

@@ -53,12 +53,18 @@ fn unification_binds_shares_and_fails() {
 #[test]
 fn first_argument_indexing_selects_clauses_in_order() {
     let mut d = db("p(a, 1). p(b, 2). p(X, 3) :- X = c. p(a, 4). p([_|_], 5). p(f(_), 6).");
-    assert_eq!(ask(&mut d, "p(a, N)"), ["['N'=1]", "['N'=4]"].map(String::from));
+    assert_eq!(
+        ask(&mut d, "p(a, N)"),
+        ["['N'=1]", "['N'=4]"].map(String::from)
+    );
     assert_eq!(ask(&mut d, "p(c, N)"), ["['N'=3]"].map(String::from));
     assert_eq!(ask(&mut d, "p([x], N)"), ["['N'=5]"].map(String::from));
     assert_eq!(ask(&mut d, "p(f(y), N)"), ["['N'=6]"].map(String::from));
     assert!(ask(&mut d, "p(zzz, N)").is_empty());
-    assert_eq!(ask(&mut d, "findall(N, p(_, N), L)")[0], "['N'=A,'L'=[1,2,3,4,5,6]]");
+    assert_eq!(
+        ask(&mut d, "findall(N, p(_, N), L)")[0],
+        "['N'=A,'L'=[1,2,3,4,5,6]]"
+    );
 }
 
 #[test]
@@ -71,7 +77,10 @@ fn many_facts_index_through_the_hash_map() {
         ..Options::default()
     };
     // one call, not a scan of 2000 clauses
-    assert_eq!(ask_with(&mut d, "f(1999, V)", opts).expect("indexed"), ["['V'=v1999]"]);
+    assert_eq!(
+        ask_with(&mut d, "f(1999, V)", opts).expect("indexed"),
+        ["['V'=v1999]"]
+    );
 }
 
 #[test]
@@ -89,7 +98,10 @@ fn cut_prunes_clause_alternatives_and_is_local_in_call_and_conditions() {
     // the cut in a disjunction cuts the clause: no `X = 9`
     assert_eq!(ask(&mut d, "t4(X)"), ["['X'=2]"]);
     // a cut inside t1 does not prune t5's own alternatives
-    assert_eq!(ask(&mut d, "t5(X)"), ["['X'=1]", "['X'=7]"].map(String::from));
+    assert_eq!(
+        ask(&mut d, "t5(X)"),
+        ["['X'=1]", "['X'=7]"].map(String::from)
+    );
 }
 
 #[test]
@@ -98,7 +110,10 @@ fn negation_and_if_then_else() {
     assert_eq!(ask(&mut d, "r(X)"), ["['X'=a]"]);
     assert_eq!(ask(&mut d, "\\+ p(c)"), ["[]"]);
     assert!(ask(&mut d, "\\+ p(a)").is_empty());
-    assert_eq!(ask(&mut d, "( p(X) -> Y = yes ; Y = no )"), ["['X'=a,'Y'=yes]"]);
+    assert_eq!(
+        ask(&mut d, "( p(X) -> Y = yes ; Y = no )"),
+        ["['X'=a,'Y'=yes]"]
+    );
     assert_eq!(ask(&mut d, "( p(c) -> Y = yes ; Y = no )"), ["['Y'=no]"]);
     assert!(ask(&mut d, "( p(c) -> true )").is_empty());
 }
@@ -169,16 +184,29 @@ fn million_deep_recursion_and_million_element_list() {
         max_steps: Some(50_000_000),
         ..Options::default()
     };
-    assert_eq!(ask_with(&mut d, "count(1000000)", opts.clone()).expect("runs"), ["[]"]);
+    assert_eq!(
+        ask_with(&mut d, "count(1000000)", opts.clone()).expect("runs"),
+        ["[]"]
+    );
     // len/2 is not tail recursive: a million frames deep
     assert_eq!(
-        ask_with(&mut d, "mk(1000000, L), len(L, N), last(L, X)", opts.clone())
-            .expect("runs")
-            .len(),
+        ask_with(
+            &mut d,
+            "mk(1000000, L), len(L, N), last(L, X)",
+            opts.clone()
+        )
+        .expect("runs")
+        .len(),
         1
     );
-    let q = d.query_text("numlist(1, 1000000, L), msort(L, S), length(S, N)").expect("reads");
-    let a = d.solve(&q, opts, None).next().expect("an answer").expect("no error");
+    let q = d
+        .query_text("numlist(1, 1000000, L), msort(L, S), length(S, N)")
+        .expect("reads");
+    let a = d
+        .solve(&q, opts, None)
+        .next()
+        .expect("an answer")
+        .expect("no error");
     let n = a.get("N").expect("N bound");
     assert_eq!(n.root(), &faber_logic::Node::Int(1_000_000));
     // a million-element answer prints without overflowing the stack
@@ -197,7 +225,8 @@ fn answers_are_lazy() {
 #[test]
 fn assert_and_retract_between_queries() {
     let mut d = db("");
-    let (t, names) = faber_compiler::prolog::parse_query("fact(1)", d.symbols_mut()).expect("reads");
+    let (t, names) =
+        faber_compiler::prolog::parse_query("fact(1)", d.symbols_mut()).expect("reads");
     let true_ = d.intern("true");
     let c = ir::Clause {
         head: t,
@@ -208,7 +237,10 @@ fn assert_and_retract_between_queries() {
     d.assertz(&c).expect("asserts");
     assert_eq!(ask(&mut d, "fact(X)"), ["['X'=1]"]);
     assert!(d.retract(&c));
-    assert!(ask(&mut d, "fact(X)").is_empty(), "retracted, still defined: fails");
+    assert!(
+        ask(&mut d, "fact(X)").is_empty(),
+        "retracted, still defined: fails"
+    );
 }
 
 #[test]
@@ -220,18 +252,37 @@ fn a_program_replaces_a_library_predicate() {
 #[test]
 fn top_level_answers_print_as_swi_does() {
     let mut d = db("");
-    let q = d.query_text("X = [1,2], Y = 'A b', Z = f(W, W), V = U").expect("reads");
-    let a = d.solve(&q, Options::default(), None).next().expect("answer").expect("ok");
+    let q = d
+        .query_text("X = [1,2], Y = 'A b', Z = f(W, W), V = U")
+        .expect("reads");
+    let a = d
+        .solve(&q, Options::default(), None)
+        .next()
+        .expect("answer")
+        .expect("ok");
     assert_eq!(
         toplevel::format_answer(&d, &a),
         "X = [1,2], Y = 'A b', Z = f(W,W), V = U"
     );
     let q = d.query_text("true").expect("reads");
-    let a = d.solve(&q, Options::default(), None).next().expect("answer").expect("ok");
+    let a = d
+        .solve(&q, Options::default(), None)
+        .next()
+        .expect("answer")
+        .expect("ok");
     assert_eq!(toplevel::format_answer(&d, &a), "true");
-    let q = d.query_text("X is 2.0 * 3, Y = -(1), Z = 1 - -1").expect("reads");
-    let a = d.solve(&q, Options::default(), None).next().expect("answer").expect("ok");
-    assert_eq!(toplevel::format_answer(&d, &a), "X = 6.0, Y = - 1, Z = 1- -1");
+    let q = d
+        .query_text("X is 2.0 * 3, Y = -(1), Z = 1 - -1")
+        .expect("reads");
+    let a = d
+        .solve(&q, Options::default(), None)
+        .next()
+        .expect("answer")
+        .expect("ok");
+    assert_eq!(
+        toplevel::format_answer(&d, &a),
+        "X = 6.0, Y = - 1, Z = 1- -1"
+    );
 }
 
 #[test]
@@ -276,8 +327,14 @@ fn spatial_db() -> (Database, StateIndex) {
             body: SpatialBody::Cases {
                 param: 2,
                 cases: vec![
-                    (left, vec![le(vec![(1.0, 0, Attr::Xmax), (-1.0, 1, Attr::Xmid)], 0.0)]),
-                    (right, vec![le(vec![(-1.0, 0, Attr::Xmin), (1.0, 1, Attr::Xmid)], 0.0)]),
+                    (
+                        left,
+                        vec![le(vec![(1.0, 0, Attr::Xmax), (-1.0, 1, Attr::Xmid)], 0.0)],
+                    ),
+                    (
+                        right,
+                        vec![le(vec![(-1.0, 0, Attr::Xmin), (1.0, 1, Attr::Xmid)], 0.0)],
+                    ),
                 ],
             },
         },
@@ -332,7 +389,10 @@ fn spatial_literals_evaluate_their_constraints() {
 #[test]
 fn spatial_literals_enumerate_cases_and_objects_in_order() {
     let (mut d, s) = spatial_db();
-    assert_eq!(ask_state(&mut d, "in_side(cube, tube, S)", &s), ["['S'=left]"]);
+    assert_eq!(
+        ask_state(&mut d, "in_side(cube, tube, S)", &s),
+        ["['S'=left]"]
+    );
     assert_eq!(
         ask_state(&mut d, "in_side(O, tube, S)", &s),
         ["['O'=cube,'S'=left]", "['O'=hook,'S'=right]"].map(String::from)

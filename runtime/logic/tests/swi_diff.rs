@@ -59,7 +59,11 @@ fn run_swi(prog: &Path, goals: &[String], tag: &str) -> String {
     let mut d = String::new();
     let _ = writeln!(d, ":- style_check(-singleton).");
     let _ = writeln!(d, ":- style_check(-discontiguous).");
-    let _ = writeln!(d, ":- consult('{}').", prog.display().to_string().replace('\'', "\\'"));
+    let _ = writeln!(
+        d,
+        ":- consult('{}').",
+        prog.display().to_string().replace('\'', "\\'")
+    );
     for g in goals {
         let _ = writeln!(d, "goal({}).", swi_quote(g));
     }
@@ -173,7 +177,12 @@ fn compare(name: &str, goals: &[String], swi: &str, faber: &str) -> Option<Strin
         let sv = s.get(i).map_or("<missing>", String::as_str);
         let fv = f.get(i).map_or("<missing>", String::as_str);
         if sv != fv {
-            let _ = writeln!(report, "{name}: ?- {g}\n  swipl:\n{}  faber:\n{}", indent(sv), indent(fv));
+            let _ = writeln!(
+                report,
+                "{name}: ?- {g}\n  swipl:\n{}  faber:\n{}",
+                indent(sv),
+                indent(fv)
+            );
         }
     }
     (!report.is_empty()).then_some(report)
@@ -194,7 +203,11 @@ fn corpus_matches_swi() {
         .filter(|p| p.extension().is_some_and(|x| x == "pl"))
         .collect();
     files.sort();
-    assert!(files.len() >= 30, "the corpus has {} programs, fewer than 30", files.len());
+    assert!(
+        files.len() >= 30,
+        "the corpus has {} programs, fewer than 30",
+        files.len()
+    );
     let mut failures = String::new();
     let mut total_goals = 0;
     for f in &files {
@@ -202,15 +215,24 @@ fn corpus_matches_swi() {
         let goals = goals_of(&text);
         assert!(!goals.is_empty(), "{} has no %? goals", f.display());
         total_goals += goals.len();
-        let name = f.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+        let name = f
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_default();
         let swi = run_swi(f, &goals, &name);
         let faber = run_faber(&text, &goals);
         if let Some(r) = compare(&name, &goals, &swi, &faber) {
             failures.push_str(&r);
         }
     }
-    assert!(failures.is_empty(), "differences from SWI-Prolog:\n{failures}");
-    eprintln!("{} programs, {total_goals} goals: identical to SWI-Prolog", files.len());
+    assert!(
+        failures.is_empty(),
+        "differences from SWI-Prolog:\n{failures}"
+    );
+    eprintln!(
+        "{} programs, {total_goals} goals: identical to SWI-Prolog",
+        files.len()
+    );
 }
 
 /// A small deterministic generator (xorshift).
@@ -278,12 +300,22 @@ fn random_program(rng: &mut Rng, id: usize) -> (String, Vec<String>) {
                     }
                     4 => format!("{} = {}", rng.pick(VARS), term(rng, true)),
                     5 => format!("{} \\= {}", rng.pick(VARS), term(rng, true)),
-                    6 => format!("findall({v}, {call}, {w})", v = rng.pick(VARS), w = rng.pick(VARS)),
+                    6 => format!(
+                        "findall({v}, {call}, {w})",
+                        v = rng.pick(VARS),
+                        w = rng.pick(VARS)
+                    ),
                     _ => call,
                 };
                 body.push(g);
             }
-            let _ = writeln!(prog, "{}({}) :- {}.", name(i), head.join(", "), body.join(", "));
+            let _ = writeln!(
+                prog,
+                "{}({}) :- {}.",
+                name(i),
+                head.join(", "),
+                body.join(", ")
+            );
         }
     }
     let mut goals = Vec::new();
@@ -294,7 +326,12 @@ fn random_program(rng: &mut Rng, id: usize) -> (String, Vec<String>) {
     }
     let i = npred - 1;
     let args: Vec<String> = (0..arity[i]).map(|_| term(rng, true)).collect();
-    goals.push(format!("findall({}, {}({}), L)", args.join("-"), name(i), args.join(", ")));
+    goals.push(format!(
+        "findall({}, {}({}), L)",
+        args.join("-"),
+        name(i),
+        args.join(", ")
+    ));
     (prog, goals)
 }
 
@@ -319,7 +356,13 @@ fn random_programs_match_swi() {
     let swi = run_swi(&prog, &goals, "random");
     let faber = run_faber(&all, &goals);
     if let Some(r) = compare("random", &goals, &swi, &faber) {
-        panic!("random programs differ from SWI-Prolog (program in {}):\n{r}", prog.display());
+        panic!(
+            "random programs differ from SWI-Prolog (program in {}):\n{r}",
+            prog.display()
+        );
     }
-    eprintln!("{n} random programs, {} goals: identical to SWI-Prolog", goals.len());
+    eprintln!(
+        "{n} random programs, {} goals: identical to SWI-Prolog",
+        goals.len()
+    );
 }
