@@ -4,7 +4,7 @@
 //! `../shared/bench/prolog/nrev.pl` (or `$FABER_NREV`), times
 //! `loop_nrev(N, L)` minus `loop_dummy(N, L)` as the file's own `bench/1`
 //! does (496 logical inferences per nrev30), and alternates with
-//! `swipl -O -g 'bench(300000)' -t halt nrev.pl`, parsing SWI's printed LIPS.
+//! `swipl -O -g 'bench(100000)' -t halt nrev.pl`, parsing SWI's printed LIPS.
 //! Prints the medians and the ratio. No assertions: figures only.
 
 use faber_logic::{Database, Options};
@@ -82,7 +82,7 @@ fn main() {
         eprintln!("nrev.pl: {:?}", r.errors);
     }
     let runs = 3;
-    let (iters, chunk) = (300_000, 5_000);
+    let (iters, chunk) = (100_000, 5_000);
     let mut faber = Vec::new();
     let mut swi = Vec::new();
     for i in 0..runs {

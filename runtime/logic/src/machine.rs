@@ -163,6 +163,9 @@ pub(crate) struct Machine<'d> {
     pub etrail: Vec<u32>,
     pub k: u32,
     pub failing: bool,
+    /// The goal register: a clause body to start (sequence, environment,
+    /// cut barrier, continuation) without pushing a frame for it.
+    pub body: Option<(u32, u32, u32, u32)>,
     pub steps: u64,
     pub start: Instant,
     pub bags: Vec<Bag>,
@@ -223,6 +226,7 @@ impl<'d> Machine<'d> {
             etrail: Vec::new(),
             k: DONE,
             failing: false,
+            body: None,
             steps: 0,
             start: Instant::now(),
             bags: Vec::new(),
@@ -251,6 +255,7 @@ impl<'d> Machine<'d> {
         self.etrail.clear();
         self.k = DONE;
         self.failing = false;
+        self.body = None;
         self.steps = 0;
         self.start = Instant::now();
         self.bags.clear();
@@ -813,6 +818,7 @@ impl<'d> Machine<'d> {
                     if !self.cps.iter().any(|c| matches!(c.alt, Alt::Catch { .. })) {
                         return Err(e);
                     }
+                    self.body = None;
                     let Some(ball) = self.error_ball(&e) else {
                         return Err(e);
                     };
@@ -831,9 +837,26 @@ impl<'d> Machine<'d> {
         loop {
             if self.failing {
                 self.failing = false;
+                self.body = None;
                 if !self.backtrack()? {
                     return Ok(false);
                 }
+            }
+            if let Some((s, env, cutb, next)) = self.body.take() {
+                let goals = &self.db.seqs[s as usize];
+                let g = goals[0];
+                let after = if goals.len() == 1 {
+                    next
+                } else {
+                    self.push_frame(Frame {
+                        kind: FK::Seq(s, 1),
+                        env,
+                        cutb,
+                        next,
+                    })
+                };
+                self.exec(g, env, cutb, after)?;
+                continue;
             }
             let fi = self.k;
             let fr = self.conts[fi as usize];
@@ -1143,14 +1166,7 @@ impl<'d> Machine<'d> {
             }
         }
         match c.body {
-            Some(b) => {
-                self.k = self.push_frame(Frame {
-                    kind: FK::Seq(b, 0),
-                    env,
-                    cutb,
-                    next: after,
-                });
-            }
+            Some(b) => self.body = Some((b, env, cutb, after)),
             None => self.k = after,
         }
         true
