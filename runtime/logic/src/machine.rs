@@ -361,7 +361,7 @@ impl<'d> Machine<'d> {
 
     /// Gives an environment slot its first value (trailed when a
     /// choicepoint may come back to a time before it had one).
-    #[inline]
+    #[inline(always)]
     fn set_env(&mut self, e: usize, c: Cell) {
         self.envs[e] = c;
         if (e as u32) < self.eb {
@@ -369,7 +369,7 @@ impl<'d> Machine<'d> {
         }
     }
 
-    #[inline]
+    #[inline(always)]
     pub fn deref(&self, mut c: Cell) -> Cell {
         while let Cell::Ref(a) = c {
             let v = self.heap[a as usize];
@@ -381,7 +381,7 @@ impl<'d> Machine<'d> {
         c
     }
 
-    #[inline]
+    #[inline(always)]
     pub fn bind(&mut self, a: u32, c: Cell) {
         self.heap[a as usize] = c;
         if a < self.hb {
@@ -479,6 +479,7 @@ impl<'d> Machine<'d> {
     }
 
     /// Builds a code node on the heap, with environment `env`.
+    #[inline(always)]
     pub fn build(&mut self, t: u32, env: u32) -> Cell {
         let code = &self.db.code;
         match code[t as usize] {
@@ -498,18 +499,21 @@ impl<'d> Machine<'d> {
             T::Int(i) => Cell::Int(i),
             T::Flt(x) => Cell::Flt(x),
             T::Text(s) => Cell::Text(s),
-            T::Str(..) | T::Lis(_) => {
-                let slot = self.heap.len() as u32;
-                self.heap.push(Cell::Unset);
-                self.build_into(t, slot, env);
-                self.heap[slot as usize]
-            }
+            T::Str(..) | T::Lis(_) => self.build_compound(t, env),
         }
+    }
+
+    #[inline(never)]
+    fn build_compound(&mut self, t: u32, env: u32) -> Cell {
+        let slot = self.heap.len() as u32;
+        self.heap.push(Cell::Unset);
+        self.build_into(t, slot, env);
+        self.heap[slot as usize]
     }
 
     /// The cell for a simple code node placed at heap index `slot`, or
     /// `None` for a compound.
-    #[inline]
+    #[inline(always)]
     fn simple_cell(&mut self, t: T, slot: u32, env: u32) -> Option<Cell> {
         Some(match t {
             T::Var(v) => {
@@ -588,7 +592,7 @@ impl<'d> Machine<'d> {
     }
 
     /// Unifies a simple head node with a cell; `None` for a compound node.
-    #[inline]
+    #[inline(always)]
     fn head_simple(&mut self, t: T, c: Cell, env: u32) -> Option<bool> {
         Some(match t {
             T::Void => true,
@@ -1052,6 +1056,7 @@ impl<'d> Machine<'d> {
     }
 
     /// Calls predicate `f` with `self.args`; continues at `after`.
+    #[inline(always)]
     pub fn call_pred(&mut self, f: u32, after: u32) -> Result<()> {
         self.count_step()?;
         let kind = match self.db.preds.get(f as usize) {
