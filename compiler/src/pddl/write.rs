@@ -5,8 +5,9 @@
 //! `:constants`, other objects in the problem's `:objects`, structural facts
 //! of the domain into each problem's `:init`. What it cannot say is an error
 //! naming the item: spatial predicates or rule-defined derived predicates in
-//! an action or goal, a sort with two parents, behaviours are dropped
-//! silently (they have no PDDL meaning; the plan is the same).
+//! an action or goal, a sort with two parents. Behaviours, and spatial or
+//! rule-defined predicates no action or goal uses, are left out (they have
+//! no STRIPS meaning; the plans are the same).
 
 use crate::ir::{self, Domain, PredKind, SortId, Term};
 use std::collections::BTreeSet;
@@ -167,6 +168,31 @@ fn atoms_of(t: &Term, out: &mut BTreeSet<ir::Symbol>) {
     }
 }
 
+fn key(t: &Term) -> Option<(ir::Symbol, usize)> {
+    match t {
+        Term::Atom(a) => Some((*a, 0)),
+        Term::Compound(f, args) => Some((*f, args.len())),
+        _ => None,
+    }
+}
+
+/// Predicates some action or some problem's goal uses: the ones STRIPS
+/// needs. Others (background knowledge, numeric facts) are left out.
+fn used_preds(d: &Domain) -> BTreeSet<(ir::Symbol, usize)> {
+    let mut out = BTreeSet::new();
+    for a in &d.actions {
+        for t in a.pre.iter().map(|l| &l.atom).chain(&a.add).chain(&a.del) {
+            out.extend(key(t));
+        }
+    }
+    for p in &d.problems {
+        for l in &p.goal {
+            out.extend(key(&l.atom));
+        }
+    }
+    out
+}
+
 /// Sorts that need a PDDL type (not built in, or object-like built-ins left out).
 fn exported_sorts(d: &Domain) -> Vec<SortId> {
     (0..d.sorts.len() as u32)
@@ -241,10 +267,20 @@ pub fn write_domain(d: &Domain) -> Result<String, ExportError> {
             consts.push((d.name(o.name).to_string(), o.sort));
         }
     }
+    // Each enum value once, with the most specific enumerated sort listing it
+    // (`left` of `side <: face` is a `side`).
     for id in &sorts {
         if let Some(vals) = &d.sort(*id).values {
             for v in vals {
-                consts.push((d.name(*v).to_string(), *id));
+                let name = d.name(*v).to_string();
+                match consts.iter_mut().find(|(n, _)| *n == name) {
+                    Some(c) => {
+                        if d.is_subsort(*id, c.1) {
+                            c.1 = *id;
+                        }
+                    }
+                    None => consts.push((name, *id)),
+                }
             }
         }
     }
@@ -259,9 +295,16 @@ pub fn write_domain(d: &Domain) -> Result<String, ExportError> {
         }
         let _ = writeln!(s, "  )");
     }
+    let used = used_preds(d);
     let _ = writeln!(s, "  (:predicates");
     for p in &d.predicates {
-        if p.kind == PredKind::Spatial {
+        // Spatial predicates and rule-defined ones have no STRIPS form; they
+        // are background knowledge here (an action or goal using one was
+        // reported above).
+        if p.kind == PredKind::Spatial
+            || has_rules(d, p.name, p.args.len())
+            || !used.contains(&(p.name, p.args.len()))
+        {
             continue;
         }
         let names: Vec<String> = (0..p.args.len())
@@ -364,8 +407,12 @@ pub fn write_problem(d: &Domain, p: &ir::Problem) -> Result<String, ExportError>
     }
     let _ = writeln!(s, "  )");
     let _ = writeln!(s, "  (:init");
+    let used = used_preds(d);
     let mut seen = Vec::new();
     for t in &p.init {
+        if !key(t).is_some_and(|k| used.contains(&k)) {
+            continue;
+        }
         w.check_pred(t, &what)?;
         if !seen.contains(&t) {
             seen.push(t);
@@ -385,6 +432,9 @@ pub fn write_problem(d: &Domain, p: &ir::Problem) -> Result<String, ExportError>
         let Some(pid) = d.predicate(d.name(f), n) else {
             continue;
         };
+        if !used.contains(&(f, n)) {
+            continue;
+        }
         if d.pred(pid).kind == PredKind::Spatial || !is_ground(&c.head) || seen.contains(&&c.head) {
             continue;
         }

@@ -3,8 +3,9 @@
 //! * PDDL → faber → PDDL keeps meaning: the imported module is printed as
 //!   faber source, checked by faber's own checker, exported back to PDDL and
 //!   read again; a plan found on any of the three IRs is valid on the others.
-//! * faber → PDDL → faber is the identity after formatting: the faber source
-//!   of an import, exported and imported again, prints the same.
+//! * faber → PDDL → faber is the identity after formatting (comments and
+//!   blank lines aside): the source of an import, exported and imported
+//!   again, prints the same; so does a STRIPS faber file.
 
 mod common;
 
@@ -23,7 +24,7 @@ fn faber_source(dt: &str, pt: &str) -> String {
 
 fn without_comments(s: &str) -> String {
     s.lines()
-        .filter(|l| !l.trim_start().starts_with('%'))
+        .filter(|l| !l.trim_start().starts_with('%') && !l.trim().is_empty())
         .collect::<Vec<_>>()
         .join("\n")
         .trim()
@@ -87,15 +88,72 @@ fn pddl_to_faber_to_pddl_keeps_plans_valid_on_every_benchmark_domain() {
         }
         // Exporting the re-read PDDL gives the same text: a fixpoint.
         assert_eq!(export(&ir_c), (dt2.clone(), pt2.clone()), "{}", c.domain);
-        // faber → PDDL → faber: the same source after formatting.
+        // faber → PDDL → faber: the same source after formatting. (The first
+        // export drops predicates no action or goal uses, so compare from the
+        // faber source of the exported PDDL.)
         let fab2 = faber_source(&dt2, &pt2);
+        let (dt3, pt3) = export(&compile(&fab2));
+        let fab3 = faber_source(&dt3, &pt3);
         assert_eq!(
+            without_comments(&fab3),
             without_comments(&fab2),
-            without_comments(&fab),
             "{}/{}",
             c.domain,
             c.problem
         );
     }
     assert_eq!(seen_domains.len(), 18, "9 domains × 2 problems");
+}
+
+fn read_repo(rel: &str) -> String {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../..")
+        .join(rel);
+    std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+#[test]
+fn faber_to_pddl_to_faber_is_the_identity_after_formatting() {
+    let text = read_repo("tests/pddl/faber/blocks_strips.fab");
+    let ir = compile(&text);
+    let (dt, pt) = export(&ir);
+    let back = faber_source(&dt, &pt);
+    let mut map = SourceMap::new();
+    let f = map.add("blocks_strips.fab", text.clone());
+    let (m, diags) = faber_compiler::syntax::parse(f, &text);
+    assert!(diags.is_empty(), "{diags:#?}");
+    assert_eq!(
+        without_comments(&back),
+        without_comments(&print::module(&m, &text))
+    );
+}
+
+#[test]
+fn faber_domains_exported_to_pddl_give_plans_valid_in_faber() {
+    for (file, problem) in [
+        ("domains/blocks/blocks.fab", "sussman"),
+        ("domains/tube_pull/tube_pull.fab", "cube_out"),
+    ] {
+        let mut map = SourceMap::new();
+        let root = map.add(file, read_repo(file));
+        let (ir, diags) = faber_compiler::compile(&mut map, root, &mut NoFiles);
+        let ir = ir.unwrap_or_else(|| panic!("{file}: {diags:#?}"));
+        let p = ir
+            .problems
+            .iter()
+            .find(|p| ir.name(p.name) == problem)
+            .expect("problem");
+        let dt = write::write_domain(&ir).unwrap_or_else(|e| panic!("{file}: {e:?}"));
+        let pt = write::write_problem(&ir, p).unwrap_or_else(|e| panic!("{file}: {e:?}"));
+        let (pddl_ir, _) = pddl::read_ir(FileId(0), &dt, FileId(1), &pt)
+            .unwrap_or_else(|e| panic!("{file} exported:\n{dt}\n{pt}\n{e:#?}"));
+        let steps = solve(&pddl_ir);
+        validate(&ir, p, &steps).unwrap_or_else(|f| panic!("{file}: {}", f.message(&steps)));
+        let native = plan(&ir, p, &Options::default()).expect("grounds");
+        assert_eq!(
+            native.steps.len(),
+            steps.len(),
+            "{file}: same plan length both ways"
+        );
+    }
 }
