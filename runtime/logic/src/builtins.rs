@@ -324,7 +324,15 @@ impl Machine<'_> {
                         if x < 0 {
                             return Err(self.domain_error("not_less_than_zero", a0, &g));
                         }
-                        self.unify(a1, Cell::Int(x + 1))
+                        match x.checked_add(1) {
+                            Some(y) => self.unify(a1, Cell::Int(y)),
+                            None => {
+                                return Err(EngineError::Evaluation {
+                                    what: "int_overflow",
+                                    goal: g,
+                                });
+                            }
+                        }
                     }
                     (None, Some(y)) => {
                         if y < 0 {
@@ -342,9 +350,17 @@ impl Machine<'_> {
                     self.int_arg(a1, &g)?,
                     self.int_arg(a2, &g)?,
                 ) {
-                    (Some(x), Some(y), _) => self.unify(a2, Cell::Int(x + y)),
-                    (Some(x), None, Some(z)) => self.unify(a1, Cell::Int(z - x)),
-                    (None, Some(y), Some(z)) => self.unify(a0, Cell::Int(z - y)),
+                    (Some(x), Some(y), _) => match x.checked_add(y) {
+                        Some(z) => self.unify(a2, Cell::Int(z)),
+                        None => {
+                            return Err(EngineError::Evaluation {
+                                what: "int_overflow",
+                                goal: g,
+                            });
+                        }
+                    },
+                    (Some(x), None, Some(z)) => self.unify(a1, Cell::Int(z.wrapping_sub(x))),
+                    (None, Some(y), Some(z)) => self.unify(a0, Cell::Int(z.wrapping_sub(y))),
                     _ => return Err(EngineError::Instantiation { goal: g }),
                 }
             }
@@ -1102,11 +1118,11 @@ impl Machine<'_> {
                 if h.is_some_and(|h| l > h) {
                     self.failing = true;
                 } else {
-                    if h != Some(l) {
+                    if h != Some(l) && l < i64::MAX {
                         self.push_cp(
                             Alt::Between {
                                 var: v,
-                                next: l + 1,
+                                next: l.saturating_add(1),
                                 hi: h,
                             },
                             after,

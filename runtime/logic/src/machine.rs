@@ -478,6 +478,43 @@ impl<'d> Machine<'d> {
         false
     }
 
+    /// Builds the argument registers of a call from a block of code nodes,
+    /// writing each cell in place (no round trip through the stack).
+    #[inline(always)]
+    fn build_args(&mut self, at: u32, arity: u32, env: u32) {
+        self.args.clear();
+        self.args.resize(arity as usize, Cell::Unset);
+        for i in 0..arity as usize {
+            let t = self.db.code[at as usize + i];
+            match t {
+                T::Var(v) => {
+                    let e = (env + v) as usize;
+                    if self.envs[e] == Cell::Unset {
+                        let h = self.heap.len() as u32;
+                        self.heap.push(Cell::Ref(h));
+                        self.set_env(e, Cell::Ref(h));
+                        self.args[i] = Cell::Ref(h);
+                    } else {
+                        self.args[i] = self.envs[e];
+                    }
+                }
+                T::Void => {
+                    let h = self.heap.len() as u32;
+                    self.heap.push(Cell::Ref(h));
+                    self.args[i] = Cell::Ref(h);
+                }
+                T::Atom(a) => self.args[i] = Cell::Atom(a),
+                T::Int(n) => self.args[i] = Cell::Int(n),
+                T::Flt(x) => self.args[i] = Cell::Flt(x),
+                T::Text(x) => self.args[i] = Cell::Text(x),
+                T::Str(..) | T::Lis(_) => {
+                    let c = self.build_compound(at + i as u32, env);
+                    self.args[i] = c;
+                }
+            }
+        }
+    }
+
     /// Builds a code node on the heap, with environment `env`.
     #[inline(always)]
     pub fn build(&mut self, t: u32, env: u32) -> Cell {
@@ -920,20 +957,12 @@ impl<'d> Machine<'d> {
         match g {
             Goal::Call(f, at) => {
                 let arity = self.db.functors[f as usize].1;
-                self.args.clear();
-                for i in 0..arity {
-                    let c = self.build(at + i, env);
-                    self.args.push(c);
-                }
+                self.build_args(at, arity, env);
                 self.call_pred(f, after)
             }
             Goal::CallLast(f, at) => {
                 let arity = self.db.functors[f as usize].1;
-                self.args.clear();
-                for i in 0..arity {
-                    let c = self.build(at + i, env);
-                    self.args.push(c);
-                }
+                self.build_args(at, arity, env);
                 // No frame refers to this environment any more; unless a
                 // choicepoint may come back to it, its slots are free.
                 let mark = self.cps.last().map_or(0, |c| c.envs);
@@ -1226,7 +1255,7 @@ impl<'d> Machine<'d> {
                     if hi == Some(next) {
                         self.pop_cp();
                     } else if let Alt::Between { next: n, .. } = &mut self.cps[top].alt {
-                        *n += 1;
+                        *n = n.saturating_add(1);
                     }
                     self.bind(var, Cell::Int(next));
                     self.k = k;
