@@ -34,6 +34,8 @@ enum Command {
     Validate(cmd::validate::Args),
     /// Import PDDL into faber, or export faber to PDDL.
     Pddl(cmd::pddl::Args),
+    /// Answer a goal against a `.pl` program or a `.fab` domain.
+    Query(cmd::query::QueryArgs),
 }
 
 fn main() -> ExitCode {
@@ -56,5 +58,6 @@ fn main() -> ExitCode {
         Command::Plan(a) => cmd::plan::run(a),
         Command::Validate(a) => cmd::validate::run(a),
         Command::Pddl(a) => cmd::pddl::run(a),
+        Command::Query(a) => cmd::query::run(a),
     }
 }

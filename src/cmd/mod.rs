@@ -8,6 +8,7 @@ pub mod explain;
 pub mod fmt;
 pub mod pddl;
 pub mod plan;
+pub mod query;
 pub mod validate;
 
 use crate::loader::FsLoader;
