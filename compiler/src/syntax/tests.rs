@@ -82,6 +82,10 @@ fn operators_bind_as_in_prolog() {
         ("X is 7 mod 3", "is(X,mod(7,3))"),
         ("X = 1.5e3", "=(X,1500.0)"),
         ("!", "!"),
+        ("X = f(-)", "=(X,f(-))"),
+        ("X = [-, +]", "=(X,[-,+])"),
+        ("X = - (-)", "=(X,-(-))"),
+        ("X is 1 rdiv 3", "is(X,rdiv(1,3))"),
         ("foo(A, _, \"s\")", "foo(A,_,\"s\")"),
     ];
     for (src, want) in cases {
