@@ -114,7 +114,11 @@ fn import(args: &ImportArgs) -> ExitCode {
         return ExitCode::from(1);
     }
     let imported = to_ast::to_ast(df, &domain, &problems);
-    let text = print::module(&imported.module, "");
+    let text = format!(
+        "{}\n{}",
+        imported.header,
+        print::module(&imported.module, "")
+    );
     match &args.output {
         Some(out) => {
             if let Err(e) = write_atomic(out, &text) {

@@ -8,12 +8,13 @@
 //! static predicates `structural`, fluents `derived`, `(= a b)` and
 //! `(not (= a b))` become `a = b` and `a \= b`. Every rename (mangled names,
 //! parameters renamed because a constant has the same name) is listed in
-//! [`Imported::renames`] and as a comment at the top of the module.
+//! [`Imported::renames`] and in [`Imported::header`], comment lines to
+//! print above the module.
 
 use super::model::{self, Arg, Atom, Lit, Name, Typed};
 use crate::ast::{
-    ActionDecl, Comment, Ident, Item, Literal, Module, ObjectDecl, Param, PredDecl, PredKind,
-    ProblemDecl, SortDecl, Term, TermKind,
+    ActionDecl, Ident, Item, Literal, Module, ObjectDecl, Param, PredDecl, PredKind, ProblemDecl,
+    SortDecl, Term, TermKind,
 };
 use crate::span::{FileId, Span};
 
@@ -24,6 +25,9 @@ pub struct Imported {
     pub module: Module,
     /// `(PDDL name, faber name)` for every name that changed, in order.
     pub renames: Vec<(String, String)>,
+    /// Comment lines saying where the module came from and listing the
+    /// renames, to print above the module (`%` lines, each ending in `\n`).
+    pub header: String,
 }
 
 fn ident(n: &Name) -> Ident {
@@ -122,8 +126,9 @@ impl Conv<'_> {
                 n.push('_');
             }
             let orig = p.name.original.trim_start_matches('?').to_string();
-            if n != orig && !self.renames.iter().any(|(o, f)| *o == orig && *f == n) {
-                self.renames.push((format!("?{orig}"), n.clone()));
+            let var = format!("?{orig}");
+            if n != orig && !self.renames.iter().any(|(o, f)| *o == var && *f == n) {
+                self.renames.push((var, n.clone()));
             }
             out.push(n);
         }
@@ -221,42 +226,30 @@ pub fn to_ast(file: FileId, d: &model::Domain, problems: &[model::Problem]) -> I
             span: p.span,
         }));
     }
-    let mut comments = vec![Comment {
-        text: format!("% Imported from PDDL domain `{}`.", d.name.original),
-        span: Span::new(file, 0, 0),
-    }];
+    let mut header = format!("% Imported from PDDL domain `{}`.\n", d.name.original);
     if !c.renames.is_empty() {
-        let list: Vec<String> = c
-            .renames
-            .iter()
-            .map(|(o, f)| format!("{o} -> {f}"))
-            .collect();
         let mut line = String::from("% Renamed (PDDL -> faber):");
-        for (i, r) in list.iter().enumerate() {
+        let n = c.renames.len();
+        for (i, (o, f)) in c.renames.iter().enumerate() {
+            let r = format!("{o} -> {f}{}", if i + 1 < n { "," } else { "" });
             if line.len() + r.len() > 95 {
-                comments.push(Comment {
-                    text: line,
-                    span: Span::new(file, 0, 0),
-                });
+                header.push_str(&line);
+                header.push('\n');
                 line = String::from("%  ");
             }
             line.push(' ');
-            line.push_str(r);
-            if i + 1 < list.len() {
-                line.push(',');
-            }
+            line.push_str(&r);
         }
-        comments.push(Comment {
-            text: line,
-            span: Span::new(file, 0, 0),
-        });
+        header.push_str(&line);
+        header.push('\n');
     }
     Imported {
         module: Module {
             file,
             items,
-            comments,
+            comments: Vec::new(),
         },
         renames: c.renames,
+        header,
     }
 }
