@@ -190,9 +190,11 @@ pub fn run(args: &Args) -> ExitCode {
         }
     }
     let limits = Limits {
-        time: args
-            .time_limit
-            .map(|t| Duration::from_secs_f64(t).saturating_sub(start.elapsed())),
+        time: args.time_limit.map(|t| {
+            Duration::try_from_secs_f64(t)
+                .unwrap_or(Duration::MAX)
+                .saturating_sub(start.elapsed())
+        }),
         expansions: args.max_expansions,
         memory: args.memory_limit.map(|m| m.saturating_mul(1 << 20)),
     };
