@@ -57,6 +57,12 @@ impl Default for Options {
 
 pub(crate) const DONE: u32 = 0;
 
+/// True for a compound code node.
+#[inline(always)]
+fn is_compound(t: T) -> bool {
+    matches!(t, T::Str(..) | T::Lis(_))
+}
+
 #[derive(Debug, Clone, Copy)]
 pub(crate) enum FK {
     Done,
@@ -540,12 +546,50 @@ impl<'d> Machine<'d> {
         }
     }
 
+    /// Builds a compound code node on the heap (iteratively; the top cell
+    /// is returned, not stored).
     #[inline(never)]
     fn build_compound(&mut self, t: u32, env: u32) -> Cell {
-        let slot = self.heap.len() as u32;
-        self.heap.push(Cell::Unset);
-        self.build_into(t, slot, env);
-        self.heap[slot as usize]
+        let base = self.bstack.len();
+        let top = self.build_node(t, env);
+        while self.bstack.len() > base {
+            let Some((t, slot)) = self.bstack.pop() else {
+                break;
+            };
+            let c = self.build_node(t, env);
+            self.heap[slot as usize] = c;
+        }
+        top
+    }
+
+    /// Builds one code node: a compound's cells are pushed (its compound
+    /// arguments queued on the build stack) and its cell returned.
+    #[inline(always)]
+    fn build_node(&mut self, t: u32, env: u32) -> Cell {
+        match self.db.code[t as usize] {
+            T::Str(f, at) => {
+                let n = self.db.functors[f as usize].1;
+                let p = self.heap.len() as u32;
+                self.heap.push(Cell::Fun(f));
+                self.build_children(at, n, env);
+                Cell::Str(p)
+            }
+            T::Lis(at) => {
+                let p = self.heap.len() as u32;
+                self.build_children(at, 2, env);
+                Cell::Lis(p)
+            }
+            other => {
+                // not reached (only compounds are queued); a fresh variable
+                // gets its own cell
+                let h = self.heap.len() as u32;
+                let c = self.simple_cell(other, h, env).unwrap_or(Cell::Unset);
+                if c == Cell::Ref(h) {
+                    self.heap.push(c);
+                }
+                c
+            }
+        }
     }
 
     /// The cell for a simple code node placed at heap index `slot`, or
@@ -586,45 +630,6 @@ impl<'d> Machine<'d> {
                     self.bstack.push((at + i, slot));
                 }
             }
-        }
-    }
-
-    /// Builds code node `t` into heap cell `slot` (iteratively).
-    fn build_into(&mut self, t: u32, slot: u32, env: u32) {
-        let base = self.bstack.len();
-        let mut cur = Some((t, slot));
-        loop {
-            let (t, slot) = match cur.take() {
-                Some(x) => x,
-                None => {
-                    if self.bstack.len() <= base {
-                        break;
-                    }
-                    match self.bstack.pop() {
-                        Some(x) => x,
-                        None => break,
-                    }
-                }
-            };
-            let cell = match self.db.code[t as usize] {
-                T::Str(f, at) => {
-                    let n = self.db.functors[f as usize].1;
-                    let p = self.heap.len() as u32;
-                    self.heap.push(Cell::Fun(f));
-                    self.build_children(at, n, env);
-                    Cell::Str(p)
-                }
-                T::Lis(at) => {
-                    let p = self.heap.len() as u32;
-                    self.build_children(at, 2, env);
-                    Cell::Lis(p)
-                }
-                other => match self.simple_cell(other, slot, env) {
-                    Some(c) => c,
-                    None => continue,
-                },
-            };
-            self.heap[slot as usize] = cell;
         }
     }
 
@@ -669,6 +674,74 @@ impl<'d> Machine<'d> {
             }
             T::Str(..) | T::Lis(_) => return None,
         })
+    }
+
+    /// Unifies head list node `t` (`[A|B]`, code of `A` at `at`) with heap
+    /// cell `c`: the common case of simple `A` and `B` without the general
+    /// work loop (WAM `get_list` with `unify_variable`/`unify_value`).
+    #[inline(always)]
+    fn head_list(&mut self, t: u32, at: u32, c: Cell, env: u32) -> bool {
+        let code = &self.db.code;
+        let (ht, tt) = (code[at as usize], code[at as usize + 1]);
+        if is_compound(ht) || is_compound(tt) {
+            return self.unify_head(t, c, env);
+        }
+        match self.deref(c) {
+            Cell::Lis(p) => {
+                let (h, tl) = (self.heap[p as usize], self.heap[p as usize + 1]);
+                self.head_simple(ht, h, env) == Some(true)
+                    && self.head_simple(tt, tl, env) == Some(true)
+            }
+            Cell::Ref(r) => {
+                let p = self.heap.len() as u32;
+                let hc = self.simple_cell(ht, p, env).unwrap_or(Cell::Unset);
+                self.heap.push(hc);
+                let tc = self.simple_cell(tt, p + 1, env).unwrap_or(Cell::Unset);
+                self.heap.push(tc);
+                self.bind_checked(r, Cell::Lis(p))
+            }
+            _ => false,
+        }
+    }
+
+    /// Unifies head compound node `t` (`f(..)`, arguments at `at`) with heap
+    /// cell `c`, without the general work loop when its arguments are simple.
+    #[inline(always)]
+    fn head_struct(&mut self, t: u32, f: u32, at: u32, c: Cell, env: u32) -> bool {
+        let n = self.db.functors[f as usize].1;
+        let code = &self.db.code;
+        if code[at as usize..(at + n) as usize]
+            .iter()
+            .any(|&x| is_compound(x))
+        {
+            return self.unify_head(t, c, env);
+        }
+        match self.deref(c) {
+            Cell::Str(p) => {
+                if self.heap[p as usize] != Cell::Fun(f) {
+                    return false;
+                }
+                for i in 0..n {
+                    let sub = self.heap[(p + 1 + i) as usize];
+                    let st = self.db.code[(at + i) as usize];
+                    if self.head_simple(st, sub, env) != Some(true) {
+                        return false;
+                    }
+                }
+                true
+            }
+            Cell::Ref(r) => {
+                let p = self.heap.len() as u32;
+                self.heap.push(Cell::Fun(f));
+                for i in 0..n {
+                    let st = self.db.code[(at + i) as usize];
+                    let sc = self.simple_cell(st, p + 1 + i, env).unwrap_or(Cell::Unset);
+                    self.heap.push(sc);
+                }
+                self.bind_checked(r, Cell::Str(p))
+            }
+            _ => false,
+        }
     }
 
     /// Unifies head code node `t` (environment `env`) with heap cell `c`.
@@ -1193,7 +1266,9 @@ impl<'d> Machine<'d> {
                     }
                     _ => false,
                 },
-                _ => self.unify_head(t, a, env),
+                T::Lis(at) => self.head_list(t, at, a, env),
+                T::Str(f, at) => self.head_struct(t, f, at, a, env),
+                other => self.head_simple(other, a, env).unwrap_or(false),
             };
             if !ok {
                 return false;
