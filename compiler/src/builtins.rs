@@ -3,27 +3,22 @@
 //! The checker accepts calls to these without a declaration; the control
 //! constructs among them have goal arguments that it checks in turn.
 
-/// Built-in predicates of the engine.
+/// Built-in predicates of the engine: its control constructs and the table
+/// of `runtime/logic/src/builtins.rs` (a test there keeps the two equal).
 pub const PREDICATES: &[(&str, usize)] = &[
-    ("true", 0),
-    ("fail", 0),
-    ("false", 0),
     ("!", 0),
-    ("halt", 0),
-    ("nl", 0),
     (",", 2),
     (";", 2),
     ("->", 2),
     ("*->", 2),
-    ("\\+", 1),
-    ("not", 1),
-    ("call", 1),
-    ("call", 2),
-    ("call", 3),
-    ("call", 4),
-    ("call", 5),
+    ("halt", 0),
+    ("true", 0),
+    ("otherwise", 0),
+    ("fail", 0),
+    ("false", 0),
     ("=", 2),
     ("\\=", 2),
+    ("unify_with_occurs_check", 2),
     ("==", 2),
     ("\\==", 2),
     ("@<", 2),
@@ -31,13 +26,6 @@ pub const PREDICATES: &[(&str, usize)] = &[
     ("@=<", 2),
     ("@>=", 2),
     ("compare", 3),
-    ("is", 2),
-    ("=:=", 2),
-    ("=\\=", 2),
-    ("<", 2),
-    (">", 2),
-    ("=<", 2),
-    (">=", 2),
     ("var", 1),
     ("nonvar", 1),
     ("atom", 1),
@@ -49,90 +37,112 @@ pub const PREDICATES: &[(&str, usize)] = &[
     ("callable", 1),
     ("is_list", 1),
     ("ground", 1),
+    ("string", 1),
+    ("is", 2),
+    ("=:=", 2),
+    ("=\\=", 2),
+    ("<", 2),
+    (">", 2),
+    ("=<", 2),
+    (">=", 2),
+    ("succ", 2),
+    ("plus", 3),
     ("functor", 3),
     ("arg", 3),
     ("=..", 2),
     ("copy_term", 2),
+    ("numbervars", 3),
+    ("term_variables", 2),
     ("findall", 3),
     ("findall", 4),
     ("forall", 2),
     ("aggregate_all", 3),
     ("between", 3),
-    ("succ", 2),
-    ("plus", 3),
     ("length", 2),
     ("msort", 2),
     ("sort", 2),
     ("sort", 4),
-    ("predsort", 3),
     ("keysort", 2),
+    ("call", 1),
+    ("call", 2),
+    ("call", 3),
+    ("call", 4),
+    ("call", 5),
+    ("call", 6),
+    ("call", 7),
+    ("call", 8),
+    ("\\+", 1),
+    ("not", 1),
+    ("once", 1),
+    ("ignore", 1),
+    ("catch", 3),
+    ("throw", 1),
     ("atom_codes", 2),
     ("atom_chars", 2),
+    ("char_code", 2),
     ("atom_length", 2),
     ("atom_number", 2),
     ("number_codes", 2),
-    ("char_code", 2),
     ("atom_concat", 3),
+    ("atomic_list_concat", 2),
+    ("atomic_list_concat", 3),
+    ("upcase_atom", 2),
+    ("downcase_atom", 2),
     ("sub_atom", 5),
     ("atom_string", 2),
-    ("number_string", 2),
     ("string_concat", 3),
     ("string_chars", 2),
     ("string_codes", 2),
     ("string_to_atom", 2),
     ("string_length", 2),
+    ("number_string", 2),
     ("term_to_atom", 2),
     ("write", 1),
     ("print", 1),
     ("writeln", 1),
-    ("write_canonical", 1),
     ("writeq", 1),
+    ("write_canonical", 1),
+    ("nl", 0),
+    ("tab", 1),
     ("format", 1),
     ("format", 2),
-    ("tab", 1),
-    ("assert", 1),
-    ("asserta", 1),
-    ("assertz", 1),
-    ("retract", 1),
-    ("retractall", 1),
-    ("catch", 3),
-    ("throw", 1),
-    ("once", 1),
-    ("ignore", 1),
-    ("tab", 1),
-    ("nb_getval", 2),
-    ("b_getval", 2),
-    ("nb_setval", 2),
-    ("b_setval", 2),
+    ("statistics", 2),
+    ("must_be", 2),
 ];
 
-/// The list predicates of `stdlib/lists.fab`, which the engine loads itself.
-pub const LIST_PREDICATES: &[(&str, usize)] = &[
-    ("member", 2),
-    ("memberchk", 2),
-    ("append", 3),
-    ("reverse", 2),
-    ("nth0", 3),
-    ("nth1", 3),
-    ("last", 2),
-    ("sum_list", 2),
-    ("max_list", 2),
-    ("min_list", 2),
-    ("exclude", 3),
-    ("include", 3),
-    ("maplist", 2),
-    ("maplist", 3),
-    ("select", 3),
-    ("delete", 3),
-    ("subtract", 3),
-    ("list_to_set", 2),
-    ("numlist", 3),
-    ("permutation", 2),
-];
+/// The library predicates of `stdlib/lists.fab`, which the engine loads into
+/// every database: callable without a `use`, and replaced by a program's own
+/// definition (as SWI-Prolog's autoloaded library is).
+pub fn library() -> &'static [(String, usize)] {
+    static LIB: std::sync::OnceLock<Vec<(String, usize)>> = std::sync::OnceLock::new();
+    LIB.get_or_init(|| {
+        let text = include_str!("../../stdlib/lists.fab");
+        let (m, _) = crate::syntax::parse(crate::span::FileId(0), text);
+        let mut out: Vec<(String, usize)> = vec![];
+        for item in &m.items {
+            if let crate::ast::Item::Clause(c) = item {
+                let key = match &c.head.kind {
+                    crate::ast::TermKind::Atom(a) => (a.clone(), 0),
+                    crate::ast::TermKind::Compound { functor, args } => (functor.clone(), args.len()),
+                    _ => continue,
+                };
+                if !key.0.starts_with('$') && !out.contains(&key) {
+                    out.push(key);
+                }
+            }
+        }
+        out
+    })
+}
 
-/// True for a built-in or a list predicate.
+/// True for a built-in predicate (which a program cannot redefine).
 pub fn is_builtin(name: &str, arity: usize) -> bool {
-    PREDICATES.contains(&(name, arity)) || LIST_PREDICATES.contains(&(name, arity))
+    PREDICATES.contains(&(name, arity))
+}
+
+/// True for a library predicate of `stdlib/lists.fab`.
+pub fn is_library(name: &str, arity: usize) -> bool {
+    library().iter().any(|(n, a)| n == name && *a == arity)
 }
 
 /// Which arguments of a control construct are goals.

@@ -219,6 +219,9 @@ impl Checker<'_> {
         if self.is_implicit(name, arity) {
             return Lookup::Implicit;
         }
+        if builtins::is_library(name, arity) {
+            return Lookup::Builtin;
+        }
         if is_head {
             return Lookup::Implicit;
         }
