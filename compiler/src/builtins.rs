@@ -123,7 +123,9 @@ pub fn library() -> &'static [(String, usize)] {
             if let crate::ast::Item::Clause(c) = item {
                 let key = match &c.head.kind {
                     crate::ast::TermKind::Atom(a) => (a.clone(), 0),
-                    crate::ast::TermKind::Compound { functor, args } => (functor.clone(), args.len()),
+                    crate::ast::TermKind::Compound { functor, args } => {
+                        (functor.clone(), args.len())
+                    }
                     _ => continue,
                 };
                 if !key.0.starts_with('$') && !out.contains(&key) {

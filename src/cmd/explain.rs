@@ -25,7 +25,13 @@ const RUNTIME_CODES: &str = include_str!("../../runtime/logic/CODES.md");
 /// `(code, title, explanation)` of every code: the compiler's, then the runtime's.
 fn all_codes() -> Vec<(String, String, String)> {
     let mut out: Vec<(String, String, String)> = codes::all()
-        .map(|c| (c.code.to_string(), c.title.to_string(), c.explanation.trim_end().to_string()))
+        .map(|c| {
+            (
+                c.code.to_string(),
+                c.title.to_string(),
+                c.explanation.trim_end().to_string(),
+            )
+        })
         .collect();
     for section in RUNTIME_CODES.split("\n## ").skip(1) {
         let (head, body) = section.split_once('\n').unwrap_or((section, ""));
@@ -51,6 +57,8 @@ pub fn run(args: &Args) -> ExitCode {
             println!("{c}: {title}\n\n{text}");
             ExitCode::SUCCESS
         }
-        None => super::fail(format!("unknown code `{code}`; `faber explain --list` lists them")),
+        None => super::fail(format!(
+            "unknown code `{code}`; `faber explain --list` lists them"
+        )),
     }
 }

@@ -9,7 +9,9 @@ use std::path::Path;
 fn engine_table() -> Vec<(String, usize)> {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../runtime/logic/src/builtins.rs");
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    let start = text.find("pub(crate) const BUILTINS").expect("the engine's BUILTINS table");
+    let start = text
+        .find("pub(crate) const BUILTINS")
+        .expect("the engine's BUILTINS table");
     let mut out = vec![];
     for line in text[start..].lines().skip(1) {
         let l = line.trim();
@@ -17,8 +19,12 @@ fn engine_table() -> Vec<(String, usize)> {
             break;
         }
         // ("name", arity, Variant),
-        let Some(rest) = l.strip_prefix("(\"") else { continue };
-        let Some(end) = rest.find("\", ") else { continue };
+        let Some(rest) = l.strip_prefix("(\"") else {
+            continue;
+        };
+        let Some(end) = rest.find("\", ") else {
+            continue;
+        };
         let name = rest[..end].replace("\\\\", "\\");
         let arity: usize = rest[end + 3..]
             .split(',')
@@ -51,8 +57,21 @@ fn checker_and_engine_agree_on_builtins() {
 #[test]
 fn library_predicates_are_read_from_stdlib_lists() {
     let lib = faber_compiler::builtins::library();
-    for p in [("member", 2), ("append", 3), ("reverse", 2), ("nth0", 3), ("nth1", 3), ("last", 2)] {
-        assert!(lib.iter().any(|(n, a)| n == p.0 && *a == p.1), "{p:?} not in std::lists");
+    for p in [
+        ("member", 2),
+        ("append", 3),
+        ("reverse", 2),
+        ("nth0", 3),
+        ("nth1", 3),
+        ("last", 2),
+    ] {
+        assert!(
+            lib.iter().any(|(n, a)| n == p.0 && *a == p.1),
+            "{p:?} not in std::lists"
+        );
     }
-    assert!(!lib.iter().any(|(n, _)| n.starts_with('$')), "helpers must not be exported");
+    assert!(
+        !lib.iter().any(|(n, _)| n.starts_with('$')),
+        "helpers must not be exported"
+    );
 }

@@ -5,11 +5,16 @@
 use std::path::{Path, PathBuf};
 
 fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
-    let Ok(entries) = std::fs::read_dir(dir) else { return };
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return;
+    };
     let mut entries: Vec<PathBuf> = entries.filter_map(|e| e.ok().map(|e| e.path())).collect();
     entries.sort();
     for p in entries {
-        let name = p.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+        let name = p
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default();
         if p.is_dir() {
             if name != "target" && !name.starts_with('.') {
                 rust_files(&p, out);
@@ -26,7 +31,12 @@ fn workspace_files() -> Vec<PathBuf> {
     for dir in ["src", "compiler", "runtime", "tests", "fuzz"] {
         rust_files(&root.join(dir), &mut files);
     }
-    assert!(files.len() > 20, "found only {} Rust files under {}", files.len(), root.display());
+    assert!(
+        files.len() > 20,
+        "found only {} Rust files under {}",
+        files.len(),
+        root.display()
+    );
     files
 }
 
@@ -40,7 +50,11 @@ fn every_rust_file_has_module_docs() {
         })
         .map(|p| p.display().to_string())
         .collect();
-    assert!(missing.is_empty(), "files without `//!` module docs:\n{}", missing.join("\n"));
+    assert!(
+        missing.is_empty(),
+        "files without `//!` module docs:\n{}",
+        missing.join("\n")
+    );
 }
 
 #[test]
@@ -61,5 +75,9 @@ fn no_placeholders_or_disabled_tests() {
             }
         }
     }
-    assert!(found.is_empty(), "placeholders or disabled tests:\n{}", found.join("\n"));
+    assert!(
+        found.is_empty(),
+        "placeholders or disabled tests:\n{}",
+        found.join("\n")
+    );
 }
