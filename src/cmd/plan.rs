@@ -184,10 +184,10 @@ pub fn run(args: &Args) -> ExitCode {
         (Some(HeuristicArg::Max), _) => Heuristic::Max,
         (Some(HeuristicArg::Lmcut), _) | (None, Algorithm::Astar) => Heuristic::LmCut,
     };
-    if let Some(t) = args.time_limit {
-        if !(t.is_finite() && t > 0.0) {
-            return super::fail("--time-limit must be a positive number of seconds");
-        }
+    if let Some(t) = args.time_limit
+        && !(t.is_finite() && t > 0.0)
+    {
+        return super::fail("--time-limit must be a positive number of seconds");
     }
     let limits = Limits {
         time: args.time_limit.map(|t| {
