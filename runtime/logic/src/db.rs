@@ -120,6 +120,9 @@ pub(crate) struct Index {
     /// `lists[0]`: every clause; `lists[1]`: clauses whose first argument is a
     /// variable; then one list per key.
     pub lists: Vec<Vec<u32>>,
+    /// The list for a list-cell first argument (`lists[1]` until a clause
+    /// with a list-cell first argument is added).
+    pub lis: u32,
     keys: Vec<(Key, u32)>,
     map: FxMap<Key, u32>,
 }
@@ -128,6 +131,7 @@ impl Index {
     fn new() -> Index {
         Index {
             lists: vec![Vec::new(), Vec::new()],
+            lis: 1,
             keys: Vec::new(),
             map: FxMap::default(),
         }
@@ -149,6 +153,9 @@ impl Index {
                         let base = self.lists[1].clone();
                         self.lists.push(base);
                         self.keys.push((k, id));
+                        if k == Key::Lis {
+                            self.lis = id;
+                        }
                         if self.keys.len() > 8 {
                             self.map.insert(k, id);
                             if self.map.len() == 9 {

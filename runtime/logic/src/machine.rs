@@ -379,7 +379,7 @@ impl<'d> Machine<'d> {
     pub fn deref(&self, mut c: Cell) -> Cell {
         while let Cell::Ref(a) = c {
             let v = self.heap[a as usize];
-            if v == Cell::Ref(a) {
+            if matches!(v, Cell::Ref(b) if b == a) {
                 return c;
             }
             c = v;
@@ -452,8 +452,19 @@ impl<'d> Machine<'d> {
         true
     }
 
+    #[inline(always)]
     fn bind_checked(&mut self, v: u32, t: Cell) -> bool {
-        if self.opts.occurs_check && self.occurs(v, t) {
+        if self.opts.occurs_check {
+            return self.bind_occurs(v, t);
+        }
+        self.bind(v, t);
+        true
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn bind_occurs(&mut self, v: u32, t: Cell) -> bool {
+        if self.occurs(v, t) {
             return false;
         }
         self.bind(v, t);
@@ -489,33 +500,39 @@ impl<'d> Machine<'d> {
     #[inline(always)]
     fn build_args(&mut self, at: u32, arity: u32, env: u32) {
         self.args.clear();
-        self.args.resize(arity as usize, Cell::Unset);
-        for i in 0..arity as usize {
-            let t = self.db.code[at as usize + i];
+        let db = self.db;
+        let block = &db.code[at as usize..(at + arity) as usize];
+        for (i, &t) in block.iter().enumerate() {
+            // each arm pushes its cell directly (see `push_simple`)
             match t {
                 T::Var(v) => {
                     let e = (env + v) as usize;
-                    if self.envs[e] == Cell::Unset {
-                        let h = self.heap.len() as u32;
-                        self.heap.push(Cell::Ref(h));
-                        self.set_env(e, Cell::Ref(h));
-                        self.args[i] = Cell::Ref(h);
-                    } else {
-                        self.args[i] = self.envs[e];
+                    match self.envs[e] {
+                        Cell::Unset => {
+                            let h = self.heap.len() as u32;
+                            self.heap.push(Cell::Ref(h));
+                            self.set_env(e, Cell::Ref(h));
+                            self.args.push(Cell::Ref(h));
+                        }
+                        Cell::Ref(a) => self.args.push(Cell::Ref(a)),
+                        Cell::Lis(a) => self.args.push(Cell::Lis(a)),
+                        Cell::Str(a) => self.args.push(Cell::Str(a)),
+                        Cell::Atom(a) => self.args.push(Cell::Atom(a)),
+                        c => self.args.push(c),
                     }
                 }
                 T::Void => {
                     let h = self.heap.len() as u32;
                     self.heap.push(Cell::Ref(h));
-                    self.args[i] = Cell::Ref(h);
+                    self.args.push(Cell::Ref(h));
                 }
-                T::Atom(a) => self.args[i] = Cell::Atom(a),
-                T::Int(n) => self.args[i] = Cell::Int(n),
-                T::Flt(x) => self.args[i] = Cell::Flt(x),
-                T::Text(x) => self.args[i] = Cell::Text(x),
+                T::Atom(a) => self.args.push(Cell::Atom(a)),
+                T::Int(n) => self.args.push(Cell::Int(n)),
+                T::Flt(x) => self.args.push(Cell::Flt(x)),
+                T::Text(x) => self.args.push(Cell::Text(x)),
                 T::Str(..) | T::Lis(_) => {
                     let c = self.build_compound(at + i as u32, env);
-                    self.args[i] = c;
+                    self.args.push(c);
                 }
             }
         }
@@ -529,7 +546,7 @@ impl<'d> Machine<'d> {
             T::Var(v) => {
                 let slot = (env + v) as usize;
                 let c = self.envs[slot];
-                if c == Cell::Unset {
+                if matches!(c, Cell::Unset) {
                     let nv = self.new_var();
                     self.set_env(slot, nv);
                     nv
@@ -584,7 +601,7 @@ impl<'d> Machine<'d> {
                 // gets its own cell
                 let h = self.heap.len() as u32;
                 let c = self.simple_cell(other, h, env).unwrap_or(Cell::Unset);
-                if c == Cell::Ref(h) {
+                if matches!(c, Cell::Ref(x) if x == h) {
                     self.heap.push(c);
                 }
                 c
@@ -600,7 +617,7 @@ impl<'d> Machine<'d> {
             T::Var(v) => {
                 let e = (env + v) as usize;
                 let c = self.envs[e];
-                if c == Cell::Unset {
+                if matches!(c, Cell::Unset) {
                     self.set_env(e, Cell::Ref(slot));
                     Cell::Ref(slot)
                 } else {
@@ -616,19 +633,47 @@ impl<'d> Machine<'d> {
         })
     }
 
+    /// Pushes the cell of a simple code node onto the heap; false (nothing
+    /// pushed) for a compound. Each arm stores its cell directly (building a
+    /// 16-byte cell in a temporary and copying it stalls store forwarding).
+    #[inline(always)]
+    fn push_simple(&mut self, t: T, env: u32) -> bool {
+        let slot = self.heap.len() as u32;
+        match t {
+            T::Var(v) => {
+                let e = (env + v) as usize;
+                match self.envs[e] {
+                    Cell::Unset => {
+                        self.set_env(e, Cell::Ref(slot));
+                        self.heap.push(Cell::Ref(slot));
+                    }
+                    Cell::Ref(a) => self.heap.push(Cell::Ref(a)),
+                    Cell::Lis(a) => self.heap.push(Cell::Lis(a)),
+                    Cell::Str(a) => self.heap.push(Cell::Str(a)),
+                    Cell::Atom(a) => self.heap.push(Cell::Atom(a)),
+                    c => self.heap.push(c),
+                }
+            }
+            T::Void => self.heap.push(Cell::Ref(slot)),
+            T::Atom(a) => self.heap.push(Cell::Atom(a)),
+            T::Int(i) => self.heap.push(Cell::Int(i)),
+            T::Flt(x) => self.heap.push(Cell::Flt(x)),
+            T::Text(s) => self.heap.push(Cell::Text(s)),
+            T::Str(..) | T::Lis(_) => return false,
+        }
+        true
+    }
+
     /// Pushes the cells of `n` code nodes starting at `at` (simple ones
     /// directly, compounds as placeholders queued on the build stack).
     #[inline]
     fn build_children(&mut self, at: u32, n: u32, env: u32) {
         for i in 0..n {
-            let slot = self.heap.len() as u32;
             let t = self.db.code[(at + i) as usize];
-            match self.simple_cell(t, slot, env) {
-                Some(c) => self.heap.push(c),
-                None => {
-                    self.heap.push(Cell::Unset);
-                    self.bstack.push((at + i, slot));
-                }
+            if !self.push_simple(t, env) {
+                let slot = self.heap.len() as u32;
+                self.heap.push(Cell::Unset);
+                self.bstack.push((at + i, slot));
             }
         }
     }
@@ -641,7 +686,7 @@ impl<'d> Machine<'d> {
             T::Var(v) => {
                 let e = (env + v) as usize;
                 let old = self.envs[e];
-                if old == Cell::Unset {
+                if matches!(old, Cell::Unset) {
                     self.set_env(e, c);
                     true
                 } else {
@@ -694,11 +739,16 @@ impl<'d> Machine<'d> {
             }
             Cell::Ref(r) => {
                 let p = self.heap.len() as u32;
-                let hc = self.simple_cell(ht, p, env).unwrap_or(Cell::Unset);
-                self.heap.push(hc);
-                let tc = self.simple_cell(tt, p + 1, env).unwrap_or(Cell::Unset);
-                self.heap.push(tc);
-                self.bind_checked(r, Cell::Lis(p))
+                self.push_simple(ht, env);
+                self.push_simple(tt, env);
+                if self.opts.occurs_check {
+                    return self.bind_occurs(r, Cell::Lis(p));
+                }
+                self.heap[r as usize] = Cell::Lis(p);
+                if r < self.hb {
+                    self.trail.push(r);
+                }
+                true
             }
             _ => false,
         }
@@ -718,7 +768,7 @@ impl<'d> Machine<'d> {
         }
         match self.deref(c) {
             Cell::Str(p) => {
-                if self.heap[p as usize] != Cell::Fun(f) {
+                if !matches!(self.heap[p as usize], Cell::Fun(g) if g == f) {
                     return false;
                 }
                 for i in 0..n {
@@ -735,10 +785,16 @@ impl<'d> Machine<'d> {
                 self.heap.push(Cell::Fun(f));
                 for i in 0..n {
                     let st = self.db.code[(at + i) as usize];
-                    let sc = self.simple_cell(st, p + 1 + i, env).unwrap_or(Cell::Unset);
-                    self.heap.push(sc);
+                    self.push_simple(st, env);
                 }
-                self.bind_checked(r, Cell::Str(p))
+                if self.opts.occurs_check {
+                    return self.bind_occurs(r, Cell::Str(p));
+                }
+                self.heap[r as usize] = Cell::Str(p);
+                if r < self.hb {
+                    self.trail.push(r);
+                }
+                true
             }
             _ => false,
         }
@@ -765,7 +821,7 @@ impl<'d> Machine<'d> {
             let ok = match node {
                 T::Str(f, at) => match self.deref(c) {
                     Cell::Str(p) => {
-                        if self.heap[p as usize] != Cell::Fun(f) {
+                        if !matches!(self.heap[p as usize], Cell::Fun(g) if g == f) {
                             false
                         } else {
                             let n = self.db.functors[f as usize].1;
@@ -1203,10 +1259,13 @@ impl<'d> Machine<'d> {
     fn call_user(&mut self, f: u32, after: u32) {
         let db = self.db;
         let pred = &db.preds[f as usize];
-        let lid = if self.args.is_empty() {
-            0
-        } else {
-            pred.index.select(self.key(self.args[0]))
+        let lid = match self.args.first() {
+            None => 0,
+            Some(&a) => match self.deref(a) {
+                Cell::Lis(_) => pred.index.lis,
+                Cell::Ref(_) => 0,
+                c => pred.index.select(self.key(c)),
+            },
         };
         let list = &pred.index.lists[lid as usize];
         match list.len() {
@@ -1237,21 +1296,24 @@ impl<'d> Machine<'d> {
         }
     }
 
+    #[inline(always)]
     fn try_clause(&mut self, f: u32, ci: u32, cutb: u32, after: u32) -> bool {
         let db = self.db;
         let c = &db.preds[f as usize].clauses[ci as usize];
         let env = self.envs.len() as u32;
         self.envs
             .resize(self.envs.len() + c.nvars as usize, Cell::Unset);
-        for i in 0..self.args.len() {
+        let n = self.args.len();
+        let head = &db.code[c.head as usize..c.head as usize + n];
+        for (i, &node) in head.iter().enumerate() {
             let a = self.args[i];
             let t = c.head + i as u32;
-            let ok = match db.code[t as usize] {
+            let ok = match node {
                 T::Void => true,
                 T::Var(v) => {
                     let e = (env + v) as usize;
                     let old = self.envs[e];
-                    if old == Cell::Unset {
+                    if matches!(old, Cell::Unset) {
                         self.set_env(e, a);
                         true
                     } else {
