@@ -396,13 +396,13 @@ fn run(
             stats.states = store.len as u64;
             return Outcome::Plan(extract(&nodes, id));
         }
-        stats.expanded += 1;
         if let Some(n) = limits.expansions
-            && stats.expanded > n
+            && stats.expanded >= n
         {
             stats.states = store.len as u64;
             return Outcome::Limit(Limit::Expansions(n));
         }
+        stats.expanded += 1;
         if stats.expanded.is_multiple_of(64) {
             if let Some(t) = limits.time
                 && start.elapsed() > t
