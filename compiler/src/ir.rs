@@ -22,12 +22,34 @@ pub const FORMAT_VERSION: u32 = 1;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 pub struct Symbol(pub u32);
 
+/// A fast, non-cryptographic hash for the symbol table (FNV-1a over the
+/// name's bytes): names come from source text, not from an adversary that a
+/// hash-flooding defence would matter against.
+#[derive(Default, Clone, Copy)]
+pub struct NameHasher(u64);
+
+impl std::hash::Hasher for NameHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        let mut h = if self.0 == 0 { 0xcbf2_9ce4_8422_2325 } else { self.0 };
+        for b in bytes {
+            h ^= u64::from(*b);
+            h = h.wrapping_mul(0x0100_0000_01b3);
+        }
+        self.0 = h;
+    }
+}
+
+type NameMap = HashMap<String, Symbol, std::hash::BuildHasherDefault<NameHasher>>;
+
 /// The symbol table: each distinct name once.
 #[derive(Debug, Clone, Default, Serialize, Deserialize)]
 pub struct Interner {
     names: Vec<String>,
     #[serde(skip)]
-    index: HashMap<String, Symbol>,
+    index: NameMap,
 }
 
 impl Interner {

@@ -844,12 +844,56 @@ impl Cx<'_> {
 
 /// Skips the leading keyword pair of an item.
 fn skip(it: &mut Pairs<Rule>) {
-    if it
-        .peek()
-        .is_some_and(|p| format!("{:?}", p.as_rule()).starts_with("kw_"))
-    {
+    if it.peek().is_some_and(|p| is_keyword(p.as_rule())) {
         it.next();
     }
+}
+
+/// The keyword rules (`kw_not` excepted: it carries meaning).
+fn is_keyword(r: Rule) -> bool {
+    matches!(
+        r,
+        Rule::kw_action
+            | Rule::kw_add
+            | Rule::kw_angle
+            | Rule::kw_at
+            | Rule::kw_attached
+            | Rule::kw_behaviour
+            | Rule::kw_camera
+            | Rule::kw_del
+            | Rule::kw_demo
+            | Rule::kw_derived
+            | Rule::kw_does
+            | Rule::kw_example
+            | Rule::kw_from
+            | Rule::kw_goal
+            | Rule::kw_hg
+            | Rule::kw_hs
+            | Rule::kw_hypothesis
+            | Rule::kw_in
+            | Rule::kw_init
+            | Rule::kw_learn
+            | Rule::kw_match
+            | Rule::kw_media
+            | Rule::kw_module
+            | Rule::kw_object
+            | Rule::kw_part
+            | Rule::kw_pre
+            | Rule::kw_problem
+            | Rule::kw_robot
+            | Rule::kw_scene
+            | Rule::kw_side
+            | Rule::kw_solve
+            | Rule::kw_sort
+            | Rule::kw_spatial
+            | Rule::kw_state
+            | Rule::kw_structural
+            | Rule::kw_then
+            | Rule::kw_to
+            | Rule::kw_tolerance
+            | Rule::kw_tool
+            | Rule::kw_use
+    )
 }
 
 fn field_inner(p: P) -> Option<P> {
