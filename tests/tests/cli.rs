@@ -1,4 +1,4 @@
-//! The command-line cases of `tests/cli/`: each `.toml` file runs `faber`
+//! The command-line cases of `tests/cli/` and `tests/pddl/cli/`: each `.toml` file runs `faber`
 //! with arguments and states its exit code, standard output and standard
 //! error (trycmd; `...` and `[..]` match any lines or text). Cases run in
 //! the repository root (`fs.cwd = "../.."`) unless they bring a sandbox
@@ -13,8 +13,9 @@ use faber_tests::{faber_binary, workspace_root};
 #[test]
 fn cli_cases() {
     let faber = faber_binary().unwrap_or_else(|e| panic!("{e}"));
-    let dir = workspace_root().join("tests").join("cli");
+    let root = workspace_root().join("tests");
     trycmd::TestCases::new()
         .register_bin("faber", faber)
-        .case(dir.join("*.toml"));
+        .case(root.join("cli").join("*.toml"))
+        .case(root.join("pddl").join("cli").join("*.toml"));
 }
