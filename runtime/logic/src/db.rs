@@ -110,6 +110,9 @@ pub(crate) struct CompiledClause {
     pub body: Option<u32>,
     /// First-argument key, none when the first argument is a variable.
     pub key: Option<Key>,
+    /// Bit `i` set: head argument `i` (`i < 64`) is a list cell or compound
+    /// whose arguments are all simple (unified without the work loop).
+    pub flat: u64,
     /// The clause as loaded.
     pub source: ir::Clause,
 }
@@ -617,6 +620,21 @@ impl Database {
             None => None,
             Some(_) => self.key_of(self.code[head as usize]),
         };
+        let simple = |t: T| !matches!(t, T::Str(..) | T::Lis(_));
+        let mut flat = 0u64;
+        for i in 0..args.len().min(64) {
+            let (at, n) = match self.code[head as usize + i] {
+                T::Lis(at) => (at, 2),
+                T::Str(f, at) => (at, self.functors[f as usize].1),
+                _ => continue,
+            };
+            if self.code[at as usize..(at + n) as usize]
+                .iter()
+                .all(|&t| simple(t))
+            {
+                flat |= 1 << i;
+            }
+        }
         Ok((
             f,
             CompiledClause {
@@ -624,6 +642,7 @@ impl Database {
                 nvars: vars.next,
                 body,
                 key,
+                flat,
                 source: c.clone(),
             },
         ))

@@ -731,6 +731,12 @@ impl<'d> Machine<'d> {
         if is_compound(ht) || is_compound(tt) {
             return self.unify_head(t, c, env);
         }
+        self.head_flat_list(ht, tt, c, env)
+    }
+
+    /// [`Machine::head_list`] for simple `ht` and `tt`.
+    #[inline(always)]
+    fn head_flat_list(&mut self, ht: T, tt: T, c: Cell, env: u32) -> bool {
         match self.deref(c) {
             Cell::Lis(p) => {
                 let (h, tl) = (self.heap[p as usize], self.heap[p as usize + 1]);
@@ -766,6 +772,12 @@ impl<'d> Machine<'d> {
         {
             return self.unify_head(t, c, env);
         }
+        self.head_flat_struct(f, at, n, c, env)
+    }
+
+    /// [`Machine::head_struct`] for simple arguments.
+    #[inline(always)]
+    fn head_flat_struct(&mut self, f: u32, at: u32, n: u32, c: Cell, env: u32) -> bool {
         match self.deref(c) {
             Cell::Str(p) => {
                 if !matches!(self.heap[p as usize], Cell::Fun(g) if g == f) {
@@ -1082,6 +1094,7 @@ impl<'d> Machine<'d> {
         }
     }
 
+    #[inline(always)]
     fn exec(&mut self, g: Goal, env: u32, cutb: u32, after: u32) -> Result<()> {
         match g {
             Goal::Call(f, at) => {
@@ -1328,6 +1341,14 @@ impl<'d> Machine<'d> {
                     }
                     _ => false,
                 },
+                T::Lis(at) if c.flat & (1 << (i & 63)) != 0 && i < 64 => {
+                    let (ht, tt) = (db.code[at as usize], db.code[at as usize + 1]);
+                    self.head_flat_list(ht, tt, a, env)
+                }
+                T::Str(f, at) if c.flat & (1 << (i & 63)) != 0 && i < 64 => {
+                    let n = db.functors[f as usize].1;
+                    self.head_flat_struct(f, at, n, a, env)
+                }
                 T::Lis(at) => self.head_list(t, at, a, env),
                 T::Str(f, at) => self.head_struct(t, f, at, a, env),
                 other => self.head_simple(other, a, env).unwrap_or(false),
