@@ -159,12 +159,15 @@ impl Index {
                         if k == Key::Lis {
                             self.lis = id;
                         }
+                        // Past 8 keys, lookups go through the map: the
+                        // first time, it takes every key so far.
                         if self.keys.len() > 8 {
-                            self.map.insert(k, id);
-                            if self.map.len() == 9 {
+                            if self.map.is_empty() {
                                 for &(k2, id2) in &self.keys {
                                     self.map.insert(k2, id2);
                                 }
+                            } else {
+                                self.map.insert(k, id);
                             }
                         }
                         id
