@@ -173,6 +173,8 @@ pub(crate) struct Machine<'d> {
     /// cut barrier, continuation) without pushing a frame for it.
     pub body: Option<(u32, u32, u32, u32)>,
     pub steps: u64,
+    /// See [`Machine::next_step_mark`].
+    pub step_mark: u64,
     pub start: Instant,
     pub bags: Vec<Bag>,
     pub local_atoms: Vec<String>,
@@ -234,6 +236,7 @@ impl<'d> Machine<'d> {
             failing: false,
             body: None,
             steps: 0,
+            step_mark: 0,
             start: Instant::now(),
             bags: Vec::new(),
             local_atoms: Vec::new(),
@@ -263,6 +266,7 @@ impl<'d> Machine<'d> {
         self.failing = false;
         self.body = None;
         self.steps = 0;
+        self.step_mark = 0;
         self.start = Instant::now();
         self.bags.clear();
         self.local_strings.clear();
@@ -1107,8 +1111,8 @@ impl<'d> Machine<'d> {
                 self.build_args(at, arity, env);
                 // No frame refers to this environment any more; unless a
                 // choicepoint may come back to it, its slots are free.
-                let mark = self.cps.last().map_or(0, |c| c.envs);
-                if mark <= env {
+                // (`eb` is the environment height of the newest choicepoint)
+                if self.eb <= env {
                     self.envs.truncate(env as usize);
                 }
                 self.call_pred(f, after)
@@ -1199,6 +1203,25 @@ impl<'d> Machine<'d> {
     #[inline]
     fn count_step(&mut self) -> Result<()> {
         self.steps += 1;
+        if self.steps >= self.step_mark {
+            return self.step_slow();
+        }
+        Ok(())
+    }
+
+    /// The step count at which [`Machine::count_step`] next looks at the
+    /// limits: past the step limit, or every 4096 steps for the others.
+    fn next_step_mark(&self) -> u64 {
+        let tick = (self.steps | 0xfff).saturating_add(1);
+        match self.opts.max_steps {
+            Some(max) => tick.min(max.saturating_add(1)),
+            None => tick,
+        }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn step_slow(&mut self) -> Result<()> {
         if let Some(max) = self.opts.max_steps
             && self.steps > max
         {
@@ -1207,6 +1230,7 @@ impl<'d> Machine<'d> {
         if self.steps & 0xfff == 0 {
             self.check_resources()?;
         }
+        self.step_mark = self.next_step_mark();
         Ok(())
     }
 
@@ -1342,8 +1366,10 @@ impl<'d> Machine<'d> {
                     _ => false,
                 },
                 T::Lis(at) if c.flat & (1 << (i & 63)) != 0 && i < 64 => {
-                    let (ht, tt) = (db.code[at as usize], db.code[at as usize + 1]);
-                    self.head_flat_list(ht, tt, a, env)
+                    match db.code[at as usize..at as usize + 2] {
+                        [ht, tt] => self.head_flat_list(ht, tt, a, env),
+                        _ => false,
+                    }
                 }
                 T::Str(f, at) if c.flat & (1 << (i & 63)) != 0 && i < 64 => {
                     let n = db.functors[f as usize].1;
