@@ -638,6 +638,31 @@ impl Database {
                 flat |= 1 << i;
             }
         }
+        // A head whose arguments are all simple or flat is unified in a fixed
+        // order (arguments left to right, a flat compound's arguments left to
+        // right, whether it is matched or built): mark the first occurrence
+        // of each variable in it.
+        let all_flat = args.len() <= 64
+            && (0..args.len())
+                .all(|i| flat & (1 << i) != 0 || simple(self.code[head as usize + i]));
+        if all_flat {
+            let mut seen = vec![false; vars.next as usize];
+            for i in 0..args.len() {
+                let (at, n) = match self.code[head as usize + i] {
+                    T::Lis(at) => (at, 2),
+                    T::Str(f, at) => (at, self.functors[f as usize].1),
+                    _ => (head + i as u32, 1),
+                };
+                for j in at..at + n {
+                    if let T::Var(v) = self.code[j as usize]
+                        && !seen[v as usize]
+                    {
+                        seen[v as usize] = true;
+                        self.code[j as usize] = T::First(v);
+                    }
+                }
+            }
+        }
         Ok((
             f,
             CompiledClause {
@@ -658,7 +683,7 @@ impl Database {
             T::Flt(x) => Some(Key::Flt(x.to_bits())),
             T::Str(f, _) => Some(Key::Fun(f)),
             T::Lis(_) => Some(Key::Lis),
-            T::Var(_) | T::Void | T::Text(_) => None,
+            T::Var(_) | T::First(_) | T::Void | T::Text(_) => None,
         }
     }
 

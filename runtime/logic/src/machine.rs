@@ -509,7 +509,7 @@ impl<'d> Machine<'d> {
         for (i, &t) in block.iter().enumerate() {
             // each arm pushes its cell directly (see `push_simple`)
             match t {
-                T::Var(v) => {
+                T::Var(v) | T::First(v) => {
                     let e = (env + v) as usize;
                     match self.envs[e] {
                         Cell::Unset => {
@@ -547,7 +547,7 @@ impl<'d> Machine<'d> {
     pub fn build(&mut self, t: u32, env: u32) -> Cell {
         let code = &self.db.code;
         match code[t as usize] {
-            T::Var(v) => {
+            T::Var(v) | T::First(v) => {
                 let slot = (env + v) as usize;
                 let c = self.envs[slot];
                 if matches!(c, Cell::Unset) {
@@ -618,7 +618,7 @@ impl<'d> Machine<'d> {
     #[inline(always)]
     fn simple_cell(&mut self, t: T, slot: u32, env: u32) -> Option<Cell> {
         Some(match t {
-            T::Var(v) => {
+            T::Var(v) | T::First(v) => {
                 let e = (env + v) as usize;
                 let c = self.envs[e];
                 if matches!(c, Cell::Unset) {
@@ -644,6 +644,11 @@ impl<'d> Machine<'d> {
     fn push_simple(&mut self, t: T, env: u32) -> bool {
         let slot = self.heap.len() as u32;
         match t {
+            T::First(v) => {
+                // a new environment's slot: above `eb`, never trailed
+                self.envs[(env + v) as usize] = Cell::Ref(slot);
+                self.heap.push(Cell::Ref(slot));
+            }
             T::Var(v) => {
                 let e = (env + v) as usize;
                 match self.envs[e] {
@@ -687,6 +692,10 @@ impl<'d> Machine<'d> {
     fn head_simple(&mut self, t: T, c: Cell, env: u32) -> Option<bool> {
         Some(match t {
             T::Void => true,
+            T::First(v) => {
+                self.envs[(env + v) as usize] = c;
+                true
+            }
             T::Var(v) => {
                 let e = (env + v) as usize;
                 let old = self.envs[e];
@@ -1347,6 +1356,10 @@ impl<'d> Machine<'d> {
             let t = c.head + i as u32;
             let ok = match node {
                 T::Void => true,
+                T::First(v) => {
+                    self.envs[(env + v) as usize] = a;
+                    true
+                }
                 T::Var(v) => {
                     let e = (env + v) as usize;
                     let old = self.envs[e];

@@ -42,6 +42,10 @@ pub(crate) enum Cell {
 pub(crate) enum T {
     /// Environment slot of a named variable.
     Var(u32),
+    /// The first occurrence of a variable in a flat clause head (see
+    /// `CompiledClause::flat`): its slot is certainly unset there. Elsewhere
+    /// it behaves as [`T::Var`].
+    First(u32),
     /// An anonymous variable occurring once.
     Void,
     /// An atom.
