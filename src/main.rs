@@ -39,6 +39,38 @@ enum Command {
 }
 
 fn main() -> ExitCode {
+    // Output cut short by the reader (`faber plan … | head`) is not an error
+    // of faber's: end quietly, as a program killed by SIGPIPE would. Any other
+    // panic is a bug: say so, without Rust's backtrace noise.
+    std::panic::set_hook(Box::new(|info| {
+        let p = info.payload();
+        let msg = p
+            .downcast_ref::<String>()
+            .map(String::as_str)
+            .or_else(|| p.downcast_ref::<&str>().copied());
+        if !is_broken_pipe(msg) {
+            eprintln!(
+                "faber: internal error: {info}\nthis is a bug in faber; please report it with the input that caused it"
+            );
+        }
+    }));
+    match std::panic::catch_unwind(run) {
+        Ok(code) => code,
+        Err(payload) => {
+            let msg = payload
+                .downcast_ref::<String>()
+                .map(String::as_str)
+                .or_else(|| payload.downcast_ref::<&str>().copied());
+            ExitCode::from(if is_broken_pipe(msg) { 141 } else { 101 })
+        }
+    }
+}
+
+fn is_broken_pipe(msg: Option<&str>) -> bool {
+    msg.is_some_and(|m| m.contains("Broken pipe"))
+}
+
+fn run() -> ExitCode {
     let cli = match Cli::try_parse() {
         Ok(c) => c,
         Err(e) => {

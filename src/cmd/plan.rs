@@ -12,6 +12,7 @@ use crate::render;
 use faber_compiler::diag::Diagnostic;
 use faber_compiler::{SourceMap, ir, pddl};
 use faber_plan::{Algorithm, Heuristic, Limits, Options};
+use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Duration;
@@ -79,6 +80,46 @@ pub struct Loaded {
     pub domain: ir::Domain,
     /// Index of the chosen problem in `domain.problems`.
     pub problem: usize,
+    /// For PDDL inputs: faber name → PDDL name, for every name the import
+    /// renamed (`pick_up` → `pick-up`), so that plans are written in the
+    /// names other PDDL tools expect.
+    pub pddl_names: HashMap<String, String>,
+}
+
+impl Loaded {
+    /// A plan step `(action obj …)` with the input's PDDL names restored.
+    pub fn step_text(&self, faber: &str) -> String {
+        if self.pddl_names.is_empty() {
+            return faber.to_string();
+        }
+        let inner = faber.trim_start_matches('(').trim_end_matches(')');
+        let names: Vec<&str> = inner
+            .split_whitespace()
+            .map(|n| self.pddl_names.get(n).map_or(n, String::as_str))
+            .collect();
+        format!("({})", names.join(" "))
+    }
+}
+
+/// The names of PDDL texts that faber renames on import, faber name → PDDL name.
+fn renamed(texts: &[&str]) -> HashMap<String, String> {
+    let mut out = HashMap::new();
+    for t in texts {
+        for line in t.lines() {
+            let code = line.split(';').next().unwrap_or("");
+            for tok in code.split(|c: char| c.is_whitespace() || c == '(' || c == ')') {
+                let tok = tok.trim_start_matches('?').to_ascii_lowercase();
+                if tok.is_empty() || tok.starts_with(':') {
+                    continue;
+                }
+                let m = pddl::mangle(&tok);
+                if m != tok {
+                    out.entry(m).or_insert(tok);
+                }
+            }
+        }
+    }
+    out
 }
 
 fn is_pddl(p: &Path) -> bool {
@@ -116,6 +157,7 @@ pub fn load(domain: &Path, problem: Option<&str>, json: bool) -> Result<Loaded, 
                     sources,
                     domain: ir,
                     problem: 0,
+                    pddl_names: renamed(&[&dt, &pt]),
                 })
             }
             Err(diags) => {
@@ -164,6 +206,7 @@ pub fn load(domain: &Path, problem: Option<&str>, json: bool) -> Result<Loaded, 
         sources,
         domain: ir,
         problem,
+        pddl_names: HashMap::new(),
     })
 }
 
@@ -216,7 +259,11 @@ pub fn run(args: &Args) -> ExitCode {
         );
     }
     if let (Some(f), "solved") = (&args.plan_file, report.status) {
-        let text: String = report.steps.iter().map(|s| s.pddl() + "\n").collect();
+        let text: String = report
+            .steps
+            .iter()
+            .map(|s| loaded.step_text(&s.pddl()) + "\n")
+            .collect();
         if let Err(e) = crate::loader::write_atomic(f, &text) {
             return super::fail(format!("{}: {e}", f.display()));
         }
@@ -225,10 +272,16 @@ pub fn run(args: &Args) -> ExitCode {
         let mut v = serde_json::to_value(&report).unwrap_or_default();
         if let Some(o) = v.as_object_mut() {
             o.insert("problem".into(), d.name(p.name).into());
+            let steps: Vec<String> = report
+                .steps
+                .iter()
+                .map(|s| loaded.step_text(&s.pddl()))
+                .collect();
+            o.insert("plan".into(), steps.into());
         }
         println!("{}", serde_json::to_string_pretty(&v).unwrap_or_default());
     } else {
-        print_report(d.name(p.name), &report);
+        print_report(d.name(p.name), &report, &loaded);
     }
     if report.status == "solved" {
         ExitCode::SUCCESS
@@ -237,13 +290,13 @@ pub fn run(args: &Args) -> ExitCode {
     }
 }
 
-fn print_report(problem: &str, r: &faber_plan::Report) {
+fn print_report(problem: &str, r: &faber_plan::Report, loaded: &Loaded) {
     let s = &r.stats;
     match r.status {
         "solved" => {
             println!("plan for `{problem}`:");
             for (i, step) in r.steps.iter().enumerate() {
-                println!("  {:>3}. {}", i + 1, step.pddl());
+                println!("  {:>3}. {}", i + 1, loaded.step_text(&step.pddl()));
             }
             println!("length: {}", r.steps.len());
         }
