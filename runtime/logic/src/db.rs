@@ -7,6 +7,9 @@
 //! are written in a clause. Every predicate keeps, per first-argument key
 //! (atom, integer, float, functor, list cell), the list of clauses that can
 //! match it, in source order, plus the list for an unbound first argument.
+//! A compiled clause records which head arguments are flat (a list cell or
+//! compound of simple arguments) so that the machine unifies them without
+//! its general work loop.
 //!
 //! The database is only changed between queries (a running query borrows it
 //! immutably), so that `assertz`, `asserta` and `retract` from the learner

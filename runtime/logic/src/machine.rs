@@ -15,6 +15,15 @@
 //! condition of `->` and the goal of `\+`, `call/N` and `findall/3` get a
 //! barrier of their own (they are opaque to cut), as in ISO Prolog.
 //!
+//! Head unification: an argument that is simple, or a flat list cell or
+//! compound (all its arguments simple), is matched against the call's cell
+//! or built on the heap directly (as WAM `get_list`/`unify_variable` do);
+//! deeper head terms go through a work stack. In a head made only of such
+//! arguments, first occurrences of variables are `T::First` nodes, stored
+//! without looking at the slot. Cells are written straight to their place:
+//! a 16-byte cell assembled in a temporary and copied stalls store
+//! forwarding (see BENCH.md).
+//!
 //! Memory: heap, environments and frames are reclaimed on backtracking; a
 //! frame that no choicepoint can see is reused in place, so deterministic
 //! tail-recursive loops run in constant continuation space. There is no

@@ -476,3 +476,28 @@ fn from_domain_loads_clauses_declarations_and_spatial() {
     // declared but without clauses: fails, no existence error
     assert!(ask(&mut d, "unused(_)").is_empty());
 }
+
+#[test]
+fn flat_heads_match_and_build_with_repeated_variables() {
+    // heads whose arguments are simple or flat compounds take the fast
+    // head-unification path (first occurrences stored without a check)
+    let mut d = db("p([X|X], X).\n\
+         q(f(X, Y), X, Y).\n\
+         r(X, [X|T], T).\n\
+         r(X, [_|T], R) :- r(X, T, R).\n\
+         s(g(A, A), [A]).\n\
+         t([X|Y], Y, X) :- X = Y.");
+    assert_eq!(ask(&mut d, "p(A, B)"), ["['A'=[A|A],'B'=A]"]);
+    assert_eq!(ask(&mut d, "p([1|Y], Z)"), ["['Y'=1,'Z'=1]"]);
+    assert!(ask(&mut d, "p([1|2], Z)").is_empty());
+    assert_eq!(ask(&mut d, "q(T, 1, 2)"), ["['T'=f(1,2)]"]);
+    assert_eq!(ask(&mut d, "q(f(a, b), P, Q)"), ["['P'=a,'Q'=b]"]);
+    assert_eq!(
+        ask(&mut d, "r(E, [1, 2, 1], R)"),
+        ["['E'=1,'R'=[2,1]]", "['E'=2,'R'=[1]]", "['E'=1,'R'=[]]"].map(String::from)
+    );
+    assert_eq!(ask(&mut d, "s(g(1, B), L)"), ["['B'=1,'L'=[1]]"]);
+    assert!(ask(&mut d, "s(g(1, 2), L)").is_empty());
+    assert_eq!(ask(&mut d, "t(L, a, X)"), ["['L'=[a|a],'X'=a]"]);
+    assert!(ask(&mut d, "t([b|c], c, b)").is_empty());
+}
