@@ -59,7 +59,6 @@ pub const PREDICATES: &[(&str, usize)] = &[
     ("aggregate_all", 3),
     ("between", 3),
     ("length", 2),
-    ("msort", 2),
     ("sort", 2),
     ("sort", 4),
     ("keysort", 2),

@@ -60,7 +60,6 @@ pub(crate) enum Builtin {
     AggregateAll,
     Between,
     Length,
-    Msort,
     Sort,
     Sort4,
     Keysort,
@@ -154,7 +153,6 @@ pub(crate) const BUILTINS: &[(&str, u32, Builtin)] = {
         ("aggregate_all", 3, AggregateAll),
         ("between", 3, Between),
         ("length", 2, Length),
-        ("msort", 2, Msort),
         ("sort", 2, Sort),
         ("sort", 4, Sort4),
         ("keysort", 2, Keysort),
@@ -410,11 +408,10 @@ impl Machine<'_> {
             B::AggregateAll => return self.bi_aggregate(f, a0, a1, a2, after),
             B::Between => return self.bi_between(f, a0, a1, a2, after),
             B::Length => return self.bi_length(f, a0, a1, after),
-            B::Msort | B::Sort | B::Keysort => {
+            B::Sort | B::Keysort => {
                 let g = String::new();
                 let mut items = self.proper_list(a0, &g)?;
                 match b {
-                    B::Msort => self.sort_cells(&mut items, false),
                     B::Sort => self.sort_cells(&mut items, true),
                     _ => {
                         let mut keyed = Vec::with_capacity(items.len());
