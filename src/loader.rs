@@ -2,7 +2,7 @@
 //! collection of `.fab` files from the paths a user names.
 
 use faber_compiler::resolve::Loader;
-use std::path::{Component, Path, PathBuf};
+use std::path::{Path, PathBuf};
 
 /// Loads `use "…"` files relative to the file that names them.
 pub struct FsLoader;
@@ -25,19 +25,7 @@ impl Loader for FsLoader {
 }
 
 /// Removes `.` and resolvable `..` components without touching the file system.
-pub fn normalise(p: &Path) -> PathBuf {
-    let mut out: Vec<Component> = vec![];
-    for c in p.components() {
-        match c {
-            Component::CurDir => {}
-            Component::ParentDir if matches!(out.last(), Some(Component::Normal(_))) => {
-                out.pop();
-            }
-            c => out.push(c),
-        }
-    }
-    out.iter().collect()
-}
+pub use faber_compiler::resolve::normalise_path as normalise;
 
 /// The `.fab` files named by `paths`: files as given, directories searched
 /// recursively (sorted, for a stable order).

@@ -11,6 +11,7 @@ use crate::ast::{Item, Module, UseTarget};
 use crate::diag::Diagnostic;
 use crate::span::{FileId, SourceMap};
 use crate::{stdlib, syntax};
+use std::path::{Component, Path, PathBuf};
 
 /// Reads files for the resolver. The CLI implements it on the file system;
 /// tests implement it on maps of strings.
@@ -158,4 +159,20 @@ fn std_help() -> String {
         .map(|(n, _)| format!("`std::{n}`"))
         .collect();
     format!("the stdlib has {}", names.join(", "))
+}
+
+/// Removes `.` and resolvable `..` components of a path, lexically: pure,
+/// for loaders that name the same file the same way however it was reached.
+pub fn normalise_path(p: &Path) -> PathBuf {
+    let mut out: Vec<Component> = vec![];
+    for c in p.components() {
+        match c {
+            Component::CurDir => {}
+            Component::ParentDir if matches!(out.last(), Some(Component::Normal(_))) => {
+                out.pop();
+            }
+            c => out.push(c),
+        }
+    }
+    out.iter().collect()
 }

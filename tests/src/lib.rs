@@ -21,7 +21,7 @@ use faber_compiler::resolve::Loader;
 use faber_compiler::{Diagnostic, SourceMap};
 use std::collections::BTreeSet;
 use std::fmt;
-use std::path::{Component, Path, PathBuf};
+use std::path::{Path, PathBuf};
 
 /// The workspace root (the parent of this crate's folder).
 pub fn workspace_root() -> PathBuf {
@@ -37,19 +37,7 @@ pub fn diagnostics_dir() -> PathBuf {
 }
 
 /// Removes `.` and resolvable `..` components without touching the file system.
-pub fn normalise(p: &Path) -> PathBuf {
-    let mut out: Vec<Component> = vec![];
-    for c in p.components() {
-        match c {
-            Component::CurDir => {}
-            Component::ParentDir if matches!(out.last(), Some(Component::Normal(_))) => {
-                out.pop();
-            }
-            c => out.push(c),
-        }
-    }
-    out.iter().collect()
-}
+pub use faber_compiler::resolve::normalise_path as normalise;
 
 /// Loads `use "…"` files relative to the file that names them. Display names
 /// are paths relative to `base` (normalised lexically, with `/`), so that

@@ -11,13 +11,7 @@ use crate::terms::TermLowerer;
 
 impl Checker<'_> {
     pub(super) fn collect_behaviours(&mut self) {
-        let decls: Vec<_> = self
-            .items()
-            .filter_map(|i| match i {
-                Item::Behaviour(b) => Some(b),
-                _ => None,
-            })
-            .collect();
+        let decls = items_of!(self, Item::Behaviour);
         for b in decls {
             if !self.define("behaviour", &b.name) {
                 continue;
@@ -39,13 +33,7 @@ impl Checker<'_> {
     }
 
     pub(super) fn check_actions(&mut self) {
-        let decls: Vec<_> = self
-            .items()
-            .filter_map(|i| match i {
-                Item::Action(a) => Some(a),
-                _ => None,
-            })
-            .collect();
+        let decls = items_of!(self, Item::Action);
         for a in decls {
             if !self.define("action", &a.name) {
                 continue;

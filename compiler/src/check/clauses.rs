@@ -39,13 +39,7 @@ pub(super) struct VarUses {
 
 impl Checker<'_> {
     pub(super) fn check_clauses(&mut self) {
-        let clauses: Vec<&Clause> = self
-            .items()
-            .filter_map(|i| match i {
-                Item::Clause(c) => Some(c),
-                _ => None,
-            })
-            .collect();
+        let clauses = items_of!(self, Item::Clause);
         // Heads first: predicates defined by clauses alone are implicitly derived.
         for c in &clauses {
             if is_directive(c) {

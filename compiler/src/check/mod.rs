@@ -11,6 +11,18 @@
 //! Every pass reports what it finds and goes on; IR is returned only when no
 //! error was found.
 
+/// The items of one kind across all modules, e.g. `items_of!(self, Item::Pred)`.
+macro_rules! items_of {
+    ($cx:expr, $variant:path) => {
+        $cx.items()
+            .filter_map(|i| match i {
+                $variant(x) => Some(x),
+                _ => None,
+            })
+            .collect::<Vec<_>>()
+    };
+}
+
 mod actions;
 mod clauses;
 mod sorts;

@@ -24,13 +24,7 @@ impl Checker<'_> {
                 span: None,
             });
         }
-        let decls: Vec<_> = self
-            .items()
-            .filter_map(|i| match i {
-                Item::Sort(s) => Some(s),
-                _ => None,
-            })
-            .collect();
+        let decls = items_of!(self, Item::Sort);
         // Names first, so that parents may be declared later.
         let mut declared = Vec::new();
         for d in &decls {
@@ -142,13 +136,7 @@ impl Checker<'_> {
     }
 
     pub(super) fn collect_predicates(&mut self) {
-        let decls: Vec<_> = self
-            .items()
-            .filter_map(|i| match i {
-                Item::Pred(p) => Some(p),
-                _ => None,
-            })
-            .collect();
+        let decls = items_of!(self, Item::Pred);
         for p in decls {
             let key = (self.domain.symbols.intern(&p.name.name), p.params.len());
             if let Some(prev) = self.preds.get(&key) {
@@ -208,13 +196,7 @@ impl Checker<'_> {
     }
 
     pub(super) fn collect_objects(&mut self) {
-        let decls: Vec<_> = self
-            .items()
-            .filter_map(|i| match i {
-                Item::Object(o) => Some(o),
-                _ => None,
-            })
-            .collect();
+        let decls = items_of!(self, Item::Object);
         for o in decls {
             let Some(sort) = self.sort(&o.sort) else {
                 continue;

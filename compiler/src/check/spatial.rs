@@ -26,13 +26,7 @@ fn attr(name: &str) -> Option<Attr> {
 
 impl Checker<'_> {
     pub(super) fn check_spatial(&mut self) {
-        let decls: Vec<_> = self
-            .items()
-            .filter_map(|i| match i {
-                Item::Pred(p) => Some(p),
-                _ => None,
-            })
-            .collect();
+        let decls = items_of!(self, Item::Pred);
         for p in decls {
             let Some(pid) = self.pred_id(&p.name.name, p.params.len()) else {
                 continue;
