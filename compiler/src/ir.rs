@@ -98,7 +98,8 @@ impl Interner {
         self.names.is_empty()
     }
 
-    fn rebuild(&mut self) {
+    /// Rebuilds the name index (it is not serialised).
+    pub fn rebuild(&mut self) {
         self.index = self
             .names
             .iter()
@@ -703,7 +704,8 @@ impl Domain {
 
     /// Reads JSON written by [`Domain::to_json`], checking the format version.
     pub fn from_json(text: &str) -> Result<Domain, String> {
-        let d: Domain = serde_json::from_str(text).map_err(|e| format!("invalid IR: {e}"))?;
+        let mut d: Domain = serde_json::from_str(text).map_err(|e| format!("invalid IR: {e}"))?;
+        d.symbols.rebuild();
         if d.format_version != FORMAT_VERSION {
             return Err(format!(
                 "IR format version {} is not {FORMAT_VERSION}, the version this faber reads",

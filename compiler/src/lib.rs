@@ -37,11 +37,8 @@ pub fn compile(
     let program = resolve::resolve(sources, root, loader, &mut diags);
     let (domain, mut more) = check::check(&program);
     diags.append(&mut more);
-    let has_syntax_errors = diags.iter().any(Diagnostic::is_error);
+    let has_errors = diags.iter().any(Diagnostic::is_error);
     let mut sink = Diagnostics::new();
     sink.extend(diags);
-    (
-        if has_syntax_errors { None } else { domain },
-        sink.into_sorted(),
-    )
+    (if has_errors { None } else { domain }, sink.into_sorted())
 }

@@ -65,16 +65,8 @@ pub fn resolve(
     diags: &mut Vec<Diagnostic>,
 ) -> Program {
     let mut program = Program::default();
-    let mut state: Vec<(FileId, bool)> = Vec::new(); // (file, finished)
-    visit(
-        sources,
-        root,
-        false,
-        loader,
-        diags,
-        &mut program,
-        &mut state,
-    );
+    let mut seen: Vec<FileId> = Vec::new();
+    visit(sources, root, false, loader, diags, &mut program, &mut seen);
     program
 }
 
@@ -85,12 +77,12 @@ fn visit(
     loader: &mut dyn Loader,
     diags: &mut Vec<Diagnostic>,
     program: &mut Program,
-    state: &mut Vec<(FileId, bool)>,
+    seen: &mut Vec<FileId>,
 ) {
-    if state.iter().any(|(f, _)| *f == file) {
+    if seen.contains(&file) {
         return;
     }
-    state.push((file, false));
+    seen.push(file);
     let (ast, mut ds) = syntax::parse(file, &sources.get(file).text);
     diags.append(&mut ds);
     let from = sources.get(file).name.clone();
@@ -144,11 +136,8 @@ fn visit(
             },
         };
         if let Some((id, std)) = dep {
-            visit(sources, id, std, loader, diags, program, state);
+            visit(sources, id, std, loader, diags, program, seen);
         }
-    }
-    if let Some(e) = state.iter_mut().find(|(f, _)| *f == file) {
-        e.1 = true;
     }
     program.modules.push(LoadedModule { file, ast, is_std });
 }

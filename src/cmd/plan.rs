@@ -327,6 +327,6 @@ fn print_report(problem: &str, r: &faber_plan::Report, loaded: &Loaded) {
         r.ground_micros as f64 / 1000.0,
         r.facts,
         r.operators,
-        s.search_micros as f64 / 1000.0
+        s.micros as f64 / 1000.0
     );
 }

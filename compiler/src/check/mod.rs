@@ -96,6 +96,8 @@ pub(crate) struct Checker<'p> {
     scenes: HashMap<String, usize>,
     states: HashMap<String, usize>,
     demos: HashMap<String, usize>,
+    /// Objects declared inside a problem: (index the problem gets, object).
+    problem_locals: Vec<(usize, ObjectId)>,
 }
 
 impl<'p> Checker<'p> {
@@ -132,6 +134,7 @@ impl<'p> Checker<'p> {
             scenes: HashMap::new(),
             states: HashMap::new(),
             demos: HashMap::new(),
+            problem_locals: Vec::new(),
         }
     }
 

@@ -714,7 +714,9 @@ impl<'p> Checker<'p> {
                 continue;
             };
             for n in &o.names {
-                self.add_object(n, s);
+                if let Some(id) = self.add_object(n, s) {
+                    self.problem_locals.push((self.domain.problems.len(), id));
+                }
             }
         }
         let mut init = vec![];
@@ -734,8 +736,15 @@ impl<'p> Checker<'p> {
         }
         if self.error_count() == before {
             let name = self.sym(&p.name.name);
+            // The domain's objects and this problem's own, not other problems'.
+            let this = self.domain.problems.len();
             let objects = (0..self.domain.objects.len() as u32)
                 .map(ir::ObjectId)
+                .filter(|o| {
+                    self.problem_locals
+                        .iter()
+                        .all(|(p, l)| l != o || *p == this)
+                })
                 .collect();
             self.domain.problems.push(ir::Problem {
                 name,

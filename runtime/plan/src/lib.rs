@@ -73,46 +73,10 @@ pub struct Report {
     /// Grounding time in microseconds.
     pub ground_micros: u64,
     /// Search statistics.
-    pub stats: StatsJson,
+    pub stats: Stats,
     /// The plan's steps as values, for validation (not serialised).
     #[serde(skip)]
     pub steps: Vec<Step>,
-}
-
-/// [`Stats`] as serialised.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-pub struct StatsJson {
-    /// States expanded.
-    pub expanded: u64,
-    /// Successors generated.
-    pub generated: u64,
-    /// Heuristic evaluations.
-    pub evaluated: u64,
-    /// States reopened (A*).
-    pub reopened: u64,
-    /// Dead ends pruned.
-    pub dead_ends: u64,
-    /// Distinct states stored.
-    pub states: u64,
-    /// h of the initial state.
-    pub initial_h: Option<u32>,
-    /// Search time in microseconds.
-    pub search_micros: u64,
-}
-
-impl From<Stats> for StatsJson {
-    fn from(s: Stats) -> StatsJson {
-        StatsJson {
-            expanded: s.expanded,
-            generated: s.generated,
-            evaluated: s.evaluated,
-            reopened: s.reopened,
-            dead_ends: s.dead_ends,
-            states: s.states,
-            initial_h: s.initial_h,
-            search_micros: s.micros,
-        }
-    }
 }
 
 /// The steps of a plan of operator indices.
@@ -166,7 +130,7 @@ pub fn plan(d: &Domain, p: &Problem, opts: &Options) -> Result<Report, GroundErr
         facts: task.facts.len(),
         operators: task.ops.len(),
         ground_micros,
-        stats: stats.into(),
+        stats,
         steps,
     })
 }

@@ -116,8 +116,8 @@ pub enum Outcome {
     Limit(Limit),
 }
 
-/// What the search did.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+/// What the search did (serialised as it is in `faber plan --json`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]
 pub struct Stats {
     /// States expanded.
     pub expanded: u64,
@@ -134,6 +134,7 @@ pub struct Stats {
     /// h of the initial state (`None` for a dead end).
     pub initial_h: Option<u32>,
     /// Search time (grounding excluded), in microseconds.
+    #[serde(rename = "search_micros")]
     pub micros: u64,
 }
 
