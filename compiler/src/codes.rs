@@ -9,16 +9,7 @@
 //! an erroneous example, the corrected example (both indented four spaces,
 //! and checked by the tests below), and related codes.
 
-/// One code with its explanation.
-#[derive(Debug, Clone, Copy)]
-pub struct CodeInfo {
-    /// `E0001`.
-    pub code: &'static str,
-    /// A one-line title.
-    pub title: &'static str,
-    /// A few paragraphs with an example and the fix.
-    pub explanation: &'static str,
-}
+pub use crate::diag::CodeInfo;
 
 /// All codes of the language (sorted by code).
 pub const LANGUAGE: &[CodeInfo] = &[

@@ -11,19 +11,17 @@ pub mod ast_eq;
 pub mod builtins;
 pub mod check;
 pub mod codes;
-pub mod diag;
-pub mod ir;
 pub mod pddl;
 pub mod print;
 pub mod prolog;
 pub mod resolve;
-pub mod span;
 pub mod stdlib;
 pub mod syntax;
 pub mod terms;
 
-pub use diag::{Diagnostic, Diagnostics, Severity};
-pub use span::{FileId, SourceMap, Span};
+pub use faber_ir::{CodeInfo, Diagnostic, Reported, Severity};
+pub use faber_ir::{FileId, SourceMap, Span};
+pub use faber_ir::{diag, ir, span};
 
 /// Parses, resolves and checks `root` (already in `sources`), loading the
 /// files it `use`s through `loader`. Returns the IR when there are no errors,
@@ -38,7 +36,6 @@ pub fn compile(
     let (domain, mut more) = check::check(&program);
     diags.append(&mut more);
     let has_errors = diags.iter().any(Diagnostic::is_error);
-    let mut sink = Diagnostics::new();
-    sink.extend(diags);
-    (if has_errors { None } else { domain }, sink.into_sorted())
+    diag::sort(&mut diags);
+    (if has_errors { None } else { domain }, diags)
 }

@@ -1,6 +1,6 @@
 //! Shared helpers of the integration tests: a file-system [`Loader`], the
 //! cases of `tests/diagnostics/` with their inline expectations, and where
-//! the workspace and the built `faber` binary are.
+//! the workspace is.
 //!
 //! A diagnostics case is a `.fab` (or `.pl`) file directly inside
 //! `tests/diagnostics/`; subfolders hold helper files that cases `use`. Each
@@ -288,40 +288,6 @@ pub fn language_codes(text: &str) -> Vec<String> {
         }
     }
     out
-}
-
-/// The built `faber` binary, beside the running test's own target folder
-/// (so `CARGO_TARGET_DIR` and the profile are respected). Builds nothing.
-pub fn faber_binary() -> Result<PathBuf, String> {
-    let exe_name = format!("faber{}", std::env::consts::EXE_SUFFIX);
-    let mut candidates = vec![];
-    // target/debug/deps/snapshots-HASH → target/debug/faber
-    if let Ok(exe) = std::env::current_exe()
-        && let Some(profile_dir) = exe.parent().and_then(Path::parent)
-    {
-        candidates.push(profile_dir.join(&exe_name));
-    }
-    if let Some(dir) = std::env::var_os("CARGO_TARGET_DIR") {
-        let dir = workspace_root().join(dir);
-        candidates.push(dir.join("debug").join(&exe_name));
-    }
-    candidates.push(
-        workspace_root()
-            .join("target")
-            .join("debug")
-            .join(&exe_name),
-    );
-    candidates
-        .iter()
-        .find(|p| p.is_file())
-        .cloned()
-        .ok_or_else(|| {
-            let tried: Vec<String> = candidates.iter().map(|p| p.display().to_string()).collect();
-            format!(
-                "the `faber` binary is not built: run `cargo build` first (looked for {})",
-                tried.join(", ")
-            )
-        })
 }
 
 #[cfg(test)]

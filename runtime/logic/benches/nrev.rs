@@ -1,7 +1,7 @@
 //! Naive reverse of 30 elements: faber's LIPS beside SWI-Prolog's, in one run.
 //!
 //! `cargo bench -p faber-logic --bench nrev` loads
-//! `../shared/bench/prolog/nrev.pl` (or `$FABER_NREV`), times
+//! `bench/data/prolog/nrev.pl` (or `$FABER_NREV`), times
 //! `loop_nrev(N, L)` minus `loop_dummy(N, L)` as the file's own `bench/1`
 //! does (496 logical inferences per nrev30), and alternates with
 //! `swipl -O -g 'bench(100000)' -t halt nrev.pl`, parsing SWI's printed LIPS.
@@ -14,7 +14,7 @@ use std::time::Instant;
 fn nrev_path() -> String {
     std::env::var("FABER_NREV").unwrap_or_else(|_| {
         format!(
-            "{}/../../../shared/bench/prolog/nrev.pl",
+            "{}/../../bench/data/prolog/nrev.pl",
             env!("CARGO_MANIFEST_DIR")
         )
     })

@@ -11,7 +11,7 @@
 use crate::error::{EngineError, Result};
 use crate::machine::Machine;
 use crate::term::Cell;
-use faber_compiler::ir::{self, Attr, Constraint, Extent, Rel, SpatialBody, Symbol};
+use faber_compiler::ir::{self, Constraint, Extent, SpatialBody, Symbol, holds};
 
 /// A primitive state prepared for lookups: `(object, extent)` in order.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -75,38 +75,6 @@ impl Spatial {
         }
         Spatial { def, object_param }
     }
-}
-
-/// The value of an attribute of an extent.
-pub fn attr(e: &Extent, a: Attr) -> f64 {
-    match a {
-        Attr::Xmin => e.xmin,
-        Attr::Xmax => e.xmax,
-        Attr::Ymin => e.ymin,
-        Attr::Ymax => e.ymax,
-        Attr::Xmid => (e.xmin + e.xmax) / 2.0,
-        Attr::Ymid => (e.ymin + e.ymax) / 2.0,
-        Attr::Xsize => e.xmax - e.xmin,
-        Attr::Ysize => e.ymax - e.ymin,
-    }
-}
-
-/// True when every constraint holds for these parameter extents.
-pub fn holds(constraints: &[Constraint], params: &[Option<&Extent>]) -> bool {
-    constraints.iter().all(|c| {
-        let mut v = c.expr.constant;
-        for &(coef, p, a) in &c.expr.terms {
-            match params.get(p as usize).copied().flatten() {
-                Some(e) => v += coef * attr(e, a),
-                None => return false,
-            }
-        }
-        match c.rel {
-            Rel::Le => v <= 0.0,
-            Rel::Lt => v < 0.0,
-            Rel::Eq => v.abs() <= c.tolerance,
-        }
-    })
 }
 
 impl Machine<'_> {

@@ -1,5 +1,5 @@
 //! Shared helpers of the planner's integration tests: the benchmark folder
-//! `../shared/bench/pddl` (relative to the repository root) and its problems.
+//! `bench/data/pddl` (in the repository, with its source in `SOURCE.txt`) and its problems.
 
 #![allow(dead_code)]
 
@@ -10,11 +10,11 @@ use std::path::PathBuf;
 
 /// The benchmark folder; panics with a clear message when it is missing.
 pub fn bench_dir() -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/bench/pddl");
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../bench/data/pddl");
     assert!(
         dir.join("OPTIMAL_PLAN_LENGTHS.tsv").exists(),
-        "the planning benchmark is missing: expected {} (the repository's sibling \
-         `shared/bench/pddl`, 46 IPC STRIPS problems with OPTIMAL_PLAN_LENGTHS.tsv)",
+        "the planning benchmark is missing: expected {} (`bench/data/pddl`, \
+         46 IPC STRIPS problems with OPTIMAL_PLAN_LENGTHS.tsv)",
         dir.display()
     );
     dir

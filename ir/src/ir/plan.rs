@@ -1,0 +1,77 @@
+//! Action schemas, behaviours and planning problems.
+
+use super::*;
+use crate::span::Span;
+use serde::{Deserialize, Serialize};
+
+/// A declared behaviour of the sequencing layer.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct BehaviourDef {
+    /// Name.
+    pub name: Symbol,
+    /// Parameter sorts (`pose` for a solved target).
+    pub params: Vec<SortId>,
+    /// Declaration site.
+    pub span: Option<Span>,
+}
+
+/// An argument of a behaviour call.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub enum BehaviourArg {
+    /// A parameter or constant.
+    Term(Term),
+    /// `solve p(…)`: the numeric target that makes the literal true.
+    Solve(Term),
+}
+
+/// `does: b(args)`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct BehaviourCall {
+    /// The behaviour.
+    pub behaviour: Symbol,
+    /// Its arguments.
+    pub args: Vec<BehaviourArg>,
+}
+
+/// A typed parameter.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Param {
+    /// Name as written (without `?` for PDDL imports).
+    pub name: Symbol,
+    /// Sort.
+    pub sort: SortId,
+}
+
+/// A STRIPS action schema; in its terms, `Var(i)` is parameter `i`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ActionSchema {
+    /// Name.
+    pub name: Symbol,
+    /// Parameters.
+    pub params: Vec<Param>,
+    /// Preconditions.
+    pub pre: Vec<Literal>,
+    /// Add effects.
+    pub add: Vec<Term>,
+    /// Delete effects.
+    pub del: Vec<Term>,
+    /// Behaviours run when executed.
+    pub does: Vec<BehaviourCall>,
+    /// Definition site.
+    pub span: Option<Span>,
+}
+
+/// A planning problem.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Problem {
+    /// Name.
+    pub name: Symbol,
+    /// The objects it is about: problem-local ones and the domain's.
+    pub objects: Vec<ObjectId>,
+    /// Ground atoms true initially.
+    pub init: Vec<Term>,
+    /// A conjunction of ground literals.
+    pub goal: Vec<Literal>,
+    /// Definition site.
+    pub span: Option<Span>,
+}
