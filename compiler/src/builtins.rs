@@ -115,7 +115,7 @@ pub const PREDICATES: &[(&str, usize)] = &[
 pub fn library() -> &'static [(String, usize)] {
     static LIB: std::sync::OnceLock<Vec<(String, usize)>> = std::sync::OnceLock::new();
     LIB.get_or_init(|| {
-        let text = include_str!("../../stdlib/lists.fab");
+        let text = faber_stdlib::LISTS;
         let (m, _) = crate::syntax::parse(crate::span::FileId(0), text);
         let mut out: Vec<(String, usize)> = vec![];
         for item in &m.items {

@@ -1,13 +1,10 @@
 //! The standard library, written in faber and embedded in the binary.
 //!
-//! `use std::NAME;` loads `stdlib/NAME.fab` through the ordinary parser.
+//! `use std::NAME;` loads `stdlib/NAME.fab` (embedded by the `faber-stdlib`
+//! crate) through the ordinary parser.
 
-/// `(module name, source)` of every stdlib module.
-pub const MODULES: &[(&str, &str)] = &[
-    ("geometry", include_str!("../../stdlib/geometry.fab")),
-    ("tools", include_str!("../../stdlib/tools.fab")),
-    ("gripper", include_str!("../../stdlib/gripper.fab")),
-];
+/// `(module name, source)` of every stdlib module (from `faber-stdlib`).
+pub use faber_stdlib::MODULES;
 
 /// The source of `std::name`, if there is such a module.
 pub fn source(name: &str) -> Option<&'static str> {

@@ -5,7 +5,7 @@ use crate::db::Database;
 use faber_compiler::SourceMap;
 
 /// The source of `std::lists`.
-pub const LISTS: &str = include_str!("../../../stdlib/lists.fab");
+pub const LISTS: &str = faber_stdlib::LISTS;
 
 /// Loads the library into a fresh database. The library is part of the
 /// engine, so a clause that does not load is a bug caught by the tests (see
