@@ -15,7 +15,7 @@
 
 use faber_compiler::pddl;
 use faber_compiler::span::SourceMap;
-use faber_plan::{Algorithm, Heuristic, Limits, Options};
+use faber_plan::{Algorithm, Heuristic, Limits, Options, Outcome};
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode, Stdio};
 use std::time::{Duration, Instant};
@@ -49,7 +49,7 @@ fn single(args: &[String]) -> ExitCode {
     let mut map = SourceMap::new();
     let df = map.add(dom.clone(), dt.clone());
     let pf = map.add(prob.clone(), pt.clone());
-    let (ir, _) = match pddl::read_ir(df, &dt, pf, &pt) {
+    let (ir, _, _) = match pddl::read_ir(df, &dt, pf, &pt) {
         Ok(x) => x,
         Err(e) => {
             for d in e {
@@ -75,29 +75,35 @@ fn single(args: &[String]) -> ExitCode {
         return ExitCode::from(2);
     };
     match faber_plan::plan(&ir, problem, &opts) {
-        Ok(r) if r.status == "solved" => {
-            if let Err(f) = faber_plan::validate(&ir, problem, &r.steps) {
-                println!("invalid {}", f.message(&r.steps));
+        Ok(r) => {
+            let Outcome::Solved(steps) = &r.outcome else {
+                let status = match r.outcome {
+                    Outcome::Limit(_) => "limit",
+                    _ => "unsolvable",
+                };
+                println!("{status} {}", r.outcome.reason().unwrap_or_default());
+                return ExitCode::from(1);
+            };
+            // faber's names (`pick_up`): the second opinion reads `-` as `_`.
+            let texts = faber_plan::texts(&ir, steps, None);
+            if let Err(f) = faber_plan::validate(&ir, problem, steps) {
+                println!("invalid {}", f.message(&texts));
                 return ExitCode::from(3);
             }
             if let Some(f) = plan_file {
-                let text: String = r.steps.iter().map(|s| s.pddl() + "\n").collect();
+                let text: String = texts.iter().map(|s| format!("{s}\n")).collect();
                 if std::fs::write(f, text).is_err() {
                     eprintln!("cannot write {f}");
                 }
             }
             println!(
                 "solved {} expanded {} facts {} operators {}",
-                r.steps.len(),
+                steps.len(),
                 r.stats.expanded,
-                r.facts,
-                r.operators
+                r.grounding.facts,
+                r.grounding.operators
             );
             ExitCode::SUCCESS
-        }
-        Ok(r) => {
-            println!("{} {}", r.status, r.reason.unwrap_or_default());
-            ExitCode::from(1)
         }
         Err(e) => {
             println!("error {e}");

@@ -1,10 +1,10 @@
 //! The `faber` command line: the only part of faber that does terminal IO.
 //!
-//! Each subcommand lives in `cmd/`; diagnostics are rendered in `render.rs`;
-//! files are found and written (atomically) in `loader.rs`.
+//! Each subcommand lives in `cmd/` and ends with an exit code
+//! (`cmd::Exit`); diagnostics are rendered in `render.rs`; files are found,
+//! read and written (atomically) by the `faber_driver` library.
 
 mod cmd;
-mod loader;
 mod render;
 
 use clap::{Parser, Subcommand};
@@ -75,21 +75,23 @@ fn run() -> ExitCode {
         Ok(c) => c,
         Err(e) => {
             let _ = e.print();
-            return if e.use_stderr() {
-                ExitCode::from(2)
+            let exit = if e.use_stderr() {
+                cmd::Exit::Usage
             } else {
-                ExitCode::SUCCESS
+                cmd::Exit::Ok
             };
+            return exit.into();
         }
     };
+    // `Exit` into `ExitCode` (`explain` still returns an `ExitCode`).
     match &cli.command {
-        Command::Check(a) => cmd::check::run(a),
-        Command::Compile(a) => cmd::compile::run(a),
+        Command::Check(a) => cmd::check::run(a).into(),
+        Command::Compile(a) => cmd::compile::run(a).into(),
         Command::Explain(a) => cmd::explain::run(a),
-        Command::Fmt(a) => cmd::fmt::run(a),
-        Command::Plan(a) => cmd::plan::run(a),
-        Command::Validate(a) => cmd::validate::run(a),
-        Command::Pddl(a) => cmd::pddl::run(a),
-        Command::Query(a) => cmd::query::run(a),
+        Command::Fmt(a) => cmd::fmt::run(a).into(),
+        Command::Plan(a) => cmd::plan::run(a).into(),
+        Command::Validate(a) => cmd::validate::run(a).into(),
+        Command::Pddl(a) => cmd::pddl::run(a).into(),
+        Command::Query(a) => cmd::query::run(a).into(),
     }
 }

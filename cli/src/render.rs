@@ -25,6 +25,14 @@ pub fn emit(sources: &SourceMap, diags: &[Diagnostic], json: bool) {
     }
 }
 
+/// [`emit`] when there is something to show (unlike `check`, which
+/// always reports, even `[]` with `--json`).
+pub fn emit_some(sources: &SourceMap, diags: &[Diagnostic], json: bool) {
+    if !diags.is_empty() {
+        emit(sources, diags, json);
+    }
+}
+
 /// Renders diagnostics as text, optionally in colour.
 pub fn render(sources: &SourceMap, diags: &[Diagnostic], colour: bool) -> String {
     let mut out = Vec::new();

@@ -30,7 +30,7 @@ fn rendered_diagnostics_match_their_snapshots() {
         let rel = path.strip_prefix(&root).unwrap_or(path);
         let rel = rel.to_string_lossy().replace('\\', "/");
         let source = std::fs::read_to_string(path).unwrap_or_default();
-        let out = Command::new(&faber)
+        let out = Command::new(faber)
             .args(["check", &rel])
             .current_dir(&root)
             .env("NO_COLOR", "1")

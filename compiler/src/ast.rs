@@ -157,11 +157,13 @@ pub enum PredKind {
     Structural,
     /// `spatial`
     Spatial,
-    /// `derived`
+    /// `fluent`: changed by actions
+    Fluent,
+    /// `derived`: defined by rules
     Derived,
 }
 
-/// `structural p(a: s, …);`, `derived p(…);` or `spatial p(…) [tolerance n] { … }`.
+/// `structural p(a: s, …);`, `fluent p(…);`, `derived p(…);` or `spatial p(…) [tolerance n] { … }`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PredDecl {
     /// Kind.
@@ -382,17 +384,53 @@ pub struct PartDecl {
     pub span: Span,
 }
 
-/// `attached to handle at back, side right, angle 90`
+/// `attached to handle at back, side right, angle 90`, or
+/// `attached to handle at 0.1 from back, across, angle right_angle`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct AttachDecl {
     /// The part it is attached to.
     pub to: Ident,
-    /// Which end.
-    pub end: Ident,
-    /// Which side.
-    pub side: Ident,
+    /// Where along that part.
+    pub at: AttachPos,
+    /// Which side it reaches to, or across both.
+    pub side: AttachSide,
     /// The angle: a class (`right_angle`) or degrees.
     pub angle: AngleSpec,
+}
+
+/// Where along its base part an attachment sits.
+#[derive(Debug, Clone, PartialEq)]
+pub enum AttachPos {
+    /// `at back`: flush with that end.
+    End(Ident),
+    /// `at 0.1 from back` (metres) or `at 25 percent from back`: the
+    /// attached part's near face lies this far from the end.
+    Offset {
+        /// The distance, or the percentage of the free travel.
+        amount: Expr,
+        /// `percent` was written.
+        percent: bool,
+        /// The end it is measured from.
+        from: Ident,
+    },
+}
+
+impl AttachPos {
+    /// The end named (`at back` or `… from back`).
+    pub fn end(&self) -> &Ident {
+        match self {
+            AttachPos::End(e) | AttachPos::Offset { from: e, .. } => e,
+        }
+    }
+}
+
+/// Which way an attached part reaches from its base.
+#[derive(Debug, Clone, PartialEq)]
+pub enum AttachSide {
+    /// `side right`: out of the base's side face.
+    Side(Ident),
+    /// `across`: centred across the base, reaching to both sides (a T).
+    Across(Span),
 }
 
 /// An attachment angle.
@@ -526,6 +564,24 @@ pub struct Prop {
     pub value: PropValue,
 }
 
+/// A setting of a learning task: `key value;`, where the key is one word
+/// (`trials 30;`) or two (`camera noise gaussian(0, 0.21);`). The words are
+/// kept as written; the checker joins them into the setting's name.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Setting {
+    /// The words of the key, one or two.
+    pub key: Vec<Ident>,
+    /// The value.
+    pub value: PropValue,
+}
+
+impl Setting {
+    /// The span of the key, from its first word to its last.
+    pub fn key_span(&self) -> Option<Span> {
+        Some(self.key.first()?.span.to(self.key.last()?.span))
+    }
+}
+
 /// One line of a scene.
 #[derive(Debug, Clone, PartialEq)]
 pub enum SceneEntry {
@@ -535,6 +591,13 @@ pub enum SceneEntry {
     Camera {
         /// Its name.
         name: Ident,
+        /// Its properties.
+        props: Vec<Prop>,
+        /// The whole entry.
+        span: Span,
+    },
+    /// `default prop…;`: values for every object that does not set them.
+    Default {
         /// Its properties.
         props: Vec<Prop>,
         /// The whole entry.
@@ -556,7 +619,9 @@ impl SceneEntry {
     pub fn span(&self) -> Span {
         match self {
             SceneEntry::Robot(_, s) => *s,
-            SceneEntry::Camera { span, .. } | SceneEntry::Place { span, .. } => *span,
+            SceneEntry::Camera { span, .. }
+            | SceneEntry::Default { span, .. }
+            | SceneEntry::Place { span, .. } => *span,
         }
     }
 }
@@ -627,8 +692,8 @@ pub struct LearnDecl {
     pub demo: Ident,
     /// `media sim then real;`
     pub media: Vec<Ident>,
-    /// Other settings (`trials 30;`, `camera noise gaussian(0, 0.21);` is key `camera_noise`).
-    pub settings: Vec<Prop>,
+    /// Other settings (`trials 30;`, `camera noise gaussian(0, 0.21);`).
+    pub settings: Vec<Setting>,
     /// The whole item.
     pub span: Span,
 }

@@ -108,7 +108,7 @@ unspan_fields! {
     Term { kind, span }
     Clause { head, body, span }
     PartDecl { name, shape, dims, attach, span }
-    AttachDecl { to, end, side, angle }
+    AttachDecl { to, at, side, angle }
     ToolDecl { name, params, parts, span }
     ToolInstance { name, family, args, span }
     BehaviourDecl { name, params, span }
@@ -116,6 +116,7 @@ unspan_fields! {
     Call { name, args, span }
     ActionDecl { name, params, pre, add, del, does, span }
     Prop { key, value }
+    Setting { key, value }
     SceneDecl { name, entries, span }
     ExtentEntry { object, values, span }
     StateDecl { name, entries, span }
@@ -200,6 +201,27 @@ impl Unspan for TermKind {
     }
 }
 
+impl Unspan for AttachPos {
+    fn unspan(&mut self) {
+        match self {
+            AttachPos::End(e) => e.unspan(),
+            AttachPos::Offset { amount, from, .. } => {
+                amount.unspan();
+                from.unspan();
+            }
+        }
+    }
+}
+
+impl Unspan for AttachSide {
+    fn unspan(&mut self) {
+        match self {
+            AttachSide::Side(i) => i.unspan(),
+            AttachSide::Across(s) => s.unspan(),
+        }
+    }
+}
+
 impl Unspan for AngleSpec {
     fn unspan(&mut self) {
         match self {
@@ -246,6 +268,10 @@ impl Unspan for SceneEntry {
             SceneEntry::Robot(_, s) => s.unspan(),
             SceneEntry::Camera { name, props, span } => {
                 name.unspan();
+                props.unspan();
+                span.unspan();
+            }
+            SceneEntry::Default { props, span } => {
                 props.unspan();
                 span.unspan();
             }

@@ -3,8 +3,11 @@
 //! The checker accepts calls to these without a declaration; the control
 //! constructs among them have goal arguments that it checks in turn.
 
-/// Built-in predicates of the engine: its control constructs and the table
-/// of `runtime/logic/src/builtins.rs` (a test there keeps the two equal).
+/// Built-in predicates of the engine: its control constructs and its table
+/// of built-ins, plus `*->`/2 and `halt`/0, which the checker knows and the
+/// engine does not run yet. The compiler cannot depend on the engine, so
+/// this is a copy: `tests/tests/builtins_sync.rs` compares it with
+/// `faber_logic::builtin_names()` by value.
 pub const PREDICATES: &[(&str, usize)] = &[
     ("!", 0),
     (",", 2),

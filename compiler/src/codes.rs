@@ -1,13 +1,23 @@
-//! The registry of diagnostic codes and their long explanations (`faber explain`).
+//! The compiler's registries of diagnostic codes and their long
+//! explanations (`faber explain`): [`LANGUAGE`] (`E00xx`–`E07xx`, `W00xx`)
+//! and [`PDDL`] (`E08xx`, `W08xx`: PDDL import and plan files).
 //!
 //! Ranges: `E00xx` syntax, `E01xx` modules and names, `E02xx` sorts,
 //! `E03xx` predicates and clauses, `E04xx` spatial definitions, `E05xx`
 //! tools and scenes, `E06xx` actions and problems, `E07xx` learning and
-//! hypotheses, `E08xx` PDDL import, `E09xx` runtime errors; `W…` warnings.
+//! hypotheses, `E08xx` PDDL import and plan validation, `E09xx` the engine's
+//! runtime errors (`faber_logic::codes`); `W…` warnings.
 //!
-//! Each explanation is plain text for a terminal: what is wrong and why,
-//! an erroneous example, the corrected example (both indented four spaces,
-//! and checked by the tests below), and related codes.
+//! Every crate that reports codes keeps its table(s) here, in this one
+//! format ([`CodeInfo`]); `faber explain` chains them (the one place that
+//! sees them all). Each explanation is plain text for a terminal: what is
+//! wrong and why, an erroneous example, the corrected example (both
+//! indented four spaces: see [`examples`]), and related codes.
+//! [`format_problems`] states the rules of the format; each registry has
+//! one test that checks them and runs every example: the erroneous one
+//! must report its code and the corrected one must be clean. The language's
+//! examples are faber (or, for `E0005`, Prolog) source; the PDDL examples
+//! are a domain, optionally a problem and plan lines ([`pddl_example`]).
 
 pub use crate::diag::CodeInfo;
 
@@ -1787,173 +1797,513 @@ Corrected example:
     },
 ];
 
-/// Looks a code up (case-insensitive).
-pub fn lookup(code: &str) -> Option<&'static CodeInfo> {
-    all().find(|c| c.code.eq_ignore_ascii_case(code))
+/// The codes of PDDL import, plan files and plan validation (sorted by
+/// code). `E0808`–`E0810` are reported by `faber_plan`'s validator; their
+/// examples are run there (`runtime/plan/tests/codes.rs`).
+pub const PDDL: &[CodeInfo] = &[
+    CodeInfo {
+        code: "E0801",
+        title: "unbalanced parentheses in a PDDL file",
+        explanation: r#"A PDDL file is a sequence of s-expressions; every `(` needs its `)`.
+The error points at the `(` that was left open, or at a `)` that closes
+nothing.
+
+Erroneous example:
+
+    (define (domain bw)
+      (:predicates (clear ?x))
+
+The `(define` list is never closed.
+
+Corrected example:
+
+    (define (domain bw)
+      (:predicates (clear ?x)))
+
+An editor that matches parentheses helps; `;` starts a comment to the
+end of the line, so a parenthesis after `;` does not count."#,
+    },
+    CodeInfo {
+        code: "E0802",
+        title: "PDDL construct outside the fragment faber reads",
+        explanation: r#"faber reads STRIPS PDDL with `:typing`, `:negative-preconditions` and
+`:equality`, plus domain constants. Union types (`either`), disjunctions
+(`or`, `imply`), quantifiers (`forall`, `exists`), conditional effects
+(`when`), numeric fluents (`:functions`, `increase`), axioms (`:derived`)
+and durative actions are reported here rather than dropped, because
+dropping them would change which plans are valid.
+
+Erroneous example:
+
+    (define (domain transport) (:requirements :strips :typing)
+      (:types truck plane location)
+      (:predicates (at ?x - (either truck plane) ?l - location)))
+
+Corrected example:
+
+    (define (domain transport) (:requirements :strips :typing)
+      (:types truck plane - vehicle vehicle location)
+      (:predicates (at ?x - vehicle ?l - location)))
+
+Introduce a common supertype, as here, or compile the construct away
+with a PDDL normaliser before importing."#,
+    },
+    CodeInfo {
+        code: "E0803",
+        title: "unknown name in a PDDL file",
+        explanation: r#"A predicate, type, object, constant or variable is used but never
+declared. A predicate must appear in `(:predicates …)`, a type in
+`(:types …)`, a variable among the action's parameters, a constant used
+in an action in the domain's `(:constants …)`, and an object used in
+`:init` or `:goal` in the problem's `(:objects …)` or the domain's
+constants.
+
+Erroneous example:
+
+    (define (domain bw) (:predicates (clear ?x) (holding ?x))
+      (:action pick :parameters (?x)
+        :precondition (clear ?y) :effect (holding ?x)))
+
+`?y` is not a parameter of `pick`.
+
+Corrected example:
+
+    (define (domain bw) (:predicates (clear ?x) (holding ?x))
+      (:action pick :parameters (?x)
+        :precondition (clear ?x) :effect (holding ?x)))
+
+Declare the name, or correct its spelling (PDDL names are
+case-insensitive)."#,
+    },
+    CodeInfo {
+        code: "E0804",
+        title: "wrong number of arguments in a PDDL atom",
+        explanation: r#"An atom has a different number of arguments than its predicate was
+declared with in `(:predicates …)`. Equality `(= a b)` always takes two.
+
+Erroneous example:
+
+    (define (domain bw) (:predicates (on ?x ?y) (clear ?x))
+      (:action unstack :parameters (?x ?y)
+        :precondition (on ?x) :effect (clear ?y)))
+
+Corrected example:
+
+    (define (domain bw) (:predicates (on ?x ?y) (clear ?x))
+      (:action unstack :parameters (?x ?y)
+        :precondition (on ?x ?y) :effect (clear ?y)))
+
+Give the atom as many arguments as its declaration has, or correct the
+declaration."#,
+    },
+    CodeInfo {
+        code: "E0805",
+        title: "duplicate PDDL name, or two names that become one faber name",
+        explanation: r#"Each type, constant, object, predicate, action and parameter name must
+be declared once. faber names are lowercase atoms in which `-` becomes
+`_`, so `truck-1` and `truck_1` would be the same faber name and cannot
+both be declared.
+
+Erroneous example:
+
+    (define (domain d) (:predicates (ready ?x)))
+    (define (problem p) (:domain d) (:objects truck-1 truck_1)
+      (:init (ready truck-1)) (:goal (ready truck_1)))
+
+Corrected example:
+
+    (define (domain d) (:predicates (ready ?x)))
+    (define (problem p) (:domain d) (:objects truck-1 truck-2)
+      (:init (ready truck-1)) (:goal (ready truck-2)))
+
+Rename one of the two in the PDDL file."#,
+    },
+    CodeInfo {
+        code: "E0806",
+        title: "malformed PDDL",
+        explanation: r#"The file is balanced but not shaped like a PDDL domain or problem: a
+section faber does not know, a missing name, a `-` with no type after
+it, a variable where a name was expected, or a problem without a goal.
+The shapes are `(define (domain NAME) (:requirements …) (:types …)
+(:constants …) (:predicates …) (:action …)*)` and `(define (problem
+NAME) (:domain NAME) (:objects …) (:init …) (:goal …))`.
+
+Erroneous example:
+
+    (define (domain bw) (:predicates (clear ?x)))
+    (define (problem p) (:domain bw)
+      (:objects a b) (:init (clear a)))
+
+The problem has no `(:goal …)`.
+
+Corrected example:
+
+    (define (domain bw) (:predicates (clear ?x)))
+    (define (problem p) (:domain bw)
+      (:objects a b) (:init (clear a)) (:goal (clear a)))"#,
+    },
+    CodeInfo {
+        code: "E0807",
+        title: "malformed plan file",
+        explanation: r#"A plan file holds one ground action per line in PDDL plan format, as
+Fast Downward, pyperplan and VAL write them: `(pick-up a)`, optionally
+numbered (`0: (pick-up a)`, `1.000: (pick-up a) [1.000]`); `;` starts a
+comment.
+
+Erroneous example:
+
+    (pick-up a
+    (stack a b)
+
+The first step is never closed.
+
+Corrected example:
+
+    (pick-up a)
+    (stack a b)
+    ; cost = 2 (unit cost)
+
+Write each step as one parenthesised action with its objects."#,
+    },
+    CodeInfo {
+        code: "E0808",
+        title: "plan step names an unknown action or object",
+        explanation: r#"A step of the plan being validated does not name an action schema of
+the domain, gives it the wrong number of arguments, or names an object
+that does not exist or does not have the parameter's sort. Names are
+compared case-insensitively, with `-` read as `_`.
+
+Erroneous example (a domain, a problem, and the plan):
+
+    (define (domain d) (:predicates (at ?x))
+      (:action go :parameters (?x) :precondition (and) :effect (at ?x)))
+    (define (problem p) (:domain d) (:objects home work)
+      (:init) (:goal (at work)))
+    (go home work)
+
+`go` takes one argument.
+
+Corrected example:
+
+    (define (domain d) (:predicates (at ?x))
+      (:action go :parameters (?x) :precondition (and) :effect (at ?x)))
+    (define (problem p) (:domain d) (:objects home work)
+      (:init) (:goal (at work)))
+    (go work)
+
+Check that the plan was made for this domain and problem."#,
+    },
+    CodeInfo {
+        code: "E0809",
+        title: "plan step is not applicable",
+        explanation: r#"Validation replays the plan from the initial state. This step's action
+has a precondition that does not hold in the state reached by the steps
+before it; the message names the first such precondition, ground.
+
+Erroneous example (a domain, a problem, and the plan):
+
+    (define (domain d) (:predicates (door ?x) (in ?x))
+      (:action enter :parameters (?x) :precondition (door ?x) :effect (in ?x)))
+    (define (problem p) (:domain d) (:objects hall attic)
+      (:init (door hall)) (:goal (in hall)))
+    (enter attic)
+
+`attic` has no door: `door(attic)` does not hold.
+
+Corrected example:
+
+    (define (domain d) (:predicates (door ?x) (in ?x))
+      (:action enter :parameters (?x) :precondition (door ?x) :effect (in ?x)))
+    (define (problem p) (:domain d) (:objects hall attic)
+      (:init (door hall)) (:goal (in hall)))
+    (enter hall)
+
+The plan is wrong for this problem (or was made for a different initial
+state). Re-plan with `faber plan`, or insert the missing steps."#,
+    },
+    CodeInfo {
+        code: "E0810",
+        title: "plan does not reach the goal",
+        explanation: r#"Every step of the plan applied, but in the final state some goal
+literal is false; the message names the first one.
+
+Erroneous example (a domain, a problem, and the plan):
+
+    (define (domain d) (:predicates (lit ?x))
+      (:action light :parameters (?x) :precondition (and)
+        :effect (lit ?x)))
+    (define (problem p) (:domain d) (:objects a b)
+      (:init) (:goal (and (lit a) (lit b))))
+    (light a)
+
+Corrected example:
+
+    (define (domain d) (:predicates (lit ?x))
+      (:action light :parameters (?x) :precondition (and)
+        :effect (lit ?x)))
+    (define (problem p) (:domain d) (:objects a b)
+      (:init) (:goal (and (lit a) (lit b))))
+    (light a)
+    (light b)
+
+Complete the plan, or check that it was made for this problem's goal."#,
+    },
+    CodeInfo {
+        code: "W0801",
+        title: "PDDL requirement not implemented",
+        explanation: r#"The domain declares a requirement (for example `:adl` or
+`:action-costs`) that faber does not implement. The domain is still
+read: many domains declare more than they use. A construct that
+actually needs the requirement is an `E0802` error where it occurs.
+
+Erroneous example:
+
+    (define (domain bw) (:requirements :strips :adl)
+      (:predicates (clear ?x)))
+
+Corrected example:
+
+    (define (domain bw) (:requirements :strips)
+      (:predicates (clear ?x)))
+
+Nothing needs fixing if the domain uses only STRIPS; removing the
+requirement silences the warning."#,
+    },
+    CodeInfo {
+        code: "W0802",
+        title: "problem names a different domain",
+        explanation: r#"The problem's `(:domain NAME)` differs from the name of the domain file
+it was read with, for example `(:domain logistics)` read with
+`(define (domain logistics-strips) …)`. The problem is still read
+against the given domain.
+
+Erroneous example:
+
+    (define (domain bw) (:predicates (clear ?x)))
+    (define (problem p) (:domain blocks)
+      (:objects a) (:init (clear a)) (:goal (clear a)))
+
+Corrected example:
+
+    (define (domain bw) (:predicates (clear ?x)))
+    (define (problem p) (:domain bw)
+      (:objects a) (:init (clear a)) (:goal (clear a)))
+
+Pass the right domain file, or correct the name."#,
+    },
+    CodeInfo {
+        code: "W0803",
+        title: "`:metric` is ignored",
+        explanation: r#"faber's planner minimises the number of actions (unit costs). A
+problem's `(:metric …)` is read and ignored: the plan found is shortest
+in steps, not in cost.
+
+Erroneous example:
+
+    (define (domain bw) (:predicates (clear ?x)))
+    (define (problem p) (:domain bw) (:objects a)
+      (:init (clear a)) (:goal (clear a))
+      (:metric minimize (total-cost)))
+
+Corrected example:
+
+    (define (domain bw) (:predicates (clear ?x)))
+    (define (problem p) (:domain bw) (:objects a)
+      (:init (clear a)) (:goal (clear a)))
+
+Nothing needs fixing for STRIPS problems; for cost-sensitive planning
+use a planner that supports action costs."#,
+    },
+];
+
+/// The example blocks of an explanation: runs of lines indented four
+/// spaces (blank lines inside a run belong to it), indentation removed.
+/// The first is the erroneous example, the second the corrected one.
+pub fn examples(explanation: &str) -> Vec<String> {
+    let mut blocks = vec![];
+    let mut cur: Option<String> = None;
+    let mut blanks = 0;
+    for line in explanation.lines() {
+        if let Some(code) = line.strip_prefix("    ") {
+            let b = cur.get_or_insert_with(String::new);
+            for _ in 0..blanks {
+                b.push('\n');
+            }
+            blanks = 0;
+            b.push_str(code);
+            b.push('\n');
+        } else if line.trim().is_empty() && cur.is_some() {
+            blanks += 1;
+        } else if let Some(b) = cur.take() {
+            blocks.push(b);
+            blanks = 0;
+        }
+    }
+    blocks.extend(cur);
+    blocks
 }
 
-/// Every registered code.
-pub fn all() -> impl Iterator<Item = &'static CodeInfo> {
-    LANGUAGE.iter().chain(crate::pddl::CODES.iter())
+/// What breaks the registry format in `table`, one line per problem (empty
+/// when none): codes sorted, unique and in the registry's range
+/// (`in_range`); titles one lowercase line with no final period (a first
+/// word in capitals, an acronym such as `PDDL`, is fine); explanations of
+/// 8 to 25 lines without trailing whitespace, with an erroneous and a
+/// corrected example ([`examples`]).
+pub fn format_problems(table: &[CodeInfo], in_range: impl Fn(&str) -> bool) -> Vec<String> {
+    let mut out = vec![];
+    for w in table.windows(2) {
+        if w[0].code >= w[1].code {
+            out.push(format!("{} must come after {}", w[0].code, w[1].code));
+        }
+    }
+    for c in table {
+        let code = c.code;
+        let first = c.title.split(' ').next().unwrap_or_default();
+        let lines = c.explanation.lines().count();
+        let problems = [
+            (!in_range(code), "not in the registry's range".to_string()),
+            (c.title.is_empty(), "no title".into()),
+            (
+                c.title.ends_with('.'),
+                "the title ends with a period".into(),
+            ),
+            (
+                first.starts_with(char::is_uppercase) && first.chars().any(char::is_lowercase),
+                "the title must start in lowercase".into(),
+            ),
+            (
+                !(8..=25).contains(&lines),
+                format!("{lines} lines, expected 8 to 25"),
+            ),
+            (
+                c.explanation.lines().any(|l| l.trim_end() != l),
+                "trailing whitespace".into(),
+            ),
+            (
+                examples(c.explanation).len() < 2,
+                "needs an erroneous and a corrected example".into(),
+            ),
+        ];
+        out.extend(
+            problems
+                .into_iter()
+                .filter(|(bad, _)| *bad)
+                .map(|(_, why)| format!("{code}: {why}")),
+        );
+    }
+    out
+}
+
+/// The parts of a PDDL example block: the domain (from `(define (domain`),
+/// the problem (from `(define (problem`), and every other line as a plan
+/// file. Parts are split at the lines where the parenthesis depth returns
+/// to zero (`;` comments ignored), so an unbalanced text stays one part.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct PddlExample {
+    /// The domain's text.
+    pub domain: Option<String>,
+    /// The problem's text.
+    pub problem: Option<String>,
+    /// The remaining lines: a plan file.
+    pub plan: Option<String>,
+}
+
+/// Splits a PDDL example block into its [`PddlExample`] parts.
+pub fn pddl_example(block: &str) -> PddlExample {
+    let mut parts = PddlExample::default();
+    let mut form = String::new();
+    let mut depth = 0i64;
+    for line in block.lines() {
+        form.push_str(line);
+        form.push('\n');
+        let code = line.split(';').next().unwrap_or_default();
+        depth += code.matches('(').count() as i64 - code.matches(')').count() as i64;
+        if depth <= 0 {
+            file_part(&mut parts, std::mem::take(&mut form));
+            depth = 0;
+        }
+    }
+    if !form.trim().is_empty() {
+        file_part(&mut parts, form);
+    }
+    parts
+}
+
+fn file_part(parts: &mut PddlExample, form: String) {
+    let head: String = form.split_whitespace().take(2).collect();
+    let slot = match head.as_str() {
+        "(define(domain" => &mut parts.domain,
+        "(define(problem" => &mut parts.problem,
+        _ => &mut parts.plan,
+    };
+    slot.get_or_insert_with(String::new).push_str(&form);
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::resolve::Loader;
-    use crate::span::SourceMap;
-    use std::path::Path;
-
-    fn is_code(s: &str) -> bool {
-        let b = s.as_bytes();
-        b.len() == 5 && (b[0] == b'E' || b[0] == b'W') && b[1..].iter().all(u8::is_ascii_digit)
-    }
+    use crate::span::{FileId, SourceMap};
 
     /// A code of the language's ranges: `E0000`–`E0799` or `W0000`–`W0799`.
     fn in_language_range(s: &str) -> bool {
-        is_code(s) && s.as_bytes()[1] == b'0' && s.as_bytes()[2] <= b'7'
+        let b = s.as_bytes();
+        b.len() == 5
+            && (b[0] == b'E' || b[0] == b'W')
+            && b[1..].iter().all(u8::is_ascii_digit)
+            && b[1] == b'0'
+            && b[2] <= b'7'
     }
 
     #[test]
-    fn codes_are_unique_sorted_and_well_formed() {
-        for w in LANGUAGE.windows(2) {
-            assert!(
-                w[0].code < w[1].code,
-                "{} must come before {}",
-                w[0].code,
-                w[1].code
-            );
-        }
-        for c in LANGUAGE {
-            assert!(
-                in_language_range(c.code),
-                "`{}` is not an E0000–E0799/W0000–W0799 code",
-                c.code
-            );
-            assert!(!c.title.is_empty(), "{} has no title", c.code);
-            assert!(
-                !c.title.ends_with('.'),
-                "{}: the title ends with a period",
-                c.code
-            );
-            assert!(
-                c.title.chars().next().is_some_and(|ch| !ch.is_uppercase()),
-                "{}: the title must start in lowercase",
-                c.code
-            );
-            assert!(
-                !c.explanation.trim().is_empty(),
-                "{} has no explanation",
-                c.code
-            );
-            let lines = c.explanation.lines().count();
-            assert!(
-                (8..=25).contains(&lines),
-                "{}: {lines} lines, expected 8 to 25",
-                c.code
-            );
-            assert!(
-                c.explanation.lines().all(|l| l.trim_end() == l),
-                "{}: trailing whitespace",
-                c.code
-            );
-        }
-        let mut every: Vec<&str> = all().map(|c| c.code).collect();
-        let n = every.len();
-        every.sort_unstable();
-        every.dedup();
-        assert_eq!(every.len(), n, "a code is registered twice");
+    fn the_language_registry_keeps_the_format() {
+        let wrong = format_problems(LANGUAGE, in_language_range);
+        assert!(wrong.is_empty(), "{}", wrong.join("\n"));
     }
 
     #[test]
-    fn lookup_ignores_case() {
-        assert_eq!(lookup("e0204").map(|c| c.code), Some("E0204"));
-        assert!(lookup("E0000").is_none());
+    fn the_pddl_registry_keeps_the_format() {
+        let wrong = format_problems(PDDL, |c| c.len() == 5 && c[1..].starts_with("08"));
+        assert!(wrong.is_empty(), "{}", wrong.join("\n"));
     }
 
-    /// The `"E0…"`/`"W0…"` string literals of one source text, in the language's ranges.
-    fn literals(text: &str) -> Vec<String> {
-        text.as_bytes()
-            .windows(7)
-            .filter(|w| w[0] == b'"' && w[6] == b'"')
-            .filter_map(|w| std::str::from_utf8(&w[1..6]).ok())
-            .filter(|s| in_language_range(s))
-            .map(str::to_string)
-            .collect()
-    }
-
-    fn rust_files(dir: &Path, out: &mut Vec<std::path::PathBuf>) {
-        let Ok(entries) = std::fs::read_dir(dir) else {
-            return;
+    #[test]
+    fn the_format_check_finds_what_is_wrong() {
+        let bad = CodeInfo {
+            code: "E0900",
+            title: "Ends with a period.",
+            explanation: "one line  ",
         };
-        for e in entries.flatten() {
-            let p = e.path();
-            if p.is_dir() {
-                rust_files(&p, out);
-            } else if p.extension().is_some_and(|x| x == "rs") {
-                out.push(p);
-            }
+        let got = format_problems(&[bad, bad], |_| false).join("\n");
+        for why in [
+            "E0900 must come after E0900",
+            "not in the registry's range",
+            "ends with a period",
+            "start in lowercase",
+            "1 lines",
+            "trailing whitespace",
+            "needs an erroneous",
+        ] {
+            assert!(got.contains(why), "`{why}` not in:\n{got}");
         }
     }
 
-    /// Every code the compiler emits has an explanation: a new code without
-    /// one fails here.
     #[test]
-    fn every_emitted_code_is_explained() {
-        let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
-        let mut files = vec![];
-        rust_files(&src, &mut files);
-        assert!(files.len() > 5, "found no sources under {}", src.display());
-        let mut missing = vec![];
-        let mut found = 0;
-        for f in files {
-            if f.file_name().is_some_and(|n| n == "codes.rs") {
-                continue;
-            }
-            let Ok(text) = std::fs::read_to_string(&f) else {
-                continue;
-            };
-            for code in literals(&text) {
-                found += 1;
-                if !LANGUAGE.iter().any(|c| c.code == code) {
-                    missing.push(format!("{code} ({})", f.display()));
-                }
-            }
-        }
-        assert!(found > 50, "the scan found only {found} code literals");
-        missing.sort();
-        missing.dedup();
-        assert!(
-            missing.is_empty(),
-            "codes without an explanation in codes.rs: {}",
-            missing.join(", ")
+    fn pddl_examples_are_split_into_domain_problem_and_plan() {
+        let got = pddl_example(
+            "(define (domain d)\n  (:predicates))\n(define (problem p)) ; x)\n(go a)\n(go b\n",
         );
-    }
-
-    /// The example blocks of an explanation: runs of lines indented four
-    /// spaces (blank lines inside a run belong to it), indentation removed.
-    fn examples(explanation: &str) -> Vec<String> {
-        let mut blocks = vec![];
-        let mut cur: Option<String> = None;
-        let mut blanks = 0;
-        for line in explanation.lines() {
-            if let Some(code) = line.strip_prefix("    ") {
-                let b = cur.get_or_insert_with(String::new);
-                for _ in 0..blanks {
-                    b.push('\n');
-                }
-                blanks = 0;
-                b.push_str(code);
-                b.push('\n');
-            } else if line.trim().is_empty() && cur.is_some() {
-                blanks += 1;
-            } else if let Some(b) = cur.take() {
-                blocks.push(b);
-                blanks = 0;
-            }
-        }
-        blocks.extend(cur);
-        blocks
+        assert_eq!(
+            got.domain.as_deref(),
+            Some("(define (domain d)\n  (:predicates))\n")
+        );
+        assert_eq!(got.problem.as_deref(), Some("(define (problem p)) ; x)\n"));
+        assert_eq!(got.plan.as_deref(), Some("(go a)\n(go b\n"));
+        let open = pddl_example("(define (domain d)\n  (:predicates)\n");
+        assert_eq!(
+            open.domain.as_deref(),
+            Some("(define (domain d)\n  (:predicates)\n")
+        );
     }
 
     /// Serves the one file the E0102 example's fix names.
@@ -1982,12 +2332,17 @@ mod tests {
         diags.iter().map(|d| d.code).collect()
     }
 
-    /// The first example of each explanation reports its code; the second
-    /// (the corrected one) reports nothing at all.
-    #[test]
-    fn examples_report_their_code_and_fixes_are_clean() {
+    /// Each example is run through `reported`: the first example of each
+    /// explanation must report its code, the second (the corrected one)
+    /// nothing at all. Codes in `elsewhere` are reported by another crate,
+    /// which runs their examples; here both must be clean.
+    fn run_examples(
+        table: &[CodeInfo],
+        elsewhere: &[&str],
+        reported: impl Fn(&str, &str) -> Vec<&'static str>,
+    ) -> Vec<String> {
         let mut wrong = vec![];
-        for c in LANGUAGE {
+        for c in table {
             let blocks = examples(c.explanation);
             let [bad, good, ..] = blocks.as_slice() else {
                 wrong.push(format!(
@@ -1997,7 +2352,14 @@ mod tests {
                 continue;
             };
             let got = reported(c.code, bad);
-            if !got.contains(&c.code) {
+            if elsewhere.contains(&c.code) {
+                if !got.is_empty() {
+                    wrong.push(format!(
+                        "{}: the erroneous example reads as {got:?}",
+                        c.code
+                    ));
+                }
+            } else if !got.contains(&c.code) {
                 wrong.push(format!("{}: the erroneous example reports {got:?}", c.code));
             }
             let got = reported(c.code, good);
@@ -2005,6 +2367,50 @@ mod tests {
                 wrong.push(format!("{}: the corrected example reports {got:?}", c.code));
             }
         }
+        wrong
+    }
+
+    /// The first example of each explanation reports its code; the second
+    /// (the corrected one) reports nothing at all.
+    #[test]
+    fn examples_report_their_code_and_fixes_are_clean() {
+        let wrong = run_examples(LANGUAGE, &[], reported);
+        assert!(wrong.is_empty(), "{}", wrong.join("\n"));
+    }
+
+    /// The codes the PDDL reader and the plan reader report for an example.
+    fn pddl_reported(_code: &str, block: &str) -> Vec<&'static str> {
+        let parts = pddl_example(block);
+        let codes = |ds: &[crate::Diagnostic]| ds.iter().map(|d| d.code).collect::<Vec<_>>();
+        let mut out = vec![];
+        if let Some(text) = &parts.domain {
+            match crate::pddl::read::read_domain(FileId(0), text) {
+                Ok((domain, warnings)) => {
+                    out.extend(codes(&warnings));
+                    if let Some(p) = &parts.problem {
+                        match crate::pddl::read::read_problem(FileId(1), p, &domain) {
+                            Ok((_, warnings)) => out.extend(codes(&warnings)),
+                            Err(errors) => out.extend(codes(&errors)),
+                        }
+                    }
+                }
+                Err(errors) => out.extend(codes(&errors)),
+            }
+        }
+        if let Some(plan) = &parts.plan
+            && let Err(errors) = crate::pddl::plan::read_plan(FileId(2), plan)
+        {
+            out.extend(codes(&errors));
+        }
+        out
+    }
+
+    /// Every PDDL example goes through the readers; the validator's codes
+    /// (`E0808`–`E0810`) are checked in `faber_plan`'s tests, and here
+    /// their examples must read cleanly.
+    #[test]
+    fn pddl_examples_report_their_code_and_fixes_are_clean() {
+        let wrong = run_examples(PDDL, &["E0808", "E0809", "E0810"], pddl_reported);
         assert!(wrong.is_empty(), "{}", wrong.join("\n"));
     }
 }

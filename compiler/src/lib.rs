@@ -2,15 +2,20 @@
 //!
 //! Pipeline: [`syntax`] (pest, private) → [`ast`] with spans → [`resolve`]
 //! (modules, `use std::…`) → [`check`] (sorts, arity, variables, actions,
-//! spatial definitions) → [`ir::Domain`]. [`print`] turns an AST back into
-//! canonical source. Nothing in this crate does IO: files come in through a
-//! [`resolve::Loader`] supplied by the caller.
+//! spatial definitions) → [`ir::Domain`]. [`print`] turns an AST (or, through
+//! [`unlower`], an IR clause) back into canonical source. [`ops`] is the one
+//! Prolog operator table and [`escape`] the one quoting of atoms and strings,
+//! shared by the parser, the printer and the engine's writer. Nothing in
+//! this crate does IO: files come in through a [`resolve::Loader`] supplied
+//! by the caller.
 
 pub mod ast;
 pub mod ast_eq;
 pub mod builtins;
 pub mod check;
 pub mod codes;
+pub mod escape;
+pub mod ops;
 pub mod pddl;
 pub mod print;
 pub mod prolog;
@@ -18,6 +23,9 @@ pub mod resolve;
 pub mod stdlib;
 pub mod syntax;
 pub mod terms;
+#[doc(hidden)]
+pub mod testing;
+pub mod unlower;
 
 pub use faber_ir::{CodeInfo, Diagnostic, Reported, Severity};
 pub use faber_ir::{FileId, SourceMap, Span};
@@ -36,6 +44,13 @@ pub fn compile(
     let (domain, mut more) = check::check(&program);
     diags.append(&mut more);
     let has_errors = diags.iter().any(Diagnostic::is_error);
+    if let Some(d) = &domain {
+        debug_assert_eq!(
+            d.check_invariants(),
+            Vec::<String>::new(),
+            "the checker built a broken IR"
+        );
+    }
     diag::sort(&mut diags);
     (if has_errors { None } else { domain }, diags)
 }

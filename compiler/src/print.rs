@@ -12,12 +12,15 @@
 //! range of a line becomes a trailing comment of that line, any other comment
 //! goes on its own line before the next line. No comment is ever dropped.
 //!
-//! Terms are printed with the operator table of the parser (`syntax/lower.rs`),
-//! parenthesised only where the parser would otherwise read something else,
-//! and atoms quoted only when they must be, so that `parse(print(ast))` gives
-//! `ast` back (modulo spans).
+//! Terms are printed with the one operator table ([`crate::ops`], which the
+//! parser's Pratt table is built from), parenthesised only where the parser
+//! would otherwise read something else, and atoms quoted only when they
+//! must be (escaped by [`crate::escape`], as SWI-Prolog's `writeq` does), so
+//! that `parse(print(ast))` gives `ast` back (modulo spans).
 
 use crate::ast::*;
+use crate::escape::{self, Quote};
+use crate::ops;
 
 /// The column limit for clauses and field lists.
 pub const WIDTH: usize = 100;
@@ -55,6 +58,18 @@ pub fn clause(c: &Clause) -> String {
     let mut p = Printer::new("", &[]);
     p.clause(c, "", 0);
     p.plain()
+}
+
+/// Prints an IR clause (a learned hypothesis, say) as source, through
+/// [`crate::unlower`] and the same layout as [`clause`]: variables named
+/// from `names`, lists in list syntax, broken over several lines if it does
+/// not fit, without a final newline.
+pub fn ir_clause(
+    c: &crate::ir::Clause,
+    symbols: &crate::ir::Interner,
+    names: crate::unlower::VarNames,
+) -> String {
+    clause(&crate::unlower::clause(c, symbols, names))
 }
 
 /// Prints a term on one line, as it would be read back by
@@ -340,6 +355,7 @@ impl<'a> Printer<'a> {
         let kind = match p.kind {
             PredKind::Structural => "structural",
             PredKind::Spatial => "spatial",
+            PredKind::Fluent => "fluent",
             PredKind::Derived => "derived",
         };
         let mut head = format!("{kind} {}", p.name.name);
@@ -462,8 +478,10 @@ impl<'a> Printer<'a> {
                         }
                     };
                     text.push_str(&format!(
-                        " attached to {} at {}, side {}, angle {angle}",
-                        a.to.name, a.end.name, a.side.name
+                        " attached to {} at {}, {}, angle {angle}",
+                        a.to.name,
+                        attach_pos_text(&a.at),
+                        attach_side_text(&a.side)
                     ));
                 }
                 text.push(';');
@@ -618,12 +636,9 @@ impl<'a> Printer<'a> {
             self.push(INDENT, text, start, z.span.end as usize, Kind::Normal);
         }
         for s in &l.settings {
-            let text = format!(
-                "{} {};",
-                setting_key(&s.key.name, &s.value),
-                prop_value(&s.value)
-            );
-            let (a, b) = (s.key.span.start as usize, s.value.span().end as usize);
+            let text = format!("{} {};", setting_key(s), prop_value(&s.value));
+            let start = s.key_span().unwrap_or(s.value.span()).start;
+            let (a, b) = (start as usize, s.value.span().end as usize);
             self.push(INDENT, text, a, b, Kind::Normal);
         }
         self.close(0, self.item_close(l.span));
@@ -679,7 +694,7 @@ impl<'a> Printer<'a> {
         let head = if directive {
             ":-".to_string()
         } else if c.body.is_some() {
-            operand(&c.head, 1, Assoc::Left, Side::Left)
+            operand(&c.head, NECK, Assoc::Left, Side::Left)
         } else {
             term_at(&c.head, Ctx::Top)
         };
@@ -696,7 +711,7 @@ impl<'a> Printer<'a> {
         let body_text = if directive {
             term_at(body, Ctx::Top)
         } else {
-            operand(body, 1, Assoc::Left, Side::Right)
+            operand(body, NECK, Assoc::Left, Side::Right)
         };
         let sep = if directive { " " } else { " :- " };
         let one = format!("{prefix}{head}{sep}{body_text}");
@@ -763,9 +778,13 @@ impl<'a> Printer<'a> {
     /// A branch of a laid-out disjunction: `lead` and its goals, one per line
     /// (after the first) when they do not fit on one.
     fn branch(&mut self, lead: &str, t: &Term, indent: usize) {
-        // Level 4 (`,`) is the loosest that needs no parentheses here.
+        // `,` is the loosest operator that needs no parentheses here.
         let (one, level, _) = term_text(t);
-        let one = if level < 4 { format!("({one})") } else { one };
+        let one = if level > 1000 {
+            format!("({one})")
+        } else {
+            one
+        };
         let (ts, te) = (t.span.start as usize, t.span.end as usize);
         if Self::fits(indent + INDENT, &one) {
             self.push(indent, format!("{lead}{one}"), ts, te, Kind::Normal);
@@ -960,14 +979,41 @@ fn props(ps: &[Prop]) -> String {
         .collect()
 }
 
-/// Settings the parser reads from two words (`camera noise …`) are written
-/// so, except before a tuple, where the second word would be read as a call.
-fn setting_key(key: &str, value: &PropValue) -> String {
-    const TWO_WORDS: [&str; 2] = ["camera_noise", "actuator_noise"];
-    if TWO_WORDS.contains(&key) && !matches!(value, PropValue::Tuple(..)) {
-        key.replacen('_', " ", 1)
+/// A setting's key as written: its words apart, except before a tuple,
+/// where a second word would be read as a call (`camera noise (1, 2)` is
+/// `camera` with the value `noise(1, 2)`); there the words are joined by
+/// `_`, which the checker reads as the same setting.
+fn setting_key(s: &Setting) -> String {
+    let words: Vec<&str> = s.key.iter().map(|w| w.name.as_str()).collect();
+    let sep = if matches!(s.value, PropValue::Tuple(..)) {
+        "_"
     } else {
-        key.to_string()
+        " "
+    };
+    words.join(sep)
+}
+
+/// `back`, `0.1 from back` or `25 percent from back`.
+fn attach_pos_text(p: &AttachPos) -> String {
+    match p {
+        AttachPos::End(e) => e.name.clone(),
+        AttachPos::Offset {
+            amount,
+            percent,
+            from,
+        } => {
+            let s = expr(amount);
+            let pct = if *percent { " percent" } else { "" };
+            format!("{s}{pct} from {}", from.name)
+        }
+    }
+}
+
+/// `side right` or `across`.
+fn attach_side_text(s: &AttachSide) -> String {
+    match s {
+        AttachSide::Side(i) => format!("side {}", i.name),
+        AttachSide::Across(_) => "across".into(),
     }
 }
 
@@ -977,6 +1023,7 @@ fn scene_entry_text(e: &SceneEntry) -> String {
         SceneEntry::Camera {
             name, props: ps, ..
         } => format!("camera {}{};", name.name, props(ps)),
+        SceneEntry::Default { props: ps, .. } => format!("default{};", props(ps)),
         SceneEntry::Place {
             object, props: ps, ..
         } => format!("{}{};", object.name, props(ps)),
@@ -1052,7 +1099,7 @@ fn expr_text(e: &Expr) -> (String, u8) {
 // ---------------------------------------------------------------- terms
 
 /// Where a term stands: at the top (any operator) or as an argument (no
-/// operator of priority 1000 or more, i.e. level 4 or less).
+/// operator of priority 1000 or more).
 #[derive(Clone, Copy)]
 enum Ctx {
     Top,
@@ -1065,6 +1112,7 @@ enum Side {
     Right,
 }
 
+/// How a term's principal operator groups, as the parser reads it.
 #[derive(Clone, Copy, PartialEq, Eq)]
 enum Assoc {
     Left,
@@ -1073,62 +1121,59 @@ enum Assoc {
     None,
 }
 
-/// Binding levels, as in the Pratt table of the parser (higher binds
-/// tighter): 1 `:-`, 2 `;`, 3 `->`, 4 `,`, 5 `\+`, 6 the 700 comparisons,
-/// 7 `:`, 8 the 500 additions, 9 the 400 multiplications, 10 prefix
-/// `- + \`, 11 `**` `^`, 12 a primary.
-const PRIMARY: u8 = 12;
+/// The priority of a primary (an atom, number, compound in canonical form…).
+const PRIMARY: u16 = 0;
+/// The priority of `:-`, around a clause's head and body.
+const NECK: u16 = 1200;
+/// The highest priority an argument may have unparenthesised.
+const ARG: u16 = 999;
 
-fn infix(op: &str) -> Option<(u8, Assoc)> {
-    Some(match op {
-        ":-" | "-->" => (1, Assoc::Left),
-        ";" => (2, Assoc::Right),
-        "->" | "*->" => (3, Assoc::Right),
-        "," => (4, Assoc::Right),
-        "=.." | "=:=" | "=\\=" | "==" | "=<" | "=@=" | "\\=@=" | "\\==" | "\\=" | "@=<" | "@>="
-        | "@<" | "@>" | "<" | ">=" | ">" | "=" | "is" => (6, Assoc::Left),
-        ":" => (7, Assoc::Right),
-        "+" | "-" | "/\\" | "\\/" | "xor" => (8, Assoc::Left),
-        "*" | "//" | "/" | "<<" | ">>" | "mod" | "rem" | "div" => (9, Assoc::Left),
-        "**" => (11, Assoc::Left),
-        "^" => (11, Assoc::Right),
-        _ => return None,
-    })
+/// An infix operator the reader knows, with its priority and grouping.
+fn infix(op: &str) -> Option<(u16, Assoc)> {
+    let o = ops::infix(op).filter(|o| o.faber)?;
+    Some((
+        o.priority,
+        if o.groups_right() {
+            Assoc::Right
+        } else {
+            Assoc::Left
+        },
+    ))
 }
 
-fn prefix(op: &str) -> Option<u8> {
-    match op {
-        "\\+" => Some(5),
-        "-" | "+" | "\\" => Some(10),
-        _ => None,
-    }
+/// A prefix operator the reader knows: its priority and the highest
+/// priority its argument may have.
+fn prefix(op: &str) -> Option<(u16, u16)> {
+    let o = ops::prefix(op).filter(|o| o.faber)?;
+    Some((o.priority, o.arg_priorities().0))
 }
 
 fn term_at(t: &Term, cx: Ctx) -> String {
     let (s, level, _) = term_text(t);
     match cx {
-        Ctx::Arg if level <= 4 => format!("({s})"),
+        Ctx::Arg if level > ARG => format!("({s})"),
         _ => s,
     }
 }
 
-/// An operand of an infix operator of level `level` and associativity
+/// An operand of an infix operator of priority `level` and associativity
 /// `assoc`, on side `side`: bare when the parser would group it so.
-fn operand(t: &Term, level: u8, assoc: Assoc, side: Side) -> String {
+fn operand(t: &Term, level: u16, assoc: Assoc, side: Side) -> String {
     let (s, l, a) = term_text(t);
     let same = match side {
         Side::Left => assoc == Assoc::Left && a == Assoc::Left,
         Side::Right => assoc == Assoc::Right && a == Assoc::Right,
     };
-    if l > level || (l == level && same) {
+    if l < level || (l == level && same) {
         s
     } else {
         format!("({s})")
     }
 }
 
-/// A term's text, its level and the associativity of its principal operator.
-fn term_text(t: &Term) -> (String, u8, Assoc) {
+/// A term's text, its priority and the associativity of its principal
+/// operator.
+fn term_text(t: &Term) -> (String, u16, Assoc) {
     match &t.kind {
         TermKind::Var(v) => (v.clone(), PRIMARY, Assoc::None),
         TermKind::Anon => ("_".to_string(), PRIMARY, Assoc::None),
@@ -1151,7 +1196,7 @@ fn term_text(t: &Term) -> (String, u8, Assoc) {
     }
 }
 
-fn compound(functor: &str, args: &[Term]) -> (String, u8, Assoc) {
+fn compound(functor: &str, args: &[Term]) -> (String, u16, Assoc) {
     if functor == "{}" && args.len() == 1 {
         return (
             format!("{{{}}}", term_at(&args[0], Ctx::Top)),
@@ -1169,9 +1214,9 @@ fn compound(functor: &str, args: &[Term]) -> (String, u8, Assoc) {
         };
         return (s, level, assoc);
     }
-    if let ([a], Some(level)) = (args, prefix(functor)) {
+    if let ([a], Some((level, max))) = (args, prefix(functor)) {
         let (s, l, _) = term_text(a);
-        let s = if l < level || s.starts_with(|c: char| c.is_ascii_digit() || c == '(') {
+        let s = if l > max || s.starts_with(|c: char| c.is_ascii_digit() || c == '(') {
             format!("({s})")
         } else {
             s
@@ -1213,37 +1258,11 @@ pub fn atom(a: &str) -> String {
 }
 
 fn quote_atom(a: &str) -> String {
-    quote(a, '\'')
+    escape::quoted(a, Quote::Atom)
 }
 
 fn quote_string(s: &str) -> String {
-    quote(s, '"')
-}
-
-fn quote(s: &str, q: char) -> String {
-    let mut out = String::with_capacity(s.len() + 2);
-    out.push(q);
-    for c in s.chars() {
-        match c {
-            '\\' => out.push_str("\\\\"),
-            '\n' => out.push_str("\\n"),
-            '\t' => out.push_str("\\t"),
-            '\r' => out.push_str("\\r"),
-            '\0' => out.push_str("\\0"),
-            '\u{7}' => out.push_str("\\a"),
-            '\u{8}' => out.push_str("\\b"),
-            '\u{b}' => out.push_str("\\v"),
-            '\u{c}' => out.push_str("\\f"),
-            '\u{1b}' => out.push_str("\\e"),
-            c if c == q => {
-                out.push('\\');
-                out.push(c);
-            }
-            c => out.push(c),
-        }
-    }
-    out.push(q);
-    out
+    escape::quoted(s, Quote::Str)
 }
 
 /// A float that reads back as the same float: always with a `.`.
@@ -1339,9 +1358,28 @@ mod tests {
             ("X = (a;b)", "X = (a ; b)"),
             ("X = (a|b)", "X = (a ; b)"),
             ("X = '|'(a, b)", "X = '|'(a, b)"),
+            ("X is 1 rdiv 3", "X is 1 rdiv 3"),
+            ("X = (a =@= b)", "X = (a =@= b)"),
+            ("X = a:b+c", "X = a : b + c"),
+            ("X = (a:b)+c", "X = (a : b) + c"),
+            ("X = 'a\\x1B\\b'", "X = 'a\\x1B\\b'"),
+            ("X = '\\e\\0'", "X = '\\x1B\\\\x0\\'"),
         ] {
             assert_eq!(rt(src), want, "{src}");
         }
+    }
+
+    #[test]
+    fn learn_settings_keep_their_words() {
+        let src = "learn c from d {\n    camera noise gaussian(0.0, 0.1);\n    camera_noise x;\n    trials 3;\n}\n";
+        let (m, d) = parse(FileId(0), src);
+        assert!(d.is_empty(), "{d:?}");
+        assert_eq!(module(&m, src), src);
+        let Some(Item::Learn(l)) = m.items.first() else {
+            panic!("{m:?}")
+        };
+        let words: Vec<usize> = l.settings.iter().map(|s| s.key.len()).collect();
+        assert_eq!(words, [2, 1, 1]);
     }
 
     #[test]

@@ -1,5 +1,6 @@
 //! Lowering AST terms to IR terms: interning names, numbering variables per
-//! clause and building lists from `'[|]'/2` cells.
+//! clause and building lists from `'[|]'/2` cells. [`crate::unlower`] is the
+//! inverse, for printing IR clauses.
 
 use crate::ast::{self, TermKind};
 use crate::ir::{Interner, Symbol, Term};

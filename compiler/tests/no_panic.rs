@@ -3,15 +3,21 @@
 //! At least 10,000 inputs, random and mutated from the shipped `.fab` files
 //! (deletions, insertions of delimiters, quotes, comment openers and
 //! non-ASCII text, truncations, swapped and repeated lines, deep nesting),
-//! go through the parser, the printer and the whole check. Every diagnostic
-//! must point inside its file on character boundaries; the printer must keep
-//! every comment; an input that parses cleanly must print to text that parses
-//! back to the same tree. The generator is seeded: the same inputs every run.
+//! go through the parser, the printer and the whole check, and must keep
+//! the invariants of `faber_compiler::testing::check_invariants` (the fuzz
+//! target checks the same function): every diagnostic points inside its
+//! file on character boundaries; the printer keeps every comment; an input
+//! that parses cleanly prints to text that parses back to the same tree and
+//! is a fixed point. The generator is seeded: the same inputs every run.
+//! The run's statistics must stay in stated ranges (the mutants must still
+//! exercise both the error paths and the clean path), and every assertion
+//! message shows them.
 
-use faber_compiler::resolve::Loader;
-use faber_compiler::syntax::parse;
-use faber_compiler::{Diagnostic, FileId, SourceMap, Span, print};
-use std::path::{Path, PathBuf};
+use faber_compiler::resolve::{Loader, NoFiles};
+use faber_compiler::testing::{Outcome, check_invariants};
+
+#[path = "../../tests/src/walk.rs"]
+mod walk;
 
 /// A small deterministic generator (splitmix64).
 struct Rng(u64);
@@ -81,31 +87,11 @@ const TOKENS: [&str; 40] = [
     "9999999999999999999999",
 ];
 
-fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
-}
-
+/// The shipped files (the one walker's list) with their texts.
 fn corpus() -> Vec<(String, String)> {
-    fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
-        let Ok(rd) = std::fs::read_dir(dir) else {
-            return;
-        };
-        let mut ps: Vec<PathBuf> = rd.filter_map(|e| e.ok().map(|e| e.path())).collect();
-        ps.sort();
-        for p in ps {
-            if p.is_dir() {
-                walk(&p, out);
-            } else if p.extension().is_some_and(|e| e == "fab") {
-                out.push(p);
-            }
-        }
-    }
-    let mut files = Vec::new();
-    walk(&root().join("domains"), &mut files);
-    walk(&root().join("stdlib"), &mut files);
-    files
+    walk::shipped_fab_files()
         .into_iter()
-        .filter_map(|p| Some((p.display().to_string(), std::fs::read_to_string(&p).ok()?)))
+        .filter_map(|p| Some((walk::display(&p), std::fs::read_to_string(&p).ok()?)))
         .collect()
 }
 
@@ -185,36 +171,9 @@ fn random(rng: &mut Rng) -> String {
     s
 }
 
-fn span_ok(sources: &SourceMap, sp: Span) -> Result<(), String> {
-    let text = &sources.get(sp.file).text;
-    let (a, b) = (sp.start as usize, sp.end as usize);
-    if a > b || b > text.len() {
-        return Err(format!(
-            "span {a}..{b} outside a text of {} bytes",
-            text.len()
-        ));
-    }
-    if !text.is_char_boundary(a) || !text.is_char_boundary(b) {
-        return Err(format!("span {a}..{b} not on char boundaries"));
-    }
-    Ok(())
-}
-
-fn check_spans(sources: &SourceMap, ds: &[Diagnostic], input: &str) {
-    for d in ds {
-        let mut spans = vec![d.primary];
-        spans.extend(d.labels.iter().map(|l| l.span));
-        for sp in spans {
-            if let Err(e) = span_ok(sources, sp) {
-                panic!("{e}: {d:#?}\n--- input ---\n{input}");
-            }
-        }
-    }
-}
-
-/// Serves `use "…"` from the corpus by file name. An empty corpus finds
-/// nothing (the mutants get "cannot load" errors: loading the real
-/// `tube_pull.fab` for each would take most of the time budget).
+/// Serves `use "…"` from the corpus by file name, for the shipped files.
+/// The mutants get `NoFiles` ("cannot load" errors): loading the real
+/// `tube_pull.fab` for each would take most of the time budget.
 struct Corpus<'a>(&'a [(String, String)]);
 
 impl Loader for Corpus<'_> {
@@ -228,69 +187,67 @@ impl Loader for Corpus<'_> {
     }
 }
 
-/// Parse, print and check one input.
-fn run(input: &str, corpus: &[(String, String)], stats: &mut Stats) {
-    let t0 = std::time::Instant::now();
-    let mut sources = SourceMap::new();
-    let id = sources.add("input.fab", input);
-    let (m, ds) = parse(id, input);
-    stats.parse += t0.elapsed();
-    check_spans(&sources, &ds, input);
-
-    let printed = print::module(&m, input);
-    for c in &m.comments {
-        assert!(
-            printed.contains(&c.text),
-            "comment {:?} lost\n--- input ---\n{input}\n--- printed ---\n{printed}",
-            c.text
-        );
+/// Parse, print and check one input; a broken invariant fails the test.
+fn run(input: &str, loader: &mut dyn Loader, stats: &mut Stats) {
+    match check_invariants(input, loader) {
+        Ok(outcome) => stats.add(outcome),
+        Err(e) => panic!("{e}"),
     }
-    if ds.is_empty() {
-        stats.clean += 1;
-        let (back, ds2) = parse(FileId(0), &printed);
-        assert!(
-            ds2.is_empty(),
-            "printed text does not parse: {ds2:#?}\n--- input ---\n{input}\n--- printed ---\n{printed}"
-        );
-        assert_eq!(
-            back.without_spans().items,
-            m.without_spans().items,
-            "printing changed the tree\n--- input ---\n{input}\n--- printed ---\n{printed}"
-        );
-        assert_eq!(
-            print::module(&back, &printed),
-            printed,
-            "print is not a fixed point\n--- input ---\n{input}"
-        );
-    }
-
-    let t1 = std::time::Instant::now();
-    let (_, ds) = faber_compiler::compile(&mut sources, id, &mut Corpus(corpus));
-    stats.check += t1.elapsed();
-    check_spans(&sources, &ds, input);
-    stats.checked += 1;
 }
 
-#[derive(Default)]
+/// The share (percent) of the inputs that must parse cleanly: 14 on the
+/// seeded run (1,427 of 10,000); a change of the generator or the parser
+/// that moves it out of this range has stopped exercising the clean path
+/// (the printer's fixed point) or the error path.
+const CLEAN_PERCENT: std::ops::RangeInclusive<usize> = 5..=40;
+
+/// The share (percent) of the inputs that must have parse errors: 85 on
+/// the seeded run.
+const PARSE_ERROR_PERCENT: std::ops::RangeInclusive<usize> = 50..=95;
+
+/// Counts over the run, shown in every assertion message.
+#[derive(Default, Debug)]
 struct Stats {
     inputs: usize,
-    clean: usize,
-    checked: usize,
-    parse: std::time::Duration,
-    check: std::time::Duration,
+    parsed_clean: usize,
+    parse_errors: usize,
+    check_errors: usize,
+}
+
+impl Stats {
+    fn add(&mut self, o: Outcome) {
+        self.inputs += 1;
+        self.parsed_clean += usize::from(o.parsed_clean);
+        self.parse_errors += usize::from(o.parse_errors);
+        self.check_errors += usize::from(o.check_errors);
+    }
+
+    /// The share of inputs, in percent.
+    fn percent(&self, n: usize) -> usize {
+        100 * n / self.inputs.max(1)
+    }
 }
 
 #[test]
 fn ten_thousand_bad_inputs_do_not_panic() {
     let corpus = corpus();
-    assert!(!corpus.is_empty());
+    assert!(
+        corpus.len() >= 8,
+        "found only {} shipped files",
+        corpus.len()
+    );
     let mut rng = Rng(0x00fa_be12_2024);
     let mut stats = Stats::default();
+    let started = std::time::Instant::now();
     // The shipped files themselves, then mutants and noise.
     for (_, text) in &corpus {
-        run(text, &corpus, &mut stats);
-        stats.inputs += 1;
+        run(text, &mut Corpus(&corpus), &mut stats);
     }
+    assert_eq!(
+        stats.parsed_clean,
+        corpus.len(),
+        "a shipped file does not parse cleanly: {stats:?}"
+    );
     while stats.inputs < 10_000 {
         let input = if rng.below(10) == 0 {
             random(&mut rng)
@@ -307,18 +264,27 @@ fn ten_thousand_bad_inputs_do_not_panic() {
             };
             mutate(&mut rng, &base)
         };
-        run(&input, &[], &mut stats);
-        stats.inputs += 1;
+        run(&input, &mut NoFiles, &mut stats);
     }
-    assert!(stats.inputs >= 10_000);
-    // The mutations are gentle enough that some inputs still parse cleanly.
-    assert!(
-        stats.clean > 100,
-        "only {} inputs parsed cleanly",
-        stats.clean
+    let summary = format!(
+        "{stats:?}: {}% parsed cleanly, {}% had parse errors, {}% check errors, in {:?}",
+        stats.percent(stats.parsed_clean),
+        stats.percent(stats.parse_errors),
+        stats.percent(stats.check_errors),
+        started.elapsed()
     );
-    eprintln!(
-        "{} inputs, {} parsed cleanly, {} checked; parse {:?}, check {:?}",
-        stats.inputs, stats.clean, stats.checked, stats.parse, stats.check
+    // The mutations are gentle enough that some inputs still parse cleanly,
+    // and rough enough that most do not: both paths are exercised.
+    assert!(
+        CLEAN_PERCENT.contains(&stats.percent(stats.parsed_clean)),
+        "the share of clean parses left {CLEAN_PERCENT:?}: {summary}"
+    );
+    assert!(
+        PARSE_ERROR_PERCENT.contains(&stats.percent(stats.parse_errors)),
+        "the share of inputs with parse errors left {PARSE_ERROR_PERCENT:?}: {summary}"
+    );
+    assert!(
+        stats.check_errors >= stats.parse_errors,
+        "an input with parse errors compiled without errors: {summary}"
     );
 }

@@ -1,8 +1,10 @@
 //! Print and parse are inverses.
 //!
-//! - Every `.fab` file under `domains/` and `stdlib/` is a fixed point of
-//!   `print ∘ parse`, and `print ∘ parse ∘ print = print` for them; every
-//!   comment survives, also when comments are sprinkled into the files.
+//! - Every `.fab` file under `domains/` and `stdlib/` (found by the one
+//!   walker, `tests/src/walk.rs`: no hand-written list) is written in the
+//!   canonical layout, `print(parse(f)) == f` byte for byte, and
+//!   `print ∘ parse ∘ print = print` for it; every comment survives, also
+//!   when comments are sprinkled into the files.
 //! - For generated trees of every item kind, `parse(print(ast)) == ast`
 //!   modulo spans, without diagnostics.
 
@@ -10,37 +12,18 @@ use faber_compiler::FileId;
 use faber_compiler::ast::Module;
 use faber_compiler::print;
 use faber_compiler::syntax::parse;
-use std::path::{Path, PathBuf};
 
-fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
-}
+#[path = "../../tests/src/walk.rs"]
+mod walk;
 
-fn fab_files(dir: &Path, out: &mut Vec<PathBuf>) {
-    let Ok(rd) = std::fs::read_dir(dir) else {
-        return;
-    };
-    let mut entries: Vec<PathBuf> = rd.filter_map(|e| e.ok().map(|e| e.path())).collect();
-    entries.sort();
-    for p in entries {
-        if p.is_dir() {
-            fab_files(&p, out);
-        } else if p.extension().is_some_and(|e| e == "fab") {
-            out.push(p);
-        }
-    }
-}
-
+/// Every shipped file with its text, named relative to the workspace.
 fn shipped() -> Vec<(String, String)> {
-    let mut files = Vec::new();
-    fab_files(&root().join("domains"), &mut files);
-    fab_files(&root().join("stdlib"), &mut files);
-    files
+    walk::shipped_fab_files()
         .into_iter()
         .map(|p| {
             let text =
                 std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
-            (p.display().to_string(), text)
+            (walk::display(&p), text)
         })
         .collect()
 }
@@ -58,25 +41,16 @@ fn fmt(name: &str, text: &str) -> String {
     print::module(&parse_clean(name, text), text)
 }
 
-/// Files written in the canonical layout: `print(parse(f)) == f` byte for byte.
-const CANONICAL: [&str; 7] = [
-    "stdlib/geometry.fab",
-    "stdlib/tools.fab",
-    "stdlib/gripper.fab",
-    "domains/tube_pull/tube_pull.fab",
-    "domains/tube_pull/expected/initial.fab",
-    "domains/tube_pull/expected/final.fab",
-    "domains/blocks/blocks.fab",
-];
-
 #[test]
 fn shipped_files_are_fixed_points() {
     let files = shipped();
-    assert!(
-        files.len() >= CANONICAL.len(),
-        "found only {} .fab files",
-        files.len()
-    );
+    for must in ["stdlib/lists.fab", "domains/blocks/blocks.fab"] {
+        assert!(
+            files.iter().any(|(name, _)| name == must),
+            "the walk missed {must}: {:?}",
+            files.iter().map(|(n, _)| n).collect::<Vec<_>>()
+        );
+    }
     for (name, text) in &files {
         let once = fmt(name, text);
         let twice = fmt(name, &once);
@@ -90,10 +64,9 @@ fn shipped_files_are_fixed_points() {
             "{name}: printing lost or changed comments"
         );
     }
-    for c in CANONICAL {
-        let text = std::fs::read_to_string(root().join(c)).unwrap_or_else(|e| panic!("{c}: {e}"));
-        let once = fmt(c, &text);
-        if once != text {
+    for (c, text) in &files {
+        let once = fmt(c, text);
+        if once != *text {
             let diff: Vec<String> = once
                 .lines()
                 .zip(text.lines())
@@ -170,7 +143,7 @@ mod arb {
     use proptest::option;
     use proptest::prelude::*;
 
-    const KEYWORDS: [&str; 52] = [
+    const KEYWORDS: &[&str] = &[
         "module",
         "use",
         "sort",
@@ -187,6 +160,9 @@ mod arb {
         "at",
         "side",
         "angle",
+        "across",
+        "percent",
+        "default",
         "behaviour",
         "action",
         "pre",
@@ -469,7 +445,16 @@ mod arb {
     fn scene_key() -> BoxedStrategy<Ident> {
         prop_oneof![
             ident(),
-            prop::sample::select(vec!["at", "size", "shape", "mass", "noise", "resolution"])
+            prop::sample::select(vec![
+                "at",
+                "size",
+                "shape",
+                "mass",
+                "noise",
+                "resolution",
+                "friction",
+                "restitution",
+            ])
                 .prop_map(|s| Ident {
                     name: s.into(),
                     span: DUMMY
@@ -489,6 +474,29 @@ mod arb {
             ),
         ]
         .boxed()
+    }
+
+    /// A learning setting: a one-word key, or a two-word one (`camera
+    /// noise`) before any value but a tuple, which would read as a call.
+    fn setting() -> impl Strategy<Value = Setting> {
+        let noise = Ident {
+            name: "noise".into(),
+            span: DUMMY,
+        };
+        prop_oneof![
+            prop_(setting_key()).prop_map(|p| Setting {
+                key: vec![p.key],
+                value: p.value,
+            }),
+            (setting_key(), prop_value())
+                .prop_filter("a tuple after two words", |(_, v)| {
+                    !matches!(v, PropValue::Tuple(..))
+                })
+                .prop_map(move |(first, value)| Setting {
+                    key: vec![first, noise.clone()],
+                    value,
+                }),
+        ]
     }
 
     fn extents() -> impl Strategy<Value = Vec<ExtentEntry>> {
@@ -521,6 +529,7 @@ mod arb {
         let kind = prop::sample::select(vec![
             PredKind::Structural,
             PredKind::Spatial,
+            PredKind::Fluent,
             PredKind::Derived,
         ]);
         let def = option::of((option::of(number(true)), body()));
@@ -545,13 +554,26 @@ mod arb {
             ident().prop_map(AngleSpec::Class),
             expr().prop_map(AngleSpec::Degrees)
         ];
-        let attach =
-            (ident(), ident(), ident(), angle).prop_map(|(to, end, side, angle)| AttachDecl {
-                to,
-                end,
-                side,
-                angle,
-            });
+        let at = prop_oneof![
+            ident().prop_map(AttachPos::End),
+            (expr(), any::<bool>(), ident()).prop_map(|(amount, percent, from)| {
+                AttachPos::Offset {
+                    amount,
+                    percent,
+                    from,
+                }
+            }),
+        ];
+        let side = prop_oneof![
+            ident().prop_map(AttachSide::Side),
+            Just(AttachSide::Across(DUMMY)),
+        ];
+        let attach = (ident(), at, side, angle).prop_map(|(to, at, side, angle)| AttachDecl {
+            to,
+            at,
+            side,
+            angle,
+        });
         let part = (ident(), ident(), vec(expr(), 1..=3), option::of(attach)).prop_map(
             |(name, shape, dims, attach)| PartDecl {
                 name,
@@ -610,6 +632,10 @@ mod arb {
                     props,
                     span: DUMMY,
                 }
+            }),
+            vec(prop_(scene_key()), 0..=3).prop_map(|props| SceneEntry::Default {
+                props,
+                span: DUMMY,
             }),
             (ident(), vec(prop_(scene_key()), 0..=3)).prop_map(|(object, props)| {
                 SceneEntry::Place {
@@ -714,19 +740,15 @@ mod arb {
                     state,
                     span: DUMMY,
                 })),
-            (
-                ident(),
-                ident(),
-                idents(0, 3),
-                vec(prop_(setting_key()), 0..=3)
-            )
-                .prop_map(|(concept, demo, media, settings)| Item::Learn(LearnDecl {
+            (ident(), ident(), idents(0, 3), vec(setting(), 0..=3)).prop_map(
+                |(concept, demo, media, settings)| Item::Learn(LearnDecl {
                     concept,
                     demo,
                     media,
                     settings,
                     span: DUMMY,
-                })),
+                })
+            ),
             hypothesis().prop_map(Item::Hypothesis),
             (
                 ident(),

@@ -7,7 +7,7 @@
 //! Nothing here renders: the CLI turns diagnostics into terminal text
 //! (ariadne) or JSON at the edge. Messages are lowercase and have no final
 //! period. Codes are listed, with their explanations, in [`CodeInfo`]
-//! tables: one per crate, chained by the compiler's `codes::all`.
+//! tables: one per crate, chained by `faber explain` (`cli/src/cmd/explain.rs`).
 
 use crate::span::Span;
 use serde::{Deserialize, Serialize};

@@ -1,6 +1,9 @@
-//! Shared helpers of the integration tests: a file-system [`Loader`], the
-//! cases of `tests/diagnostics/` with their inline expectations, and where
-//! the workspace is.
+//! Shared helpers of the integration tests: the file-system loader
+//! ([`FsLoader`], the driver's), the cases of `tests/diagnostics/` with
+//! their inline expectations, the one
+//! scanner of the codes the sources emit ([`codes_in_source`]), and the one
+//! walker of the workspace's files ([`walk`], shared with the compiler's
+//! tests).
 //!
 //! A diagnostics case is a `.fab` (or `.pl`) file directly inside
 //! `tests/diagnostics/`; subfolders hold helper files that cases `use`. Each
@@ -17,19 +20,14 @@
 
 use faber_compiler::diag::Severity;
 use faber_compiler::ir::Interner;
-use faber_compiler::resolve::Loader;
 use faber_compiler::{Diagnostic, SourceMap};
 use std::collections::BTreeSet;
 use std::fmt;
 use std::path::{Path, PathBuf};
 
-/// The workspace root (the parent of this crate's folder).
-pub fn workspace_root() -> PathBuf {
-    let here = Path::new(env!("CARGO_MANIFEST_DIR"));
-    here.parent()
-        .map(Path::to_path_buf)
-        .unwrap_or_else(|| here.to_path_buf())
-}
+pub mod walk;
+
+pub use walk::workspace_root;
 
 /// The folder of diagnostics cases.
 pub fn diagnostics_dir() -> PathBuf {
@@ -39,35 +37,10 @@ pub fn diagnostics_dir() -> PathBuf {
 /// Removes `.` and resolvable `..` components without touching the file system.
 pub use faber_compiler::resolve::normalise_path as normalise;
 
-/// Loads `use "…"` files relative to the file that names them. Display names
-/// are paths relative to `base` (normalised lexically, with `/`), so that
-/// diagnostics name files the same way on every machine.
-pub struct FsLoader {
-    /// The folder display names are relative to.
-    pub base: PathBuf,
-}
-
-impl Loader for FsLoader {
-    fn load(&mut self, from: &str, path: &str) -> Result<(String, String), String> {
-        let dir = if from.starts_with("std::") {
-            PathBuf::new()
-        } else {
-            Path::new(from)
-                .parent()
-                .map(Path::to_path_buf)
-                .unwrap_or_default()
-        };
-        let name = normalise(&dir.join(path));
-        let display = name
-            .components()
-            .map(|c| c.as_os_str().to_string_lossy().into_owned())
-            .collect::<Vec<_>>()
-            .join("/");
-        let text = std::fs::read_to_string(self.base.join(&name))
-            .map_err(|e| format!("{display}: {e}"))?;
-        Ok((display, text))
-    }
-}
+/// The CLI's loader, used with a base folder ([`FsLoader::relative_to`]):
+/// display names are paths relative to it (normalised lexically, joined
+/// with `/`), so that diagnostics name files the same way on every machine.
+pub use faber_driver::FsLoader;
 
 /// One diagnostic reduced to what a case states about it.
 #[derive(Debug, Clone, PartialEq, Eq, PartialOrd, Ord)]
@@ -183,9 +156,7 @@ pub fn run_case(path: &Path) -> Result<Vec<Found>, String> {
         let mut symbols = Interner::default();
         faber_compiler::prolog::parse_program(&sources, root, &mut symbols).1
     } else {
-        let mut loader = FsLoader {
-            base: path.parent().map(Path::to_path_buf).unwrap_or_default(),
-        };
+        let mut loader = FsLoader::relative_to(path.parent().unwrap_or(Path::new("")));
         faber_compiler::compile(&mut sources, root, &mut loader).1
     };
     let mut out: Vec<Found> = diags
@@ -240,54 +211,45 @@ pub fn compare(expected: &[Found], got: &[Found]) -> Option<String> {
     (!lines.is_empty()).then(|| lines.join("\n"))
 }
 
-/// Every `E0xxx`/`W0xxx` code in `E0000..=E0799` and `W0000..=W0799` that
-/// appears as a string literal (`"E0204"`) in the Rust files under `dir`:
-/// the codes the compiler emits. Unit tests (from `#[cfg(test)]` on, and
-/// `tests.rs` files) and the registry of explanations (`codes.rs`) are not
-/// read: they name codes without emitting them.
-pub fn codes_in_source(dir: &Path) -> BTreeSet<String> {
+/// Every diagnostic code that appears as a string literal (a code in
+/// double quotes) in the Rust files under `dirs`: the codes those crates emit.
+/// This is the one scanner of emitted codes. Not read, because they name
+/// codes without emitting them: the code registries (files named
+/// `codes.rs`), unit tests (a file from its first `#[cfg(test)]` on, and
+/// `tests.rs` files) and integration tests (`tests/` folders).
+pub fn codes_in_source(dirs: &[PathBuf]) -> BTreeSet<String> {
     let mut out = BTreeSet::new();
-    let mut stack = vec![dir.to_path_buf()];
-    while let Some(d) = stack.pop() {
-        let Ok(rd) = std::fs::read_dir(&d) else {
-            continue;
-        };
-        for e in rd.flatten() {
-            let p = e.path();
-            if p.is_dir() {
-                stack.push(p);
-            } else if p.extension().is_some_and(|x| x == "rs")
-                && !p
-                    .file_name()
-                    .is_some_and(|n| n == "tests.rs" || n == "codes.rs")
-            {
-                let text = std::fs::read_to_string(&p).unwrap_or_default();
-                let code = text.split("#[cfg(test)]").next().unwrap_or_default();
-                out.extend(language_codes(code));
+    for dir in dirs {
+        for p in walk::files_with_extension(dir, "rs") {
+            let rel = p.strip_prefix(dir).unwrap_or(&p);
+            let skipped = rel.components().any(|c| c.as_os_str() == "tests")
+                || p.file_name()
+                    .is_some_and(|n| n == "tests.rs" || n == "codes.rs");
+            if skipped {
+                continue;
             }
+            let text = std::fs::read_to_string(&p).unwrap_or_default();
+            let code = text.split("#[cfg(test)]").next().unwrap_or_default();
+            out.extend(quoted_codes(code));
         }
     }
     out
 }
 
-/// The codes of the language (`"E0000"`…`"E0799"`, `"W0000"`…`"W0799"`, in
-/// quotes) in a text.
-pub fn language_codes(text: &str) -> Vec<String> {
-    let b = text.as_bytes();
-    let mut out = vec![];
-    for i in 0..b.len().saturating_sub(6) {
-        let w = &b[i..i + 7];
-        if w[0] == b'"'
-            && (w[1] == b'E' || w[1] == b'W')
-            && w[2] == b'0'
-            && (b'0'..=b'7').contains(&w[3])
-            && w[4..6].iter().all(u8::is_ascii_digit)
-            && w[6] == b'"'
-        {
-            out.push(String::from_utf8_lossy(&w[1..6]).into_owned());
-        }
-    }
-    out
+/// The codes (`E` or `W` and four digits, in double quotes) in a text.
+pub fn quoted_codes(text: &str) -> Vec<String> {
+    text.as_bytes()
+        .windows(7)
+        .filter(|w| w[0] == b'"' && w[6] == b'"')
+        .filter(|w| (w[1] == b'E' || w[1] == b'W') && w[2..6].iter().all(u8::is_ascii_digit))
+        .map(|w| String::from_utf8_lossy(&w[1..6]).into_owned())
+        .collect()
+}
+
+/// A code of the language's ranges (`E0000`–`E0799`, `W0000`–`W0799`):
+/// the ones `tests/diagnostics/` covers.
+pub fn is_language_code(code: &str) -> bool {
+    code.len() == 5 && code[1..3] < *"08"
 }
 
 #[cfg(test)]
@@ -313,8 +275,10 @@ mod tests {
 
     #[test]
     fn codes_are_found_in_quotes_only_and_in_range() {
-        let got = language_codes(r#"x("E0204") "W0001" E0101 "E0801" "E0799""#);
-        assert_eq!(got, ["E0204", "W0001", "E0799"]);
+        let got = quoted_codes(r#"x("E0204") "W0001" E0101 "E0801" "E0799" "E08a1""#);
+        assert_eq!(got, ["E0204", "W0001", "E0801", "E0799"]);
+        let language: Vec<&String> = got.iter().filter(|c| is_language_code(c)).collect();
+        assert_eq!(language, ["E0204", "W0001", "E0799"]);
     }
 
     #[test]

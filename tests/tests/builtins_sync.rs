@@ -1,57 +1,74 @@
 //! The checker's list of built-in predicates (`faber_compiler::builtins`)
-//! must be the engine's table (`runtime/logic/src/builtins.rs`) plus its
-//! control constructs: a built-in the engine has but the checker does not
-//! know would be reported as unknown, and the other way round a call the
-//! checker accepts would fail at run time.
+//! must be the engine's (`faber_logic::builtin_names`, its control
+//! constructs and its table of built-ins), compared as values: a built-in
+//! the engine has but the checker does not know would be reported as
+//! unknown, and the other way round a call the checker accepts would fail at
+//! run time.
 
-use std::path::Path;
+/// Known to the checker, not run by the engine (yet): `*->` (soft cut) and
+/// `halt`. A call of either is an unknown procedure at run time.
+const CHECKER_ONLY: &[(&str, usize)] = &[("*->", 2), ("halt", 0)];
 
-fn engine_table() -> Vec<(String, usize)> {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../runtime/logic/src/builtins.rs");
-    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    let start = text
-        .find("pub(crate) const BUILTINS")
-        .expect("the engine's BUILTINS table");
-    let mut out = vec![];
-    for line in text[start..].lines().skip(1) {
-        let l = line.trim();
-        if l.starts_with("];") {
-            break;
-        }
-        // ("name", arity, Variant),
-        let Some(rest) = l.strip_prefix("(\"") else {
-            continue;
-        };
-        let Some(end) = rest.find("\", ") else {
-            continue;
-        };
-        let name = rest[..end].replace("\\\\", "\\");
-        let arity: usize = rest[end + 3..]
-            .split(',')
-            .next()
-            .and_then(|a| a.trim().parse().ok())
-            .unwrap_or_else(|| panic!("bad table line: {l}"));
-        out.push((name, arity));
-    }
-    assert!(out.len() > 50, "read only {} engine built-ins", out.len());
-    out
+/// A built-in's name and arity.
+type Indicator = (&'static str, usize);
+
+/// `(engine built-ins the checker does not know, checker built-ins the
+/// engine does not have)`.
+fn differences(engine: &[Indicator], checker: &[Indicator]) -> (Vec<Indicator>, Vec<Indicator>) {
+    let checker: Vec<_> = checker
+        .iter()
+        .copied()
+        .filter(|b| !CHECKER_ONLY.contains(b))
+        .collect();
+    let missing = engine
+        .iter()
+        .copied()
+        .filter(|b| !checker.contains(b))
+        .collect();
+    let extra = checker
+        .iter()
+        .copied()
+        .filter(|b| !engine.contains(b))
+        .collect();
+    (missing, extra)
 }
 
 #[test]
 fn checker_and_engine_agree_on_builtins() {
-    let engine = engine_table();
-    let control = ["!", ",", ";", "->", "*->", "halt"];
-    let checker: Vec<(String, usize)> = faber_compiler::builtins::PREDICATES
-        .iter()
-        .filter(|(n, _)| !control.contains(n))
-        .map(|(n, a)| (n.to_string(), *a))
-        .collect();
-    let missing: Vec<_> = engine.iter().filter(|b| !checker.contains(b)).collect();
-    let extra: Vec<_> = checker.iter().filter(|b| !engine.contains(b)).collect();
+    let engine = faber_logic::builtin_names();
+    let (missing, extra) = differences(&engine, faber_compiler::builtins::PREDICATES);
     assert!(
         missing.is_empty() && extra.is_empty(),
         "engine built-ins the checker does not know: {missing:?}\nchecker built-ins the engine does not have: {extra:?}"
     );
+}
+
+#[test]
+fn a_builtin_missing_from_either_list_is_a_difference() {
+    let engine = faber_logic::builtin_names();
+    let checker = faber_compiler::builtins::PREDICATES;
+    let without = |list: &[(&'static str, usize)]| -> Vec<(&'static str, usize)> {
+        list.iter().copied().filter(|b| *b != ("succ", 2)).collect()
+    };
+    assert_eq!(
+        differences(&engine, &without(checker)),
+        (vec![("succ", 2)], vec![])
+    );
+    assert_eq!(
+        differences(&without(&engine), checker),
+        (vec![], vec![("succ", 2)])
+    );
+}
+
+#[test]
+fn the_engine_implements_the_control_constructs_it_compiles() {
+    let engine = faber_logic::builtin_names();
+    for c in [("!", 0), (",", 2), (";", 2), ("->", 2), ("call", 1)] {
+        assert!(
+            engine.contains(&c),
+            "{c:?} not among the engine's built-ins"
+        );
+    }
 }
 
 #[test]

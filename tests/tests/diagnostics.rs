@@ -1,13 +1,16 @@
-//! The data-driven diagnostics folder: every case in `tests/diagnostics/`
-//! must report exactly the diagnostics its `%~` comments expect (same
-//! severity, code and position; the message containing the given text), and
-//! together the cases must cover every language code the compiler emits.
+//! The data-driven diagnostics folder and the code registries: every case
+//! in `tests/diagnostics/` must report exactly the diagnostics its `%~`
+//! comments expect (same severity, code and position; the message
+//! containing the given text), together the cases must cover every
+//! language code the compiler emits, and every code any crate emits has an
+//! entry in a registry, every entry being emitted somewhere.
 
 use faber_tests::{
-    case_name, cases, codes_in_source, compare, diagnostics_dir, expectations, run_case,
-    workspace_root,
+    case_name, cases, codes_in_source, compare, diagnostics_dir, expectations, is_language_code,
+    run_case, workspace_root,
 };
 use std::collections::BTreeSet;
+use std::path::PathBuf;
 
 /// Cases the folder must hold at the least.
 const MIN_CASES: usize = 40;
@@ -67,7 +70,10 @@ fn every_case_reports_exactly_what_it_expects() {
 
 #[test]
 fn every_language_code_in_the_compiler_has_a_case() {
-    let emitted = codes_in_source(&workspace_root().join("compiler").join("src"));
+    let emitted: BTreeSet<String> = codes_in_source(&[workspace_root().join("compiler/src")])
+        .into_iter()
+        .filter(|c| is_language_code(c))
+        .collect();
     assert!(
         !emitted.is_empty(),
         "found no codes in compiler/src: is the scan broken?"
@@ -101,5 +107,65 @@ fn case_names_say_what_they_catch() {
     assert!(
         bad.is_empty(),
         "case names must be snake_case phrases: {bad:?}"
+    );
+}
+
+/// The `src/` folder of every crate of the workspace but `faber-tests`
+/// (whose helpers name codes without emitting them), and the fuzz target:
+/// where emitted codes are looked for.
+fn crate_sources() -> Vec<PathBuf> {
+    let root = workspace_root();
+    let mut dirs: Vec<PathBuf> = faber_tests::walk::files_with_extension(&root, "toml")
+        .into_iter()
+        .filter(|p| p.file_name().is_some_and(|n| n == "Cargo.toml"))
+        .filter_map(|p| p.parent().map(|d| d.join("src")))
+        .filter(|d| d.is_dir() && !d.starts_with(root.join("tests")))
+        .collect();
+    dirs.push(root.join("fuzz/fuzz_targets"));
+    dirs
+}
+
+/// Every registered code: the compiler's language and PDDL tables and the
+/// engine's.
+fn registered() -> BTreeSet<&'static str> {
+    use faber_compiler::codes::{LANGUAGE, PDDL};
+    LANGUAGE
+        .iter()
+        .chain(PDDL)
+        .chain(faber_logic::codes::ENGINE)
+        .map(|c| c.code)
+        .collect()
+}
+
+#[test]
+fn every_emitted_code_has_an_entry_and_every_entry_is_emitted() {
+    let dirs = crate_sources();
+    assert!(
+        dirs.len() >= 8,
+        "found only {} crate sources: {dirs:?}",
+        dirs.len()
+    );
+    let emitted = codes_in_source(&dirs);
+    assert!(
+        emitted.len() > 90,
+        "the scan found only {} codes: is it broken?",
+        emitted.len()
+    );
+    let registered = registered();
+    let unexplained: Vec<&String> = emitted
+        .iter()
+        .filter(|c| !registered.contains(c.as_str()))
+        .collect();
+    assert!(
+        unexplained.is_empty(),
+        "codes emitted with no entry in a registry (compiler/src/codes.rs, runtime/logic/src/codes.rs): {unexplained:?}"
+    );
+    let unused: Vec<&&str> = registered
+        .iter()
+        .filter(|c| !emitted.contains(**c))
+        .collect();
+    assert!(
+        unused.is_empty(),
+        "registered codes that no source emits (remove the entry, or emit it): {unused:?}"
     );
 }

@@ -6,20 +6,18 @@
 //! spatial definitions of `std::geometry` and the engine's coverage test
 //! together.
 
+use faber_compiler::SourceMap;
 use faber_compiler::ir::{self, Extent};
-use faber_compiler::{SourceMap, compile};
+use faber_driver::compile_file;
 use faber_logic::{Database, StateIndex};
 use faber_tests::{FsLoader, workspace_root};
+use std::path::Path;
 
 fn domain(rel: &str) -> ir::Domain {
-    let path = workspace_root().join(rel);
-    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     let mut sources = SourceMap::new();
-    let root = sources.add(rel, text);
-    let mut loader = FsLoader {
-        base: workspace_root(),
-    };
-    let (d, diags) = compile(&mut sources, root, &mut loader);
+    let mut loader = FsLoader::relative_to(workspace_root());
+    let (d, diags) =
+        compile_file(&mut sources, &mut loader, Path::new(rel)).unwrap_or_else(|e| panic!("{e}"));
     assert!(diags.iter().all(|d| !d.is_error()), "{rel}: {diags:#?}");
     d.unwrap_or_else(|| panic!("{rel} compiles"))
 }

@@ -1,54 +1,46 @@
-//! Tidy checks over the whole source tree: every Rust file opens with `//!`
-//! docs, and no placeholder (`todo!`, `unimplemented!`) or disabled
-//! test (the `ignore` and `should_panic` attributes) is checked in.
+//! Tidy checks over the whole source tree (every Rust file, found by the
+//! one walker, `faber_tests::walk`):
+//!
+//! - every Rust file opens with `//!` docs, and no placeholder (`todo!`,
+//!   `unimplemented!`) or disabled test (the `ignore` and `should_panic`
+//!   attributes) is checked in;
+//! - the crates' invariants that reading manifests and sources can check
+//!   (ARCHITECTURE.md states them): only the CLI depends on `clap` or
+//!   `ariadne`; the library crates below it (`ir/`, `compiler/`,
+//!   `runtime/*`) use no `std::fs` outside their tests, benches and
+//!   examples; `faber-ir` depends on no parser; no `include_str!` or
+//!   `include_bytes!` reaches outside its crate's folder.
+//!
+//! Manifests are read as text: a dependency is a key of a
+//! `[dependencies]`-like table (`[dev-dependencies]`,
+//! `[target.….dependencies]`, `[dependencies.NAME]`), the root's
+//! `[workspace.dependencies]` pins excepted.
 
-use std::path::{Path, PathBuf};
+use faber_tests::walk::{display, files_with_extension, rust_files, workspace_root};
+use std::path::{Component, Path, PathBuf};
 
-fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
-    let Ok(entries) = std::fs::read_dir(dir) else {
-        return;
-    };
-    let mut entries: Vec<PathBuf> = entries.filter_map(|e| e.ok().map(|e| e.path())).collect();
-    entries.sort();
-    for p in entries {
-        let name = p
-            .file_name()
-            .map(|n| n.to_string_lossy().into_owned())
-            .unwrap_or_default();
-        if p.is_dir() {
-            if name != "target" && !name.starts_with('.') {
-                rust_files(&p, out);
-            }
-        } else if name.ends_with(".rs") {
-            out.push(p);
-        }
-    }
-}
-
+/// Every Rust file, with a floor so that a broken walk cannot pass.
 fn workspace_files() -> Vec<PathBuf> {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
-    let mut files = vec![];
-    for dir in ["src", "compiler", "runtime", "tests", "fuzz"] {
-        rust_files(&root.join(dir), &mut files);
-    }
+    let files = rust_files();
     assert!(
-        files.len() > 20,
+        files.len() > 50,
         "found only {} Rust files under {}",
         files.len(),
-        root.display()
+        workspace_root().display()
     );
     files
+}
+
+fn read(p: &Path) -> String {
+    std::fs::read_to_string(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
 }
 
 #[test]
 fn every_rust_file_has_module_docs() {
     let missing: Vec<String> = workspace_files()
         .into_iter()
-        .filter(|p| {
-            let text = std::fs::read_to_string(p).unwrap_or_default();
-            !text.trim_start().starts_with("//!")
-        })
-        .map(|p| p.display().to_string())
+        .filter(|p| !read(p).trim_start().starts_with("//!"))
+        .map(|p| display(&p))
         .collect();
     assert!(
         missing.is_empty(),
@@ -68,10 +60,9 @@ fn no_placeholders_or_disabled_tests() {
     ];
     let mut found = vec![];
     for p in workspace_files() {
-        let text = std::fs::read_to_string(&p).unwrap_or_default();
-        for (i, line) in text.lines().enumerate() {
+        for (i, line) in read(&p).lines().enumerate() {
             if let Some(b) = banned.iter().find(|b| line.contains(**b)) {
-                found.push(format!("{}:{}: {b}", p.display(), i + 1));
+                found.push(format!("{}:{}: {b}", display(&p), i + 1));
             }
         }
     }
@@ -79,5 +70,208 @@ fn no_placeholders_or_disabled_tests() {
         found.is_empty(),
         "placeholders or disabled tests:\n{}",
         found.join("\n")
+    );
+}
+
+/// Every crate manifest of the workspace (the root's and the fuzz crate's
+/// included), with its crate folder.
+fn manifests() -> Vec<(PathBuf, String)> {
+    let found: Vec<(PathBuf, String)> = files_with_extension(&workspace_root(), "toml")
+        .into_iter()
+        .filter(|p| p.file_name().is_some_and(|n| n == "Cargo.toml"))
+        .filter_map(|p| Some((p.parent()?.to_path_buf(), read(&p))))
+        .collect();
+    assert!(found.len() >= 9, "found only {} manifests", found.len());
+    found
+}
+
+/// The dependencies a manifest declares, of every kind.
+fn dependencies(manifest: &str) -> Vec<String> {
+    let mut out = vec![];
+    let mut in_deps = false;
+    for line in manifest.lines().map(str::trim) {
+        if let Some(header) = line.strip_prefix('[') {
+            let table = header.trim_end_matches(']').trim();
+            // `[dependencies.NAME]` names one dependency in its header.
+            let (table, named) = match table.split_once("dependencies.") {
+                Some((kind, name)) => (format!("{kind}dependencies"), Some(name)),
+                None => (table.to_string(), None),
+            };
+            let is_deps = table.ends_with("dependencies") && !table.starts_with("workspace");
+            in_deps = is_deps && named.is_none();
+            out.extend(named.filter(|_| is_deps).map(str::to_string));
+        } else if in_deps && !line.is_empty() && !line.starts_with('#') {
+            let key = line.split(['=', '.']).next().unwrap_or_default();
+            out.push(key.trim().trim_matches('"').to_string());
+        }
+    }
+    out
+}
+
+#[test]
+fn manifests_are_read_for_every_kind_of_dependency() {
+    let text = "[package]\nname = \"x\"\n[dependencies]\nclap.workspace = true\n\"pest\" = \"2\"\n\
+                [dev-dependencies]\n# a comment\ninsta = \"1\"\n[target.'cfg(unix)'.dependencies]\nlibc = \"0.2\"\n\
+                [dependencies.ariadne]\nversion = \"0.6\"\n[workspace.dependencies]\nserde = \"1\"\n";
+    assert_eq!(
+        dependencies(text),
+        ["clap", "pest", "insta", "libc", "ariadne"]
+    );
+}
+
+#[test]
+fn only_the_cli_depends_on_clap_or_ariadne() {
+    let cli = workspace_root().join("cli");
+    let wrong: Vec<String> = manifests()
+        .into_iter()
+        .filter(|(dir, _)| *dir != cli)
+        .flat_map(|(dir, text)| {
+            dependencies(&text)
+                .into_iter()
+                .filter(|d| d == "clap" || d == "ariadne")
+                .map(move |d| format!("{} depends on {d}", display(&dir.join("Cargo.toml"))))
+        })
+        .collect();
+    assert!(wrong.is_empty(), "{}", wrong.join("\n"));
+}
+
+#[test]
+fn faber_ir_depends_on_no_parser() {
+    let text = read(&workspace_root().join("ir/Cargo.toml"));
+    let deps = dependencies(&text);
+    assert!(
+        deps.contains(&"serde".to_string()),
+        "ir/Cargo.toml read as {deps:?}"
+    );
+    let parsers: Vec<&String> = deps
+        .iter()
+        .filter(|d| d.starts_with("pest") || *d == "faber-compiler")
+        .collect();
+    assert!(parsers.is_empty(), "faber-ir depends on {parsers:?}");
+}
+
+/// The library folders of the crates below the CLI, which do no file IO.
+fn pure_crate_sources() -> Vec<PathBuf> {
+    let root = workspace_root();
+    let mut dirs = vec![root.join("ir/src"), root.join("compiler/src")];
+    let runtime = std::fs::read_dir(root.join("runtime")).expect("runtime/ exists");
+    let mut crates: Vec<PathBuf> = runtime
+        .filter_map(|e| e.ok().map(|e| e.path().join("src")))
+        .filter(|d| d.is_dir())
+        .collect();
+    crates.sort();
+    dirs.extend(crates);
+    dirs
+}
+
+#[test]
+fn the_library_crates_use_no_file_system_outside_tests() {
+    let dirs = pure_crate_sources();
+    assert!(dirs.len() >= 4, "found only {dirs:?}");
+    let mut found = vec![];
+    for dir in dirs {
+        for p in files_with_extension(&dir, "rs") {
+            if p.file_name().is_some_and(|n| n == "tests.rs") {
+                continue;
+            }
+            let text = read(&p);
+            let code = text.split("#[cfg(test)]").next().unwrap_or_default();
+            for (i, line) in code.lines().enumerate() {
+                if line.contains("std::fs") && !line.trim_start().starts_with("//") {
+                    found.push(format!("{}:{}: {}", display(&p), i + 1, line.trim()));
+                }
+            }
+        }
+    }
+    assert!(
+        found.is_empty(),
+        "file IO in a library crate (only the CLI does IO):\n{}",
+        found.join("\n")
+    );
+}
+
+/// The folder of the crate a file belongs to: the nearest one above it
+/// with a `Cargo.toml`.
+fn crate_dir(file: &Path) -> PathBuf {
+    let mut dir = file.parent();
+    while let Some(d) = dir {
+        if d.join("Cargo.toml").is_file() {
+            return d.to_path_buf();
+        }
+        dir = d.parent();
+    }
+    workspace_root()
+}
+
+/// `.` and `..` removed lexically.
+fn normalise(p: &Path) -> PathBuf {
+    let mut out = PathBuf::new();
+    for c in p.components() {
+        match c {
+            Component::CurDir => {}
+            Component::ParentDir => {
+                out.pop();
+            }
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// The files a source includes with `include_str!`/`include_bytes!`: the
+/// first string literal of each call, relative to the file (or to the
+/// crate folder, after `env!("CARGO_MANIFEST_DIR")`).
+fn includes(file: &Path, text: &str) -> Vec<PathBuf> {
+    let mut out = vec![];
+    for call in text
+        .split(concat!("include_", "str!("))
+        .skip(1)
+        .chain(text.split(concat!("include_", "bytes!(")).skip(1))
+    {
+        let arg = call.split(");").next().unwrap_or_default();
+        let (base, rest) = match arg.split_once("CARGO_MANIFEST_DIR\")") {
+            Some((_, rest)) => (crate_dir(file), rest),
+            None => (
+                file.parent().map(Path::to_path_buf).unwrap_or_default(),
+                arg,
+            ),
+        };
+        if let Some(lit) = rest.split('"').nth(1) {
+            out.push(normalise(&base.join(lit.trim_start_matches('/'))));
+        }
+    }
+    out
+}
+
+#[test]
+fn no_include_reaches_outside_its_crate() {
+    let mut found = vec![];
+    let mut seen = 0;
+    for p in workspace_files() {
+        let text = read(&p);
+        let home = crate_dir(&p);
+        for inc in includes(&p, &text) {
+            seen += 1;
+            if !inc.starts_with(&home) {
+                found.push(format!("{} includes {}", display(&p), display(&inc)));
+            }
+        }
+    }
+    assert!(seen >= 4, "found only {seen} includes: is the scan broken?");
+    assert!(found.is_empty(), "{}", found.join("\n"));
+}
+
+#[test]
+fn includes_are_resolved_against_the_file_or_the_crate() {
+    let root = workspace_root();
+    let file = root.join("stdlib/src/lib.rs");
+    let text = concat!(
+        "include_",
+        "str!(\"../a.fab\"); include_",
+        "bytes!(concat!(env!(\"CARGO_MANIFEST_DIR\"), \"/../b\"));"
+    );
+    assert_eq!(
+        includes(&file, text),
+        [root.join("stdlib/a.fab"), root.join("b")]
     );
 }

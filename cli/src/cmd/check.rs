@@ -1,10 +1,10 @@
 //! `faber check FILES…`: parse, resolve and type-check, report every finding.
 
-use crate::loader::fab_files;
+use super::Exit;
 use crate::render;
 use faber_compiler::SourceMap;
+use faber_driver::fab_files;
 use std::path::PathBuf;
-use std::process::ExitCode;
 
 /// Arguments of `faber check`.
 #[derive(clap::Args, Debug)]
@@ -24,11 +24,11 @@ pub struct Args {
 }
 
 /// Runs `faber check`.
-pub fn run(args: &Args) -> ExitCode {
+pub fn run(args: &Args) -> Exit {
     let files = match fab_files(&args.paths) {
-        Ok(f) if f.is_empty() => return super::fail("no `.fab` files found"),
+        Ok(f) if f.is_empty() => return super::usage("no `.fab` files found"),
         Ok(f) => f,
-        Err(e) => return super::fail(e),
+        Err(e) => return super::usage(e),
     };
     let mut sources = SourceMap::new();
     let mut all = vec![];
@@ -51,14 +51,14 @@ pub fn run(args: &Args) -> ExitCode {
                     }
                 }
             }
-            Err(e) => return super::fail(e),
+            Err(e) => return super::usage(e),
         }
     }
     let diags: Vec<_> = all.into_iter().map(|(_, d)| d).collect();
     render::emit(&sources, &diags, args.json);
     let errors = diags.iter().filter(|d| d.is_error()).count();
     if errors > 0 || (args.deny_warnings && !diags.is_empty()) {
-        ExitCode::from(1)
+        Exit::Finding
     } else {
         if !args.json && diags.is_empty() {
             eprintln!(
@@ -67,6 +67,6 @@ pub fn run(args: &Args) -> ExitCode {
                 if files.len() == 1 { "" } else { "s" }
             );
         }
-        ExitCode::SUCCESS
+        Exit::Ok
     }
 }

@@ -1,10 +1,12 @@
-//! `faber compile FILE -o OUT.json`: check and write the IR.
+//! `faber compile FILE [-o OUT.json]`: check and write the IR (standard
+//! output without `-o`). Exit 1 when the file has errors (nothing is
+//! written), 2 when it cannot be read or the output cannot be written.
 
-use crate::loader::write_atomic;
+use super::Exit;
 use crate::render;
 use faber_compiler::SourceMap;
+use faber_driver::write_output;
 use std::path::PathBuf;
-use std::process::ExitCode;
 
 /// Arguments of `faber compile`.
 #[derive(clap::Args, Debug)]
@@ -23,30 +25,22 @@ pub struct Args {
 }
 
 /// Runs `faber compile`.
-pub fn run(args: &Args) -> ExitCode {
+pub fn run(args: &Args) -> Exit {
     let mut sources = SourceMap::new();
     let (domain, diags) = match super::compile_file(&mut sources, &args.file) {
         Ok(r) => r,
-        Err(e) => return super::fail(e),
+        Err(e) => return super::usage(e),
     };
-    if !diags.is_empty() {
-        render::emit(&sources, &diags, args.json);
-    }
+    render::emit_some(&sources, &diags, args.json);
     let Some(domain) = domain else {
-        return ExitCode::from(1);
+        return Exit::Finding;
     };
     let json = match domain.to_json() {
         Ok(j) => j,
-        Err(e) => return super::fail(format!("cannot serialise the IR: {e}")),
+        Err(e) => return super::usage(format!("cannot serialise the IR: {e}")),
     };
-    match &args.output {
-        Some(out) => {
-            if let Err(e) = write_atomic(out, &json) {
-                return super::fail(format!("{}: {e}", out.display()));
-            }
-            eprintln!("wrote {}", out.display());
-        }
-        None => println!("{json}"),
+    match write_output(args.output.as_deref(), &json) {
+        Ok(()) => Exit::Ok,
+        Err(e) => super::usage(e),
     }
-    ExitCode::SUCCESS
 }

@@ -1,9 +1,12 @@
 //! `faber explain CODE`: the long explanation of a diagnostic code.
 //!
-//! The compiler's codes come from `faber_compiler::codes`; the engine's
-//! runtime codes (`E09xx`) are written once, in `runtime/logic/CODES.md`, as
-//! `## CODE title` sections, and read from there.
+//! Each crate that reports codes keeps its registry as a table of
+//! [`CodeInfo`] (one format, examples executed by each crate's tests):
+//! the compiler's language and PDDL codes (`faber_compiler::codes`) and the
+//! engine's runtime codes (`faber_logic::codes`). [`REGISTRIES`] chains
+//! them, here and nowhere else: this is the one crate that sees them all.
 
+use faber_compiler::CodeInfo;
 use faber_compiler::codes;
 use std::process::ExitCode;
 
@@ -19,46 +22,64 @@ pub struct Args {
     pub list: bool,
 }
 
-/// The engine's runtime codes.
-const RUNTIME_CODES: &str = include_str!("../../../runtime/logic/CODES.md");
+/// Every registry, in the order `--list` shows them (by range: the
+/// language, PDDL, the engine).
+pub const REGISTRIES: [&[CodeInfo]; 3] = [codes::LANGUAGE, codes::PDDL, faber_logic::codes::ENGINE];
 
-/// `(code, title, explanation)` of every code: the compiler's, then the runtime's.
-fn all_codes() -> Vec<(String, String, String)> {
-    let mut out: Vec<(String, String, String)> = codes::all()
-        .map(|c| {
-            (
-                c.code.to_string(),
-                c.title.to_string(),
-                c.explanation.trim_end().to_string(),
-            )
-        })
-        .collect();
-    for section in RUNTIME_CODES.split("\n## ").skip(1) {
-        let (head, body) = section.split_once('\n').unwrap_or((section, ""));
-        if let Some((code, title)) = head.trim().split_once(' ') {
-            out.push((code.to_string(), title.to_string(), body.trim().to_string()));
-        }
-    }
-    out
+/// Every registered code.
+fn all() -> impl Iterator<Item = &'static CodeInfo> {
+    REGISTRIES.into_iter().flatten()
+}
+
+/// Looks a code up (case-insensitive).
+fn lookup(code: &str) -> Option<&'static CodeInfo> {
+    all().find(|c| c.code.eq_ignore_ascii_case(code))
 }
 
 /// Runs `faber explain`.
 pub fn run(args: &Args) -> ExitCode {
-    let all = all_codes();
     if args.list {
-        for (code, title, _) in &all {
-            println!("{code}  {title}");
+        for c in all() {
+            println!("{}  {}", c.code, c.title);
         }
         return ExitCode::SUCCESS;
     }
     let code = args.code.as_deref().unwrap_or_default();
-    match all.iter().find(|(c, _, _)| c.eq_ignore_ascii_case(code)) {
-        Some((c, title, text)) => {
-            println!("{c}: {title}\n\n{text}");
+    match lookup(code) {
+        Some(c) => {
+            println!("{}: {}\n\n{}", c.code, c.title, c.explanation.trim_end());
             ExitCode::SUCCESS
         }
         None => super::fail(format!(
             "unknown code `{code}`; `faber explain --list` lists them"
         )),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn lookup_ignores_case() {
+        assert_eq!(lookup("e0204").map(|c| c.code), Some("E0204"));
+        assert_eq!(lookup("e0911").map(|c| c.code), Some("E0911"));
+        assert!(lookup("E0000").is_none());
+    }
+
+    #[test]
+    fn no_code_is_registered_twice_and_each_registry_keeps_its_range() {
+        let codes: std::collections::BTreeSet<&str> = all().map(|c| c.code).collect();
+        assert_eq!(codes.len(), all().count(), "a code is registered twice");
+        let ranges: [fn(&str) -> bool; 3] = [|h| h < "08", |h| h == "08", |h| h == "09"];
+        for (table, in_range) in REGISTRIES.iter().zip(ranges) {
+            for c in *table {
+                assert!(
+                    in_range(&c.code[1..3]),
+                    "{} is in the wrong registry",
+                    c.code
+                );
+            }
+        }
     }
 }

@@ -4,13 +4,13 @@
 //! syntax errors is reported and left as it is. `--check` changes nothing,
 //! shows a diff of what would change and exits 1 if anything would.
 
-use crate::loader::{fab_files, write_atomic};
+use super::Exit;
 use crate::render;
 use faber_compiler::{SourceMap, print, syntax};
+use faber_driver::{FsLoader, fab_files, write_atomic};
 use similar::{ChangeTag, TextDiff};
 use std::io::Read;
 use std::path::PathBuf;
-use std::process::ExitCode;
 
 /// Arguments of `faber fmt`.
 #[derive(clap::Args, Debug)]
@@ -38,36 +38,36 @@ fn format(sources: &mut SourceMap, name: &str, text: String) -> Option<String> {
 }
 
 /// Runs `faber fmt`.
-pub fn run(args: &Args) -> ExitCode {
+pub fn run(args: &Args) -> Exit {
     let mut sources = SourceMap::new();
     if args.paths.len() == 1 && args.paths[0].as_os_str() == "-" {
         let mut text = String::new();
         if let Err(e) = std::io::stdin().read_to_string(&mut text) {
-            return super::fail(format!("standard input: {e}"));
+            return super::usage(format!("standard input: {e}"));
         }
         return match format(&mut sources, "<stdin>", text.clone()) {
             Some(out) => {
                 print!("{out}");
                 if args.check && out != text {
-                    ExitCode::from(1)
+                    Exit::Finding
                 } else {
-                    ExitCode::SUCCESS
+                    Exit::Ok
                 }
             }
-            None => ExitCode::from(1),
+            None => Exit::Finding,
         };
     }
     let files = match fab_files(&args.paths) {
-        Ok(f) if f.is_empty() => return super::fail("no `.fab` files found"),
+        Ok(f) if f.is_empty() => return super::usage("no `.fab` files found"),
         Ok(f) => f,
-        Err(e) => return super::fail(e),
+        Err(e) => return super::usage(e),
     };
+    let loader = FsLoader::new();
     let (mut changed, mut failed) = (0, 0);
     for f in &files {
-        let name = f.display().to_string();
-        let text = match std::fs::read_to_string(f) {
-            Ok(t) => t,
-            Err(e) => return super::fail(format!("{name}: {e}")),
+        let (name, text) = match loader.read(f) {
+            Ok(r) => r,
+            Err(e) => return super::usage(e),
         };
         let Some(out) = format(&mut sources, &name, text.clone()) else {
             failed += 1;
@@ -80,7 +80,7 @@ pub fn run(args: &Args) -> ExitCode {
         if args.check {
             print_diff(&name, &text, &out);
         } else if let Err(e) = write_atomic(f, &out) {
-            return super::fail(format!("{name}: {e}"));
+            return super::usage(e);
         } else {
             eprintln!("formatted {name}");
         }
@@ -92,9 +92,9 @@ pub fn run(args: &Args) -> ExitCode {
         );
     }
     if failed > 0 || (args.check && changed > 0) {
-        ExitCode::from(1)
+        Exit::Finding
     } else {
-        ExitCode::SUCCESS
+        Exit::Ok
     }
 }
 

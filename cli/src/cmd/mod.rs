@@ -1,7 +1,9 @@
 //! The subcommands, one module each. Each has an `Args` type (clap) and a
 //! `run` function returning an [`Exit`]: 0 success, 1 a finding (errors in
 //! the input, an unformatted file, no plan, no answer), 2 a usage problem or
-//! input that cannot be read.
+//! input that cannot be read. Files are read and written through
+//! `faber_driver`; a driver [`Error`] becomes output and an exit code in
+//! [`report`]. No command module uses another.
 
 pub mod check;
 pub mod compile;
@@ -12,19 +14,19 @@ pub mod plan;
 pub mod query;
 pub mod validate;
 
-use crate::loader::FsLoader;
+use crate::render;
 use faber_compiler::diag::Diagnostic;
 use faber_compiler::{SourceMap, ir};
+use faber_driver::{Error, FsLoader};
 use std::path::Path;
 
-/// Compiles one root file; returns its IR (when clean) and diagnostics.
+/// Compiles one root file with the CLI's loader (paths as given); returns
+/// its IR (when clean) and diagnostics.
 pub fn compile_file(
     sources: &mut SourceMap,
     path: &Path,
-) -> Result<(Option<ir::Domain>, Vec<Diagnostic>), String> {
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let root = sources.add(path.display().to_string(), text);
-    Ok(faber_compiler::compile(sources, root, &mut FsLoader))
+) -> Result<(Option<ir::Domain>, Vec<Diagnostic>), Error> {
+    faber_driver::compile_file(sources, &mut FsLoader::new(), path)
 }
 
 /// How a command ends: the one exit-code convention of every subcommand.
@@ -49,8 +51,34 @@ impl From<Exit> for std::process::ExitCode {
     }
 }
 
-/// Prints a usage or IO problem and returns exit code 2.
-pub fn fail(msg: impl std::fmt::Display) -> std::process::ExitCode {
+/// Prints a usage or IO problem as `faber: …`: exit 2.
+pub fn usage(msg: impl std::fmt::Display) -> Exit {
     eprintln!("faber: {msg}");
-    std::process::ExitCode::from(2)
+    Exit::Usage
+}
+
+/// The [`usage`] message with its exit code as an `ExitCode`, for a
+/// command that does not return [`Exit`] yet (`query`).
+pub fn fail(msg: impl std::fmt::Display) -> std::process::ExitCode {
+    usage(msg).into()
+}
+
+/// Shows a driver error and says how the command ends: errors in the
+/// input are rendered (exit 1); a usage problem, after the warnings found
+/// on the way, and an unreadable or missing file are one line (exit 2).
+pub fn report(sources: &SourceMap, e: Error, json: bool) -> Exit {
+    match e {
+        Error::Invalid(diags) => {
+            render::emit_some(sources, &diags, json);
+            Exit::Finding
+        }
+        Error::Usage {
+            message,
+            diagnostics,
+        } => {
+            render::emit_some(sources, &diagnostics, json);
+            usage(message)
+        }
+        other => usage(other),
+    }
 }

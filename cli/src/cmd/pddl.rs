@@ -5,14 +5,17 @@
 //!   renames listed in a comment). Errors point into the PDDL files.
 //! * `export FILE.fab [--problem NAME] -o DIR` writes `DIR/domain.pddl` and
 //!   one `DIR/<problem>.pddl` per problem (or the one named).
+//!
+//! Exit codes: 0 done, 1 errors in the input (nothing is written), 2 an
+//! unreadable input, an unwritable output or a problem that is not there.
 
-use super::plan::emit;
-use crate::loader::write_atomic;
+use super::Exit;
+use crate::render::emit_some;
 use faber_compiler::diag::Diagnostic;
 use faber_compiler::pddl::{read, to_ast, write};
 use faber_compiler::{SourceMap, print};
+use faber_driver::{FsLoader, write_atomic, write_output};
 use std::path::PathBuf;
-use std::process::ExitCode;
 
 /// Arguments of `faber pddl`.
 #[derive(clap::Args, Debug)]
@@ -65,22 +68,21 @@ pub struct ExportArgs {
 }
 
 /// Runs `faber pddl`.
-pub fn run(args: &Args) -> ExitCode {
+pub fn run(args: &Args) -> Exit {
     match &args.command {
         Command::Import(a) => import(a),
         Command::Export(a) => export(a),
     }
 }
 
-fn import(args: &ImportArgs) -> ExitCode {
+fn import(args: &ImportArgs) -> Exit {
     let mut sources = SourceMap::new();
-    let read_file =
-        |p: &PathBuf| std::fs::read_to_string(p).map_err(|e| format!("{}: {e}", p.display()));
-    let dt = match read_file(&args.domain) {
-        Ok(t) => t,
-        Err(e) => return super::fail(e),
+    let loader = FsLoader::new();
+    let (dn, dt) = match loader.read(&args.domain) {
+        Ok(r) => r,
+        Err(e) => return super::usage(e),
     };
-    let df = sources.add(args.domain.display().to_string(), dt.clone());
+    let df = sources.add(dn, dt.clone());
     let mut warnings: Vec<Diagnostic> = Vec::new();
     let domain = match read::read_domain(df, &dt) {
         Ok((d, w)) => {
@@ -88,18 +90,18 @@ fn import(args: &ImportArgs) -> ExitCode {
             d
         }
         Err(diags) => {
-            emit(&sources, &diags, args.json);
-            return ExitCode::from(1);
+            emit_some(&sources, &diags, args.json);
+            return Exit::Finding;
         }
     };
     let mut problems = Vec::new();
     let mut errors = Vec::new();
     for p in &args.problems {
-        let pt = match read_file(p) {
-            Ok(t) => t,
-            Err(e) => return super::fail(e),
+        let (pn, pt) = match loader.read(p) {
+            Ok(r) => r,
+            Err(e) => return super::usage(e),
         };
-        let pf = sources.add(p.display().to_string(), pt.clone());
+        let pf = sources.add(pn, pt.clone());
         match read::read_problem(pf, &pt, &domain) {
             Ok((prob, w)) => {
                 warnings.extend(w);
@@ -109,9 +111,9 @@ fn import(args: &ImportArgs) -> ExitCode {
         }
     }
     warnings.extend(errors.iter().cloned());
-    emit(&sources, &warnings, args.json);
+    emit_some(&sources, &warnings, args.json);
     if !errors.is_empty() {
-        return ExitCode::from(1);
+        return Exit::Finding;
     }
     let imported = to_ast::to_ast(df, &domain, &problems);
     let text = format!(
@@ -119,27 +121,21 @@ fn import(args: &ImportArgs) -> ExitCode {
         imported.header,
         print::module(&imported.module, "")
     );
-    match &args.output {
-        Some(out) => {
-            if let Err(e) = write_atomic(out, &text) {
-                return super::fail(format!("{}: {e}", out.display()));
-            }
-            eprintln!("wrote {}", out.display());
-        }
-        None => print!("{text}"),
+    match write_output(args.output.as_deref(), &text) {
+        Ok(()) => Exit::Ok,
+        Err(e) => super::usage(e),
     }
-    ExitCode::SUCCESS
 }
 
-fn export(args: &ExportArgs) -> ExitCode {
+fn export(args: &ExportArgs) -> Exit {
     let mut sources = SourceMap::new();
     let (ir, diags) = match super::compile_file(&mut sources, &args.file) {
         Ok(r) => r,
-        Err(e) => return super::fail(e),
+        Err(e) => return super::usage(e),
     };
-    emit(&sources, &diags, args.json);
+    emit_some(&sources, &diags, args.json);
     let Some(ir) = ir else {
-        return ExitCode::from(1);
+        return Exit::Finding;
     };
     let problems: Vec<&faber_compiler::ir::Problem> = ir
         .problems
@@ -147,32 +143,32 @@ fn export(args: &ExportArgs) -> ExitCode {
         .filter(|p| args.problem.as_deref().is_none_or(|n| ir.name(p.name) == n))
         .collect();
     if let (Some(n), true) = (&args.problem, problems.is_empty()) {
-        return super::fail(format!("no problem named `{n}` in {}", args.file.display()));
+        return super::usage(format!("no problem named `{n}` in {}", args.file.display()));
     }
     let domain_text = match write::write_domain(&ir) {
         Ok(t) => t,
-        Err(e) => return super::fail(format!("cannot export to PDDL: {}", e.message)),
+        Err(e) => return super::usage(format!("cannot export to PDDL: {}", e.message)),
     };
     if let Err(e) = std::fs::create_dir_all(&args.output) {
-        return super::fail(format!("{}: {e}", args.output.display()));
+        return super::usage(format!("{}: {e}", args.output.display()));
     }
     let mut written = vec![args.output.join("domain.pddl")];
     if let Err(e) = write_atomic(&written[0], &domain_text) {
-        return super::fail(format!("{}: {e}", written[0].display()));
+        return super::usage(e);
     }
     for p in problems {
         let text = match write::write_problem(&ir, p) {
             Ok(t) => t,
-            Err(e) => return super::fail(format!("cannot export to PDDL: {}", e.message)),
+            Err(e) => return super::usage(format!("cannot export to PDDL: {}", e.message)),
         };
         let path = args.output.join(format!("{}.pddl", ir.name(p.name)));
         if let Err(e) = write_atomic(&path, &text) {
-            return super::fail(format!("{}: {e}", path.display()));
+            return super::usage(e);
         }
         written.push(path);
     }
     for w in written {
         eprintln!("wrote {}", w.display());
     }
-    ExitCode::SUCCESS
+    Exit::Ok
 }

@@ -1,6 +1,9 @@
 //! Behaviours and STRIPS action schemas: typed parameters, preconditions,
-//! add and delete effects (never structural, never built-in), and the
-//! behaviour calls of `does:` with their `solve` targets.
+//! add and delete effects (never structural, never derived, never
+//! built-in), and the behaviour calls of `does:` with their `solve`
+//! targets. Then the rules of derived predicates as the planner sees them:
+//! a fluent has no rules, and negation among derived predicates is
+//! stratified (PDDL's axioms).
 
 use super::clauses::{Lookup, Mode, VarUses, args_of, callable};
 use super::{Checker, POSE};
@@ -44,6 +47,77 @@ impl Checker<'_> {
                 self.domain.actions.push(schema);
             }
         }
+        self.check_rules();
+    }
+
+    /// The rules as the planner evaluates them: a fluent (changed by
+    /// actions) is not defined by rules (`E0612`), and no derived predicate
+    /// depends on itself through a negation (`E0613`), so that the rules
+    /// have one meaning in every state, computed stratum by stratum.
+    fn check_rules(&mut self) {
+        let d = &self.domain;
+        let kind = |f: ir::Symbol, n: usize| {
+            d.predicates
+                .iter()
+                .find(|p| p.name == f && p.args.len() == n)
+                .map(|p| p.kind)
+        };
+        let mut found = vec![];
+        let mut edges: Vec<(Key, Key, bool)> = vec![];
+        for c in &d.clauses {
+            let Some(head) = ir_functor(&c.head) else {
+                continue;
+            };
+            let is_fact = matches!(&c.body, ir::Term::Atom(a) if d.name(*a) == "true");
+            match kind(head.0, head.1) {
+                Some(ir::PredKind::Fluent) if !is_fact => {
+                    let Some(span) = c.span else { continue };
+                    found.push(Diagnostic::error(
+                        "E0612",
+                        span,
+                        format!("`{}` is a fluent: it cannot be defined by a rule", d.name(head.0)),
+                    )
+                    .with_note("actions change fluents; rules define derived predicates, evaluated in every state")
+                    .with_help(format!("declare `{}` as `derived`, or give the rule's head another derived predicate", d.name(head.0))));
+                }
+                Some(ir::PredKind::Derived) => {
+                    let mut body = vec![];
+                    body_atoms(d, &c.body, false, &mut body);
+                    for (b, negated) in body {
+                        if kind(b.0, b.1) == Some(ir::PredKind::Derived) {
+                            edges.push((head, b, negated));
+                        }
+                    }
+                }
+                _ => {}
+            }
+        }
+        for (head, b, _) in negative_cycles(&edges) {
+            let Some(span) = d
+                .predicates
+                .iter()
+                .find(|p| (p.name, p.args.len()) == head)
+                .and_then(|p| p.span)
+            else {
+                continue;
+            };
+            found.push(
+                Diagnostic::error(
+                    "E0613",
+                    span,
+                    format!(
+                        "the rules of `{}` depend on `{}` through a negation, and it on them: they are not stratified",
+                        d.name(head.0),
+                        d.name(b.0)
+                    ),
+                )
+                .with_note("a derived predicate may use `not` only on predicates that do not depend on it, so that every state gives it one meaning")
+                .with_help("rewrite the rules so that no predicate depends negatively on itself"),
+            );
+        }
+        for f in found {
+            self.push(f);
+        }
     }
 
     fn action(&mut self, a: &ActionDecl) -> Option<ir::ActionSchema> {
@@ -83,7 +157,17 @@ impl Checker<'_> {
                                     format!("`{name}` is structural: actions cannot {what} it"),
                                 )
                                 .with_note("structural facts describe what objects are; no action changes them")
-                                .with_help(format!("declare `{name}` as `derived` if actions change it")),
+                                .with_help(format!("declare `{name}` as `fluent` if actions change it")),
+                            );
+                        } else if self.domain.pred(p).kind == ir::PredKind::Derived {
+                            self.push(
+                                Diagnostic::error(
+                                    "E0611",
+                                    t.span,
+                                    format!("`{name}` is derived: actions cannot {what} it"),
+                                )
+                                .with_note("a derived predicate is defined by its rules and evaluated in every state; it holds exactly when a rule derives it")
+                                .with_help(format!("declare `{name}` as `fluent` if actions change it, or change what its rules read")),
                             );
                         }
                     } else if crate::builtins::is_builtin(name, arity) {
@@ -292,4 +376,67 @@ fn rename_params(t: &Term, params: &[(String, SortId)]) -> Term {
         k => k.clone(),
     };
     Term { kind, span: t.span }
+}
+
+/// A predicate as name and arity.
+type Key = (ir::Symbol, usize);
+
+fn ir_functor(t: &ir::Term) -> Option<Key> {
+    match t {
+        ir::Term::Atom(a) => Some((*a, 0)),
+        ir::Term::Compound(f, args) => Some((*f, args.len())),
+        _ => None,
+    }
+}
+
+/// The atoms a rule body calls, each with whether it is under a negation
+/// (`not`, `\+`, or the condition of `->`).
+fn body_atoms(d: &ir::Domain, t: &ir::Term, negated: bool, out: &mut Vec<(Key, bool)>) {
+    let Some((f, n)) = ir_functor(t) else {
+        return;
+    };
+    let args: &[ir::Term] = match t {
+        ir::Term::Compound(_, a) => a,
+        _ => &[],
+    };
+    match (d.name(f), n) {
+        ("," | ";", 2) => {
+            body_atoms(d, &args[0], negated, out);
+            body_atoms(d, &args[1], negated, out);
+        }
+        ("->", 2) => {
+            body_atoms(d, &args[0], true, out);
+            body_atoms(d, &args[1], negated, out);
+        }
+        ("\\+" | "not", 1) => body_atoms(d, &args[0], true, out),
+        _ => out.push(((f, n), negated)),
+    }
+}
+
+/// The negative edges `head → b` that lie on a cycle of the dependency
+/// graph: each is a violation of stratification, reported once per head.
+fn negative_cycles(edges: &[(Key, Key, bool)]) -> Vec<(Key, Key, bool)> {
+    let reaches = |from: Key, to: Key| {
+        let mut seen = vec![from];
+        let mut stack = vec![from];
+        while let Some(x) = stack.pop() {
+            if x == to {
+                return true;
+            }
+            for &(h, b, _) in edges {
+                if h == x && !seen.contains(&b) {
+                    seen.push(b);
+                    stack.push(b);
+                }
+            }
+        }
+        false
+    };
+    let mut out: Vec<(Key, Key, bool)> = vec![];
+    for &(h, b, neg) in edges {
+        if neg && reaches(b, h) && !out.iter().any(|(oh, _, _)| *oh == h) {
+            out.push((h, b, neg));
+        }
+    }
+    out
 }

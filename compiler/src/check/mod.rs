@@ -226,14 +226,7 @@ impl<'p> Checker<'p> {
 
     /// Fixes the subsort relation once the sorts are known.
     fn build_lattice(&mut self) {
-        let n = self.domain.sorts.len();
-        self.lattice = (0..n)
-            .map(|a| {
-                (0..n)
-                    .map(|b| self.domain.is_subsort(SortId(a as u32), SortId(b as u32)))
-                    .collect()
-            })
-            .collect();
+        self.lattice = self.domain.subsort_matrix();
     }
 
     /// The declared predicate `name/arity`, if any.

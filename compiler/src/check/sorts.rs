@@ -180,6 +180,7 @@ impl Checker<'_> {
             let kind = match p.kind {
                 PredKind::Structural => ir::PredKind::Structural,
                 PredKind::Spatial => ir::PredKind::Spatial,
+                PredKind::Fluent => ir::PredKind::Fluent,
                 PredKind::Derived => ir::PredKind::Derived,
             };
             let name = self.sym(&p.name.name);

@@ -5,7 +5,7 @@ use super::Checker;
 use super::clauses::{Lookup, Mode, VarUses, args_of, callable};
 use crate::ast::{
     ExampleDecl, ExtentEntry, HypothesisDecl, Ident, Item, LearnDecl, ProblemDecl, Prop, PropValue,
-    SceneDecl, SceneEntry, StateRef, Term,
+    SceneDecl, SceneEntry, Setting, StateRef, Term,
 };
 use crate::diag::Diagnostic;
 use crate::ir::{self, Medium};
@@ -572,17 +572,18 @@ impl<'p> Checker<'p> {
             seed: None,
             span: Some(l.span),
         };
-        let mut seen: Vec<&str> = vec![];
+        let mut seen: Vec<String> = vec![];
         for s in &l.settings {
-            if seen.contains(&s.key.name.as_str()) {
+            let (key, key_span) = setting_name(s, l.span);
+            if seen.contains(&key) {
                 self.err(
                     "E0714",
-                    s.key.span,
-                    format!("`{}` is set twice", s.key.name.replace('_', " ")),
+                    key_span,
+                    format!("`{}` is set twice", key.replace('_', " ")),
                 );
                 continue;
             }
-            seen.push(&s.key.name);
+            seen.push(key.clone());
             let count = |cx: &mut Self, v: &PropValue| -> Option<u32> {
                 match v {
                     PropValue::Num(n)
@@ -596,7 +597,7 @@ impl<'p> Checker<'p> {
                     }
                 }
             };
-            match s.key.name.as_str() {
+            match key.as_str() {
                 "trials" => task.trials = count(self, &s.value).unwrap_or(0),
                 "consecutive" => task.consecutive = count(self, &s.value).unwrap_or(0),
                 "repeats" => task.repeats = count(self, &s.value).unwrap_or(0),
@@ -611,7 +612,7 @@ impl<'p> Checker<'p> {
                 "camera_noise" => task.camera_noise = self.noise(&s.value),
                 "actuator_noise" => task.actuator_noise = self.noise(&s.value),
                 _ => {
-                    self.err("E0714", s.key.span, format!("unknown setting `{}`", s.key.name.replace('_', " ")))
+                    self.err("E0714", key_span, format!("unknown setting `{}`", key.replace('_', " ")))
                         .help = Some("the settings are `media`, `trials`, `consecutive`, `repeats`, `camera noise`, `actuator noise` and `seed`".into());
                 }
             }
@@ -755,4 +756,12 @@ impl<'p> Checker<'p> {
             });
         }
     }
+}
+
+/// A learning setting's name, its words joined by `_` (`camera noise` is
+/// `camera_noise`, as is a one-word `camera_noise`), and the span of its key
+/// (`fallback` if it has no words, which the parser never produces).
+fn setting_name(s: &Setting, fallback: Span) -> (String, Span) {
+    let words: Vec<&str> = s.key.iter().map(|w| w.name.as_str()).collect();
+    (words.join("_"), s.key_span().unwrap_or(fallback))
 }

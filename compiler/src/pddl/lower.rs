@@ -1,17 +1,74 @@
 //! Read PDDL ([`model`](super::model)) → compiled [`ir::Domain`], directly.
 //!
 //! This is the path the planner takes for `.pddl` inputs: it needs no faber
-//! checker, and it gives exactly the IR a checked faber module would give
-//! (sort `object` at the root, PDDL types as subsorts, static predicates as
+//! checker. The IR has the shape the planner reads from a checked faber
+//! module (PDDL types as subsorts of `object`, static predicates as
 //! [`PredKind::Structural`], fluents as [`PredKind::Derived`], action
-//! parameters as `Var(i)`, `=`/2 for equality).
+//! parameters as `Var(i)`, `=`/2 for equality), but its sort table starts
+//! at `object` (`SortId(0)`), without the checker's other built-in sorts.
+//!
+//! [`pddl_names`] keeps what the mangling of names lost: the PDDL spelling
+//! of every action and object whose faber name differs, by IR symbol.
 
 use super::model::{self, Arg, Atom, Lit};
 use crate::ir::{
     self, ActionSchema, Interner, ObjectDef, ObjectId, Param, PredKind, PredicateDef, SortDef,
-    SortId, Term,
+    SortId, Symbol, Term,
 };
 use std::collections::HashMap;
+
+/// The PDDL spelling (lowercased, as the reader keeps it) of the actions
+/// and objects whose faber names differ (`pick_up` ← `pick-up`), keyed by
+/// their symbols in the lowered IR: what a plan is written back in, so that
+/// other PDDL tools read it. Actions and objects are kept apart because one
+/// faber atom may name both.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct PddlNames {
+    /// Action schema names.
+    pub actions: HashMap<Symbol, String>,
+    /// Object and constant names.
+    pub objects: HashMap<Symbol, String>,
+}
+
+impl PddlNames {
+    /// How the action named `s` in `d` is spelt in PDDL.
+    pub fn action<'a>(&'a self, d: &'a ir::Domain, s: Symbol) -> &'a str {
+        self.actions
+            .get(&s)
+            .map_or_else(|| d.name(s), String::as_str)
+    }
+
+    /// How the object named `s` in `d` is spelt in PDDL.
+    pub fn object<'a>(&'a self, d: &'a ir::Domain, s: Symbol) -> &'a str {
+        self.objects
+            .get(&s)
+            .map_or_else(|| d.name(s), String::as_str)
+    }
+}
+
+/// The renamed actions and objects of a domain and problem, keyed by their
+/// symbols in `ir` (the result of [`lower`] on the same model).
+pub fn pddl_names(
+    domain: &model::Domain,
+    problem: Option<&model::Problem>,
+    ir: &ir::Domain,
+) -> PddlNames {
+    let renamed = |names: &mut dyn Iterator<Item = &model::Name>| -> HashMap<Symbol, String> {
+        names
+            .filter(|n| n.original != n.name)
+            .filter_map(|n| Some((ir.symbols.get(&n.name)?, n.original.clone())))
+            .collect()
+    };
+    let objects = domain
+        .constants
+        .iter()
+        .chain(problem.map_or(&[][..], |p| &p.objects[..]))
+        .map(|t| &t.name);
+    PddlNames {
+        actions: renamed(&mut domain.actions.iter().map(|a| &a.name)),
+        objects: renamed(&mut objects.into_iter()),
+    }
+}
 
 /// Lowers a domain and (optionally) one of its problems.
 pub fn lower(domain: &model::Domain, problem: Option<&model::Problem>) -> ir::Domain {
@@ -147,5 +204,33 @@ impl Lower {
             positive: l.positive,
             atom: self.atom(&l.atom),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::pddl::read;
+    use crate::span::FileId;
+
+    #[test]
+    fn renamed_actions_and_objects_keep_their_pddl_spelling_and_others_are_left_out() {
+        let dt = "(define (domain d) (:constants Home-Base)
+          (:predicates (at ?x) (free-hand))
+          (:action pick-up :parameters (?x) :precondition (at ?x) :effect (free-hand))
+          (:action drop :parameters (?x) :precondition (free-hand) :effect (at ?x)))";
+        let pt = "(define (problem p) (:domain d) (:objects box-1 b2) (:init (at box-1)) (:goal (at b2)))";
+        let (d, _) = read::read_domain(FileId(0), dt).expect("domain");
+        let (p, _) = read::read_problem(FileId(1), pt, &d).expect("problem");
+        let ir = lower(&d, Some(&p));
+        let names = pddl_names(&d, Some(&p), &ir);
+        let sym = |n: &str| ir.symbols.get(n).expect("interned");
+        assert_eq!(names.action(&ir, sym("pick_up")), "pick-up");
+        assert_eq!(names.action(&ir, sym("drop")), "drop");
+        assert_eq!(names.object(&ir, sym("box_1")), "box-1");
+        assert_eq!(names.object(&ir, sym("home_base")), "home-base");
+        assert_eq!(names.object(&ir, sym("b2")), "b2");
+        // Predicates are not plan names: `free_hand` is not listed.
+        assert_eq!((names.actions.len(), names.objects.len()), (1, 2));
     }
 }

@@ -5,6 +5,10 @@
 //! quantifiers, conditional effects, numeric fluents, durative actions) is
 //! reported as `E0802` at its span rather than silently dropped. The reader
 //! goes on after an error where it can, so one run reports many.
+//!
+//! Every [`Name`] keeps its PDDL spelling beside the faber atom it becomes;
+//! [`super::lower::PddlNames`] is built from them, so that plans can be
+//! written back in the input's own names.
 
 use super::mangle;
 use super::model::{Action, Arg, Atom, Domain, Lit, Name, PredSig, Problem, Typed};
@@ -16,15 +20,6 @@ use std::collections::HashMap;
 /// Requirements faber implements.
 pub const SUPPORTED_REQUIREMENTS: &[&str] =
     &[":strips", ":typing", ":negative-preconditions", ":equality"];
-
-/// What a PDDL file holds.
-#[derive(Debug, Clone, PartialEq)]
-pub enum PddlFile {
-    /// `(define (domain …) …)`
-    Domain(Domain),
-    /// `(define (problem …) …)`, kept unresolved until its domain is known.
-    Problem(Vec<Sexp>),
-}
 
 /// Reads a domain file.
 pub fn read_domain(file: FileId, text: &str) -> Result<(Domain, Vec<Diagnostic>), Vec<Diagnostic>> {
@@ -46,20 +41,6 @@ pub fn read_problem(
     let mut r = Reader::default();
     let p = r.problem(define, domain);
     r.finish(p)
-}
-
-/// Tells a domain file from a problem file: `Some("domain")`, `Some("problem")` or `None`.
-pub fn kind_of(text: &str) -> Option<&'static str> {
-    let top = sexp::parse(FileId(0), text).ok()?;
-    let define = top.iter().find(|s| s.is_form("define"))?;
-    let head = define.list()?.get(1)?;
-    if head.is_form("domain") {
-        Some("domain")
-    } else if head.is_form("problem") {
-        Some("problem")
-    } else {
-        None
-    }
 }
 
 fn single_define<'a>(
@@ -246,20 +227,28 @@ impl Reader {
         }
     }
 
-    fn domain(&mut self, define: &[Sexp]) -> Domain {
+    /// The name of a `(define (WHAT NAME) …)` form (`WHAT` itself, after an
+    /// error, when NAME is missing) and the span of the whole form. `define`
+    /// is a list [`single_define`] accepted, so it has its head.
+    fn define_name(&mut self, define: &[Sexp], what: &str) -> (Name, Span) {
         let whole = define[0].span.to(define[define.len() - 1].span);
         let head = &define[1];
         let name = self
             .expect_name(
                 head.list().and_then(|l| l.get(1)),
                 head.span,
-                "the domain's name",
+                &format!("the {what}'s name"),
             )
             .unwrap_or(Name {
-                name: "domain".into(),
-                original: "domain".into(),
+                name: what.into(),
+                original: what.into(),
                 span: head.span,
             });
+        (name, whole)
+    }
+
+    fn domain(&mut self, define: &[Sexp]) -> Domain {
+        let (name, whole) = self.define_name(define, "domain");
         let mut d = Domain {
             name,
             requirements: Vec::new(),
@@ -658,19 +647,7 @@ impl Reader {
     }
 
     fn problem(&mut self, define: &[Sexp], domain: &Domain) -> Problem {
-        let whole = define[0].span.to(define[define.len() - 1].span);
-        let head = &define[1];
-        let name = self
-            .expect_name(
-                head.list().and_then(|l| l.get(1)),
-                head.span,
-                "the problem's name",
-            )
-            .unwrap_or(Name {
-                name: "problem".into(),
-                original: "problem".into(),
-                span: head.span,
-            });
+        let (name, whole) = self.define_name(define, "problem");
         let mut p = Problem {
             name,
             domain: domain.name.clone(),

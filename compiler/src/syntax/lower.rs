@@ -1,11 +1,15 @@
-//! Lowers pest's tree to the AST. Every function here takes a pair of a
-//! known rule; the grammar guarantees the shape of its children, and a shape
-//! that does not match (which would be a grammar bug) yields `None` rather
-//! than a panic.
+//! Lowers pest's tree to the AST: one method per item kind, Prolog
+//! operators by a Pratt parser whose precedence levels are derived from the
+//! one operator table ([`crate::ops`]; a test here checks the grammar's
+//! operator rules against it), and quoted text unescaped (the inverse of
+//! [`crate::escape`]). Every function here takes a pair of a known rule; the
+//! grammar guarantees the shape of its children, and a shape that does not
+//! match (which would be a grammar bug) yields `None` rather than a panic.
 
 use super::grammar::Rule;
 use crate::ast::*;
 use crate::diag::Diagnostic;
+use crate::ops;
 use crate::span::{FileId, Span};
 use pest::iterators::{Pair, Pairs};
 use pest::pratt_parser::{Assoc, Op, PrattParser};
@@ -20,20 +24,61 @@ pub(super) struct Cx<'d> {
     pub diags: &'d mut Vec<Diagnostic>,
 }
 
-static TERM_PRATT: LazyLock<PrattParser<Rule>> = LazyLock::new(|| {
-    PrattParser::new()
-        .op(Op::infix(Rule::op_neck, Assoc::Left))
-        .op(Op::infix(Rule::op_semi, Assoc::Right))
-        .op(Op::infix(Rule::op_arrow, Assoc::Right))
-        .op(Op::infix(Rule::op_comma, Assoc::Right))
-        .op(Op::prefix(Rule::op_not))
-        .op(Op::infix(Rule::op_700, Assoc::Left))
-        .op(Op::infix(Rule::op_colon, Assoc::Right))
-        .op(Op::infix(Rule::op_500, Assoc::Left))
-        .op(Op::infix(Rule::op_400, Assoc::Left))
-        .op(Op::prefix(Rule::op_minus) | Op::prefix(Rule::op_plus) | Op::prefix(Rule::op_bslash))
-        .op(Op::infix(Rule::op_pow, Assoc::Left) | Op::infix(Rule::op_caret, Assoc::Right))
-});
+/// The grammar's operator rules, each with one of its operators and
+/// whether it is a prefix rule. A rule's priority and type are those of its
+/// operator in [`ops::TABLE`]; a test checks that every operator of the
+/// rule has the same.
+const OP_RULES: [(Rule, &str, bool); 14] = [
+    (Rule::op_neck, ":-", false),
+    (Rule::op_semi, ";", false),
+    (Rule::op_arrow, "->", false),
+    (Rule::op_comma, ",", false),
+    (Rule::op_not, "\\+", true),
+    (Rule::op_700, "=", false),
+    (Rule::op_colon, ":", false),
+    (Rule::op_500, "+", false),
+    (Rule::op_400, "*", false),
+    (Rule::op_minus, "-", true),
+    (Rule::op_plus, "+", true),
+    (Rule::op_bslash, "\\", true),
+    (Rule::op_pow, "**", false),
+    (Rule::op_caret, "^", false),
+];
+
+static TERM_PRATT: LazyLock<PrattParser<Rule>> = LazyLock::new(term_pratt);
+
+/// The Pratt table of [`OP_RULES`], loosest first: by priority, and at one
+/// priority prefix operators before infix ones (`- a ^ b` is `-(a ^ b)`, as
+/// a `fy` argument may have its operator's priority). `xfy` groups to the
+/// right, `xfx` and `yfx` to the left.
+fn term_pratt() -> PrattParser<Rule> {
+    let mut rules: Vec<(u16, bool, Rule, bool)> = OP_RULES
+        .iter()
+        .filter_map(|&(rule, name, pre)| {
+            let op = if pre {
+                ops::prefix(name)
+            } else {
+                ops::infix(name)
+            }?;
+            Some((op.priority, pre, rule, op.groups_right()))
+        })
+        .collect();
+    rules.sort_by_key(|&(priority, pre, ..)| (std::cmp::Reverse(priority), !pre));
+    let mut pratt = PrattParser::new();
+    for level in rules.chunk_by(|a, b| (a.0, a.1) == (b.0, b.1)) {
+        let group = level
+            .iter()
+            .map(|&(_, pre, rule, right)| match (pre, right) {
+                (true, _) => Op::prefix(rule),
+                (false, true) => Op::infix(rule, Assoc::Right),
+                (false, false) => Op::infix(rule, Assoc::Left),
+            });
+        if let Some(ops) = group.reduce(|a, b| a | b) {
+            pratt = pratt.op(ops);
+        }
+    }
+    pratt
+}
 
 static EXPR_PRATT: LazyLock<PrattParser<Rule>> = LazyLock::new(|| {
     PrattParser::new()
@@ -59,7 +104,7 @@ impl Cx<'_> {
         self.diags.push(Diagnostic::error(code, span, msg));
     }
 
-    /// One top-level item.
+    /// One top-level item: a dispatch on its rule to the method for its kind.
     pub fn item(&mut self, p: P) -> Option<Item> {
         let span = self.span(&p);
         let rule = p.as_rule();
@@ -69,93 +114,12 @@ impl Cx<'_> {
                 skip(&mut it);
                 Item::Module(self.ident(it.next()?))
             }
-            Rule::use_item => {
-                skip(&mut it);
-                let t = it.next()?;
-                let target = match t.as_rule() {
-                    Rule::use_path => {
-                        UseTarget::Std(t.into_inner().map(|i| self.ident(i)).collect())
-                    }
-                    _ => UseTarget::File(self.string(&t)),
-                };
-                Item::Use(Use { target, span })
-            }
-            Rule::sort_item => {
-                skip(&mut it);
-                let name = self.ident(it.next()?);
-                let mut parents = vec![];
-                let mut values = None;
-                for k in it {
-                    let ids: Vec<Ident> = k.clone().into_inner().map(|i| self.ident(i)).collect();
-                    if k.as_rule() == Rule::sort_enum {
-                        values = Some(ids);
-                    } else {
-                        parents = ids;
-                    }
-                }
-                Item::Sort(SortDecl {
-                    name,
-                    parents,
-                    values,
-                    span,
-                })
-            }
+            Rule::use_item => Item::Use(self.use_item(span, it)?),
+            Rule::sort_item => Item::Sort(self.sort_item(span, it)?),
             Rule::object_item => Item::Object(self.object_decl(span, it)?),
-            Rule::pred_item => {
-                let kind = match it.next()?.into_inner().next()?.as_rule() {
-                    Rule::kw_structural => PredKind::Structural,
-                    Rule::kw_spatial => PredKind::Spatial,
-                    _ => PredKind::Derived,
-                };
-                let name = self.ident(it.next()?);
-                let mut params = vec![];
-                let (mut tolerance, mut body) = (None, None);
-                for c in it {
-                    if c.as_rule() == Rule::params {
-                        params = self.params(c);
-                    } else {
-                        (tolerance, body) = self.spatial_def(c)?;
-                    }
-                }
-                Item::Pred(PredDecl {
-                    kind,
-                    name,
-                    params,
-                    tolerance,
-                    body,
-                    span,
-                })
-            }
-            Rule::tool_instance => {
-                skip(&mut it);
-                let name = self.ident(it.next()?);
-                let family = self.ident(it.next()?);
-                let args = it.map(|e| self.expr(e)).collect::<Option<_>>()?;
-                Item::ToolInstance(ToolInstance {
-                    name,
-                    family,
-                    args,
-                    span,
-                })
-            }
-            Rule::tool_item => {
-                skip(&mut it);
-                let name = self.ident(it.next()?);
-                let mut params = vec![];
-                let mut parts = vec![];
-                for c in it {
-                    match c.as_rule() {
-                        Rule::params => params = self.params(c),
-                        _ => parts.push(self.part(c)?),
-                    }
-                }
-                Item::Tool(ToolDecl {
-                    name,
-                    params,
-                    parts,
-                    span,
-                })
-            }
+            Rule::pred_item => Item::Pred(self.pred_item(span, it)?),
+            Rule::tool_instance => Item::ToolInstance(self.tool_instance(span, it)?),
+            Rule::tool_item => Item::Tool(self.tool_item(span, it)?),
             Rule::behaviour_item => {
                 skip(&mut it);
                 let name = self.ident(it.next()?);
@@ -183,130 +147,10 @@ impl Cx<'_> {
                     span,
                 })
             }
-            Rule::demo_item => {
-                skip(&mut it);
-                let name = self.ident(it.next()?);
-                let mut d = DemoDecl {
-                    name,
-                    scene: None,
-                    action: None,
-                    state: None,
-                    span,
-                };
-                for f in it {
-                    let fspan = self.span(&f);
-                    let rule = f.as_rule();
-                    let mut fi = f.into_inner();
-                    skip(&mut fi);
-                    let v = fi.next()?;
-                    let dup = match rule {
-                        Rule::demo_scene => d.scene.replace(self.ident(v)).is_some(),
-                        Rule::demo_action => d.action.replace(self.term(v)).is_some(),
-                        _ => d.state.replace(self.state_ref(v)?).is_some(),
-                    };
-                    if dup {
-                        self.error("E0002", fspan, "this field is given twice in the demo");
-                    }
-                }
-                Item::Demo(d)
-            }
-            Rule::learn_item => {
-                skip(&mut it);
-                let concept = self.ident(it.next()?);
-                skip(&mut it);
-                let demo = self.ident(it.next()?);
-                let mut media = vec![];
-                let mut settings = vec![];
-                for f in it {
-                    match f.as_rule() {
-                        Rule::media_field => {
-                            if !media.is_empty() {
-                                let span = self.span(&f);
-                                self.error(
-                                    "E0002",
-                                    span,
-                                    "`media` is given twice in the learning task",
-                                );
-                            }
-                            media.extend(
-                                f.into_inner()
-                                    .filter(|p| p.as_rule() == Rule::ident)
-                                    .map(|p| self.ident(p)),
-                            );
-                        }
-                        _ => {
-                            let mut fi = f.into_inner();
-                            let mut key = self.ident(fi.next()?);
-                            let mut v = fi.next()?;
-                            if v.as_rule() == Rule::ident && fi.peek().is_some() {
-                                let second = self.ident(v);
-                                key = Ident {
-                                    name: format!("{}_{}", key.name, second.name),
-                                    span: key.span.to(second.span),
-                                };
-                                v = fi.next()?;
-                            }
-                            let value = self.prop_value(v)?;
-                            settings.push(Prop { key, value });
-                        }
-                    }
-                }
-                Item::Learn(LearnDecl {
-                    concept,
-                    demo,
-                    media,
-                    settings,
-                    span,
-                })
-            }
-            Rule::hypothesis_item => {
-                skip(&mut it);
-                let concept = self.ident(it.next()?);
-                let hg = self.clause(field_inner(it.next()?)?)?;
-                let hs = self.clause(field_inner(it.next()?)?)?;
-                let examples = it.map(|e| self.example(e)).collect::<Option<_>>()?;
-                Item::Hypothesis(HypothesisDecl {
-                    concept,
-                    hg,
-                    hs,
-                    examples,
-                    span,
-                })
-            }
-            Rule::problem_item => {
-                skip(&mut it);
-                let name = self.ident(it.next()?);
-                let mut pr = ProblemDecl {
-                    name,
-                    objects: vec![],
-                    init: vec![],
-                    goal: vec![],
-                    span,
-                };
-                for f in it {
-                    let fspan = self.span(&f);
-                    match f.as_rule() {
-                        Rule::object_item => {
-                            pr.objects.push(self.object_decl(fspan, f.into_inner())?)
-                        }
-                        Rule::init_field => {
-                            let mut fi = f.into_inner();
-                            skip(&mut fi);
-                            if let Some(a) = fi.next() {
-                                pr.init.extend(self.args(a));
-                            }
-                        }
-                        _ => {
-                            let mut fi = f.into_inner();
-                            skip(&mut fi);
-                            if let Some(l) = fi.next() {
-                                pr.goal.extend(self.literals(l)?);
-                            }
-                        }
-                    }
-                }
-                Item::Problem(pr)
-            }
+            Rule::demo_item => Item::Demo(self.demo_item(span, it)?),
+            Rule::learn_item => Item::Learn(self.learn_item(span, it)?),
+            Rule::hypothesis_item => Item::Hypothesis(self.hypothesis_item(span, it)?),
+            Rule::problem_item => Item::Problem(self.problem_item(span, it)?),
             Rule::directive => {
                 let t = self.term(it.next()?);
                 Item::Clause(Clause {
@@ -324,6 +168,218 @@ impl Cx<'_> {
             }
             _ => return None,
         })
+    }
+
+    fn use_item(&mut self, span: Span, mut it: Pairs<Rule>) -> Option<Use> {
+        skip(&mut it);
+        let t = it.next()?;
+        let target = match t.as_rule() {
+            Rule::use_path => UseTarget::Std(t.into_inner().map(|i| self.ident(i)).collect()),
+            _ => UseTarget::File(self.string(&t)),
+        };
+        Some(Use { target, span })
+    }
+
+    fn sort_item(&mut self, span: Span, mut it: Pairs<Rule>) -> Option<SortDecl> {
+        skip(&mut it);
+        let name = self.ident(it.next()?);
+        let mut parents = vec![];
+        let mut values = None;
+        for k in it {
+            let ids: Vec<Ident> = k.clone().into_inner().map(|i| self.ident(i)).collect();
+            if k.as_rule() == Rule::sort_enum {
+                values = Some(ids);
+            } else {
+                parents = ids;
+            }
+        }
+        Some(SortDecl {
+            name,
+            parents,
+            values,
+            span,
+        })
+    }
+
+    fn pred_item(&mut self, span: Span, mut it: Pairs<Rule>) -> Option<PredDecl> {
+        let kind = match it.next()?.into_inner().next()?.as_rule() {
+            Rule::kw_structural => PredKind::Structural,
+            Rule::kw_spatial => PredKind::Spatial,
+            Rule::kw_fluent => PredKind::Fluent,
+            _ => PredKind::Derived,
+        };
+        let name = self.ident(it.next()?);
+        let mut params = vec![];
+        let (mut tolerance, mut body) = (None, None);
+        for c in it {
+            if c.as_rule() == Rule::params {
+                params = self.params(c);
+            } else {
+                (tolerance, body) = self.spatial_def(c)?;
+            }
+        }
+        Some(PredDecl {
+            kind,
+            name,
+            params,
+            tolerance,
+            body,
+            span,
+        })
+    }
+
+    fn tool_instance(&mut self, span: Span, mut it: Pairs<Rule>) -> Option<ToolInstance> {
+        skip(&mut it);
+        let name = self.ident(it.next()?);
+        let family = self.ident(it.next()?);
+        let args = it.map(|e| self.expr(e)).collect::<Option<_>>()?;
+        Some(ToolInstance {
+            name,
+            family,
+            args,
+            span,
+        })
+    }
+
+    fn tool_item(&mut self, span: Span, mut it: Pairs<Rule>) -> Option<ToolDecl> {
+        skip(&mut it);
+        let name = self.ident(it.next()?);
+        let mut params = vec![];
+        let mut parts = vec![];
+        for c in it {
+            match c.as_rule() {
+                Rule::params => params = self.params(c),
+                _ => parts.push(self.part(c)?),
+            }
+        }
+        Some(ToolDecl {
+            name,
+            params,
+            parts,
+            span,
+        })
+    }
+
+    /// A demo; a field given twice is an error (the last one counts).
+    fn demo_item(&mut self, span: Span, mut it: Pairs<Rule>) -> Option<DemoDecl> {
+        skip(&mut it);
+        let name = self.ident(it.next()?);
+        let mut d = DemoDecl {
+            name,
+            scene: None,
+            action: None,
+            state: None,
+            span,
+        };
+        for f in it {
+            let fspan = self.span(&f);
+            let rule = f.as_rule();
+            let mut fi = f.into_inner();
+            skip(&mut fi);
+            let v = fi.next()?;
+            let dup = match rule {
+                Rule::demo_scene => d.scene.replace(self.ident(v)).is_some(),
+                Rule::demo_action => d.action.replace(self.term(v)).is_some(),
+                _ => d.state.replace(self.state_ref(v)?).is_some(),
+            };
+            if dup {
+                self.error("E0002", fspan, "this field is given twice in the demo");
+            }
+        }
+        Some(d)
+    }
+
+    /// A learning task: `media` (once) and the other settings in order.
+    fn learn_item(&mut self, span: Span, mut it: Pairs<Rule>) -> Option<LearnDecl> {
+        skip(&mut it);
+        let concept = self.ident(it.next()?);
+        skip(&mut it);
+        let demo = self.ident(it.next()?);
+        let mut media = vec![];
+        let mut settings = vec![];
+        for f in it {
+            if f.as_rule() != Rule::media_field {
+                settings.push(self.setting(f)?);
+                continue;
+            }
+            if !media.is_empty() {
+                let span = self.span(&f);
+                self.error("E0002", span, "`media` is given twice in the learning task");
+            }
+            media.extend(
+                f.into_inner()
+                    .filter(|p| p.as_rule() == Rule::ident)
+                    .map(|p| self.ident(p)),
+            );
+        }
+        Some(LearnDecl {
+            concept,
+            demo,
+            media,
+            settings,
+            span,
+        })
+    }
+
+    /// `key value;` or `key word value;`: the words of the key, then the
+    /// value (the grammar takes a second name as a word only when a value
+    /// follows it).
+    fn setting(&mut self, p: P) -> Option<Setting> {
+        let mut fi = p.into_inner();
+        let mut key = vec![self.ident(fi.next()?)];
+        let mut v = fi.next()?;
+        if v.as_rule() == Rule::ident && fi.peek().is_some() {
+            key.push(self.ident(v));
+            v = fi.next()?;
+        }
+        let value = self.prop_value(v)?;
+        Some(Setting { key, value })
+    }
+
+    fn hypothesis_item(&mut self, span: Span, mut it: Pairs<Rule>) -> Option<HypothesisDecl> {
+        skip(&mut it);
+        let concept = self.ident(it.next()?);
+        let hg = self.clause(field_inner(it.next()?)?)?;
+        let hs = self.clause(field_inner(it.next()?)?)?;
+        let examples = it.map(|e| self.example(e)).collect::<Option<_>>()?;
+        Some(HypothesisDecl {
+            concept,
+            hg,
+            hs,
+            examples,
+            span,
+        })
+    }
+
+    /// A problem: its objects, `init:` facts and `goal:` literals, each
+    /// field possibly given several times (the entries add up).
+    fn problem_item(&mut self, span: Span, mut it: Pairs<Rule>) -> Option<ProblemDecl> {
+        skip(&mut it);
+        let name = self.ident(it.next()?);
+        let mut pr = ProblemDecl {
+            name,
+            objects: vec![],
+            init: vec![],
+            goal: vec![],
+            span,
+        };
+        for f in it {
+            let fspan = self.span(&f);
+            let rule = f.as_rule();
+            let mut fi = f.into_inner();
+            if rule == Rule::object_item {
+                pr.objects.push(self.object_decl(fspan, fi)?);
+                continue;
+            }
+            skip(&mut fi);
+            let Some(l) = fi.next() else { continue };
+            if rule == Rule::init_field {
+                pr.init.extend(self.args(l));
+            } else {
+                pr.goal.extend(self.literals(l)?);
+            }
+        }
+        Some(pr)
     }
 
     fn object_decl(&mut self, span: Span, mut it: Pairs<Rule>) -> Option<ObjectDecl> {
@@ -459,25 +515,7 @@ impl Cx<'_> {
         for c in it {
             match c.as_rule() {
                 Rule::expr => dims.push(self.expr(c)?),
-                _ => {
-                    let ids: Vec<P> = c.into_inner().collect();
-                    // attached to X at E, side S, angle A
-                    let get = |i: usize| ids.get(i).cloned();
-                    let to = self.ident(get(2)?);
-                    let end = self.ident(get(4)?);
-                    let side = self.ident(get(6)?);
-                    let a = get(8)?.into_inner().next()?;
-                    let angle = match a.as_rule() {
-                        Rule::ident => AngleSpec::Class(self.ident(a)),
-                        _ => AngleSpec::Degrees(self.expr(a)?),
-                    };
-                    attach = Some(AttachDecl {
-                        to,
-                        end,
-                        side,
-                        angle,
-                    });
-                }
+                _ => attach = Some(self.attach(c)?),
             }
         }
         Some(PartDecl {
@@ -486,6 +524,63 @@ impl Cx<'_> {
             dims,
             attach,
             span,
+        })
+    }
+
+    /// `attached to X at POS, side S | across, angle A`.
+    fn attach(&mut self, p: P) -> Option<AttachDecl> {
+        let mut to = None;
+        let mut at = None;
+        let mut side = None;
+        let mut angle = None;
+        for c in p.into_inner() {
+            match c.as_rule() {
+                Rule::ident => to = Some(self.ident(c)),
+                Rule::attach_pos => at = Some(self.attach_pos(c)?),
+                Rule::attach_side => {
+                    let s = c.into_inner().find(|x| x.as_rule() == Rule::ident)?;
+                    side = Some(AttachSide::Side(self.ident(s)));
+                }
+                Rule::kw_across => side = Some(AttachSide::Across(self.span(&c))),
+                Rule::angle => {
+                    let a = c.into_inner().next()?;
+                    angle = Some(match a.as_rule() {
+                        Rule::ident => AngleSpec::Class(self.ident(a)),
+                        _ => AngleSpec::Degrees(self.expr(a)?),
+                    });
+                }
+                _ => {}
+            }
+        }
+        Some(AttachDecl {
+            to: to?,
+            at: at?,
+            side: side?,
+            angle: angle?,
+        })
+    }
+
+    /// `back`, `0.1 from back` or `25 percent from back`.
+    fn attach_pos(&mut self, p: P) -> Option<AttachPos> {
+        let c = p.into_inner().next()?;
+        if c.as_rule() == Rule::ident {
+            return Some(AttachPos::End(self.ident(c)));
+        }
+        let mut amount = None;
+        let mut percent = false;
+        let mut from = None;
+        for x in c.into_inner() {
+            match x.as_rule() {
+                Rule::expr => amount = Some(self.expr(x)?),
+                Rule::kw_percent => percent = true,
+                Rule::ident => from = Some(self.ident(x)),
+                _ => {}
+            }
+        }
+        Some(AttachPos::Offset {
+            amount: amount?,
+            percent,
+            from: from?,
         })
     }
 
@@ -596,6 +691,11 @@ impl Cx<'_> {
                 let name = self.ident(it.next()?);
                 let props = it.map(|p| self.prop(p)).collect::<Option<_>>()?;
                 SceneEntry::Camera { name, props, span }
+            }
+            Rule::default_entry => {
+                skip(&mut it);
+                let props = it.map(|p| self.prop(p)).collect::<Option<_>>()?;
+                SceneEntry::Default { props, span }
             }
             _ => {
                 let object = self.ident(it.next()?);
@@ -853,7 +953,8 @@ fn skip(it: &mut Pairs<Rule>) {
 fn is_keyword(r: Rule) -> bool {
     matches!(
         r,
-        Rule::kw_action
+        Rule::kw_across
+            | Rule::kw_action
             | Rule::kw_add
             | Rule::kw_angle
             | Rule::kw_at
@@ -861,9 +962,11 @@ fn is_keyword(r: Rule) -> bool {
             | Rule::kw_behaviour
             | Rule::kw_camera
             | Rule::kw_del
+            | Rule::kw_default
             | Rule::kw_demo
             | Rule::kw_derived
             | Rule::kw_does
+            | Rule::kw_fluent
             | Rule::kw_example
             | Rule::kw_from
             | Rule::kw_goal
@@ -878,6 +981,7 @@ fn is_keyword(r: Rule) -> bool {
             | Rule::kw_module
             | Rule::kw_object
             | Rule::kw_part
+            | Rule::kw_percent
             | Rule::kw_pre
             | Rule::kw_problem
             | Rule::kw_robot
@@ -976,22 +1080,197 @@ fn escape_char(c: char) -> Option<char> {
 }
 
 /// Resolves escapes in a quoted text; `Err` holds the bad escape character.
+/// Besides the one-letter escapes, `\xHEX\` and `\OCTAL\` give a character
+/// by its code (as `escape.rs` writes them); a `\0` not closed by a
+/// backslash is the NUL character, as before codes were read.
 pub(crate) fn unescape(s: &str, quote: char) -> Result<String, char> {
     let mut out = String::with_capacity(s.len());
-    let mut chars = s.chars().peekable();
-    while let Some(c) = chars.next() {
+    let mut rest = s;
+    while let Some(c) = rest.chars().next() {
+        rest = &rest[c.len_utf8()..];
         if c == '\\' {
-            match chars.next() {
-                Some('\n') => {}
-                Some(e) => out.push(escape_char(e).ok_or(e)?),
-                None => return Err('\\'),
+            if let Some((ch, used)) = code_escape(rest) {
+                out.push(ch);
+                rest = &rest[used..];
+                continue;
             }
-        } else if c == quote && chars.peek() == Some(&quote) {
-            chars.next();
+            let e = rest.chars().next().ok_or('\\')?;
+            rest = &rest[e.len_utf8()..];
+            if e != '\n' {
+                out.push(escape_char(e).ok_or(e)?);
+            }
+        } else if c == quote && rest.starts_with(quote) {
+            rest = &rest[quote.len_utf8()..];
             out.push(quote);
         } else {
             out.push(c);
         }
     }
     Ok(out)
+}
+
+/// A character code escape after a backslash (`x41\` or `101\`): the
+/// character and how many bytes of `rest` it takes.
+fn code_escape(rest: &str) -> Option<(char, usize)> {
+    let (radix, digits) = match rest.strip_prefix('x') {
+        Some(hex) => (16, hex),
+        None => (8, rest),
+    };
+    let n = digits.chars().take_while(|c| c.is_digit(radix)).count();
+    if n == 0 || !digits[n..].starts_with('\\') {
+        return None;
+    }
+    let code = u32::from_str_radix(&digits[..n], radix).ok()?;
+    let prefix = usize::from(radix == 16);
+    Some((char::from_u32(code)?, prefix + n + 1))
+}
+
+#[cfg(test)]
+mod tests {
+    //! The grammar's operators against the one table ([`ops::TABLE`]), and
+    //! the reading of character code escapes.
+
+    use super::*;
+
+    const GRAMMAR: &str = include_str!("faber.pest");
+
+    /// The body of the rule `name` in the grammar (one line).
+    fn rule_body(name: &str) -> &'static str {
+        GRAMMAR
+            .lines()
+            .find_map(|l| {
+                let (lhs, rhs) = l.split_once('=')?;
+                (lhs.trim() == name).then_some(rhs)
+            })
+            .unwrap_or_else(|| panic!("no rule {name} in faber.pest"))
+    }
+
+    /// The names of the `op_*` rules of the grammar.
+    fn op_rule_names() -> Vec<&'static str> {
+        GRAMMAR
+            .lines()
+            .filter_map(|l| l.split_once('=').map(|(lhs, _)| lhs.trim()))
+            .filter(|n| n.starts_with("op_"))
+            .collect()
+    }
+
+    /// The operators a rule's body matches: its string literals, without
+    /// the lookaheads (`&(…)`, `!"…"`, `!rule`) that only guard them.
+    fn operators(body: &str) -> Vec<String> {
+        let mut out = Vec::new();
+        let mut rest = body;
+        while let Some(c) = rest.chars().next() {
+            let after = &rest[c.len_utf8()..];
+            rest = match c {
+                '&' | '!' if after.starts_with('(') => {
+                    let close = after.find(')').expect("a closed lookahead");
+                    &after[close + 1..]
+                }
+                '!' if after.starts_with('"') => {
+                    let close = after[1..].find('"').expect("a closed literal");
+                    &after[close + 2..]
+                }
+                '!' => after.trim_start_matches(|c: char| c.is_alphanumeric() || c == '_'),
+                '"' => {
+                    let close = after.find('"').expect("a closed literal");
+                    out.push(after[..close].replace("\\\\", "\\"));
+                    &after[close + 1..]
+                }
+                _ => after,
+            };
+        }
+        out
+    }
+
+    fn table_op(name: &str, prefix: bool) -> Option<ops::Op> {
+        if prefix {
+            ops::prefix(name)
+        } else {
+            ops::infix(name)
+        }
+    }
+
+    #[test]
+    fn every_grammar_operator_rule_is_in_the_pratt_table() {
+        let known: Vec<String> = OP_RULES.iter().map(|(r, ..)| format!("{r:?}")).collect();
+        for name in op_rule_names() {
+            assert!(known.iter().any(|k| k == name), "{name} is not in OP_RULES");
+        }
+        assert_eq!(known.len(), op_rule_names().len());
+    }
+
+    #[test]
+    fn each_operator_rule_holds_table_operators_of_one_priority_and_type() {
+        for (rule, repr, prefix) in OP_RULES {
+            let name = format!("{rule:?}");
+            let want = table_op(repr, prefix).unwrap_or_else(|| panic!("{repr} not in the table"));
+            let found = operators(rule_body(&name));
+            assert!(
+                found.iter().any(|o| o == repr),
+                "{name} lacks {repr}: {found:?}"
+            );
+            for o in found {
+                // The bar is read as `;` (see `pratt`), so it takes `;`'s place.
+                let o = if o == "|" { ";".to_string() } else { o };
+                let got =
+                    table_op(&o, prefix).unwrap_or_else(|| panic!("{o} ({name}) not in the table"));
+                assert!(
+                    got.faber,
+                    "{o} is read by faber but not marked so in the table"
+                );
+                assert_eq!(
+                    (got.priority, got.fix),
+                    (want.priority, want.fix),
+                    "{o} in {name}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn every_operator_faber_reads_is_in_the_grammar() {
+        let mut read: Vec<(String, bool)> = Vec::new();
+        for (rule, _, prefix) in OP_RULES {
+            for o in operators(rule_body(&format!("{rule:?}"))) {
+                read.push((o, prefix));
+            }
+        }
+        for op in ops::TABLE.iter().filter(|o| o.faber) {
+            let entry = (op.name.to_string(), op.fix.is_prefix());
+            assert!(
+                read.contains(&entry),
+                "{} is marked as read by faber but is not in the grammar",
+                op.name
+            );
+        }
+    }
+
+    #[test]
+    fn argument_operators_are_those_below_the_comma() {
+        let arg_rules = rule_body("arg_infix_op");
+        for (rule, repr, prefix) in OP_RULES.iter().filter(|(.., p)| !p) {
+            let name = format!("{rule:?}");
+            let in_args = arg_rules
+                .split(|c: char| !(c.is_alphanumeric() || c == '_'))
+                .any(|w| w == name);
+            let p = table_op(repr, *prefix).map_or(0, |o| o.priority);
+            assert_eq!(in_args, p < 1000, "{name} (priority {p})");
+        }
+    }
+
+    #[test]
+    fn code_escapes_read_back() {
+        for (text, want) in [
+            ("a\\x1B\\b", "a\u{1b}b"),
+            ("\\x0\\", "\0"),
+            ("\\101\\", "A"),
+            ("\\0", "\0"),
+            ("\\0x", "\0x"),
+            ("\\x200B\\", "\u{200b}"),
+            ("it\\'s", "it's"),
+        ] {
+            assert_eq!(unescape(text, '\''), Ok(want.to_string()), "{text}");
+        }
+        assert_eq!(unescape("\\x41", '\''), Err('x'));
+    }
 }

@@ -286,6 +286,12 @@ fn describe(rule: Rule) -> Option<&'static str> {
         Rule::case | Rule::match_body => "a case",
         Rule::part => "`part`",
         Rule::attach => "`attached to`",
+        Rule::attach_pos | Rule::attach_offset => {
+            "a position (`back`, `0.1 from back` or `50 percent from front`)"
+        }
+        Rule::kw_across => "`across`",
+        Rule::kw_percent => "`percent`",
+        Rule::kw_default => "`default`",
         Rule::kw_not => "`not`",
         Rule::kw_solve => "`solve`",
         Rule::kw_in => "`in`",

@@ -10,24 +10,23 @@ fn parse_ok(text: &str) -> Module {
     m
 }
 
+/// The one walker of shipped files, shared with the integration tests.
+#[path = "../../../tests/src/walk.rs"]
+mod walk;
+
 fn read(path: &str) -> String {
-    let p = format!("{}/../{path}", env!("CARGO_MANIFEST_DIR"));
-    std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("{p}: {e}"))
+    let p = walk::workspace_root().join(path);
+    std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
 }
 
 #[test]
 fn shipped_files_parse() {
-    for f in [
-        "stdlib/geometry.fab",
-        "stdlib/tools.fab",
-        "stdlib/gripper.fab",
-        "domains/tube_pull/tube_pull.fab",
-        "domains/tube_pull/expected/initial.fab",
-        "domains/tube_pull/expected/final.fab",
-        "domains/blocks/blocks.fab",
-    ] {
-        let m = parse_ok(&read(f));
-        assert!(m.items.len() > 1, "{f}");
+    let files = walk::shipped_fab_files();
+    assert!(files.len() >= 8, "found only {files:?}");
+    for f in files {
+        let text = std::fs::read_to_string(&f).unwrap_or_else(|e| panic!("{}: {e}", f.display()));
+        let m = parse_ok(&text);
+        assert!(m.items.len() > 1, "{}", f.display());
     }
 }
 

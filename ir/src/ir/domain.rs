@@ -6,7 +6,7 @@ use crate::span::Span;
 use serde::{Deserialize, Serialize};
 
 /// Bumped whenever the serialised shape of [`Domain`] changes.
-pub const FORMAT_VERSION: u32 = 1;
+pub const FORMAT_VERSION: u32 = 2;
 
 /// A compiled domain.
 #[derive(Debug, Clone, Default, Serialize, Deserialize)]
@@ -71,7 +71,10 @@ pub enum PredKind {
     Structural,
     /// True of a primitive state, defined by linear constraints.
     Spatial,
-    /// Defined by Horn clauses.
+    /// Changed by actions' add and delete effects (a STRIPS fluent).
+    Fluent,
+    /// Defined by Horn clauses, never changed by an action: in planning, a
+    /// derived predicate (PDDL's axioms), evaluated in every state.
     Derived,
 }
 
@@ -150,6 +153,20 @@ impl Domain {
             }
         }
         false
+    }
+
+    /// The subsort relation as a table: `m[sub][sup]` is
+    /// [`is_subsort`](Domain::is_subsort)`(sub, sup)`, computed once for
+    /// passes that ask it many times (the checker, grounding).
+    pub fn subsort_matrix(&self) -> Vec<Vec<bool>> {
+        let n = self.sorts.len();
+        (0..n)
+            .map(|a| {
+                (0..n)
+                    .map(|b| self.is_subsort(SortId(a as u32), SortId(b as u32)))
+                    .collect()
+            })
+            .collect()
     }
 
     /// The object with this name.

@@ -15,6 +15,7 @@
 //! `ir::Domain`, `ir::Term` and `ir::Extent` are the paths to use.
 
 mod domain;
+mod invariants;
 mod learn;
 mod logic;
 mod names;

@@ -233,8 +233,9 @@ fn states(db: &mut Database, n: usize) -> Vec<StateIndex> {
 fn main() {
     let mut db = Database::new();
     setup(&mut db);
-    if let Err(r) = db.consult_text("background.pl", BACKGROUND) {
-        eprintln!("background: {:?} {:?}", r.diagnostics, r.errors);
+    let r = db.consult_text("background.pl", BACKGROUND);
+    if !r.diagnostics.is_empty() {
+        eprintln!("background: {:?}", r.diagnostics);
         return;
     }
     let mut sources = faber_compiler::SourceMap::new();

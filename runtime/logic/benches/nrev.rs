@@ -21,12 +21,10 @@ fn nrev_path() -> String {
 }
 
 fn time_query(db: &mut Database, goal: &str) -> f64 {
-    let q = match db.query_text(goal) {
-        Ok(q) => q,
-        Err(e) => {
-            eprintln!("cannot read {goal}: {e}");
-            return f64::NAN;
-        }
+    let read = db.query_text(goal);
+    let Some(q) = read.value else {
+        eprintln!("cannot read {goal}: {:?}", read.diagnostics);
+        return f64::NAN;
     };
     let opts = Options {
         max_steps: None,
@@ -78,8 +76,9 @@ fn main() {
         return;
     };
     let mut db = Database::new();
-    if let Err(r) = db.consult_text(&path, &text) {
-        eprintln!("nrev.pl: {:?}", r.errors);
+    let r = db.consult_text(&path, &text);
+    if !r.diagnostics.is_empty() {
+        eprintln!("nrev.pl: {:?}", r.diagnostics);
     }
     let runs = 3;
     let (iters, chunk) = (100_000, 5_000);

@@ -11,20 +11,15 @@ fn main() {
     }
     let text = std::fs::read_to_string(&args[1]).unwrap_or_default();
     let mut db = Database::new();
-    if let Err(r) = db.consult_text(&args[1], &text) {
-        for d in &r.diagnostics {
-            eprintln!("{}: {}", d.code, d.message);
-        }
-        for e in &r.errors {
-            eprintln!("{e}");
-        }
+    for d in &db.consult_text(&args[1], &text).diagnostics {
+        eprintln!("{}: {}", d.code, d.message);
     }
-    let q = match db.query_text(&args[2]) {
-        Ok(q) => q,
-        Err(e) => {
-            eprintln!("{e}");
-            std::process::exit(2);
-        }
+    let read = db.query_text(&args[2]);
+    for d in &read.diagnostics {
+        eprintln!("{}: {}", d.code, d.message);
+    }
+    let Some(q) = read.value else {
+        std::process::exit(2);
     };
     let mut sols = db.solve(&q, Options::default(), None);
     for a in sols.by_ref() {

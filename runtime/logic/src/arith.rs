@@ -43,61 +43,48 @@ pub(crate) fn cmp_num(a: Num, b: Num) -> Ordering {
     }
 }
 
-fn overflow(goal: &str) -> EngineError {
-    EngineError::Evaluation {
-        what: "int_overflow",
-        goal: goal.to_string(),
-    }
+fn overflow() -> EngineError {
+    EngineError::evaluation("int_overflow")
 }
 
-fn undefined(goal: &str) -> EngineError {
-    EngineError::Evaluation {
-        what: "undefined",
-        goal: goal.to_string(),
-    }
+fn undefined() -> EngineError {
+    EngineError::evaluation("undefined")
 }
 
-fn zero_div(goal: &str) -> EngineError {
-    EngineError::Evaluation {
-        what: "zero_divisor",
-        goal: goal.to_string(),
-    }
+fn zero_div() -> EngineError {
+    EngineError::evaluation("zero_divisor")
 }
 
-pub(crate) fn add(a: Num, b: Num, goal: &str) -> Result<Num> {
+pub(crate) fn add(a: Num, b: Num) -> Result<Num> {
     Ok(match (a, b) {
-        (Num::I(x), Num::I(y)) => Num::I(x.checked_add(y).ok_or_else(|| overflow(goal))?),
-        _ => check_float(a.f() + b.f(), goal)?,
+        (Num::I(x), Num::I(y)) => Num::I(x.checked_add(y).ok_or_else(overflow)?),
+        _ => check_float(a.f() + b.f())?,
     })
 }
 
-fn check_float(x: f64, goal: &str) -> Result<Num> {
+fn check_float(x: f64) -> Result<Num> {
     if x.is_nan() {
-        return Err(undefined(goal));
+        return Err(undefined());
     }
     if x.is_infinite() {
-        return Err(EngineError::Evaluation {
-            what: "float_overflow",
-            goal: goal.to_string(),
-        });
+        return Err(EngineError::evaluation("float_overflow"));
     }
     Ok(Num::F(x))
 }
 
-fn int_of(n: Num, goal: &str) -> Result<i64> {
+fn int_of(n: Num) -> Result<i64> {
     match n {
         Num::I(i) => Ok(i),
-        Num::F(x) => Err(EngineError::ArithType {
-            expected: "integer",
-            culprit: crate::write::format_float(x),
-            goal: goal.to_string(),
-        }),
+        Num::F(x) => Err(EngineError::arith_type(
+            "integer",
+            crate::write::format_float(x),
+        )),
     }
 }
 
-fn to_int(x: f64, goal: &str) -> Result<Num> {
+fn to_int(x: f64) -> Result<Num> {
     if x.is_nan() || x.is_infinite() || x.abs() >= 9.223_372_036_854_775e18 {
-        return Err(undefined(goal));
+        return Err(undefined());
     }
     Ok(Num::I(x as i64))
 }
@@ -169,8 +156,9 @@ fn lookup(name: &str, arity: u32) -> Option<&'static str> {
 }
 
 impl Machine<'_> {
-    /// Evaluates an arithmetic expression; `goal` names the goal in errors.
-    pub(crate) fn eval(&self, t: Cell, goal: &str) -> Result<Num> {
+    /// Evaluates an arithmetic expression (errors name no goal: the caller
+    /// names it, see [`EngineError::in_goal`]).
+    pub(crate) fn eval(&self, t: Cell) -> Result<Num> {
         let mut tasks = vec![Task::Eval(t)];
         let mut vals: Vec<Num> = Vec::new();
         while let Some(task) = tasks.pop() {
@@ -179,33 +167,29 @@ impl Machine<'_> {
                     Cell::Int(i) => vals.push(Num::I(i)),
                     Cell::Flt(x) => vals.push(Num::F(x)),
                     Cell::Ref(_) => {
-                        return Err(EngineError::Instantiation {
-                            goal: goal.to_string(),
-                        });
+                        return Err(EngineError::instantiation());
                     }
                     Cell::Atom(a) => {
                         let name = self.atom_name(a);
                         let Some(op) = lookup(name, 0) else {
-                            return Err(EngineError::ArithType {
-                                expected: "evaluable",
-                                culprit: format!("{}/0", crate::write::quote_atom(name)),
-                                goal: goal.to_string(),
-                            });
+                            return Err(EngineError::arith_type(
+                                "evaluable",
+                                format!("{}/0", crate::write::quote_atom(name)),
+                            ));
                         };
                         vals.push(apply0(op));
                     }
                     Cell::Str(p) => {
                         let Cell::Fun(f) = self.heap[p as usize] else {
-                            return Err(undefined(goal));
+                            return Err(undefined());
                         };
                         let (name, n) = self.functor_of(f);
                         let nm = self.atom_name(name);
                         let Some(op) = lookup(nm, n) else {
-                            return Err(EngineError::ArithType {
-                                expected: "evaluable",
-                                culprit: format!("{}/{n}", crate::write::quote_atom(nm)),
-                                goal: goal.to_string(),
-                            });
+                            return Err(EngineError::arith_type(
+                                "evaluable",
+                                format!("{}/{n}", crate::write::quote_atom(nm)),
+                            ));
                         };
                         tasks.push(Task::Apply(op, n as usize));
                         for i in (1..=n).rev() {
@@ -217,34 +201,26 @@ impl Machine<'_> {
                         if self.deref(self.heap[p as usize + 1]) == Cell::Atom(self.db.atoms.nil) {
                             tasks.push(Task::Eval(self.heap[p as usize]));
                         } else {
-                            return Err(EngineError::ArithType {
-                                expected: "evaluable",
-                                culprit: "'[|]'/2".into(),
-                                goal: goal.to_string(),
-                            });
+                            return Err(EngineError::arith_type("evaluable", "'[|]'/2".into()));
                         }
                     }
                     other => {
-                        return Err(EngineError::ArithType {
-                            expected: "evaluable",
-                            culprit: self.show(other),
-                            goal: goal.to_string(),
-                        });
+                        return Err(EngineError::arith_type("evaluable", self.show(other)));
                     }
                 },
                 Task::Apply(op, n) => {
                     let at = vals.len() - n;
                     let r = if n == 1 {
-                        apply1(op, vals[at], goal)?
+                        apply1(op, vals[at])?
                     } else {
-                        apply2(op, vals[at], vals[at + 1], goal)?
+                        apply2(op, vals[at], vals[at + 1])?
                     };
                     vals.truncate(at);
                     vals.push(r);
                 }
             }
         }
-        vals.pop().ok_or_else(|| undefined(goal))
+        vals.pop().ok_or_else(undefined)
     }
 }
 
@@ -260,13 +236,13 @@ fn apply0(op: &str) -> Num {
     }
 }
 
-fn apply1(op: &str, a: Num, g: &str) -> Result<Num> {
+fn apply1(op: &str, a: Num) -> Result<Num> {
     use Num::{F, I};
     Ok(match (op, a) {
-        ("-", I(x)) => I(x.checked_neg().ok_or_else(|| overflow(g))?),
+        ("-", I(x)) => I(x.checked_neg().ok_or_else(overflow)?),
         ("-", F(x)) => F(-x),
         ("+", _) => a,
-        ("abs", I(x)) => I(x.checked_abs().ok_or_else(|| overflow(g))?),
+        ("abs", I(x)) => I(x.checked_abs().ok_or_else(overflow)?),
         ("abs", F(x)) => F(x.abs()),
         ("sign", I(x)) => I(x.signum()),
         ("sign", F(x)) => F(if x > 0.0 {
@@ -278,98 +254,98 @@ fn apply1(op: &str, a: Num, g: &str) -> Result<Num> {
         }),
         ("float", _) => F(a.f()),
         ("integer", I(_)) => a,
-        ("integer", F(x)) => to_int(x.round(), g)?,
+        ("integer", F(x)) => to_int(x.round())?,
         ("float_integer_part", _) => F(a.f().trunc()),
         ("float_fractional_part", I(_)) => I(0),
         ("float_fractional_part", F(x)) => F(x - x.trunc()),
         ("truncate", I(_)) | ("round", I(_)) | ("ceiling", I(_)) | ("floor", I(_)) => a,
-        ("truncate", F(x)) => to_int(x.trunc(), g)?,
-        ("round", F(x)) => to_int(x.round(), g)?,
-        ("ceiling", F(x)) => to_int(x.ceil(), g)?,
-        ("floor", F(x)) => to_int(x.floor(), g)?,
+        ("truncate", F(x)) => to_int(x.trunc())?,
+        ("round", F(x)) => to_int(x.round())?,
+        ("ceiling", F(x)) => to_int(x.ceil())?,
+        ("floor", F(x)) => to_int(x.floor())?,
         ("sqrt", _) => {
             if a.f() < 0.0 {
-                return Err(undefined(g));
+                return Err(undefined());
             }
             F(a.f().sqrt())
         }
         ("sin", _) => F(a.f().sin()),
         ("cos", _) => F(a.f().cos()),
         ("tan", _) => F(a.f().tan()),
-        ("asin", _) => check_float(a.f().asin(), g)?,
-        ("acos", _) => check_float(a.f().acos(), g)?,
+        ("asin", _) => check_float(a.f().asin())?,
+        ("acos", _) => check_float(a.f().acos())?,
         ("atan", _) => F(a.f().atan()),
-        ("exp", _) => check_float(a.f().exp(), g)?,
-        ("log", _) => check_float(a.f().ln(), g)?,
-        ("\\", _) => I(!int_of(a, g)?),
+        ("exp", _) => check_float(a.f().exp())?,
+        ("log", _) => check_float(a.f().ln())?,
+        ("\\", _) => I(!int_of(a)?),
         ("msb", _) => {
-            let x = int_of(a, g)?;
+            let x = int_of(a)?;
             if x <= 0 {
-                return Err(undefined(g));
+                return Err(undefined());
             }
             I(63 - i64::from(x.leading_zeros()))
         }
-        ("succ", _) => I(int_of(a, g)?.checked_add(1).ok_or_else(|| overflow(g))?),
-        _ => return Err(undefined(g)),
+        ("succ", _) => I(int_of(a)?.checked_add(1).ok_or_else(overflow)?),
+        _ => return Err(undefined()),
     })
 }
 
-fn ipow(mut b: i64, mut e: i64, g: &str) -> Result<i64> {
+fn ipow(mut b: i64, mut e: i64) -> Result<i64> {
     let mut r: i64 = 1;
     while e > 0 {
         if e & 1 == 1 {
-            r = r.checked_mul(b).ok_or_else(|| overflow(g))?;
+            r = r.checked_mul(b).ok_or_else(overflow)?;
         }
         e >>= 1;
         if e > 0 {
-            b = b.checked_mul(b).ok_or_else(|| overflow(g))?;
+            b = b.checked_mul(b).ok_or_else(overflow)?;
         }
     }
     Ok(r)
 }
 
-fn apply2(op: &str, a: Num, b: Num, g: &str) -> Result<Num> {
+fn apply2(op: &str, a: Num, b: Num) -> Result<Num> {
     use Num::{F, I};
     Ok(match (op, a, b) {
-        ("+", _, _) => add(a, b, g)?,
-        ("-", I(x), I(y)) => I(x.checked_sub(y).ok_or_else(|| overflow(g))?),
-        ("-", _, _) => check_float(a.f() - b.f(), g)?,
-        ("*", I(x), I(y)) => I(x.checked_mul(y).ok_or_else(|| overflow(g))?),
-        ("*", _, _) => check_float(a.f() * b.f(), g)?,
+        ("+", _, _) => add(a, b)?,
+        ("-", I(x), I(y)) => I(x.checked_sub(y).ok_or_else(overflow)?),
+        ("-", _, _) => check_float(a.f() - b.f())?,
+        ("*", I(x), I(y)) => I(x.checked_mul(y).ok_or_else(overflow)?),
+        ("*", _, _) => check_float(a.f() * b.f())?,
         ("/", I(x), I(y)) => {
             if y == 0 {
-                return Err(zero_div(g));
+                return Err(zero_div());
             }
             if x % y == 0 {
-                I(x.checked_div(y).ok_or_else(|| overflow(g))?)
+                I(x.checked_div(y).ok_or_else(overflow)?)
             } else {
                 F(x as f64 / y as f64)
             }
         }
         ("/", _, _) => {
             if b.f() == 0.0 {
-                return Err(zero_div(g));
+                return Err(zero_div());
             }
-            check_float(a.f() / b.f(), g)?
+            check_float(a.f() / b.f())?
         }
         ("//", _, _) => {
-            let (x, y) = (int_of(a, g)?, int_of(b, g)?);
+            let (x, y) = (int_of(a)?, int_of(b)?);
             if y == 0 {
-                return Err(zero_div(g));
+                return Err(zero_div());
             }
-            I(x.checked_div(y).ok_or_else(|| overflow(g))?)
+            I(x.checked_div(y).ok_or_else(overflow)?)
         }
         ("rem", _, _) => {
-            let (x, y) = (int_of(a, g)?, int_of(b, g)?);
+            let (x, y) = (int_of(a)?, int_of(b)?);
             if y == 0 {
-                return Err(zero_div(g));
+                return Err(zero_div());
             }
             I(x.checked_rem(y).unwrap_or(0))
         }
         ("mod", _, _) => {
-            let (x, y) = (int_of(a, g)?, int_of(b, g)?);
+            let (x, y) = (int_of(a)?, int_of(b)?);
             if y == 0 {
-                return Err(zero_div(g));
+                return Err(zero_div());
             }
             let m = x.checked_rem(y).unwrap_or(0);
             I(if m != 0 && (m < 0) != (y < 0) {
@@ -379,11 +355,11 @@ fn apply2(op: &str, a: Num, b: Num, g: &str) -> Result<Num> {
             })
         }
         ("div", _, _) => {
-            let (x, y) = (int_of(a, g)?, int_of(b, g)?);
+            let (x, y) = (int_of(a)?, int_of(b)?);
             if y == 0 {
-                return Err(zero_div(g));
+                return Err(zero_div());
             }
-            let q = x.checked_div(y).ok_or_else(|| overflow(g))?;
+            let q = x.checked_div(y).ok_or_else(overflow)?;
             I(if (x % y != 0) && ((x < 0) != (y < 0)) {
                 q - 1
             } else {
@@ -407,27 +383,27 @@ fn apply2(op: &str, a: Num, b: Num, g: &str) -> Result<Num> {
         }
         ("**", I(x), I(y)) => {
             if y >= 0 {
-                I(ipow(x, y, g)?)
+                I(ipow(x, y)?)
             } else {
-                check_float((x as f64).powf(y as f64), g)?
+                check_float((x as f64).powf(y as f64))?
             }
         }
         ("^", I(x), I(y)) => {
             if y >= 0 {
-                I(ipow(x, y, g)?)
+                I(ipow(x, y)?)
             } else if x == 1 {
                 I(1)
             } else if x == -1 {
                 I(if y % 2 == 0 { 1 } else { -1 })
             } else if x == 0 {
-                return Err(zero_div(g));
+                return Err(zero_div());
             } else {
-                check_float((x as f64).powf(y as f64), g)?
+                check_float((x as f64).powf(y as f64))?
             }
         }
-        ("**", _, _) | ("^", _, _) => check_float(a.f().powf(b.f()), g)?,
+        ("**", _, _) | ("^", _, _) => check_float(a.f().powf(b.f()))?,
         (">>", _, _) => {
-            let (x, y) = (int_of(a, g)?, int_of(b, g)?);
+            let (x, y) = (int_of(a)?, int_of(b)?);
             I(if y >= 64 {
                 if x < 0 { -1 } else { 0 }
             } else {
@@ -435,28 +411,28 @@ fn apply2(op: &str, a: Num, b: Num, g: &str) -> Result<Num> {
             })
         }
         ("<<", _, _) => {
-            let (x, y) = (int_of(a, g)?, int_of(b, g)?);
+            let (x, y) = (int_of(a)?, int_of(b)?);
             if !(0..64).contains(&y) {
-                return Err(overflow(g));
+                return Err(overflow());
             }
             let r = x << y;
             if r >> y != x {
-                return Err(overflow(g));
+                return Err(overflow());
             }
             I(r)
         }
-        ("/\\", _, _) => I(int_of(a, g)? & int_of(b, g)?),
-        ("\\/", _, _) => I(int_of(a, g)? | int_of(b, g)?),
-        ("xor", _, _) => I(int_of(a, g)? ^ int_of(b, g)?),
+        ("/\\", _, _) => I(int_of(a)? & int_of(b)?),
+        ("\\/", _, _) => I(int_of(a)? | int_of(b)?),
+        ("xor", _, _) => I(int_of(a)? ^ int_of(b)?),
         ("atan2", _, _) | ("atan", _, _) => F(a.f().atan2(b.f())),
         ("copysign", _, _) => F(a.f().copysign(b.f())),
         ("gcd", _, _) => {
-            let (mut x, mut y) = (int_of(a, g)?.unsigned_abs(), int_of(b, g)?.unsigned_abs());
+            let (mut x, mut y) = (int_of(a)?.unsigned_abs(), int_of(b)?.unsigned_abs());
             while y != 0 {
                 (x, y) = (y, x % y);
             }
-            I(i64::try_from(x).map_err(|_| overflow(g))?)
+            I(i64::try_from(x).map_err(|_| overflow())?)
         }
-        _ => return Err(undefined(g)),
+        _ => return Err(undefined()),
     })
 }

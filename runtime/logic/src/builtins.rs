@@ -5,6 +5,12 @@
 //! strings, sorting, and output to the query's output buffer. Semantics
 //! follow SWI-Prolog 9 (the differential tests check them); the list
 //! predicates that are not built in live in `stdlib/lists.fab`.
+//!
+//! `builtin_inner` is the dispatch table: short built-ins inline, the
+//! others in `bi_*` methods (here, and the text ones in `textbi.rs`). A
+//! built-in raises its errors without naming the goal; [`Machine::builtin`]
+//! names it, once, for all of them. [`builtin_names`] lists the table for
+//! the checker's copy to be compared with.
 
 use crate::arith::{Num, cmp_num};
 use crate::error::{EngineError, Result};
@@ -204,6 +210,20 @@ pub(crate) const BUILTINS: &[(&str, u32, Builtin)] = {
     ]
 };
 
+/// The control constructs the goal compiler handles itself (`db.rs`
+/// `compile_goal`; `call/1` handles them in goal terms).
+const CONTROL: &[(&str, usize)] = &[("!", 0), (",", 2), (";", 2), ("->", 2)];
+
+/// Name and arity of every built-in predicate the engine implements: the
+/// control constructs and the table above, in that order.
+pub fn builtin_names() -> Vec<(&'static str, usize)> {
+    CONTROL
+        .iter()
+        .copied()
+        .chain(BUILTINS.iter().map(|&(n, a, _)| (n, a as usize)))
+        .collect()
+}
+
 /// The shape of a list.
 pub(crate) enum ListShape {
     Proper(Vec<Cell>),
@@ -212,29 +232,21 @@ pub(crate) enum ListShape {
 }
 
 impl Machine<'_> {
+    /// Runs built-in `b` on `self.args`. Built-ins raise errors without
+    /// naming their goal; it is named here, once, as the call `f(args)`.
     pub(crate) fn builtin(&mut self, b: Builtin, f: u32, after: u32) -> Result<()> {
-        match self.builtin_inner(b, f, after) {
-            Err(e) => Err(self.fill_goal(e, f)),
-            ok => ok,
-        }
+        self.builtin_inner(b, after).map_err(|e| {
+            if self.args.len() == self.functor_of(f).1 as usize {
+                e.in_goal(|| self.show_goal(f))
+            } else {
+                e
+            }
+        })
     }
 
-    /// Names the goal in an error raised without one.
-    fn fill_goal(&mut self, mut e: EngineError, f: u32) -> EngineError {
-        let goal = match &mut e {
-            EngineError::ArithType { goal, .. }
-            | EngineError::Instantiation { goal }
-            | EngineError::Evaluation { goal, .. }
-            | EngineError::Type { goal, .. } => goal,
-            _ => return e,
-        };
-        if goal.is_empty() && self.args.len() == self.functor_of(f).1 as usize {
-            *goal = self.show_goal(f);
-        }
-        e
-    }
-
-    fn builtin_inner(&mut self, b: Builtin, f: u32, after: u32) -> Result<()> {
+    /// The dispatch table: deterministic built-ins give true or false here,
+    /// the others (control, nondeterminism) set the continuation themselves.
+    fn builtin_inner(&mut self, b: Builtin, after: u32) -> Result<()> {
         use Builtin as B;
         let a0 = self.args.first().copied().unwrap_or(Cell::Unset);
         let a1 = self.args.get(1).copied().unwrap_or(Cell::Unset);
@@ -257,23 +269,7 @@ impl Machine<'_> {
             B::TGt => self.compare(a0, a1) == Ordering::Greater,
             B::TLe => self.compare(a0, a1) != Ordering::Greater,
             B::TGe => self.compare(a0, a1) != Ordering::Less,
-            B::Compare => {
-                let o = self.compare(a1, a2);
-                let at = self.db.atoms;
-                let s = match o {
-                    Ordering::Less => at.lt,
-                    Ordering::Equal => at.eq,
-                    Ordering::Greater => at.gt,
-                };
-                match self.deref(a0) {
-                    Cell::Ref(_) | Cell::Atom(_) => {}
-                    other => {
-                        let g = String::new();
-                        return Err(self.type_error("atom", other, &g));
-                    }
-                }
-                self.unify(a0, Cell::Atom(s))
-            }
+            B::Compare => self.bi_compare(a0, a1, a2)?,
             B::Var => matches!(self.deref(a0), Cell::Ref(_)),
             B::Nonvar => !matches!(self.deref(a0), Cell::Ref(_)),
             // in SWI-Prolog 7+ `[]` is a reserved symbol, not an atom
@@ -291,101 +287,22 @@ impl Machine<'_> {
             B::Ground => self.is_ground(a0),
             B::String => matches!(self.deref(a0), Cell::Text(_)),
             B::Is => {
-                let g = String::new();
-                let v = self.eval(a1, &g)?;
+                let v = self.eval(a1)?;
                 self.unify(a0, v.cell())
             }
             B::NumEq | B::NumNe | B::NumLt | B::NumGt | B::NumLe | B::NumGe => {
-                let g = String::new();
-                let x = self.eval(a0, &g)?;
-                let y = self.eval(a1, &g)?;
-                let nan =
-                    matches!(x, Num::F(v) if v.is_nan()) || matches!(y, Num::F(v) if v.is_nan());
-                let o = cmp_num(x, y);
-                if nan {
-                    b == B::NumNe
-                } else {
-                    match b {
-                        B::NumEq => o == Ordering::Equal,
-                        B::NumNe => o != Ordering::Equal,
-                        B::NumLt => o == Ordering::Less,
-                        B::NumGt => o == Ordering::Greater,
-                        B::NumLe => o != Ordering::Greater,
-                        _ => o != Ordering::Less,
-                    }
-                }
+                self.bi_num_compare(b, a0, a1)?
             }
-            B::Succ => {
-                let g = String::new();
-                match (self.int_arg(a0, &g)?, self.int_arg(a1, &g)?) {
-                    (Some(x), _) => {
-                        if x < 0 {
-                            return Err(self.domain_error("not_less_than_zero", a0, &g));
-                        }
-                        match x.checked_add(1) {
-                            Some(y) => self.unify(a1, Cell::Int(y)),
-                            None => {
-                                return Err(EngineError::Evaluation {
-                                    what: "int_overflow",
-                                    goal: g,
-                                });
-                            }
-                        }
-                    }
-                    (None, Some(y)) => {
-                        if y < 0 {
-                            return Err(self.domain_error("not_less_than_zero", a1, &g));
-                        }
-                        y > 0 && self.unify(a0, Cell::Int(y - 1))
-                    }
-                    (None, None) => return Err(EngineError::Instantiation { goal: g }),
-                }
-            }
-            B::Plus => {
-                let g = String::new();
-                match (
-                    self.int_arg(a0, &g)?,
-                    self.int_arg(a1, &g)?,
-                    self.int_arg(a2, &g)?,
-                ) {
-                    (Some(x), Some(y), _) => match x.checked_add(y) {
-                        Some(z) => self.unify(a2, Cell::Int(z)),
-                        None => {
-                            return Err(EngineError::Evaluation {
-                                what: "int_overflow",
-                                goal: g,
-                            });
-                        }
-                    },
-                    (Some(x), None, Some(z)) => self.unify(a1, Cell::Int(z.wrapping_sub(x))),
-                    (None, Some(y), Some(z)) => self.unify(a0, Cell::Int(z.wrapping_sub(y))),
-                    _ => return Err(EngineError::Instantiation { goal: g }),
-                }
-            }
-            B::Functor => self.bi_functor(f, a0, a1, a2)?,
-            B::Arg => return self.bi_arg(f, a0, a1, a2, after),
-            B::Univ => self.bi_univ(f, a0, a1)?,
+            B::Succ => self.bi_succ(a0, a1)?,
+            B::Plus => self.bi_plus(a0, a1, a2)?,
+            B::Functor => self.bi_functor(a0, a1, a2)?,
+            B::Arg => return self.bi_arg(a0, a1, a2, after),
+            B::Univ => self.bi_univ(a0, a1)?,
             B::CopyTerm => {
                 let c = self.copy_term(a0);
                 self.unify(a1, c)
             }
-            B::Numbervars => {
-                let g = String::new();
-                let Some(start) = self.int_arg(a1, &g)? else {
-                    return Err(EngineError::Instantiation { goal: g });
-                };
-                let vars = self.term_vars(a0);
-                let mut n = start;
-                let vf = self.functor_id(self.db.atoms.var_, 1);
-                for v in vars {
-                    let p = self.heap.len() as u32;
-                    self.heap.push(Cell::Fun(vf));
-                    self.heap.push(Cell::Int(n));
-                    self.bind(v, Cell::Str(p));
-                    n += 1;
-                }
-                self.unify(a2, Cell::Int(n))
-            }
+            B::Numbervars => self.bi_numbervars(a0, a1, a2)?,
             B::TermVariables => {
                 let vars: Vec<Cell> = self.term_vars(a0).into_iter().map(Cell::Ref).collect();
                 let nil = Cell::Atom(self.db.atoms.nil);
@@ -402,149 +319,33 @@ impl Machine<'_> {
                 let na = self.compound("\\+", &[a1]);
                 let conj = self.compound(",", &[a0, na]);
                 let g = self.compound("\\+", &[conj]);
-                let b = self.cps.len() as u32;
-                return self.call_term(g, b, after);
+                return self.call_opaque(g, after);
             }
-            B::AggregateAll => return self.bi_aggregate(f, a0, a1, a2, after),
-            B::Between => return self.bi_between(f, a0, a1, a2, after),
-            B::Length => return self.bi_length(f, a0, a1, after),
-            B::Sort | B::Keysort => {
-                let g = String::new();
-                let mut items = self.proper_list(a0, &g)?;
-                match b {
-                    B::Sort => self.sort_cells(&mut items, true),
-                    _ => {
-                        let mut keyed = Vec::with_capacity(items.len());
-                        for it in items {
-                            match self.as_binary(it, self.db.atoms.minus) {
-                                Some((k, _)) => keyed.push((k, it)),
-                                None => {
-                                    let c = self.deref(it);
-                                    if matches!(c, Cell::Ref(_)) {
-                                        return Err(EngineError::Instantiation { goal: g });
-                                    }
-                                    return Err(self.type_error("pair", c, &g));
-                                }
-                            }
-                        }
-                        keyed.sort_by(|x, y| self.compare(x.0, y.0));
-                        items = keyed.into_iter().map(|(_, v)| v).collect();
-                    }
-                }
-                let nil = Cell::Atom(self.db.atoms.nil);
-                let l = self.make_list(&items, nil);
-                self.unify(a1, l)
+            B::AggregateAll => return self.bi_aggregate(a0, a1, a2, after),
+            B::Between => return self.bi_between(a0, a1, a2, after),
+            B::Length => return self.bi_length(a0, a1, after),
+            B::Sort => {
+                let mut items = self.proper_list(a0)?;
+                self.sort_cells(&mut items, true);
+                self.unify_list(a1, &items)
             }
-            B::Sort4 => {
-                let g = String::new();
-                let key = match self.int_arg(a0, &g)? {
-                    Some(k) if k >= 0 => k as u32,
-                    Some(_) => return Err(self.domain_error("not_less_than_zero", a0, &g)),
-                    None => return Err(EngineError::Instantiation { goal: g }),
-                };
-                let order = match self.deref(a1) {
-                    Cell::Atom(s) => self.atom_name(s).to_string(),
-                    Cell::Ref(_) => return Err(EngineError::Instantiation { goal: g }),
-                    other => return Err(self.type_error("atom", other, &g)),
-                };
-                let items = self.proper_list(a2, &g)?;
-                let mut keyed = Vec::with_capacity(items.len());
-                for it in items {
-                    let k = if key == 0 {
-                        it
-                    } else {
-                        match self.deref(it) {
-                            Cell::Str(p) => {
-                                let Cell::Fun(fi) = self.heap[p as usize] else {
-                                    continue;
-                                };
-                                if self.functor_of(fi).1 < key {
-                                    return Err(self.type_error("compound", it, &g));
-                                }
-                                self.heap[(p + key) as usize]
-                            }
-                            Cell::Lis(p) if key <= 2 => self.heap[(p + key - 1) as usize],
-                            other => return Err(self.type_error("compound", other, &g)),
-                        }
-                    };
-                    keyed.push((k, it));
-                }
-                let desc = order == "@>" || order == "@>=";
-                let dedup = order == "@<" || order == "@>";
-                if !matches!(order.as_str(), "@<" | "@>" | "@=<" | "@>=") {
-                    return Err(self.domain_error("order", a1, &g));
-                }
-                keyed.sort_by(|x, y| {
-                    let o = self.compare(x.0, y.0);
-                    if desc { o.reverse() } else { o }
-                });
-                if dedup {
-                    keyed.dedup_by(|x, y| self.compare(x.0, y.0) == Ordering::Equal);
-                }
-                let items: Vec<Cell> = keyed.into_iter().map(|(_, v)| v).collect();
-                let nil = Cell::Atom(self.db.atoms.nil);
-                let l = self.make_list(&items, nil);
-                self.unify(self.args[3], l)
-            }
-            B::Call => {
-                let extra: Vec<Cell> = self.args[1..].to_vec();
-                if let Some(g) = self.lambda(a0, &extra)? {
-                    let b = self.cps.len() as u32;
-                    return self.call_term(g, b, after);
-                }
-                let g = self.add_args(a0, &extra)?;
-                let b = self.cps.len() as u32;
-                return self.call_term(g, b, after);
-            }
+            B::Keysort => self.bi_keysort(a0, a1)?,
+            B::Sort4 => self.bi_sort4(a0, a1, a2, self.args[3])?,
+            B::Call => return self.bi_call(a0, after),
             B::Not => {
                 let g = self.compound("\\+", &[a0]);
-                let b = self.cps.len() as u32;
-                return self.call_term(g, b, after);
+                return self.call_opaque(g, after);
             }
-            B::Once | B::Ignore => {
-                let t = Cell::Atom(self.db.atoms.true_);
-                let ite = self.compound("->", &[a0, t]);
-                let g = if b == B::Ignore {
-                    self.compound(";", &[ite, t])
-                } else {
-                    ite
-                };
-                let b = self.cps.len() as u32;
-                return self.call_term(g, b, after);
-            }
-            B::Catch => {
-                let idx = self.cps.len() as u32;
-                self.push_cp(
-                    Alt::Catch {
-                        catcher: a1,
-                        recovery: a2,
-                        cutb: idx,
-                    },
-                    after,
-                );
-                let pc = self.push_frame(Frame {
-                    kind: FK::PopCatch(idx),
-                    env: 0,
-                    cutb: idx,
-                    next: after,
-                });
-                return self.call_term(a0, idx + 1, pc);
-            }
+            B::Once | B::Ignore => return self.bi_once(b == B::Ignore, a0, after),
+            B::Catch => return self.bi_catch(a0, a1, a2, after),
             B::Throw => {
                 if matches!(self.deref(a0), Cell::Ref(_)) {
-                    return Err(EngineError::Instantiation {
-                        goal: "throw(_)".into(),
-                    });
+                    return Err(EngineError::instantiation().in_goal(|| "throw(_)".into()));
                 }
                 return self.throw(a0);
             }
             B::Write | B::Print | B::Writeln | B::Writeq | B::WriteCanonical => {
-                let quoted = matches!(b, B::Print | B::Writeq | B::WriteCanonical);
-                let s = self.write_text(a0, quoted, b != B::WriteCanonical);
-                self.out.push_str(&s);
-                if b == B::Writeln {
-                    self.out.push('\n');
-                }
+                self.bi_write(b, a0);
                 true
             }
             B::Nl => {
@@ -552,63 +353,291 @@ impl Machine<'_> {
                 true
             }
             B::Tab => {
-                let g = String::new();
-                let n = self.eval(a0, &g)?;
-                if let Num::I(n) = n {
-                    for _ in 0..n.max(0) {
-                        self.out.push(' ');
-                    }
+                if let Num::I(n) = self.eval(a0)? {
+                    self.out.extend(std::iter::repeat_n(' ', n.max(0) as usize));
                 }
                 true
             }
-            B::Format1 | B::Format2 => {
-                let g = String::new();
-                let fmt = self
-                    .text_of(a0)
-                    .ok_or_else(|| self.type_error("text", a0, &g))?;
-                let args = if b == B::Format2 {
-                    match self.list_shape(a1) {
-                        ListShape::Proper(v) => v,
-                        _ => vec![a1],
-                    }
-                } else {
-                    Vec::new()
-                };
-                let s = self.format(&fmt, &args, &g)?;
-                self.out.push_str(&s);
-                true
-            }
-            B::Statistics => {
-                let key = match self.deref(a0) {
-                    Cell::Atom(s) => self.atom_name(s).to_string(),
-                    _ => String::new(),
-                };
-                let ms = self.start.elapsed().as_secs_f64();
-                let v = match key.as_str() {
-                    "cputime" | "process_cputime" | "real_time" | "walltime_s" => Cell::Flt(ms),
-                    "inferences" => Cell::Int(self.steps as i64),
-                    "runtime" | "walltime" | "process_runtime" => {
-                        let t = Cell::Int((ms * 1000.0) as i64);
-                        let nil = Cell::Atom(self.db.atoms.nil);
-                        self.make_list(&[t, Cell::Int(0)], nil)
-                    }
-                    _ => {
-                        let g = String::new();
-                        return Err(self.domain_error("statistics_key", a0, &g));
-                    }
-                };
-                self.unify(a1, v)
-            }
-            B::MustBe => self.bi_must_be(f, a0, a1)?,
-            B::AtomConcat | B::SubAtom => return self.bi_text_nondet(b, f, after),
-            _ => self.bi_text(b, f, a0, a1, a2, after)?,
+            B::Format1 | B::Format2 => self.bi_format(b == B::Format2, a0, a1)?,
+            B::Statistics => self.bi_statistics(a0, a1)?,
+            B::MustBe => self.bi_must_be(a0, a1)?,
+            B::AtomConcat | B::SubAtom => return self.bi_text_nondet(b, after),
+            _ => self.bi_text(b, a0, a1, a2)?,
         };
-        if ok {
-            self.k = after;
-        } else {
-            self.failing = true;
-        }
+        self.det(ok, after);
         Ok(())
+    }
+
+    /// Calls a goal term opaque to cut (its own barrier), then `after`.
+    fn call_opaque(&mut self, g: Cell, after: u32) -> Result<()> {
+        let b = self.cps.len() as u32;
+        self.call_term(g, b, after)
+    }
+
+    /// Unifies `c` with the proper list of `items`.
+    fn unify_list(&mut self, c: Cell, items: &[Cell]) -> bool {
+        let nil = Cell::Atom(self.db.atoms.nil);
+        let l = self.make_list(items, nil);
+        self.unify(c, l)
+    }
+
+    /// `compare(?Order, @X, @Y)`.
+    fn bi_compare(&mut self, order: Cell, x: Cell, y: Cell) -> Result<bool> {
+        let at = self.db.atoms;
+        let s = match self.compare(x, y) {
+            Ordering::Less => at.lt,
+            Ordering::Equal => at.eq,
+            Ordering::Greater => at.gt,
+        };
+        match self.deref(order) {
+            Cell::Ref(_) | Cell::Atom(_) => Ok(self.unify(order, Cell::Atom(s))),
+            other => Err(self.type_error("atom", other)),
+        }
+    }
+
+    /// `=:=`, `=\=`, `<`, `>`, `=<`, `>=`: a NaN is unequal to everything.
+    fn bi_num_compare(&mut self, b: Builtin, x: Cell, y: Cell) -> Result<bool> {
+        use Builtin as B;
+        let (x, y) = (self.eval(x)?, self.eval(y)?);
+        let nan = matches!(x, Num::F(v) if v.is_nan()) || matches!(y, Num::F(v) if v.is_nan());
+        if nan {
+            return Ok(b == B::NumNe);
+        }
+        let o = cmp_num(x, y);
+        Ok(match b {
+            B::NumEq => o == Ordering::Equal,
+            B::NumNe => o != Ordering::Equal,
+            B::NumLt => o == Ordering::Less,
+            B::NumGt => o == Ordering::Greater,
+            B::NumLe => o != Ordering::Greater,
+            _ => o != Ordering::Less,
+        })
+    }
+
+    /// `succ(?X, ?Y)` on natural numbers.
+    fn bi_succ(&mut self, a0: Cell, a1: Cell) -> Result<bool> {
+        match (self.int_arg(a0)?, self.int_arg(a1)?) {
+            (Some(x), _) => {
+                if x < 0 {
+                    return Err(self.domain_error("not_less_than_zero", a0));
+                }
+                let y = x
+                    .checked_add(1)
+                    .ok_or_else(|| EngineError::evaluation("int_overflow"))?;
+                Ok(self.unify(a1, Cell::Int(y)))
+            }
+            (None, Some(y)) => {
+                if y < 0 {
+                    return Err(self.domain_error("not_less_than_zero", a1));
+                }
+                Ok(y > 0 && self.unify(a0, Cell::Int(y - 1)))
+            }
+            (None, None) => Err(EngineError::instantiation()),
+        }
+    }
+
+    /// `plus(?X, ?Y, ?Z)`: any two bound.
+    fn bi_plus(&mut self, a0: Cell, a1: Cell, a2: Cell) -> Result<bool> {
+        match (self.int_arg(a0)?, self.int_arg(a1)?, self.int_arg(a2)?) {
+            (Some(x), Some(y), _) => {
+                let z = x
+                    .checked_add(y)
+                    .ok_or_else(|| EngineError::evaluation("int_overflow"))?;
+                Ok(self.unify(a2, Cell::Int(z)))
+            }
+            (Some(x), None, Some(z)) => Ok(self.unify(a1, Cell::Int(z.wrapping_sub(x)))),
+            (None, Some(y), Some(z)) => Ok(self.unify(a0, Cell::Int(z.wrapping_sub(y)))),
+            _ => Err(EngineError::instantiation()),
+        }
+    }
+
+    /// `numbervars(+T, +Start, -End)`: binds the variables of `T` to
+    /// `'$VAR'(N)` terms.
+    fn bi_numbervars(&mut self, t: Cell, start: Cell, end: Cell) -> Result<bool> {
+        let Some(mut n) = self.int_arg(start)? else {
+            return Err(EngineError::instantiation());
+        };
+        let vf = self.functor_id(self.db.atoms.var_, 1);
+        for v in self.term_vars(t) {
+            let p = self.heap.len() as u32;
+            self.heap.push(Cell::Fun(vf));
+            self.heap.push(Cell::Int(n));
+            self.bind(v, Cell::Str(p));
+            n += 1;
+        }
+        Ok(self.unify(end, Cell::Int(n)))
+    }
+
+    /// `keysort(+Pairs, -Sorted)`: stable, by key.
+    fn bi_keysort(&mut self, pairs: Cell, sorted: Cell) -> Result<bool> {
+        let items = self.proper_list(pairs)?;
+        let mut keyed = Vec::with_capacity(items.len());
+        for it in items {
+            match self.as_binary(it, self.db.atoms.minus) {
+                Some((k, _)) => keyed.push((k, it)),
+                None => {
+                    let c = self.deref(it);
+                    if matches!(c, Cell::Ref(_)) {
+                        return Err(EngineError::instantiation());
+                    }
+                    return Err(self.type_error("pair", c));
+                }
+            }
+        }
+        keyed.sort_by(|x, y| self.compare(x.0, y.0));
+        let items: Vec<Cell> = keyed.into_iter().map(|(_, v)| v).collect();
+        Ok(self.unify_list(sorted, &items))
+    }
+
+    /// `sort(+Key, +Order, +List, -Sorted)`: on argument `Key` of each
+    /// element (0: the element), by `@<`, `@>` (removing duplicates),
+    /// `@=<` or `@>=`.
+    fn bi_sort4(&mut self, key: Cell, order: Cell, list: Cell, sorted: Cell) -> Result<bool> {
+        let k = match self.int_arg(key)? {
+            Some(k) if k >= 0 => k as u32,
+            Some(_) => return Err(self.domain_error("not_less_than_zero", key)),
+            None => return Err(EngineError::instantiation()),
+        };
+        let ord = match self.deref(order) {
+            Cell::Atom(s) => self.atom_name(s).to_string(),
+            Cell::Ref(_) => return Err(EngineError::instantiation()),
+            other => return Err(self.type_error("atom", other)),
+        };
+        let items = self.proper_list(list)?;
+        let mut keyed = Vec::with_capacity(items.len());
+        for it in items {
+            if let Some(kc) = self.sort_key(it, k)? {
+                keyed.push((kc, it));
+            }
+        }
+        let desc = ord == "@>" || ord == "@>=";
+        let dedup = ord == "@<" || ord == "@>";
+        if !matches!(ord.as_str(), "@<" | "@>" | "@=<" | "@>=") {
+            return Err(self.domain_error("order", order));
+        }
+        keyed.sort_by(|x, y| {
+            let o = self.compare(x.0, y.0);
+            if desc { o.reverse() } else { o }
+        });
+        if dedup {
+            keyed.dedup_by(|x, y| self.compare(x.0, y.0) == Ordering::Equal);
+        }
+        let items: Vec<Cell> = keyed.into_iter().map(|(_, v)| v).collect();
+        Ok(self.unify_list(sorted, &items))
+    }
+
+    /// Argument `key` of `it` for `sort/4` (`it` itself for 0); `None`
+    /// skips a malformed compound cell.
+    fn sort_key(&self, it: Cell, key: u32) -> Result<Option<Cell>> {
+        if key == 0 {
+            return Ok(Some(it));
+        }
+        match self.deref(it) {
+            Cell::Str(p) => {
+                let Cell::Fun(fi) = self.heap[p as usize] else {
+                    return Ok(None);
+                };
+                if self.functor_of(fi).1 < key {
+                    return Err(self.type_error("compound", it));
+                }
+                Ok(Some(self.heap[(p + key) as usize]))
+            }
+            Cell::Lis(p) if key <= 2 => Ok(Some(self.heap[(p + key - 1) as usize])),
+            other => Err(self.type_error("compound", other)),
+        }
+    }
+
+    /// `call/N`: the goal with the extra arguments added (or a lambda
+    /// applied to them).
+    fn bi_call(&mut self, g: Cell, after: u32) -> Result<()> {
+        let extra: Vec<Cell> = self.args[1..].to_vec();
+        let goal = match self.lambda(g, &extra)? {
+            Some(goal) => goal,
+            None => self.add_args(g, &extra)?,
+        };
+        self.call_opaque(goal, after)
+    }
+
+    /// `once/1` as `(G -> true)`, `ignore/1` as `(G -> true ; true)`.
+    fn bi_once(&mut self, ignore: bool, g: Cell, after: u32) -> Result<()> {
+        let t = Cell::Atom(self.db.atoms.true_);
+        let ite = self.compound("->", &[g, t]);
+        let goal = if ignore {
+            self.compound(";", &[ite, t])
+        } else {
+            ite
+        };
+        self.call_opaque(goal, after)
+    }
+
+    /// `catch(G, Catcher, Recovery)`: a catch choicepoint under `G`, popped
+    /// by a `PopCatch` frame when `G` succeeds without choicepoints.
+    fn bi_catch(&mut self, g: Cell, catcher: Cell, recovery: Cell, after: u32) -> Result<()> {
+        let idx = self.cps.len() as u32;
+        self.push_cp(
+            Alt::Catch {
+                catcher,
+                recovery,
+                cutb: idx,
+            },
+            after,
+        );
+        let pc = self.push_frame(Frame {
+            kind: FK::PopCatch(idx),
+            env: 0,
+            cutb: idx,
+            next: after,
+        });
+        self.call_term(g, idx + 1, pc)
+    }
+
+    /// `write/1`, `print/1`, `writeln/1`, `writeq/1`, `write_canonical/1`.
+    fn bi_write(&mut self, b: Builtin, t: Cell) {
+        use Builtin as B;
+        let quoted = matches!(b, B::Print | B::Writeq | B::WriteCanonical);
+        let s = self.write_text(t, quoted, b != B::WriteCanonical);
+        self.out.push_str(&s);
+        if b == B::Writeln {
+            self.out.push('\n');
+        }
+    }
+
+    /// `format/1` and `format/2` (a non-list argument is one argument).
+    fn bi_format(&mut self, with_args: bool, fmt: Cell, args: Cell) -> Result<bool> {
+        let text = self
+            .text_of(fmt)
+            .ok_or_else(|| self.type_error("text", fmt))?;
+        let args = if with_args {
+            match self.list_shape(args) {
+                ListShape::Proper(v) => v,
+                _ => vec![args],
+            }
+        } else {
+            Vec::new()
+        };
+        let s = self.format(&text, &args)?;
+        self.out.push_str(&s);
+        Ok(true)
+    }
+
+    /// `statistics(+Key, -Value)` for the time keys and `inferences`.
+    fn bi_statistics(&mut self, key: Cell, value: Cell) -> Result<bool> {
+        let name = match self.deref(key) {
+            Cell::Atom(s) => self.atom_name(s).to_string(),
+            _ => String::new(),
+        };
+        let secs = self.start.elapsed().as_secs_f64();
+        let v = match name.as_str() {
+            "cputime" | "process_cputime" | "real_time" | "walltime_s" => Cell::Flt(secs),
+            "inferences" => Cell::Int(self.steps as i64),
+            "runtime" | "walltime" | "process_runtime" => {
+                let t = Cell::Int((secs * 1000.0) as i64);
+                let nil = Cell::Atom(self.db.atoms.nil);
+                self.make_list(&[t, Cell::Int(0)], nil)
+            }
+            _ => return Err(self.domain_error("statistics_key", key)),
+        };
+        Ok(self.unify(value, v))
     }
 
     /// Unifies and undoes the bindings: true when the terms are unifiable.
@@ -626,21 +655,17 @@ impl Machine<'_> {
         ok
     }
 
-    pub(crate) fn domain_error(&self, expected: &'static str, c: Cell, goal: &str) -> EngineError {
-        EngineError::Type {
-            kind: "domain_error",
-            expected,
-            culprit: self.show(c),
-            goal: goal.to_string(),
-        }
+    /// A domain error about `c` (the goal is named later).
+    pub(crate) fn domain_error(&self, expected: &'static str, c: Cell) -> EngineError {
+        EngineError::typed("domain_error", expected, self.show(c))
     }
 
     /// An integer argument: `Some` when bound to one, `None` when unbound.
-    pub(crate) fn int_arg(&self, c: Cell, goal: &str) -> Result<Option<i64>> {
+    pub(crate) fn int_arg(&self, c: Cell) -> Result<Option<i64>> {
         match self.deref(c) {
             Cell::Int(i) => Ok(Some(i)),
             Cell::Ref(_) => Ok(None),
-            other => Err(self.type_error("integer", other, goal)),
+            other => Err(self.type_error("integer", other)),
         }
     }
 
@@ -668,7 +693,7 @@ impl Machine<'_> {
             }
             Cell::Str(p) => {
                 let Cell::Fun(f) = self.heap[p as usize] else {
-                    return Err(self.type_error("callable", g, "call/N"));
+                    return Err(self.type_error("callable", g).in_goal(call_n));
                 };
                 let (name, n) = self.functor_of(f);
                 let nf = self.functor_id(name, n + extra.len() as u32);
@@ -692,10 +717,8 @@ impl Machine<'_> {
                 self.heap.extend_from_slice(extra);
                 Ok(Cell::Str(q))
             }
-            Cell::Ref(_) => Err(EngineError::Instantiation {
-                goal: "call/N".into(),
-            }),
-            other => Err(self.type_error("callable", other, "call/N")),
+            Cell::Ref(_) => Err(EngineError::instantiation().in_goal(call_n)),
+            other => Err(self.type_error("callable", other).in_goal(call_n)),
         }
     }
 
@@ -732,7 +755,7 @@ impl Machine<'_> {
         };
         let ps = match self.list_shape(params) {
             ListShape::Proper(v) => v,
-            _ => return Err(self.type_error("lambda_parameters", params, "call/N")),
+            _ => return Err(self.type_error("lambda_parameters", params).in_goal(call_n)),
         };
         let n = ps.len().min(extra.len());
         for i in 0..n {
@@ -874,13 +897,11 @@ impl Machine<'_> {
         }
     }
 
-    fn proper_list(&self, c: Cell, goal: &str) -> Result<Vec<Cell>> {
+    fn proper_list(&self, c: Cell) -> Result<Vec<Cell>> {
         match self.list_shape(c) {
             ListShape::Proper(v) => Ok(v),
-            ListShape::Partial(..) => Err(EngineError::Instantiation {
-                goal: goal.to_string(),
-            }),
-            ListShape::Not => Err(self.type_error("list", c, goal)),
+            ListShape::Partial(..) => Err(EngineError::instantiation()),
+            ListShape::Not => Err(self.type_error("list", c)),
         }
     }
 
@@ -923,32 +944,31 @@ impl Machine<'_> {
         out
     }
 
-    fn bi_functor(&mut self, _f: u32, t: Cell, n: Cell, a: Cell) -> Result<bool> {
+    fn bi_functor(&mut self, t: Cell, n: Cell, a: Cell) -> Result<bool> {
         let t = self.deref(t);
         match t {
             Cell::Ref(_) => {
-                let g = String::new();
                 let name = self.deref(n);
-                let Some(arity) = self.int_arg(a, &g)? else {
-                    return Err(EngineError::Instantiation { goal: g });
+                let Some(arity) = self.int_arg(a)? else {
+                    return Err(EngineError::instantiation());
                 };
                 if matches!(name, Cell::Ref(_)) {
-                    return Err(EngineError::Instantiation { goal: g });
+                    return Err(EngineError::instantiation());
                 }
                 if arity < 0 {
-                    return Err(self.domain_error("not_less_than_zero", a, &g));
+                    return Err(self.domain_error("not_less_than_zero", a));
                 }
                 if arity == 0 {
                     if matches!(name, Cell::Str(_) | Cell::Lis(_)) {
-                        return Err(self.type_error("atomic", name, &g));
+                        return Err(self.type_error("atomic", name));
                     }
                     return Ok(self.unify(t, name));
                 }
                 let Cell::Atom(s) = name else {
                     if matches!(name, Cell::Str(_) | Cell::Lis(_)) {
-                        return Err(self.type_error("atomic", name, &g));
+                        return Err(self.type_error("atomic", name));
                     }
-                    return Err(self.type_error("atom", name, &g));
+                    return Err(self.type_error("atom", name));
                 };
                 let c = if s == self.db.atoms.dot && arity == 2 {
                     let p = self.heap.len() as u32;
@@ -974,17 +994,16 @@ impl Machine<'_> {
         }
     }
 
-    fn bi_arg(&mut self, _f: u32, n: Cell, t: Cell, a: Cell, after: u32) -> Result<()> {
-        let g = String::new();
+    fn bi_arg(&mut self, n: Cell, t: Cell, a: Cell, after: u32) -> Result<()> {
         let t = self.deref(t);
         if !matches!(t, Cell::Str(_) | Cell::Lis(_)) {
             if matches!(t, Cell::Ref(_)) {
-                return Err(EngineError::Instantiation { goal: g });
+                return Err(EngineError::instantiation());
             }
-            return Err(self.type_error("compound", t, &g));
+            return Err(self.type_error("compound", t));
         }
         let (_, arity, p) = self.compound_parts(t);
-        match self.int_arg(n, &g)? {
+        match self.int_arg(n)? {
             Some(i) => {
                 let ok = i >= 1 && i <= i64::from(arity) && {
                     let c = self.heap[(p + i as u32 - 1) as usize];
@@ -1038,7 +1057,7 @@ impl Machine<'_> {
         }
     }
 
-    fn bi_univ(&mut self, _f: u32, t: Cell, l: Cell) -> Result<bool> {
+    fn bi_univ(&mut self, t: Cell, l: Cell) -> Result<bool> {
         let t = self.deref(t);
         let nil = Cell::Atom(self.db.atoms.nil);
         match t {
@@ -1052,27 +1071,26 @@ impl Machine<'_> {
                 Ok(self.unify(l, lst))
             }
             Cell::Ref(_) => {
-                let g = String::new();
                 let items = match self.list_shape(l) {
                     ListShape::Proper(v) => v,
-                    ListShape::Partial(..) => return Err(EngineError::Instantiation { goal: g }),
-                    ListShape::Not => return Err(self.type_error("list", l, &g)),
+                    ListShape::Partial(..) => return Err(EngineError::instantiation()),
+                    ListShape::Not => return Err(self.type_error("list", l)),
                 };
                 let Some(&head) = items.first() else {
-                    return Err(self.domain_error("non_empty_list", nil, &g));
+                    return Err(self.domain_error("non_empty_list", nil));
                 };
                 let head = self.deref(head);
                 if items.len() == 1 {
                     if matches!(head, Cell::Ref(_)) {
-                        return Err(EngineError::Instantiation { goal: g });
+                        return Err(EngineError::instantiation());
                     }
                     return Ok(self.unify(t, head));
                 }
                 let Cell::Atom(s) = head else {
                     if matches!(head, Cell::Ref(_)) {
-                        return Err(EngineError::Instantiation { goal: g });
+                        return Err(EngineError::instantiation());
                     }
-                    return Err(self.type_error("atom", head, &g));
+                    return Err(self.type_error("atom", head));
                 };
                 let c = if s == self.db.atoms.dot && items.len() == 3 {
                     let p = self.heap.len() as u32;
@@ -1095,16 +1113,15 @@ impl Machine<'_> {
         }
     }
 
-    fn bi_between(&mut self, _f: u32, lo: Cell, hi: Cell, x: Cell, after: u32) -> Result<()> {
-        let g = String::new();
-        let Some(l) = self.int_arg(lo, &g)? else {
-            return Err(EngineError::Instantiation { goal: g });
+    fn bi_between(&mut self, lo: Cell, hi: Cell, x: Cell, after: u32) -> Result<()> {
+        let Some(l) = self.int_arg(lo)? else {
+            return Err(EngineError::instantiation());
         };
         let h = match self.deref(hi) {
             Cell::Int(h) => Some(h),
             Cell::Atom(a) if a == self.db.atoms.inf || a == self.db.atoms.infinite => None,
-            Cell::Ref(_) => return Err(EngineError::Instantiation { goal: g }),
-            other => return Err(self.type_error("integer", other, &g)),
+            Cell::Ref(_) => return Err(EngineError::instantiation()),
+            other => return Err(self.type_error("integer", other)),
         };
         match self.deref(x) {
             Cell::Int(v) => {
@@ -1129,18 +1146,17 @@ impl Machine<'_> {
                     self.k = after;
                 }
             }
-            other => return Err(self.type_error("integer", other, &g)),
+            other => return Err(self.type_error("integer", other)),
         }
         Ok(())
     }
 
-    fn bi_length(&mut self, _f: u32, l: Cell, n: Cell, after: u32) -> Result<()> {
-        let g = String::new();
-        let want = self.int_arg(n, &g)?;
+    fn bi_length(&mut self, l: Cell, n: Cell, after: u32) -> Result<()> {
+        let want = self.int_arg(n)?;
         if let Some(w) = want
             && w < 0
         {
-            return Err(self.domain_error("not_less_than_zero", n, &g));
+            return Err(self.domain_error("not_less_than_zero", n));
         }
         match self.list_shape(l) {
             ListShape::Proper(items) => {
@@ -1164,7 +1180,7 @@ impl Machine<'_> {
                         if let Cell::Ref(nv) = self.deref(n)
                             && nv == tail
                         {
-                            return Err(self.domain_error("list", l, &g));
+                            return Err(self.domain_error("list", l));
                         }
                         self.push_cp(
                             Alt::Length {
@@ -1183,26 +1199,25 @@ impl Machine<'_> {
                 }
             }
             ListShape::Not => {
-                return Err(self.type_error("list", l, &g));
+                return Err(self.type_error("list", l));
             }
         }
         Ok(())
     }
 
-    fn bi_aggregate(&mut self, _f: u32, spec: Cell, goal: Cell, r: Cell, after: u32) -> Result<()> {
-        let g = String::new();
+    fn bi_aggregate(&mut self, spec: Cell, goal: Cell, r: Cell, after: u32) -> Result<()> {
         let at = self.db.atoms;
         let spec = self.deref(spec);
         let (mode, template) = match spec {
             Cell::Atom(s) if s == at.count => (BagMode::Count, Cell::Atom(at.true_)),
             Cell::Str(p) => {
                 let Cell::Fun(fi) = self.heap[p as usize] else {
-                    return Err(self.domain_error("aggregate_spec", spec, &g));
+                    return Err(self.domain_error("aggregate_spec", spec));
                 };
                 let (name, n) = self.functor_of(fi);
                 let arg = self.heap[p as usize + 1];
                 if n != 1 {
-                    return Err(self.domain_error("aggregate_spec", spec, &g));
+                    return Err(self.domain_error("aggregate_spec", spec));
                 }
                 let mode = if name == at.count {
                     BagMode::Count
@@ -1217,25 +1232,24 @@ impl Machine<'_> {
                 } else if name == at.set {
                     BagMode::Set
                 } else {
-                    return Err(self.domain_error("aggregate_spec", spec, &g));
+                    return Err(self.domain_error("aggregate_spec", spec));
                 };
                 (mode, arg)
             }
-            Cell::Ref(_) => return Err(EngineError::Instantiation { goal: g }),
-            _ => return Err(self.domain_error("aggregate_spec", spec, &g)),
+            Cell::Ref(_) => return Err(EngineError::instantiation()),
+            _ => return Err(self.domain_error("aggregate_spec", spec)),
         };
         self.start_bag(template, goal, r, mode, after)
     }
 
-    fn bi_must_be(&mut self, _f: u32, ty: Cell, v: Cell) -> Result<bool> {
-        let g = String::new();
+    fn bi_must_be(&mut self, ty: Cell, v: Cell) -> Result<bool> {
         let ty_name = match self.deref(ty) {
             Cell::Atom(s) => self.atom_name(s).to_string(),
-            _ => return Err(EngineError::Instantiation { goal: g }),
+            _ => return Err(EngineError::instantiation()),
         };
         let c = self.deref(v);
         if matches!(c, Cell::Ref(_)) && ty_name != "var" {
-            return Err(EngineError::Instantiation { goal: g });
+            return Err(EngineError::instantiation());
         }
         let (ok, expected): (bool, &'static str) = match ty_name.as_str() {
             "integer" => (matches!(c, Cell::Int(_)), "integer"),
@@ -1260,7 +1274,7 @@ impl Machine<'_> {
                         } else {
                             "not_less_than_one"
                         };
-                        return Err(self.domain_error(what, c, &g));
+                        return Err(self.domain_error(what, c));
                     }
                     (true, "integer")
                 } else {
@@ -1270,7 +1284,7 @@ impl Machine<'_> {
             _ => (true, "any"),
         };
         if !ok {
-            return Err(self.type_error(expected, c, &g));
+            return Err(self.type_error(expected, c));
         }
         Ok(true)
     }
@@ -1285,6 +1299,11 @@ impl Machine<'_> {
         }
         w.write(&v)
     }
+}
+
+/// The goal named in errors of `call/N`'s goal argument.
+fn call_n() -> String {
+    "call/N".into()
 }
 
 fn num_of(c: Cell) -> Num {

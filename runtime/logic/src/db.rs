@@ -302,6 +302,9 @@ pub struct Database {
     pub(crate) seqs: Vec<Vec<Goal>>,
     pub(crate) strings: Vec<String>,
     pub(crate) spatial: Vec<crate::spatial::Spatial>,
+    /// The objects' sorts, when the database was loaded from a domain:
+    /// spatial literals then range over objects of their parameters' sorts.
+    pub(crate) sorts: Option<crate::spatial::ObjectSorts>,
     pub(crate) comma_f: u32,
     pub(crate) error_f: u32,
     pub(crate) fail_seq: u32,
@@ -390,6 +393,7 @@ impl Database {
             seqs: Vec::new(),
             strings: Vec::new(),
             spatial: Vec::new(),
+            sorts: None,
             comma_f: 0,
             error_f: 0,
             fail_seq: 0,
@@ -460,6 +464,15 @@ impl Database {
         self.preds[f as usize].kind = PredKind::Spatial(i);
     }
 
+    /// Gives the database the sorts of a domain's objects, so that an
+    /// unbound object argument of a spatial literal ranges only over objects
+    /// of its parameter's sort and a bound one of another sort fails, as the
+    /// checker demands of clauses. [`Database::from_domain`] does this; a
+    /// database without it (a Prolog program) tries every object.
+    pub fn set_object_sorts(&mut self, sorts: crate::spatial::ObjectSorts) {
+        self.sorts = Some(sorts);
+    }
+
     pub(crate) fn functor_id(&self, name: Symbol, arity: u32) -> Option<u32> {
         self.functor_ids.get(&(name, arity)).copied()
     }
@@ -484,8 +497,16 @@ impl Database {
     /// A program's definition of a library predicate (say `append/3`)
     /// replaces the library's, as in SWI-Prolog.
     pub fn consult(&mut self, clauses: &[ir::Clause]) -> Vec<EngineError> {
+        self.consult_indexed(clauses)
+            .into_iter()
+            .map(|(_, e)| e)
+            .collect()
+    }
+
+    /// [`Database::consult`], each error with the index of its clause.
+    pub(crate) fn consult_indexed(&mut self, clauses: &[ir::Clause]) -> Vec<(usize, EngineError)> {
         let mut errors = Vec::new();
-        for c in clauses {
+        for (i, c) in clauses.iter().enumerate() {
             if let Some(f) = self.head_functor(&c.head) {
                 let (name, _) = self.functors[f as usize];
                 let p = &mut self.preds[f as usize];
@@ -505,7 +526,7 @@ impl Database {
                 }
             }
             if let Err(e) = self.assertz(c) {
-                errors.push(e);
+                errors.push((i, e));
             }
         }
         errors

@@ -1,11 +1,18 @@
 //! Engine errors: limits, type and instantiation errors, unknown procedures.
 //!
 //! Every variant names what went wrong (the limit, the goal, the culprit) and
-//! has a stable code in the `E09xx` range (see `runtime/logic/CODES.md`).
+//! has a stable code in the `E09xx` range (explained in [`crate::codes`]).
 //! [`EngineError::formal`] gives the ISO/SWI-Prolog formal error term as text
 //! (`existence_error(procedure,foo/0)`), which the differential tests compare
-//! with SWI-Prolog's.
+//! with SWI-Prolog's. [`EngineError::to_diagnostic`] makes one a
+//! [`Diagnostic`] at a span (the goal's, the clause's), so that engine errors
+//! render like compile errors.
+//!
+//! Built-ins raise their errors without naming the goal (the constructors
+//! below leave it empty); the machine names it in one place, when the
+//! built-in returns ([`EngineError::in_goal`]).
 
+use faber_compiler::{Diagnostic, Span};
 use std::fmt;
 
 /// An error that ends a query.
@@ -81,6 +88,67 @@ pub enum EngineError {
 }
 
 impl EngineError {
+    /// An instantiation error; the goal is named later ([`EngineError::in_goal`]).
+    pub(crate) fn instantiation() -> EngineError {
+        EngineError::Instantiation {
+            goal: String::new(),
+        }
+    }
+
+    /// An arithmetic evaluation error (`zero_divisor`, `undefined`, …); the
+    /// goal is named later.
+    pub(crate) fn evaluation(what: &'static str) -> EngineError {
+        EngineError::Evaluation {
+            what,
+            goal: String::new(),
+        }
+    }
+
+    /// An arithmetic type error; the goal is named later.
+    pub(crate) fn arith_type(expected: &'static str, culprit: String) -> EngineError {
+        EngineError::ArithType {
+            expected,
+            culprit,
+            goal: String::new(),
+        }
+    }
+
+    /// A type or domain error (`kind` is `type_error`, `domain_error`,
+    /// `syntax_error`, …); the goal is named later.
+    pub(crate) fn typed(
+        kind: &'static str,
+        expected: &'static str,
+        culprit: String,
+    ) -> EngineError {
+        EngineError::Type {
+            kind,
+            expected,
+            culprit,
+            goal: String::new(),
+        }
+    }
+
+    /// Names the goal of an error raised without one; an error that names
+    /// its goal already, or has none to name, is returned as it is. `goal`
+    /// is called only when needed (showing a goal costs a term walk).
+    pub(crate) fn in_goal(mut self, goal: impl FnOnce() -> String) -> EngineError {
+        if let EngineError::ArithType { goal: g, .. }
+        | EngineError::Instantiation { goal: g }
+        | EngineError::Evaluation { goal: g, .. }
+        | EngineError::Type { goal: g, .. } = &mut self
+            && g.is_empty()
+        {
+            *g = goal();
+        }
+        self
+    }
+
+    /// The error as a diagnostic at `span` (the goal or clause it belongs
+    /// to), with its code: the form the CLI renders and an editor shows.
+    pub fn to_diagnostic(&self, span: Span) -> Diagnostic {
+        Diagnostic::error(self.code(), span, self.message())
+    }
+
     /// The stable error code.
     pub fn code(&self) -> &'static str {
         match self {
@@ -125,20 +193,22 @@ impl EngineError {
     }
 }
 
-impl fmt::Display for EngineError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let code = self.code();
+impl EngineError {
+    /// What went wrong, in words, without the code (the diagnostic's
+    /// message; [`fmt::Display`] puts the code in front).
+    pub fn message(&self) -> String {
+        Message(self).to_string()
+    }
+
+    fn fmt_message(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             EngineError::StepLimit { limit } => {
-                write!(
-                    f,
-                    "{code}: step limit exceeded: more than {limit} inferences"
-                )
+                write!(f, "step limit exceeded: more than {limit} inferences")
             }
             EngineError::TimeLimit { millis } => {
                 write!(
                     f,
-                    "{code}: time limit exceeded: the query ran longer than {millis} ms"
+                    "time limit exceeded: the query ran longer than {millis} ms"
                 )
             }
             EngineError::ArithType {
@@ -147,27 +217,24 @@ impl fmt::Display for EngineError {
                 goal,
             } => write!(
                 f,
-                "{code}: arithmetic type error in `{goal}`: expected {expected}, found `{culprit}`"
+                "arithmetic type error in `{goal}`: expected {expected}, found `{culprit}`"
             ),
             EngineError::UnknownProcedure { indicator } => {
-                write!(f, "{code}: unknown procedure `{indicator}`")
+                write!(f, "unknown procedure `{indicator}`")
             }
             EngineError::Instantiation { goal } => write!(
                 f,
-                "{code}: instantiation error in `{goal}`: arguments are not sufficiently instantiated"
+                "instantiation error in `{goal}`: arguments are not sufficiently instantiated"
             ),
             EngineError::MemoryLimit { cells } => {
-                write!(
-                    f,
-                    "{code}: memory limit exceeded: more than {cells} term cells"
-                )
+                write!(f, "memory limit exceeded: more than {cells} term cells")
             }
             EngineError::NoState { indicator } => write!(
                 f,
-                "{code}: spatial predicate `{indicator}` called without a primitive state"
+                "spatial predicate `{indicator}` called without a primitive state"
             ),
             EngineError::Evaluation { what, goal } => {
-                write!(f, "{code}: arithmetic evaluation error in `{goal}`: {what}")
+                write!(f, "arithmetic evaluation error in `{goal}`: {what}")
             }
             EngineError::Type {
                 kind,
@@ -182,12 +249,28 @@ impl fmt::Display for EngineError {
                 };
                 write!(
                     f,
-                    "{code}: {what} error in `{goal}`: expected {expected}, found `{culprit}`"
+                    "{what} error in `{goal}`: expected {expected}, found `{culprit}`"
                 )
             }
-            EngineError::Uncaught { ball } => write!(f, "{code}: uncaught exception `{ball}`"),
-            EngineError::Load { message } => write!(f, "{code}: cannot load: {message}"),
+            EngineError::Uncaught { ball } => write!(f, "uncaught exception `{ball}`"),
+            EngineError::Load { message } => write!(f, "cannot load: {message}"),
         }
+    }
+}
+
+/// [`EngineError::message`] as a `Display`.
+struct Message<'a>(&'a EngineError);
+
+impl fmt::Display for Message<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        self.0.fmt_message(f)
+    }
+}
+
+impl fmt::Display for EngineError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}: ", self.code())?;
+        self.fmt_message(f)
     }
 }
 

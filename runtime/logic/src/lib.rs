@@ -5,27 +5,42 @@
 //!   sequences for bodies, first-argument indexes, assert/retract.
 //! * `machine`: iterative SLD resolution (heap, trail, environments,
 //!   continuation frames, choicepoints), cut barriers, `findall`, `catch`.
-//! * `builtins`, `textbi`, `arith`: built-in predicates and arithmetic.
+//! * `builtins`, `textbi`, `arith`: built-in predicates and arithmetic;
+//!   [`builtin_names`] lists them.
 //! * [`spatial`]: spatial predicates evaluated on a primitive state.
 //! * [`write`]: terms as text, as SWI-Prolog's `print/1` writes them.
-//! * [`toplevel`]: answers as a Prolog top level prints them.
-//! * [`stdlib`]: `stdlib/lists.fab`, loaded into every database.
+//! * [`toplevel`]: a goal run as a Prolog top level runs it
+//!   ([`toplevel::Session`]) and answers as one prints them.
+//! * [`error`]: the engine's errors (`E09xx`), as diagnostics at a span too;
+//!   [`codes`]: their explanations.
+//! * [`stdlib`]: `std::lists` (from `faber-stdlib`), loaded into every
+//!   database.
 //!
-//! Architecture invariant: this crate depends on the compiler's IR and its
-//! Prolog reader only — no physics, no ROS, no terminal IO. A query borrows
-//! the database immutably; the database changes only between queries.
+//! Entry points that read source ([`Database::consult_source`],
+//! [`Database::query_source`], and their `_text` forms) return a
+//! [`Reported`] value: problems are [`Diagnostic`]s with spans, engine errors
+//! among them through [`EngineError::to_diagnostic`].
+//!
+//! Architecture invariant: this crate depends on `faber-compiler` (the IR,
+//! its `SourceMap`, `Span` and `Diagnostic`, and the Prolog reader) and on
+//! `faber-stdlib` (the text of `std::lists`) only — no physics, no ROS, no
+//! terminal IO. A query borrows the database immutably; the database
+//! changes only between queries. The database's symbol table is the table
+//! of every query on it: names from elsewhere come in by name
+//! ([`StateIndex::from_named`], [`StateIndex::from_state`]).
 //!
 //! ```
 //! use faber_logic::{Database, Options};
 //! let mut db = Database::new();
-//! db.consult_text("t.pl", "p(1). p(2).").unwrap();
-//! let q = db.query_text("p(X), X > 1").unwrap();
+//! assert!(!db.consult_text("t.pl", "p(1). p(2).").has_errors());
+//! let q = db.query_text("p(X), X > 1").value.expect("the goal reads");
 //! let answers: Vec<_> = db.solve(&q, Options::default(), None).collect();
 //! assert_eq!(answers.len(), 1);
 //! ```
 
 mod arith;
 mod builtins;
+pub mod codes;
 pub mod db;
 pub mod error;
 mod machine;
@@ -36,14 +51,15 @@ mod textbi;
 pub mod toplevel;
 pub mod write;
 
+pub use builtins::builtin_names;
 pub use db::{Database, Query};
 pub use error::{EngineError, Result};
 pub use machine::Options;
-pub use spatial::StateIndex;
+pub use spatial::{ForeignSymbol, ObjectSorts, StateIndex};
 pub use term::{Node, Value};
 
 use faber_compiler::ir::{self, Symbol};
-use faber_compiler::{Diagnostic, SourceMap};
+use faber_compiler::{Diagnostic, FileId, Reported, Severity, SourceMap, Span};
 use machine::Machine;
 use term::Cell;
 
@@ -206,15 +222,26 @@ impl Coverer<'_> {
     }
 }
 
-/// What loading a `.pl` text produced besides clauses.
-#[derive(Debug, Default)]
+/// What loading a `.pl` text produced besides its clauses (the problems
+/// found on the way are the diagnostics of its [`Reported`]).
+#[derive(Debug, Default, Clone, PartialEq)]
 pub struct LoadReport {
-    /// Syntax errors (the other clauses are loaded).
-    pub diagnostics: Vec<Diagnostic>,
-    /// Clauses that could not be loaded, directives that failed or raised.
-    pub errors: Vec<String>,
     /// Output of directives.
     pub output: String,
+}
+
+/// The span of a whole text, for a problem that belongs to all of it.
+fn whole(sources: &SourceMap, file: FileId) -> Span {
+    Span::new(file, 0, sources.get(file).text.len())
+}
+
+/// A load problem (a clause that cannot be added, a directive that raised or
+/// failed) as a warning at its clause: the rest of the program is loaded.
+fn load_warning(e: &EngineError, span: Span) -> Diagnostic {
+    Diagnostic {
+        severity: Severity::Warning,
+        ..e.to_diagnostic(span)
+    }
 }
 
 impl Database {
@@ -236,61 +263,88 @@ impl Database {
         }
     }
 
-    /// Reads and prepares a query goal in Edinburgh syntax.
-    pub fn query_text(&mut self, text: &str) -> std::result::Result<Query, String> {
-        let (goal, names) = faber_compiler::prolog::parse_query(text, self.symbols_mut())
-            .map_err(|d| format!("{}: {}", d.code, d.message))?;
-        self.prepare(&goal, &names).map_err(|e| e.to_string())
+    /// Reads and prepares a query goal in Edinburgh syntax (spans of the
+    /// diagnostics are in `FileId(0)`; see [`Database::query_source`]).
+    pub fn query_text(&mut self, text: &str) -> Reported<Query> {
+        let mut sources = SourceMap::new();
+        let file = sources.add("goal", text);
+        self.query_source(&sources, file)
     }
 
-    /// Loads a Prolog program's text. Directives (`:- G.`) run when they are
-    /// read, as in SWI-Prolog; `:- dynamic p/1.` declares `p/1`.
-    pub fn consult_text(
-        &mut self,
-        name: &str,
-        text: &str,
-    ) -> std::result::Result<LoadReport, LoadReport> {
+    /// Reads and prepares the query goal that is file `file` of `sources`:
+    /// the query, or the reader's error or the engine's (a goal that cannot
+    /// be compiled: not callable, nested too deep) as a diagnostic at the
+    /// goal, in that file.
+    pub fn query_source(&mut self, sources: &SourceMap, file: FileId) -> Reported<Query> {
+        let text = &sources.get(file).text;
+        let (goal, names) =
+            match faber_compiler::prolog::parse_query_at(file, text, self.symbols_mut()) {
+                Ok(g) => g,
+                Err(d) => return Reported::failed(vec![d]),
+            };
+        match self.prepare(&goal, &names) {
+            Ok(q) => Reported::new(Some(q), Vec::new()),
+            Err(e) => Reported::failed(vec![e.to_diagnostic(whole(sources, file))]),
+        }
+    }
+
+    /// Loads a Prolog program's text (see [`Database::consult_source`]).
+    pub fn consult_text(&mut self, name: &str, text: &str) -> Reported<LoadReport> {
         let mut sources = SourceMap::new();
         let file = sources.add(name, text);
         self.consult_source(&sources, file)
     }
 
-    /// Loads a Prolog file from a source map (spans of diagnostics point into it).
-    pub fn consult_source(
-        &mut self,
-        sources: &SourceMap,
-        file: faber_compiler::FileId,
-    ) -> std::result::Result<LoadReport, LoadReport> {
-        let (clauses, diagnostics) =
+    /// Loads a Prolog file from a source map (spans of diagnostics point
+    /// into it). Directives (`:- G.`) run when they are read, as in
+    /// SWI-Prolog; `:- dynamic p/1.` declares `p/1`. Every clause that reads
+    /// and compiles is loaded, so the report is there even with errors: the
+    /// reader's syntax errors are errors, a clause that cannot be added or a
+    /// directive that raises or fails is a warning at its clause.
+    pub fn consult_source(&mut self, sources: &SourceMap, file: FileId) -> Reported<LoadReport> {
+        let (clauses, mut diagnostics) =
             faber_compiler::prolog::parse_program(sources, file, self.symbols_mut());
-        let mut report = LoadReport {
-            diagnostics,
-            ..LoadReport::default()
-        };
+        let mut report = LoadReport::default();
         let neck = self.atoms.neck;
-        let mut batch = Vec::new();
+        let at = |c: &ir::Clause| c.span.unwrap_or_else(|| whole(sources, file));
+        let mut batch: Vec<ir::Clause> = Vec::new();
         for c in clauses {
             if c.head == ir::Term::Atom(neck) {
-                for e in self.consult(&batch) {
-                    report.errors.push(e.to_string());
-                }
+                self.consult_batch(&batch, at, &mut diagnostics);
                 batch.clear();
-                self.directive(&c, &mut report);
+                if let Some(d) = self.directive(&c, at(&c), &mut report) {
+                    diagnostics.push(d);
+                }
             } else {
                 batch.push(c);
             }
         }
-        for e in self.consult(&batch) {
-            report.errors.push(e.to_string());
-        }
-        if report.diagnostics.is_empty() && report.errors.is_empty() {
-            Ok(report)
-        } else {
-            Err(report)
+        self.consult_batch(&batch, at, &mut diagnostics);
+        Reported {
+            value: Some(report),
+            diagnostics,
         }
     }
 
-    fn directive(&mut self, c: &ir::Clause, report: &mut LoadReport) {
+    /// [`Database::consult`] with each error a warning at its clause.
+    fn consult_batch(
+        &mut self,
+        batch: &[ir::Clause],
+        at: impl Fn(&ir::Clause) -> Span,
+        diagnostics: &mut Vec<Diagnostic>,
+    ) {
+        for (i, e) in self.consult_indexed(batch) {
+            diagnostics.push(load_warning(&e, at(&batch[i])));
+        }
+    }
+
+    /// Runs a directive; a problem is a warning at `span`.
+    fn directive(
+        &mut self,
+        c: &ir::Clause,
+        span: Span,
+        report: &mut LoadReport,
+    ) -> Option<Diagnostic> {
         let dynamic = self.intern("dynamic");
         if let ir::Term::Compound(f, args) = &c.body
             && *f == dynamic
@@ -311,29 +365,40 @@ impl Database {
                     _ => {}
                 }
             }
-            return;
+            return None;
         }
         let q = match self.prepare(&c.body, &c.var_names) {
             Ok(q) => q,
-            Err(e) => {
-                report.errors.push(e.to_string());
-                return;
-            }
+            Err(e) => return Some(load_warning(&e, span)),
         };
         let mut sols = self.solve(&q, Options::default(), None);
-        match sols.next() {
-            Some(Ok(_)) => {}
-            Some(Err(e)) => report.errors.push(format!("directive raised: {e}")),
-            None => report.errors.push("directive failed".into()),
-        }
+        let problem = match sols.next() {
+            Some(Ok(_)) => None,
+            Some(Err(e)) => {
+                let d = load_warning(&e, span);
+                Some(Diagnostic {
+                    message: format!("directive raised: {}", d.message),
+                    ..d
+                })
+            }
+            None => Some(load_warning(
+                &EngineError::Load {
+                    message: "directive failed".into(),
+                },
+                span,
+            )),
+        };
         report.output.push_str(sols.output());
+        problem
     }
 
     /// Loads a compiled domain: its clauses (derived clauses and structural
     /// facts), its declared predicates (so that one with no clauses fails
-    /// rather than being unknown) and its spatial definitions.
+    /// rather than being unknown), its spatial definitions and the sorts of
+    /// its objects (see [`Database::set_object_sorts`]).
     pub fn from_domain(d: &ir::Domain) -> std::result::Result<Database, Vec<EngineError>> {
         let mut db = Database::with_symbols(d.symbols.clone());
+        db.set_object_sorts(ObjectSorts::of_domain(d));
         for def in &d.spatial {
             let Some(p) = d.predicates.get(def.pred.0 as usize) else {
                 continue;

@@ -64,6 +64,8 @@ impl Default for Options {
     }
 }
 
+/// The index of the bottom frame (`FK::Done`) in the continuation arena:
+/// a continuation that reaches it has answered the query.
 pub(crate) const DONE: u32 = 0;
 
 /// True for a compound code node.
@@ -72,22 +74,48 @@ fn is_compound(t: T) -> bool {
     matches!(t, T::Str(..) | T::Lis(_))
 }
 
+/// What a continuation frame does when the machine reaches it.
 #[derive(Debug, Clone, Copy)]
 pub(crate) enum FK {
+    /// The bottom frame (at [`DONE`]): reaching it is an answer.
     Done,
+    /// Run goal `pc` of goal sequence `seq` (`db.seqs[seq]`) in the frame's
+    /// environment; the next goal is a new frame, or this one advanced in
+    /// place when no choicepoint can see it.
     Seq(u32, u32),
+    /// Call a goal term from the heap (`call/1`, the parts of a conjunction
+    /// or disjunction met inside one).
     Goal(Cell),
+    /// The condition of `->` succeeded: cut to this choicepoint height
+    /// (dropping the else branch and the condition's alternatives), then go
+    /// on to the then branch (`next`).
     IteCut(u32),
+    /// The goal of `\+` succeeded: cut to this height (dropping the
+    /// choicepoint that would make `\+` succeed) and fail.
     NotCut(u32),
+    /// A `findall` answer: copy the template out into the innermost bag,
+    /// then fail into the goal's next answer.
     Collect(Cell),
+    /// The goal of `catch/3` succeeded: pop the catch choicepoint at this
+    /// index when it is the newest (see the main loop).
     PopCatch(u32),
 }
 
+/// A continuation frame: what to run after the current goal. Frames form
+/// linked lists through `next` in the arena `Machine::conts`; a frame below
+/// the newest choicepoint's `conts` height is shared with that choicepoint
+/// and is never changed in place.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Frame {
+    /// What to run.
     pub kind: FK,
+    /// The base of the clause's environment in `Machine::envs` (variable
+    /// `v` of the clause is slot `env + v`); 0 for goal terms.
     pub env: u32,
+    /// The cut barrier: the choicepoint height `!` truncates to (the height
+    /// when the clause was called, or an opaque goal's own).
     pub cutb: u32,
+    /// The frame to run after this one.
     pub next: u32,
 }
 
@@ -104,95 +132,183 @@ pub(crate) enum BagMode {
     Set,
 }
 
+/// The alternative a choicepoint offers when the machine backtracks to it.
 #[derive(Debug, Clone)]
 pub(crate) enum Alt {
+    /// The remaining clauses of a call: position `pos` of index list `list`
+    /// of predicate (functor) `pred`; the call's arguments were saved at
+    /// `Machine::argstack[args..args + arity]`.
     Clauses {
+        /// The predicate's functor id.
         pred: u32,
+        /// Which of its index's clause lists.
         list: u32,
+        /// The next clause to try, in that list.
         pos: u32,
+        /// Offset of the saved arguments in `argstack`.
         args: u32,
     },
+    /// Continue at this frame: the right branch of `;`, the else branch of
+    /// `->`, the success of `\+` after its goal failed.
     Resume(u32),
+    /// The bottom of a `findall`-like collection: backtracking here means
+    /// the goal has no more answers, so the bag becomes `result`.
     Findall {
+        /// Unified with the collection.
         result: Cell,
+        /// List, count, sum, …
         mode: BagMode,
+        /// The goal, for error messages.
         goal: Cell,
     },
+    /// `between/3`: bind `var` (a heap address) to `next`, up to `hi`.
     Between {
+        /// The unbound variable.
         var: u32,
+        /// The next value.
         next: i64,
+        /// The last value (`None`: `inf`).
         hi: Option<i64>,
     },
+    /// Enumerated answers of a built-in (`arg/3`, `atom_concat/3`,
+    /// `sub_atom/5`, spatial literals): unify `args` with `alts[pos]`.
     Cells {
+        /// The cells to unify.
         args: Vec<Cell>,
+        /// One row of values per answer.
         alts: Vec<Vec<Cell>>,
+        /// The next row.
         pos: usize,
     },
+    /// `length(L, N)` on a partial list with `N` unbound: bind `tail` to
+    /// `extra` fresh elements and `N` to `prefix + extra`, `extra` growing.
     Length {
+        /// The list's unbound tail (a heap address).
         tail: u32,
+        /// The length argument.
         n: Cell,
+        /// Elements before the tail.
         prefix: i64,
+        /// Elements the next alternative adds.
         extra: i64,
     },
+    /// A `catch/3` marker: not an alternative (backtracking pops it);
+    /// `throw/1` unwinds to the newest one whose catcher unifies.
     Catch {
+        /// The catcher term.
         catcher: Cell,
+        /// The recovery goal.
         recovery: Cell,
+        /// The cut barrier of the recovery goal.
         cutb: u32,
     },
 }
 
+/// A choicepoint: an alternative and the machine's heights when it was
+/// made, to which backtracking restores the stacks (bindings made since
+/// are undone through the trails).
 #[derive(Debug, Clone)]
 pub(crate) struct Cp {
+    /// What to try next.
     pub alt: Alt,
+    /// `trail` length.
     pub trail: u32,
+    /// Heap height (also `hb` while this is the newest choicepoint).
     pub heap: u32,
+    /// Environment stack height (also `eb` while this is the newest).
     pub envs: u32,
+    /// Continuation arena height: frames below it are shared with this
+    /// choicepoint and are not reused in place.
     pub conts: u32,
+    /// `argstack` height.
     pub argtop: u32,
+    /// `etrail` length.
     pub etrail: u32,
+    /// The continuation after the call that made the choicepoint: where an
+    /// alternative goes on when it succeeds.
     pub k: u32,
 }
 
-/// Copied-out terms of one `findall`.
+/// Copied-out terms of one `findall` (they must survive the backtracking
+/// that looks for the next answer, so they live off the heap).
 #[derive(Debug, Default)]
 pub(crate) struct Bag {
+    /// The blocks made by [`Machine::copy_out`], one per answer, back to back.
     pub cells: Vec<Cell>,
+    /// Where each answer's block starts in `cells`.
     pub starts: Vec<u32>,
 }
 
 /// The machine state of one query.
 pub(crate) struct Machine<'d> {
+    /// The clauses, read only while the query runs.
     pub db: &'d Database,
+    /// The query's limits and switches.
     pub opts: Options,
+    /// Term cells made by the query. A variable is a `Ref` to itself; only
+    /// cells above the newest choicepoint's height can be dropped, which
+    /// backtracking does.
     pub heap: Vec<Cell>,
+    /// Heap addresses bound while they were older than the newest
+    /// choicepoint (`< hb`): backtracking resets them to unbound.
     pub trail: Vec<u32>,
+    /// The environment stack: one slot per clause variable, `Unset` until
+    /// its first value and written once (a slot's later bindings are on
+    /// the heap), so slots need no trail except `etrail`.
     pub envs: Vec<Cell>,
+    /// The continuation arena (see [`Frame`]); index [`DONE`] is the bottom
+    /// frame.
     pub conts: Vec<Frame>,
+    /// The choicepoint stack, newest last.
     pub cps: Vec<Cp>,
+    /// Saved argument registers of calls with clauses left to try
+    /// (`Alt::Clauses::args`); truncated with the choicepoints.
     pub argstack: Vec<Cell>,
+    /// The argument registers of the call being made.
     pub args: Vec<Cell>,
+    /// Heap height at the newest choicepoint (0 with none): binding a cell
+    /// below it is trailed.
     pub hb: u32,
     /// Environment length at the newest choicepoint: slots below it that
     /// get their first value are trailed in `etrail`.
     pub eb: u32,
+    /// Environment slots below `eb` given their first value: backtracking
+    /// makes them `Unset` again.
     pub etrail: Vec<u32>,
+    /// The current continuation: the frame to run when no body is pending.
     pub k: u32,
+    /// Set when the current goal failed: the main loop backtracks next.
     pub failing: bool,
     /// The goal register: a clause body to start (sequence, environment,
     /// cut barrier, continuation) without pushing a frame for it.
     pub body: Option<(u32, u32, u32, u32)>,
+    /// Inferences (predicate calls) so far.
     pub steps: u64,
     /// See [`Machine::next_step_mark`].
     pub step_mark: u64,
+    /// When the query started (the wall-clock limit, `statistics/2`).
     pub start: Instant,
+    /// Collections of the `findall`s running, innermost last.
     pub bags: Vec<Bag>,
+    /// Atoms the query made that the database's table lacks: atom
+    /// `Symbol(db.syms.len() + i)` is `local_atoms[i]`.
     pub local_atoms: Vec<String>,
+    /// Functors the query made: functor id `db.functors.len() + i`.
     pub local_functors: Vec<(Symbol, u32)>,
+    /// Strings the query made: `Cell::Text(db.strings.len() + i)`.
     pub local_strings: Vec<String>,
+    /// The primitive state spatial predicates are evaluated on.
     pub state: Option<StateIndex>,
+    /// Text written by the query, taken by the caller between answers.
     pub out: String,
+    /// The work stack of [`Machine::unify`] (kept to reuse its allocation;
+    /// a call uses only the part above its own base, and leaves it so).
     pub ustack: Vec<(Cell, Cell)>,
+    /// The work stack of head unification: `(code node, heap cell)` pairs
+    /// still to match; same discipline as `ustack`.
     pub hstack: Vec<(u32, Cell)>,
+    /// The work stack of building code on the heap: `(code node, heap
+    /// slot)` of compound arguments still to build; same discipline.
     pub bstack: Vec<(u32, u32)>,
 }
 
@@ -1533,9 +1649,7 @@ impl<'d> Machine<'d> {
         loop {
             match goal {
                 Cell::Ref(_) => {
-                    return Err(EngineError::Instantiation {
-                        goal: "call(_)".into(),
-                    });
+                    return Err(EngineError::instantiation().in_goal(|| "call(_)".into()));
                 }
                 Cell::Atom(s) => {
                     if s == a.cut {
@@ -1557,7 +1671,9 @@ impl<'d> Machine<'d> {
                 }
                 Cell::Str(p) => {
                     let Cell::Fun(f) = self.heap[p as usize] else {
-                        return Err(self.type_error("callable", goal, "call/1"));
+                        return Err(self
+                            .type_error("callable", goal)
+                            .in_goal(|| "call/1".into()));
                     };
                     let (name, n) = self.functor_of(f);
                     let arg = |m: &Self, i: u32| m.heap[(p + i) as usize];
@@ -1656,9 +1772,15 @@ impl<'d> Machine<'d> {
                 }
                 Cell::Lis(_) => {
                     // `[H|T]` as a goal: a list, which SWI would consult
-                    return Err(self.type_error("callable", goal, "call/1"));
+                    return Err(self
+                        .type_error("callable", goal)
+                        .in_goal(|| "call/1".into()));
                 }
-                _ => return Err(self.type_error("callable", goal, "call/1")),
+                _ => {
+                    return Err(self
+                        .type_error("callable", goal)
+                        .in_goal(|| "call/1".into()));
+                }
             }
         }
     }
@@ -1723,13 +1845,15 @@ impl<'d> Machine<'d> {
                 self.make_list(&v, Cell::Atom(self.db.atoms.nil))
             }
             BagMode::Sum | BagMode::Max | BagMode::Min => {
-                let g = self.show(goal);
+                let in_goal = |m: &Self, e: EngineError| e.in_goal(|| m.show(goal));
                 let mut acc: Option<crate::arith::Num> = None;
                 for c in items {
-                    let v = self.eval(c, &g)?;
+                    let v = self.eval(c).map_err(|e| in_goal(self, e))?;
                     acc = Some(match (acc, mode) {
                         (None, _) => v,
-                        (Some(a), BagMode::Sum) => crate::arith::add(a, v, &g)?,
+                        (Some(a), BagMode::Sum) => {
+                            crate::arith::add(a, v).map_err(|e| in_goal(self, e))?
+                        }
                         (Some(a), BagMode::Max) => {
                             if crate::arith::cmp_num(v, a).is_gt() {
                                 v
@@ -1916,13 +2040,10 @@ impl<'d> Machine<'d> {
         s
     }
 
-    pub fn type_error(&self, expected: &'static str, culprit: Cell, goal: &str) -> EngineError {
-        EngineError::Type {
-            kind: "type_error",
-            expected,
-            culprit: self.show(culprit),
-            goal: goal.to_string(),
-        }
+    /// A type error about `culprit` (the goal is named later, see
+    /// [`EngineError::in_goal`]).
+    pub fn type_error(&self, expected: &'static str, culprit: Cell) -> EngineError {
+        EngineError::typed("type_error", expected, self.show(culprit))
     }
 
     /// Builds an IR term onto the heap; `vars` maps IR variables to cells.

@@ -8,13 +8,16 @@ use faber_compiler::SourceMap;
 pub const LISTS: &str = faber_stdlib::LISTS;
 
 /// Loads the library into a fresh database. The library is part of the
-/// engine, so a clause that does not load is a bug caught by the tests (see
-/// `stdlib_loads_cleanly`); it is skipped rather than panicking here.
+/// engine, so a clause that does not read or load is a bug: debug builds
+/// stop here, and the tests check it too (see `stdlib_loads_cleanly`); a
+/// release build skips the clause rather than panicking.
 pub(crate) fn load(db: &mut Database) {
     let mut sources = SourceMap::new();
     let file = sources.add("stdlib/lists.fab", LISTS);
-    let (clauses, _diags) = faber_compiler::prolog::parse_program(&sources, file, db.symbols_mut());
-    let _ = db.consult(&clauses);
+    let (clauses, diags) = faber_compiler::prolog::parse_program(&sources, file, db.symbols_mut());
+    debug_assert!(diags.is_empty(), "std::lists does not read: {diags:?}");
+    let errors = db.consult(&clauses);
+    debug_assert!(errors.is_empty(), "std::lists does not load: {errors:?}");
     db.mark_library();
 }
 

@@ -1,5 +1,10 @@
 //! Built-ins on atoms, strings and numbers as text, `format/2`, and reading
 //! terms from text (`term_to_atom/2`, error terms for `catch/3`).
+//!
+//! `bi_text` dispatches the deterministic ones to one method per family
+//! (text and code/char lists, characters, atoms and numbers, concatenation,
+//! atoms and strings, terms); `bi_text_nondet` enumerates `atom_concat/3`
+//! and `sub_atom/5`.
 
 use crate::builtins::{Builtin, ListShape};
 use crate::error::{EngineError, Result};
@@ -140,14 +145,12 @@ impl Machine<'_> {
         self.make_list(&items, nil)
     }
 
-    fn need_text(&self, c: Cell, goal: &str) -> Result<String> {
+    fn need_text(&self, c: Cell) -> Result<String> {
         match self.deref(c) {
-            Cell::Ref(_) => Err(EngineError::Instantiation {
-                goal: goal.to_string(),
-            }),
+            Cell::Ref(_) => Err(EngineError::instantiation()),
             other => self
                 .text_of(other)
-                .ok_or_else(|| self.type_error("atomic", other, goal)),
+                .ok_or_else(|| self.type_error("atomic", other)),
         }
     }
 
@@ -155,198 +158,206 @@ impl Machine<'_> {
         !matches!(self.deref(c), Cell::Ref(_))
     }
 
-    pub(crate) fn bi_text(
-        &mut self,
-        b: Builtin,
-        _f: u32,
-        a0: Cell,
-        a1: Cell,
-        a2: Cell,
-        _after: u32,
-    ) -> Result<bool> {
+    /// The deterministic text built-ins, by family: conversions between
+    /// text and lists of codes or characters, atoms, strings, numbers.
+    pub(crate) fn bi_text(&mut self, b: Builtin, a0: Cell, a1: Cell, a2: Cell) -> Result<bool> {
         use Builtin as B;
-        let g = String::new();
-        Ok(match b {
+        match b {
             B::AtomCodes | B::AtomChars | B::StringChars | B::StringCodes => {
-                let string = matches!(b, B::StringChars | B::StringCodes);
-                let as_codes = matches!(b, B::AtomCodes | B::StringCodes);
-                if self.bound(a0) {
-                    let s = self.need_text(a0, &g)?;
-                    let l = if as_codes {
-                        self.codes(&s)
-                    } else {
-                        self.chars(&s)
-                    };
-                    self.unify(a1, l)
-                } else {
-                    let s = self.need_text(a1, &g)?;
-                    let v = if string {
-                        self.new_text(s)
-                    } else {
-                        self.atom_cell(&s)
-                    };
-                    self.unify(a0, v)
-                }
+                self.bi_text_list(b, a0, a1)
             }
-            B::CharCode => match self.deref(a0) {
-                Cell::Atom(a) => {
-                    let c = self.atom_name(a).chars().next().map_or(0, |c| c as i64);
-                    self.unify(a1, Cell::Int(c))
-                }
-                Cell::Ref(_) => match self.int_arg(a1, &g)? {
-                    Some(code) => {
-                        let ch = u32::try_from(code)
-                            .ok()
-                            .and_then(char::from_u32)
-                            .ok_or_else(|| self.domain_error("character_code", a1, &g))?;
-                        let mut buf = [0u8; 4];
-                        let at = self.atom_cell(ch.encode_utf8(&mut buf));
-                        self.unify(a0, at)
-                    }
-                    None => return Err(EngineError::Instantiation { goal: g }),
-                },
-                other => return Err(self.type_error("character", other, &g)),
-            },
+            B::CharCode => self.bi_char_code(a0, a1),
             B::AtomLength | B::StringLength => {
-                let s = self.need_text(a0, &g)?;
-                let _ = self.int_arg(a1, &g)?;
-                self.unify(a1, Cell::Int(s.chars().count() as i64))
+                let s = self.need_text(a0)?;
+                let _ = self.int_arg(a1)?;
+                Ok(self.unify(a1, Cell::Int(s.chars().count() as i64)))
             }
-            B::AtomNumber => {
-                if self.bound(a0) {
-                    let s = self.need_text(a0, &g)?;
-                    match parse_number(&s) {
-                        Some(n) => self.unify(a1, n),
-                        None => false,
-                    }
-                } else {
-                    match self.deref(a1) {
-                        n @ (Cell::Int(_) | Cell::Flt(_)) => {
-                            let s = self.text_of(n).unwrap_or_default();
-                            let at = self.atom_cell(&s);
-                            self.unify(a0, at)
-                        }
-                        Cell::Ref(_) => return Err(EngineError::Instantiation { goal: g }),
-                        other => return Err(self.type_error("number", other, &g)),
-                    }
-                }
-            }
-            B::NumberCodes | B::NumberString => {
-                if self.bound(a0) {
-                    let s = self.need_text(a0, &g)?;
-                    let l = if b == B::NumberCodes {
-                        self.codes(&s)
-                    } else {
-                        self.new_text(s)
-                    };
-                    self.unify(a1, l)
-                } else {
-                    let s = self.need_text(a1, &g)?;
-                    match parse_number(&s) {
-                        Some(n) => self.unify(a0, n),
-                        None => {
-                            return Err(EngineError::Type {
-                                kind: "syntax_error",
-                                expected: "illegal_number",
-                                culprit: s,
-                                goal: g,
-                            });
-                        }
-                    }
-                }
-            }
-            B::AtomicListConcat2 | B::AtomicListConcat3 => {
-                let sep = if b == B::AtomicListConcat3 {
-                    self.need_text(a1, &g)?
-                } else {
-                    String::new()
-                };
-                let result = if b == B::AtomicListConcat3 { a2 } else { a1 };
-                match self.list_shape(a0) {
-                    ListShape::Proper(items) if items.iter().all(|c| self.bound(*c)) => {
-                        let mut parts = Vec::new();
-                        for it in items {
-                            parts.push(self.need_text(it, &g)?);
-                        }
-                        let at = self.atom_cell(&parts.join(&sep));
-                        self.unify(result, at)
-                    }
-                    _ if b == B::AtomicListConcat3 && !sep.is_empty() && self.bound(result) => {
-                        let whole = self.need_text(result, &g)?;
-                        let parts: Vec<Cell> = whole
-                            .split(sep.as_str())
-                            .map(|p| p.to_string())
-                            .collect::<Vec<_>>()
-                            .iter()
-                            .map(|p| self.atom_cell(p))
-                            .collect();
-                        let nil = Cell::Atom(self.db.atoms.nil);
-                        let l = self.make_list(&parts, nil);
-                        self.unify(a0, l)
-                    }
-                    _ => return Err(EngineError::Instantiation { goal: g }),
-                }
-            }
+            B::AtomNumber => self.bi_atom_number(a0, a1),
+            B::NumberCodes | B::NumberString => self.bi_number_text(b == B::NumberCodes, a0, a1),
+            B::AtomicListConcat2 => self.bi_atomic_list_concat(a0, None, a1),
+            B::AtomicListConcat3 => self.bi_atomic_list_concat(a0, Some(a1), a2),
             B::UpcaseAtom | B::DowncaseAtom => {
-                let s = self.need_text(a0, &g)?;
+                let s = self.need_text(a0)?;
                 let t = if b == B::UpcaseAtom {
                     s.to_uppercase()
                 } else {
                     s.to_lowercase()
                 };
                 let at = self.atom_cell(&t);
-                self.unify(a1, at)
+                Ok(self.unify(a1, at))
             }
-            B::AtomString | B::StringToAtom => {
-                let (atom, string) = if b == B::AtomString {
-                    (a0, a1)
-                } else {
-                    (a1, a0)
-                };
-                if self.bound(atom) {
-                    let s = self.need_text(atom, &g)?;
-                    let t = self.new_text(s);
-                    self.unify(string, t)
-                } else {
-                    let s = self.need_text(string, &g)?;
-                    let at = self.atom_cell(&s);
-                    self.unify(atom, at)
-                }
-            }
+            B::AtomString => self.bi_atom_string(a0, a1),
+            B::StringToAtom => self.bi_atom_string(a1, a0),
             B::StringConcat => {
-                let x = self.need_text(a0, &g)?;
-                let y = self.need_text(a1, &g)?;
+                let x = self.need_text(a0)?;
+                let y = self.need_text(a1)?;
                 let t = self.new_text(x + &y);
-                self.unify(a2, t)
+                Ok(self.unify(a2, t))
             }
-            B::TermToAtom => {
-                if self.bound(a0) {
-                    let s = self.write_text(a0, true, false);
-                    let at = self.atom_cell(&s);
-                    self.unify(a1, at)
-                } else {
-                    let s = self.need_text(a1, &g)?;
-                    let t = self.parse_term_text(&s)?;
-                    self.unify(a0, t)
-                }
-            }
-            _ => false,
-        })
+            B::TermToAtom => self.bi_term_to_atom(a0, a1),
+            _ => Ok(false),
+        }
     }
 
-    pub(crate) fn bi_text_nondet(&mut self, b: Builtin, _f: u32, after: u32) -> Result<()> {
-        let g = String::new();
+    /// `atom_codes/2`, `atom_chars/2`, `string_chars/2`, `string_codes/2`:
+    /// text to a list when the first argument is bound, else back.
+    fn bi_text_list(&mut self, b: Builtin, text: Cell, list: Cell) -> Result<bool> {
+        use Builtin as B;
+        if self.bound(text) {
+            let s = self.need_text(text)?;
+            let l = if matches!(b, B::AtomCodes | B::StringCodes) {
+                self.codes(&s)
+            } else {
+                self.chars(&s)
+            };
+            return Ok(self.unify(list, l));
+        }
+        let s = self.need_text(list)?;
+        let v = if matches!(b, B::StringChars | B::StringCodes) {
+            self.new_text(s)
+        } else {
+            self.atom_cell(&s)
+        };
+        Ok(self.unify(text, v))
+    }
+
+    /// `char_code(?Char, ?Code)`.
+    fn bi_char_code(&mut self, ch: Cell, code: Cell) -> Result<bool> {
+        match self.deref(ch) {
+            Cell::Atom(a) => {
+                let c = self.atom_name(a).chars().next().map_or(0, |c| c as i64);
+                Ok(self.unify(code, Cell::Int(c)))
+            }
+            Cell::Ref(_) => {
+                let Some(n) = self.int_arg(code)? else {
+                    return Err(EngineError::instantiation());
+                };
+                let c = u32::try_from(n)
+                    .ok()
+                    .and_then(char::from_u32)
+                    .ok_or_else(|| self.domain_error("character_code", code))?;
+                let mut buf = [0u8; 4];
+                let at = self.atom_cell(c.encode_utf8(&mut buf));
+                Ok(self.unify(ch, at))
+            }
+            other => Err(self.type_error("character", other)),
+        }
+    }
+
+    /// `atom_number(?Atom, ?Number)`: an atom that is not a number fails.
+    fn bi_atom_number(&mut self, atom: Cell, number: Cell) -> Result<bool> {
+        if self.bound(atom) {
+            let s = self.need_text(atom)?;
+            return Ok(match parse_number(&s) {
+                Some(n) => self.unify(number, n),
+                None => false,
+            });
+        }
+        match self.deref(number) {
+            n @ (Cell::Int(_) | Cell::Flt(_)) => {
+                let s = self.text_of(n).unwrap_or_default();
+                let at = self.atom_cell(&s);
+                Ok(self.unify(atom, at))
+            }
+            Cell::Ref(_) => Err(EngineError::instantiation()),
+            other => Err(self.type_error("number", other)),
+        }
+    }
+
+    /// `number_codes/2` (`codes`) and `number_string/2`: text that is not a
+    /// number is a syntax error.
+    fn bi_number_text(&mut self, codes: bool, number: Cell, text: Cell) -> Result<bool> {
+        if self.bound(number) {
+            let s = self.need_text(number)?;
+            let l = if codes {
+                self.codes(&s)
+            } else {
+                self.new_text(s)
+            };
+            return Ok(self.unify(text, l));
+        }
+        let s = self.need_text(text)?;
+        match parse_number(&s) {
+            Some(n) => Ok(self.unify(number, n)),
+            None => Err(EngineError::typed("syntax_error", "illegal_number", s)),
+        }
+    }
+
+    /// `atomic_list_concat/2` and `/3` (`sep`): joins a bound list, or with
+    /// a non-empty separator splits a bound result.
+    fn bi_atomic_list_concat(
+        &mut self,
+        list: Cell,
+        sep: Option<Cell>,
+        result: Cell,
+    ) -> Result<bool> {
+        let sep_text = match sep {
+            Some(s) => self.need_text(s)?,
+            None => String::new(),
+        };
+        match self.list_shape(list) {
+            ListShape::Proper(items) if items.iter().all(|c| self.bound(*c)) => {
+                let mut parts = Vec::new();
+                for it in items {
+                    parts.push(self.need_text(it)?);
+                }
+                let at = self.atom_cell(&parts.join(&sep_text));
+                Ok(self.unify(result, at))
+            }
+            _ if sep.is_some() && !sep_text.is_empty() && self.bound(result) => {
+                let whole = self.need_text(result)?;
+                let parts: Vec<Cell> = whole
+                    .split(sep_text.as_str())
+                    .map(|p| p.to_string())
+                    .collect::<Vec<_>>()
+                    .iter()
+                    .map(|p| self.atom_cell(p))
+                    .collect();
+                let nil = Cell::Atom(self.db.atoms.nil);
+                let l = self.make_list(&parts, nil);
+                Ok(self.unify(list, l))
+            }
+            _ => Err(EngineError::instantiation()),
+        }
+    }
+
+    /// `atom_string(?Atom, ?String)` (and `string_to_atom/2`, arguments
+    /// swapped).
+    fn bi_atom_string(&mut self, atom: Cell, string: Cell) -> Result<bool> {
+        if self.bound(atom) {
+            let s = self.need_text(atom)?;
+            let t = self.new_text(s);
+            return Ok(self.unify(string, t));
+        }
+        let s = self.need_text(string)?;
+        let at = self.atom_cell(&s);
+        Ok(self.unify(atom, at))
+    }
+
+    /// `term_to_atom(?Term, ?Atom)`: writes a bound term, else reads the atom.
+    fn bi_term_to_atom(&mut self, term: Cell, atom: Cell) -> Result<bool> {
+        if self.bound(term) {
+            let s = self.write_text(term, true, false);
+            let at = self.atom_cell(&s);
+            return Ok(self.unify(atom, at));
+        }
+        let s = self.need_text(atom)?;
+        let t = self.parse_term_text(&s)?;
+        Ok(self.unify(term, t))
+    }
+
+    pub(crate) fn bi_text_nondet(&mut self, b: Builtin, after: u32) -> Result<()> {
         let args: Vec<Cell> = self.args.clone();
         if b == Builtin::AtomConcat {
             let (x, y, z) = (args[0], args[1], args[2]);
             if self.bound(x) && self.bound(y) {
-                let s = self.need_text(x, &g)? + &self.need_text(y, &g)?;
+                let s = self.need_text(x)? + &self.need_text(y)?;
                 let at = self.atom_cell(&s);
                 let ok = self.unify(z, at);
                 self.det(ok, after);
                 return Ok(());
             }
-            let whole = self.need_text(z, &g)?;
+            let whole = self.need_text(z)?;
             let mut alts = Vec::new();
             let idx: Vec<usize> = whole
                 .char_indices()
@@ -362,18 +373,18 @@ impl Machine<'_> {
             return Ok(());
         }
         // sub_atom(+Atom, ?B, ?L, ?A, ?Sub)
-        let s = self.need_text(args[0], &g)?;
+        let s = self.need_text(args[0])?;
         let chars: Vec<char> = s.chars().collect();
         let n = chars.len();
         let mut alts = Vec::new();
         let fixed_sub = if self.bound(args[4]) {
-            Some(self.need_text(args[4], &g)?)
+            Some(self.need_text(args[4])?)
         } else {
             None
         };
-        let bb = self.int_arg(args[1], &g)?;
-        let ll = self.int_arg(args[2], &g)?;
-        let aa = self.int_arg(args[3], &g)?;
+        let bb = self.int_arg(args[1])?;
+        let ll = self.int_arg(args[2])?;
+        let aa = self.int_arg(args[3])?;
         for start in 0..=n {
             if bb.is_some_and(|v| v != start as i64) {
                 continue;
@@ -407,16 +418,11 @@ impl Machine<'_> {
 
     /// `format/2` directives: `~w ~p ~q ~a ~d ~D ~s ~e ~f ~g ~n ~c ~i ~r ~~`
     /// (column directives `~t ~| ~+` are accepted and ignored).
-    pub(crate) fn format(&mut self, fmt: &str, args: &[Cell], goal: &str) -> Result<String> {
+    pub(crate) fn format(&mut self, fmt: &str, args: &[Cell]) -> Result<String> {
         let mut out = String::new();
         let mut it = args.iter();
         let mut cs = fmt.chars().peekable();
-        let fmt_err = |m: &str| EngineError::Type {
-            kind: "format",
-            expected: "format_argument",
-            culprit: m.to_string(),
-            goal: goal.to_string(),
-        };
+        let fmt_err = |m: &str| EngineError::typed("format", "format_argument", m.to_string());
         while let Some(c) = cs.next() {
             if c != '~' {
                 out.push(c);
@@ -471,7 +477,7 @@ impl Machine<'_> {
                     let a = next()?;
                     let v = match self.deref(a) {
                         Cell::Int(i) => i,
-                        other => return Err(self.type_error("integer", other, goal)),
+                        other => return Err(self.type_error("integer", other)),
                     };
                     let mut s = v.abs().to_string();
                     if let Some(k) = n.filter(|&k| k > 0) {
@@ -497,7 +503,7 @@ impl Machine<'_> {
                 }
                 'f' | 'e' | 'g' => {
                     let a = next()?;
-                    let x = match self.eval(a, goal)? {
+                    let x = match self.eval(a)? {
                         crate::arith::Num::I(i) => i as f64,
                         crate::arith::Num::F(x) => x,
                     };

@@ -1,6 +1,8 @@
 //! Writing terms as SWI-Prolog's `print/1` and `writeq/1` do: standard
-//! operators with the fewest parentheses, atoms quoted where needed, lists in
-//! bracket notation, `'$VAR'(N)` as a variable name, floats in SWI's shortest
+//! operators (the compiler's one table, `faber_compiler::ops`, every entry
+//! of it) with the fewest parentheses, atoms quoted where needed and
+//! escaped as the compiler's printer escapes them (`faber_compiler::escape`),
+//! lists in bracket notation, `'$VAR'(N)` as a variable name, floats in SWI's shortest
 //! round-trip form (`1.0`, `1.0e+15`, `1.5e-5`).
 //!
 //! Writing is iterative (a task stack), so a million-element list or a
@@ -9,51 +11,18 @@
 //! `a= \+b`, `- 1`).
 
 use crate::term::{Node, Value};
+use faber_compiler::escape::{Quote, escape_into};
 use faber_compiler::ir::Symbol;
+use faber_compiler::ops::{self, Fix};
 
-/// Operator type.
-#[derive(Debug, Clone, Copy, PartialEq)]
-enum Fix {
-    Xfx,
-    Xfy,
-    Yfx,
-    Fy,
-    Fx,
-}
-
+/// An infix operator: its priority and type.
 fn infix_op(name: &str) -> Option<(u32, Fix)> {
-    Some(match name {
-        ":-" | "-->" => (1200, Fix::Xfx),
-        "|" => (1100, Fix::Xfy),
-        ";" => (1100, Fix::Xfy),
-        "->" | "*->" => (1050, Fix::Xfy),
-        "," => (1000, Fix::Xfy),
-        ":=" => (990, Fix::Xfx),
-        "=" | "\\=" | "==" | "\\==" | "@<" | "@>" | "@=<" | "@>=" | "=.." | "is" | "=:="
-        | "=\\=" | "<" | ">" | "=<" | ">=" | ">:<" | ":<" | "as" => (700, Fix::Xfx),
-        ":" => (200, Fix::Xfy),
-        "+" | "-" | "/\\" | "\\/" | "xor" => (500, Fix::Yfx),
-        "*" | "/" | "//" | "mod" | "rem" | "<<" | ">>" | "div" | "rdiv" | "divmod" => {
-            (400, Fix::Yfx)
-        }
-        "**" => (200, Fix::Xfx),
-        "^" => (200, Fix::Xfy),
-        _ => return None,
-    })
+    ops::infix(name).map(|o| (u32::from(o.priority), o.fix))
 }
 
+/// A prefix operator: its priority and type.
 fn prefix_op(name: &str) -> Option<(u32, Fix)> {
-    Some(match name {
-        ":-" | "?-" => (1200, Fix::Fx),
-        "dynamic" | "discontiguous" | "initialization" | "meta_predicate"
-        | "module_transparent" | "multifile" | "public" | "thread_local" | "table" => {
-            (1150, Fix::Fx)
-        }
-        "\\+" => (900, Fix::Fy),
-        "-" | "+" | "\\" => (200, Fix::Fy),
-        "$" => (1, Fix::Fx),
-        _ => return None,
-    })
+    ops::prefix(name).map(|o| (u32::from(o.priority), o.fix))
 }
 
 /// True when `name` is a standard operator.
@@ -62,7 +31,7 @@ pub fn is_operator(name: &str) -> bool {
 }
 
 fn is_op(name: &str) -> bool {
-    infix_op(name).is_some() || prefix_op(name).is_some()
+    ops::is_op(name)
 }
 
 fn is_symbol_char(c: char) -> bool {
@@ -98,33 +67,9 @@ pub fn quote_atom(s: &str) -> String {
     }
     let mut out = String::with_capacity(s.len() + 2);
     out.push('\'');
-    escape_into(s, '\'', &mut out);
+    escape_into(s, Quote::Atom, &mut out);
     out.push('\'');
     out
-}
-
-fn escape_into(s: &str, q: char, out: &mut String) {
-    for c in s.chars() {
-        match c {
-            '\\' => out.push_str("\\\\"),
-            '\n' => out.push_str("\\n"),
-            '\t' => out.push_str("\\t"),
-            '\r' => out.push_str("\\r"),
-            '\u{7}' => out.push_str("\\a"),
-            '\u{8}' => out.push_str("\\b"),
-            '\u{c}' => out.push_str("\\f"),
-            '\u{b}' => out.push_str("\\v"),
-            '\0' => out.push_str("\\0\\"),
-            c if c == q => {
-                out.push('\\');
-                out.push(c);
-            }
-            c if (c as u32) < 0x20 || c as u32 == 0x7f => {
-                out.push_str(&format!("\\x{:x}\\", c as u32));
-            }
-            c => out.push(c),
-        }
-    }
 }
 
 /// A float as SWI-Prolog writes it: the shortest digits that read back to
@@ -277,7 +222,7 @@ impl<'a> Writer<'a> {
             Node::Str(s) => {
                 if self.quoted {
                     let mut o = String::from("\"");
-                    escape_into(s, '"', &mut o);
+                    escape_into(s, Quote::Str, &mut o);
                     o.push('"');
                     self.emit(&o);
                 } else {
@@ -342,8 +287,10 @@ impl<'a> Writer<'a> {
                         tasks.push(Task::Text(")".into()));
                     }
                     tasks.push(Task::Term(first + 1, rp));
-                    let op = if name_s == "," {
-                        ",".to_string()
+                    // The comma and the bar are solo characters, bare as
+                    // operators though quoted as atoms.
+                    let op = if name_s == "," || name_s == "|" {
+                        name_s.clone()
                     } else {
                         self.atom_text(&name_s)
                     };
@@ -424,5 +371,88 @@ impl<'a> Writer<'a> {
             }
         }
         self.emit("[");
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    //! Operators and escapes as SWI-Prolog 9.0.4's `writeq/1` writes them
+    //! (each expectation was taken from it); the differential tests in
+    //! `tests/swi_diff.rs` compare whole programs' answers.
+
+    use super::*;
+    use faber_compiler::ir::{Interner, Term};
+    use faber_compiler::prolog::parse_query;
+
+    /// `t` laid out as a [`Value`]: each compound's arguments contiguous.
+    fn value(t: &Term) -> Value {
+        let mut v = Value {
+            nodes: vec![Node::Int(0)],
+        };
+        let mut todo = vec![(t, 0usize)];
+        while let Some((t, at)) = todo.pop() {
+            v.nodes[at] = match t {
+                Term::Var(n) => Node::Var(*n),
+                Term::Atom(a) => Node::Atom(*a),
+                Term::Int(i) => Node::Int(*i),
+                Term::Float(f) => Node::Float(*f),
+                Term::Str(s) => Node::Str(s.clone()),
+                Term::Compound(f, args) => {
+                    let first = v.nodes.len();
+                    v.nodes.extend(args.iter().map(|_| Node::Int(0)));
+                    todo.extend(args.iter().enumerate().map(|(j, a)| (a, first + j)));
+                    Node::Compound {
+                        name: *f,
+                        first: first as u32,
+                        arity: args.len() as u32,
+                    }
+                }
+            };
+        }
+        v
+    }
+
+    fn writeq(text: &str) -> String {
+        let mut symbols = Interner::default();
+        let (t, _) = parse_query(text, &mut symbols).unwrap_or_else(|d| panic!("{text}: {d:?}"));
+        let names = |s: Symbol| symbols.name(s).to_string();
+        Writer::new(&names, true).write(&value(&t))
+    }
+
+    #[test]
+    fn operators_are_written_as_swi_writes_them() {
+        for (text, want) in [
+            ("(a:b)+c", "(a:b)+c"),
+            ("a:(b+c)", "a:b+c"),
+            ("a:b:c", "a:b:c"),
+            ("'|'(a, b)", "a|b"),
+            ("f('|'(a, b))", "f((a|b))"),
+            ("a =@= b", "a=@=b"),
+            ("a \\=@= b", "a\\=@=b"),
+            ("1 rdiv 3", "1 rdiv 3"),
+            ("'=>'(a, b)", "a=>b"),
+            ("f(':='(a, b))", "f(a:=b)"),
+            ("divmod(a, b)", "divmod(a,b)"),
+            ("-(a:b)", "- (a:b)"),
+            ("(-a):b", "-a:b"),
+            ("a^(b:c)", "a^(b:c)"),
+            ("dynamic(a)", "dynamic a"),
+        ] {
+            assert_eq!(writeq(text), want, "{text}");
+        }
+    }
+
+    #[test]
+    fn atoms_and_strings_are_escaped_as_swi_escapes_them() {
+        for (text, want) in [
+            ("'a\\x0\\'", "'a\\x0\\'"),
+            ("'a\\x1B\\'", "'a\\x1B\\'"),
+            ("'a\\x7F\\'", "'a\\x7F\\'"),
+            ("'a\\n'", "'a\\n'"),
+            ("\"a\\x1\\\"", "\"a\\x1\\\""),
+            ("'it''s'", "'it\\'s'"),
+        ] {
+            assert_eq!(writeq(text), want, "{text}");
+        }
     }
 }

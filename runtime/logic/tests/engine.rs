@@ -1,23 +1,29 @@
 //! Unit tests of the engine: unification, indexing, cut and negation,
 //! limits, deep recursion and long lists, assert/retract, spatial
-//! predicates on hand-made states, coverage tests, top-level printing.
+//! predicates on hand-made states, coverage tests, top-level printing and
+//! the top-level session, engine errors and load problems as diagnostics,
+//! states interned by name.
 
 use faber_compiler::ir::{
     self, Attr, Constraint, Extent, LinExpr, PredId, Rel, SortId, SpatialBody, SpatialDef, State,
 };
-use faber_logic::{Database, EngineError, Options, StateIndex, toplevel};
+use faber_logic::toplevel::{self, Reply, Session};
+use faber_logic::{Database, EngineError, Options, StateIndex};
 
 fn db(program: &str) -> Database {
     let mut db = Database::new();
-    if let Err(r) = db.consult_text("t.pl", program) {
-        panic!("program does not load: {:?} {:?}", r.diagnostics, r.errors);
-    }
+    let r = db.consult_text("t.pl", program);
+    assert!(
+        r.diagnostics.is_empty(),
+        "program does not load: {:?}",
+        r.diagnostics
+    );
     db
 }
 
 /// All answers as `['X'=…]` lists, or the error's formal term.
 fn ask_with(db: &mut Database, goal: &str, opts: Options) -> Result<Vec<String>, EngineError> {
-    let q = db.query_text(goal).expect("goal reads");
+    let q = db.query_text(goal).value.expect("goal reads");
     let mut out = Vec::new();
     for a in db.solve(&q, opts, None) {
         out.push(toplevel::format_bindings_list(db, &a?));
@@ -201,6 +207,7 @@ fn million_deep_recursion_and_million_element_list() {
     );
     let q = d
         .query_text("numlist(1, 1000000, L), msort(L, S), length(S, N)")
+        .value
         .expect("reads");
     let a = d
         .solve(&q, opts, None)
@@ -217,7 +224,7 @@ fn million_deep_recursion_and_million_element_list() {
 #[test]
 fn answers_are_lazy() {
     let mut d = db("nat(0). nat(s(X)) :- nat(X).");
-    let q = d.query_text("nat(X)").expect("reads");
+    let q = d.query_text("nat(X)").value.expect("reads");
     let first: Vec<_> = d.solve(&q, Options::default(), None).take(3).collect();
     assert_eq!(first.len(), 3);
 }
@@ -254,6 +261,7 @@ fn top_level_answers_print_as_swi_does() {
     let mut d = db("");
     let q = d
         .query_text("X = [1,2], Y = 'A b', Z = f(W, W), V = U")
+        .value
         .expect("reads");
     let a = d
         .solve(&q, Options::default(), None)
@@ -264,7 +272,7 @@ fn top_level_answers_print_as_swi_does() {
         toplevel::format_answer(&d, &a),
         "X = [1,2], Y = 'A b', Z = f(W,W), V = U"
     );
-    let q = d.query_text("true").expect("reads");
+    let q = d.query_text("true").value.expect("reads");
     let a = d
         .solve(&q, Options::default(), None)
         .next()
@@ -273,6 +281,7 @@ fn top_level_answers_print_as_swi_does() {
     assert_eq!(toplevel::format_answer(&d, &a), "true");
     let q = d
         .query_text("X is 2.0 * 3, Y = -(1), Z = 1 - -1")
+        .value
         .expect("reads");
     let a = d
         .solve(&q, Options::default(), None)
@@ -368,7 +377,7 @@ fn spatial_db() -> (Database, StateIndex) {
 }
 
 fn ask_state(d: &mut Database, goal: &str, s: &StateIndex) -> Vec<String> {
-    let q = d.query_text(goal).expect("reads");
+    let q = d.query_text(goal).value.expect("reads");
     d.solve(&q, Options::default(), Some(s.clone()))
         .map(|a| toplevel::format_bindings_list(d, &a.expect("no error")))
         .collect()
@@ -500,4 +509,161 @@ fn flat_heads_match_and_build_with_repeated_variables() {
     assert!(ask(&mut d, "s(g(1, 2), L)").is_empty());
     assert_eq!(ask(&mut d, "t(L, a, X)"), ["['L'=[a|a],'X'=a]"]);
     assert!(ask(&mut d, "t([b|c], c, b)").is_empty());
+}
+
+/// The replies of a top-level session, answers written as a top level
+/// writes them (` ;` before another answer, `.` after the last).
+fn replies(d: &mut Database, goal: &str, limit: usize) -> (Vec<String>, bool) {
+    let q = d.query_text(goal).value.expect("reads");
+    let mut s = Session::new(d, &q, Options::default(), None).with_limit(limit);
+    let mut out = Vec::new();
+    for r in s.by_ref() {
+        out.push(match r {
+            Reply::Output(t) => format!("output {t}"),
+            Reply::Answer { answer, last } => {
+                let end = if last { "." } else { " ;" };
+                format!("{}{end}", toplevel::format_answer(d, &answer))
+            }
+            Reply::False => "false.".into(),
+            Reply::Error(e) => format!("error {}", e.code()),
+        });
+    }
+    (out, s.stopped_at_limit())
+}
+
+#[test]
+fn a_session_says_which_answer_is_the_last() {
+    let mut d = db("p(1). p(2).");
+    assert_eq!(replies(&mut d, "p(X)", usize::MAX).0, ["X = 1 ;", "X = 2."]);
+    assert_eq!(replies(&mut d, "p(1)", usize::MAX).0, ["true."]);
+    assert_eq!(replies(&mut d, "p(3)", usize::MAX).0, ["false."]);
+}
+
+#[test]
+fn a_session_stops_at_its_limit_with_the_last_answer_ended() {
+    let mut d = db("p(1). p(2). p(3).");
+    assert_eq!(
+        replies(&mut d, "p(X)", 2),
+        (vec!["X = 1 ;".to_string(), "X = 2.".to_string()], true)
+    );
+    assert!(replies(&mut d, "p(X)", 3).1, "three found: at the limit");
+    assert!(!replies(&mut d, "p(X)", 4).1);
+}
+
+#[test]
+fn a_session_places_output_as_the_one_shot_top_level_prints_it() {
+    let mut d = db("");
+    // output found while looking for the next answer comes after an answer
+    // that has a successor, before one that is the last
+    assert_eq!(
+        replies(&mut d, "member(X, [1, 2]), write(X)", usize::MAX).0,
+        ["output 1", "X = 1 ;", "output 2", "X = 2."]
+    );
+    assert_eq!(
+        replies(&mut d, "write(hi), fail", usize::MAX).0,
+        ["output hi", "false."]
+    );
+}
+
+#[test]
+fn a_session_ends_with_the_error_after_the_answers_before_it() {
+    let mut d = db("");
+    assert_eq!(
+        replies(&mut d, "member(X, [1, a]), Y is X + 1", usize::MAX).0,
+        ["X = 1, Y = 2.", "error E0903"]
+    );
+    assert_eq!(
+        replies(&mut d, "X is foo + 1", usize::MAX).0,
+        ["error E0903"]
+    );
+}
+
+#[test]
+fn engine_errors_become_diagnostics_with_their_code() {
+    let e = EngineError::StepLimit { limit: 10 };
+    let span = faber_compiler::Span::new(faber_compiler::FileId(3), 2, 9);
+    let d = e.to_diagnostic(span);
+    assert_eq!(d.code, "E0901");
+    assert_eq!(d.message, "step limit exceeded: more than 10 inferences");
+    assert_eq!(d.primary, span);
+    assert!(d.is_error());
+    assert_eq!(e.to_string(), format!("E0901: {}", e.message()));
+}
+
+#[test]
+fn a_goal_that_does_not_read_or_compile_is_a_diagnostic() {
+    let mut d = db("");
+    let r = d.query_text("p(");
+    assert!(r.value.is_none());
+    assert!(r.has_errors(), "{:?}", r.diagnostics);
+    let r = d.query_text("X = 1, 2");
+    assert!(r.value.is_none());
+    assert_eq!(
+        r.diagnostics.iter().map(|d| d.code).collect::<Vec<_>>(),
+        ["E0909"],
+        "a number is not callable"
+    );
+}
+
+#[test]
+fn load_problems_are_warnings_at_their_clause_and_the_rest_loads() {
+    let mut d = Database::new();
+    let text = "p(1).\n:- fail.\n:- write(hi).\n:- foo.\nq(2).";
+    let r = d.consult_text("t.pl", text);
+    assert!(!r.has_errors(), "{:?}", r.diagnostics);
+    let found: Vec<_> = r
+        .diagnostics
+        .iter()
+        .map(|d| (d.code, d.message.as_str(), &text[d.primary.range()]))
+        .collect();
+    assert_eq!(
+        found,
+        [
+            ("E0911", "cannot load: directive failed", ":- fail."),
+            (
+                "E0904",
+                "directive raised: unknown procedure `foo/0`",
+                ":- foo."
+            ),
+        ]
+    );
+    assert_eq!(r.value.expect("a report").output, "hi");
+    assert_eq!(ask(&mut d, "p(X), q(Y)"), ["['X'=1,'Y'=2]"]);
+    let r = d.consult_text("bad.pl", "p(.\nr(3).");
+    assert!(r.has_errors(), "a syntax error is an error");
+    assert_eq!(ask(&mut d, "r(X)"), ["['X'=3]"], "the other clauses load");
+}
+
+#[test]
+fn a_state_from_another_table_is_interned_by_name() {
+    let (mut d, _) = spatial_db();
+    let mut other = ir::Interner::default();
+    let pad = other.intern("padding");
+    let hook = other.intern("hook");
+    let cube = other.intern("cube");
+    assert_ne!(Some(hook), d.symbols().get("hook"), "the tables differ");
+    let state = State {
+        name: pad,
+        extents: vec![
+            (hook, ext(0.6, 1.0, 0.9, 1.2)),
+            (cube, ext(0.1, 0.5, 0.3, 0.7)),
+        ],
+    };
+    let s = StateIndex::from_state(&mut d, &state, &other).expect("all symbols are other's");
+    let names: Vec<_> = s
+        .objects()
+        .map(|o| d.symbols().name(o).to_string())
+        .collect();
+    assert_eq!(names, ["hook", "cube"]);
+    let foreign = ir::Symbol(other.len() as u32 + 5);
+    let broken = State {
+        name: pad,
+        extents: vec![(foreign, ext(0.0, 0.0, 1.0, 1.0))],
+    };
+    assert_eq!(
+        StateIndex::from_state(&mut d, &broken, &other),
+        Err(faber_logic::ForeignSymbol(foreign))
+    );
+    let named = StateIndex::from_named(&mut d, [("tube", ext(0.0, 0.0, 1.0, 2.0))]);
+    assert_eq!(named.objects().collect::<Vec<_>>(), [d.intern("tube")]);
 }

@@ -7,7 +7,7 @@
 use faber_logic::{Database, Options, toplevel};
 
 fn answers(db: &mut Database, goal: &str) -> Vec<String> {
-    let q = db.query_text(goal).expect("goal reads");
+    let q = db.query_text(goal).value.expect("goal reads");
     db.solve(&q, Options::default(), None)
         .map(|a| toplevel::format_bindings_list(db, &a.expect("no error")))
         .collect()
@@ -20,9 +20,12 @@ fn every_key_is_found_whatever_the_number_of_keys() {
             .map(|i| format!("a(k{i}, v{i}).\na({i}, w{i}).\n"))
             .collect();
         let mut db = Database::new();
-        if let Err(r) = db.consult_text("keys.pl", &program) {
-            panic!("program does not load: {:?}", r.errors);
-        }
+        let r = db.consult_text("keys.pl", &program);
+        assert!(
+            r.diagnostics.is_empty(),
+            "program does not load: {:?}",
+            r.diagnostics
+        );
         for i in 1..=n {
             assert_eq!(
                 answers(&mut db, &format!("a(k{i}, X)")),

@@ -13,31 +13,45 @@
 //! and faber's resource limits have no SWI counterpart; goals that would show
 //! either are not in the corpus.
 //!
-//! When `swipl` is missing the tests say so loudly and pass, except in CI
-//! (`CI=true`), where a missing `swipl` fails them.
+//! When `swipl` is missing the tests fail, saying to install
+//! `swi-prolog-nox`, unless `FABER_SKIP_SWI=1` is set: then each says
+//! `SKIPPED …` on the terminal (past libtest's capture) and passes.
 
 use faber_logic::{Database, Options, toplevel};
 use std::fmt::Write as _;
+use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
 const MAX_ANSWERS: usize = 50;
 
-fn swipl_available() -> bool {
+/// The variable that lets the differential tests be skipped where `swipl`
+/// is missing.
+const SKIP_VAR: &str = "FABER_SKIP_SWI";
+
+/// Whether the differential tests run: `true` when `swipl` runs. When it
+/// does not, they fail, unless `FABER_SKIP_SWI=1` asks to skip them; the
+/// skip is written straight to the terminal's stderr, which libtest does
+/// not capture, so that it shows in every run.
+fn swipl_available(test: &str) -> bool {
     let ok = Command::new("swipl")
         .arg("--version")
         .output()
         .map(|o| o.status.success())
         .unwrap_or(false);
-    if !ok {
-        if std::env::var("CI").is_ok_and(|v| v == "true") {
-            panic!("swipl is not installed, and CI=true: the differential tests must run in CI");
-        }
-        eprintln!("==================================================================");
-        eprintln!("SKIPPING differential tests: swipl not found (apt-get install swi-prolog-nox)");
-        eprintln!("==================================================================");
+    if ok {
+        return true;
     }
-    ok
+    assert!(
+        std::env::var(SKIP_VAR).is_ok_and(|v| v == "1"),
+        "swipl is not installed: install swi-prolog-nox (apt-get install \
+         swi-prolog-nox) to run the differential tests, or set {SKIP_VAR}=1 to skip them"
+    );
+    let _ = writeln!(
+        std::io::stderr().lock(),
+        "SKIPPED {test}: swipl not found and {SKIP_VAR}=1"
+    );
+    false
 }
 
 fn corpus_dir() -> PathBuf {
@@ -107,27 +121,19 @@ fn swi_quote(s: &str) -> String {
 /// Runs the goals in faber.
 fn run_faber(program: &str, goals: &[String]) -> String {
     let mut db = Database::new();
-    if let Err(r) = db.consult_text("program.pl", program) {
+    let r = db.consult_text("program.pl", program);
+    if r.has_errors() {
         let mut out = String::new();
         for d in &r.diagnostics {
             let _ = writeln!(out, "load: {} {}", d.code, d.message);
         }
-        for e in &r.errors {
-            let _ = writeln!(out, "load: {e}");
-        }
-        if !r.diagnostics.is_empty() {
-            return out;
-        }
+        return out;
     }
     let mut out = String::new();
     for g in goals {
-        let q = match db.query_text(g) {
-            Ok(q) => q,
-            Err(e) => {
-                let _ = e;
-                let _ = writeln!(out, "syntax_error\nend");
-                continue;
-            }
+        let Some(q) = db.query_text(g).value else {
+            let _ = writeln!(out, "syntax_error\nend");
+            continue;
         };
         let opts = Options {
             max_steps: Some(50_000_000),
@@ -194,7 +200,7 @@ fn indent(s: &str) -> String {
 
 #[test]
 fn corpus_matches_swi() {
-    if !swipl_available() {
+    if !swipl_available("corpus_matches_swi") {
         return;
     }
     let mut files: Vec<PathBuf> = std::fs::read_dir(corpus_dir())
@@ -337,7 +343,7 @@ fn random_program(rng: &mut Rng, id: usize) -> (String, Vec<String>) {
 
 #[test]
 fn random_programs_match_swi() {
-    if !swipl_available() {
+    if !swipl_available("random_programs_match_swi") {
         return;
     }
     let mut rng = Rng(0x9e37_79b9_7f4a_7c15);

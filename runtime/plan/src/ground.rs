@@ -14,8 +14,11 @@
 //!    sort. Only operators whose preconditions are reachable survive, and
 //!    only reachable fluent atoms get a fact index.
 //!
-//! Everything is ordered by indices of the input, so the task is the same
-//! for the same input.
+//! [`ground`] runs these steps as one function each (objects, schemas,
+//! initial atoms, sort membership, join order, reachability, the task, the
+//! goal). Everything is ordered by indices of the input, so the task is the
+//! same for the same input. Operators keep their objects as the domain's
+//! symbols, so a plan is a list of [`crate::Step`]s.
 
 use crate::task::{Operator, Task};
 use faber_compiler::ir::{self, Domain, Problem, SortId, Symbol, Term};
@@ -65,6 +68,8 @@ struct Grounder<'a> {
     d: &'a Domain,
     /// Display names of constants (objects, enum values, numbers).
     consts: Vec<String>,
+    /// The symbol of each constant that is an atom (numbers and strings have none).
+    syms: Vec<Option<Symbol>>,
     const_index: HashMap<String, u32>,
     /// `in_sort[s][c]`.
     in_sort: Vec<Vec<bool>>,
@@ -75,7 +80,7 @@ struct Grounder<'a> {
     is_static: Vec<bool>,
     /// Reached atoms per predicate.
     tuples: Vec<Vec<Vec<u32>>>,
-    reached: HashSet<(u32, Vec<u32>)>,
+    reached: HashSet<Key>,
 }
 
 fn functor(t: &Term) -> Option<(Symbol, &[Term])> {
@@ -87,25 +92,46 @@ fn functor(t: &Term) -> Option<(Symbol, &[Term])> {
 }
 
 impl<'a> Grounder<'a> {
-    fn constant(&mut self, name: String) -> u32 {
+    fn new(d: &'a Domain) -> Grounder<'a> {
+        Grounder {
+            d,
+            consts: Vec::new(),
+            syms: Vec::new(),
+            const_index: HashMap::new(),
+            in_sort: Vec::new(),
+            of_sort: vec![Vec::new(); d.sorts.len()],
+            preds: Vec::new(),
+            pred_index: HashMap::new(),
+            is_static: Vec::new(),
+            tuples: Vec::new(),
+            reached: HashSet::new(),
+        }
+    }
+
+    fn constant(&mut self, name: String, sym: Option<Symbol>) -> u32 {
         if let Some(&c) = self.const_index.get(&name) {
             return c;
         }
         let c = self.consts.len() as u32;
         self.const_index.insert(name.clone(), c);
         self.consts.push(name);
+        self.syms.push(sym);
         c
+    }
+
+    fn atom_constant(&mut self, a: Symbol) -> u32 {
+        self.constant(self.d.name(a).to_string(), Some(a))
     }
 
     fn const_of(&mut self, t: &Term) -> Option<u32> {
         let name = match t {
-            Term::Atom(a) => self.d.name(*a).to_string(),
+            Term::Atom(a) => return Some(self.atom_constant(*a)),
             Term::Int(i) => i.to_string(),
             Term::Float(f) => f.to_string(),
             Term::Str(s) => format!("{s:?}"),
             _ => return None,
         };
-        Some(self.constant(name))
+        Some(self.constant(name, None))
     }
 
     fn pred(&mut self, f: Symbol, n: usize) -> u32 {
@@ -146,7 +172,7 @@ impl<'a> Grounder<'a> {
         Ok(Pat { pred, args: slots })
     }
 
-    fn ground_atom(&mut self, t: &Term) -> Option<(u32, Vec<u32>)> {
+    fn ground_atom(&mut self, t: &Term) -> Option<Key> {
         let (f, args) = functor(t)?;
         let pred = self.pred(f, args.len());
         let mut out = Vec::with_capacity(args.len());
@@ -186,52 +212,83 @@ fn resolve(slot: Slot, binding: &[u32]) -> u32 {
     }
 }
 
-/// Grounds one problem of a domain.
+/// A ground atom: predicate index and constant indices.
+type Key = (u32, Vec<u32>);
+
+/// Grounds one problem of a domain: the steps of the module doc, in order
+/// (the order constants and predicates are first met fixes their indices,
+/// and so the task's fact and operator order).
 pub fn ground(d: &Domain, problem: &Problem) -> Result<Task, GroundError> {
-    let mut g = Grounder {
-        d,
-        consts: Vec::new(),
-        const_index: HashMap::new(),
-        in_sort: Vec::new(),
-        of_sort: vec![Vec::new(); d.sorts.len()],
-        preds: Vec::new(),
-        pred_index: HashMap::new(),
-        is_static: Vec::new(),
-        tuples: Vec::new(),
-        reached: HashSet::new(),
-    };
-    // Objects with their sorts.
-    let mut typed: Vec<(u32, SortId)> = Vec::new();
-    let objects: Vec<&ir::ObjectDef> = if problem.objects.is_empty() {
-        d.objects.iter().collect()
-    } else {
-        problem
-            .objects
-            .iter()
-            .filter_map(|id| d.objects.get(id.0 as usize))
-            .collect()
-    };
-    for o in objects {
-        let c = g.constant(d.name(o.name).to_string());
-        typed.push((c, o.sort));
+    let mut g = Grounder::new(d);
+    let typed = g.objects(problem);
+    let mut schemas = g.schemas()?;
+    let init_atoms = g.initial_atoms(problem)?;
+    g.sort_membership(&typed);
+    let init_set: HashSet<Key> = init_atoms.iter().cloned().collect();
+    for (p, args) in &init_atoms {
+        g.add_reached(*p, args.clone());
     }
-    for (i, s) in d.sorts.iter().enumerate() {
-        for v in s.values.iter().flatten() {
-            let c = g.constant(d.name(*v).to_string());
-            typed.push((c, SortId(i as u32)));
+    for s in &mut schemas {
+        g.join_order(s);
+    }
+    let ops = g.reachable(&schemas, &init_set);
+    let (mut task, fact_id) = g.task(&schemas, ops, &init_atoms)?;
+    g.goal(problem, &init_set, &fact_id, &mut task)?;
+    Ok(task)
+}
+
+impl Grounder<'_> {
+    /// The objects with their sorts: the problem's (the domain's when it
+    /// names none), then the values of enumerated sorts.
+    fn objects(&mut self, problem: &Problem) -> Vec<(u32, SortId)> {
+        let d = self.d;
+        let objects: Vec<&ir::ObjectDef> = if problem.objects.is_empty() {
+            d.objects.iter().collect()
+        } else {
+            problem
+                .objects
+                .iter()
+                .filter_map(|id| d.objects.get(id.0 as usize))
+                .collect()
+        };
+        let mut typed = Vec::new();
+        for o in objects {
+            typed.push((self.atom_constant(o.name), o.sort));
         }
-    }
-    // Sort membership, subsorts included.
-    let nsorts = d.sorts.len();
-    let mut below = vec![vec![false; nsorts]; nsorts];
-    for (sub, row) in below.iter_mut().enumerate() {
-        for (sup, cell) in row.iter_mut().enumerate() {
-            *cell = d.is_subsort(SortId(sub as u32), SortId(sup as u32));
+        for (i, s) in d.sorts.iter().enumerate() {
+            for v in s.values.iter().flatten() {
+                typed.push((self.atom_constant(*v), SortId(i as u32)));
+            }
         }
+        typed
     }
-    // Schemas.
-    let mut schemas = Vec::new();
-    for a in &d.actions {
+
+    /// The action schemas as patterns; a predicate some schema adds or
+    /// deletes is fluent, the others static, and negative conditions on
+    /// static predicates are set apart (they are decided while binding).
+    fn schemas(&mut self) -> Result<Vec<Schema>, GroundError> {
+        let d = self.d;
+        let mut schemas = Vec::new();
+        for a in &d.actions {
+            schemas.push(self.schema(a)?);
+        }
+        for s in &schemas {
+            for p in s.add.iter().chain(&s.del) {
+                self.is_static[p.pred as usize] = false;
+            }
+        }
+        for s in &mut schemas {
+            let (st, fl): (Vec<Pat>, Vec<Pat>) = std::mem::take(&mut s.neg_fluent)
+                .into_iter()
+                .partition(|p| self.is_static[p.pred as usize]);
+            s.neg_static = st;
+            s.neg_fluent = fl;
+        }
+        Ok(schemas)
+    }
+
+    fn schema(&mut self, a: &ir::ActionSchema) -> Result<Schema, GroundError> {
+        let d = self.d;
         let what = format!("action `{}`", d.name(a.name));
         let n = a.params.len();
         let mut s = Schema {
@@ -246,72 +303,69 @@ pub fn ground(d: &Domain, problem: &Problem) -> Result<Task, GroundError> {
             free: vec![],
         };
         for t in &a.add {
-            s.add.push(g.pat(t, n, &what)?);
+            s.add.push(self.pat(t, n, &what)?);
         }
         for t in &a.del {
-            s.del.push(g.pat(t, n, &what)?);
+            s.del.push(self.pat(t, n, &what)?);
         }
         for l in &a.pre {
             if let Term::Compound(f, args) = &l.atom
                 && d.name(*f) == "="
                 && args.len() == 2
             {
-                let p = g.pat(&l.atom, n, &what)?;
+                let p = self.pat(&l.atom, n, &what)?;
                 s.eq.push((p.args[0], p.args[1], l.positive));
                 continue;
             }
-            let p = g.pat(&l.atom, n, &what)?;
+            let p = self.pat(&l.atom, n, &what)?;
             if l.positive {
                 s.pos.push(p);
             } else {
                 s.neg_fluent.push(p);
             }
         }
-        schemas.push(s);
+        Ok(s)
     }
-    for s in &schemas {
-        for p in s.add.iter().chain(&s.del) {
-            g.is_static[p.pred as usize] = false;
+
+    /// The initial atoms: the problem's, then ground facts among the clauses.
+    fn initial_atoms(&mut self, problem: &Problem) -> Result<Vec<Key>, GroundError> {
+        let d = self.d;
+        let mut init_atoms = Vec::new();
+        for t in &problem.init {
+            match self.ground_atom(t) {
+                Some(a) => init_atoms.push(a),
+                None => return Err(GroundError(format!("initial atom `{t:?}` is not ground"))),
+            }
         }
-    }
-    for s in &mut schemas {
-        let (st, fl): (Vec<Pat>, Vec<Pat>) = std::mem::take(&mut s.neg_fluent)
-            .into_iter()
-            .partition(|p| g.is_static[p.pred as usize]);
-        s.neg_static = st;
-        s.neg_fluent = fl;
-    }
-    // Initial atoms: the problem's, then ground facts among the clauses.
-    let mut init_atoms: Vec<(u32, Vec<u32>)> = Vec::new();
-    for t in &problem.init {
-        match g.ground_atom(t) {
-            Some(a) => init_atoms.push(a),
-            None => return Err(GroundError(format!("initial atom `{t:?}` is not ground"))),
+        for c in &d.clauses {
+            if matches!(&c.body, Term::Atom(a) if d.name(*a) == "true")
+                && let Some(a) = self.ground_atom(&c.head)
+            {
+                init_atoms.push(a);
+            }
         }
+        Ok(init_atoms)
     }
-    for c in &d.clauses {
-        if matches!(&c.body, Term::Atom(a) if d.name(*a) == "true")
-            && let Some(a) = g.ground_atom(&c.head)
-        {
-            init_atoms.push(a);
-        }
-    }
-    let nconst = g.consts.len();
-    g.in_sort = vec![vec![false; nconst]; nsorts];
-    for &(c, s) in &typed {
-        for (sup, &is_below) in below[s.0 as usize].iter().enumerate() {
-            if is_below && !g.in_sort[sup][c as usize] {
-                g.in_sort[sup][c as usize] = true;
-                g.of_sort[sup].push(c);
+
+    /// Sort membership, subsorts included: which constants each sort has
+    /// (once every constant is known).
+    fn sort_membership(&mut self, typed: &[(u32, SortId)]) {
+        let below = self.d.subsort_matrix();
+        self.in_sort = vec![vec![false; self.consts.len()]; self.d.sorts.len()];
+        for &(c, s) in typed {
+            for (sup, &is_below) in below[s.0 as usize].iter().enumerate() {
+                if is_below && !self.in_sort[sup][c as usize] {
+                    self.in_sort[sup][c as usize] = true;
+                    self.of_sort[sup].push(c);
+                }
             }
         }
     }
-    let init_set: HashSet<(u32, Vec<u32>)> = init_atoms.iter().cloned().collect();
-    for (p, args) in &init_atoms {
-        g.add_reached(*p, args.clone());
-    }
-    // Join order: most bound first, static before fluent, smaller first.
-    for s in &mut schemas {
+
+    /// The join order of a schema's positive preconditions: most bound
+    /// first, static before fluent, fewer atoms first; and the parameters
+    /// none of them binds.
+    fn join_order(&self, s: &mut Schema) {
         let mut bound = vec![false; s.params.len()];
         let mut left: Vec<usize> = (0..s.pos.len()).collect();
         while !left.is_empty() {
@@ -329,8 +383,8 @@ pub fn ground(d: &Domain, problem: &Problem) -> Result<Task, GroundError> {
                 (
                     unbound == 0,
                     nb,
-                    g.is_static[p.pred as usize],
-                    std::cmp::Reverse(g.tuples[p.pred as usize].len()),
+                    self.is_static[p.pred as usize],
+                    std::cmp::Reverse(self.tuples[p.pred as usize].len()),
                 )
             };
             let (k, _) = left
@@ -350,148 +404,181 @@ pub fn ground(d: &Domain, problem: &Problem) -> Result<Task, GroundError> {
             .filter(|v| !bound[*v as usize])
             .collect();
     }
-    // Relaxed reachability fixpoint.
-    let mut ops: HashSet<(usize, Vec<u32>)> = HashSet::new();
-    loop {
-        let mut changed = false;
-        for (si, s) in schemas.iter().enumerate() {
-            let mut found: Vec<Vec<u32>> = Vec::new();
-            let mut binding = vec![UNBOUND; s.params.len()];
-            enumerate(&g, &init_set, s, 0, &mut binding, &mut found);
-            for b in found {
-                if ops.contains(&(si, b.clone())) {
-                    continue;
+
+    /// The relaxed reachability fixpoint: every (schema, binding) whose
+    /// positive preconditions are reachable, adding its add effects until
+    /// nothing new is reached.
+    fn reachable(&mut self, schemas: &[Schema], init: &HashSet<Key>) -> Vec<(usize, Vec<u32>)> {
+        let mut ops: HashSet<(usize, Vec<u32>)> = HashSet::new();
+        loop {
+            let mut changed = false;
+            for (si, s) in schemas.iter().enumerate() {
+                let mut found: Vec<Vec<u32>> = Vec::new();
+                let mut binding = vec![UNBOUND; s.params.len()];
+                enumerate(self, init, s, 0, &mut binding, &mut found);
+                for b in found {
+                    if ops.contains(&(si, b.clone())) {
+                        continue;
+                    }
+                    for p in &s.add {
+                        let args: Vec<u32> = p.args.iter().map(|&a| resolve(a, &b)).collect();
+                        changed |= self.add_reached(p.pred, args);
+                    }
+                    ops.insert((si, b));
                 }
-                for p in &s.add {
-                    let args: Vec<u32> = p.args.iter().map(|&a| resolve(a, &b)).collect();
-                    changed |= g.add_reached(p.pred, args);
-                }
-                ops.insert((si, b));
+            }
+            if !changed {
+                break;
             }
         }
-        if !changed {
-            break;
-        }
+        let mut ops: Vec<(usize, Vec<u32>)> = ops.into_iter().collect();
+        ops.sort();
+        ops
     }
-    // Fluent fact indices, ordered by (predicate, arguments).
-    let mut fluent: Vec<(u32, Vec<u32>)> = g
-        .reached
-        .iter()
-        .filter(|(p, _)| !g.is_static[*p as usize])
-        .cloned()
-        .collect();
-    fluent.sort();
-    let fact_id: HashMap<(u32, Vec<u32>), u32> = fluent
-        .iter()
-        .enumerate()
-        .map(|(i, k)| (k.clone(), i as u32))
-        .collect();
-    let words = fluent.len().div_ceil(64).max(1);
-    let mut task = Task {
-        facts: fluent.iter().map(|(p, a)| g.fact_name(*p, a)).collect(),
-        words,
-        init: vec![0; words],
-        schema_names: d
-            .actions
+
+    /// The task: fluent fact indices ordered by (predicate, arguments), the
+    /// initial state and the reachable operators (in `ops`' order); with
+    /// the fact index of every fluent atom, for the goal.
+    fn task(
+        &self,
+        schemas: &[Schema],
+        ops: Vec<(usize, Vec<u32>)>,
+        init_atoms: &[Key],
+    ) -> Result<(Task, HashMap<Key, u32>), GroundError> {
+        let mut fluent: Vec<Key> = self
+            .reached
             .iter()
-            .map(|a| d.name(a.name).to_string())
-            .collect(),
-        ..Task::default()
-    };
-    for k in &init_atoms {
-        if let Some(&f) = fact_id.get(k) {
-            crate::task::set(&mut task.init, f);
-        }
-    }
-    let mut ops: Vec<(usize, Vec<u32>)> = ops.into_iter().collect();
-    ops.sort();
-    let ids = |pats: &[Pat], b: &[u32]| -> Vec<u32> {
-        let mut v: Vec<u32> = pats
-            .iter()
-            .filter_map(|p| {
-                let args: Vec<u32> = p.args.iter().map(|&a| resolve(a, b)).collect();
-                fact_id.get(&(p.pred, args)).copied()
-            })
+            .filter(|(p, _)| !self.is_static[*p as usize])
+            .cloned()
             .collect();
-        v.sort_unstable();
-        v.dedup();
-        v
-    };
-    for (si, b) in ops {
-        let s = &schemas[si];
-        let pre = ids(
-            &s.pos
+        fluent.sort();
+        let fact_id: HashMap<Key, u32> = fluent
+            .iter()
+            .enumerate()
+            .map(|(i, k)| (k.clone(), i as u32))
+            .collect();
+        let words = fluent.len().div_ceil(64).max(1);
+        let mut task = Task {
+            facts: fluent.iter().map(|(p, a)| self.fact_name(*p, a)).collect(),
+            words,
+            init: vec![0; words],
+            ..Task::default()
+        };
+        for k in init_atoms {
+            if let Some(&f) = fact_id.get(k) {
+                crate::task::set(&mut task.init, f);
+            }
+        }
+        let ids = |pats: &[Pat], b: &[u32]| -> Vec<u32> {
+            let mut v: Vec<u32> = pats
                 .iter()
-                .filter(|p| !g.is_static[p.pred as usize])
+                .filter_map(|p| {
+                    let args: Vec<u32> = p.args.iter().map(|&a| resolve(a, b)).collect();
+                    fact_id.get(&(p.pred, args)).copied()
+                })
+                .collect();
+            v.sort_unstable();
+            v.dedup();
+            v
+        };
+        for (si, b) in ops {
+            let s = &schemas[si];
+            let fluent_pre: Vec<Pat> = s
+                .pos
+                .iter()
+                .filter(|p| !self.is_static[p.pred as usize])
                 .cloned()
-                .collect::<Vec<_>>(),
-            &b,
-        );
-        let add = ids(&s.add, &b);
-        let del: Vec<u32> = ids(&s.del, &b)
-            .into_iter()
-            .filter(|f| add.binary_search(f).is_err())
-            .collect();
-        let args: Vec<String> = b.iter().map(|&c| g.consts[c as usize].clone()).collect();
-        let name = format!("{}({})", d.name(d.actions[si].name), args.join(", "));
-        task.ops.push(Operator {
-            name,
-            schema: si,
-            args,
-            pre,
-            pre_neg: ids(&s.neg_fluent, &b),
-            add,
-            del,
-        });
-    }
-    // Goal.
-    for l in &problem.goal {
-        let Some((f, args)) = functor(&l.atom) else {
-            return Err(GroundError(format!("goal `{:?}` is not an atom", l.atom)));
-        };
-        if d.name(f) == "=" && args.len() == 2 {
-            let same = args[0] == args[1];
-            if same != l.positive {
-                task.unsolvable = Some("the goal contains a false equality".into());
-            }
-            continue;
+                .collect();
+            let add = ids(&s.add, &b);
+            let del: Vec<u32> = ids(&s.del, &b)
+                .into_iter()
+                .filter(|f| add.binary_search(f).is_err())
+                .collect();
+            task.ops.push(Operator {
+                schema: si,
+                args: self.binding_symbols(si, &b)?,
+                pre: ids(&fluent_pre, &b),
+                pre_neg: ids(&s.neg_fluent, &b),
+                add,
+                del,
+            });
         }
-        let Some(key) = g.ground_atom(&l.atom) else {
-            return Err(GroundError(format!("goal `{:?}` is not ground", l.atom)));
-        };
-        let name = g.fact_name(key.0, &key.1);
-        let stat = g.is_static[key.0 as usize];
-        match (l.positive, stat, fact_id.get(&key)) {
-            (true, true, _) if !init_set.contains(&key) => {
-                task.unsolvable = Some(format!(
-                    "goal `{name}` is false and no action makes it true"
-                ));
-            }
-            (false, true, _) if init_set.contains(&key) => {
-                task.unsolvable = Some(format!(
-                    "goal `not {name}` is false and no action deletes it"
-                ));
-            }
-            (true, false, None) => {
-                task.unsolvable = Some(format!(
-                    "goal `{name}` is unreachable from the initial state"
-                ));
-            }
-            (true, false, Some(&f)) => task.goal.push(f),
-            (false, false, Some(&f)) => task.goal_neg.push(f),
-            _ => {}
-        }
+        Ok((task, fact_id))
     }
-    task.goal.sort_unstable();
-    task.goal.dedup();
-    task.goal_neg.sort_unstable();
-    task.goal_neg.dedup();
-    Ok(task)
+
+    /// The objects of a binding. A parameter is only ever bound to a
+    /// constant of its sort, and those are all atoms.
+    fn binding_symbols(&self, schema: usize, b: &[u32]) -> Result<Vec<Symbol>, GroundError> {
+        b.iter()
+            .map(|&c| self.syms[c as usize])
+            .collect::<Option<Vec<Symbol>>>()
+            .ok_or_else(|| {
+                GroundError(format!(
+                    "action `{}`: a parameter is bound to a number or string",
+                    self.d.name(self.d.actions[schema].name)
+                ))
+            })
+    }
+
+    /// The goal: fluent literals as fact indices; a literal decided by
+    /// the initial state alone (static, or unreachable) either vanishes or
+    /// makes the task unsolvable, with the reason.
+    fn goal(
+        &mut self,
+        problem: &Problem,
+        init: &HashSet<Key>,
+        fact_id: &HashMap<Key, u32>,
+        task: &mut Task,
+    ) -> Result<(), GroundError> {
+        let d = self.d;
+        for l in &problem.goal {
+            let Some((f, args)) = functor(&l.atom) else {
+                return Err(GroundError(format!("goal `{:?}` is not an atom", l.atom)));
+            };
+            if d.name(f) == "=" && args.len() == 2 {
+                let same = args[0] == args[1];
+                if same != l.positive {
+                    task.unsolvable = Some("the goal contains a false equality".into());
+                }
+                continue;
+            }
+            let Some(key) = self.ground_atom(&l.atom) else {
+                return Err(GroundError(format!("goal `{:?}` is not ground", l.atom)));
+            };
+            let name = self.fact_name(key.0, &key.1);
+            let stat = self.is_static[key.0 as usize];
+            match (l.positive, stat, fact_id.get(&key)) {
+                (true, true, _) if !init.contains(&key) => {
+                    task.unsolvable = Some(format!(
+                        "goal `{name}` is false and no action makes it true"
+                    ));
+                }
+                (false, true, _) if init.contains(&key) => {
+                    task.unsolvable = Some(format!(
+                        "goal `not {name}` is false and no action deletes it"
+                    ));
+                }
+                (true, false, None) => {
+                    task.unsolvable = Some(format!(
+                        "goal `{name}` is unreachable from the initial state"
+                    ));
+                }
+                (true, false, Some(&f)) => task.goal.push(f),
+                (false, false, Some(&f)) => task.goal_neg.push(f),
+                _ => {}
+            }
+        }
+        task.goal.sort_unstable();
+        task.goal.dedup();
+        task.goal_neg.sort_unstable();
+        task.goal_neg.dedup();
+        Ok(())
+    }
 }
 
 fn enumerate(
     g: &Grounder,
-    init: &HashSet<(u32, Vec<u32>)>,
+    init: &HashSet<Key>,
     s: &Schema,
     depth: usize,
     binding: &mut Vec<u32>,
@@ -537,7 +624,7 @@ fn enumerate(
 
 fn bind_free(
     g: &Grounder,
-    init: &HashSet<(u32, Vec<u32>)>,
+    init: &HashSet<Key>,
     s: &Schema,
     k: usize,
     binding: &mut Vec<u32>,

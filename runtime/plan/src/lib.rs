@@ -5,29 +5,34 @@
 //!        │                                 │
 //!        │                        search: GBFS / A* × h_FF, h_add, h_max, LM-cut
 //!        │                                 ▼
-//!        └──────────validate◀──────── plan (steps in PDDL plan format)
+//!        └──────────validate◀──────── plan: Steps (schema index + object symbols)
 //! ```
 //!
 //! The crate is pure: it takes compiled domains (from faber source through
 //! the checker, or from PDDL through [`faber_compiler::pddl`]) and returns
-//! values. The CLI (`faber plan`, `faber validate`) reads files and prints.
-//! Architecture invariant: the validator ([`validate`]) shares no code with
-//! grounding or search, so that it is a real check of their plans.
+//! typed values: [`plan`] gives a [`Report`] (an [`Outcome`]: solved with
+//! [`Step`]s, unsolvable, or which [`Limit`] was hit; search [`Stats`]; what
+//! [`Grounding`] made). Steps become text only through [`step_text`]. The
+//! CLI (`faber plan`, `faber validate`) reads files, words the advice
+//! about its flags, builds JSON and prints. Architecture invariant: the
+//! validator ([`validate`]) shares no code with grounding or search, so
+//! that it is a real check of their plans.
 
 pub mod ground;
 pub mod heuristic;
 pub mod lmcut;
 pub mod search;
+pub mod step;
 pub mod task;
 pub mod validate;
 
 pub use ground::{GroundError, ground};
 pub use search::{Algorithm, Heuristic, Limit, Limits, Outcome, Stats};
+pub use step::{Step, step_text, texts};
 pub use task::Task;
-pub use validate::{Failure, Step, validate};
+pub use validate::{Failure, resolve, validate};
 
 use faber_compiler::ir::{Domain, Problem};
-use serde::Serialize;
 use std::time::Instant;
 
 /// How to plan.
@@ -51,86 +56,45 @@ impl Default for Options {
     }
 }
 
-/// The result of [`plan`]: the outcome with statistics, serialisable for `--json`.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct Report {
-    /// `"solved"`, `"unsolvable"` or `"limit"`.
-    pub status: &'static str,
-    /// The plan's steps in PDDL plan format (`(pick a b)`), when solved.
-    pub plan: Option<Vec<String>>,
-    /// Its length.
-    pub length: Option<usize>,
-    /// Why no plan exists, or which limit was hit.
-    pub reason: Option<String>,
-    /// `gbfs` or `astar`.
-    pub search: &'static str,
-    /// The heuristic's name.
-    pub heuristic: &'static str,
+/// What grounding made of a problem.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Grounding {
     /// Fluent facts after grounding.
     pub facts: usize,
     /// Ground operators after reachability pruning.
     pub operators: usize,
     /// Grounding time in microseconds.
-    pub ground_micros: u64,
-    /// Search statistics.
+    pub micros: u64,
+}
+
+/// The result of [`plan`].
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Report {
+    /// A plan, no plan, or the limit hit.
+    pub outcome: Outcome,
+    /// What the search did.
     pub stats: Stats,
-    /// The plan's steps as values, for validation (not serialised).
-    #[serde(skip)]
-    pub steps: Vec<Step>,
+    /// What grounding made.
+    pub grounding: Grounding,
 }
 
-/// The steps of a plan of operator indices.
-pub fn steps(task: &Task, ops: &[u32]) -> Vec<Step> {
-    ops.iter()
-        .map(|&o| {
-            let op = &task.ops[o as usize];
-            Step {
-                action: task
-                    .schema_names
-                    .get(op.schema)
-                    .cloned()
-                    .unwrap_or_default(),
-                args: op.args.clone(),
-                span: None,
-            }
-        })
-        .collect()
-}
-
-/// Grounds and searches one problem.
+/// Grounds and searches one problem. The time limit counts grounding too.
 pub fn plan(d: &Domain, p: &Problem, opts: &Options) -> Result<Report, GroundError> {
     let t0 = Instant::now();
     let task = ground(d, p)?;
-    let ground_micros = t0.elapsed().as_micros() as u64;
+    let grounding = Grounding {
+        facts: task.facts.len(),
+        operators: task.ops.len(),
+        micros: t0.elapsed().as_micros() as u64,
+    };
     let mut limits = opts.limits;
     if let Some(t) = limits.time {
         limits.time = Some(t.saturating_sub(t0.elapsed()));
     }
     let (outcome, stats) = search::search(&task, opts.algorithm, opts.heuristic, limits);
-    let (status, steps, reason) = match outcome {
-        Outcome::Plan(ops) => ("solved", steps(&task, &ops), None),
-        Outcome::Unsolvable(why) => (
-            "unsolvable",
-            Vec::new(),
-            Some(format!("no plan exists: {why}")),
-        ),
-        Outcome::Limit(l) => ("limit", Vec::new(), Some(l.to_string())),
-    };
-    let solved = status == "solved";
     Ok(Report {
-        status,
-        plan: solved.then(|| steps.iter().map(Step::pddl).collect()),
-        length: solved.then_some(steps.len()),
-        reason,
-        search: match opts.algorithm {
-            Algorithm::Gbfs => "gbfs",
-            Algorithm::Astar => "astar",
-        },
-        heuristic: opts.heuristic.name(),
-        facts: task.facts.len(),
-        operators: task.ops.len(),
-        ground_micros,
+        outcome: outcome.map(|ops| task.steps(&ops)),
         stats,
-        steps,
+        grounding,
     })
 }

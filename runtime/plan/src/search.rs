@@ -8,13 +8,14 @@
 //! A* when it is expanded (so its plans are optimal with an admissible
 //! heuristic). A* reopens a state reached again more cheaply.
 //!
-//! The search ends with a plan, with [`Outcome::Unsolvable`] when the
-//! reachable space (less proven dead ends) is exhausted, or with
-//! [`Outcome::Limit`] naming the limit that was hit: these are different
-//! answers and are reported differently.
+//! The search ends with a plan ([`Outcome::Solved`], operator indices),
+//! with [`Outcome::Unsolvable`] when the reachable space (less proven dead
+//! ends) is exhausted, or with [`Outcome::Limit`] naming the limit that was
+//! hit: these are different answers and are reported differently.
 
 use crate::heuristic::{Kind, Relaxed};
 use crate::lmcut::LmCut;
+use crate::step::Step;
 use crate::task::{Task, facts_of};
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
@@ -50,7 +51,7 @@ impl Heuristic {
         matches!(self, Heuristic::Max | Heuristic::LmCut | Heuristic::Blind)
     }
 
-    /// The name used on the command line.
+    /// Its short name (`ff`, `add`, `max`, `lmcut`, `blind`).
     pub fn name(self) -> &'static str {
         match self {
             Heuristic::Ff => "ff",
@@ -84,40 +85,63 @@ pub enum Limit {
     Memory(u64),
 }
 
+/// Which limit, and that it ended the search: `expansion limit of 10
+/// reached before a plan was found`.
 impl std::fmt::Display for Limit {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            Limit::Time(d) => write!(
-                f,
-                "time limit of {:.1} s reached before a plan was found (raise it with --time-limit)",
-                d.as_secs_f64()
-            ),
-            Limit::Expansions(n) => write!(
-                f,
-                "expansion limit of {n} reached before a plan was found (raise it with --max-expansions)"
-            ),
-            Limit::Memory(b) => write!(
-                f,
-                "memory limit of {} MiB reached before a plan was found (raise it with --memory-limit)",
-                b / (1 << 20)
-            ),
-        }
+            Limit::Time(d) => write!(f, "time limit of {:.1} s", d.as_secs_f64()),
+            Limit::Expansions(n) => write!(f, "expansion limit of {n}"),
+            Limit::Memory(b) => write!(f, "memory limit of {} MiB", b / (1 << 20)),
+        }?;
+        f.write_str(" reached before a plan was found")
     }
 }
 
-/// How a search ended.
+/// How planning ended. The search answers with operator indices into
+/// [`Task::ops`] (`Outcome<Vec<u32>>`); [`crate::plan`] with [`Step`]s.
 #[derive(Debug, Clone, PartialEq, Eq)]
-pub enum Outcome {
-    /// A plan: operator indices into [`Task::ops`].
-    Plan(Vec<u32>),
-    /// The search space is exhausted: no plan exists.
+pub enum Outcome<P = Vec<Step>> {
+    /// A plan.
+    Solved(P),
+    /// No plan exists (the search space is exhausted, or grounding showed
+    /// it); why, in words.
     Unsolvable(String),
     /// A limit was hit; whether a plan exists is unknown.
     Limit(Limit),
 }
 
-/// What the search did (serialised as it is in `faber plan --json`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]
+impl<P> Outcome<P> {
+    /// The plan, when there is one.
+    pub fn plan(&self) -> Option<&P> {
+        match self {
+            Outcome::Solved(p) => Some(p),
+            _ => None,
+        }
+    }
+
+    /// The same outcome with the plan mapped.
+    pub fn map<Q>(self, f: impl FnOnce(P) -> Q) -> Outcome<Q> {
+        match self {
+            Outcome::Solved(p) => Outcome::Solved(f(p)),
+            Outcome::Unsolvable(why) => Outcome::Unsolvable(why),
+            Outcome::Limit(l) => Outcome::Limit(l),
+        }
+    }
+
+    /// Why there is no plan, in words (`no plan exists: …`, or the limit
+    /// hit); `None` when solved.
+    pub fn reason(&self) -> Option<String> {
+        match self {
+            Outcome::Solved(_) => None,
+            Outcome::Unsolvable(why) => Some(format!("no plan exists: {why}")),
+            Outcome::Limit(l) => Some(l.to_string()),
+        }
+    }
+}
+
+/// What the search did.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct Stats {
     /// States expanded.
     pub expanded: u64,
@@ -134,7 +158,6 @@ pub struct Stats {
     /// h of the initial state (`None` for a dead end).
     pub initial_h: Option<u32>,
     /// Search time (grounding excluded), in microseconds.
-    #[serde(rename = "search_micros")]
     pub micros: u64,
 }
 
@@ -297,7 +320,12 @@ struct Node {
 }
 
 /// Searches for a plan.
-pub fn search(task: &Task, algo: Algorithm, h: Heuristic, limits: Limits) -> (Outcome, Stats) {
+pub fn search(
+    task: &Task,
+    algo: Algorithm,
+    h: Heuristic,
+    limits: Limits,
+) -> (Outcome<Vec<u32>>, Stats) {
     let start = Instant::now();
     let mut stats = Stats::default();
     let out = run(task, algo, h, limits, start, &mut stats);
@@ -322,7 +350,7 @@ fn run(
     limits: Limits,
     start: Instant,
     stats: &mut Stats,
-) -> Outcome {
+) -> Outcome<Vec<u32>> {
     if let Some(why) = &task.unsolvable {
         return Outcome::Unsolvable(why.clone());
     }
@@ -359,7 +387,7 @@ fn run(
     });
     if algo == Algorithm::Gbfs && task.is_goal(&task.init) {
         stats.states = 1;
-        return Outcome::Plan(Vec::new());
+        return Outcome::Solved(Vec::new());
     }
     open.push(Reverse((h0, 0, 0, root)));
     // GBFS with h_FF keeps a second open list of states reached by helpful
@@ -395,7 +423,7 @@ fn run(
         cur.copy_from_slice(store.get(id));
         if algo == Algorithm::Astar && task.is_goal(&cur) {
             stats.states = store.len as u64;
-            return Outcome::Plan(extract(&nodes, id));
+            return Outcome::Solved(extract(&nodes, id));
         }
         if let Some(n) = limits.expansions
             && stats.expanded >= n
@@ -477,7 +505,7 @@ fn run(
             };
             if algo == Algorithm::Gbfs && task.is_goal(&next) {
                 stats.states = store.len as u64;
-                return Outcome::Plan(extract(&nodes, sid));
+                return Outcome::Solved(extract(&nodes, sid));
             }
             counter += 1;
             match algo {

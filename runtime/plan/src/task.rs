@@ -4,17 +4,19 @@
 //! one of its problems. Only *fluent* facts (atoms some action adds or
 //! deletes, and that are reachable) get an index; static facts were checked
 //! during grounding and are gone. A state is a bitset over fact indices,
-//! `words` `u64`s long.
+//! `words` `u64`s long. Operators name their schema by index and their
+//! objects by symbol, as the [`Step`]s of a plan do.
+
+use crate::step::Step;
+use faber_compiler::ir::Symbol;
 
 /// A ground operator: an action schema with its parameters bound.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Operator {
-    /// `pick(a, b)` for display.
-    pub name: String,
     /// Index of the action schema in [`faber_compiler::ir::Domain::actions`].
     pub schema: usize,
-    /// The objects bound to the schema's parameters, by name.
-    pub args: Vec<String>,
+    /// The objects bound to the schema's parameters.
+    pub args: Vec<Symbol>,
     /// Fluent facts that must hold (sorted, no duplicates).
     pub pre: Vec<u32>,
     /// Fluent facts that must not hold.
@@ -26,15 +28,12 @@ pub struct Operator {
 }
 
 impl Operator {
-    /// The step in PDDL plan format: `(pick a b)`.
-    pub fn pddl(&self, action_name: &str) -> String {
-        let mut s = format!("({action_name}");
-        for a in &self.args {
-            s.push(' ');
-            s.push_str(a);
+    /// The plan step this operator takes.
+    pub fn step(&self) -> Step {
+        Step {
+            schema: self.schema,
+            args: self.args.clone(),
         }
-        s.push(')');
-        s
     }
 }
 
@@ -55,8 +54,6 @@ pub struct Task {
     pub words: usize,
     /// Set when grounding already shows that no plan exists, with the reason.
     pub unsolvable: Option<String>,
-    /// Names of the schemas, by index (for plan output).
-    pub schema_names: Vec<String>,
 }
 
 /// True when fact `f` holds in `state`.
@@ -115,10 +112,9 @@ impl Task {
         self.goal.iter().all(|&f| has(state, f)) && !self.goal_neg.iter().any(|&f| has(state, f))
     }
 
-    /// The plan step of an operator in PDDL plan format.
-    pub fn step_text(&self, op: usize) -> String {
-        let o = &self.ops[op];
-        o.pddl(self.schema_names.get(o.schema).map_or("?", String::as_str))
+    /// The steps of a plan of operator indices (as the search returns it).
+    pub fn steps(&self, ops: &[u32]) -> Vec<Step> {
+        ops.iter().map(|&o| self.ops[o as usize].step()).collect()
     }
 }
 

@@ -3,39 +3,23 @@
 //! Independent of grounding and search on purpose: the plan is replayed on
 //! sets of ground atoms built straight from the IR (the problem's `init`
 //! plus ground facts among the domain's clauses), each step's action schema
-//! instantiated with the step's objects. The first step that names an
-//! unknown action or object, or whose precondition does not hold, stops the
-//! replay and is reported with the ground precondition that failed; after
-//! the last step every goal literal must hold.
+//! instantiated with the step's objects. The first step whose schema,
+//! objects or sorts do not fit, or whose precondition does not hold, stops
+//! the replay and is reported with the ground precondition that failed;
+//! after the last step every goal literal must hold.
+//!
+//! Plans are typed [`Step`]s. A plan file's steps name their action and
+//! objects; [`resolve`] turns them into steps at the edge, naming the first
+//! unknown action or object (or wrong number of objects) it meets.
+//! Messages show steps as the caller writes them (a plan file's own text,
+//! or [`crate::texts`] of a plan), one text per step.
 
+use crate::step::Step;
 use faber_compiler::diag::Diagnostic;
 use faber_compiler::ir::{Domain, Literal, Problem, SortId, Symbol, Term};
+use faber_compiler::pddl::plan::Step as Written;
 use faber_compiler::span::Span;
 use std::collections::HashSet;
-
-/// One step to validate.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Step {
-    /// The action's name.
-    pub action: String,
-    /// Its objects.
-    pub args: Vec<String>,
-    /// Where it was written (for diagnostics).
-    pub span: Option<Span>,
-}
-
-impl Step {
-    /// The step in PDDL plan format.
-    pub fn pddl(&self) -> String {
-        let mut s = format!("({}", self.action);
-        for a in &self.args {
-            s.push(' ');
-            s.push_str(a);
-        }
-        s.push(')');
-        s
-    }
-}
 
 /// Why a plan is not valid.
 #[derive(Debug, Clone, PartialEq)]
@@ -85,13 +69,14 @@ pub enum Failure {
 }
 
 impl Failure {
-    /// A one-line message naming the step.
-    pub fn message(&self, steps: &[Step]) -> String {
+    /// A one-line message naming the step; `texts[i]` is how step `i` is
+    /// shown.
+    pub fn message(&self, texts: &[String]) -> String {
         let at = |i: usize| {
             format!(
                 "step {} `{}`",
                 i + 1,
-                steps.get(i).map_or(String::new(), Step::pddl)
+                texts.get(i).map_or("", String::as_str)
             )
         };
         match self {
@@ -121,8 +106,9 @@ impl Failure {
     }
 
     /// The failure as a diagnostic (`E0808`, `E0809`, `E0810`) at the step's
-    /// span, or at `whole` (the plan file) when the step has none.
-    pub fn diagnostic(&self, steps: &[Step], whole: Span) -> Diagnostic {
+    /// span (`spans[i]` is where step `i` was written), or at `whole` (the
+    /// plan file) when the step has none; `texts` as for [`Failure::message`].
+    pub fn diagnostic(&self, texts: &[String], spans: &[Span], whole: Span) -> Diagnostic {
         let (code, step) = match self {
             Failure::UnknownAction { step }
             | Failure::Arity { step, .. }
@@ -131,11 +117,8 @@ impl Failure {
             Failure::NotApplicable { step, .. } => ("E0809", Some(*step)),
             Failure::GoalNotReached { .. } => ("E0810", None),
         };
-        let span = step
-            .and_then(|i| steps.get(i))
-            .and_then(|s| s.span)
-            .unwrap_or(whole);
-        let d = Diagnostic::error(code, span, self.message(steps));
+        let span = step.and_then(|i| spans.get(i)).copied().unwrap_or(whole);
+        let d = Diagnostic::error(code, span, self.message(texts));
         match self {
             Failure::NotApplicable { .. } => {
                 d.with_primary_label("not applicable in the state reached by the steps before it")
@@ -229,48 +212,78 @@ fn objects(d: &Domain, p: &Problem) -> Vec<(Symbol, SortId)> {
     out
 }
 
-/// Replays a plan; `Ok` with the final state when it is valid.
-pub fn validate(d: &Domain, p: &Problem, steps: &[Step]) -> Result<HashSet<String>, Failure> {
+/// A plan file's steps as typed steps: each action found by name and
+/// number of objects, each object by name among the problem's. The first
+/// step naming an unknown action or object, or giving an action the wrong
+/// number of objects, is the failure (sorts are the validator's to check).
+pub fn resolve(d: &Domain, p: &Problem, written: &[Written]) -> Result<Vec<Step>, Failure> {
     let objs = objects(d, p);
-    let mut state = initial_state(d, p);
-    for (i, st) in steps.iter().enumerate() {
-        let Some(a) = d
+    let mut out = Vec::with_capacity(written.len());
+    for (i, st) in written.iter().enumerate() {
+        let named = |a: &&faber_compiler::ir::ActionSchema| d.name(a.name) == st.action;
+        let Some(schema) = d
             .actions
             .iter()
-            .find(|a| d.name(a.name) == st.action && a.params.len() == st.args.len())
+            .position(|a| named(&a) && a.params.len() == st.args.len())
         else {
-            return Err(
-                match d.actions.iter().find(|a| d.name(a.name) == st.action) {
-                    Some(a) => Failure::Arity {
-                        step: i,
-                        expected: a.params.len(),
-                    },
-                    None => Failure::UnknownAction { step: i },
+            return Err(match d.actions.iter().find(named) {
+                Some(a) => Failure::Arity {
+                    step: i,
+                    expected: a.params.len(),
                 },
-            );
+                None => Failure::UnknownAction { step: i },
+            });
         };
         let mut args = Vec::with_capacity(st.args.len());
-        for (arg, param) in st.args.iter().zip(&a.params) {
-            let Some(&(sym, sort)) = objs.iter().find(|(s, _)| d.name(*s) == arg) else {
+        for arg in &st.args {
+            let Some(&(sym, _)) = objs.iter().find(|(s, _)| d.name(*s) == arg) else {
                 return Err(Failure::UnknownObject {
                     step: i,
                     object: arg.clone(),
                 });
             };
+            args.push(sym);
+        }
+        out.push(Step { schema, args });
+    }
+    Ok(out)
+}
+
+/// Replays a plan; `Ok` with the final state when it is valid.
+pub fn validate(d: &Domain, p: &Problem, steps: &[Step]) -> Result<HashSet<String>, Failure> {
+    let objs = objects(d, p);
+    let mut state = initial_state(d, p);
+    for (i, st) in steps.iter().enumerate() {
+        let Some(a) = d.actions.get(st.schema) else {
+            return Err(Failure::UnknownAction { step: i });
+        };
+        if a.params.len() != st.args.len() {
+            return Err(Failure::Arity {
+                step: i,
+                expected: a.params.len(),
+            });
+        }
+        for (&sym, param) in st.args.iter().zip(&a.params) {
+            let Some(&(_, sort)) = objs.iter().find(|(s, _)| *s == sym) else {
+                return Err(Failure::UnknownObject {
+                    step: i,
+                    object: d.name(sym).to_string(),
+                });
+            };
             if !d.is_subsort(sort, param.sort) {
                 return Err(Failure::WrongSort {
                     step: i,
-                    object: arg.clone(),
+                    object: d.name(sym).to_string(),
                     param: d.name(param.name).to_string(),
                     sort: d.name(d.sort(param.sort).name).to_string(),
                 });
             }
-            args.push(sym);
         }
+        let args = &st.args;
         for l in &a.pre {
             let g = Literal {
                 positive: l.positive,
-                atom: subst(&l.atom, &args),
+                atom: subst(&l.atom, args),
             };
             if !holds(d, &state, &g) {
                 return Err(Failure::NotApplicable {
@@ -279,9 +292,9 @@ pub fn validate(d: &Domain, p: &Problem, steps: &[Step]) -> Result<HashSet<Strin
                 });
             }
         }
-        let adds: Vec<String> = a.add.iter().map(|t| show(d, &subst(t, &args))).collect();
+        let adds: Vec<String> = a.add.iter().map(|t| show(d, &subst(t, args))).collect();
         for t in &a.del {
-            state.remove(&show(d, &subst(t, &args)));
+            state.remove(&show(d, &subst(t, args)));
         }
         state.extend(adds);
     }

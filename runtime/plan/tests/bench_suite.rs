@@ -4,7 +4,7 @@
 
 mod common;
 
-use faber_plan::{Algorithm, Heuristic, Limits, Options, plan, validate};
+use faber_plan::{Algorithm, Heuristic, Limit, Limits, Options, Outcome, plan, texts, validate};
 use std::time::Duration;
 
 #[test]
@@ -22,21 +22,21 @@ fn gbfs_ff_solves_all_46_and_every_plan_validates() {
             },
         };
         let r = plan(&ir, p, &opts).expect("grounds");
-        if r.status != "solved" {
-            failures.push(format!("{}/{}: {:?}", c.domain, c.problem, r.reason));
+        let Outcome::Solved(steps) = &r.outcome else {
+            failures.push(format!("{}/{}: {:?}", c.domain, c.problem, r.outcome));
             continue;
-        }
-        if let Err(f) = validate(&ir, p, &r.steps) {
+        };
+        if let Err(f) = validate(&ir, p, steps) {
             failures.push(format!(
                 "{}/{}: {}",
                 c.domain,
                 c.problem,
-                f.message(&r.steps)
+                f.message(&texts(&ir, steps, None))
             ));
         }
         if let Some(o) = c.optimal {
             assert!(
-                r.steps.len() >= o,
+                steps.len() >= o,
                 "{}/{}: shorter than optimal",
                 c.domain,
                 c.problem
@@ -62,28 +62,30 @@ fn astar_lmcut_finds_the_optimal_lengths_where_it_finishes() {
             },
         };
         let r = plan(&ir, p, &opts).expect("grounds");
-        if r.status == "solved" {
+        if let Outcome::Solved(steps) = &r.outcome {
             finished += 1;
             assert!(
-                validate(&ir, p, &r.steps).is_ok(),
+                validate(&ir, p, steps).is_ok(),
                 "{}/{}",
                 c.domain,
                 c.problem
             );
-            if c.optimal != Some(r.steps.len()) {
+            if c.optimal != Some(steps.len()) {
                 wrong.push(format!(
                     "{}/{}: {} vs {:?}",
                     c.domain,
                     c.problem,
-                    r.steps.len(),
+                    steps.len(),
                     c.optimal
                 ));
             }
         } else {
             assert_eq!(
-                r.status, "limit",
-                "{}/{}: {:?}",
-                c.domain, c.problem, r.reason
+                r.outcome,
+                Outcome::Limit(Limit::Expansions(400)),
+                "{}/{}",
+                c.domain,
+                c.problem
             );
         }
     }

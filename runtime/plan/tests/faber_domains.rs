@@ -3,7 +3,7 @@
 
 use faber_compiler::resolve::NoFiles;
 use faber_compiler::{SourceMap, ir};
-use faber_plan::{Algorithm, Heuristic, Limits, Options, plan, validate};
+use faber_plan::{Algorithm, Heuristic, Limits, Options, Outcome, plan, texts, validate};
 use std::path::Path;
 
 fn compile(rel: &str) -> ir::Domain {
@@ -39,9 +39,14 @@ fn solve(
         limits: Limits::default(),
     };
     let r = plan(d, p, &opts).expect("grounds");
-    assert_eq!(r.status, "solved", "{:?}", r.reason);
-    validate(d, p, &r.steps).unwrap_or_else(|f| panic!("{}", f.message(&r.steps)));
-    r.steps.iter().map(|s| s.action.clone()).collect()
+    let Outcome::Solved(steps) = &r.outcome else {
+        panic!("no plan: {:?}", r.outcome);
+    };
+    validate(d, p, steps).unwrap_or_else(|f| panic!("{}", f.message(&texts(d, steps, None))));
+    steps
+        .iter()
+        .map(|s| d.name(d.actions[s.schema].name).to_string())
+        .collect()
 }
 
 #[test]

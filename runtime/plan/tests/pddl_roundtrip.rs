@@ -6,14 +6,17 @@
 //! * faber → PDDL → faber is the identity after formatting (comments and
 //!   blank lines aside): the source of an import, exported and imported
 //!   again, prints the same; so does a STRIPS faber file.
+//!
+//! A plan goes from one IR to another as a plan file would carry it: as
+//! text, read and resolved against the other IR's names.
 
 mod common;
 
-use faber_compiler::pddl::{self, read, to_ast, write};
+use faber_compiler::pddl::{self, plan::read_plan, read, to_ast, write};
 use faber_compiler::resolve::NoFiles;
 use faber_compiler::span::{FileId, SourceMap};
 use faber_compiler::{ir, print};
-use faber_plan::{Options, Step, plan, validate};
+use faber_plan::{Failure, Options, Outcome, Step, plan, resolve, texts, validate};
 
 fn faber_source(dt: &str, pt: &str) -> String {
     let (d, _) = read::read_domain(FileId(0), dt).expect("domain");
@@ -51,8 +54,26 @@ fn export(d: &ir::Domain) -> (String, String) {
 
 fn solve(d: &ir::Domain) -> Vec<Step> {
     let r = plan(d, &d.problems[0], &Options::default()).expect("grounds");
-    assert_eq!(r.status, "solved", "{:?}", r.reason);
-    r.steps
+    match r.outcome {
+        Outcome::Solved(steps) => steps,
+        other => panic!("no plan: {other:?}"),
+    }
+}
+
+/// A plan of `from` replayed on `on`'s problem `p`, carried as plan text.
+fn valid_on(
+    from: &ir::Domain,
+    steps: &[Step],
+    on: &ir::Domain,
+    p: &ir::Problem,
+) -> Result<(), String> {
+    let texts = texts(from, steps, None);
+    let text: String = texts.iter().map(|t| format!("{t}\n")).collect();
+    let written = read_plan(FileId(2), &text).expect("reads its own plan");
+    resolve(on, p, &written)
+        .and_then(|s| validate(on, p, &s))
+        .map(|_| ())
+        .map_err(|f: Failure| f.message(&texts))
 }
 
 #[test]
@@ -70,18 +91,16 @@ fn pddl_to_faber_to_pddl_keeps_plans_valid_on_every_benchmark_domain() {
         let fab = faber_source(&dt, &pt);
         let ir_b = compile(&fab);
         let (dt2, pt2) = export(&ir_b);
-        let (ir_c, _) = pddl::read_ir(FileId(0), &dt2, FileId(1), &pt2)
+        let (ir_c, _, _) = pddl::read_ir(FileId(0), &dt2, FileId(1), &pt2)
             .unwrap_or_else(|e| panic!("exported PDDL does not read:\n{dt2}\n{e:#?}"));
         let irs = [&ir_a, &ir_b, &ir_c];
         for (i, from) in irs.iter().enumerate() {
             let steps = solve(from);
             for (j, on) in irs.iter().enumerate() {
-                if let Err(f) = validate(on, &on.problems[0], &steps) {
+                if let Err(m) = valid_on(from, &steps, on, &on.problems[0]) {
                     panic!(
-                        "{}/{}: plan from IR {i} invalid on IR {j}: {}",
-                        c.domain,
-                        c.problem,
-                        f.message(&steps)
+                        "{}/{}: plan from IR {i} invalid on IR {j}: {m}",
+                        c.domain, c.problem
                     );
                 }
             }
@@ -145,14 +164,14 @@ fn faber_domains_exported_to_pddl_give_plans_valid_in_faber() {
             .expect("problem");
         let dt = write::write_domain(&ir).unwrap_or_else(|e| panic!("{file}: {e:?}"));
         let pt = write::write_problem(&ir, p).unwrap_or_else(|e| panic!("{file}: {e:?}"));
-        let (pddl_ir, _) = pddl::read_ir(FileId(0), &dt, FileId(1), &pt)
+        let (pddl_ir, _, _) = pddl::read_ir(FileId(0), &dt, FileId(1), &pt)
             .unwrap_or_else(|e| panic!("{file} exported:\n{dt}\n{pt}\n{e:#?}"));
         let steps = solve(&pddl_ir);
-        validate(&ir, p, &steps).unwrap_or_else(|f| panic!("{file}: {}", f.message(&steps)));
+        valid_on(&pddl_ir, &steps, &ir, p).unwrap_or_else(|m| panic!("{file}: {m}"));
         let native = plan(&ir, p, &Options::default()).expect("grounds");
         assert_eq!(
-            native.steps.len(),
-            steps.len(),
+            native.outcome.plan().map(Vec::len),
+            Some(steps.len()),
             "{file}: same plan length both ways"
         );
     }

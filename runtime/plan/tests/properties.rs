@@ -8,8 +8,9 @@ use faber_compiler::ir::{
 };
 use faber_compiler::pddl;
 use faber_compiler::span::FileId;
-use faber_plan::{Algorithm, Heuristic, Limits, Options, plan, validate};
+use faber_plan::{Algorithm, Heuristic, Limit, Limits, Options, Outcome, plan, texts, validate};
 use proptest::prelude::*;
+use std::time::Duration;
 
 /// A random propositional STRIPS task: `nf` facts, actions as (pre, add, del) bit masks.
 fn domain(nf: usize, actions: &[(u16, u16, u16)], init: u16, goal: u16) -> Domain {
@@ -90,19 +91,20 @@ fn run(d: &Domain, algorithm: Algorithm, heuristic: Heuristic) -> Option<usize> 
     };
     let p = &d.problems[0];
     let r = plan(d, p, &opts).expect("grounds");
-    assert_ne!(r.status, "limit", "tiny tasks never hit the limit");
-    if r.status == "solved" {
-        if let Err(f) = validate(d, p, &r.steps) {
-            panic!(
-                "{:?}/{:?} returned an invalid plan: {}",
-                algorithm,
-                heuristic,
-                f.message(&r.steps)
-            );
+    match &r.outcome {
+        Outcome::Solved(steps) => {
+            if let Err(f) = validate(d, p, steps) {
+                panic!(
+                    "{:?}/{:?} returned an invalid plan: {}",
+                    algorithm,
+                    heuristic,
+                    f.message(&texts(d, steps, None))
+                );
+            }
+            Some(steps.len())
         }
-        Some(r.steps.len())
-    } else {
-        None
+        Outcome::Unsolvable(_) => None,
+        Outcome::Limit(l) => panic!("tiny tasks never hit the limit: {l}"),
     }
 }
 
@@ -202,7 +204,7 @@ proptest! {
         cg in prop::collection::vec(any::<usize>(), 6),
     ) {
         let text = blocks_problem(n, &towers(n, &ci), &towers(n, &cg));
-        let (d, _) = pddl::read_ir(FileId(0), BLOCKS, FileId(1), &text).expect("reads");
+        let (d, _, _) = pddl::read_ir(FileId(0), BLOCKS, FileId(1), &text).expect("reads");
         let gbfs = run(&d, Algorithm::Gbfs, Heuristic::Ff).expect("blocks world is always solvable");
         let astar = run(&d, Algorithm::Astar, Heuristic::LmCut).expect("solvable");
         let hmax = run(&d, Algorithm::Astar, Heuristic::Max).expect("solvable");
@@ -240,23 +242,26 @@ fn an_exhausted_search_space_is_reported_as_no_plan_not_as_a_limit() {
             },
         )
         .expect("grounds");
-        assert_eq!(r.status, "unsolvable");
         assert!(
-            r.reason
+            matches!(r.outcome, Outcome::Unsolvable(_)),
+            "{:?}",
+            r.outcome
+        );
+        let reason = r.outcome.reason();
+        assert!(
+            reason
                 .as_deref()
                 .is_some_and(|m| m.starts_with("no plan exists")),
-            "{:?}",
-            r.reason
+            "{reason:?}"
         );
     }
     // A goal no action can reach is found during grounding.
     let d = domain(3, &[(0b001, 0b010, 0)], 0b001, 0b100);
     let r = plan(&d, &d.problems[0], &Options::default()).expect("grounds");
-    assert_eq!(r.status, "unsolvable");
     assert!(
-        r.reason.as_deref().is_some_and(|m| m.contains("p2")),
+        matches!(&r.outcome, Outcome::Unsolvable(why) if why.contains("p2")),
         "{:?}",
-        r.reason
+        r.outcome
     );
 }
 
@@ -268,64 +273,48 @@ fn limits_end_the_search_with_a_message_naming_the_limit() {
         &towers(6, &[0, 1, 2, 3, 4, 5]),
         &towers(6, &[0, 0, 1, 2, 3, 4]),
     );
-    let (d, _) = pddl::read_ir(FileId(0), BLOCKS, FileId(1), &text).expect("reads");
+    let (d, _, _) = pddl::read_ir(FileId(0), BLOCKS, FileId(1), &text).expect("reads");
     let p = &d.problems[0];
-    let opts = |limits| Options {
-        algorithm: Algorithm::Astar,
-        heuristic: Heuristic::Blind,
-        limits,
-    };
-    let r = plan(
-        &d,
-        p,
-        &opts(Limits {
-            expansions: Some(10),
-            ..Limits::default()
-        }),
-    )
-    .expect("grounds");
-    assert_eq!(r.status, "limit");
-    assert!(
-        r.reason
-            .as_deref()
-            .is_some_and(|m| m.contains("expansion limit of 10")),
-        "{:?}",
-        r.reason
-    );
-    let r = plan(
-        &d,
-        p,
-        &opts(Limits {
-            time: Some(std::time::Duration::ZERO),
-            ..Limits::default()
-        }),
-    )
-    .expect("grounds");
-    assert_eq!(r.status, "limit");
-    assert!(
-        r.reason
-            .as_deref()
-            .is_some_and(|m| m.contains("time limit")),
-        "{:?}",
-        r.reason
-    );
-    let r = plan(
-        &d,
-        p,
-        &opts(Limits {
-            memory: Some(1),
-            ..Limits::default()
-        }),
-    )
-    .expect("grounds");
-    assert_eq!(r.status, "limit");
-    assert!(
-        r.reason
-            .as_deref()
-            .is_some_and(|m| m.contains("memory limit")),
-        "{:?}",
-        r.reason
-    );
+    let cases = [
+        (
+            Limits {
+                expansions: Some(10),
+                ..Limits::default()
+            },
+            Limit::Expansions(10),
+            "expansion limit of 10",
+        ),
+        (
+            Limits {
+                time: Some(Duration::ZERO),
+                ..Limits::default()
+            },
+            Limit::Time(Duration::ZERO),
+            "time limit",
+        ),
+        (
+            Limits {
+                memory: Some(1),
+                ..Limits::default()
+            },
+            Limit::Memory(1),
+            "memory limit",
+        ),
+    ];
+    for (limits, limit, words) in cases {
+        let opts = Options {
+            algorithm: Algorithm::Astar,
+            heuristic: Heuristic::Blind,
+            limits,
+        };
+        let r = plan(&d, p, &opts).expect("grounds");
+        assert_eq!(r.outcome, Outcome::Limit(limit));
+        let reason = r.outcome.reason();
+        assert!(
+            reason.as_deref().is_some_and(|m| m.contains(words)),
+            "{reason:?}"
+        );
+    }
 }
 
 #[test]
@@ -335,7 +324,7 @@ fn planning_is_deterministic() {
         &towers(5, &[0, 0, 1, 0, 3]),
         &towers(5, &[0, 0, 0, 2, 1]),
     );
-    let (d, _) = pddl::read_ir(FileId(0), BLOCKS, FileId(1), &text).expect("reads");
+    let (d, _, _) = pddl::read_ir(FileId(0), BLOCKS, FileId(1), &text).expect("reads");
     for (a, h) in [
         (Algorithm::Gbfs, Heuristic::Ff),
         (Algorithm::Astar, Heuristic::LmCut),
@@ -349,7 +338,7 @@ fn planning_is_deterministic() {
         let first = plan(&d, &d.problems[0], &o).expect("grounds");
         for _ in 0..3 {
             let again = plan(&d, &d.problems[0], &o).expect("grounds");
-            assert_eq!(again.plan, first.plan);
+            assert_eq!(again.outcome, first.outcome);
             assert_eq!(again.stats.expanded, first.stats.expanded);
         }
     }

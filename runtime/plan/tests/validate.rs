@@ -1,10 +1,12 @@
 //! The validator: a bad plan names its first failing step and the ground
 //! precondition that does not hold; plans in the formats other planners
-//! write are read; unknown actions, objects and sorts are reported.
+//! write are read; unknown actions and objects (when the plan file's steps
+//! are resolved) and wrong sorts (when they are replayed) are reported.
 
+use faber_compiler::ir::Domain;
 use faber_compiler::pddl::{self, plan::read_plan};
-use faber_compiler::span::{FileId, SourceMap};
-use faber_plan::{Failure, Step, validate};
+use faber_compiler::span::{FileId, SourceMap, Span};
+use faber_plan::{Failure, resolve, validate};
 
 const DOMAIN: &str = "(define (domain bw) (:requirements :strips :typing :negative-preconditions)
   (:types block table - object)
@@ -17,21 +19,26 @@ const PROBLEM: &str = "(define (problem p) (:domain bw) (:objects a b c - block 
   (:init (clear a) (clear b) (clear c) (ontable a) (ontable b) (ontable c) (handempty))
   (:goal (and (on a b) (on b c))))";
 
-fn steps(text: &str) -> Vec<Step> {
-    read_plan(FileId(2), text)
-        .expect("reads the plan")
-        .into_iter()
-        .map(|s| Step {
-            action: s.action,
-            args: s.args,
-            span: Some(s.span),
-        })
-        .collect()
+fn domain() -> Domain {
+    let (d, _, _) = pddl::read_ir(FileId(0), DOMAIN, FileId(1), PROBLEM).expect("reads");
+    d
+}
+
+/// The plan's steps as written (their texts, as messages show them) and where.
+fn written(text: &str) -> (Vec<String>, Vec<Span>) {
+    let steps = read_plan(FileId(2), text).expect("reads the plan");
+    let texts = steps
+        .iter()
+        .map(|s| faber_plan::step_text(&s.action, s.args.iter().map(String::as_str)))
+        .collect();
+    (texts, steps.iter().map(|s| s.span).collect())
 }
 
 fn check(plan: &str) -> Result<(), Failure> {
-    let (d, _) = pddl::read_ir(FileId(0), DOMAIN, FileId(1), PROBLEM).expect("reads");
-    validate(&d, &d.problems[0], &steps(plan)).map(|_| ())
+    let d = domain();
+    let p = &d.problems[0];
+    let steps = resolve(&d, p, &read_plan(FileId(2), plan).expect("reads the plan"))?;
+    validate(&d, p, &steps).map(|_| ())
 }
 
 #[test]
@@ -57,11 +64,8 @@ fn the_first_failing_step_and_its_precondition_are_named() {
             precondition: "holding(a)".into()
         }
     );
-    let st = steps(plan);
-    let d = f.diagnostic(
-        &st,
-        faber_compiler::span::Span::new(FileId(2), 0, plan.len()),
-    );
+    let (texts, spans) = written(plan);
+    let d = f.diagnostic(&texts, &spans, Span::new(FileId(2), 0, plan.len()));
     assert_eq!(d.code, "E0809");
     assert_eq!(&plan[d.primary.range()], "(stack a b)");
     assert!(
@@ -86,11 +90,7 @@ fn an_incomplete_plan_names_the_goal_left_false() {
     );
     let mut map = SourceMap::new();
     let file = map.add("p.plan", "");
-    assert_eq!(
-        f.diagnostic(&[], faber_compiler::span::Span::new(file, 0, 0))
-            .code,
-        "E0810"
-    );
+    assert_eq!(f.diagnostic(&[], &[], Span::new(file, 0, 0)).code, "E0810");
 }
 
 #[test]
@@ -114,4 +114,33 @@ fn unknown_actions_objects_and_sorts_are_reported() {
         check("(pick-up t)\n"),
         Err(Failure::WrongSort { step: 0, .. })
     ));
+}
+
+#[test]
+fn typed_steps_that_do_not_fit_the_domain_are_failures_not_panics() {
+    let d = domain();
+    let p = &d.problems[0];
+    let a = d.symbols.get("a").expect("object a");
+    let step = |schema, args| faber_plan::Step { schema, args };
+    assert_eq!(
+        validate(&d, p, &[step(99, vec![a])]),
+        Err(Failure::UnknownAction { step: 0 })
+    );
+    assert_eq!(
+        validate(&d, p, &[step(0, vec![a, a])]),
+        Err(Failure::Arity {
+            step: 0,
+            expected: 1
+        })
+    );
+    // `pick_up` (schema 0) takes a block; the symbol of the action's own
+    // name is no object of the problem.
+    let pick = d.actions[0].name;
+    assert_eq!(
+        validate(&d, p, &[step(0, vec![pick])]),
+        Err(Failure::UnknownObject {
+            step: 0,
+            object: "pick_up".into()
+        })
+    );
 }

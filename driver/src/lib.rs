@@ -1,0 +1,81 @@
+//! faber's driver: the library that does IO for the CLI, the learner and the
+//! language server, so that none of them repeats it.
+//!
+//! - [`FsLoader`]: files from the file system, for `use "…"` and for the
+//!   files a user names, with display names either as given or relative
+//!   to a base folder (machine-independent names for tests).
+//! - [`fab_files`] (the `.fab` files under the paths named),
+//!   [`write_atomic`] and [`write_output`] (`-o FILE`, or standard output).
+//! - [`compile_file`] and [`load_problem`]: a domain with the problem
+//!   chosen, from faber (`.fab`) or PDDL (`.pddl`, with the PDDL spelling
+//!   of renamed names, [`PddlNames`]).
+//!
+//! Nothing here renders diagnostics or prints errors: failures are an
+//! [`Error`] and diagnostics are values, which the caller shows (the only
+//! text written is the output [`write_output`] is asked to write, and its
+//! `wrote FILE` line).
+
+mod files;
+mod load;
+
+pub use files::{FsLoader, fab_files, write_atomic, write_output};
+pub use load::{Loaded, compile_file, is_pddl, load_problem};
+
+pub use faber_compiler::pddl::PddlNames;
+
+use faber_compiler::Diagnostic;
+use std::path::PathBuf;
+
+/// Why the driver could not do what it was asked.
+#[derive(Debug)]
+pub enum Error {
+    /// A file or folder that cannot be read or written.
+    Io {
+        /// The path, as the caller named it.
+        path: PathBuf,
+        /// What went wrong.
+        error: std::io::Error,
+    },
+    /// A path named by the user that does not exist.
+    Missing(PathBuf),
+    /// The input has errors: every diagnostic (warnings too), with spans
+    /// into the caller's `SourceMap`.
+    Invalid(Vec<Diagnostic>),
+    /// The arguments do not fit the input (a PDDL domain without a problem
+    /// file, no problem of that name, …), with the diagnostics (warnings)
+    /// the input had.
+    Usage {
+        /// What is wrong, in one line.
+        message: String,
+        /// Warnings found before.
+        diagnostics: Vec<Diagnostic>,
+    },
+}
+
+impl Error {
+    /// A usage problem with no diagnostics.
+    pub fn usage(message: impl Into<String>) -> Error {
+        Error::Usage {
+            message: message.into(),
+            diagnostics: Vec::new(),
+        }
+    }
+}
+
+/// One line: `path: what went wrong`, the usage message, or how many
+/// errors the input has.
+impl std::fmt::Display for Error {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Error::Io { path, error } => write!(f, "{}: {error}", path.display()),
+            Error::Missing(path) => write!(f, "{}: no such file or directory", path.display()),
+            Error::Invalid(diags) => {
+                let n = diags.iter().filter(|d| d.is_error()).count();
+                write!(f, "{n} error{} in the input", if n == 1 { "" } else { "s" })
+            }
+            Error::Usage { message, .. } => f.write_str(message),
+        }
+    }
+}
+
+impl std::error::Error for Error {}
