@@ -4,7 +4,13 @@
 //! ```text
 //! cargo run --release -p faber-bench --bin plan_bench -- [--peers] [--optimal] [--timeout S] [--dir DIR]
 //! cargo run --release -p faber-bench --bin plan_bench -- single DOMAIN PROBLEM [--astar] [--plan-file F]
+//! cargo run --release -p faber-bench --bin plan_bench -- --derived [--timeout S]
 //! ```
+//!
+//! `--derived` runs the domains with derived predicates instead
+//! (`bench/data/pddl-derived/`): faber's GBFS h_FF against Fast Downward's
+//! lama-first, solved counts and plan lengths (pyperplan has no derived
+//! predicates).
 //!
 //! Every planner runs as its own process (faber as this binary in `single`
 //! mode), so every time is whole-process wall time: reading, parsing,
@@ -211,6 +217,12 @@ fn suite(args: &[String]) -> ExitCode {
             .and_then(|i| args.get(i + 1))
             .cloned()
     };
+    if flag("--derived") {
+        let timeout = value("--timeout")
+            .and_then(|s| s.parse().ok())
+            .unwrap_or(60.0);
+        return derived_suite(Duration::from_secs_f64(timeout));
+    }
     let peers = flag("--peers");
     let optimal = flag("--optimal");
     let runs: usize = value("--runs").and_then(|s| s.parse().ok()).unwrap_or(1);
@@ -423,4 +435,113 @@ fn suite(args: &[String]) -> ExitCode {
         return ExitCode::from(1);
     }
     ExitCode::SUCCESS
+}
+
+/// `--derived`: every problem of `data/pddl-derived/*/`, faber (GBFS h_FF,
+/// plans validated by faber's validator in `single`) beside Fast Downward
+/// (lama-first) when it is installed.
+fn derived_suite(timeout: Duration) -> ExitCode {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("data/pddl-derived");
+    let Ok(me) = std::env::current_exe() else {
+        return ExitCode::from(2);
+    };
+    let fd = fd_script();
+    let tmp = std::env::temp_dir().join(format!("faber_bench_derived_{}", std::process::id()));
+    let _ = std::fs::create_dir_all(&tmp);
+    let mut domains: Vec<PathBuf> = std::fs::read_dir(&root)
+        .map(|r| {
+            r.filter_map(|e| e.ok().map(|e| e.path()))
+                .filter(|p| p.is_dir())
+                .collect()
+        })
+        .unwrap_or_default();
+    domains.sort();
+    println!(
+        "# derived predicates: faber GBFS h_FF / Fast Downward lama-first, timeout {} s",
+        timeout.as_secs_f64()
+    );
+    println!(
+        "{:<14} {:<16} | {:>8} {:>4} | {:>8} {:>4}",
+        "domain", "problem", "faber s", "len", "FD s", "len"
+    );
+    let (mut n, mut cov) = (0, [0usize; 2]);
+    for dom in domains {
+        let mut problems: Vec<PathBuf> = std::fs::read_dir(&dom)
+            .map(|r| r.filter_map(|e| e.ok().map(|e| e.path())).collect())
+            .unwrap_or_default();
+        problems
+            .retain(|p| p.extension().is_some_and(|x| x == "pddl") && !p.ends_with("domain.pddl"));
+        problems.sort();
+        let domain = dom.join("domain.pddl");
+        for problem in problems {
+            n += 1;
+            let plan = tmp.join("faber.plan");
+            let mut c = Command::new(&me);
+            c.arg("single")
+                .arg(&domain)
+                .arg(&problem)
+                .arg("--plan-file")
+                .arg(&plan);
+            let (mut mine, _) = timed(c, timeout);
+            mine.length = if mine.solved {
+                plan_length(&plan)
+            } else {
+                None
+            };
+            let mut cells = vec![cell(&mine)];
+            cov[0] += usize::from(mine.solved);
+            if let Some(fd) = &fd {
+                let fd_plan = tmp.join("fd.plan");
+                let _ = std::fs::remove_file(&fd_plan);
+                let mut c = Command::new("python3");
+                c.arg(fd)
+                    .arg("--overall-time-limit")
+                    .arg(format!("{}s", timeout.as_secs()))
+                    .arg("--plan-file")
+                    .arg(&fd_plan)
+                    .args(["--alias", "lama-first"])
+                    .arg(&domain)
+                    .arg(&problem)
+                    .current_dir(&tmp);
+                let (mut r, _) = timed(c, timeout + Duration::from_secs(5));
+                r.length = if r.solved {
+                    plan_length(&fd_plan)
+                } else {
+                    None
+                };
+                r.solved &= r.length.is_some();
+                cov[1] += usize::from(r.solved);
+                cells.push(cell(&r));
+            }
+            let name = |p: &Path| {
+                p.file_stem()
+                    .map(|s| s.to_string_lossy().into_owned())
+                    .unwrap_or_default()
+            };
+            println!(
+                "{:<14} {:<16} | {}",
+                name(&dom),
+                name(&problem),
+                cells.join(" | ")
+            );
+        }
+    }
+    println!();
+    println!("coverage: faber {}/{n}", cov[0]);
+    if fd.is_some() {
+        println!("coverage: Fast Downward {}/{n}", cov[1]);
+    } else {
+        println!("note: Fast Downward not found (pip install up-fast-downward)");
+    }
+    let _ = std::fs::remove_dir_all(&tmp);
+    if cov[0] == n {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::FAILURE
+    }
+}
+
+fn cell(r: &Run) -> String {
+    let len = r.length.map_or("-".to_string(), |l| l.to_string());
+    format!("{:>8.3} {len:>4}", r.secs)
 }

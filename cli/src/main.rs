@@ -36,6 +36,8 @@ enum Command {
     Pddl(cmd::pddl::Args),
     /// Answer a goal against a `.pl` program or a `.fab` domain.
     Query(cmd::query::QueryArgs),
+    /// Test hypotheses' hs and hg on their labelled examples.
+    Test(cmd::test::Args),
 }
 
 fn main() -> ExitCode {
@@ -93,5 +95,6 @@ fn run() -> ExitCode {
         Command::Validate(a) => cmd::validate::run(a).into(),
         Command::Pddl(a) => cmd::pddl::run(a).into(),
         Command::Query(a) => cmd::query::run(a).into(),
+        Command::Test(a) => cmd::test::run(a).into(),
     }
 }

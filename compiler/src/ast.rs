@@ -70,6 +70,8 @@ pub enum Item {
     Learn(LearnDecl),
     /// `hypothesis concept { … }`
     Hypothesis(HypothesisDecl),
+    /// `examples concept { … }`
+    Examples(ExampleSetDecl),
     /// `problem name { … }`
     Problem(ProblemDecl),
 }
@@ -93,6 +95,7 @@ impl Item {
             Item::Demo(d) => d.span,
             Item::Learn(l) => l.span,
             Item::Hypothesis(h) => h.span,
+            Item::Examples(e) => e.span,
             Item::Problem(p) => p.span,
         }
     }
@@ -112,6 +115,10 @@ pub enum UseTarget {
 pub struct Use {
     /// What is loaded.
     pub target: UseTarget,
+    /// `as m`: the module's world items are reached as `m::name` only.
+    pub alias: Option<Ident>,
+    /// `::{a, b}`: the world items imported by name (and no others).
+    pub names: Option<Vec<Ident>>,
     /// The whole item.
     pub span: Span,
 }
@@ -631,6 +638,8 @@ impl SceneEntry {
 pub struct SceneDecl {
     /// Name.
     pub name: Ident,
+    /// `= base with`: the scene whose entries this one changes.
+    pub base: Option<Ident>,
     /// Entries.
     pub entries: Vec<SceneEntry>,
     /// The whole item.
@@ -730,17 +739,34 @@ pub struct HypothesisDecl {
     pub span: Span,
 }
 
+/// `examples concept { examples }`: labelled examples outside any
+/// hypothesis, a test set for the concept's hypotheses (`faber test`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ExampleSetDecl {
+    /// The concept.
+    pub concept: Ident,
+    /// Examples.
+    pub examples: Vec<ExampleDecl>,
+    /// The whole item.
+    pub span: Span,
+}
+
 /// `problem name { object …; init: …; goal: …; }`
 #[derive(Debug, Clone, PartialEq)]
 pub struct ProblemDecl {
     /// Name.
     pub name: Ident,
+    /// `in scene`: the scene it runs in.
+    pub scene: Option<Ident>,
     /// Problem-local objects.
     pub objects: Vec<ObjectDecl>,
     /// Initial atoms.
     pub init: Vec<Term>,
     /// Goal literals.
     pub goal: Vec<Literal>,
+    /// `where V: sort, cond…`: the sorts of the goal's variables and what
+    /// they meet in the initial state (resolved to one object each).
+    pub goal_where: Vec<Literal>,
     /// The whole item.
     pub span: Span,
 }

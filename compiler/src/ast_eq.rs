@@ -97,7 +97,7 @@ unspan_fields! {
     Ident { span }
     Comment { span }
     Module { items, comments }
-    Use { span }
+    Use { alias, names, span }
     SortDecl { name, parents, values, span }
     ObjectDecl { names, sort, span }
     Param { name, sort }
@@ -117,14 +117,15 @@ unspan_fields! {
     ActionDecl { name, params, pre, add, del, does, span }
     Prop { key, value }
     Setting { key, value }
-    SceneDecl { name, entries, span }
+    SceneDecl { name, base, entries, span }
     ExtentEntry { object, values, span }
     StateDecl { name, entries, span }
     DemoDecl { name, scene, action, state, span }
     LearnDecl { concept, demo, media, settings, span }
     ExampleDecl { trial, label, medium, atom, state, span }
     HypothesisDecl { concept, hg, hs, examples, span }
-    ProblemDecl { name, objects, init, goal, span }
+    ExampleSetDecl { concept, examples, span }
+    ProblemDecl { name, scene, objects, init, goal, goal_where, span }
 }
 
 impl Unspan for Item {
@@ -133,6 +134,8 @@ impl Unspan for Item {
             Item::Module(i) => i.unspan(),
             Item::Use(u) => {
                 u.span.unspan();
+                u.alias.unspan();
+                u.names.unspan();
                 if let UseTarget::Std(p) = &mut u.target {
                     p.unspan();
                 }
@@ -150,6 +153,7 @@ impl Unspan for Item {
             Item::Demo(x) => x.unspan(),
             Item::Learn(x) => x.unspan(),
             Item::Hypothesis(x) => x.unspan(),
+            Item::Examples(x) => x.unspan(),
             Item::Problem(x) => x.unspan(),
         }
     }

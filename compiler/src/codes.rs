@@ -58,8 +58,8 @@ silently joining them could hide it.
 Erroneous example:
 
     sort block <: object;
-    derived clear(x: block);
-    derived holding(x: block);
+    fluent clear(x: block);
+    fluent holding(x: block);
     action grab(x: block) {
         add: holding(x);
         add: clear(x);
@@ -68,8 +68,8 @@ Erroneous example:
 Corrected example:
 
     sort block <: object;
-    derived clear(x: block);
-    derived holding(x: block);
+    fluent clear(x: block);
+    fluent holding(x: block);
     action grab(x: block) {
         add: holding(x), clear(x);
     }"#,
@@ -185,8 +185,9 @@ sorts (including the built-in ones such as `object` and `number`),
 predicates with the same name and arity, objects (also tools and their
 parts, whose objects are named `TOOL_PART`, and names that are already
 values of an enumerated sort), behaviours, actions, scenes, states, demos,
-problems, the parameters of one action and the parts of one tool. All
-modules share one namespace, so a clash may be with a `use`d module.
+problems, the parameters of one action and the parts of one tool. The
+vocabulary of all modules is one namespace, so a clash may be with a
+`use`d module; a file's own world item shadows one that a `use` imports.
 
 Erroneous example:
 
@@ -200,6 +201,64 @@ Corrected example:
     object a, b: block;
 
 The second label of the diagnostic points at the first definition."#,
+    },
+    CodeInfo {
+        code: "E0104",
+        title: "an imported world item is not in the used file",
+        explanation: r#"`use "file.fab"::{a, b};` imports the world items (scenes, states,
+demos, problems) named in braces, and the used file defines none of some
+name. Only world items are imported by name: the vocabulary of a used
+file (sorts, objects, predicates, tools, actions) is always shared.
+
+Erroneous example:
+
+    use "lib/desk.fab"::{dsk};
+
+Corrected example:
+
+    use "lib/desk.fab"::{desk};
+
+`use "lib/desk.fab";` imports every world item; `use "lib/desk.fab" as d;`
+none, reached as `d::desk`. See also E0103."#,
+    },
+    CodeInfo {
+        code: "E0105",
+        title: "unknown scene of a problem or a scene variant",
+        explanation: r#"`problem p in s { … }` runs in scene `s`, and `scene v = s with { … }`
+is `s` with changes; here `s` is no scene the file sees. A used file's
+scene is seen when its `use` imports it (wholesale or by name) or when it
+is named as `module::scene`.
+
+Erroneous example:
+
+    object box: object;
+    scene desk { box at (0.0, 0.0, 0.05) size (0.1, 0.1, 0.1); }
+    scene moved = dsk with { box at (0.5, 0.0, 0.05); }
+
+Corrected example:
+
+    object box: object;
+    scene desk { box at (0.0, 0.0, 0.05) size (0.1, 0.1, 0.1); }
+    scene moved = desk with { box at (0.5, 0.0, 0.05); }"#,
+    },
+    CodeInfo {
+        code: "E0106",
+        title: "scene variants form a cycle",
+        explanation: r#"A scene is defined from another (`scene v = base with { … }`) which,
+directly or through others, is defined from the first: no scene has
+entries of its own to start from.
+
+Erroneous example:
+
+    object box: object;
+    scene a = b with { box at (0.0, 0.0, 0.05); }
+    scene b = a with { box at (0.1, 0.0, 0.05) size (0.1, 0.1, 0.1); }
+
+Corrected example:
+
+    object box: object;
+    scene a = b with { box at (0.0, 0.0, 0.05); }
+    scene b { box at (0.1, 0.0, 0.05) size (0.1, 0.1, 0.1); }"#,
     },
     CodeInfo {
         code: "E0201",
@@ -745,6 +804,26 @@ Corrected example:
     }"#,
     },
     CodeInfo {
+        code: "E0412",
+        title: "a strict comparison in a spatial definition",
+        explanation: r#"A spatial constraint uses `<` or `>`. A spatial predicate is both
+tested on measured extents and solved for (`solve p(…)` in an action's
+`does:` asks for a pose that makes it true). The solver, like linear
+programming, works on closed regions and finds targets on their
+boundary, which a strict comparison excludes; and on measured extents
+the boundary has no width, so `<` would mean `<=` anyway.
+
+Erroneous example:
+
+    spatial left_of(a: object, b: object) { a.xmax < b.xmin; }
+
+Corrected example:
+
+    spatial left_of(a: object, b: object) { a.xmax <= b.xmin - 0.01; }
+
+For a clearance, subtract a margin, as above, rather than rely on `<`."#,
+    },
+    CodeInfo {
         code: "E0501",
         title: "tools need the sorts `tool` and `part`",
         explanation: r#"The file defines a tool, but the sorts `tool` and `part` are not
@@ -959,6 +1038,33 @@ Corrected example:
     }"#,
     },
     CodeInfo {
+        code: "E0510",
+        title: "an attached part would hang off its base",
+        explanation: r#"An attachment places a part by a distance or a percentage from an end
+of its base (`at 0.1 from back`, `at 50 percent from front`), and the
+part would reach past an end: the distance is negative or more than the
+base's length less the part's width, or the percentage is outside
+[0, 100]. The distance is from the end to the part's near face, so 0 is
+flush with the end. A family's positions are checked in each instance,
+where the sizes are known.
+
+Erroneous example:
+
+    use std::tools;
+    tool t_bar {
+        part handle: bar(0.40, 0.02, 0.02);
+        part hook: bar(0.10, 0.02, 0.02) attached to handle at 0.39 from back, across, angle right_angle;
+    }
+
+Corrected example:
+
+    use std::tools;
+    tool t_bar {
+        part handle: bar(0.40, 0.02, 0.02);
+        part hook: bar(0.10, 0.02, 0.02) attached to handle at 0.05 from back, across, angle right_angle;
+    }"#,
+    },
+    CodeInfo {
         code: "E0511",
         title: "unknown object in a scene or state",
         explanation: r#"A scene places, or a state gives an extent to, a name that is not a
@@ -1107,10 +1213,12 @@ Corrected example:
     },
     CodeInfo {
         code: "E0517",
-        title: "a scene has more than one robot or camera",
-        explanation: r#"A scene has two `robot` entries or two `camera` entries. A scene
-describes one robot (its URDF file) seen by one camera, as in the
-paper's set-up; the runtime has a single observation per state.
+        title: "a scene has more than one robot, camera or default entry",
+        explanation: r#"A scene has two `robot` entries, two `camera` entries or two `default`
+entries. A scene describes one robot (its URDF file) seen by one camera,
+as in the paper's set-up; the runtime has a single observation per state.
+Its `default` entry sets the friction and restitution of every object
+that sets none.
 
 Erroneous example:
 
@@ -1123,6 +1231,32 @@ Corrected example:
 
     scene world {
         camera overhead at (0.0, 0.6, 1.5);
+    }"#,
+    },
+    CodeInfo {
+        code: "E0518",
+        title: "two objects of a scene interpenetrate",
+        explanation: r#"Two placed objects overlap by more than 1 mm: their boxes (a tube's two
+walls, a tool's parts) share volume. Objects may touch. A box's `at` is
+its centre and its `size` its extent along x, y and z at yaw 0; a tool's
+`at` is the centre of its handle, which at yaw 0 runs along y with its
+back end away from the robot (see docs/language.md). The simulator would
+push overlapping objects apart at its first step.
+
+Erroneous example:
+
+    object a, b: object;
+    scene s {
+        a at (0.0, 0.0, 0.05) size (0.1, 0.1, 0.1);
+        b at (0.08, 0.0, 0.05) size (0.1, 0.1, 0.1);
+    }
+
+Corrected example:
+
+    object a, b: object;
+    scene s {
+        a at (0.0, 0.0, 0.05) size (0.1, 0.1, 0.1);
+        b at (0.1, 0.0, 0.05) size (0.1, 0.1, 0.1);
     }"#,
     },
     CodeInfo {
@@ -1206,7 +1340,7 @@ parameter of an action needs one: `x: block`.
 Erroneous example:
 
     sort block <: object;
-    derived handempty;
+    fluent handempty;
     action rest(block) {
         add: handempty;
     }
@@ -1214,7 +1348,7 @@ Erroneous example:
 Corrected example:
 
     sort block <: object;
-    derived handempty;
+    fluent handempty;
     action rest(x: block) {
         add: handempty;
     }
@@ -1233,7 +1367,7 @@ Erroneous example:
 
     sort block <: object;
     derived clear(x: block);
-    derived holding(x: block);
+    fluent holding(x: block);
     action grab(x: block) {
         pre: clear(X);
         add: holding(x);
@@ -1243,7 +1377,7 @@ Corrected example:
 
     sort block <: object;
     derived clear(x: block);
-    derived holding(x: block);
+    fluent holding(x: block);
     action grab(x: block) {
         pre: clear(x);
         add: holding(x);
@@ -1256,7 +1390,7 @@ Corrected example:
 Structural facts describe what objects are (how a tool's parts are
 attached, which part is narrower) and are derived from tool definitions;
 no action changes them, and the planner relies on that. Declare the
-predicate `derived` if actions are meant to change it.
+predicate `fluent` if actions are meant to change it.
 
 Erroneous example:
 
@@ -1268,7 +1402,7 @@ Erroneous example:
 Corrected example:
 
     use std::tools;
-    derived welded(a: part, b: part);
+    fluent welded(a: part, b: part);
     action weld(a: part, b: part) {
         add: welded(a, b);
     }"#,
@@ -1284,7 +1418,7 @@ cannot be added or deleted. (E0608 is reported for the same atom.)
 Erroneous example:
 
     sort block <: object;
-    derived clear(x: block);
+    fluent clear(x: block);
     action wipe(x: block, y: block) {
         add: clear(x), x = y;
     }
@@ -1292,7 +1426,7 @@ Erroneous example:
 Corrected example:
 
     sort block <: object;
-    derived clear(x: block);
+    fluent clear(x: block);
     action wipe(x: block, y: block) {
         pre: x = y;
         add: clear(x);
@@ -1308,7 +1442,7 @@ are the skills of the sequencing layer that run an action (`grasp`,
 
 Erroneous example:
 
-    derived holding(o: object);
+    fluent holding(o: object);
     behaviour grasp(o: object);
     action pick(o: object) {
         add: holding(o);
@@ -1317,7 +1451,7 @@ Erroneous example:
 
 Corrected example:
 
-    derived holding(o: object);
+    fluent holding(o: object);
     behaviour grasp(o: object);
     action pick(o: object) {
         add: holding(o);
@@ -1333,7 +1467,7 @@ declaration.
 
 Erroneous example:
 
-    derived holding(o: object);
+    fluent holding(o: object);
     behaviour grasp(o: object);
     action pick(o: object, p: object) {
         add: holding(o);
@@ -1342,7 +1476,7 @@ Erroneous example:
 
 Corrected example:
 
-    derived holding(o: object);
+    fluent holding(o: object);
     behaviour grasp(o: object);
     action pick(o: object, p: object) {
         add: holding(o);
@@ -1360,7 +1494,7 @@ it fits exactly the parameters of sort `pose`.
 Erroneous example:
 
     use std::geometry;
-    derived placed(o: object);
+    fluent placed(o: object);
     behaviour move_to(o: object, target: object);
     action place(o: object, b: object) {
         add: placed(o);
@@ -1370,7 +1504,7 @@ Erroneous example:
 Corrected example:
 
     use std::geometry;
-    derived placed(o: object);
+    fluent placed(o: object);
     behaviour move_to(o: object, target: pose);
     action place(o: object, b: object) {
         add: placed(o);
@@ -1388,7 +1522,7 @@ predicates; the only built-ins allowed in preconditions are `x = y` and
 Erroneous example:
 
     sort block <: object;
-    derived on(x: block, y: block);
+    fluent on(x: block, y: block);
     action split(x: block, y: block) {
         pre: on(x, y), x \== y;
         del: on(x, y);
@@ -1397,7 +1531,7 @@ Erroneous example:
 Corrected example:
 
     sort block <: object;
-    derived on(x: block, y: block);
+    fluent on(x: block, y: block);
     action split(x: block, y: block) {
         pre: on(x, y), x \= y;
         del: on(x, y);
@@ -1431,6 +1565,152 @@ Corrected example:
     }"#,
     },
     CodeInfo {
+        code: "E0611",
+        title: "an action changes a derived predicate",
+        explanation: r#"An action adds or deletes an atom of a `derived` predicate. A derived
+predicate is defined by its clauses and evaluated in every state (PDDL's
+axioms): it holds exactly when a rule derives it. Declare it `fluent` if
+actions change it, or let the action change what its rules read.
+
+Erroneous example:
+
+    fluent on(x: object, y: object);
+    derived above(x: object, y: object);
+    above(X, Y) :- on(X, Y).
+    action put(x: object, y: object) {
+        add: above(x, y);
+    }
+
+Corrected example:
+
+    fluent on(x: object, y: object);
+    derived above(x: object, y: object);
+    above(X, Y) :- on(X, Y).
+    action put(x: object, y: object) {
+        add: on(x, y);
+    }"#,
+    },
+    CodeInfo {
+        code: "E0612",
+        title: "a fluent defined by a rule",
+        explanation: r#"A clause with a body has a `fluent` predicate as its head. Fluents are
+what actions add and delete; a predicate defined by rules is `derived`,
+and the planner evaluates its rules in every state. (Facts of a fluent,
+clauses without a body, are initial atoms and are allowed.)
+
+Erroneous example:
+
+    sort block <: object;
+    fluent on(x: block, y: block);
+    fluent above(x: block, y: block);
+    above(X, Y) :- on(X, Y).
+
+Corrected example:
+
+    sort block <: object;
+    fluent on(x: block, y: block);
+    derived above(x: block, y: block);
+    above(X, Y) :- on(X, Y)."#,
+    },
+    CodeInfo {
+        code: "E0613",
+        title: "derived predicates that are not stratified",
+        explanation: r#"The rules of a derived predicate depend on it through a negation
+(`\+ p`), directly or through other derived predicates. The
+planner and the validator evaluate derived predicates stratum by stratum,
+each `not` reading a stratum already finished; with a cycle through a
+negation no such order exists and the rules have no single meaning in a
+state.
+
+Erroneous example:
+
+    sort block <: object;
+    fluent on(x: block, y: block);
+    derived free(x: block);
+    derived held(x: block);
+    free(X) :- on(X, _), \+ held(X).
+    held(X) :- on(X, _), \+ free(X).
+
+Corrected example:
+
+    sort block <: object;
+    fluent on(x: block, y: block);
+    fluent held(x: block);
+    derived free(x: block);
+    free(X) :- on(X, _), \+ held(X)."#,
+    },
+    CodeInfo {
+        code: "E0616",
+        title: "a goal condition cannot be evaluated",
+        explanation: r#"A goal with variables (`goal: held(C) where C: cube, in_box(C, bin);`)
+is resolved by the compiler to the one object that meets its conditions
+in the initial state, so the planner sees a ground goal. Each variable
+needs a sort (`C: cube`), and each condition must be a fact of `init:` or
+of the domain, or a spatial predicate measured on the problem's scene
+(`problem p in scene`). Predicates defined by rules are not evaluated.
+
+Erroneous example:
+
+    object a, bin: object;
+    fluent held(o: object);
+    problem p { goal: held(C) where in_bin(C); }
+
+Corrected example:
+
+    object a, bin: object;
+    fluent held(o: object);
+    fluent in_bin(o: object);
+    problem p { init: in_bin(a); goal: held(C) where C: object, in_bin(C); }"#,
+    },
+    CodeInfo {
+        code: "E0617",
+        title: "a goal's conditions do not single out one object",
+        explanation: r#"The conditions of a goal with variables (`where …`) are met by no
+assignment of objects in the initial state, or by more than one. A STRIPS
+goal is one conjunction of ground atoms, so the compiler needs exactly
+one; the message shows the first two choices when there are several.
+
+Erroneous example:
+
+    object a, b: object;
+    fluent held(o: object);
+    fluent in_bin(o: object);
+    problem p { init: in_bin(a), in_bin(b); goal: held(C) where C: object, in_bin(C); }
+
+Corrected example:
+
+    object a, b: object;
+    fluent held(o: object);
+    fluent in_bin(o: object);
+    problem p { init: in_bin(a); goal: held(C) where C: object, in_bin(C); }"#,
+    },
+    CodeInfo {
+        code: "E0618",
+        title: "an initial atom of a predicate defined by rules",
+        explanation: r#"A problem's `init:` holds an atom of a `derived` predicate that has
+rules. Its rules decide it in every state (PDDL's axioms), the initial
+state included, so the planner cannot take it as given and refuses the
+problem. State the facts the rules read instead.
+
+Erroneous example:
+
+    sort block <: object;
+    object a, b: block;
+    fluent on(x: block, y: block);
+    derived above(x: block, y: block);
+    above(X, Y) :- on(X, Y).
+    problem p { init: above(a, b); goal: above(a, b); }
+
+Corrected example:
+
+    sort block <: object;
+    object a, b: block;
+    fluent on(x: block, y: block);
+    derived above(x: block, y: block);
+    above(X, Y) :- on(X, Y).
+    problem p { init: on(a, b); goal: above(a, b); }"#,
+    },
+    CodeInfo {
         code: "E0701",
         title: "unknown scene in a demo",
         explanation: r#"A demo's `scene NAME;` names a scene that is not defined (or that has
@@ -1441,7 +1721,7 @@ Erroneous example:
 
     sort block <: object;
     object a: block;
-    derived clear(x: block);
+    fluent clear(x: block);
     action wipe(x: block) { add: clear(x); }
     demo shown {
         scene desk; action wipe(a); state { a: (0.0, 0.5, 0.1, 0.6); }
@@ -1451,7 +1731,7 @@ Corrected example:
 
     sort block <: object;
     object a: block;
-    derived clear(x: block);
+    fluent clear(x: block);
     action wipe(x: block) { add: clear(x); }
     scene desk { a at (0.0, 0.5, 0.025) size (0.05, 0.05, 0.05); }
     demo shown {
@@ -1469,7 +1749,7 @@ Erroneous example:
 
     sort block <: object;
     object a: block;
-    derived clear(x: block);
+    fluent clear(x: block);
     action wipe(x: block) { add: clear(x); }
     demo shown {
         action wpe(a);
@@ -1480,7 +1760,7 @@ Corrected example:
 
     sort block <: object;
     object a: block;
-    derived clear(x: block);
+    fluent clear(x: block);
     action wipe(x: block) { add: clear(x); }
     demo shown {
         action wipe(a);
@@ -1499,7 +1779,7 @@ Erroneous example:
 
     sort block <: object;
     object a: block;
-    derived clear(x: block);
+    fluent clear(x: block);
     action wipe(x: block) { add: clear(x); }
     demo shown { action wipe(a); state seen; }
 
@@ -1507,7 +1787,7 @@ Corrected example:
 
     sort block <: object;
     object a: block;
-    derived clear(x: block);
+    fluent clear(x: block);
     action wipe(x: block) { add: clear(x); }
     state seen { a: (0.0, 0.5, 0.05, 0.55); }
     demo shown { action wipe(a); state seen; }"#,
@@ -1523,7 +1803,7 @@ Erroneous example:
 
     sort block <: object;
     object a: block;
-    derived clear(x: block);
+    fluent clear(x: block);
     action wipe(x: block) { add: clear(x); }
     demo shown {
         action wipe(a);
@@ -1533,7 +1813,7 @@ Corrected example:
 
     sort block <: object;
     object a: block;
-    derived clear(x: block);
+    fluent clear(x: block);
     action wipe(x: block) { add: clear(x); }
     demo shown {
         action wipe(a);
@@ -1552,7 +1832,7 @@ Erroneous example:
 
     sort block <: object;
     object a: block;
-    derived clear(x: block);
+    fluent clear(x: block);
     action wipe(x: block) { add: clear(x); }
     demo shown { action wipe(a); state { a: (0.0, 0.5, 0.05, 0.55); } }
     learn clean from shown { trials 10; }
@@ -1561,7 +1841,7 @@ Corrected example:
 
     sort block <: object;
     object a: block;
-    derived clear(x: block);
+    fluent clear(x: block);
     action wipe(x: block) { add: clear(x); }
     demo shown { action wipe(a); state { a: (0.0, 0.5, 0.05, 0.55); } }
     learn clear from shown { trials 10; }"#,
@@ -1577,7 +1857,7 @@ Erroneous example:
 
     sort block <: object;
     object a: block;
-    derived clear(x: block);
+    fluent clear(x: block);
     action wipe(x: block) { add: clear(x); }
     demo shown { action wipe(a); state { a: (0.0, 0.5, 0.05, 0.55); } }
     learn clear from show { trials 10; }
@@ -1586,7 +1866,7 @@ Corrected example:
 
     sort block <: object;
     object a: block;
-    derived clear(x: block);
+    fluent clear(x: block);
     action wipe(x: block) { add: clear(x); }
     demo shown { action wipe(a); state { a: (0.0, 0.5, 0.05, 0.55); } }
     learn clear from shown { trials 10; }"#,
@@ -1603,7 +1883,7 @@ Erroneous example:
 
     sort block <: object;
     object a: block;
-    derived clear(x: block);
+    fluent clear(x: block);
     action wipe(x: block) { add: clear(x); }
     demo shown { action wipe(a); state { a: (0.0, 0.5, 0.05, 0.55); } }
     learn clear from shown { media sim then lab; }
@@ -1612,7 +1892,7 @@ Corrected example:
 
     sort block <: object;
     object a: block;
-    derived clear(x: block);
+    fluent clear(x: block);
     action wipe(x: block) { add: clear(x); }
     demo shown { action wipe(a); state { a: (0.0, 0.5, 0.05, 0.55); } }
     learn clear from shown { media sim then real; }"#,
@@ -1629,7 +1909,7 @@ Erroneous example:
 
     sort block <: object;
     object a: block;
-    derived clear(x: block);
+    fluent clear(x: block);
     action wipe(x: block) { add: clear(x); }
     demo shown { action wipe(a); state { a: (0.0, 0.5, 0.05, 0.55); } }
     learn clear from shown { tirals 10; }
@@ -1638,7 +1918,7 @@ Corrected example:
 
     sort block <: object;
     object a: block;
-    derived clear(x: block);
+    fluent clear(x: block);
     action wipe(x: block) { add: clear(x); }
     demo shown { action wipe(a); state { a: (0.0, 0.5, 0.05, 0.55); } }
     learn clear from shown { trials 10; }"#,
@@ -1655,7 +1935,7 @@ Erroneous example:
 
     sort block <: object;
     object a: block;
-    derived clear(x: block);
+    fluent clear(x: block);
     action wipe(x: block) { add: clear(x); }
     demo shown { action wipe(a); state { a: (0.0, 0.5, 0.05, 0.55); } }
     learn clear from shown { trials 3; consecutive 4; }
@@ -1664,10 +1944,36 @@ Corrected example:
 
     sort block <: object;
     object a: block;
-    derived clear(x: block);
+    fluent clear(x: block);
     action wipe(x: block) { add: clear(x); }
     demo shown { action wipe(a); state { a: (0.0, 0.5, 0.05, 0.55); } }
     learn clear from shown { trials 10; consecutive 4; }"#,
+    },
+    CodeInfo {
+        code: "E0716",
+        title: "two learning tasks for one concept",
+        explanation: r#"Two `learn` items name the same concept. A concept is learned by one
+task, from one demonstration, with one set of settings; a second task is
+usually a copy whose settings were meant to replace the first's.
+
+Erroneous example:
+
+    sort block <: object;
+    object a: block;
+    fluent clear(x: block);
+    action wipe(x: block) { add: clear(x); }
+    demo shown { action wipe(a); state { a: (0.0, 0.5, 0.05, 0.55); } }
+    learn clear from shown { trials 10; }
+    learn clear from shown { trials 20; }
+
+Corrected example:
+
+    sort block <: object;
+    object a: block;
+    fluent clear(x: block);
+    action wipe(x: block) { add: clear(x); }
+    demo shown { action wipe(a); state { a: (0.0, 0.5, 0.05, 0.55); } }
+    learn clear from shown { trials 20; }"#,
     },
     CodeInfo {
         code: "E0721",
@@ -1754,6 +2060,58 @@ Corrected example:
     }"#,
     },
     CodeInfo {
+        code: "E0724",
+        title: "two hypotheses for one concept",
+        explanation: r#"Two `hypothesis` items name the same concept. A hypothesis is the
+learner's one current pair of clauses (hg, hs) for a concept with the
+examples seen so far; two would leave it unclear which to refine.
+
+Erroneous example:
+
+    sort block <: object;
+    object a: block;
+    fluent clear(x: block);
+    action wipe(x: block) { add: clear(x); }
+    hypothesis clear { hg: clear(X). hs: clear(X). }
+    hypothesis clear { hg: clear(X). hs: clear(a). }
+
+Corrected example:
+
+    sort block <: object;
+    object a: block;
+    fluent clear(x: block);
+    action wipe(x: block) { add: clear(x); }
+    hypothesis clear { hg: clear(X). hs: clear(a). }"#,
+    },
+    CodeInfo {
+        code: "E0725",
+        title: "a trial number is given twice",
+        explanation: r#"Two examples of a hypothesis (or of one `examples` block) have the
+same trial number and medium. Each trial gives one example, labelled by
+its outcome: the same trial twice is a copy, and with opposite labels a
+contradiction.
+
+Erroneous example:
+
+    object a: object;
+    fluent clear(x: object);
+    hypothesis clear {
+        hg: clear(X). hs: clear(X).
+        example 1 positive sim: clear(a) in { a: (0.0, 0.5, 0.05, 0.55); }
+        example 1 negative sim: clear(a) in { a: (0.2, 0.5, 0.25, 0.55); }
+    }
+
+Corrected example:
+
+    object a: object;
+    fluent clear(x: object);
+    hypothesis clear {
+        hg: clear(X). hs: clear(X).
+        example 1 positive sim: clear(a) in { a: (0.0, 0.5, 0.05, 0.55); }
+        example 2 negative sim: clear(a) in { a: (0.2, 0.5, 0.25, 0.55); }
+    }"#,
+    },
+    CodeInfo {
         code: "W0001",
         title: "a variable appears only once",
         explanation: r#"A named variable occurs only once in a clause (a singleton). It binds
@@ -1795,6 +2153,107 @@ Corrected example:
         a.xmax - a.xmin >= 0.1;
     }"#,
     },
+    CodeInfo {
+        code: "W0511",
+        title: "a placed object does not rest on anything",
+        explanation: r#"A placed object's bottom is neither on the table top (z = 0, over the
+table when the scene has one) nor on top of another object it lies over,
+or it lies wholly off the table. The simulator would drop it. A table is
+an object whose top is at z = 0 and whose bottom is below it. A box
+resting on the table has `z` = half its height; a tool, half its handle's
+height.
+
+Erroneous example:
+
+    object box: object;
+    scene s {
+        box at (0.0, 0.5, 0.075) size (0.05, 0.05, 0.05);
+    }
+
+Corrected example:
+
+    object box: object;
+    scene s {
+        box at (0.0, 0.5, 0.025) size (0.05, 0.05, 0.05);
+    }"#,
+    },
+    CodeInfo {
+        code: "W0512",
+        title: "a placed object is partly off the table",
+        explanation: r#"An object rests on the table top but part of its outline lies beyond
+the table's edge. In the simulator it would tip over the edge or hang in
+the air. A tool's handle runs along y at yaw 0, centred on its `at`.
+
+Erroneous example:
+
+    object bench, box: object;
+    scene s {
+        bench at (0.0, 0.6, -0.02) size (1.2, 0.8, 0.04);
+        box at (0.0, 0.2, 0.025) size (0.05, 0.05, 0.05);
+    }
+
+Corrected example:
+
+    object bench, box: object;
+    scene s {
+        bench at (0.0, 0.6, -0.02) size (1.2, 0.8, 0.04);
+        box at (0.0, 0.3, 0.025) size (0.05, 0.05, 0.05);
+    }"#,
+    },
+    CodeInfo {
+        code: "W0521",
+        title: "a part's perceived extent does not fit its definition",
+        explanation: r#"A state gives a tool part an extent that its bar cannot show at any
+yaw, allowing 1 cm for perception: at yaw φ a bar of length L and width
+W spans L |sin φ| + W |cos φ| along x and L |cos φ| + W |sin φ| along y.
+Either the state or the tool's definition is wrong, and the learner would
+generalise over a tool that does not exist.
+
+Erroneous example:
+
+    use std::tools;
+    tool stick {
+        part handle: bar(0.40, 0.02, 0.02);
+    }
+    state seen {
+        stick_handle: (0.0, 0.4, 0.1, 0.5);
+    }
+
+Corrected example:
+
+    use std::tools;
+    tool stick {
+        part handle: bar(0.40, 0.02, 0.02);
+    }
+    state seen {
+        stick_handle: (0.0, 0.4, 0.02, 0.8);
+    }"#,
+    },
+    CodeInfo {
+        code: "W0522",
+        title: "a hook is seen on the other side of its handle",
+        explanation: r#"A state shows a part attached near an end of its base on the other side
+of the base than the tool's definition says (looking along the base toward
+that end): the mirror image of the tool, which is a different tool.
+
+Erroneous example:
+
+    use std::tools;
+    tool hook_r {
+        part handle: bar(0.40, 0.02, 0.02);
+        part hook: bar(0.06, 0.012, 0.02) attached to handle at back, side right, angle right_angle;
+    }
+    state seen { hook_r_handle: (0.0, 0.4, 0.02, 0.8); hook_r_hook: (-0.06, 0.788, 0.0, 0.8); }
+
+Corrected example:
+
+    use std::tools;
+    tool hook_r {
+        part handle: bar(0.40, 0.02, 0.02);
+        part hook: bar(0.06, 0.012, 0.02) attached to handle at back, side right, angle right_angle;
+    }
+    state seen { hook_r_handle: (0.0, 0.4, 0.02, 0.8); hook_r_hook: (0.02, 0.788, 0.08, 0.8); }"#,
+    },
 ];
 
 /// The codes of PDDL import, plan files and plan validation (sorted by
@@ -1827,11 +2286,12 @@ end of the line, so a parenthesis after `;` does not count."#,
         code: "E0802",
         title: "PDDL construct outside the fragment faber reads",
         explanation: r#"faber reads STRIPS PDDL with `:typing`, `:negative-preconditions` and
-`:equality`, plus domain constants. Union types (`either`), disjunctions
-(`or`, `imply`), quantifiers (`forall`, `exists`), conditional effects
-(`when`), numeric fluents (`:functions`, `increase`), axioms (`:derived`)
-and durative actions are reported here rather than dropped, because
-dropping them would change which plans are valid.
+`:equality`, plus domain constants, ADL conditions (`or`, `imply`,
+`exists`, `forall`) in preconditions, goals and `(:derived …)` rules, and
+`:derived-predicates`. Union types (`either`), conditional effects
+(`when`), universal effects (`forall` in an `:effect`), numeric fluents
+(`:functions`, `increase`) and durative actions are reported here rather
+than dropped, because dropping them would change which plans are valid.
 
 Erroneous example:
 
@@ -2047,6 +2507,31 @@ Corrected example:
     (light b)
 
 Complete the plan, or check that it was made for this problem's goal."#,
+    },
+    CodeInfo {
+        code: "E0811",
+        title: "derived predicate in an effect or in `:init`",
+        explanation: r#"A derived predicate holds exactly where its `(:derived …)` rules say,
+in every state: an action cannot add or delete it, and a problem cannot
+list it in `:init`. (PDDL forbids both; the planner evaluates the rules
+after every step.)
+
+Erroneous example:
+
+    (define (domain d) (:requirements :strips :derived-predicates)
+      (:predicates (lit ?x) (seen ?x))
+      (:derived (seen ?x) (lit ?x))
+      (:action look :parameters (?x) :precondition (and) :effect (seen ?x)))
+
+Corrected example:
+
+    (define (domain d) (:requirements :strips :derived-predicates)
+      (:predicates (lit ?x) (seen ?x))
+      (:derived (seen ?x) (lit ?x))
+      (:action look :parameters (?x) :precondition (and) :effect (lit ?x)))
+
+Change what the rules read instead (here `lit`), or make the predicate a
+fluent by removing its rules."#,
     },
     CodeInfo {
         code: "W0801",
@@ -2306,13 +2791,17 @@ mod tests {
         );
     }
 
-    /// Serves the one file the E0102 example's fix names.
+    /// The used file of the E0104 examples: a scene to import.
+    const DESK: &str = "module desk;\nobject box: object;\nscene desk { box at (0.0, 0.0, 0.05) size (0.1, 0.1, 0.1); }\n";
+
+    /// Serves the files the E0102 and E0104 examples name.
     struct ExampleFiles;
 
     impl Loader for ExampleFiles {
         fn load(&mut self, _from: &str, path: &str) -> Result<(String, String), String> {
             match path {
                 "lib/shapes.fab" => Ok((path.to_string(), "module shapes;\n".to_string())),
+                "lib/desk.fab" => Ok((path.to_string(), DESK.to_string())),
                 _ => Err(format!("{path}: no such file")),
             }
         }

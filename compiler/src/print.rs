@@ -267,7 +267,12 @@ impl<'a> Printer<'a> {
                         .join("::"),
                     UseTarget::File(f) => quote_string(f),
                 };
-                self.push(0, format!("use {t};"), s, e, Kind::Normal);
+                let sel = match (&u.alias, &u.names) {
+                    (Some(m), _) => format!(" as {}", m.name),
+                    (None, Some(ns)) => format!("::{{{}}}", names(ns, ", ")),
+                    (None, None) => String::new(),
+                };
+                self.push(0, format!("use {t}{sel};"), s, e, Kind::Normal);
             }
             Item::Sort(d) => {
                 let mut t = format!("sort {}", d.name.name);
@@ -302,7 +307,10 @@ impl<'a> Printer<'a> {
             }
             Item::Action(a) => self.action(a),
             Item::Scene(sc) => {
-                let head = format!("scene {}", sc.name.name);
+                let mut head = format!("scene {}", sc.name.name);
+                if let Some(b) = &sc.base {
+                    head.push_str(&format!(" = {} with", b.name));
+                }
                 let empty = sc.entries.is_empty();
                 if self.open(head, sp, empty) {
                     for en in &sc.entries {
@@ -329,6 +337,7 @@ impl<'a> Printer<'a> {
             Item::Demo(d) => self.demo(d),
             Item::Learn(l) => self.learn(l),
             Item::Hypothesis(h) => self.hypothesis(h),
+            Item::Examples(e) => self.example_set(e),
             Item::Problem(p) => self.problem(p),
         }
     }
@@ -650,7 +659,21 @@ impl<'a> Printer<'a> {
         self.push(0, head, h.span.start as usize, brace, Kind::Open);
         self.clause(&h.hg, "hg: ", INDENT);
         self.clause(&h.hs, "hs: ", INDENT);
-        for ex in &h.examples {
+        self.examples(&h.examples);
+        self.close(0, self.item_close(h.span));
+    }
+
+    fn example_set(&mut self, e: &ExampleSetDecl) {
+        let head = format!("examples {}", e.concept.name);
+        if self.open(head, e.span, e.examples.is_empty()) {
+            self.examples(&e.examples);
+            self.close(0, self.item_close(e.span));
+        }
+    }
+
+    /// The `example …;` entries of a hypothesis or an example set.
+    fn examples(&mut self, examples: &[ExampleDecl]) {
+        for ex in examples {
             let lead = format!(
                 "example {} {} {}: {} in",
                 ex.trial.text,
@@ -660,11 +683,13 @@ impl<'a> Printer<'a> {
             );
             self.state_ref(lead, &ex.state, INDENT, ex.span.start as usize);
         }
-        self.close(0, self.item_close(h.span));
     }
 
     fn problem(&mut self, p: &ProblemDecl) {
-        let head = format!("problem {}", p.name.name);
+        let mut head = format!("problem {}", p.name.name);
+        if let Some(sc) = &p.scene {
+            head.push_str(&format!(" in {}", sc.name));
+        }
         let empty = p.objects.is_empty() && p.init.is_empty() && p.goal.is_empty();
         if !self.open(head, p.span, empty) {
             return;
@@ -680,7 +705,13 @@ impl<'a> Printer<'a> {
             .collect();
         let lo = self.last_end();
         self.field("init", init, INDENT, lo);
-        let goal = p.goal.iter().map(|l| (l.span, literal_text(l))).collect();
+        let mut goal: Vec<_> = p.goal.iter().map(|l| (l.span, literal_text(l))).collect();
+        // `where` joins the last goal literal and the first condition into one entry.
+        let mut conds = p.goal_where.iter().map(|l| (l.span, condition_text(l)));
+        if let (Some(last), Some((span, text))) = (goal.last_mut(), conds.next()) {
+            *last = (last.0.to(span), format!("{} where {text}", last.1));
+        }
+        goal.extend(conds);
         let lo = self.last_end();
         self.field("goal", goal, INDENT, lo);
         self.close(0, self.item_close(p.span));
@@ -1015,6 +1046,21 @@ fn attach_side_text(s: &AttachSide) -> String {
         AttachSide::Side(i) => format!("side {}", i.name),
         AttachSide::Across(_) => "across".into(),
     }
+}
+
+/// A condition of a goal's `where`: a sort as a declaration writes one
+/// (`C: cube`), anything else as a literal.
+fn condition_text(l: &Literal) -> String {
+    let text = literal_text(l);
+    if let TermKind::Compound { functor, args } = &l.term.kind
+        && functor == ":"
+        && let [v, s] = args.as_slice()
+        && let (TermKind::Var(v), TermKind::Atom(s)) = (&v.kind, &s.kind)
+        && text == format!("{v} : {s}")
+    {
+        return format!("{v}: {s}");
+    }
+    text
 }
 
 fn scene_entry_text(e: &SceneEntry) -> String {

@@ -4,8 +4,15 @@
 //! asks the caller's [`Loader`] for a file relative to the file that names
 //! it. Each module is loaded once, however often it is used (so cycles are
 //! harmless), and modules come back in dependency order: a module after
-//! everything it uses. All modules share one namespace; the checker reports
-//! names defined twice.
+//! everything it uses.
+//!
+//! Names: the vocabulary of every module (sorts, objects, predicates, tools,
+//! behaviours, actions, clauses) is one namespace, since a term's atoms
+//! cannot be qualified; the checker reports names defined twice. World items
+//! (scenes, states, demos, problems, learning tasks, hypotheses) belong to
+//! their module: see [`namespace`] for how a `use` imports them.
+
+mod namespace;
 
 use crate::ast::{Item, Module, UseTarget};
 use crate::diag::Diagnostic;
@@ -40,6 +47,8 @@ pub struct LoadedModule {
     pub ast: Module,
     /// True for `std::…` modules.
     pub is_std: bool,
+    /// The modules its `use` items load: the item's index and the module's file.
+    pub uses: Vec<(usize, FileId)>,
 }
 
 /// The root module and everything it uses, dependencies first (the root last).
@@ -67,6 +76,7 @@ pub fn resolve(
     let mut program = Program::default();
     let mut seen: Vec<FileId> = Vec::new();
     visit(sources, root, false, loader, diags, &mut program, &mut seen);
+    namespace::scope(&mut program, sources, diags);
     program
 }
 
@@ -86,7 +96,8 @@ fn visit(
     let (ast, mut ds) = syntax::parse(file, &sources.get(file).text);
     diags.append(&mut ds);
     let from = sources.get(file).name.clone();
-    for item in &ast.items {
+    let mut uses = vec![];
+    for (index, item) in ast.items.iter().enumerate() {
         let Item::Use(u) = item else { continue };
         let dep = match &u.target {
             UseTarget::Std(path) => {
@@ -136,10 +147,16 @@ fn visit(
             },
         };
         if let Some((id, std)) = dep {
+            uses.push((index, id));
             visit(sources, id, std, loader, diags, program, seen);
         }
     }
-    program.modules.push(LoadedModule { file, ast, is_std });
+    program.modules.push(LoadedModule {
+        file,
+        ast,
+        is_std,
+        uses,
+    });
 }
 
 fn std_help() -> String {

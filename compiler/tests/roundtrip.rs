@@ -184,10 +184,14 @@ mod arb {
         "hg",
         "hs",
         "example",
+        "examples",
         "in",
         "problem",
         "init",
         "goal",
+        "as",
+        "with",
+        "where",
         "is",
         "mod",
         "rem",
@@ -211,6 +215,14 @@ mod arb {
 
     fn idents(lo: usize, hi: usize) -> impl Strategy<Value = Vec<Ident>> {
         vec(ident(), lo..=hi)
+    }
+
+    /// A world item's name as another module names it: `a` or `m::a`.
+    fn qname() -> impl Strategy<Value = Ident> {
+        vec(name(), 1..=2).prop_map(|ns| Ident {
+            name: ns.join("::"),
+            span: DUMMY,
+        })
     }
 
     fn number_text(signed: bool) -> impl Strategy<Value = String> {
@@ -455,10 +467,10 @@ mod arb {
                 "friction",
                 "restitution",
             ])
-                .prop_map(|s| Ident {
-                    name: s.into(),
-                    span: DUMMY
-                }),
+            .prop_map(|s| Ident {
+                name: s.into(),
+                span: DUMMY
+            }),
         ]
         .boxed()
     }
@@ -512,7 +524,7 @@ mod arb {
 
     fn state_ref() -> impl Strategy<Value = StateRef> {
         prop_oneof![
-            ident().prop_map(StateRef::Named),
+            qname().prop_map(StateRef::Named),
             extents().prop_map(|e| StateRef::Inline(e, DUMMY)),
         ]
     }
@@ -633,10 +645,8 @@ mod arb {
                     span: DUMMY,
                 }
             }),
-            vec(prop_(scene_key()), 0..=3).prop_map(|props| SceneEntry::Default {
-                props,
-                span: DUMMY,
-            }),
+            vec(prop_(scene_key()), 0..=3)
+                .prop_map(|props| SceneEntry::Default { props, span: DUMMY }),
             (ident(), vec(prop_(scene_key()), 0..=3)).prop_map(|(object, props)| {
                 SceneEntry::Place {
                     object,
@@ -645,15 +655,18 @@ mod arb {
                 }
             }),
         ];
-        (ident(), vec(entry, 0..=4)).prop_map(|(name, entries)| SceneDecl {
-            name,
-            entries,
-            span: DUMMY,
+        (ident(), option::of(qname()), vec(entry, 0..=4)).prop_map(|(name, base, entries)| {
+            SceneDecl {
+                name,
+                base,
+                entries,
+                span: DUMMY,
+            }
         })
     }
 
-    fn hypothesis() -> impl Strategy<Value = HypothesisDecl> {
-        let example = (number(false), ident(), ident(), term(), state_ref()).prop_map(
+    fn example() -> impl Strategy<Value = ExampleDecl> {
+        (number(false), ident(), ident(), term(), state_ref()).prop_map(
             |(trial, label, medium, atom, state)| ExampleDecl {
                 trial,
                 label,
@@ -662,7 +675,10 @@ mod arb {
                 state,
                 span: DUMMY,
             },
-        );
+        )
+    }
+
+    fn hypothesis() -> impl Strategy<Value = HypothesisDecl> {
         // `hg: :- b.` does not parse: hypothesis clauses have real heads.
         let c = || {
             any_clause().prop_filter(
@@ -670,7 +686,7 @@ mod arb {
                 |c| !matches!(&c.head.kind, TermKind::Atom(a) if a == ":-"),
             )
         };
-        (ident(), c(), c(), vec(example, 0..=2)).prop_map(|(concept, hg, hs, examples)| {
+        (ident(), c(), c(), vec(example(), 0..=2)).prop_map(|(concept, hg, hs, examples)| {
             HypothesisDecl {
                 concept,
                 hg,
@@ -684,14 +700,20 @@ mod arb {
     pub fn item() -> impl Strategy<Value = Item> {
         prop_oneof![
             ident().prop_map(Item::Module),
-            prop_oneof![
-                idents(2, 3).prop_map(UseTarget::Std),
-                text().prop_map(UseTarget::File)
-            ]
-            .prop_map(|target| Item::Use(Use {
-                target,
+            idents(2, 3).prop_map(|path| Item::Use(Use {
+                target: UseTarget::Std(path),
+                alias: None,
+                names: None,
                 span: DUMMY
             })),
+            (text(), option::of(ident()), option::of(idents(0, 2))).prop_map(
+                |(file, alias, names)| Item::Use(Use {
+                    target: UseTarget::File(file),
+                    names: if alias.is_some() { None } else { names },
+                    alias,
+                    span: DUMMY
+                })
+            ),
             (ident(), idents(0, 2), option::of(idents(1, 3))).prop_map(
                 |(name, parents, values)| {
                     Item::Sort(SortDecl {
@@ -729,7 +751,7 @@ mod arb {
             })),
             (
                 ident(),
-                option::of(ident()),
+                option::of(qname()),
                 option::of(term()),
                 option::of(state_ref())
             )
@@ -740,7 +762,7 @@ mod arb {
                     state,
                     span: DUMMY,
                 })),
-            (ident(), ident(), idents(0, 3), vec(setting(), 0..=3)).prop_map(
+            (ident(), qname(), idents(0, 3), vec(setting(), 0..=3)).prop_map(
                 |(concept, demo, media, settings)| Item::Learn(LearnDecl {
                     concept,
                     demo,
@@ -750,19 +772,33 @@ mod arb {
                 })
             ),
             hypothesis().prop_map(Item::Hypothesis),
+            (ident(), vec(example(), 0..=3)).prop_map(|(concept, examples)| {
+                Item::Examples(ExampleSetDecl {
+                    concept,
+                    examples,
+                    span: DUMMY,
+                })
+            }),
             (
                 ident(),
+                option::of(qname()),
                 vec(object_decl(), 0..=2),
                 vec(term(), 0..=3),
-                vec(literal(), 0..=3)
+                vec(literal(), 0..=3),
+                vec(literal(), 0..=2)
             )
-                .prop_map(|(name, objects, init, goal)| Item::Problem(ProblemDecl {
-                    name,
-                    objects,
-                    init,
-                    goal,
-                    span: DUMMY,
-                })),
+                .prop_map(|(name, scene, objects, init, goal, conds)| Item::Problem(
+                    ProblemDecl {
+                        name,
+                        scene,
+                        objects,
+                        init,
+                        // `where` follows a goal literal.
+                        goal_where: if goal.is_empty() { vec![] } else { conds },
+                        goal,
+                        span: DUMMY,
+                    }
+                )),
         ]
     }
 

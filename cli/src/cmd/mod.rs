@@ -12,6 +12,7 @@ pub mod fmt;
 pub mod pddl;
 pub mod plan;
 pub mod query;
+pub mod test;
 pub mod validate;
 
 use crate::render;

@@ -15,13 +15,21 @@
 //! replies, as text or as one JSON object. Errors of the goal (syntax, or
 //! an engine error such as a limit) are diagnostics at the goal's text.
 //!
+//! On a `.fab` domain the goal is checked first, as a clause body is
+//! (`faber_compiler::check::check_goal`: unknown predicates with a
+//! did-you-mean, arity, objects and values of the wrong sort), and spatial
+//! literals range over objects of their parameters' sorts. Hypothesis
+//! clauses are loaded only when asked (`--hypothesis tool_pose.hs`); a goal
+//! that calls a hypothesis' concept without one gets a note saying so.
+//! `.pl` programs are Prolog: their goals are not sort-checked.
+//!
 //! Exit codes: 0 at least one answer; 1 none (`false.`), or errors in the
 //! file, the state file or the goal; 2 an unreadable file, a missing state,
 //! or an engine error while answering (answers found before it are printed
 //! first).
 
 use super::Exit;
-use faber_compiler::{Diagnostic, FileId, SourceMap, Span, ir};
+use faber_compiler::{Diagnostic, FileId, SourceMap, Span, ast, ir};
 use faber_logic::toplevel::{self, Reply, Session};
 use faber_logic::{Answer, Database, EngineError, Options, StateIndex};
 use std::path::{Path, PathBuf};
@@ -30,7 +38,7 @@ use std::time::Duration;
 /// Arguments of `faber query`.
 #[derive(clap::Args, Debug)]
 #[command(
-    after_help = "Examples:\n  faber query family.pl 'ancestor(tom, X)'\n  faber query domains/tube_pull/tube_pull.fab 'in_tube_side(cube, tube, S)' --state demo_state.fab\n  faber query lists.pl 'member(X, [a,b,c])' --limit 2 --json"
+    after_help = "Examples:\n  faber query family.pl 'ancestor(tom, X)'\n  faber query domains/tube_pull/tube_pull.fab 'in_tube_side(cube, tube, S)' --state demo_state.fab\n  faber query domains/tube_pull/expected/initial.fab 'tool_pose(H, cube)' --hypothesis tool_pose.hs --state domains/tube_pull/tube_pull.fab\n  faber query lists.pl 'member(X, [a,b,c])' --limit 2 --json"
 )]
 pub struct QueryArgs {
     /// A Prolog program (`.pl`) or a faber domain (`.fab`).
@@ -46,6 +54,10 @@ pub struct QueryArgs {
     /// Which state of the `--state` file (default: the first).
     #[arg(long)]
     pub state_name: Option<String>,
+    /// Load a hypothesis' clause: `CONCEPT.hs` (most specific) or
+    /// `CONCEPT.hg` (most general); may be given more than once.
+    #[arg(long, value_name = "NAME.hs|NAME.hg")]
+    pub hypothesis: Vec<String>,
     /// Print the answers as JSON.
     #[arg(long)]
     pub json: bool,
@@ -69,16 +81,24 @@ fn usage(msg: impl std::fmt::Display) -> Exit {
 }
 
 /// Loads FILE into a database: a Prolog program (its directives' output
-/// printed, load warnings on standard error) or a compiled domain.
-fn load(args: &QueryArgs) -> Result<Database, Exit> {
+/// printed, load warnings on standard error) or a compiled domain, which is
+/// returned too (for checking the goal and finding hypotheses).
+fn load(args: &QueryArgs) -> Result<(Database, Option<ir::Domain>), Exit> {
     if !is_prolog(&args.file) {
         let domain = compile(&args.file, args.json)?;
-        return Database::from_domain(&domain).map_err(|errs| {
+        let db = Database::from_domain(&domain).map_err(|errs| {
             for e in errs {
                 eprintln!("faber: {}: {e}", args.file.display());
             }
             Exit::Finding
-        });
+        })?;
+        return Ok((db, Some(domain)));
+    }
+    if !args.hypothesis.is_empty() {
+        return Err(usage(format!(
+            "{}: `--hypothesis` needs a `.fab` file: a Prolog program has no hypotheses",
+            args.file.display()
+        )));
     }
     let text = std::fs::read_to_string(&args.file)
         .map_err(|e| usage(format!("{}: {e}", args.file.display())))?;
@@ -97,7 +117,107 @@ fn load(args: &QueryArgs) -> Result<Database, Exit> {
         // warnings go to standard error even with --json: stdout is the answers' JSON
         crate::render::emit(&sources, &loaded.diagnostics, false);
     }
-    Ok(db)
+    Ok((db, None))
+}
+
+/// Loads the clauses `--hypothesis` names (`CONCEPT.hs`, `CONCEPT.hg`).
+fn load_hypotheses(args: &QueryArgs, db: &mut Database, d: &ir::Domain) -> Result<(), Exit> {
+    for spec in &args.hypothesis {
+        let Some((name, which)) = spec
+            .rsplit_once('.')
+            .filter(|(_, w)| *w == "hs" || *w == "hg")
+        else {
+            return Err(usage(format!(
+                "`--hypothesis {spec}`: name a hypothesis' clause as `CONCEPT.hs` or `CONCEPT.hg`"
+            )));
+        };
+        let Some(h) = d.hypotheses.iter().find(|h| d.name(h.concept) == name) else {
+            let known: Vec<String> = d
+                .hypotheses
+                .iter()
+                .map(|h| format!("`{}`", d.name(h.concept)))
+                .collect();
+            let known = if known.is_empty() {
+                "it has none".to_string()
+            } else {
+                format!("it has {}", known.join(", "))
+            };
+            return Err(usage(format!(
+                "{}: no hypothesis for `{name}`; {known}",
+                args.file.display()
+            )));
+        };
+        let clause = if which == "hs" { &h.hs } else { &h.hg };
+        let errors = db.consult(std::slice::from_ref(clause));
+        if !errors.is_empty() {
+            for e in errors {
+                eprintln!("faber: {}: {spec}: {e}", args.file.display());
+            }
+            return Err(Exit::Finding);
+        }
+    }
+    Ok(())
+}
+
+/// The hypothesis concepts a goal calls whose clauses were not loaded: each
+/// gets a note naming `--hypothesis`, so that `false.` is not the only word.
+fn note_unloaded_concepts(args: &QueryArgs, d: &ir::Domain, goal: &ast::Term) {
+    let mut called = Vec::new();
+    called_predicates(goal, &mut called);
+    for h in &d.hypotheses {
+        let concept = d.name(h.concept);
+        let arity = match &h.hs.head {
+            ir::Term::Compound(_, a) => a.len(),
+            _ => 0,
+        };
+        let loaded = args
+            .hypothesis
+            .iter()
+            .any(|s| s.rsplit_once('.').is_some_and(|(n, _)| n == concept));
+        if !loaded && called.contains(&(concept, arity)) {
+            eprintln!(
+                "faber: note: `{concept}/{arity}` is the concept of a hypothesis in {}, whose clauses are not loaded; add `--hypothesis {concept}.hs` (or `{concept}.hg`) to query with them",
+                args.file.display()
+            );
+        }
+    }
+}
+
+/// The predicates a goal calls: its literals, through control constructs
+/// and the goal arguments of built-ins (`findall/3`, `\+`, …).
+fn called_predicates<'t>(t: &'t ast::Term, out: &mut Vec<(&'t str, usize)>) {
+    let (name, args): (&str, &[ast::Term]) = match &t.kind {
+        ast::TermKind::Atom(a) => (a, &[]),
+        ast::TermKind::Compound { functor, args } => (functor, args),
+        _ => return,
+    };
+    out.push((name, args.len()));
+    if faber_compiler::builtins::is_builtin(name, args.len()) {
+        for &i in faber_compiler::builtins::goal_args(name, args.len()) {
+            if let Some(a) = args.get(i) {
+                called_predicates(a, out);
+            }
+        }
+    }
+}
+
+/// Checks a goal against the domain (diagnostics at the goal); true when it
+/// may run. A goal that does not parse is left to the engine's reader,
+/// which reports it.
+fn goal_checks(args: &QueryArgs, d: &ir::Domain, goal: &Goal) -> bool {
+    let text = &goal.sources.get(goal.file).text;
+    let Ok(term) = faber_compiler::syntax::parse_term(goal.file, text) else {
+        return true;
+    };
+    let diags = faber_compiler::check::check_goal(d, &term);
+    if !diags.is_empty() {
+        goal.emit(&diags, args.json);
+    }
+    if diags.iter().any(Diagnostic::is_error) {
+        return false;
+    }
+    note_unloaded_concepts(args, d, &term);
+    true
 }
 
 fn compile(path: &Path, json: bool) -> Result<ir::Domain, Exit> {
@@ -202,9 +322,15 @@ pub fn run(args: &QueryArgs) -> Exit {
 }
 
 fn answer(args: &QueryArgs) -> Result<Exit, Exit> {
-    let mut db = load(args)?;
-    let state = load_state(args, &mut db)?;
+    let (mut db, domain) = load(args)?;
     let goal = Goal::new(&args.goal);
+    if let Some(d) = &domain {
+        load_hypotheses(args, &mut db, d)?;
+        if !goal_checks(args, d, &goal) {
+            return Err(Exit::Finding);
+        }
+    }
+    let state = load_state(args, &mut db)?;
     let prepared = db.query_source(&goal.sources, goal.file);
     let Some(q) = prepared.value else {
         goal.emit(&prepared.diagnostics, args.json);

@@ -35,6 +35,8 @@ pub(super) enum Lookup {
 #[derive(Default)]
 pub(super) struct VarUses {
     pub uses: Vec<(String, SortId, Span)>,
+    /// Variables made one by `X = Y` (their sorts must agree: `flow.rs`).
+    pub same: Vec<(String, String)>,
 }
 
 impl Checker<'_> {
@@ -163,6 +165,15 @@ impl Checker<'_> {
         })
     }
 
+    /// Checks a query goal as a clause body (see [`super::check_goal`]):
+    /// no head, and no singleton warnings, since a query's variables are
+    /// there to be answered.
+    pub(super) fn query_goal(&mut self, goal: &Term) {
+        let mut uses = VarUses::default();
+        self.goal(goal, &mut uses);
+        self.infer(&uses);
+    }
+
     pub(super) fn error_count(&self) -> usize {
         self.diags
             .iter()
@@ -181,6 +192,7 @@ impl Checker<'_> {
                 match self.lookup(name, arity, t.span, false) {
                     Lookup::Declared(p) => self.atom_args(p, args_of(t), Mode::Clause, uses),
                     Lookup::Builtin => {
+                        self.builtin_flow(name, args_of(t), uses);
                         let goals = builtins::goal_args(name, arity);
                         for (i, a) in args_of(t).iter().enumerate() {
                             if goals.contains(&i) {
@@ -351,8 +363,13 @@ impl Checker<'_> {
                     return;
                 }
                 if self.constant(name) == Const::Unknown {
+                    // where an enumerated sort is expected, the name is a value
+                    let what = match self.domain.sort(s).values {
+                        Some(_) => "value",
+                        None => "object",
+                    };
                     let mut d =
-                        Diagnostic::error("E0205", a.span, format!("unknown object `{name}`"))
+                        Diagnostic::error("E0205", a.span, format!("unknown {what} `{name}`"))
                             .with_primary_label(format!("expected {want_a}"));
                     let names: Vec<String> = self
                         .objects
@@ -364,6 +381,12 @@ impl Checker<'_> {
                         d = d.with_help(format!(
                             "an object or value with a similar name exists: `{n}`"
                         ));
+                    } else if let Some(values) = &self.domain.sort(s).values {
+                        let values: Vec<String> = values
+                            .iter()
+                            .map(|v| format!("`{}`", self.domain.name(*v)))
+                            .collect();
+                        d = d.with_help(format!("`{want}` is one of {}", values.join(", ")));
                     } else if let Mode::Action(_) = mode {
                         d = d.with_help(
                             "parameters must be declared in the action's parameter list",
@@ -407,10 +430,13 @@ impl Checker<'_> {
     pub(super) fn infer(&mut self, uses: &VarUses) {
         let mut cur: HashMap<&str, (SortId, Span)> = HashMap::new();
         let mut reported: Vec<&str> = vec![];
+        let rep = super::flow::representatives(&uses.same);
         for (v, s, span) in &uses.uses {
             if *s == ANY {
                 continue;
             }
+            // One key for the variables `X = Y` made one; the message names the one used here.
+            let (name, v) = (v, rep.get(v).unwrap_or(v));
             match cur.get(v.as_str()).copied() {
                 None => {
                     cur.insert(v, (*s, *span));
@@ -429,7 +455,7 @@ impl Checker<'_> {
                             Diagnostic::error(
                                 "E0204",
                                 *span,
-                                format!("the variable `{v}` cannot be both {cn_a} and {sn_a}"),
+                                format!("the variable `{name}` cannot be both {cn_a} and {sn_a}"),
                             )
                             .with_primary_label(format!("used as {sn_a} here"))
                             .with_label(cspan, format!("used as {cn_a} here"))

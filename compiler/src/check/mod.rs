@@ -24,10 +24,14 @@ macro_rules! items_of {
 }
 
 mod actions;
+mod clash;
 mod clauses;
+mod flow;
+mod goals;
 mod sorts;
 mod spatial;
 mod tools;
+mod variants;
 mod world;
 
 use crate::ast::{self, Ident, Item};
@@ -44,6 +48,20 @@ pub fn check(program: &Program) -> (Option<ir::Domain>, Vec<Diagnostic>) {
     let has_errors = cx.diags.iter().any(Diagnostic::is_error);
     let Checker { domain, diags, .. } = cx;
     (if has_errors { None } else { Some(domain) }, diags)
+}
+
+/// Checks a query goal against a checked domain as the checker checks a
+/// clause body: every predicate exists with that arity (with a did-you-mean
+/// when not), every argument has its parameter's sort (objects and
+/// enumerated values known, E0205/E0206) and each variable's uses agree on
+/// one sort (E0204). The diagnostics point into the goal's own spans; a
+/// goal with errors should not be run. Goals of `.pl` programs are not
+/// checked: they are Prolog, with no sorts.
+pub fn check_goal(domain: &ir::Domain, goal: &ast::Term) -> Vec<Diagnostic> {
+    let program = Program::default();
+    let mut cx = Checker::of_domain(&program, domain);
+    cx.query_goal(goal);
+    cx.diags
 }
 
 /// Names of the built-in sorts, in the order they get their ids.
@@ -138,6 +156,45 @@ impl<'p> Checker<'p> {
         }
     }
 
+    /// A checker that knows a checked domain's tables (sorts, enumerated
+    /// values, predicates, objects, the predicates defined by clauses alone)
+    /// but checks no program: for goals checked after the fact.
+    fn of_domain(program: &'p Program, domain: &ir::Domain) -> Checker<'p> {
+        let mut cx = Checker::new(program);
+        cx.domain = domain.clone();
+        let d = &cx.domain;
+        for (i, s) in d.sorts.iter().enumerate() {
+            let id = SortId(i as u32);
+            cx.sort_ids.insert(d.name(s.name).to_string(), id);
+            for v in s.values.iter().flatten() {
+                cx.enum_values
+                    .entry(d.name(*v).to_string())
+                    .or_default()
+                    .push(id);
+            }
+        }
+        for (i, p) in d.predicates.iter().enumerate() {
+            cx.preds.insert((p.name, p.args.len()), PredId(i as u32));
+        }
+        for c in &d.clauses {
+            let key = match &c.head {
+                ir::Term::Atom(n) => (*n, 0),
+                ir::Term::Compound(n, args) => (*n, args.len()),
+                _ => continue,
+            };
+            if !cx.preds.contains_key(&key) {
+                let span = c.span.unwrap_or(crate::ast_eq::DUMMY);
+                cx.implicit.entry(key).or_insert(span);
+            }
+        }
+        for (i, o) in d.objects.iter().enumerate() {
+            cx.objects
+                .insert(d.name(o.name).to_string(), ObjectId(i as u32));
+        }
+        cx.lattice = d.subsort_matrix();
+        cx
+    }
+
     fn items(&self) -> impl Iterator<Item = &'p Item> + use<'p> {
         let program: &'p Program = self.program;
         program.modules.iter().flat_map(|m| m.ast.items.iter())
@@ -154,6 +211,7 @@ impl<'p> Checker<'p> {
         self.check_spatial();
         self.check_actions();
         self.check_world();
+        self.check_one_per_concept();
     }
 
     fn err(&mut self, code: &'static str, span: Span, msg: impl Into<String>) -> &mut Diagnostic {

@@ -198,6 +198,11 @@ impl Checker<'_> {
                 ok = false;
                 continue;
             };
+            if matches!(c.op, CmpOp::Lt | CmpOp::Gt) {
+                self.strict(c);
+                ok = false;
+                continue;
+            }
             // Normalise to `e REL 0`.
             let (e, rel, tolerance) = match c.op {
                 CmpOp::Le => (sub(l, r), Rel::Le, 0.0),
@@ -225,6 +230,29 @@ impl Checker<'_> {
             });
         }
         ok.then_some(out)
+    }
+
+    /// A strict `<` or `>` is an error: the pose solver (`solve p(…)`) works
+    /// on closed sets, as linear programming does, so its best target lies on
+    /// the boundary that a strict comparison excludes; and on measured extents
+    /// the boundary has no width, so `<=` means the same.
+    fn strict(&mut self, c: &Constraint) {
+        let op = c.op.as_str();
+        let (fix, clear) = if c.op == CmpOp::Lt {
+            ("<=", "a.xmax <= b.xmin - 0.01")
+        } else {
+            (">=", "a.xmin >= b.xmax + 0.01")
+        };
+        self.push(
+            Diagnostic::error(
+                "E0412",
+                c.span,
+                format!("a strict `{op}` cannot be met exactly by the pose solver"),
+            )
+            .with_primary_label(format!("`{op}` here"))
+            .with_note("the solver finds targets on the boundary of the region, which `<` and `>` exclude; on measured extents the boundary has no width")
+            .with_help(format!("write `{fix}`, or keep a clearance: `{clear}`")),
+        );
     }
 
     fn linear(&mut self, e: &Expr, params: &[(String, SortId)]) -> Option<LinExpr> {

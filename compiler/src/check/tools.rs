@@ -4,10 +4,17 @@
 //! `part_of`, `handle_of`).
 
 use super::Checker;
-use crate::ast::{AngleSpec, BinOp, Expr, Ident, Item, PartDecl, ToolDecl};
+use crate::ast::{
+    AngleSpec, AttachDecl, AttachPos, AttachSide, BinOp, Expr, Ident, Item, PartDecl, ToolDecl,
+};
 use crate::diag::Diagnostic;
 use crate::ir::{self, Term};
 use crate::span::Span;
+
+/// `x` rounded to nine decimals, so that `0.4 - 0.012` is written `0.388`.
+fn round9(x: f64) -> f64 {
+    (x * 1e9).round() / 1e9
+}
 
 /// Evaluates a numeric expression of a tool definition.
 pub(super) fn eval(e: &Expr, env: &[(String, f64)]) -> Result<f64, (Span, String)> {
@@ -155,7 +162,7 @@ impl<'p> Checker<'p> {
                         );
                         let new = self.diags.split_off(mark);
                         for d in new {
-                            if d.code == "E0509" || d.code == "E0103" {
+                            if matches!(d.code, "E0509" | "E0510" | "E0103") {
                                 self.push(d.with_label(inst.span, "in this instance"));
                             }
                         }
@@ -182,12 +189,17 @@ impl<'p> Checker<'p> {
             return;
         }
         let mut parts: Vec<ir::Part> = vec![];
+        let mark = self.diags.len();
         for (i, p) in t.parts.iter().enumerate() {
             match self.part(p, i, &parts, &env, &t.name.name) {
                 Some(part) => parts.push(part),
-                None => return,
+                None => break,
             }
         }
+        // Where a part may sit depends on the sizes: each instance checks it.
+        let tail = self.diags.split_off(mark);
+        self.diags
+            .extend(tail.into_iter().filter(|d| d.code != "E0510"));
     }
 
     #[allow(clippy::too_many_arguments)]
@@ -236,7 +248,9 @@ impl<'p> Checker<'p> {
                         name: format!("{}_{}", name.name, p.name.name),
                         span: name.span,
                     };
-                    if self.add_object(&obj, part_sort).is_none() {
+                    if self.part_object_clash(&obj.name, name, &p.name)
+                        || self.add_object(&obj, part_sort).is_none()
+                    {
                         ok = false;
                     }
                     parts.push(part);
@@ -345,67 +359,8 @@ impl<'p> Checker<'p> {
                     .help = Some("a part can be attached only to a part listed before it".into());
                     return None;
                 };
-                if !matches!(a.end.name.as_str(), "front" | "back") {
-                    self.err(
-                        "E0507",
-                        a.end.span,
-                        format!("`{}` is not an end", a.end.name),
-                    )
-                    .help = Some("an end is `front` or `back`".into());
-                    return None;
-                }
-                if !matches!(a.side.name.as_str(), "left" | "right") {
-                    self.err(
-                        "E0507",
-                        a.side.span,
-                        format!("`{}` is not a side", a.side.name),
-                    )
-                    .help = Some("a side is `left` or `right`".into());
-                    return None;
-                }
-                let (class, degrees) = match &a.angle {
-                    AngleSpec::Class(c) => match c.name.as_str() {
-                        "right_angle" => ("right_angle", 90.0),
-                        "acute" => ("acute", 45.0),
-                        "obtuse" => ("obtuse", 135.0),
-                        _ => {
-                            self.err("E0507", c.span, format!("`{}` is not an angle", c.name)).help =
-                                Some("an angle is `right_angle`, `acute`, `obtuse` or degrees in (0, 180)".into());
-                            return None;
-                        }
-                    },
-                    AngleSpec::Degrees(e) => match eval(e, env) {
-                        Ok(v) if v > 0.0 && v < 180.0 => {
-                            let class = if (v - 90.0).abs() < 1e-9 {
-                                "right_angle"
-                            } else if v < 90.0 {
-                                "acute"
-                            } else {
-                                "obtuse"
-                            };
-                            (class, v)
-                        }
-                        Ok(v) => {
-                            self.err(
-                                "E0507",
-                                e.span(),
-                                format!("an angle must lie in (0, 180) degrees, this one is {v}"),
-                            );
-                            return None;
-                        }
-                        Err((s, m)) => {
-                            self.err("E0502", s, m);
-                            return None;
-                        }
-                    },
-                };
-                Some(ir::Attachment {
-                    to: to as u32,
-                    end: self.sym(&a.end.name),
-                    side: self.sym(&a.side.name),
-                    angle: self.sym(class),
-                    degrees,
-                })
+                let base = earlier[to].bar;
+                Some(self.attachment(a, to, base, bar, env)?)
             }
         };
         Some(ir::Part {
@@ -416,9 +371,190 @@ impl<'p> Checker<'p> {
         })
     }
 
+    /// Checks an attachment's end, position, side and angle, and works out
+    /// its offset and lean.
+    fn attachment(
+        &mut self,
+        a: &AttachDecl,
+        to: usize,
+        base: ir::Bar,
+        bar: ir::Bar,
+        env: &[(String, f64)],
+    ) -> Option<ir::Attachment> {
+        let end = a.at.end();
+        if !matches!(end.name.as_str(), "front" | "back") {
+            self.err("E0507", end.span, format!("`{}` is not an end", end.name))
+                .help = Some("an end is `front` or `back`".into());
+            return None;
+        }
+        let side = match &a.side {
+            AttachSide::Side(s) if matches!(s.name.as_str(), "left" | "right") => {
+                Some(s.name.as_str())
+            }
+            AttachSide::Side(s) => {
+                self.err("E0507", s.span, format!("`{}` is not a side", s.name))
+                    .help = Some("a side is `left` or `right`, or the part lies `across`".into());
+                return None;
+            }
+            AttachSide::Across(_) => None,
+        };
+        let (class, degrees) = self.attach_angle(&a.angle, env)?;
+        let offset = self.attach_offset(&a.at, base, bar, env)?;
+        let other = if end.name == "back" { "front" } else { "back" };
+        let lean = match class {
+            "right_angle" => None,
+            _ if degrees < 90.0 => Some(self.sym(other)),
+            _ => Some(self.sym(&end.name)),
+        };
+        Some(ir::Attachment {
+            to: to as u32,
+            end: self.sym(&end.name),
+            offset,
+            side: side.map(|s| self.sym(s)),
+            angle: self.sym(class),
+            degrees,
+            lean,
+        })
+    }
+
+    /// The class and degrees of an attachment's angle.
+    fn attach_angle(
+        &mut self,
+        angle: &AngleSpec,
+        env: &[(String, f64)],
+    ) -> Option<(&'static str, f64)> {
+        match angle {
+            AngleSpec::Class(c) => match c.name.as_str() {
+                "right_angle" => Some(("right_angle", 90.0)),
+                "acute" => Some(("acute", 45.0)),
+                "obtuse" => Some(("obtuse", 135.0)),
+                _ => {
+                    self.err("E0507", c.span, format!("`{}` is not an angle", c.name))
+                        .help = Some(
+                        "an angle is `right_angle`, `acute`, `obtuse` or degrees in (0, 180)"
+                            .into(),
+                    );
+                    None
+                }
+            },
+            AngleSpec::Degrees(e) => match eval(e, env) {
+                Ok(v) if v > 0.0 && v < 180.0 => Some((ir::angle_class(v), v)),
+                Ok(v) => {
+                    self.err(
+                        "E0507",
+                        e.span(),
+                        format!("an angle must lie in (0, 180) degrees, this one is {v}"),
+                    );
+                    None
+                }
+                Err((s, m)) => {
+                    self.err("E0502", s, m);
+                    None
+                }
+            },
+        }
+    }
+
+    /// The gap (metres) between the named end of the base and the attached
+    /// part's near face; the part must lie within the base's length.
+    fn attach_offset(
+        &mut self,
+        at: &AttachPos,
+        base: ir::Bar,
+        bar: ir::Bar,
+        env: &[(String, f64)],
+    ) -> Option<f64> {
+        let travel = base.length - bar.width;
+        let (offset, span) = match at {
+            AttachPos::End(e) => (0.0, e.span),
+            AttachPos::Offset {
+                amount, percent, ..
+            } => {
+                let v = match eval(amount, env) {
+                    Ok(v) => v,
+                    Err((s, m)) => {
+                        self.err("E0502", s, m);
+                        return None;
+                    }
+                };
+                if *percent && !(0.0..=100.0).contains(&v) {
+                    self.err(
+                        "E0510",
+                        amount.span(),
+                        format!("a position in percent lies in [0, 100], this one is {v}"),
+                    );
+                    return None;
+                }
+                let offset = if *percent { v / 100.0 * travel } else { v };
+                (round9(offset), amount.span())
+            }
+        };
+        if travel < -1e-9 || offset < 0.0 || offset > travel + 1e-9 {
+            self.err(
+                "E0510",
+                span,
+                format!(
+                    "the part would hang off its base: it is {} wide and its near face {offset} from the end of a base {} long",
+                    bar.width, base.length
+                ),
+            )
+            .help = Some(format!(
+                "the near face may lie from 0 to {} from the end",
+                round9(travel.max(0.0))
+            ));
+            return None;
+        }
+        Some(offset)
+    }
+
     fn fact(&mut self, pred: &str, args: Vec<Term>) -> Option<Term> {
         self.pred_id(pred, args.len())?;
         Some(Term::Compound(self.sym(pred), args))
+    }
+
+    /// `attached`, `attached_side` (both sides for a part across its base),
+    /// `attached_end` (each end the part lies within
+    /// [`ir::ATTACHED_END_TOLERANCE`] of), `attached_angle`, `attached_at`
+    /// (the gap from each end), `attached_across` and `attached_lean`.
+    fn attachment_facts(&mut self, base: &ir::Part, p: &ir::Part, a: &ir::Attachment) -> Vec<Term> {
+        let atom = |s: ir::Symbol| Term::Atom(s);
+        let (h, k) = (atom(base.object), atom(p.object));
+        let named = self.domain.name(a.end).to_string();
+        let other = if named == "back" { "front" } else { "back" };
+        let far = round9(base.bar.length - p.bar.width - a.offset);
+        let gaps = [(self.sym(&named), a.offset), (self.sym(other), far)];
+        let sides = match a.side {
+            Some(s) => vec![s],
+            None => vec![self.sym("left"), self.sym("right")],
+        };
+        let mut wanted: Vec<(&str, Vec<Term>)> = vec![("attached", vec![])];
+        for s in sides {
+            wanted.push(("attached_side", vec![atom(s)]));
+        }
+        for (e, gap) in gaps {
+            if gap <= ir::ATTACHED_END_TOLERANCE + 1e-9 {
+                wanted.push(("attached_end", vec![atom(e)]));
+            }
+        }
+        wanted.push(("attached_angle", vec![atom(a.angle)]));
+        for (e, gap) in gaps {
+            wanted.push(("attached_at", vec![atom(e), Term::Float(gap)]));
+        }
+        if a.side.is_none() {
+            wanted.push(("attached_across", vec![]));
+        }
+        if let Some(l) = a.lean {
+            wanted.push(("attached_lean", vec![atom(l)]));
+        }
+        let mut facts = vec![];
+        for (pred, extra) in wanted {
+            let mut args = vec![h.clone(), k.clone()];
+            args.extend(extra);
+            if let Some(f) = self.fact(pred, args) {
+                facts.push(f);
+            }
+        }
+        facts
     }
 
     fn derive_facts(&mut self, tool: &str, parts: &[ir::Part]) -> Vec<Term> {
@@ -437,20 +573,8 @@ impl<'p> Checker<'p> {
         }
         for p in parts {
             let Some(a) = &p.attachment else { continue };
-            let base = parts[a.to as usize].object;
-            let (h, k) = (atom(base), atom(p.object));
-            for (pred, extra) in [
-                ("attached", None),
-                ("attached_side", Some(a.side)),
-                ("attached_end", Some(a.end)),
-                ("attached_angle", Some(a.angle)),
-            ] {
-                let mut args = vec![h.clone(), k.clone()];
-                args.extend(extra.map(atom));
-                if let Some(f) = self.fact(pred, args) {
-                    facts.push(f);
-                }
-            }
+            let base = &parts[a.to as usize];
+            facts.extend(self.attachment_facts(base, p, a));
         }
         for (i, p) in parts.iter().enumerate() {
             let n = parts
@@ -472,5 +596,111 @@ impl<'p> Checker<'p> {
             }
         }
         facts
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::ir::{self, Term};
+    use crate::resolve::NoFiles;
+    use crate::{Diagnostic, SourceMap};
+
+    fn compile(src: &str) -> (Option<ir::Domain>, Vec<Diagnostic>) {
+        let mut sources = SourceMap::new();
+        let id = sources.add("t.fab", format!("use std::tools;\n{src}"));
+        crate::compile(&mut sources, id, &mut NoFiles)
+    }
+
+    /// The structural facts of `pred` as text, e.g. `attached_end(t_handle,t_bar,back)`.
+    fn facts(d: &ir::Domain, pred: &str) -> Vec<String> {
+        let show = |t: &Term| match t {
+            Term::Atom(s) => d.name(*s).to_string(),
+            Term::Int(i) => i.to_string(),
+            Term::Float(f) => f.to_string(),
+            _ => "?".into(),
+        };
+        d.tools
+            .iter()
+            .flat_map(|t| &t.facts)
+            .filter_map(|f| match f {
+                Term::Compound(p, args) if d.name(*p) == pred => Some(format!(
+                    "{pred}({})",
+                    args.iter().map(show).collect::<Vec<_>>().join(",")
+                )),
+                _ => None,
+            })
+            .collect()
+    }
+
+    fn domain(src: &str) -> ir::Domain {
+        let (d, diags) = compile(src);
+        assert!(diags.is_empty(), "{diags:?}");
+        d.unwrap_or_default()
+    }
+
+    #[test]
+    fn a_t_is_one_crossbar_reaching_both_sides() {
+        let d = domain(
+            "tool t {\n  part handle: bar(0.4, 0.02, 0.02);\n  part bar: bar(0.1, 0.02, 0.02) attached to handle at back, across, angle right_angle;\n}",
+        );
+        assert_eq!(facts(&d, "num_attachment")[0], "num_attachment(t_handle,1)");
+        assert_eq!(
+            facts(&d, "attached_side"),
+            [
+                "attached_side(t_handle,t_bar,left)",
+                "attached_side(t_handle,t_bar,right)"
+            ]
+        );
+        assert_eq!(
+            facts(&d, "attached_across"),
+            ["attached_across(t_handle,t_bar)"]
+        );
+    }
+
+    #[test]
+    fn attached_end_holds_only_near_an_end() {
+        let d = domain(
+            "tool mid {\n  part handle: bar(0.4, 0.02, 0.02);\n  part hook: bar(0.1, 0.02, 0.02) attached to handle at 50 percent from front, side left, angle 90;\n}\ntool near {\n  part handle: bar(0.4, 0.02, 0.02);\n  part hook: bar(0.1, 0.02, 0.02) attached to handle at 0.005 from back, side left, angle 90;\n}",
+        );
+        assert_eq!(
+            facts(&d, "attached_end"),
+            ["attached_end(near_handle,near_hook,back)"]
+        );
+        assert_eq!(
+            facts(&d, "attached_at"),
+            [
+                "attached_at(mid_handle,mid_hook,front,0.19)",
+                "attached_at(mid_handle,mid_hook,back,0.19)",
+                "attached_at(near_handle,near_hook,back,0.005)",
+                "attached_at(near_handle,near_hook,front,0.375)",
+            ]
+        );
+    }
+
+    #[test]
+    fn an_angled_hook_leans_and_a_nearly_right_one_does_not() {
+        let d = domain(
+            "tool barb {\n  part handle: bar(0.4, 0.02, 0.02);\n  part hook: bar(0.1, 0.02, 0.02) attached to handle at back, side right, angle 60;\n}\ntool square {\n  part handle: bar(0.4, 0.02, 0.02);\n  part hook: bar(0.1, 0.02, 0.02) attached to handle at back, side right, angle 89.9;\n}",
+        );
+        assert_eq!(
+            facts(&d, "attached_lean"),
+            ["attached_lean(barb_handle,barb_hook,front)"]
+        );
+        assert_eq!(
+            facts(&d, "attached_angle"),
+            [
+                "attached_angle(barb_handle,barb_hook,acute)",
+                "attached_angle(square_handle,square_hook,right_angle)",
+            ]
+        );
+    }
+
+    #[test]
+    fn a_family_position_is_checked_in_each_instance() {
+        let (_, diags) = compile(
+            "tool slider(o: number) {\n  part handle: bar(0.4, 0.02, 0.02);\n  part hook: bar(0.1, 0.02, 0.02) attached to handle at o from back, side right, angle 90;\n}\ntool fine = slider(0.3);\ntool off = slider(0.5);",
+        );
+        let codes: Vec<&str> = diags.iter().map(|d| d.code).collect();
+        assert_eq!(codes, ["E0510"]);
     }
 }

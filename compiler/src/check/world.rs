@@ -1,10 +1,12 @@
 //! The world items: scenes, primitive states, demonstrations, learning
 //! tasks, hypotheses and planning problems.
 
+mod geometry;
+
 use super::Checker;
 use super::clauses::{Lookup, Mode, VarUses, args_of, callable};
 use crate::ast::{
-    ExampleDecl, ExtentEntry, HypothesisDecl, Ident, Item, LearnDecl, ProblemDecl, Prop, PropValue,
+    ExampleDecl, ExampleSetDecl, ExtentEntry, HypothesisDecl, Ident, Item, LearnDecl, ProblemDecl, Prop, PropValue,
     SceneDecl, SceneEntry, Setting, StateRef, Term,
 };
 use crate::diag::Diagnostic;
@@ -39,13 +41,14 @@ impl<'p> Checker<'p> {
             match i {
                 Item::Learn(l) => self.learn(l),
                 Item::Hypothesis(h) => self.hypothesis(h),
+                Item::Examples(e) => self.example_set(e),
                 Item::Problem(p) => self.problem(p),
                 _ => {}
             }
         }
     }
 
-    fn scene(&mut self, s: &SceneDecl) {
+    fn scene(&mut self, s: &'p SceneDecl) {
         if !self.define("scene", &s.name) {
             return;
         }
@@ -55,10 +58,18 @@ impl<'p> Checker<'p> {
             robot: None,
             camera: None,
             placements: vec![],
+            friction: ir::DEFAULT_FRICTION,
+            restitution: ir::DEFAULT_RESTITUTION,
             span: Some(s.span),
         };
         let mut placed: Vec<(String, Span)> = vec![];
-        for e in &s.entries {
+        // Each placement's own friction and restitution, and its entry's span.
+        let mut own: Vec<(Material, Span)> = vec![];
+        let mut defaults: Option<Span> = None;
+        let Some(entries) = self.scene_entries(s) else {
+            return;
+        };
+        for e in &entries {
             match e {
                 SceneEntry::Robot(path, span) => {
                     if scene.robot.replace(path.clone()).is_some() {
@@ -71,6 +82,14 @@ impl<'p> Checker<'p> {
                         self.err("E0517", *span, "a scene has one camera");
                     }
                     scene.camera = cam;
+                }
+                SceneEntry::Default { props, span } => {
+                    if defaults.replace(*span).is_some() {
+                        self.err("E0517", *span, "a scene has one `default` entry");
+                    }
+                    let m = self.material(props, &[]);
+                    scene.friction = m.friction.unwrap_or(scene.friction);
+                    scene.restitution = m.restitution.unwrap_or(scene.restitution);
                 }
                 SceneEntry::Place {
                     object,
@@ -92,9 +111,21 @@ impl<'p> Checker<'p> {
                     placed.push((object.name.clone(), *span));
                     if let Some(p) = self.placement(object, props) {
                         scene.placements.push(p);
+                        own.push((
+                            self.material(props, &["at", "size", "yaw", "mass", "shape"]),
+                            *span,
+                        ));
                     }
                 }
             }
+        }
+        for (p, (m, _)) in scene.placements.iter_mut().zip(&own) {
+            p.friction = m.friction.unwrap_or(scene.friction);
+            p.restitution = m.restitution.unwrap_or(scene.restitution);
+        }
+        if self.error_count() == before {
+            let spans: Vec<Span> = own.iter().map(|(_, s)| *s).collect();
+            self.scene_geometry(&scene, &spans);
         }
         if self.error_count() == before {
             self.scenes
@@ -160,6 +191,8 @@ impl<'p> Checker<'p> {
                 ir::Shape::Box
             },
             mass: None,
+            friction: ir::DEFAULT_FRICTION,
+            restitution: ir::DEFAULT_RESTITUTION,
         };
         let mut has_at = false;
         for prop in props {
@@ -216,8 +249,21 @@ impl<'p> Checker<'p> {
                         }
                     }
                 }
+                // Read with the scene's defaults by `material`.
+                "friction" | "restitution" => {}
                 _ => {
-                    self.unknown_key(&prop.key, &["at", "size", "yaw", "mass", "shape"]);
+                    self.unknown_key(
+                        &prop.key,
+                        &[
+                            "at",
+                            "size",
+                            "yaw",
+                            "mass",
+                            "shape",
+                            "friction",
+                            "restitution",
+                        ],
+                    );
                     return None;
                 }
             }
@@ -238,7 +284,57 @@ impl<'p> Checker<'p> {
             );
             return None;
         }
+        if let (ir::Shape::Tube { wall }, Some(size)) = (p.shape, p.size)
+            && 2.0 * wall >= size[0]
+        {
+            self.err(
+                "E0512",
+                object.span,
+                format!(
+                    "`{}` is {} wide: its two walls of {wall} leave no channel",
+                    object.name, size[0]
+                ),
+            );
+            return None;
+        }
         Some(p)
+    }
+
+    /// The `friction` and `restitution` of an entry; other keys are
+    /// `others` (read elsewhere) or unknown.
+    fn material(&mut self, props: &[Prop], others: &[&str]) -> Material {
+        let mut m = Material::default();
+        for p in props {
+            match p.key.name.as_str() {
+                "friction" => {
+                    m.friction = self.num(&p.value, "a friction coefficient").and_then(|v| {
+                        if v >= 0.0 {
+                            Some(v)
+                        } else {
+                            self.err(
+                                "E0512",
+                                p.value.span(),
+                                "a friction coefficient cannot be negative",
+                            );
+                            None
+                        }
+                    })
+                }
+                "restitution" => {
+                    m.restitution = self.num(&p.value, "a restitution").and_then(|v| {
+                        if (0.0..=1.0).contains(&v) {
+                            Some(v)
+                        } else {
+                            self.err("E0512", p.value.span(), "a restitution lies in [0, 1]");
+                            None
+                        }
+                    })
+                }
+                k if others.contains(&k) => {}
+                _ => self.unknown_key(&p.key, &["friction", "restitution"]),
+            }
+        }
+        m
     }
 
     fn unknown_key(&mut self, key: &Ident, valid: &[&str]) {
@@ -371,7 +467,12 @@ impl<'p> Checker<'p> {
                 },
             ));
         }
-        (self.error_count() == before).then_some(st)
+        let ok = self.error_count() == before;
+        if ok {
+            let spans: Vec<Span> = entries.iter().map(|e| e.span).collect();
+            self.state_geometry(&st, &spans);
+        }
+        ok.then_some(st)
     }
 
     fn state_ref(&mut self, r: &StateRef) -> Option<ir::State> {
@@ -512,7 +613,13 @@ impl<'p> Checker<'p> {
             .map(|(_, p)| *p)
             .collect();
         match found.as_slice() {
-            [p] if self.domain.pred(*p).kind == ir::PredKind::Derived => Some(*p),
+            [p] if matches!(
+                self.domain.pred(*p).kind,
+                ir::PredKind::Derived | ir::PredKind::Fluent
+            ) =>
+            {
+                Some(*p)
+            }
             [p] => {
                 let kind = format!("{:?}", self.domain.pred(*p).kind).to_lowercase();
                 self.err(
@@ -660,6 +767,27 @@ impl<'p> Checker<'p> {
         }
     }
 
+    /// `examples concept { … }`: each example checked as in a hypothesis.
+    fn example_set(&mut self, set: &ExampleSetDecl) {
+        let before = self.error_count();
+        let Some(concept) = self.concept(&set.concept) else {
+            return;
+        };
+        let examples: Vec<ir::Example> = set
+            .examples
+            .iter()
+            .filter_map(|e| self.example(e, concept))
+            .collect();
+        if self.error_count() == before {
+            let concept = self.sym(&set.concept.name);
+            self.domain.example_sets.push(ir::ExampleSet {
+                concept,
+                examples,
+                span: Some(set.span),
+            });
+        }
+    }
+
     fn example(&mut self, e: &ExampleDecl, concept: ir::PredId) -> Option<ir::Example> {
         let label = match e.label.name.as_str() {
             "positive" => ir::Label::Positive,
@@ -710,6 +838,7 @@ impl<'p> Checker<'p> {
             return;
         }
         let before = self.error_count();
+        let scene = self.problem_scene(p);
         for o in &p.objects {
             let Some(s) = self.sort(&o.sort) else {
                 continue;
@@ -723,11 +852,13 @@ impl<'p> Checker<'p> {
         let mut init = vec![];
         for t in &p.init {
             if let Some(a) = self.ground_atom(t) {
+                self.init_not_ruled(t, &a);
                 init.push(a);
             }
         }
+        let resolved = self.resolve_goal(p, &init, scene).unwrap_or_default();
         let mut goal = vec![];
-        for l in &p.goal {
+        for l in &resolved {
             if let Some(a) = self.ground_atom(&l.term) {
                 goal.push(ir::Literal {
                     positive: !l.negated,
@@ -752,10 +883,52 @@ impl<'p> Checker<'p> {
                 objects,
                 init,
                 goal,
+                scene,
                 span: Some(p.span),
             });
         }
     }
+}
+
+impl Checker<'_> {
+    /// An initial atom of a predicate defined by rules is an error
+    /// (`E0618`): its rules decide it in every state, so the planner would
+    /// refuse the problem at grounding.
+    fn init_not_ruled(&mut self, t: &Term, atom: &ir::Term) {
+        let (f, n) = match atom {
+            ir::Term::Atom(f) => (*f, 0),
+            ir::Term::Compound(f, args) => (*f, args.len()),
+            _ => return,
+        };
+        let d = &self.domain;
+        let derived = d
+            .predicates
+            .iter()
+            .any(|p| p.name == f && p.args.len() == n && p.kind == ir::PredKind::Derived);
+        let ruled = d.clauses.iter().any(|c| match &c.head {
+            ir::Term::Atom(h) => *h == f && n == 0,
+            ir::Term::Compound(h, args) => *h == f && args.len() == n,
+            _ => false,
+        });
+        if derived && ruled {
+            let name = d.name(f).to_string();
+            self.err(
+                "E0618",
+                t.span,
+                format!("`{name}` is defined by rules: an initial atom cannot set it"),
+            )
+            .help = Some(format!(
+                "its rules decide `{name}` in every state: give the facts they derive it from"
+            ));
+        }
+    }
+}
+
+/// The surface properties an entry sets.
+#[derive(Debug, Default, Clone, Copy)]
+struct Material {
+    friction: Option<f64>,
+    restitution: Option<f64>,
 }
 
 /// A learning setting's name, its words joined by `_` (`camera noise` is
@@ -764,4 +937,35 @@ impl<'p> Checker<'p> {
 fn setting_name(s: &Setting, fallback: Span) -> (String, Span) {
     let words: Vec<&str> = s.key.iter().map(|w| w.name.as_str()).collect();
     (words.join("_"), s.key_span().unwrap_or(fallback))
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::SourceMap;
+    use crate::ir;
+    use crate::resolve::NoFiles;
+
+    #[test]
+    fn an_object_takes_its_own_friction_else_the_scenes_default() {
+        let mut sources = SourceMap::new();
+        let src = "object a, b: object;\nscene s {\n  a at (0.0, 0.0, 0.05) size (0.1, 0.1, 0.1) friction 0.9;\n  b at (0.5, 0.0, 0.05) size (0.1, 0.1, 0.1);\n  default friction 0.3 restitution 0.2;\n}\nscene plain {\n  a at (0.0, 0.0, 0.05) size (0.1, 0.1, 0.1);\n}";
+        let id = sources.add("t.fab", src);
+        let (d, diags) = crate::compile(&mut sources, id, &mut NoFiles);
+        assert!(diags.is_empty(), "{diags:?}");
+        let d = d.unwrap_or_default();
+        let got: Vec<(f64, f64)> = d
+            .scenes
+            .iter()
+            .flat_map(|s| &s.placements)
+            .map(|p| (p.friction, p.restitution))
+            .collect();
+        assert_eq!(
+            got,
+            [
+                (0.9, 0.2),
+                (0.3, 0.2),
+                (ir::DEFAULT_FRICTION, ir::DEFAULT_RESTITUTION)
+            ]
+        );
+    }
 }

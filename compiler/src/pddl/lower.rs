@@ -3,14 +3,17 @@
 //! This is the path the planner takes for `.pddl` inputs: it needs no faber
 //! checker. The IR has the shape the planner reads from a checked faber
 //! module (PDDL types as subsorts of `object`, static predicates as
-//! [`PredKind::Structural`], fluents as [`PredKind::Derived`], action
+//! [`PredKind::Structural`], fluents as [`PredKind::Fluent`], derived
+//! predicates as [`PredKind::Derived`] with one clause per normalised rule
+//! (`head :- l1, l2, …` with `\+` for `not`, `=`/`\=` for equality, body
+//! variables numbered after the head's), action
 //! parameters as `Var(i)`, `=`/2 for equality), but its sort table starts
 //! at `object` (`SortId(0)`), without the checker's other built-in sorts.
 //!
 //! [`pddl_names`] keeps what the mangling of names lost: the PDDL spelling
 //! of every action and object whose faber name differs, by IR symbol.
 
-use super::model::{self, Arg, Atom, Lit};
+use super::model::{self, Arg, Atom, Lit, Rule};
 use crate::ir::{
     self, ActionSchema, Interner, ObjectDef, ObjectId, Param, PredKind, PredicateDef, SortDef,
     SortId, Symbol, Term,
@@ -105,14 +108,17 @@ pub fn lower(domain: &model::Domain, problem: Option<&model::Problem>) -> ir::Do
     for (i, t) in domain.types.iter().enumerate() {
         out.sorts[i + 1].parents = vec![l.sort(&t.ty.name)];
     }
-    for p in &domain.predicates {
+    let problem_preds = problem.map_or(&[][..], |p| &p.predicates[..]);
+    for p in domain.predicates.iter().chain(problem_preds) {
         let name = l.symbols.intern(&p.name.name);
         out.predicates.push(PredicateDef {
             name,
-            kind: if p.is_static {
+            kind: if p.derived {
+                PredKind::Derived
+            } else if p.is_static {
                 PredKind::Structural
             } else {
-                PredKind::Derived
+                PredKind::Fluent
             },
             args: p.params.iter().map(|a| l.sort(&a.ty.name)).collect(),
             arg_names: p
@@ -159,12 +165,18 @@ pub fn lower(domain: &model::Domain, problem: Option<&model::Problem>) -> ir::Do
         };
         out.actions.push(schema);
     }
+    let problem_rules = problem.map_or(&[][..], |p| &p.rules[..]);
+    for r in domain.rules.iter().chain(problem_rules) {
+        let c = l.rule(r);
+        out.clauses.push(c);
+    }
     if let Some(p) = problem {
         let prob = ir::Problem {
             name: l.symbols.intern(&p.name.name),
             objects,
             init: p.init.iter().map(|x| l.atom(x)).collect(),
             goal: p.goal.iter().map(|x| l.lit(x)).collect(),
+            scene: None,
             span: Some(p.span),
         };
         out.problems.push(prob);
@@ -197,6 +209,46 @@ impl Lower {
             })
             .collect();
         Term::Compound(f, args)
+    }
+
+    /// A rule as a clause: `head(V0, …) :- l1, l2, …` (`true` when empty).
+    fn rule(&mut self, r: &Rule) -> ir::Clause {
+        let head_atom = Atom {
+            pred: r.head.clone(),
+            args: (0..r.arity).map(|i| Arg::Param(i, r.span)).collect(),
+            span: r.span,
+        };
+        let head = self.atom(&head_atom);
+        let mut lits: Vec<Term> = r.body.iter().map(|x| self.goal(x)).collect();
+        let mut body = lits
+            .pop()
+            .unwrap_or_else(|| Term::Atom(self.symbols.intern("true")));
+        let and = self.symbols.intern(",");
+        while let Some(x) = lits.pop() {
+            body = Term::Compound(and, vec![x, body]);
+        }
+        let var_names = super::to_ast::var_names(r)
+            .iter()
+            .map(|n| self.symbols.intern(n))
+            .collect();
+        ir::Clause {
+            head,
+            body,
+            var_names,
+            span: Some(r.span),
+        }
+    }
+
+    /// A body literal as a goal term: `\+ a`, `X \= Y`, or the atom.
+    fn goal(&mut self, l: &Lit) -> Term {
+        let a = self.atom(&l.atom);
+        match (l.positive, a) {
+            (true, a) => a,
+            (false, Term::Compound(f, args)) if self.symbols.name(f) == "=" => {
+                Term::Compound(self.symbols.intern("\\="), args)
+            }
+            (false, a) => Term::Compound(self.symbols.intern("\\+"), vec![a]),
+        }
     }
 
     fn lit(&mut self, l: &Lit) -> ir::Literal {

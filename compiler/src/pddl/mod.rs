@@ -22,6 +22,7 @@ use crate::diag::Diagnostic;
 use crate::ir;
 use crate::span::FileId;
 
+pub mod cond;
 pub mod lower;
 pub mod model;
 pub mod plan;

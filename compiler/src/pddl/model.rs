@@ -76,6 +76,28 @@ pub struct PredSig {
     pub params: Vec<Typed>,
     /// True when no action adds or deletes it (a static predicate).
     pub is_static: bool,
+    /// True when `(:derived …)` rules define it, or it is a helper the
+    /// reader made for a quantified or disjunctive condition (an axiom).
+    pub derived: bool,
+}
+
+/// One rule of a derived predicate, normalised as Fast Downward's
+/// translator does: a conjunction of literals (no `or`, `exists` or
+/// `forall` left). In its atoms `Arg::Param(i)` is `vars[i]`; the first
+/// `arity` variables are the head's arguments, the others are local to the
+/// body (what `exists` bound).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Rule {
+    /// The derived predicate it defines.
+    pub head: Name,
+    /// The head's arguments, then the body's own variables, typed.
+    pub vars: Vec<Typed>,
+    /// How many of `vars` are the head's arguments.
+    pub arity: usize,
+    /// The conjunction.
+    pub body: Vec<Lit>,
+    /// The `(:derived …)` form (or the condition a helper stands for).
+    pub span: Span,
 }
 
 /// `(:action …)`
@@ -110,6 +132,12 @@ pub struct Domain {
     pub predicates: Vec<PredSig>,
     /// Actions.
     pub actions: Vec<Action>,
+    /// The rules of derived predicates, helpers' included, in order.
+    pub rules: Vec<Rule>,
+    /// Static predicates the reader added to type a body variable no atom
+    /// types (`(type_t ?x)` holds of each object of type `t`), with the
+    /// type; each problem's `:init` gets their atoms.
+    pub type_guards: Vec<(Name, Name)>,
     /// The whole `(define …)`.
     pub span: Span,
 }
@@ -125,8 +153,14 @@ pub struct Problem {
     pub objects: Vec<Typed>,
     /// Initial atoms (ground).
     pub init: Vec<Atom>,
-    /// Goal literals (ground).
+    /// Goal literals (ground); a quantified or disjunctive goal is a
+    /// helper derived predicate among `predicates`.
     pub goal: Vec<Lit>,
+    /// Helper derived predicates the goal needed (0-ary for the goal
+    /// itself, others for nested `forall`s).
+    pub predicates: Vec<PredSig>,
+    /// Their rules.
+    pub rules: Vec<Rule>,
     /// The whole `(define …)`.
     pub span: Span,
 }

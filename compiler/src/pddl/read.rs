@@ -1,25 +1,41 @@
 //! PDDL text → [`model`](super::model) values, with diagnostics at file:line:col.
 //!
 //! The fragment read is STRIPS with `:typing`, `:negative-preconditions` and
-//! `:equality`, plus domain constants. Anything outside it (`either`,
-//! quantifiers, conditional effects, numeric fluents, durative actions) is
-//! reported as `E0802` at its span rather than silently dropped. The reader
-//! goes on after an error where it can, so one run reports many.
+//! `:equality`, plus domain constants, with ADL conditions (`or`, `imply`,
+//! `exists`, `forall`, `not` of any condition) in preconditions, goals and
+//! `(:derived …)` rules (`:derived-predicates`). Conditions are normalised
+//! into rules of derived predicates as Fast Downward does ([`super::cond`]):
+//! a precondition or goal beyond a conjunction of literals becomes the atom
+//! of a helper derived predicate. Anything else (`either`, conditional and
+//! universal effects, numeric fluents, durative actions) is reported as
+//! `E0802` at its span rather than silently dropped; a derived predicate in
+//! an effect or in `:init` is `E0811`. The reader goes on after an error
+//! where it can, so one run reports many.
 //!
 //! Every [`Name`] keeps its PDDL spelling beside the faber atom it becomes;
 //! [`super::lower::PddlNames`] is built from them, so that plans can be
 //! written back in the input's own names.
 
+use super::cond::{Cond, Normaliser, nnf};
 use super::mangle;
-use super::model::{Action, Arg, Atom, Domain, Lit, Name, PredSig, Problem, Typed};
+use super::model::{Action, Arg, Atom, Domain, Lit, Name, PredSig, Problem, Rule, Typed};
 use super::sexp::{self, Sexp, SexpKind};
 use crate::diag::Diagnostic;
 use crate::span::{FileId, Span};
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 
 /// Requirements faber implements.
-pub const SUPPORTED_REQUIREMENTS: &[&str] =
-    &[":strips", ":typing", ":negative-preconditions", ":equality"];
+pub const SUPPORTED_REQUIREMENTS: &[&str] = &[
+    ":strips",
+    ":typing",
+    ":negative-preconditions",
+    ":equality",
+    ":disjunctive-preconditions",
+    ":existential-preconditions",
+    ":universal-preconditions",
+    ":quantified-preconditions",
+    ":derived-predicates",
+];
 
 /// Reads a domain file.
 pub fn read_domain(file: FileId, text: &str) -> Result<(Domain, Vec<Diagnostic>), Vec<Diagnostic>> {
@@ -122,7 +138,7 @@ impl Reader {
             s.span,
             format!("{what} is outside the PDDL fragment faber reads"),
         )
-        .with_note("faber reads STRIPS with :typing, :negative-preconditions and :equality")
+        .with_note("faber reads STRIPS with :typing, :negative-preconditions, :equality, ADL conditions and :derived-predicates")
         .with_help("rewrite the domain without it (compile it away, e.g. with a PDDL normaliser)");
         self.diags.push(d);
     }
@@ -256,9 +272,12 @@ impl Reader {
             constants: Vec::new(),
             predicates: Vec::new(),
             actions: Vec::new(),
+            rules: Vec::new(),
+            type_guards: Vec::new(),
             span: whole,
         };
         let mut action_forms = Vec::new();
+        let mut derived_forms = Vec::new();
         for sec in &define[2..] {
             let Some(items) = sec.list() else {
                 self.err("E0806", sec.span, "expected a `(:section …)` form");
@@ -276,7 +295,7 @@ impl Reader {
                                         r.span,
                                         format!("requirement `{}` is not implemented by faber", n.original),
                                     )
-                                    .with_note("the domain is still read; constructs outside STRIPS with typing, negative preconditions and equality are errors where they occur"),
+                                    .with_note("the domain is still read; constructs outside what faber reads (STRIPS with typing, negative preconditions, equality, ADL conditions and derived predicates) are errors where they occur"),
                                 );
                             }
                             d.requirements.push(n);
@@ -306,18 +325,19 @@ impl Reader {
                             name,
                             params,
                             is_static: true,
+                            derived: false,
                         });
                     }
                 }
                 ":action" => action_forms.push(sec),
                 ":functions" => self.unsupported(sec, "`:functions` (numeric fluents)"),
-                ":derived" => self.unsupported(sec, "`:derived` (axioms)"),
+                ":derived" => derived_forms.push(sec),
                 ":durative-action" => self.unsupported(sec, "`:durative-action`"),
                 ":constraints" => self.unsupported(sec, "`:constraints`"),
                 _ => {
                     self.err("E0806", sec.span, format!("unknown domain section `{key}`"))
                         .help = Some(
-                        "expected :requirements, :types, :constants, :predicates or :action".into(),
+                        "expected :requirements, :types, :constants, :predicates, :derived or :action".into(),
                     );
                 }
             }
@@ -365,12 +385,46 @@ impl Reader {
         self.check_unique("constant", &names);
         let names: Vec<&Name> = d.predicates.iter().map(|t| &t.name).collect();
         self.check_unique("predicate", &names);
+        let mut taken: HashSet<String> = d.predicates.iter().map(|p| p.name.name.clone()).collect();
+        let mut guards = Vec::new();
+        let mut helpers = Vec::new();
+        let mut rules = Vec::new();
+        for sec in &derived_forms {
+            if let Some(head) = self.derived_head(sec, &d) {
+                for t in &head.1 {
+                    check_ty(self, &t.ty);
+                }
+                let mut n = self.derived(sec, head, &d, &mut taken, &mut guards);
+                rules.append(&mut n.rules);
+                helpers.append(&mut n.preds);
+            }
+        }
+        for r in &rules {
+            if let Some(p) = d.predicates.iter_mut().find(|p| p.name.name == r.head.name) {
+                p.derived = true;
+            }
+        }
         for sec in action_forms {
-            if let Some(a) = self.action(sec, &d) {
+            if let Some((a, mut n)) = self.action(sec, &d, &mut taken, &mut guards) {
                 for t in &a.params {
                     check_ty(self, &t.ty);
                 }
+                helpers.append(&mut n.preds);
+                rules.append(&mut n.rules);
                 d.actions.push(a);
+            }
+        }
+        d.predicates.extend(helpers);
+        d.rules = rules;
+        for (g, ty) in &guards {
+            d.predicates.push(guard_sig(g, ty));
+        }
+        d.type_guards = guards;
+        for a in &d.actions {
+            for e in a.add.iter().chain(&a.del) {
+                if d.predicate(&e.pred.name).is_some_and(|p| p.derived) {
+                    self.derived_changed(e, "an action's effect");
+                }
             }
         }
         let names: Vec<&Name> = d.actions.iter().map(|t| &t.name).collect();
@@ -387,7 +441,119 @@ impl Reader {
         d
     }
 
-    fn action(&mut self, sec: &Sexp, d: &Domain) -> Option<Action> {
+    /// `E0811`: a derived predicate where only fluents may be.
+    fn derived_changed(&mut self, a: &Atom, place: &str) {
+        self.err(
+            "E0811",
+            a.span,
+            format!(
+                "`{}` is a derived predicate and cannot be in {place}",
+                a.pred.original
+            ),
+        )
+        .help = Some("its `(:derived …)` rules alone decide where it holds".into());
+    }
+
+    /// The head of `(:derived (p ?x - t …) CONDITION)`: the predicate, and
+    /// the variables typed as the predicate's declaration types them.
+    fn derived_head(&mut self, sec: &Sexp, d: &Domain) -> Option<(Name, Vec<Typed>)> {
+        let items = sec.list().unwrap_or(&[]);
+        let (Some(head), Some(_), 3) = (items.get(1), items.get(2), items.len()) else {
+            self.err(
+                "E0806",
+                sec.span,
+                "expected `(:derived (p ?x …) CONDITION)`",
+            );
+            return None;
+        };
+        let Some(hl) = head.list() else {
+            self.err("E0806", head.span, "expected the derived atom `(p ?x …)`");
+            return None;
+        };
+        let name = self.expect_name(hl.first(), head.span, "a predicate name")?;
+        let vars = self.typed_list(&hl[1..], true);
+        let names: Vec<&Name> = vars.iter().map(|t| &t.name).collect();
+        self.check_unique("parameter", &names);
+        let Some(sig) = d.predicate(&name.name) else {
+            self.err(
+                "E0803",
+                name.span,
+                format!("unknown predicate `{}`", name.original),
+            )
+            .help = Some("declare it in `(:predicates …)`".into());
+            return None;
+        };
+        if sig.params.len() != vars.len() {
+            self.err(
+                "E0804",
+                head.span,
+                format!(
+                    "`{}` takes {} argument(s), {} given",
+                    name.original,
+                    sig.params.len(),
+                    vars.len()
+                ),
+            );
+            return None;
+        }
+        let vars = vars
+            .into_iter()
+            .zip(&sig.params)
+            .map(|(v, p)| Typed {
+                name: v.name,
+                ty: p.ty.clone(),
+            })
+            .collect();
+        Some((name, vars))
+    }
+
+    /// The rules of one `(:derived …)` form, with the helpers its
+    /// `forall`s need.
+    fn derived<'d>(
+        &mut self,
+        sec: &Sexp,
+        (head, vars): (Name, Vec<Typed>),
+        d: &'d Domain,
+        taken: &'d mut HashSet<String>,
+        guards: &'d mut Vec<(Name, Name)>,
+    ) -> Normaliser<'d> {
+        let arity = vars.len();
+        let mut scope = Scope {
+            visible: (0..arity).collect(),
+            vars,
+            domain: d,
+            objects: None,
+        };
+        let body = sec.list().and_then(|l| l.get(2));
+        let cond = body.and_then(|b| self.cond(b, &mut scope));
+        let mut n = Normaliser {
+            domain: d,
+            vars: scope.vars,
+            prefix: head.name.clone(),
+            taken,
+            guards,
+            preds: Vec::new(),
+            rules: Vec::new(),
+            span: sec.span,
+        };
+        if let Some(c) = cond {
+            let head_vars: Vec<usize> = (0..arity).collect();
+            for conj in n.dnf(&nnf(c, true)) {
+                let mut r: Rule = n.rule(&head, &head_vars, &conj);
+                r.span = sec.span;
+                n.rules.push(r);
+            }
+        }
+        n
+    }
+
+    fn action<'d>(
+        &mut self,
+        sec: &Sexp,
+        d: &'d Domain,
+        taken: &'d mut HashSet<String>,
+        guards: &'d mut Vec<(Name, Name)>,
+    ) -> Option<(Action, Normaliser<'d>)> {
         let items = sec.list().unwrap_or(&[]);
         let name = self.expect_name(items.get(1), sec.span, "the action's name")?;
         let mut params = Vec::new();
@@ -422,76 +588,145 @@ impl Reader {
         }
         let names: Vec<&Name> = params.iter().map(|t| &t.name).collect();
         self.check_unique("parameter", &names);
-        let scope = Scope {
-            params: &params,
+        let mut scope = Scope {
+            visible: (0..params.len()).collect(),
+            vars: params.clone(),
             domain: d,
             objects: None,
         };
-        let mut pre = Vec::new();
-        if let Some(f) = pre_form {
-            self.condition(f, &scope, &mut pre);
-        }
+        let cond = pre_form.and_then(|f| self.cond(f, &mut scope));
         let mut add = Vec::new();
         let mut del = Vec::new();
         if let Some(f) = eff_form {
-            self.effect(f, &scope, &mut add, &mut del);
+            self.effect(f, &scope, &mut add, &mut del, None);
         }
-        Some(Action {
+        let mut n = Normaliser {
+            domain: d,
+            vars: scope.vars,
+            prefix: name.name.clone(),
+            taken,
+            guards,
+            preds: Vec::new(),
+            rules: Vec::new(),
+            span: pre_form.map_or(sec.span, |f| f.span),
+        };
+        let pre = match cond {
+            Some(c) if c.is_simple() => {
+                let mut out = Vec::new();
+                c.literals(&mut out);
+                out
+            }
+            Some(c) => n.literals(c, params.len()),
+            None => Vec::new(),
+        };
+        let a = Action {
             name,
             params,
             pre,
             add,
             del,
             span: sec.span,
-        })
+        };
+        Some((a, n))
     }
 
-    fn condition(&mut self, f: &Sexp, scope: &Scope, out: &mut Vec<Lit>) {
+    /// A condition: literals under `and`, `or`, `not`, `imply`, `exists`
+    /// and `forall` (quantified variables join the scope's table).
+    fn cond(&mut self, f: &Sexp, scope: &mut Scope) -> Option<Cond> {
         let Some(items) = f.list() else {
             self.err("E0806", f.span, "expected a condition `(…)`");
-            return;
+            return None;
         };
         let head = items.first().and_then(Sexp::atom).unwrap_or("");
+        let all = |r: &mut Reader, scope: &mut Scope, cs: &[Sexp]| -> Option<Vec<Cond>> {
+            let v: Vec<Option<Cond>> = cs.iter().map(|c| r.cond(c, scope)).collect();
+            v.into_iter().collect()
+        };
         match head {
-            "" if items.is_empty() => {}
-            "and" => {
-                for c in &items[1..] {
-                    self.condition(c, scope, out);
+            "" if items.is_empty() => Some(Cond::And(vec![])),
+            "and" => all(self, scope, &items[1..]).map(Cond::And),
+            "or" => all(self, scope, &items[1..]).map(Cond::Or),
+            "not" | "imply" => {
+                let k = if head == "not" { 2 } else { 3 };
+                if items.len() != k {
+                    let what = if k == 2 {
+                        "one condition"
+                    } else {
+                        "two conditions"
+                    };
+                    self.err("E0806", f.span, format!("`{head}` takes {what}"));
+                    return None;
                 }
+                let mut cs = all(self, scope, &items[1..])?;
+                let last = Box::new(cs.pop()?);
+                Some(match cs.pop() {
+                    Some(a) => Cond::Imply(Box::new(a), last),
+                    None => Cond::Not(last),
+                })
             }
-            "not" => {
-                let inner = items.get(1);
-                match inner {
-                    Some(a) if items.len() == 2 && a.list().is_some() => {
-                        if let Some(atom) = self.atom(a, scope) {
-                            out.push(Lit {
-                                positive: false,
-                                atom,
-                                span: f.span,
-                            });
-                        }
-                    }
-                    _ => {
-                        self.err("E0806", f.span, "`not` takes one atom");
+            "exists" | "forall" => {
+                let (Some(vl), Some(body), 3) = (items[1].list(), items.get(2), items.len()) else {
+                    self.err(
+                        "E0806",
+                        f.span,
+                        format!("expected `({head} (?x - type …) CONDITION)`"),
+                    );
+                    return None;
+                };
+                let typed = self.typed_list(vl, true);
+                let names: Vec<&Name> = typed.iter().map(|t| &t.name).collect();
+                self.check_unique("variable", &names);
+                for t in &typed {
+                    let known = t.ty.name == "object"
+                        || scope.domain.types.iter().any(|u| u.name.name == t.ty.name);
+                    if !known {
+                        self.err(
+                            "E0803",
+                            t.ty.span,
+                            format!("unknown type `{}`", t.ty.original),
+                        )
+                        .help = Some("declare it in `(:types …)`".into());
                     }
                 }
+                let first = scope.vars.len();
+                let ids: Vec<usize> = (first..first + typed.len()).collect();
+                scope.vars.extend(typed);
+                let depth = scope.visible.len();
+                scope.visible.extend(&ids);
+                let c = self.cond(body, scope);
+                scope.visible.truncate(depth);
+                let c = Box::new(c?);
+                Some(if head == "exists" {
+                    Cond::Exists(ids, c)
+                } else {
+                    Cond::Forall(ids, c)
+                })
             }
-            "or" | "imply" => self.unsupported(f, &format!("`{head}` in a condition")),
-            "exists" | "forall" => self.unsupported(f, &format!("a quantifier (`{head}`)")),
-            "when" => self.unsupported(f, "a conditional effect (`when`)"),
+            "when" => {
+                self.unsupported(f, "a conditional effect (`when`)");
+                None
+            }
             _ => {
-                if let Some(atom) = self.atom(f, scope) {
-                    out.push(Lit {
-                        positive: true,
-                        atom,
-                        span: f.span,
-                    });
-                }
+                let atom = self.atom(f, scope)?;
+                Some(Cond::Lit(Lit {
+                    positive: true,
+                    atom,
+                    span: f.span,
+                }))
             }
         }
     }
 
-    fn effect(&mut self, f: &Sexp, scope: &Scope, add: &mut Vec<Atom>, del: &mut Vec<Atom>) {
+    /// Add and delete effects; `forall` is the universal effect around a
+    /// nested `when`, if any (the `when` is what is reported then).
+    fn effect(
+        &mut self,
+        f: &Sexp,
+        scope: &Scope,
+        add: &mut Vec<Atom>,
+        del: &mut Vec<Atom>,
+        forall: Option<Span>,
+    ) {
         let Some(items) = f.list() else {
             self.err("E0806", f.span, "expected an effect `(…)`");
             return;
@@ -501,7 +736,7 @@ impl Reader {
             "" if items.is_empty() => {}
             "and" => {
                 for c in &items[1..] {
-                    self.effect(c, scope, add, del);
+                    self.effect(c, scope, add, del, forall);
                 }
             }
             "not" => match items.get(1) {
@@ -514,8 +749,20 @@ impl Reader {
                     self.err("E0806", f.span, "`not` takes one atom");
                 }
             },
+            "exists" | "or" | "imply" => self.unsupported(f, &format!("`{head}` in an effect")),
+            "forall" if contains_when(f) => {
+                if let Some(body) = items.get(2) {
+                    self.effect(body, scope, add, del, Some(f.span));
+                }
+            }
             "forall" => self.unsupported(f, "a universal effect (`forall`)"),
-            "when" => self.unsupported(f, "a conditional effect (`when`)"),
+            "when" => {
+                self.unsupported(f, "a conditional effect (`when`)");
+                if let (Some(outer), Some(d)) = (forall, self.diags.pop()) {
+                    self.diags
+                        .push(d.with_label(outer, "inside this universal effect (`forall`)"));
+                }
+            }
             "increase" | "decrease" | "assign" | "scale-up" | "scale-down" => {
                 self.unsupported(f, &format!("a numeric effect (`{head}`)"))
             }
@@ -584,16 +831,17 @@ impl Reader {
             };
             if n.original.starts_with('?') {
                 match scope
-                    .params
+                    .visible
                     .iter()
-                    .position(|p| p.name.original == n.original)
+                    .rev()
+                    .find(|&&i| scope.vars[i].name.original == n.original)
                 {
-                    Some(i) => args.push(Arg::Param(i, a.span)),
+                    Some(&i) => args.push(Arg::Param(i, a.span)),
                     None => {
                         let what = if scope.objects.is_some() {
-                            "a ground atom cannot have variables"
+                            "a ground atom cannot have variables, and no quantifier binds it"
                         } else {
-                            "it is not a parameter of this action"
+                            "it is not a parameter here, and no quantifier binds it"
                         };
                         self.err(
                             "E0803",
@@ -654,6 +902,8 @@ impl Reader {
             objects: Vec::new(),
             init: Vec::new(),
             goal: Vec::new(),
+            predicates: Vec::new(),
+            rules: Vec::new(),
             span: whole,
         };
         let mut init_form = None;
@@ -717,10 +967,12 @@ impl Reader {
         let mut names: Vec<&Name> = domain.constants.iter().map(|t| &t.name).collect();
         names.extend(p.objects.iter().map(|t| &t.name));
         self.check_unique("object", &names);
-        let scope = Scope {
-            params: &[],
+        let objects = p.objects.clone();
+        let mut scope = Scope {
+            vars: Vec::new(),
+            visible: Vec::new(),
             domain,
-            objects: Some(&p.objects),
+            objects: Some(&objects),
         };
         let mut init = Vec::new();
         if let Some(sec) = init_form {
@@ -731,6 +983,9 @@ impl Reader {
                     // Closed world: negative init atoms are redundant.
                 } else if a.list().is_some() {
                     if let Some(atom) = self.atom(a, &scope) {
+                        if domain.predicate(&atom.pred.name).is_some_and(|p| p.derived) {
+                            self.derived_changed(&atom, "`:init`");
+                        }
                         init.push(atom);
                     }
                 } else {
@@ -740,7 +995,11 @@ impl Reader {
         }
         let mut goal = Vec::new();
         match goal_form {
-            Some(g) if g.list().is_some() => self.condition(g, &scope, &mut goal),
+            Some(g) if g.list().is_some() => {
+                if let Some(c) = self.cond(g, &mut scope) {
+                    goal = self.goal(c, g.span, domain, &scope.vars, &mut p);
+                }
+            }
             Some(g) => {
                 self.err("E0806", g.span, "expected a goal condition `(and …)`");
             }
@@ -748,14 +1007,106 @@ impl Reader {
                 self.err("E0806", whole, "the problem has no `(:goal …)`");
             }
         }
+        for (g, ty) in &domain.type_guards {
+            init.extend(guard_atoms(g, ty, domain, &p.objects));
+        }
+        for sig in p.predicates.iter().filter(|s| !s.derived) {
+            init.extend(guard_atoms(
+                &sig.name,
+                &sig.params[0].ty,
+                domain,
+                &p.objects,
+            ));
+        }
         p.init = init;
         p.goal = goal;
         p
     }
+
+    /// A goal as ground literals; what is more than a conjunction of them
+    /// becomes helper derived predicates of the problem (`PROBLEM_pre_K`).
+    fn goal(
+        &mut self,
+        c: Cond,
+        span: Span,
+        domain: &Domain,
+        vars: &[Typed],
+        p: &mut Problem,
+    ) -> Vec<Lit> {
+        if c.is_simple() {
+            let mut out = Vec::new();
+            c.literals(&mut out);
+            return out;
+        }
+        let mut taken: HashSet<String> = domain
+            .predicates
+            .iter()
+            .map(|p| p.name.name.clone())
+            .collect();
+        let mut guards = domain.type_guards.clone();
+        let known = guards.len();
+        let mut n = Normaliser {
+            domain,
+            vars: vars.to_vec(),
+            prefix: p.name.name.clone(),
+            taken: &mut taken,
+            guards: &mut guards,
+            preds: Vec::new(),
+            rules: Vec::new(),
+            span,
+        };
+        let lits = n.literals(c, 0);
+        p.predicates = n.preds;
+        p.rules = n.rules;
+        for (g, ty) in &guards[known..] {
+            p.predicates.push(guard_sig(g, ty));
+        }
+        lits
+    }
 }
 
+/// The declaration of a type guard `is_t(?x - t)`.
+fn guard_sig(g: &Name, ty: &Name) -> PredSig {
+    let x = Name {
+        name: "x".into(),
+        original: "?x".into(),
+        span: g.span,
+    };
+    PredSig {
+        name: g.clone(),
+        params: vec![Typed {
+            name: x,
+            ty: ty.clone(),
+        }],
+        is_static: true,
+        derived: false,
+    }
+}
+
+/// The atoms of a type guard: one per constant or object of its type.
+fn guard_atoms(g: &Name, ty: &Name, d: &Domain, objects: &[Typed]) -> Vec<Atom> {
+    d.constants
+        .iter()
+        .chain(objects)
+        .filter(|o| d.is_subtype(&o.ty.name, &ty.name))
+        .map(|o| Atom {
+            pred: g.clone(),
+            args: vec![Arg::Const(o.name.clone())],
+            span: o.name.span,
+        })
+        .collect()
+}
+
+/// True when a `when` occurs anywhere inside the form.
+fn contains_when(f: &Sexp) -> bool {
+    f.is_form("when") || f.list().is_some_and(|l| l.iter().any(contains_when))
+}
+
+/// What names mean while reading atoms: the variables (parameters, then
+/// quantified ones, by index) and which of them are in scope.
 struct Scope<'a> {
-    params: &'a [Typed],
+    vars: Vec<Typed>,
+    visible: Vec<usize>,
     domain: &'a Domain,
     objects: Option<&'a [Typed]>,
 }

@@ -5,16 +5,22 @@
 //! Spans point into the PDDL files, so a checker error on an imported module
 //! still lands at the PDDL text. PDDL types become `sort t <: parent;`
 //! (`object` is faber's root sort), constants and objects `object a, b: t;`,
-//! static predicates `structural`, fluents `derived`, `(= a b)` and
-//! `(not (= a b))` become `a = b` and `a \= b`. Every rename (mangled names,
+//! static predicates `structural`, fluents `fluent`, `(= a b)` and
+//! `(not (= a b))` become `a = b` and `a \= b`. Derived predicates become
+//! `derived` declarations, each followed by its clauses (one per normalised
+//! rule, `not` as `\+`, variables named after the PDDL ones, capitalised,
+//! `_`-prefixed where used once); the helpers the reader made for
+//! quantified or disjunctive conditions are named after the action or
+//! predicate they serve (`perform_trans_some_not_1`: some queue is not
+//! settled), and a goal's helpers (`PROBLEM_some_not_1`) stand before its problem. Every rename (mangled names,
 //! parameters renamed because a constant has the same name) is listed in
 //! [`Imported::renames`] and in [`Imported::header`], comment lines to
 //! print above the module.
 
-use super::model::{self, Arg, Atom, Lit, Name, Typed};
+use super::model::{self, Arg, Atom, Lit, Name, PredSig, Rule, Typed};
 use crate::ast::{
-    ActionDecl, Ident, Item, Literal, Module, ObjectDecl, Param, PredDecl, PredKind, ProblemDecl,
-    SortDecl, Term, TermKind,
+    ActionDecl, Clause, Ident, Item, Literal, Module, ObjectDecl, Param, PredDecl, PredKind,
+    ProblemDecl, SortDecl, Term, TermKind,
 };
 use crate::span::{FileId, Span};
 
@@ -136,6 +142,158 @@ impl Conv<'_> {
     }
 }
 
+/// The faber variable name of each of a rule's variables: the PDDL name
+/// capitalised (`?pt` is `Pt`), made distinct, with a `_` prefix where the
+/// rule uses it once (a head argument counts as one use).
+pub fn var_names(r: &Rule) -> Vec<String> {
+    let mut out: Vec<String> = Vec::new();
+    for (i, v) in r.vars.iter().enumerate() {
+        let mut n = v.name.name.clone();
+        if let Some(c) = n.get(..1) {
+            n = c.to_ascii_uppercase() + &n[1..];
+        }
+        let uses = r
+            .body
+            .iter()
+            .flat_map(|l| &l.atom.args)
+            .filter(|a| matches!(a, Arg::Param(k, _) if *k == i))
+            .count()
+            + usize::from(i < r.arity);
+        if uses < 2 {
+            n.insert(0, '_');
+        }
+        let base = n.clone();
+        let mut k = 1;
+        while out.contains(&n) {
+            k += 1;
+            n = format!("{base}{k}");
+        }
+        out.push(n);
+    }
+    out
+}
+
+impl Conv<'_> {
+    fn pred_decl(&mut self, p: &PredSig) -> PredDecl {
+        self.note(&p.name);
+        let names = self.param_names(&p.params);
+        PredDecl {
+            kind: if p.derived {
+                PredKind::Derived
+            } else if p.is_static {
+                PredKind::Structural
+            } else {
+                PredKind::Fluent
+            },
+            name: ident(&p.name),
+            params: p
+                .params
+                .iter()
+                .zip(names)
+                .map(|(t, n)| Param {
+                    name: Some(Ident {
+                        name: n,
+                        span: t.name.span,
+                    }),
+                    sort: ident(&t.ty),
+                })
+                .collect(),
+            tolerance: None,
+            body: None,
+            span: p.name.span,
+        }
+    }
+
+    /// A rule as a clause `head(X, …) :- l1, l2, ….` (a fact when empty).
+    fn clause(&mut self, r: &Rule) -> Clause {
+        let names = var_names(r);
+        let var = |i: usize, span: Span| Term {
+            kind: TermKind::Var(names.get(i).cloned().unwrap_or_else(|| "_".into())),
+            span,
+        };
+        let head = if r.arity == 0 {
+            Term {
+                kind: TermKind::Atom(r.head.name.clone()),
+                span: r.span,
+            }
+        } else {
+            Term {
+                kind: TermKind::Compound {
+                    functor: r.head.name.clone(),
+                    args: (0..r.arity).map(|i| var(i, r.span)).collect(),
+                },
+                span: r.span,
+            }
+        };
+        let mut goals: Vec<Term> = Vec::new();
+        for l in &r.body {
+            let args: Vec<Term> = l
+                .atom
+                .args
+                .iter()
+                .map(|a| match a {
+                    Arg::Param(i, span) => var(*i, *span),
+                    Arg::Const(_) => self.arg(a),
+                })
+                .collect();
+            let is_eq = l.atom.pred.name == "=";
+            if !is_eq {
+                self.note(&l.atom.pred);
+            }
+            let functor = if is_eq && !l.positive {
+                "\\=".to_string()
+            } else {
+                l.atom.pred.name.clone()
+            };
+            let atom = Term {
+                kind: if args.is_empty() {
+                    TermKind::Atom(functor)
+                } else {
+                    TermKind::Compound { functor, args }
+                },
+                span: l.span,
+            };
+            goals.push(if l.positive || is_eq {
+                atom
+            } else {
+                Term {
+                    kind: TermKind::Compound {
+                        functor: "\\+".into(),
+                        args: vec![atom],
+                    },
+                    span: l.span,
+                }
+            });
+        }
+        let mut body = goals.pop();
+        while let Some(x) = goals.pop() {
+            let Some(b) = body.take() else { break };
+            let span = x.span.to(b.span);
+            body = Some(Term {
+                kind: TermKind::Compound {
+                    functor: ",".into(),
+                    args: vec![x, b],
+                },
+                span,
+            });
+        }
+        Clause {
+            head,
+            body,
+            span: r.span,
+        }
+    }
+
+    /// A predicate's declaration, followed by its rules' clauses.
+    fn pred_items(&mut self, p: &PredSig, rules: &[Rule], items: &mut Vec<Item>) {
+        items.push(Item::Pred(self.pred_decl(p)));
+        for r in rules.iter().filter(|r| r.head.name == p.name.name) {
+            let c = self.clause(r);
+            items.push(Item::Clause(c));
+        }
+    }
+}
+
 /// Converts a domain (and any of its problems) into one faber module.
 pub fn to_ast(file: FileId, d: &model::Domain, problems: &[model::Problem]) -> Imported {
     let mut c = Conv {
@@ -158,31 +316,7 @@ pub fn to_ast(file: FileId, d: &model::Domain, problems: &[model::Problem]) -> I
         items.push(Item::Object(o));
     }
     for p in &d.predicates {
-        c.note(&p.name);
-        let names = c.param_names(&p.params);
-        items.push(Item::Pred(PredDecl {
-            kind: if p.is_static {
-                PredKind::Structural
-            } else {
-                PredKind::Derived
-            },
-            name: ident(&p.name),
-            params: p
-                .params
-                .iter()
-                .zip(names)
-                .map(|(t, n)| Param {
-                    name: Some(Ident {
-                        name: n,
-                        span: t.name.span,
-                    }),
-                    sort: ident(&t.ty),
-                })
-                .collect(),
-            tolerance: None,
-            body: None,
-            span: p.name.span,
-        }));
+        c.pred_items(p, &d.rules, &mut items);
     }
     for a in &d.actions {
         c.note(&a.name);
@@ -213,16 +347,26 @@ pub fn to_ast(file: FileId, d: &model::Domain, problems: &[model::Problem]) -> I
         }));
     }
     c.params.clear();
+    let mut declared: Vec<&str> = d.predicates.iter().map(|p| p.name.name.as_str()).collect();
     for p in problems {
+        for h in &p.predicates {
+            // Type guards are the same in every problem: declared once.
+            if !declared.contains(&h.name.name.as_str()) {
+                declared.push(&h.name.name);
+                c.pred_items(h, &p.rules, &mut items);
+            }
+        }
         c.note(&p.name);
         let objects = c.objects(&p.objects, p.span);
         let init = p.init.iter().map(|x| c.atom(x, false)).collect();
         let goal = p.goal.iter().map(|l| c.lit(l)).collect();
         items.push(Item::Problem(ProblemDecl {
             name: ident(&p.name),
+            scene: None,
             objects,
             init,
             goal,
+            goal_where: vec![],
             span: p.span,
         }));
     }

@@ -1,13 +1,19 @@
 //! Compiled [`ir::Domain`] → PDDL domain and problem text.
 //!
-//! What STRIPS PDDL can say is written: sorts as types (enumerated sorts as
+//! What PDDL can say is written: sorts as types (enumerated sorts as
 //! types whose values are constants), objects named in action schemas as
 //! `:constants`, other objects in the problem's `:objects`, structural facts
-//! of the domain into each problem's `:init`. What it cannot say is an error
-//! naming the item: spatial predicates or rule-defined derived predicates in
-//! an action or goal, a sort with two parents. Behaviours, and spatial or
-//! rule-defined predicates no action or goal uses, are left out (they have
-//! no STRIPS meaning; the plans are the same).
+//! of the domain into each problem's `:init`, and derived predicates an
+//! action or goal uses (directly or through other rules) as `(:derived …)`
+//! forms, one per clause (`:derived-predicates`): `,` is `and`, `;` is
+//! `or`, `\+` is `not`, `\=` is `not =`, variables of the body alone are
+//! `exists` (typed by the first atom position they take, as the planner
+//! types them), and a head that repeats a variable or names a constant gets
+//! fresh variables and equalities. What PDDL cannot say is an error naming
+//! the item: spatial predicates in an action, goal or rule, a rule body with
+//! a built-in (arithmetic, lists), a sort with two parents. Behaviours, and
+//! spatial or rule-defined predicates no action or goal uses, are left out
+//! (they have no STRIPS meaning; the plans are the same).
 
 use crate::ir::{self, Domain, PredKind, SortId, Term};
 use std::collections::BTreeSet;
@@ -101,12 +107,6 @@ impl Writer<'_> {
                 ),
                 def.span,
             )),
-            PredKind::Derived if has_rules(self.d, f, n) => Err(err(
-                format!(
-                    "{what} uses `{name}`, which is defined by rules; STRIPS PDDL has no derived predicates"
-                ),
-                def.span,
-            )),
             _ => Ok(()),
         }
     }
@@ -176,8 +176,9 @@ fn key(t: &Term) -> Option<(ir::Symbol, usize)> {
     }
 }
 
-/// Predicates some action or some problem's goal uses: the ones STRIPS
-/// needs. Others (background knowledge, numeric facts) are left out.
+/// Predicates some action or some problem's goal uses, and those the
+/// rules of a derived one it uses read: the ones PDDL needs. Others
+/// (background knowledge, numeric facts) are left out.
 fn used_preds(d: &Domain) -> BTreeSet<(ir::Symbol, usize)> {
     let mut out = BTreeSet::new();
     for a in &d.actions {
@@ -190,7 +191,239 @@ fn used_preds(d: &Domain) -> BTreeSet<(ir::Symbol, usize)> {
             out.extend(key(&l.atom));
         }
     }
+    let mut todo: Vec<(ir::Symbol, usize)> = out.iter().copied().collect();
+    while let Some((f, n)) = todo.pop() {
+        if !is_derived(d, f, n) {
+            continue;
+        }
+        for c in d.clauses.iter().filter(|c| key(&c.head) == Some((f, n))) {
+            let mut atoms = Vec::new();
+            body_atoms(d, &c.body, &mut atoms);
+            for k in atoms.iter().filter_map(|t| key(t)) {
+                if out.insert(k) {
+                    todo.push(k);
+                }
+            }
+        }
+    }
     out
+}
+
+/// True for a predicate declared derived (its clauses are its rules).
+fn is_derived(d: &Domain, f: ir::Symbol, n: usize) -> bool {
+    d.predicate(d.name(f), n)
+        .is_some_and(|p| d.pred(p).kind == PredKind::Derived)
+}
+
+/// The atoms of a rule body, under `,`, `;`, `\+`/`not` (`=`, `\=` and
+/// `true` left out).
+fn body_atoms<'t>(d: &Domain, t: &'t Term, out: &mut Vec<&'t Term>) {
+    let Some((f, n)) = key(t) else { return };
+    let args: &[Term] = match t {
+        Term::Compound(_, a) => a,
+        _ => &[],
+    };
+    match (d.name(f), n) {
+        ("," | ";", 2) | ("\\+" | "not", 1) => args.iter().for_each(|a| body_atoms(d, a, out)),
+        ("=" | "\\=", 2) | ("true", 0) => {}
+        _ => out.push(t),
+    }
+}
+
+/// What a rule body needs of the requirements.
+#[derive(Default)]
+struct Needs {
+    neg: bool,
+    eq: bool,
+    or: bool,
+    exists: bool,
+}
+
+impl Writer<'_> {
+    /// A rule body as a PDDL condition, with its variables' names.
+    fn cond(
+        &self,
+        t: &Term,
+        vars: &[String],
+        what: &str,
+        needs: &mut Needs,
+    ) -> Result<String, ExportError> {
+        let d = self.d;
+        let Some((f, n)) = key(t) else {
+            return Err(err(format!("{what}: `{t:?}` is not a condition"), None));
+        };
+        let args: &[Term] = match t {
+            Term::Compound(_, a) => a,
+            _ => &[],
+        };
+        Ok(match (d.name(f), n) {
+            ("true", 0) => "(and)".to_string(),
+            (",", 2) => {
+                let mut parts = Vec::new();
+                let mut cur = t;
+                while let Term::Compound(g, a) = cur
+                    && d.name(*g) == ","
+                    && a.len() == 2
+                {
+                    parts.push(self.cond(&a[0], vars, what, needs)?);
+                    cur = &a[1];
+                }
+                parts.push(self.cond(cur, vars, what, needs)?);
+                format!("(and {})", parts.join(" "))
+            }
+            (";", 2) => {
+                needs.or = true;
+                format!(
+                    "(or {} {})",
+                    self.cond(&args[0], vars, what, needs)?,
+                    self.cond(&args[1], vars, what, needs)?
+                )
+            }
+            ("\\+" | "not", 1) => {
+                needs.neg = true;
+                format!("(not {})", self.cond(&args[0], vars, what, needs)?)
+            }
+            ("=", 2) => {
+                needs.eq = true;
+                self.term(t, vars)?
+            }
+            ("\\=", 2) => {
+                needs.eq = true;
+                let eq = format!(
+                    "(= {} {})",
+                    self.term(&args[0], vars)?,
+                    self.term(&args[1], vars)?
+                );
+                format!("(not {eq})")
+            }
+            (name, n) => {
+                if d.predicate(name, n).is_none() {
+                    return Err(err(
+                        format!("{what} uses `{name}/{n}`, which has no PDDL form"),
+                        None,
+                    ));
+                }
+                self.check_pred(t, what)?;
+                self.atom(t, vars)?
+            }
+        })
+    }
+
+    /// One `(:derived …)` form for a clause of a derived predicate.
+    fn derived(&self, c: &ir::Clause, needs: &mut Needs) -> Result<String, ExportError> {
+        let d = self.d;
+        let Some((f, n)) = key(&c.head) else {
+            return Err(err("a rule head is not an atom".into(), c.span));
+        };
+        let what = format!("a rule for `{}`", d.name(f));
+        let nvars = clause_vars(c);
+        let mut vars: Vec<String> = Vec::new();
+        for i in 0..nvars {
+            let base = c
+                .var_names
+                .get(i)
+                .map(|s| d.name(*s).trim_start_matches('_').to_ascii_lowercase())
+                .filter(|s| !s.is_empty())
+                .unwrap_or_else(|| format!("v{i}"));
+            let mut v = format!("?{base}");
+            if vars.contains(&v) {
+                v = format!("?{base}_{i}");
+            }
+            vars.push(v);
+        }
+        let head_args: &[Term] = match &c.head {
+            Term::Compound(_, a) => a,
+            _ => &[],
+        };
+        let sig = d.predicate(d.name(f), n).map(|p| d.pred(p));
+        let mut head = Vec::new();
+        let mut eqs = Vec::new();
+        let mut in_head = vec![false; nvars];
+        for (i, a) in head_args.iter().enumerate() {
+            let sort = sig
+                .and_then(|p| p.args.get(i))
+                .copied()
+                .unwrap_or(SortId(0));
+            match a {
+                Term::Var(v) if !in_head[*v as usize] => {
+                    in_head[*v as usize] = true;
+                    head.push((vars[*v as usize].clone(), sort));
+                }
+                other => {
+                    let h = format!("?h{i}");
+                    needs.eq = true;
+                    eqs.push(format!("(= {h} {})", self.term(other, &vars)?));
+                    head.push((h, sort));
+                }
+            }
+        }
+        let mut body = self.cond(&c.body, &vars, &what, needs)?;
+        if !eqs.is_empty() {
+            body = format!("(and {} {body})", eqs.join(" "));
+        }
+        let local: Vec<usize> = (0..nvars)
+            .filter(|&v| !in_head[v] && occurs(&c.body, v as u32))
+            .collect();
+        if !local.is_empty() {
+            needs.exists = true;
+            let names: Vec<String> = local.iter().map(|&v| vars[v].clone()).collect();
+            let sorts: Vec<SortId> = local
+                .iter()
+                .map(|&v| var_sort(d, c, v as u32).unwrap_or(SortId(0)))
+                .collect();
+            body = format!("(exists ({}) {body})", self.typed_params(&names, &sorts));
+        }
+        let (hn, hs): (Vec<String>, Vec<SortId>) = head.into_iter().unzip();
+        let h = if hn.is_empty() {
+            format!("({})", d.name(f))
+        } else {
+            format!("({} {})", d.name(f), self.typed_params(&hn, &hs))
+        };
+        Ok(format!(
+            "  (:derived {h}
+    {body})
+"
+        ))
+    }
+}
+
+/// The number of variables of a clause.
+fn clause_vars(c: &ir::Clause) -> usize {
+    fn max_var(t: &Term) -> Option<u32> {
+        match t {
+            Term::Var(i) => Some(*i),
+            Term::Compound(_, a) => a.iter().filter_map(max_var).max(),
+            _ => None,
+        }
+    }
+    let m = max_var(&c.head).max(max_var(&c.body));
+    c.var_names.len().max(m.map_or(0, |m| m as usize + 1))
+}
+
+fn occurs(t: &Term, v: u32) -> bool {
+    match t {
+        Term::Var(i) => *i == v,
+        Term::Compound(_, a) => a.iter().any(|x| occurs(x, v)),
+        _ => false,
+    }
+}
+
+/// The sort of the first atom position variable `v` takes, head first,
+/// then the body's atoms in order: how the planner types it.
+fn var_sort(d: &Domain, c: &ir::Clause, v: u32) -> Option<SortId> {
+    let mut atoms = vec![&c.head];
+    body_atoms(d, &c.body, &mut atoms);
+    atoms.into_iter().find_map(|t| {
+        let (f, n) = key(t)?;
+        let Term::Compound(_, args) = t else {
+            return None;
+        };
+        let k = args
+            .iter()
+            .position(|a| matches!(a, Term::Var(i) if *i == v))?;
+        let p = d.predicate(d.name(f), n)?;
+        d.pred(p).args.get(k).copied()
+    })
 }
 
 /// Sorts that need a PDDL type (not built in, or object-like built-ins left out).
@@ -226,6 +459,19 @@ pub fn write_domain(d: &Domain) -> Result<String, ExportError> {
             atoms_of(t, &mut constants);
         }
     }
+    let used = used_preds(d);
+    let mut needs = Needs::default();
+    let mut rules = String::new();
+    for c in &d.clauses {
+        if let Some((f, n)) = key(&c.head)
+            && is_derived(d, f, n)
+            && used.contains(&(f, n))
+        {
+            rules.push_str(&w.derived(c, &mut needs)?);
+        }
+    }
+    neg |= needs.neg;
+    eq |= needs.eq;
     let mut s = String::new();
     let _ = writeln!(s, "(define (domain {})", pddl_name(&d.name));
     let mut req = vec![":strips"];
@@ -237,6 +483,15 @@ pub fn write_domain(d: &Domain) -> Result<String, ExportError> {
     }
     if eq {
         req.push(":equality");
+    }
+    if needs.or {
+        req.push(":disjunctive-preconditions");
+    }
+    if needs.exists {
+        req.push(":existential-preconditions");
+    }
+    if !rules.is_empty() {
+        req.push(":derived-predicates");
     }
     let _ = writeln!(s, "  (:requirements {})", req.join(" "));
     if w.typed {
@@ -295,14 +550,13 @@ pub fn write_domain(d: &Domain) -> Result<String, ExportError> {
         }
         let _ = writeln!(s, "  )");
     }
-    let used = used_preds(d);
     let _ = writeln!(s, "  (:predicates");
     for p in &d.predicates {
         // Spatial predicates and rule-defined ones have no STRIPS form; they
         // are background knowledge here (an action or goal using one was
         // reported above).
         if p.kind == PredKind::Spatial
-            || has_rules(d, p.name, p.args.len())
+            || (p.kind != PredKind::Derived && has_rules(d, p.name, p.args.len()))
             || !used.contains(&(p.name, p.args.len()))
         {
             continue;
@@ -322,6 +576,7 @@ pub fn write_domain(d: &Domain) -> Result<String, ExportError> {
         }
     }
     let _ = writeln!(s, "  )");
+    s.push_str(&rules);
     for a in &d.actions {
         let names = w.params(a);
         let sorts: Vec<SortId> = a.params.iter().map(|p| p.sort).collect();
@@ -410,7 +665,7 @@ pub fn write_problem(d: &Domain, p: &ir::Problem) -> Result<String, ExportError>
     let used = used_preds(d);
     let mut seen = Vec::new();
     for t in &p.init {
-        if !key(t).is_some_and(|k| used.contains(&k)) {
+        if !key(t).is_some_and(|k| used.contains(&k) && !is_derived(d, k.0, k.1)) {
             continue;
         }
         w.check_pred(t, &what)?;
@@ -432,7 +687,7 @@ pub fn write_problem(d: &Domain, p: &ir::Problem) -> Result<String, ExportError>
         let Some(pid) = d.predicate(d.name(f), n) else {
             continue;
         };
-        if !used.contains(&(f, n)) {
+        if !used.contains(&(f, n)) || is_derived(d, f, n) {
             continue;
         }
         if d.pred(pid).kind == PredKind::Spatial || !is_ground(&c.head) || seen.contains(&&c.head) {

@@ -130,9 +130,14 @@ impl Cx<'_> {
             Rule::scene_item => {
                 skip(&mut it);
                 let name = self.ident(it.next()?);
+                let mut base = None;
+                if it.peek().is_some_and(|p| p.as_rule() == Rule::scene_base) {
+                    base = it.next()?.into_inner().next().map(|q| self.ident(q));
+                }
                 let entries = it.map(|e| self.scene_entry(e)).collect::<Option<_>>()?;
                 Item::Scene(SceneDecl {
                     name,
+                    base,
                     entries,
                     span,
                 })
@@ -150,6 +155,16 @@ impl Cx<'_> {
             Rule::demo_item => Item::Demo(self.demo_item(span, it)?),
             Rule::learn_item => Item::Learn(self.learn_item(span, it)?),
             Rule::hypothesis_item => Item::Hypothesis(self.hypothesis_item(span, it)?),
+            Rule::examples_item => {
+                skip(&mut it);
+                let concept = self.ident(it.next()?);
+                let examples = it.map(|e| self.example(e)).collect::<Option<_>>()?;
+                Item::Examples(ExampleSetDecl {
+                    concept,
+                    examples,
+                    span,
+                })
+            }
             Rule::problem_item => Item::Problem(self.problem_item(span, it)?),
             Rule::directive => {
                 let t = self.term(it.next()?);
@@ -177,7 +192,23 @@ impl Cx<'_> {
             Rule::use_path => UseTarget::Std(t.into_inner().map(|i| self.ident(i)).collect()),
             _ => UseTarget::File(self.string(&t)),
         };
-        Some(Use { target, span })
+        let (mut alias, mut names) = (None, None);
+        if let Some(sel) = it.next() {
+            let rule = sel.as_rule();
+            let mut inner = sel.into_inner();
+            if rule == Rule::use_alias {
+                skip(&mut inner);
+                alias = inner.next().map(|i| self.ident(i));
+            } else {
+                names = Some(inner.map(|i| self.ident(i)).collect());
+            }
+        }
+        Some(Use {
+            target,
+            alias,
+            names,
+            span,
+        })
     }
 
     fn sort_item(&mut self, span: Span, mut it: Pairs<Rule>) -> Option<SortDecl> {
@@ -356,11 +387,19 @@ impl Cx<'_> {
     fn problem_item(&mut self, span: Span, mut it: Pairs<Rule>) -> Option<ProblemDecl> {
         skip(&mut it);
         let name = self.ident(it.next()?);
+        let mut scene = None;
+        if it.peek().is_some_and(|p| p.as_rule() == Rule::problem_scene) {
+            let mut si = it.next()?.into_inner();
+            skip(&mut si);
+            scene = si.next().map(|q| self.ident(q));
+        }
         let mut pr = ProblemDecl {
             name,
+            scene,
             objects: vec![],
             init: vec![],
             goal: vec![],
+            goal_where: vec![],
             span,
         };
         for f in it {
@@ -375,8 +414,16 @@ impl Cx<'_> {
             let Some(l) = fi.next() else { continue };
             if rule == Rule::init_field {
                 pr.init.extend(self.args(l));
-            } else {
-                pr.goal.extend(self.literals(l)?);
+                continue;
+            }
+            for part in std::iter::once(l).chain(fi) {
+                if part.as_rule() == Rule::goal_where {
+                    let mut wi = part.into_inner();
+                    skip(&mut wi);
+                    pr.goal_where.extend(self.literals(wi.next()?)?);
+                } else {
+                    pr.goal.extend(self.literals(part)?);
+                }
             }
         }
         Some(pr)
@@ -957,6 +1004,7 @@ fn is_keyword(r: Rule) -> bool {
             | Rule::kw_action
             | Rule::kw_add
             | Rule::kw_angle
+            | Rule::kw_as
             | Rule::kw_at
             | Rule::kw_attached
             | Rule::kw_behaviour
@@ -968,8 +1016,11 @@ fn is_keyword(r: Rule) -> bool {
             | Rule::kw_does
             | Rule::kw_fluent
             | Rule::kw_example
+            | Rule::kw_examples
             | Rule::kw_from
             | Rule::kw_goal
+            | Rule::kw_with
+            | Rule::kw_where
             | Rule::kw_hg
             | Rule::kw_hs
             | Rule::kw_hypothesis

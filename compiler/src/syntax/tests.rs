@@ -114,6 +114,7 @@ fn items_of_every_kind_parse() {
             Item::Demo(_) => "demo",
             Item::Learn(_) => "learn",
             Item::Hypothesis(_) => "hypothesis",
+            Item::Examples(_) => "examples",
             Item::Problem(_) => "problem",
         })
         .collect();

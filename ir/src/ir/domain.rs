@@ -44,6 +44,8 @@ pub struct Domain {
     pub learning: Vec<LearnTask>,
     /// Hypotheses (learned or written).
     pub hypotheses: Vec<Hypothesis>,
+    /// Labelled examples outside hypotheses (`examples concept { … }`).
+    pub example_sets: Vec<ExampleSet>,
     /// Planning problems.
     pub problems: Vec<Problem>,
 }

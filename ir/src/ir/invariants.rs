@@ -15,7 +15,9 @@
 //! - a spatial definition names a spatial predicate with as many
 //!   parameters, and its constraints use parameters it has;
 //! - a tool's structural facts are also among the domain's clauses, and a
-//!   part's attachment names another part of the same tool.
+//!   part's attachment names another part of the same tool;
+//! - a problem's init and goal are ground, and the scene it runs in is one
+//!   of the domain's.
 //!
 //! Debug builds run the check wherever a domain is made (the compiler calls
 //! it with `debug_assert!`); tests call it on every domain they build.
@@ -232,7 +234,10 @@ impl Cx<'_> {
                     if a.to as usize >= t.parts.len() || a.to as usize == j {
                         self.fail(format!("{what}: part {j} is attached to part {}", a.to));
                     }
-                    for s in [a.end, a.side, a.angle] {
+                    for s in [Some(a.end), a.side, Some(a.angle), a.lean]
+                        .into_iter()
+                        .flatten()
+                    {
                         self.symbol(s, &what);
                     }
                 }
@@ -314,6 +319,14 @@ impl Cx<'_> {
                 self.state(&e.state, &what);
             }
         }
+        for (i, set) in d.example_sets.iter().enumerate() {
+            let what = format!("example set {i}");
+            self.symbol(set.concept, &what);
+            for e in &set.examples {
+                self.term(&e.atom, None, &what);
+                self.state(&e.state, &what);
+            }
+        }
         for (i, p) in d.problems.iter().enumerate() {
             let what = format!("problem {i}");
             self.symbol(p.name, &what);
@@ -327,6 +340,12 @@ impl Cx<'_> {
             }
             for l in &p.goal {
                 self.term(&l.atom, Some(0), &what);
+            }
+            if let Some(s) = p.scene {
+                self.symbol(s, &what);
+                if !d.scenes.iter().any(|sc| sc.name == s) {
+                    self.fail(format!("{what}: runs in a scene the domain does not have"));
+                }
             }
         }
     }
@@ -390,6 +409,27 @@ mod tests {
     }
 
     #[test]
+    fn a_problem_in_a_scene_the_domain_lacks_or_with_a_variable_goal_is_found() {
+        let mut d = domain();
+        let p = d.symbols.intern("p");
+        let on = d.predicates[0].name;
+        d.problems.push(Problem {
+            name: p,
+            objects: vec![],
+            init: vec![],
+            goal: vec![Literal {
+                positive: true,
+                atom: Term::Compound(on, vec![Term::Var(0)]),
+            }],
+            scene: Some(p),
+            span: None,
+        });
+        let found = d.check_invariants();
+        assert!(found.iter().any(|m| m.contains("scene")), "{found:?}");
+        assert!(found.iter().any(|m| m.contains("variable 0")), "{found:?}");
+    }
+
+    #[test]
     fn a_foreign_symbol_an_index_out_of_range_and_a_sort_cycle_are_each_found() {
         let mut d = domain();
         d.objects[0].name = Symbol(99);
@@ -405,6 +445,35 @@ mod tests {
         d.sorts[0].parents.push(SortId(1));
         let found = d.check_invariants();
         assert!(found.iter().any(|m| m.contains("cycle")), "{found:?}");
+    }
+
+    #[test]
+    fn a_foreign_symbol_in_an_example_set_is_found() {
+        let mut d = domain();
+        let name = d.objects[0].name;
+        d.example_sets.push(ExampleSet {
+            concept: Symbol(98),
+            examples: vec![],
+            span: None,
+        });
+        d.example_sets.push(ExampleSet {
+            concept: name,
+            examples: vec![Example {
+                label: Label::Positive,
+                trial: 1,
+                medium: Medium::Real,
+                atom: Term::Atom(Symbol(97)),
+                state: State {
+                    name,
+                    extents: vec![],
+                },
+            }],
+            span: None,
+        });
+        let found = d.check_invariants();
+        for n in ["example set 0: symbol 98", "example set 1: symbol 97"] {
+            assert!(found.iter().any(|m| m.contains(n)), "{n}: {found:?}");
+        }
     }
 
     #[test]

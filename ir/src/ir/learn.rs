@@ -78,3 +78,16 @@ pub struct Hypothesis {
     /// Definition site.
     pub span: Option<Span>,
 }
+
+/// Labelled examples of a concept outside any hypothesis (`examples
+/// concept { … }`): a test set for whatever hypothesis of the concept is
+/// loaded with it (`faber test`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ExampleSet {
+    /// The concept.
+    pub concept: Symbol,
+    /// The examples.
+    pub examples: Vec<Example>,
+    /// Definition site.
+    pub span: Option<Span>,
+}

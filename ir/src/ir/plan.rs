@@ -70,8 +70,13 @@ pub struct Problem {
     pub objects: Vec<ObjectId>,
     /// Ground atoms true initially.
     pub init: Vec<Term>,
-    /// A conjunction of ground literals.
+    /// A conjunction of ground literals. A goal written with variables
+    /// (`goal: out(C) where C: cube, in_tube(C, tube);`) is resolved by the
+    /// compiler against the initial state, so the planner never sees one.
     pub goal: Vec<Literal>,
+    /// The scene it runs in (`problem p in s`), if it names one.
+    #[serde(default)]
+    pub scene: Option<Symbol>,
     /// Definition site.
     pub span: Option<Span>,
 }

@@ -7,7 +7,10 @@
 //!   continuation frames, choicepoints), cut barriers, `findall`, `catch`.
 //! * `builtins`, `textbi`, `arith`: built-in predicates and arithmetic;
 //!   [`builtin_names`] lists them.
-//! * [`spatial`]: spatial predicates evaluated on a primitive state.
+//! * [`spatial`]: spatial predicates evaluated on a primitive state, over
+//!   objects of their parameters' sorts.
+//! * [`coverage`]: coverage tests of clauses, and of a hypothesis' hs and
+//!   hg on its labelled examples ([`test_hypothesis`]).
 //! * [`write`]: terms as text, as SWI-Prolog's `print/1` writes them.
 //! * [`toplevel`]: a goal run as a Prolog top level runs it
 //!   ([`toplevel::Session`]) and answers as one prints them.
@@ -41,6 +44,7 @@
 mod arith;
 mod builtins;
 pub mod codes;
+pub mod coverage;
 pub mod db;
 pub mod error;
 mod machine;
@@ -52,6 +56,7 @@ pub mod toplevel;
 pub mod write;
 
 pub use builtins::builtin_names;
+pub use coverage::{Coverage, Covered, Coverer, ExampleTest, test_examples, test_hypothesis};
 pub use db::{Database, Query};
 pub use error::{EngineError, Result};
 pub use machine::Options;
@@ -61,7 +66,6 @@ pub use term::{Node, Value};
 use faber_compiler::ir::{self, Symbol};
 use faber_compiler::{Diagnostic, FileId, Reported, Severity, SourceMap, Span};
 use machine::Machine;
-use term::Cell;
 
 /// One variable binding of an answer.
 #[derive(Debug, Clone, PartialEq)]
@@ -176,49 +180,6 @@ impl Iterator for Solutions<'_> {
                 Some(Err(e))
             }
         }
-    }
-}
-
-/// A clause prepared for coverage tests ([`Coverer::covers`]).
-#[derive(Debug, Clone)]
-pub struct Coverage {
-    query: Query,
-    head: ir::Term,
-}
-
-/// Runs coverage tests, reusing one machine.
-pub struct Coverer<'d> {
-    db: &'d Database,
-    opts: Options,
-    m: Option<Machine<'d>>,
-}
-
-impl Coverer<'_> {
-    /// True when the clause covers `example` in `state`: the example unifies
-    /// with the clause's head and the body then succeeds (against the
-    /// database's background knowledge and the state's spatial facts).
-    pub fn covers(
-        &mut self,
-        cov: &Coverage,
-        example: &ir::Term,
-        state: &StateIndex,
-    ) -> Result<bool> {
-        let mut m = match self.m.take() {
-            Some(mut m) => {
-                m.reset(Some(state.clone()));
-                m
-            }
-            None => Machine::new(self.db, self.opts.clone(), Some(state.clone())),
-        };
-        let env = m.start_query(cov.query.seq, cov.query.nvars);
-        let mut vars: Vec<Option<Cell>> = (0..cov.query.nvars)
-            .map(|i| Some(m.envs[(env + i) as usize]))
-            .collect();
-        let h = m.build_ir(&cov.head, &mut vars);
-        let e = m.build_ir(example, &mut Vec::new());
-        let r = if m.unify(h, e) { m.run() } else { Ok(false) };
-        self.m = Some(m);
-        r
     }
 }
 
@@ -416,51 +377,6 @@ impl Database {
         } else {
             Err(errors)
         }
-    }
-
-    /// Prepares a clause for coverage tests: its body becomes a query over
-    /// the clause's variables.
-    pub fn prepare_coverage(&mut self, clause: &ir::Clause) -> Result<Coverage> {
-        let query = self.prepare(&clause.body, &[])?;
-        let mut n = query.nvars;
-        let mut stack = vec![&clause.head];
-        while let Some(t) = stack.pop() {
-            match t {
-                ir::Term::Var(v) => n = n.max(v + 1),
-                ir::Term::Compound(_, a) => stack.extend(a.iter()),
-                _ => {}
-            }
-        }
-        let query = if n > query.nvars {
-            Query { nvars: n, ..query }
-        } else {
-            query
-        };
-        Ok(Coverage {
-            query,
-            head: clause.head.clone(),
-        })
-    }
-
-    /// A coverage tester with these limits.
-    pub fn coverer(&self, opts: Options) -> Coverer<'_> {
-        Coverer {
-            db: self,
-            opts,
-            m: None,
-        }
-    }
-
-    /// One coverage test (see [`Coverer::covers`]).
-    pub fn covers(
-        &mut self,
-        clause: &ir::Clause,
-        example: &ir::Term,
-        state: &StateIndex,
-    ) -> Result<bool> {
-        let cov = self.prepare_coverage(clause)?;
-        self.coverer(Options::default())
-            .covers(&cov, example, state)
     }
 
     /// Writes a value as `print/1` does (atoms of `answer`, if given, named

@@ -7,20 +7,29 @@
 //!    initial atoms (problem `init` plus ground facts among the domain's
 //!    clauses), and conditions on it are decided during grounding, then
 //!    folded away.
-//! 3. Reachability: a relaxed fixpoint (delete effects and negative fluent
+//! 3. A predicate declared derived and defined by clauses is an *axiom*
+//!    predicate (PDDL's derived predicates): each clause, its body turned
+//!    into a disjunction of conjunctions of literals, is a schema whose one
+//!    effect is its head. Its predicates get strata (a negative condition
+//!    reads a lower stratum only; rules that cannot be stratified are an
+//!    error), and its ground instances become the task's [`Axiom`]s,
+//!    evaluated in every state ([`Task::derive`]).
+//! 4. Reachability: a relaxed fixpoint (delete effects and negative fluent
 //!    conditions ignored) over the lifted schemas. Bindings come from joining
 //!    the positive preconditions against the atoms reached so far, most bound
 //!    literal first; a parameter no precondition binds is enumerated over its
 //!    sort. Only operators whose preconditions are reachable survive, and
-//!    only reachable fluent atoms get a fact index.
+//!    only reachable fluent atoms get a fact index. Rules take part like
+//!    actions (their negative conditions ignored too), so that exactly the
+//!    derived atoms that can hold get an index.
 //!
 //! [`ground`] runs these steps as one function each (objects, schemas,
-//! initial atoms, sort membership, join order, reachability, the task, the
-//! goal). Everything is ordered by indices of the input, so the task is the
+//! rules, strata, initial atoms, sort membership, join order, reachability,
+//! the task, the goal). Everything is ordered by indices of the input, so the task is the
 //! same for the same input. Operators keep their objects as the domain's
 //! symbols, so a plan is a list of [`crate::Step`]s.
 
-use crate::task::{Operator, Task};
+use crate::task::{Axiom, Operator, Task};
 use faber_compiler::ir::{self, Domain, Problem, SortId, Symbol, Term};
 use std::collections::{HashMap, HashSet};
 
@@ -62,6 +71,8 @@ struct Schema {
     order: Vec<usize>,
     /// Parameters no positive precondition binds.
     free: Vec<u32>,
+    /// False for a rule's variable numbers that occur nowhere (never bound).
+    used: Vec<bool>,
 }
 
 struct Grounder<'a> {
@@ -78,6 +89,8 @@ struct Grounder<'a> {
     preds: Vec<(Symbol, usize)>,
     pred_index: HashMap<(Symbol, usize), u32>,
     is_static: Vec<bool>,
+    /// True for the predicates defined by rules (axiom predicates).
+    is_derived: Vec<bool>,
     /// Reached atoms per predicate.
     tuples: Vec<Vec<Vec<u32>>>,
     reached: HashSet<Key>,
@@ -103,6 +116,7 @@ impl<'a> Grounder<'a> {
             preds: Vec::new(),
             pred_index: HashMap::new(),
             is_static: Vec::new(),
+            is_derived: Vec::new(),
             tuples: Vec::new(),
             reached: HashSet::new(),
         }
@@ -142,6 +156,7 @@ impl<'a> Grounder<'a> {
         self.pred_index.insert((f, n), p);
         self.preds.push((f, n));
         self.is_static.push(true);
+        self.is_derived.push(false);
         self.tuples.push(Vec::new());
         p
     }
@@ -222,6 +237,11 @@ pub fn ground(d: &Domain, problem: &Problem) -> Result<Task, GroundError> {
     let mut g = Grounder::new(d);
     let typed = g.objects(problem);
     let mut schemas = g.schemas()?;
+    let actions = schemas.len();
+    let rules = g.rules()?;
+    let layers = g.strata(&rules)?;
+    schemas.extend(rules);
+    g.split_negatives(&mut schemas);
     let init_atoms = g.initial_atoms(problem)?;
     g.sort_membership(&typed);
     let init_set: HashSet<Key> = init_atoms.iter().cloned().collect();
@@ -232,7 +252,7 @@ pub fn ground(d: &Domain, problem: &Problem) -> Result<Task, GroundError> {
         g.join_order(s);
     }
     let ops = g.reachable(&schemas, &init_set);
-    let (mut task, fact_id) = g.task(&schemas, ops, &init_atoms)?;
+    let (mut task, fact_id) = g.task(&schemas, actions, &layers, ops, &init_atoms)?;
     g.goal(problem, &init_set, &fact_id, &mut task)?;
     Ok(task)
 }
@@ -264,8 +284,7 @@ impl Grounder<'_> {
     }
 
     /// The action schemas as patterns; a predicate some schema adds or
-    /// deletes is fluent, the others static, and negative conditions on
-    /// static predicates are set apart (they are decided while binding).
+    /// deletes is fluent, the others static.
     fn schemas(&mut self) -> Result<Vec<Schema>, GroundError> {
         let d = self.d;
         let mut schemas = Vec::new();
@@ -277,14 +296,155 @@ impl Grounder<'_> {
                 self.is_static[p.pred as usize] = false;
             }
         }
-        for s in &mut schemas {
+        Ok(schemas)
+    }
+
+    /// Negative conditions on static predicates set apart, in actions and
+    /// rules alike (they are decided while binding).
+    fn split_negatives(&self, schemas: &mut [Schema]) {
+        for s in schemas {
             let (st, fl): (Vec<Pat>, Vec<Pat>) = std::mem::take(&mut s.neg_fluent)
                 .into_iter()
                 .partition(|p| self.is_static[p.pred as usize]);
             s.neg_static = st;
             s.neg_fluent = fl;
         }
-        Ok(schemas)
+    }
+
+    /// The rules of the axiom predicates (declared derived, with clauses)
+    /// as schemas, one per disjunct of each clause's body, whose one add
+    /// effect is the head; their predicates are marked derived (not
+    /// static). An action may not change them.
+    fn rules(&mut self) -> Result<Vec<Schema>, GroundError> {
+        let d = self.d;
+        let derived: Vec<&ir::Clause> = d
+            .clauses
+            .iter()
+            .filter(|c| {
+                functor(&c.head).is_some_and(|(f, args)| {
+                    d.predicate(d.name(f), args.len())
+                        .is_some_and(|p| d.pred(p).kind == ir::PredKind::Derived)
+                })
+            })
+            .collect();
+        let mut rules = Vec::new();
+        for c in derived {
+            for body in dnf(d, &c.body).map_err(|e| GroundError(self.rule_what(c, &e)))? {
+                rules.push(self.rule(c, &body)?);
+            }
+        }
+        for r in &rules {
+            let h = r.add[0].pred as usize;
+            if !self.is_static[h] {
+                return Err(GroundError(format!(
+                    "an action changes `{}`, which is defined by rules",
+                    self.d.name(self.preds[h].0)
+                )));
+            }
+        }
+        for r in &rules {
+            let h = r.add[0].pred as usize;
+            self.is_derived[h] = true;
+            self.is_static[h] = false;
+        }
+        Ok(rules)
+    }
+
+    fn rule_what(&self, c: &ir::Clause, why: &str) -> String {
+        let head = functor(&c.head).map_or("?", |(f, _)| self.d.name(f));
+        format!("a rule for `{head}`: {why}")
+    }
+
+    /// One rule: a clause's head and one conjunction of its body. A
+    /// variable ranges over the sort of the first argument position it
+    /// takes, in the head or in an atom of the body.
+    fn rule(&mut self, c: &ir::Clause, body: &[BodyLit]) -> Result<Schema, GroundError> {
+        let d = self.d;
+        let n = clause_vars(c);
+        let what = self.rule_what(c, "");
+        let what = what.trim_end_matches(": ");
+        let mut params = Vec::with_capacity(n);
+        let used: Vec<bool> = (0..n as u32).map(|v| var_used(c, v)).collect();
+        for v in 0..n as u32 {
+            let atoms = std::iter::once(&c.head).chain(body.iter().filter_map(|l| match l {
+                BodyLit::Atom(_, t) => Some(*t),
+                BodyLit::Eq(..) => None,
+            }));
+            match atoms.into_iter().find_map(|t| var_sort(d, t, v)) {
+                Some(s) => params.push(s),
+                None if used[v as usize] => {
+                    return Err(GroundError(format!(
+                        "{what}: variable `{}` is in no atom of a declared predicate",
+                        c.var_names.get(v as usize).map_or("_", |s| d.name(*s))
+                    )));
+                }
+                None => params.push(SortId(0)),
+            }
+        }
+        let mut s = Schema {
+            params,
+            pos: vec![],
+            neg_static: vec![],
+            neg_fluent: vec![],
+            eq: vec![],
+            add: vec![self.pat(&c.head, n, what)?],
+            del: vec![],
+            order: vec![],
+            free: vec![],
+            used,
+        };
+        for l in body {
+            match l {
+                BodyLit::Atom(true, t) => s.pos.push(self.pat(t, n, what)?),
+                BodyLit::Atom(false, t) => s.neg_fluent.push(self.pat(t, n, what)?),
+                BodyLit::Eq(positive, t) => {
+                    let p = self.pat(t, n, what)?;
+                    s.eq.push((p.args[0], p.args[1], *positive));
+                }
+            }
+        }
+        Ok(s)
+    }
+
+    /// The stratum of each rule's head predicate: at least that of each
+    /// derived predicate of a positive condition, above that of each of a
+    /// negative one. No stratification exists when a predicate depends
+    /// on itself through a negation: an error.
+    fn strata(&self, rules: &[Schema]) -> Result<Vec<u32>, GroundError> {
+        let mut layer = vec![0u32; self.preds.len()];
+        let n = rules.len() as u32 + 1;
+        loop {
+            let mut changed = false;
+            for r in rules {
+                let h = r.add[0].pred as usize;
+                let need = r
+                    .pos
+                    .iter()
+                    .map(|p| (p, 0))
+                    .chain(r.neg_fluent.iter().map(|p| (p, 1)))
+                    .filter(|(p, _)| self.is_derived[p.pred as usize])
+                    .map(|(p, k)| layer[p.pred as usize] + k)
+                    .max()
+                    .unwrap_or(0);
+                if need > layer[h] {
+                    if need > n {
+                        return Err(GroundError(format!(
+                            "the rules of `{}` are not stratified: it depends on itself through a negation",
+                            self.d.name(self.preds[h].0)
+                        )));
+                    }
+                    layer[h] = need;
+                    changed = true;
+                }
+            }
+            if !changed {
+                break;
+            }
+        }
+        Ok(rules
+            .iter()
+            .map(|r| layer[r.add[0].pred as usize])
+            .collect())
     }
 
     fn schema(&mut self, a: &ir::ActionSchema) -> Result<Schema, GroundError> {
@@ -301,6 +461,7 @@ impl Grounder<'_> {
             del: vec![],
             order: vec![],
             free: vec![],
+            used: vec![true; n],
         };
         for t in &a.add {
             s.add.push(self.pat(t, n, &what)?);
@@ -333,6 +494,12 @@ impl Grounder<'_> {
         let mut init_atoms = Vec::new();
         for t in &problem.init {
             match self.ground_atom(t) {
+                Some(a) if self.is_derived[a.0 as usize] => {
+                    return Err(GroundError(format!(
+                        "initial atom `{}` is of a predicate defined by rules; its rules decide it",
+                        self.fact_name(a.0, &a.1)
+                    )));
+                }
                 Some(a) => init_atoms.push(a),
                 None => return Err(GroundError(format!("initial atom `{t:?}` is not ground"))),
             }
@@ -340,6 +507,7 @@ impl Grounder<'_> {
         for c in &d.clauses {
             if matches!(&c.body, Term::Atom(a) if d.name(*a) == "true")
                 && let Some(a) = self.ground_atom(&c.head)
+                && !self.is_derived[a.0 as usize]
             {
                 init_atoms.push(a);
             }
@@ -401,7 +569,7 @@ impl Grounder<'_> {
             s.order.push(i);
         }
         s.free = (0..s.params.len() as u32)
-            .filter(|v| !bound[*v as usize])
+            .filter(|v| !bound[*v as usize] && s.used[*v as usize])
             .collect();
     }
 
@@ -436,12 +604,16 @@ impl Grounder<'_> {
         ops
     }
 
-    /// The task: fluent fact indices ordered by (predicate, arguments), the
-    /// initial state and the reachable operators (in `ops`' order); with
-    /// the fact index of every fluent atom, for the goal.
+    /// The task: fluent and derived fact indices ordered by (predicate,
+    /// arguments), the reachable operators (in `ops`' order; schemas from
+    /// `actions` on are rules, whose instances are axioms in `layers`) and
+    /// the initial state, derived facts included; with the fact index of
+    /// every fluent or derived atom, for the goal.
     fn task(
         &self,
         schemas: &[Schema],
+        actions: usize,
+        layers: &[u32],
         ops: Vec<(usize, Vec<u32>)>,
         init_atoms: &[Key],
     ) -> Result<(Task, HashMap<Key, u32>), GroundError> {
@@ -490,6 +662,17 @@ impl Grounder<'_> {
                 .cloned()
                 .collect();
             let add = ids(&s.add, &b);
+            if si >= actions {
+                if let Some(&head) = add.first() {
+                    task.axioms.push(Axiom {
+                        head,
+                        pre: ids(&fluent_pre, &b),
+                        pre_neg: ids(&s.neg_fluent, &b),
+                        layer: layers[si - actions],
+                    });
+                }
+                continue;
+            }
             let del: Vec<u32> = ids(&s.del, &b)
                 .into_iter()
                 .filter(|f| add.binary_search(f).is_err())
@@ -503,7 +686,32 @@ impl Grounder<'_> {
                 del,
             });
         }
+        self.axioms(&mut task, &fluent);
         Ok((task, fact_id))
+    }
+
+    /// The axioms in layer order, the derived facts and which axioms each
+    /// fact is a condition of; then the initial state's derived facts.
+    fn axioms(&self, task: &mut Task, facts: &[Key]) {
+        if task.axioms.is_empty() {
+            return;
+        }
+        task.axioms.sort_by_key(|a| a.layer);
+        task.derived = facts
+            .iter()
+            .enumerate()
+            .filter(|(_, (p, _))| self.is_derived[*p as usize])
+            .map(|(i, _)| i as u32)
+            .collect();
+        task.pre_axioms = vec![Vec::new(); facts.len()];
+        for (i, a) in task.axioms.iter().enumerate() {
+            for &f in &a.pre {
+                task.pre_axioms[f as usize].push(i as u32);
+            }
+        }
+        let mut init = std::mem::take(&mut task.init);
+        task.derive(&mut init);
+        task.init = init;
     }
 
     /// The objects of a binding. A parameter is only ever bound to a
@@ -651,4 +859,88 @@ fn bind_free(
         bind_free(g, init, s, k + 1, binding, out);
     }
     binding[v] = UNBOUND;
+}
+
+/// A literal of a rule body: an atom (positive or negated), or an
+/// equality (`=`/2 as an atom; false for `\=`).
+#[derive(Debug, Clone)]
+enum BodyLit<'t> {
+    Atom(bool, &'t Term),
+    Eq(bool, &'t Term),
+}
+
+/// A rule body as a disjunction of conjunctions of literals: `,`, `;`,
+/// `not`/`\+` of an atom, `=`, `\=` and `true`, over declared predicates.
+fn dnf<'t>(d: &Domain, t: &'t Term) -> Result<Vec<Vec<BodyLit<'t>>>, String> {
+    let Some((f, args)) = functor(t) else {
+        return Err(format!("`{t:?}` is not a condition"));
+    };
+    Ok(match (d.name(f), args.len()) {
+        ("true", 0) => vec![vec![]],
+        (",", 2) => {
+            let (a, b) = (dnf(d, &args[0])?, dnf(d, &args[1])?);
+            let mut out = Vec::with_capacity(a.len() * b.len());
+            for x in &a {
+                for y in &b {
+                    out.push(x.iter().chain(y).cloned().collect());
+                }
+            }
+            out
+        }
+        (";", 2) => {
+            let mut a = dnf(d, &args[0])?;
+            a.extend(dnf(d, &args[1])?);
+            a
+        }
+        ("\\+" | "not", 1) => match dnf(d, &args[0])?.as_slice() {
+            [one] if one.len() == 1 => vec![vec![match one[0].clone() {
+                BodyLit::Atom(p, a) => BodyLit::Atom(!p, a),
+                BodyLit::Eq(p, a) => BodyLit::Eq(!p, a),
+            }]],
+            _ => return Err("`not` applies to one atom only here".into()),
+        },
+        ("=", 2) => vec![vec![BodyLit::Eq(true, t)]],
+        ("\\=", 2) => vec![vec![BodyLit::Eq(false, t)]],
+        (name, n) if d.predicate(name, n).is_some() => vec![vec![BodyLit::Atom(true, t)]],
+        (name, n) => {
+            return Err(format!(
+                "`{name}/{n}` is not a declared predicate, and the planner cannot evaluate it"
+            ));
+        }
+    })
+}
+
+/// The number of variables of a clause.
+fn clause_vars(c: &ir::Clause) -> usize {
+    fn max_var(t: &Term) -> Option<u32> {
+        match t {
+            Term::Var(i) => Some(*i),
+            Term::Compound(_, a) => a.iter().filter_map(max_var).max(),
+            _ => None,
+        }
+    }
+    let m = max_var(&c.head).max(max_var(&c.body));
+    c.var_names.len().max(m.map_or(0, |m| m as usize + 1))
+}
+
+/// True when variable `v` occurs in the clause.
+fn var_used(c: &ir::Clause, v: u32) -> bool {
+    fn occurs(t: &Term, v: u32) -> bool {
+        match t {
+            Term::Var(i) => *i == v,
+            Term::Compound(_, a) => a.iter().any(|x| occurs(x, v)),
+            _ => false,
+        }
+    }
+    occurs(&c.head, v) || occurs(&c.body, v)
+}
+
+/// The declared sort of the position variable `v` takes in atom `t`.
+fn var_sort(d: &Domain, t: &Term, v: u32) -> Option<SortId> {
+    let (f, args) = functor(t)?;
+    let k = args
+        .iter()
+        .position(|a| matches!(a, Term::Var(i) if *i == v))?;
+    let p = d.predicate(d.name(f), args.len())?;
+    d.pred(p).args.get(k).copied()
 }

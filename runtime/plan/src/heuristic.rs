@@ -8,8 +8,72 @@
 //! h_add best supporters and counts its operators; those of its operators
 //! that apply in the state are the *helpful actions* (preferred operators).
 //! Negative conditions are ignored (the relaxation drops them).
+//!
+//! Axioms take part as operators of cost 0, as Fast Downward relaxes them.
+//! A derived fact `f` that some condition or goal needs false gets a
+//! relaxed fact "not f" of its own (true where `f` is false in the state),
+//! reached by a *negated axiom* of cost 0 once every rule of `f` is
+//! falsified: a rule whose only way to be false is one negative condition
+//! `not q` needs `q`; a rule with a positive condition, or with several
+//! negative ones, is taken as falsified for free (relaxing further); a rule
+//! with no condition at all makes "not f" unreachable. This is how a
+//! derived `blocked` (no transition of a process enabled) costs the steps
+//! that block each transition, where dropping the negation would make it
+//! free. Negative conditions on fluents are still dropped. Strata make the
+//! induction go through: every literal true in a state a plan reaches is
+//! relaxed-reachable within as many steps, so h_max stays admissible and a
+//! dead end found is one. Axioms count in no relaxed plan and are never
+//! helpful.
 
-use crate::task::{Task, facts_of};
+use crate::task::{Task, facts_of, has};
+
+/// A negated axiom: the facts it needs, and the "not f" fact it reaches.
+type NegatedAxiom = (Vec<u32>, u32);
+
+/// The derived facts some condition or goal needs false, each with the
+/// index of its relaxed "not f" fact (after the task's facts), and the
+/// negated axioms `(pre, not f)` that reach those (see the module doc).
+fn negated_axioms(task: &Task) -> (Vec<(u32, u32)>, Vec<NegatedAxiom>) {
+    let mut is_derived = vec![false; task.facts.len()];
+    for &f in &task.derived {
+        is_derived[f as usize] = true;
+    }
+    let mut needed: Vec<u32> = task
+        .ops
+        .iter()
+        .flat_map(|o| &o.pre_neg)
+        .chain(task.axioms.iter().flat_map(|a| &a.pre_neg))
+        .chain(&task.goal_neg)
+        .copied()
+        .filter(|&f| is_derived[f as usize])
+        .collect();
+    needed.sort_unstable();
+    needed.dedup();
+    let nf = task.facts.len() as u32;
+    let negated: Vec<(u32, u32)> = needed
+        .iter()
+        .enumerate()
+        .map(|(i, &f)| (f, nf + i as u32))
+        .collect();
+    let mut out = Vec::new();
+    for &(f, n) in &negated {
+        let mut pre = Vec::new();
+        let mut possible = true;
+        for a in task.axioms.iter().filter(|a| a.head == f) {
+            match (a.pre.as_slice(), a.pre_neg.as_slice()) {
+                ([], []) => possible = false,
+                ([], [q]) => pre.push(*q),
+                _ => {}
+            }
+        }
+        if possible {
+            pre.sort_unstable();
+            pre.dedup();
+            out.push((pre, n));
+        }
+    }
+    (negated, out)
+}
 
 /// Which relaxation heuristic.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -39,6 +103,13 @@ fn csr(lists: &[Vec<u32>]) -> (Vec<u32>, Vec<u32>) {
 /// Precomputed structure and scratch space for relaxed exploration.
 #[derive(Debug, Clone)]
 pub struct Relaxed {
+    /// Relaxed operators `0..ops` are the task's operators, the rest its
+    /// axioms and negated axioms.
+    ops: usize,
+    /// `(f, n)`: relaxed fact `n` is "derived fact `f` is false".
+    negated: Vec<(u32, u32)>,
+    /// Cost of each relaxed operator: 1, or 0 for an axiom.
+    op_cost: Vec<u32>,
     pre_count: Vec<u32>,
     op_pre: Vec<Vec<u32>>,
     /// Add effects of operator `o`: `add_data[add_start[o]..add_start[o + 1]]`.
@@ -63,34 +134,63 @@ pub struct Relaxed {
 impl Relaxed {
     /// Builds the structure for a task.
     pub fn new(task: &Task) -> Relaxed {
-        let nf = task.facts.len();
-        let no = task.ops.len();
+        let (negated, neg_axioms) = negated_axioms(task);
+        let nf = task.facts.len() + negated.len();
+        let neg_of = |f: &u32| negated.iter().find(|(g, _)| g == f).map(|(_, n)| *n);
+        let with_negated = |pre: &[u32], pre_neg: &[u32]| -> Vec<u32> {
+            let mut v = pre.to_vec();
+            v.extend(pre_neg.iter().filter_map(neg_of));
+            v
+        };
+        let pres: Vec<Vec<u32>> = task
+            .ops
+            .iter()
+            .map(|o| with_negated(&o.pre, &o.pre_neg))
+            .chain(task.axioms.iter().map(|a| with_negated(&a.pre, &a.pre_neg)))
+            .chain(neg_axioms.iter().map(|(pre, _)| pre.clone()))
+            .collect();
+        let no = pres.len();
         let mut pre_of = vec![Vec::new(); nf];
         let mut no_pre = Vec::new();
-        for (i, o) in task.ops.iter().enumerate() {
-            if o.pre.is_empty() {
+        for (i, pre) in pres.iter().enumerate() {
+            if pre.is_empty() {
                 no_pre.push(i as u32);
             }
-            for &f in &o.pre {
+            for &f in pre {
                 pre_of[f as usize].push(i as u32);
             }
         }
         let (pre_of_start, pre_of_data) = csr(&pre_of);
-        let adds: Vec<Vec<u32>> = task.ops.iter().map(|o| o.add.clone()).collect();
+        let adds: Vec<Vec<u32>> = task
+            .ops
+            .iter()
+            .map(|o| o.add.clone())
+            .chain(task.axioms.iter().map(|a| vec![a.head]))
+            .chain(neg_axioms.iter().map(|(_, head)| vec![*head]))
+            .collect();
         let (add_start, add_data) = csr(&adds);
+        let goal: Vec<u32> = task
+            .goal
+            .iter()
+            .copied()
+            .chain(task.goal_neg.iter().filter_map(neg_of))
+            .collect();
         let mut is_goal = vec![false; nf];
-        for &g in &task.goal {
+        for &g in &goal {
             is_goal[g as usize] = true;
         }
         Relaxed {
-            pre_count: task.ops.iter().map(|o| o.pre.len() as u32).collect(),
-            op_pre: task.ops.iter().map(|o| o.pre.clone()).collect(),
+            ops: task.ops.len(),
+            negated,
+            op_cost: (0..no).map(|i| u32::from(i < task.ops.len())).collect(),
+            pre_count: pres.iter().map(|p| p.len() as u32).collect(),
+            op_pre: pres,
             add_start,
             add_data,
             pre_of_start,
             pre_of_data,
             no_pre,
-            goal: task.goal.clone(),
+            goal,
             is_goal,
             cost: vec![INF; nf],
             unsat: vec![0; no],
@@ -132,14 +232,23 @@ impl Relaxed {
             self.push(f, 0);
             pending += 1;
         }
+        for i in 0..self.negated.len() {
+            let (f, n) = self.negated[i];
+            if !has(state, f) {
+                self.cost[n as usize] = 0;
+                self.push(n, 0);
+                pending += 1;
+            }
+        }
         for i in 0..self.no_pre.len() {
             let o = self.no_pre[i] as usize;
+            let v = self.op_cost[o];
             for j in self.add_start[o]..self.add_start[o + 1] {
                 let g = self.add_data[j as usize];
-                if self.cost[g as usize] > 1 {
-                    self.cost[g as usize] = 1;
+                if self.cost[g as usize] > v {
+                    self.cost[g as usize] = v;
                     self.supp[g as usize] = o as u32;
-                    self.push(g, 1);
+                    self.push(g, v);
                     pending += 1;
                 }
             }
@@ -182,7 +291,7 @@ impl Relaxed {
                 let unsat = &mut self.unsat[o];
                 *unsat -= 1;
                 if *unsat == 0 {
-                    let v = self.acc[o].saturating_add(1);
+                    let v = self.acc[o].saturating_add(self.op_cost[o]);
                     let (x, y) = (self.add_start[o] as usize, self.add_start[o + 1] as usize);
                     for j in x..y {
                         let g = self.add_data[j] as usize;
@@ -243,7 +352,7 @@ impl Relaxed {
                     }
                 }
             }
-            if applicable {
+            if applicable && (o as usize) < self.ops {
                 self.helpful.push(o);
             }
         }
@@ -254,6 +363,9 @@ impl Relaxed {
             self.fact_seen[f as usize] = false;
         }
         self.helpful.sort_unstable();
-        marked_ops.len() as u32
+        marked_ops
+            .iter()
+            .filter(|&&o| (o as usize) < self.ops)
+            .count() as u32
     }
 }

@@ -10,6 +10,11 @@
 //! h and subtract it from every operator of the cut. Two artificial facts
 //! make this uniform: `TRUE` (the precondition of operators without one)
 //! and `GOAL` (added by an artificial zero-cost operator needing the goal).
+//!
+//! Axioms are operators of cost 0 here (negative conditions dropped, as
+//! for every operator): a zero-cost operator never enters a cut (its
+//! supporter lies in the goal zone), so the cuts stay landmarks of the
+//! real operators and h stays admissible.
 
 use crate::task::{Task, facts_of};
 
@@ -41,9 +46,10 @@ impl LmCut {
         let nf = task.facts.len();
         let t = nf as u32;
         let goal = t + 1;
-        let mut op_pre: Vec<Vec<u32>> = Vec::with_capacity(task.ops.len() + 1);
-        let mut op_eff: Vec<Vec<u32>> = Vec::with_capacity(task.ops.len() + 1);
-        let mut base = Vec::with_capacity(task.ops.len() + 1);
+        let n_ops = task.ops.len() + task.axioms.len() + 1;
+        let mut op_pre: Vec<Vec<u32>> = Vec::with_capacity(n_ops);
+        let mut op_eff: Vec<Vec<u32>> = Vec::with_capacity(n_ops);
+        let mut base = Vec::with_capacity(n_ops);
         for o in &task.ops {
             op_pre.push(if o.pre.is_empty() {
                 vec![t]
@@ -52,6 +58,15 @@ impl LmCut {
             });
             op_eff.push(o.add.clone());
             base.push(1);
+        }
+        for a in &task.axioms {
+            op_pre.push(if a.pre.is_empty() {
+                vec![t]
+            } else {
+                a.pre.clone()
+            });
+            op_eff.push(vec![a.head]);
+            base.push(0);
         }
         op_pre.push(if task.goal.is_empty() {
             vec![t]

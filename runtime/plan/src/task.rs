@@ -2,10 +2,17 @@
 //!
 //! Produced by [`crate::ground`] from an [`faber_compiler::ir::Domain`] and
 //! one of its problems. Only *fluent* facts (atoms some action adds or
-//! deletes, and that are reachable) get an index; static facts were checked
+//! deletes, and that are reachable) and *derived* facts (reachable atoms of
+//! predicates defined by rules) get an index; static facts were checked
 //! during grounding and are gone. A state is a bitset over fact indices,
 //! `words` `u64`s long. Operators name their schema by index and their
 //! objects by symbol, as the [`Step`]s of a plan do.
+//!
+//! Derived facts are never set by operators: [`Task::derive`] computes
+//! them from the fluent facts of a state with the ground [`Axiom`]s, layer
+//! by layer (a negative condition only reads facts of lower layers, or
+//! fluents), as Fast Downward's axiom evaluator does. [`Task::apply`] and
+//! the initial state include them, so a state is always complete.
 
 use crate::step::Step;
 use faber_compiler::ir::Symbol;
@@ -37,6 +44,20 @@ impl Operator {
     }
 }
 
+/// A ground rule: `head` holds when every `pre` fact holds and no
+/// `pre_neg` fact does.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Axiom {
+    /// The derived fact.
+    pub head: u32,
+    /// Facts that must hold (sorted, no duplicates).
+    pub pre: Vec<u32>,
+    /// Facts that must not hold (fluents, or derived facts of lower layers).
+    pub pre_neg: Vec<u32>,
+    /// The stratum of the head's predicate.
+    pub layer: u32,
+}
+
 /// A ground STRIPS task with unit action costs.
 #[derive(Debug, Clone, Default)]
 pub struct Task {
@@ -54,6 +75,13 @@ pub struct Task {
     pub words: usize,
     /// Set when grounding already shows that no plan exists, with the reason.
     pub unsolvable: Option<String>,
+    /// Ground rules of derived predicates, sorted by layer.
+    pub axioms: Vec<Axiom>,
+    /// The derived facts (cleared, then recomputed, in every state).
+    pub derived: Vec<u32>,
+    /// For each fact, the axioms with it among their `pre` (empty when
+    /// there are no axioms).
+    pub pre_axioms: Vec<Vec<u32>>,
 }
 
 /// True when fact `f` holds in `state`.
@@ -96,7 +124,8 @@ impl Task {
         op.pre.iter().all(|&f| has(state, f)) && !op.pre_neg.iter().any(|&f| has(state, f))
     }
 
-    /// Applies an operator (delete, then add) in place.
+    /// Applies an operator (delete, then add) in place, then recomputes
+    /// the derived facts.
     #[inline]
     pub fn apply(&self, op: &Operator, state: &mut [u64]) {
         for &f in &op.del {
@@ -104,6 +133,60 @@ impl Task {
         }
         for &f in &op.add {
             set(state, f);
+        }
+        self.derive(state);
+    }
+
+    /// Recomputes the derived facts of a state from its other facts: the
+    /// least fixpoint of each layer's axioms in turn, by counting each
+    /// axiom's unsatisfied positive conditions (so each axiom fires once).
+    pub fn derive(&self, state: &mut [u64]) {
+        if self.axioms.is_empty() {
+            return;
+        }
+        for &f in &self.derived {
+            clear(state, f);
+        }
+        let mut unsat = vec![0u32; self.axioms.len()];
+        let mut queue: Vec<u32> = Vec::new();
+        let mut start = 0;
+        while start < self.axioms.len() {
+            let layer = self.axioms[start].layer;
+            let end = start
+                + self.axioms[start..]
+                    .iter()
+                    .take_while(|a| a.layer == layer)
+                    .count();
+            // Count first, then fire: a head set while counting would be
+            // counted as true by later axioms and decremented again.
+            for (i, a) in self.axioms.iter().enumerate().take(end).skip(start) {
+                unsat[i] = if a.pre_neg.iter().any(|&f| has(state, f)) {
+                    u32::MAX
+                } else {
+                    a.pre.iter().filter(|&&f| !has(state, f)).count() as u32
+                };
+            }
+            for (i, a) in self.axioms.iter().enumerate().take(end).skip(start) {
+                if unsat[i] == 0 && !has(state, a.head) {
+                    set(state, a.head);
+                    queue.push(a.head);
+                }
+            }
+            while let Some(f) = queue.pop() {
+                for &i in &self.pre_axioms[f as usize] {
+                    let i = i as usize;
+                    if i < start || i >= end || unsat[i] == u32::MAX || unsat[i] == 0 {
+                        continue;
+                    }
+                    unsat[i] -= 1;
+                    let h = self.axioms[i].head;
+                    if unsat[i] == 0 && !has(state, h) {
+                        set(state, h);
+                        queue.push(h);
+                    }
+                }
+            }
+            start = end;
         }
     }
 
@@ -121,6 +204,48 @@ impl Task {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn derive_computes_a_transitive_closure_and_a_negation_on_a_lower_layer() {
+        // facts: 0 e(a,b), 1 e(b,c), 2 r(a,b), 3 r(b,c), 4 r(a,c), 5 q (= not r(a,c))
+        let ax = |head, pre: &[u32], pre_neg: &[u32], layer| Axiom {
+            head,
+            pre: pre.to_vec(),
+            pre_neg: pre_neg.to_vec(),
+            layer,
+        };
+        // The rule reading derived facts comes first, so that counting
+        // cannot see facts fired while counting.
+        let axioms = vec![
+            ax(4, &[2, 3], &[], 0),
+            ax(2, &[0], &[], 0),
+            ax(3, &[1], &[], 0),
+            ax(5, &[], &[4], 1),
+        ];
+        let mut pre_axioms = vec![Vec::new(); 6];
+        for (i, a) in axioms.iter().enumerate() {
+            for &f in &a.pre {
+                pre_axioms[f as usize].push(i as u32);
+            }
+        }
+        let task = Task {
+            facts: vec![String::new(); 6],
+            words: 1,
+            axioms,
+            derived: vec![2, 3, 4, 5],
+            pre_axioms,
+            ..Task::default()
+        };
+        let mut s = vec![0u64];
+        set(&mut s, 0);
+        set(&mut s, 1);
+        set(&mut s, 5);
+        task.derive(&mut s);
+        assert_eq!(facts_of(&s).collect::<Vec<_>>(), vec![0, 1, 2, 3, 4]);
+        clear(&mut s, 1);
+        task.derive(&mut s);
+        assert_eq!(facts_of(&s).collect::<Vec<_>>(), vec![0, 2, 5]);
+    }
 
     #[test]
     fn bitset_helpers_agree() {

@@ -8,6 +8,14 @@
 //! the replay and is reported with the ground precondition that failed;
 //! after the last step every goal literal must hold.
 //!
+//! Predicates declared derived and defined by clauses hold by their rules
+//! alone: after the initial state and after every step, the validator
+//! drops them and evaluates the rules anew, bottom-up and naively (every
+//! rule on every fact until nothing new is derived), stratum by stratum so
+//! that `not` reads a finished lower stratum. It reads the clauses as the
+//! IR has them and grounds nothing ahead of time, so that it checks the
+//! planner's grounding of them.
+//!
 //! Plans are typed [`Step`]s. A plan file's steps name their action and
 //! objects; [`resolve`] turns them into steps at the edge, naming the first
 //! unknown action or object (or wrong number of objects) it meets.
@@ -19,7 +27,7 @@ use faber_compiler::diag::Diagnostic;
 use faber_compiler::ir::{Domain, Literal, Problem, SortId, Symbol, Term};
 use faber_compiler::pddl::plan::Step as Written;
 use faber_compiler::span::Span;
-use std::collections::HashSet;
+use std::collections::{HashMap, HashSet};
 
 /// Why a plan is not valid.
 #[derive(Debug, Clone, PartialEq)]
@@ -182,14 +190,18 @@ fn holds(d: &Domain, state: &HashSet<String>, l: &Literal) -> bool {
     v == l.positive
 }
 
-/// The initial state of a problem as a set of ground atoms (written as by [`show`]).
+/// The initial state of a problem as a set of ground atoms (written as by
+/// [`show`]): the problem's `init` and ground facts among the clauses, then
+/// what the rules of derived predicates derive from them.
 pub fn initial_state(d: &Domain, p: &Problem) -> HashSet<String> {
+    let rules = Rules::new(d);
     let mut s: HashSet<String> = p.init.iter().map(|t| show(d, t)).collect();
     for c in &d.clauses {
         if matches!(&c.body, Term::Atom(a) if d.name(*a) == "true") {
             s.insert(show(d, &c.head));
         }
     }
+    rules.derive(d, &objects(d, p), &mut s);
     s
 }
 
@@ -252,6 +264,7 @@ pub fn resolve(d: &Domain, p: &Problem, written: &[Written]) -> Result<Vec<Step>
 /// Replays a plan; `Ok` with the final state when it is valid.
 pub fn validate(d: &Domain, p: &Problem, steps: &[Step]) -> Result<HashSet<String>, Failure> {
     let objs = objects(d, p);
+    let rules = Rules::new(d);
     let mut state = initial_state(d, p);
     for (i, st) in steps.iter().enumerate() {
         let Some(a) = d.actions.get(st.schema) else {
@@ -297,6 +310,7 @@ pub fn validate(d: &Domain, p: &Problem, steps: &[Step]) -> Result<HashSet<Strin
             state.remove(&show(d, &subst(t, args)));
         }
         state.extend(adds);
+        rules.derive(d, &objs, &mut state);
     }
     for l in &p.goal {
         if !holds(d, &state, l) {
@@ -306,4 +320,239 @@ pub fn validate(d: &Domain, p: &Problem, steps: &[Step]) -> Result<HashSet<Strin
         }
     }
     Ok(state)
+}
+
+/// The rules of the derived predicates (declared derived, with clauses),
+/// each clause's body as alternatives of conjunctions, with the stratum of
+/// its head.
+struct Rules<'d> {
+    /// The derived predicates, as `name/arity`.
+    heads: HashSet<(String, usize)>,
+    /// (stratum, head, one conjunction of the body).
+    rules: Vec<(u32, &'d Term, Vec<Literal>)>,
+}
+
+/// The name and arity of an atom.
+fn pred_of(d: &Domain, t: &Term) -> Option<(String, usize)> {
+    match t {
+        Term::Atom(a) => Some((d.name(*a).to_string(), 0)),
+        Term::Compound(f, a) => Some((d.name(*f).to_string(), a.len())),
+        _ => None,
+    }
+}
+
+/// A body as alternatives of conjunctions of literals (`,`, `;`, `not`,
+/// `\+`, `\=` as a negated `=`); `None` for what has no such form.
+fn alternatives(d: &Domain, t: &Term) -> Option<Vec<Vec<Literal>>> {
+    let lit = |positive: bool, atom: &Term| Literal {
+        positive,
+        atom: atom.clone(),
+    };
+    let (name, n) = pred_of(d, t)?;
+    let args: &[Term] = match t {
+        Term::Compound(_, a) => a,
+        _ => &[],
+    };
+    Some(match (name.as_str(), n) {
+        ("true", 0) => vec![vec![]],
+        (",", 2) => {
+            let (a, b) = (alternatives(d, &args[0])?, alternatives(d, &args[1])?);
+            a.iter()
+                .flat_map(|x| b.iter().map(move |y| x.iter().chain(y).cloned().collect()))
+                .collect()
+        }
+        (";", 2) => {
+            let mut a = alternatives(d, &args[0])?;
+            a.extend(alternatives(d, &args[1])?);
+            a
+        }
+        ("\\+" | "not", 1) => vec![vec![lit(false, &args[0])]],
+        ("\\=", 2) => {
+            let Term::Compound(_, a) = t else { return None };
+            let eq = d.symbols.get("=")?;
+            vec![vec![lit(false, &Term::Compound(eq, a.clone()))]]
+        }
+        _ => vec![vec![lit(true, t)]],
+    })
+}
+
+impl<'d> Rules<'d> {
+    fn new(d: &'d Domain) -> Rules<'d> {
+        let derived: HashSet<(String, usize)> = d
+            .predicates
+            .iter()
+            .filter(|p| p.kind == faber_compiler::ir::PredKind::Derived)
+            .map(|p| (d.name(p.name).to_string(), p.args.len()))
+            .collect();
+        let mut heads = HashSet::new();
+        let mut rules = Vec::new();
+        for c in &d.clauses {
+            let Some(h) = pred_of(d, &c.head).filter(|h| derived.contains(h)) else {
+                continue;
+            };
+            heads.insert(h);
+            for mut body in alternatives(d, &c.body).unwrap_or_default() {
+                body.sort_by_key(|l| !l.positive || matches!(&l.atom, Term::Compound(f, a) if a.len() == 2 && d.name(*f) == "="));
+                rules.push((0, &c.head, body));
+            }
+        }
+        let mut r = Rules { heads, rules };
+        r.stratify(d);
+        r
+    }
+
+    /// Strata by iteration to a fixpoint: a head's stratum is at least
+    /// each positive derived condition's, above each negative one's
+    /// (bounded, so that rules with no stratification still end).
+    fn stratify(&mut self, d: &Domain) {
+        let mut level: HashMap<(String, usize), u32> = HashMap::new();
+        let bound = self.rules.len() as u32 + 1;
+        let mut changed = true;
+        while changed {
+            changed = false;
+            for (_, head, body) in &self.rules {
+                let Some(h) = pred_of(d, head) else { continue };
+                let need = body
+                    .iter()
+                    .filter_map(|l| {
+                        let p = pred_of(d, &l.atom).filter(|p| self.heads.contains(p))?;
+                        Some(level.get(&p).copied().unwrap_or(0) + u32::from(!l.positive))
+                    })
+                    .max()
+                    .unwrap_or(0)
+                    .min(bound);
+                if need > level.get(&h).copied().unwrap_or(0) {
+                    level.insert(h, need);
+                    changed = true;
+                }
+            }
+        }
+        for (stratum, head, _) in &mut self.rules {
+            *stratum = pred_of(d, head)
+                .and_then(|h| level.get(&h).copied())
+                .unwrap_or(0);
+        }
+    }
+
+    /// Replaces the derived atoms of a state by what the rules derive from
+    /// the rest, stratum by stratum; a variable ranges over the objects of
+    /// the sort of the position where it is first met.
+    fn derive(&self, d: &Domain, objects: &[(Symbol, SortId)], state: &mut HashSet<String>) {
+        if self.rules.is_empty() {
+            return;
+        }
+        state.retain(|a| !self.heads.contains(&shown_pred(a)));
+        let top = self.rules.iter().map(|r| r.0).max().unwrap_or(0);
+        for stratum in 0..=top {
+            loop {
+                let mut new = Vec::new();
+                for (_, head, body) in self.rules.iter().filter(|r| r.0 == stratum) {
+                    let mut binding = HashMap::new();
+                    solve(d, state, objects, body, head, &mut binding, &mut |b| {
+                        new.push(show(d, &bind(head, b)));
+                    });
+                }
+                let before = state.len();
+                state.extend(new);
+                if state.len() == before {
+                    break;
+                }
+            }
+        }
+    }
+}
+
+/// A term with the variables of `b` replaced by their objects.
+fn bind(t: &Term, b: &HashMap<u32, Term>) -> Term {
+    match t {
+        Term::Var(i) => b.get(i).cloned().unwrap_or(Term::Var(*i)),
+        Term::Compound(f, a) => Term::Compound(*f, a.iter().map(|x| bind(x, b)).collect()),
+        other => other.clone(),
+    }
+}
+
+/// The first variable of a term that `b` leaves unbound.
+fn unbound(t: &Term, b: &HashMap<u32, Term>) -> Option<u32> {
+    match t {
+        Term::Var(i) if !b.contains_key(i) => Some(*i),
+        Term::Compound(_, a) => a.iter().find_map(|x| unbound(x, b)),
+        _ => None,
+    }
+}
+
+/// The predicate of an atom as [`show`] writes it: `on(a, b)` is `on/2`.
+fn shown_pred(a: &str) -> (String, usize) {
+    match a.split_once('(') {
+        None => (a.to_string(), 0),
+        Some((name, args)) => (name.to_string(), args.matches(", ").count() + 1),
+    }
+}
+
+/// The declared sort of the position of variable `v` in atom `t`.
+fn position_sort(d: &Domain, t: &Term, v: u32) -> Option<SortId> {
+    let Term::Compound(f, args) = t else {
+        return None;
+    };
+    let k = args
+        .iter()
+        .position(|a| matches!(a, Term::Var(i) if *i == v))?;
+    let p = d.predicate(d.name(*f), args.len())?;
+    d.pred(p).args.get(k).copied()
+}
+
+/// Binds variable `v` of atom `t` to each object of its position's sort
+/// in turn (each object when the position has no declared sort).
+fn each_object(
+    d: &Domain,
+    objects: &[(Symbol, SortId)],
+    t: &Term,
+    v: u32,
+    b: &mut HashMap<u32, Term>,
+    mut then: impl FnMut(&mut HashMap<u32, Term>),
+) {
+    let sort = position_sort(d, t, v);
+    for &(o, s) in objects {
+        if sort.is_none_or(|want| d.is_subsort(s, want)) {
+            b.insert(v, Term::Atom(o));
+            then(b);
+        }
+    }
+    b.remove(&v);
+}
+
+/// Calls `found` with every binding that makes all of `body` hold in
+/// `state` and grounds `head`: a literal with an unbound variable binds it
+/// to each object in turn (naive, and enough for the states of a plan), a
+/// ground one is looked up as [`holds`] does.
+fn solve(
+    d: &Domain,
+    state: &HashSet<String>,
+    objects: &[(Symbol, SortId)],
+    body: &[Literal],
+    head: &Term,
+    b: &mut HashMap<u32, Term>,
+    found: &mut dyn FnMut(&HashMap<u32, Term>),
+) {
+    let Some((first, rest)) = body.split_first() else {
+        match unbound(head, b) {
+            Some(v) => each_object(d, objects, head, v, b, |b| {
+                solve(d, state, objects, body, head, b, found)
+            }),
+            None => found(b),
+        }
+        return;
+    };
+    if let Some(v) = unbound(&first.atom, b) {
+        each_object(d, objects, &first.atom, v, b, |b| {
+            solve(d, state, objects, body, head, b, found)
+        });
+        return;
+    }
+    let g = Literal {
+        positive: first.positive,
+        atom: bind(&first.atom, b),
+    };
+    if holds(d, state, &g) {
+        solve(d, state, objects, rest, head, b, found);
+    }
 }

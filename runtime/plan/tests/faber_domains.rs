@@ -72,3 +72,53 @@ fn blocks_world_solves_the_sussman_anomaly_optimally() {
     assert_eq!(solve(&d, p, Algorithm::Astar, Heuristic::Max).len(), 6);
     assert!(solve(&d, p, Algorithm::Gbfs, Heuristic::Add).len() >= 6);
 }
+
+#[test]
+fn a_rule_in_a_precondition_is_evaluated_in_every_state_and_plans_validate() {
+    let d = compile("domains/blocks/tower.fab");
+    let p = problem(&d, "mark_top");
+    for (a, h) in [
+        (Algorithm::Astar, Heuristic::LmCut),
+        (Algorithm::Astar, Heuristic::Max),
+    ] {
+        let actions = solve(&d, p, a, h);
+        assert_eq!(actions.len(), 5, "{actions:?}");
+        assert_eq!(actions.last().map(String::as_str), Some("mark"));
+    }
+    for h in [Heuristic::Ff, Heuristic::Add] {
+        assert!(solve(&d, p, Algorithm::Gbfs, h).len() >= 5);
+    }
+}
+
+#[test]
+fn a_rule_in_a_goal_is_reached_optimally() {
+    let d = compile("domains/blocks/tower.fab");
+    let p = problem(&d, "c_over_a");
+    assert_eq!(solve(&d, p, Algorithm::Astar, Heuristic::LmCut).len(), 2);
+}
+
+#[test]
+fn the_validator_rejects_a_step_whose_rule_precondition_does_not_hold() {
+    let d = compile("domains/blocks/tower.fab");
+    let p = problem(&d, "mark_top");
+    let sym = |n: &str| d.symbols.get(n).unwrap_or_else(|| panic!("no symbol {n}"));
+    let schema = |n: &str| {
+        d.actions
+            .iter()
+            .position(|a| d.name(a.name) == n)
+            .unwrap_or_else(|| panic!("no action {n}"))
+    };
+    let step = |a: &str, args: &[&str]| faber_plan::Step {
+        schema: schema(a),
+        args: args.iter().map(|s| sym(s)).collect(),
+    };
+    // b on c, but a still on the table: a is not above c.
+    let steps = [
+        step("pick_up", &["b"]),
+        step("stack", &["b", "c"]),
+        step("mark", &["a", "c"]),
+    ];
+    let f = validate(&d, p, &steps).expect_err("a is not above c");
+    assert_eq!(f.step(), Some(2));
+    assert!(f.message(&texts(&d, &steps, None)).contains("above(a, c)"));
+}

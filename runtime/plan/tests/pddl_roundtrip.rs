@@ -176,3 +176,50 @@ fn faber_domains_exported_to_pddl_give_plans_valid_in_faber() {
         );
     }
 }
+
+#[test]
+fn derived_predicates_survive_pddl_to_faber_to_pddl_and_plans_stay_valid() {
+    let dt = read_repo("bench/data/pddl-derived/philosophers/domain.pddl");
+    for problem in ["p01-phil2", "p02-phil3"] {
+        let pt = read_repo(&format!(
+            "bench/data/pddl-derived/philosophers/{problem}.pddl"
+        ));
+        let (ir_a, _, _) = pddl::read_ir(FileId(0), &dt, FileId(1), &pt).expect("reads");
+        let fab = faber_source(&dt, &pt);
+        assert!(
+            fab.contains("derived blocked(p: process);")
+                && fab.contains("derived perform_trans_some_not_1;")
+                && fab.contains("perform_trans_some_not_1 :- is_queue(Q), \\+ settled(Q)."),
+            "{fab}"
+        );
+        let ir_b = compile(&fab);
+        let (dt2, pt2) = export(&ir_b);
+        assert!(
+            dt2.contains(":derived-predicates") && dt2.contains("(:derived (blocked ?p - process)"),
+            "{dt2}"
+        );
+        let (ir_c, _, _) = pddl::read_ir(FileId(0), &dt2, FileId(1), &pt2)
+            .unwrap_or_else(|e| panic!("exported PDDL does not read:\n{dt2}\n{e:#?}"));
+        let irs = [&ir_a, &ir_b, &ir_c];
+        for (i, from) in irs.iter().enumerate() {
+            let steps = solve(from);
+            for (j, on) in irs.iter().enumerate() {
+                if let Err(m) = valid_on(from, &steps, on, &on.problems[0]) {
+                    panic!("{problem}: plan from IR {i} invalid on IR {j}: {m}");
+                }
+            }
+        }
+        assert_eq!(
+            export(&ir_c),
+            (dt2.clone(), pt2.clone()),
+            "{problem}: a fixpoint"
+        );
+        let fab2 = faber_source(&dt2, &pt2);
+        let fab3 = faber_source(&export(&compile(&fab2)).0, &pt2);
+        assert_eq!(
+            without_comments(&fab3),
+            without_comments(&fab2),
+            "{problem}"
+        );
+    }
+}

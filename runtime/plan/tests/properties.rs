@@ -38,7 +38,7 @@ fn domain(nf: usize, actions: &[(u16, u16, u16)], init: u16, goal: u16) -> Domai
     for &f in &facts {
         d.predicates.push(PredicateDef {
             name: f,
-            kind: PredKind::Derived,
+            kind: PredKind::Fluent,
             args: vec![],
             arg_names: vec![],
             span: None,
@@ -65,6 +65,7 @@ fn domain(nf: usize, actions: &[(u16, u16, u16)], init: u16, goal: u16) -> Domai
     let pname = symbols.intern("p");
     d.problems.push(Problem {
         name: pname,
+        scene: None,
         objects: vec![],
         init: atoms(init),
         goal: atoms(goal)

@@ -1,0 +1,10 @@
+; expect: ok
+(define (domain d) (:requirements :strips :derived-predicates :equality)
+  (:types item)
+  (:predicates (p ?x - item) (q ?x - item) (r ?x - item ?y - item) (done))
+  (:derived (q ?x - item)
+    (and (not (exists (?y - item) (and (r ?x ?y) (not (= ?x ?y)))))
+         (imply (p ?x) (forall (?z - item) (or (p ?z) (r ?z ?x))))))
+  (:action a :parameters (?x - item)
+    :precondition (and (forall (?y - item) (q ?y)) (not (forall (?y - item) (p ?y))))
+    :effect (done)))
