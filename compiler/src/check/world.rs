@@ -1,13 +1,13 @@
 //! The world items: scenes, primitive states, demonstrations, learning
-//! tasks, hypotheses and planning problems.
+//! tasks, hypotheses, example sets and planning problems.
 
 mod geometry;
 
 use super::Checker;
 use super::clauses::{Lookup, Mode, VarUses, args_of, callable};
 use crate::ast::{
-    ExampleDecl, ExampleSetDecl, ExtentEntry, HypothesisDecl, Ident, Item, LearnDecl, ProblemDecl, Prop, PropValue,
-    SceneDecl, SceneEntry, Setting, StateRef, Term,
+    ExampleDecl, ExampleSetDecl, ExtentEntry, HypothesisDecl, Ident, Item, LearnDecl, ProblemDecl,
+    Prop, PropValue, SceneDecl, SceneEntry, Setting, StateRef, Term,
 };
 use crate::diag::Diagnostic;
 use crate::ir::{self, Medium};

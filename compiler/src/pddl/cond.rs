@@ -425,3 +425,78 @@ impl Normaliser<'_> {
         g
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::read::read_domain;
+    use crate::span::FileId;
+
+    const DOMAIN: &str = "(define (domain d) (:requirements :typing :derived-predicates)
+  (:types item box - object)
+  (:predicates (in ?x - item ?b - box) (full ?b - box) (ok) (any ?x - object))
+  (:derived (full ?b - box) (forall (?x - item) (in ?x ?b)))
+  (:derived (ok) (or (exists (?b - box) (full ?b)) (not (exists (?x - item) (any ?x)))))
+  (:action a :parameters (?b - box) :precondition (imply (full ?b) (ok)) :effect (any ?b)))";
+
+    fn rules_of(d: &super::Domain, head: &str) -> Vec<String> {
+        d.rules
+            .iter()
+            .filter(|r| r.head.name == head)
+            .map(|r| {
+                let lits: Vec<String> = r
+                    .body
+                    .iter()
+                    .map(|l| {
+                        let args: Vec<String> = l
+                            .atom
+                            .args
+                            .iter()
+                            .map(|a| match a {
+                                super::Arg::Param(i, _) => r.vars[*i].name.name.clone(),
+                                super::Arg::Const(n) => n.name.clone(),
+                            })
+                            .collect();
+                        let sign = if l.positive { "" } else { "not " };
+                        if args.is_empty() {
+                            format!("{sign}{}", l.atom.pred.name)
+                        } else {
+                            format!("{sign}{}({})", l.atom.pred.name, args.join(","))
+                        }
+                    })
+                    .collect();
+                lits.join(" & ")
+            })
+            .collect()
+    }
+
+    #[test]
+    fn forall_becomes_the_negation_of_a_helper_defined_by_a_counterexample() {
+        let (d, _) = read_domain(FileId(0), DOMAIN).expect("reads");
+        assert_eq!(rules_of(&d, "full"), ["not full_some_not_1(b)"]);
+        // `x` is typed `item` by `in`'s first position; bound before the negation.
+        assert_eq!(
+            rules_of(&d, "full_some_not_1"),
+            ["is_item(x) & not in(x,b)"]
+        );
+        assert!(d.predicate("full_some_not_1").is_some_and(|p| p.derived));
+        assert!(d.predicate("full").is_some_and(|p| p.derived));
+    }
+
+    #[test]
+    fn or_gives_one_rule_per_disjunct_and_exists_variables_are_local() {
+        let (d, _) = read_domain(FileId(0), DOMAIN).expect("reads");
+        // `any` takes an `object`: the `item` variable needs the guard.
+        assert_eq!(rules_of(&d, "ok"), ["full(b)", "not ok_some_not_1"]);
+        assert_eq!(rules_of(&d, "ok_some_not_1"), ["is_item(x) & any(x)"]);
+        assert_eq!(d.type_guards.len(), 1);
+    }
+
+    #[test]
+    fn a_precondition_beyond_literals_is_a_helper_over_the_action_parameters() {
+        let (d, _) = read_domain(FileId(0), DOMAIN).expect("reads");
+        let a = &d.actions[0];
+        assert_eq!(a.pre.len(), 1);
+        assert_eq!(a.pre[0].atom.pred.name, "a_pre_1");
+        assert_eq!(rules_of(&d, "a_pre_1"), ["not full(b)", "ok"]);
+    }
+}

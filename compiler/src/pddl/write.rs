@@ -230,6 +230,23 @@ fn body_atoms<'t>(d: &Domain, t: &'t Term, out: &mut Vec<&'t Term>) {
     }
 }
 
+/// The atoms named in the exported rules (heads and bodies of the derived
+/// predicates PDDL needs): constants of the domain, as in action schemas.
+fn rule_constants(d: &Domain) -> BTreeSet<ir::Symbol> {
+    let used = used_preds(d);
+    let mut out = BTreeSet::new();
+    for c in &d.clauses {
+        if let Some((f, n)) = key(&c.head)
+            && is_derived(d, f, n)
+            && used.contains(&(f, n))
+        {
+            atoms_of(&c.head, &mut out);
+            atoms_of(&c.body, &mut out);
+        }
+    }
+    out
+}
+
 /// What a rule body needs of the requirements.
 #[derive(Default)]
 struct Needs {
@@ -472,6 +489,7 @@ pub fn write_domain(d: &Domain) -> Result<String, ExportError> {
     }
     neg |= needs.neg;
     eq |= needs.eq;
+    constants.extend(rule_constants(d));
     let mut s = String::new();
     let _ = writeln!(s, "(define (domain {})", pddl_name(&d.name));
     let mut req = vec![":strips"];
@@ -643,6 +661,7 @@ pub fn write_problem(d: &Domain, p: &ir::Problem) -> Result<String, ExportError>
         }
     }
     let what = format!("problem `{}`", d.name(p.name));
+    constants.extend(rule_constants(d));
     let mut s = String::new();
     let _ = writeln!(s, "(define (problem {})", d.name(p.name));
     let _ = writeln!(s, "  (:domain {})", pddl_name(&d.name));
@@ -748,5 +767,48 @@ mod tests {
         assert_eq!(ir1.actions[0].pre.len(), ir2.actions[0].pre.len());
         assert_eq!(write_domain(&ir2).expect("writes"), dt);
         assert_eq!(write_problem(&ir2, &ir2.problems[0]).expect("writes"), pt);
+    }
+
+    const RULES: &str = r"module t;
+sort item <: object;
+fluent p(x: item);
+fluent q(x: item, y: item);
+derived r(x: item, y: item);
+r(X, X) :- p(X).
+r(X, Y) :- q(X, Y) ; q(Y, X), X \= Y.
+r(a, b).
+object a, b: item;
+action go(x: item) {
+    pre: r(x, a), not p(x);
+    add: p(x), q(x, x);
+}
+problem t {
+    init: q(a, b);
+    goal: p(b);
+}
+";
+
+    #[test]
+    fn derived_predicates_are_written_as_derived_rules_that_read_back() {
+        let mut map = crate::span::SourceMap::new();
+        let root = map.add("t.fab", RULES.to_string());
+        let (ir, diags) = crate::compile(&mut map, root, &mut crate::resolve::NoFiles);
+        let ir = ir.unwrap_or_else(|| panic!("{diags:#?}"));
+        let dt = write_domain(&ir).expect("writes");
+        let pt = write_problem(&ir, &ir.problems[0]).expect("writes");
+        for part in [
+            ":disjunctive-preconditions :derived-predicates",
+            "(:derived (r ?x - item ?h1 - item)\n    (and (= ?h1 ?x) (p ?x)))",
+            "(or (q ?x ?y) (and (q ?y ?x) (not (= ?x ?y))))",
+            "(and (= ?h0 a) (= ?h1 b) (and))",
+            "    b - item\n",
+        ] {
+            assert!(dt.contains(part), "{part}\n{dt}");
+        }
+        let (md, _) = read::read_domain(FileId(0), &dt).expect("re-reads domain");
+        let (mp, _) = read::read_problem(FileId(1), &pt, &md).expect("re-reads problem");
+        let back = lower::lower(&md, Some(&mp));
+        assert_eq!(back.clauses.len(), 4, "one clause per disjunct");
+        assert!(md.predicate("r").is_some_and(|p| p.derived));
     }
 }

@@ -388,7 +388,10 @@ impl Cx<'_> {
         skip(&mut it);
         let name = self.ident(it.next()?);
         let mut scene = None;
-        if it.peek().is_some_and(|p| p.as_rule() == Rule::problem_scene) {
+        if it
+            .peek()
+            .is_some_and(|p| p.as_rule() == Rule::problem_scene)
+        {
             let mut si = it.next()?.into_inner();
             skip(&mut si);
             scene = si.next().map(|q| self.ident(q));

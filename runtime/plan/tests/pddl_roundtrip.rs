@@ -152,6 +152,9 @@ fn faber_domains_exported_to_pddl_give_plans_valid_in_faber() {
     for (file, problem) in [
         ("domains/blocks/blocks.fab", "sussman"),
         ("domains/tube_pull/tube_pull.fab", "cube_out"),
+        // `above/2` is derived: exported as `(:derived …)` with `exists`.
+        ("domains/blocks/tower.fab", "mark_top"),
+        ("domains/blocks/tower.fab", "c_over_a"),
     ] {
         let mut map = SourceMap::new();
         let root = map.add(file, read_repo(file));
