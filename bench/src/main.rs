@@ -55,7 +55,7 @@ fn single(args: &[String]) -> ExitCode {
     let mut map = SourceMap::new();
     let df = map.add(dom.clone(), dt.clone());
     let pf = map.add(prob.clone(), pt.clone());
-    let (ir, _, _) = match pddl::read_ir(df, &dt, pf, &pt) {
+    let ((ir, _), _) = match pddl::read_ir(df, &dt, pf, &pt).into_result() {
         Ok(x) => x,
         Err(e) => {
             for d in e {

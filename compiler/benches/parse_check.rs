@@ -72,7 +72,10 @@ fn main() {
         let root = sources.add("bench.fab", text.clone());
         let t = Instant::now();
         let c0 = cpu_seconds();
-        let (domain, diags) = compile(&mut sources, root, &mut NoFiles);
+        let faber_compiler::Reported {
+            value: domain,
+            diagnostics: diags,
+        } = compile(&mut sources, root, &mut NoFiles);
         let dt = t.elapsed().as_secs_f64();
         if let (Some(a), Some(b)) = (c0, cpu_seconds()) {
             cpu_times.push(b - a);

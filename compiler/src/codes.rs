@@ -2817,7 +2817,10 @@ mod tests {
             return diags.iter().map(|d| d.code).collect();
         }
         let root = sources.add("example.fab", text);
-        let (_, diags) = crate::compile(&mut sources, root, &mut ExampleFiles);
+        let crate::Reported {
+            value: _,
+            diagnostics: diags,
+        } = crate::compile(&mut sources, root, &mut ExampleFiles);
         diags.iter().map(|d| d.code).collect()
     }
 
@@ -2873,11 +2876,11 @@ mod tests {
         let codes = |ds: &[crate::Diagnostic]| ds.iter().map(|d| d.code).collect::<Vec<_>>();
         let mut out = vec![];
         if let Some(text) = &parts.domain {
-            match crate::pddl::read::read_domain(FileId(0), text) {
+            match crate::pddl::read::read_domain(FileId(0), text).into_result() {
                 Ok((domain, warnings)) => {
                     out.extend(codes(&warnings));
                     if let Some(p) = &parts.problem {
-                        match crate::pddl::read::read_problem(FileId(1), p, &domain) {
+                        match crate::pddl::read::read_problem(FileId(1), p, &domain).into_result() {
                             Ok((_, warnings)) => out.extend(codes(&warnings)),
                             Err(errors) => out.extend(codes(&errors)),
                         }
@@ -2887,7 +2890,7 @@ mod tests {
             }
         }
         if let Some(plan) = &parts.plan
-            && let Err(errors) = crate::pddl::plan::read_plan(FileId(2), plan)
+            && let Err(errors) = crate::pddl::plan::read_plan(FileId(2), plan).into_result()
         {
             out.extend(codes(&errors));
         }

@@ -38,12 +38,14 @@ pub fn compile(
     sources: &mut SourceMap,
     root: FileId,
     loader: &mut dyn resolve::Loader,
-) -> (Option<ir::Domain>, Vec<Diagnostic>) {
+) -> Reported<ir::Domain> {
     let mut diags = Vec::new();
     let program = resolve::resolve(sources, root, loader, &mut diags);
-    let (domain, mut more) = check::check(&program);
+    let Reported {
+        value: domain,
+        diagnostics: mut more,
+    } = check::check(&program);
     diags.append(&mut more);
-    let has_errors = diags.iter().any(Diagnostic::is_error);
     if let Some(d) = &domain {
         debug_assert_eq!(
             d.check_invariants(),
@@ -52,5 +54,5 @@ pub fn compile(
         );
     }
     diag::sort(&mut diags);
-    (if has_errors { None } else { domain }, diags)
+    Reported::new(domain, diags)
 }

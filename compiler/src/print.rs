@@ -1361,7 +1361,9 @@ mod tests {
     use crate::syntax::{parse, parse_term};
 
     fn rt(src: &str) -> String {
-        let t = parse_term(FileId(0), src).unwrap_or_else(|d| panic!("{src}: {d:?}"));
+        let t = parse_term(FileId(0), src)
+            .value
+            .unwrap_or_else(|| panic!("{src} does not read"));
         term(&t)
     }
 

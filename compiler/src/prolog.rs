@@ -6,6 +6,7 @@
 //! clauses and directives; directives come back as clauses whose head is the
 //! atom `':-'` and whose body is the directive's goal.
 
+use crate::Reported;
 use crate::ast::{Item, TermKind};
 use crate::diag::Diagnostic;
 use crate::ir::{Clause, Interner, Symbol, Term};
@@ -74,28 +75,31 @@ pub fn head_error(head: &crate::ast::Term) -> Option<Diagnostic> {
     )
 }
 
-/// Reads one goal (a final `.` is optional); spans point into `text` as file `file`.
-#[allow(clippy::result_large_err)] // a diagnostic is the error value; goals are parsed once
+/// Reads one goal (a final `.` is optional); spans point into `text` as file
+/// `file`. The value is the goal with the names of its variables, by number.
 pub fn parse_query_at(
     file: FileId,
     text: &str,
     symbols: &mut Interner,
-) -> Result<(Term, Vec<Symbol>), Diagnostic> {
-    match syntax::parse_term(file, text) {
-        Ok(t) => {
+) -> Reported<(Term, Vec<Symbol>)> {
+    let read = syntax::parse_term(file, text);
+    match read.value {
+        Some(t) => {
             let mut lw = TermLowerer::new(symbols);
             let term = lw.lower(&t);
-            Ok((term, lw.finish()))
+            Reported::new(Some((term, lw.finish())), read.diagnostics)
         }
-        Err(mut ds) => Err(ds.pop().unwrap_or_else(|| {
-            Diagnostic::error("E0001", Span::new(file, 0, text.len()), "invalid goal")
-        })),
+        None if read.diagnostics.is_empty() => Reported::failed(vec![Diagnostic::error(
+            "E0001",
+            Span::new(file, 0, text.len()),
+            "invalid goal",
+        )]),
+        None => Reported::failed(read.diagnostics),
     }
 }
 
 /// Reads one goal with spans in file id 0 (add the text to a [`SourceMap`]
 /// first and use [`parse_query_at`] to render errors against it).
-#[allow(clippy::result_large_err)] // as above
-pub fn parse_query(text: &str, symbols: &mut Interner) -> Result<(Term, Vec<Symbol>), Diagnostic> {
+pub fn parse_query(text: &str, symbols: &mut Interner) -> Reported<(Term, Vec<Symbol>)> {
     parse_query_at(FileId(0), text, symbols)
 }

@@ -63,7 +63,10 @@ pub fn check_invariants(input: &str, loader: &mut dyn Loader) -> Result<Outcome,
             return Err(fail(format!("{why}\n--- printed ---\n{printed}")));
         }
     }
-    let (_, checked) = crate::compile(&mut sources, id, loader);
+    let crate::Reported {
+        value: _,
+        diagnostics: checked,
+    } = crate::compile(&mut sources, id, loader);
     spans_in_range(&sources, &checked).map_err(fail)?;
     Ok(Outcome {
         parsed_clean: ds.is_empty(),

@@ -35,7 +35,10 @@ fn compile_text(name: &Path, text: &str) -> ir::Domain {
 fn compile_root(name: &Path, text: &str) -> (ir::Domain, FileId) {
     let mut sources = SourceMap::new();
     let id = sources.add(name.display().to_string(), text);
-    let (d, diags) = compile(&mut sources, id, &mut Files);
+    let faber_compiler::Reported {
+        value: d,
+        diagnostics: diags,
+    } = compile(&mut sources, id, &mut Files);
     let errors: Vec<_> = diags.iter().filter(|d| d.is_error()).collect();
     assert!(
         errors.is_empty(),

@@ -838,8 +838,8 @@ proptest! {
     fn generated_terms_round_trip(t in arb::term()) {
         let text = print::term(&t);
         let back = faber_compiler::syntax::parse_term(FileId(0), &text);
-        prop_assert!(back.is_ok(), "{:?}\n--- printed ---\n{}", back, text);
-        if let Ok(back) = back {
+        prop_assert!(back.value.is_some(), "{:?}\n--- printed ---\n{}", back, text);
+        if let Some(back) = back.value {
             prop_assert_eq!(back.without_spans(), t.without_spans(), "--- printed ---\n{}", text);
         }
     }

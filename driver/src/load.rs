@@ -24,7 +24,7 @@ pub fn compile_file(
     sources: &mut SourceMap,
     loader: &mut FsLoader,
     path: &Path,
-) -> Result<(Option<ir::Domain>, Vec<Diagnostic>), Error> {
+) -> Result<faber_compiler::Reported<ir::Domain>, Error> {
     let (name, text) = loader.read(path)?;
     let root = sources.add(name, text);
     Ok(faber_compiler::compile(sources, root, loader))
@@ -64,7 +64,10 @@ pub fn load_problem(
         Some(p) if p.ends_with(".fab") => (PathBuf::from(p), None),
         other => (domain.to_path_buf(), other),
     };
-    let (ir, diags) = compile_file(sources, loader, &root)?;
+    let faber_compiler::Reported {
+        value: ir,
+        diagnostics: diags,
+    } = compile_file(sources, loader, &root)?;
     let Some(ir) = ir else {
         return Err(Error::Invalid(diags));
     };
@@ -92,8 +95,8 @@ fn load_pddl(
     let (pn, pt) = loader.read(problem)?;
     let df = sources.add(dn, dt.clone());
     let pf = sources.add(pn, pt.clone());
-    match pddl::read_ir(df, &dt, pf, &pt) {
-        Ok((ir, names, warnings)) => Ok(Loaded {
+    match pddl::read_ir(df, &dt, pf, &pt).into_result() {
+        Ok(((ir, names), warnings)) => Ok(Loaded {
             domain: ir,
             problem: 0,
             names: Some(names),
@@ -139,8 +142,10 @@ mod tests {
         }
         let mut sources = SourceMap::new();
         let root = sources.add("m.fab", text);
-        let (d, diags) =
-            faber_compiler::compile(&mut sources, root, &mut faber_compiler::resolve::NoFiles);
+        let faber_compiler::Reported {
+            value: d,
+            diagnostics: diags,
+        } = faber_compiler::compile(&mut sources, root, &mut faber_compiler::resolve::NoFiles);
         d.unwrap_or_else(|| panic!("{diags:#?}"))
     }
 

@@ -157,7 +157,7 @@ pub fn run_case(path: &Path) -> Result<Vec<Found>, String> {
         faber_compiler::prolog::parse_program(&sources, root, &mut symbols).1
     } else {
         let mut loader = FsLoader::relative_to(path.parent().unwrap_or(Path::new("")));
-        faber_compiler::compile(&mut sources, root, &mut loader).1
+        faber_compiler::compile(&mut sources, root, &mut loader).diagnostics
     };
     let mut out: Vec<Found> = diags
         .iter()

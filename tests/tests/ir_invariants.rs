@@ -17,7 +17,10 @@ fn every_shipped_domain_compiles_to_an_ir_that_keeps_its_invariants() {
         let mut sources = SourceMap::new();
         let file = sources.add(rel.to_string_lossy().replace('\\', "/"), text);
         let mut loader = FsLoader::relative_to(&root);
-        let (domain, diags) = faber_compiler::compile(&mut sources, file, &mut loader);
+        let faber_compiler::Reported {
+            value: domain,
+            diagnostics: diags,
+        } = faber_compiler::compile(&mut sources, file, &mut loader);
         let Some(domain) = domain else {
             panic!("{} does not compile: {diags:#?}", rel.display());
         };
@@ -59,7 +62,8 @@ fn every_benchmark_problem_lowers_from_pddl_to_an_ir_that_keeps_its_invariants()
             let mut sources = SourceMap::new();
             let df = sources.add(domain_path.display().to_string(), domain_text.clone());
             let pf = sources.add(p.display().to_string(), problem_text.clone());
-            let (ir, _, _) = pddl::read_ir(df, &domain_text, pf, &problem_text)
+            let ((ir, _), _) = pddl::read_ir(df, &domain_text, pf, &problem_text)
+                .into_result()
                 .unwrap_or_else(|e| panic!("{}: {e:#?}", p.display()));
             assert_eq!(
                 ir.check_invariants(),

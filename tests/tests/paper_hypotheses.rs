@@ -16,8 +16,10 @@ use std::path::Path;
 fn domain(rel: &str) -> ir::Domain {
     let mut sources = SourceMap::new();
     let mut loader = FsLoader::relative_to(workspace_root());
-    let (d, diags) =
-        compile_file(&mut sources, &mut loader, Path::new(rel)).unwrap_or_else(|e| panic!("{e}"));
+    let faber_compiler::Reported {
+        value: d,
+        diagnostics: diags,
+    } = compile_file(&mut sources, &mut loader, Path::new(rel)).unwrap_or_else(|e| panic!("{e}"));
     assert!(diags.iter().all(|d| !d.is_error()), "{rel}: {diags:#?}");
     d.unwrap_or_else(|| panic!("{rel} compiles"))
 }

@@ -11,7 +11,10 @@ fn each_problem_sees_its_own_locals_only() {
                problem two { object b: block; init: clear(b); goal: clear(shared); }\n";
     let mut sources = SourceMap::new();
     let root = sources.add("p.fab", src);
-    let (d, diags) = compile(&mut sources, root, &mut NoFiles);
+    let faber_compiler::Reported {
+        value: d,
+        diagnostics: diags,
+    } = compile(&mut sources, root, &mut NoFiles);
     assert!(diags.is_empty(), "{diags:#?}");
     let d = d.expect("compiles");
     let names = |i: usize| -> Vec<String> {

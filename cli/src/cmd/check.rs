@@ -34,7 +34,9 @@ pub fn run(args: &Args) -> Exit {
     let mut all = vec![];
     for f in &files {
         match super::compile_file(&mut sources, f) {
-            Ok((_, diags)) => {
+            Ok(faber_compiler::Reported {
+                diagnostics: diags, ..
+            }) => {
                 for d in diags {
                     // A module used by several roots is checked with each: report once.
                     let name = &sources.get(d.primary.file).name;

@@ -27,7 +27,10 @@ pub struct Args {
 /// Runs `faber compile`.
 pub fn run(args: &Args) -> Exit {
     let mut sources = SourceMap::new();
-    let (domain, diags) = match super::compile_file(&mut sources, &args.file) {
+    let faber_compiler::Reported {
+        value: domain,
+        diagnostics: diags,
+    } = match super::compile_file(&mut sources, &args.file) {
         Ok(r) => r,
         Err(e) => return super::usage(e),
     };

@@ -16,7 +16,6 @@ pub mod test;
 pub mod validate;
 
 use crate::render;
-use faber_compiler::diag::Diagnostic;
 use faber_compiler::{SourceMap, ir};
 use faber_driver::{Error, FsLoader};
 use std::path::Path;
@@ -26,7 +25,7 @@ use std::path::Path;
 pub fn compile_file(
     sources: &mut SourceMap,
     path: &Path,
-) -> Result<(Option<ir::Domain>, Vec<Diagnostic>), Error> {
+) -> Result<faber_compiler::Reported<ir::Domain>, Error> {
     faber_driver::compile_file(sources, &mut FsLoader::new(), path)
 }
 

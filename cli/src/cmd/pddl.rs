@@ -84,7 +84,7 @@ fn import(args: &ImportArgs) -> Exit {
     };
     let df = sources.add(dn, dt.clone());
     let mut warnings: Vec<Diagnostic> = Vec::new();
-    let domain = match read::read_domain(df, &dt) {
+    let domain = match read::read_domain(df, &dt).into_result() {
         Ok((d, w)) => {
             warnings.extend(w);
             d
@@ -102,7 +102,7 @@ fn import(args: &ImportArgs) -> Exit {
             Err(e) => return super::usage(e),
         };
         let pf = sources.add(pn, pt.clone());
-        match read::read_problem(pf, &pt, &domain) {
+        match read::read_problem(pf, &pt, &domain).into_result() {
             Ok((prob, w)) => {
                 warnings.extend(w);
                 problems.push(prob);
@@ -129,7 +129,10 @@ fn import(args: &ImportArgs) -> Exit {
 
 fn export(args: &ExportArgs) -> Exit {
     let mut sources = SourceMap::new();
-    let (ir, diags) = match super::compile_file(&mut sources, &args.file) {
+    let faber_compiler::Reported {
+        value: ir,
+        diagnostics: diags,
+    } = match super::compile_file(&mut sources, &args.file) {
         Ok(r) => r,
         Err(e) => return super::usage(e),
     };

@@ -206,7 +206,7 @@ fn called_predicates<'t>(t: &'t ast::Term, out: &mut Vec<(&'t str, usize)>) {
 /// which reports it.
 fn goal_checks(args: &QueryArgs, d: &ir::Domain, goal: &Goal) -> bool {
     let text = &goal.sources.get(goal.file).text;
-    let Ok(term) = faber_compiler::syntax::parse_term(goal.file, text) else {
+    let Some(term) = faber_compiler::syntax::parse_term(goal.file, text).value else {
         return true;
     };
     let diags = faber_compiler::check::check_goal(d, &term);
@@ -222,7 +222,10 @@ fn goal_checks(args: &QueryArgs, d: &ir::Domain, goal: &Goal) -> bool {
 
 fn compile(path: &Path, json: bool) -> Result<ir::Domain, Exit> {
     let mut sources = SourceMap::new();
-    let (domain, diags) = super::compile_file(&mut sources, path).map_err(usage)?;
+    let faber_compiler::Reported {
+        value: domain,
+        diagnostics: diags,
+    } = super::compile_file(&mut sources, path).map_err(usage)?;
     if !diags.is_empty() {
         crate::render::emit(&sources, &diags, json);
     }

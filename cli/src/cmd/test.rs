@@ -143,7 +143,10 @@ impl Tally {
 /// is the results', JSON or text).
 fn compile(path: &Path) -> Result<(ir::Domain, SourceMap), Exit> {
     let mut sources = SourceMap::new();
-    let (domain, diags) = super::compile_file(&mut sources, path).map_err(super::usage)?;
+    let faber_compiler::Reported {
+        value: domain,
+        diagnostics: diags,
+    } = super::compile_file(&mut sources, path).map_err(super::usage)?;
     render::emit_some(&sources, &diags, false);
     Ok((domain.ok_or(Exit::Finding)?, sources))
 }

@@ -50,8 +50,8 @@ pub fn run(args: &Args) -> Exit {
         Err(e) => return super::usage(e),
     };
     let file = sources.add(name, text.clone());
-    let written = match read_plan(file, &text) {
-        Ok(s) => s,
+    let written = match read_plan(file, &text).into_result() {
+        Ok((s, _)) => s,
         Err(diags) => {
             emit_some(&sources, &diags, args.json);
             return Exit::Finding;

@@ -42,12 +42,11 @@ use crate::span::Span;
 use std::collections::HashMap;
 
 /// Checks a program and builds its IR. The IR is `None` when there are errors.
-pub fn check(program: &Program) -> (Option<ir::Domain>, Vec<Diagnostic>) {
+pub fn check(program: &Program) -> crate::Reported<ir::Domain> {
     let mut cx = Checker::new(program);
     cx.run();
-    let has_errors = cx.diags.iter().any(Diagnostic::is_error);
     let Checker { domain, diags, .. } = cx;
-    (if has_errors { None } else { Some(domain) }, diags)
+    crate::Reported::new(Some(domain), diags)
 }
 
 /// Checks a query goal against a checked domain as the checker checks a

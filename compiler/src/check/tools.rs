@@ -608,7 +608,8 @@ mod tests {
     fn compile(src: &str) -> (Option<ir::Domain>, Vec<Diagnostic>) {
         let mut sources = SourceMap::new();
         let id = sources.add("t.fab", format!("use std::tools;\n{src}"));
-        crate::compile(&mut sources, id, &mut NoFiles)
+        let r = crate::compile(&mut sources, id, &mut NoFiles);
+        (r.value, r.diagnostics)
     }
 
     /// The structural facts of `pred` as text, e.g. `attached_end(t_handle,t_bar,back)`.

@@ -950,7 +950,10 @@ mod tests {
         let mut sources = SourceMap::new();
         let src = "object a, b: object;\nscene s {\n  a at (0.0, 0.0, 0.05) size (0.1, 0.1, 0.1) friction 0.9;\n  b at (0.5, 0.0, 0.05) size (0.1, 0.1, 0.1);\n  default friction 0.3 restitution 0.2;\n}\nscene plain {\n  a at (0.0, 0.0, 0.05) size (0.1, 0.1, 0.1);\n}";
         let id = sources.add("t.fab", src);
-        let (d, diags) = crate::compile(&mut sources, id, &mut NoFiles);
+        let crate::Reported {
+            value: d,
+            diagnostics: diags,
+        } = crate::compile(&mut sources, id, &mut NoFiles);
         assert!(diags.is_empty(), "{diags:?}");
         let d = d.unwrap_or_default();
         let got: Vec<(f64, f64)> = d

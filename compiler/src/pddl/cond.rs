@@ -471,7 +471,7 @@ mod tests {
 
     #[test]
     fn forall_becomes_the_negation_of_a_helper_defined_by_a_counterexample() {
-        let (d, _) = read_domain(FileId(0), DOMAIN).expect("reads");
+        let (d, _) = read_domain(FileId(0), DOMAIN).into_result().expect("reads");
         assert_eq!(rules_of(&d, "full"), ["not full_some_not_1(b)"]);
         // `x` is typed `item` by `in`'s first position; bound before the negation.
         assert_eq!(
@@ -484,7 +484,7 @@ mod tests {
 
     #[test]
     fn or_gives_one_rule_per_disjunct_and_exists_variables_are_local() {
-        let (d, _) = read_domain(FileId(0), DOMAIN).expect("reads");
+        let (d, _) = read_domain(FileId(0), DOMAIN).into_result().expect("reads");
         // `any` takes an `object`: the `item` variable needs the guard.
         assert_eq!(rules_of(&d, "ok"), ["full(b)", "not ok_some_not_1"]);
         assert_eq!(rules_of(&d, "ok_some_not_1"), ["is_item(x) & any(x)"]);
@@ -493,7 +493,7 @@ mod tests {
 
     #[test]
     fn a_precondition_beyond_literals_is_a_helper_over_the_action_parameters() {
-        let (d, _) = read_domain(FileId(0), DOMAIN).expect("reads");
+        let (d, _) = read_domain(FileId(0), DOMAIN).into_result().expect("reads");
         let a = &d.actions[0];
         assert_eq!(a.pre.len(), 1);
         assert_eq!(a.pre[0].atom.pred.name, "a_pre_1");

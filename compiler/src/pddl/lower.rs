@@ -272,8 +272,12 @@ mod tests {
           (:action pick-up :parameters (?x) :precondition (at ?x) :effect (free-hand))
           (:action drop :parameters (?x) :precondition (free-hand) :effect (at ?x)))";
         let pt = "(define (problem p) (:domain d) (:objects box-1 b2) (:init (at box-1)) (:goal (at b2)))";
-        let (d, _) = read::read_domain(FileId(0), dt).expect("domain");
-        let (p, _) = read::read_problem(FileId(1), pt, &d).expect("problem");
+        let (d, _) = read::read_domain(FileId(0), dt)
+            .into_result()
+            .expect("domain");
+        let (p, _) = read::read_problem(FileId(1), pt, &d)
+            .into_result()
+            .expect("problem");
         let ir = lower(&d, Some(&p));
         let names = pddl_names(&d, Some(&p), &ir);
         let sym = |n: &str| ir.symbols.get(n).expect("interned");

@@ -18,7 +18,6 @@
 //! The codes reported here (`E08xx`, `W08xx`) are explained, with examples
 //! the tests run, in [`crate::codes::PDDL`].
 
-use crate::diag::Diagnostic;
 use crate::ir;
 use crate::span::FileId;
 
@@ -61,13 +60,19 @@ pub fn read_ir(
     domain_text: &str,
     problem_file: FileId,
     problem_text: &str,
-) -> Result<(ir::Domain, lower::PddlNames, Vec<Diagnostic>), Vec<Diagnostic>> {
-    let (d, mut warns) = read::read_domain(domain_file, domain_text)?;
-    let (p, w2) = read::read_problem(problem_file, problem_text, &d)?;
+) -> crate::Reported<(ir::Domain, lower::PddlNames)> {
+    let (d, mut warns) = match read::read_domain(domain_file, domain_text).into_result() {
+        Ok(r) => r,
+        Err(errors) => return crate::Reported::failed(errors),
+    };
+    let (p, w2) = match read::read_problem(problem_file, problem_text, &d).into_result() {
+        Ok(r) => r,
+        Err(errors) => return crate::Reported::failed(errors),
+    };
     warns.extend(w2);
     let ir = lower::lower(&d, Some(&p));
     let names = lower::pddl_names(&d, Some(&p), &ir);
-    Ok((ir, names, warns))
+    crate::Reported::new(Some((ir, names)), warns)
 }
 
 #[cfg(test)]

@@ -23,8 +23,15 @@ pub struct Step {
     pub span: Span,
 }
 
-/// Reads a plan file.
-pub fn read_plan(file: FileId, text: &str) -> Result<Vec<Step>, Vec<Diagnostic>> {
+/// Reads a plan file: its steps when it reads without errors.
+pub fn read_plan(file: FileId, text: &str) -> crate::Reported<Vec<Step>> {
+    match plan_inner(file, text) {
+        Ok(steps) => crate::Reported::new(Some(steps), vec![]),
+        Err(errors) => crate::Reported::failed(errors),
+    }
+}
+
+fn plan_inner(file: FileId, text: &str) -> Result<Vec<Step>, Vec<Diagnostic>> {
     let mut steps = Vec::new();
     let mut errs = Vec::new();
     let mut offset = 0;
@@ -120,7 +127,7 @@ mod tests {
     #[test]
     fn reads_the_formats_other_planners_write() {
         let text = "; a plan\n(pick-up A)\n0: (stack a b)\n1.000: (unstack b c) [1.000]\n; cost = 3 (unit cost)\n";
-        let s = read_plan(FileId(0), text).expect("reads");
+        let s = read_plan(FileId(0), text).value.expect("reads");
         assert_eq!(s.len(), 3);
         assert_eq!(s[0].action, "pick_up");
         assert_eq!(s[0].args, vec!["a"]);
@@ -131,7 +138,7 @@ mod tests {
     #[test]
     fn malformed_steps_are_errors_at_their_line() {
         let text = "(pick a)\n(stack a b\nhello\n";
-        let e = read_plan(FileId(0), text).expect_err("bad");
+        let e = read_plan(FileId(0), text).into_result().expect_err("bad");
         assert_eq!(e.len(), 2);
         assert!(e.iter().all(|d| d.code == "E0807"));
         assert_eq!(e[0].primary.start, 9);

@@ -37,8 +37,25 @@ pub const SUPPORTED_REQUIREMENTS: &[&str] = &[
     ":derived-predicates",
 ];
 
-/// Reads a domain file.
-pub fn read_domain(file: FileId, text: &str) -> Result<(Domain, Vec<Diagnostic>), Vec<Diagnostic>> {
+/// Reads a domain file: the domain when it has no errors, and every
+/// diagnostic (warnings too).
+pub fn read_domain(file: FileId, text: &str) -> crate::Reported<Domain> {
+    reported(domain_inner(file, text))
+}
+
+/// Reads a problem file against its (already read) domain.
+pub fn read_problem(file: FileId, text: &str, domain: &Domain) -> crate::Reported<Problem> {
+    reported(problem_inner(file, text, domain))
+}
+
+fn reported<T>(r: Result<(T, Vec<Diagnostic>), Vec<Diagnostic>>) -> crate::Reported<T> {
+    match r {
+        Ok((v, warnings)) => crate::Reported::new(Some(v), warnings),
+        Err(errors) => crate::Reported::failed(errors),
+    }
+}
+
+fn domain_inner(file: FileId, text: &str) -> Result<(Domain, Vec<Diagnostic>), Vec<Diagnostic>> {
     let top = sexp::parse(file, text).map_err(|d| vec![*d])?;
     let define = single_define(file, text, &top, "domain")?;
     let mut r = Reader::default();
@@ -46,8 +63,7 @@ pub fn read_domain(file: FileId, text: &str) -> Result<(Domain, Vec<Diagnostic>)
     r.finish(d)
 }
 
-/// Reads a problem file against its (already read) domain.
-pub fn read_problem(
+fn problem_inner(
     file: FileId,
     text: &str,
     domain: &Domain,
@@ -1124,7 +1140,7 @@ mod tests {
 
     #[test]
     fn reads_a_typed_domain_with_mangled_names() {
-        let (d, warns) = read_domain(FileId(0), DOMAIN).expect("reads");
+        let (d, warns) = read_domain(FileId(0), DOMAIN).into_result().expect("reads");
         assert!(warns.is_empty());
         assert_eq!(d.actions[0].name.name, "pick_up");
         assert_eq!(d.actions[0].name.original, "pick-up");
@@ -1138,26 +1154,32 @@ mod tests {
     #[test]
     fn unknown_predicates_and_either_are_errors_at_their_span() {
         let text = DOMAIN.replace("(handempty))\n    :effect", "(hand))\n    :effect");
-        let errs = read_domain(FileId(0), &text).expect_err("unknown predicate");
+        let errs = read_domain(FileId(0), &text)
+            .into_result()
+            .expect_err("unknown predicate");
         let e = &errs[0];
         assert_eq!(e.code, "E0803");
         assert_eq!(&text[e.primary.range()], "hand");
         let text = DOMAIN.replace("(clear ?x - block)", "(clear ?x - (either block table))");
-        let errs = read_domain(FileId(0), &text).expect_err("either");
+        let errs = read_domain(FileId(0), &text)
+            .into_result()
+            .expect_err("either");
         assert_eq!(errs[0].code, "E0802");
         assert!(text[errs[0].primary.range()].starts_with("(either"));
     }
 
     #[test]
     fn problems_resolve_objects_and_report_unknown_ones() {
-        let (d, _) = read_domain(FileId(0), DOMAIN).expect("reads");
+        let (d, _) = read_domain(FileId(0), DOMAIN).into_result().expect("reads");
         let p = "(define (problem p) (:domain bw) (:objects a b - block)
           (:init (clear a) (handempty)) (:goal (and (holding a))))";
-        let (p, _) = read_problem(FileId(1), p, &d).expect("reads");
+        let (p, _) = read_problem(FileId(1), p, &d).into_result().expect("reads");
         assert_eq!((p.objects.len(), p.init.len(), p.goal.len()), (2, 2, 1));
         let bad = "(define (problem p) (:domain bw) (:objects a - block)
           (:init (clear c)) (:goal (holding a)))";
-        let errs = read_problem(FileId(1), bad, &d).expect_err("unknown object");
+        let errs = read_problem(FileId(1), bad, &d)
+            .into_result()
+            .expect_err("unknown object");
         assert_eq!(errs[0].code, "E0803");
         assert_eq!(&bad[errs[0].primary.range()], "c");
     }

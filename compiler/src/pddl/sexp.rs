@@ -53,7 +53,7 @@ impl Sexp {
 }
 
 /// Reads every top-level s-expression of a text.
-pub fn parse(file: FileId, text: &str) -> Result<Vec<Sexp>, Box<Diagnostic>> {
+pub(crate) fn parse(file: FileId, text: &str) -> Result<Vec<Sexp>, Box<Diagnostic>> {
     let bytes = text.as_bytes();
     let mut stack: Vec<(usize, Vec<Sexp>)> = Vec::new();
     let mut top = Vec::new();

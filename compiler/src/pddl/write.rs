@@ -751,8 +751,12 @@ mod tests {
 
     #[test]
     fn written_pddl_reads_back_to_the_same_ir_shape() {
-        let (md, _) = read::read_domain(FileId(0), DOMAIN).expect("domain");
-        let (mp, _) = read::read_problem(FileId(1), PROBLEM, &md).expect("problem");
+        let (md, _) = read::read_domain(FileId(0), DOMAIN)
+            .into_result()
+            .expect("domain");
+        let (mp, _) = read::read_problem(FileId(1), PROBLEM, &md)
+            .into_result()
+            .expect("problem");
         let ir1 = lower::lower(&md, Some(&mp));
         let dt = write_domain(&ir1).expect("writes");
         let pt = write_problem(&ir1, &ir1.problems[0]).expect("writes");
@@ -760,8 +764,12 @@ mod tests {
             dt.contains(":equality") && dt.contains("(not (= ?x ?y))"),
             "{dt}"
         );
-        let (md2, _) = read::read_domain(FileId(0), &dt).expect("re-reads domain");
-        let (mp2, _) = read::read_problem(FileId(1), &pt, &md2).expect("re-reads problem");
+        let (md2, _) = read::read_domain(FileId(0), &dt)
+            .into_result()
+            .expect("re-reads domain");
+        let (mp2, _) = read::read_problem(FileId(1), &pt, &md2)
+            .into_result()
+            .expect("re-reads problem");
         let ir2 = lower::lower(&md2, Some(&mp2));
         assert_eq!(ir1.actions.len(), ir2.actions.len());
         assert_eq!(ir1.actions[0].pre.len(), ir2.actions[0].pre.len());
@@ -792,7 +800,10 @@ problem t {
     fn derived_predicates_are_written_as_derived_rules_that_read_back() {
         let mut map = crate::span::SourceMap::new();
         let root = map.add("t.fab", RULES.to_string());
-        let (ir, diags) = crate::compile(&mut map, root, &mut crate::resolve::NoFiles);
+        let crate::Reported {
+            value: ir,
+            diagnostics: diags,
+        } = crate::compile(&mut map, root, &mut crate::resolve::NoFiles);
         let ir = ir.unwrap_or_else(|| panic!("{diags:#?}"));
         let dt = write_domain(&ir).expect("writes");
         let pt = write_problem(&ir, &ir.problems[0]).expect("writes");
@@ -805,8 +816,12 @@ problem t {
         ] {
             assert!(dt.contains(part), "{part}\n{dt}");
         }
-        let (md, _) = read::read_domain(FileId(0), &dt).expect("re-reads domain");
-        let (mp, _) = read::read_problem(FileId(1), &pt, &md).expect("re-reads problem");
+        let (md, _) = read::read_domain(FileId(0), &dt)
+            .into_result()
+            .expect("re-reads domain");
+        let (mp, _) = read::read_problem(FileId(1), &pt, &md)
+            .into_result()
+            .expect("re-reads problem");
         let back = lower::lower(&md, Some(&mp));
         assert_eq!(back.clauses.len(), 4, "one clause per disjunct");
         assert!(md.predicate("r").is_some_and(|p| p.derived));

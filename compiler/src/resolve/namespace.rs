@@ -426,7 +426,10 @@ problem grab { goal: held(box); }
     fn domain(text: &str) -> ir::Domain {
         let mut sources = SourceMap::new();
         let root = sources.add("main.fab", text);
-        let (d, diags) = compile(&mut sources, root, &mut Files);
+        let crate::Reported {
+            value: d,
+            diagnostics: diags,
+        } = compile(&mut sources, root, &mut Files);
         assert!(diags.is_empty(), "{diags:#?}");
         d.unwrap_or_default()
     }

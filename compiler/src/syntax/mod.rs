@@ -103,8 +103,16 @@ pub fn parse(file: FileId, text: &str) -> (Module, Vec<Diagnostic>) {
     )
 }
 
-/// Parses one term, e.g. a query goal (`member(X, [1,2])`); a final `.` is allowed.
-pub fn parse_term(file: FileId, text: &str) -> Result<Term, Vec<Diagnostic>> {
+/// Parses one term, e.g. a query goal (`member(X, [1,2])`); a final `.` is
+/// allowed. The term comes back only when it reads without errors.
+pub fn parse_term(file: FileId, text: &str) -> crate::Reported<Term> {
+    match parse_term_inner(file, text) {
+        Ok(t) => crate::Reported::new(Some(t), vec![]),
+        Err(diags) => crate::Reported::failed(diags),
+    }
+}
+
+fn parse_term_inner(file: FileId, text: &str) -> Result<Term, Vec<Diagnostic>> {
     match parse_detailed(Rule::goal_text, text) {
         Ok(mut pairs) => {
             let mut diags = Vec::new();

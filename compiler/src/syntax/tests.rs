@@ -31,8 +31,8 @@ fn shipped_files_parse() {
 }
 
 fn term(text: &str) -> Term {
-    match parse_term(FileId(0), text) {
-        Ok(t) => t,
+    match parse_term(FileId(0), text).into_result() {
+        Ok((t, _)) => t,
         Err(d) => panic!("{text}: {d:#?}"),
     }
 }

@@ -211,7 +211,10 @@ examples ahead {
     fn domain() -> ir::Domain {
         let mut sources = SourceMap::new();
         let root = sources.add("t.fab", DOMAIN);
-        let (d, diags) = faber_compiler::compile(&mut sources, root, &mut NoFiles);
+        let faber_compiler::Reported {
+            value: d,
+            diagnostics: diags,
+        } = faber_compiler::compile(&mut sources, root, &mut NoFiles);
         assert!(diags.iter().all(|d| !d.is_error()), "{diags:#?}");
         d.unwrap_or_default()
     }

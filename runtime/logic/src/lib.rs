@@ -239,9 +239,11 @@ impl Database {
     pub fn query_source(&mut self, sources: &SourceMap, file: FileId) -> Reported<Query> {
         let text = &sources.get(file).text;
         let (goal, names) =
-            match faber_compiler::prolog::parse_query_at(file, text, self.symbols_mut()) {
-                Ok(g) => g,
-                Err(d) => return Reported::failed(vec![d]),
+            match faber_compiler::prolog::parse_query_at(file, text, self.symbols_mut())
+                .into_result()
+            {
+                Ok((g, _)) => g,
+                Err(ds) => return Reported::failed(ds),
             };
         match self.prepare(&goal, &names) {
             Ok(q) => Reported::new(Some(q), Vec::new()),

@@ -555,14 +555,14 @@ impl Machine<'_> {
     /// Reads a term from text with the Prolog reader; its variables are fresh.
     pub(crate) fn parse_term_text(&mut self, text: &str) -> Result<Cell> {
         let mut syms = ir::Interner::default();
-        let (t, _) = faber_compiler::prolog::parse_query(text, &mut syms).map_err(|d| {
-            EngineError::Type {
+        let ((t, _), _) = faber_compiler::prolog::parse_query(text, &mut syms)
+            .into_result()
+            .map_err(|ds| EngineError::Type {
                 kind: "syntax_error",
                 expected: "term",
-                culprit: d.message,
+                culprit: ds.into_iter().next().map(|d| d.message).unwrap_or_default(),
                 goal: format!("reading {text:?}"),
-            }
-        })?;
+            })?;
         let t = self.remap(&t, &syms);
         Ok(self.build_ir(&t, &mut Vec::new()))
     }

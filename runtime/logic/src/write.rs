@@ -414,7 +414,9 @@ mod tests {
 
     fn writeq(text: &str) -> String {
         let mut symbols = Interner::default();
-        let (t, _) = parse_query(text, &mut symbols).unwrap_or_else(|d| panic!("{text}: {d:?}"));
+        let ((t, _), _) = parse_query(text, &mut symbols)
+            .into_result()
+            .unwrap_or_else(|d| panic!("{text}: {d:?}"));
         let names = |s: Symbol| symbols.name(s).to_string();
         Writer::new(&names, true).write(&value(&t))
     }

@@ -37,7 +37,10 @@ fn load(program: &str, run: &mut Run) -> (Database, Option<StateIndex>) {
     }
     let mut sources = SourceMap::new();
     let root = sources.add("example.fab", program);
-    let (domain, diags) = faber_compiler::compile(&mut sources, root, &mut NoFiles);
+    let faber_compiler::Reported {
+        value: domain,
+        diagnostics: diags,
+    } = faber_compiler::compile(&mut sources, root, &mut NoFiles);
     run.codes.extend(diags.iter().map(|d| d.code.to_string()));
     let Some(domain) = domain else {
         return (Database::new(), None);

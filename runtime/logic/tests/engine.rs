@@ -232,8 +232,9 @@ fn answers_are_lazy() {
 #[test]
 fn assert_and_retract_between_queries() {
     let mut d = db("");
-    let (t, names) =
-        faber_compiler::prolog::parse_query("fact(1)", d.symbols_mut()).expect("reads");
+    let (t, names) = faber_compiler::prolog::parse_query("fact(1)", d.symbols_mut())
+        .value
+        .expect("reads");
     let true_ = d.intern("true");
     let c = ir::Clause {
         head: t,

@@ -40,7 +40,10 @@ hypothesis in_any_tube {
 fn domain() -> ir::Domain {
     let mut sources = SourceMap::new();
     let root = sources.add("tiny.fab", DOMAIN);
-    let (d, diags) = faber_compiler::compile(&mut sources, root, &mut NoFiles);
+    let faber_compiler::Reported {
+        value: d,
+        diagnostics: diags,
+    } = faber_compiler::compile(&mut sources, root, &mut NoFiles);
     assert!(diags.iter().all(|d| !d.is_error()), "{diags:#?}");
     d.expect("the domain checks")
 }

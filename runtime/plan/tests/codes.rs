@@ -21,9 +21,12 @@ fn validated(block: &str) -> Result<Option<&'static str>, String> {
     else {
         return Err("needs a domain, a problem and a plan".into());
     };
-    let (d, _, _) = pddl::read_ir(FileId(0), &domain, FileId(1), &problem)
+    let ((d, _), _) = pddl::read_ir(FileId(0), &domain, FileId(1), &problem)
+        .into_result()
         .map_err(|e| format!("does not read: {e:?}"))?;
-    let written = read_plan(FileId(2), &plan).map_err(|e| format!("plan: {e:?}"))?;
+    let (written, _) = read_plan(FileId(2), &plan)
+        .into_result()
+        .map_err(|e| format!("plan: {e:?}"))?;
     let p = &d.problems[0];
     let failure = match resolve(&d, p, &written) {
         Ok(steps) => validate(&d, p, &steps).err(),

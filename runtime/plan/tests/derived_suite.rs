@@ -30,8 +30,8 @@ fn load(problem: &str) -> faber_compiler::ir::Domain {
     let mut map = SourceMap::new();
     let df = map.add(dp.display().to_string(), dt.clone());
     let pf = map.add(pp.display().to_string(), pt.clone());
-    match pddl::read_ir(df, &dt, pf, &pt) {
-        Ok((ir, _, _)) => ir,
+    match pddl::read_ir(df, &dt, pf, &pt).into_result() {
+        Ok(((ir, _), _)) => ir,
         Err(e) => panic!("{problem}: {e:#?}"),
     }
 }

@@ -14,7 +14,10 @@ fn compile(rel: &str) -> ir::Domain {
         .unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display()));
     let mut map = SourceMap::new();
     let root = map.add(path.display().to_string(), text);
-    let (ir, diags) = faber_compiler::compile(&mut map, root, &mut NoFiles);
+    let faber_compiler::Reported {
+        value: ir,
+        diagnostics: diags,
+    } = faber_compiler::compile(&mut map, root, &mut NoFiles);
     let errors: Vec<_> = diags.iter().filter(|d| d.is_error()).collect();
     assert!(errors.is_empty(), "{rel} does not compile: {errors:#?}");
     ir.unwrap_or_else(|| panic!("{rel}: no IR"))

@@ -25,17 +25,18 @@ fn run_case(dir: &std::path::Path, name: &str, text: &str) -> Result<(), String>
             let dt = std::fs::read_to_string(dir.join(dom.trim()))
                 .map_err(|e| format!("{name}: {e}"))?;
             let df = map.add(dom.trim(), dt.clone());
-            let (d, _) =
-                read::read_domain(df, &dt).map_err(|e| format!("{name}: domain fails: {e:?}"))?;
+            let (d, _) = read::read_domain(df, &dt)
+                .into_result()
+                .map_err(|e| format!("{name}: domain fails: {e:?}"))?;
             let f = map.add(name, text.to_string());
-            match read::read_problem(f, text, &d) {
+            match read::read_problem(f, text, &d).into_result() {
                 Ok((_, w)) => w,
                 Err(e) => e,
             }
         }
         None => {
             let f = map.add(name, text.to_string());
-            match read::read_domain(f, text) {
+            match read::read_domain(f, text).into_result() {
                 Ok((_, w)) => w,
                 Err(e) => e,
             }

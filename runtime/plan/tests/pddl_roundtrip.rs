@@ -19,8 +19,12 @@ use faber_compiler::{ir, print};
 use faber_plan::{Failure, Options, Outcome, Step, plan, resolve, texts, validate};
 
 fn faber_source(dt: &str, pt: &str) -> String {
-    let (d, _) = read::read_domain(FileId(0), dt).expect("domain");
-    let (p, _) = read::read_problem(FileId(1), pt, &d).expect("problem");
+    let (d, _) = read::read_domain(FileId(0), dt)
+        .into_result()
+        .expect("domain");
+    let (p, _) = read::read_problem(FileId(1), pt, &d)
+        .into_result()
+        .expect("problem");
     let imported = to_ast::to_ast(FileId(0), &d, &[p]);
     print::module(&imported.module, "")
 }
@@ -37,7 +41,10 @@ fn without_comments(s: &str) -> String {
 fn compile(text: &str) -> ir::Domain {
     let mut map = SourceMap::new();
     let root = map.add("imported.fab", text.to_string());
-    let (ir, diags) = faber_compiler::compile(&mut map, root, &mut NoFiles);
+    let faber_compiler::Reported {
+        value: ir,
+        diagnostics: diags,
+    } = faber_compiler::compile(&mut map, root, &mut NoFiles);
     let errors: Vec<_> = diags.iter().filter(|d| d.is_error()).collect();
     assert!(
         errors.is_empty(),
@@ -69,7 +76,9 @@ fn valid_on(
 ) -> Result<(), String> {
     let texts = texts(from, steps, None);
     let text: String = texts.iter().map(|t| format!("{t}\n")).collect();
-    let written = read_plan(FileId(2), &text).expect("reads its own plan");
+    let written = read_plan(FileId(2), &text)
+        .value
+        .expect("reads its own plan");
     resolve(on, p, &written)
         .and_then(|s| validate(on, p, &s))
         .map(|_| ())
@@ -91,7 +100,8 @@ fn pddl_to_faber_to_pddl_keeps_plans_valid_on_every_benchmark_domain() {
         let fab = faber_source(&dt, &pt);
         let ir_b = compile(&fab);
         let (dt2, pt2) = export(&ir_b);
-        let (ir_c, _, _) = pddl::read_ir(FileId(0), &dt2, FileId(1), &pt2)
+        let ((ir_c, _), _) = pddl::read_ir(FileId(0), &dt2, FileId(1), &pt2)
+            .into_result()
             .unwrap_or_else(|e| panic!("exported PDDL does not read:\n{dt2}\n{e:#?}"));
         let irs = [&ir_a, &ir_b, &ir_c];
         for (i, from) in irs.iter().enumerate() {
@@ -158,7 +168,10 @@ fn faber_domains_exported_to_pddl_give_plans_valid_in_faber() {
     ] {
         let mut map = SourceMap::new();
         let root = map.add(file, read_repo(file));
-        let (ir, diags) = faber_compiler::compile(&mut map, root, &mut NoFiles);
+        let faber_compiler::Reported {
+            value: ir,
+            diagnostics: diags,
+        } = faber_compiler::compile(&mut map, root, &mut NoFiles);
         let ir = ir.unwrap_or_else(|| panic!("{file}: {diags:#?}"));
         let p = ir
             .problems
@@ -167,7 +180,8 @@ fn faber_domains_exported_to_pddl_give_plans_valid_in_faber() {
             .expect("problem");
         let dt = write::write_domain(&ir).unwrap_or_else(|e| panic!("{file}: {e:?}"));
         let pt = write::write_problem(&ir, p).unwrap_or_else(|e| panic!("{file}: {e:?}"));
-        let (pddl_ir, _, _) = pddl::read_ir(FileId(0), &dt, FileId(1), &pt)
+        let ((pddl_ir, _), _) = pddl::read_ir(FileId(0), &dt, FileId(1), &pt)
+            .into_result()
             .unwrap_or_else(|e| panic!("{file} exported:\n{dt}\n{pt}\n{e:#?}"));
         let steps = solve(&pddl_ir);
         valid_on(&pddl_ir, &steps, &ir, p).unwrap_or_else(|m| panic!("{file}: {m}"));
@@ -187,7 +201,9 @@ fn derived_predicates_survive_pddl_to_faber_to_pddl_and_plans_stay_valid() {
         let pt = read_repo(&format!(
             "bench/data/pddl-derived/philosophers/{problem}.pddl"
         ));
-        let (ir_a, _, _) = pddl::read_ir(FileId(0), &dt, FileId(1), &pt).expect("reads");
+        let ((ir_a, _), _) = pddl::read_ir(FileId(0), &dt, FileId(1), &pt)
+            .into_result()
+            .expect("reads");
         let fab = faber_source(&dt, &pt);
         assert!(
             fab.contains("derived blocked(p: process);")
@@ -201,7 +217,8 @@ fn derived_predicates_survive_pddl_to_faber_to_pddl_and_plans_stay_valid() {
             dt2.contains(":derived-predicates") && dt2.contains("(:derived (blocked ?p - process)"),
             "{dt2}"
         );
-        let (ir_c, _, _) = pddl::read_ir(FileId(0), &dt2, FileId(1), &pt2)
+        let ((ir_c, _), _) = pddl::read_ir(FileId(0), &dt2, FileId(1), &pt2)
+            .into_result()
             .unwrap_or_else(|e| panic!("exported PDDL does not read:\n{dt2}\n{e:#?}"));
         let irs = [&ir_a, &ir_b, &ir_c];
         for (i, from) in irs.iter().enumerate() {

@@ -205,7 +205,7 @@ proptest! {
         cg in prop::collection::vec(any::<usize>(), 6),
     ) {
         let text = blocks_problem(n, &towers(n, &ci), &towers(n, &cg));
-        let (d, _, _) = pddl::read_ir(FileId(0), BLOCKS, FileId(1), &text).expect("reads");
+        let ((d, _), _) = pddl::read_ir(FileId(0), BLOCKS, FileId(1), &text).into_result().expect("reads");
         let gbfs = run(&d, Algorithm::Gbfs, Heuristic::Ff).expect("blocks world is always solvable");
         let astar = run(&d, Algorithm::Astar, Heuristic::LmCut).expect("solvable");
         let hmax = run(&d, Algorithm::Astar, Heuristic::Max).expect("solvable");
@@ -215,8 +215,8 @@ proptest! {
 
     #[test]
     fn the_pddl_reader_never_panics(text in "[()a-z?: \\-\\n;]{0,200}") {
-        let _ = pddl::read::read_domain(FileId(0), &text);
-        let _ = pddl::plan::read_plan(FileId(0), &text);
+        let _ = pddl::read::read_domain(FileId(0), &text).into_result();
+        let _ = pddl::plan::read_plan(FileId(0), &text).into_result();
     }
 }
 
@@ -274,7 +274,9 @@ fn limits_end_the_search_with_a_message_naming_the_limit() {
         &towers(6, &[0, 1, 2, 3, 4, 5]),
         &towers(6, &[0, 0, 1, 2, 3, 4]),
     );
-    let (d, _, _) = pddl::read_ir(FileId(0), BLOCKS, FileId(1), &text).expect("reads");
+    let ((d, _), _) = pddl::read_ir(FileId(0), BLOCKS, FileId(1), &text)
+        .into_result()
+        .expect("reads");
     let p = &d.problems[0];
     let cases = [
         (
@@ -325,7 +327,9 @@ fn planning_is_deterministic() {
         &towers(5, &[0, 0, 1, 0, 3]),
         &towers(5, &[0, 0, 0, 2, 1]),
     );
-    let (d, _, _) = pddl::read_ir(FileId(0), BLOCKS, FileId(1), &text).expect("reads");
+    let ((d, _), _) = pddl::read_ir(FileId(0), BLOCKS, FileId(1), &text)
+        .into_result()
+        .expect("reads");
     for (a, h) in [
         (Algorithm::Gbfs, Heuristic::Ff),
         (Algorithm::Astar, Heuristic::LmCut),

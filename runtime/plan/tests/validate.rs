@@ -20,13 +20,15 @@ const PROBLEM: &str = "(define (problem p) (:domain bw) (:objects a b c - block 
   (:goal (and (on a b) (on b c))))";
 
 fn domain() -> Domain {
-    let (d, _, _) = pddl::read_ir(FileId(0), DOMAIN, FileId(1), PROBLEM).expect("reads");
+    let ((d, _), _) = pddl::read_ir(FileId(0), DOMAIN, FileId(1), PROBLEM)
+        .into_result()
+        .expect("reads");
     d
 }
 
 /// The plan's steps as written (their texts, as messages show them) and where.
 fn written(text: &str) -> (Vec<String>, Vec<Span>) {
-    let steps = read_plan(FileId(2), text).expect("reads the plan");
+    let steps = read_plan(FileId(2), text).value.expect("reads the plan");
     let texts = steps
         .iter()
         .map(|s| faber_plan::step_text(&s.action, s.args.iter().map(String::as_str)))
@@ -37,7 +39,11 @@ fn written(text: &str) -> (Vec<String>, Vec<Span>) {
 fn check(plan: &str) -> Result<(), Failure> {
     let d = domain();
     let p = &d.problems[0];
-    let steps = resolve(&d, p, &read_plan(FileId(2), plan).expect("reads the plan"))?;
+    let steps = resolve(
+        &d,
+        p,
+        &read_plan(FileId(2), plan).value.expect("reads the plan"),
+    )?;
     validate(&d, p, &steps).map(|_| ())
 }
 

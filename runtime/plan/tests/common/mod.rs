@@ -58,8 +58,8 @@ pub fn load(c: &Case) -> ir::Domain {
     let mut map = SourceMap::new();
     let df = map.add(c.domain_path.display().to_string(), dt.clone());
     let pf = map.add(c.problem_path.display().to_string(), pt.clone());
-    match pddl::read_ir(df, &dt, pf, &pt) {
-        Ok((ir, _, _)) => ir,
+    match pddl::read_ir(df, &dt, pf, &pt).into_result() {
+        Ok(((ir, _), _)) => ir,
         Err(e) => panic!("{}/{}: {e:#?}", c.domain, c.problem),
     }
 }
