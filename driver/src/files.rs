@@ -152,21 +152,6 @@ fn write_via_temporary(path: &Path, text: &str) -> std::io::Result<()> {
     result
 }
 
-/// A command's output: to `path` (`-o FILE`) atomically, saying `wrote
-/// FILE` on standard error, or else to standard output, ending in a
-/// newline.
-pub fn write_output(path: Option<&Path>, text: &str) -> Result<(), Error> {
-    match path {
-        Some(p) => {
-            write_atomic(p, text)?;
-            eprintln!("wrote {}", p.display());
-        }
-        None if text.ends_with('\n') => print!("{text}"),
-        None => println!("{text}"),
-    }
-    Ok(())
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

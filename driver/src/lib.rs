@@ -4,21 +4,20 @@
 //! - [`FsLoader`]: files from the file system, for `use "…"` and for the
 //!   files a user names, with display names either as given or relative
 //!   to a base folder (machine-independent names for tests).
-//! - [`fab_files`] (the `.fab` files under the paths named),
-//!   [`write_atomic`] and [`write_output`] (`-o FILE`, or standard output).
+//! - [`fab_files`] (the `.fab` files under the paths named) and
+//!   [`write_atomic`] (a temporary file beside the target, then a rename).
 //! - [`compile_file`] and [`load_problem`]: a domain with the problem
 //!   chosen, from faber (`.fab`) or PDDL (`.pddl`, with the PDDL spelling
 //!   of renamed names, [`PddlNames`]).
 //!
-//! Nothing here renders diagnostics or prints errors: failures are an
-//! [`Error`] and diagnostics are values, which the caller shows (the only
-//! text written is the output [`write_output`] is asked to write, and its
-//! `wrote FILE` line).
+//! Nothing here prints: failures are an [`Error`] and diagnostics are
+//! values, which the caller shows (a tidy test keeps print macros in the
+//! CLI).
 
 mod files;
 mod load;
 
-pub use files::{FsLoader, fab_files, write_atomic, write_output};
+pub use files::{FsLoader, fab_files, write_atomic};
 pub use load::{Loaded, compile_file, is_pddl, load_problem};
 
 pub use faber_compiler::pddl::PddlNames;

@@ -8,7 +8,8 @@
 //!   (ARCHITECTURE.md states them): only the CLI depends on `clap` or
 //!   `ariadne`; the library crates below it (`ir/`, `compiler/`,
 //!   `runtime/*`) use no `std::fs` outside their tests, benches and
-//!   examples; `faber-ir` depends on no parser; no `include_str!` or
+//!   examples; they and the driver print nothing (only the CLI prints);
+//!   `faber-ir` depends on no parser; no `include_str!` or
 //!   `include_bytes!` reaches outside its crate's folder.
 //!
 //! Manifests are read as text: a dependency is a key of a
@@ -186,6 +187,52 @@ fn the_library_crates_use_no_file_system_outside_tests() {
     assert!(
         found.is_empty(),
         "file IO in a library crate (only the CLI does IO):\n{}",
+        found.join("\n")
+    );
+}
+
+/// Lines of a library crate's sources (tests left out) that use a print
+/// macro: `print!`, `println!`, `eprint!`, `eprintln!` (not `format!` or
+/// `write!`).
+fn print_macros(text: &str) -> Vec<(usize, String)> {
+    let code = text.split("#[cfg(test)]").next().unwrap_or_default();
+    code.lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim_start().starts_with("//"))
+        .filter(|(_, l)| {
+            ["print!(", "println!(", "eprint!(", "eprintln!("]
+                .iter()
+                .any(|m| l.contains(m))
+        })
+        .map(|(i, l)| (i + 1, l.trim().to_string()))
+        .collect()
+}
+
+#[test]
+fn print_macros_are_found_and_format_is_not_one() {
+    let found = print_macros("let a = format!(\"x\");\nprintln!(\"y\");\n// eprintln!(\"z\")\n");
+    assert_eq!(found, [(2, "println!(\"y\");".to_string())]);
+}
+
+#[test]
+fn only_the_cli_prints() {
+    let mut dirs = pure_crate_sources();
+    dirs.push(workspace_root().join("driver/src"));
+    assert!(dirs.len() >= 5, "found only {dirs:?}");
+    let mut found = vec![];
+    for dir in dirs {
+        for p in files_with_extension(&dir, "rs") {
+            if p.file_name().is_some_and(|n| n == "tests.rs") {
+                continue;
+            }
+            for (line, text) in print_macros(&read(&p)) {
+                found.push(format!("{}:{line}: {text}", display(&p)));
+            }
+        }
+    }
+    assert!(
+        found.is_empty(),
+        "printing outside the CLI (libraries return values; cli/ prints):\n{}",
         found.join("\n")
     );
 }

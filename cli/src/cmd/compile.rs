@@ -3,9 +3,9 @@
 //! written), 2 when it cannot be read or the output cannot be written.
 
 use super::Exit;
+use super::write_output;
 use crate::render;
 use faber_compiler::SourceMap;
-use faber_driver::write_output;
 use std::path::PathBuf;
 
 /// Arguments of `faber compile`.

@@ -29,6 +29,21 @@ pub fn compile_file(
     faber_driver::compile_file(sources, &mut FsLoader::new(), path)
 }
 
+/// A command's output: to `path` (`-o FILE`) atomically, saying `wrote
+/// FILE` on standard error, or else to standard output, ending in a
+/// newline.
+pub fn write_output(path: Option<&Path>, text: &str) -> Result<(), Error> {
+    match path {
+        Some(p) => {
+            faber_driver::write_atomic(p, text)?;
+            eprintln!("wrote {}", p.display());
+        }
+        None if text.ends_with('\n') => print!("{text}"),
+        None => println!("{text}"),
+    }
+    Ok(())
+}
+
 /// How a command ends: the one exit-code convention of every subcommand.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Exit {

@@ -10,11 +10,12 @@
 //! unreadable input, an unwritable output or a problem that is not there.
 
 use super::Exit;
+use super::write_output;
 use crate::render::emit_some;
 use faber_compiler::diag::Diagnostic;
 use faber_compiler::pddl::{read, to_ast, write};
 use faber_compiler::{SourceMap, print};
-use faber_driver::{FsLoader, write_atomic, write_output};
+use faber_driver::{FsLoader, write_atomic};
 use std::path::PathBuf;
 
 /// Arguments of `faber pddl`.
