@@ -44,6 +44,20 @@ pub fn write_output(path: Option<&Path>, text: &str) -> Result<(), Error> {
     Ok(())
 }
 
+/// The state named `name` (`--state-name`), or the file's first state.
+pub fn named_state<'a>(d: &'a ir::Domain, name: Option<&str>) -> Result<&'a ir::State, String> {
+    let state = match name {
+        Some(n) => d.states.iter().find(|s| d.name(s.name) == n),
+        None => d.states.first(),
+    };
+    state.ok_or_else(|| {
+        name.map_or_else(
+            || "no `state` item".to_string(),
+            |n| format!("no state named `{n}`"),
+        )
+    })
+}
+
 /// How a command ends: the one exit-code convention of every subcommand.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Exit {

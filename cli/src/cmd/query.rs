@@ -238,17 +238,8 @@ fn load_state(args: &QueryArgs, db: &mut Database) -> Result<Option<StateIndex>,
         return Ok(None);
     };
     let d = compile(path, args.json)?;
-    let state = match &args.state_name {
-        Some(n) => d.states.iter().find(|s| d.name(s.name) == n),
-        None => d.states.first(),
-    };
-    let Some(state) = state else {
-        let what = args.state_name.as_deref().map_or_else(
-            || "no `state` item".to_string(),
-            |n| format!("no state named `{n}`"),
-        );
-        return Err(usage(format!("{}: {what}", path.display())));
-    };
+    let state = super::named_state(&d, args.state_name.as_deref())
+        .map_err(|what| usage(format!("{}: {what}", path.display())))?;
     StateIndex::from_state(db, state, &d.symbols)
         .map(Some)
         .map_err(|e| usage(format!("{}: {e}", path.display())))

@@ -156,17 +156,8 @@ fn load_given(args: &Args) -> Result<Option<Given>, Exit> {
         return Ok(None);
     };
     let (d, _) = compile(path)?;
-    let state = match &args.state_name {
-        Some(n) => d.states.iter().find(|s| d.name(s.name) == n),
-        None => d.states.first(),
-    };
-    let Some(state) = state else {
-        let what = args.state_name.as_deref().map_or_else(
-            || "no `state` item".to_string(),
-            |n| format!("no state named `{n}`"),
-        );
-        return Err(super::usage(format!("{}: {what}", path.display())));
-    };
+    let state = super::named_state(&d, args.state_name.as_deref())
+        .map_err(|what| super::usage(format!("{}: {what}", path.display())))?;
     Ok(Some(Given {
         name: d.name(state.name).to_string(),
         state: state.clone(),

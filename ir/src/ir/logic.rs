@@ -34,6 +34,26 @@ pub struct Clause {
     pub span: Option<Span>,
 }
 
+impl Term {
+    /// The highest variable number in the term, if it has a variable.
+    pub fn max_var(&self) -> Option<u32> {
+        match self {
+            Term::Var(i) => Some(*i),
+            Term::Compound(_, a) => a.iter().filter_map(Term::max_var).max(),
+            _ => None,
+        }
+    }
+}
+
+impl Clause {
+    /// How many variables the clause numbers: its names, or more where a
+    /// variable past them occurs (machine-made clauses may name none).
+    pub fn var_count(&self) -> usize {
+        let m = self.head.max_var().max(self.body.max_var());
+        self.var_names.len().max(m.map_or(0, |m| m as usize + 1))
+    }
+}
+
 /// A possibly negated atom.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Literal {

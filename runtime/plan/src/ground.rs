@@ -912,15 +912,7 @@ fn dnf<'t>(d: &Domain, t: &'t Term) -> Result<Vec<Vec<BodyLit<'t>>>, String> {
 
 /// The number of variables of a clause.
 fn clause_vars(c: &ir::Clause) -> usize {
-    fn max_var(t: &Term) -> Option<u32> {
-        match t {
-            Term::Var(i) => Some(*i),
-            Term::Compound(_, a) => a.iter().filter_map(max_var).max(),
-            _ => None,
-        }
-    }
-    let m = max_var(&c.head).max(max_var(&c.body));
-    c.var_names.len().max(m.map_or(0, |m| m as usize + 1))
+    c.var_count()
 }
 
 /// True when variable `v` occurs in the clause.
