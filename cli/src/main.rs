@@ -6,6 +6,7 @@
 
 mod cmd;
 mod render;
+mod svg;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -24,6 +25,8 @@ enum Command {
     Check(cmd::check::Args),
     /// Compile a file to its IR as JSON.
     Compile(cmd::compile::Args),
+    /// Draw a state, a scene or a tool from above as SVG.
+    Draw(cmd::draw::Args),
     /// Explain a diagnostic code.
     Explain(cmd::explain::Args),
     /// Rewrite files in the canonical layout (`--check` to only look).
@@ -89,6 +92,7 @@ fn run() -> ExitCode {
     match &cli.command {
         Command::Check(a) => cmd::check::run(a).into(),
         Command::Compile(a) => cmd::compile::run(a).into(),
+        Command::Draw(a) => cmd::draw::run(a).into(),
         Command::Explain(a) => cmd::explain::run(a),
         Command::Fmt(a) => cmd::fmt::run(a).into(),
         Command::Plan(a) => cmd::plan::run(a).into(),

@@ -7,6 +7,7 @@
 
 pub mod check;
 pub mod compile;
+pub mod draw;
 pub mod explain;
 pub mod fmt;
 pub mod pddl;
