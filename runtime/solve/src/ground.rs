@@ -1,0 +1,69 @@
+//! Ground spatial literals from a clause body: substitute the bindings of
+//! its variables (by their source names) and keep the positive spatial
+//! atoms, the ones the solver turns into constraints. Structural and
+//! negated literals are the logic engine's business, not geometry's.
+
+use faber_ir::ir::{Clause, Domain, PredKind, Term};
+
+/// The ground spatial atoms of `clause`'s body with its variables bound by
+/// name (`("Handle", "hook_n3_handle")`), in body order. A literal with a
+/// variable left unbound, or a binding to a name the domain does not know,
+/// is left out.
+pub fn spatial_literals(domain: &Domain, clause: &Clause, bindings: &[(&str, &str)]) -> Vec<Term> {
+    let mut atoms = vec![];
+    conjuncts(domain, &clause.body, &mut atoms);
+    atoms
+        .into_iter()
+        .filter(|a| is_spatial(domain, a))
+        .filter_map(|a| substitute(domain, clause, a, bindings))
+        .collect()
+}
+
+/// Flattens `','/2` into its conjuncts; other control constructs (`\+`,
+/// `;`) are not conjuncts of atoms and are left out.
+fn conjuncts<'a>(domain: &Domain, body: &'a Term, out: &mut Vec<&'a Term>) {
+    match body {
+        Term::Compound(f, args) if domain.name(*f) == "," && args.len() == 2 => {
+            conjuncts(domain, &args[0], out);
+            conjuncts(domain, &args[1], out);
+        }
+        Term::Compound(f, _) if matches!(domain.name(*f), "\\+" | ";" | "->") => {}
+        t => out.push(t),
+    }
+}
+
+/// True when the atom's predicate is declared `spatial`.
+fn is_spatial(domain: &Domain, atom: &Term) -> bool {
+    let (f, arity) = match atom {
+        Term::Atom(f) => (*f, 0),
+        Term::Compound(f, args) => (*f, args.len()),
+        _ => return false,
+    };
+    domain
+        .predicate(domain.name(f), arity)
+        .is_some_and(|p| domain.pred(p).kind == PredKind::Spatial)
+}
+
+/// The atom with its variables replaced by the bound objects' atoms.
+fn substitute(
+    domain: &Domain,
+    clause: &Clause,
+    atom: &Term,
+    bindings: &[(&str, &str)],
+) -> Option<Term> {
+    match atom {
+        Term::Var(v) => {
+            let name = domain.name(*clause.var_names.get(*v as usize)?);
+            let (_, object) = bindings.iter().find(|(n, _)| *n == name)?;
+            Some(Term::Atom(domain.symbols.get(object)?))
+        }
+        Term::Compound(f, args) => {
+            let args = args
+                .iter()
+                .map(|a| substitute(domain, clause, a, bindings))
+                .collect::<Option<Vec<_>>>()?;
+            Some(Term::Compound(*f, args))
+        }
+        t => Some(t.clone()),
+    }
+}

@@ -1,0 +1,102 @@
+//! What a target must not put a part inside: the other objects' boxes and
+//! the tube's walls, as axis-aligned extents from the observed state.
+//!
+//! The tube is a channel (see [`ir::Shape::Tube`] and [`ir::Domain::solids`]):
+//! a part may lie inside its outer box but not inside its two walls, each
+//! `wall` thick along the tube's own y axis. Tables (boxes whose top is at
+//! the table's surface, z = 0) are what parts rest on, not obstacles, and the
+//! other tools are left out: they lie where the scene put them, which the
+//! state's extents do not say apart from their parts.
+
+use faber_ir::ir::{self, CONTACT_TOLERANCE, Domain, Extent, Scene, Shape, State};
+
+/// One box a part must stay out of.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Obstacle {
+    /// What it is, for reports (`cube`, `tube left wall`).
+    pub name: String,
+    /// Its extent.
+    pub extent: Extent,
+}
+
+/// The obstacles of `scene` at their extents in `state`: every box that is
+/// not a table, and each tube's two walls. Objects the state has no extent
+/// for are left out.
+pub fn from_scene(domain: &Domain, scene: &Scene, state: &State) -> Vec<Obstacle> {
+    let mut out = vec![];
+    for p in &scene.placements {
+        let Some((_, e)) = state.extents.iter().find(|(o, _)| *o == p.object) else {
+            continue;
+        };
+        let name = domain.name(p.object);
+        match (p.shape, p.size) {
+            (Shape::Box, Some(s)) if p.position[2] + s[2] / 2.0 > CONTACT_TOLERANCE => {
+                out.push(Obstacle {
+                    name: name.to_string(),
+                    extent: *e,
+                });
+            }
+            (Shape::Tube { wall }, _) => out.extend(walls(name, *e, wall, p.yaw)),
+            _ => {}
+        }
+    }
+    out
+}
+
+/// A tube's two walls: along y at yaws near 0° or 180°, along x near 90°
+/// or 270° (other yaws: the walls of the nearer of the two).
+fn walls(name: &str, e: Extent, wall: f64, yaw: f64) -> [Obstacle; 2] {
+    let (s, c) = yaw.to_radians().sin_cos();
+    let wall_at = |side: &str, extent: Extent| Obstacle {
+        name: format!("{name} {side} wall"),
+        extent,
+    };
+    if c.abs() >= s.abs() {
+        [
+            wall_at(
+                "left",
+                Extent {
+                    xmax: e.xmin + wall,
+                    ..e
+                },
+            ),
+            wall_at(
+                "right",
+                Extent {
+                    xmin: e.xmax - wall,
+                    ..e
+                },
+            ),
+        ]
+    } else {
+        [
+            wall_at(
+                "front",
+                Extent {
+                    ymax: e.ymin + wall,
+                    ..e
+                },
+            ),
+            wall_at(
+                "back",
+                Extent {
+                    ymin: e.ymax - wall,
+                    ..e
+                },
+            ),
+        ]
+    }
+}
+
+/// How deep two extents overlap: the lesser overlap along x and y (zero or
+/// less when they are apart or touch).
+pub fn overlap(a: &Extent, b: &Extent) -> f64 {
+    let ox = a.xmax.min(b.xmax) - a.xmin.max(b.xmin);
+    let oy = a.ymax.min(b.ymax) - a.ymin.max(b.ymin);
+    ox.min(oy)
+}
+
+/// True when the extents overlap by more than [`ir::CONTACT_TOLERANCE`].
+pub fn collide(a: &Extent, b: &Extent) -> bool {
+    overlap(a, b) > ir::CONTACT_TOLERANCE
+}
