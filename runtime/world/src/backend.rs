@@ -1,0 +1,150 @@
+//! The backend interface: a world that can be reset to a scene, observed as
+//! a primitive state and asked to perform one ground behaviour call.
+//!
+//! A behaviour's outcome is a value, never a panic: a target out of reach, a
+//! collision, a grip lost are what the learner learns from. What the
+//! backend cannot do at all (a behaviour it lacks, a scene it cannot build)
+//! is a [`WorldError`], found when the world is built
+//! ([`check_behaviours`]), not mid-run.
+
+use faber_ir::ir::{Domain, Scene, State, Symbol};
+use faber_ir::span::Span;
+use std::fmt;
+
+/// A solved target: where the tool's handle centre goes and its yaw.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Pose {
+    /// The handle's centre, x (metres).
+    pub x: f64,
+    /// The handle's centre, y (metres).
+    pub y: f64,
+    /// The yaw (degrees), as scene placements have it.
+    pub yaw: f64,
+}
+
+/// One argument of a ground behaviour call.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Arg {
+    /// An object (a tool, a part, the cube), by its symbol in the domain.
+    Object(Symbol),
+    /// A number (`pull_back(t, 0.35)`).
+    Number(f64),
+    /// A pose solved from a `solve` argument.
+    Pose(Pose),
+}
+
+/// One ground behaviour call: `place_tool(hook_n3, <pose>)`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Call {
+    /// The behaviour's name.
+    pub behaviour: Symbol,
+    /// Its arguments, in the declaration's order.
+    pub args: Vec<Arg>,
+}
+
+/// Why a behaviour did not complete.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Failure {
+    /// The target is outside the arm's workspace (no inverse kinematics
+    /// solution within the joint limits).
+    Unreachable,
+    /// The arm or the held object hit something on the way.
+    Collision {
+        /// What was hit, for people (`tube left wall`, `cube`).
+        with: String,
+    },
+    /// The fingers closed on nothing: a grasp that missed.
+    MissedGrasp,
+    /// The held object slipped out of the hand.
+    LostGrip,
+    /// The behaviour did not finish in its time.
+    Timeout,
+    /// The backend does not implement the behaviour (only reached when
+    /// [`check_behaviours`] was skipped).
+    Unsupported(Symbol),
+    /// The call's arguments do not fit the behaviour (the wrong number or
+    /// kind), with what the backend says.
+    BadCall(String),
+}
+
+/// What one behaviour call came to.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Outcome {
+    /// The behaviour ran to its end.
+    Completed,
+    /// It stopped, and why.
+    Failed(Failure),
+}
+
+/// What keeps a world from being built or observed.
+#[derive(Debug, Clone, PartialEq)]
+pub enum WorldError {
+    /// The domain declares a behaviour the backend does not implement.
+    MissingBehaviour {
+        /// Its name.
+        behaviour: String,
+        /// Its declaration.
+        span: Option<Span>,
+    },
+    /// The problem index is out of range.
+    NoProblem(usize),
+    /// The problem names no scene and the domain has none.
+    NoScene,
+    /// A plan step names an action schema the domain does not have.
+    NoSchema(usize),
+    /// The backend could not do what was asked, in its words.
+    Backend(String),
+}
+
+impl fmt::Display for WorldError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            WorldError::MissingBehaviour { behaviour, .. } => write!(
+                f,
+                "the domain declares behaviour `{behaviour}`, which the backend does not implement"
+            ),
+            WorldError::NoProblem(i) => write!(f, "the domain has no problem number {i}"),
+            WorldError::NoScene => write!(f, "the problem names no scene and the domain has none"),
+            WorldError::NoSchema(i) => write!(f, "the domain has no action schema number {i}"),
+            WorldError::Backend(m) => write!(f, "backend: {m}"),
+        }
+    }
+}
+
+impl std::error::Error for WorldError {}
+
+/// A world the executive runs plans in: a simulator or a robot.
+pub trait Backend {
+    /// Rebuilds the world as `scene` places it; `seed` fixes every random
+    /// draw after it (noise, contacts), so that a run repeats.
+    fn reset(&mut self, scene: &Scene, seed: u64) -> Result<(), WorldError>;
+    /// What the world looks like now: the extents a `state` block has, tool
+    /// parts named as the compiler names them (`hook_n3_handle`).
+    fn observe(&mut self) -> Result<State, WorldError>;
+    /// Runs one ground behaviour call to its end or its failure.
+    fn perform(&mut self, call: &Call) -> Outcome;
+    /// The names of the behaviours this backend implements.
+    fn behaviours(&self) -> Vec<String>;
+    /// The true state, where the backend knows it (a simulator does, a robot
+    /// does not); for tests and for measuring perception.
+    fn ground_truth(&self) -> Option<State> {
+        None
+    }
+}
+
+/// Checks that `backend` implements every behaviour `domain` declares: the
+/// first one it lacks is an error naming it at its declaration.
+pub fn check_behaviours(domain: &Domain, backend: &dyn Backend) -> Result<(), WorldError> {
+    let has = backend.behaviours();
+    match domain
+        .behaviours
+        .iter()
+        .find(|b| !has.iter().any(|h| h == domain.name(b.name)))
+    {
+        Some(b) => Err(WorldError::MissingBehaviour {
+            behaviour: domain.name(b.name).to_string(),
+            span: b.span,
+        }),
+        None => Ok(()),
+    }
+}

@@ -1,0 +1,25 @@
+//! The backend interface and the executive: what the planning and learning
+//! layers see of a world, simulated or real, and how a plan runs in it.
+//!
+//! ```text
+//! faber_plan::Step ──execute──▶ does: b(…, solve lit) ──bind──▶ faber_solve ──▶ Pose
+//!                                      │                                         │
+//!                                      └──────────── Call ──▶ Backend::perform ◀─┘
+//!                                                                 │
+//!                                                    Trace ◀── Outcome
+//! ```
+//!
+//! [`Backend`] is the one interface a world implements: reset to a compiled
+//! scene with a seed, observe a primitive state, perform one ground
+//! behaviour call. [`execute`] runs a plan's steps through it, turning each
+//! `solve` argument into a pose with the concept's hypothesis ([`bind`]
+//! grounds the hypothesis' clauses). Architecture invariant: the crate is
+//! pure — no physics, no IO, no printing; the simulator is its own crate
+//! and only implements [`Backend`].
+
+pub mod backend;
+pub mod bind;
+pub mod execute;
+
+pub use backend::{Arg, Backend, Call, Failure, Outcome, Pose, WorldError, check_behaviours};
+pub use execute::{CallTrace, Halt, Options, SolvedPose, StepTrace, Stop, Trace, execute};
