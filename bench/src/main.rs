@@ -124,62 +124,99 @@ struct Run {
     length: Option<usize>,
 }
 
-fn timed(mut cmd: Command, timeout: Duration) -> (Run, String) {
+/// Runs `cmd` to completion or `timeout`, whichever comes first. Its output
+/// is discarded (never piped: a child filling an undrained pipe would block
+/// and be timed as a timeout).
+fn timed(mut cmd: Command, timeout: Duration) -> Run {
     let t0 = Instant::now();
-    let child = cmd.stdout(Stdio::piped()).stderr(Stdio::null()).spawn();
-    let Ok(mut child) = child else {
-        return (
-            Run {
-                solved: false,
-                secs: 0.0,
-                length: None,
-            },
-            String::new(),
-        );
+    let failed = Run {
+        solved: false,
+        secs: 0.0,
+        length: None,
+    };
+    let Ok(mut child) = cmd.stdout(Stdio::null()).stderr(Stdio::null()).spawn() else {
+        return failed;
     };
     loop {
         match child.try_wait() {
             Ok(Some(status)) => {
-                let secs = t0.elapsed().as_secs_f64();
-                let mut out = String::new();
-                if let Some(mut so) = child.stdout.take() {
-                    use std::io::Read;
-                    let _ = so.read_to_string(&mut out);
-                }
-                return (
-                    Run {
-                        solved: status.success(),
-                        secs,
-                        length: None,
-                    },
-                    out,
-                );
+                return Run {
+                    solved: status.success(),
+                    secs: t0.elapsed().as_secs_f64(),
+                    length: None,
+                };
             }
             Ok(None) if t0.elapsed() > timeout => {
                 let _ = child.kill();
                 let _ = child.wait();
-                return (
-                    Run {
-                        solved: false,
-                        secs: timeout.as_secs_f64(),
-                        length: None,
-                    },
-                    String::new(),
-                );
+                return Run {
+                    secs: timeout.as_secs_f64(),
+                    ..failed
+                };
             }
             Ok(None) => std::thread::sleep(Duration::from_millis(2)),
-            Err(_) => {
-                return (
-                    Run {
-                        solved: false,
-                        secs: 0.0,
-                        length: None,
-                    },
-                    String::new(),
-                );
-            }
+            Err(_) => return failed,
         }
     }
+}
+
+/// faber, as this binary in `single` mode, writing its plan to `plan`.
+fn run_faber(
+    me: &Path,
+    domain: &Path,
+    problem: &Path,
+    plan: &Path,
+    astar: bool,
+    timeout: Duration,
+) -> Run {
+    let mut c = Command::new(me);
+    c.arg("single")
+        .arg(domain)
+        .arg(problem)
+        .arg("--plan-file")
+        .arg(plan);
+    if astar {
+        c.arg("--astar");
+    }
+    let mut r = timed(c, timeout);
+    r.length = if r.solved { plan_length(plan) } else { None };
+    r
+}
+
+/// Fast Downward (`fd`, its `fast-downward.py`): A* LM-cut when `optimal`,
+/// else lama-first; solved only when it wrote a plan.
+fn run_fd(
+    fd: &Path,
+    domain: &Path,
+    problem: &Path,
+    tmp: &Path,
+    optimal: bool,
+    timeout: Duration,
+) -> Run {
+    let fd_plan = tmp.join("fd.plan");
+    let _ = std::fs::remove_file(&fd_plan);
+    let mut c = Command::new("python3");
+    c.arg(fd)
+        .arg("--overall-time-limit")
+        .arg(format!("{}s", timeout.as_secs()))
+        .arg("--plan-file")
+        .arg(&fd_plan);
+    if optimal {
+        c.arg(domain)
+            .arg(problem)
+            .args(["--search", "astar(lmcut())"]);
+    } else {
+        c.args(["--alias", "lama-first"]).arg(domain).arg(problem);
+    }
+    c.current_dir(tmp);
+    let mut r = timed(c, timeout + Duration::from_secs(5));
+    r.length = if r.solved {
+        plan_length(&fd_plan)
+    } else {
+        None
+    };
+    r.solved &= r.length.is_some();
+    r
 }
 
 fn plan_length(path: &Path) -> Option<usize> {
@@ -286,21 +323,7 @@ fn suite(args: &[String]) -> ExitCode {
         let mut res: [Option<Run>; 3] = [None, None, None];
         let faber_plan = tmp.join(format!("{dom_name}_{prob_name}.faber.plan"));
         for _ in 0..runs {
-            let mut c = Command::new(&me);
-            c.arg("single")
-                .arg(&domain)
-                .arg(&problem)
-                .arg("--plan-file")
-                .arg(&faber_plan);
-            if optimal {
-                c.arg("--astar");
-            }
-            let (mut r, _) = timed(c, timeout);
-            r.length = if r.solved {
-                plan_length(&faber_plan)
-            } else {
-                None
-            };
+            let r = run_faber(&me, &domain, &problem, &faber_plan, optimal, timeout);
             times[0].push(r.secs);
             res[0] = Some(r);
             if peers {
@@ -311,7 +334,7 @@ fn suite(args: &[String]) -> ExitCode {
                     c.args(["-s", "gbf", "-H", "hff"]);
                 }
                 c.arg(&domain).arg(&problem);
-                let (mut r, _) = timed(c, timeout);
+                let mut r = timed(c, timeout);
                 let soln = PathBuf::from(format!("{}.soln", problem.display()));
                 r.length = if r.solved { plan_length(&soln) } else { None };
                 r.solved &= r.length.is_some();
@@ -319,29 +342,7 @@ fn suite(args: &[String]) -> ExitCode {
                 times[1].push(r.secs);
                 res[1] = Some(r);
                 if let Some(fd) = &fd {
-                    let fd_plan = tmp.join("fd.plan");
-                    let _ = std::fs::remove_file(&fd_plan);
-                    let mut c = Command::new("python3");
-                    c.arg(fd)
-                        .arg("--overall-time-limit")
-                        .arg(format!("{}s", timeout.as_secs()))
-                        .arg("--plan-file")
-                        .arg(&fd_plan);
-                    if optimal {
-                        c.arg(&domain)
-                            .arg(&problem)
-                            .args(["--search", "astar(lmcut())"]);
-                    } else {
-                        c.args(["--alias", "lama-first"]).arg(&domain).arg(&problem);
-                    }
-                    c.current_dir(&tmp);
-                    let (mut r, _) = timed(c, timeout + Duration::from_secs(5));
-                    r.length = if r.solved {
-                        plan_length(&fd_plan)
-                    } else {
-                        None
-                    };
-                    r.solved &= r.length.is_some();
+                    let r = run_fd(fd, &domain, &problem, &tmp, optimal, timeout);
                     times[2].push(r.secs);
                     res[2] = Some(r);
                 }
@@ -476,40 +477,11 @@ fn derived_suite(timeout: Duration) -> ExitCode {
         for problem in problems {
             n += 1;
             let plan = tmp.join("faber.plan");
-            let mut c = Command::new(&me);
-            c.arg("single")
-                .arg(&domain)
-                .arg(&problem)
-                .arg("--plan-file")
-                .arg(&plan);
-            let (mut mine, _) = timed(c, timeout);
-            mine.length = if mine.solved {
-                plan_length(&plan)
-            } else {
-                None
-            };
+            let mine = run_faber(&me, &domain, &problem, &plan, false, timeout);
             let mut cells = vec![cell(&mine)];
             cov[0] += usize::from(mine.solved);
             if let Some(fd) = &fd {
-                let fd_plan = tmp.join("fd.plan");
-                let _ = std::fs::remove_file(&fd_plan);
-                let mut c = Command::new("python3");
-                c.arg(fd)
-                    .arg("--overall-time-limit")
-                    .arg(format!("{}s", timeout.as_secs()))
-                    .arg("--plan-file")
-                    .arg(&fd_plan)
-                    .args(["--alias", "lama-first"])
-                    .arg(&domain)
-                    .arg(&problem)
-                    .current_dir(&tmp);
-                let (mut r, _) = timed(c, timeout + Duration::from_secs(5));
-                r.length = if r.solved {
-                    plan_length(&fd_plan)
-                } else {
-                    None
-                };
-                r.solved &= r.length.is_some();
+                let r = run_fd(fd, &domain, &problem, &tmp, false, timeout);
                 cov[1] += usize::from(r.solved);
                 cells.push(cell(&r));
             }

@@ -42,6 +42,22 @@ pub use faber_compiler::resolve::normalise_path as normalise;
 /// with `/`), so that diagnostics name files the same way on every machine.
 pub use faber_driver::FsLoader;
 
+/// Compiles a shipped file (`rel` to the workspace root) through the
+/// driver, as the CLI would; panics with the diagnostics when it has errors
+/// (for tests and benches of crates that run on shipped domains).
+pub fn compile_shipped(rel: &str) -> faber_compiler::ir::Domain {
+    let mut sources = SourceMap::new();
+    let mut loader = FsLoader::relative_to(workspace_root());
+    let r = faber_driver::compile_file(&mut sources, &mut loader, Path::new(rel))
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert!(
+        r.diagnostics.iter().all(|d| !d.is_error()),
+        "{rel}: {:#?}",
+        r.diagnostics
+    );
+    r.value.unwrap_or_else(|| panic!("{rel} compiles"))
+}
+
 /// One diagnostic reduced to what a case states about it.
 #[derive(Debug, Clone, PartialEq, Eq, PartialOrd, Ord)]
 pub struct Found {

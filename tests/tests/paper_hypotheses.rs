@@ -6,22 +6,11 @@
 //! spatial definitions of `std::geometry` and the engine's coverage test
 //! together.
 
-use faber_compiler::SourceMap;
 use faber_compiler::ir::{self, Extent};
-use faber_driver::compile_file;
 use faber_logic::{Database, StateIndex};
-use faber_tests::{FsLoader, workspace_root};
-use std::path::Path;
 
 fn domain(rel: &str) -> ir::Domain {
-    let mut sources = SourceMap::new();
-    let mut loader = FsLoader::relative_to(workspace_root());
-    let faber_compiler::Reported {
-        value: d,
-        diagnostics: diags,
-    } = compile_file(&mut sources, &mut loader, Path::new(rel)).unwrap_or_else(|e| panic!("{e}"));
-    assert!(diags.iter().all(|d| !d.is_error()), "{rel}: {diags:#?}");
-    d.unwrap_or_else(|| panic!("{rel} compiles"))
+    faber_tests::compile_shipped(rel)
 }
 
 fn mirrored(s: &ir::State) -> ir::State {

@@ -56,7 +56,8 @@ fn no_placeholders_or_disabled_tests() {
     let banned = [
         concat!("todo", "!("),
         concat!("unimplemented", "!("),
-        concat!("#[", "ignore", "]"),
+        // the ignore attribute with or without a reason
+        concat!("#[", "ignore"),
         concat!("#[", "should_panic"),
     ];
     let mut found = vec![];
@@ -165,22 +166,28 @@ fn pure_crate_sources() -> Vec<PathBuf> {
     dirs
 }
 
+/// The Rust files of `dirs` but their `tests.rs` files, with a floor so
+/// that a folder moved away cannot make a scan of them pass.
+fn library_files(dirs: &[PathBuf]) -> Vec<PathBuf> {
+    assert!(dirs.len() >= 4, "found only {dirs:?}");
+    let files: Vec<PathBuf> = dirs
+        .iter()
+        .flat_map(|d| files_with_extension(d, "rs"))
+        .filter(|p| p.file_name().is_none_or(|n| n != "tests.rs"))
+        .collect();
+    assert!(files.len() > 30, "found only {} library files", files.len());
+    files
+}
+
 #[test]
 fn the_library_crates_use_no_file_system_outside_tests() {
-    let dirs = pure_crate_sources();
-    assert!(dirs.len() >= 4, "found only {dirs:?}");
     let mut found = vec![];
-    for dir in dirs {
-        for p in files_with_extension(&dir, "rs") {
-            if p.file_name().is_some_and(|n| n == "tests.rs") {
-                continue;
-            }
-            let text = read(&p);
-            let code = text.split("#[cfg(test)]").next().unwrap_or_default();
-            for (i, line) in code.lines().enumerate() {
-                if line.contains("std::fs") && !line.trim_start().starts_with("//") {
-                    found.push(format!("{}:{}: {}", display(&p), i + 1, line.trim()));
-                }
+    for p in library_files(&pure_crate_sources()) {
+        let text = read(&p);
+        let code = text.split("#[cfg(test)]").next().unwrap_or_default();
+        for (i, line) in code.lines().enumerate() {
+            if line.contains("std::fs") && !line.trim_start().starts_with("//") {
+                found.push(format!("{}:{}: {}", display(&p), i + 1, line.trim()));
             }
         }
     }
@@ -218,16 +225,10 @@ fn print_macros_are_found_and_format_is_not_one() {
 fn only_the_cli_prints() {
     let mut dirs = pure_crate_sources();
     dirs.push(workspace_root().join("driver/src"));
-    assert!(dirs.len() >= 5, "found only {dirs:?}");
     let mut found = vec![];
-    for dir in dirs {
-        for p in files_with_extension(&dir, "rs") {
-            if p.file_name().is_some_and(|n| n == "tests.rs") {
-                continue;
-            }
-            for (line, text) in print_macros(&read(&p)) {
-                found.push(format!("{}:{line}: {text}", display(&p)));
-            }
+    for p in library_files(&dirs) {
+        for (line, text) in print_macros(&read(&p)) {
+            found.push(format!("{}:{line}: {text}", display(&p)));
         }
     }
     assert!(

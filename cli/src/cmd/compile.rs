@@ -4,8 +4,6 @@
 
 use super::Exit;
 use super::write_output;
-use crate::render;
-use faber_compiler::SourceMap;
 use std::path::PathBuf;
 
 /// Arguments of `faber compile`.
@@ -26,17 +24,9 @@ pub struct Args {
 
 /// Runs `faber compile`.
 pub fn run(args: &Args) -> Exit {
-    let mut sources = SourceMap::new();
-    let faber_compiler::Reported {
-        value: domain,
-        diagnostics: diags,
-    } = match super::compile_file(&mut sources, &args.file) {
-        Ok(r) => r,
-        Err(e) => return super::usage(e),
-    };
-    render::emit_some(&sources, &diags, args.json);
-    let Some(domain) = domain else {
-        return Exit::Finding;
+    let domain = match super::compile_domain(&args.file, args.json) {
+        Ok((d, _)) => d,
+        Err(e) => return e,
     };
     let json = match domain.to_json() {
         Ok(j) => j,

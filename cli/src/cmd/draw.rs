@@ -11,7 +11,7 @@
 
 use super::Exit;
 use crate::svg::{self, Drawing, Kind, Line, Marker, Shape};
-use faber_compiler::{SourceMap, ir};
+use faber_compiler::ir;
 use serde_json::{Value, json};
 use std::path::PathBuf;
 
@@ -43,14 +43,9 @@ pub struct Args {
 
 /// Runs `faber draw`.
 pub fn run(args: &Args) -> Exit {
-    let mut sources = SourceMap::new();
-    let reported = match super::compile_file(&mut sources, &args.domain) {
-        Ok(r) => r,
-        Err(e) => return super::report(&sources, e, args.json),
-    };
-    crate::render::emit_some(&sources, &reported.diagnostics, false);
-    let Some(d) = reported.value else {
-        return Exit::Finding;
+    let d = match super::compile_domain(&args.domain, false) {
+        Ok((d, _)) => d,
+        Err(e) => return e,
     };
     let drawn = match (&args.state, &args.scene, &args.tool) {
         (Some(s), _, _) => state(&d, s),
@@ -248,14 +243,7 @@ fn tool(d: &ir::Domain, name: &str) -> Result<Drawing, String> {
         title: format!("tool {name}: its definition at yaw 0, handle centred at the origin"),
         ..Drawing::default()
     };
-    let poses = t.poses(|a| ir::AttachFrame {
-        from_back: d.name(a.end) == "back",
-        side: match a.side.map(|s| d.name(s)) {
-            Some("right") => 1,
-            Some(_) => -1,
-            None => 0,
-        },
-    });
+    let poses = t.poses(|a| d.attach_frame(a));
     for (part, pose) in t.parts.iter().zip(&poses) {
         let b = part.bar;
         let solid = ir::Solid {

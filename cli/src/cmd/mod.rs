@@ -19,6 +19,7 @@ pub mod validate;
 use crate::render;
 use faber_compiler::{SourceMap, ir};
 use faber_driver::{Error, FsLoader};
+use faber_logic::Database;
 use std::path::Path;
 
 /// Compiles one root file with the CLI's loader (paths as given); returns
@@ -28,6 +29,27 @@ pub fn compile_file(
     path: &Path,
 ) -> Result<faber_compiler::Reported<ir::Domain>, Error> {
     faber_driver::compile_file(sources, &mut FsLoader::new(), path)
+}
+
+/// Compiles one root file for a command that runs its IR: its
+/// diagnostics shown (as JSON with `json`); exit 2 when it cannot be read,
+/// 1 when it has errors.
+pub fn compile_domain(path: &Path, json: bool) -> Result<(ir::Domain, SourceMap), Exit> {
+    let mut sources = SourceMap::new();
+    let reported = compile_file(&mut sources, path).map_err(usage)?;
+    render::emit_some(&sources, &reported.diagnostics, json);
+    Ok((reported.value.ok_or(Exit::Finding)?, sources))
+}
+
+/// A compiled domain (of `path`) loaded into a database; each error of the
+/// engine's is one line `faber: FILE: …`, exit 1.
+pub fn database(path: &Path, d: &ir::Domain) -> Result<Database, Exit> {
+    Database::from_domain(d).map_err(|errs| {
+        for e in errs {
+            eprintln!("faber: {}: {e}", path.display());
+        }
+        Exit::Finding
+    })
 }
 
 /// A command's output: to `path` (`-o FILE`) atomically, saying `wrote
@@ -88,7 +110,7 @@ pub fn usage(msg: impl std::fmt::Display) -> Exit {
 }
 
 /// The [`usage`] message with its exit code as an `ExitCode`, for a
-/// command that does not return [`Exit`] yet (`query`).
+/// command that does not return [`Exit`] yet (`explain`).
 pub fn fail(msg: impl std::fmt::Display) -> std::process::ExitCode {
     usage(msg).into()
 }

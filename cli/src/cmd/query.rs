@@ -28,7 +28,7 @@
 //! or an engine error while answering (answers found before it are printed
 //! first).
 
-use super::Exit;
+use super::{Exit, usage};
 use faber_compiler::{Diagnostic, FileId, SourceMap, Span, ast, ir};
 use faber_logic::toplevel::{self, Reply, Session};
 use faber_logic::{Answer, Database, EngineError, Options, StateIndex};
@@ -74,24 +74,13 @@ fn is_prolog(p: &Path) -> bool {
         .is_some_and(|e| e == "pl" || e == "pro" || e == "prolog")
 }
 
-/// A usage or IO problem: printed, exit 2.
-fn usage(msg: impl std::fmt::Display) -> Exit {
-    eprintln!("faber: {msg}");
-    Exit::Usage
-}
-
 /// Loads FILE into a database: a Prolog program (its directives' output
 /// printed, load warnings on standard error) or a compiled domain, which is
 /// returned too (for checking the goal and finding hypotheses).
 fn load(args: &QueryArgs) -> Result<(Database, Option<ir::Domain>), Exit> {
     if !is_prolog(&args.file) {
-        let domain = compile(&args.file, args.json)?;
-        let db = Database::from_domain(&domain).map_err(|errs| {
-            for e in errs {
-                eprintln!("faber: {}: {e}", args.file.display());
-            }
-            Exit::Finding
-        })?;
+        let (domain, _) = super::compile_domain(&args.file, args.json)?;
+        let db = super::database(&args.file, &domain)?;
         return Ok((db, Some(domain)));
     }
     if !args.hypothesis.is_empty() {
@@ -220,24 +209,12 @@ fn goal_checks(args: &QueryArgs, d: &ir::Domain, goal: &Goal) -> bool {
     true
 }
 
-fn compile(path: &Path, json: bool) -> Result<ir::Domain, Exit> {
-    let mut sources = SourceMap::new();
-    let faber_compiler::Reported {
-        value: domain,
-        diagnostics: diags,
-    } = super::compile_file(&mut sources, path).map_err(usage)?;
-    if !diags.is_empty() {
-        crate::render::emit(&sources, &diags, json);
-    }
-    domain.ok_or(Exit::Finding)
-}
-
 /// The primitive state of `--state`, interned by name in `db`'s table.
 fn load_state(args: &QueryArgs, db: &mut Database) -> Result<Option<StateIndex>, Exit> {
     let Some(path) = &args.state else {
         return Ok(None);
     };
-    let d = compile(path, args.json)?;
+    let (d, _) = super::compile_domain(path, args.json)?;
     let state = super::named_state(&d, args.state_name.as_deref())
         .map_err(|what| usage(format!("{}: {what}", path.display())))?;
     StateIndex::from_state(db, state, &d.symbols)

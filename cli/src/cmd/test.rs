@@ -28,10 +28,9 @@
 //! (a limit) while testing.
 
 use super::Exit;
-use crate::render;
 use faber_compiler::unlower::VarNames;
 use faber_compiler::{SourceMap, ir};
-use faber_logic::{Covered, Database, ExampleTest, Options, StateIndex, test_examples};
+use faber_logic::{Boundaries, Covered, Database, EngineError, ExampleTest, Options, StateIndex};
 use serde_json::{Value, json};
 use std::path::{Path, PathBuf};
 
@@ -139,23 +138,12 @@ impl Tally {
     }
 }
 
-/// Compiles a file; its diagnostics go to standard error (standard output
-/// is the results', JSON or text).
-fn compile(path: &Path) -> Result<(ir::Domain, SourceMap), Exit> {
-    let mut sources = SourceMap::new();
-    let faber_compiler::Reported {
-        value: domain,
-        diagnostics: diags,
-    } = super::compile_file(&mut sources, path).map_err(super::usage)?;
-    render::emit_some(&sources, &diags, false);
-    Ok((domain.ok_or(Exit::Finding)?, sources))
-}
-
 fn load_given(args: &Args) -> Result<Option<Given>, Exit> {
     let Some(path) = &args.state else {
         return Ok(None);
     };
-    let (d, _) = compile(path)?;
+    // diagnostics go to standard error: standard output is the results'
+    let (d, _) = super::compile_domain(path, false)?;
     let state = super::named_state(&d, args.state_name.as_deref())
         .map_err(|what| super::usage(format!("{}: {what}", path.display())))?;
     Ok(Some(Given {
@@ -174,13 +162,8 @@ fn test_file(
     given: Option<&Given>,
     tally: &mut Tally,
 ) -> Result<Value, Exit> {
-    let (d, sources) = compile(path)?;
-    let mut db = Database::from_domain(&d).map_err(|errs| {
-        for e in errs {
-            eprintln!("faber: {}: {e}", path.display());
-        }
-        Exit::Finding
-    })?;
+    let (d, sources) = super::compile_domain(path, false)?;
+    let mut db = super::database(path, &d)?;
     let state = match given {
         Some(g) => Some(
             StateIndex::from_state(&mut db, &g.state, &g.symbols)
@@ -240,7 +223,10 @@ impl FileRun<'_> {
         if !self.args.json {
             println!("{}: hypothesis {concept}", self.path.display());
         }
-        let tests = self.tests(db, h, &h.examples)?;
+        let bounds = db
+            .prepare_boundaries(h)
+            .map_err(|e| self.engine_error(h, &e))?;
+        let tests = self.tests(db, &bounds, h, &h.examples)?;
         let mut examples = self.report(&h.examples, &tests, None, tally);
         for set in self
             .d
@@ -252,27 +238,34 @@ impl FileRun<'_> {
             if !self.args.json {
                 println!("  examples {concept} at {place}:");
             }
-            let tests = self.tests(db, h, &set.examples)?;
+            let tests = self.tests(db, &bounds, h, &set.examples)?;
             examples.extend(self.report(&set.examples, &tests, Some(&place), tally));
         }
         Ok(json!({ "concept": concept, "examples": examples }))
     }
 
-    /// hs and hg of `h` on `examples`; an engine error is a usage exit.
+    /// hs and hg of `h` (prepared as `bounds`) on `examples`; an engine
+    /// error is a usage exit.
     fn tests(
         &self,
-        db: &mut Database,
+        db: &Database,
+        bounds: &Boundaries,
         h: &ir::Hypothesis,
         examples: &[ir::Example],
     ) -> Result<Vec<ExampleTest>, Exit> {
-        test_examples(db, h, examples, self.opts.clone(), self.state.as_ref()).map_err(|e| {
-            super::usage(format!(
-                "{}: hypothesis {}: {e} [{}]",
-                self.path.display(),
-                self.d.name(h.concept),
-                e.code()
-            ))
-        })
+        bounds
+            .test(db, examples, self.opts.clone(), self.state.as_ref())
+            .map_err(|e| self.engine_error(h, &e))
+    }
+
+    /// An engine error while testing `h`: a usage exit.
+    fn engine_error(&self, h: &ir::Hypothesis, e: &EngineError) -> Exit {
+        super::usage(format!(
+            "{}: hypothesis {}: {e} [{}]",
+            self.path.display(),
+            self.d.name(h.concept),
+            e.code()
+        ))
     }
 
     /// Tallies and prints (in text mode) tested examples; their JSON, with

@@ -197,7 +197,7 @@ impl Checker<'_> {
         };
         let kind = self.domain.pred(pred).kind;
         let by_rules = self.domain.clauses.iter().any(|cl| {
-            head_key(&cl.head) == Some((self.domain.pred(pred).name, arity))
+            cl.head.key() == Some((self.domain.pred(pred).name, arity))
                 && !matches!(&cl.body, ir::Term::Atom(a) if self.domain.name(*a) == "true")
         });
         if kind == ir::PredKind::Spatial && !has_scene {
@@ -271,11 +271,7 @@ impl Checker<'_> {
         (0..self.domain.objects.len() as u32)
             .map(ObjectId)
             .filter(|o| self.subsort(self.domain.objects[o.0 as usize].sort, sort))
-            .filter(|o| {
-                self.problem_locals
-                    .iter()
-                    .all(|(p, l)| l != o || *p == this)
-            })
+            .filter(|o| self.problem_may_use(*o, this))
             .collect()
     }
 
@@ -341,15 +337,6 @@ impl Checker<'_> {
                     .is_some_and(|(_, cs)| ir::holds(cs, &params))
             }
         }
-    }
-}
-
-/// The (name, arity) of a clause head.
-fn head_key(t: &ir::Term) -> Option<(ir::Symbol, usize)> {
-    match t {
-        ir::Term::Atom(n) => Some((*n, 0)),
-        ir::Term::Compound(n, args) => Some((*n, args.len())),
-        _ => None,
     }
 }
 

@@ -176,10 +176,8 @@ impl<'p> Checker<'p> {
             cx.preds.insert((p.name, p.args.len()), PredId(i as u32));
         }
         for c in &d.clauses {
-            let key = match &c.head {
-                ir::Term::Atom(n) => (*n, 0),
-                ir::Term::Compound(n, args) => (*n, args.len()),
-                _ => continue,
+            let Some(key) = c.head.key() else {
+                continue;
             };
             if !cx.preds.contains_key(&key) {
                 let span = c.span.unwrap_or(crate::ast_eq::DUMMY);
@@ -290,6 +288,14 @@ impl<'p> Checker<'p> {
     fn pred_id(&self, name: &str, arity: usize) -> Option<PredId> {
         let s = self.domain.symbols.get(name)?;
         self.preds.get(&(s, arity)).copied()
+    }
+
+    /// May the problem that gets index `this` use object `o`? The domain's
+    /// objects and the problem's own, not other problems'.
+    fn problem_may_use(&self, o: ObjectId, this: usize) -> bool {
+        self.problem_locals
+            .iter()
+            .all(|(p, l)| *l != o || *p == this)
     }
 
     /// Is `name/arity` defined by clauses without a declaration?

@@ -872,11 +872,7 @@ impl<'p> Checker<'p> {
             let this = self.domain.problems.len();
             let objects = (0..self.domain.objects.len() as u32)
                 .map(ir::ObjectId)
-                .filter(|o| {
-                    self.problem_locals
-                        .iter()
-                        .all(|(p, l)| l != o || *p == this)
-                })
+                .filter(|o| self.problem_may_use(*o, this))
                 .collect();
             self.domain.problems.push(ir::Problem {
                 name,
@@ -895,21 +891,15 @@ impl Checker<'_> {
     /// (`E0618`): its rules decide it in every state, so the planner would
     /// refuse the problem at grounding.
     fn init_not_ruled(&mut self, t: &Term, atom: &ir::Term) {
-        let (f, n) = match atom {
-            ir::Term::Atom(f) => (*f, 0),
-            ir::Term::Compound(f, args) => (*f, args.len()),
-            _ => return,
+        let Some((f, n)) = atom.key() else {
+            return;
         };
         let d = &self.domain;
         let derived = d
             .predicates
             .iter()
             .any(|p| p.name == f && p.args.len() == n && p.kind == ir::PredKind::Derived);
-        let ruled = d.clauses.iter().any(|c| match &c.head {
-            ir::Term::Atom(h) => *h == f && n == 0,
-            ir::Term::Compound(h, args) => *h == f && args.len() == n,
-            _ => false,
-        });
+        let ruled = d.clauses.iter().any(|c| c.head.key() == Some((f, n)));
         if derived && ruled {
             let name = d.name(f).to_string();
             self.err(

@@ -261,8 +261,6 @@ impl Lower {
 
 #[cfg(test)]
 mod tests {
-    use super::*;
-    use crate::pddl::read;
     use crate::span::FileId;
 
     #[test]
@@ -272,14 +270,10 @@ mod tests {
           (:action pick-up :parameters (?x) :precondition (at ?x) :effect (free-hand))
           (:action drop :parameters (?x) :precondition (free-hand) :effect (at ?x)))";
         let pt = "(define (problem p) (:domain d) (:objects box-1 b2) (:init (at box-1)) (:goal (at b2)))";
-        let (d, _) = read::read_domain(FileId(0), dt)
+        // `read_ir` reads, lowers and collects the names.
+        let ((ir, names), _) = crate::pddl::read_ir(FileId(0), dt, FileId(1), pt)
             .into_result()
-            .expect("domain");
-        let (p, _) = read::read_problem(FileId(1), pt, &d)
-            .into_result()
-            .expect("problem");
-        let ir = lower(&d, Some(&p));
-        let names = pddl_names(&d, Some(&p), &ir);
+            .expect("reads");
         let sym = |n: &str| ir.symbols.get(n).expect("interned");
         assert_eq!(names.action(&ir, sym("pick_up")), "pick-up");
         assert_eq!(names.action(&ir, sym("drop")), "drop");

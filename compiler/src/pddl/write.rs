@@ -333,7 +333,7 @@ impl Writer<'_> {
             return Err(err("a rule head is not an atom".into(), c.span));
         };
         let what = format!("a rule for `{}`", d.name(f));
-        let nvars = clause_vars(c);
+        let nvars = c.var_count();
         let mut vars: Vec<String> = Vec::new();
         for i in 0..nvars {
             let base = c
@@ -402,11 +402,6 @@ impl Writer<'_> {
 "
         ))
     }
-}
-
-/// The number of variables of a clause.
-fn clause_vars(c: &ir::Clause) -> usize {
-    c.var_count()
 }
 
 fn occurs(t: &Term, v: u32) -> bool {

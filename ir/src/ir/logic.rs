@@ -35,6 +35,16 @@ pub struct Clause {
 }
 
 impl Term {
+    /// The functor and arity of an atom or compound: `p/0` for `p`, `f/n`
+    /// for `f(a1, …, an)`; `None` for other terms.
+    pub fn key(&self) -> Option<(Symbol, usize)> {
+        match self {
+            Term::Atom(n) => Some((*n, 0)),
+            Term::Compound(n, args) => Some((*n, args.len())),
+            _ => None,
+        }
+    }
+
     /// The highest variable number in the term, if it has a variable.
     pub fn max_var(&self) -> Option<u32> {
         match self {

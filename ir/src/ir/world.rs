@@ -213,12 +213,24 @@ impl Solid {
 }
 
 /// Turns a vector of the table plane counter-clockwise by `yaw` degrees.
-fn turn(v: [f64; 2], yaw: f64) -> [f64; 2] {
+pub fn turn(v: [f64; 2], yaw: f64) -> [f64; 2] {
     let (s, c) = yaw.to_radians().sin_cos();
     [c * v[0] - s * v[1], s * v[0] + c * v[1]]
 }
 
 impl Domain {
+    /// An attachment's end and side as [`ToolDef::poses`] reads them.
+    pub fn attach_frame(&self, a: &Attachment) -> AttachFrame {
+        AttachFrame {
+            from_back: self.name(a.end) == "back",
+            side: match a.side.map(|s| self.name(s)) {
+                Some("right") => 1,
+                Some(_) => -1,
+                None => 0,
+            },
+        }
+    }
+
     /// The solids of a scene's placements, in order: a box is one, a tube
     /// its two walls, a tool one per part (see [`ToolDef::poses`]).
     pub fn solids(&self, scene: &Scene) -> Vec<Solid> {
@@ -254,14 +266,7 @@ impl Domain {
                     let Some(tool) = self.tools.iter().find(|t| t.name == p.object) else {
                         continue;
                     };
-                    let poses = tool.poses(|a| AttachFrame {
-                        from_back: self.name(a.end) == "back",
-                        side: match a.side.map(|s| self.name(s)) {
-                            Some("right") => 1,
-                            Some(_) => -1,
-                            None => 0,
-                        },
-                    });
+                    let poses = tool.poses(|a| self.attach_frame(a));
                     for (part, pose) in tool.parts.iter().zip(poses) {
                         let b = part.bar;
                         let half = [b.width / 2.0, b.length / 2.0, b.height / 2.0];

@@ -165,25 +165,55 @@ pub fn test_examples(
     opts: Options,
     given: Option<&StateIndex>,
 ) -> Result<Vec<ExampleTest>> {
-    let hs = db.prepare_coverage(&h.hs)?;
-    let hg = db.prepare_coverage(&h.hg)?;
-    let mut c = db.coverer(opts);
-    let mut covered = |atom: &ir::Term, state: &StateIndex| -> Result<Covered> {
-        Ok(Covered {
-            hs: c.covers(&hs, atom, state)?,
-            hg: c.covers(&hg, atom, state)?,
+    db.prepare_boundaries(h)?.test(db, examples, opts, given)
+}
+
+/// The hs and hg of a hypothesis, prepared once for coverage tests of any
+/// number of example lists ([`Boundaries::test`]).
+#[derive(Debug, Clone)]
+pub struct Boundaries {
+    hs: Coverage,
+    hg: Coverage,
+}
+
+impl Database {
+    /// Prepares the hs and hg of `h` (see [`Database::prepare_coverage`]).
+    pub fn prepare_boundaries(&mut self, h: &ir::Hypothesis) -> Result<Boundaries> {
+        Ok(Boundaries {
+            hs: self.prepare_coverage(&h.hs)?,
+            hg: self.prepare_coverage(&h.hg)?,
         })
-    };
-    let mut out = Vec::with_capacity(examples.len());
-    for (index, ex) in examples.iter().enumerate() {
-        let own = covered(&ex.atom, &StateIndex::new(&ex.state))?;
-        let given = match given {
-            Some(s) => Some(covered(&ex.atom, s)?),
-            None => None,
-        };
-        out.push(ExampleTest { index, own, given });
     }
-    Ok(out)
+}
+
+impl Boundaries {
+    /// Tests `examples` as [`test_examples`] does, on the database the
+    /// boundaries were prepared in.
+    pub fn test(
+        &self,
+        db: &Database,
+        examples: &[ir::Example],
+        opts: Options,
+        given: Option<&StateIndex>,
+    ) -> Result<Vec<ExampleTest>> {
+        let mut c = db.coverer(opts);
+        let mut covered = |atom: &ir::Term, state: &StateIndex| -> Result<Covered> {
+            Ok(Covered {
+                hs: c.covers(&self.hs, atom, state)?,
+                hg: c.covers(&self.hg, atom, state)?,
+            })
+        };
+        let mut out = Vec::with_capacity(examples.len());
+        for (index, ex) in examples.iter().enumerate() {
+            let own = covered(&ex.atom, &StateIndex::new(&ex.state))?;
+            let given = match given {
+                Some(s) => Some(covered(&ex.atom, s)?),
+                None => None,
+            };
+            out.push(ExampleTest { index, own, given });
+        }
+        Ok(out)
+    }
 }
 
 #[cfg(test)]

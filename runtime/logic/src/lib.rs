@@ -56,7 +56,9 @@ pub mod toplevel;
 pub mod write;
 
 pub use builtins::builtin_names;
-pub use coverage::{Coverage, Covered, Coverer, ExampleTest, test_examples, test_hypothesis};
+pub use coverage::{
+    Boundaries, Coverage, Covered, Coverer, ExampleTest, test_examples, test_hypothesis,
+};
 pub use db::{Database, Query};
 pub use error::{EngineError, Result};
 pub use machine::Options;

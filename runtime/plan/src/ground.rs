@@ -29,7 +29,7 @@
 //! same for the same input. Operators keep their objects as the domain's
 //! symbols, so a plan is a list of [`crate::Step`]s.
 
-use crate::task::{Axiom, Operator, Task};
+use crate::task::{Axiom, DeriveScratch, Operator, Task};
 use faber_compiler::ir::{self, Domain, Problem, SortId, Symbol, Term};
 use std::collections::{HashMap, HashSet};
 
@@ -360,7 +360,7 @@ impl Grounder<'_> {
     /// takes, in the head or in an atom of the body.
     fn rule(&mut self, c: &ir::Clause, body: &[BodyLit]) -> Result<Schema, GroundError> {
         let d = self.d;
-        let n = clause_vars(c);
+        let n = c.var_count();
         let what = self.rule_what(c, "");
         let what = what.trim_end_matches(": ");
         let mut params = Vec::with_capacity(n);
@@ -653,20 +653,26 @@ impl Grounder<'_> {
             v.dedup();
             v
         };
+        // Static conditions were checked while grounding: per schema, once.
+        let fluent_pres: Vec<Vec<Pat>> = schemas
+            .iter()
+            .map(|s| {
+                s.pos
+                    .iter()
+                    .filter(|p| !self.is_static[p.pred as usize])
+                    .cloned()
+                    .collect()
+            })
+            .collect();
         for (si, b) in ops {
             let s = &schemas[si];
-            let fluent_pre: Vec<Pat> = s
-                .pos
-                .iter()
-                .filter(|p| !self.is_static[p.pred as usize])
-                .cloned()
-                .collect();
+            let fluent_pre = &fluent_pres[si];
             let add = ids(&s.add, &b);
             if si >= actions {
                 if let Some(&head) = add.first() {
                     task.axioms.push(Axiom {
                         head,
-                        pre: ids(&fluent_pre, &b),
+                        pre: ids(fluent_pre, &b),
                         pre_neg: ids(&s.neg_fluent, &b),
                         layer: layers[si - actions],
                     });
@@ -680,10 +686,11 @@ impl Grounder<'_> {
             task.ops.push(Operator {
                 schema: si,
                 args: self.binding_symbols(si, &b)?,
-                pre: ids(&fluent_pre, &b),
+                pre: ids(fluent_pre, &b),
                 pre_neg: ids(&s.neg_fluent, &b),
                 add,
                 del,
+                derives: false,
             });
         }
         self.axioms(&mut task, &fluent);
@@ -704,13 +711,20 @@ impl Grounder<'_> {
             .map(|(i, _)| i as u32)
             .collect();
         task.pre_axioms = vec![Vec::new(); facts.len()];
+        let mut read = vec![false; facts.len()];
         for (i, a) in task.axioms.iter().enumerate() {
             for &f in &a.pre {
                 task.pre_axioms[f as usize].push(i as u32);
             }
+            for &f in a.pre.iter().chain(&a.pre_neg) {
+                read[f as usize] = true;
+            }
+        }
+        for o in &mut task.ops {
+            o.derives = o.add.iter().chain(&o.del).any(|&f| read[f as usize]);
         }
         let mut init = std::mem::take(&mut task.init);
-        task.derive(&mut init);
+        task.derive(&mut init, &mut DeriveScratch::default());
         task.init = init;
     }
 
@@ -908,11 +922,6 @@ fn dnf<'t>(d: &Domain, t: &'t Term) -> Result<Vec<Vec<BodyLit<'t>>>, String> {
             ));
         }
     })
-}
-
-/// The number of variables of a clause.
-fn clause_vars(c: &ir::Clause) -> usize {
-    c.var_count()
 }
 
 /// True when variable `v` occurs in the clause.

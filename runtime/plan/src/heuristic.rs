@@ -55,11 +55,18 @@ fn negated_axioms(task: &Task) -> (Vec<(u32, u32)>, Vec<NegatedAxiom>) {
         .enumerate()
         .map(|(i, &f)| (f, nf + i as u32))
         .collect();
+    // The rules of each needed fact, in one pass over the axioms.
+    let mut rules: Vec<Vec<&crate::task::Axiom>> = vec![Vec::new(); needed.len()];
+    for a in &task.axioms {
+        if let Ok(i) = needed.binary_search(&a.head) {
+            rules[i].push(a);
+        }
+    }
     let mut out = Vec::new();
-    for &(f, n) in &negated {
+    for (&(_, n), rules) in negated.iter().zip(&rules) {
         let mut pre = Vec::new();
         let mut possible = true;
-        for a in task.axioms.iter().filter(|a| a.head == f) {
+        for a in rules {
             match (a.pre.as_slice(), a.pre_neg.as_slice()) {
                 ([], []) => possible = false,
                 ([], [q]) => pre.push(*q),
@@ -136,7 +143,13 @@ impl Relaxed {
     pub fn new(task: &Task) -> Relaxed {
         let (negated, neg_axioms) = negated_axioms(task);
         let nf = task.facts.len() + negated.len();
-        let neg_of = |f: &u32| negated.iter().find(|(g, _)| g == f).map(|(_, n)| *n);
+        // `negated` is sorted by derived fact.
+        let neg_of = |f: &u32| {
+            negated
+                .binary_search_by_key(f, |&(g, _)| g)
+                .ok()
+                .map(|i| negated[i].1)
+        };
         let with_negated = |pre: &[u32], pre_neg: &[u32]| -> Vec<u32> {
             let mut v = pre.to_vec();
             v.extend(pre_neg.iter().filter_map(neg_of));

@@ -16,7 +16,7 @@
 use crate::heuristic::{Kind, Relaxed};
 use crate::lmcut::LmCut;
 use crate::step::Step;
-use crate::task::{Task, facts_of};
+use crate::task::{DeriveScratch, Task, facts_of};
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 use std::time::{Duration, Instant};
@@ -399,6 +399,7 @@ fn run(
     let mut best_h = h0;
     let mut applicable = Vec::new();
     let mut next = vec![0u64; task.words];
+    let mut derive = DeriveScratch::default();
     let mut cur = vec![0u64; task.words];
     loop {
         let use_pref = dual && !preferred.is_empty() && (open.is_empty() || prio[1] <= prio[0]);
@@ -463,7 +464,7 @@ fn run(
         for &o in &applicable {
             stats.generated += 1;
             next.copy_from_slice(&cur);
-            task.apply(&task.ops[o as usize], &mut next);
+            task.apply(&task.ops[o as usize], &mut next, &mut derive);
             let g = node.g + 1;
             let (sid, new) = store.insert(&next);
             if !new {

@@ -32,6 +32,9 @@ pub struct Operator {
     pub add: Vec<u32>,
     /// Facts made false (none of them also in `add`).
     pub del: Vec<u32>,
+    /// True when an effect is a fact some axiom reads: only then can
+    /// applying it change the derived facts.
+    pub derives: bool,
 }
 
 impl Operator {
@@ -56,6 +59,17 @@ pub struct Axiom {
     pub pre_neg: Vec<u32>,
     /// The stratum of the head's predicate.
     pub layer: u32,
+}
+
+/// Working space of [`Task::derive`], kept by the caller so that deriving
+/// a state allocates nothing.
+#[derive(Debug, Clone, Default)]
+pub struct DeriveScratch {
+    /// Per axiom: its unsatisfied positive conditions, `u32::MAX` when a
+    /// negative condition fails.
+    unsat: Vec<u32>,
+    /// Derived facts set and not yet propagated.
+    queue: Vec<u32>,
 }
 
 /// A ground STRIPS task with unit action costs.
@@ -125,30 +139,35 @@ impl Task {
     }
 
     /// Applies an operator (delete, then add) in place, then recomputes
-    /// the derived facts.
+    /// the derived facts (with `scratch`, reused across calls).
     #[inline]
-    pub fn apply(&self, op: &Operator, state: &mut [u64]) {
+    pub fn apply(&self, op: &Operator, state: &mut [u64], scratch: &mut DeriveScratch) {
         for &f in &op.del {
             clear(state, f);
         }
         for &f in &op.add {
             set(state, f);
         }
-        self.derive(state);
+        if op.derives {
+            self.derive(state, scratch);
+        }
     }
 
     /// Recomputes the derived facts of a state from its other facts: the
     /// least fixpoint of each layer's axioms in turn, by counting each
     /// axiom's unsatisfied positive conditions (so each axiom fires once).
-    pub fn derive(&self, state: &mut [u64]) {
+    /// `scratch` is working space only: one per search, not one per state.
+    pub fn derive(&self, state: &mut [u64], scratch: &mut DeriveScratch) {
         if self.axioms.is_empty() {
             return;
         }
         for &f in &self.derived {
             clear(state, f);
         }
-        let mut unsat = vec![0u32; self.axioms.len()];
-        let mut queue: Vec<u32> = Vec::new();
+        // Every entry of a layer is written (counted) before it is read.
+        let DeriveScratch { unsat, queue } = scratch;
+        unsat.resize(self.axioms.len(), 0);
+        queue.clear();
         let mut start = 0;
         while start < self.axioms.len() {
             let layer = self.axioms[start].layer;
@@ -240,10 +259,10 @@ mod tests {
         set(&mut s, 0);
         set(&mut s, 1);
         set(&mut s, 5);
-        task.derive(&mut s);
+        task.derive(&mut s, &mut DeriveScratch::default());
         assert_eq!(facts_of(&s).collect::<Vec<_>>(), vec![0, 1, 2, 3, 4]);
         clear(&mut s, 1);
-        task.derive(&mut s);
+        task.derive(&mut s, &mut DeriveScratch::default());
         assert_eq!(facts_of(&s).collect::<Vec<_>>(), vec![0, 2, 5]);
     }
 

@@ -85,6 +85,26 @@ fn valid_on(
         .map_err(|f: Failure| f.message(&texts))
 }
 
+/// Reads exported PDDL back into IR; panics with the text when it does not read.
+fn reread(dt: &str, pt: &str) -> ir::Domain {
+    let ((d, _), _) = pddl::read_ir(FileId(0), dt, FileId(1), pt)
+        .into_result()
+        .unwrap_or_else(|e| panic!("exported PDDL does not read:\n{dt}\n{pt}\n{e:#?}"));
+    d
+}
+
+/// A plan found on each IR is valid on every one of them.
+fn plans_valid_across(irs: &[&ir::Domain], label: &str) {
+    for (i, from) in irs.iter().enumerate() {
+        let steps = solve(from);
+        for (j, on) in irs.iter().enumerate() {
+            if let Err(m) = valid_on(from, &steps, on, &on.problems[0]) {
+                panic!("{label}: plan from IR {i} invalid on IR {j}: {m}");
+            }
+        }
+    }
+}
+
 #[test]
 fn pddl_to_faber_to_pddl_keeps_plans_valid_on_every_benchmark_domain() {
     let mut seen_domains = Vec::new();
@@ -100,21 +120,11 @@ fn pddl_to_faber_to_pddl_keeps_plans_valid_on_every_benchmark_domain() {
         let fab = faber_source(&dt, &pt);
         let ir_b = compile(&fab);
         let (dt2, pt2) = export(&ir_b);
-        let ((ir_c, _), _) = pddl::read_ir(FileId(0), &dt2, FileId(1), &pt2)
-            .into_result()
-            .unwrap_or_else(|e| panic!("exported PDDL does not read:\n{dt2}\n{e:#?}"));
-        let irs = [&ir_a, &ir_b, &ir_c];
-        for (i, from) in irs.iter().enumerate() {
-            let steps = solve(from);
-            for (j, on) in irs.iter().enumerate() {
-                if let Err(m) = valid_on(from, &steps, on, &on.problems[0]) {
-                    panic!(
-                        "{}/{}: plan from IR {i} invalid on IR {j}: {m}",
-                        c.domain, c.problem
-                    );
-                }
-            }
-        }
+        let ir_c = reread(&dt2, &pt2);
+        plans_valid_across(
+            &[&ir_a, &ir_b, &ir_c],
+            &format!("{}/{}", c.domain, c.problem),
+        );
         // Exporting the re-read PDDL gives the same text: a fixpoint.
         assert_eq!(export(&ir_c), (dt2.clone(), pt2.clone()), "{}", c.domain);
         // faber → PDDL → faber: the same source after formatting. (The first
@@ -217,18 +227,8 @@ fn derived_predicates_survive_pddl_to_faber_to_pddl_and_plans_stay_valid() {
             dt2.contains(":derived-predicates") && dt2.contains("(:derived (blocked ?p - process)"),
             "{dt2}"
         );
-        let ((ir_c, _), _) = pddl::read_ir(FileId(0), &dt2, FileId(1), &pt2)
-            .into_result()
-            .unwrap_or_else(|e| panic!("exported PDDL does not read:\n{dt2}\n{e:#?}"));
-        let irs = [&ir_a, &ir_b, &ir_c];
-        for (i, from) in irs.iter().enumerate() {
-            let steps = solve(from);
-            for (j, on) in irs.iter().enumerate() {
-                if let Err(m) = valid_on(from, &steps, on, &on.problems[0]) {
-                    panic!("{problem}: plan from IR {i} invalid on IR {j}: {m}");
-                }
-            }
-        }
+        let ir_c = reread(&dt2, &pt2);
+        plans_valid_across(&[&ir_a, &ir_b, &ir_c], problem);
         assert_eq!(
             export(&ir_c),
             (dt2.clone(), pt2.clone()),

@@ -10,22 +10,27 @@ use faber_ir::ir::{Clause, Domain, PredKind, Term};
 /// variable left unbound, or a binding to a name the domain does not know,
 /// is left out.
 pub fn spatial_literals(domain: &Domain, clause: &Clause, bindings: &[(&str, &str)]) -> Vec<Term> {
-    let mut atoms = vec![];
-    conjuncts(domain, &clause.body, &mut atoms);
-    atoms
+    conjuncts(domain, &clause.body)
         .into_iter()
         .filter(|a| is_spatial(domain, a))
         .filter_map(|a| substitute(domain, clause, a, bindings))
         .collect()
 }
 
-/// Flattens `','/2` into its conjuncts; other control constructs (`\+`,
-/// `;`) are not conjuncts of atoms and are left out.
-fn conjuncts<'a>(domain: &Domain, body: &'a Term, out: &mut Vec<&'a Term>) {
+/// The conjuncts of a clause body, `','/2` flattened, in order; other
+/// control constructs (`\+`, `;`, `->`) are not conjuncts of atoms and are
+/// left out.
+pub fn conjuncts<'a>(domain: &Domain, body: &'a Term) -> Vec<&'a Term> {
+    let mut out = vec![];
+    push_conjuncts(domain, body, &mut out);
+    out
+}
+
+fn push_conjuncts<'a>(domain: &Domain, body: &'a Term, out: &mut Vec<&'a Term>) {
     match body {
         Term::Compound(f, args) if domain.name(*f) == "," && args.len() == 2 => {
-            conjuncts(domain, &args[0], out);
-            conjuncts(domain, &args[1], out);
+            push_conjuncts(domain, &args[0], out);
+            push_conjuncts(domain, &args[1], out);
         }
         Term::Compound(f, _) if matches!(domain.name(*f), "\\+" | ";" | "->") => {}
         t => out.push(t),
@@ -34,10 +39,8 @@ fn conjuncts<'a>(domain: &Domain, body: &'a Term, out: &mut Vec<&'a Term>) {
 
 /// True when the atom's predicate is declared `spatial`.
 fn is_spatial(domain: &Domain, atom: &Term) -> bool {
-    let (f, arity) = match atom {
-        Term::Atom(f) => (*f, 0),
-        Term::Compound(f, args) => (*f, args.len()),
-        _ => return false,
+    let Some((f, arity)) = atom.key() else {
+        return false;
     };
     domain
         .predicate(domain.name(f), arity)

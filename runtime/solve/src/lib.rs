@@ -224,6 +224,9 @@ fn solve_at(
     let parts = placed_parts(problem.domain, problem.tool, yaw);
     let mut kept: Kept = vec![];
     let mut dropped = vec![];
+    // The centre of `kept`'s half-planes, once a literal with any is kept:
+    // the obstacle pass starts from it instead of solving the program again.
+    let mut at: Option<Centre> = None;
     for &i in order {
         let Some(atom) = literal(problem, i) else {
             continue;
@@ -235,8 +238,9 @@ fn solve_at(
             }
             Ok(Linear::Fixed(false)) => Reason::FalseInState,
             Ok(Linear::Halves(h)) => {
-                if centre(&all_halves(&kept, &h), margin).is_some() {
+                if let Some(c) = centre(&all_halves(&kept, &h), margin) {
                     kept.push((i, h));
+                    at = Some(c);
                     continue;
                 }
                 Reason::Infeasible {
@@ -250,7 +254,11 @@ fn solve_at(
         }
         dropped.push((i, reason));
     }
-    let (c, separated) = separate(problem, &parts, &kept, margin)?;
+    let start = match at {
+        Some(c) => c,
+        None => centre(&[], margin).ok_or(YawFailure::Unsolved)?,
+    };
+    let (c, separated) = separate(problem, &parts, &kept, margin, start)?;
     Ok(Solution {
         yaw,
         x: c.x,
@@ -285,18 +293,19 @@ fn conflict(kept: &Kept, new: &[Half], margin: f64) -> Vec<usize> {
     set.into_iter().map(|(i, _)| i).collect()
 }
 
-/// The pose of the kept literals, with separating half-planes added until
-/// no part overlaps an obstacle.
+/// The pose of the kept literals (`start`, their centre), with separating
+/// half-planes added until no part overlaps an obstacle.
 fn separate(
     problem: &Problem,
     parts: &[PlacedPart],
     kept: &Kept,
     margin: f64,
+    start: Centre,
 ) -> Result<(Centre, Vec<(Symbol, String)>), YawFailure> {
     let mut extra: Vec<Half> = vec![];
     let mut separated = vec![];
+    let mut c = start;
     for _ in 0..=parts.len() * problem.obstacles.len() {
-        let c = centre(&all_halves(kept, &extra), margin).ok_or(YawFailure::Unsolved)?;
         let hit = parts.iter().find_map(|p| {
             let e = p.extent(c.x, c.y);
             problem
@@ -310,21 +319,22 @@ fn separate(
         };
         let mut sides = separations(part, &obstacle.extent, c);
         sides.sort_by(|a, b| a.0.total_cmp(&b.0));
-        let mut ok = false;
+        let mut moved = None;
         for (_, h) in sides {
             extra.push(h);
-            if centre(&all_halves(kept, &extra), margin).is_some() {
-                ok = true;
+            moved = centre(&all_halves(kept, &extra), margin);
+            if moved.is_some() {
                 break;
             }
             extra.pop();
         }
-        if !ok {
+        let Some(next) = moved else {
             return Err(YawFailure::Collision {
                 part: part.object,
                 obstacle: obstacle.name.clone(),
             });
-        }
+        };
+        c = next;
         separated.push((part.object, obstacle.name.clone()));
     }
     Err(YawFailure::Unsolved)

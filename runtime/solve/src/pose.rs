@@ -7,7 +7,7 @@
 //! [`ir::ToolDef::poses`]: (x, y) is the handle's centre, at yaw 0 the handle
 //! runs along +y, and yaw turns counter-clockwise seen from above.
 
-use faber_ir::ir::{self, AttachFrame, Attr, Domain, Extent, Symbol, ToolDef};
+use faber_ir::ir::{Attr, Domain, Extent, Symbol, ToolDef, turn};
 
 /// `a·(x, y) + b`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -65,27 +65,9 @@ impl PlacedPart {
     }
 }
 
-/// Turns a vector of the table plane counter-clockwise by `yaw` degrees.
-fn turn(v: [f64; 2], yaw: f64) -> [f64; 2] {
-    let (s, c) = yaw.to_radians().sin_cos();
-    [c * v[0] - s * v[1], s * v[0] + c * v[1]]
-}
-
-/// How an attachment's symbols read, as [`Domain::solids`] reads them.
-fn attach_frame(domain: &Domain, a: &ir::Attachment) -> AttachFrame {
-    AttachFrame {
-        from_back: domain.name(a.end) == "back",
-        side: match a.side.map(|s| domain.name(s)) {
-            Some("right") => 1,
-            Some(_) => -1,
-            None => 0,
-        },
-    }
-}
-
 /// Every part of `tool` at `yaw` degrees, in part order.
 pub fn placed_parts(domain: &Domain, tool: &ToolDef, yaw: f64) -> Vec<PlacedPart> {
-    let poses = tool.poses(|a| attach_frame(domain, a));
+    let poses = tool.poses(|a| domain.attach_frame(a));
     tool.parts
         .iter()
         .zip(poses)

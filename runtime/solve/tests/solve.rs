@@ -4,27 +4,14 @@
 //! 0.06 m hook on the right of its back end), and the paper's case: the
 //! final hs of `expected/final.fab` bound to the teacher's tool and cube.
 
-use faber_compiler::SourceMap;
 use faber_compiler::ir::{self, Domain, Term};
-use faber_driver::compile_file;
 use faber_solve::{
     Infeasible, Options, Problem, Reason, Solution, holds_at, literal_text, obstacles,
     spatial_literals,
 };
-use faber_tests::{FsLoader, workspace_root};
-use std::path::Path;
 
 fn domain(rel: &str) -> Domain {
-    let mut sources = SourceMap::new();
-    let mut loader = FsLoader::relative_to(workspace_root());
-    let r =
-        compile_file(&mut sources, &mut loader, Path::new(rel)).unwrap_or_else(|e| panic!("{e}"));
-    assert!(
-        r.diagnostics.iter().all(|d| !d.is_error()),
-        "{rel}: {:#?}",
-        r.diagnostics
-    );
-    r.value.unwrap_or_else(|| panic!("{rel} compiles"))
+    faber_tests::compile_shipped(rel)
 }
 
 fn atom(d: &Domain, pred: &str, args: &[&str]) -> Term {

@@ -13,6 +13,7 @@
 //! first match leads nowhere is the logic engine's business, not this one.
 
 use faber_ir::ir::{Clause, Domain, PredKind, SortId, State, Symbol, Term};
+use faber_solve::ground::conjuncts;
 use faber_solve::holds_at;
 
 /// The bindings of `clause`'s variables by source name, for
@@ -36,8 +37,7 @@ pub fn bindings(
             }
         }
     }
-    let mut body = vec![];
-    conjuncts(domain, &clause.body, &mut body);
+    let body = conjuncts(domain, &clause.body);
     while body
         .iter()
         .any(|lit| bind_one(domain, lit, state, parts, &mut vars))
@@ -49,18 +49,6 @@ pub fn bindings(
             Some((name.to_string(), domain.name((*s)?).to_string()))
         })
         .collect()
-}
-
-/// Flattens `','/2`; negations and disjunctions bind nothing.
-fn conjuncts<'a>(domain: &Domain, body: &'a Term, out: &mut Vec<&'a Term>) {
-    match body {
-        Term::Compound(f, args) if domain.name(*f) == "," && args.len() == 2 => {
-            conjuncts(domain, &args[0], out);
-            conjuncts(domain, &args[1], out);
-        }
-        Term::Compound(f, _) if matches!(domain.name(*f), "\\+" | ";" | "->") => {}
-        t => out.push(t),
-    }
 }
 
 /// Binds the unbound variables of one literal where it can; true when it

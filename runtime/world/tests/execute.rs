@@ -4,16 +4,12 @@
 //! run at its step; a behaviour the backend lacks is an error when the
 //! world is built; a seed repeats a run.
 
-use faber_compiler::SourceMap;
 use faber_compiler::ir::{Domain, Scene, State, Term};
-use faber_driver::compile_file;
 use faber_plan::{Outcome as PlanOutcome, Step};
 use faber_solve::holds_at;
-use faber_tests::{FsLoader, workspace_root};
 use faber_world::{
     Arg, Backend, Call, Failure, Halt, Options, Outcome, Trace, WorldError, execute,
 };
-use std::path::Path;
 
 /// A TEST DOUBLE, not a world: it observes a fixed state (the teacher's),
 /// records every call and the resets, and fails the calls of one behaviour
@@ -69,16 +65,7 @@ impl Backend for Recorder {
 }
 
 fn compile(rel: &str) -> Domain {
-    let mut sources = SourceMap::new();
-    let mut loader = FsLoader::relative_to(workspace_root());
-    let r =
-        compile_file(&mut sources, &mut loader, Path::new(rel)).unwrap_or_else(|e| panic!("{e}"));
-    assert!(
-        r.diagnostics.iter().all(|d| !d.is_error()),
-        "{rel}: {:#?}",
-        r.diagnostics
-    );
-    r.value.unwrap_or_else(|| panic!("{rel} compiles"))
+    faber_tests::compile_shipped(rel)
 }
 
 /// The final hypothesis' domain (it uses tube_pull.fab, so it has its
