@@ -592,8 +592,15 @@ impl Setting {
 /// One line of a scene.
 #[derive(Debug, Clone, PartialEq)]
 pub enum SceneEntry {
-    /// `robot "baxter.urdf";`
-    Robot(String, Span),
+    /// `robot "baxter.urdf" prop…;`
+    Robot {
+        /// The URDF file, as written.
+        path: String,
+        /// Its properties (`at`, `yaw`).
+        props: Vec<Prop>,
+        /// The whole entry.
+        span: Span,
+    },
     /// `camera name prop…;`
     Camera {
         /// Its name.
@@ -625,8 +632,8 @@ impl SceneEntry {
     /// The entry's span.
     pub fn span(&self) -> Span {
         match self {
-            SceneEntry::Robot(_, s) => *s,
-            SceneEntry::Camera { span, .. }
+            SceneEntry::Robot { span, .. }
+            | SceneEntry::Camera { span, .. }
             | SceneEntry::Default { span, .. }
             | SceneEntry::Place { span, .. } => *span,
         }

@@ -269,7 +269,10 @@ impl Unspan for PropValue {
 impl Unspan for SceneEntry {
     fn unspan(&mut self) {
         match self {
-            SceneEntry::Robot(_, s) => s.unspan(),
+            SceneEntry::Robot { props, span, .. } => {
+                props.unspan();
+                span.unspan();
+            }
             SceneEntry::Camera { name, props, span } => {
                 name.unspan();
                 props.unspan();

@@ -1065,7 +1065,9 @@ fn condition_text(l: &Literal) -> String {
 
 fn scene_entry_text(e: &SceneEntry) -> String {
     match e {
-        SceneEntry::Robot(path, _) => format!("robot {};", quote_string(path)),
+        SceneEntry::Robot {
+            path, props: ps, ..
+        } => format!("robot {}{};", quote_string(path), props(ps)),
         SceneEntry::Camera {
             name, props: ps, ..
         } => format!("camera {}{};", name.name, props(ps)),

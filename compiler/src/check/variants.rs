@@ -172,7 +172,7 @@ fn merge_entry(entries: &mut Vec<SceneEntry>, inherited: usize, e: &SceneEntry) 
         }
         (SceneEntry::Camera { .. }, SceneEntry::Camera { .. })
         | (SceneEntry::Default { .. }, SceneEntry::Default { .. })
-        | (SceneEntry::Robot(..), SceneEntry::Robot(..)) => true,
+        | (SceneEntry::Robot { .. }, SceneEntry::Robot { .. }) => true,
         _ => false,
     });
     let Some(i) = same else {
@@ -195,6 +195,18 @@ fn merge_entry(entries: &mut Vec<SceneEntry>, inherited: usize, e: &SceneEntry) 
                 span: s,
             },
         ) => {
+            merge_props(props, new);
+            *span = *s;
+        }
+        (
+            SceneEntry::Robot { path, props, span },
+            SceneEntry::Robot {
+                path: p,
+                props: new,
+                span: s,
+            },
+        ) => {
+            *path = p.clone();
             merge_props(props, new);
             *span = *s;
         }

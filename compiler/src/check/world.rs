@@ -71,10 +71,12 @@ impl<'p> Checker<'p> {
         };
         for e in &entries {
             match e {
-                SceneEntry::Robot(path, span) => {
-                    if scene.robot.replace(path.clone()).is_some() {
+                SceneEntry::Robot { path, props, span } => {
+                    let robot = self.robot(path, props, *span);
+                    if scene.robot.is_some() {
                         self.err("E0517", *span, "a scene has one robot");
                     }
+                    scene.robot = robot;
                 }
                 SceneEntry::Camera { name, props, span } => {
                     let cam = self.camera(name, props);
@@ -134,12 +136,37 @@ impl<'p> Checker<'p> {
         }
     }
 
+    fn robot(&mut self, path: &str, props: &[Prop], span: Span) -> Option<ir::Robot> {
+        let mut robot = ir::Robot {
+            path: path.to_string(),
+            position: [0.0; 3],
+            yaw: 0.0,
+            span: Some(span),
+        };
+        if path.is_empty() {
+            self.err("E0512", span, "the robot's URDF file name is empty");
+            return None;
+        }
+        for p in props {
+            match p.key.name.as_str() {
+                "at" => robot.position = self.tuple3(&p.value, "a position (x, y, z)")?,
+                "yaw" => robot.yaw = self.num(&p.value, "a yaw in degrees")?,
+                _ => {
+                    self.unknown_key(&p.key, &["at", "yaw"]);
+                    return None;
+                }
+            }
+        }
+        Some(robot)
+    }
+
     fn camera(&mut self, name: &Ident, props: &[Prop]) -> Option<ir::Camera> {
         let mut cam = ir::Camera {
             name: self.sym(&name.name),
             position: [0.0, 0.0, 1.0],
             resolution: [320, 240],
             noise: None,
+            fov: ir::DEFAULT_FOV,
         };
         for p in props {
             match p.key.name.as_str() {
@@ -159,8 +186,20 @@ impl<'p> Checker<'p> {
                     cam.resolution = [v[0] as u32, v[1] as u32];
                 }
                 "noise" => cam.noise = Some(self.noise(&p.value)?),
+                "fov" => {
+                    let f = self.num(&p.value, "a field of view in degrees")?;
+                    if !(1.0..=170.0).contains(&f) {
+                        self.err(
+                            "E0512",
+                            p.value.span(),
+                            "a field of view is between 1 and 170 degrees",
+                        );
+                        return None;
+                    }
+                    cam.fov = f;
+                }
                 _ => {
-                    self.unknown_key(&p.key, &["at", "resolution", "noise"]);
+                    self.unknown_key(&p.key, &["at", "resolution", "noise", "fov"]);
                     return None;
                 }
             }

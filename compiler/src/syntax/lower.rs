@@ -734,7 +734,9 @@ impl Cx<'_> {
         Some(match rule {
             Rule::robot_entry => {
                 skip(&mut it);
-                SceneEntry::Robot(self.string(&it.next()?), span)
+                let path = self.string(&it.next()?);
+                let props = it.map(|p| self.prop(p)).collect::<Option<_>>()?;
+                SceneEntry::Robot { path, props, span }
             }
             Rule::camera_entry => {
                 skip(&mut it);

@@ -35,6 +35,26 @@ pub struct Camera {
     pub resolution: [u32; 2],
     /// Pixel noise.
     pub noise: Option<Noise>,
+    /// The horizontal field of view (degrees). The camera is a pinhole
+    /// looking straight down (−z), image columns along +x, rows along −y.
+    pub fov: f64,
+}
+
+/// The horizontal field of view of a camera that sets none (degrees).
+pub const DEFAULT_FOV: f64 = 50.0;
+
+/// The robot of a scene: its URDF file and where its root link stands.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Robot {
+    /// The URDF file, as written (relative to the file it is written in).
+    pub path: String,
+    /// Where the URDF's root link's origin stands (metres).
+    pub position: [f64; 3],
+    /// The root's rotation about the vertical (degrees, counter-clockwise
+    /// seen from above). At yaw 0 the URDF's +x is the world's +x.
+    pub yaw: f64,
+    /// The `robot` entry.
+    pub span: Option<Span>,
 }
 
 /// A shape for the simulator.
@@ -86,8 +106,8 @@ pub struct Placement {
 pub struct Scene {
     /// Name.
     pub name: Symbol,
-    /// URDF path of the robot, as written (relative to the file it is written in).
-    pub robot: Option<String>,
+    /// The robot.
+    pub robot: Option<Robot>,
     /// The camera.
     pub camera: Option<Camera>,
     /// Objects.

@@ -1,0 +1,300 @@
+//! Driving the arm in the physics: joint position motors, joint paths from
+//! Cartesian waypoints by inverse kinematics, the fingers, contacts.
+//!
+//! A motion is planned whole before anything moves: every waypoint of the
+//! tool point's path (spaced at most [`SPACING`]) is solved by
+//! [`crate::kin::Chain::solve`], seeded with the previous solution, so an
+//! unreachable target is reported before the arm starts. The joint path is
+//! then streamed to the motors at the motion's speed, one interpolated
+//! target per physics step, and the motion ends when the tool point has
+//! settled near its last waypoint (or times out). Motors are rapier's
+//! acceleration-based position motors (stiffness 10⁴, damping 400: they
+//! settled 45° steps in about 0.2 s without overshoot; `../shared`'s
+//! SIM-NOTES measured them), the fingers force-based (a squeeze capped at
+//! [`GRIP_FORCE`]).
+
+use crate::kin::{DOF, Target};
+use crate::world::{Robot, World};
+use faber_world::Failure;
+use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion, Vector3};
+use rapier3d::prelude::*;
+
+/// The largest distance between two waypoints of a path (metres).
+pub const SPACING: f64 = 0.01;
+/// The largest turn between two waypoints (radians).
+pub const TURN: f64 = 0.05;
+/// The arm motors' stiffness and damping.
+pub const ARM_MOTOR: (f32, f32) = (10_000.0, 400.0);
+/// The finger motors' stiffness (N/m) and damping.
+pub const FINGER_MOTOR: (f32, f32) = (2000.0, 50.0);
+/// The fingers' squeeze (N).
+pub const GRIP_FORCE: f32 = 20.0;
+/// How near the tool point must settle to the end of a motion (metres).
+pub const SETTLED: f64 = 0.004;
+
+/// How far from the end of a motion the tool point may stay when the
+/// motion has run its time (metres); further, the motion timed out.
+pub const BLOCKED: f64 = 0.015;
+
+/// A rapier pose as an isometry.
+pub fn iso(p: &Pose) -> Isometry3<f64> {
+    let t = p.translation;
+    let r = p.rotation;
+    Isometry3::from_parts(
+        Translation3::new(f64::from(t.x), f64::from(t.y), f64::from(t.z)),
+        UnitQuaternion::new_normalize(Quaternion::new(
+            f64::from(r.w),
+            f64::from(r.x),
+            f64::from(r.y),
+            f64::from(r.z),
+        )),
+    )
+}
+
+/// An isometry as a rapier pose.
+pub fn pose(i: &Isometry3<f64>) -> Pose {
+    let t = i.translation.vector;
+    let q = i.rotation.quaternion();
+    Pose::from_parts(
+        Vec3::new(t.x as f32, t.y as f32, t.z as f32),
+        Rotation::from_xyzw(q.i as f32, q.j as f32, q.k as f32, q.w as f32),
+    )
+}
+
+impl World {
+    fn robot_ref(&self) -> Result<&Robot, Failure> {
+        self.robot
+            .as_ref()
+            .ok_or_else(|| Failure::BadCall("the scene has no robot".into()))
+    }
+
+    /// The arm's joint values now.
+    pub fn arm_q(&self) -> [f64; DOF] {
+        let mut q = [0.0; DOF];
+        if let Some(r) = &self.robot {
+            for (v, h) in q.iter_mut().zip(&r.joints) {
+                if let Some((mb, id)) = self.physics.multibody_joints.get(*h)
+                    && let Some(link) = mb.link(id)
+                {
+                    *v = f64::from(link.joint().coords()[3]);
+                }
+            }
+        }
+        q
+    }
+
+    /// Each finger's closing (0 open, the stroke closed).
+    pub fn finger_q(&self) -> [f64; 2] {
+        let mut q = [0.0; 2];
+        if let Some(r) = &self.robot {
+            for (v, h) in q.iter_mut().zip(&r.fingers) {
+                if let Some((mb, id)) = self.physics.multibody_joints.get(*h)
+                    && let Some(link) = mb.link(id)
+                {
+                    *v = f64::from(link.joint().coords()[0]);
+                }
+            }
+        }
+        q
+    }
+
+    /// The tool point's pose now (by the kinematics from the joint values).
+    pub fn tcp(&self) -> Option<Isometry3<f64>> {
+        self.robot.as_ref().map(|r| r.chain.tcp(&self.arm_q()))
+    }
+
+    /// Sets the arm motors' targets.
+    pub fn set_arm_targets(&mut self, q: &[f64; DOF]) {
+        let Some(r) = &self.robot else { return };
+        for (h, v) in r.joints.iter().zip(q) {
+            if let Some((mb, id)) = self.physics.multibody_joints.get_mut(*h)
+                && let Some(link) = mb.link_mut(id)
+            {
+                let d = &mut link.joint.data;
+                d.set_motor_model(JointAxis::AngX, MotorModel::AccelerationBased);
+                d.set_motor_position(JointAxis::AngX, *v as f32, ARM_MOTOR.0, ARM_MOTOR.1);
+            }
+        }
+    }
+
+    /// Drives the fingers toward `closing` (0 open … the stroke closed).
+    pub fn set_fingers(&mut self, closing: f64) {
+        let Some(r) = &self.robot else { return };
+        for h in r.fingers {
+            if let Some((mb, id)) = self.physics.multibody_joints.get_mut(h)
+                && let Some(link) = mb.link_mut(id)
+            {
+                let d = &mut link.joint.data;
+                d.set_motor_model(JointAxis::LinX, MotorModel::ForceBased);
+                d.set_motor_position(JointAxis::LinX, closing as f32, FINGER_MOTOR.0, FINGER_MOTOR.1);
+                d.set_motor_max_force(JointAxis::LinX, GRIP_FORCE);
+            }
+        }
+    }
+
+    /// Puts the arm at `q` at once, at rest, its motors holding it there.
+    pub fn teleport_arm(&mut self, q: &[f64; DOF]) {
+        let Some(r) = &self.robot else { return };
+        let now = self.arm_q();
+        let handles = r.joints;
+        let Some((mb, _)) = self.physics.multibody_joints.get_mut(handles[0]) else {
+            return;
+        };
+        mb.forward_kinematics(&self.physics.bodies, true);
+        let mut disp = vec![0.0f32; mb.ndofs()];
+        for (i, h) in handles.iter().enumerate() {
+            let Some((_, id)) = self.physics.multibody_joints.get(*h) else {
+                continue;
+            };
+            let Some((mb, _)) = self.physics.multibody_joints.get(handles[0]) else {
+                continue;
+            };
+            if let Some(link) = mb.link(id)
+                && let Some(slot) = disp.get_mut(link.assembly_id())
+            {
+                *slot = (q[i] - now[i]) as f32;
+            }
+        }
+        if let Some((mb, _)) = self.physics.multibody_joints.get_mut(handles[0]) {
+            mb.apply_displacements(&disp);
+            mb.generalized_velocity_mut().fill(0.0);
+            mb.forward_kinematics(&self.physics.bodies, false);
+            mb.update_rigid_bodies(&mut self.physics.bodies, true);
+        }
+        self.set_arm_targets(q);
+    }
+
+    /// Whether colliders `a` and `b` touch now.
+    pub fn touching(&self, a: ColliderHandle, b: ColliderHandle) -> bool {
+        self.physics
+            .narrow_phase
+            .contact_pair(a, b)
+            .is_some_and(|p| p.has_any_active_contact())
+    }
+
+    /// The distance between colliders `a` and `b` (0 when they overlap).
+    pub fn gap(&self, a: ColliderHandle, b: ColliderHandle) -> f64 {
+        let (Some(ca), Some(cb)) = (self.physics.colliders.get(a), self.physics.colliders.get(b))
+        else {
+            return f64::INFINITY;
+        };
+        rapier3d::parry::query::distance(ca.position(), ca.shape(), cb.position(), cb.shape())
+            .map_or(f64::INFINITY, |d| f64::from(d.distance))
+    }
+
+    /// The first object the arm (its links other than the fingers) touches,
+    /// other than `ignore` (the held tool): the link's name and the object.
+    pub fn arm_contact(&self, ignore: Option<ColliderHandle>) -> Option<(String, faber_ir::ir::Symbol)> {
+        let r = self.robot.as_ref()?;
+        for (link, c) in &r.colliders {
+            if r.finger_colliders.contains(c) {
+                continue;
+            }
+            for b in &self.bodies {
+                if Some(b.collider) != ignore && self.touching(*c, b.collider) {
+                    return Some((link.clone(), b.object));
+                }
+            }
+        }
+        None
+    }
+
+    /// Plans the joint path through `waypoints` from the arm's pose now:
+    /// every waypoint solved, or the first unreachable one is the failure.
+    pub fn plan_path(&self, waypoints: &[Target]) -> Result<Vec<[f64; DOF]>, Failure> {
+        let r = self.robot_ref()?;
+        let mut seed = self.arm_q();
+        let mut from = r.chain.tcp(&seed);
+        let mut out = vec![];
+        for t in waypoints {
+            let d = (t.position - from.translation.vector).norm();
+            let a = (t.rotation * from.rotation.inverse()).angle();
+            let n = ((d / SPACING).max(a / TURN).ceil() as usize).max(1);
+            let start = from;
+            for k in 1..=n {
+                let s = k as f64 / n as f64;
+                let target = Target {
+                    position: start.translation.vector.lerp(&t.position, s),
+                    rotation: start.rotation.slerp(&t.rotation, s),
+                };
+                let q = r.chain.solve(&target, &seed).ok_or(Failure::Unreachable)?;
+                // A jump in joint space between close waypoints would swing
+                // the arm through the scene: no such path.
+                if crate::kin::dist(&q, &seed) > 0.6 && !out.is_empty() {
+                    return Err(Failure::Unreachable);
+                }
+                out.push(q);
+                seed = q;
+            }
+            from = Isometry3::from_parts(Translation3::from(t.position), t.rotation);
+        }
+        Ok(out)
+    }
+
+    /// Streams a joint path to the motors at `speed` (metres per second of
+    /// the tool point, about [`SPACING`] per waypoint), steps the physics,
+    /// and waits for the tool point to settle. `during` is called after every
+    /// step and may stop the motion with a failure.
+    pub fn follow(
+        &mut self,
+        path: &[[f64; DOF]],
+        speed: f64,
+        during: &mut dyn FnMut(&World) -> Option<Failure>,
+    ) -> Result<(), Failure> {
+        let Some(&last) = path.last() else {
+            return Ok(());
+        };
+        let per = ((SPACING / speed) / crate::world::DT).ceil().max(1.0) as usize;
+        let mut prev = self.arm_q();
+        for q in path {
+            for k in 1..=per {
+                let s = k as f64 / per as f64;
+                let mut t = [0.0; DOF];
+                for i in 0..DOF {
+                    t[i] = prev[i] + (q[i] - prev[i]) * s;
+                }
+                self.set_arm_targets(&t);
+                self.step();
+                if let Some(f) = during(self) {
+                    return Err(f);
+                }
+            }
+            prev = *q;
+        }
+        let goal = self.robot_ref()?.chain.tcp(&last).translation.vector;
+        for _ in 0..(0.75 / crate::world::DT) as usize {
+            self.step();
+            if let Some(f) = during(self) {
+                return Err(f);
+            }
+            let now = self.tcp().map(|t| t.translation.vector).unwrap_or(goal);
+            if (now - goal).norm() < SETTLED {
+                return Ok(());
+            }
+        }
+        // Pressed against what it rests on, or sagging under a load, the
+        // hand may stay a little off its goal; far off, it is blocked.
+        let now = self.tcp().map(|t| t.translation.vector).unwrap_or(goal);
+        if (now - goal).norm() < BLOCKED {
+            Ok(())
+        } else {
+            Err(Failure::Timeout)
+        }
+    }
+
+    /// Steps the physics for `seconds` with the motors holding.
+    pub fn wait(&mut self, seconds: f64) {
+        for _ in 0..(seconds / crate::world::DT).ceil() as usize {
+            self.step();
+        }
+    }
+}
+
+/// A target for the tool point at `p` with the hand down across a handle
+/// of yaw `yaw` (degrees).
+pub fn down_at(p: Vector3<f64>, yaw: f64) -> Target {
+    Target {
+        position: p,
+        rotation: crate::kin::Chain::down(yaw),
+    }
+}

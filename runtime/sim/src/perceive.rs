@@ -1,0 +1,1019 @@
+//! Perception: the paper's algorithm 4 (section 5.2) on an overhead view.
+//!
+//! 1. Gaussian smoothing, then Canny edges (imageproc).
+//! 2. Regions: the pixels enclosed by edges, grown from seeds over
+//!    4-connected non-edge pixels whose smoothed intensity stays near the
+//!    region's mean (so a gap in an edge line does not join two objects of
+//!    different shades: touching objects come apart).
+//! 3. The outer contour of each region (`imageproc::contours::find_contours`)
+//!    and its geometric features: the minimum-area rectangle
+//!    (`min_area_rect`, refined over the convex hull's edges), its long and
+//!    short sides, the rectangularity (area over rectangle area), the
+//!    convexity (area over hull area) and the perimeter.
+//! 4. Each region is classified by its shape, not its intensity: a cube is
+//!    a compact square of the cube's size; a tube wall a long, thin, full
+//!    rectangle of the tube's length and wall thickness (the tube seen from
+//!    above is two such strips, its open channel between them; its extent
+//!    is their union, the tube's outer box); a tool an L (a long handle with
+//!    a hook at one end: low rectangularity, a long side of the handle's
+//!    length); the table the large rectangle of the table's size.
+//! 5. A tool is split into its handle (the full-length strip along one long
+//!    side of its rectangle) and its hook (the rest); the hook's reach
+//!    (width across the handle), thickness (along it) and side (left or
+//!    right of the handle looking toward the hook's end) name the tool: the
+//!    best overall assignment of detections to the scene's tools.
+//!
+//! Pixels become world coordinates through the camera model
+//! ([`CameraModel::unproject`]) on the plane of each object's top face.
+//! Those heights are priors from the scene, not measured: a cube's top is
+//! its placement's z plus half its size z, the tube's likewise, a tool's is
+//! its handle's top (placement z plus half the handle's height) and the
+//! table's is z = 0. The scene also gives the sizes used to recognise and
+//! name objects; every position is measured from the image.
+//!
+//! The table's extent is measured from its visible border (the outer
+//! contour of its region), and only reported when the table lies wholly in
+//! view (its region does not touch the image border).
+
+use crate::camera::{CameraModel, shades};
+use faber_ir::ir::{Bar, Camera, Domain, Extent, Scene, Shape, State, Symbol};
+use image::GrayImage;
+use imageproc::contours::{BorderType, find_contours};
+use imageproc::edges::canny;
+use imageproc::filter::gaussian_blur_f32;
+use imageproc::geometry::{convex_hull, min_area_rect};
+use imageproc::point::Point;
+
+/// The standard deviation of the smoothing before Canny (pixels; Canny
+/// smooths again with σ = 1.4).
+pub const SMOOTHING: f32 = 1.2;
+/// Canny's hysteresis thresholds (Sobel gradient magnitude).
+pub const CANNY_LOW: f32 = 30.0;
+/// See [`CANNY_LOW`].
+pub const CANNY_HIGH: f32 = 70.0;
+/// The smoothing of the image whose intensities regions are grown on.
+const REGION_SMOOTHING: f32 = 2.0;
+/// How far (8-bit levels) a pixel may lie from its region's mean.
+const REGION_SPREAD: f32 = 30.0;
+/// Regions with fewer pixels are noise.
+const MIN_PIXELS: usize = 12;
+/// How far the true outline lies outside the outermost region pixel's
+/// centre (pixels): half a pixel, plus the edge line the region stops at.
+pub const INFLATE: f64 = 1.5;
+
+/// What a scene placement is to perception.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Role {
+    /// The table: the largest box whose top is at or below z = 0.
+    Table,
+    /// The tube (a [`Shape::Tube`]).
+    Tube,
+    /// A box on the table.
+    Cube,
+    /// A tool.
+    Tool,
+    /// Anything else.
+    Other,
+}
+
+impl Role {
+    /// The shade the simulator renders it in.
+    pub fn shade(self) -> f32 {
+        match self {
+            Role::Table => shades::TABLE,
+            Role::Tube => shades::TUBE,
+            Role::Cube => shades::CUBE,
+            Role::Tool => shades::TOOL,
+            Role::Other => shades::OTHER,
+        }
+    }
+}
+
+/// The role of each placement of a scene, in order.
+pub fn roles(domain: &Domain, scene: &Scene) -> Vec<Role> {
+    let top = |p: &faber_ir::ir::Placement| p.size.map(|s| p.position[2] + s[2] / 2.0);
+    let table = scene
+        .placements
+        .iter()
+        .enumerate()
+        .filter(|(_, p)| p.shape == Shape::Box && top(p).is_some_and(|t| t <= 1e-3))
+        .max_by(|(_, a), (_, b)| {
+            let area = |p: &faber_ir::ir::Placement| p.size.map_or(0.0, |s| s[0] * s[1]);
+            area(a).total_cmp(&area(b))
+        })
+        .map(|(i, _)| i);
+    scene
+        .placements
+        .iter()
+        .enumerate()
+        .map(|(i, p)| match p.shape {
+            _ if Some(i) == table => Role::Table,
+            Shape::Tube { .. } => Role::Tube,
+            Shape::Tool => Role::Tool,
+            Shape::Box if domain.tools.iter().any(|t| t.name == p.object) => Role::Tool,
+            Shape::Box if p.size.is_some() && top(p).is_some_and(|t| t > 1e-3) => Role::Cube,
+            Shape::Box => Role::Other,
+        })
+        .collect()
+}
+
+/// The class of a detection.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Class {
+    /// The table.
+    Table,
+    /// The tube (both walls).
+    Tube,
+    /// A cube.
+    Cube,
+    /// A tool (handle and hook).
+    Tool,
+}
+
+/// What a tool's hook measures.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Hook {
+    /// How far it reaches out from the handle's side (metres).
+    pub reach: f64,
+    /// Its size along the handle (metres).
+    pub thickness: f64,
+    /// +1 right of the handle, −1 left, looking toward the hook's end.
+    pub side: i8,
+}
+
+/// One object found in the image.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Detection {
+    /// The object's name (a tool's name for a tool).
+    pub name: String,
+    /// The object's symbol.
+    pub object: Symbol,
+    /// Its class.
+    pub class: Class,
+    /// Its extent in the world (for a tool, of the whole tool).
+    pub extent: Extent,
+    /// The height of the plane it was back-projected onto (its top).
+    pub z: f64,
+    /// The corners of its minimum-area rectangle in the image (pixels; for
+    /// the tube, of the union's box).
+    pub corners: [[f64; 2]; 4],
+    /// A tool's parts with their extents (empty for other classes).
+    pub parts: Vec<(Symbol, Extent)>,
+    /// A tool's hook as measured.
+    pub hook: Option<Hook>,
+}
+
+/// What perception found.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Perceived {
+    /// The primitive state (named after the scene): the table, the tube,
+    /// the cubes and the tools' parts that were found, in that order.
+    pub state: State,
+    /// Every detection.
+    pub detections: Vec<Detection>,
+}
+
+/// Why perception failed.
+#[derive(Debug, Clone, PartialEq)]
+pub enum PerceptionError {
+    /// The camera has no pinhole model (empty resolution or a field of
+    /// view not strictly between 0 and 180 degrees).
+    BadCamera,
+    /// The image is not of the camera's resolution.
+    ImageSize {
+        /// The camera's resolution.
+        expected: [u32; 2],
+        /// The image's size.
+        found: [u32; 2],
+    },
+    /// No object of the scene was recognised.
+    NothingFound,
+}
+
+impl std::fmt::Display for PerceptionError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            PerceptionError::BadCamera => write!(f, "the camera has no pinhole model"),
+            PerceptionError::ImageSize { expected, found } => write!(
+                f,
+                "the image is {}x{} but the camera's resolution is {}x{}",
+                found[0], found[1], expected[0], expected[1]
+            ),
+            PerceptionError::NothingFound => write!(f, "no object of the scene was found"),
+        }
+    }
+}
+
+impl std::error::Error for PerceptionError {}
+
+/// A tool of the scene as perception expects it.
+#[derive(Debug, Clone)]
+struct ToolPrior {
+    name: Symbol,
+    handle: (Symbol, Bar),
+    hook: (Symbol, Bar),
+    side: i8,
+    top: f64,
+}
+
+/// What the scene tells perception.
+#[derive(Debug, Clone, Default)]
+struct Priors {
+    table: Option<(Symbol, [f64; 3])>,
+    tube: Option<(Symbol, [f64; 3], f64, f64)>,
+    cubes: Vec<(Symbol, [f64; 3], f64, [f64; 2])>,
+    tools: Vec<ToolPrior>,
+}
+
+impl Priors {
+    fn of(domain: &Domain, scene: &Scene) -> Priors {
+        let mut out = Priors::default();
+        for (p, role) in scene.placements.iter().zip(roles(domain, scene)) {
+            match (role, p.size, p.shape) {
+                (Role::Table, Some(s), _) => out.table = Some((p.object, s)),
+                (Role::Tube, Some(s), Shape::Tube { wall }) => {
+                    out.tube = Some((p.object, s, wall, p.position[2] + s[2] / 2.0));
+                }
+                (Role::Cube, Some(s), _) => out.cubes.push((
+                    p.object,
+                    s,
+                    p.position[2] + s[2] / 2.0,
+                    [p.position[0], p.position[1]],
+                )),
+                (Role::Tool, _, _) => {
+                    let Some(t) = domain.tools.iter().find(|t| t.name == p.object) else {
+                        continue;
+                    };
+                    let (Some(h), Some(k)) = (t.parts.first(), t.parts.get(1)) else {
+                        continue;
+                    };
+                    let side = k.attachment.as_ref().map_or(0, |a| domain.attach_frame(a).side);
+                    out.tools.push(ToolPrior {
+                        name: t.name,
+                        handle: (h.object, h.bar),
+                        hook: (k.object, k.bar),
+                        side,
+                        top: p.position[2] + h.bar.height / 2.0,
+                    });
+                }
+                _ => {}
+            }
+        }
+        out
+    }
+}
+
+/// A region of the image: its pixels and the features of its outline.
+#[derive(Debug, Clone)]
+struct Region {
+    /// Its pixels' centres (pixel coordinates).
+    pixels: Vec<[f64; 2]>,
+    /// Its outer contour's points' centres.
+    contour: Vec<[f64; 2]>,
+    /// Whether it touches the image border.
+    border: bool,
+    /// The unit vector of its rectangle's long side (pixels).
+    u: [f64; 2],
+    /// Its extent along `u` and across it (`v = (-u.y, u.x)`), of pixel
+    /// centres: `[smin, smax, tmin, tmax]`.
+    span: [f64; 4],
+    /// Pixel count over the rectangle's area (both of whole pixels).
+    rectangularity: f64,
+    /// Pixel count over the convex hull's area.
+    convexity: f64,
+}
+
+impl Region {
+    /// The long and short sides of its rectangle (pixels, outline inflated).
+    fn sides(&self) -> (f64, f64) {
+        (
+            self.span[1] - self.span[0] + 2.0 * INFLATE,
+            self.span[3] - self.span[2] + 2.0 * INFLATE,
+        )
+    }
+
+    /// The AABB of its pixels, inflated to the outline (pixels:
+    /// `[umin, vmin, umax, vmax]`).
+    fn bbox(&self) -> [f64; 4] {
+        let mut b = [f64::INFINITY, f64::INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY];
+        for p in &self.contour {
+            b = [b[0].min(p[0]), b[1].min(p[1]), b[2].max(p[0]), b[3].max(p[1])];
+        }
+        [b[0] - INFLATE, b[1] - INFLATE, b[2] + INFLATE, b[3] + INFLATE]
+    }
+
+    /// The corners of its rectangle, inflated (pixels).
+    fn corners(&self) -> [[f64; 2]; 4] {
+        let [s0, s1, t0, t1] = self.span;
+        let (u, v) = (self.u, [-self.u[1], self.u[0]]);
+        let at = |s: f64, t: f64| [s * u[0] + t * v[0], s * u[1] + t * v[1]];
+        let i = INFLATE;
+        [
+            at(s0 - i, t0 - i),
+            at(s1 + i, t0 - i),
+            at(s1 + i, t1 + i),
+            at(s0 - i, t1 + i),
+        ]
+    }
+}
+
+/// Perceives the objects of `scene` in a view of it taken by `camera`; see
+/// the module documentation.
+pub fn perceive(
+    image: &GrayImage,
+    camera: &Camera,
+    domain: &Domain,
+    scene: &Scene,
+) -> Result<Perceived, PerceptionError> {
+    let model = CameraModel::new(camera).ok_or(PerceptionError::BadCamera)?;
+    let found = [image.width(), image.height()];
+    if found != camera.resolution {
+        return Err(PerceptionError::ImageSize {
+            expected: camera.resolution,
+            found,
+        });
+    }
+    if found[0] < 3 || found[1] < 3 {
+        return Err(PerceptionError::NothingFound);
+    }
+    let priors = Priors::of(domain, scene);
+    let smooth = gaussian_blur_f32(image, SMOOTHING);
+    let edges = canny(&smooth, CANNY_LOW, CANNY_HIGH);
+    let level = gaussian_blur_f32(image, REGION_SMOOTHING);
+    let regions = regions(&edges, &level);
+    let detections = classify(&regions, &model, &priors, domain);
+    if detections.is_empty() {
+        return Err(PerceptionError::NothingFound);
+    }
+    let mut extents = vec![];
+    for class in [Class::Table, Class::Tube, Class::Cube] {
+        for d in detections.iter().filter(|d| d.class == class) {
+            extents.push((d.object, d.extent));
+        }
+    }
+    for t in &priors.tools {
+        if let Some(d) = detections
+            .iter()
+            .find(|d| d.class == Class::Tool && d.object == t.name)
+        {
+            extents.extend(d.parts.iter().copied());
+        }
+    }
+    Ok(Perceived {
+        state: State {
+            name: scene.name,
+            extents,
+        },
+        detections,
+    })
+}
+
+/// The regions of the image: grown over non-edge pixels (4-connected) near
+/// their mean level, with their outlines' features.
+fn regions(edges: &GrayImage, level: &GrayImage) -> Vec<Region> {
+    let (w, h) = (edges.width() as usize, edges.height() as usize);
+    let edge = edges.as_raw();
+    let lv = level.as_raw();
+    let mut label = vec![0u32; w * h];
+    let mut out = vec![];
+    let mut stack = vec![];
+    let mut next = 0u32;
+    for seed in 0..w * h {
+        if label[seed] != 0 || edge[seed] != 0 {
+            continue;
+        }
+        next += 1;
+        let (sx, sy) = (seed % w, seed / w);
+        let (mut sum, mut n) = (0.0f32, 0.0f32);
+        for y in sy.saturating_sub(1)..(sy + 2).min(h) {
+            for x in sx.saturating_sub(1)..(sx + 2).min(w) {
+                if edge[y * w + x] == 0 {
+                    sum += f32::from(lv[y * w + x]);
+                    n += 1.0;
+                }
+            }
+        }
+        let mean0 = sum / n.max(1.0);
+        let (mut sum, mut n) = (mean0, 1.0f32);
+        let mut pixels = vec![];
+        label[seed] = next;
+        stack.push(seed);
+        while let Some(i) = stack.pop() {
+            pixels.push(i);
+            sum += f32::from(lv[i]);
+            n += 1.0;
+            let (x, y) = (i % w, i / w);
+            let mean = sum / n;
+            let mut visit = |j: usize| {
+                if label[j] == 0 && edge[j] == 0 && (f32::from(lv[j]) - mean).abs() < REGION_SPREAD
+                {
+                    label[j] = next;
+                    stack.push(j);
+                }
+            };
+            if x > 0 {
+                visit(i - 1);
+            }
+            if x + 1 < w {
+                visit(i + 1);
+            }
+            if y > 0 {
+                visit(i - w);
+            }
+            if y + 1 < h {
+                visit(i + w);
+            }
+        }
+        if pixels.len() < MIN_PIXELS {
+            continue;
+        }
+        if let Some(r) = region(&pixels, [w, h]) {
+            out.push(r);
+        }
+    }
+    out
+}
+
+/// The features of one region (its label in `label`).
+fn region(pixels: &[usize], [w, h]: [usize; 2]) -> Option<Region> {
+    let (mut x0, mut y0, mut x1, mut y1) = (usize::MAX, usize::MAX, 0, 0);
+    for &i in pixels {
+        let (x, y) = (i % w, i / w);
+        x0 = x0.min(x);
+        y0 = y0.min(y);
+        x1 = x1.max(x);
+        y1 = y1.max(y);
+    }
+    let border = x0 == 0 || y0 == 0 || x1 + 1 == w || y1 + 1 == h;
+    let (cw, ch) = (x1 - x0 + 3, y1 - y0 + 3);
+    let mut mask = GrayImage::new(cw as u32, ch as u32);
+    for &i in pixels {
+        let (x, y) = (i % w, i / w);
+        mask.put_pixel((x - x0 + 1) as u32, (y - y0 + 1) as u32, image::Luma([255]));
+    }
+    let contours = find_contours::<i32>(&mask);
+    let outer = contours
+        .iter()
+        .filter(|c| c.border_type == BorderType::Outer && c.parent.is_none())
+        .max_by_key(|c| c.points.len())?;
+    let shift = |p: &Point<i32>| {
+        [
+            f64::from(p.x) + x0 as f64 - 1.0 + 0.5,
+            f64::from(p.y) + y0 as f64 - 1.0 + 0.5,
+        ]
+    };
+    let contour: Vec<[f64; 2]> = outer.points.iter().map(shift).collect();
+    let pts: Vec<Point<f64>> = contour.iter().map(|p| Point::new(p[0], p[1])).collect();
+    let hull = convex_hull(pts.clone());
+    let rough = if pts.len() >= 3 {
+        let r = min_area_rect(&pts);
+        let (dx, dy) = (r[1].x - r[0].x, r[1].y - r[0].y);
+        dy.atan2(dx)
+    } else {
+        0.0
+    };
+    // Refine the angle over the hull's edges near the rough one.
+    let mut best = (f64::INFINITY, rough);
+    let mut candidates = vec![rough];
+    for k in 0..hull.len() {
+        let (a, b) = (hull[k], hull[(k + 1) % hull.len()]);
+        candidates.push((b.y - a.y).atan2(b.x - a.x));
+    }
+    for a in candidates {
+        let (c, s) = (a.cos(), a.sin());
+        let sp = span(&contour, [c, s]);
+        let area = (sp[1] - sp[0] + 1.0) * (sp[3] - sp[2] + 1.0);
+        if area < best.0 - 1e-9 {
+            best = (area, a);
+        }
+    }
+    let (c, s) = (best.1.cos(), best.1.sin());
+    let mut u = [c, s];
+    let mut sp = span(&contour, u);
+    if sp[3] - sp[2] > sp[1] - sp[0] {
+        u = [s, -c];
+        sp = span(&contour, u);
+    }
+    let hull_pts: Vec<[f64; 2]> = hull.iter().map(|p| [p.x, p.y]).collect();
+    let hull_area = polygon_area(&hull_pts) + perimeter(&hull_pts) / 2.0 + 1.0;
+    let n = pixels.len() as f64;
+    Some(Region {
+        pixels: pixels
+            .iter()
+            .map(|&i| [(i % w) as f64 + 0.5, (i / w) as f64 + 0.5])
+            .collect(),
+        contour,
+        border,
+        u,
+        span: sp,
+        rectangularity: n / best.0,
+        convexity: n / hull_area,
+    })
+}
+
+/// `[smin, smax, tmin, tmax]` of points along `u` and `v = (-u.y, u.x)`.
+fn span(points: &[[f64; 2]], u: [f64; 2]) -> [f64; 4] {
+    let mut out = [f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY];
+    for p in points {
+        let s = p[0] * u[0] + p[1] * u[1];
+        let t = -p[0] * u[1] + p[1] * u[0];
+        out = [out[0].min(s), out[1].max(s), out[2].min(t), out[3].max(t)];
+    }
+    out
+}
+
+/// The area of a simple polygon.
+fn polygon_area(p: &[[f64; 2]]) -> f64 {
+    let n = p.len();
+    (0..n)
+        .map(|i| {
+            let (a, b) = (p[i], p[(i + 1) % n]);
+            a[0] * b[1] - b[0] * a[1]
+        })
+        .sum::<f64>()
+        .abs()
+        / 2.0
+}
+
+/// The perimeter of a closed polygon.
+fn perimeter(p: &[[f64; 2]]) -> f64 {
+    let n = p.len();
+    (0..n)
+        .map(|i| {
+            let (a, b) = (p[i], p[(i + 1) % n]);
+            (b[0] - a[0]).hypot(b[1] - a[1])
+        })
+        .sum()
+}
+
+/// An image box `[umin, vmin, umax, vmax]` as a world extent at height `z`.
+fn to_extent(model: &CameraModel, b: [f64; 4], z: f64) -> Extent {
+    let p = model.unproject([b[0], b[3]], z);
+    let q = model.unproject([b[2], b[1]], z);
+    Extent {
+        xmin: p[0].min(q[0]),
+        ymin: p[1].min(q[1]),
+        xmax: p[0].max(q[0]),
+        ymax: p[1].max(q[1]),
+    }
+}
+
+/// The smallest extent holding both.
+fn union(a: Extent, b: Extent) -> Extent {
+    Extent {
+        xmin: a.xmin.min(b.xmin),
+        ymin: a.ymin.min(b.ymin),
+        xmax: a.xmax.max(b.xmax),
+        ymax: a.ymax.max(b.ymax),
+    }
+}
+
+/// Whether `x` lies within `rel` (a fraction) of `want`.
+fn near(x: f64, want: f64, rel: f64) -> bool {
+    (x - want).abs() <= rel * want
+}
+
+/// The corners of an image box.
+fn box_corners(b: [f64; 4]) -> [[f64; 2]; 4] {
+    [[b[0], b[1]], [b[2], b[1]], [b[2], b[3]], [b[0], b[3]]]
+}
+
+/// A measured tool before naming.
+struct ToolSeen {
+    region: usize,
+    handle: Extent,
+    hook: Extent,
+    measure: Hook,
+    z: f64,
+}
+
+/// Classifies the regions and names the detections.
+fn classify(regions: &[Region], model: &CameraModel, priors: &Priors, domain: &Domain) -> Vec<Detection> {
+    let mut out = vec![];
+    // The table: the largest region of its size wholly in view.
+    if let Some((obj, size)) = priors.table {
+        let s = model.pixels_per_metre(0.0);
+        let best = regions
+            .iter()
+            .filter(|r| !r.border)
+            .filter(|r| {
+                let (l, w) = r.sides();
+                let (a, b) = (size[0].max(size[1]) * s, size[0].min(size[1]) * s);
+                near(l, a, 0.1) && near(w, b, 0.1)
+            })
+            .max_by_key(|r| r.contour.len());
+        if let Some(r) = best {
+            out.push(Detection {
+                name: domain.name(obj).to_string(),
+                object: obj,
+                class: Class::Table,
+                extent: world_rect(model, r, 0.0).footprint(model, 0.0, -size[2]).extent(),
+                z: 0.0,
+                corners: r.corners(),
+                parts: vec![],
+                hook: None,
+            });
+        }
+    }
+    // The tube: two walls.
+    if let Some((obj, size, wall, top)) = priors.tube {
+        let s = model.pixels_per_metre(top);
+        let length = size[0].max(size[1]);
+        let walls: Vec<&Region> = regions
+            .iter()
+            .filter(|r| !r.border && r.rectangularity > 0.75)
+            .filter(|r| {
+                let (l, w) = r.sides();
+                near(l, length * s, 0.15) && w >= 0.4 * wall * s && w <= 2.5 * wall * s
+            })
+            .collect();
+        let wall_ext = |r: &Region| {
+            world_rect(model, r, top)
+                .footprint(model, top, top - size[2])
+                .extent()
+        };
+        // The pair whose union is nearest the tube's size.
+        let mut best: Option<(f64, usize, usize)> = None;
+        for i in 0..walls.len() {
+            for j in i + 1..walls.len() {
+                let e = union(wall_ext(walls[i]), wall_ext(walls[j]));
+                let (ex, ey) = (e.xmax - e.xmin, e.ymax - e.ymin);
+                let cost = (ex.max(ey) - size[0].max(size[1])).abs()
+                    + (ex.min(ey) - size[0].min(size[1])).abs();
+                if best.is_none_or(|b| cost < b.0) {
+                    best = Some((cost, i, j));
+                }
+            }
+        }
+        if let Some((cost, i, j)) = best
+            && cost < 0.3 * size[0].min(size[1])
+        {
+            let extent = union(wall_ext(walls[i]), wall_ext(walls[j]));
+            let (a, b) = (walls[i].bbox(), walls[j].bbox());
+            let bb = [a[0].min(b[0]), a[1].min(b[1]), a[2].max(b[2]), a[3].max(b[3])];
+            out.push(Detection {
+                name: domain.name(obj).to_string(),
+                object: obj,
+                class: Class::Tube,
+                extent,
+                z: top,
+                corners: box_corners(bb),
+                parts: vec![],
+                hook: None,
+            });
+        }
+    }
+    // Cubes: compact full squares of a cube's size.
+    let mut cubes: Vec<(usize, usize)> = vec![];
+    for (ci, (_, size, top, _)) in priors.cubes.iter().enumerate() {
+        let s = model.pixels_per_metre(*top);
+        for (ri, r) in regions.iter().enumerate() {
+            let (l, w) = r.sides();
+            if !r.border
+                && r.rectangularity > 0.8
+                && near(l, size[0].max(size[1]) * s, 0.3)
+                && near(w, size[0].min(size[1]) * s, 0.3)
+            {
+                cubes.push((ci, ri));
+            }
+        }
+    }
+    let mut used = vec![false; priors.cubes.len()];
+    let mut taken: Vec<usize> = vec![];
+    // Nearest prior first (identical cubes cannot be told apart by sight).
+    let mut pairs: Vec<(f64, usize, usize, Extent)> = cubes
+        .iter()
+        .map(|&(ci, ri)| {
+            let r = &regions[ri];
+            let (_, size, top, at) = priors.cubes[ci];
+            let e = world_rect(model, r, top)
+                .footprint(model, top, top - size[2])
+                .extent();
+            let c = [(e.xmin + e.xmax) / 2.0, (e.ymin + e.ymax) / 2.0];
+            ((c[0] - at[0]).hypot(c[1] - at[1]), ci, ri, e)
+        })
+        .collect();
+    pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
+    for (_, ci, ri, e) in pairs {
+        if used[ci] || taken.contains(&ri) {
+            continue;
+        }
+        used[ci] = true;
+        taken.push(ri);
+        let r = &regions[ri];
+        let (obj, _, top, _) = priors.cubes[ci];
+        out.push(Detection {
+            name: domain.name(obj).to_string(),
+            object: obj,
+            class: Class::Cube,
+            extent: e,
+            z: top,
+            corners: r.corners(),
+            parts: vec![],
+            hook: None,
+        });
+    }
+    // Tools: L shapes of a handle's length.
+    let mut seen = vec![];
+    if let Some(first) = priors.tools.first() {
+        let (hl, hw) = (first.handle.1.length, first.handle.1.width);
+        let top = first.top;
+        let s = model.pixels_per_metre(top);
+        for (ri, r) in regions.iter().enumerate() {
+            if r.border || r.rectangularity > 0.9 {
+                continue;
+            }
+            let (l, w) = r.sides();
+            if !(near(l, hl * s, 0.15) && w > 1.2 * hw * s && w < 8.0 * hw * s) {
+                continue;
+            }
+            if let Some(t) = split_tool(r, ri, model, top, first.handle.1.height) {
+                seen.push(t);
+            }
+        }
+    }
+    let names = assign(&seen, &priors.tools);
+    for (k, t) in seen.iter().enumerate() { eprintln!("DBG seen {:?} {:?}", t.measure, names[k]); }
+    for (k, t) in seen.iter().enumerate() {
+        let Some(ti) = names[k] else { continue };
+        let p = &priors.tools[ti];
+        out.push(Detection {
+            name: domain.name(p.name).to_string(),
+            object: p.name,
+            class: Class::Tool,
+            extent: union(t.handle, t.hook),
+            z: t.z,
+            corners: regions[t.region].corners(),
+            parts: vec![(p.handle.0, t.handle), (p.hook.0, t.hook)],
+            hook: Some(t.measure),
+        });
+    }
+    out
+}
+
+/// A rectangle in a world plane: `s` along the unit vector `u`, `t` along
+/// `v = (-u.y, u.x)`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct WRect {
+    u: [f64; 2],
+    s: [f64; 2],
+    t: [f64; 2],
+}
+
+impl WRect {
+    /// The rectangle of points along `u`, grown by `grow` on every side.
+    fn of(points: &[[f64; 2]], u: [f64; 2], grow: f64) -> WRect {
+        let sp = span(points, u);
+        WRect {
+            u,
+            s: [sp[0] - grow, sp[1] + grow],
+            t: [sp[2] - grow, sp[3] + grow],
+        }
+    }
+
+    fn corners(&self) -> [[f64; 2]; 4] {
+        let (u, v) = (self.u, [-self.u[1], self.u[0]]);
+        let at = |s: f64, t: f64| [s * u[0] + t * v[0], s * u[1] + t * v[1]];
+        [
+            at(self.s[0], self.t[0]),
+            at(self.s[1], self.t[0]),
+            at(self.s[1], self.t[1]),
+            at(self.s[0], self.t[1]),
+        ]
+    }
+
+    fn extent(&self) -> Extent {
+        let mut e = Extent {
+            xmin: f64::INFINITY,
+            ymin: f64::INFINITY,
+            xmax: f64::NEG_INFINITY,
+            ymax: f64::NEG_INFINITY,
+        };
+        for p in self.corners() {
+            e.xmin = e.xmin.min(p[0]);
+            e.xmax = e.xmax.max(p[0]);
+            e.ymin = e.ymin.min(p[1]);
+            e.ymax = e.ymax.max(p[1]);
+        }
+        e
+    }
+
+    /// The footprint of a box whose silhouette this is (back-projected on
+    /// its top plane at `top`) and whose bottom is at `bottom`: a side face
+    /// the camera looks at shows below the top edge, so that side of the
+    /// silhouette is the bottom edge and moves toward the box.
+    fn footprint(&self, model: &CameraModel, top: f64, bottom: f64) -> WRect {
+        let k = (model.centre[2] - bottom) / (model.centre[2] - top);
+        let c = [model.centre[0], model.centre[1]];
+        let (u, v) = (self.u, [-self.u[1], self.u[0]]);
+        let (cs, ct) = (c[0] * u[0] + c[1] * u[1], c[0] * v[0] + c[1] * v[1]);
+        let fix = |lo: f64, hi: f64, cam: f64| {
+            let lo = if cam < lo { cam + (lo - cam) * k } else { lo };
+            let hi = if cam > hi { cam + (hi - cam) * k } else { hi };
+            [lo, hi]
+        };
+        WRect {
+            u,
+            s: fix(self.s[0], self.s[1], cs),
+            t: fix(self.t[0], self.t[1], ct),
+        }
+    }
+}
+
+/// A region's outline as a world rectangle on the plane at `z` (grown to
+/// the outline by [`INFLATE`]).
+fn world_rect(model: &CameraModel, r: &Region, z: f64) -> WRect {
+    let pts: Vec<[f64; 2]> = r.contour.iter().map(|&p| model.unproject(p, z)).collect();
+    WRect::of(&pts, [r.u[0], -r.u[1]], INFLATE / model.pixels_per_metre(z))
+}
+
+/// Splits a tool's region into its handle and hook, in the world plane of
+/// its top at `z`; `height` is the tool's.
+fn split_tool(r: &Region, ri: usize, model: &CameraModel, z: f64, height: f64) -> Option<ToolSeen> {
+    let m = 1.0 / model.pixels_per_metre(z);
+    let pts: Vec<[f64; 2]> = r.pixels.iter().map(|&p| model.unproject(p, z)).collect();
+    let outline: Vec<[f64; 2]> = r.contour.iter().map(|&p| model.unproject(p, z)).collect();
+    // The handle's direction: the one whose profile across has the highest
+    // one-pixel bin (the handle's full-length strip).
+    let profile = |u: [f64; 2]| {
+        let v = [-u[1], u[0]];
+        let t0 = pts
+            .iter()
+            .map(|p| p[0] * v[0] + p[1] * v[1])
+            .fold(f64::INFINITY, f64::min);
+        let mut bins: Vec<usize> = vec![];
+        for p in &pts {
+            let b = (((p[0] * v[0] + p[1] * v[1]) - t0) / m).round().max(0.0) as usize;
+            if b >= bins.len() {
+                bins.resize(b + 1, 0);
+            }
+            bins[b] += 1;
+        }
+        (bins, t0)
+    };
+    let score = |u: [f64; 2]| {
+        let (bins, _) = profile(u);
+        bins.iter().map(|&b| b * b).sum::<usize>()
+    };
+    let hull = convex_hull(
+        outline
+            .iter()
+            .map(|p| Point::new(p[0], p[1]))
+            .collect::<Vec<_>>(),
+    );
+    let mut angles = vec![(-r.u[1]).atan2(r.u[0])];
+    for k in 0..hull.len() {
+        let (a, b) = (hull[k], hull[(k + 1) % hull.len()]);
+        if (b.x - a.x).hypot(b.y - a.y) > 20.0 * m {
+            angles.push((b.y - a.y).atan2(b.x - a.x));
+        }
+    }
+    let dir = |a: f64| [a.cos(), a.sin()];
+    let mut best = (0usize, angles[0]);
+    for &a in &angles {
+        let sc = score(dir(a));
+        if sc > best.0 {
+            best = (sc, a);
+        }
+    }
+    for k in -8..=8 {
+        let a = best.1 + f64::from(k) * 0.25f64.to_radians();
+        let sc = score(dir(a));
+        if sc > best.0 {
+            best = (sc, a);
+        }
+    }
+    let u = dir(best.1);
+    let v = [-u[1], u[0]];
+    let (bins, t0) = profile(u);
+    let sp = span(&outline, u);
+    let full = bins.iter().copied().max().unwrap_or(0) as f64 * 0.5;
+    let handle_bins: Vec<usize> = (0..bins.len()).filter(|&b| bins[b] as f64 >= full).collect();
+    let (&hb0, &hb1) = (handle_bins.first()?, handle_bins.last()?);
+    let nb = bins.len();
+
+    // The handle lies along one long side.
+    let handle_low = hb0 <= nb - 1 - hb1;
+    let (ht0, ht1) = if handle_low {
+        (sp[2], t0 + hb1 as f64 * m)
+    } else {
+        (t0 + hb0 as f64 * m, sp[3])
+    };
+    let st = |p: &[f64; 2]| (p[0] * u[0] + p[1] * u[1], p[0] * v[0] + p[1] * v[1]);
+    let hook: Vec<(f64, f64)> = pts
+        .iter()
+        .map(st)
+        .filter(|&(_, t)| if handle_low { t > ht1 + 1.5 * m } else { t < ht0 - 1.5 * m })
+        .collect();
+    if hook.len() < 4 {
+        return None;
+    }
+    let (ks0, ks1) = hook
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &(s, _)| (a.min(s), b.max(s)));
+    let g = INFLATE * m;
+    let handle = WRect {
+        u,
+        s: [sp[0] - g, sp[1] + g],
+        t: [ht0 - g, ht1 + g],
+    }
+    .footprint(model, z, z - height);
+    let far = if handle_low { sp[3] + g } else { sp[2] - g };
+    let hook_r = WRect {
+        u,
+        s: [ks0 - g, ks1 + g],
+        t: if handle_low { [ht1, far] } else { [far, ht0] },
+    }
+    .footprint(model, z, z - height);
+    let hook_r = WRect {
+        t: if handle_low {
+            [handle.t[1], hook_r.t[1]]
+        } else {
+            [hook_r.t[0], handle.t[0]]
+        },
+        ..hook_r
+    };
+    // Toward the hook's end, and out toward the hook's side.
+    let back = if (hook_r.s[0] + hook_r.s[1]) > (handle.s[0] + handle.s[1]) { 1.0 } else { -1.0 };
+    let out = if handle_low { 1.0 } else { -1.0 };
+    let b = [back * u[0], back * u[1]];
+    let o = [out * v[0], out * v[1]];
+    let right = [b[1], -b[0]];
+    let side = if right[0] * o[0] + right[1] * o[1] > 0.0 { 1 } else { -1 };
+    Some(ToolSeen {
+        region: ri,
+        handle: handle.extent(),
+        hook: hook_r.extent(),
+        measure: Hook {
+            reach: hook_r.t[1] - hook_r.t[0],
+            thickness: hook_r.s[1] - hook_r.s[0],
+            side,
+        },
+        z,
+    })
+}
+
+/// The best overall assignment of seen tools to the scene's tools (each
+/// used at most once): `names[k]` is the prior of seen tool `k`.
+fn assign(seen: &[ToolSeen], tools: &[ToolPrior]) -> Vec<Option<usize>> {
+    let cost = |t: &ToolSeen, p: &ToolPrior| {
+        let side = if t.measure.side == p.side { 0.0 } else { 50.0 };
+        let dr = (t.measure.reach - p.hook.1.length) / 0.005;
+        let dt = (t.measure.thickness - p.hook.1.width) / 0.003;
+        side + dr * dr + dt * dt
+    };
+    const UNNAMED: f64 = 400.0;
+    let (n, m) = (seen.len(), tools.len());
+    if m <= 16 && n <= 32 {
+        // dp over the seen tools with the set of priors used.
+        let states = 1usize << m;
+        let mut dp = vec![vec![f64::INFINITY; states]; n + 1];
+        let mut choice = vec![vec![None; states]; n + 1];
+        dp[0][0] = 0.0;
+        for k in 0..n {
+            for mask in 0..states {
+                let base = dp[k][mask];
+                if !base.is_finite() {
+                    continue;
+                }
+                if base + UNNAMED < dp[k + 1][mask] {
+                    dp[k + 1][mask] = base + UNNAMED;
+                    choice[k + 1][mask] = Some((mask, None));
+                }
+                for (j, p) in tools.iter().enumerate() {
+                    if mask & (1 << j) != 0 {
+                        continue;
+                    }
+                    let nm = mask | (1 << j);
+                    let c = base + cost(&seen[k], p);
+                    if c < dp[k + 1][nm] {
+                        dp[k + 1][nm] = c;
+                        choice[k + 1][nm] = Some((mask, Some(j)));
+                    }
+                }
+            }
+        }
+        let mut mask = (0..states)
+            .min_by(|&a, &b| dp[n][a].total_cmp(&dp[n][b]))
+            .unwrap_or(0);
+        let mut names = vec![None; n];
+        for k in (1..=n).rev() {
+            let Some((prev, j)) = choice[k][mask] else { break };
+            names[k - 1] = j;
+            mask = prev;
+        }
+        names
+    } else {
+        // Greedy for many tools.
+        let mut used = vec![false; m];
+        seen.iter()
+            .map(|t| {
+                let j = (0..m)
+                    .filter(|&j| !used[j])
+                    .min_by(|&a, &b| cost(t, &tools[a]).total_cmp(&cost(t, &tools[b])))?;
+                used[j] = true;
+                Some(j)
+            })
+            .collect()
+    }
+}

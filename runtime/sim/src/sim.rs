@@ -1,0 +1,540 @@
+//! The simulated backend: [`Sim`] implements [`faber_world::Backend`] on a
+//! [`World`], with the behaviours of `std::gripper` and `tube_pull`.
+//!
+//! The behaviours, each a joint trajectory run by the motors in the physics
+//! (nothing is scripted to succeed: contacts decide what moves):
+//! - `grasp(o)`: open the fingers, come down over the handle 0.1 m from its
+//!   front end, close; the tool is held only when both fingers touch it,
+//!   and then a fixed joint holds it rigidly to the hand (as Gazebo's grasp
+//!   plugin does); else the grasp missed. Then lift to the carrying height.
+//! - `place_tool(t, pose)` and `move_held(o, pose)`: carry the held tool
+//!   over its target at the carrying height, turn it to the target's yaw,
+//!   lower it to rest on the table at the target.
+//! - `pull_back(t, d)`: draw the held tool toward the robot (−y) by `d`
+//!   metres along the table.
+//! - `open_hand(o)`: open the fingers, let go, lift the hand.
+//!
+//! Targets carry actuator noise (seeded, Gaussian, [`Options::noise`]). The
+//! behaviours read the objects' true poses where they act on them (the
+//! handle to grasp): a simulated robot's shortcut, which the README
+//! states. What the learner sees comes only from [`Sim::observe`].
+
+use crate::arm::{down_at, iso, pose};
+use crate::world::{BuildError, Kind, World};
+use faber_ir::ir::{Domain, Extent, Scene, State, Symbol};
+use faber_world::{Arg, Backend, Call, Failure, Outcome, Pose as Target, WorldError};
+use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
+use rapier3d::prelude::*;
+
+/// The behaviours this backend implements.
+pub const BEHAVIOURS: [&str; 5] = ["grasp", "open_hand", "move_held", "place_tool", "pull_back"];
+
+/// The tool point's height over the table when carrying (metres).
+pub const CARRY: f64 = 0.16;
+/// The fingertips' height over a handle's bottom when grasping.
+pub const TIP_CLEARANCE: f64 = 0.004;
+/// How far the fingertips reach past the tool point (metres).
+pub const TIP_BELOW_TCP: f64 = 0.01;
+/// Where the hand takes a handle: this far from its front end (metres).
+pub const GRASP_FROM_FRONT: f64 = 0.10;
+/// The tool point's speed for moves in free space (m/s).
+pub const SPEED: f64 = 0.25;
+/// The tool point's speed near objects: down to a grasp, down to a
+/// placement, pulling (m/s).
+pub const SLOW: f64 = 0.08;
+
+/// Seeded noise on what the arm is asked to do.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Noise {
+    /// Standard deviation of a target's position in the plane (metres).
+    pub position: f64,
+    /// Standard deviation of a target's yaw (degrees).
+    pub yaw: f64,
+}
+
+/// How the simulation runs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Options {
+    /// Actuator noise.
+    pub noise: Noise,
+    /// Observe through the camera and perception (else the true state).
+    pub perceive: bool,
+}
+
+impl Default for Options {
+    fn default() -> Options {
+        Options {
+            noise: Noise {
+                position: 0.002,
+                yaw: 0.5,
+            },
+            perceive: true,
+        }
+    }
+}
+
+/// A tool held by the hand.
+#[derive(Debug, Clone)]
+struct Held {
+    object: Symbol,
+    joint: ImpulseJointHandle,
+    collider: ColliderHandle,
+    /// The tool's frame in the tool point's frame.
+    tool_in_tcp: Isometry3<f64>,
+}
+
+/// A seeded generator (splitmix64) with Gaussian draws.
+#[derive(Debug, Clone)]
+pub struct Rng(u64);
+
+impl Rng {
+    /// A generator for `seed`.
+    pub fn new(seed: u64) -> Rng {
+        Rng(seed ^ 0x9e37_79b9_7f4a_7c15)
+    }
+    /// The next 64 bits.
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^ (z >> 31)
+    }
+    /// Uniform in (0, 1].
+    pub fn unit(&mut self) -> f64 {
+        ((self.next_u64() >> 11) as f64 + 1.0) / (1u64 << 53) as f64
+    }
+    /// A standard normal draw (Box–Muller).
+    pub fn gauss(&mut self) -> f64 {
+        let (u, v) = (self.unit(), self.unit());
+        (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
+    }
+}
+
+/// The simulated backend.
+pub struct Sim {
+    domain: Domain,
+    urdf: Option<String>,
+    options: Options,
+    world: Option<World>,
+    scene: Option<Scene>,
+    held: Option<Held>,
+    rng: Rng,
+    seed: u64,
+    observations: u64,
+    digest: u64,
+    steps_before: u64,
+}
+
+impl Sim {
+    /// A backend for `domain`'s scenes; `urdf` is the text of the robot
+    /// file the scenes name (read by the caller).
+    pub fn new(domain: Domain, urdf: Option<String>, options: Options) -> Sim {
+        Sim {
+            domain,
+            urdf,
+            options,
+            world: None,
+            scene: None,
+            held: None,
+            rng: Rng::new(0),
+            seed: 0,
+            observations: 0,
+            digest: 0xcbf2_9ce4_8422_2325,
+            steps_before: 0,
+        }
+    }
+
+    /// The world, once reset.
+    pub fn world(&self) -> Option<&World> {
+        self.world.as_ref()
+    }
+
+    /// The domain.
+    pub fn domain(&self) -> &Domain {
+        &self.domain
+    }
+
+    /// A digest of every body's pose after every behaviour since the reset
+    /// (FNV-1a over the poses' bits): equal digests, equal trajectories.
+    pub fn digest(&self) -> u64 {
+        self.digest
+    }
+
+    /// Physics steps taken since the reset.
+    pub fn steps(&self) -> u64 {
+        self.steps_before
+    }
+
+    fn mix(&mut self) {
+        let Some(w) = &self.world else { return };
+        let mut h = self.digest;
+        for (_, b) in w.physics.bodies.iter() {
+            let p = b.position();
+            for v in [
+                p.translation.x,
+                p.translation.y,
+                p.translation.z,
+                p.rotation.x,
+                p.rotation.y,
+                p.rotation.z,
+                p.rotation.w,
+            ] {
+                for byte in v.to_bits().to_le_bytes() {
+                    h ^= u64::from(byte);
+                    h = h.wrapping_mul(0x0100_0000_01b3);
+                }
+            }
+        }
+        self.digest = h;
+    }
+
+    /// The true extents: each object's (each tool part's) box in the
+    /// table plane at its body's pose now.
+    pub fn true_state(&mut self) -> Option<State> {
+        let name = self.domain.symbols.intern("true_state");
+        let w = self.world.as_ref()?;
+        Some(true_extents(w, name))
+    }
+
+    /// The object a behaviour argument names.
+    fn object(&self, call: &Call, i: usize) -> Result<Symbol, Failure> {
+        match call.args.get(i) {
+            Some(Arg::Object(s)) => Ok(*s),
+            _ => Err(Failure::BadCall(format!(
+                "argument {} of `{}` must be an object",
+                i + 1,
+                self.domain.name(call.behaviour)
+            ))),
+        }
+    }
+
+    fn noisy(&mut self, x: f64, y: f64, yaw: f64) -> (f64, f64, f64) {
+        let n = self.options.noise;
+        (
+            x + n.position * self.rng.gauss(),
+            y + n.position * self.rng.gauss(),
+            yaw + n.yaw * self.rng.gauss(),
+        )
+    }
+
+    /// The world and the domain, apart, and the held tool's collider.
+    fn parts(&mut self) -> Result<(&mut World, &Domain, Option<ColliderHandle>), Failure> {
+        let held = self.held.as_ref().map(|h| h.collider);
+        let w = self
+            .world
+            .as_mut()
+            .ok_or_else(|| Failure::BadCall("the world was not reset".into()))?;
+        Ok((w, &self.domain, held))
+    }
+
+    fn grasp(&mut self, object: Symbol) -> Result<(), Failure> {
+        if self.held.is_some() {
+            return Err(Failure::BadCall("the hand already holds a tool".into()));
+        }
+        let w = self.world.as_ref().ok_or(Failure::Timeout)?;
+        let body = w
+            .body(object)
+            .filter(|b| b.kind == Kind::Tool)
+            .ok_or_else(|| Failure::BadCall(format!("`{}` is not a tool", self.domain.name(object))))?
+            .clone();
+        let handle = &body.boxes[0];
+        let tool_pose = iso(w.physics.bodies[body.body].position());
+        let handle_pose = tool_pose * iso(&handle.local);
+        let axis = handle_pose.rotation * Vector3::y();
+        let yaw = (-axis.x).atan2(axis.y).to_degrees();
+        let at = handle_pose.translation.vector - axis * (handle.half[1] - GRASP_FROM_FRONT);
+        let bottom = handle_pose.translation.z - handle.half[2];
+        let (x, y, yaw) = self.noisy(at.x, at.y, yaw);
+        let z = bottom + TIP_CLEARANCE + TIP_BELOW_TCP;
+        let above = down_at(Vector3::new(x, y, CARRY), yaw);
+        let down = down_at(Vector3::new(x, y, z), yaw);
+        let (w, d, held_c) = self.parts()?;
+        let stroke = w.robot.as_ref().map_or(0.04, |r| r.finger_stroke);
+        w.set_fingers(0.0);
+        let path = w.plan_path(&[above])?;
+        w.follow(&path, SPEED, &mut arm_free(d, held_c))?;
+        let path = w.plan_path(&[down])?;
+        w.follow(&path, SLOW, &mut arm_free(d, held_c))?;
+        w.set_fingers(stroke);
+        let fingers = w.robot.as_ref().map(|r| r.finger_colliders).ok_or(Failure::MissedGrasp)?;
+        let mut both = false;
+        for _ in 0..(1.0 / crate::world::DT) as usize {
+            w.step();
+            if fingers.iter().all(|f| w.touching(*f, body.collider)) {
+                both = true;
+                // Let the squeeze build before the joint takes over.
+                w.wait(0.1);
+                break;
+            }
+        }
+        if !both || !fingers.iter().all(|f| w.touching(*f, body.collider)) {
+            w.set_fingers(0.0);
+            w.wait(0.3);
+            return Err(Failure::MissedGrasp);
+        }
+        let hand = w.robot.as_ref().map(|r| r.hand).ok_or(Failure::MissedGrasp)?;
+        let hand_pose = iso(w.physics.bodies[hand].position());
+        let tool_now = iso(w.physics.bodies[body.body].position());
+        let frame1 = pose(&(hand_pose.inverse() * tool_now));
+        let joint = FixedJointBuilder::new()
+            .local_frame1(frame1)
+            .local_frame2(Pose::IDENTITY)
+            .build();
+        let jh = w.physics.impulse_joints.insert(hand, body.body, joint, true);
+        let tcp = w.tcp().ok_or(Failure::MissedGrasp)?;
+        self.held = Some(Held {
+            object,
+            joint: jh,
+            collider: body.collider,
+            tool_in_tcp: tcp.inverse() * tool_now,
+        });
+        let (w, d, held_c) = self.parts()?;
+        let up = down_at(Vector3::new(x, y, CARRY), yaw);
+        let path = w.plan_path(&[up])?;
+        w.follow(&path, SLOW, &mut arm_free(d, held_c))
+    }
+
+    fn held(&self, object: Symbol) -> Result<Held, Failure> {
+        match &self.held {
+            Some(h) if h.object == object => Ok(h.clone()),
+            _ => Err(Failure::BadCall(format!(
+                "the hand does not hold `{}`",
+                self.domain.name(object)
+            ))),
+        }
+    }
+
+    fn place(&mut self, object: Symbol, target: Target) -> Result<(), Failure> {
+        let held = self.held(object)?;
+        let (x, y, yaw) = self.noisy(target.x, target.y, target.yaw);
+        let (w, d, held_c) = self.parts()?;
+        let body = w.body(object).ok_or(Failure::LostGrip)?.clone();
+        let handle = &body.boxes[0];
+        // Where the tool's frame goes: resting on the table at the target.
+        let rest_z = handle.half[2] + 0.002;
+        let tool_at = |z: f64| {
+            Isometry3::from_parts(
+                Translation3::new(x, y, z),
+                UnitQuaternion::from_axis_angle(&Vector3::z_axis(), yaw.to_radians()),
+            )
+        };
+        let tcp_for = |z: f64| {
+            let t = tool_at(z) * held.tool_in_tcp.inverse();
+            crate::kin::Target {
+                position: t.translation.vector,
+                rotation: t.rotation,
+            }
+        };
+        let lift = held.tool_in_tcp.translation.z;
+        let carry = tcp_for(CARRY + lift);
+        let now = w.tcp().ok_or(Failure::LostGrip)?;
+        let mut up = carry;
+        up.position.x = now.translation.x;
+        up.position.y = now.translation.y;
+        up.rotation = now.rotation;
+        let path = w.plan_path(&[up, carry, tcp_for(rest_z)])?;
+        let tube: Vec<ColliderHandle> = w
+            .bodies
+            .iter()
+            .filter(|b| b.kind == Kind::Tube)
+            .map(|b| b.collider)
+            .collect();
+        let tool = body.collider;
+        w.follow(&path, SLOW, &mut |w: &World| {
+            arm_free(d, held_c)(w).or_else(|| {
+                tube.iter().any(|t| w.gap(tool, *t) < 5e-4).then(|| {
+                    if std::env::var("FABER_SIM_DEBUG").is_ok() {
+                        let b = w.bodies.iter().find(|b| b.collider == tool);
+                        if let Some(b) = b {
+                            let st = true_extents(w, b.object);
+                            for (o, e) in st.extents.iter().filter(|(o,_)| b.boxes.iter().any(|p| p.object == *o)) {
+                                eprintln!("at collision: {o:?} {e:?} z {}", w.physics.bodies[b.body].position().translation.z);
+                            }
+                        }
+                    }
+                    Failure::Collision {
+                    with: "the tube's wall".into(),
+                }})
+            })
+        })
+    }
+
+    fn pull(&mut self, object: Symbol, distance: f64) -> Result<(), Failure> {
+        self.held(object)?;
+        let (w, d, held_c) = self.parts()?;
+        let now = w.tcp().ok_or(Failure::LostGrip)?;
+        let mut end = now.translation.vector;
+        end.y -= distance;
+        let path = w.plan_path(&[crate::kin::Target {
+            position: end,
+            rotation: now.rotation,
+        }])?;
+        w.follow(&path, SLOW, &mut arm_free(d, held_c))
+    }
+
+    fn open(&mut self, object: Symbol) -> Result<(), Failure> {
+        let held = self.held(object)?;
+        let (w, d, held_c) = self.parts()?;
+        w.set_fingers(0.0);
+        w.physics.impulse_joints.remove(held.joint, true);
+        w.wait(0.3);
+        self.held = None;
+        let (w, d, held_c) = self.parts()?;
+        let now = w.tcp().ok_or(Failure::LostGrip)?;
+        let mut up = now.translation.vector;
+        up.z = CARRY;
+        let path = w.plan_path(&[crate::kin::Target {
+            position: up,
+            rotation: now.rotation,
+        }])?;
+        w.follow(&path, SPEED, &mut arm_free(d, held_c))
+    }
+
+    fn run(&mut self, call: &Call) -> Result<(), Failure> {
+        let name = self.domain.name(call.behaviour).to_string();
+        let pose_arg = |i: usize| match call.args.get(i) {
+            Some(Arg::Pose(p)) => Ok(*p),
+            _ => Err(Failure::BadCall(format!("argument {} of `{name}` must be a pose", i + 1))),
+        };
+        match name.as_str() {
+            "grasp" => self.grasp(self.object(call, 0)?),
+            "open_hand" => self.open(self.object(call, 0)?),
+            "place_tool" | "move_held" => {
+                let o = self.object(call, 0)?;
+                self.place(o, pose_arg(1)?)
+            }
+            "pull_back" => {
+                let o = self.object(call, 0)?;
+                match call.args.get(1) {
+                    Some(Arg::Number(d)) if d.is_finite() && *d >= 0.0 && *d <= 1.0 => {
+                        self.pull(o, *d)
+                    }
+                    _ => Err(Failure::BadCall(
+                        "argument 2 of `pull_back` must be a distance from 0 to 1 m".into(),
+                    )),
+                }
+            }
+            _ => Err(Failure::Unsupported(call.behaviour)),
+        }
+    }
+}
+
+/// A check, after every step of a motion, that stops it when the arm
+/// (other than its fingers) touches an object other than the held one.
+fn arm_free<'a>(
+    domain: &'a Domain,
+    held: Option<ColliderHandle>,
+) -> impl FnMut(&World) -> Option<Failure> + 'a {
+    move |w: &World| {
+        w.arm_contact(held).map(|(link, o)| Failure::Collision {
+            with: format!("{} (the arm's {link})", domain.name(o)),
+        })
+    }
+}
+
+/// Each object's extent at its body's pose.
+pub fn true_extents(w: &World, name: Symbol) -> State {
+    let mut extents: Vec<(Symbol, Extent)> = vec![];
+    for b in &w.bodies {
+        let at = iso(w.physics.bodies[b.body].position());
+        let mut add = |object: Symbol, e: Extent| {
+            if let Some((_, old)) = extents.iter_mut().find(|(o, _)| *o == object) {
+                old.xmin = old.xmin.min(e.xmin);
+                old.ymin = old.ymin.min(e.ymin);
+                old.xmax = old.xmax.max(e.xmax);
+                old.ymax = old.ymax.max(e.ymax);
+            } else {
+                extents.push((object, e));
+            }
+        };
+        for part in &b.boxes {
+            let p = at * iso(&part.local);
+            let mut e = Extent {
+                xmin: f64::INFINITY,
+                ymin: f64::INFINITY,
+                xmax: f64::NEG_INFINITY,
+                ymax: f64::NEG_INFINITY,
+            };
+            for sx in [-1.0, 1.0] {
+                for sy in [-1.0, 1.0] {
+                    for sz in [-1.0, 1.0] {
+                        let c = p * nalgebra::Point3::new(
+                            sx * part.half[0],
+                            sy * part.half[1],
+                            sz * part.half[2],
+                        );
+                        e.xmin = e.xmin.min(c.x);
+                        e.ymin = e.ymin.min(c.y);
+                        e.xmax = e.xmax.max(c.x);
+                        e.ymax = e.ymax.max(c.y);
+                    }
+                }
+            }
+            add(part.object, e);
+        }
+    }
+    State { name, extents }
+}
+
+impl Backend for Sim {
+    fn reset(&mut self, scene: &Scene, seed: u64) -> Result<(), WorldError> {
+        let mut world = World::build(&self.domain, scene, self.urdf.as_deref()).map_err(|e| {
+            WorldError::Backend(match e {
+                BuildError::Robot(m) => format!("robot: {m}"),
+                BuildError::Placement(m) => m,
+            })
+        })?;
+        self.rng = Rng::new(seed);
+        self.seed = seed;
+        self.observations = 0;
+        self.held = None;
+        self.digest = 0xcbf2_9ce4_8422_2325;
+        if let Some(r) = &world.robot {
+            // Start at rest over the middle of the bench, the hand down.
+            let home = down_at(Vector3::new(0.0, 0.2, CARRY), 0.0);
+            let seed_q = [0.0, -0.55, 0.0, 0.75, 0.0, 1.26, 0.0];
+            let q = r.chain.solve(&home, &seed_q).ok_or_else(|| {
+                WorldError::Backend("the robot cannot reach its home pose over the bench".into())
+            })?;
+            world.teleport_arm(&q);
+            world.set_fingers(0.0);
+        }
+        // Let the objects settle on the table.
+        world.wait(0.25);
+        self.world = Some(world);
+        self.scene = Some(scene.clone());
+        self.mix();
+        Ok(())
+    }
+
+    fn observe(&mut self) -> Result<State, WorldError> {
+        let name = self.domain.symbols.intern("observed");
+        let w = self
+            .world
+            .as_ref()
+            .ok_or_else(|| WorldError::Backend("the world was not reset".into()))?;
+        let _ = self.options.perceive;
+        self.observations += 1;
+        Ok(true_extents(w, name))
+    }
+
+    fn perform(&mut self, call: &Call) -> Outcome {
+        let out = match self.run(call) {
+            Ok(()) => Outcome::Completed,
+            Err(f) => Outcome::Failed(f),
+        };
+        self.mix();
+        out
+    }
+
+    fn behaviours(&self) -> Vec<String> {
+        BEHAVIOURS.iter().map(|s| s.to_string()).collect()
+    }
+
+    fn ground_truth(&self) -> Option<State> {
+        let w = self.world.as_ref()?;
+        let name = self.scene.as_ref()?.name;
+        Some(true_extents(w, name))
+    }
+}

@@ -1,0 +1,354 @@
+//! A compiled scene as a rapier3d world: the table, the tube's walls, the
+//! cubes and the tools as bodies and colliders, and the robot from its URDF
+//! as a multibody with joint position motors.
+//!
+//! What moves: a box with a `mass` (the cube) and every tool are dynamic
+//! bodies; the table, the tube and a box without a mass are fixed (the
+//! paper's tube does not move; a simplification the README states). A tool
+//! is one body, a compound of its parts' boxes from its `tool` definition
+//! ([`faber_ir::ir::ToolDef::poses`]); its mass is its placement's `mass`,
+//! else its volume at [`TOOL_DENSITY`]. Friction and restitution are each
+//! object's (the scene's `default`, else the language's default), combined
+//! with rapier's default rule (the average) at a contact.
+
+use crate::kin::{Chain, DOF};
+use faber_ir::ir::{Domain, Placement, Scene, Shape, Symbol};
+use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
+use rapier3d::prelude::*;
+use rapier3d_urdf::{UrdfLoaderOptions, UrdfMultibodyOptions, UrdfRobot};
+
+/// The density of a tool whose placement gives no mass (kg/m³; a hard
+/// plastic's).
+pub const TOOL_DENSITY: f64 = 1000.0;
+
+/// The physics step (seconds).
+pub const DT: f64 = 1.0 / 240.0;
+
+/// What an object is in the physics.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    /// A fixed box (the table, or a box without a mass).
+    Fixed,
+    /// A tube: two fixed walls.
+    Tube,
+    /// A dynamic box (the cube).
+    Box,
+    /// A tool: a dynamic compound of its parts.
+    Tool,
+}
+
+/// One part of a tool's body, in the body's frame.
+#[derive(Debug, Clone)]
+pub struct PartBox {
+    /// The part's object (`hook_n3_hook`).
+    pub object: Symbol,
+    /// Its pose in the tool's frame.
+    pub local: Pose,
+    /// Its half sizes along its own x, y, z.
+    pub half: [f64; 3],
+}
+
+/// A placed object's body.
+#[derive(Debug, Clone)]
+pub struct Body {
+    /// The object.
+    pub object: Symbol,
+    /// Its placement's index in the scene.
+    pub placement: usize,
+    /// What it is.
+    pub kind: Kind,
+    /// Its rigid body.
+    pub body: RigidBodyHandle,
+    /// Its collider (a compound for a tube or a tool).
+    pub collider: ColliderHandle,
+    /// Its boxes in its own frame: the box itself, the tube's two walls,
+    /// a tool's parts.
+    pub boxes: Vec<PartBox>,
+    /// The object's size at yaw 0 (a box's or a tube's; none for a tool).
+    pub size: Option<[f64; 3]>,
+}
+
+/// The robot in the world.
+#[derive(Debug, Clone)]
+pub struct Robot {
+    /// The arm's kinematics, its root where the scene stands it.
+    pub chain: Chain,
+    /// The multibody joint handle of each arm joint, root first.
+    pub joints: [MultibodyJointHandle; DOF],
+    /// The two fingers' joints (left, right).
+    pub fingers: [MultibodyJointHandle; 2],
+    /// The finger bodies' colliders (left, right).
+    pub finger_colliders: [ColliderHandle; 2],
+    /// The hand's body.
+    pub hand: RigidBodyHandle,
+    /// Every collider of the robot.
+    pub colliders: Vec<(String, ColliderHandle)>,
+    /// Each finger's stroke limit (metres).
+    pub finger_stroke: f64,
+}
+
+/// The world: physics and what is where in it.
+pub struct World {
+    /// rapier's world.
+    pub physics: PhysicsWorld,
+    /// The placed objects, in scene order.
+    pub bodies: Vec<Body>,
+    /// The robot, when the scene has one.
+    pub robot: Option<Robot>,
+}
+
+/// Why a world cannot be built.
+#[derive(Debug, Clone, PartialEq)]
+pub enum BuildError {
+    /// The robot's URDF does not parse, or is not an arm faber can drive.
+    Robot(String),
+    /// A placement faber cannot build (no size, an unknown tool).
+    Placement(String),
+}
+
+/// The `Pose` of a planar placement.
+pub fn planar(position: [f64; 3], yaw_degrees: f64) -> Pose {
+    Pose::from_parts(
+        Vec3::new(position[0] as f32, position[1] as f32, position[2] as f32),
+        Rotation::from_rotation_z(yaw_degrees.to_radians() as f32),
+    )
+}
+
+/// The yaw (degrees) of a unit axis in the plane that is +y at yaw 0.
+pub fn axis_yaw(axis: [f64; 2]) -> f64 {
+    (-axis[0]).atan2(axis[1]).to_degrees()
+}
+
+fn boxes(domain: &Domain, p: &Placement) -> Result<Vec<PartBox>, BuildError> {
+    let name = || domain.name(p.object).to_string();
+    match (p.shape, p.size) {
+        (Shape::Box, Some(s)) => Ok(vec![PartBox {
+            object: p.object,
+            local: Pose::IDENTITY,
+            half: [s[0] / 2.0, s[1] / 2.0, s[2] / 2.0],
+        }]),
+        (Shape::Tube { wall }, Some(s)) => {
+            let x = s[0] / 2.0 - wall / 2.0;
+            Ok([-x, x]
+                .iter()
+                .map(|&dx| PartBox {
+                    object: p.object,
+                    local: planar([dx, 0.0, 0.0], 0.0),
+                    half: [wall / 2.0, s[1] / 2.0, s[2] / 2.0],
+                })
+                .collect())
+        }
+        (Shape::Tool, _) => {
+            let tool = domain
+                .tools
+                .iter()
+                .find(|t| t.name == p.object)
+                .ok_or_else(|| BuildError::Placement(format!("`{}` is not a tool", name())))?;
+            let poses = tool.poses(|a| domain.attach_frame(a));
+            Ok(tool
+                .parts
+                .iter()
+                .zip(poses)
+                .map(|(part, pose)| PartBox {
+                    object: part.object,
+                    local: planar([pose.centre[0], pose.centre[1], pose.z], axis_yaw(pose.axis)),
+                    half: [
+                        part.bar.width / 2.0,
+                        part.bar.length / 2.0,
+                        part.bar.height / 2.0,
+                    ],
+                })
+                .collect())
+        }
+        _ => Err(BuildError::Placement(format!("`{}` has no size", name()))),
+    }
+}
+
+fn cuboid(half: [f64; 3]) -> SharedShape {
+    SharedShape::cuboid(half[0] as f32, half[1] as f32, half[2] as f32)
+}
+
+impl World {
+    /// Builds `scene`'s world; `urdf` is the text of the scene's robot file
+    /// (read by the caller), required when the scene names a robot.
+    pub fn build(domain: &Domain, scene: &Scene, urdf: Option<&str>) -> Result<World, BuildError> {
+        let mut physics = PhysicsWorld {
+            gravity: Vec3::new(0.0, 0.0, -9.81),
+            ..PhysicsWorld::default()
+        };
+        physics.integration_parameters.dt = DT as f32;
+        let mut bodies = vec![];
+        for (i, p) in scene.placements.iter().enumerate() {
+            let bx = boxes(domain, p)?;
+            let dynamic = matches!(p.shape, Shape::Tool) || p.mass.is_some();
+            let kind = match (p.shape, dynamic) {
+                (Shape::Tube { .. }, _) => Kind::Tube,
+                (Shape::Tool, _) => Kind::Tool,
+                (_, true) => Kind::Box,
+                (_, false) => Kind::Fixed,
+            };
+            let rb = if dynamic && kind != Kind::Tube {
+                RigidBodyBuilder::dynamic().can_sleep(false)
+            } else {
+                RigidBodyBuilder::fixed()
+            }
+            .pose(planar(p.position, p.yaw))
+            .build();
+            let handle = physics.bodies.insert(rb);
+            let volume: f64 = bx.iter().map(|b| 8.0 * b.half[0] * b.half[1] * b.half[2]).sum();
+            let mass = p.mass.unwrap_or(volume * TOOL_DENSITY);
+            let shape = if bx.len() == 1 && bx[0].local == Pose::IDENTITY {
+                cuboid(bx[0].half)
+            } else {
+                SharedShape::compound(bx.iter().map(|b| (b.local, cuboid(b.half))).collect())
+            };
+            let mut cb = ColliderBuilder::new(shape)
+                .friction(p.friction as f32)
+                .restitution(p.restitution as f32)
+                .user_data(i as u128);
+            cb = if dynamic { cb.mass(mass as f32) } else { cb };
+            let collider = physics
+                .colliders
+                .insert_with_parent(cb.build(), handle, &mut physics.bodies);
+            bodies.push(Body {
+                object: p.object,
+                placement: i,
+                kind,
+                body: handle,
+                collider,
+                boxes: bx,
+                size: p.size,
+            });
+        }
+        let robot = match (&scene.robot, urdf) {
+            (Some(r), Some(text)) => Some(insert_robot(&mut physics, text, r.position, r.yaw)?),
+            (Some(r), None) => {
+                return Err(BuildError::Robot(format!(
+                    "the scene's robot `{}` was not read",
+                    r.path
+                )));
+            }
+            (None, _) => None,
+        };
+        let mut w = World {
+            physics,
+            bodies,
+            robot,
+        };
+        // One step with zero time settles the multibody's bookkeeping
+        // (its degrees of freedom are counted right only after it).
+        if let Some(r) = &w.robot {
+            let h = r.joints[0];
+            if let Some((mb, _)) = w.physics.multibody_joints.get_mut(h) {
+                mb.forward_kinematics(&w.physics.bodies, true);
+            }
+        }
+        w.physics.islands = IslandManager::new();
+        let _ = &mut w;
+        Ok(w)
+    }
+
+    /// The body of `object`.
+    pub fn body(&self, object: Symbol) -> Option<&Body> {
+        self.bodies.iter().find(|b| b.object == object)
+    }
+
+    /// One physics step.
+    pub fn step(&mut self) {
+        self.physics.step();
+    }
+}
+
+/// The arm joints' names in the URDF, root first.
+pub const ARM_JOINTS: [&str; DOF] = ["s0", "s1", "e0", "e1", "w0", "w1", "w2"];
+/// The finger joints' names.
+pub const FINGER_JOINTS: [&str; 2] = ["finger_left_joint", "finger_right_joint"];
+
+fn insert_robot(
+    physics: &mut PhysicsWorld,
+    text: &str,
+    position: [f64; 3],
+    yaw: f64,
+) -> Result<Robot, BuildError> {
+    let bad = |m: String| BuildError::Robot(m);
+    let options = UrdfLoaderOptions {
+        make_roots_fixed: true,
+        shift: planar(position, yaw),
+        rigid_body_blueprint: RigidBodyBuilder::dynamic().can_sleep(false),
+        collider_blueprint: ColliderBuilder::default().density(0.0).friction(1.0),
+        ..UrdfLoaderOptions::default()
+    };
+    let (loaded, urdf) = UrdfRobot::from_str(text, options, std::path::Path::new("."))
+        .map_err(|e| bad(format!("not valid URDF: {e}")))?;
+    let base = Isometry3::from_parts(
+        Translation3::new(position[0], position[1], position[2]),
+        UnitQuaternion::from_axis_angle(&Vector3::z_axis(), yaw.to_radians()),
+    );
+    let chain = Chain::from_urdf(&urdf, "hand", base).map_err(bad)?;
+    let link_names: Vec<String> = loaded
+        .links
+        .iter()
+        .map(|l| urdf.links[l.urdf_link_index].name.clone())
+        .collect();
+    let joint_names: Vec<String> = loaded
+        .joints
+        .iter()
+        .map(|j| urdf.joints[j.urdf_joint_index].name.clone())
+        .collect();
+    let handles = loaded.insert_using_multibody_joints(
+        &mut physics.bodies,
+        &mut physics.colliders,
+        &mut physics.multibody_joints,
+        UrdfMultibodyOptions::DISABLE_SELF_CONTACTS,
+    );
+    let joint = |name: &str| -> Result<MultibodyJointHandle, BuildError> {
+        joint_names
+            .iter()
+            .position(|n| n == name)
+            .and_then(|i| handles.joints[i].joint)
+            .ok_or_else(|| bad(format!("the robot has no joint `{name}`")))
+    };
+    let link = |name: &str| -> Result<usize, BuildError> {
+        link_names
+            .iter()
+            .position(|n| n == name)
+            .ok_or_else(|| bad(format!("the robot has no link `{name}`")))
+    };
+    let mut joints = [joint(ARM_JOINTS[0])?; DOF];
+    for (j, name) in joints.iter_mut().zip(ARM_JOINTS) {
+        *j = joint(name)?;
+    }
+    let fingers = [joint(FINGER_JOINTS[0])?, joint(FINGER_JOINTS[1])?];
+    let first_collider = |i: usize| -> Result<ColliderHandle, BuildError> {
+        handles.links[i]
+            .colliders
+            .first()
+            .map(|c| c.handle)
+            .ok_or_else(|| bad(format!("link `{}` has no collision shape", link_names[i])))
+    };
+    let finger_colliders = [
+        first_collider(link("finger_left")?)?,
+        first_collider(link("finger_right")?)?,
+    ];
+    let hand = handles.links[link("hand")?].body;
+    let colliders = handles
+        .links
+        .iter()
+        .zip(&link_names)
+        .flat_map(|(l, n)| l.colliders.iter().map(move |c| (n.clone(), c.handle)))
+        .collect();
+    let finger_stroke = urdf
+        .joints
+        .iter()
+        .find(|j| j.name == FINGER_JOINTS[0])
+        .map_or(0.04, |j| j.limit.upper);
+    Ok(Robot {
+        chain,
+        joints,
+        fingers,
+        finger_colliders,
+        hand,
+        colliders,
+        finger_stroke,
+    })
+}
