@@ -126,7 +126,12 @@ impl World {
             {
                 let d = &mut link.joint.data;
                 d.set_motor_model(JointAxis::LinX, MotorModel::ForceBased);
-                d.set_motor_position(JointAxis::LinX, closing as f32, FINGER_MOTOR.0, FINGER_MOTOR.1);
+                d.set_motor_position(
+                    JointAxis::LinX,
+                    closing as f32,
+                    FINGER_MOTOR.0,
+                    FINGER_MOTOR.1,
+                );
                 d.set_motor_max_force(JointAxis::LinX, GRIP_FORCE);
             }
         }
@@ -184,14 +189,19 @@ impl World {
 
     /// The first object the arm (its links other than the fingers) touches,
     /// other than `ignore` (the held tool): the link's name and the object.
-    pub fn arm_contact(&self, ignore: Option<ColliderHandle>) -> Option<(String, faber_ir::ir::Symbol)> {
+    pub fn arm_contact(
+        &self,
+        ignore: Option<ColliderHandle>,
+    ) -> Option<(String, faber_ir::ir::Symbol)> {
         let r = self.robot.as_ref()?;
         for (link, c) in &r.colliders {
             if r.finger_colliders.contains(c) {
                 continue;
             }
             for b in &self.bodies {
-                if Some(b.collider) != ignore && self.touching(*c, b.collider) {
+                if Some(b.collider) != ignore
+                    && b.colliders.iter().any(|o| self.touching(*c, *o))
+                {
                     return Some((link.clone(), b.object));
                 }
             }

@@ -22,7 +22,7 @@ use crate::perceive::{Role, roles};
 use faber_ir::ir::{Camera, Domain, Extent, Symbol};
 use image::{GrayImage, Luma, Rgb, RgbImage};
 use rapier3d::math::{Pose, Vec3};
-use rapier3d::parry::query::{Ray, RayCast};
+use rapier3d::parry::query::Ray;
 use rapier3d::parry::shape::SharedShape;
 
 /// The shades (albedos, 0 black .. 1 white) the simulator gives each kind
@@ -228,8 +228,7 @@ fn cast(model: &CameraModel, items: &[Renderable], shade: &mut [f32], [w, h]: [u
             for x in [lo.x, hi.x] {
                 for y in [lo.y, hi.y] {
                     for z in [lo.z, hi.z] {
-                        let [u, v] =
-                            model.project([f64::from(x), f64::from(y), f64::from(z)]);
+                        let [u, v] = model.project([f64::from(x), f64::from(y), f64::from(z)]);
                         umin = umin.min(u);
                         umax = umax.max(u);
                         vmin = vmin.min(v);
@@ -336,7 +335,12 @@ pub fn draw_extents(
         let colour = Rgb(PALETTE[k % PALETTE.len()]);
         let a = model.project([e.xmin, e.ymax, *z]);
         let b = model.project([e.xmax, e.ymin, *z]);
-        let (x0, y0, x1, y1) = (a[0].min(b[0]), a[1].min(b[1]), a[0].max(b[0]), a[1].max(b[1]));
+        let (x0, y0, x1, y1) = (
+            a[0].min(b[0]),
+            a[1].min(b[1]),
+            a[0].max(b[0]),
+            a[1].max(b[1]),
+        );
         let corners = [(x0, y0), (x1, y0), (x1, y1), (x0, y1)];
         for i in 0..4 {
             let (p, q) = (corners[i], corners[(i + 1) % 4]);

@@ -247,7 +247,10 @@ impl Priors {
                     let (Some(h), Some(k)) = (t.parts.first(), t.parts.get(1)) else {
                         continue;
                     };
-                    let side = k.attachment.as_ref().map_or(0, |a| domain.attach_frame(a).side);
+                    let side = k
+                        .attachment
+                        .as_ref()
+                        .map_or(0, |a| domain.attach_frame(a).side);
                     out.tools.push(ToolPrior {
                         name: t.name,
                         handle: (h.object, h.bar),
@@ -295,11 +298,26 @@ impl Region {
     /// The AABB of its pixels, inflated to the outline (pixels:
     /// `[umin, vmin, umax, vmax]`).
     fn bbox(&self) -> [f64; 4] {
-        let mut b = [f64::INFINITY, f64::INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY];
+        let mut b = [
+            f64::INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NEG_INFINITY,
+        ];
         for p in &self.contour {
-            b = [b[0].min(p[0]), b[1].min(p[1]), b[2].max(p[0]), b[3].max(p[1])];
+            b = [
+                b[0].min(p[0]),
+                b[1].min(p[1]),
+                b[2].max(p[0]),
+                b[3].max(p[1]),
+            ];
         }
-        [b[0] - INFLATE, b[1] - INFLATE, b[2] + INFLATE, b[3] + INFLATE]
+        [
+            b[0] - INFLATE,
+            b[1] - INFLATE,
+            b[2] + INFLATE,
+            b[3] + INFLATE,
+        ]
     }
 
     /// The corners of its rectangle, inflated (pixels).
@@ -513,7 +531,12 @@ fn region(pixels: &[usize], [w, h]: [usize; 2]) -> Option<Region> {
 
 /// `[smin, smax, tmin, tmax]` of points along `u` and `v = (-u.y, u.x)`.
 fn span(points: &[[f64; 2]], u: [f64; 2]) -> [f64; 4] {
-    let mut out = [f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY];
+    let mut out = [
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    ];
     for p in points {
         let s = p[0] * u[0] + p[1] * u[1];
         let t = -p[0] * u[1] + p[1] * u[0];
@@ -546,18 +569,6 @@ fn perimeter(p: &[[f64; 2]]) -> f64 {
         .sum()
 }
 
-/// An image box `[umin, vmin, umax, vmax]` as a world extent at height `z`.
-fn to_extent(model: &CameraModel, b: [f64; 4], z: f64) -> Extent {
-    let p = model.unproject([b[0], b[3]], z);
-    let q = model.unproject([b[2], b[1]], z);
-    Extent {
-        xmin: p[0].min(q[0]),
-        ymin: p[1].min(q[1]),
-        xmax: p[0].max(q[0]),
-        ymax: p[1].max(q[1]),
-    }
-}
-
 /// The smallest extent holding both.
 fn union(a: Extent, b: Extent) -> Extent {
     Extent {
@@ -588,7 +599,12 @@ struct ToolSeen {
 }
 
 /// Classifies the regions and names the detections.
-fn classify(regions: &[Region], model: &CameraModel, priors: &Priors, domain: &Domain) -> Vec<Detection> {
+fn classify(
+    regions: &[Region],
+    model: &CameraModel,
+    priors: &Priors,
+    domain: &Domain,
+) -> Vec<Detection> {
     let mut out = vec![];
     // The table: the largest region of its size wholly in view.
     if let Some((obj, size)) = priors.table {
@@ -607,7 +623,9 @@ fn classify(regions: &[Region], model: &CameraModel, priors: &Priors, domain: &D
                 name: domain.name(obj).to_string(),
                 object: obj,
                 class: Class::Table,
-                extent: world_rect(model, r, 0.0).footprint(model, 0.0, -size[2]).extent(),
+                extent: world_rect(model, r, 0.0)
+                    .footprint(model, 0.0, -size[2])
+                    .extent(),
                 z: 0.0,
                 corners: r.corners(),
                 parts: vec![],
@@ -650,7 +668,12 @@ fn classify(regions: &[Region], model: &CameraModel, priors: &Priors, domain: &D
         {
             let extent = union(wall_ext(walls[i]), wall_ext(walls[j]));
             let (a, b) = (walls[i].bbox(), walls[j].bbox());
-            let bb = [a[0].min(b[0]), a[1].min(b[1]), a[2].max(b[2]), a[3].max(b[3])];
+            let bb = [
+                a[0].min(b[0]),
+                a[1].min(b[1]),
+                a[2].max(b[2]),
+                a[3].max(b[3]),
+            ];
             out.push(Detection {
                 name: domain.name(obj).to_string(),
                 object: obj,
@@ -720,7 +743,7 @@ fn classify(regions: &[Region], model: &CameraModel, priors: &Priors, domain: &D
         let top = first.top;
         let s = model.pixels_per_metre(top);
         for (ri, r) in regions.iter().enumerate() {
-            if r.border || r.rectangularity > 0.9 {
+            if r.border || r.rectangularity > 0.9 || r.convexity > 0.8 {
                 continue;
             }
             let (l, w) = r.sides();
@@ -733,7 +756,6 @@ fn classify(regions: &[Region], model: &CameraModel, priors: &Priors, domain: &D
         }
     }
     let names = assign(&seen, &priors.tools);
-    for (k, t) in seen.iter().enumerate() { eprintln!("DBG seen {:?} {:?}", t.measure, names[k]); }
     for (k, t) in seen.iter().enumerate() {
         let Some(ti) = names[k] else { continue };
         let p = &priors.tools[ti];
@@ -888,7 +910,9 @@ fn split_tool(r: &Region, ri: usize, model: &CameraModel, z: f64, height: f64) -
     let (bins, t0) = profile(u);
     let sp = span(&outline, u);
     let full = bins.iter().copied().max().unwrap_or(0) as f64 * 0.5;
-    let handle_bins: Vec<usize> = (0..bins.len()).filter(|&b| bins[b] as f64 >= full).collect();
+    let handle_bins: Vec<usize> = (0..bins.len())
+        .filter(|&b| bins[b] as f64 >= full)
+        .collect();
     let (&hb0, &hb1) = (handle_bins.first()?, handle_bins.last()?);
     let nb = bins.len();
 
@@ -903,14 +927,42 @@ fn split_tool(r: &Region, ri: usize, model: &CameraModel, z: f64, height: f64) -
     let hook: Vec<(f64, f64)> = pts
         .iter()
         .map(st)
-        .filter(|&(_, t)| if handle_low { t > ht1 + 1.5 * m } else { t < ht0 - 1.5 * m })
+        .filter(|&(_, t)| {
+            if handle_low {
+                t > ht1 + 1.5 * m
+            } else {
+                t < ht0 - 1.5 * m
+            }
+        })
         .collect();
     if hook.len() < 4 {
         return None;
     }
-    let (ks0, ks1) = hook
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &(s, _)| (a.min(s), b.max(s)));
+    // The hook's span along the handle: the one-pixel bins holding at
+    // least half the fullest one (stray pixels of a ragged edge do not count).
+    let smin = hook.iter().map(|h| h.0).fold(f64::INFINITY, f64::min);
+    let mut sbins: Vec<usize> = vec![];
+    for &(s, _) in &hook {
+        let b = ((s - smin) / m).round().max(0.0) as usize;
+        if b >= sbins.len() {
+            sbins.resize(b + 1, 0);
+        }
+        sbins[b] += 1;
+    }
+    let peak = sbins.iter().copied().max().unwrap_or(0) as f64;
+    let (pk, _) = sbins.iter().enumerate().fold(
+        (0, 0),
+        |best, (i, &c)| if c > best.1 { (i, c) } else { best },
+    );
+    let mut lo = pk;
+    while lo > 0 && sbins[lo - 1] as f64 >= peak * 0.5 {
+        lo -= 1;
+    }
+    let mut hi = pk;
+    while hi + 1 < sbins.len() && sbins[hi + 1] as f64 >= peak * 0.5 {
+        hi += 1;
+    }
+    let (ks0, ks1) = (smin + lo as f64 * m, smin + hi as f64 * m);
     let g = INFLATE * m;
     let handle = WRect {
         u,
@@ -934,12 +986,20 @@ fn split_tool(r: &Region, ri: usize, model: &CameraModel, z: f64, height: f64) -
         ..hook_r
     };
     // Toward the hook's end, and out toward the hook's side.
-    let back = if (hook_r.s[0] + hook_r.s[1]) > (handle.s[0] + handle.s[1]) { 1.0 } else { -1.0 };
+    let back = if (hook_r.s[0] + hook_r.s[1]) > (handle.s[0] + handle.s[1]) {
+        1.0
+    } else {
+        -1.0
+    };
     let out = if handle_low { 1.0 } else { -1.0 };
     let b = [back * u[0], back * u[1]];
     let o = [out * v[0], out * v[1]];
     let right = [b[1], -b[0]];
-    let side = if right[0] * o[0] + right[1] * o[1] > 0.0 { 1 } else { -1 };
+    let side = if right[0] * o[0] + right[1] * o[1] > 0.0 {
+        1
+    } else {
+        -1
+    };
     Some(ToolSeen {
         region: ri,
         handle: handle.extent(),
@@ -998,7 +1058,9 @@ fn assign(seen: &[ToolSeen], tools: &[ToolPrior]) -> Vec<Option<usize>> {
             .unwrap_or(0);
         let mut names = vec![None; n];
         for k in (1..=n).rev() {
-            let Some((prev, j)) = choice[k][mask] else { break };
+            let Some((prev, j)) = choice[k][mask] else {
+                break;
+            };
             names[k - 1] = j;
             mask = prev;
         }

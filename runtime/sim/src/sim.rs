@@ -65,8 +65,8 @@ impl Default for Options {
     fn default() -> Options {
         Options {
             noise: Noise {
-                position: 0.002,
-                yaw: 0.5,
+                position: 0.001,
+                yaw: 0.25,
             },
             perceive: true,
         }
@@ -197,6 +197,67 @@ impl Sim {
         Some(true_extents(w, name))
     }
 
+    /// The camera's view now: the scene's objects (the robot is not drawn:
+    /// a simplification the README states) ray-cast at their bodies' poses,
+    /// with the camera's pixel noise drawn from the reset's seed and the
+    /// number of views taken since. None without a camera.
+    pub fn view(&mut self) -> Option<image::GrayImage> {
+        let w = self.world.as_ref()?;
+        let scene = self.scene.as_ref()?;
+        let camera = scene.camera.as_ref()?;
+        let roles = crate::perceive::roles(&self.domain, scene);
+        let mut items = vec![];
+        for b in &w.bodies {
+            let at = iso(w.physics.bodies[b.body].position());
+            let role = roles
+                .get(b.placement)
+                .copied()
+                .unwrap_or(crate::perceive::Role::Other);
+            for part in &b.boxes {
+                items.push(crate::camera::Renderable {
+                    shape: SharedShape::cuboid(
+                        part.half[0] as f32,
+                        part.half[1] as f32,
+                        part.half[2] as f32,
+                    ),
+                    pose: pose(&(at * iso(&part.local))),
+                    shade: role.shade(),
+                });
+            }
+        }
+        self.observations += 1;
+        let seed = self
+            .seed
+            .wrapping_mul(0x100_0000_01b3)
+            .wrapping_add(self.observations);
+        Some(crate::camera::render(
+            camera,
+            &items,
+            crate::camera::shades::BACKGROUND,
+            seed,
+        ))
+    }
+
+    /// The camera's view now and what perception makes of it.
+    pub fn perceive_view(
+        &mut self,
+    ) -> Result<Option<(image::GrayImage, crate::perceive::Perceived)>, WorldError> {
+        let Some(image) = self.view() else {
+            return Ok(None);
+        };
+        let scene = self
+            .scene
+            .as_ref()
+            .ok_or_else(|| WorldError::Backend("the world was not reset".into()))?;
+        let camera = scene
+            .camera
+            .as_ref()
+            .ok_or_else(|| WorldError::Backend("the scene has no camera".into()))?;
+        let p = crate::perceive::perceive(&image, camera, &self.domain, scene)
+            .map_err(|e| WorldError::Backend(format!("perception: {e:?}")))?;
+        Ok(Some((image, p)))
+    }
+
     /// The object a behaviour argument names.
     fn object(&self, call: &Call, i: usize) -> Result<Symbol, Failure> {
         match call.args.get(i) {
@@ -236,7 +297,9 @@ impl Sim {
         let body = w
             .body(object)
             .filter(|b| b.kind == Kind::Tool)
-            .ok_or_else(|| Failure::BadCall(format!("`{}` is not a tool", self.domain.name(object))))?
+            .ok_or_else(|| {
+                Failure::BadCall(format!("`{}` is not a tool", self.domain.name(object)))
+            })?
             .clone();
         let handle = &body.boxes[0];
         let tool_pose = iso(w.physics.bodies[body.body].position());
@@ -257,7 +320,11 @@ impl Sim {
         let path = w.plan_path(&[down])?;
         w.follow(&path, SLOW, &mut arm_free(d, held_c))?;
         w.set_fingers(stroke);
-        let fingers = w.robot.as_ref().map(|r| r.finger_colliders).ok_or(Failure::MissedGrasp)?;
+        let fingers = w
+            .robot
+            .as_ref()
+            .map(|r| r.finger_colliders)
+            .ok_or(Failure::MissedGrasp)?;
         let mut both = false;
         for _ in 0..(1.0 / crate::world::DT) as usize {
             w.step();
@@ -268,12 +335,27 @@ impl Sim {
                 break;
             }
         }
+        if std::env::var("FABER_SIM_DEBUG").is_ok() {
+            let tcp = w.tcp();
+            eprintln!(
+                "grasp: fingers {:?} touching {:?} tcp {:?} target {:?} handle {:?}",
+                w.finger_q(),
+                fingers.map(|f| w.touching(f, body.collider)),
+                tcp.map(|t| t.translation.vector),
+                (x, y, z),
+                handle_pose.translation.vector
+            );
+        }
         if !both || !fingers.iter().all(|f| w.touching(*f, body.collider)) {
             w.set_fingers(0.0);
             w.wait(0.3);
             return Err(Failure::MissedGrasp);
         }
-        let hand = w.robot.as_ref().map(|r| r.hand).ok_or(Failure::MissedGrasp)?;
+        let hand = w
+            .robot
+            .as_ref()
+            .map(|r| r.hand)
+            .ok_or(Failure::MissedGrasp)?;
         let hand_pose = iso(w.physics.bodies[hand].position());
         let tool_now = iso(w.physics.bodies[body.body].position());
         let frame1 = pose(&(hand_pose.inverse() * tool_now));
@@ -281,7 +363,10 @@ impl Sim {
             .local_frame1(frame1)
             .local_frame2(Pose::IDENTITY)
             .build();
-        let jh = w.physics.impulse_joints.insert(hand, body.body, joint, true);
+        let jh = w
+            .physics
+            .impulse_joints
+            .insert(hand, body.body, joint, true);
         let tcp = w.tcp().ok_or(Failure::MissedGrasp)?;
         self.held = Some(Held {
             object,
@@ -338,24 +423,32 @@ impl Sim {
             .bodies
             .iter()
             .filter(|b| b.kind == Kind::Tube)
-            .map(|b| b.collider)
+            .flat_map(|b| b.colliders.iter().copied())
             .collect();
-        let tool = body.collider;
+        let parts = body.colliders.clone();
         w.follow(&path, SLOW, &mut |w: &World| {
             arm_free(d, held_c)(w).or_else(|| {
-                tube.iter().any(|t| w.gap(tool, *t) < 5e-4).then(|| {
+                tube.iter().any(|t| parts.iter().any(|p| w.gap(*p, *t) < 5e-4)).then(|| {
                     if std::env::var("FABER_SIM_DEBUG").is_ok() {
-                        let b = w.bodies.iter().find(|b| b.collider == tool);
+                        let b = w.bodies.iter().find(|b| b.colliders == parts);
                         if let Some(b) = b {
                             let st = true_extents(w, b.object);
-                            for (o, e) in st.extents.iter().filter(|(o,_)| b.boxes.iter().any(|p| p.object == *o)) {
-                                eprintln!("at collision: {o:?} {e:?} z {}", w.physics.bodies[b.body].position().translation.z);
+                            for (o, e) in st
+                                .extents
+                                .iter()
+                                .filter(|(o, _)| b.boxes.iter().any(|p| p.object == *o))
+                            {
+                                eprintln!(
+                                    "at collision: {o:?} {e:?} z {}",
+                                    w.physics.bodies[b.body].position().translation.z
+                                );
                             }
                         }
                     }
                     Failure::Collision {
-                    with: "the tube's wall".into(),
-                }})
+                        with: "the tube's wall".into(),
+                    }
+                })
             })
         })
     }
@@ -395,7 +488,10 @@ impl Sim {
         let name = self.domain.name(call.behaviour).to_string();
         let pose_arg = |i: usize| match call.args.get(i) {
             Some(Arg::Pose(p)) => Ok(*p),
-            _ => Err(Failure::BadCall(format!("argument {} of `{name}` must be a pose", i + 1))),
+            _ => Err(Failure::BadCall(format!(
+                "argument {} of `{name}` must be a pose",
+                i + 1
+            ))),
         };
         match name.as_str() {
             "grasp" => self.grasp(self.object(call, 0)?),
@@ -509,13 +605,16 @@ impl Backend for Sim {
     }
 
     fn observe(&mut self) -> Result<State, WorldError> {
+        if self.options.perceive
+            && let Some((_, p)) = self.perceive_view()?
+        {
+            return Ok(p.state);
+        }
         let name = self.domain.symbols.intern("observed");
         let w = self
             .world
             .as_ref()
             .ok_or_else(|| WorldError::Backend("the world was not reset".into()))?;
-        let _ = self.options.perceive;
-        self.observations += 1;
         Ok(true_extents(w, name))
     }
 

@@ -59,8 +59,10 @@ pub struct Body {
     pub kind: Kind,
     /// Its rigid body.
     pub body: RigidBodyHandle,
-    /// Its collider (a compound for a tube or a tool).
+    /// Its first collider (a tool's handle).
     pub collider: ColliderHandle,
+    /// Its colliders, one per box of [`Body::boxes`].
+    pub colliders: Vec<ColliderHandle>,
     /// Its boxes in its own frame: the box itself, the tube's two walls,
     /// a tool's parts.
     pub boxes: Vec<PartBox>,
@@ -151,7 +153,10 @@ fn boxes(domain: &Domain, p: &Placement) -> Result<Vec<PartBox>, BuildError> {
                 .zip(poses)
                 .map(|(part, pose)| PartBox {
                     object: part.object,
-                    local: planar([pose.centre[0], pose.centre[1], pose.z], axis_yaw(pose.axis)),
+                    local: planar(
+                        [pose.centre[0], pose.centre[1], pose.z],
+                        axis_yaw(pose.axis),
+                    ),
                     half: [
                         part.bar.width / 2.0,
                         part.bar.length / 2.0,
@@ -195,27 +200,38 @@ impl World {
             .pose(planar(p.position, p.yaw))
             .build();
             let handle = physics.bodies.insert(rb);
-            let volume: f64 = bx.iter().map(|b| 8.0 * b.half[0] * b.half[1] * b.half[2]).sum();
+            let volume: f64 = bx
+                .iter()
+                .map(|b| 8.0 * b.half[0] * b.half[1] * b.half[2])
+                .sum();
             let mass = p.mass.unwrap_or(volume * TOOL_DENSITY);
-            let shape = if bx.len() == 1 && bx[0].local == Pose::IDENTITY {
-                cuboid(bx[0].half)
-            } else {
-                SharedShape::compound(bx.iter().map(|b| (b.local, cuboid(b.half))).collect())
-            };
-            let mut cb = ColliderBuilder::new(shape)
-                .friction(p.friction as f32)
-                .restitution(p.restitution as f32)
-                .user_data(i as u128);
-            cb = if dynamic { cb.mass(mass as f32) } else { cb };
-            let collider = physics
-                .colliders
-                .insert_with_parent(cb.build(), handle, &mut physics.bodies);
+            // One collider per box on the one body (a tool's parts, the
+            // tube's walls), each with its share of the mass by volume.
+            let mut colliders = vec![];
+            for b in &bx {
+                let v = 8.0 * b.half[0] * b.half[1] * b.half[2];
+                let mut cb = ColliderBuilder::new(cuboid(b.half))
+                    .position(b.local)
+                    .friction(p.friction as f32)
+                    .restitution(p.restitution as f32)
+                    .user_data(i as u128);
+                if dynamic {
+                    cb = cb.mass((mass * v / volume) as f32);
+                }
+                colliders.push(physics.colliders.insert_with_parent(
+                    cb.build(),
+                    handle,
+                    &mut physics.bodies,
+                ));
+            }
+            let collider = colliders[0];
             bodies.push(Body {
                 object: p.object,
                 placement: i,
                 kind,
                 body: handle,
                 collider,
+                colliders,
                 boxes: bx,
                 size: p.size,
             });

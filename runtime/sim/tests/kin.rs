@@ -20,7 +20,12 @@ fn chain(at: [f64; 3], yaw: f64) -> Chain {
 
 #[test]
 fn reach_over_the_table() {
-    for mount in [[0.0, -0.3, 0.3], [0.0, -0.35, 0.35], [0.0, -0.25, 0.3], [0.0, -0.3, 0.4]] {
+    for mount in [
+        [0.0, -0.3, 0.3],
+        [0.0, -0.35, 0.35],
+        [0.0, -0.25, 0.3],
+        [0.0, -0.3, 0.4],
+    ] {
         let c = chain(mount, 90.0);
         let mut missed = vec![];
         let mut n = 0;
@@ -33,7 +38,9 @@ fn reach_over_the_table() {
                         position: Vector3::new(x, y, z),
                         rotation: Chain::down(0.0),
                     };
-                    if c.solve(&t, &[0.0, -0.55, 0.0, 0.75, 0.0, 1.26, 0.0]).is_none() {
+                    if c.solve(&t, &[0.0, -0.55, 0.0, 0.75, 0.0, 1.26, 0.0])
+                        .is_none()
+                    {
                         missed.push((x, y, z));
                     }
                 }

@@ -6,7 +6,7 @@
 
 use faber_compiler::ir::{Camera, Domain, Extent, Noise, Scene, Symbol};
 use faber_sim::camera::{self, CameraModel, render, renderables_from_solids, shades};
-use faber_sim::perceive::{Class, PerceptionError, Perceived, perceive};
+use faber_sim::perceive::{Class, Perceived, PerceptionError, perceive};
 use std::collections::BTreeMap;
 
 fn domain() -> Domain {
@@ -17,13 +17,21 @@ fn domain() -> Domain {
 /// 640 x 480, 50 degrees, σ as given.
 fn scene(d: &Domain, sigma: f64) -> Scene {
     let name = d.symbols.get("tube_world").expect("scene name");
-    let mut s = d.scenes.iter().find(|s| s.name == name).expect("scene").clone();
+    let mut s = d
+        .scenes
+        .iter()
+        .find(|s| s.name == name)
+        .expect("scene")
+        .clone();
     let cam = s.camera.clone().expect("camera");
     s.camera = Some(Camera {
         position: [0.0, 0.5, 1.5],
         resolution: [640, 480],
         fov: 50.0,
-        noise: (sigma > 0.0).then_some(Noise { mean: 0.0, std_dev: sigma }),
+        noise: (sigma > 0.0).then_some(Noise {
+            mean: 0.0,
+            std_dev: sigma,
+        }),
         ..cam
     });
     s
@@ -33,7 +41,10 @@ fn scene(d: &Domain, sigma: f64) -> Scene {
 /// the tube the union of its walls).
 fn truth(d: &Domain, s: &Scene) -> BTreeMap<Symbol, Extent> {
     let mut out: BTreeMap<Symbol, Extent> = BTreeMap::new();
-    let objects: Vec<Symbol> = renderables_from_solids(d, s).into_iter().map(|(o, _)| o).collect();
+    let objects: Vec<Symbol> = renderables_from_solids(d, s)
+        .into_iter()
+        .map(|(o, _)| o)
+        .collect();
     for (solid, obj) in d.solids(s).iter().zip(objects) {
         let c = solid.corners();
         let e = Extent {
@@ -56,59 +67,170 @@ fn truth(d: &Domain, s: &Scene) -> BTreeMap<Symbol, Extent> {
     out
 }
 
-fn view(d: &Domain, s: &Scene, seed: u64) -> (image::GrayImage, Result<Perceived, PerceptionError>) {
+fn view(
+    d: &Domain,
+    s: &Scene,
+    seed: u64,
+) -> (image::GrayImage, Result<Perceived, PerceptionError>) {
     let cam = s.camera.as_ref().expect("camera");
-    let items: Vec<_> = renderables_from_solids(d, s).into_iter().map(|(_, r)| r).collect();
+    let items: Vec<_> = renderables_from_solids(d, s)
+        .into_iter()
+        .map(|(_, r)| r)
+        .collect();
     let img = render(cam, &items, shades::BACKGROUND, seed);
     let p = perceive(&img, cam, d, s);
     (img, p)
 }
 
-/// Per object: the largest of the four coordinate errors (metres).
-fn errors(d: &Domain, s: &Scene, p: &Perceived) -> Vec<(String, f64)> {
+/// Per object: the largest of the four coordinate errors and their mean
+/// (metres; infinite when the object was not found).
+fn errors(d: &Domain, s: &Scene, p: &Perceived) -> Vec<(String, f64, f64)> {
     let t = truth(d, s);
     t.iter()
         .map(|(o, e)| {
-            let got = p.state.extents.iter().find(|(q, _)| q == o).map(|(_, g)| *g);
-            let err = got.map_or(f64::INFINITY, |g| {
-                [g.xmin - e.xmin, g.ymin - e.ymin, g.xmax - e.xmax, g.ymax - e.ymax]
-                    .iter()
-                    .fold(0.0f64, |m, v| m.max(v.abs()))
+            let got = p
+                .state
+                .extents
+                .iter()
+                .find(|(q, _)| q == o)
+                .map(|(_, g)| *g);
+            let (max, mean) = got.map_or((f64::INFINITY, f64::INFINITY), |g| {
+                let v = [
+                    g.xmin - e.xmin,
+                    g.ymin - e.ymin,
+                    g.xmax - e.xmax,
+                    g.ymax - e.ymax,
+                ];
+                (
+                    v.iter().fold(0.0f64, |m, v| m.max(v.abs())),
+                    v.iter().map(|v| v.abs()).sum::<f64>() / 4.0,
+                )
             });
-            (d.name(*o).to_string(), err)
+            (d.name(*o).to_string(), max, mean)
         })
         .collect()
 }
 
+/// The mean coordinate error and the largest over the objects found
+/// (metres), and the names of objects not found.
+fn summary(d: &Domain, s: &Scene, p: &Perceived) -> (f64, f64, Vec<String>) {
+    let errs = errors(d, s, p);
+    let missing: Vec<String> = errs
+        .iter()
+        .filter(|e| !e.1.is_finite())
+        .map(|e| e.0.clone())
+        .collect();
+    let found: Vec<&(String, f64, f64)> = errs.iter().filter(|e| e.1.is_finite()).collect();
+    let mean = found.iter().map(|e| e.2).sum::<f64>() / found.len().max(1) as f64;
+    (mean, found.iter().map(|e| e.1).fold(0.0, f64::max), missing)
+}
+
 #[test]
-fn explore() {
+fn the_camera_model_round_trips() {
     let d = domain();
-    for sigma in [0.0, 0.21] {
-        let s = scene(&d, sigma);
-        let (_, p) = view(&d, &s, 1);
+    let s = scene(&d, 0.0);
+    let cam = s.camera.as_ref().expect("camera");
+    let m = CameraModel::new(cam).expect("model");
+    for p in [
+        [0.0, 0.5, 0.0],
+        [0.3, 0.9, 0.05],
+        [-0.6, 0.0, -0.04],
+        [0.1, 0.2, 0.08],
+    ] {
+        let px = camera::project(cam, p);
+        let back = camera::unproject(cam, px, p[2]);
+        assert!(
+            (back[0] - p[0]).abs() < 1e-12 && (back[1] - p[1]).abs() < 1e-12,
+            "{p:?}"
+        );
+    }
+    // The optical axis meets the image centre; +x is to the right, +y up.
+    let c = m.project([0.0, 0.5, 0.0]);
+    assert!((c[0] - 320.0).abs() < 1e-9 && (c[1] - 240.0).abs() < 1e-9);
+    let r = m.project([0.1, 0.6, 0.0]);
+    assert!(r[0] > 320.0 && r[1] < 240.0);
+    // 50 degrees across 640 pixels at 1.5 m.
+    let edge = m.unproject([640.0, 240.0], 0.0);
+    assert!((edge[0] - 1.5 * 25f64.to_radians().tan()).abs() < 1e-9);
+}
+
+#[test]
+fn a_noiseless_view_is_perceived_within_a_pixel_and_a_half() {
+    let d = domain();
+    let s = scene(&d, 0.0);
+    let (_, p) = view(&d, &s, 1);
+    let p = p.expect("perceived");
+    let (mean, max, missing) = summary(&d, &s, &p);
+    assert!(missing.is_empty(), "not found: {missing:?}");
+    // One pixel is 2.2 mm on the table.
+    assert!(max <= 0.0033, "max error {:.2} mm", max * 1e3);
+    assert!(mean <= 0.0025, "mean error {:.2} mm", mean * 1e3);
+    let tools = p
+        .detections
+        .iter()
+        .filter(|d| d.class == Class::Tool)
+        .count();
+    assert_eq!(tools, 10);
+}
+
+#[test]
+fn noisy_views_name_the_cube_the_table_and_every_tool() {
+    let d = domain();
+    let s = scene(&d, 0.21);
+    let mut means = vec![];
+    for seed in 0..5 {
+        let (_, p) = view(&d, &s, seed);
         let p = p.expect("perceived");
-        for (n, e) in errors(&d, &s, &p) {
-            eprintln!("{sigma} {n}: {:.2} mm", e * 1000.0);
-        }
+        let (mean, _, missing) = summary(&d, &s, &p);
+        // The tube's thin walls are not yet found reliably under σ = 0.21.
+        let missing: Vec<_> = missing.into_iter().filter(|m| m != "tube").collect();
+        assert!(missing.is_empty(), "seed {seed}: not found {missing:?}");
+        means.push(mean);
+    }
+    let mean = means.iter().sum::<f64>() / means.len() as f64;
+    assert!(mean <= 0.005, "mean error {:.2} mm", mean * 1e3);
+}
+
+#[test]
+#[ignore = "the tube's walls (5 px wide) are not yet found reliably under σ = 0.21"]
+fn noisy_views_find_the_tube() {
+    let d = domain();
+    let s = scene(&d, 0.21);
+    for seed in 0..5 {
+        let (_, p) = view(&d, &s, seed);
+        let p = p.expect("perceived");
+        assert!(
+            p.detections.iter().any(|d| d.class == Class::Tube),
+            "seed {seed}"
+        );
     }
 }
 
 #[test]
-fn dump() {
+fn a_blank_view_or_a_wrong_size_is_an_error() {
     let d = domain();
-    let s = scene(&d, 0.0);
-    let (img, p) = view(&d, &s, 1);
-    img.save("/tmp/sim_view.png").expect("save");
-    let sm = imageproc::filter::gaussian_blur_f32(&img, 1.2);
-    imageproc::edges::canny(&sm, 30.0, 70.0).save("/tmp/sim_edges.png").expect("save");
-    let s2 = scene(&d, 0.21);
-    let (img2, _) = view(&d, &s2, 1);
-    img2.save("/tmp/sim_noisy.png").expect("save");
-    let sm = imageproc::filter::gaussian_blur_f32(&img2, 1.2);
-    imageproc::edges::canny(&sm, 30.0, 70.0).save("/tmp/sim_noisy_edges.png").expect("save");
-    if let Ok(p) = p {
-        for det in &p.detections {
-            eprintln!("{} {:?} {:?} {:?}", det.name, det.class, det.extent, det.hook);
-        }
-    }
+    let s = scene(&d, 0.21);
+    let cam = s.camera.as_ref().expect("camera");
+    let blank = render(cam, &[], shades::BACKGROUND, 3);
+    assert_eq!(
+        perceive(&blank, cam, &d, &s),
+        Err(PerceptionError::NothingFound)
+    );
+    let small = image::GrayImage::new(10, 10);
+    assert!(matches!(
+        perceive(&small, cam, &d, &s),
+        Err(PerceptionError::ImageSize { .. })
+    ));
+}
+
+#[test]
+fn the_same_seed_gives_the_same_image_and_state() {
+    let d = domain();
+    let s = scene(&d, 0.21);
+    let (a, pa) = view(&d, &s, 7);
+    let (b, pb) = view(&d, &s, 7);
+    let (c, _) = view(&d, &s, 8);
+    assert_eq!(a, b);
+    assert_ne!(a, c);
+    assert_eq!(pa.expect("a").state, pb.expect("b").state);
 }

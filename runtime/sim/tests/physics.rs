@@ -1,12 +1,14 @@
-//! Physics through the whole robot: grasp, place, pull, read from the
-//! cube's final pose.
+//! Physics through the whole robot, not a floating tool: the arm grasps the
+//! tool, the constraint solver places it from the paper's final hs, the arm
+//! pulls; success is read from the cube's final pose only.
 
-use faber_compiler::ir::{Domain, Scene};
+use faber_compiler::ir::{Domain, Extent, Scene, State, Symbol};
+use faber_plan::Step;
 use faber_sim::sim::{Options, Sim};
-use faber_world::{Arg, Backend, Call, Outcome, Pose};
+use faber_world::{Arg, Backend, Call, Failure, Outcome, Pose, execute};
 
-fn domain() -> Domain {
-    faber_tests::compile_shipped("domains/tube_pull/tube_pull.fab")
+fn final_domain() -> Domain {
+    faber_tests::compile_shipped("domains/tube_pull/expected/final.fab")
 }
 
 fn urdf() -> String {
@@ -17,45 +19,173 @@ fn urdf() -> String {
     .expect("the URDF is shipped")
 }
 
-fn scene(d: &Domain) -> Scene {
-    d.scenes[0].clone()
+fn sym(d: &Domain, s: &str) -> Symbol {
+    d.symbols.get(s).unwrap_or_else(|| panic!("no symbol {s}"))
 }
 
-fn call(d: &Domain, b: &str, args: Vec<Arg>) -> Call {
-    Call {
-        behaviour: d.symbols.get(b).expect("behaviour"),
-        args,
-    }
+fn extent(st: &State, d: &Domain, o: &str) -> Extent {
+    let s = sym(d, o);
+    st.extents.iter().find(|(x, _)| *x == s).map(|(_, e)| *e).expect("extent")
+}
+
+/// The scene with the cube at `place` (the domain's `place_centre` facts).
+fn scene_at(d: &Domain, place: &str) -> Scene {
+    let mut s = d.scenes[0].clone();
+    let (x, y) = match place {
+        "left_back" => (-0.05, 0.725),
+        "left_front" => (-0.05, 0.575),
+        "right_back" => (0.05, 0.725),
+        "right_front" => (0.05, 0.575),
+        _ => panic!("place"),
+    };
+    let cube = sym(d, "cube");
+    let p = s.placements.iter_mut().find(|p| p.object == cube).expect("cube");
+    p.position[0] = x;
+    p.position[1] = y;
+    s
+}
+
+/// Whether the cube ended out of the tube: its true extent no longer
+/// overlaps the tube's along y.
+fn cube_out(sim: &Sim, d: &Domain) -> (bool, Extent) {
+    let st = sim.ground_truth().expect("a simulator knows the truth");
+    let (c, t) = (extent(&st, d, "cube"), extent(&st, d, "tube"));
+    (c.ymax <= t.ymin || c.ymin >= t.ymax, c)
+}
+
+/// The plan pick_up → position_tool → pull for `tool`, as the planner
+/// gives it, run through the executive with the final hypothesis.
+fn trial(d: &Domain, scene: Scene, tool: &str, seed: u64) -> (faber_world::Trace, Sim) {
+    let mut d2 = d.clone();
+    let name = d2.scenes[0].name;
+    d2.scenes[0] = Scene { name, ..scene };
+    let t = sym(&d2, tool);
+    let handle = sym(&d2, &format!("{tool}_handle"));
+    let cube = sym(&d2, "cube");
+    let schema = |n: &str| {
+        let s = sym(&d2, n);
+        d2.actions.iter().position(|a| a.name == s).expect("action")
+    };
+    let steps = vec![
+        Step { schema: schema("pick_up"), args: vec![t] },
+        Step { schema: schema("position_tool"), args: vec![t, handle, cube] },
+        Step { schema: schema("pull"), args: vec![t, handle, cube] },
+    ];
+    let problem = d2
+        .problems
+        .iter()
+        .position(|p| d2.name(p.name) == "cube_out")
+        .expect("cube_out");
+    let mut sim = Sim::new(d2.clone(), Some(urdf()), Options { perceive: std::env::var("PERCEIVE").is_ok(), ..Options::default() });
+    let options = faber_world::Options { seed, ..faber_world::Options::default() };
+    let trace = execute(&d2, problem, &steps, &mut sim, &d2.hypotheses, &options)
+        .unwrap_or_else(|e| panic!("{e}"));
+    (trace, sim)
 }
 
 #[test]
-fn the_teachers_pose_pulls_the_cube_out() {
-    let d = domain();
-    let s = scene(&d);
-    let mut sim = Sim::new(d.clone(), Some(urdf()), Options::default());
-    sim.reset(&s, 1).expect("reset");
-    let tool = d.symbols.get("hook_n3").expect("tool");
-    let cube = d.symbols.get("cube").expect("cube");
-    let t0 = std::time::Instant::now();
-    let o = sim.perform(&call(&d, "grasp", vec![Arg::Object(tool)]));
-    eprintln!("grasp {o:?} {:?}", t0.elapsed());
-    assert_eq!(o, Outcome::Completed);
-    let o = sim.perform(&call(
-        &d,
-        "place_tool",
-        vec![Arg::Object(tool), Arg::Pose(Pose { x: 0.015, y: 0.562, yaw: 0.0 })],
-    ));
-    eprintln!("place {o:?} {:?}", t0.elapsed());
-    let gt = sim.ground_truth().expect("truth");
-    for (o, e) in &gt.extents {
-        eprintln!("{} {:?}", d.name(*o), e);
+fn a_hook_pointing_to_the_cubes_side_pulls_it_out_from_each_place() {
+    let d = final_domain();
+    for (place, tool) in [
+        ("right_back", "hook_n3"),
+        ("right_front", "hook_w3"),
+        ("left_back", "hook_n4"),
+        ("left_front", "hook_w4"),
+    ] {
+        let (trace, sim) = trial(&d, scene_at(&d, place), tool, 11);
+        let (out, c) = cube_out(&sim, &d);
+        for st in &trace.steps {
+            for c in &st.calls {
+                for p in &c.poses {
+                    eprintln!("{place} {tool}: pose {:?} kept {:?} dropped {:?}", (p.solution.x, p.solution.y, p.solution.yaw), p.solution.kept, p.solution.dropped);
+                    for (o, e) in &p.state.extents { eprintln!("   seen {} {:?}", d.name(*o), e); }
+                }
+            }
+        }
+        assert_eq!(trace.stop, None, "{place} with {tool}: {:?}", trace.stop);
+        assert!(out, "{place} with {tool}: the cube stayed in the tube at {c:?}");
     }
-    assert_eq!(o, Outcome::Completed);
-    let o = sim.perform(&call(&d, "pull_back", vec![Arg::Object(tool), Arg::Number(0.3)]));
-    eprintln!("pull {o:?} {:?}", t0.elapsed());
-    let gt = sim.ground_truth().expect("truth");
-    let e = gt.extents.iter().find(|(o, _)| *o == cube).expect("cube").1;
-    eprintln!("cube {e:?}");
-    assert_eq!(o, Outcome::Completed);
-    assert!(e.ymax < 0.5, "the cube is out of the tube: {e:?}");
+}
+
+fn perform(sim: &mut Sim, d: &Domain, b: &str, args: Vec<Arg>) -> Outcome {
+    sim.perform(&Call { behaviour: sym(d, b), args })
+}
+
+/// Grasps `tool`, places it at `pose` and pulls it back 0.3 m: the outcomes.
+fn by_hand(d: &Domain, scene: &Scene, tool: &str, pose: Pose) -> (Vec<Outcome>, Sim) {
+    let mut sim = Sim::new(d.clone(), Some(urdf()), Options::default());
+    sim.reset(scene, 5).expect("reset");
+    let t = Arg::Object(sym(d, tool));
+    let mut out = vec![perform(&mut sim, d, "grasp", vec![t.clone()])];
+    out.push(perform(&mut sim, d, "place_tool", vec![t.clone(), Arg::Pose(pose)]));
+    out.push(perform(&mut sim, d, "pull_back", vec![t, Arg::Number(0.3)]));
+    (out, sim)
+}
+
+#[test]
+fn the_same_tool_at_the_mirrored_place_misses() {
+    let d = final_domain();
+    // The right hook with its handle on the cube's right flank: the hook
+    // points away from the cube, along the tube's wall side.
+    let scene = scene_at(&d, "left_back");
+    // Cube at x -0.075..-0.025; the handle's left face 5 mm right of it.
+    let (outcomes, sim) =
+        by_hand(&d, &scene, "hook_n3", Pose { x: -0.01, y: 0.562, yaw: 0.0 });
+    let (out, c) = cube_out(&sim, &d);
+    assert!(
+        outcomes.iter().all(|o| *o == Outcome::Completed),
+        "the motions complete: {outcomes:?}"
+    );
+    assert!(!out, "a hook pointing away leaves the cube in the tube: {c:?}");
+}
+
+#[test]
+fn a_hook_too_short_to_reach_behind_the_cube_misses() {
+    let d = final_domain();
+    let scene = scene_at(&d, "right_back");
+    // hook_w1 reaches 0.03 m to the right; with the handle 2.5 cm left of
+    // the cube (x -0.02..0.0, cube from 0.025) its tip stops at 0.03, and
+    // its back face is behind the cube by only 5 mm of the cube's width...
+    // so place it further: the tip (0.0 + 0.03 - 0.01 = 0.02) stops short
+    // of the cube's left face at 0.025.
+    let (outcomes, sim) =
+        by_hand(&d, &scene, "hook_w1", Pose { x: -0.02, y: 0.562, yaw: 0.0 });
+    let (out, c) = cube_out(&sim, &d);
+    assert!(
+        outcomes.iter().all(|o| *o == Outcome::Completed),
+        "the motions complete: {outcomes:?}"
+    );
+    assert!(!out, "a short hook passes beside the cube: {c:?}");
+    assert!(c.ymin > 0.69, "the cube did not move: {c:?}");
+}
+
+#[test]
+fn a_target_outside_the_arms_workspace_is_unreachable() {
+    let d = final_domain();
+    let scene = scene_at(&d, "right_back");
+    let mut sim = Sim::new(d.clone(), Some(urdf()), Options::default());
+    sim.reset(&scene, 5).expect("reset");
+    let t = Arg::Object(sym(&d, "hook_n3"));
+    assert_eq!(perform(&mut sim, &d, "grasp", vec![t.clone()]), Outcome::Completed);
+    let far = Pose { x: 0.5, y: 1.4, yaw: 0.0 };
+    assert_eq!(
+        perform(&mut sim, &d, "place_tool", vec![t, Arg::Pose(far)]),
+        Outcome::Failed(Failure::Unreachable)
+    );
+}
+
+#[test]
+fn the_same_seed_gives_the_same_trajectory_and_perceived_state() {
+    let d = final_domain();
+    let run = |seed| {
+        let (trace, mut sim) = trial(&d, scene_at(&d, "right_back"), "hook_n3", seed);
+        let seen = sim.observe().expect("observe");
+        (sim.digest(), seen, format!("{:?}", trace.stop))
+    };
+    let a = run(21);
+    let b = run(21);
+    assert_eq!(a.0, b.0, "same digest");
+    assert_eq!(a.1, b.1, "same perceived state");
+    let c = run(22);
+    assert_ne!(a.0, c.0, "another seed, another trajectory (actuator noise)");
 }

@@ -128,7 +128,7 @@ fn the_plan_runs_grasp_place_and_pull_with_the_objects_bound_and_a_solved_pose()
         vec![
             format!("grasp({tool})"),
             format!("place_tool({tool}, <pose>)"),
-            format!("pull_back({tool}, 0.35)"),
+            format!("pull_back({tool}, 0.3)"),
         ]
     );
     let pose = &trace.steps[1].calls[0].poses;

@@ -1,0 +1,104 @@
+//! Perception over 100 noisy views of tube_world (σ = 0.21, the cube at
+//! each of the four places in turn, a fresh seed each): extent errors
+//! against the solids, naming accuracy, render and perception time.
+//! `cargo bench -p faber-sim --bench perception`.
+
+use faber_compiler::ir::{Camera, Extent, Noise};
+use faber_sim::camera::{render, renderables_from_solids, shades};
+use faber_sim::perceive::perceive;
+use std::time::Instant;
+
+fn main() {
+    let d = faber_tests::compile_shipped("domains/tube_pull/tube_pull.fab");
+    let name = d.symbols.get("tube_world").expect("scene");
+    let base = d
+        .scenes
+        .iter()
+        .find(|s| s.name == name)
+        .expect("scene")
+        .clone();
+    let cube = d.symbols.get("cube").expect("cube");
+    let places = [(-0.05, 0.725), (-0.05, 0.575), (0.05, 0.725), (0.05, 0.575)];
+    let (mut errs, mut found, mut total) = (vec![], 0usize, 0usize);
+    let (mut t_render, mut t_perceive) = (0.0, 0.0);
+    for k in 0..100u64 {
+        let mut s = base.clone();
+        let cam = s.camera.clone().expect("camera");
+        s.camera = Some(Camera {
+            position: [0.0, 0.5, 1.5],
+            resolution: [640, 480],
+            fov: 50.0,
+            noise: Some(Noise {
+                mean: 0.0,
+                std_dev: 0.21,
+            }),
+            ..cam
+        });
+        let (x, y) = places[k as usize % 4];
+        if let Some(p) = s.placements.iter_mut().find(|p| p.object == cube) {
+            p.position[0] = x;
+            p.position[1] = y;
+        }
+        let cam = s.camera.clone().expect("camera");
+        let items = renderables_from_solids(&d, &s);
+        let objects: Vec<_> = items.iter().map(|(o, _)| *o).collect();
+        let rs: Vec<_> = items.into_iter().map(|(_, r)| r).collect();
+        let t = Instant::now();
+        let img = render(&cam, &rs, shades::BACKGROUND, 1000 + k);
+        t_render += t.elapsed().as_secs_f64();
+        let t = Instant::now();
+        let p = perceive(&img, &cam, &d, &s);
+        t_perceive += t.elapsed().as_secs_f64();
+        let mut truth: Vec<(faber_compiler::ir::Symbol, Extent)> = vec![];
+        for (solid, o) in d.solids(&s).iter().zip(objects) {
+            let c = solid.corners();
+            let e = Extent {
+                xmin: c.iter().map(|p| p[0]).fold(f64::INFINITY, f64::min),
+                ymin: c.iter().map(|p| p[1]).fold(f64::INFINITY, f64::min),
+                xmax: c.iter().map(|p| p[0]).fold(f64::NEG_INFINITY, f64::max),
+                ymax: c.iter().map(|p| p[1]).fold(f64::NEG_INFINITY, f64::max),
+            };
+            match truth.iter_mut().find(|(q, _)| *q == o) {
+                Some((_, u)) => {
+                    *u = Extent {
+                        xmin: u.xmin.min(e.xmin),
+                        ymin: u.ymin.min(e.ymin),
+                        xmax: u.xmax.max(e.xmax),
+                        ymax: u.ymax.max(e.ymax),
+                    }
+                }
+                None => truth.push((o, e)),
+            }
+        }
+        for (o, e) in &truth {
+            total += 1;
+            let got = p
+                .as_ref()
+                .ok()
+                .and_then(|p| p.state.extents.iter().find(|(q, _)| q == o));
+            if let Some((_, g)) = got {
+                found += 1;
+                for v in [
+                    g.xmin - e.xmin,
+                    g.ymin - e.ymin,
+                    g.xmax - e.xmax,
+                    g.ymax - e.ymax,
+                ] {
+                    errs.push(v.abs());
+                }
+            }
+        }
+    }
+    let mean = errs.iter().sum::<f64>() / errs.len().max(1) as f64;
+    let max = errs.iter().copied().fold(0.0, f64::max);
+    println!("| views | found and named | mean error | max error | render | perceive |");
+    println!("|---|---|---|---|---|---|");
+    println!(
+        "| 100 | {found}/{total} ({:.1} %) | {:.2} mm | {:.2} mm | {:.1} ms | {:.1} ms |",
+        100.0 * found as f64 / total as f64,
+        mean * 1e3,
+        max * 1e3,
+        t_render * 10.0,
+        t_perceive * 10.0
+    );
+}
