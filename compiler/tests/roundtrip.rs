@@ -637,7 +637,13 @@ mod arb {
 
     fn scene() -> impl Strategy<Value = SceneDecl> {
         let entry = prop_oneof![
-            text().prop_map(|s| SceneEntry::Robot(s, DUMMY)),
+            (text(), vec(prop_(scene_key()), 0..=2)).prop_map(|(path, props)| {
+                SceneEntry::Robot {
+                    path,
+                    props,
+                    span: DUMMY,
+                }
+            }),
             (ident(), vec(prop_(scene_key()), 0..=3)).prop_map(|(name, props)| {
                 SceneEntry::Camera {
                     name,

@@ -32,6 +32,10 @@ pub const GRIP_FORCE: f32 = 20.0;
 /// How near the tool point must settle to the end of a motion (metres).
 pub const SETTLED: f64 = 0.004;
 
+/// A motion's checks (contacts, settling) run every this many steps
+/// (1/60 s): contacts last longer than that.
+pub const CHECK_EVERY: u64 = 4;
+
 /// How far from the end of a motion the tool point may stay when the
 /// motion has run its time (metres); further, the motion timed out.
 pub const BLOCKED: f64 = 0.015;
@@ -265,7 +269,9 @@ impl World {
                 }
                 self.set_arm_targets(&t);
                 self.step();
-                if let Some(f) = during(self) {
+                if self.steps % CHECK_EVERY == 0
+                    && let Some(f) = during(self)
+                {
                     return Err(f);
                 }
             }
@@ -274,6 +280,9 @@ impl World {
         let goal = self.robot_ref()?.chain.tcp(&last).translation.vector;
         for _ in 0..(0.75 / crate::world::DT) as usize {
             self.step();
+            if self.steps % CHECK_EVERY != 0 {
+                continue;
+            }
             if let Some(f) = during(self) {
                 return Err(f);
             }
@@ -289,6 +298,22 @@ impl World {
             Ok(())
         } else {
             Err(Failure::Timeout)
+        }
+    }
+
+    /// Holds the arm at the end of `path` until the tool point is within
+    /// `tolerance` of it in the table plane, or `seconds` have passed.
+    pub fn settle(&mut self, path: &[[f64; DOF]], tolerance: f64, seconds: f64) {
+        let (Some(last), Some(r)) = (path.last(), self.robot.as_ref()) else {
+            return;
+        };
+        let goal = r.chain.tcp(last).translation.vector;
+        for _ in 0..(seconds / crate::world::DT) as usize {
+            self.step();
+            let now = self.tcp().map_or(goal, |t| t.translation.vector);
+            if (now.xy() - goal.xy()).norm() < tolerance {
+                return;
+            }
         }
     }
 

@@ -57,9 +57,9 @@ pub struct Target {
 }
 
 /// How close a solution must come.
-pub const POSITION_TOLERANCE: f64 = 1e-3;
+pub const POSITION_TOLERANCE: f64 = 5e-4;
 /// How close the hand's orientation must come (radians).
-pub const ANGLE_TOLERANCE: f64 = 0.02;
+pub const ANGLE_TOLERANCE: f64 = 0.005;
 
 fn iso(p: &urdf_rs::Pose) -> Isometry3<f64> {
     let r = Rotation3::from_euler_angles(p.rpy[0], p.rpy[1], p.rpy[2]);
@@ -156,12 +156,12 @@ impl Chain {
             *v = v.clamp(j.lower, j.upper);
         }
         let lambda2 = 0.05f64 * 0.05;
-        for _ in 0..150 {
+        for _ in 0..300 {
             let (frames, tcp) = self.frames(&q);
             let p = tcp.translation.vector;
             let ep = target.position - p;
             let er = (target.rotation * tcp.rotation.inverse()).scaled_axis();
-            if ep.norm() < POSITION_TOLERANCE * 0.25 && er.norm() < ANGLE_TOLERANCE * 0.25 {
+            if ep.norm() < POSITION_TOLERANCE * 0.2 && er.norm() < ANGLE_TOLERANCE * 0.2 {
                 return Some(q);
             }
             let mut jac = SMatrix::<f64, 6, DOF>::zeros();

@@ -20,6 +20,7 @@
 //! states. What the learner sees comes only from [`Sim::observe`].
 
 use crate::arm::{down_at, iso, pose};
+use crate::camera::Rng;
 use crate::world::{BuildError, Kind, World};
 use faber_ir::ir::{Domain, Extent, Scene, State, Symbol};
 use faber_world::{Arg, Backend, Call, Failure, Outcome, Pose as Target, WorldError};
@@ -83,34 +84,6 @@ struct Held {
     tool_in_tcp: Isometry3<f64>,
 }
 
-/// A seeded generator (splitmix64) with Gaussian draws.
-#[derive(Debug, Clone)]
-pub struct Rng(u64);
-
-impl Rng {
-    /// A generator for `seed`.
-    pub fn new(seed: u64) -> Rng {
-        Rng(seed ^ 0x9e37_79b9_7f4a_7c15)
-    }
-    /// The next 64 bits.
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-    /// Uniform in (0, 1].
-    pub fn unit(&mut self) -> f64 {
-        ((self.next_u64() >> 11) as f64 + 1.0) / (1u64 << 53) as f64
-    }
-    /// A standard normal draw (Box–Muller).
-    pub fn gauss(&mut self) -> f64 {
-        let (u, v) = (self.unit(), self.unit());
-        (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
-    }
-}
-
 /// The simulated backend.
 pub struct Sim {
     domain: Domain,
@@ -123,7 +96,6 @@ pub struct Sim {
     seed: u64,
     observations: u64,
     digest: u64,
-    steps_before: u64,
 }
 
 impl Sim {
@@ -141,7 +113,6 @@ impl Sim {
             seed: 0,
             observations: 0,
             digest: 0xcbf2_9ce4_8422_2325,
-            steps_before: 0,
         }
     }
 
@@ -163,7 +134,7 @@ impl Sim {
 
     /// Physics steps taken since the reset.
     pub fn steps(&self) -> u64 {
-        self.steps_before
+        self.world.as_ref().map_or(0, |w| w.steps)
     }
 
     fn mix(&mut self) {
@@ -273,9 +244,9 @@ impl Sim {
     fn noisy(&mut self, x: f64, y: f64, yaw: f64) -> (f64, f64, f64) {
         let n = self.options.noise;
         (
-            x + n.position * self.rng.gauss(),
-            y + n.position * self.rng.gauss(),
-            yaw + n.yaw * self.rng.gauss(),
+            x + n.position * self.rng.normal(),
+            y + n.position * self.rng.normal(),
+            yaw + n.yaw * self.rng.normal(),
         )
     }
 
@@ -334,17 +305,6 @@ impl Sim {
                 w.wait(0.1);
                 break;
             }
-        }
-        if std::env::var("FABER_SIM_DEBUG").is_ok() {
-            let tcp = w.tcp();
-            eprintln!(
-                "grasp: fingers {:?} touching {:?} tcp {:?} target {:?} handle {:?}",
-                w.finger_q(),
-                fingers.map(|f| w.touching(f, body.collider)),
-                tcp.map(|t| t.translation.vector),
-                (x, y, z),
-                handle_pose.translation.vector
-            );
         }
         if !both || !fingers.iter().all(|f| w.touching(*f, body.collider)) {
             w.set_fingers(0.0);
@@ -418,7 +378,32 @@ impl Sim {
         up.position.x = now.translation.x;
         up.position.y = now.translation.y;
         up.rotation = now.rotation;
-        let path = w.plan_path(&[up, carry, tcp_for(rest_z)])?;
+        // Over the target first, held there until the arm has caught up,
+        // then straight down: a lagging arm must not sweep the tool into
+        // the tube's wall.
+        let over = w.plan_path(&[up, carry])?;
+        w.follow(&over, SPEED, &mut arm_free(d, held_c))?;
+        w.settle(&over, 0.0005, 1.0);
+        // The arm sags and lags under the tool's load: correct once for the
+        // tool's pose error seen at the carrying height (the arm's own
+        // encoders and the grasp tell it; a real arm would do the same).
+        let desired = tool_at(CARRY + lift);
+        let actual = iso(w.physics.bodies[body.body].position());
+        let err = desired.translation.vector - actual.translation.vector;
+        let turn = desired.rotation * actual.rotation.inverse();
+        let yaw_err = turn.euler_angles().2;
+        let correct = |t: crate::kin::Target| crate::kin::Target {
+            position: t.position + Vector3::new(err.x, err.y, 0.0),
+            rotation: UnitQuaternion::from_axis_angle(&Vector3::z_axis(), yaw_err) * t.rotation,
+        };
+        let now = w.tcp().ok_or(Failure::LostGrip)?;
+        let here = crate::kin::Target {
+            position: now.translation.vector,
+            rotation: now.rotation,
+        };
+        let fix = w.plan_path(&[correct(here)])?;
+        w.follow(&fix, SLOW, &mut arm_free(d, held_c))?;
+        let path = w.plan_path(&[correct(tcp_for(rest_z))])?;
         let tube: Vec<ColliderHandle> = w
             .bodies
             .iter()
@@ -429,22 +414,6 @@ impl Sim {
         w.follow(&path, SLOW, &mut |w: &World| {
             arm_free(d, held_c)(w).or_else(|| {
                 tube.iter().any(|t| parts.iter().any(|p| w.gap(*p, *t) < 5e-4)).then(|| {
-                    if std::env::var("FABER_SIM_DEBUG").is_ok() {
-                        let b = w.bodies.iter().find(|b| b.colliders == parts);
-                        if let Some(b) = b {
-                            let st = true_extents(w, b.object);
-                            for (o, e) in st
-                                .extents
-                                .iter()
-                                .filter(|(o, _)| b.boxes.iter().any(|p| p.object == *o))
-                            {
-                                eprintln!(
-                                    "at collision: {o:?} {e:?} z {}",
-                                    w.physics.bodies[b.body].position().translation.z
-                                );
-                            }
-                        }
-                    }
                     Failure::Collision {
                         with: "the tube's wall".into(),
                     }
@@ -468,7 +437,7 @@ impl Sim {
 
     fn open(&mut self, object: Symbol) -> Result<(), Failure> {
         let held = self.held(object)?;
-        let (w, d, held_c) = self.parts()?;
+        let (w, _, _) = self.parts()?;
         w.set_fingers(0.0);
         w.physics.impulse_joints.remove(held.joint, true);
         w.wait(0.3);

@@ -97,6 +97,10 @@ pub struct World {
     pub bodies: Vec<Body>,
     /// The robot, when the scene has one.
     pub robot: Option<Robot>,
+    /// Physics steps taken.
+    pub steps: u64,
+    /// Wall time spent inside rapier's steps (for the overhead figure).
+    pub stepping: std::time::Duration,
 }
 
 /// Why a world cannot be built.
@@ -250,6 +254,8 @@ impl World {
             physics,
             bodies,
             robot,
+            steps: 0,
+            stepping: std::time::Duration::ZERO,
         };
         // One step with zero time settles the multibody's bookkeeping
         // (its degrees of freedom are counted right only after it).
@@ -271,7 +277,10 @@ impl World {
 
     /// One physics step.
     pub fn step(&mut self) {
+        self.steps += 1;
+        let t0 = std::time::Instant::now();
         self.physics.step();
+        self.stepping += t0.elapsed();
     }
 }
 

@@ -76,7 +76,16 @@ fn trial(d: &Domain, scene: Scene, tool: &str, seed: u64) -> (faber_world::Trace
         .iter()
         .position(|p| d2.name(p.name) == "cube_out")
         .expect("cube_out");
-    let mut sim = Sim::new(d2.clone(), Some(urdf()), Options { perceive: std::env::var("PERCEIVE").is_ok(), ..Options::default() });
+    // The physics is under test here: the executive reads the true state
+    // (perception is measured in tests/perception.rs).
+    let mut sim = Sim::new(
+        d2.clone(),
+        Some(urdf()),
+        Options {
+            perceive: false,
+            ..Options::default()
+        },
+    );
     let options = faber_world::Options { seed, ..faber_world::Options::default() };
     let trace = execute(&d2, problem, &steps, &mut sim, &d2.hypotheses, &options)
         .unwrap_or_else(|e| panic!("{e}"));
@@ -94,11 +103,16 @@ fn a_hook_pointing_to_the_cubes_side_pulls_it_out_from_each_place() {
     ] {
         let (trace, sim) = trial(&d, scene_at(&d, place), tool, 11);
         let (out, c) = cube_out(&sim, &d);
-        for st in &trace.steps {
-            for c in &st.calls {
-                for p in &c.poses {
-                    eprintln!("{place} {tool}: pose {:?} kept {:?} dropped {:?}", (p.solution.x, p.solution.y, p.solution.yaw), p.solution.kept, p.solution.dropped);
-                    for (o, e) in &p.state.extents { eprintln!("   seen {} {:?}", d.name(*o), e); }
+        if trace.stop.is_some() {
+            let st = sim.ground_truth().expect("truth");
+            for part in ["handle", "hook"] {
+                eprintln!("{place} {tool}_{part}: {:?}", extent(&st, &d, &format!("{tool}_{part}")));
+            }
+            for s in &trace.steps {
+                for c in &s.calls {
+                    for p in &c.poses {
+                        eprintln!("solved {:?}", (p.solution.x, p.solution.y, p.solution.yaw));
+                    }
                 }
             }
         }
@@ -143,11 +157,9 @@ fn the_same_tool_at_the_mirrored_place_misses() {
 fn a_hook_too_short_to_reach_behind_the_cube_misses() {
     let d = final_domain();
     let scene = scene_at(&d, "right_back");
-    // hook_w1 reaches 0.03 m to the right; with the handle 2.5 cm left of
-    // the cube (x -0.02..0.0, cube from 0.025) its tip stops at 0.03, and
-    // its back face is behind the cube by only 5 mm of the cube's width...
-    // so place it further: the tip (0.0 + 0.03 - 0.01 = 0.02) stops short
-    // of the cube's left face at 0.025.
+    // hook_w1's hook reaches 0.03 m right of its handle; with the handle at
+    // x -0.03..-0.01 the hook ends at x 0.02, short of the cube's left face
+    // (0.025): it passes beside the cube.
     let (outcomes, sim) =
         by_hand(&d, &scene, "hook_w1", Pose { x: -0.02, y: 0.562, yaw: 0.0 });
     let (out, c) = cube_out(&sim, &d);
