@@ -31,8 +31,12 @@ enum Command {
     Explain(cmd::explain::Args),
     /// Rewrite files in the canonical layout (`--check` to only look).
     Fmt(cmd::fmt::Args),
+    /// Perceive a scene through its camera; print the state (or a scene).
+    Perceive(cmd::perceive::Args),
     /// Find a plan for a problem (faber or PDDL inputs).
     Plan(cmd::plan::Args),
+    /// Run a trial in the simulated world: plan, solve, act, judge.
+    Sim(cmd::sim::Args),
     /// Check a plan step by step against a domain and problem.
     Validate(cmd::validate::Args),
     /// Import PDDL into faber, or export faber to PDDL.
@@ -95,7 +99,9 @@ fn run() -> ExitCode {
         Command::Draw(a) => cmd::draw::run(a).into(),
         Command::Explain(a) => cmd::explain::run(a),
         Command::Fmt(a) => cmd::fmt::run(a).into(),
+        Command::Perceive(a) => cmd::perceive::run(a).into(),
         Command::Plan(a) => cmd::plan::run(a).into(),
+        Command::Sim(a) => cmd::sim::run(a).into(),
         Command::Validate(a) => cmd::validate::run(a).into(),
         Command::Pddl(a) => cmd::pddl::run(a).into(),
         Command::Query(a) => cmd::query::run(a).into(),

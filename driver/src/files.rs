@@ -118,15 +118,16 @@ fn walk(dir: &Path, out: &mut Vec<PathBuf>) -> std::io::Result<()> {
 }
 
 /// Writes a file atomically: a temporary file beside it, then a rename, so
-/// that a failure never leaves a half-written file.
-pub fn write_atomic(path: &Path, text: &str) -> Result<(), Error> {
-    write_via_temporary(path, text).map_err(|error| Error::Io {
+/// that a failure never leaves a half-written file. The contents are text
+/// or bytes (a PNG).
+pub fn write_atomic(path: &Path, contents: impl AsRef<[u8]>) -> Result<(), Error> {
+    write_via_temporary(path, contents.as_ref()).map_err(|error| Error::Io {
         path: path.to_path_buf(),
         error,
     })
 }
 
-fn write_via_temporary(path: &Path, text: &str) -> std::io::Result<()> {
+fn write_via_temporary(path: &Path, contents: &[u8]) -> std::io::Result<()> {
     use std::io::Write;
     let dir = path
         .parent()
@@ -139,7 +140,7 @@ fn write_via_temporary(path: &Path, text: &str) -> std::io::Result<()> {
     let tmp = dir.join(format!(".{name}.faber-tmp-{}", std::process::id()));
     let result = (|| {
         let mut f = std::fs::File::create(&tmp)?;
-        f.write_all(text.as_bytes())?;
+        f.write_all(contents)?;
         f.sync_all()?;
         if let Ok(meta) = std::fs::metadata(path) {
             std::fs::set_permissions(&tmp, meta.permissions())?;

@@ -9,16 +9,22 @@
 //! - [`compile_file`] and [`load_problem`]: a domain with the problem
 //!   chosen, from faber (`.fab`) or PDDL (`.pddl`, with the PDDL spelling
 //!   of renamed names, [`PddlNames`]).
+//! - [`robot_urdf`]: a scene's robot file, read beside the file that names
+//!   it and checked to be URDF (codes `E10xx`, [`codes::ROBOT`]); [`domain_file`],
+//!   the domain a folder holds.
 //!
 //! Nothing here prints: failures are an [`Error`] and diagnostics are
 //! values, which the caller shows (a tidy test keeps print macros in the
 //! CLI).
 
+pub mod codes;
 mod files;
 mod load;
+pub mod robot;
 
 pub use files::{FsLoader, fab_files, write_atomic};
 pub use load::{Loaded, compile_file, is_pddl, load_problem};
+pub use robot::{domain_file, robot_path, robot_urdf};
 
 pub use faber_compiler::pddl::PddlNames;
 

@@ -125,14 +125,15 @@ fn crate_sources() -> Vec<PathBuf> {
     dirs
 }
 
-/// Every registered code: the compiler's language and PDDL tables and the
-/// engine's.
+/// Every registered code: the compiler's language and PDDL tables, the
+/// engine's and the driver's.
 fn registered() -> BTreeSet<&'static str> {
     use faber_compiler::codes::{LANGUAGE, PDDL};
     LANGUAGE
         .iter()
         .chain(PDDL)
         .chain(faber_logic::codes::ENGINE)
+        .chain(faber_driver::codes::ROBOT)
         .map(|c| c.code)
         .collect()
 }

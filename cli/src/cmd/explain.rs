@@ -3,7 +3,8 @@
 //! Each crate that reports codes keeps its registry as a table of
 //! [`CodeInfo`] (one format, examples executed by each crate's tests):
 //! the compiler's language and PDDL codes (`faber_compiler::codes`) and the
-//! engine's runtime codes (`faber_logic::codes`). [`REGISTRIES`] chains
+//! engine's runtime codes (`faber_logic::codes`) and the driver's codes of
+//! the files a domain names (`faber_driver::codes`). [`REGISTRIES`] chains
 //! them, here and nowhere else: this is the one crate that sees them all.
 
 use faber_compiler::CodeInfo;
@@ -23,8 +24,13 @@ pub struct Args {
 }
 
 /// Every registry, in the order `--list` shows them (by range: the
-/// language, PDDL, the engine).
-pub const REGISTRIES: [&[CodeInfo]; 3] = [codes::LANGUAGE, codes::PDDL, faber_logic::codes::ENGINE];
+/// language, PDDL, the engine, the driver's robot files).
+pub const REGISTRIES: [&[CodeInfo]; 4] = [
+    codes::LANGUAGE,
+    codes::PDDL,
+    faber_logic::codes::ENGINE,
+    faber_driver::codes::ROBOT,
+];
 
 /// Every registered code.
 fn all() -> impl Iterator<Item = &'static CodeInfo> {
@@ -71,7 +77,8 @@ mod tests {
     fn no_code_is_registered_twice_and_each_registry_keeps_its_range() {
         let codes: std::collections::BTreeSet<&str> = all().map(|c| c.code).collect();
         assert_eq!(codes.len(), all().count(), "a code is registered twice");
-        let ranges: [fn(&str) -> bool; 3] = [|h| h < "08", |h| h == "08", |h| h == "09"];
+        let ranges: [fn(&str) -> bool; 4] =
+            [|h| h < "08", |h| h == "08", |h| h == "09", |h| h == "10"];
         for (table, in_range) in REGISTRIES.iter().zip(ranges) {
             for c in *table {
                 assert!(

@@ -11,8 +11,10 @@ pub mod draw;
 pub mod explain;
 pub mod fmt;
 pub mod pddl;
+pub mod perceive;
 pub mod plan;
 pub mod query;
+pub mod sim;
 pub mod test;
 pub mod validate;
 
@@ -39,6 +41,32 @@ pub fn compile_domain(path: &Path, json: bool) -> Result<(ir::Domain, SourceMap)
     let reported = compile_file(&mut sources, path).map_err(usage)?;
     render::emit_some(&sources, &reported.diagnostics, json);
     Ok((reported.value.ok_or(Exit::Finding)?, sources))
+}
+
+/// Compiles the domain of a command that builds a world (`faber sim`,
+/// `faber perceive`): DOMAIN is a `.fab` file or a folder holding its
+/// domain (`faber_driver::domain_file`); its diagnostics shown. Returns
+/// the file compiled, its IR and the sources.
+pub fn compile_world_domain(
+    path: &Path,
+    json: bool,
+) -> Result<(std::path::PathBuf, ir::Domain, SourceMap), Exit> {
+    let file = faber_driver::domain_file(path).map_err(usage)?;
+    let (d, sources) = compile_domain(&file, json)?;
+    Ok((file, d, sources))
+}
+
+/// A usage message for an unknown name: the names that exist.
+pub fn unknown_name(what: &str, name: &str, names: &[&str]) -> String {
+    if names.is_empty() {
+        format!("no {what} named `{name}`: the domain has none")
+    } else {
+        let list: Vec<String> = names.iter().map(|n| format!("`{n}`")).collect();
+        format!(
+            "no {what} named `{name}`; the {what}s are {}",
+            list.join(", ")
+        )
+    }
 }
 
 /// A compiled domain (of `path`) loaded into a database; each error of the
