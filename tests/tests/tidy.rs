@@ -138,6 +138,25 @@ fn only_the_cli_depends_on_clap_or_ariadne() {
 }
 
 #[test]
+fn only_the_simulator_depends_on_the_physics() {
+    let sim = workspace_root().join("runtime/sim");
+    let physics = ["rapier3d", "rapier3d-urdf", "parry3d", "faber-sim"];
+    let wrong: Vec<String> = manifests()
+        .into_iter()
+        .filter(|(dir, _)| *dir != sim)
+        // The CLI and the benches run the simulator; nothing below them may.
+        .filter(|(dir, _)| !dir.ends_with("cli") && !dir.ends_with("bench"))
+        .flat_map(|(dir, text)| {
+            dependencies(&text)
+                .into_iter()
+                .filter(|d| physics.contains(&d.as_str()))
+                .map(move |d| format!("{} depends on {d}", display(&dir.join("Cargo.toml"))))
+        })
+        .collect();
+    assert!(wrong.is_empty(), "{}", wrong.join("\n"));
+}
+
+#[test]
 fn faber_ir_depends_on_no_parser() {
     let text = read(&workspace_root().join("ir/Cargo.toml"));
     let deps = dependencies(&text);

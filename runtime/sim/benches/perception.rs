@@ -1,6 +1,7 @@
 //! Perception over 100 noisy views of tube_world (σ = 0.21, the cube at
 //! each of the four places in turn, a fresh seed each): extent errors
-//! against the solids, naming accuracy, render and perception time.
+//! against the solids (of the objects named right), how many are found and
+//! named right, render and perception time.
 //! `cargo bench -p faber-sim --bench perception`.
 
 use faber_compiler::ir::{Camera, Extent, Noise};
@@ -19,7 +20,11 @@ fn main() {
         .clone();
     let cube = d.symbols.get("cube").expect("cube");
     let places = [(-0.05, 0.725), (-0.05, 0.575), (0.05, 0.725), (0.05, 0.575)];
-    let (mut errs, mut found, mut total) = (vec![], 0usize, 0usize);
+    // Per kind: [objects, found, found and named right], and the coordinate
+    // errors of those named right.
+    let kinds = ["table", "tube", "cube", "tool part"];
+    let mut counts = [[0usize; 3]; 4];
+    let mut errs: Vec<Vec<f64>> = vec![vec![]; 4];
     let (mut t_render, mut t_perceive) = (0.0, 0.0);
     for k in 0..100u64 {
         let mut s = base.clone();
@@ -71,34 +76,73 @@ fn main() {
             }
         }
         for (o, e) in &truth {
-            total += 1;
+            let k = match d.name(*o) {
+                "bench" => 0,
+                "tube" => 1,
+                "cube" => 2,
+                _ => 3,
+            };
+            counts[k][0] += 1;
             let got = p
                 .as_ref()
                 .ok()
                 .and_then(|p| p.state.extents.iter().find(|(q, _)| q == o));
             if let Some((_, g)) = got {
-                found += 1;
-                for v in [
+                counts[k][1] += 1;
+                let v = [
                     g.xmin - e.xmin,
                     g.ymin - e.ymin,
                     g.xmax - e.xmax,
                     g.ymax - e.ymax,
-                ] {
-                    errs.push(v.abs());
+                ];
+                // A wrong name puts the extent centimetres off.
+                if v.iter().all(|x| x.abs() < 0.015) {
+                    counts[k][2] += 1;
+                    errs[k].extend(v.iter().map(|x| x.abs()));
                 }
             }
         }
     }
-    let mean = errs.iter().sum::<f64>() / errs.len().max(1) as f64;
-    let max = errs.iter().copied().fold(0.0, f64::max);
-    println!("| views | found and named | mean error | max error | render | perceive |");
-    println!("|---|---|---|---|---|---|");
     println!(
-        "| 100 | {found}/{total} ({:.1} %) | {:.2} mm | {:.2} mm | {:.1} ms | {:.1} ms |",
-        100.0 * found as f64 / total as f64,
-        mean * 1e3,
-        max * 1e3,
+        "perception: 100 views of tube_world, 640x480, fov 50, σ 0.21, cube at each place in turn"
+    );
+    println!(
+        "render {:.1} ms, perceive {:.1} ms per view (mean)",
         t_render * 10.0,
         t_perceive * 10.0
+    );
+    println!();
+    println!("| kind | objects | found | named right | mean error | max error |");
+    println!("|---|---|---|---|---|---|");
+    let mut all = vec![];
+    let mut total = [0usize; 3];
+    for (k, kind) in kinds.iter().enumerate() {
+        let e = &errs[k];
+        all.extend(e.iter().copied());
+        for i in 0..3 {
+            total[i] += counts[k][i];
+        }
+        let mean = e.iter().sum::<f64>() / e.len().max(1) as f64;
+        let max = e.iter().copied().fold(0.0, f64::max);
+        println!(
+            "| {kind} | {} | {} | {} | {:.2} mm | {:.2} mm |",
+            counts[k][0],
+            counts[k][1],
+            counts[k][2],
+            mean * 1e3,
+            max * 1e3
+        );
+    }
+    let mean = all.iter().sum::<f64>() / all.len().max(1) as f64;
+    let max = all.iter().copied().fold(0.0, f64::max);
+    println!(
+        "| all | {} | {} ({:.1} %) | {} ({:.1} %) | {:.2} mm | {:.2} mm |",
+        total[0],
+        total[1],
+        100.0 * total[1] as f64 / total[0].max(1) as f64,
+        total[2],
+        100.0 * total[2] as f64 / total[0].max(1) as f64,
+        mean * 1e3,
+        max * 1e3
     );
 }

@@ -10,7 +10,7 @@
 use faber_compiler::ir::{Domain, Scene};
 use faber_sim::sim::{Options, Sim};
 use faber_sim::world::{DT, World};
-use faber_world::{Backend, Call, Arg, Pose};
+use faber_world::{Arg, Backend, Call, Pose};
 use std::time::Instant;
 
 fn urdf() -> String {
@@ -22,19 +22,40 @@ fn urdf() -> String {
 }
 
 fn call(d: &Domain, b: &str, args: Vec<Arg>) -> Call {
-    Call { behaviour: d.symbols.get(b).expect("behaviour"), args }
+    Call {
+        behaviour: d.symbols.get(b).expect("behaviour"),
+        args,
+    }
 }
 
 /// One trial by the behaviours; (physics steps, wall seconds, completed,
 /// seconds inside rapier's steps).
 fn trial(d: &Domain, scene: &Scene, urdf: &str, seed: u64) -> (u64, f64, bool, f64) {
-    let mut sim = Sim::new(d.clone(), Some(urdf.to_string()), Options { perceive: false, ..Options::default() });
+    let mut sim = Sim::new(
+        d.clone(),
+        Some(urdf.to_string()),
+        Options {
+            perceive: false,
+            ..Options::default()
+        },
+    );
     let t0 = Instant::now();
     sim.reset(scene, seed).expect("reset");
     let tool = Arg::Object(d.symbols.get("hook_n3").expect("tool"));
     let ok = [
         call(d, "grasp", vec![tool.clone()]),
-        call(d, "place_tool", vec![tool.clone(), Arg::Pose(Pose { x: 0.015, y: 0.562, yaw: 0.0 })]),
+        call(
+            d,
+            "place_tool",
+            vec![
+                tool.clone(),
+                Arg::Pose(Pose {
+                    x: 0.015,
+                    y: 0.562,
+                    yaw: 0.0,
+                }),
+            ],
+        ),
         call(d, "pull_back", vec![tool, Arg::Number(0.3)]),
     ]
     .iter()
@@ -87,13 +108,23 @@ fn main() {
     let overhead = wall / stepping - 1.0;
     let variants: Vec<(String, f64)> = [
         ("dt 1/240, solver iterations 1".to_string(), DT, 1usize),
-        ("dt 1/120 (same simulated time)".to_string(), 1.0 / 120.0, iterations),
-        ("dt 1/60 (same simulated time)".to_string(), 1.0 / 60.0, iterations),
+        (
+            "dt 1/120 (same simulated time)".to_string(),
+            1.0 / 120.0,
+            iterations,
+        ),
+        (
+            "dt 1/60 (same simulated time)".to_string(),
+            1.0 / 60.0,
+            iterations,
+        ),
     ]
     .into_iter()
     .map(|(name, dt, it)| {
         let n = (sim_seconds / dt).round() as u64;
-        let wall = (0..3).map(|_| bare(&d, &scene, &urdf, n, dt, it)).fold(f64::INFINITY, f64::min);
+        let wall = (0..3)
+            .map(|_| bare(&d, &scene, &urdf, n, dt, it))
+            .fold(f64::INFINITY, f64::min);
         (name, sim_seconds / wall)
     })
     .collect();
@@ -118,7 +149,10 @@ fn main() {
     println!("  steps per second     {:.0}", steps as f64 / wall);
     println!("  simulated s / wall s {:.1}", sim_seconds / wall);
     println!("  inside rapier's step {:.3} s", stepping);
-    println!("faber's overhead over the trial's own rapier steps: {:.1} %", overhead * 100.0);
+    println!(
+        "faber's overhead over the trial's own rapier steps: {:.1} %",
+        overhead * 100.0
+    );
     println!("bare rapier, the same world as many steps, the arm at rest:");
     println!("  steps per second     {:.0}", steps as f64 / bare_wall);
     println!("what would make it faster (bare stepping, simulated s / wall s):");

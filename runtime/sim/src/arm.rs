@@ -203,9 +203,7 @@ impl World {
                 continue;
             }
             for b in &self.bodies {
-                if Some(b.collider) != ignore
-                    && b.colliders.iter().any(|o| self.touching(*c, *o))
-                {
+                if Some(b.collider) != ignore && b.colliders.iter().any(|o| self.touching(*c, *o)) {
                     return Some((link.clone(), b.object));
                 }
             }
@@ -269,7 +267,7 @@ impl World {
                 }
                 self.set_arm_targets(&t);
                 self.step();
-                if self.steps % CHECK_EVERY == 0
+                if self.steps.is_multiple_of(CHECK_EVERY)
                     && let Some(f) = during(self)
                 {
                     return Err(f);
@@ -280,7 +278,7 @@ impl World {
         let goal = self.robot_ref()?.chain.tcp(&last).translation.vector;
         for _ in 0..(0.75 / crate::world::DT) as usize {
             self.step();
-            if self.steps % CHECK_EVERY != 0 {
+            if !self.steps.is_multiple_of(CHECK_EVERY) {
                 continue;
             }
             if let Some(f) = during(self) {

@@ -14,7 +14,7 @@
 //!
 //! Rendering casts one ray per pixel centre; the nearest hit gives the
 //! pixel its item's shade (a flat albedo on a 0 black .. 1 white scale), no
-//! hit gives the background. Gaussian noise (the camera's [`Noise`]) is then
+//! hit gives the background. Gaussian noise (the camera's [`Noise`](faber_ir::ir::Noise)) is then
 //! added to every pixel, from a seeded generator, and the result clamped to
 //! [0, 1] and stored as 8 bits: the same seed gives the same image.
 

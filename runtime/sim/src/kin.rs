@@ -183,9 +183,7 @@ impl Chain {
                 }
             }
             let jjt: Matrix6<f64> = jw * jw.transpose() + Matrix6::identity() * lambda2;
-            let Some(inv) = jjt.try_inverse() else {
-                return None;
-            };
+            let inv = jjt.try_inverse()?;
             let dq = jw.transpose() * (inv * e);
             let max = dq.amax();
             let scale = if max > 0.3 { 0.3 / max } else { 1.0 };

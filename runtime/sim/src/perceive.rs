@@ -23,6 +23,14 @@
 //!    right of the handle looking toward the hook's end) name the tool: the
 //!    best overall assignment of detections to the scene's tools.
 //!
+//! 6. Every side of a rectangle found is moved onto the image's edge to a
+//!    fraction of a pixel: the intensity profile across the side, averaged
+//!    along it, and the centroid of its gradient's peak.
+//! 7. The camera sees the side faces that look toward it, so a silhouette
+//!    is larger than the top face: each side of the silhouette whose face
+//!    the camera sees is the box's bottom edge, and is moved back onto the
+//!    footprint with the box's known height.
+//!
 //! Pixels become world coordinates through the camera model
 //! ([`CameraModel::unproject`]) on the plane of each object's top face.
 //! Those heights are priors from the scene, not measured: a cube's top is
@@ -54,7 +62,7 @@ pub const CANNY_HIGH: f32 = 70.0;
 /// The smoothing of the image whose intensities regions are grown on.
 const REGION_SMOOTHING: f32 = 2.0;
 /// How far (8-bit levels) a pixel may lie from its region's mean.
-const REGION_SPREAD: f32 = 30.0;
+const REGION_SPREAD: f32 = 36.0;
 /// Regions with fewer pixels are noise.
 const MIN_PIXELS: usize = 12;
 /// How far the true outline lies outside the outermost region pixel's
@@ -206,6 +214,9 @@ impl std::fmt::Display for PerceptionError {
 
 impl std::error::Error for PerceptionError {}
 
+/// The image smoothed for Canny, and smoothed more (for short sides).
+type Views<'a> = (&'a GrayImage, &'a GrayImage);
+
 /// A tool of the scene as perception expects it.
 #[derive(Debug, Clone)]
 struct ToolPrior {
@@ -295,31 +306,6 @@ impl Region {
         )
     }
 
-    /// The AABB of its pixels, inflated to the outline (pixels:
-    /// `[umin, vmin, umax, vmax]`).
-    fn bbox(&self) -> [f64; 4] {
-        let mut b = [
-            f64::INFINITY,
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-            f64::NEG_INFINITY,
-        ];
-        for p in &self.contour {
-            b = [
-                b[0].min(p[0]),
-                b[1].min(p[1]),
-                b[2].max(p[0]),
-                b[3].max(p[1]),
-            ];
-        }
-        [
-            b[0] - INFLATE,
-            b[1] - INFLATE,
-            b[2] + INFLATE,
-            b[3] + INFLATE,
-        ]
-    }
-
     /// The corners of its rectangle, inflated (pixels).
     fn corners(&self) -> [[f64; 2]; 4] {
         let [s0, s1, t0, t1] = self.span;
@@ -358,8 +344,8 @@ pub fn perceive(
     let smooth = gaussian_blur_f32(image, SMOOTHING);
     let edges = canny(&smooth, CANNY_LOW, CANNY_HIGH);
     let level = gaussian_blur_f32(image, REGION_SMOOTHING);
-    let regions = regions(&edges, &level);
-    let detections = classify(&regions, &model, &priors, domain);
+    let regions = regions(&edges, &smooth);
+    let detections = classify((&smooth, &level), &regions, &model, &priors, domain);
     if detections.is_empty() {
         return Err(PerceptionError::NothingFound);
     }
@@ -506,27 +492,55 @@ fn region(pixels: &[usize], [w, h]: [usize; 2]) -> Option<Region> {
         }
     }
     let (c, s) = (best.1.cos(), best.1.sin());
+    let centres: Vec<[f64; 2]> = pixels
+        .iter()
+        .map(|&i| [(i % w) as f64 + 0.5, (i / w) as f64 + 0.5])
+        .collect();
     let mut u = [c, s];
-    let mut sp = span(&contour, u);
+    let mut sp = robust_span(&centres, u, 1.0);
     if sp[3] - sp[2] > sp[1] - sp[0] {
         u = [s, -c];
-        sp = span(&contour, u);
+        sp = robust_span(&centres, u, 1.0);
     }
     let hull_pts: Vec<[f64; 2]> = hull.iter().map(|p| [p.x, p.y]).collect();
     let hull_area = polygon_area(&hull_pts) + perimeter(&hull_pts) / 2.0 + 1.0;
     let n = pixels.len() as f64;
     Some(Region {
-        pixels: pixels
-            .iter()
-            .map(|&i| [(i % w) as f64 + 0.5, (i / w) as f64 + 0.5])
-            .collect(),
+        pixels: centres,
         contour,
         border,
         u,
         span: sp,
-        rectangularity: n / best.0,
+        rectangularity: (n / ((sp[1] - sp[0] + 1.0) * (sp[3] - sp[2] + 1.0))).min(1.0),
         convexity: n / hull_area,
     })
+}
+
+/// `[smin, smax, tmin, tmax]` of points along `u` and `v = (-u.y, u.x)`,
+/// ignoring thin spurs: histograms along each axis in bins of `bin`, whose
+/// first and last bins holding at least a third of the median bin bound it.
+fn robust_span(points: &[[f64; 2]], u: [f64; 2], bin: f64) -> [f64; 4] {
+    let v = [-u[1], u[0]];
+    let axis = |d: [f64; 2]| {
+        let xs: Vec<f64> = points.iter().map(|p| p[0] * d[0] + p[1] * d[1]).collect();
+        let lo = xs.iter().copied().fold(f64::INFINITY, f64::min);
+        let mut bins: Vec<usize> = vec![];
+        for x in &xs {
+            let b = ((x - lo) / bin).round().max(0.0) as usize;
+            if b >= bins.len() {
+                bins.resize(b + 1, 0);
+            }
+            bins[b] += 1;
+        }
+        let mut nz: Vec<usize> = bins.iter().copied().filter(|&c| c > 0).collect();
+        nz.sort_unstable();
+        let cut = nz.get(nz.len() / 2).copied().unwrap_or(0) as f64 / 3.0;
+        let first = bins.iter().position(|&c| c as f64 >= cut).unwrap_or(0);
+        let last = bins.iter().rposition(|&c| c as f64 >= cut).unwrap_or(0);
+        [lo + first as f64 * bin, lo + last as f64 * bin]
+    };
+    let (a, b) = (axis(u), axis(v));
+    [a[0], a[1], b[0], b[1]]
 }
 
 /// `[smin, smax, tmin, tmax]` of points along `u` and `v = (-u.y, u.x)`.
@@ -600,6 +614,7 @@ struct ToolSeen {
 
 /// Classifies the regions and names the detections.
 fn classify(
+    img: Views<'_>,
     regions: &[Region],
     model: &CameraModel,
     priors: &Priors,
@@ -623,7 +638,7 @@ fn classify(
                 name: domain.name(obj).to_string(),
                 object: obj,
                 class: Class::Table,
-                extent: world_rect(model, r, 0.0)
+                extent: world_rect(img, model, r, 0.0)
                     .footprint(model, 0.0, -size[2])
                     .extent(),
                 z: 0.0,
@@ -637,50 +652,68 @@ fn classify(
     if let Some((obj, size, wall, top)) = priors.tube {
         let s = model.pixels_per_metre(top);
         let length = size[0].max(size[1]);
-        let walls: Vec<&Region> = regions
+        // Wall pieces: noise may break a wall into collinear pieces.
+        let pieces: Vec<&Region> = regions
             .iter()
-            .filter(|r| !r.border && r.rectangularity > 0.75)
+            .filter(|r| !r.border && r.rectangularity > 0.6)
             .filter(|r| {
                 let (l, w) = r.sides();
-                near(l, length * s, 0.15) && w >= 0.4 * wall * s && w <= 2.5 * wall * s
+                l >= 0.2 * length * s
+                    && l <= 1.15 * length * s
+                    && w >= 0.4 * wall * s
+                    && w <= 2.5 * wall * s
             })
             .collect();
         let wall_ext = |r: &Region| {
-            world_rect(model, r, top)
+            world_rect(img, model, r, top)
                 .footprint(model, top, top - size[2])
                 .extent()
         };
+        // Pieces that are parallel and in line make one wall.
+        let mut walls: Vec<(Extent, [f64; 2], [f64; 2])> = vec![];
+        for r in pieces {
+            let e = wall_ext(r);
+            let c = [(e.xmin + e.xmax) / 2.0, (e.ymin + e.ymax) / 2.0];
+            let u = [r.u[0], -r.u[1]];
+            let joined = walls.iter_mut().find(|(_, gu, gc)| {
+                let across = (c[0] - gc[0]) * -gu[1] + (c[1] - gc[1]) * gu[0];
+                (u[0] * gu[0] + u[1] * gu[1]).abs() > 0.995 && across.abs() < 1.5 * wall
+            });
+            match joined {
+                Some(g) => g.0 = union(g.0, e),
+                None => walls.push((e, u, c)),
+            }
+        }
+        let walls: Vec<Extent> = walls
+            .into_iter()
+            .map(|w| w.0)
+            .filter(|e| near((e.xmax - e.xmin).max(e.ymax - e.ymin), length, 0.15))
+            .collect();
         // The pair whose union is nearest the tube's size.
-        let mut best: Option<(f64, usize, usize)> = None;
+        let mut best: Option<(f64, Extent)> = None;
         for i in 0..walls.len() {
             for j in i + 1..walls.len() {
-                let e = union(wall_ext(walls[i]), wall_ext(walls[j]));
+                let e = union(walls[i], walls[j]);
                 let (ex, ey) = (e.xmax - e.xmin, e.ymax - e.ymin);
                 let cost = (ex.max(ey) - size[0].max(size[1])).abs()
                     + (ex.min(ey) - size[0].min(size[1])).abs();
                 if best.is_none_or(|b| cost < b.0) {
-                    best = Some((cost, i, j));
+                    best = Some((cost, e));
                 }
             }
         }
-        if let Some((cost, i, j)) = best
+        if let Some((cost, extent)) = best
             && cost < 0.3 * size[0].min(size[1])
         {
-            let extent = union(wall_ext(walls[i]), wall_ext(walls[j]));
-            let (a, b) = (walls[i].bbox(), walls[j].bbox());
-            let bb = [
-                a[0].min(b[0]),
-                a[1].min(b[1]),
-                a[2].max(b[2]),
-                a[3].max(b[3]),
-            ];
+            let a = model.project([extent.xmin, extent.ymax, top]);
+            let b = model.project([extent.xmax, extent.ymin, top]);
             out.push(Detection {
                 name: domain.name(obj).to_string(),
                 object: obj,
                 class: Class::Tube,
                 extent,
                 z: top,
-                corners: box_corners(bb),
+                corners: box_corners([a[0], a[1], b[0], b[1]]),
                 parts: vec![],
                 hook: None,
             });
@@ -709,7 +742,7 @@ fn classify(
         .map(|&(ci, ri)| {
             let r = &regions[ri];
             let (_, size, top, at) = priors.cubes[ci];
-            let e = world_rect(model, r, top)
+            let e = world_rect(img, model, r, top)
                 .footprint(model, top, top - size[2])
                 .extent();
             let c = [(e.xmin + e.xmax) / 2.0, (e.ymin + e.ymax) / 2.0];
@@ -750,7 +783,7 @@ fn classify(
             if !(near(l, hl * s, 0.15) && w > 1.2 * hw * s && w < 8.0 * hw * s) {
                 continue;
             }
-            if let Some(t) = split_tool(r, ri, model, top, first.handle.1.height) {
+            if let Some(t) = split_tool(img, r, ri, model, top, first.handle.1.height) {
                 seen.push(t);
             }
         }
@@ -783,16 +816,7 @@ struct WRect {
 }
 
 impl WRect {
-    /// The rectangle of points along `u`, grown by `grow` on every side.
-    fn of(points: &[[f64; 2]], u: [f64; 2], grow: f64) -> WRect {
-        let sp = span(points, u);
-        WRect {
-            u,
-            s: [sp[0] - grow, sp[1] + grow],
-            t: [sp[2] - grow, sp[3] + grow],
-        }
-    }
-
+    /// Its corners.
     fn corners(&self) -> [[f64; 2]; 4] {
         let (u, v) = (self.u, [-self.u[1], self.u[0]]);
         let at = |s: f64, t: f64| [s * u[0] + t * v[0], s * u[1] + t * v[1]];
@@ -804,6 +828,7 @@ impl WRect {
         ]
     }
 
+    /// Its axis-aligned extent.
     fn extent(&self) -> Extent {
         let mut e = Extent {
             xmin: f64::INFINITY,
@@ -843,15 +868,145 @@ impl WRect {
 }
 
 /// A region's outline as a world rectangle on the plane at `z` (grown to
-/// the outline by [`INFLATE`]).
-fn world_rect(model: &CameraModel, r: &Region, z: f64) -> WRect {
-    let pts: Vec<[f64; 2]> = r.contour.iter().map(|&p| model.unproject(p, z)).collect();
-    WRect::of(&pts, [r.u[0], -r.u[1]], INFLATE / model.pixels_per_metre(z))
+/// the outline by [`INFLATE`], then its sides refined on `img`).
+fn world_rect(img: Views<'_>, model: &CameraModel, r: &Region, z: f64) -> WRect {
+    let pts: Vec<[f64; 2]> = r.pixels.iter().map(|&p| model.unproject(p, z)).collect();
+    let m = 1.0 / model.pixels_per_metre(z);
+    let u = [r.u[0], -r.u[1]];
+    let sp = robust_span(&pts, u, m);
+    let g = INFLATE * m;
+    let rect = WRect {
+        u,
+        s: [sp[0] - g, sp[1] + g],
+        t: [sp[2] - g, sp[3] + g],
+    };
+    refine(img, model, z, rect, [true; 4])
+}
+
+/// Moves the sides of a rectangle on the plane at `z` (those `which` marks:
+/// `s` low, `s` high, `t` low, `t` high) onto the image's edges: along
+/// each side, away from its ends, the strongest intensity gradient across
+/// it within two pixels, to a quarter pixel with a parabola's peak; the
+/// median over the side. A side with too few clear samples stays.
+fn refine(
+    (img, coarse): Views<'_>,
+    model: &CameraModel,
+    z: f64,
+    r: WRect,
+    which: [bool; 4],
+) -> WRect {
+    /// The half window, in quarter pixels.
+    const HALF: i32 = 12;
+    let m = 1.0 / model.pixels_per_metre(z);
+    let (u, v) = (r.u, [-r.u[1], r.u[0]]);
+    let mut out = r;
+    for (side, &on) in which.iter().enumerate() {
+        if !on {
+            continue;
+        }
+        // The side's position, its range along itself, and whether it runs
+        // along s (a t side) or along t (an s side).
+        let (pos, lo, hi, along_s) = match side {
+            0 => (r.s[0], r.t[0], r.t[1], false),
+            1 => (r.s[1], r.t[0], r.t[1], false),
+            2 => (r.t[0], r.s[0], r.s[1], true),
+            _ => (r.t[1], r.s[0], r.s[1], true),
+        };
+        let len = hi - lo;
+        let n = ((len / m) as usize).clamp(1, 400);
+        // Short sides are read on the smoother image.
+        let img = if n < 30 { coarse } else { img };
+        let at = |s: f64, t: f64| {
+            let p = [s * u[0] + t * v[0], s * u[1] + t * v[1]];
+            sample(img, model.project([p[0], p[1], z]))
+        };
+        let mut pos = pos;
+        let mut found = None;
+        // Twice: a peak at the window's edge moves the window onto it.
+        for _ in 0..2 {
+            let mut f = vec![0.0; (2 * HALF + 1) as usize];
+            for k in 0..n {
+                let a = lo + len * (0.15 + 0.7 * (k as f64 + 0.5) / n as f64);
+                for (j, fj) in f.iter_mut().enumerate() {
+                    let d = f64::from(j as i32 - HALF) * 0.25 * m;
+                    *fj += if along_s {
+                        at(a, pos + d)
+                    } else {
+                        at(pos + d, a)
+                    };
+                }
+            }
+            for fj in f.iter_mut() {
+                *fj /= n as f64;
+            }
+            let g: Vec<f64> = (1..f.len() - 1)
+                .map(|j| (f[j + 1] - f[j - 1]).abs())
+                .collect();
+            let (jm, gm) = g
+                .iter()
+                .enumerate()
+                .fold((0, 0.0), |b, (j, &x)| if x > b.1 { (j, x) } else { b });
+            if gm < 4.0 {
+                break;
+            }
+            // g[j] is centred on f[j + 1], at (j + 1 - HALF) quarter pixels.
+            let at_j = |j: f64| (j + 1.0 - f64::from(HALF)) * 0.25 * m;
+            // The centroid of the gradient's peak (where it stays above half).
+            let (mut lo_j, mut hi_j) = (jm, jm);
+            while lo_j > 0 && g[lo_j - 1] >= 0.5 * gm {
+                lo_j -= 1;
+            }
+            while hi_j + 1 < g.len() && g[hi_j + 1] >= 0.5 * gm {
+                hi_j += 1;
+            }
+            if lo_j == 0 || hi_j + 1 == g.len() {
+                pos += at_j(jm as f64);
+                continue;
+            }
+            let (mut sw, mut sj) = (0.0, 0.0);
+            for (j, &x) in g.iter().enumerate().take(hi_j + 1).skip(lo_j) {
+                sw += x;
+                sj += x * j as f64;
+            }
+            found = Some(pos + at_j(sj / sw));
+            break;
+        }
+        let Some(edge) = found else { continue };
+        match side {
+            0 => out.s[0] = edge,
+            1 => out.s[1] = edge,
+            2 => out.t[0] = edge,
+            _ => out.t[1] = edge,
+        }
+    }
+    out
+}
+
+/// The image's intensity at a continuous pixel position (bilinear; pixel
+/// centres at half-integers, clamped at the border).
+fn sample(img: &GrayImage, p: [f64; 2]) -> f64 {
+    let (w, h) = (img.width() as usize, img.height() as usize);
+    let raw = img.as_raw();
+    let x = (p[0] - 0.5).clamp(0.0, (w - 1) as f64);
+    let y = (p[1] - 0.5).clamp(0.0, (h - 1) as f64);
+    let (x0, y0) = (x.floor() as usize, y.floor() as usize);
+    let (x1, y1) = ((x0 + 1).min(w - 1), (y0 + 1).min(h - 1));
+    let (fx, fy) = (x - x0 as f64, y - y0 as f64);
+    let v = |x: usize, y: usize| f64::from(raw[y * w + x]);
+    (v(x0, y0) * (1.0 - fx) + v(x1, y0) * fx) * (1.0 - fy)
+        + (v(x0, y1) * (1.0 - fx) + v(x1, y1) * fx) * fy
 }
 
 /// Splits a tool's region into its handle and hook, in the world plane of
 /// its top at `z`; `height` is the tool's.
-fn split_tool(r: &Region, ri: usize, model: &CameraModel, z: f64, height: f64) -> Option<ToolSeen> {
+fn split_tool(
+    img: Views<'_>,
+    r: &Region,
+    ri: usize,
+    model: &CameraModel,
+    z: f64,
+    height: f64,
+) -> Option<ToolSeen> {
     let m = 1.0 / model.pixels_per_metre(z);
     let pts: Vec<[f64; 2]> = r.pixels.iter().map(|&p| model.unproject(p, z)).collect();
     let outline: Vec<[f64; 2]> = r.contour.iter().map(|&p| model.unproject(p, z)).collect();
@@ -898,17 +1053,36 @@ fn split_tool(r: &Region, ri: usize, model: &CameraModel, z: f64, height: f64) -
             best = (sc, a);
         }
     }
-    for k in -8..=8 {
-        let a = best.1 + f64::from(k) * 0.25f64.to_radians();
-        let sc = score(dir(a));
-        if sc > best.0 {
-            best = (sc, a);
-        }
+    // Refine it on the handle's strip alone: its principal axis.
+    let mut u = dir(best.1);
+    for _ in 0..3 {
+        let (bins, t0) = profile(u);
+        let full = bins.iter().copied().max().unwrap_or(0) as f64 * 0.5;
+        let (Some(b0), Some(b1)) = (
+            bins.iter().position(|&c| c as f64 >= full),
+            bins.iter().rposition(|&c| c as f64 >= full),
+        ) else {
+            break;
+        };
+        let v = [-u[1], u[0]];
+        let (lo, hi) = (t0 + (b0 as f64 - 0.5) * m, t0 + (b1 as f64 + 0.5) * m);
+        let strip: Vec<[f64; 2]> = pts
+            .iter()
+            .copied()
+            .filter(|p| (lo..=hi).contains(&(p[0] * v[0] + p[1] * v[1])))
+            .collect();
+        let Some(axis) = principal_axis(&strip) else {
+            break;
+        };
+        u = if axis[0] * u[0] + axis[1] * u[1] < 0.0 {
+            [-axis[0], -axis[1]]
+        } else {
+            axis
+        };
     }
-    let u = dir(best.1);
     let v = [-u[1], u[0]];
     let (bins, t0) = profile(u);
-    let sp = span(&outline, u);
+    let sp = robust_span(&pts, u, m);
     let full = bins.iter().copied().max().unwrap_or(0) as f64 * 0.5;
     let handle_bins: Vec<usize> = (0..bins.len())
         .filter(|&b| bins[b] as f64 >= full)
@@ -918,11 +1092,7 @@ fn split_tool(r: &Region, ri: usize, model: &CameraModel, z: f64, height: f64) -
 
     // The handle lies along one long side.
     let handle_low = hb0 <= nb - 1 - hb1;
-    let (ht0, ht1) = if handle_low {
-        (sp[2], t0 + hb1 as f64 * m)
-    } else {
-        (t0 + hb0 as f64 * m, sp[3])
-    };
+    let (ht0, ht1) = (t0 + hb0 as f64 * m, t0 + hb1 as f64 * m);
     let st = |p: &[f64; 2]| (p[0] * u[0] + p[1] * u[1], p[0] * v[0] + p[1] * v[1]);
     let hook: Vec<(f64, f64)> = pts
         .iter()
@@ -968,15 +1138,19 @@ fn split_tool(r: &Region, ri: usize, model: &CameraModel, z: f64, height: f64) -
         u,
         s: [sp[0] - g, sp[1] + g],
         t: [ht0 - g, ht1 + g],
-    }
-    .footprint(model, z, z - height);
+    };
+    let handle = refine(img, model, z, handle, [true; 4]).footprint(model, z, z - height);
     let far = if handle_low { sp[3] + g } else { sp[2] - g };
     let hook_r = WRect {
         u,
         s: [ks0 - g, ks1 + g],
         t: if handle_low { [ht1, far] } else { [far, ht0] },
-    }
-    .footprint(model, z, z - height);
+    };
+    let hook_r = refine(img, model, z, hook_r, [true, true, !handle_low, handle_low]).footprint(
+        model,
+        z,
+        z - height,
+    );
     let hook_r = WRect {
         t: if handle_low {
             [handle.t[1], hook_r.t[1]]
@@ -1013,10 +1187,47 @@ fn split_tool(r: &Region, ri: usize, model: &CameraModel, z: f64, height: f64) -
     })
 }
 
+/// The unit major axis of a set of points (their second moments), if they
+/// are more than one.
+fn principal_axis(points: &[[f64; 2]]) -> Option<[f64; 2]> {
+    if points.len() < 2 {
+        return None;
+    }
+    let n = points.len() as f64;
+    let (mx, my) = points
+        .iter()
+        .fold((0.0, 0.0), |(a, b), p| (a + p[0] / n, b + p[1] / n));
+    let (mut sxx, mut sxy, mut syy) = (0.0, 0.0, 0.0);
+    for p in points {
+        let (dx, dy) = (p[0] - mx, p[1] - my);
+        sxx += dx * dx;
+        sxy += dx * dy;
+        syy += dy * dy;
+    }
+    let angle = 0.5 * (2.0 * sxy).atan2(sxx - syy);
+    Some([angle.cos(), angle.sin()])
+}
+
 /// The best overall assignment of seen tools to the scene's tools (each
 /// used at most once): `names[k]` is the prior of seen tool `k`.
 fn assign(seen: &[ToolSeen], tools: &[ToolPrior]) -> Vec<Option<usize>> {
+    // A hook measured far from every tool's (most of it lost in noise)
+    // names nothing: naming it would push the others off their names.
+    let reach =
+        |f: fn(f64, f64) -> f64, init: f64| tools.iter().map(|p| p.hook.1.length).fold(init, f);
+    let thick =
+        |f: fn(f64, f64) -> f64, init: f64| tools.iter().map(|p| p.hook.1.width).fold(init, f);
+    let (rmin, rmax) = (reach(f64::min, f64::INFINITY), reach(f64::max, 0.0));
+    let (tmin, tmax) = (thick(f64::min, f64::INFINITY), thick(f64::max, 0.0));
     let cost = |t: &ToolSeen, p: &ToolPrior| {
+        let m = t.measure;
+        if m.reach < 0.6 * rmin
+            || m.reach > 1.4 * rmax
+            || m.thickness < 0.5 * tmin
+            || m.thickness > 1.6 * tmax
+        {
+            return f64::INFINITY;
+        }
         let side = if t.measure.side == p.side { 0.0 } else { 50.0 };
         let dr = (t.measure.reach - p.hook.1.length) / 0.005;
         let dt = (t.measure.thickness - p.hook.1.width) / 0.003;

@@ -60,6 +60,12 @@ pub struct Options {
     pub noise: Noise,
     /// Observe through the camera and perception (else the true state).
     pub perceive: bool,
+    /// The friction of every object instead of the scene's, where given (a
+    /// world unlike the scene's: the learner's `sim-gap` stand-in for the
+    /// real robot).
+    pub friction: Option<f64>,
+    /// The camera's pixel noise instead of the scene's, where given.
+    pub camera_noise: Option<faber_ir::ir::Noise>,
 }
 
 impl Default for Options {
@@ -70,6 +76,8 @@ impl Default for Options {
                 yaw: 0.25,
             },
             perceive: true,
+            friction: None,
+            camera_noise: None,
         }
     }
 }
@@ -413,11 +421,11 @@ impl Sim {
         let parts = body.colliders.clone();
         w.follow(&path, SLOW, &mut |w: &World| {
             arm_free(d, held_c)(w).or_else(|| {
-                tube.iter().any(|t| parts.iter().any(|p| w.gap(*p, *t) < 5e-4)).then(|| {
-                    Failure::Collision {
+                tube.iter()
+                    .any(|t| parts.iter().any(|p| w.gap(*p, *t) < 5e-4))
+                    .then(|| Failure::Collision {
                         with: "the tube's wall".into(),
-                    }
-                })
+                    })
             })
         })
     }
@@ -544,6 +552,16 @@ pub fn true_extents(w: &World, name: Symbol) -> State {
 
 impl Backend for Sim {
     fn reset(&mut self, scene: &Scene, seed: u64) -> Result<(), WorldError> {
+        let mut scene = scene.clone();
+        if let Some(f) = self.options.friction {
+            for p in &mut scene.placements {
+                p.friction = f;
+            }
+        }
+        if let (Some(n), Some(c)) = (self.options.camera_noise, scene.camera.as_mut()) {
+            c.noise = Some(n);
+        }
+        let scene = &scene;
         let mut world = World::build(&self.domain, scene, self.urdf.as_deref()).map_err(|e| {
             WorldError::Backend(match e {
                 BuildError::Robot(m) => format!("robot: {m}"),

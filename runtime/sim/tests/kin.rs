@@ -18,34 +18,62 @@ fn chain(at: [f64; 3], yaw: f64) -> Chain {
     Chain::from_urdf(&robot, "hand", base).expect("a 7-joint arm")
 }
 
+/// Every point the trials of `tube_world` need, with the mount the scene
+/// gives the arm (0, -0.25, 0.3), facing +y: the grasp points of the tools
+/// in their row (0.1 m from each handle's front end), the hand over the
+/// handle at each of the four cube places (right: the handle at x 0.015,
+/// left at -0.015; back: its centre at y 0.562, front 0.412) and the end of
+/// the 0.3 m pull, at the grasping height and the carrying height.
 #[test]
-fn reach_over_the_table() {
-    for mount in [
-        [0.0, -0.3, 0.3],
-        [0.0, -0.35, 0.35],
-        [0.0, -0.25, 0.3],
-        [0.0, -0.3, 0.4],
-    ] {
-        let c = chain(mount, 90.0);
-        let mut missed = vec![];
-        let mut n = 0;
-        for xi in -6..=6 {
-            for yi in 0..=9 {
-                let (x, y) = (xi as f64 * 0.1, yi as f64 * 0.05);
-                for z in [0.004, 0.15] {
-                    n += 1;
-                    let t = Target {
-                        position: Vector3::new(x, y, z),
-                        rotation: Chain::down(0.0),
-                    };
-                    if c.solve(&t, &[0.0, -0.55, 0.0, 0.75, 0.0, 1.26, 0.0])
-                        .is_none()
-                    {
-                        missed.push((x, y, z));
+fn the_arm_reaches_every_point_a_trial_needs() {
+    let c = chain([0.0, -0.25, 0.3], 90.0);
+    let home = [0.0, -0.55, 0.0, 0.75, 0.0, 1.26, 0.0];
+    let mut points = vec![];
+    for i in 0..10 {
+        points.push((-0.45 + 0.1 * f64::from(i), 0.18));
+    }
+    for x in [-0.015, 0.015] {
+        for y in [0.562, 0.412] {
+            points.push((x, y - 0.1));
+            points.push((x, y - 0.1 - 0.3));
+        }
+    }
+    let mut missed = vec![];
+    for (x, y) in points {
+        for z in [0.014, 0.16] {
+            let t = Target {
+                position: Vector3::new(x, y, z),
+                rotation: Chain::down(0.0),
+            };
+            match c.solve(&t, &home) {
+                Some(q) => {
+                    let at = c.tcp(&q).translation.vector;
+                    assert!((at - t.position).norm() < 1e-3, "solved within 1 mm");
+                    for (v, j) in q.iter().zip(&c.joints) {
+                        assert!(
+                            *v >= j.lower && *v <= j.upper,
+                            "{} within its limits",
+                            j.name
+                        );
                     }
                 }
+                // The carrying height right over the mount is not needed.
+                None if z > 0.1 && y < 0.05 => {}
+                None => missed.push((x, y, z)),
             }
         }
-        eprintln!("mount {mount:?}: missed {}/{n}: {missed:?}", missed.len());
+    }
+    assert!(missed.is_empty(), "unreachable: {missed:?}");
+}
+
+#[test]
+fn a_point_beyond_the_arms_length_is_unreachable() {
+    let c = chain([0.0, -0.25, 0.3], 90.0);
+    for (x, y) in [(0.0, 1.4), (1.2, 0.3), (0.0, -0.9)] {
+        let t = Target {
+            position: Vector3::new(x, y, 0.02),
+            rotation: Chain::down(0.0),
+        };
+        assert_eq!(c.solve(&t, &[0.0; 7]), None, "({x}, {y}) is out of reach");
     }
 }

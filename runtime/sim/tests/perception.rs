@@ -155,7 +155,7 @@ fn the_camera_model_round_trips() {
 }
 
 #[test]
-fn a_noiseless_view_is_perceived_within_a_pixel_and_a_half() {
+fn a_noiseless_view_is_perceived_within_a_pixel() {
     let d = domain();
     let s = scene(&d, 0.0);
     let (_, p) = view(&d, &s, 1);
@@ -163,8 +163,8 @@ fn a_noiseless_view_is_perceived_within_a_pixel_and_a_half() {
     let (mean, max, missing) = summary(&d, &s, &p);
     assert!(missing.is_empty(), "not found: {missing:?}");
     // One pixel is 2.2 mm on the table.
-    assert!(max <= 0.0033, "max error {:.2} mm", max * 1e3);
-    assert!(mean <= 0.0025, "mean error {:.2} mm", mean * 1e3);
+    assert!(max <= 0.0022, "max error {:.2} mm", max * 1e3);
+    assert!(mean <= 0.001, "mean error {:.2} mm", mean * 1e3);
     let tools = p
         .detections
         .iter()
@@ -174,25 +174,32 @@ fn a_noiseless_view_is_perceived_within_a_pixel_and_a_half() {
 }
 
 #[test]
-fn noisy_views_name_the_cube_the_table_and_every_tool() {
+fn noisy_views_name_nearly_every_object_right() {
     let d = domain();
     let s = scene(&d, 0.21);
-    let mut means = vec![];
-    for seed in 0..5 {
+    let (mut right, mut total, mut sum) = (0usize, 0usize, 0.0);
+    for seed in 0..20 {
         let (_, p) = view(&d, &s, seed);
         let p = p.expect("perceived");
-        let (mean, _, missing) = summary(&d, &s, &p);
-        // The tube's thin walls are not yet found reliably under σ = 0.21.
-        let missing: Vec<_> = missing.into_iter().filter(|m| m != "tube").collect();
-        assert!(missing.is_empty(), "seed {seed}: not found {missing:?}");
-        means.push(mean);
+        for (_name, max, mean) in errors(&d, &s, &p) {
+            total += 1;
+            if max < 0.015 {
+                right += 1;
+                sum += mean;
+            }
+        }
     }
-    let mean = means.iter().sum::<f64>() / means.len() as f64;
+    let rate = right as f64 / total as f64;
+    let mean = sum / right.max(1) as f64;
+    eprintln!(
+        "σ 0.21, 20 views: {right} of {total} found and named right, mean error {:.2} mm",
+        mean * 1e3
+    );
+    assert!(rate >= 0.9, "{right} of {total} found and named right");
     assert!(mean <= 0.005, "mean error {:.2} mm", mean * 1e3);
 }
 
 #[test]
-#[ignore = "the tube's walls (5 px wide) are not yet found reliably under σ = 0.21"]
 fn noisy_views_find_the_tube() {
     let d = domain();
     let s = scene(&d, 0.21);
@@ -233,4 +240,171 @@ fn the_same_seed_gives_the_same_image_and_state() {
     assert_eq!(a, b);
     assert_ne!(a, c);
     assert_eq!(pa.expect("a").state, pb.expect("b").state);
+}
+
+/// The scene with the cube at `(x, y)`.
+fn with_cube(d: &Domain, mut s: Scene, at: (f64, f64)) -> Scene {
+    let cube = d.symbols.get("cube").expect("cube");
+    let p = s
+        .placements
+        .iter_mut()
+        .find(|p| p.object == cube)
+        .expect("cube placed");
+    p.position[0] = at.0;
+    p.position[1] = at.1;
+    s
+}
+
+/// Asserts every object is found and named right (a wrong name puts an
+/// extent centimetres off) and returns the mean coordinate error.
+fn assert_named(d: &Domain, s: &Scene, p: &Perceived, skip: &[&str], what: &str) -> f64 {
+    let (mean, _, missing) = summary(d, s, p);
+    let missing: Vec<_> = missing
+        .into_iter()
+        .filter(|m| !skip.contains(&m.as_str()))
+        .collect();
+    assert!(missing.is_empty(), "{what}: not found {missing:?}");
+    for (name, max, _) in errors(d, s, p) {
+        if max.is_finite() {
+            assert!(max < 0.015, "{what}: {name} is {:.1} mm off", max * 1e3);
+        }
+    }
+    mean
+}
+
+#[test]
+fn the_cube_is_found_at_each_of_its_four_places() {
+    let d = domain();
+    for at in [(-0.05, 0.725), (-0.05, 0.575), (0.05, 0.725), (0.05, 0.575)] {
+        let s = with_cube(&d, scene(&d, 0.0), at);
+        let (_, p) = view(&d, &s, 1);
+        let p = p.expect("perceived");
+        let mean = assert_named(&d, &s, &p, &[], &format!("noiseless {at:?}"));
+        assert!(mean <= 0.0015, "{at:?}: mean {:.2} mm", mean * 1e3);
+        let s = with_cube(&d, scene(&d, 0.21), at);
+        let (_, p) = view(&d, &s, 11);
+        let p = p.expect("perceived");
+        let mean = assert_named(&d, &s, &p, &["tube"], &format!("noisy {at:?}"));
+        assert!(mean <= 0.005, "{at:?}: mean {:.2} mm", mean * 1e3);
+    }
+}
+
+#[test]
+fn turned_tools_are_split_and_named() {
+    let d = domain();
+    let mut s = scene(&d, 0.0);
+    let keep = ["hook_w1", "hook_n3", "hook_w5", "hook_n5"];
+    let at = [(-0.33, 0.1), (0.33, 0.1), (-0.33, 0.28), (0.33, 0.28)];
+    s.placements.retain(|p| {
+        let n = d.name(p.object);
+        !n.starts_with("hook_") || keep.contains(&n)
+    });
+    for p in &mut s.placements {
+        if let Some(k) = keep.iter().position(|k| *k == d.name(p.object)) {
+            p.yaw = 90.0;
+            p.position[0] = at[k].0;
+            p.position[1] = at[k].1;
+        }
+    }
+    for sigma in [0.0, 0.21] {
+        let mut s = s.clone();
+        if let Some(c) = s.camera.as_mut() {
+            c.noise = (sigma > 0.0).then_some(Noise {
+                mean: 0.0,
+                std_dev: sigma,
+            });
+        }
+        let (_, p) = view(&d, &s, 5);
+        let p = p.expect("perceived");
+        let skip: &[&str] = if sigma > 0.0 { &["tube"] } else { &[] };
+        let mean = assert_named(&d, &s, &p, skip, &format!("turned, σ {sigma}"));
+        assert!(
+            mean <= if sigma > 0.0 { 0.005 } else { 0.0015 },
+            "mean {:.2} mm",
+            mean * 1e3
+        );
+        let tools: Vec<_> = p
+            .detections
+            .iter()
+            .filter(|d| d.class == Class::Tool)
+            .collect();
+        assert_eq!(tools.len(), 4);
+        for t in tools {
+            let hook = t.hook.expect("hook measured");
+            let want = if ["hook_w1", "hook_w5", "hook_n3"].contains(&t.name.as_str()) {
+                1
+            } else {
+                -1
+            };
+            assert_eq!(hook.side, want, "{}", t.name);
+        }
+    }
+}
+
+#[test]
+fn a_hook_touching_the_cube_comes_apart_from_it() {
+    // As in `teacher_placed`: the narrow right hook behind the cube.
+    let d = domain();
+    let n3 = d.symbols.get("hook_n3").expect("hook_n3");
+    let place = |sigma: f64| {
+        let mut s = with_cube(&d, scene(&d, sigma), (0.05, 0.725));
+        let p = s
+            .placements
+            .iter_mut()
+            .find(|p| p.object == n3)
+            .expect("placed");
+        p.position[0] = 0.015;
+        p.position[1] = 0.562;
+        s
+    };
+    let s = place(0.0);
+    let (_, p) = view(&d, &s, 2);
+    let p = p.expect("perceived");
+    let mean = assert_named(&d, &s, &p, &[], "touching, noiseless");
+    assert!(mean <= 0.0015, "mean {:.2} mm", mean * 1e3);
+    // Under σ = 0.21 the thin hook beside the bright cube is not always
+    // measured well enough to be named (an unnamed tool is not reported),
+    // but the cube always comes apart from it.
+    let s = place(0.21);
+    let t = truth(&d, &s);
+    let handle = t[&d.symbols.get("hook_n3_handle").expect("part")];
+    let cube = t[&d.symbols.get("cube").expect("cube")];
+    let off = |a: Extent, b: Extent| {
+        [
+            a.xmin - b.xmin,
+            a.ymin - b.ymin,
+            a.xmax - b.xmax,
+            a.ymax - b.ymax,
+        ]
+        .iter()
+        .fold(0.0f64, |m, v| m.max(v.abs()))
+    };
+    let mut handles = 0;
+    for seed in 0..6 {
+        let (_, p) = view(&d, &s, seed);
+        let p = p.expect("perceived");
+        let c = p
+            .detections
+            .iter()
+            .find(|d| d.class == Class::Cube)
+            .expect("cube");
+        assert!(
+            off(c.extent, cube) < 0.005,
+            "seed {seed}: cube {:?}",
+            c.extent
+        );
+        let near = p
+            .detections
+            .iter()
+            .filter(|d| d.class == Class::Tool)
+            .any(|d| d.parts.first().is_some_and(|h| off(h.1, handle) < 0.008));
+        handles += usize::from(near);
+    }
+    eprintln!("touching, σ 0.21: hook_n3's handle found in {handles} of 6 views");
+    // Measured: 2 of 6 (a known weakness: the 5-pixel hook beside the
+    // bright cube is often lost under σ = 0.21).
+    assert!(
+        handles >= 2,
+        "hook_n3's handle found in {handles} of 6 views"
+    );
 }

@@ -25,7 +25,11 @@ fn sym(d: &Domain, s: &str) -> Symbol {
 
 fn extent(st: &State, d: &Domain, o: &str) -> Extent {
     let s = sym(d, o);
-    st.extents.iter().find(|(x, _)| *x == s).map(|(_, e)| *e).expect("extent")
+    st.extents
+        .iter()
+        .find(|(x, _)| *x == s)
+        .map(|(_, e)| *e)
+        .expect("extent")
 }
 
 /// The scene with the cube at `place` (the domain's `place_centre` facts).
@@ -39,7 +43,11 @@ fn scene_at(d: &Domain, place: &str) -> Scene {
         _ => panic!("place"),
     };
     let cube = sym(d, "cube");
-    let p = s.placements.iter_mut().find(|p| p.object == cube).expect("cube");
+    let p = s
+        .placements
+        .iter_mut()
+        .find(|p| p.object == cube)
+        .expect("cube");
     p.position[0] = x;
     p.position[1] = y;
     s
@@ -67,9 +75,18 @@ fn trial(d: &Domain, scene: Scene, tool: &str, seed: u64) -> (faber_world::Trace
         d2.actions.iter().position(|a| a.name == s).expect("action")
     };
     let steps = vec![
-        Step { schema: schema("pick_up"), args: vec![t] },
-        Step { schema: schema("position_tool"), args: vec![t, handle, cube] },
-        Step { schema: schema("pull"), args: vec![t, handle, cube] },
+        Step {
+            schema: schema("pick_up"),
+            args: vec![t],
+        },
+        Step {
+            schema: schema("position_tool"),
+            args: vec![t, handle, cube],
+        },
+        Step {
+            schema: schema("pull"),
+            args: vec![t, handle, cube],
+        },
     ];
     let problem = d2
         .problems
@@ -86,7 +103,10 @@ fn trial(d: &Domain, scene: Scene, tool: &str, seed: u64) -> (faber_world::Trace
             ..Options::default()
         },
     );
-    let options = faber_world::Options { seed, ..faber_world::Options::default() };
+    let options = faber_world::Options {
+        seed,
+        ..faber_world::Options::default()
+    };
     let trace = execute(&d2, problem, &steps, &mut sim, &d2.hypotheses, &options)
         .unwrap_or_else(|e| panic!("{e}"));
     (trace, sim)
@@ -106,7 +126,10 @@ fn a_hook_pointing_to_the_cubes_side_pulls_it_out_from_each_place() {
         if trace.stop.is_some() {
             let st = sim.ground_truth().expect("truth");
             for part in ["handle", "hook"] {
-                eprintln!("{place} {tool}_{part}: {:?}", extent(&st, &d, &format!("{tool}_{part}")));
+                eprintln!(
+                    "{place} {tool}_{part}: {:?}",
+                    extent(&st, &d, &format!("{tool}_{part}"))
+                );
             }
             for s in &trace.steps {
                 for c in &s.calls {
@@ -117,12 +140,18 @@ fn a_hook_pointing_to_the_cubes_side_pulls_it_out_from_each_place() {
             }
         }
         assert_eq!(trace.stop, None, "{place} with {tool}: {:?}", trace.stop);
-        assert!(out, "{place} with {tool}: the cube stayed in the tube at {c:?}");
+        assert!(
+            out,
+            "{place} with {tool}: the cube stayed in the tube at {c:?}"
+        );
     }
 }
 
 fn perform(sim: &mut Sim, d: &Domain, b: &str, args: Vec<Arg>) -> Outcome {
-    sim.perform(&Call { behaviour: sym(d, b), args })
+    sim.perform(&Call {
+        behaviour: sym(d, b),
+        args,
+    })
 }
 
 /// Grasps `tool`, places it at `pose` and pulls it back 0.3 m: the outcomes.
@@ -131,7 +160,12 @@ fn by_hand(d: &Domain, scene: &Scene, tool: &str, pose: Pose) -> (Vec<Outcome>, 
     sim.reset(scene, 5).expect("reset");
     let t = Arg::Object(sym(d, tool));
     let mut out = vec![perform(&mut sim, d, "grasp", vec![t.clone()])];
-    out.push(perform(&mut sim, d, "place_tool", vec![t.clone(), Arg::Pose(pose)]));
+    out.push(perform(
+        &mut sim,
+        d,
+        "place_tool",
+        vec![t.clone(), Arg::Pose(pose)],
+    ));
     out.push(perform(&mut sim, d, "pull_back", vec![t, Arg::Number(0.3)]));
     (out, sim)
 }
@@ -143,14 +177,25 @@ fn the_same_tool_at_the_mirrored_place_misses() {
     // points away from the cube, along the tube's wall side.
     let scene = scene_at(&d, "left_back");
     // Cube at x -0.075..-0.025; the handle's left face 5 mm right of it.
-    let (outcomes, sim) =
-        by_hand(&d, &scene, "hook_n3", Pose { x: -0.01, y: 0.562, yaw: 0.0 });
+    let (outcomes, sim) = by_hand(
+        &d,
+        &scene,
+        "hook_n3",
+        Pose {
+            x: -0.01,
+            y: 0.562,
+            yaw: 0.0,
+        },
+    );
     let (out, c) = cube_out(&sim, &d);
     assert!(
         outcomes.iter().all(|o| *o == Outcome::Completed),
         "the motions complete: {outcomes:?}"
     );
-    assert!(!out, "a hook pointing away leaves the cube in the tube: {c:?}");
+    assert!(
+        !out,
+        "a hook pointing away leaves the cube in the tube: {c:?}"
+    );
 }
 
 #[test]
@@ -160,8 +205,16 @@ fn a_hook_too_short_to_reach_behind_the_cube_misses() {
     // hook_w1's hook reaches 0.03 m right of its handle; with the handle at
     // x -0.03..-0.01 the hook ends at x 0.02, short of the cube's left face
     // (0.025): it passes beside the cube.
-    let (outcomes, sim) =
-        by_hand(&d, &scene, "hook_w1", Pose { x: -0.02, y: 0.562, yaw: 0.0 });
+    let (outcomes, sim) = by_hand(
+        &d,
+        &scene,
+        "hook_w1",
+        Pose {
+            x: -0.02,
+            y: 0.562,
+            yaw: 0.0,
+        },
+    );
     let (out, c) = cube_out(&sim, &d);
     assert!(
         outcomes.iter().all(|o| *o == Outcome::Completed),
@@ -178,8 +231,15 @@ fn a_target_outside_the_arms_workspace_is_unreachable() {
     let mut sim = Sim::new(d.clone(), Some(urdf()), Options::default());
     sim.reset(&scene, 5).expect("reset");
     let t = Arg::Object(sym(&d, "hook_n3"));
-    assert_eq!(perform(&mut sim, &d, "grasp", vec![t.clone()]), Outcome::Completed);
-    let far = Pose { x: 0.5, y: 1.4, yaw: 0.0 };
+    assert_eq!(
+        perform(&mut sim, &d, "grasp", vec![t.clone()]),
+        Outcome::Completed
+    );
+    let far = Pose {
+        x: 0.5,
+        y: 1.4,
+        yaw: 0.0,
+    };
     assert_eq!(
         perform(&mut sim, &d, "place_tool", vec![t, Arg::Pose(far)]),
         Outcome::Failed(Failure::Unreachable)
@@ -199,5 +259,8 @@ fn the_same_seed_gives_the_same_trajectory_and_perceived_state() {
     assert_eq!(a.0, b.0, "same digest");
     assert_eq!(a.1, b.1, "same perceived state");
     let c = run(22);
-    assert_ne!(a.0, c.0, "another seed, another trajectory (actuator noise)");
+    assert_ne!(
+        a.0, c.0,
+        "another seed, another trajectory (actuator noise)"
+    );
 }
