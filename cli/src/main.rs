@@ -25,6 +25,8 @@ enum Command {
     Check(cmd::check::Args),
     /// Compile a file to its IR as JSON.
     Compile(cmd::compile::Args),
+    /// Compare the hypotheses and clauses of two files (exit 0 same, 1 different).
+    Diff(cmd::diff::Args),
     /// Draw a state, a scene or a tool from above as SVG.
     Draw(cmd::draw::Args),
     /// Explain a diagnostic code.
@@ -33,6 +35,8 @@ enum Command {
     Fmt(cmd::fmt::Args),
     /// Perceive a scene through its camera; print the state (or a scene).
     Perceive(cmd::perceive::Args),
+    /// Learn a tool-use concept by experiments: the paper's experiment.
+    Learn(cmd::learn::Args),
     /// Find a plan for a problem (faber or PDDL inputs).
     Plan(cmd::plan::Args),
     /// Run a trial in the simulated world: plan, solve, act, judge.
@@ -96,10 +100,12 @@ fn run() -> ExitCode {
     match &cli.command {
         Command::Check(a) => cmd::check::run(a).into(),
         Command::Compile(a) => cmd::compile::run(a).into(),
+        Command::Diff(a) => cmd::diff::run(a).into(),
         Command::Draw(a) => cmd::draw::run(a).into(),
         Command::Explain(a) => cmd::explain::run(a),
         Command::Fmt(a) => cmd::fmt::run(a).into(),
         Command::Perceive(a) => cmd::perceive::run(a).into(),
+        Command::Learn(a) => cmd::learn::run(a).into(),
         Command::Plan(a) => cmd::plan::run(a).into(),
         Command::Sim(a) => cmd::sim::run(a).into(),
         Command::Validate(a) => cmd::validate::run(a).into(),

@@ -572,14 +572,15 @@ pub struct Prop {
 }
 
 /// A setting of a learning task: `key value;`, where the key is one word
-/// (`trials 30;`) or two (`camera noise gaussian(0, 0.21);`). The words are
-/// kept as written; the checker joins them into the setting's name.
+/// (`trials 30;`) or two (`camera noise gaussian(0, 0.21);`), and the
+/// value one or a list (`tools hook_w1, hook_w2;`). The words are kept as
+/// written; the checker joins them into the setting's name.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Setting {
     /// The words of the key, one or two.
     pub key: Vec<Ident>,
-    /// The value.
-    pub value: PropValue,
+    /// The values, one or more (the parser never gives none).
+    pub values: Vec<PropValue>,
 }
 
 impl Setting {
@@ -587,6 +588,23 @@ impl Setting {
     pub fn key_span(&self) -> Option<Span> {
         Some(self.key.first()?.span.to(self.key.last()?.span))
     }
+
+    /// The span of the values, from the first to the last.
+    pub fn values_span(&self) -> Option<Span> {
+        Some(self.values.first()?.span().to(self.values.last()?.span()))
+    }
+}
+
+/// `real { settings }`: settings of one medium of a learning task (for
+/// `real`, the simulated world that stands in for the robot).
+#[derive(Debug, Clone, PartialEq)]
+pub struct MediumBlock {
+    /// The medium.
+    pub medium: Ident,
+    /// Its settings.
+    pub settings: Vec<Setting>,
+    /// The whole block.
+    pub span: Span,
 }
 
 /// One line of a scene.
@@ -710,11 +728,13 @@ pub struct LearnDecl {
     pub media: Vec<Ident>,
     /// Other settings (`trials 30;`, `camera noise gaussian(0, 0.21);`).
     pub settings: Vec<Setting>,
+    /// Blocks of settings of one medium (`real { friction 0.8; }`).
+    pub media_settings: Vec<MediumBlock>,
     /// The whole item.
     pub span: Span,
 }
 
-/// `example 3 negative sim: atom state { … };`
+/// `example 3 negative sim: atom in { … } place p tools t1, t2 success 0.2;`
 #[derive(Debug, Clone, PartialEq)]
 pub struct ExampleDecl {
     /// Trial number.
@@ -727,6 +747,12 @@ pub struct ExampleDecl {
     pub atom: Term,
     /// Its state.
     pub state: StateRef,
+    /// `place p`: the cube's place in the trial.
+    pub place: Option<Ident>,
+    /// `tools t1, t2`: the tools offered in the trial.
+    pub tools: Vec<Ident>,
+    /// `success 0.8`: the success rate over the trial's repeats.
+    pub success: Option<Number>,
     /// The whole entry.
     pub span: Span,
 }

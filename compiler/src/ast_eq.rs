@@ -116,13 +116,14 @@ unspan_fields! {
     Call { name, args, span }
     ActionDecl { name, params, pre, add, del, does, span }
     Prop { key, value }
-    Setting { key, value }
+    Setting { key, values }
+    MediumBlock { medium, settings, span }
     SceneDecl { name, base, entries, span }
     ExtentEntry { object, values, span }
     StateDecl { name, entries, span }
     DemoDecl { name, scene, action, state, span }
-    LearnDecl { concept, demo, media, settings, span }
-    ExampleDecl { trial, label, medium, atom, state, span }
+    LearnDecl { concept, demo, media, settings, media_settings, span }
+    ExampleDecl { trial, label, medium, atom, state, place, tools, success, span }
     HypothesisDecl { concept, hg, hs, examples, span }
     ExampleSetDecl { concept, examples, span }
     ProblemDecl { name, scene, objects, init, goal, goal_where, span }

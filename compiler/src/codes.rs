@@ -1331,6 +1331,33 @@ Corrected example:
     }"#,
     },
     CodeInfo {
+        code: "E0524",
+        title: "a camera that sees nothing",
+        explanation: r#"A scene's camera looks straight down from its position with its field of
+view (`fov`, horizontal, in degrees; the vertical follows from the
+resolution's aspect). It must stand above the table (a positive z) and its
+view of the table plane must cover at least part of an object of the scene:
+a camera that sees nothing gives perception nothing to find.
+
+Erroneous example:
+
+    sort table <: object;
+    object bench: table;
+    scene s {
+        camera top at (5.0, 5.0, 1.0) resolution (320, 240) fov 40;
+        bench at (0.0, 0.5, -0.02) size (1.2, 0.8, 0.04);
+    }
+
+Corrected example:
+
+    sort table <: object;
+    object bench: table;
+    scene s {
+        camera top at (0.0, 0.5, 1.0) resolution (320, 240) fov 40;
+        bench at (0.0, 0.5, -0.02) size (1.2, 0.8, 0.04);
+    }"#,
+    },
+    CodeInfo {
         code: "E0601",
         title: "an action parameter has no name",
         explanation: r#"A parameter of an action is given only by its sort. The preconditions,
@@ -1901,9 +1928,10 @@ Corrected example:
         code: "E0714",
         title: "invalid learning setting",
         explanation: r#"A setting of a learning task is unknown, given twice, or has a value
-of the wrong form. The settings are `media`, `trials`, `consecutive`,
-`repeats` (whole numbers of at least 1), `seed` (a whole number),
-`camera noise` and `actuator noise` (`gaussian(MEAN, SD)`).
+of the wrong form: `trials`, `consecutive`, `repeats`, `offer` (whole
+numbers from 1), `seed`, `camera noise`, `actuator noise` (`gaussian(M,
+SD)`), `places`, `tools` (lists), and `real { friction F; camera noise …;
+actuator noise …; }`, the world standing in for the robot.
 
 Erroneous example:
 
@@ -1974,6 +2002,92 @@ Corrected example:
     action wipe(x: block) { add: clear(x); }
     demo shown { action wipe(a); state { a: (0.0, 0.5, 0.05, 0.55); } }
     learn clear from shown { trials 20; }"#,
+    },
+    CodeInfo {
+        code: "E0717",
+        title: "the concept is not an effect of the demo's action",
+        explanation: r#"A learning task names a concept that the action of its demo does not
+add. The learner explains the demonstration: the action was shown, its
+effect held in the observed state, and the first hypothesis for the
+concept is what was true then. A concept the action does not add has
+nothing to do with that demonstration.
+
+Erroneous example:
+
+    sort block <: object;
+    object a: block;
+    fluent clear(x: block);
+    fluent dry(x: block);
+    action wipe(x: block) { add: clear(x); }
+    demo shown { action wipe(a); state { a: (0.0, 0.5, 0.05, 0.55); } }
+    learn dry from shown { trials 10; }
+
+Corrected example:
+
+    sort block <: object;
+    object a: block;
+    fluent clear(x: block);
+    fluent dry(x: block);
+    action wipe(x: block) { add: clear(x); }
+    demo shown { action wipe(a); state { a: (0.0, 0.5, 0.05, 0.55); } }
+    learn clear from shown { trials 10; }"#,
+    },
+    CodeInfo {
+        code: "E0718",
+        title: "invalid place of the experiment",
+        explanation: r#"A learning task's `places` names a place without a centre, an unknown
+name, a place twice, or a sort that is not enumerated. A place is a value
+with a `place_centre(P, X, Y)` fact (metres); name an enumerated sort
+alone (all its values) or list the values.
+
+Erroneous example:
+
+    object a: object;
+    fluent clear(x: object);
+    action wipe(x: object) { add: clear(x); }
+    demo shown { action wipe(a); state { a: (0.0, 0.5, 0.05, 0.55); } }
+    sort spot = near | far;
+    place_centre(near, 0.0, 0.5).
+    learn clear from shown { places spot; }
+
+Corrected example:
+
+    object a: object;
+    fluent clear(x: object);
+    action wipe(x: object) { add: clear(x); }
+    demo shown { action wipe(a); state { a: (0.0, 0.5, 0.05, 0.55); } }
+    sort spot = near | far;
+    place_centre(near, 0.0, 0.5).
+    place_centre(far, 0.0, 0.7).
+    learn clear from shown { places spot; }"#,
+    },
+    CodeInfo {
+        code: "E0719",
+        title: "invalid tool pool or offer",
+        explanation: r#"A learning task's `tools` names a non-tool, a tool not placed in the
+demo's scene or a tool twice, or its `offer` exceeds the pool. Each trial
+offers `offer` tools drawn from the pool (by default every tool placed in
+the demo's scene, all of them offered).
+
+Erroneous example:
+
+    use std::tools;
+    object bench: object;
+    tool stick { part handle: bar(0.4, 0.02, 0.02); } tool rod { part handle: bar(0.3, 0.02, 0.02); }
+    fluent held(t: tool); action grab(t: tool) { add: held(t); }
+    scene desk { bench at (0.0, 0.5, -0.02) size (1.2, 1.0, 0.04); stick at (0.0, 0.3, 0.01); }
+    demo shown { scene desk; action grab(stick); state { bench: (-0.6, 0.0, 0.6, 1.0); } }
+    learn held from shown { tools stick, rod; }
+
+Corrected example:
+
+    use std::tools;
+    object bench: object;
+    tool stick { part handle: bar(0.4, 0.02, 0.02); } tool rod { part handle: bar(0.3, 0.02, 0.02); }
+    fluent held(t: tool); action grab(t: tool) { add: held(t); }
+    scene desk { bench at (0.0, 0.5, -0.02) size (1.2, 1.0, 0.04); stick at (0.0, 0.3, 0.01); }
+    demo shown { scene desk; action grab(stick); state { bench: (-0.6, 0.0, 0.6, 1.0); } }
+    learn held from shown { tools stick; offer 1; }"#,
     },
     CodeInfo {
         code: "E0721",
@@ -2109,6 +2223,60 @@ Corrected example:
         hg: clear(X). hs: clear(X).
         example 1 positive sim: clear(a) in { a: (0.0, 0.5, 0.05, 0.55); }
         example 2 negative sim: clear(a) in { a: (0.2, 0.5, 0.25, 0.55); }
+    }"#,
+    },
+    CodeInfo {
+        code: "E0726",
+        title: "a success rate outside 0..1",
+        explanation: r#"An example's `success` note is not a share between 0 and 1. The
+learner repeats each simulated trial and writes the share of repeats in
+which the action had its effect: `success 0.8` for 4 of 5, `success 0.0`
+for none (the paper's "negative (100%)").
+
+Erroneous example:
+
+    object a: object;
+    fluent clear(x: object);
+    hypothesis clear {
+        hg: clear(X). hs: clear(X).
+        example 1 positive sim: clear(a) in { a: (0.0, 0.5, 0.05, 0.55); } success 80;
+    }
+
+Corrected example:
+
+    object a: object;
+    fluent clear(x: object);
+    hypothesis clear {
+        hg: clear(X). hs: clear(X).
+        example 1 positive sim: clear(a) in { a: (0.0, 0.5, 0.05, 0.55); } success 0.8;
+    }"#,
+    },
+    CodeInfo {
+        code: "E0727",
+        title: "an example notes an unknown place or tool",
+        explanation: r#"An example's `place` note names something that is not a place (a value
+with a `place_centre(P, X, Y)` fact), or its `tools` note something that
+is not a tool. The notes record where the object was and which tools
+were offered in the trial.
+
+Erroneous example:
+
+    use std::tools;
+    tool stick { part handle: bar(0.4, 0.02, 0.02); }
+    object a: object; fluent clear(x: object);
+    hypothesis clear {
+        hg: clear(X). hs: clear(X).
+        example 1 positive sim: clear(a) in { a: (0.0, 0.5, 0.05, 0.55); } tools stick, a;
+    }
+
+Corrected example:
+
+    use std::tools;
+    tool stick { part handle: bar(0.4, 0.02, 0.02); }
+    object a: object; fluent clear(x: object);
+    hypothesis clear {
+        hg: clear(X). hs: clear(X).
+        example 1 positive sim: clear(a) in { a: (0.0, 0.5, 0.05, 0.55); } tools stick;
     }"#,
     },
     CodeInfo {

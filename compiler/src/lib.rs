@@ -14,6 +14,7 @@ pub mod ast_eq;
 pub mod builtins;
 pub mod check;
 pub mod codes;
+pub mod diff;
 pub mod escape;
 pub mod ops;
 pub mod pddl;

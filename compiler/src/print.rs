@@ -579,25 +579,49 @@ impl<'a> Printer<'a> {
 
     /// `lead` followed by a state reference: `lead name;` or `lead {` … `}`.
     fn state_ref(&mut self, lead: String, r: &StateRef, indent: usize, start: usize) {
+        self.state_ref_with(lead, r, indent, start, "", 0);
+    }
+
+    /// [`Printer::state_ref`] with `tail` after the state (`tail;` after a
+    /// named state, `} tail;` after an inline one when `tail` is not
+    /// empty), the tail's text ending at `tail_end` in the source.
+    fn state_ref_with(
+        &mut self,
+        lead: String,
+        r: &StateRef,
+        indent: usize,
+        start: usize,
+        tail: &str,
+        tail_end: usize,
+    ) {
         match r {
             StateRef::Named(n) => {
+                let end = (n.span.end as usize).max(tail_end);
                 self.push(
                     indent,
-                    format!("{lead} {};", n.name),
+                    format!("{lead} {}{tail};", n.name),
                     start,
-                    n.span.end as usize,
+                    end,
                     Kind::Normal,
                 );
             }
             StateRef::Inline(entries, span) => {
                 let (s, e) = (span.start as usize, span.end as usize);
+                let semi = if tail.is_empty() { "" } else { ";" };
                 if entries.is_empty() && !self.has_comment(s, e) {
-                    self.push(indent, format!("{lead} {{}}"), start, e, Kind::Normal);
+                    let text = format!("{lead} {{}}{tail}{semi}");
+                    self.push(indent, text, start, e.max(tail_end), Kind::Normal);
                     return;
                 }
                 self.push(indent, format!("{lead} {{"), start, s + 1, Kind::Open);
                 self.extents(entries, indent + INDENT);
-                self.close(indent, self.item_close(*span));
+                let at = self.item_close(*span);
+                if tail.is_empty() {
+                    self.close(indent, at);
+                } else {
+                    let text = format!("}}{tail}{semi}");
+                    self.push(indent, text, at, (at + 1).max(tail_end), Kind::Close);
+                }
             }
         }
     }
@@ -636,7 +660,8 @@ impl<'a> Printer<'a> {
 
     fn learn(&mut self, l: &LearnDecl) {
         let head = format!("learn {} from {}", l.concept.name, l.demo.name);
-        if !self.open(head, l.span, l.media.is_empty() && l.settings.is_empty()) {
+        let empty = l.media.is_empty() && l.settings.is_empty() && l.media_settings.is_empty();
+        if !self.open(head, l.span, empty) {
             return;
         }
         if let (Some(f), Some(z)) = (l.media.first(), l.media.last()) {
@@ -644,13 +669,60 @@ impl<'a> Printer<'a> {
             let text = format!("media {};", names(&l.media, " then "));
             self.push(INDENT, text, start, z.span.end as usize, Kind::Normal);
         }
+        // Settings and blocks in source order (a block's settings indented).
+        let mut entries: Vec<(usize, Option<&Setting>, Option<&MediumBlock>)> = vec![];
         for s in &l.settings {
-            let text = format!("{} {};", setting_key(s), prop_value(&s.value));
-            let start = s.key_span().unwrap_or(s.value.span()).start;
-            let (a, b) = (start as usize, s.value.span().end as usize);
-            self.push(INDENT, text, a, b, Kind::Normal);
+            let at = s.key_span().or(s.values_span()).map_or(0, |sp| sp.start);
+            entries.push((at as usize, Some(s), None));
+        }
+        for b in &l.media_settings {
+            entries.push((b.span.start as usize, None, Some(b)));
+        }
+        entries.sort_by_key(|e| e.0);
+        for (_, s, b) in entries {
+            if let Some(s) = s {
+                self.setting(s, INDENT);
+            }
+            if let Some(b) = b {
+                let (s, e) = (b.span.start as usize, b.span.end as usize);
+                if b.settings.is_empty() && !self.has_comment(s, e) {
+                    let text = format!("{} {{}}", b.medium.name);
+                    self.push(INDENT, text, s, e, Kind::Normal);
+                    continue;
+                }
+                let brace = self.open_brace(s, e);
+                let head = format!("{} {{", b.medium.name);
+                self.push(INDENT, head, s, brace, Kind::Open);
+                for st in &b.settings {
+                    self.setting(st, 2 * INDENT);
+                }
+                self.close(INDENT, self.item_close(b.span));
+            }
         }
         self.close(0, self.item_close(l.span));
+    }
+
+    /// One `key value;` line of a learning task; a list that does not fit
+    /// (or has comments between its values) one value per line.
+    fn setting(&mut self, s: &Setting, indent: usize) {
+        let values: Vec<String> = s.values.iter().map(prop_value).collect();
+        let key = setting_key(s);
+        let text = format!("{key} {};", values.join(", "));
+        let (Some(start), Some(end)) = (s.key_span(), s.values_span()) else {
+            return;
+        };
+        let (a, b) = (start.start as usize, end.end as usize);
+        let spans: Vec<_> = s.values.iter().map(PropValue::span).collect();
+        let first = spans.first().map_or(b, |sp| sp.start as usize);
+        if s.values.len() < 2
+            || Self::fits(indent, &text) && !self.comment_between(first, b, &spans)
+        {
+            self.push(indent, text, a, b, Kind::Normal);
+            return;
+        }
+        self.push(indent, key, a, first, Kind::Open);
+        let entries = spans.into_iter().zip(values);
+        self.list_lines(entries, indent + INDENT, ";");
     }
 
     fn hypothesis(&mut self, h: &HypothesisDecl) {
@@ -681,7 +753,22 @@ impl<'a> Printer<'a> {
                 ex.medium.name,
                 term_at(&ex.atom, Ctx::Arg)
             );
-            self.state_ref(lead, &ex.state, INDENT, ex.span.start as usize);
+            let mut tail = String::new();
+            let mut tail_end = 0;
+            if let Some(p) = &ex.place {
+                tail.push_str(&format!(" place {}", p.name));
+                tail_end = p.span.end as usize;
+            }
+            if let Some(last) = ex.tools.last() {
+                tail.push_str(&format!(" tools {}", names(&ex.tools, ", ")));
+                tail_end = last.span.end as usize;
+            }
+            if let Some(n) = &ex.success {
+                tail.push_str(&format!(" success {}", n.text));
+                tail_end = n.span.end as usize;
+            }
+            let start = ex.span.start as usize;
+            self.state_ref_with(lead, &ex.state, INDENT, start, &tail, tail_end);
         }
     }
 
@@ -1016,7 +1103,7 @@ fn props(ps: &[Prop]) -> String {
 /// `_`, which the checker reads as the same setting.
 fn setting_key(s: &Setting) -> String {
     let words: Vec<&str> = s.key.iter().map(|w| w.name.as_str()).collect();
-    let sep = if matches!(s.value, PropValue::Tuple(..)) {
+    let sep = if matches!(s.values.first(), Some(PropValue::Tuple(..))) {
         "_"
     } else {
         " "
@@ -1430,6 +1517,59 @@ mod tests {
         };
         let words: Vec<usize> = l.settings.iter().map(|s| s.key.len()).collect();
         assert_eq!(words, [2, 1, 1]);
+    }
+
+    #[test]
+    fn learn_design_and_example_notes_print_as_written() {
+        let src = "learn c from d {\n    places left_back, right_back;\n    tools hook_a, hook_b;\n    offer 1;\n    % the world standing in for the robot\n    real {\n        friction 0.8;\n        camera noise gaussian(0.0, 0.3);\n    }\n    seed 2;\n}\n\nhypothesis c {\n    hg: c(X).\n    hs: c(X).\n    example 1 positive sim: c(a) in s place left_back tools hook_a, hook_b success 0.8;\n    example 2 negative real: c(a) in {\n        a: (0.0, 0.0, 0.1, 0.1);\n    } tools hook_a success 0.0;\n    example 3 negative real: c(a) in {} place right_back;\n    example 4 positive sim: c(a) in s;\n}\n";
+        let (m, d) = parse(FileId(0), src);
+        assert!(d.is_empty(), "{d:?}");
+        assert_eq!(module(&m, src), src);
+        let Some(Item::Learn(l)) = m.items.first() else {
+            panic!("{m:?}")
+        };
+        let counts: Vec<usize> = l.settings.iter().map(|s| s.values.len()).collect();
+        assert_eq!(counts, [2, 2, 1, 1]);
+        assert_eq!(l.media_settings.len(), 1);
+        assert_eq!(l.media_settings[0].settings.len(), 2);
+        let Some(Item::Hypothesis(h)) = m.items.get(1) else {
+            panic!("{m:?}")
+        };
+        let notes: Vec<(Option<&str>, usize, Option<f64>)> = h
+            .examples
+            .iter()
+            .map(|e| {
+                let place = e.place.as_ref().map(|p| p.name.as_str());
+                (place, e.tools.len(), e.success.as_ref().map(|n| n.value))
+            })
+            .collect();
+        assert_eq!(
+            notes,
+            [
+                (Some("left_back"), 2, Some(0.8)),
+                (None, 1, Some(0.0)),
+                (Some("right_back"), 0, None),
+                (None, 0, None),
+            ]
+        );
+    }
+
+    #[test]
+    fn a_long_setting_list_breaks_one_value_per_line() {
+        let names: Vec<String> = (0..12).map(|i| format!("hook_number_{i}")).collect();
+        let src = format!("learn c from d {{ tools {}; }}", names.join(", "));
+        let lines: Vec<String> = names.iter().map(|n| format!("        {n},")).collect();
+        let want = format!(
+            "learn c from d {{\n    tools\n{}\n}}\n",
+            lines.join("\n").trim_end_matches(',').to_string() + ";"
+        );
+        let fmt = |text: &str| {
+            let (m, d) = parse(FileId(0), text);
+            assert!(d.is_empty(), "{d:?}");
+            module(&m, text)
+        };
+        assert_eq!(fmt(&src), want);
+        assert_eq!(fmt(&want), want);
     }
 
     #[test]

@@ -496,19 +496,28 @@ mod arb {
             span: DUMMY,
         };
         prop_oneof![
-            prop_(setting_key()).prop_map(|p| Setting {
-                key: vec![p.key],
-                value: p.value,
+            (setting_key(), vec(prop_value(), 1..=3)).prop_map(|(key, values)| Setting {
+                key: vec![key],
+                values,
             }),
-            (setting_key(), prop_value())
+            (setting_key(), vec(prop_value(), 1..=3))
                 .prop_filter("a tuple after two words", |(_, v)| {
-                    !matches!(v, PropValue::Tuple(..))
+                    !matches!(v.first(), Some(PropValue::Tuple(..)))
                 })
-                .prop_map(move |(first, value)| Setting {
+                .prop_map(move |(first, values)| Setting {
                     key: vec![first, noise.clone()],
-                    value,
+                    values,
                 }),
         ]
+    }
+
+    /// `real { settings }` in a learning task.
+    fn medium_block() -> impl Strategy<Value = MediumBlock> {
+        (ident(), vec(setting(), 0..=2)).prop_map(|(medium, settings)| MediumBlock {
+            medium,
+            settings,
+            span: DUMMY,
+        })
     }
 
     fn extents() -> impl Strategy<Value = Vec<ExtentEntry>> {
@@ -672,13 +681,17 @@ mod arb {
     }
 
     fn example() -> impl Strategy<Value = ExampleDecl> {
-        (number(false), ident(), ident(), term(), state_ref()).prop_map(
-            |(trial, label, medium, atom, state)| ExampleDecl {
+        let notes = (option::of(ident()), idents(0, 3), option::of(number(true)));
+        (number(false), ident(), ident(), term(), state_ref(), notes).prop_map(
+            |(trial, label, medium, atom, state, (place, tools, success))| ExampleDecl {
                 trial,
                 label,
                 medium,
                 atom,
                 state,
+                place,
+                tools,
+                success,
                 span: DUMMY,
             },
         )
@@ -768,15 +781,23 @@ mod arb {
                     state,
                     span: DUMMY,
                 })),
-            (ident(), qname(), idents(0, 3), vec(setting(), 0..=3)).prop_map(
-                |(concept, demo, media, settings)| Item::Learn(LearnDecl {
-                    concept,
-                    demo,
-                    media,
-                    settings,
-                    span: DUMMY,
-                })
-            ),
+            (
+                ident(),
+                qname(),
+                idents(0, 3),
+                vec(setting(), 0..=3),
+                vec(medium_block(), 0..=2)
+            )
+                .prop_map(|(concept, demo, media, settings, media_settings)| {
+                    Item::Learn(LearnDecl {
+                        concept,
+                        demo,
+                        media,
+                        settings,
+                        media_settings,
+                        span: DUMMY,
+                    })
+                }),
             hypothesis().prop_map(Item::Hypothesis),
             (ident(), vec(example(), 0..=3)).prop_map(|(concept, examples)| {
                 Item::Examples(ExampleSetDecl {

@@ -7,9 +7,11 @@
 
 pub mod check;
 pub mod compile;
+pub mod diff;
 pub mod draw;
 pub mod explain;
 pub mod fmt;
+pub mod learn;
 pub mod pddl;
 pub mod perceive;
 pub mod plan;

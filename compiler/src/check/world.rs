@@ -66,6 +66,7 @@ impl<'p> Checker<'p> {
         // Each placement's own friction and restitution, and its entry's span.
         let mut own: Vec<(Material, Span)> = vec![];
         let mut defaults: Option<Span> = None;
+        let mut camera_span: Option<Span> = None;
         let Some(entries) = self.scene_entries(s) else {
             return;
         };
@@ -79,6 +80,7 @@ impl<'p> Checker<'p> {
                     scene.robot = robot;
                 }
                 SceneEntry::Camera { name, props, span } => {
+                    camera_span = Some(*span);
                     let cam = self.camera(name, props);
                     if scene.camera.is_some() {
                         self.err("E0517", *span, "a scene has one camera");
@@ -128,6 +130,9 @@ impl<'p> Checker<'p> {
         if self.error_count() == before {
             let spans: Vec<Span> = own.iter().map(|(_, s)| *s).collect();
             self.scene_geometry(&scene, &spans);
+            if let Some(span) = camera_span {
+                self.camera_view(&scene, span);
+            }
         }
         if self.error_count() == before {
             self.scenes
@@ -716,9 +721,16 @@ impl<'p> Checker<'p> {
             camera_noise: None,
             actuator_noise: None,
             seed: None,
+            places: vec![],
+            tools: vec![],
+            offer: 0,
+            gap: ir::Gap::default(),
             span: Some(l.span),
         };
         let mut seen: Vec<String> = vec![];
+        let mut places: Option<&Setting> = None;
+        let mut pool: Option<&Setting> = None;
+        let mut offer: Option<(u32, Span)> = None;
         for s in &l.settings {
             let (key, key_span) = setting_name(s, l.span);
             if seen.contains(&key) {
@@ -730,6 +742,20 @@ impl<'p> Checker<'p> {
                 continue;
             }
             seen.push(key.clone());
+            if let [_, extra, ..] = s.values.as_slice()
+                && key != "places"
+                && key != "tools"
+            {
+                self.err(
+                    "E0714",
+                    extra.span(),
+                    format!("`{}` takes one value", key.replace('_', " ")),
+                );
+                continue;
+            }
+            let Some(value) = s.values.first() else {
+                continue;
+            };
             let count = |cx: &mut Self, v: &PropValue| -> Option<u32> {
                 match v {
                     PropValue::Num(n)
@@ -744,10 +770,15 @@ impl<'p> Checker<'p> {
                 }
             };
             match key.as_str() {
-                "trials" => task.trials = count(self, &s.value).unwrap_or(0),
-                "consecutive" => task.consecutive = count(self, &s.value).unwrap_or(0),
-                "repeats" => task.repeats = count(self, &s.value).unwrap_or(0),
-                "seed" => match &s.value {
+                "trials" => task.trials = count(self, value).unwrap_or(0),
+                "consecutive" => task.consecutive = count(self, value).unwrap_or(0),
+                "repeats" => task.repeats = count(self, value).unwrap_or(0),
+                "places" => places = Some(s),
+                "tools" => pool = Some(s),
+                "offer" => {
+                    offer = Some((count(self, value).unwrap_or(0), value.span()));
+                }
+                "seed" => match value {
                     PropValue::Num(n) if n.value >= 0.0 && n.value.fract() == 0.0 => {
                         task.seed = Some(n.value as u64)
                     }
@@ -755,14 +786,44 @@ impl<'p> Checker<'p> {
                         self.err("E0714", v.span(), "a seed is a whole number");
                     }
                 },
-                "camera_noise" => task.camera_noise = self.noise(&s.value),
-                "actuator_noise" => task.actuator_noise = self.noise(&s.value),
+                "camera_noise" => task.camera_noise = self.noise(value),
+                "actuator_noise" => task.actuator_noise = self.noise(value),
                 _ => {
                     self.err("E0714", key_span, format!("unknown setting `{}`", key.replace('_', " ")))
-                        .help = Some("the settings are `media`, `trials`, `consecutive`, `repeats`, `camera noise`, `actuator noise` and `seed`".into());
+                        .help = Some("the settings are `media`, `trials`, `consecutive`, `repeats`, `camera noise`, `actuator noise`, `seed`, `places`, `tools`, `offer` and a `real { … }` block".into());
                 }
             }
         }
+        task.gap = self.gap(l);
+        if let Some(s) = places {
+            task.places = self.places(s);
+        }
+        let demo = self
+            .demos
+            .get(&l.demo.name)
+            .map(|&i| self.domain.demos[i].clone());
+        if let (Some(demo), Some(concept)) = (&demo, concept) {
+            self.concept_is_effect(l, demo, concept);
+        }
+        task.tools = self.tool_pool(pool, demo.as_ref());
+        task.offer = match offer {
+            Some((n, span)) => {
+                if n as usize > task.tools.len() && n > 0 {
+                    let pool_size = task.tools.len();
+                    self.err(
+                        "E0719",
+                        span,
+                        format!(
+                            "`offer {n}` is more than the pool's {pool_size} tool{}",
+                            if pool_size == 1 { "" } else { "s" }
+                        ),
+                    )
+                    .help = Some("offer at most as many tools as the pool holds".into());
+                }
+                n
+            }
+            None => task.tools.len() as u32,
+        };
         if task.consecutive > task.trials && task.trials > 0 {
             self.err(
                 "E0715",
@@ -776,6 +837,266 @@ impl<'p> Checker<'p> {
         if self.error_count() == before {
             self.domain.learning.push(task);
         }
+    }
+
+    /// The `real { … }` block of a learning task: the simulated world that
+    /// stands in for the robot (each setting once; `sim` takes no block).
+    fn gap(&mut self, l: &LearnDecl) -> ir::Gap {
+        let mut gap = ir::Gap::default();
+        let mut seen_block = false;
+        for b in &l.media_settings {
+            match self.medium(&b.medium) {
+                Some(Medium::Real) => {}
+                Some(Medium::Sim) => {
+                    self.err(
+                        "E0714",
+                        b.medium.span,
+                        "the simulator's settings are the task's own: `sim` takes no block",
+                    )
+                    .help = Some(
+                        "write them as settings of the task; a `real { … }` block sets the world that stands in for the robot".into(),
+                    );
+                    continue;
+                }
+                None => continue,
+            }
+            if seen_block {
+                self.err("E0714", b.medium.span, "`real` is given twice");
+                continue;
+            }
+            seen_block = true;
+            let mut seen: Vec<String> = vec![];
+            for s in &b.settings {
+                let (key, key_span) = setting_name(s, b.span);
+                if seen.contains(&key) {
+                    self.err(
+                        "E0714",
+                        key_span,
+                        format!("`{}` is set twice", key.replace('_', " ")),
+                    );
+                    continue;
+                }
+                seen.push(key.clone());
+                let Some(value) = s.values.first() else {
+                    continue;
+                };
+                if let Some(extra) = s.values.get(1) {
+                    self.err(
+                        "E0714",
+                        extra.span(),
+                        format!("`{}` takes one value", key.replace('_', " ")),
+                    );
+                    continue;
+                }
+                match key.as_str() {
+                    "friction" => match value {
+                        PropValue::Num(n) if n.value >= 0.0 => gap.friction = Some(n.value),
+                        v => {
+                            self.err("E0714", v.span(), "a friction is a number of at least 0");
+                        }
+                    },
+                    "camera_noise" => gap.camera_noise = self.noise(value),
+                    "actuator_noise" => gap.actuator_noise = self.noise(value),
+                    _ => {
+                        self.err(
+                            "E0714",
+                            key_span,
+                            format!("unknown setting `{}` of `real`", key.replace('_', " ")),
+                        )
+                        .help = Some(
+                            "the settings of `real` are `friction`, `camera noise` and `actuator noise`".into(),
+                        );
+                    }
+                }
+            }
+        }
+        gap
+    }
+
+    /// `places …;`: an enumerated sort (its values) or a list of values,
+    /// each with a `place_centre(P, X, Y)` fact.
+    fn places(&mut self, s: &Setting) -> Vec<ir::Symbol> {
+        let mut names: Vec<(String, Span)> = vec![];
+        for v in &s.values {
+            let PropValue::Name(n) = v else {
+                self.err(
+                    "E0714",
+                    v.span(),
+                    "expected the name of a place or of a sort of places",
+                );
+                continue;
+            };
+            let values = self
+                .sort_ids
+                .get(&n.name)
+                .map(|id| self.domain.sort(*id).values.clone());
+            match values {
+                Some(Some(vals)) if s.values.len() == 1 => {
+                    for v in vals {
+                        names.push((self.domain.name(v).to_string(), n.span));
+                    }
+                }
+                Some(_) => {
+                    self.err(
+                        "E0718",
+                        n.span,
+                        format!(
+                            "`{}` is a sort: name an enumerated sort alone, or list its values",
+                            n.name
+                        ),
+                    );
+                }
+                None => names.push((n.name.clone(), n.span)),
+            }
+        }
+        let mut out: Vec<ir::Symbol> = vec![];
+        let mut listed: Vec<&str> = vec![];
+        for (name, span) in &names {
+            if listed.contains(&name.as_str()) {
+                self.err(
+                    "E0718",
+                    *span,
+                    format!("the place `{name}` is listed twice"),
+                );
+                continue;
+            }
+            listed.push(name);
+            if !self.has_place_centre(name) {
+                let known = self.enum_values.contains_key(name) || self.objects.contains_key(name);
+                let msg = if known {
+                    format!("the place `{name}` has no `place_centre({name}, X, Y)` fact")
+                } else {
+                    format!("unknown place `{name}`")
+                };
+                self.err("E0718", *span, msg).help = Some(format!(
+                    "a place is a value with a centre: `place_centre({name}, 0.0, 0.5).`"
+                ));
+                continue;
+            }
+            out.push(self.sym(name));
+        }
+        out
+    }
+
+    /// Whether a `place_centre(name, X, Y)` clause exists.
+    fn has_place_centre(&self, name: &str) -> bool {
+        let d = &self.domain;
+        let (Some(pc), Some(p)) = (d.symbols.get("place_centre"), d.symbols.get(name)) else {
+            return false;
+        };
+        d.clauses.iter().any(|c| match &c.head {
+            ir::Term::Compound(f, args) => {
+                *f == pc && args.len() == 3 && args[0] == ir::Term::Atom(p)
+            }
+            _ => false,
+        })
+    }
+
+    /// The concept must be an add effect of the demo's action (`E0717`):
+    /// the learner explains the demo's outcome as that effect.
+    fn concept_is_effect(&mut self, l: &LearnDecl, demo: &ir::Demo, concept: ir::PredId) {
+        let Some((name, _)) = demo.action.key() else {
+            return;
+        };
+        let Some(action) = self.domain.actions.iter().find(|a| a.name == name) else {
+            return;
+        };
+        let want = self.domain.pred(concept).name;
+        let arity = self.domain.pred(concept).args.len();
+        if action.add.iter().any(|t| t.key() == Some((want, arity))) {
+            return;
+        }
+        let action_name = self.domain.name(name).to_string();
+        let mut d = Diagnostic::error(
+            "E0717",
+            l.concept.span,
+            format!(
+                "`{}` is not an effect of the demo's action `{action_name}`",
+                l.concept.name
+            ),
+        )
+        .with_help(format!(
+            "learn a concept that `{action_name}` adds, or show an action that adds `{}`",
+            l.concept.name
+        ));
+        // The demo's action as written (its item, else the whole demo).
+        let written = self.items().find_map(|i| match i {
+            Item::Demo(x) if x.name.name == l.demo.name => x.action.as_ref().map(|a| a.span),
+            _ => None,
+        });
+        if let Some(span) = written.or(demo.span) {
+            d = d.with_label(span, "the demo shows this action");
+        }
+        self.push(d);
+    }
+
+    /// `tools …;`: each a tool, placed in the demo's scene (when it has
+    /// one), once; without the setting, every tool placed in that scene.
+    fn tool_pool(&mut self, s: Option<&Setting>, demo: Option<&ir::Demo>) -> Vec<ir::Symbol> {
+        let scene = demo
+            .and_then(|d| d.scene)
+            .and_then(|sc| self.domain.scenes.iter().find(|x| x.name == sc))
+            .cloned();
+        let is_tool = |d: &ir::Domain, n: ir::Symbol| d.tools.iter().any(|t| t.name == n);
+        let Some(s) = s else {
+            let Some(scene) = scene else {
+                return vec![];
+            };
+            return scene
+                .placements
+                .iter()
+                .map(|p| p.object)
+                .filter(|o| is_tool(&self.domain, *o))
+                .collect();
+        };
+        let mut out: Vec<ir::Symbol> = vec![];
+        for v in &s.values {
+            let PropValue::Name(n) = v else {
+                self.err("E0714", v.span(), "expected the name of a tool");
+                continue;
+            };
+            let sym = self.domain.symbols.get(&n.name);
+            if sym.is_none_or(|t| !is_tool(&self.domain, t)) {
+                let what = if self.objects.contains_key(&n.name) {
+                    format!("`{}` is not a tool", n.name)
+                } else {
+                    format!("unknown tool `{}`", n.name)
+                };
+                self.err("E0719", n.span, what).help =
+                    Some("the pool lists tools (`tool name = family(…);`)".into());
+                continue;
+            }
+            let Some(sym) = sym else {
+                continue;
+            };
+            if out.contains(&sym) {
+                self.err(
+                    "E0719",
+                    n.span,
+                    format!("the tool `{}` is listed twice", n.name),
+                );
+                continue;
+            }
+            if let Some(scene) = &scene
+                && !scene.placements.iter().any(|p| p.object == sym)
+            {
+                let scene_name = self.domain.name(scene.name).to_string();
+                self.err(
+                    "E0719",
+                    n.span,
+                    format!(
+                        "the tool `{}` is not placed in the demo's scene `{scene_name}`",
+                        n.name
+                    ),
+                )
+                .help = Some(format!(
+                    "place it in `{scene_name}`, or leave it out of the pool"
+                ));
+                continue;
+            }
+            out.push(sym);
+        }
+        out
     }
 
     fn hypothesis(&mut self, h: &HypothesisDecl) {
@@ -861,14 +1182,61 @@ impl<'p> Checker<'p> {
             );
             return None;
         }
+        let before = self.error_count();
+        let place = e.place.as_ref().and_then(|p| {
+            if self.has_place_centre(&p.name) {
+                Some(self.sym(&p.name))
+            } else {
+                self.err(
+                    "E0727",
+                    p.span,
+                    format!("`{}` is not a place: it has no `place_centre` fact", p.name),
+                )
+                .help = Some(format!(
+                    "a place is a value with a centre: `place_centre({}, 0.0, 0.5).`",
+                    p.name
+                ));
+                None
+            }
+        });
+        let mut tools = vec![];
+        for t in &e.tools {
+            match self.domain.symbols.get(&t.name) {
+                Some(sym) if self.domain.tools.iter().any(|x| x.name == sym) => tools.push(sym),
+                _ => {
+                    self.err("E0727", t.span, format!("`{}` is not a tool", t.name));
+                }
+            }
+        }
+        let success = match &e.success {
+            Some(n) if (0.0..=1.0).contains(&n.value) => Some(n.value),
+            Some(n) => {
+                self.err(
+                    "E0726",
+                    n.span,
+                    format!("a success rate lies in 0..1, found {}", n.text),
+                )
+                .help = Some(
+                    "write the share of repeats that succeeded: `success 0.8` for 4 of 5".into(),
+                );
+                None
+            }
+            None => None,
+        };
         let atom = self.ground_atom(&e.atom)?;
         let state = self.state_ref(&e.state)?;
+        if self.error_count() > before {
+            return None;
+        }
         Some(ir::Example {
             label,
             trial: e.trial.value as u32,
             medium,
             atom,
             state,
+            place,
+            tools,
+            success,
         })
     }
 

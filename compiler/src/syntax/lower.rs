@@ -328,7 +328,20 @@ impl Cx<'_> {
         let demo = self.ident(it.next()?);
         let mut media = vec![];
         let mut settings = vec![];
+        let mut media_settings = vec![];
         for f in it {
+            if f.as_rule() == Rule::medium_block {
+                let span = self.span(&f);
+                let mut fi = f.into_inner();
+                let medium = self.ident(fi.next()?);
+                let settings = fi.map(|s| self.setting(s)).collect::<Option<_>>()?;
+                media_settings.push(MediumBlock {
+                    medium,
+                    settings,
+                    span,
+                });
+                continue;
+            }
             if f.as_rule() != Rule::media_field {
                 settings.push(self.setting(f)?);
                 continue;
@@ -348,23 +361,25 @@ impl Cx<'_> {
             demo,
             media,
             settings,
+            media_settings,
             span,
         })
     }
 
-    /// `key value;` or `key word value;`: the words of the key, then the
-    /// value (the grammar takes a second name as a word only when a value
-    /// follows it).
+    /// `key value;`, `key word value;` or `key v1, v2;`: the words of the
+    /// key, then the values (the grammar takes a second name as a word only
+    /// when a value follows it).
     fn setting(&mut self, p: P) -> Option<Setting> {
-        let mut fi = p.into_inner();
+        let mut fi = p.into_inner().peekable();
         let mut key = vec![self.ident(fi.next()?)];
-        let mut v = fi.next()?;
-        if v.as_rule() == Rule::ident && fi.peek().is_some() {
-            key.push(self.ident(v));
-            v = fi.next()?;
+        if let Some(w) = fi.next_if(|w| w.as_rule() == Rule::setting_word) {
+            key.push(self.ident(w.into_inner().next()?));
         }
-        let value = self.prop_value(v)?;
-        Some(Setting { key, value })
+        let values = fi.map(|v| self.prop_value(v)).collect::<Option<Vec<_>>>()?;
+        if values.is_empty() {
+            return None;
+        }
+        Some(Setting { key, values })
     }
 
     fn hypothesis_item(&mut self, span: Span, mut it: Pairs<Rule>) -> Option<HypothesisDecl> {
@@ -819,13 +834,34 @@ impl Cx<'_> {
         let medium = self.ident(it.next()?);
         let atom = self.term(it.next()?);
         skip(&mut it);
-        let state = self.state_ref(it.next()?)?;
+        let st = it.next()?;
+        let state = match st.as_rule() {
+            Rule::state_block => {
+                let span = self.span(&st);
+                StateRef::Inline(self.state_block(st)?, span)
+            }
+            _ => StateRef::Named(self.ident(st)),
+        };
+        let (mut place, mut tools, mut success) = (None, vec![], None);
+        for note in it.next()?.into_inner() {
+            let rule = note.as_rule();
+            let mut ni = note.into_inner();
+            skip(&mut ni);
+            match rule {
+                Rule::note_place => place = Some(self.ident(ni.next()?)),
+                Rule::note_tools => tools = ni.map(|t| self.ident(t)).collect(),
+                _ => success = Some(self.number(ni.next()?)),
+            }
+        }
         Some(ExampleDecl {
             trial,
             label,
             medium,
             atom,
             state,
+            place,
+            tools,
+            success,
             span,
         })
     }
@@ -1029,6 +1065,9 @@ fn is_keyword(r: Rule) -> bool {
             | Rule::kw_hg
             | Rule::kw_hs
             | Rule::kw_hypothesis
+            | Rule::kw_place
+            | Rule::kw_tools
+            | Rule::kw_success
             | Rule::kw_in
             | Rule::kw_init
             | Rule::kw_learn

@@ -6,7 +6,7 @@ use crate::span::Span;
 use serde::{Deserialize, Serialize};
 
 /// Bumped whenever the serialised shape of [`Domain`] changes.
-pub const FORMAT_VERSION: u32 = 2;
+pub const FORMAT_VERSION: u32 = 3;
 
 /// A compiled domain.
 #[derive(Debug, Clone, Default, Serialize, Deserialize)]

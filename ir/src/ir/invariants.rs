@@ -282,6 +282,21 @@ impl Cx<'_> {
         }
     }
 
+    /// An example's atom, state and notes (symbols of this table; a
+    /// success rate in 0..=1).
+    fn example(&mut self, e: &Example, what: &str) {
+        self.term(&e.atom, None, what);
+        self.state(&e.state, what);
+        for s in e.place.iter().chain(&e.tools) {
+            self.symbol(*s, what);
+        }
+        if let Some(r) = e.success
+            && !(0.0..=1.0).contains(&r)
+        {
+            self.fail(format!("{what}: a success rate of {r}"));
+        }
+    }
+
     fn state(&mut self, s: &State, what: &str) {
         self.symbol(s.name, what);
         for (o, _) in &s.extents {
@@ -308,6 +323,16 @@ impl Cx<'_> {
             let what = format!("learning task {i}");
             self.pred_id(l.concept, &what);
             self.symbol(l.demo, &what);
+            for s in l.places.iter().chain(&l.tools) {
+                self.symbol(*s, &what);
+            }
+            if l.offer as usize > l.tools.len() {
+                self.fail(format!(
+                    "{what}: offers {} tools from a pool of {}",
+                    l.offer,
+                    l.tools.len()
+                ));
+            }
         }
         for (i, h) in d.hypotheses.iter().enumerate() {
             let what = format!("hypothesis {i}");
@@ -315,16 +340,14 @@ impl Cx<'_> {
             self.clause(&h.hg, &what);
             self.clause(&h.hs, &what);
             for e in &h.examples {
-                self.term(&e.atom, None, &what);
-                self.state(&e.state, &what);
+                self.example(e, &what);
             }
         }
         for (i, set) in d.example_sets.iter().enumerate() {
             let what = format!("example set {i}");
             self.symbol(set.concept, &what);
             for e in &set.examples {
-                self.term(&e.atom, None, &what);
-                self.state(&e.state, &what);
+                self.example(e, &what);
             }
         }
         for (i, p) in d.problems.iter().enumerate() {
@@ -467,11 +490,19 @@ mod tests {
                     name,
                     extents: vec![],
                 },
+                place: Some(Symbol(96)),
+                tools: vec![],
+                success: Some(1.5),
             }],
             span: None,
         });
         let found = d.check_invariants();
-        for n in ["example set 0: symbol 98", "example set 1: symbol 97"] {
+        for n in [
+            "example set 0: symbol 98",
+            "example set 1: symbol 97",
+            "example set 1: symbol 96",
+            "example set 1: a success rate of 1.5",
+        ] {
             assert!(found.iter().any(|m| m.contains(n)), "{n}: {found:?}");
         }
     }

@@ -35,8 +35,41 @@ pub struct LearnTask {
     pub actuator_noise: Option<Noise>,
     /// Random seed, where given.
     pub seed: Option<u64>,
+    /// The places the experiment moves the cube among (`places …;`), each
+    /// a value with a `place_centre(P, X, Y)` fact; empty when not given
+    /// (the cube stays where the demo's scene puts it).
+    #[serde(default)]
+    pub places: Vec<Symbol>,
+    /// The tool pool (`tools …;`): every tool placed in the demo's scene
+    /// when not given, in the scene's order.
+    #[serde(default)]
+    pub tools: Vec<Symbol>,
+    /// How many tools of the pool are offered per trial (`offer N;`): the
+    /// whole pool when not given; never more than the pool.
+    #[serde(default)]
+    pub offer: u32,
+    /// The second simulated world that stands in for `real` when no robot
+    /// is attached (`real { … }`, called `sim-gap` in outputs).
+    #[serde(default)]
+    pub gap: Gap,
     /// Definition site.
     pub span: Option<Span>,
+}
+
+/// The settings of the simulated world that stands in for the `real`
+/// medium without a robot (`real { friction 0.8; camera noise …; }`):
+/// what differs from the simulator's world. `None` keeps the simulator's.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct Gap {
+    /// The friction of every surface (the scene's own when `None`).
+    #[serde(default)]
+    pub friction: Option<f64>,
+    /// Camera noise (the task's `camera noise` when `None`).
+    #[serde(default)]
+    pub camera_noise: Option<Noise>,
+    /// Actuator noise (the task's `actuator noise` when `None`).
+    #[serde(default)]
+    pub actuator_noise: Option<Noise>,
 }
 
 /// The label of an example.
@@ -62,6 +95,17 @@ pub struct Example {
     pub atom: Term,
     /// The primitive state it was observed in.
     pub state: State,
+    /// The cube's place in the trial (`place right_back`), where recorded.
+    #[serde(default)]
+    pub place: Option<Symbol>,
+    /// The tools offered in the trial (`tools hook_w1, hook_n3`), where
+    /// recorded.
+    #[serde(default)]
+    pub tools: Vec<Symbol>,
+    /// The success rate over the trial's repeats, in 0..=1 (`success
+    /// 0.8`), where recorded.
+    #[serde(default)]
+    pub success: Option<f64>,
 }
 
 /// A version-space hypothesis for one concept.
@@ -90,4 +134,23 @@ pub struct ExampleSet {
     pub examples: Vec<Example>,
     /// Definition site.
     pub span: Option<Span>,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_example_and_a_task_without_the_notes_and_design_still_load() {
+        let example = r#"{"label": "positive", "trial": 1, "medium": "real",
+            "atom": {"Atom": 3}, "state": {"name": 4, "extents": []}}"#;
+        let e: Example = serde_json::from_str(example).expect("an old example");
+        assert_eq!((e.place, e.tools.len(), e.success), (None, 0, None));
+        let task = r#"{"concept": 0, "demo": 1, "media": ["sim", "real"], "trials": 30,
+            "consecutive": 4, "repeats": 5, "camera_noise": null, "actuator_noise": null,
+            "seed": 1, "span": null}"#;
+        let t: LearnTask = serde_json::from_str(task).expect("an old task");
+        assert_eq!((t.places.len(), t.tools.len(), t.offer), (0, 0, 0));
+        assert_eq!(t.gap, Gap::default());
+    }
 }

@@ -30,6 +30,10 @@ use rapier3d::prelude::*;
 /// The behaviours this backend implements.
 pub const BEHAVIOURS: [&str; 5] = ["grasp", "open_hand", "move_held", "place_tool", "pull_back"];
 
+/// How many views `observe` takes at most when a view misses the tube or
+/// the cube.
+pub const LOOKS: usize = 3;
+
 /// The tool point's height over the table when carrying (metres).
 pub const CARRY: f64 = 0.16;
 /// The fingertips' height over a handle's bottom when grasping.
@@ -592,10 +596,36 @@ impl Backend for Sim {
     }
 
     fn observe(&mut self) -> Result<State, WorldError> {
-        if self.options.perceive
-            && let Some((_, p)) = self.perceive_view()?
-        {
-            return Ok(p.state);
+        if self.options.perceive {
+            // A robot that misses the tube or the cube in a view looks
+            // again (a fresh image, fresh noise), up to LOOKS views.
+            let needed: Vec<Symbol> = match &self.scene {
+                Some(scene) => crate::perceive::roles(&self.domain, scene)
+                    .iter()
+                    .zip(&scene.placements)
+                    .filter(|(r, _)| {
+                        matches!(r, crate::perceive::Role::Tube | crate::perceive::Role::Cube)
+                    })
+                    .map(|(_, p)| p.object)
+                    .collect(),
+                None => vec![],
+            };
+            let mut last = None;
+            for _ in 0..LOOKS {
+                let Some((_, p)) = self.perceive_view()? else {
+                    break;
+                };
+                let complete = needed
+                    .iter()
+                    .all(|o| p.state.extents.iter().any(|(x, _)| x == o));
+                last = Some(p.state);
+                if complete {
+                    break;
+                }
+            }
+            if let Some(state) = last {
+                return Ok(state);
+            }
         }
         let name = self.domain.symbols.intern("observed");
         let w = self

@@ -18,6 +18,49 @@ fn m(x: f64) -> String {
 
 impl Checker<'_> {
     /// Checks a well-formed scene's geometry; `spans` are its placements' entries.
+    /// A camera must look down on the scene from above its table and see
+    /// some of its objects: its view of the table plane (the pinhole's
+    /// footprint at z = 0) must overlap an object's outline.
+    pub(super) fn camera_view(&mut self, scene: &ir::Scene, span: Span) {
+        let Some(cam) = &scene.camera else { return };
+        let [x, y, z] = cam.position;
+        if z <= 0.0 {
+            self.err(
+                "E0524",
+                span,
+                "the camera is not above the table (its z must be positive)",
+            )
+            .help = Some("the camera looks straight down from `at (x, y, z)`".into());
+            return;
+        }
+        let half_w = z * (cam.fov.to_radians() / 2.0).tan();
+        let half_h = half_w * f64::from(cam.resolution[1]) / f64::from(cam.resolution[0]);
+        let seen = self.domain.solids(scene).iter().any(|s| {
+            let c = s.corners();
+            let (lo_x, hi_x) = c
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
+                    (a.min(p[0]), b.max(p[0]))
+                });
+            let (lo_y, hi_y) = c
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
+                    (a.min(p[1]), b.max(p[1]))
+                });
+            lo_x < x + half_w && hi_x > x - half_w && lo_y < y + half_h && hi_y > y - half_h
+        });
+        if !seen && !scene.placements.is_empty() {
+            self.err("E0524", span, "the camera sees none of the scene's objects")
+                .help = Some(format!(
+                "from {z} m up its view covers x {:.2}..{:.2}, y {:.2}..{:.2} of the table plane",
+                x - half_w,
+                x + half_w,
+                y - half_h,
+                y + half_h
+            ));
+        }
+    }
+
     pub(super) fn scene_geometry(&mut self, scene: &ir::Scene, spans: &[Span]) {
         let solids = self.domain.solids(scene);
         let n = scene.placements.len();

@@ -1,0 +1,361 @@
+//! `faber learn DOMAIN`: the paper's experiment. The domain's learning task
+//! is run through the simulator (and, for the `real` medium without a
+//! robot, a second simulated world named `sim-gap`), one row per trial on
+//! the terminal, the learned hypothesis written as faber source.
+
+use super::Exit;
+use clap::Parser;
+use faber_compiler::ir::{self, Domain, Hypothesis, Label, Medium};
+use faber_driver::{FsLoader, write_atomic};
+use faber_learn::run::{Checkpoint, Event, Learned, TrialRecord, Worlds, learn};
+use faber_sim::sim::{Options as SimOptions, Sim};
+use faber_world::Backend;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// Arguments of `faber learn`.
+#[derive(Debug, Parser)]
+#[command(after_help = "Examples:\n  \
+    faber learn domains/tube_pull\n  \
+    faber learn domains/tube_pull --seed 7 -o out/tool_pose.fab\n  \
+    faber learn domains/tube_pull --seed 7 --resume\n\n\
+    Each trial prints one row: the trial, its medium (sim, or sim-gap: the\n\
+    second simulated world that stands in for the real robot), the cube's\n\
+    place, the tool, the label with the success rate over the repeats, and\n\
+    what changed in hs and hg. The run's state is saved after every trial\n\
+    (OUT.checkpoint.json); --resume goes on from it.")]
+pub struct Args {
+    /// The domain: a `.fab` file, or a folder holding one named after it.
+    pub domain: PathBuf,
+    /// The run's seed (default: the learning task's `seed`, else 0).
+    #[arg(long, value_name = "N")]
+    pub seed: Option<u64>,
+    /// Where the learned hypothesis goes.
+    #[arg(short, long, value_name = "OUT.fab", default_value = "learned/tool_pose.fab")]
+    pub output: PathBuf,
+    /// Go on from OUT.checkpoint.json (the trials recorded there are not
+    /// rerun).
+    #[arg(long)]
+    pub resume: bool,
+    /// The backend for the `real` medium: `sim-gap` (a second simulated
+    /// world with its own friction, noise and perception error).
+    #[arg(long, value_name = "BACKEND", default_value = "sim-gap")]
+    pub real: String,
+    /// Print the table as JSON lines, one object per trial.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// The simulator for `sim` and the gap world for `real`.
+struct SimWorlds {
+    domain: Domain,
+    urdf: Option<String>,
+    sim: SimOptions,
+    gap: SimOptions,
+}
+
+impl Worlds for SimWorlds {
+    fn backend(&self, medium: Medium) -> Box<dyn Backend + Send> {
+        let options = match medium {
+            Medium::Sim => self.sim,
+            Medium::Real => self.gap,
+        };
+        Box::new(Sim::new(self.domain.clone(), self.urdf.clone(), options))
+    }
+    fn name(&self, medium: Medium) -> String {
+        match medium {
+            Medium::Sim => "sim".into(),
+            Medium::Real => "sim-gap".into(),
+        }
+    }
+}
+
+fn checkpoint_path(out: &Path) -> PathBuf {
+    let mut p = out.as_os_str().to_owned();
+    p.push(".checkpoint.json");
+    PathBuf::from(p)
+}
+
+fn log_path(out: &Path) -> PathBuf {
+    let mut p = out.as_os_str().to_owned();
+    p.push(".log.json");
+    PathBuf::from(p)
+}
+
+/// Runs `faber learn`.
+pub fn run(args: &Args) -> Exit {
+    match go(args) {
+        Ok(e) | Err(e) => e,
+    }
+}
+
+fn medium_name(m: Medium) -> &'static str {
+    match m {
+        Medium::Sim => "sim",
+        Medium::Real => "sim-gap",
+    }
+}
+
+fn row(r: &TrialRecord) -> String {
+    let label = match r.label {
+        Some(Label::Positive) => "positive",
+        Some(Label::Negative) => "negative",
+        None => "no example",
+    };
+    let rate = if r.outcome.repeats.is_empty() {
+        String::new()
+    } else {
+        format!(" ({:.0}%)", r.success * 100.0)
+    };
+    let mut changes: Vec<String> = r.hs_change.iter().map(|c| format!("hs {c}")).collect();
+    changes.extend(r.hg_change.iter().map(|c| format!("hg {c}")));
+    format!(
+        "{:>5}  {:<7}  {:<11}  {:<8}  {:<16}  {}",
+        r.trial,
+        r.world,
+        r.place,
+        r.outcome.tool.as_deref().unwrap_or("-"),
+        format!("{label}{rate}"),
+        if changes.is_empty() {
+            "-".to_string()
+        } else {
+            changes.join("; ")
+        }
+    )
+}
+
+fn go(args: &Args) -> Result<Exit, Exit> {
+    let start = Instant::now();
+    if args.real != "sim-gap" {
+        return Err(super::usage(format!(
+            "no backend `{}` for the real medium: this build has `sim-gap` (the ROS backend is not built yet)",
+            args.real
+        )));
+    }
+    let (path, d, sources) = super::compile_world_domain(&args.domain, args.json)?;
+    let Some(task) = d.learning.first() else {
+        return Err(super::usage(format!(
+            "{} has no learning task (`learn concept from demo {{ … }}`)",
+            path.display()
+        )));
+    };
+    let demo = d.demos.iter().find(|x| x.name == task.demo);
+    let scene = demo
+        .and_then(|x| x.scene)
+        .and_then(|s| d.scenes.iter().find(|sc| sc.name == s))
+        .or(d.scenes.first())
+        .cloned();
+    let Some(scene) = scene else {
+        return Err(super::usage("the learning task's demonstration names no scene"));
+    };
+    let loader = FsLoader::new();
+    let urdf = faber_driver::robot_urdf(&sources, &loader, &scene, &path)
+        .map_err(|e| super::report(&sources, e, args.json))?;
+    let noise = |n: Option<ir::Noise>| n.map(|n| n.std_dev);
+    let mut sim = SimOptions {
+        camera_noise: task.camera_noise,
+        ..SimOptions::default()
+    };
+    if let Some(s) = noise(task.actuator_noise) {
+        sim.noise.position = s;
+    }
+    let mut gap = sim;
+    gap.friction = task.gap.friction;
+    if let Some(n) = task.gap.camera_noise {
+        gap.camera_noise = Some(n);
+    }
+    if let Some(s) = noise(task.gap.actuator_noise) {
+        gap.noise.position = s;
+    }
+    let worlds = SimWorlds {
+        domain: d.clone(),
+        urdf,
+        sim,
+        gap,
+    };
+    let checkpoint = checkpoint_path(&args.output);
+    let resume: Option<Checkpoint> = if args.resume {
+        match std::fs::read_to_string(&checkpoint) {
+            Ok(text) => Some(serde_json::from_str(&text).map_err(|e| {
+                super::usage(format!("{}: not a checkpoint: {e}", checkpoint.display()))
+            })?),
+            Err(e) => {
+                return Err(super::usage(format!("{}: {e}", checkpoint.display())));
+            }
+        }
+    } else {
+        None
+    };
+    if let Some(parent) = args.output.parent()
+        && !parent.as_os_str().is_empty()
+    {
+        std::fs::create_dir_all(parent)
+            .map_err(|e| super::usage(format!("{}: {e}", parent.display())))?;
+    }
+    if !args.json {
+        println!(
+            "{:>5}  {:<7}  {:<11}  {:<8}  {:<16}  changes",
+            "trial", "medium", "cube place", "tool", "label"
+        );
+        println!("{:>5}  {:<7}  {:<11}  {:<8}  {:<16}  -", 1, "real", "(teacher)", "(teacher)", "positive");
+    }
+    let mut save_error = None;
+    let mut on_trial = |c: &Checkpoint| {
+        if let Ok(text) = serde_json::to_string(c)
+            && let Err(e) = write_atomic(&checkpoint, text)
+        {
+            save_error = Some(e.to_string());
+        }
+    };
+    let json = args.json;
+    let mut progress = |e: Event| match e {
+        Event::Trial { trial, world } => {
+            eprint!("\rtrial {trial} ({world}): running the physics …");
+        }
+        Event::Done(r) => {
+            eprint!("\r{:60}\r", "");
+            if json {
+                println!("{}", serde_json::to_string(r).unwrap_or_default());
+            } else {
+                println!("{}", row(r));
+            }
+        }
+    };
+    let learned = learn(
+        &d,
+        0,
+        &worlds,
+        args.seed,
+        resume.as_ref(),
+        &mut on_trial,
+        &mut progress,
+    )
+    .map_err(|e| {
+        eprintln!("faber: {}: {e}", path.display());
+        Exit::Finding
+    })?;
+    if let Some(e) = save_error {
+        eprintln!("faber: could not save the checkpoint: {e}");
+    }
+    let text = source(&path, &args.output, &learned, args.seed.or(task.seed).unwrap_or(0));
+    write_atomic(&args.output, &text).map_err(super::usage)?;
+    let log = serde_json::to_string_pretty(&learned.trials).unwrap_or_default();
+    write_atomic(&log_path(&args.output), log).map_err(super::usage)?;
+    let converged = learned.media.iter().all(|(_, _, done)| *done);
+    if !args.json {
+        for (m, n, done) in &learned.media {
+            println!(
+                "{}: {n} trials, {}",
+                medium_name(*m),
+                if *done {
+                    "converged"
+                } else {
+                    "did not converge within its trial budget"
+                }
+            );
+        }
+    }
+    eprintln!(
+        "wrote {} and {} ({:.1} s)",
+        args.output.display(),
+        log_path(&args.output).display(),
+        start.elapsed().as_secs_f64()
+    );
+    Ok(if converged { Exit::Ok } else { Exit::Finding })
+}
+
+/// The relative path from `from`'s folder to `to`.
+fn relative(from: &Path, to: &Path) -> String {
+    let abs = |p: &Path| std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf());
+    let (a, b) = (abs(from), abs(to));
+    let base: Vec<_> = a.parent().map(|p| p.components().collect()).unwrap_or_default();
+    let target: Vec<_> = b.components().collect();
+    let common = base
+        .iter()
+        .zip(&target)
+        .take_while(|(x, y)| x == y)
+        .count();
+    let mut out = PathBuf::new();
+    for _ in common..base.len() {
+        out.push("..");
+    }
+    for c in &target[common..] {
+        out.push(c);
+    }
+    out.to_string_lossy().replace('\\', "/")
+}
+
+/// The learned hypothesis as faber source, in the formatter's layout.
+fn source(domain_file: &Path, out: &Path, l: &Learned, seed: u64) -> String {
+    let mut text = format!(
+        "% Learned by `faber learn` (seed {seed}) from the demonstration in\n\
+         % {}: hg and hs of the version space, and every labelled example\n\
+         % with the state it was tested in.\nuse \"{}\";\n\n",
+        domain_file.display(),
+        relative(out, domain_file)
+    );
+    text.push_str(&hypothesis(&l.symbols, &l.hypothesis, &l.trials));
+    let mut sources = faber_compiler::SourceMap::new();
+    let id = sources.add("learned", text.clone());
+    let (module, diags) = faber_compiler::syntax::parse(id, &sources.get(id).text);
+    if diags.iter().any(|x| x.is_error()) {
+        return text;
+    }
+    faber_compiler::print::module(&module, &sources.get(id).text)
+}
+
+fn hypothesis(symbols: &ir::Interner, h: &Hypothesis, trials: &[TrialRecord]) -> String {
+    use faber_compiler::print::ir_clause;
+    use faber_compiler::unlower::VarNames;
+    let clause = |c: &ir::Clause| ir_clause(c, symbols, VarNames::Table(&c.var_names));
+    let name = |s: ir::Symbol| symbols.name(s).to_string();
+    let mut s = format!("hypothesis {} {{\n", name(h.concept));
+    s.push_str(&format!("    hg: {}\n", clause(&h.hg)));
+    s.push_str(&format!("    hs: {}\n", clause(&h.hs)));
+    for e in &h.examples {
+        let label = match e.label {
+            Label::Positive => "positive",
+            Label::Negative => "negative",
+        };
+        let medium = match e.medium {
+            Medium::Sim => "sim",
+            Medium::Real => "real",
+        };
+        let atom = faber_compiler::print::term(&faber_compiler::unlower::term(
+            &e.atom,
+            symbols,
+            VarNames::Letters,
+        ));
+        let state = if e.trial == 1 {
+            name(e.state.name)
+        } else {
+            let mut b = String::from("{ ");
+            for (o, x) in &e.state.extents {
+                b.push_str(&format!(
+                    "{}: ({:.4}, {:.4}, {:.4}, {:.4}); ",
+                    name(*o),
+                    x.xmin,
+                    x.ymin,
+                    x.xmax,
+                    x.ymax
+                ));
+            }
+            b.push('}');
+            b
+        };
+        let mut notes = String::new();
+        if let Some(t) = trials.iter().find(|t| t.trial == e.trial) {
+            notes.push_str(&format!(" place {}", t.place));
+            if !t.offered.is_empty() {
+                notes.push_str(&format!(" tools {}", t.offered.join(", ")));
+            }
+            notes.push_str(&format!(" success {:.2}", t.success));
+        }
+        s.push_str(&format!(
+            "    example {} {label} {medium}: {atom} in {state}{notes};\n",
+            e.trial
+        ));
+    }
+    s.push_str("}\n");
+    s
+}

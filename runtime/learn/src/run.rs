@@ -1,0 +1,695 @@
+//! The experiment loop (the paper's algorithm 1): trials in each medium in
+//! turn, each an experiment chosen from the hypothesis, run through a
+//! backend, labelled from the cube's final perceived pose, and learned from.
+//!
+//! A trial:
+//! 1. The scene is the demonstration's, with the cube at the trial's place
+//!    and only the tools offered this trial (`offer` of the pool, drawn
+//!    with the trial's seed) left on the table.
+//! 2. The tool is chosen by structural similarity ([`crate::select`]).
+//! 3. The planner plans the task's problem with only that tool on the
+//!    table (`pick_up` → `position_tool` → `pull`); the executive runs the
+//!    plan through a fresh backend, solving the `solve` pose from hg's
+//!    spatial literals, then hs's in a seeded shuffle (algorithm 3).
+//! 4. In simulation the trial is repeated (`repeats`) with fresh seeds
+//!    (noise, the solver's shuffle) in parallel; each repeat is labelled
+//!    by whether the cube ended out of the tube, as perception sees it; the
+//!    trial's label is the majority's, and its success rate is recorded
+//!    (the paper's "negative (100%)"). The real medium runs once.
+//! 5. The example is the concept's atom in the state the pose was solved
+//!    in, with the tool's parts where the solver put them (the intended
+//!    placement: what the experiment tested). A positive generalises hs by
+//!    LGG; hg is then the negative-based reduction of hs against every
+//!    negative so far (so hg stays more general than hs and excludes every
+//!    negative it can).
+//! 6. After a success the cube moves to another place (drawn with the
+//!    trial's seed), after a failure it stays. A medium ends after
+//!    `consecutive` successes in a row, or after `trials` trials.
+//!
+//! Everything random is drawn from the run's seed and the trial's number,
+//! never from a running stream, so a run killed after any trial resumes
+//! from its [`Checkpoint`] to the same end: a resumed run replays the
+//! recorded trials' outcomes (no physics) and goes on live.
+
+use crate::{Background, LearnError, clause, ebl, experiment, lgg, reduce, select};
+use faber_ir::ir::{
+    Clause, Domain, Example, Extent, Hypothesis, Label, LearnTask, Medium, Scene, Shape, State,
+    Symbol, Term,
+};
+use faber_solve::rng::{SplitMix64, shuffle};
+use faber_world::{Backend, Halt, Trace};
+use serde::{Deserialize, Serialize};
+
+/// The worlds the media run in.
+pub trait Worlds: Sync {
+    /// A fresh backend for a medium (each repeat gets its own).
+    fn backend(&self, medium: Medium) -> Box<dyn Backend + Send>;
+    /// The name outputs give the medium's world (`sim`, `sim-gap`, …).
+    fn name(&self, medium: Medium) -> String;
+}
+
+/// One repeat of a trial.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Repeat {
+    /// Its seed.
+    pub seed: u64,
+    /// The cube ended out of the tube.
+    pub success: bool,
+    /// Why the run stopped early, if it did.
+    pub stop: Option<String>,
+    /// The solved pose (x, y, yaw), if one was.
+    pub pose: Option<[f64; 3]>,
+}
+
+/// The outcome of one trial's physics, all a replay needs.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Outcome {
+    /// The tool chosen, if one qualified.
+    pub tool: Option<String>,
+    /// The repeats.
+    pub repeats: Vec<Repeat>,
+    /// The example's state (object, extent), from the first repeat with a
+    /// solved pose.
+    pub state: Option<Vec<(String, [f64; 4])>>,
+}
+
+/// One trial, for the table, the log and the output file.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TrialRecord {
+    /// Trial number (the demonstration is trial 1).
+    pub trial: u32,
+    /// The medium.
+    pub medium: Medium,
+    /// The medium's world's name.
+    pub world: String,
+    /// The cube's place.
+    pub place: String,
+    /// The tools offered.
+    pub offered: Vec<String>,
+    /// What the physics gave.
+    pub outcome: Outcome,
+    /// The label, when the trial made an example.
+    pub label: Option<Label>,
+    /// Successes over repeats.
+    pub success: f64,
+    /// hs literals removed and added, as text.
+    pub hs_change: Vec<String>,
+    /// hg literals removed and added, as text.
+    pub hg_change: Vec<String>,
+}
+
+/// Where a run stands after a trial: enough to resume it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Checkpoint {
+    /// The run's seed.
+    pub seed: u64,
+    /// Every trial so far.
+    pub trials: Vec<TrialRecord>,
+}
+
+/// What a run came to.
+#[derive(Debug, Clone)]
+pub struct Learned {
+    /// The final hypothesis.
+    pub hypothesis: Hypothesis,
+    /// The symbols its clauses are written in (the domain's, with the
+    /// learner's variable names appended).
+    pub symbols: faber_ir::ir::Interner,
+    /// Every trial.
+    pub trials: Vec<TrialRecord>,
+    /// Per medium: trials run and whether it ended by `consecutive` successes.
+    pub media: Vec<(Medium, u32, bool)>,
+}
+
+/// Why a run cannot start.
+#[derive(Debug, Clone, PartialEq)]
+pub enum RunError {
+    /// From the version-space core.
+    Learn(LearnError),
+    /// The task's problem, scene or places are missing.
+    Setup(String),
+}
+
+impl std::fmt::Display for RunError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            RunError::Learn(e) => write!(f, "{e}"),
+            RunError::Setup(m) => write!(f, "{m}"),
+        }
+    }
+}
+
+/// Events for a progress display.
+#[derive(Debug, Clone)]
+pub enum Event<'a> {
+    /// A trial starts.
+    Trial {
+        /// Its number.
+        trial: u32,
+        /// Its medium's world.
+        world: &'a str,
+    },
+    /// A trial ended.
+    Done(&'a TrialRecord),
+}
+
+fn mix(seed: u64, a: u64, b: u64) -> u64 {
+    let mut r = SplitMix64::new(
+        seed ^ a.wrapping_mul(0x9e37_79b9_7f4a_7c15) ^ b.wrapping_mul(0xc2b2_ae3d_27d4_eb4f),
+    );
+    r.next_u64()
+}
+
+/// The places of the task: `(place, x, y)` from the `place_centre` facts.
+pub fn places(domain: &Domain) -> Vec<(Symbol, f64, f64)> {
+    let Some(pc) = domain.symbols.get("place_centre") else {
+        return vec![];
+    };
+    let num = |t: &Term| match t {
+        Term::Float(x) => Some(*x),
+        Term::Int(i) => Some(*i as f64),
+        _ => None,
+    };
+    domain
+        .clauses
+        .iter()
+        .filter_map(|c| match (&c.head, &c.body) {
+            (Term::Compound(f, a), Term::Atom(t))
+                if *f == pc && a.len() == 3 && domain.name(*t) == "true" =>
+            {
+                match (&a[0], num(&a[1]), num(&a[2])) {
+                    (Term::Atom(p), Some(x), Some(y)) => Some((*p, x, y)),
+                    _ => None,
+                }
+            }
+            _ => None,
+        })
+        .collect()
+}
+
+/// A learning run's fixed parts.
+struct Setup<'a> {
+    domain: &'a Domain,
+    task: &'a LearnTask,
+    scene: &'a Scene,
+    problem: usize,
+    cube: Symbol,
+    tube: Option<Symbol>,
+    pool: Vec<Symbol>,
+    offer: usize,
+    places: Vec<(Symbol, f64, f64)>,
+    seed: u64,
+}
+
+impl Setup<'_> {
+    /// The trial's tools on offer, in the scene's order.
+    fn offered(&self, trial: u32) -> Vec<Symbol> {
+        let mut rng = SplitMix64::new(mix(self.seed, u64::from(trial), 1));
+        let mut pool = self.pool.clone();
+        shuffle(&mut pool, &mut rng);
+        pool.truncate(self.offer);
+        self.pool.iter().copied().filter(|t| pool.contains(t)).collect()
+    }
+
+    /// The trial's scene: the cube at `place`, only `offered` tools.
+    fn scene(&self, place: usize, offered: &[Symbol]) -> Scene {
+        let mut s = self.scene.clone();
+        let (_, x, y) = self.places[place];
+        s.placements.retain(|p| p.shape != Shape::Tool || offered.contains(&p.object));
+        if let Some(p) = s.placements.iter_mut().find(|p| p.object == self.cube) {
+            p.position[0] = x;
+            p.position[1] = y;
+        }
+        s
+    }
+
+    /// The domain a trial plans and runs in: its scene first, the problem
+    /// with only `tool` on the table.
+    fn trial_domain(&self, scene: Scene, tool: Symbol) -> Domain {
+        let mut d = self.domain.clone();
+        let on_table = d.symbols.get("on_table");
+        let tools: Vec<Symbol> = d.tools.iter().map(|t| t.name).collect();
+        if let Some(p) = d.problems.get_mut(self.problem) {
+            p.init.retain(|a| match a {
+                Term::Compound(f, args) if Some(*f) == on_table && args.len() == 1 => {
+                    !matches!(&args[0], Term::Atom(t) if tools.contains(t) && *t != tool)
+                }
+                _ => true,
+            });
+            if !p.init.iter().any(|a| {
+                matches!(a, Term::Compound(f, args) if Some(*f) == on_table && args.first() == Some(&Term::Atom(tool)))
+            }) && let Some(f) = on_table
+            {
+                p.init.push(Term::Compound(f, vec![Term::Atom(tool)]));
+            }
+            p.scene = Some(scene.name);
+        }
+        if let Some(s) = d.scenes.iter_mut().find(|s| s.name == scene.name) {
+            *s = scene;
+        }
+        d
+    }
+}
+
+/// Whether the cube is out of the tube in `state`: its extent no longer
+/// overlaps the tube's along y (None when either is not seen).
+pub fn cube_out(state: &State, cube: Symbol, tube: Symbol) -> Option<bool> {
+    let get = |o: Symbol| state.extents.iter().find(|(s, _)| *s == o).map(|(_, e)| *e);
+    let (c, t): (Extent, Extent) = (get(cube)?, get(tube)?);
+    Some(c.ymax <= t.ymin || c.ymin >= t.ymax)
+}
+
+/// Runs one repeat: plan, execute, observe.
+fn repeat(
+    d: &Domain,
+    problem: usize,
+    hypothesis: &Hypothesis,
+    backend: &mut dyn Backend,
+    seed: u64,
+    cube: Symbol,
+    tube: Option<Symbol>,
+) -> (Repeat, Option<State>) {
+    let failed = |stop: String| {
+        (
+            Repeat {
+                seed,
+                success: false,
+                stop: Some(stop),
+                pose: None,
+            },
+            None,
+        )
+    };
+    let Some(p) = d.problems.get(problem) else {
+        return failed("no problem".into());
+    };
+    let steps = match faber_plan::plan(d, p, &faber_plan::Options::default()) {
+        Ok(r) => match r.outcome {
+            faber_plan::Outcome::Solved(steps) => steps,
+            o => return failed(format!("no plan: {o:?}")),
+        },
+        Err(e) => return failed(format!("grounding: {e:?}")),
+    };
+    // The pull draws the held tool toward the robot along −y: only yaw 0
+    // (the handle along y, its back end away from the robot) can pull, so
+    // the learner's experiments place tools at yaw 0 only.
+    let options = faber_world::Options {
+        seed,
+        solver: faber_solve::Options {
+            yaws: vec![0.0],
+            ..faber_solve::Options::default()
+        },
+    };
+    let trace: Trace = match faber_world::execute(
+        d,
+        problem,
+        &steps,
+        backend,
+        std::slice::from_ref(hypothesis),
+        &options,
+    ) {
+        Ok(t) => t,
+        Err(e) => return failed(e.to_string()),
+    };
+    let solved = trace
+        .steps
+        .iter()
+        .flat_map(|s| s.calls.iter())
+        .flat_map(|c| c.poses.iter())
+        .next();
+    let example_state = solved.map(|p| {
+        let mut st = p.state.clone();
+        for (part, e) in &p.solution.parts {
+            match st.extents.iter_mut().find(|(o, _)| o == part) {
+                Some((_, old)) => *old = *e,
+                None => st.extents.push((*part, *e)),
+            }
+        }
+        st
+    });
+    let stop = trace.stop.as_ref().map(|s| match &s.reason {
+        Halt::Failed(f) => format!("step {}: {f:?}", s.step + 1),
+        Halt::NoPose { .. } => format!("step {}: no pose makes hg true", s.step + 1),
+        other => format!("step {}: {other:?}", s.step + 1),
+    });
+    let success = trace.stop.is_none()
+        && backend
+            .observe()
+            .ok()
+            .zip(tube)
+            .and_then(|(st, t)| cube_out(&st, cube, t))
+            .unwrap_or(false);
+    (
+        Repeat {
+            seed,
+            success,
+            stop,
+            pose: solved.map(|p| [p.solution.x, p.solution.y, p.solution.yaw]),
+        },
+        example_state,
+    )
+}
+
+fn portable(d: &Domain, st: &State) -> Vec<(String, [f64; 4])> {
+    st.extents
+        .iter()
+        .map(|(o, e)| (d.name(*o).to_string(), [e.xmin, e.ymin, e.xmax, e.ymax]))
+        .collect()
+}
+
+fn unportable(d: &Domain, name: Symbol, st: &[(String, [f64; 4])]) -> State {
+    State {
+        name,
+        extents: st
+            .iter()
+            .filter_map(|(o, e)| Some((d.symbols.get(o)?, e)))
+            .map(|(o, e)| {
+                (
+                    o,
+                    Extent {
+                        xmin: e[0],
+                        ymin: e[1],
+                        xmax: e[2],
+                        ymax: e[3],
+                    },
+                )
+            })
+            .collect(),
+    }
+}
+
+/// The body literals of a clause as text, for change lists.
+fn literal_texts(bg: &Background, c: &Clause) -> Vec<String> {
+    let d = bg.domain();
+    clause::literals(bg, &c.body)
+        .iter()
+        .map(|l| {
+            faber_compiler::print::term(&faber_compiler::unlower::term(
+                l,
+                &d.symbols,
+                faber_compiler::unlower::VarNames::Table(&c.var_names),
+            ))
+        })
+        .collect()
+}
+
+fn changes(bg: &Background, before: &Clause, after: &Clause) -> Vec<String> {
+    let (a, b) = (literal_texts(bg, before), literal_texts(bg, after));
+    let mut out: Vec<String> = a
+        .iter()
+        .filter(|l| !b.contains(l))
+        .map(|l| format!("-{l}"))
+        .collect();
+    out.extend(b.iter().filter(|l| !a.contains(l)).map(|l| format!("+{l}")));
+    out
+}
+
+/// hg anew from hs: `true` specialised against each negative in turn by
+/// negative-based reduction of hs, so that it stays more general than hs
+/// (its literals are hs's) and excludes every negative it can.
+fn reduce_all(bg: &mut Background, hs: &Clause, negatives: &[Example]) -> Result<Clause, LearnError> {
+    let mut hg = Clause {
+        head: hs.head.clone(),
+        body: Term::Atom(bg.truth()),
+        var_names: hs.var_names.clone(),
+        span: None,
+    };
+    for n in negatives {
+        hg = reduce::specialise(bg, &hg, hs, n)?.clause;
+    }
+    Ok(hg)
+}
+
+/// Runs the learning task `task` of `domain` through `worlds`, from
+/// `resume` if given (its trials are replayed, not rerun); `on_trial` is
+/// called with the checkpoint after every trial and `progress` with events.
+pub fn learn(
+    domain: &Domain,
+    task: usize,
+    worlds: &dyn Worlds,
+    seed: Option<u64>,
+    resume: Option<&Checkpoint>,
+    on_trial: &mut dyn FnMut(&Checkpoint),
+    progress: &mut dyn FnMut(Event),
+) -> Result<Learned, RunError> {
+    let t = domain
+        .learning
+        .get(task)
+        .ok_or_else(|| RunError::Setup(format!("no learning task number {task}")))?;
+    let mut bg = Background::new(domain).map_err(RunError::Learn)?;
+    let mut hyp = ebl::initial_for_task(&mut bg, t).map_err(RunError::Learn)?;
+    let demo = domain
+        .demos
+        .iter()
+        .find(|d| d.name == t.demo)
+        .ok_or_else(|| RunError::Setup("the task's demonstration is missing".into()))?;
+    let scene = demo
+        .scene
+        .and_then(|s| domain.scenes.iter().find(|x| x.name == s))
+        .or(domain.scenes.first())
+        .ok_or_else(|| RunError::Setup("the demonstration names no scene".into()))?;
+    if domain.problems.is_empty() {
+        return Err(RunError::Setup("the domain has no problem to plan".into()));
+    }
+    let problem = 0;
+    let cube = match hyp.examples.first().map(|e| &e.atom) {
+        Some(Term::Compound(_, args)) if args.len() == 2 => match &args[1] {
+            Term::Atom(b) => *b,
+            _ => return Err(RunError::Setup("the demonstration's atom has no object".into())),
+        },
+        _ => return Err(RunError::Setup("the demonstration gives no example".into())),
+    };
+    let tube = scene
+        .placements
+        .iter()
+        .find(|p| matches!(p.shape, Shape::Tube { .. }))
+        .map(|p| p.object);
+    let pool: Vec<Symbol> = if t.tools.is_empty() {
+        scene
+            .placements
+            .iter()
+            .filter(|p| p.shape == Shape::Tool)
+            .map(|p| p.object)
+            .collect()
+    } else {
+        t.tools.clone()
+    };
+    let mut all_places = places(domain);
+    if !t.places.is_empty() {
+        all_places.retain(|(p, _, _)| t.places.contains(p));
+    }
+    if all_places.is_empty() {
+        return Err(RunError::Setup(
+            "the domain gives no places for the cube (`place_centre(P, X, Y)` facts)".into(),
+        ));
+    }
+    let seed = seed.or(t.seed).unwrap_or(0);
+    let offer = if t.offer == 0 { pool.len() } else { t.offer as usize };
+    let setup = Setup {
+        domain,
+        task: t,
+        scene,
+        problem,
+        cube,
+        tube,
+        offer: offer.min(pool.len()),
+        pool,
+        places: all_places,
+        seed,
+    };
+    // The cube starts at the place nearest the demonstration's.
+    let demo_cube = demo
+        .state
+        .extents
+        .iter()
+        .find(|(o, _)| *o == cube)
+        .map(|(_, e)| *e);
+    let mut place = demo_cube.map_or(0, |e| {
+        let (cx, cy) = ((e.xmin + e.xmax) / 2.0, (e.ymin + e.ymax) / 2.0);
+        (0..setup.places.len())
+            .min_by(|&a, &b| {
+                let d = |i: usize| (setup.places[i].1 - cx).hypot(setup.places[i].2 - cy);
+                d(a).total_cmp(&d(b))
+            })
+            .unwrap_or(0)
+    });
+    let mut negatives: Vec<Example> = vec![];
+    let mut records: Vec<TrialRecord> = vec![];
+    let mut media = vec![];
+    let mut trial = 1u32;
+    let replay: Vec<TrialRecord> = resume.map(|c| c.trials.clone()).unwrap_or_default();
+    for &medium in &setup.task.media {
+        let world = worlds.name(medium);
+        let mut consecutive = 0;
+        let mut run = 0;
+        // Failures since the cube last moved: which guess the experiment
+        // makes (see `experiment`).
+        let mut failures = 0usize;
+        while consecutive < setup.task.consecutive && run < setup.task.trials {
+            run += 1;
+            trial += 1;
+            progress(Event::Trial {
+                trial,
+                world: &world,
+            });
+            let offered = setup.offered(trial);
+            let scene_t = setup.scene(place, &offered);
+            let outcome = match replay.iter().find(|r| r.trial == trial) {
+                Some(r) => r.outcome.clone(),
+                None => live(
+                    &setup, &mut bg, &hyp, &scene_t, &offered, medium, worlds, trial, failures,
+                )
+                .map_err(RunError::Learn)?,
+            };
+            let success = if outcome.repeats.is_empty() {
+                0.0
+            } else {
+                outcome.repeats.iter().filter(|r| r.success).count() as f64
+                    / outcome.repeats.len() as f64
+            };
+            let before = hyp.clone();
+            let mut label = None;
+            let part = outcome.tool.as_ref().and_then(|tool| {
+                let d = bg.domain();
+                d.tools
+                    .iter()
+                    .find(|t| d.name(t.name) == tool)
+                    .and_then(|t| t.parts.first())
+                    .map(|p| p.object)
+            });
+            if let (Some(st), Some(part)) = (&outcome.state, part) {
+                let st = unportable(bg.domain(), scene.name, st);
+                let atom = Term::Compound(hyp.concept, vec![Term::Atom(part), Term::Atom(cube)]);
+                let l = if success >= 0.5 {
+                    Label::Positive
+                } else {
+                    Label::Negative
+                };
+                let d = bg.domain();
+                let ex = Example {
+                    label: l,
+                    trial,
+                    medium,
+                    atom: atom.clone(),
+                    state: st.clone(),
+                    place: Some(setup.places[place].0),
+                    tools: offered.clone(),
+                    success: Some(success),
+                };
+                let _ = d;
+                if l == Label::Positive {
+                    let bottom = ebl::saturate(&mut bg, &atom, &st).map_err(RunError::Learn)?;
+                    hyp.hs = lgg::generalise(&bg, &hyp.hs, &bottom);
+                } else {
+                    negatives.push(ex.clone());
+                }
+                hyp.hg = reduce_all(&mut bg, &hyp.hs, &negatives).map_err(RunError::Learn)?;
+                hyp.examples.push(ex);
+                label = Some(l);
+            }
+            let d = bg.domain();
+            let record = TrialRecord {
+                trial,
+                medium,
+                world: world.clone(),
+                place: d.name(setup.places[place].0).to_string(),
+                offered: offered.iter().map(|o| d.name(*o).to_string()).collect(),
+                outcome,
+                label,
+                success,
+                hs_change: changes(&bg, &before.hs, &hyp.hs),
+                hg_change: changes(&bg, &before.hg, &hyp.hg),
+            };
+            if label == Some(Label::Positive) {
+                consecutive += 1;
+                failures = 0;
+                // Another place, drawn with the trial's seed.
+                let mut rng = SplitMix64::new(mix(seed, u64::from(trial), 2));
+                let k = setup.places.len();
+                if k > 1 {
+                    let step = 1 + rng.below(k as u64 - 1) as usize;
+                    place = (place + step) % k;
+                }
+            } else {
+                consecutive = 0;
+                failures += 1;
+            }
+            progress(Event::Done(&record));
+            records.push(record);
+            on_trial(&Checkpoint {
+                seed,
+                trials: records.clone(),
+            });
+        }
+        media.push((medium, run, consecutive >= setup.task.consecutive));
+    }
+    Ok(Learned {
+        hypothesis: hyp,
+        symbols: bg.domain().symbols.clone(),
+        trials: records,
+        media,
+    })
+}
+
+/// Runs a trial's physics: the tool chosen, the repeats in parallel.
+#[allow(clippy::too_many_arguments)]
+fn live(
+    setup: &Setup,
+    bg: &mut Background,
+    hyp: &Hypothesis,
+    scene: &Scene,
+    offered: &[Symbol],
+    medium: Medium,
+    worlds: &dyn Worlds,
+    trial: u32,
+    guess: usize,
+) -> Result<Outcome, LearnError> {
+    // The situation as the robot sees it before it acts, and the
+    // experiment for it.
+    let mut look = worlds.backend(medium);
+    let situation = look
+        .reset(scene, mix(setup.seed, u64::from(trial), 3))
+        .and_then(|()| look.observe());
+    let hyp = &match &situation {
+        Ok(state) => experiment::carry(bg, hyp, setup.cube, state, guess)?.0,
+        Err(_) => hyp.clone(),
+    };
+    let Some(tool) = select::best_tool(bg, &hyp.hs, &hyp.hg, offered)? else {
+        return Ok(Outcome {
+            tool: None,
+            repeats: vec![],
+            state: None,
+        });
+    };
+    let mut d = setup.trial_domain(scene.clone(), tool);
+    // The hypothesis' variable names live in the learner's symbol table.
+    d.symbols = bg.domain().symbols.clone();
+    let n = match medium {
+        Medium::Sim => setup.task.repeats.max(1),
+        Medium::Real => 1,
+    };
+    use rayon::prelude::*;
+    let results: Vec<(Repeat, Option<State>)> = (0..n)
+        .into_par_iter()
+        .map(|j| {
+            let mut b = worlds.backend(medium);
+            let seed = mix(setup.seed, u64::from(trial), 100 + u64::from(j));
+            repeat(&d, setup.problem, hyp, b.as_mut(), seed, setup.cube, setup.tube)
+        })
+        .collect();
+    // An example is learned from only when its state shows the cube and
+    // the tube (perception can miss an object under noise).
+    let seen = |s: &State| {
+        let has = |o: Symbol| s.extents.iter().any(|(x, _)| *x == o);
+        has(setup.cube) && setup.tube.is_none_or(has)
+    };
+    let state = results
+        .iter()
+        .find_map(|(_, s)| s.as_ref().filter(|s| seen(s)))
+        .map(|s| portable(&d, s));
+    Ok(Outcome {
+        tool: Some(setup.domain.name(tool).to_string()),
+        repeats: results.into_iter().map(|(r, _)| r).collect(),
+        state,
+    })
+}
