@@ -29,12 +29,16 @@ enum Command {
     Diff(cmd::diff::Args),
     /// Draw a state, a scene or a tool from above as SVG.
     Draw(cmd::draw::Args),
+    /// Run a learned hypothesis on random situations: its success rate.
+    Eval(cmd::eval::Args),
     /// Explain a diagnostic code.
     Explain(cmd::explain::Args),
     /// Rewrite files in the canonical layout (`--check` to only look).
     Fmt(cmd::fmt::Args),
     /// Perceive a scene through its camera; print the state (or a scene).
     Perceive(cmd::perceive::Args),
+    /// Record a teacher's demonstration in simulation.
+    Demo(cmd::demo::Args),
     /// Learn a tool-use concept by experiments: the paper's experiment.
     Learn(cmd::learn::Args),
     /// Find a plan for a problem (faber or PDDL inputs).
@@ -102,10 +106,12 @@ fn run() -> ExitCode {
         Command::Compile(a) => cmd::compile::run(a).into(),
         Command::Diff(a) => cmd::diff::run(a).into(),
         Command::Draw(a) => cmd::draw::run(a).into(),
+        Command::Eval(a) => cmd::eval::run(a).into(),
         Command::Explain(a) => cmd::explain::run(a),
         Command::Fmt(a) => cmd::fmt::run(a).into(),
         Command::Perceive(a) => cmd::perceive::run(a).into(),
         Command::Learn(a) => cmd::learn::run(a).into(),
+        Command::Demo(a) => cmd::demo::run(a).into(),
         Command::Plan(a) => cmd::plan::run(a).into(),
         Command::Sim(a) => cmd::sim::run(a).into(),
         Command::Validate(a) => cmd::validate::run(a).into(),

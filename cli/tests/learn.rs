@@ -117,3 +117,39 @@ fn learning_converges_repeats_for_a_seed_and_resumes_to_the_same_end() {
     let _ = std::fs::remove_dir_all(&a_dir);
     let _ = std::fs::remove_dir_all(&b_dir);
 }
+
+#[test]
+fn a_demonstration_recorded_in_simulation_checks_and_names_the_placed_tool() {
+    let dir = out_dir("demo");
+    let file = dir.join("left.fab");
+    let out = faber()
+        .args([
+            "demo",
+            "domains/tube_pull",
+            "--tool",
+            "hook_n4",
+            "--place",
+            "left_back",
+            "--pose",
+            "-0.015,0.562,0",
+            "-o",
+        ])
+        .arg(&file)
+        .output()
+        .expect("faber demo");
+    assert!(
+        out.status.success(),
+        "faber demo: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&file).expect("written");
+    assert!(text.contains("action position_tool(hook_n4, hook_n4_handle, cube);"), "{text}");
+    assert!(text.contains("hook_n4_hook: ("), "the placed tool is seen: {text}");
+    let check = faber().arg("check").arg(&file).output().expect("check");
+    assert!(
+        check.status.success(),
+        "faber check: {}",
+        String::from_utf8_lossy(&check.stderr)
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

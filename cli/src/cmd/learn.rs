@@ -76,6 +76,95 @@ fn checkpoint_path(out: &Path) -> PathBuf {
     PathBuf::from(p)
 }
 
+fn timeline_path(out: &Path) -> PathBuf {
+    out.with_extension("timeline.svg")
+}
+
+/// The trials as a timeline, the paper's figure 5 as a picture: one box a
+/// trial in the order run, coloured by its label, under a band per medium,
+/// with the cube's place, the tool and the success rate over the repeats.
+fn timeline(trials: &[TrialRecord]) -> String {
+    let (w, h, left, top) = (92.0, 96.0, 16.0, 44.0);
+    let n = trials.len() + 1;
+    let width = left * 2.0 + w * n as f64;
+    let mut s = format!(
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{width:.0}\" height=\"{:.0}\" \
+         font-family=\"sans-serif\" font-size=\"11\">\n\
+         <rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n",
+        top + h + 40.0
+    );
+    let mut cells: Vec<(String, String, String, String, &str)> = vec![(
+        "1".into(),
+        "teacher".into(),
+        "hook_n3".into(),
+        "positive".into(),
+        "real",
+    )];
+    for t in trials {
+        let label = match t.label {
+            Some(Label::Positive) => format!("positive {:.0}%", t.success * 100.0),
+            Some(Label::Negative) => format!("negative {:.0}%", (1.0 - t.success) * 100.0),
+            None => "no example".into(),
+        };
+        cells.push((
+            t.trial.to_string(),
+            t.place.replace('_', "-"),
+            t.outcome.tool.clone().unwrap_or_else(|| "no tool".into()),
+            label,
+            if t.medium == Medium::Sim { "sim" } else { "sim-gap" },
+        ));
+    }
+    // Medium bands.
+    let mut i = 0;
+    while i < cells.len() {
+        let m = cells[i].4;
+        let j = (i..cells.len()).find(|&k| cells[k].4 != m).unwrap_or(cells.len());
+        let x = left + w * i as f64;
+        s.push_str(&format!(
+            "<rect x=\"{x:.0}\" y=\"8\" width=\"{:.0}\" height=\"24\" fill=\"#eef\" stroke=\"#99b\"/>\
+             <text x=\"{:.0}\" y=\"24\" text-anchor=\"middle\">{m}</text>\n",
+            w * (j - i) as f64 - 4.0,
+            x + w * (j - i) as f64 / 2.0
+        ));
+        i = j;
+    }
+    for (k, (trial, place, tool, label, _)) in cells.iter().enumerate() {
+        let x = left + w * k as f64;
+        let fill = if label.starts_with("positive") {
+            "#cfe8cf"
+        } else if label.starts_with("negative") {
+            "#f3c9c9"
+        } else {
+            "#e4e4e4"
+        };
+        s.push_str(&format!(
+            "<rect x=\"{x:.0}\" y=\"{top:.0}\" width=\"{:.0}\" height=\"{h:.0}\" rx=\"6\" fill=\"{fill}\" stroke=\"#555\"/>\n",
+            w - 4.0
+        ));
+        let cx = x + (w - 4.0) / 2.0;
+        for (line, (text, weight)) in [
+            (format!("trial {trial}"), "bold"),
+            (place.clone(), "normal"),
+            (tool.clone(), "normal"),
+            (label.clone(), "normal"),
+        ]
+        .iter()
+        .enumerate()
+        {
+            s.push_str(&format!(
+                "<text x=\"{cx:.0}\" y=\"{:.0}\" text-anchor=\"middle\" font-weight=\"{weight}\">{}</text>\n",
+                top + 22.0 + 20.0 * line as f64,
+                text.replace('&', "&amp;").replace('<', "&lt;")
+            ));
+        }
+    }
+    s.push_str(&format!(
+        "<text x=\"{left:.0}\" y=\"{:.0}\">green: positive (the cube came out), red: negative; the rate is over the trial's repeats</text>\n</svg>\n",
+        top + h + 26.0
+    ));
+    s
+}
+
 fn log_path(out: &Path) -> PathBuf {
     let mut p = out.as_os_str().to_owned();
     p.push(".log.json");
@@ -241,6 +330,8 @@ fn go(args: &Args) -> Result<Exit, Exit> {
     write_atomic(&args.output, &text).map_err(super::usage)?;
     let log = serde_json::to_string_pretty(&learned.trials).unwrap_or_default();
     write_atomic(&log_path(&args.output), log).map_err(super::usage)?;
+    write_atomic(&timeline_path(&args.output), timeline(&learned.trials))
+        .map_err(super::usage)?;
     let converged = learned.media.iter().all(|(_, _, done)| *done);
     if !args.json {
         for (m, n, done) in &learned.media {
@@ -256,16 +347,17 @@ fn go(args: &Args) -> Result<Exit, Exit> {
         }
     }
     eprintln!(
-        "wrote {} and {} ({:.1} s)",
+        "wrote {}, {} and {} ({:.1} s)",
         args.output.display(),
         log_path(&args.output).display(),
+        timeline_path(&args.output).display(),
         start.elapsed().as_secs_f64()
     );
     Ok(if converged { Exit::Ok } else { Exit::Finding })
 }
 
 /// The relative path from `from`'s folder to `to`.
-fn relative(from: &Path, to: &Path) -> String {
+pub(super) fn relative(from: &Path, to: &Path) -> String {
     let abs = |p: &Path| std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf());
     let (a, b) = (abs(from), abs(to));
     let base: Vec<_> = a.parent().map(|p| p.components().collect()).unwrap_or_default();

@@ -7,8 +7,10 @@
 
 pub mod check;
 pub mod compile;
+pub mod demo;
 pub mod diff;
 pub mod draw;
+pub mod eval;
 pub mod explain;
 pub mod fmt;
 pub mod learn;

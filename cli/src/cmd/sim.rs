@@ -193,7 +193,7 @@ struct Head {
 }
 
 /// A world error: the input cannot be simulated (exit 1).
-fn world_error(e: WorldError) -> Exit {
+pub(super) fn world_error(e: WorldError) -> Exit {
     match &e {
         WorldError::MissingBehaviour { .. } | WorldError::Backend(_) => {
             eprintln!("faber: {e}");
@@ -204,7 +204,7 @@ fn world_error(e: WorldError) -> Exit {
 }
 
 /// The problem `name`, or the first.
-fn choose_problem(d: &Domain, name: Option<&str>) -> Result<usize, Exit> {
+pub(super) fn choose_problem(d: &Domain, name: Option<&str>) -> Result<usize, Exit> {
     let names: Vec<&str> = d.problems.iter().map(|p| d.name(p.name)).collect();
     match name {
         Some(n) => names
@@ -218,7 +218,7 @@ fn choose_problem(d: &Domain, name: Option<&str>) -> Result<usize, Exit> {
 
 /// The scene the problem runs in: `name` (which the problem is then set to
 /// run in), else the problem's, else the domain's first.
-fn choose_scene(d: &mut Domain, problem: usize, name: Option<&str>) -> Result<usize, Exit> {
+pub(super) fn choose_scene(d: &mut Domain, problem: usize, name: Option<&str>) -> Result<usize, Exit> {
     let names: Vec<String> = d
         .scenes
         .iter()
@@ -246,7 +246,7 @@ fn choose_scene(d: &mut Domain, problem: usize, name: Option<&str>) -> Result<us
 
 /// Takes every tool but `tool` off the problem's table (its `on_table`
 /// atoms), and puts `tool` on it.
-fn restrict_tools(d: &mut Domain, problem: usize, tool: &str) -> Result<(), Exit> {
+pub(super) fn restrict_tools(d: &mut Domain, problem: usize, tool: &str) -> Result<(), Exit> {
     let names: Vec<&str> = d.tools.iter().map(|t| d.name(t.name)).collect();
     let Some(t) = d
         .tools
@@ -283,7 +283,7 @@ fn number(t: &Term) -> Option<f64> {
 
 /// Moves the scene's cube to the centre the domain's `place_centre(P, X, Y)`
 /// fact gives `place`.
-fn move_cube(d: &mut Domain, scene: usize, place: &str) -> Result<(), Exit> {
+pub(super) fn move_cube(d: &mut Domain, scene: usize, place: &str) -> Result<(), Exit> {
     let mut places = vec![];
     let mut centre = None;
     for c in &d.clauses {
@@ -325,7 +325,7 @@ fn move_cube(d: &mut Domain, scene: usize, place: &str) -> Result<(), Exit> {
 /// own: its hypotheses and the symbols they are in), else the domain's
 /// own, else from `expected/final.fab` beside the domain when it exists.
 #[allow(clippy::type_complexity)]
-fn hypotheses(
+pub(super) fn hypotheses(
     d: &Domain,
     domain_file: &Path,
     flag: Option<&Path>,
@@ -351,7 +351,7 @@ fn hypotheses(
 }
 
 /// A hypothesis compiled elsewhere, its symbols interned into `to` by name.
-fn translate(h: &Hypothesis, from: &Interner, to: &mut Interner) -> Hypothesis {
+pub(super) fn translate(h: &Hypothesis, from: &Interner, to: &mut Interner) -> Hypothesis {
     let mut sym = |s: Symbol| to.intern(from.name(s));
     fn term(t: &Term, sym: &mut dyn FnMut(Symbol) -> Symbol) -> Term {
         match t {
@@ -379,7 +379,7 @@ fn translate(h: &Hypothesis, from: &Interner, to: &mut Interner) -> Hypothesis {
 }
 
 /// `X,Y,YAW`.
-fn parse_pose(s: &str) -> Result<Pose, String> {
+pub(super) fn parse_pose(s: &str) -> Result<Pose, String> {
     let v: Vec<f64> = s
         .split(',')
         .map(|x| x.trim().parse::<f64>())

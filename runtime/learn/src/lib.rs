@@ -17,6 +17,8 @@
 //!   negative-based reduction of hs (as in Golem).
 //! * [`select`]: the tool of an experiment, chosen by structural similarity
 //!   (the paper's algorithm 2).
+//! * [`eval`]: a learned hypothesis run on random situations without
+//!   learning, with success rates and their confidence intervals.
 //! * [`clause`]: shared helpers (a body as a list of literals, clauses built
 //!   from literals, canonical variable numbering, comparison modulo
 //!   renaming and literal order).
@@ -30,6 +32,7 @@
 
 pub mod clause;
 pub mod ebl;
+pub mod eval;
 pub mod experiment;
 pub mod lgg;
 pub mod reduce;

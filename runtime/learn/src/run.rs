@@ -213,42 +213,56 @@ impl Setup<'_> {
 
     /// The trial's scene: the cube at `place`, only `offered` tools.
     fn scene(&self, place: usize, offered: &[Symbol]) -> Scene {
-        let mut s = self.scene.clone();
         let (_, x, y) = self.places[place];
-        s.placements.retain(|p| p.shape != Shape::Tool || offered.contains(&p.object));
-        if let Some(p) = s.placements.iter_mut().find(|p| p.object == self.cube) {
-            p.position[0] = x;
-            p.position[1] = y;
-        }
-        s
+        trial_scene(self.scene, self.cube, (x, y), offered)
     }
 
     /// The domain a trial plans and runs in: its scene first, the problem
     /// with only `tool` on the table.
     fn trial_domain(&self, scene: Scene, tool: Symbol) -> Domain {
-        let mut d = self.domain.clone();
-        let on_table = d.symbols.get("on_table");
-        let tools: Vec<Symbol> = d.tools.iter().map(|t| t.name).collect();
-        if let Some(p) = d.problems.get_mut(self.problem) {
-            p.init.retain(|a| match a {
-                Term::Compound(f, args) if Some(*f) == on_table && args.len() == 1 => {
-                    !matches!(&args[0], Term::Atom(t) if tools.contains(t) && *t != tool)
-                }
-                _ => true,
-            });
-            if !p.init.iter().any(|a| {
-                matches!(a, Term::Compound(f, args) if Some(*f) == on_table && args.first() == Some(&Term::Atom(tool)))
-            }) && let Some(f) = on_table
-            {
-                p.init.push(Term::Compound(f, vec![Term::Atom(tool)]));
-            }
-            p.scene = Some(scene.name);
-        }
-        if let Some(s) = d.scenes.iter_mut().find(|s| s.name == scene.name) {
-            *s = scene;
-        }
-        d
+        trial_domain(self.domain, self.problem, scene, tool)
     }
+}
+
+/// A trial's scene: `scene` with the cube at `at` (x, y) and only the
+/// `offered` tools left on the table.
+pub fn trial_scene(scene: &Scene, cube: Symbol, at: (f64, f64), offered: &[Symbol]) -> Scene {
+    let mut s = scene.clone();
+    s.placements
+        .retain(|p| p.shape != Shape::Tool || offered.contains(&p.object));
+    if let Some(p) = s.placements.iter_mut().find(|p| p.object == cube) {
+        p.position[0] = at.0;
+        p.position[1] = at.1;
+    }
+    s
+}
+
+/// The domain a trial plans and runs in: `domain` with `scene` in place of
+/// the scene of that name, and its problem number `problem` set in that
+/// scene with only `tool` on the table.
+pub fn trial_domain(domain: &Domain, problem: usize, scene: Scene, tool: Symbol) -> Domain {
+    let mut d = domain.clone();
+    let on_table = d.symbols.get("on_table");
+    let tools: Vec<Symbol> = d.tools.iter().map(|t| t.name).collect();
+    if let Some(p) = d.problems.get_mut(problem) {
+        p.init.retain(|a| match a {
+            Term::Compound(f, args) if Some(*f) == on_table && args.len() == 1 => {
+                !matches!(&args[0], Term::Atom(t) if tools.contains(t) && *t != tool)
+            }
+            _ => true,
+        });
+        if !p.init.iter().any(|a| {
+            matches!(a, Term::Compound(f, args) if Some(*f) == on_table && args.first() == Some(&Term::Atom(tool)))
+        }) && let Some(f) = on_table
+        {
+            p.init.push(Term::Compound(f, vec![Term::Atom(tool)]));
+        }
+        p.scene = Some(scene.name);
+    }
+    if let Some(s) = d.scenes.iter_mut().find(|s| s.name == scene.name) {
+        *s = scene;
+    }
+    d
 }
 
 /// Whether the cube is out of the tube in `state`: its extent no longer
@@ -259,8 +273,13 @@ pub fn cube_out(state: &State, cube: Symbol, tube: Symbol) -> Option<bool> {
     Some(c.ymax <= t.ymin || c.ymin >= t.ymax)
 }
 
-/// Runs one repeat: plan, execute, observe.
-fn repeat(
+/// Runs one attempt (a repeat of a trial): plans problem number `problem`
+/// of `d`, executes the plan through `backend` with `hypothesis` for the
+/// `solve` poses (yaw 0 only), and observes whether the cube ended out of
+/// the tube. Also returns the state the pose was solved in, with the tool's
+/// parts where the solver put them (the example's state), when a pose was
+/// solved.
+pub fn attempt(
     d: &Domain,
     problem: usize,
     hypothesis: &Hypothesis,
@@ -674,7 +693,7 @@ fn live(
         .map(|j| {
             let mut b = worlds.backend(medium);
             let seed = mix(setup.seed, u64::from(trial), 100 + u64::from(j));
-            repeat(&d, setup.problem, hyp, b.as_mut(), seed, setup.cube, setup.tube)
+            attempt(&d, setup.problem, hyp, b.as_mut(), seed, setup.cube, setup.tube)
         })
         .collect();
     // An example is learned from only when its state shows the cube and

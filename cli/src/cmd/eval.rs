@@ -1,0 +1,302 @@
+//! `faber eval HYPOTHESIS DOMAIN`: a learned hypothesis run, without
+//! relearning, on random situations of the domain's learning task: each
+//! run puts the cube at one of the task's places and offers `offer` tools
+//! of its pool, chooses the tool and pose as the learner does, and runs
+//! the plan once through the simulator with fresh noise
+//! (`faber_learn::eval`). The report: the success rate with its 95 %
+//! Wilson interval, overall, per cube place and per tool; runs where no
+//! offered tool fits hg are counted apart and never executed.
+//!
+//! Progress goes to standard error, a line per run. Exit codes: 0 the runs
+//! were evaluated, 1 no run could be (no tool fits in any, or errors in
+//! the input), 2 a usage problem.
+
+use super::Exit;
+use faber_compiler::ir::{self, Domain, Hypothesis, Interner, Medium, Symbol, Term};
+use faber_driver::FsLoader;
+use faber_learn::eval::{self, EvalRun, Rate};
+use faber_learn::run::Worlds;
+use faber_sim::sim::{Options as SimOptions, Sim};
+use faber_world::Backend;
+use serde_json::json;
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicU32, Ordering};
+use std::time::Instant;
+
+/// Arguments of `faber eval`.
+#[derive(clap::Args, Debug)]
+#[command(after_help = "Examples:\n  \
+    faber eval learned/tool_pose.fab domains/tube_pull\n  \
+    faber eval domains/tube_pull/expected/final.fab domains/tube_pull --runs 50 --seed 3 --json\n\n\
+    Each run draws the cube's place and the tools offered (the learning\n\
+    task's `places`, `tools` and `offer`), chooses the tool and pose as the\n\
+    learner does, and runs the plan once in the simulator. A run where no\n\
+    offered tool satisfies hg is \"no tool fits\": counted apart, not run.")]
+pub struct Args {
+    /// A file that `use`s the domain and defines the concept's `hypothesis`
+    /// (what `faber learn` writes).
+    pub hypothesis: PathBuf,
+    /// The domain: a `.fab` file, or a folder holding one named after it.
+    pub domain: PathBuf,
+    /// Run in this scene (default: the learning task's demonstration's);
+    /// the pool is the task's tools that the scene places.
+    #[arg(long, value_name = "S")]
+    pub scene: Option<String>,
+    /// How many runs.
+    #[arg(long, value_name = "N", default_value_t = 20)]
+    pub runs: u32,
+    /// The seed of every draw (places, tools, noise).
+    #[arg(long, value_name = "N", default_value_t = 0)]
+    pub seed: u64,
+    /// Print one JSON object instead of the report.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Runs `faber eval`.
+pub fn run(args: &Args) -> Exit {
+    match go(args) {
+        Ok(e) | Err(e) => e,
+    }
+}
+
+/// The simulator, with the learning task's noise (the world `faber learn`
+/// runs its `sim` medium in).
+struct SimWorld {
+    domain: Domain,
+    urdf: Option<String>,
+    options: SimOptions,
+}
+
+impl Worlds for SimWorld {
+    fn backend(&self, _: Medium) -> Box<dyn Backend + Send> {
+        Box::new(Sim::new(
+            self.domain.clone(),
+            self.urdf.clone(),
+            self.options,
+        ))
+    }
+    fn name(&self, _: Medium) -> String {
+        "sim".into()
+    }
+}
+
+/// A hypothesis compiled elsewhere, its symbols interned into `to` by name
+/// (as `faber sim --hypothesis` does; commands do not share code).
+fn translate(h: &Hypothesis, from: &Interner, to: &mut Interner) -> Hypothesis {
+    let mut sym = |s: Symbol| to.intern(from.name(s));
+    fn term(t: &Term, sym: &mut dyn FnMut(Symbol) -> Symbol) -> Term {
+        match t {
+            Term::Atom(s) => Term::Atom(sym(*s)),
+            Term::Compound(f, a) => {
+                Term::Compound(sym(*f), a.iter().map(|x| term(x, sym)).collect())
+            }
+            other => other.clone(),
+        }
+    }
+    let mut clause = |c: &ir::Clause| ir::Clause {
+        head: term(&c.head, &mut sym),
+        body: term(&c.body, &mut sym),
+        var_names: c.var_names.iter().map(|v| sym(*v)).collect(),
+        span: None,
+    };
+    let (hg, hs) = (clause(&h.hg), clause(&h.hs));
+    Hypothesis {
+        concept: to.intern(from.name(h.concept)),
+        hg,
+        hs,
+        examples: vec![],
+        span: None,
+    }
+}
+
+fn pct(x: f64) -> String {
+    format!("{:.1} %", x * 100.0)
+}
+
+fn rate_line(r: &Rate, w: usize) -> String {
+    let no_fit = if r.no_tool_fits > 0 {
+        format!("; no tool fits {}", r.no_tool_fits)
+    } else {
+        String::new()
+    };
+    if r.runs == 0 {
+        return format!("  {:w$}  no run executed{no_fit}", r.name);
+    }
+    format!(
+        "  {:w$}  {:>3}/{:<3} {:>7}  (95 % CI {} – {}){no_fit}",
+        r.name,
+        r.successes,
+        r.runs,
+        pct(r.rate),
+        pct(r.low),
+        pct(r.high)
+    )
+}
+
+fn go(args: &Args) -> Result<Exit, Exit> {
+    let start = Instant::now();
+    let json = args.json;
+    if args.runs == 0 {
+        return Err(super::usage("--runs must be at least 1"));
+    }
+    let (path, mut d, sources) = super::compile_world_domain(&args.domain, json)?;
+    let Some(task) = d.learning.first() else {
+        return Err(super::usage(format!(
+            "{} has no learning task (`learn concept from demo {{ … }}`) to draw places and tools from",
+            path.display()
+        )));
+    };
+    let concept = d.predicates.get(task.concept.0 as usize).map(|p| p.name);
+    let concept_name = concept.map(|c| d.name(c).to_string()).unwrap_or_default();
+    let scene = match &args.scene {
+        Some(n) => {
+            let names: Vec<&str> = d.scenes.iter().map(|s| d.name(s.name)).collect();
+            let Some(s) = d.scenes.iter().find(|s| d.name(s.name) == n) else {
+                return Err(super::usage(super::unknown_name("scene", n, &names)));
+            };
+            Some(s.name)
+        }
+        None => None,
+    };
+    let (h, _) = super::compile_domain(&args.hypothesis, json)?;
+    let Some(hyp) = h
+        .hypotheses
+        .iter()
+        .find(|x| h.name(x.concept) == concept_name)
+        .or(h.hypotheses.first())
+    else {
+        return Err(super::usage(format!(
+            "{} defines no `hypothesis` (for `{concept_name}`)",
+            args.hypothesis.display()
+        )));
+    };
+    let hyp = translate(hyp, &h.symbols, &mut d.symbols);
+    let design = eval::design(&d, scene).map_err(|e| {
+        eprintln!("faber: {}: {e}", path.display());
+        Exit::Finding
+    })?;
+    let urdf = faber_driver::robot_urdf(&sources, &FsLoader::new(), &design.scene, &path)
+        .map_err(|e| super::report(&sources, e, json))?;
+    let task = &d.learning[0];
+    let mut options = SimOptions {
+        camera_noise: task.camera_noise,
+        ..SimOptions::default()
+    };
+    if let Some(n) = task.actuator_noise {
+        options.noise.position = n.std_dev;
+    }
+    let world = SimWorld {
+        domain: d.clone(),
+        urdf,
+        options,
+    };
+    let done = AtomicU32::new(0);
+    let total = args.runs;
+    let progress = |r: &EvalRun| {
+        let k = done.fetch_add(1, Ordering::Relaxed) + 1;
+        let what = match (&r.tool, r.success) {
+            (None, _) => "no tool fits".to_string(),
+            (Some(t), true) => format!("{t}: success"),
+            (Some(t), false) => format!(
+                "{t}: failure{}",
+                r.stop
+                    .as_deref()
+                    .map(|s| format!(" ({s})"))
+                    .unwrap_or_default()
+            ),
+        };
+        eprintln!("run {k}/{total} (#{} at {}): {what}", r.run, r.place);
+    };
+    let runs = eval::evaluate(
+        &d,
+        &design,
+        &hyp,
+        &world,
+        Medium::Sim,
+        args.runs,
+        args.seed,
+        &progress,
+    )
+    .map_err(|e| {
+        eprintln!("faber: {}: {e}", args.hypothesis.display());
+        Exit::Finding
+    })?;
+    let s = eval::summary(&d, &design, &runs);
+    let wall = start.elapsed().as_secs_f64();
+    let none_ran = s.overall.runs == 0;
+    let answer = if none_ran {
+        "no tool fits"
+    } else {
+        "evaluated"
+    };
+    if json {
+        let v = json!({
+            "hypothesis": args.hypothesis.display().to_string(),
+            "domain": path.display().to_string(),
+            "scene": d.name(design.scene.name),
+            "runs": args.runs,
+            "seed": args.seed,
+            "answer": answer,
+            "executed": s.overall.runs,
+            "successes": s.overall.successes,
+            "no_tool_fits": s.overall.no_tool_fits,
+            "rate": s.overall.rate,
+            "interval": [s.overall.low, s.overall.high],
+            "places": s.places,
+            "tools": s.tools,
+            "trials": runs,
+            "wall_seconds": wall,
+        });
+        println!("{}", serde_json::to_string_pretty(&v).unwrap_or_default());
+    } else {
+        println!(
+            "eval: {} on {} in scene `{}`: {} runs, seed {}",
+            args.hypothesis.display(),
+            path.display(),
+            d.name(design.scene.name),
+            args.runs,
+            args.seed
+        );
+        let o = &s.overall;
+        if none_ran {
+            println!(
+                "no tool fits: in every run, none of the offered tools satisfies hg's structural literals; nothing was executed"
+            );
+        } else {
+            println!(
+                "success rate: {}/{} = {} (95 % Wilson interval {} – {})",
+                o.successes,
+                o.runs,
+                pct(o.rate),
+                pct(o.low),
+                pct(o.high)
+            );
+            if o.no_tool_fits > 0 {
+                println!(
+                    "no tool fits: {} of {} runs (not executed, not in the rate)",
+                    o.no_tool_fits, args.runs
+                );
+            }
+        }
+        let w = s
+            .places
+            .iter()
+            .chain(&s.tools)
+            .map(|r| r.name.len())
+            .max()
+            .unwrap_or(0);
+        println!("per cube place:");
+        for r in &s.places {
+            println!("{}", rate_line(r, w));
+        }
+        if !s.tools.is_empty() {
+            println!("per tool:");
+            for r in &s.tools {
+                println!("{}", rate_line(r, w));
+            }
+        }
+        println!("wall time: {wall:.2} s");
+    }
+    Ok(if none_ran { Exit::Finding } else { Exit::Ok })
+}

@@ -1,0 +1,157 @@
+//! `faber eval` end to end on the shipped tube_pull domain: the paper's
+//! final hypothesis evaluated over a few runs gives a JSON report with its
+//! rate, interval and per-place and per-tool rates, the same for a seed;
+//! and a hypothesis whose hg needs a left hook, in a scene that places only
+//! right hooks, answers "no tool fits" without running a plan (and finds a
+//! left hook in the domain's own scene). Each run takes 1–3 s in the dev
+//! profile, so there are few.
+
+use faber_tests::workspace_root;
+use serde_json::Value;
+use std::process::{Command, Output};
+
+fn faber(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_faber"))
+        .args(args)
+        .current_dir(workspace_root())
+        .output()
+        .expect("faber runs")
+}
+
+fn text(b: &[u8]) -> String {
+    String::from_utf8_lossy(b).into_owned()
+}
+
+fn json(o: &Output) -> Value {
+    serde_json::from_slice(&o.stdout)
+        .unwrap_or_else(|e| panic!("{e}: {}\n{}", text(&o.stdout), text(&o.stderr)))
+}
+
+fn unit(v: &Value) -> f64 {
+    let x = v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"));
+    assert!((0.0..=1.0).contains(&x), "{x} is not within [0, 1]");
+    x
+}
+
+#[test]
+fn the_final_hypothesis_is_evaluated_with_its_rates() {
+    let args = [
+        "eval",
+        "domains/tube_pull/expected/final.fab",
+        "domains/tube_pull",
+        "--runs",
+        "3",
+        "--seed",
+        "5",
+        "--json",
+    ];
+    let o = faber(&args);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    let v = json(&o);
+    assert_eq!(v["answer"], "evaluated", "{v}");
+    assert_eq!(v["runs"], 3);
+    assert_eq!(v["scene"], "tube_world");
+    let rate = unit(&v["rate"]);
+    let (lo, hi) = (unit(&v["interval"][0]), unit(&v["interval"][1]));
+    assert!(lo <= rate && rate <= hi, "{lo} {rate} {hi}");
+    let executed = v["executed"].as_u64().expect("executed");
+    let successes = v["successes"].as_u64().expect("successes");
+    let no_fit = v["no_tool_fits"].as_u64().expect("no_tool_fits");
+    assert_eq!(executed + no_fit, 3, "{v}");
+    assert!(successes <= executed);
+    let trials = v["trials"].as_array().expect("trials");
+    assert_eq!(trials.len(), 3);
+    let places = ["left_back", "left_front", "right_back", "right_front"];
+    for t in trials {
+        assert!(places.contains(&t["place"].as_str().expect("place")), "{t}");
+        assert_eq!(t["offered"].as_array().map(Vec::len), Some(5), "{t}");
+    }
+    // The per-place and per-tool rates add up to the overall one.
+    for key in ["places", "tools"] {
+        let rows = v[key].as_array().expect(key);
+        assert!(!rows.is_empty(), "{key}: {v}");
+        let n: u64 = rows.iter().map(|r| r["runs"].as_u64().unwrap_or(0)).sum();
+        let s: u64 = rows
+            .iter()
+            .map(|r| r["successes"].as_u64().unwrap_or(0))
+            .sum();
+        if key == "tools" {
+            assert_eq!((n, s), (executed, successes), "{key}: {v}");
+        }
+        for r in rows {
+            unit(&r["rate"]);
+            assert!(unit(&r["low"]) <= unit(&r["high"]));
+        }
+    }
+    // Determinism: the situations drawn (places, offers, tools) repeat for
+    // the seed.
+    let w = json(&faber(&args));
+    let pick = |v: &Value| -> Vec<(Value, Value, Value)> {
+        v["trials"]
+            .as_array()
+            .map(|ts| {
+                ts.iter()
+                    .map(|t| (t["place"].clone(), t["offered"].clone(), t["tool"].clone()))
+                    .collect()
+            })
+            .unwrap_or_default()
+    };
+    assert_eq!(pick(&v), pick(&w));
+}
+
+#[test]
+fn a_hypothesis_that_needs_a_left_hook_among_right_hooks_finds_no_tool() {
+    let o = faber(&[
+        "eval",
+        "tests/cli/inputs/eval/needs_left.fab",
+        "tests/cli/inputs/eval/right_hooks.fab",
+        "--scene",
+        "right_hooks_world",
+        "--runs",
+        "4",
+        "--json",
+    ]);
+    assert_eq!(o.status.code(), Some(1), "{}", text(&o.stderr));
+    let v = json(&o);
+    assert_eq!(v["answer"], "no tool fits", "{v}");
+    assert_eq!(v["no_tool_fits"], 4);
+    assert_eq!(v["executed"], 0);
+    for t in v["trials"].as_array().expect("trials") {
+        assert!(t["tool"].is_null(), "{t}");
+        assert!(t["pose"].is_null(), "no plan may run: {t}");
+    }
+    // The report says so in words too.
+    let o = faber(&[
+        "eval",
+        "tests/cli/inputs/eval/needs_left.fab",
+        "tests/cli/inputs/eval/right_hooks.fab",
+        "--scene",
+        "right_hooks_world",
+        "--runs",
+        "1",
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        text(&o.stdout).contains("no tool fits"),
+        "{}",
+        text(&o.stdout)
+    );
+    // The control: in the domain's own scene, which places left hooks too,
+    // the same hypothesis finds one.
+    let o = faber(&[
+        "eval",
+        "tests/cli/inputs/eval/needs_left.fab",
+        "tests/cli/inputs/eval/right_hooks.fab",
+        "--runs",
+        "1",
+        "--json",
+    ]);
+    let v = json(&o);
+    assert_eq!(v["answer"], "evaluated", "{v}");
+    let tool = v["trials"][0]["tool"]
+        .as_str()
+        .unwrap_or_default()
+        .to_string();
+    let left = ["hook_w2", "hook_w4", "hook_n2", "hook_n4", "hook_n5"];
+    assert!(left.contains(&tool.as_str()), "not a left hook: {v}");
+}

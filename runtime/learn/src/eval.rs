@@ -1,0 +1,381 @@
+//! Evaluating a learned hypothesis without learning from it (`faber eval`,
+//! the learning study's held-out scenes).
+//!
+//! Each run is a situation the learner could have met: the cube at one of
+//! the task's places and `offer` tools drawn from its pool, both drawn
+//! with the run's seed. The tool and pose are chosen as a trial of the
+//! learner chooses them ([`experiment::carry`] with the first guess, then
+//! [`select::best_tool`]) and the plan is run once through a fresh backend
+//! ([`run::attempt`]); nothing is learned. A run where no offered tool
+//! qualifies is "no tool fits": it is not executed (no doomed plan), and it
+//! is counted apart from successes and failures.
+//!
+//! Rates come with a 95 % Wilson score interval ([`wilson`]), overall, per
+//! cube place and per tool. Everything random is drawn from the seed and
+//! the run's number, so a seed gives the same runs in any order.
+
+use crate::run::{self, RunError, Worlds};
+use crate::{Background, LearnError, ebl, experiment, select};
+use faber_ir::ir::{Domain, Hypothesis, Medium, Scene, Shape, Symbol, Term};
+use faber_solve::rng::{SplitMix64, shuffle};
+use serde::{Deserialize, Serialize};
+
+/// The fixed parts of an evaluation: the scene, the places, the pool.
+#[derive(Debug, Clone)]
+pub struct Design {
+    /// The scene the runs start from.
+    pub scene: Scene,
+    /// The problem planned (its index in the domain's problems).
+    pub problem: usize,
+    /// The object to get out.
+    pub cube: Symbol,
+    /// Its container, when the scene has one.
+    pub tube: Option<Symbol>,
+    /// The places `(place, x, y)` the cube is put at.
+    pub places: Vec<(Symbol, f64, f64)>,
+    /// The tool pool.
+    pub pool: Vec<Symbol>,
+    /// How many of the pool are offered per run.
+    pub offer: usize,
+}
+
+/// The design of the domain's first learning task in `scene` (default: the
+/// task's demonstration's scene): the task's places (else every
+/// `place_centre` fact's), its pool restricted to the tools placed in the
+/// scene (else the scene's tools), and its `offer`.
+pub fn design(domain: &Domain, scene: Option<Symbol>) -> Result<Design, RunError> {
+    let task = domain
+        .learning
+        .first()
+        .ok_or_else(|| RunError::Setup("the domain has no learning task".into()))?;
+    let demo = domain
+        .demos
+        .iter()
+        .find(|d| d.name == task.demo)
+        .ok_or_else(|| RunError::Setup("the task's demonstration is missing".into()))?;
+    let concept = domain
+        .predicates
+        .get(task.concept.0 as usize)
+        .map(|p| p.name)
+        .ok_or_else(|| RunError::Setup("the task's concept is not a predicate".into()))?;
+    let cube = match ebl::demo_example(domain, demo, concept).map_err(RunError::Learn)? {
+        Term::Compound(_, args) if args.len() == 2 => match &args[1] {
+            Term::Atom(b) => *b,
+            _ => {
+                return Err(RunError::Setup(
+                    "the demonstration's atom has no object".into(),
+                ));
+            }
+        },
+        _ => {
+            return Err(RunError::Setup(
+                "the demonstration's atom has no object".into(),
+            ));
+        }
+    };
+    let name = scene.or(demo.scene);
+    let scene = name
+        .and_then(|s| domain.scenes.iter().find(|x| x.name == s))
+        .or(domain.scenes.first())
+        .cloned()
+        .ok_or_else(|| RunError::Setup("no scene to run in".into()))?;
+    if domain.problems.is_empty() {
+        return Err(RunError::Setup("the domain has no problem to plan".into()));
+    }
+    if !scene.placements.iter().any(|p| p.object == cube) {
+        return Err(RunError::Setup(format!(
+            "scene `{}` has no `{}` to get out",
+            domain.name(scene.name),
+            domain.name(cube)
+        )));
+    }
+    let tube = scene
+        .placements
+        .iter()
+        .find(|p| matches!(p.shape, Shape::Tube { .. }))
+        .map(|p| p.object);
+    let placed: Vec<Symbol> = scene
+        .placements
+        .iter()
+        .filter(|p| p.shape == Shape::Tool)
+        .map(|p| p.object)
+        .collect();
+    let mut pool: Vec<Symbol> = task
+        .tools
+        .iter()
+        .copied()
+        .filter(|t| placed.contains(t))
+        .collect();
+    if pool.is_empty() {
+        pool = placed;
+    }
+    let mut places = run::places(domain);
+    if !task.places.is_empty() {
+        places.retain(|(p, _, _)| task.places.contains(p));
+    }
+    if places.is_empty() {
+        return Err(RunError::Setup(
+            "the domain gives no places for the cube (`place_centre(P, X, Y)` facts)".into(),
+        ));
+    }
+    let offer = if task.offer == 0 {
+        pool.len()
+    } else {
+        (task.offer as usize).min(pool.len())
+    };
+    Ok(Design {
+        scene,
+        problem: 0,
+        cube,
+        tube,
+        places,
+        pool,
+        offer,
+    })
+}
+
+/// One evaluation run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct EvalRun {
+    /// Its number (from 1).
+    pub run: u32,
+    /// Its seed (noise, the solver's shuffle).
+    pub seed: u64,
+    /// The cube's place.
+    pub place: String,
+    /// The tools offered, in the pool's order.
+    pub offered: Vec<String>,
+    /// The tool chosen; None when no offered tool fits (not executed).
+    pub tool: Option<String>,
+    /// The cube ended out of the tube.
+    pub success: bool,
+    /// Why the run stopped early, if it did.
+    pub stop: Option<String>,
+    /// The solved pose (x, y, yaw), if one was.
+    pub pose: Option<[f64; 3]>,
+}
+
+fn mix(seed: u64, run: u64, k: u64) -> u64 {
+    let mut r = SplitMix64::new(
+        seed ^ run.wrapping_mul(0xd6e8_feb8_6659_fd93) ^ k.wrapping_mul(0xa076_1d64_78bd_642f),
+    );
+    r.next_u64()
+}
+
+/// The situation of run `run` (from 1) under `seed`: the place's index and
+/// the offered tools, in the pool's order.
+pub fn situation(design: &Design, seed: u64, run: u32) -> (usize, Vec<Symbol>) {
+    let mut rng = SplitMix64::new(mix(seed, u64::from(run), 1));
+    let place = rng.below(design.places.len() as u64) as usize;
+    let mut pool = design.pool.clone();
+    shuffle(&mut pool, &mut rng);
+    pool.truncate(design.offer);
+    let offered = design
+        .pool
+        .iter()
+        .copied()
+        .filter(|t| pool.contains(t))
+        .collect();
+    (place, offered)
+}
+
+/// Runs `runs` evaluation runs of `hypothesis` (its symbols `domain`'s)
+/// in `medium`'s world, seeded by `seed`; the attempts run in parallel and
+/// `progress` is called (from any thread) as each ends. The runs are in
+/// order of their numbers.
+#[allow(clippy::too_many_arguments)]
+pub fn evaluate(
+    domain: &Domain,
+    design: &Design,
+    hypothesis: &Hypothesis,
+    worlds: &dyn Worlds,
+    medium: Medium,
+    runs: u32,
+    seed: u64,
+    progress: &(dyn Fn(&EvalRun) + Sync),
+) -> Result<Vec<EvalRun>, LearnError> {
+    let mut bg = Background::new(domain)?;
+    // The choices first (the engine is not shared between threads), then
+    // the physics in parallel.
+    let mut chosen = vec![];
+    let mut out: Vec<Option<EvalRun>> = vec![];
+    for r in 1..=runs {
+        let (place, offered) = situation(design, seed, r);
+        let (p, x, y) = design.places[place];
+        let scene = run::trial_scene(&design.scene, design.cube, (x, y), &offered);
+        let mut look = worlds.backend(medium);
+        let seen = look
+            .reset(&scene, mix(seed, u64::from(r), 3))
+            .and_then(|()| look.observe());
+        let hyp = match &seen {
+            Ok(state) => experiment::carry(&mut bg, hypothesis, design.cube, state, 0)?.0,
+            Err(_) => hypothesis.clone(),
+        };
+        let tool = select::best_tool(&mut bg, &hyp.hs, &hyp.hg, &offered)?;
+        let record = EvalRun {
+            run: r,
+            seed: mix(seed, u64::from(r), 100),
+            place: domain.name(p).to_string(),
+            offered: offered
+                .iter()
+                .map(|o| domain.name(*o).to_string())
+                .collect(),
+            tool: tool.map(|t| domain.name(t).to_string()),
+            success: false,
+            stop: None,
+            pose: None,
+        };
+        match tool {
+            Some(t) => {
+                let mut d = run::trial_domain(domain, design.problem, scene, t);
+                d.symbols = bg.domain().symbols.clone();
+                chosen.push((out.len(), d, hyp, record));
+                out.push(None);
+            }
+            None => {
+                progress(&record);
+                out.push(Some(record));
+            }
+        }
+    }
+    use rayon::prelude::*;
+    let done: Vec<(usize, EvalRun)> = chosen
+        .into_par_iter()
+        .map(|(i, d, hyp, mut record)| {
+            let mut b = worlds.backend(medium);
+            let (rep, _) = run::attempt(
+                &d,
+                design.problem,
+                &hyp,
+                b.as_mut(),
+                record.seed,
+                design.cube,
+                design.tube,
+            );
+            record.success = rep.success;
+            record.stop = rep.stop;
+            record.pose = rep.pose;
+            progress(&record);
+            (i, record)
+        })
+        .collect();
+    for (i, r) in done {
+        out[i] = Some(r);
+    }
+    Ok(out.into_iter().flatten().collect())
+}
+
+/// The 95 % Wilson score interval `(low, high)` of `successes` in `n`
+/// trials; `(0, 1)` when `n` is 0.
+pub fn wilson(successes: u32, n: u32) -> (f64, f64) {
+    if n == 0 {
+        return (0.0, 1.0);
+    }
+    let z = 1.959_963_984_540_054_f64;
+    let n = f64::from(n);
+    let p = f64::from(successes) / n;
+    let z2 = z * z;
+    let denom = 1.0 + z2 / n;
+    let centre = (p + z2 / (2.0 * n)) / denom;
+    let half = z / denom * (p * (1.0 - p) / n + z2 / (4.0 * n * n)).sqrt();
+    ((centre - half).max(0.0), (centre + half).min(1.0))
+}
+
+/// A success rate over the runs that were executed.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Rate {
+    /// What it is the rate of (`all`, a place, a tool).
+    pub name: String,
+    /// Runs executed (a tool fitted).
+    pub runs: u32,
+    /// Of those, how many got the cube out.
+    pub successes: u32,
+    /// Runs where no offered tool fitted (not executed).
+    pub no_tool_fits: u32,
+    /// successes / runs (0 when none ran).
+    pub rate: f64,
+    /// The 95 % Wilson interval's low end.
+    pub low: f64,
+    /// Its high end.
+    pub high: f64,
+}
+
+fn rate<'a>(name: &str, runs: impl Iterator<Item = &'a EvalRun>) -> Rate {
+    let (mut n, mut s, mut none) = (0u32, 0u32, 0u32);
+    for r in runs {
+        if r.tool.is_none() {
+            none += 1;
+        } else {
+            n += 1;
+            s += u32::from(r.success);
+        }
+    }
+    let (low, high) = wilson(s, n);
+    Rate {
+        name: name.to_string(),
+        runs: n,
+        successes: s,
+        no_tool_fits: none,
+        rate: if n == 0 {
+            0.0
+        } else {
+            f64::from(s) / f64::from(n)
+        },
+        low,
+        high,
+    }
+}
+
+/// The rates of an evaluation.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Summary {
+    /// Over every run.
+    pub overall: Rate,
+    /// Per cube place, in the design's order (places no run drew left out).
+    pub places: Vec<Rate>,
+    /// Per tool chosen, in the pool's order (the runs where it was chosen).
+    pub tools: Vec<Rate>,
+}
+
+/// The rates of `runs`, overall, per place and per chosen tool.
+pub fn summary(domain: &Domain, design: &Design, runs: &[EvalRun]) -> Summary {
+    let places = design
+        .places
+        .iter()
+        .map(|(p, _, _)| domain.name(*p))
+        .filter(|p| runs.iter().any(|r| r.place == *p))
+        .map(|p| rate(p, runs.iter().filter(|r| r.place == p)))
+        .collect();
+    let tools = design
+        .pool
+        .iter()
+        .map(|t| domain.name(*t))
+        .filter(|t| runs.iter().any(|r| r.tool.as_deref() == Some(*t)))
+        .map(|t| rate(t, runs.iter().filter(|r| r.tool.as_deref() == Some(t))))
+        .collect();
+    Summary {
+        overall: rate("all", runs.iter()),
+        places,
+        tools,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn wilson_matches_known_values() {
+        // 8 of 10: (0.490, 0.943) (Wilson 1927; Newcombe 1998, table I).
+        let (lo, hi) = wilson(8, 10);
+        assert!((lo - 0.4902).abs() < 1e-3, "{lo}");
+        assert!((hi - 0.9433).abs() < 1e-3, "{hi}");
+        // All successes: the interval stays below 1 at its low end.
+        let (lo, hi) = wilson(20, 20);
+        assert!((lo - 0.8389).abs() < 1e-3, "{lo}");
+        assert!((hi - 1.0).abs() < 1e-9);
+        assert_eq!(wilson(0, 0), (0.0, 1.0));
+        let (lo, hi) = wilson(0, 5);
+        assert!(lo.abs() < 1e-12 && (hi - 0.4345).abs() < 1e-3, "{hi}");
+    }
+}
