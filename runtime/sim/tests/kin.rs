@@ -30,7 +30,7 @@ fn the_arm_reaches_every_point_a_trial_needs() {
     let home = [0.0, -0.55, 0.0, 0.75, 0.0, 1.26, 0.0];
     let mut points = vec![];
     for i in 0..10 {
-        points.push((-0.405 + 0.09 * f64::from(i), 0.18));
+        points.push((-0.4275 + 0.095 * f64::from(i), 0.18));
     }
     for x in [-0.015, 0.015] {
         for y in [0.562, 0.412] {
