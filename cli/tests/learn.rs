@@ -143,8 +143,14 @@ fn a_demonstration_recorded_in_simulation_checks_and_names_the_placed_tool() {
         String::from_utf8_lossy(&out.stderr)
     );
     let text = std::fs::read_to_string(&file).expect("written");
-    assert!(text.contains("action position_tool(hook_n4, hook_n4_handle, cube);"), "{text}");
-    assert!(text.contains("hook_n4_hook: ("), "the placed tool is seen: {text}");
+    assert!(
+        text.contains("action position_tool(hook_n4, hook_n4_handle, cube);"),
+        "{text}"
+    );
+    assert!(
+        text.contains("hook_n4_hook: ("),
+        "the placed tool is seen: {text}"
+    );
     let check = faber().arg("check").arg(&file).output().expect("check");
     assert!(
         check.status.success(),

@@ -70,9 +70,10 @@ fn go(args: &Args) -> Result<Exit, Exit> {
     if let Some(p) = &args.place {
         move_cube(&mut d, scene_index, p)?;
     }
-    let tool = d.symbols.get(&args.tool).ok_or_else(|| {
-        super::usage(format!("the domain has no tool `{}`", args.tool))
-    })?;
+    let tool = d
+        .symbols
+        .get(&args.tool)
+        .ok_or_else(|| super::usage(format!("the domain has no tool `{}`", args.tool)))?;
     let scene = d.scenes[scene_index].clone();
     let urdf = faber_driver::robot_urdf(&sources, &FsLoader::new(), &scene, &path)
         .map_err(|e| super::report(&sources, e, false))?;
@@ -91,7 +92,9 @@ fn go(args: &Args) -> Result<Exit, Exit> {
                 .iter()
                 .any(|e| e.key().is_some_and(|(f, _)| Some(f) == concept))
         })
-        .ok_or_else(|| super::usage("the domain has no action that adds the learning task's concept"))?;
+        .ok_or_else(|| {
+            super::usage("the domain has no action that adds the learning task's concept")
+        })?;
     let mut sim = Sim::new(d.clone(), urdf, SimOptions::default());
     match &args.pose {
         Some(p) => {
@@ -99,10 +102,9 @@ fn go(args: &Args) -> Result<Exit, Exit> {
             sim.reset(&scene, args.seed).map_err(world_error)?;
             let call = |b: &str, a: Vec<Arg>| -> Result<Call, Exit> {
                 Ok(Call {
-                    behaviour: d
-                        .symbols
-                        .get(b)
-                        .ok_or_else(|| super::usage(format!("the domain has no behaviour `{b}`")))?,
+                    behaviour: d.symbols.get(b).ok_or_else(|| {
+                        super::usage(format!("the domain has no behaviour `{b}`"))
+                    })?,
                     args: a,
                 })
             };
@@ -143,10 +145,15 @@ fn go(args: &Args) -> Result<Exit, Exit> {
                 solver: faber_solve::Options::default(),
             };
             eprintln!("demo: running the plan up to the placing step …");
-            let trace = faber_world::execute(&d, problem, &steps[..upto], &mut sim, &hyps, &options)
-                .map_err(world_error)?;
+            let trace =
+                faber_world::execute(&d, problem, &steps[..upto], &mut sim, &hyps, &options)
+                    .map_err(world_error)?;
             if let Some(stop) = &trace.stop {
-                eprintln!("faber: the teacher's placement failed at step {}: {:?}", stop.step + 1, stop.reason);
+                eprintln!(
+                    "faber: the teacher's placement failed at step {}: {:?}",
+                    stop.step + 1,
+                    stop.reason
+                );
                 return Err(Exit::Finding);
             }
         }

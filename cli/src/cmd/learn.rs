@@ -31,7 +31,12 @@ pub struct Args {
     #[arg(long, value_name = "N")]
     pub seed: Option<u64>,
     /// Where the learned hypothesis goes.
-    #[arg(short, long, value_name = "OUT.fab", default_value = "learned/tool_pose.fab")]
+    #[arg(
+        short,
+        long,
+        value_name = "OUT.fab",
+        default_value = "learned/tool_pose.fab"
+    )]
     pub output: PathBuf,
     /// Go on from OUT.checkpoint.json (the trials recorded there are not
     /// rerun).
@@ -111,14 +116,20 @@ fn timeline(trials: &[TrialRecord]) -> String {
             t.place.replace('_', "-"),
             t.outcome.tool.clone().unwrap_or_else(|| "no tool".into()),
             label,
-            if t.medium == Medium::Sim { "sim" } else { "sim-gap" },
+            if t.medium == Medium::Sim {
+                "sim"
+            } else {
+                "sim-gap"
+            },
         ));
     }
     // Medium bands.
     let mut i = 0;
     while i < cells.len() {
         let m = cells[i].4;
-        let j = (i..cells.len()).find(|&k| cells[k].4 != m).unwrap_or(cells.len());
+        let j = (i..cells.len())
+            .find(|&k| cells[k].4 != m)
+            .unwrap_or(cells.len());
         let x = left + w * i as f64;
         s.push_str(&format!(
             "<rect x=\"{x:.0}\" y=\"8\" width=\"{:.0}\" height=\"24\" fill=\"#eef\" stroke=\"#99b\"/>\
@@ -235,7 +246,9 @@ fn go(args: &Args) -> Result<Exit, Exit> {
         .or(d.scenes.first())
         .cloned();
     let Some(scene) = scene else {
-        return Err(super::usage("the learning task's demonstration names no scene"));
+        return Err(super::usage(
+            "the learning task's demonstration names no scene",
+        ));
     };
     let loader = FsLoader::new();
     let urdf = faber_driver::robot_urdf(&sources, &loader, &scene, &path)
@@ -286,7 +299,10 @@ fn go(args: &Args) -> Result<Exit, Exit> {
             "{:>5}  {:<7}  {:<11}  {:<8}  {:<16}  changes",
             "trial", "medium", "cube place", "tool", "label"
         );
-        println!("{:>5}  {:<7}  {:<11}  {:<8}  {:<16}  -", 1, "real", "(teacher)", "(teacher)", "positive");
+        println!(
+            "{:>5}  {:<7}  {:<11}  {:<8}  {:<16}  -",
+            1, "real", "(teacher)", "(teacher)", "positive"
+        );
     }
     let mut save_error = None;
     let mut on_trial = |c: &Checkpoint| {
@@ -326,12 +342,16 @@ fn go(args: &Args) -> Result<Exit, Exit> {
     if let Some(e) = save_error {
         eprintln!("faber: could not save the checkpoint: {e}");
     }
-    let text = source(&path, &args.output, &learned, args.seed.or(task.seed).unwrap_or(0));
+    let text = source(
+        &path,
+        &args.output,
+        &learned,
+        args.seed.or(task.seed).unwrap_or(0),
+    );
     write_atomic(&args.output, &text).map_err(super::usage)?;
     let log = serde_json::to_string_pretty(&learned.trials).unwrap_or_default();
     write_atomic(&log_path(&args.output), log).map_err(super::usage)?;
-    write_atomic(&timeline_path(&args.output), timeline(&learned.trials))
-        .map_err(super::usage)?;
+    write_atomic(&timeline_path(&args.output), timeline(&learned.trials)).map_err(super::usage)?;
     let converged = learned.media.iter().all(|(_, _, done)| *done);
     if !args.json {
         for (m, n, done) in &learned.media {
@@ -360,13 +380,12 @@ fn go(args: &Args) -> Result<Exit, Exit> {
 pub(super) fn relative(from: &Path, to: &Path) -> String {
     let abs = |p: &Path| std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf());
     let (a, b) = (abs(from), abs(to));
-    let base: Vec<_> = a.parent().map(|p| p.components().collect()).unwrap_or_default();
+    let base: Vec<_> = a
+        .parent()
+        .map(|p| p.components().collect())
+        .unwrap_or_default();
     let target: Vec<_> = b.components().collect();
-    let common = base
-        .iter()
-        .zip(&target)
-        .take_while(|(x, y)| x == y)
-        .count();
+    let common = base.iter().zip(&target).take_while(|(x, y)| x == y).count();
     let mut out = PathBuf::new();
     for _ in common..base.len() {
         out.push("..");

@@ -218,7 +218,11 @@ pub(super) fn choose_problem(d: &Domain, name: Option<&str>) -> Result<usize, Ex
 
 /// The scene the problem runs in: `name` (which the problem is then set to
 /// run in), else the problem's, else the domain's first.
-pub(super) fn choose_scene(d: &mut Domain, problem: usize, name: Option<&str>) -> Result<usize, Exit> {
+pub(super) fn choose_scene(
+    d: &mut Domain,
+    problem: usize,
+    name: Option<&str>,
+) -> Result<usize, Exit> {
     let names: Vec<String> = d
         .scenes
         .iter()

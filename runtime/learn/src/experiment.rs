@@ -89,7 +89,10 @@ pub fn mappings(
         let (Some(key), Term::Compound(f, args)) = (ground.key(), &ground) else {
             continue;
         };
-        let sorts: Vec<SortId> = bg.arg_sorts(&ground).map(<[SortId]>::to_vec).unwrap_or_default();
+        let sorts: Vec<SortId> = bg
+            .arg_sorts(&ground)
+            .map(<[SortId]>::to_vec)
+            .unwrap_or_default();
         'pos: for (i, a) in args.iter().enumerate() {
             let (Term::Atom(c), Some(&sort)) = (a, sorts.get(i)) else {
                 continue;
@@ -134,7 +137,10 @@ fn apply(bg: &Background, c: &Clause, maps: &[Mapping], guess: usize) -> Clause 
                                 0 => m.pred == key && m.position == j,
                                 1 => sorts.get(j) == Some(&m.sort),
                                 _ => sorts.get(j).is_some_and(|s| {
-                                    d.sort(*s).values.as_ref().is_some_and(|vs| vs.contains(&m.to))
+                                    d.sort(*s)
+                                        .values
+                                        .as_ref()
+                                        .is_some_and(|vs| vs.contains(&m.to))
                                 }),
                             }
                     });
@@ -181,7 +187,9 @@ pub fn bindings(
         if bg.kind(&l) != Some(PredKind::Spatial) {
             continue;
         }
-        let Term::Compound(f, args) = &l else { continue };
+        let Term::Compound(f, args) = &l else {
+            continue;
+        };
         if !clause::vars_of(&l).contains(&obj) {
             continue;
         }

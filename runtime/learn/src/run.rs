@@ -208,7 +208,11 @@ impl Setup<'_> {
         let mut pool = self.pool.clone();
         shuffle(&mut pool, &mut rng);
         pool.truncate(self.offer);
-        self.pool.iter().copied().filter(|t| pool.contains(t)).collect()
+        self.pool
+            .iter()
+            .copied()
+            .filter(|t| pool.contains(t))
+            .collect()
     }
 
     /// The trial's scene: the cube at `place`, only `offered` tools.
@@ -426,7 +430,11 @@ fn changes(bg: &Background, before: &Clause, after: &Clause) -> Vec<String> {
 /// hg anew from hs: `true` specialised against each negative in turn by
 /// negative-based reduction of hs, so that it stays more general than hs
 /// (its literals are hs's) and excludes every negative it can.
-fn reduce_all(bg: &mut Background, hs: &Clause, negatives: &[Example]) -> Result<Clause, LearnError> {
+fn reduce_all(
+    bg: &mut Background,
+    hs: &Clause,
+    negatives: &[Example],
+) -> Result<Clause, LearnError> {
     let mut hg = Clause {
         head: hs.head.clone(),
         body: Term::Atom(bg.truth()),
@@ -474,7 +482,11 @@ pub fn learn(
     let cube = match hyp.examples.first().map(|e| &e.atom) {
         Some(Term::Compound(_, args)) if args.len() == 2 => match &args[1] {
             Term::Atom(b) => *b,
-            _ => return Err(RunError::Setup("the demonstration's atom has no object".into())),
+            _ => {
+                return Err(RunError::Setup(
+                    "the demonstration's atom has no object".into(),
+                ));
+            }
         },
         _ => return Err(RunError::Setup("the demonstration gives no example".into())),
     };
@@ -503,7 +515,11 @@ pub fn learn(
         ));
     }
     let seed = seed.or(t.seed).unwrap_or(0);
-    let offer = if t.offer == 0 { pool.len() } else { t.offer as usize };
+    let offer = if t.offer == 0 {
+        pool.len()
+    } else {
+        t.offer as usize
+    };
     let setup = Setup {
         domain,
         task: t,
@@ -693,7 +709,15 @@ fn live(
         .map(|j| {
             let mut b = worlds.backend(medium);
             let seed = mix(setup.seed, u64::from(trial), 100 + u64::from(j));
-            attempt(&d, setup.problem, hyp, b.as_mut(), seed, setup.cube, setup.tube)
+            attempt(
+                &d,
+                setup.problem,
+                hyp,
+                b.as_mut(),
+                seed,
+                setup.cube,
+                setup.tube,
+            )
         })
         .collect();
     // An example is learned from only when its state shows the cube and

@@ -32,6 +32,9 @@ pub const GRIP_FORCE: f32 = 20.0;
 /// How near the tool point must settle to the end of a motion (metres).
 pub const SETTLED: f64 = 0.004;
 
+/// The largest step of a joint-space path (radians).
+pub const JOINT_STEP: f64 = 0.02;
+
 /// A motion's checks (contacts, settling) run every this many steps
 /// (1/60 s): contacts last longer than that.
 pub const CHECK_EVERY: u64 = 4;
@@ -229,7 +232,14 @@ impl World {
                     position: start.translation.vector.lerp(&t.position, s),
                     rotation: start.rotation.slerp(&t.rotation, s),
                 };
-                let q = r.chain.solve(&target, &seed).ok_or(Failure::Unreachable)?;
+                // On the way, 3 mm and 1 degree do; the waypoint itself is
+                // solved to the chain's tolerances.
+                let q = if k == n {
+                    r.chain.solve(&target, &seed)
+                } else {
+                    r.chain.solve_loose(&target, &seed, 0.003, 0.0175)
+                }
+                .ok_or(Failure::Unreachable)?;
                 // A jump in joint space between close waypoints would swing
                 // the arm through the scene: no such path.
                 if crate::kin::dist(&q, &seed) > 0.6 && !out.is_empty() {
@@ -241,6 +251,27 @@ impl World {
             from = Isometry3::from_parts(Translation3::from(t.position), t.rotation);
         }
         Ok(out)
+    }
+
+    /// A joint-space path to `target` (a move in free space): the target
+    /// solved from the arm's pose now, then the joints interpolated, each
+    /// step at most [`JOINT_STEP`] (streamed like a Cartesian path's
+    /// waypoints: at the tool point's speed of 0.25 m/s, 0.5 rad/s).
+    pub fn plan_joint(&self, target: &Target) -> Result<Vec<[f64; DOF]>, Failure> {
+        let r = self.robot_ref()?;
+        let from = self.arm_q();
+        let to = r.chain.solve(target, &from).ok_or(Failure::Unreachable)?;
+        let n = ((crate::kin::dist(&from, &to) / JOINT_STEP).ceil() as usize).max(1);
+        Ok((1..=n)
+            .map(|k| {
+                let s = k as f64 / n as f64;
+                let mut q = [0.0; DOF];
+                for i in 0..DOF {
+                    q[i] = from[i] + (to[i] - from[i]) * s;
+                }
+                q
+            })
+            .collect())
     }
 
     /// Streams a joint path to the motors at `speed` (metres per second of

@@ -151,6 +151,17 @@ impl Chain {
     /// The joint values closest to `target` from `seed`, within the
     /// limits, if within the tolerances.
     pub fn solve_from(&self, target: &Target, seed: &[f64; DOF]) -> Option<[f64; DOF]> {
+        self.solve_within(target, seed, POSITION_TOLERANCE, ANGLE_TOLERANCE)
+    }
+
+    /// [`Chain::solve_from`] within the given tolerances (metres, radians).
+    pub fn solve_within(
+        &self,
+        target: &Target,
+        seed: &[f64; DOF],
+        position_tolerance: f64,
+        angle_tolerance: f64,
+    ) -> Option<[f64; DOF]> {
         let mut q = *seed;
         for (v, j) in q.iter_mut().zip(&self.joints) {
             *v = v.clamp(j.lower, j.upper);
@@ -194,13 +205,26 @@ impl Chain {
         let tcp = self.tcp(&q);
         let ep = (target.position - tcp.translation.vector).norm();
         let er = (target.rotation * tcp.rotation.inverse()).angle();
-        (ep < POSITION_TOLERANCE && er < ANGLE_TOLERANCE).then_some(q)
+        (ep < position_tolerance && er < angle_tolerance).then_some(q)
     }
 
     /// A solution from `seed`, else from fixed seeds; the one nearest
     /// `seed` in joint space.
     pub fn solve(&self, target: &Target, seed: &[f64; DOF]) -> Option<[f64; DOF]> {
-        if let Some(q) = self.solve_from(target, seed) {
+        self.solve_loose(target, seed, POSITION_TOLERANCE, ANGLE_TOLERANCE)
+    }
+
+    /// [`Chain::solve`] within the given tolerances: the waypoints on the way
+    /// to a target need not be as exact as the target.
+    pub fn solve_loose(
+        &self,
+        target: &Target,
+        seed: &[f64; DOF],
+        position_tolerance: f64,
+        angle_tolerance: f64,
+    ) -> Option<[f64; DOF]> {
+        let (p, a) = (position_tolerance, angle_tolerance);
+        if let Some(q) = self.solve_within(target, seed, p, a) {
             return Some(q);
         }
         const SEEDS: [[f64; DOF]; 4] = [
@@ -211,7 +235,7 @@ impl Chain {
         ];
         SEEDS
             .iter()
-            .filter_map(|s| self.solve_from(target, s))
+            .filter_map(|s| self.solve_within(target, s, p, a))
             .min_by(|a, b| dist(a, seed).total_cmp(&dist(b, seed)))
     }
 

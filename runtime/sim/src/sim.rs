@@ -298,7 +298,7 @@ impl Sim {
         let (w, d, held_c) = self.parts()?;
         let stroke = w.robot.as_ref().map_or(0.04, |r| r.finger_stroke);
         w.set_fingers(0.0);
-        let path = w.plan_path(&[above])?;
+        let path = w.plan_joint(&above)?;
         w.follow(&path, SPEED, &mut arm_free(d, held_c))?;
         let path = w.plan_path(&[down])?;
         w.follow(&path, SLOW, &mut arm_free(d, held_c))?;
@@ -393,7 +393,9 @@ impl Sim {
         // Over the target first, held there until the arm has caught up,
         // then straight down: a lagging arm must not sweep the tool into
         // the tube's wall.
-        let over = w.plan_path(&[up, carry])?;
+        let rise = w.plan_path(&[up])?;
+        w.follow(&rise, SPEED, &mut arm_free(d, held_c))?;
+        let over = w.plan_joint(&carry)?;
         w.follow(&over, SPEED, &mut arm_free(d, held_c))?;
         w.settle(&over, 0.0005, 1.0);
         // The arm sags and lags under the tool's load: correct once for the

@@ -287,12 +287,19 @@ fn the_cube_is_found_at_each_of_its_four_places() {
         let (_, p) = view(&d, &s, 11);
         let p = p.expect("perceived");
         let (mean, _, missing) = summary(&d, &s, &p);
-        assert!(!missing.iter().any(|m| m == "cube"), "noisy {at:?}: the cube is found");
+        assert!(
+            !missing.iter().any(|m| m == "cube"),
+            "noisy {at:?}: the cube is found"
+        );
         let cube = errors(&d, &s, &p)
             .into_iter()
             .find(|(n, _, _)| n == "cube")
             .expect("the cube's error");
-        assert!(cube.1 < 0.005, "noisy {at:?}: the cube is {:.1} mm off", cube.1 * 1e3);
+        assert!(
+            cube.1 < 0.005,
+            "noisy {at:?}: the cube is {:.1} mm off",
+            cube.1 * 1e3
+        );
         assert!(missing.len() <= 4, "noisy {at:?}: missed {missing:?}");
         assert!(mean <= 0.005, "{at:?}: mean {:.2} mm", mean * 1e3);
     }
