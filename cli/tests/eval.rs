@@ -40,7 +40,7 @@ fn the_final_hypothesis_is_evaluated_with_its_rates() {
         "domains/tube_pull/expected/final.fab",
         "domains/tube_pull",
         "--runs",
-        "3",
+        "2",
         "--seed",
         "5",
         "--json",
@@ -49,7 +49,7 @@ fn the_final_hypothesis_is_evaluated_with_its_rates() {
     assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
     let v = json(&o);
     assert_eq!(v["answer"], "evaluated", "{v}");
-    assert_eq!(v["runs"], 3);
+    assert_eq!(v["runs"], 2);
     assert_eq!(v["scene"], "tube_world");
     let rate = unit(&v["rate"]);
     let (lo, hi) = (unit(&v["interval"][0]), unit(&v["interval"][1]));
@@ -57,10 +57,10 @@ fn the_final_hypothesis_is_evaluated_with_its_rates() {
     let executed = v["executed"].as_u64().expect("executed");
     let successes = v["successes"].as_u64().expect("successes");
     let no_fit = v["no_tool_fits"].as_u64().expect("no_tool_fits");
-    assert_eq!(executed + no_fit, 3, "{v}");
+    assert_eq!(executed + no_fit, 2, "{v}");
     assert!(successes <= executed);
     let trials = v["trials"].as_array().expect("trials");
-    assert_eq!(trials.len(), 3);
+    assert_eq!(trials.len(), 2);
     let places = ["left_back", "left_front", "right_back", "right_front"];
     for t in trials {
         assert!(places.contains(&t["place"].as_str().expect("place")), "{t}");

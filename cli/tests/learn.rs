@@ -100,6 +100,27 @@ fn learning_converges_repeats_for_a_seed_and_resumes_to_the_same_end() {
         String::from_utf8_lossy(&fmt.stdout)
     );
 
+    // Cumulative learning: started from the learned file, the run only
+    // confirms it (examples added, hg and hs unchanged).
+    let c = a_dir.join("again.fab");
+    let status = faber()
+        .args(["learn", "domains/tube_pull", "--seed", "8", "--from"])
+        .arg(&a)
+        .arg("-o")
+        .arg(&c)
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .status()
+        .expect("faber learn --from");
+    assert!(status.success(), "the confirming run converges: {status}");
+    let diff = faber().arg("diff").arg(&a).arg(&c).output().expect("diff");
+    let shown = String::from_utf8_lossy(&diff.stdout);
+    assert!(shown.contains("examples"), "examples were added: {shown}");
+    assert!(
+        !shown.contains("hg") && !shown.contains("hs"),
+        "hg and hs are unchanged: {shown}"
+    );
+
     // Killed after 2 trials, resumed, killed again after 5, resumed to the
     // end: the same file and log as the uninterrupted run.
     let b_dir = out_dir("b");

@@ -7,7 +7,7 @@ use super::Exit;
 use clap::Parser;
 use faber_compiler::ir::{self, Domain, Hypothesis, Label, Medium};
 use faber_driver::{FsLoader, write_atomic};
-use faber_learn::run::{Checkpoint, Event, Learned, TrialRecord, Worlds, learn};
+use faber_learn::run::{Checkpoint, Event, Learned, TrialRecord, Worlds, learn_from};
 use faber_sim::sim::{Options as SimOptions, Sim};
 use faber_world::Backend;
 use std::path::{Path, PathBuf};
@@ -18,7 +18,8 @@ use std::time::Instant;
 #[command(after_help = "Examples:\n  \
     faber learn domains/tube_pull\n  \
     faber learn domains/tube_pull --seed 7 -o out/tool_pose.fab\n  \
-    faber learn domains/tube_pull --seed 7 --resume\n\n\
+    faber learn domains/tube_pull --seed 7 --resume\n  \
+    faber learn domains/tube_pull --from learned/tool_pose.fab -o learned/again.fab\n\n\
     Each trial prints one row: the trial, its medium (sim, or sim-gap: the\n\
     second simulated world that stands in for the real robot), the cube's\n\
     place, the tool, the label with the success rate over the repeats, and\n\
@@ -46,9 +47,72 @@ pub struct Args {
     /// world with its own friction, noise and perception error).
     #[arg(long, value_name = "BACKEND", default_value = "sim-gap")]
     pub real: String,
+    /// Start from a hypothesis learned before (a file like OUT.fab):
+    /// cumulative learning, which confirms it when it is right and refines
+    /// it when the scene has changed.
+    #[arg(long, value_name = "FILE.fab")]
+    pub from: Option<PathBuf>,
     /// Print the table as JSON lines, one object per trial.
     #[arg(long)]
     pub json: bool,
+}
+
+/// A learned file's hypothesis for `concept`, its symbols (clauses and
+/// examples) interned into `to` by name.
+fn start_from(
+    file: &Path,
+    concept: ir::Symbol,
+    d: &mut Domain,
+    json: bool,
+) -> Result<Hypothesis, Exit> {
+    let (h, _) = super::compile_domain(file, json)?;
+    let name = d.name(concept).to_string();
+    let Some(found) = h
+        .hypotheses
+        .iter()
+        .find(|x| h.symbols.name(x.concept) == name)
+    else {
+        return Err(super::usage(format!(
+            "{} has no hypothesis of `{name}`",
+            file.display()
+        )));
+    };
+    let mut out = super::sim::translate(found, &h.symbols, &mut d.symbols);
+    let from = &h.symbols;
+    let to = &mut d.symbols;
+    fn term(t: &ir::Term, from: &ir::Interner, to: &mut ir::Interner) -> ir::Term {
+        match t {
+            ir::Term::Atom(s) => ir::Term::Atom(to.intern(from.name(*s))),
+            ir::Term::Compound(f, a) => ir::Term::Compound(
+                to.intern(from.name(*f)),
+                a.iter().map(|x| term(x, from, to)).collect(),
+            ),
+            other => other.clone(),
+        }
+    }
+    out.examples = found
+        .examples
+        .iter()
+        .map(|e| ir::Example {
+            label: e.label,
+            trial: e.trial,
+            medium: e.medium,
+            atom: term(&e.atom, from, to),
+            state: ir::State {
+                name: to.intern(from.name(e.state.name)),
+                extents: e
+                    .state
+                    .extents
+                    .iter()
+                    .map(|(o, x)| (to.intern(from.name(*o)), *x))
+                    .collect(),
+            },
+            place: e.place.map(|p| to.intern(from.name(p))),
+            tools: e.tools.iter().map(|t| to.intern(from.name(*t))).collect(),
+            success: e.success,
+        })
+        .collect();
+    Ok(out)
 }
 
 /// The simulator for `sim` and the gap world for `real`.
@@ -232,12 +296,24 @@ fn go(args: &Args) -> Result<Exit, Exit> {
             args.real
         )));
     }
-    let (path, d, sources) = super::compile_world_domain(&args.domain, args.json)?;
+    let (path, mut d, sources) = super::compile_world_domain(&args.domain, args.json)?;
     let Some(task) = d.learning.first() else {
         return Err(super::usage(format!(
             "{} has no learning task (`learn concept from demo {{ … }}`)",
             path.display()
         )));
+    };
+    let task = task.clone();
+    let from = match &args.from {
+        Some(f) => {
+            let concept = d
+                .predicates
+                .get(task.concept.0 as usize)
+                .map(|p| p.name)
+                .ok_or_else(|| super::usage("the learning task's concept is not a predicate"))?;
+            Some(start_from(f, concept, &mut d, args.json)?)
+        }
+        None => None,
     };
     let demo = d.demos.iter().find(|x| x.name == task.demo);
     let scene = demo
@@ -326,11 +402,12 @@ fn go(args: &Args) -> Result<Exit, Exit> {
             }
         }
     };
-    let learned = learn(
+    let learned = learn_from(
         &d,
         0,
         &worlds,
         args.seed,
+        from.as_ref(),
         resume.as_ref(),
         &mut on_trial,
         &mut progress,

@@ -459,12 +459,43 @@ pub fn learn(
     on_trial: &mut dyn FnMut(&Checkpoint),
     progress: &mut dyn FnMut(Event),
 ) -> Result<Learned, RunError> {
+    learn_from(domain, task, worlds, seed, None, resume, on_trial, progress)
+}
+
+/// [`learn`] from a hypothesis learned before (cumulative learning): its
+/// hg, hs and examples are where the run starts, in place of the
+/// demonstration's initial hypothesis, and its negatives count for hg. A
+/// hypothesis that is right is only confirmed (`consecutive` successes per
+/// medium, no change); one the scene proves wrong is refined. Its symbols
+/// must be `domain`'s (the caller translates a file's).
+#[allow(clippy::too_many_arguments)]
+pub fn learn_from(
+    domain: &Domain,
+    task: usize,
+    worlds: &dyn Worlds,
+    seed: Option<u64>,
+    start: Option<&Hypothesis>,
+    resume: Option<&Checkpoint>,
+    on_trial: &mut dyn FnMut(&Checkpoint),
+    progress: &mut dyn FnMut(Event),
+) -> Result<Learned, RunError> {
     let t = domain
         .learning
         .get(task)
         .ok_or_else(|| RunError::Setup(format!("no learning task number {task}")))?;
     let mut bg = Background::new(domain).map_err(RunError::Learn)?;
-    let mut hyp = ebl::initial_for_task(&mut bg, t).map_err(RunError::Learn)?;
+    let initial = ebl::initial_for_task(&mut bg, t).map_err(RunError::Learn)?;
+    let mut hyp = match start {
+        Some(h) => Hypothesis {
+            examples: if h.examples.is_empty() {
+                initial.examples.clone()
+            } else {
+                h.examples.clone()
+            },
+            ..h.clone()
+        },
+        None => initial,
+    };
     let demo = domain
         .demos
         .iter()
@@ -548,10 +579,15 @@ pub fn learn(
             })
             .unwrap_or(0)
     });
-    let mut negatives: Vec<Example> = vec![];
+    let mut negatives: Vec<Example> = hyp
+        .examples
+        .iter()
+        .filter(|e| e.label == Label::Negative)
+        .cloned()
+        .collect();
     let mut records: Vec<TrialRecord> = vec![];
     let mut media = vec![];
-    let mut trial = 1u32;
+    let mut trial = hyp.examples.iter().map(|e| e.trial).max().unwrap_or(1);
     let replay: Vec<TrialRecord> = resume.map(|c| c.trials.clone()).unwrap_or_default();
     for &medium in &setup.task.media {
         let world = worlds.name(medium);
