@@ -7,7 +7,7 @@ use super::Exit;
 use clap::Parser;
 use faber_compiler::ir::{self, Domain, Hypothesis, Label, Medium};
 use faber_driver::{FsLoader, write_atomic};
-use faber_learn::run::{Checkpoint, Event, Learned, TrialRecord, Worlds, learn_from};
+use faber_learn::run::{Checkpoint, Event, Learned, TrialRecord, Worlds, learn_with};
 use faber_sim::sim::{Options as SimOptions, Sim};
 use faber_world::Backend;
 use std::path::{Path, PathBuf};
@@ -52,6 +52,11 @@ pub struct Args {
     /// it when the scene has changed.
     #[arg(long, value_name = "FILE.fab")]
     pub from: Option<PathBuf>,
+    /// How experiments are chosen: `carry` carries the hypothesis over to
+    /// the cube's new place (faber's); `paper` takes the tool and the pose
+    /// from hs and hg as they stand (the paper's algorithm 1).
+    #[arg(long, value_name = "carry|paper", default_value = "carry")]
+    pub experiments: String,
     /// Print the table as JSON lines, one object per trial.
     #[arg(long)]
     pub json: bool,
@@ -402,13 +407,23 @@ fn go(args: &Args) -> Result<Exit, Exit> {
             }
         }
     };
-    let learned = learn_from(
+    let carry = match args.experiments.as_str() {
+        "carry" => true,
+        "paper" => false,
+        other => {
+            return Err(super::usage(format!(
+                "--experiments is `carry` or `paper`, not `{other}`"
+            )));
+        }
+    };
+    let learned = learn_with(
         &d,
         0,
         &worlds,
         args.seed,
         from.as_ref(),
         resume.as_ref(),
+        carry,
         &mut on_trial,
         &mut progress,
     )

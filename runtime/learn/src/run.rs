@@ -479,6 +479,27 @@ pub fn learn_from(
     on_trial: &mut dyn FnMut(&Checkpoint),
     progress: &mut dyn FnMut(Event),
 ) -> Result<Learned, RunError> {
+    learn_with(
+        domain, task, worlds, seed, start, resume, true, on_trial, progress,
+    )
+}
+
+/// [`learn_from`], choosing the experiments: with `carry` the hypothesis is
+/// carried over to the cube's new place ([`crate::experiment`]); without
+/// it, as the paper's algorithm 1 reads, the tool and the pose come from hs
+/// and hg as they stand (for the side-by-side count of trials).
+#[allow(clippy::too_many_arguments)]
+pub fn learn_with(
+    domain: &Domain,
+    task: usize,
+    worlds: &dyn Worlds,
+    seed: Option<u64>,
+    start: Option<&Hypothesis>,
+    resume: Option<&Checkpoint>,
+    carry: bool,
+    on_trial: &mut dyn FnMut(&Checkpoint),
+    progress: &mut dyn FnMut(Event),
+) -> Result<Learned, RunError> {
     let t = domain
         .learning
         .get(task)
@@ -608,7 +629,15 @@ pub fn learn_from(
             let outcome = match replay.iter().find(|r| r.trial == trial) {
                 Some(r) => r.outcome.clone(),
                 None => live(
-                    &setup, &mut bg, &hyp, &scene_t, &offered, medium, worlds, trial, failures,
+                    &setup,
+                    &mut bg,
+                    &hyp,
+                    &scene_t,
+                    &offered,
+                    medium,
+                    worlds,
+                    trial,
+                    carry.then_some(failures),
                 )
                 .map_err(RunError::Learn)?,
             };
@@ -713,7 +742,7 @@ fn live(
     medium: Medium,
     worlds: &dyn Worlds,
     trial: u32,
-    guess: usize,
+    guess: Option<usize>,
 ) -> Result<Outcome, LearnError> {
     // The situation as the robot sees it before it acts, and the
     // experiment for it.
@@ -721,9 +750,9 @@ fn live(
     let situation = look
         .reset(scene, mix(setup.seed, u64::from(trial), 3))
         .and_then(|()| look.observe());
-    let hyp = &match &situation {
-        Ok(state) => experiment::carry(bg, hyp, setup.cube, state, guess)?.0,
-        Err(_) => hyp.clone(),
+    let hyp = &match (&situation, guess) {
+        (Ok(state), Some(guess)) => experiment::carry(bg, hyp, setup.cube, state, guess)?.0,
+        _ => hyp.clone(),
     };
     let Some(tool) = select::best_tool(bg, &hyp.hs, &hyp.hg, offered)? else {
         return Ok(Outcome {
