@@ -28,41 +28,13 @@ use faber_compiler::ir::{self, Domain, Medium};
 use faber_driver::FsLoader;
 use faber_learn::eval;
 use faber_learn::run::{Worlds, learn};
-use faber_sim::sim::{Options as SimOptions, Sim};
-use faber_world::Backend;
+use faber_sim::worlds::SimWorlds;
 use serde::Serialize;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
 
-/// The simulator for `sim` and the gap world for `real`. A copy of the
-/// CLI's `SimWorlds` (cli/src/cmd/learn.rs; the CLI is a binary, so the
-/// bench cannot import it): keep the two the same.
-struct SimWorlds {
-    domain: Domain,
-    urdf: Option<String>,
-    sim: SimOptions,
-    gap: SimOptions,
-}
-
-impl Worlds for SimWorlds {
-    fn backend(&self, medium: Medium) -> Box<dyn Backend + Send> {
-        let options = match medium {
-            Medium::Sim => self.sim,
-            Medium::Real => self.gap,
-        };
-        Box::new(Sim::new(self.domain.clone(), self.urdf.clone(), options))
-    }
-    fn name(&self, medium: Medium) -> String {
-        match medium {
-            Medium::Sim => "sim".into(),
-            Medium::Real => "sim-gap".into(),
-        }
-    }
-}
-
-/// The worlds `faber learn` builds from the domain's first learning task
-/// (a copy of the CLI's option building, cli/src/cmd/learn.rs).
+/// The worlds `faber learn` builds from the domain's first learning task.
 fn worlds(path: &Path, d: &Domain, sources: &SourceMap) -> Result<SimWorlds, String> {
     let task = d
         .learning
@@ -76,28 +48,7 @@ fn worlds(path: &Path, d: &Domain, sources: &SourceMap) -> Result<SimWorlds, Str
         .ok_or("the learning task's demonstration names no scene")?;
     let urdf = faber_driver::robot_urdf(sources, &FsLoader::new(), scene, path)
         .map_err(|e| e.to_string())?;
-    let noise = |n: Option<ir::Noise>| n.map(|n| n.std_dev);
-    let mut sim = SimOptions {
-        camera_noise: task.camera_noise,
-        ..SimOptions::default()
-    };
-    if let Some(s) = noise(task.actuator_noise) {
-        sim.noise.position = s;
-    }
-    let mut gap = sim;
-    gap.friction = task.gap.friction;
-    if let Some(n) = task.gap.camera_noise {
-        gap.camera_noise = Some(n);
-    }
-    if let Some(s) = noise(task.gap.actuator_noise) {
-        gap.noise.position = s;
-    }
-    Ok(SimWorlds {
-        domain: d.clone(),
-        urdf,
-        sim,
-        gap,
-    })
+    Ok(SimWorlds::for_task(d.clone(), urdf, task))
 }
 
 /// One seed's run.

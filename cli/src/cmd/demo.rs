@@ -6,8 +6,7 @@
 
 use super::Exit;
 use super::sim::{
-    choose_problem, choose_scene, hypotheses, move_cube, parse_pose, restrict_tools, translate,
-    world_error,
+    choose_problem, choose_scene, hypotheses, move_cube, parse_pose, restrict_tools, world_error,
 };
 use clap::Parser;
 use faber_compiler::ir::Hypothesis;
@@ -124,7 +123,7 @@ fn go(args: &Args) -> Result<Exit, Exit> {
             let hyps: Vec<Hypothesis> = match file {
                 Some((h, symbols)) => h
                     .iter()
-                    .map(|h| translate(h, &symbols, &mut d.symbols))
+                    .map(|h| h.translated(&symbols, &mut d.symbols))
                     .collect(),
                 None => hyps,
             };

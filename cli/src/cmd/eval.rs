@@ -12,12 +12,10 @@
 //! the input), 2 a usage problem.
 
 use super::Exit;
-use faber_compiler::ir::{self, Domain, Hypothesis, Interner, Medium, Symbol, Term};
+use faber_compiler::ir::Medium;
 use faber_driver::FsLoader;
 use faber_learn::eval::{self, EvalRun, Rate};
-use faber_learn::run::Worlds;
-use faber_sim::sim::{Options as SimOptions, Sim};
-use faber_world::Backend;
+use faber_sim::worlds::SimWorlds;
 use serde_json::json;
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicU32, Ordering};
@@ -57,56 +55,6 @@ pub struct Args {
 pub fn run(args: &Args) -> Exit {
     match go(args) {
         Ok(e) | Err(e) => e,
-    }
-}
-
-/// The simulator, with the learning task's noise (the world `faber learn`
-/// runs its `sim` medium in).
-struct SimWorld {
-    domain: Domain,
-    urdf: Option<String>,
-    options: SimOptions,
-}
-
-impl Worlds for SimWorld {
-    fn backend(&self, _: Medium) -> Box<dyn Backend + Send> {
-        Box::new(Sim::new(
-            self.domain.clone(),
-            self.urdf.clone(),
-            self.options,
-        ))
-    }
-    fn name(&self, _: Medium) -> String {
-        "sim".into()
-    }
-}
-
-/// A hypothesis compiled elsewhere, its symbols interned into `to` by name
-/// (as `faber sim --hypothesis` does; commands do not share code).
-fn translate(h: &Hypothesis, from: &Interner, to: &mut Interner) -> Hypothesis {
-    let mut sym = |s: Symbol| to.intern(from.name(s));
-    fn term(t: &Term, sym: &mut dyn FnMut(Symbol) -> Symbol) -> Term {
-        match t {
-            Term::Atom(s) => Term::Atom(sym(*s)),
-            Term::Compound(f, a) => {
-                Term::Compound(sym(*f), a.iter().map(|x| term(x, sym)).collect())
-            }
-            other => other.clone(),
-        }
-    }
-    let mut clause = |c: &ir::Clause| ir::Clause {
-        head: term(&c.head, &mut sym),
-        body: term(&c.body, &mut sym),
-        var_names: c.var_names.iter().map(|v| sym(*v)).collect(),
-        span: None,
-    };
-    let (hg, hs) = (clause(&h.hg), clause(&h.hs));
-    Hypothesis {
-        concept: to.intern(from.name(h.concept)),
-        hg,
-        hs,
-        examples: vec![],
-        span: None,
     }
 }
 
@@ -171,26 +119,15 @@ fn go(args: &Args) -> Result<Exit, Exit> {
             args.hypothesis.display()
         )));
     };
-    let hyp = translate(hyp, &h.symbols, &mut d.symbols);
+    let hyp = hyp.translated(&h.symbols, &mut d.symbols);
     let design = eval::design(&d, scene).map_err(|e| {
         eprintln!("faber: {}: {e}", path.display());
         Exit::Finding
     })?;
     let urdf = faber_driver::robot_urdf(&sources, &FsLoader::new(), &design.scene, &path)
         .map_err(|e| super::report(&sources, e, json))?;
-    let task = &d.learning[0];
-    let mut options = SimOptions {
-        camera_noise: task.camera_noise,
-        ..SimOptions::default()
-    };
-    if let Some(n) = task.actuator_noise {
-        options.noise.position = n.std_dev;
-    }
-    let world = SimWorld {
-        domain: d.clone(),
-        urdf,
-        options,
-    };
+    // The simulator with the learning task's noise: the `sim` medium.
+    let world = SimWorlds::for_task(d.clone(), urdf, &d.learning[0]);
     let done = AtomicU32::new(0);
     let total = args.runs;
     let progress = |r: &EvalRun| {

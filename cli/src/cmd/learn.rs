@@ -7,9 +7,8 @@ use super::Exit;
 use clap::Parser;
 use faber_compiler::ir::{self, Domain, Hypothesis, Label, Medium};
 use faber_driver::{FsLoader, write_atomic};
-use faber_learn::run::{Checkpoint, Event, Learned, TrialRecord, Worlds, learn_with};
-use faber_sim::sim::{Options as SimOptions, Sim};
-use faber_world::Backend;
+use faber_learn::run::{Checkpoint, Event, Learned, TrialRecord, learn_with};
+use faber_sim::worlds::SimWorlds;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -82,66 +81,7 @@ fn start_from(
             file.display()
         )));
     };
-    let mut out = super::sim::translate(found, &h.symbols, &mut d.symbols);
-    let from = &h.symbols;
-    let to = &mut d.symbols;
-    fn term(t: &ir::Term, from: &ir::Interner, to: &mut ir::Interner) -> ir::Term {
-        match t {
-            ir::Term::Atom(s) => ir::Term::Atom(to.intern(from.name(*s))),
-            ir::Term::Compound(f, a) => ir::Term::Compound(
-                to.intern(from.name(*f)),
-                a.iter().map(|x| term(x, from, to)).collect(),
-            ),
-            other => other.clone(),
-        }
-    }
-    out.examples = found
-        .examples
-        .iter()
-        .map(|e| ir::Example {
-            label: e.label,
-            trial: e.trial,
-            medium: e.medium,
-            atom: term(&e.atom, from, to),
-            state: ir::State {
-                name: to.intern(from.name(e.state.name)),
-                extents: e
-                    .state
-                    .extents
-                    .iter()
-                    .map(|(o, x)| (to.intern(from.name(*o)), *x))
-                    .collect(),
-            },
-            place: e.place.map(|p| to.intern(from.name(p))),
-            tools: e.tools.iter().map(|t| to.intern(from.name(*t))).collect(),
-            success: e.success,
-        })
-        .collect();
-    Ok(out)
-}
-
-/// The simulator for `sim` and the gap world for `real`.
-struct SimWorlds {
-    domain: Domain,
-    urdf: Option<String>,
-    sim: SimOptions,
-    gap: SimOptions,
-}
-
-impl Worlds for SimWorlds {
-    fn backend(&self, medium: Medium) -> Box<dyn Backend + Send> {
-        let options = match medium {
-            Medium::Sim => self.sim,
-            Medium::Real => self.gap,
-        };
-        Box::new(Sim::new(self.domain.clone(), self.urdf.clone(), options))
-    }
-    fn name(&self, medium: Medium) -> String {
-        match medium {
-            Medium::Sim => "sim".into(),
-            Medium::Real => "sim-gap".into(),
-        }
-    }
+    Ok(found.translated(&h.symbols, &mut d.symbols))
 }
 
 fn checkpoint_path(out: &Path) -> PathBuf {
@@ -334,28 +274,7 @@ fn go(args: &Args) -> Result<Exit, Exit> {
     let loader = FsLoader::new();
     let urdf = faber_driver::robot_urdf(&sources, &loader, &scene, &path)
         .map_err(|e| super::report(&sources, e, args.json))?;
-    let noise = |n: Option<ir::Noise>| n.map(|n| n.std_dev);
-    let mut sim = SimOptions {
-        camera_noise: task.camera_noise,
-        ..SimOptions::default()
-    };
-    if let Some(s) = noise(task.actuator_noise) {
-        sim.noise.position = s;
-    }
-    let mut gap = sim;
-    gap.friction = task.gap.friction;
-    if let Some(n) = task.gap.camera_noise {
-        gap.camera_noise = Some(n);
-    }
-    if let Some(s) = noise(task.gap.actuator_noise) {
-        gap.noise.position = s;
-    }
-    let worlds = SimWorlds {
-        domain: d.clone(),
-        urdf,
-        sim,
-        gap,
-    };
+    let worlds = SimWorlds::for_task(d.clone(), urdf, &task);
     let checkpoint = checkpoint_path(&args.output);
     let resume: Option<Checkpoint> = if args.resume {
         match std::fs::read_to_string(&checkpoint) {

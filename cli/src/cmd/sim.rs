@@ -110,7 +110,7 @@ fn trial(args: &Args) -> Result<Exit, Exit> {
     let hypotheses: Vec<Hypothesis> = match hyp_file {
         Some((h, symbols)) => h
             .iter()
-            .map(|h| translate(h, &symbols, &mut d.symbols))
+            .map(|h| h.translated(&symbols, &mut d.symbols))
             .collect(),
         None => hypotheses,
     };
@@ -352,34 +352,6 @@ pub(super) fn hypotheses(
     };
     let (h, _) = super::compile_domain(&file, json)?;
     Ok((vec![], Some((h.hypotheses, h.symbols))))
-}
-
-/// A hypothesis compiled elsewhere, its symbols interned into `to` by name.
-pub(super) fn translate(h: &Hypothesis, from: &Interner, to: &mut Interner) -> Hypothesis {
-    let mut sym = |s: Symbol| to.intern(from.name(s));
-    fn term(t: &Term, sym: &mut dyn FnMut(Symbol) -> Symbol) -> Term {
-        match t {
-            Term::Atom(s) => Term::Atom(sym(*s)),
-            Term::Compound(f, a) => {
-                Term::Compound(sym(*f), a.iter().map(|x| term(x, sym)).collect())
-            }
-            other => other.clone(),
-        }
-    }
-    let mut clause = |c: &ir::Clause| ir::Clause {
-        head: term(&c.head, &mut sym),
-        body: term(&c.body, &mut sym),
-        var_names: c.var_names.iter().map(|v| sym(*v)).collect(),
-        span: None,
-    };
-    let (hg, hs) = (clause(&h.hg), clause(&h.hs));
-    Hypothesis {
-        concept: to.intern(from.name(h.concept)),
-        hg,
-        hs,
-        examples: vec![],
-        span: None,
-    }
 }
 
 /// `X,Y,YAW`.

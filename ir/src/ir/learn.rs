@@ -136,6 +136,67 @@ pub struct ExampleSet {
     pub span: Option<Span>,
 }
 
+impl Hypothesis {
+    /// This hypothesis, compiled with the symbols `from`, with every
+    /// symbol (clauses, variable names, examples and their states)
+    /// interned into `to` by name: a hypothesis file compiled on its own,
+    /// used with the domain it was learned for.
+    pub fn translated(&self, from: &Interner, to: &mut Interner) -> Hypothesis {
+        fn term(t: &Term, from: &Interner, to: &mut Interner) -> Term {
+            match t {
+                Term::Atom(s) => Term::Atom(to.intern(from.name(*s))),
+                Term::Compound(f, a) => Term::Compound(
+                    to.intern(from.name(*f)),
+                    a.iter().map(|x| term(x, from, to)).collect(),
+                ),
+                other => other.clone(),
+            }
+        }
+        let sym = |s: Symbol, to: &mut Interner| to.intern(from.name(s));
+        let clause = |c: &Clause, to: &mut Interner| Clause {
+            head: term(&c.head, from, to),
+            body: term(&c.body, from, to),
+            var_names: c
+                .var_names
+                .iter()
+                .map(|v| to.intern(from.name(*v)))
+                .collect(),
+            span: None,
+        };
+        let hg = clause(&self.hg, to);
+        let hs = clause(&self.hs, to);
+        let examples = self
+            .examples
+            .iter()
+            .map(|e| Example {
+                label: e.label,
+                trial: e.trial,
+                medium: e.medium,
+                atom: term(&e.atom, from, to),
+                state: State {
+                    name: sym(e.state.name, to),
+                    extents: e
+                        .state
+                        .extents
+                        .iter()
+                        .map(|(o, x)| (sym(*o, to), *x))
+                        .collect(),
+                },
+                place: e.place.map(|p| sym(p, to)),
+                tools: e.tools.iter().map(|t| sym(*t, to)).collect(),
+                success: e.success,
+            })
+            .collect();
+        Hypothesis {
+            concept: sym(self.concept, to),
+            hg,
+            hs,
+            examples,
+            span: None,
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -42,6 +42,24 @@ pub struct Mapping {
     pub to: Symbol,
 }
 
+/// hs's body literals, the head's object variable (its last argument)
+/// and the tool's variables (those in structural literals).
+fn parts(bg: &Background, hs: &Clause) -> Option<(Vec<Term>, u32, Vec<u32>)> {
+    let Term::Compound(_, head) = &hs.head else {
+        return None;
+    };
+    let Some(Term::Var(obj)) = head.last().cloned() else {
+        return None;
+    };
+    let lits = clause::literals(bg, &hs.body);
+    let tool_vars = lits
+        .iter()
+        .filter(|l| bg.kind(l) == Some(PredKind::Structural))
+        .flat_map(clause::vars_of)
+        .collect();
+    Some((lits, obj, tool_vars))
+}
+
 /// How many guesses [`carry`] has.
 pub const GUESSES: usize = 3;
 
@@ -53,20 +71,9 @@ pub fn mappings(
     object: Symbol,
     state: &State,
 ) -> Result<Vec<Mapping>, LearnError> {
-    let lits = clause::literals(bg, &hs.body);
-    let Term::Compound(_, head) = &hs.head else {
+    let Some((lits, obj, tool_vars)) = parts(bg, hs) else {
         return Ok(vec![]);
     };
-    let Some(Term::Var(obj)) = head.last().cloned() else {
-        return Ok(vec![]);
-    };
-    // Variables of the tool: those in structural literals.
-    let mut tool_vars = vec![];
-    for l in &lits {
-        if bg.kind(l) == Some(PredKind::Structural) {
-            tool_vars.extend(clause::vars_of(l));
-        }
-    }
     let mut out = vec![];
     for l in lits {
         if bg.kind(&l) != Some(PredKind::Spatial) {
@@ -169,19 +176,9 @@ pub fn bindings(
     object: Symbol,
     state: &State,
 ) -> Result<Vec<(u32, Symbol)>, LearnError> {
-    let lits = clause::literals(bg, &hs.body);
-    let Term::Compound(_, head) = &hs.head else {
+    let Some((lits, obj, tool_vars)) = parts(bg, hs) else {
         return Ok(vec![]);
     };
-    let Some(Term::Var(obj)) = head.last().cloned() else {
-        return Ok(vec![]);
-    };
-    let mut tool_vars = vec![];
-    for l in &lits {
-        if bg.kind(l) == Some(PredKind::Structural) {
-            tool_vars.extend(clause::vars_of(l));
-        }
-    }
     let mut out: Vec<(u32, Symbol)> = vec![];
     for l in lits {
         if bg.kind(&l) != Some(PredKind::Spatial) {

@@ -40,13 +40,7 @@ use faber_solve::rng::{SplitMix64, shuffle};
 use faber_world::{Backend, Halt, Trace};
 use serde::{Deserialize, Serialize};
 
-/// The worlds the media run in.
-pub trait Worlds: Sync {
-    /// A fresh backend for a medium (each repeat gets its own).
-    fn backend(&self, medium: Medium) -> Box<dyn Backend + Send>;
-    /// The name outputs give the medium's world (`sim`, `sim-gap`, …).
-    fn name(&self, medium: Medium) -> String;
-}
+pub use faber_world::Worlds;
 
 /// One repeat of a trial.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -665,7 +659,6 @@ pub fn learn_with(
                 } else {
                     Label::Negative
                 };
-                let d = bg.domain();
                 let ex = Example {
                     label: l,
                     trial,
@@ -676,7 +669,6 @@ pub fn learn_with(
                     tools: offered.clone(),
                     success: Some(success),
                 };
-                let _ = d;
                 if l == Label::Positive {
                     let bottom = ebl::saturate(&mut bg, &atom, &st).map_err(RunError::Learn)?;
                     hyp.hs = lgg::generalise(&bg, &hyp.hs, &bottom);

@@ -7,3 +7,4 @@ pub mod kin;
 pub mod perceive;
 pub mod sim;
 pub mod world;
+pub mod worlds;

@@ -148,3 +148,12 @@ pub fn check_behaviours(domain: &Domain, backend: &dyn Backend) -> Result<(), Wo
         None => Ok(()),
     }
 }
+
+/// The worlds a learning run's media run in: a fresh backend per medium
+/// (each repeat of a trial gets its own, possibly on another thread).
+pub trait Worlds: Sync {
+    /// A fresh backend for a medium.
+    fn backend(&self, medium: faber_ir::ir::Medium) -> Box<dyn Backend + Send>;
+    /// The name outputs give the medium's world (`sim`, `sim-gap`, …).
+    fn name(&self, medium: faber_ir::ir::Medium) -> String;
+}

@@ -21,5 +21,7 @@ pub mod backend;
 pub mod bind;
 pub mod execute;
 
-pub use backend::{Arg, Backend, Call, Failure, Outcome, Pose, WorldError, check_behaviours};
+pub use backend::{
+    Arg, Backend, Call, Failure, Outcome, Pose, WorldError, Worlds, check_behaviours,
+};
 pub use execute::{CallTrace, Halt, Options, SolvedPose, StepTrace, Stop, Trace, execute};
