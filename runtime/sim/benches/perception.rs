@@ -1,7 +1,8 @@
 //! Perception over 100 noisy views of tube_world (σ = 0.21, the cube at
 //! each of the four places in turn, a fresh seed each): extent errors
 //! against the solids (of the objects named right), how many are found and
-//! named right, render and perception time.
+//! named right, render and perception time, and every view's objects not
+//! found or not named right.
 //! `cargo bench -p faber-sim --bench perception`.
 
 use faber_compiler::ir::{Camera, Extent, Noise};
@@ -26,6 +27,8 @@ fn main() {
     let mut counts = [[0usize; 3]; 4];
     let mut errs: Vec<Vec<f64>> = vec![vec![]; 4];
     let (mut t_render, mut t_perceive) = (0.0, 0.0);
+    // The objects not found or not named right: (view, object, worst error).
+    let mut failures: Vec<(u64, String, Option<f64>)> = vec![];
     for k in 0..100u64 {
         let mut s = base.clone();
         let cam = s.camera.clone().expect("camera");
@@ -75,6 +78,7 @@ fn main() {
                 None => truth.push((o, e)),
             }
         }
+        let k_view = k;
         for (o, e) in &truth {
             let k = match d.name(*o) {
                 "bench" => 0,
@@ -99,7 +103,12 @@ fn main() {
                 if v.iter().all(|x| x.abs() < 0.015) {
                     counts[k][2] += 1;
                     errs[k].extend(v.iter().map(|x| x.abs()));
+                } else {
+                    let worst = v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+                    failures.push((k_view, d.name(*o).to_string(), Some(worst)));
                 }
+            } else {
+                failures.push((k_view, d.name(*o).to_string(), None));
             }
         }
     }
@@ -145,4 +154,18 @@ fn main() {
         mean * 1e3,
         max * 1e3
     );
+    if !failures.is_empty() {
+        println!();
+        println!("not found or not named right (view: cube place, object, worst corner error):");
+        for (k, name, worst) in &failures {
+            let (x, y) = places[*k as usize % 4];
+            match worst {
+                Some(e) => println!(
+                    "  view {k} (cube at {x}, {y}): {name} {:.1} mm off",
+                    e * 1e3
+                ),
+                None => println!("  view {k} (cube at {x}, {y}): {name} not found"),
+            }
+        }
+    }
 }

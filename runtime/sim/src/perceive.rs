@@ -11,17 +11,27 @@
 //!    short sides, the rectangularity (area over rectangle area), the
 //!    convexity (area over hull area) and the perimeter.
 //! 4. Each region is classified by its shape, not its intensity: a cube is
-//!    a compact square of the cube's size; a tube wall a long, thin, full
-//!    rectangle of the tube's length and wall thickness (the tube seen from
-//!    above is two such strips, its open channel between them; its extent
-//!    is their union, the tube's outer box); a tool an L (a long handle with
-//!    a hook at one end: low rectangularity, a long side of the handle's
-//!    length); the table the large rectangle of the table's size.
-//! 5. A tool is split into its handle (the full-length strip along one long
-//!    side of its rectangle) and its hook (the rest); the hook's reach
-//!    (width across the handle), thickness (along it) and side (left or
-//!    right of the handle looking toward the hook's end) name the tool: the
-//!    best overall assignment of detections to the scene's tools.
+//!    a compact, convex, full square of the cube's size; a tube wall a long,
+//!    thin, full rectangle of the tube's length and wall thickness (the tube
+//!    seen from above is two such strips, its open channel between them; its
+//!    extent is their union, the tube's outer box); a tool candidate a
+//!    region at least a handle wide and a third of a handle long or more
+//!    (an L, a bare handle whose hook noise cut off, a piece of a broken
+//!    handle, or two tools whose regions merged); the table the large
+//!    rectangle of the table's size.
+//! 5. A tool candidate's handles are its strips of full one-pixel bins
+//!    across its long axis; each is then fitted on the smoothed image, not
+//!    on the region: its direction by turning it to where the profile
+//!    across it has the sharpest two edges, its sides at those edges, its
+//!    ends by following its darkness along it; it is a handle only if its
+//!    length is the handle's. Its hook is fitted beside it: in a window at
+//!    each end on each side, the rectangle of cells touching the handle
+//!    whose darkness (between the table's level and the tool's) sums
+//!    highest, the other handles masked and a gap of three columns ending it.
+//!    The hook's reach (width across the handle), thickness (along it) and
+//!    side (left or right of the handle looking toward the hook's end) name
+//!    the tool: the best overall assignment of detections to the scene's
+//!    tools.
 //!
 //! 6. Every side of a rectangle found is moved onto the image's edge to a
 //!    fraction of a pixel: the intensity profile across the side, averaged
@@ -224,6 +234,8 @@ struct ToolPrior {
     handle: (Symbol, Bar),
     hook: (Symbol, Bar),
     side: i8,
+    /// How far the hook's near face lies from its end of the handle.
+    offset: f64,
     top: f64,
 }
 
@@ -267,6 +279,7 @@ impl Priors {
                         handle: (h.object, h.bar),
                         hook: (k.object, k.bar),
                         side,
+                        offset: k.attachment.as_ref().map_or(0.0, |a| a.offset),
                         top: p.position[2] + h.bar.height / 2.0,
                     });
                 }
@@ -727,6 +740,7 @@ fn classify(
             let (l, w) = r.sides();
             if !r.border
                 && r.rectangularity > 0.8
+                && r.convexity > 0.7
                 && near(l, size[0].max(size[1]) * s, 0.3)
                 && near(w, size[0].min(size[1]) * s, 0.3)
             {
@@ -775,16 +789,41 @@ fn classify(
         let (hl, hw) = (first.handle.1.length, first.handle.1.width);
         let top = first.top;
         let s = model.pixels_per_metre(top);
+        let shape = HandleShape {
+            length: hl,
+            width: hw,
+        };
+        let mut handles: Vec<(WRect, usize)> = vec![];
         for (ri, r) in regions.iter().enumerate() {
-            if r.border || r.rectangularity > 0.9 || r.convexity > 0.8 {
-                continue;
-            }
+            // An L of the handle's length, or a piece of one that noise
+            // cut off (its handle is then followed along the image).
             let (l, w) = r.sides();
-            if !(near(l, hl * s, 0.15) && w > 1.2 * hw * s && w < 8.0 * hw * s) {
+            if r.border || l < 0.3 * hl * s || l > 1.2 * hl * s || w < 0.5 * hw * s || w > 0.8 * l {
                 continue;
             }
-            if let Some(t) = split_tool(img, r, ri, model, top, first.handle.1.height) {
-                seen.push(t);
+            for (h, ri) in split_tool(img, r, ri, model, top, shape) {
+                // Pieces of one handle find it more than once.
+                let dup = handles
+                    .iter()
+                    .any(|(o, _): &(WRect, usize)| o.centre_distance(&h) < hw);
+                if !dup {
+                    handles.push((h, ri));
+                }
+            }
+        }
+        // The hooks, each fitted with the other handles masked (a hook
+        // ends short of its neighbour's handle).
+        let limits = HookLimits::of(&priors.tools);
+        for (k, &(h, ri)) in handles.iter().enumerate() {
+            let others: Vec<WRect> = handles
+                .iter()
+                .enumerate()
+                .filter(|&(j, _)| j != k)
+                .map(|(_, o)| o.0)
+                .collect();
+            let height = first.handle.1.height;
+            if let Some(t) = tool_seen(img, model, top, height, limits, h, &others) {
+                seen.push(ToolSeen { region: ri, ..t });
             }
         }
     }
@@ -816,6 +855,27 @@ struct WRect {
 }
 
 impl WRect {
+    /// The distance between its centre and another's.
+    fn centre_distance(&self, o: &WRect) -> f64 {
+        let c = |r: &WRect| {
+            let (u, v) = (r.u, [-r.u[1], r.u[0]]);
+            let (s, t) = ((r.s[0] + r.s[1]) / 2.0, (r.t[0] + r.t[1]) / 2.0);
+            [s * u[0] + t * v[0], s * u[1] + t * v[1]]
+        };
+        let (a, b) = (c(self), c(o));
+        (a[0] - b[0]).hypot(a[1] - b[1])
+    }
+
+    /// Whether it holds a point, grown by `margin`.
+    fn holds(&self, p: [f64; 2], margin: f64) -> bool {
+        let (u, v) = (self.u, [-self.u[1], self.u[0]]);
+        let (s, t) = (p[0] * u[0] + p[1] * u[1], p[0] * v[0] + p[1] * v[1]);
+        s >= self.s[0] - margin
+            && s <= self.s[1] + margin
+            && t >= self.t[0] - margin
+            && t <= self.t[1] + margin
+    }
+
     /// Its corners.
     fn corners(&self) -> [[f64; 2]; 4] {
         let (u, v) = (self.u, [-self.u[1], self.u[0]]);
@@ -1005,8 +1065,8 @@ fn split_tool(
     ri: usize,
     model: &CameraModel,
     z: f64,
-    height: f64,
-) -> Option<ToolSeen> {
+    shape: HandleShape,
+) -> Vec<(WRect, usize)> {
     let m = 1.0 / model.pixels_per_metre(z);
     let pts: Vec<[f64; 2]> = r.pixels.iter().map(|&p| model.unproject(p, z)).collect();
     let outline: Vec<[f64; 2]> = r.contour.iter().map(|&p| model.unproject(p, z)).collect();
@@ -1080,77 +1140,98 @@ fn split_tool(
             axis
         };
     }
+    // Every strip of bins at least half the fullest one is a handle (two
+    // tools whose regions merged give two).
     let v = [-u[1], u[0]];
     let (bins, t0) = profile(u);
-    let sp = robust_span(&pts, u, m);
     let full = bins.iter().copied().max().unwrap_or(0) as f64 * 0.5;
-    let handle_bins: Vec<usize> = (0..bins.len())
-        .filter(|&b| bins[b] as f64 >= full)
-        .collect();
-    let (&hb0, &hb1) = (handle_bins.first()?, handle_bins.last()?);
-    let nb = bins.len();
-
-    // The handle lies along one long side.
-    let handle_low = hb0 <= nb - 1 - hb1;
-    let (ht0, ht1) = (t0 + hb0 as f64 * m, t0 + hb1 as f64 * m);
-    let st = |p: &[f64; 2]| (p[0] * u[0] + p[1] * u[1], p[0] * v[0] + p[1] * v[1]);
-    let hook: Vec<(f64, f64)> = pts
-        .iter()
-        .map(st)
-        .filter(|&(_, t)| {
-            if handle_low {
-                t > ht1 + 1.5 * m
-            } else {
-                t < ht0 - 1.5 * m
-            }
-        })
-        .collect();
-    if hook.len() < 4 {
-        return None;
-    }
-    // The hook's span along the handle: the one-pixel bins holding at
-    // least half the fullest one (stray pixels of a ragged edge do not count).
-    let smin = hook.iter().map(|h| h.0).fold(f64::INFINITY, f64::min);
-    let mut sbins: Vec<usize> = vec![];
-    for &(s, _) in &hook {
-        let b = ((s - smin) / m).round().max(0.0) as usize;
-        if b >= sbins.len() {
-            sbins.resize(b + 1, 0);
+    let mut runs: Vec<(usize, usize)> = vec![];
+    for (b, &c) in bins.iter().enumerate() {
+        if (c as f64) < full {
+            continue;
         }
-        sbins[b] += 1;
+        match runs.last_mut() {
+            Some(run) if run.1 + 1 == b => run.1 = b,
+            _ => runs.push((b, b)),
+        }
     }
-    let peak = sbins.iter().copied().max().unwrap_or(0) as f64;
-    let (pk, _) = sbins.iter().enumerate().fold(
-        (0, 0),
-        |best, (i, &c)| if c > best.1 { (i, c) } else { best },
-    );
-    let mut lo = pk;
-    while lo > 0 && sbins[lo - 1] as f64 >= peak * 0.5 {
-        lo -= 1;
-    }
-    let mut hi = pk;
-    while hi + 1 < sbins.len() && sbins[hi + 1] as f64 >= peak * 0.5 {
-        hi += 1;
-    }
-    let (ks0, ks1) = (smin + lo as f64 * m, smin + hi as f64 * m);
     let g = INFLATE * m;
-    let handle = WRect {
-        u,
-        s: [sp[0] - g, sp[1] + g],
-        t: [ht0 - g, ht1 + g],
-    };
-    let handle = refine(img, model, z, handle, [true; 4]).footprint(model, z, z - height);
-    let far = if handle_low { sp[3] + g } else { sp[2] - g };
+    let mut out = vec![];
+    for (hb0, hb1) in runs {
+        let (ht0, ht1) = (t0 + hb0 as f64 * m - g, t0 + hb1 as f64 * m + g);
+        let on: Vec<[f64; 2]> = pts
+            .iter()
+            .copied()
+            .filter(|p| (ht0..=ht1).contains(&(p[0] * v[0] + p[1] * v[1])))
+            .collect();
+        let sp = robust_span(&on, u, m);
+        let seed = WRect {
+            u,
+            s: [sp[0] - g, sp[1] + g],
+            t: [ht0, ht1],
+        };
+        let Some(seen) = fit_handle(img.0, model, z, seed, shape) else {
+            continue;
+        };
+        let seen = refine(img, model, z, seen, [true, true, false, false]);
+        if !near(seen.s[1] - seen.s[0], shape.length, 0.1) {
+            continue;
+        }
+        out.push((seen, ri));
+    }
+    out
+}
+
+/// What a handle looks like: its length and width (metres).
+#[derive(Debug, Clone, Copy)]
+struct HandleShape {
+    length: f64,
+    width: f64,
+}
+
+/// A tool measured from its handle's silhouette `seen` (on the plane of
+/// its top at `z`): the hook fitted beside it, both footprints (its
+/// `region` is left 0 for the caller to set).
+fn tool_seen(
+    img: Views<'_>,
+    model: &CameraModel,
+    z: f64,
+    height: f64,
+    limits: HookLimits,
+    seen: WRect,
+    others: &[WRect],
+) -> Option<ToolSeen> {
+    let (u, v) = (seen.u, [-seen.u[1], seen.u[0]]);
+    let handle = seen.footprint(model, z, z - height);
+    // The hook: fitted on the image beside the handle's ends, not read off
+    // the region (noise often cuts a thin hook off its handle's region).
+    let fit = fit_hook(img.0, model, z, seen, limits, others)?;
+    let handle_low = fit.side_high;
     let hook_r = WRect {
         u,
-        s: [ks0 - g, ks1 + g],
-        t: if handle_low { [ht1, far] } else { [far, ht0] },
+        s: fit.s,
+        t: if handle_low {
+            [seen.t[1], fit.far]
+        } else {
+            [fit.far, seen.t[0]]
+        },
     };
-    let hook_r = refine(img, model, z, hook_r, [true, true, !handle_low, handle_low]).footprint(
-        model,
-        z,
-        z - height,
-    );
+    // Its sides onto the image's edges, where they stay near the fit (a
+    // short side's profile may hold a stronger edge of the handle's).
+    let fine = refine(img, model, z, hook_r, [true, true, !handle_low, handle_low]);
+    let m = 1.0 / model.pixels_per_metre(z);
+    let keep = |a: f64, b: f64| if (a - b).abs() <= 1.5 * m { a } else { b };
+    let mut along = [keep(fine.s[0], hook_r.s[0]), keep(fine.s[1], hook_r.s[1])];
+    if along[1] - along[0] < 0.6 * (hook_r.s[1] - hook_r.s[0]) {
+        // Both sides drawn onto one edge (a bright neighbour's): the fit's.
+        along = hook_r.s;
+    }
+    let hook_r = WRect {
+        u,
+        s: along,
+        t: [keep(fine.t[0], hook_r.t[0]), keep(fine.t[1], hook_r.t[1])],
+    }
+    .footprint(model, z, z - height);
     let hook_r = WRect {
         t: if handle_low {
             [handle.t[1], hook_r.t[1]]
@@ -1175,7 +1256,7 @@ fn split_tool(
         -1
     };
     Some(ToolSeen {
-        region: ri,
+        region: 0,
         handle: handle.extent(),
         hook: hook_r.extent(),
         measure: Hook {
@@ -1186,6 +1267,332 @@ fn split_tool(
         z,
     })
 }
+
+/// Fits a handle's silhouette on the smoothed image from a rough one
+/// (`seed`, on the plane at `z`): its direction, by turning it about its
+/// centre to where the profile across it, averaged along it, has the
+/// sharpest two edges; its sides, at those edges' gradient peaks; its ends,
+/// by following the strip's darkness (between the table's level beside it
+/// and the tool's inside it) along its axis until a gap of three pixels.
+/// `None` when no strip of about the handle's width is found.
+fn fit_handle(
+    img: &GrayImage,
+    model: &CameraModel,
+    z: f64,
+    seed: WRect,
+    shape: HandleShape,
+) -> Option<WRect> {
+    let m = 1.0 / model.pixels_per_metre(z);
+    let at = |u: [f64; 2], s: f64, t: f64| {
+        let v = [-u[1], u[0]];
+        let p = [s * u[0] + t * v[0], s * u[1] + t * v[1]];
+        sample(img, model.project([p[0], p[1], z]))
+    };
+    let c = [(seed.s[0] + seed.s[1]) / 2.0, (seed.t[0] + seed.t[1]) / 2.0];
+    let u0 = seed.u;
+    let v0 = [-u0[1], u0[0]];
+    let centre = [c[0] * u0[0] + c[1] * v0[0], c[0] * u0[1] + c[1] * v0[1]];
+    let half_len = 0.35 * (seed.s[1] - seed.s[0]);
+    let reach = shape.width / 2.0 + 4.0 * m;
+    let nt = (2.0 * reach / (0.5 * m)).ceil() as usize + 1;
+    let ns = ((2.0 * half_len / (2.0 * m)).ceil() as usize).max(3);
+    // The profile across the strip turned by `a` radians: t from the
+    // centre, and the mean intensity.
+    let profile = |a: f64| {
+        let (sa, ca) = a.sin_cos();
+        let u = [ca * u0[0] - sa * u0[1], sa * u0[0] + ca * u0[1]];
+        let v = [-u[1], u[0]];
+        let (cs, ct) = (
+            centre[0] * u[0] + centre[1] * u[1],
+            centre[0] * v[0] + centre[1] * v[1],
+        );
+        let mut f = vec![0.0; nt];
+        for (j, fj) in f.iter_mut().enumerate() {
+            let t = ct - reach + j as f64 * 0.5 * m;
+            for k in 0..ns {
+                let s = cs - half_len + 2.0 * half_len * (k as f64 + 0.5) / ns as f64;
+                *fj += at(u, s, t);
+            }
+            *fj /= ns as f64;
+        }
+        (u, cs, ct, f)
+    };
+    // The two edges: the strongest fall and rise of the gradient (two
+    // half-pixel steps), to a fraction of a step.
+    let edges = |f: &[f64]| {
+        let g: Vec<f64> = (2..f.len().saturating_sub(2))
+            .map(|j| f[j + 2] - f[j - 2])
+            .collect();
+        let peak = |sign: f64| {
+            let (j, x) = g
+                .iter()
+                .enumerate()
+                .fold((0, f64::NEG_INFINITY), |b, (j, &x)| {
+                    if sign * x > b.1 { (j, sign * x) } else { b }
+                });
+            let frac = if j > 0 && j + 1 < g.len() {
+                let (a, b, c) = (sign * g[j - 1], x, sign * g[j + 1]);
+                let den = a - 2.0 * b + c;
+                if den < 0.0 { 0.5 * (a - c) / den } else { 0.0 }
+            } else {
+                0.0
+            };
+            ((j as f64 + frac + 2.0) * 0.5 * m, x)
+        };
+        (peak(-1.0), peak(1.0))
+    };
+    let score = |a: f64| {
+        let (_, _, _, f) = profile(a);
+        let ((_, x), (_, y)) = edges(&f);
+        x + y
+    };
+    let mut best = (score(0.0), 0.0);
+    for (step, n) in [(0.25f64, 6), (0.05, 5)] {
+        let base = best.1;
+        for k in -n..=n {
+            let a = base + f64::from(k) * step.to_radians();
+            if k == 0 {
+                continue;
+            }
+            let sc = score(a);
+            if sc > best.0 {
+                best = (sc, a);
+            }
+        }
+    }
+    let (u, cs, ct, f) = profile(best.1);
+    let ((e0, _), (e1, _)) = edges(&f);
+    // Dark strip: the fall comes first; a bright one (the tube's wall)
+    // rises first. Either way the sides are the two edges.
+    let (ta, tb) = (ct - reach + e0.min(e1), ct - reach + e0.max(e1));
+    let width = tb - ta;
+    if !(width > 0.6 * shape.width && width < 1.7 * shape.width) {
+        return None;
+    }
+    // The levels: the tool's inside, the table's beside.
+    let mut inside = vec![];
+    let mut beside = vec![];
+    for k in 0..ns {
+        let s = cs - half_len + 2.0 * half_len * (k as f64 + 0.5) / ns as f64;
+        inside.push(at(u, s, (ta + tb) / 2.0));
+        beside.push(at(u, s, ta - 3.0 * m));
+        beside.push(at(u, s, tb + 3.0 * m));
+    }
+    let (fg, bg) = (median(inside), median(beside));
+    if (fg - bg).abs() < 10.0 {
+        return None;
+    }
+    let dark = |s: f64| {
+        let mut x = 0.0;
+        for k in 0..3 {
+            x += at(u, s, ta + (tb - ta) * (0.3 + 0.2 * f64::from(k)));
+        }
+        (x / 3.0 - bg) / (fg - bg)
+    };
+    let walk = |dir: f64| {
+        let mut last = cs;
+        let mut gap = 0;
+        let mut k = 1.0;
+        while k * m < 1.5 * shape.length {
+            let s = cs + dir * k * m;
+            if dark(s) > 0.5 {
+                last = s;
+                gap = 0;
+            } else {
+                gap += 1;
+                if gap >= 3 {
+                    break;
+                }
+            }
+            k += 1.0;
+        }
+        last + dir * 0.5 * m
+    };
+    Some(WRect {
+        u,
+        s: [walk(-1.0), walk(1.0)],
+        t: [ta, tb],
+    })
+}
+
+/// Where a hook may lie beside its handle (metres), from the scene's tools.
+#[derive(Debug, Clone, Copy)]
+struct HookLimits {
+    /// How far out from the handle's side it may reach, at most.
+    reach: f64,
+    /// How far from the handle's end its far face may lie, at most.
+    along: f64,
+    /// How far the shortest hook reaches.
+    short: f64,
+}
+
+impl HookLimits {
+    /// The limits of the scene's tools, with a margin.
+    fn of(tools: &[ToolPrior]) -> HookLimits {
+        let mut out = HookLimits {
+            reach: 0.0,
+            along: 0.0,
+            short: f64::INFINITY,
+        };
+        for t in tools {
+            out.reach = out.reach.max(t.hook.1.length);
+            out.along = out.along.max(t.offset + t.hook.1.width);
+            out.short = out.short.min(t.hook.1.length);
+        }
+        HookLimits {
+            reach: 1.1 * out.reach,
+            along: 1.5 * out.along,
+            short: out.short,
+        }
+    }
+}
+
+/// A hook fitted beside a handle.
+#[derive(Debug, Clone, Copy)]
+struct HookFit {
+    /// Whether it reaches out on the handle's high `t` side.
+    side_high: bool,
+    /// Its span along the handle.
+    s: [f64; 2],
+    /// Its far side's `t`.
+    far: f64,
+    /// Its score (the summed darkness above half, in pixels).
+    score: f64,
+}
+
+/// The median of some numbers (0 when there are none).
+fn median(mut xs: Vec<f64>) -> f64 {
+    if xs.is_empty() {
+        return 0.0;
+    }
+    xs.sort_by(f64::total_cmp);
+    xs[xs.len() / 2]
+}
+
+/// Fits a hook beside the seen handle `h` (a rectangle on the plane at `z`)
+/// on the smoothed image: in a window at each end on each side, one-pixel
+/// cells scored by their darkness between the table's level (the windows'
+/// median) and the tool's (the handle's median) less a half: the rectangle
+/// of cells that starts at the handle's side (its first column more tool
+/// than table), crosses no [`GAP`] columns more table than tool in a row,
+/// and holds the highest sum (a column more table than tool counting
+/// thrice). The windows reach a little beyond the longest hook of the
+/// scene; the cells of `others` (the other handles) count as table. `None`
+/// when no window holds a hook two pixels long.
+fn fit_hook(
+    img: &GrayImage,
+    model: &CameraModel,
+    z: f64,
+    h: WRect,
+    lim: HookLimits,
+    others: &[WRect],
+) -> Option<HookFit> {
+    let m = 1.0 / model.pixels_per_metre(z);
+    let (u, v) = (h.u, [-h.u[1], h.u[0]]);
+    let at = |s: f64, t: f64| {
+        let p = [s * u[0] + t * v[0], s * u[1] + t * v[1]];
+        sample(img, model.project([p[0], p[1], z]))
+    };
+    let (len, wid) = (h.s[1] - h.s[0], h.t[1] - h.t[0]);
+    let mut inside = vec![];
+    for i in 0..60 {
+        for j in 0..3 {
+            let s = h.s[0] + len * (0.1 + 0.8 * (f64::from(i) + 0.5) / 60.0);
+            let t = h.t[0] + wid * (0.3 + 0.4 * (f64::from(j) + 0.5) / 3.0);
+            inside.push(at(s, t));
+        }
+    }
+    let fg = median(inside);
+    let ns = (lim.along / m).ceil() as usize + 2;
+    let nt = (lim.reach / m).ceil() as usize + 3;
+    let cell = |high_end: bool, side_high: bool, i: usize, j: usize| {
+        // Rows count inward from a pixel beyond the end, columns outward
+        // from the handle's side.
+        let di = (i as f64 + 0.5) * m;
+        let s = if high_end {
+            h.s[1] + m - di
+        } else {
+            h.s[0] - m + di
+        };
+        let dj = (j as f64 + 0.5) * m;
+        let t = if side_high { h.t[1] + dj } else { h.t[0] - dj };
+        (s, t)
+    };
+    let mut grids = vec![];
+    let mut all = vec![];
+    for high_end in [false, true] {
+        for side_high in [false, true] {
+            let mut g = Vec::with_capacity(ns * nt);
+            for i in 0..ns {
+                for j in 0..nt {
+                    let (s, t) = cell(high_end, side_high, i, j);
+                    let p = [s * u[0] + t * v[0], s * u[1] + t * v[1]];
+                    // Another handle's cells are nobody's hook.
+                    let masked = others.iter().any(|o| o.holds(p, m));
+                    g.push(if masked { f64::NAN } else { at(s, t) });
+                }
+            }
+            all.extend(g.iter().copied().filter(|x| !x.is_nan()));
+            grids.push((high_end, side_high, g));
+        }
+    }
+    let bg = median(all);
+    if (bg - fg).abs() < 10.0 {
+        return None;
+    }
+    let mut best: Option<HookFit> = None;
+    for (high_end, side_high, g) in grids {
+        let d: Vec<f64> = g
+            .iter()
+            .map(|&x| {
+                if x.is_nan() {
+                    -0.5
+                } else {
+                    ((x - bg) / (fg - bg)).clamp(-1.0, 2.0) - 0.5
+                }
+            })
+            .collect();
+        for a in 0..ns {
+            let mut col = vec![0.0; nt];
+            for b in a..ns {
+                for (j, c) in col.iter_mut().enumerate() {
+                    *c += d[b * nt + j];
+                }
+                // Out to the best sum (the window ends a little beyond the
+                // longest hook, short of a neighbour's handle).
+                let (mut cum, mut score, mut r, mut gap) = (0.0, 0.0, 0, 0);
+                for (j, &c) in col.iter().enumerate() {
+                    gap = if c > 0.0 { 0 } else { gap + 1 };
+                    if gap >= GAP || (j == 0 && c <= 0.0) {
+                        break;
+                    }
+                    // A column more table than tool costs thrice: a gap
+                    // to another tool's hook is not crossed for its sake.
+                    cum += if c > 0.0 { c } else { 3.0 * c };
+                    if cum > score {
+                        (score, r) = (cum, j + 1);
+                    }
+                }
+                if r >= 2 && best.is_none_or(|f| score > f.score) {
+                    let (sa, _) = cell(high_end, side_high, a, 0);
+                    let (sb, _) = cell(high_end, side_high, b, 0);
+                    let (_, far) = cell(high_end, side_high, 0, r - 1);
+                    let half = if side_high { 0.5 * m } else { -0.5 * m };
+                    best = Some(HookFit {
+                        side_high,
+                        s: [sa.min(sb) - 0.5 * m, sa.max(sb) + 0.5 * m],
+                        far: far + half,
+                        score,
+                    });
+                }
+            }
+        }
+    }
+    best
+}
+
+/// How many columns more table than tool end a hook.
+const GAP: usize = 3;
 
 /// The unit major axis of a set of points (their second moments), if they
 /// are more than one.
@@ -1212,20 +1619,17 @@ fn principal_axis(points: &[[f64; 2]]) -> Option<[f64; 2]> {
 /// used at most once): `names[k]` is the prior of seen tool `k`.
 fn assign(seen: &[ToolSeen], tools: &[ToolPrior]) -> Vec<Option<usize>> {
     // A hook measured far from every tool's (most of it lost in noise)
-    // names nothing: naming it would push the others off their names.
+    // names nothing: naming it would push the others off their names. A
+    // thin one still names (a cube in front of it hides part of it).
     let reach =
         |f: fn(f64, f64) -> f64, init: f64| tools.iter().map(|p| p.hook.1.length).fold(init, f);
     let thick =
         |f: fn(f64, f64) -> f64, init: f64| tools.iter().map(|p| p.hook.1.width).fold(init, f);
     let (rmin, rmax) = (reach(f64::min, f64::INFINITY), reach(f64::max, 0.0));
-    let (tmin, tmax) = (thick(f64::min, f64::INFINITY), thick(f64::max, 0.0));
+    let tmax = thick(f64::max, 0.0);
     let cost = |t: &ToolSeen, p: &ToolPrior| {
         let m = t.measure;
-        if m.reach < 0.6 * rmin
-            || m.reach > 1.4 * rmax
-            || m.thickness < 0.5 * tmin
-            || m.thickness > 1.6 * tmax
-        {
+        if m.reach < 0.6 * rmin || m.reach > 1.4 * rmax || m.thickness > 1.6 * tmax {
             return f64::INFINITY;
         }
         let side = if t.measure.side == p.side { 0.0 } else { 50.0 };

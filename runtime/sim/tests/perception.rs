@@ -2,7 +2,8 @@
 //! casting: the model's round trip, a noiseless view perceived to within a
 //! pixel, noisy views (σ = 0.21) classified and named right with a small
 //! mean extent error, scene variants (the cube at each place, turned tools,
-//! a hook touching the cube), errors on bad input, determinism.
+//! a hook touching the cube), the bench's views where narrow hooks were
+//! once lost, errors on bad input, determinism.
 
 use faber_compiler::ir::{Camera, Domain, Extent, Noise, Scene, Symbol};
 use faber_sim::camera::{self, CameraModel, render, renderables_from_solids, shades};
@@ -195,8 +196,9 @@ fn noisy_views_name_nearly_every_object_right() {
         "σ 0.21, 20 views: {right} of {total} found and named right, mean error {:.2} mm",
         mean * 1e3
     );
-    assert!(rate >= 0.9, "{right} of {total} found and named right");
-    assert!(mean <= 0.005, "mean error {:.2} mm", mean * 1e3);
+    // Measured: 455 of 460 (98.9 %), mean 0.98 mm.
+    assert!(rate >= 0.985, "{right} of {total} found and named right");
+    assert!(mean <= 0.0015, "mean error {:.2} mm", mean * 1e3);
 }
 
 #[test]
@@ -417,10 +419,33 @@ fn a_hook_touching_the_cube_comes_apart_from_it() {
         handles += usize::from(near);
     }
     eprintln!("touching, σ 0.21: hook_n3's handle found in {handles} of 6 views");
-    // Measured: 2 of 6 (a known weakness: the 5-pixel hook beside the
-    // bright cube is often lost under σ = 0.21).
+    // Measured: 3 of 6 (a known weakness: the taller cube hides most of
+    // the 5-pixel hook behind it, and what shows is often lost under
+    // σ = 0.21).
     assert!(
-        handles >= 2,
+        handles >= 3,
         "hook_n3's handle found in {handles} of 6 views"
     );
+}
+
+/// The bench's view `k` (cube at each place in turn, seed 1000 + k).
+fn bench_view(d: &Domain, k: u64) -> Scene {
+    let places = [(-0.05, 0.725), (-0.05, 0.575), (0.05, 0.725), (0.05, 0.575)];
+    with_cube(d, scene(d, 0.21), places[k as usize % 4])
+}
+
+/// Views of the bench (`benches/perception.rs`) in which the old pipeline
+/// lost or misnamed a narrow hook: two tools whose regions merged (4, 65),
+/// a hook that noise cut off its handle's region (25, 26), two hooks of
+/// near reach swapped (12). Every object is found and named right now.
+#[test]
+fn hooks_lost_in_regions_are_fitted_on_the_image() {
+    let d = domain();
+    for k in [4, 12, 25, 26, 65] {
+        let s = bench_view(&d, k);
+        let (_, p) = view(&d, &s, 1000 + k);
+        let p = p.expect("perceived");
+        let mean = assert_named(&d, &s, &p, &[], &format!("bench view {k}"));
+        assert!(mean <= 0.002, "view {k}: mean {:.2} mm", mean * 1e3);
+    }
 }
