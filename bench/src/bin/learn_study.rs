@@ -3,7 +3,7 @@
 //! learned hypothesis then evaluated on held-out scenes it never saw.
 //!
 //! ```text
-//! cargo run --release -p faber-bench --bin learn_study -- --seeds 100 [--held-out 100] [--first 0] [--domain DIR] [--json]
+//! cargo run --release -p faber-bench --bin learn_study -- --seeds 100 [--held-out 100] [--first 0] [--domain DIR] [--labels clear|majority] [--experiments carry|paper] [--json]
 //! ```
 //!
 //! For each seed `first .. first + seeds`: the learning task runs as `faber
@@ -27,7 +27,7 @@ use faber_compiler::SourceMap;
 use faber_compiler::ir::{self, Domain, Medium};
 use faber_driver::FsLoader;
 use faber_learn::eval;
-use faber_learn::run::{Worlds, learn};
+use faber_learn::run::{Labels, Policy, Worlds, learn_with};
 use faber_sim::worlds::SimWorlds;
 use serde::Serialize;
 use std::path::{Path, PathBuf};
@@ -86,6 +86,7 @@ struct Args {
     held_out: u32,
     domain: PathBuf,
     json: bool,
+    policy: Policy,
 }
 
 fn parse_args() -> Result<Args, String> {
@@ -95,6 +96,7 @@ fn parse_args() -> Result<Args, String> {
         held_out: 100,
         domain: Path::new(env!("CARGO_MANIFEST_DIR")).join("../domains/tube_pull"),
         json: false,
+        policy: Policy::default(),
     };
     let mut it = std::env::args().skip(1);
     while let Some(x) = it.next() {
@@ -117,9 +119,23 @@ fn parse_args() -> Result<Args, String> {
             }
             "--domain" => a.domain = PathBuf::from(value("--domain")?),
             "--json" => a.json = true,
+            "--labels" => {
+                a.policy.labels = match value("--labels")?.as_str() {
+                    "clear" => Labels::Clear,
+                    "majority" => Labels::Majority,
+                    other => return Err(format!("--labels is clear or majority, not {other}")),
+                }
+            }
+            "--experiments" => {
+                a.policy.carry = match value("--experiments")?.as_str() {
+                    "carry" => true,
+                    "paper" => false,
+                    other => return Err(format!("--experiments is carry or paper, not {other}")),
+                }
+            }
             "-h" | "--help" => {
                 return Err(
-                    "usage: learn_study [--seeds N] [--first S] [--held-out M] [--domain DIR] [--json]"
+                    "usage: learn_study [--seeds N] [--first S] [--held-out M] [--domain DIR] [--labels clear|majority] [--experiments carry|paper] [--json]"
                         .into(),
                 );
             }
@@ -190,7 +206,17 @@ fn main() -> ExitCode {
     for seed in args.first..args.first + args.seeds {
         eprint!("seed {seed}: learning …");
         let start = Instant::now();
-        let learned = match learn(&d, 0, &worlds, Some(seed), None, &mut |_| {}, &mut |_| {}) {
+        let learned = match learn_with(
+            &d,
+            0,
+            &worlds,
+            Some(seed),
+            None,
+            None,
+            args.policy,
+            &mut |_| {},
+            &mut |_| {},
+        ) {
             Ok(l) => l,
             Err(e) => {
                 eprintln!("\nlearn_study: seed {seed}: {e}");

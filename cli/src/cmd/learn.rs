@@ -7,7 +7,7 @@ use super::Exit;
 use clap::Parser;
 use faber_compiler::ir::{self, Domain, Hypothesis, Label, Medium};
 use faber_driver::{FsLoader, write_atomic};
-use faber_learn::run::{Checkpoint, Event, Learned, TrialRecord, learn_with};
+use faber_learn::run::{Checkpoint, Event, Labels, Learned, Policy, TrialRecord, learn_with};
 use faber_sim::worlds::SimWorlds;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -56,6 +56,11 @@ pub struct Args {
     /// from hs and hg as they stand (the paper's algorithm 1).
     #[arg(long, value_name = "carry|paper", default_value = "carry")]
     pub experiments: String,
+    /// How a trial repeated with fresh noise is labelled: `clear` (positive
+    /// at 50 % or more, negative only when every repeat failed, no example
+    /// between) or `majority` (negative below 50 %).
+    #[arg(long, value_name = "clear|majority", default_value = "clear")]
+    pub labels: String,
     /// Print the table as JSON lines, one object per trial.
     #[arg(long)]
     pub json: bool,
@@ -335,6 +340,15 @@ fn go(args: &Args) -> Result<Exit, Exit> {
             )));
         }
     };
+    let labels = match args.labels.as_str() {
+        "clear" => Labels::Clear,
+        "majority" => Labels::Majority,
+        other => {
+            return Err(super::usage(format!(
+                "--labels is `clear` or `majority`, not `{other}`"
+            )));
+        }
+    };
     let learned = learn_with(
         &d,
         0,
@@ -342,7 +356,7 @@ fn go(args: &Args) -> Result<Exit, Exit> {
         args.seed,
         from.as_ref(),
         resume.as_ref(),
-        carry,
+        Policy { carry, labels },
         &mut on_trial,
         &mut progress,
     )

@@ -14,7 +14,9 @@
 //! 4. In simulation the trial is repeated (`repeats`) with fresh seeds
 //!    (noise, the solver's shuffle) in parallel; each repeat is labelled
 //!    by whether the cube ended out of the tube, as perception sees it; the
-//!    trial's label is the majority's, and its success rate is recorded
+//!    trial is positive when at least half the repeats succeeded, negative
+//!    when none did, and no example between (see [`Labels`]; the
+//!    majority's label is the other choice); its success rate is recorded
 //!    (the paper's "negative (100%)"). The real medium runs once.
 //! 5. The example is the concept's atom in the state the pose was solved
 //!    in, with the tool's parts where the solver put them (the intended
@@ -167,10 +169,8 @@ pub fn places(domain: &Domain) -> Vec<(Symbol, f64, f64)> {
     domain
         .clauses
         .iter()
-        .filter_map(|c| match (&c.head, &c.body) {
-            (Term::Compound(f, a), Term::Atom(t))
-                if *f == pc && a.len() == 3 && domain.name(*t) == "true" =>
-            {
+        .filter_map(|c| match (&c.head, c.is_fact()) {
+            (Term::Compound(f, a), true) if *f == pc && a.len() == 3 => {
                 match (&a[0], num(&a[1]), num(&a[2])) {
                     (Term::Atom(p), Some(x), Some(y)) => Some((*p, x, y)),
                     _ => None,
@@ -431,7 +431,7 @@ fn reduce_all(
 ) -> Result<Clause, LearnError> {
     let mut hg = Clause {
         head: hs.head.clone(),
-        body: Term::Atom(bg.truth()),
+        body: Vec::new(),
         var_names: hs.var_names.clone(),
         span: None,
     };
@@ -474,14 +474,64 @@ pub fn learn_from(
     progress: &mut dyn FnMut(Event),
 ) -> Result<Learned, RunError> {
     learn_with(
-        domain, task, worlds, seed, start, resume, true, on_trial, progress,
+        domain,
+        task,
+        worlds,
+        seed,
+        start,
+        resume,
+        Policy::default(),
+        on_trial,
+        progress,
     )
 }
 
-/// [`learn_from`], choosing the experiments: with `carry` the hypothesis is
-/// carried over to the cube's new place ([`crate::experiment`]); without
-/// it, as the paper's algorithm 1 reads, the tool and the pose come from hs
-/// and hg as they stand (for the side-by-side count of trials).
+/// How the learner chooses its experiments and labels its trials.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Policy {
+    /// With `carry` the hypothesis is carried over to the cube's new place
+    /// ([`crate::experiment`]); without it, as the paper's algorithm 1
+    /// reads, the tool and the pose come from hs and hg as they stand.
+    pub carry: bool,
+    /// How a repeated trial is labelled.
+    pub labels: Labels,
+}
+
+impl Default for Policy {
+    fn default() -> Policy {
+        Policy {
+            carry: true,
+            labels: Labels::Clear,
+        }
+    }
+}
+
+/// How a trial repeated with fresh noise is labelled from its success rate.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Labels {
+    /// The majority's label: positive at 50 % or more, negative below.
+    Majority,
+    /// Positive at 50 % or more; negative only when every repeat failed; a
+    /// rate between is no example (the action works sometimes, so a
+    /// failure says more about the noise than about the hypothesis, and hg
+    /// is not specialised on it). A trial run once is labelled as it ends.
+    Clear,
+}
+
+/// The label of a trial whose `repeats` repeats succeeded at rate
+/// `success`, under `labels`; `None` for no example.
+pub fn label_of(success: f64, repeats: usize, labels: Labels) -> Option<Label> {
+    if success >= 0.5 {
+        Some(Label::Positive)
+    } else if labels == Labels::Clear && repeats > 1 && success > 0.0 {
+        None
+    } else {
+        Some(Label::Negative)
+    }
+}
+
+/// [`learn_from`] with a [`Policy`] of its own (for the side-by-side
+/// counts of trials); [`learn_from`] uses [`Policy::default`].
 #[allow(clippy::too_many_arguments)]
 pub fn learn_with(
     domain: &Domain,
@@ -490,10 +540,11 @@ pub fn learn_with(
     seed: Option<u64>,
     start: Option<&Hypothesis>,
     resume: Option<&Checkpoint>,
-    carry: bool,
+    policy: Policy,
     on_trial: &mut dyn FnMut(&Checkpoint),
     progress: &mut dyn FnMut(Event),
 ) -> Result<Learned, RunError> {
+    let carry = policy.carry;
     let t = domain
         .learning
         .get(task)
@@ -651,14 +702,10 @@ pub fn learn_with(
                     .and_then(|t| t.parts.first())
                     .map(|p| p.object)
             });
-            if let (Some(st), Some(part)) = (&outcome.state, part) {
+            let l = label_of(success, outcome.repeats.len(), policy.labels);
+            if let (Some(st), Some(part), Some(l)) = (&outcome.state, part, l) {
                 let st = unportable(bg.domain(), scene.name, st);
                 let atom = Term::Compound(hyp.concept, vec![Term::Atom(part), Term::Atom(cube)]);
-                let l = if success >= 0.5 {
-                    Label::Positive
-                } else {
-                    Label::Negative
-                };
                 let ex = Example {
                     label: l,
                     trial,
@@ -792,4 +839,23 @@ fn live(
         repeats: results.into_iter().map(|(r, _)| r).collect(),
         state,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn clear_labels_make_no_example_of_a_partial_failure() {
+        // Five repeats: 2 of 5 is no example under `Clear`, a negative
+        // under `Majority`; 0 of 5 is a negative and 3 of 5 a positive
+        // under both; a single run is labelled as it ends.
+        assert_eq!(label_of(0.4, 5, Labels::Clear), None);
+        assert_eq!(label_of(0.4, 5, Labels::Majority), Some(Label::Negative));
+        assert_eq!(label_of(0.0, 5, Labels::Clear), Some(Label::Negative));
+        assert_eq!(label_of(0.6, 5, Labels::Clear), Some(Label::Positive));
+        assert_eq!(label_of(0.6, 5, Labels::Majority), Some(Label::Positive));
+        assert_eq!(label_of(0.0, 1, Labels::Clear), Some(Label::Negative));
+        assert_eq!(label_of(1.0, 1, Labels::Clear), Some(Label::Positive));
+    }
 }
