@@ -110,6 +110,9 @@ pub const PREDICATES: &[(&str, usize)] = &[
     ("format", 2),
     ("statistics", 2),
     ("must_be", 2),
+    ("bagof", 3),
+    ("setof", 3),
+    ("listing", 1),
 ];
 
 /// The library predicates of `stdlib/lists.fab`, which the engine loads into

@@ -137,6 +137,53 @@ Corrected example:
 Or rename the file to `colours.fab` to use faber's declarations."#,
     },
     CodeInfo {
+        code: "E0006",
+        title: "source file is not valid UTF-8",
+        explanation: r#"faber reads source files (`.fab`, `.pl`, `.pddl`) as UTF-8. This file
+holds a byte that cannot start or continue a UTF-8 character, usually
+because an editor saved it in another encoding (Latin-1, Windows-1252).
+The message gives the offset and the line of the first bad byte; the
+line is shown with that byte replaced by `�`.
+
+Erroneous example (`\xE9` stands for the one byte 0xE9, Latin-1's `é`):
+
+    % caf\xE9 and tea
+    sort drink = coffee | tea;
+
+Corrected example:
+
+    % café and tea
+    sort drink = coffee | tea;
+
+Save the file as UTF-8; `iconv -f latin1 -t utf-8` converts one."#,
+    },
+    CodeInfo {
+        code: "E0009",
+        title: "nesting too deep",
+        explanation: r#"A term or expression nests deeper than the reader accepts: 500
+levels. Each pair of brackets counts, as does each compound, each prefix
+operator (`- - - 1`), each operator of a chain (`1 + 1 + … + 1` is `+`/2
+nested once per `+`) and each element of a list (a chain of cells). The
+error points where the nesting passes the limit; that item is left out
+and the rest of the file is checked. The later stages walk terms by their
+nesting, and the bound keeps them within their stack. A clause body is a
+flat list of goals: it may have any number of them.
+
+Erroneous example (`[…]` stands for 501 nested pairs of brackets):
+
+    derived deep(x: object);
+    deep(X) :- X = […].
+
+Corrected example:
+
+    derived deep(x: object);
+    deep(X) :- X = [[[a]]].
+
+For a longer list or a deeper term, build it when the program runs (e.g.
+with `numlist/3` or a recursive predicate): the engine has no such
+limit."#,
+    },
+    CodeInfo {
         code: "E0101",
         title: "unknown module",
         explanation: r#"A `use` names a module that does not exist. `use std::NAME;` loads a
@@ -2456,10 +2503,12 @@ end of the line, so a parenthesis after `;` does not count."#,
         explanation: r#"faber reads STRIPS PDDL with `:typing`, `:negative-preconditions` and
 `:equality`, plus domain constants, ADL conditions (`or`, `imply`,
 `exists`, `forall`) in preconditions, goals and `(:derived …)` rules, and
-`:derived-predicates`. Union types (`either`), conditional effects
-(`when`), universal effects (`forall` in an `:effect`), numeric fluents
-(`:functions`, `increase`) and durative actions are reported here rather
-than dropped, because dropping them would change which plans are valid.
+`:derived-predicates`, and conditional and universal effects (`when`,
+`forall` in an `:effect`). Union types (`either`), numeric fluents
+(`:functions`, `increase`), durative actions, and a connective or
+quantifier where only an atom may be (`(not (exists …))` as an effect) are
+reported here rather than dropped, because dropping them would change
+which plans are valid.
 
 Erroneous example:
 
@@ -2704,14 +2753,14 @@ fluent by removing its rules."#,
     CodeInfo {
         code: "W0801",
         title: "PDDL requirement not implemented",
-        explanation: r#"The domain declares a requirement (for example `:adl` or
+        explanation: r#"The domain declares a requirement (for example `:fluents` or
 `:action-costs`) that faber does not implement. The domain is still
 read: many domains declare more than they use. A construct that
 actually needs the requirement is an `E0802` error where it occurs.
 
 Erroneous example:
 
-    (define (domain bw) (:requirements :strips :adl)
+    (define (domain bw) (:requirements :strips :fluents)
       (:predicates (clear ?x)))
 
 Corrected example:
@@ -2984,6 +3033,9 @@ mod tests {
             let (_, diags) = crate::prolog::parse_program(&sources, file, &mut symbols);
             return diags.iter().map(|d| d.code).collect();
         }
+        // E0009's example needs brackets past the limit: `[…]` stands for them.
+        let deep = |n: u32| format!("{}a{}", "[".repeat(n as usize), "]".repeat(n as usize));
+        let text = text.replace("[…]", &deep(crate::syntax::MAX_NESTING + 1));
         let root = sources.add("example.fab", text);
         let crate::Reported {
             value: _,
@@ -3034,7 +3086,8 @@ mod tests {
     /// (the corrected one) reports nothing at all.
     #[test]
     fn examples_report_their_code_and_fixes_are_clean() {
-        let wrong = run_examples(LANGUAGE, &[], reported);
+        // E0006 (a file that is not UTF-8) is the driver's, which reads files.
+        let wrong = run_examples(LANGUAGE, &["E0006"], reported);
         assert!(wrong.is_empty(), "{}", wrong.join("\n"));
     }
 

@@ -416,7 +416,9 @@ struct Side {
 impl Side {
     fn new(c: &ir::Clause, s: &Interner) -> Side {
         let mut all: Vec<&ir::Term> = vec![&c.head];
-        conjuncts(&c.body, s, &mut all);
+        for g in &c.body {
+            conjuncts(g, s, &mut all);
+        }
         // The clause as AST names its variables once for all its literals.
         let names = VarNames::Table(&c.var_names);
         let ast = unlower::clause(c, s, names);
@@ -450,9 +452,9 @@ impl Side {
 /// The conjuncts of an AST body, as [`conjuncts`] splits the IR's.
 fn ast_conjuncts<'t>(t: &'t crate::ast::Term, out: &mut Vec<&'t crate::ast::Term>) {
     match &t.kind {
-        crate::ast::TermKind::Compound { functor, args } if functor == "," && args.len() == 2 => {
-            ast_conjuncts(&args[0], out);
-            ast_conjuncts(&args[1], out);
+        // The reader's conjunction is one `,` with a goal per argument.
+        crate::ast::TermKind::Compound { functor, args } if functor == "," && args.len() >= 2 => {
+            args.iter().for_each(|a| ast_conjuncts(a, out));
         }
         crate::ast::TermKind::Atom(a) if a == "true" => {}
         _ => out.push(t),

@@ -47,7 +47,9 @@ pub fn compile(
         diagnostics: mut more,
     } = check::check(&program);
     diags.append(&mut more);
-    if let Some(d) = &domain {
+    let mut domain = domain;
+    if let Some(d) = &mut domain {
+        d.files = sources.iter().map(|(_, f)| f.name.clone()).collect();
         debug_assert_eq!(
             d.check_invariants(),
             Vec::<String>::new(),

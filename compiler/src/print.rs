@@ -1339,6 +1339,19 @@ fn compound(functor: &str, args: &[Term]) -> (String, u16, Assoc) {
             Assoc::None,
         );
     }
+    if functor == "," && args.len() >= 2 {
+        // A goal is bare below `,`'s priority; a conjunction on the left
+        // of another is bracketed.
+        let mut goals = Vec::new();
+        let (last, init) = args.split_last().expect("two or more arguments");
+        goals.extend(init);
+        conjuncts(last, &mut goals);
+        let parts: Vec<String> = goals
+            .iter()
+            .map(|g| operand(g, 1000, Assoc::Right, Side::Left))
+            .collect();
+        return (parts.join(", "), 1000, Assoc::Right);
+    }
     if let ([a, b], Some((level, assoc))) = (args, infix(functor)) {
         let l = operand(a, level, assoc, Side::Left);
         let r = operand(b, level, assoc, Side::Right);
@@ -1419,25 +1432,30 @@ fn float(f: f64) -> String {
 }
 
 /// The alternatives of a disjunction, in order.
-fn disjuncts<'t>(t: &'t Term, out: &mut Vec<&'t Term>) {
-    match &t.kind {
-        TermKind::Compound { functor, args } if functor == ";" && args.len() == 2 => {
-            out.push(&args[0]);
-            disjuncts(&args[1], out);
-        }
-        _ => out.push(t),
+fn disjuncts<'t>(mut t: &'t Term, out: &mut Vec<&'t Term>) {
+    while let TermKind::Compound { functor, args } = &t.kind
+        && functor == ";"
+        && args.len() == 2
+    {
+        out.push(&args[0]);
+        t = &args[1];
     }
+    out.push(t);
 }
 
-/// The goals of a conjunction, in order.
-fn conjuncts<'t>(t: &'t Term, out: &mut Vec<&'t Term>) {
-    match &t.kind {
-        TermKind::Compound { functor, args } if functor == "," && args.len() == 2 => {
-            out.push(&args[0]);
-            conjuncts(&args[1], out);
-        }
-        _ => out.push(t),
+/// The goals of a conjunction, in order: the arguments of a `,` of any
+/// arity (the reader makes one `,` of a chain), and of nested `,`/2 on its
+/// right, as other producers of trees write chains.
+fn conjuncts<'t>(mut t: &'t Term, out: &mut Vec<&'t Term>) {
+    while let TermKind::Compound { functor, args } = &t.kind
+        && functor == ","
+        && args.len() >= 2
+    {
+        let (last, init) = args.split_last().expect("two or more arguments");
+        out.extend(init);
+        t = last;
     }
+    out.push(t);
 }
 
 #[cfg(test)]

@@ -21,7 +21,7 @@ pub fn parse_program(
     symbols: &mut Interner,
 ) -> (Vec<Clause>, Vec<Diagnostic>) {
     let text = &sources.get(file).text;
-    let (module, mut diags) = syntax::parse(file, text);
+    let (module, mut diags) = syntax::parse_prolog(file, text);
     let mut clauses = Vec::new();
     for item in &module.items {
         match item {
@@ -33,8 +33,8 @@ pub fn parse_program(
                 let mut lw = TermLowerer::new(symbols);
                 let head = lw.lower(&c.head);
                 let body = match &c.body {
-                    Some(b) => lw.lower(b),
-                    None => Term::Atom(lw.intern("true")),
+                    Some(b) => lw.lower_body(b),
+                    None => Vec::new(),
                 };
                 clauses.push(Clause {
                     head,

@@ -67,6 +67,17 @@ impl<'a> TermLowerer<'a> {
             TermKind::Int(i) => Term::Int(*i),
             TermKind::Float(f) => Term::Float(*f),
             TermKind::Str(s) => Term::Str(s.clone()),
+            // The reader's conjunction of any length is `,`/2 nested to the
+            // right, as in Prolog.
+            TermKind::Compound { functor, args } if functor == "," && args.len() > 2 => {
+                let f = self.symbols.intern(functor);
+                let mut goals: Vec<Term> = args.iter().map(|a| self.lower(a)).collect();
+                let mut acc = goals.pop().expect("more than two arguments");
+                while let Some(g) = goals.pop() {
+                    acc = Term::Compound(f, vec![g, acc]);
+                }
+                acc
+            }
             TermKind::Compound { functor, args } => {
                 let f = self.symbols.intern(functor);
                 Term::Compound(f, args.iter().map(|a| self.lower(a)).collect())
@@ -84,6 +95,27 @@ impl<'a> TermLowerer<'a> {
                 acc
             }
         }
+    }
+
+    /// Lowers a clause body to its goals, in order: the arguments of a
+    /// conjunction (`,` of any arity, and `,`/2 nested on its right), or
+    /// the one goal; none for `true` (a fact).
+    pub fn lower_body(&mut self, t: &ast::Term) -> Vec<Term> {
+        if matches!(&t.kind, TermKind::Atom(a) if a == "true") {
+            return Vec::new();
+        }
+        let mut goals = Vec::new();
+        let mut t = t;
+        while let TermKind::Compound { functor, args } = &t.kind
+            && functor == ","
+            && args.len() >= 2
+        {
+            let (last, init) = args.split_last().expect("two or more arguments");
+            goals.extend(init.iter().map(|g| self.lower(g)));
+            t = last;
+        }
+        goals.push(self.lower(t));
+        goals
     }
 
     /// The variable names by number (consumes the lowerer).

@@ -27,13 +27,23 @@ pub enum VarNames<'a> {
     Table(&'a [Symbol]),
 }
 
-/// A clause as AST: a fact when its body is `true`.
+/// A clause as AST: a fact when it has no goals; a body of several goals
+/// is one `,` with a goal per argument, as the reader makes it.
 pub fn clause(c: &ir::Clause, symbols: &Interner, names: VarNames) -> ast::Clause {
-    let mut u = Unlowerer::new(symbols, names, &[&c.head, &c.body]);
+    let terms: Vec<&ir::Term> = std::iter::once(&c.head).chain(&c.body).collect();
+    let mut u = Unlowerer::new(symbols, names, &terms);
     let head = u.term(&c.head);
-    let body = match &c.body {
-        ir::Term::Atom(a) if symbols.name(*a) == "true" => None,
-        b => Some(u.term(b)),
+    let mut goals: Vec<ast::Term> = c.body.iter().map(|g| u.term(g)).collect();
+    let body = match goals.len() {
+        0 => None,
+        1 => goals.pop(),
+        _ => Some(ast::Term {
+            kind: TermKind::Compound {
+                functor: ",".into(),
+                args: goals,
+            },
+            span: DUMMY,
+        }),
     };
     ast::Clause {
         head,
@@ -191,13 +201,12 @@ mod tests {
 
     #[test]
     fn letters_skip_given_names_and_singletons_are_anonymous() {
-        let (mut symbols, s) = syms(&["p", "A", "_"]);
+        let (symbols, s) = syms(&["p", "A", "_"]);
         // p(V0, V1, V1, V2, V2): V0 once, V1 named A, V2 unnamed.
         let head = ir::Term::Compound(s[0], [0, 1, 1, 2, 2].map(ir::Term::Var).to_vec());
-        let truth = symbols.intern("true");
         let c = ir::Clause {
             head,
-            body: ir::Term::Atom(truth),
+            body: Vec::new(),
             var_names: vec![s[2], s[1], s[2]],
             span: None,
         };

@@ -11,7 +11,8 @@
 //! is a fixed point. The generator is seeded: the same inputs every run.
 //! The run's statistics must stay in stated ranges (the mutants must still
 //! exercise both the error paths and the clean path), and every assertion
-//! message shows them.
+//! message shows them. Deep and long generated inputs (issue 12) go
+//! through the same checks on a 2 MiB stack.
 
 use faber_compiler::resolve::{Loader, NoFiles};
 use faber_compiler::testing::{Outcome, check_invariants};
@@ -184,6 +185,80 @@ impl Loader for Corpus<'_> {
             .find(|(p, _)| p.ends_with(&format!("/{name}")))
             .map(|(p, t)| (p.clone(), t.clone()))
             .ok_or_else(|| format!("no file `{path}`"))
+    }
+}
+
+/// Inputs at ten times the sizes of issue 12's crashes, each with a good
+/// item after it: a body of 200,000 goals (must parse cleanly and print
+/// to a fixed point), a `1 + 1 + …` of 500,000 terms, 500,000 prefix `-`,
+/// a spatial sum of 500,000 terms, a list of 200,000 elements and
+/// 1,000,000 nested `(`, `[`, `{` and `f(` (each one "nesting too deep"
+/// error). `true` for the inputs that must parse cleanly.
+fn deep_inputs() -> Vec<(String, bool)> {
+    let decl = "object a: object;\nderived p(x: object);\nderived r(x: number);\n";
+    let nested = |open: &str, close: &str| {
+        let n = 1_000_000;
+        (
+            format!(
+                "{decl}p(X) :- X = {}a{}.\np(a).\n",
+                open.repeat(n),
+                close.repeat(n)
+            ),
+            false,
+        )
+    };
+    vec![
+        (
+            format!(
+                "{decl}p(X) :- {}.\np(a).\n",
+                vec!["p(X)"; 200_000].join(", ")
+            ),
+            true,
+        ),
+        (
+            format!("{decl}r(X) :- X is 1{}.\np(a).\n", " + 1".repeat(500_000)),
+            false,
+        ),
+        (
+            format!("{decl}r(X) :- X is {}1.\np(a).\n", "- ".repeat(500_000)),
+            false,
+        ),
+        (
+            format!(
+                "spatial s(a: object, b: object) {{\n    a.xmin{} <= b.xmax;\n}}\np(a).\n",
+                " + a.xmin".repeat(500_000)
+            ),
+            false,
+        ),
+        (
+            format!(
+                "{decl}p(X) :- X = [{}].\np(a).\n",
+                vec!["a"; 200_000].join(", ")
+            ),
+            false,
+        ),
+        nested("(", ")"),
+        nested("[", "]"),
+        nested("{", "}"),
+        nested("f(", ")"),
+    ]
+}
+
+#[test]
+fn deep_and_long_inputs_do_not_panic() {
+    for (i, (input, clean)) in deep_inputs().into_iter().enumerate() {
+        // A 2 MiB stack (the harness's default, made explicit): the depth
+        // bound, not a large stack, keeps every stage within it.
+        let outcome = std::thread::Builder::new()
+            .stack_size(2 << 20)
+            .spawn(move || check_invariants(&input, &mut NoFiles))
+            .expect("spawn")
+            .join()
+            .unwrap_or_else(|_| panic!("deep input {i} panicked or overflowed"));
+        let o = outcome.unwrap_or_else(|e| panic!("deep input {i}: {}", &e[..e.len().min(2000)]));
+        assert_eq!(o.parsed_clean, clean, "deep input {i}: {o:?}");
+        assert_eq!(o.parse_errors, !clean, "deep input {i}: {o:?}");
+        assert_eq!(o.check_errors, !clean, "deep input {i}: {o:?}");
     }
 }
 

@@ -65,7 +65,7 @@ fn parse_clause(text: &str) -> faber_compiler::ast::Clause {
 }
 
 /// A clause without its span, to compare what it says.
-fn meaning(c: &ir::Clause) -> (ir::Term, ir::Term, Vec<ir::Symbol>) {
+fn meaning(c: &ir::Clause) -> (ir::Term, Vec<ir::Term>, Vec<ir::Symbol>) {
     (c.head.clone(), c.body.clone(), c.var_names.clone())
 }
 

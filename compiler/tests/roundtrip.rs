@@ -323,12 +323,29 @@ mod arb {
         leaf().prop_recursive(4, 24, 3, |inner| {
             let t = inner.prop_map(|kind| Term { kind, span: DUMMY });
             prop_oneof![
-                (functor(), vec(t.clone(), 1..=3))
-                    .prop_map(|(functor, args)| TermKind::Compound { functor, args }),
+                (functor(), vec(t.clone(), 1..=3)).prop_map(|(functor, args)| conj(functor, args)),
                 (vec(t.clone(), 1..=3), option::of(t.prop_map(Box::new)))
                     .prop_map(|(items, tail)| TermKind::List { items, tail }),
             ]
         })
+    }
+
+    /// A compound, with a conjunction on the right of another merged into
+    /// it as the reader makes one `,` of a chain (`a, (b, c)` is `a, b, c`).
+    fn conj(functor: String, mut args: Vec<Term>) -> TermKind {
+        if functor == "," && args.len() >= 2 {
+            let last_is_conj = matches!(args.last().map(|t| &t.kind),
+                Some(TermKind::Compound { functor, args }) if functor == "," && args.len() >= 2);
+            if last_is_conj
+                && let Some(Term {
+                    kind: TermKind::Compound { args: rest, .. },
+                    ..
+                }) = args.pop()
+            {
+                args.extend(rest);
+            }
+        }
+        TermKind::Compound { functor, args }
     }
 
     pub fn term() -> impl Strategy<Value = Term> {
@@ -353,6 +370,7 @@ mod arb {
     /// A clause with a long body, so that it is printed broken.
     fn long_clause() -> impl Strategy<Value = Clause> {
         (head(), vec(term(), 2..=12)).prop_map(|(head, goals)| {
+            // The reader's conjunction: one `,` with a goal per argument.
             let mut it = goals.into_iter().rev();
             let mut body = it.next().unwrap_or(Term {
                 kind: TermKind::Atom("true".into()),
@@ -360,10 +378,7 @@ mod arb {
             });
             for g in it {
                 body = Term {
-                    kind: TermKind::Compound {
-                        functor: ",".into(),
-                        args: vec![g, body],
-                    },
+                    kind: conj(",".into(), vec![g, body]),
                     span: DUMMY,
                 };
             }

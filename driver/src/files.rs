@@ -3,6 +3,7 @@
 
 use crate::Error;
 use faber_compiler::resolve::{Loader, normalise_path};
+use faber_compiler::{Diagnostic, FileId, SourceMap, Span};
 use std::path::{Component, Path, PathBuf};
 
 /// Reads files from the file system: for `use "…"` (relative to the file
@@ -39,17 +40,94 @@ impl FsLoader {
         }
     }
 
-    /// Reads a file: its display name and its text.
+    /// Reads a file: its display name and its text. A file that is not
+    /// valid UTF-8 is an [`Error::Io`] naming the first bad byte's offset
+    /// and line.
     pub fn read(&self, path: &Path) -> Result<(String, String), Error> {
+        let name = self.display(path);
+        match self.read_bytes(path)? {
+            Ok(text) => Ok((name, text)),
+            Err(bad) => Err(Error::Io {
+                path: path.to_path_buf(),
+                error: std::io::Error::new(std::io::ErrorKind::InvalidData, bad.describe(None)),
+            }),
+        }
+    }
+
+    /// Reads a file into `sources`: its id, and the diagnostic `E0006` when
+    /// it is not valid UTF-8 (at the first bad byte, with its offset and
+    /// line; the file then holds its text with each bad sequence replaced
+    /// by U+FFFD, so that the diagnostic can show it). `Err` only when the
+    /// file cannot be read.
+    pub fn read_source(
+        &self,
+        sources: &mut SourceMap,
+        path: &Path,
+    ) -> Result<(FileId, Option<Diagnostic>), Error> {
+        let name = self.display(path);
+        Ok(match self.read_bytes(path)? {
+            Ok(text) => (sources.add(name, text), None),
+            Err(bad) => {
+                let message = bad.describe(Some(&name));
+                let text = String::from_utf8_lossy(&bad.bytes).into_owned();
+                let file = sources.add(name, text);
+                let at = bad.offset;
+                let d = Diagnostic::error(
+                    "E0006",
+                    Span::new(file, at, at + '\u{fffd}'.len_utf8()),
+                    message,
+                )
+                .with_primary_label(format!(
+                    "the byte 0x{:02X} is not UTF-8 here",
+                    bad.bytes[at]
+                ))
+                .with_help("save the file as UTF-8: faber reads no other encoding");
+                (file, Some(d))
+            }
+        })
+    }
+
+    /// A file's bytes as text, or where they are not UTF-8.
+    fn read_bytes(&self, path: &Path) -> Result<Result<String, NotUtf8>, Error> {
         let full = match &self.base {
             Some(b) => b.join(path),
             None => path.to_path_buf(),
         };
-        let text = std::fs::read_to_string(full).map_err(|error| Error::Io {
+        let bytes = std::fs::read(full).map_err(|error| Error::Io {
             path: path.to_path_buf(),
             error,
         })?;
-        Ok((self.display(path), text))
+        Ok(String::from_utf8(bytes).map_err(|e| {
+            let offset = e.utf8_error().valid_up_to();
+            let bytes = e.into_bytes();
+            let line = bytes[..offset].iter().filter(|b| **b == b'\n').count() + 1;
+            NotUtf8 {
+                bytes,
+                offset,
+                line,
+            }
+        }))
+    }
+}
+
+/// A file's bytes that are not valid UTF-8, and where the first bad byte is.
+struct NotUtf8 {
+    bytes: Vec<u8>,
+    /// The first bad byte's offset.
+    offset: usize,
+    /// Its 1-based line.
+    line: usize,
+}
+
+impl NotUtf8 {
+    /// "`NAME` is not valid UTF-8: byte 0xE9 at offset 4 (line 1)"; without
+    /// a name (an IO error names its path) "not valid UTF-8: …".
+    fn describe(&self, name: Option<&str>) -> String {
+        let what = name.map_or_else(String::new, |n| format!("`{n}` is "));
+        format!(
+            "{what}not valid UTF-8: byte 0x{:02X} at offset {} (line {})",
+            self.bytes[self.offset], self.offset, self.line
+        )
     }
 }
 
@@ -178,6 +256,53 @@ mod tests {
             missing.as_ref().is_err_and(|e| e.starts_with("nope.fab: ")),
             "{missing:?}"
         );
+    }
+
+    /// The E0006 example of the language registry, its `\xE9` written as
+    /// the byte: the erroneous one is reported at that byte, with its offset
+    /// and line; the corrected one reads and compiles cleanly.
+    #[test]
+    fn a_file_that_is_not_utf8_is_e0006_at_its_first_bad_byte() {
+        let info = faber_compiler::codes::LANGUAGE
+            .iter()
+            .find(|c| c.code == "E0006")
+            .expect("E0006 is registered");
+        let blocks = faber_compiler::codes::examples(info.explanation);
+        let [bad, good, ..] = blocks.as_slice() else {
+            panic!("E0006 has two examples");
+        };
+        let bytes = |text: &str| -> Vec<u8> {
+            let (before, after) = text.split_once("\\xE9").unwrap_or((text, ""));
+            [before.as_bytes(), &[0xE9], after.as_bytes()].concat()
+        };
+        let dir = std::env::temp_dir().join(format!("faber-driver-u-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).expect("temp folder");
+        std::fs::write(dir.join("bad.fab"), bytes(&format!("\n{bad}"))).expect("writes");
+        std::fs::write(dir.join("good.fab"), good).expect("writes");
+        let loader = FsLoader::relative_to(&dir);
+        let mut sources = SourceMap::new();
+        let bad_read = loader.read_source(&mut sources, Path::new("bad.fab"));
+        let io = loader.read(Path::new("bad.fab"));
+        let mut good_loader = loader.clone();
+        let good_compiled =
+            crate::compile_file(&mut sources, &mut good_loader, Path::new("good.fab"));
+        let _ = std::fs::remove_dir_all(&dir);
+        let (file, d) = bad_read.expect("bad.fab reads");
+        let d = d.expect("bad.fab is not UTF-8");
+        assert_eq!(d.code, "E0006");
+        assert_eq!(
+            d.message,
+            "`bad.fab` is not valid UTF-8: byte 0xE9 at offset 6 (line 2)"
+        );
+        assert_eq!(sources.get(file).line_col(d.primary.start as usize), (2, 6));
+        assert!(
+            io.as_ref().is_err_and(|e| e
+                .to_string()
+                .ends_with("bad.fab: not valid UTF-8: byte 0xE9 at offset 6 (line 2)")),
+            "{io:?}"
+        );
+        let good = good_compiled.expect("good.fab reads");
+        assert!(good.diagnostics.is_empty(), "{:?}", good.diagnostics);
     }
 
     #[test]

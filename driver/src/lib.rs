@@ -3,7 +3,9 @@
 //!
 //! - [`FsLoader`]: files from the file system, for `use "…"` and for the
 //!   files a user names, with display names either as given or relative
-//!   to a base folder (machine-independent names for tests).
+//!   to a base folder (machine-independent names for tests); a source
+//!   file that is not UTF-8 is the diagnostic `E0006` at its first bad
+//!   byte ([`FsLoader::read_source`]).
 //! - [`fab_files`] (the `.fab` files under the paths named) and
 //!   [`write_atomic`] (a temporary file beside the target, then a rename).
 //! - [`compile_file`] and [`load_problem`]: a domain with the problem

@@ -25,8 +25,10 @@ pub fn compile_file(
     loader: &mut FsLoader,
     path: &Path,
 ) -> Result<faber_compiler::Reported<ir::Domain>, Error> {
-    let (name, text) = loader.read(path)?;
-    let root = sources.add(name, text);
+    let (root, not_utf8) = loader.read_source(sources, path)?;
+    if let Some(d) = not_utf8 {
+        return Ok(faber_compiler::Reported::failed(vec![d]));
+    }
     Ok(faber_compiler::compile(sources, root, loader))
 }
 
@@ -91,11 +93,14 @@ fn load_pddl(
     domain: &Path,
     problem: &Path,
 ) -> Result<Loaded, Error> {
-    let (dn, dt) = loader.read(domain)?;
-    let (pn, pt) = loader.read(problem)?;
-    let df = sources.add(dn, dt.clone());
-    let pf = sources.add(pn, pt.clone());
-    match pddl::read_ir(df, &dt, pf, &pt).into_result() {
+    let (df, bad_domain) = loader.read_source(sources, domain)?;
+    let (pf, bad_problem) = loader.read_source(sources, problem)?;
+    let not_utf8: Vec<Diagnostic> = bad_domain.into_iter().chain(bad_problem).collect();
+    if !not_utf8.is_empty() {
+        return Err(Error::Invalid(not_utf8));
+    }
+    let (dt, pt) = (&sources.get(df).text, &sources.get(pf).text);
+    match pddl::read_ir(df, dt, pf, pt).into_result() {
         Ok(((ir, names), warnings)) => Ok(Loaded {
             domain: ir,
             problem: 0,

@@ -20,6 +20,9 @@ pub struct Args {
     /// Print diagnostics as JSON.
     #[arg(long)]
     pub json: bool,
+    /// Indent the IR for reading by eye (compact, one line, by default).
+    #[arg(long)]
+    pub pretty: bool,
 }
 
 /// Runs `faber compile`.
@@ -28,7 +31,12 @@ pub fn run(args: &Args) -> Exit {
         Ok((d, _)) => d,
         Err(e) => return e,
     };
-    let json = match domain.to_json() {
+    let json = if args.pretty {
+        domain.to_json_pretty()
+    } else {
+        domain.to_json()
+    };
+    let json = match json {
         Ok(j) => j,
         Err(e) => return super::usage(format!("cannot serialise the IR: {e}")),
     };

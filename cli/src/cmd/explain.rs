@@ -1,4 +1,5 @@
-//! `faber explain CODE`: the long explanation of a diagnostic code.
+//! `faber explain [CODE]`: the long explanation of a diagnostic code, or
+//! the list of every code when none is given.
 //!
 //! Each crate that reports codes keeps its registry as a table of
 //! [`CodeInfo`] (one format, examples executed by each crate's tests):
@@ -13,13 +14,12 @@ use std::process::ExitCode;
 
 /// Arguments of `faber explain`.
 #[derive(clap::Args, Debug)]
-#[command(after_help = "Examples:\n  faber explain E0204\n  faber explain --list")]
+#[command(after_help = "Examples:\n  faber explain E0204\n  faber explain")]
 pub struct Args {
-    /// A code such as `E0204` or `W0001`.
-    #[arg(required_unless_present = "list")]
+    /// A code such as `E0204` or `W0001`; without one, every code is listed.
     pub code: Option<String>,
-    /// List every code with its title.
-    #[arg(long)]
+    /// List every code with its title (as when no code is given).
+    #[arg(long, conflicts_with = "code")]
     pub list: bool,
 }
 
@@ -44,13 +44,12 @@ fn lookup(code: &str) -> Option<&'static CodeInfo> {
 
 /// Runs `faber explain`.
 pub fn run(args: &Args) -> ExitCode {
-    if args.list {
+    let Some(code) = args.code.as_deref().filter(|_| !args.list) else {
         for c in all() {
             println!("{}  {}", c.code, c.title);
         }
         return ExitCode::SUCCESS;
-    }
-    let code = args.code.as_deref().unwrap_or_default();
+    };
     match lookup(code) {
         Some(c) => {
             println!("{}: {}\n\n{}", c.code, c.title, c.explanation.trim_end());

@@ -23,6 +23,20 @@
 //! that calls a hypothesis' concept without one gets a note saying so.
 //! `.pl` programs are Prolog: their goals are not sort-checked.
 //!
+//! Answers print as SWI-Prolog 9's top level prints them
+//! (`faber_logic::toplevel::format_answer`): one binding a line, `f(A, B)`
+//! and `[1, 2]` with SWI's spacing, cut at depth 10 (`[1, 2, 3, 4, 5, 6,
+//! 7, 8, 9|...]`) unless `--full`. A call of an unknown procedure at run time
+//! says what the database has: the arities the name is defined with
+//! (`` `app` takes 3 arguments, found 2 arguments ``) or a predicate of a
+//! similar name (`faber_logic::toplevel::error_diagnostic`).
+//!
+//! With `--json`, standard output is one JSON object whatever happens:
+//! `answers` (each binding's value as text), `count`, `more`, `output`,
+//! `error` (`null`, or its `code` — `null` for a usage problem —,
+//! `message`, and for an engine error its ISO `formal` term) and
+//! `diagnostics` (spans with line and column, as `faber check --json`).
+//!
 //! Exit codes: 0 at least one answer; 1 none (`false.`), or errors in the
 //! file, the state file or the goal; 2 an unreadable file, a missing state,
 //! or an engine error while answering (answers found before it are printed
@@ -61,6 +75,10 @@ pub struct QueryArgs {
     /// Print the answers as JSON.
     #[arg(long)]
     pub json: bool,
+    /// Print answers in full: SWI-Prolog's top level (and faber's, by
+    /// default) cuts them at depth 10 (`[1, 2, 3, 4, 5, 6, 7, 8, 9|...]`).
+    #[arg(long)]
+    pub full: bool,
     /// Inference limit (E0901 when exceeded).
     #[arg(long, default_value_t = 10_000_000)]
     pub max_steps: u64,
@@ -79,18 +97,27 @@ fn is_prolog(p: &Path) -> bool {
 /// returned too (for checking the goal and finding hypotheses).
 fn load(args: &QueryArgs) -> Result<(Database, Option<ir::Domain>), Exit> {
     if !is_prolog(&args.file) {
-        let (domain, _) = super::compile_domain(&args.file, args.json)?;
-        let db = super::database(&args.file, &domain)?;
+        let domain = compile(args, &args.file)?;
+        let db = Database::from_domain(&domain).map_err(|errs| {
+            let msg: Vec<String> = errs
+                .iter()
+                .map(|e| format!("{}: {e}", args.file.display()))
+                .collect();
+            fail_usage(args, msg.join("\n"))
+        })?;
         return Ok((db, Some(domain)));
     }
     if !args.hypothesis.is_empty() {
-        return Err(usage(format!(
-            "{}: `--hypothesis` needs a `.fab` file: a Prolog program has no hypotheses",
-            args.file.display()
-        )));
+        return Err(fail_usage(
+            args,
+            format!(
+                "{}: `--hypothesis` needs a `.fab` file: a Prolog program has no hypotheses",
+                args.file.display()
+            ),
+        ));
     }
     let text = std::fs::read_to_string(&args.file)
-        .map_err(|e| usage(format!("{}: {e}", args.file.display())))?;
+        .map_err(|e| fail_usage(args, format!("{}: {e}", args.file.display())))?;
     let mut sources = SourceMap::new();
     let file = sources.add(args.file.display().to_string(), text);
     let mut db = Database::new();
@@ -99,14 +126,81 @@ fn load(args: &QueryArgs) -> Result<(Database, Option<ir::Domain>), Exit> {
         print!("{}", report.output);
     }
     if loaded.has_errors() {
-        crate::render::emit(&sources, &loaded.diagnostics, args.json);
-        return Err(Exit::Finding);
+        return Err(fail_diags(args, &sources, &loaded.diagnostics));
     }
     if !loaded.diagnostics.is_empty() {
         // warnings go to standard error even with --json: stdout is the answers' JSON
         crate::render::emit(&sources, &loaded.diagnostics, false);
     }
     Ok((db, None))
+}
+
+/// Compiles a `.fab` file (FILE or `--state`): its warnings on standard
+/// error, its errors ending the command.
+fn compile(args: &QueryArgs, path: &Path) -> Result<ir::Domain, Exit> {
+    let mut sources = SourceMap::new();
+    let reported = super::compile_file(&mut sources, path).map_err(|e| fail_usage(args, e))?;
+    match reported.value {
+        Some(d) if !reported.has_errors() => {
+            crate::render::emit_some(&sources, &reported.diagnostics, false);
+            Ok(d)
+        }
+        _ => Err(fail_diags(args, &sources, &reported.diagnostics)),
+    }
+}
+
+/// The JSON object of `--json` (see the module docs).
+fn json_report(
+    answers: &[serde_json::Value],
+    count: usize,
+    more: bool,
+    output: &str,
+    error: serde_json::Value,
+    diagnostics: serde_json::Value,
+) {
+    let v = serde_json::json!({
+        "answers": answers,
+        "count": count,
+        "more": more,
+        "output": output,
+        "error": error,
+        "diagnostics": diagnostics,
+    });
+    println!("{}", serde_json::to_string_pretty(&v).unwrap_or_default());
+}
+
+/// Ends the command on diagnostics with errors (exit 1): rendered, or
+/// with `--json` the JSON object with the first error as `error`.
+fn fail_diags(args: &QueryArgs, sources: &SourceMap, diags: &[Diagnostic]) -> Exit {
+    if args.json {
+        let error = diags.iter().find(|d| d.is_error()).map_or(
+            serde_json::Value::Null,
+            |d| serde_json::json!({ "code": d.code, "message": d.message }),
+        );
+        json_report(
+            &[],
+            0,
+            false,
+            "",
+            error,
+            crate::render::to_json(sources, diags),
+        );
+    } else {
+        crate::render::emit(sources, diags, false);
+    }
+    Exit::Finding
+}
+
+/// Ends the command on a usage problem (exit 2): one line on standard
+/// error, or with `--json` the JSON object with a `null` code.
+fn fail_usage(args: &QueryArgs, msg: impl std::fmt::Display) -> Exit {
+    if args.json {
+        let error = serde_json::json!({ "code": null, "message": msg.to_string() });
+        json_report(&[], 0, false, "", error, serde_json::json!([]));
+        Exit::Usage
+    } else {
+        usage(msg)
+    }
 }
 
 /// Loads the clauses `--hypothesis` names (`CONCEPT.hs`, `CONCEPT.hg`).
@@ -116,9 +210,12 @@ fn load_hypotheses(args: &QueryArgs, db: &mut Database, d: &ir::Domain) -> Resul
             .rsplit_once('.')
             .filter(|(_, w)| *w == "hs" || *w == "hg")
         else {
-            return Err(usage(format!(
-                "`--hypothesis {spec}`: name a hypothesis' clause as `CONCEPT.hs` or `CONCEPT.hg`"
-            )));
+            return Err(fail_usage(
+                args,
+                format!(
+                    "`--hypothesis {spec}`: name a hypothesis' clause as `CONCEPT.hs` or `CONCEPT.hg`"
+                ),
+            ));
         };
         let Some(h) = d.hypotheses.iter().find(|h| d.name(h.concept) == name) else {
             let known: Vec<String> = d
@@ -131,17 +228,22 @@ fn load_hypotheses(args: &QueryArgs, db: &mut Database, d: &ir::Domain) -> Resul
             } else {
                 format!("it has {}", known.join(", "))
             };
-            return Err(usage(format!(
-                "{}: no hypothesis for `{name}`; {known}",
-                args.file.display()
-            )));
+            return Err(fail_usage(
+                args,
+                format!(
+                    "{}: no hypothesis for `{name}`; {known}",
+                    args.file.display()
+                ),
+            ));
         };
         let clause = if which == "hs" { &h.hs } else { &h.hg };
         let errors = db.consult(std::slice::from_ref(clause));
         if !errors.is_empty() {
-            for e in errors {
-                eprintln!("faber: {}: {spec}: {e}", args.file.display());
-            }
+            let msg: Vec<String> = errors
+                .iter()
+                .map(|e| format!("{}: {spec}: {e}", args.file.display()))
+                .collect();
+            fail_usage(args, msg.join("\n"));
             return Err(Exit::Finding);
         }
     }
@@ -199,11 +301,12 @@ fn goal_checks(args: &QueryArgs, d: &ir::Domain, goal: &Goal) -> bool {
         return true;
     };
     let diags = faber_compiler::check::check_goal(d, &term);
-    if !diags.is_empty() {
-        goal.emit(&diags, args.json);
-    }
     if diags.iter().any(Diagnostic::is_error) {
+        fail_diags(args, &goal.sources, &diags);
         return false;
+    }
+    if !diags.is_empty() {
+        goal.emit(&diags, false);
     }
     note_unloaded_concepts(args, d, &term);
     true
@@ -214,12 +317,12 @@ fn load_state(args: &QueryArgs, db: &mut Database) -> Result<Option<StateIndex>,
     let Some(path) = &args.state else {
         return Ok(None);
     };
-    let (d, _) = super::compile_domain(path, args.json)?;
+    let d = compile(args, path)?;
     let state = super::named_state(&d, args.state_name.as_deref())
-        .map_err(|what| usage(format!("{}: {what}", path.display())))?;
+        .map_err(|what| fail_usage(args, format!("{}: {what}", path.display())))?;
     StateIndex::from_state(db, state, &d.symbols)
         .map(Some)
-        .map_err(|e| usage(format!("{}: {e}", path.display())))
+        .map_err(|e| fail_usage(args, format!("{}: {e}", path.display())))
 }
 
 /// The goal as a source of its own, so that its diagnostics point into it.
@@ -254,16 +357,17 @@ struct Outcome {
 
 /// Prints the replies as a top level does (text mode) or collects them
 /// (`--json`).
-fn reply_all(db: &Database, session: &mut Session<'_>, json: bool) -> Outcome {
+fn reply_all(db: &Database, session: &mut Session<'_>, json: bool, full: bool) -> Outcome {
     let mut out = Outcome::default();
+    let depth = (!full).then_some(toplevel::ANSWER_MAX_DEPTH);
     for reply in session {
         match reply {
             Reply::Output(text) if json => out.output.push_str(&text),
             Reply::Output(text) => print!("{text}"),
             Reply::Answer { answer, last } => {
                 if !json {
-                    let end = if last { "." } else { " ;" };
-                    println!("{}{end}", toplevel::format_answer(db, &answer));
+                    let text = toplevel::format_answer_with(db, &answer, depth);
+                    println!("{text}{}", toplevel::answer_end(&text, last));
                 }
                 out.answers.push(answer_json(db, &answer));
             }
@@ -304,8 +408,7 @@ fn answer(args: &QueryArgs) -> Result<Exit, Exit> {
     let state = load_state(args, &mut db)?;
     let prepared = db.query_source(&goal.sources, goal.file);
     let Some(q) = prepared.value else {
-        goal.emit(&prepared.diagnostics, args.json);
-        return Err(Exit::Finding);
+        return Err(fail_diags(args, &goal.sources, &prepared.diagnostics));
     };
     let opts = Options {
         max_steps: Some(args.max_steps),
@@ -314,23 +417,31 @@ fn answer(args: &QueryArgs) -> Result<Exit, Exit> {
     };
     let mut session =
         Session::new(&db, &q, opts, state).with_limit(args.limit.unwrap_or(usize::MAX));
-    let out = reply_all(&db, &mut session, args.json);
+    let out = reply_all(&db, &mut session, args.json, args.full);
+    let diag = out
+        .error
+        .as_ref()
+        .map(|e| toplevel::error_diagnostic(&db, e, goal.span()));
     if args.json {
-        let err = out.error.as_ref().map(|e| {
-            serde_json::json!({ "code": e.code(), "message": e.to_string(), "formal": e.formal() })
-        });
-        let v = serde_json::json!({
-            "answers": out.answers,
-            "count": session.answers(),
-            "more": session.stopped_at_limit(),
-            "output": out.output,
-            "error": err,
-        });
-        println!("{}", serde_json::to_string_pretty(&v).unwrap_or_default());
+        let err = match (&out.error, &diag) {
+            (Some(e), Some(d)) => {
+                serde_json::json!({ "code": e.code(), "message": d.message, "formal": e.formal() })
+            }
+            _ => serde_json::Value::Null,
+        };
+        let diags = crate::render::to_json(&goal.sources, diag.as_slice());
+        json_report(
+            &out.answers,
+            session.answers(),
+            session.stopped_at_limit(),
+            &out.output,
+            err,
+            diags,
+        );
     }
-    if let Some(e) = out.error {
+    if let Some(d) = diag {
         if !args.json {
-            goal.emit(&[e.to_diagnostic(goal.span())], false);
+            goal.emit(&[d], false);
         }
         return Ok(Exit::Usage);
     }

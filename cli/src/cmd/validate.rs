@@ -2,7 +2,12 @@
 //!
 //! DOMAIN and PROBLEM are taken as by `faber plan` (faber or PDDL). PLAN is
 //! in PDDL plan format as any planner writes it (`(pick-up a)` per line,
-//! `;` comments, `0: (step)` numbering tolerated). Its steps are resolved
+//! `;` comments, `0: (step)` numbering tolerated), or `faber plan`'s own
+//! output (`plan for `P`:`, numbered steps `  1. (step)`, and its `length:`,
+//! `search:` and `time:` lines; or its `--json` object), so that `faber
+//! plan D P > plan.txt && faber validate D P plan.txt` works; its `length:`
+//! must match its steps, and `no plan for …` (a `status` other than
+//! `solved`) is reported as a plan file without a plan. Its steps are resolved
 //! against the domain first: an unknown action or object, or a wrong number
 //! of objects, is reported at its step (`E0808`). The plan is then replayed
 //! and reported at its first failing step: an object of the wrong sort
@@ -12,9 +17,9 @@
 
 use super::Exit;
 use crate::render::{emit_some, to_json};
-use faber_compiler::SourceMap;
 use faber_compiler::pddl::plan::read_plan;
 use faber_compiler::span::Span;
+use faber_compiler::{Diagnostic, SourceMap};
 use faber_driver::{FsLoader, load_problem};
 use faber_plan::{resolve, step_text, validate};
 use std::path::PathBuf;
@@ -23,17 +28,148 @@ use std::path::PathBuf;
 #[derive(clap::Args, Debug)]
 #[command(after_help = "Examples:\n  \
     faber validate domain.pddl p01.pddl p01.plan\n  \
-    faber validate domains/blocks/blocks.fab sussman sussman.plan")]
+    faber validate domains/blocks/blocks.fab sussman sussman.plan\n  \
+    faber plan domains/tube_pull/tube_pull.fab > plan.txt && faber validate domains/tube_pull/tube_pull.fab cube_out plan.txt")]
 pub struct Args {
     /// The domain: a `.fab` file or a PDDL domain.
     pub domain: PathBuf,
     /// The problem: a problem name in the `.fab` file, a `.fab` file, or a PDDL problem file.
     pub problem: String,
-    /// The plan, in PDDL plan format.
+    /// The plan: a PDDL plan file, or `faber plan`'s report (text or `--json`) saved as printed.
     pub plan: PathBuf,
     /// Print the result (or the diagnostics) as JSON.
     #[arg(long)]
     pub json: bool,
+}
+
+/// `faber plan`'s text output as a PDDL plan of the same length, byte for
+/// byte, so that spans point into the file as written: the summary lines
+/// blanked, `  1. (step)` numbered as `1: (step)`. `None` when the text is
+/// not `faber plan`'s (no `plan for `…`:` or `no plan for` line); an error
+/// for a report without a plan or a `length:` that is not its steps'.
+fn faber_plan_output(
+    file: faber_compiler::FileId,
+    text: &str,
+) -> Result<Option<String>, Box<Diagnostic>> {
+    let is_header = |l: &str| {
+        (l.starts_with("plan for `") && l.trim_end().ends_with("`:"))
+            || l.starts_with("no plan for `")
+    };
+    if text.trim_start().starts_with('{') {
+        return faber_plan_json(file, text);
+    }
+    if !text.lines().any(is_header) {
+        return Ok(None);
+    }
+    let mut out = String::with_capacity(text.len());
+    let mut steps = 0usize;
+    let mut length: Option<(usize, Span)> = None;
+    let mut offset = 0;
+    for raw in text.split_inclusive('\n') {
+        let start = offset;
+        offset += raw.len();
+        let line = raw.trim_end_matches(['\n', '\r']);
+        let trimmed = line.trim_start();
+        let lead = line.len() - trimmed.len();
+        let span = Span::new(file, start + lead, start + line.len());
+        if line.starts_with("no plan for `") {
+            return Err(Box::new(
+                Diagnostic::error("E0807", span, "this `faber plan` report has no plan")
+                    .with_primary_label("the planner found none")
+                    .with_help("validate a report that says `plan for …:`, or a PDDL plan file"),
+            ));
+        }
+        let numbered = trimmed
+            .split_once(". (")
+            .filter(|(n, _)| !n.is_empty() && n.bytes().all(|b| b.is_ascii_digit()));
+        if let Some((n, _)) = numbered {
+            steps += 1;
+            let dot = start + lead + n.len();
+            out.push_str(&raw[..dot - start]);
+            out.push(':');
+            out.push_str(&raw[dot - start + 1..]);
+            continue;
+        }
+        if let Some(k) = trimmed.strip_prefix("length: ") {
+            length = k.trim().parse().ok().map(|k| (k, span));
+        }
+        let summary = is_header(line)
+            || ["length: ", "search: ", "time: ", "cost: "]
+                .iter()
+                .any(|p| trimmed.starts_with(p));
+        if summary {
+            out.extend(raw.chars().flat_map(|c| {
+                let n = if c == '\n' || c == '\r' {
+                    0
+                } else {
+                    c.len_utf8()
+                };
+                std::iter::repeat_n(' ', n).chain((n == 0).then_some(c))
+            }));
+        } else {
+            out.push_str(raw);
+        }
+    }
+    if let Some((k, span)) = length
+        && k != steps
+    {
+        return Err(Box::new(
+            Diagnostic::error(
+                "E0807",
+                span,
+                format!("the report says `length: {k}` but lists {steps} step(s)"),
+            )
+            .with_primary_label(format!("{steps} step(s) above"))
+            .with_help("a step line may be missing or edited: plan again, or correct the steps"),
+        ));
+    }
+    Ok(Some(out))
+}
+
+/// `faber plan --json`'s object as a PDDL plan of the same length: each
+/// step of its `plan` kept where it is written (one a line, as `--json`
+/// prints them), everything else blanked. `None` when the text is not such
+/// an object; an error when its `status` is not `solved`.
+fn faber_plan_json(
+    file: faber_compiler::FileId,
+    text: &str,
+) -> Result<Option<String>, Box<Diagnostic>> {
+    let Ok(v) = serde_json::from_str::<serde_json::Value>(text) else {
+        return Ok(None);
+    };
+    let (Some(plan), Some(status)) = (
+        v.get("plan").and_then(|p| p.as_array()),
+        v.get("status").and_then(|s| s.as_str()),
+    ) else {
+        return Ok(None);
+    };
+    if status != "solved" {
+        let at = text.find("\"status\"").unwrap_or(0);
+        let span = Span::new(file, at, at + "\"status\"".len());
+        return Err(Box::new(
+            Diagnostic::error("E0807", span, "this `faber plan` report has no plan")
+                .with_primary_label(format!("status `{status}`"))
+                .with_help("validate a report that says `plan for …:`, or a PDDL plan file"),
+        ));
+    }
+    let mut out: Vec<u8> = text
+        .bytes()
+        .map(|b| if b == b'\n' || b == b'\r' { b } else { b' ' })
+        .collect();
+    let mut from = text.find("\"plan\"").unwrap_or(0);
+    for step in plan {
+        let Some(step) = step.as_str() else {
+            return Ok(None);
+        };
+        let quoted = format!("\"{step}\"");
+        let Some(at) = text[from..].find(&quoted).map(|i| i + from) else {
+            return Ok(None);
+        };
+        out[at + 1..at + 1 + step.len()].copy_from_slice(step.as_bytes());
+        from = at + quoted.len();
+    }
+    // only ASCII spaces replaced bytes outside the steps, which are whole
+    Ok(String::from_utf8(out).ok())
 }
 
 /// Runs `faber validate`.
@@ -50,7 +186,15 @@ pub fn run(args: &Args) -> Exit {
         Err(e) => return super::usage(e),
     };
     let file = sources.add(name, text.clone());
-    let written = match read_plan(file, &text).into_result() {
+    let plan_text = match faber_plan_output(file, &text) {
+        Ok(Some(t)) => t,
+        Ok(None) => text.clone(),
+        Err(diag) => {
+            emit_some(&sources, &[*diag], args.json);
+            return Exit::Finding;
+        }
+    };
+    let written = match read_plan(file, &plan_text).into_result() {
         Ok((s, _)) => s,
         Err(diags) => {
             emit_some(&sources, &diags, args.json);

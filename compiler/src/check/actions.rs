@@ -68,7 +68,7 @@ impl Checker<'_> {
             let Some(head) = ir_functor(&c.head) else {
                 continue;
             };
-            let is_fact = matches!(&c.body, ir::Term::Atom(a) if d.name(*a) == "true");
+            let is_fact = c.is_fact();
             match kind(head.0, head.1) {
                 Some(ir::PredKind::Fluent) if !is_fact => {
                     let Some(span) = c.span else { continue };
@@ -82,7 +82,9 @@ impl Checker<'_> {
                 }
                 Some(ir::PredKind::Derived) => {
                     let mut body = vec![];
-                    body_atoms(d, &c.body, false, &mut body);
+                    for g in &c.body {
+                        body_atoms(d, g, false, &mut body);
+                    }
                     for (b, negated) in body {
                         if kind(b.0, b.1) == Some(ir::PredKind::Derived) {
                             edges.push((head, b, negated));

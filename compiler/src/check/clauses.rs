@@ -82,11 +82,10 @@ impl Checker<'_> {
             .iter()
             .flat_map(|t| t.facts.clone())
             .collect();
-        let truth = ir::Term::Atom(self.sym("true"));
         for f in facts {
             self.domain.clauses.push(ir::Clause {
                 head: f,
-                body: truth.clone(),
+                body: Vec::new(),
                 var_names: vec![],
                 span: None,
             });
@@ -154,8 +153,8 @@ impl Checker<'_> {
         let mut lw = TermLowerer::new(&mut self.domain.symbols);
         let head = lw.lower(&c.head);
         let body = match &c.body {
-            Some(b) => lw.lower(b),
-            None => ir::Term::Atom(lw.intern("true")),
+            Some(b) => lw.lower_body(b),
+            None => Vec::new(),
         };
         Some(ir::Clause {
             head,
@@ -185,6 +184,13 @@ impl Checker<'_> {
     pub(super) fn goal(&mut self, t: &Term, uses: &mut VarUses) {
         match &t.kind {
             TermKind::Var(_) | TermKind::Anon => {}
+            // The reader's conjunction of any length: one `,`, a goal per
+            // argument (checked in a loop, not by recursion down a chain).
+            TermKind::Compound { functor, args } if functor == "," && args.len() > 2 => {
+                for a in args {
+                    self.goal(a, uses);
+                }
+            }
             TermKind::Atom(_) | TermKind::Compound { .. } => {
                 let Some((name, arity)) = callable(t) else {
                     return;

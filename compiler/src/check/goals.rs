@@ -196,10 +196,10 @@ impl Checker<'_> {
             return None;
         };
         let kind = self.domain.pred(pred).kind;
-        let by_rules = self.domain.clauses.iter().any(|cl| {
-            cl.head.key() == Some((self.domain.pred(pred).name, arity))
-                && !matches!(&cl.body, ir::Term::Atom(a) if self.domain.name(*a) == "true")
-        });
+        let by_rules =
+            self.domain.clauses.iter().any(|cl| {
+                cl.head.key() == Some((self.domain.pred(pred).name, arity)) && !cl.is_fact()
+            });
         if kind == ir::PredKind::Spatial && !has_scene {
             self.err(
                 "E0616",
@@ -227,12 +227,11 @@ impl Checker<'_> {
     /// The ground atoms true initially: the problem's `init:` and the
     /// domain's facts.
     fn initial_facts(&self, init: &[ir::Term]) -> Vec<ir::Term> {
-        let truth = self.domain.symbols.get("true");
         let facts = self
             .domain
             .clauses
             .iter()
-            .filter(|c| matches!(c.body, ir::Term::Atom(a) if Some(a) == truth))
+            .filter(|c| c.is_fact())
             .map(|c| c.head.clone());
         init.iter().cloned().chain(facts).collect()
     }

@@ -381,24 +381,29 @@ impl<'p> Checker<'p> {
         bar: ir::Bar,
         env: &[(String, f64)],
     ) -> Option<ir::Attachment> {
+        // The end, side and angle are each checked, so that one run reports
+        // every error of the attachment.
         let end = a.at.end();
-        if !matches!(end.name.as_str(), "front" | "back") {
+        let end_ok = matches!(end.name.as_str(), "front" | "back");
+        if !end_ok {
             self.err("E0507", end.span, format!("`{}` is not an end", end.name))
                 .help = Some("an end is `front` or `back`".into());
-            return None;
         }
         let side = match &a.side {
             AttachSide::Side(s) if matches!(s.name.as_str(), "left" | "right") => {
-                Some(s.name.as_str())
+                Some(Some(s.name.as_str()))
             }
             AttachSide::Side(s) => {
                 self.err("E0507", s.span, format!("`{}` is not a side", s.name))
                     .help = Some("a side is `left` or `right`, or the part lies `across`".into());
-                return None;
+                None
             }
-            AttachSide::Across(_) => None,
+            AttachSide::Across(_) => Some(None),
         };
-        let (class, degrees) = self.attach_angle(&a.angle, env)?;
+        let angle = self.attach_angle(&a.angle, env);
+        let (true, Some(side), Some((class, degrees))) = (end_ok, side, angle) else {
+            return None;
+        };
         let offset = self.attach_offset(&a.at, base, bar, env)?;
         let other = if end.name == "back" { "front" } else { "back" };
         let lean = match class {

@@ -113,12 +113,16 @@ impl<'p> Checker<'p> {
                         continue;
                     }
                     placed.push((object.name.clone(), *span));
-                    if let Some(p) = self.placement(object, props) {
+                    // The placement and its material are both checked, so
+                    // that every error of the entry is reported.
+                    let entry_errors = self.error_count();
+                    let p = self.placement(object, props);
+                    let m = self.material(props, &["at", "size", "yaw", "mass", "shape"]);
+                    if let Some(p) = p
+                        && self.error_count() == entry_errors
+                    {
                         scene.placements.push(p);
-                        own.push((
-                            self.material(props, &["at", "size", "yaw", "mass", "shape"]),
-                            *span,
-                        ));
+                        own.push((m, *span));
                     }
                 }
             }
@@ -148,21 +152,27 @@ impl<'p> Checker<'p> {
             yaw: 0.0,
             span: Some(span),
         };
+        // Every property is checked, so that one run reports each error.
+        let before = self.error_count();
         if path.is_empty() {
             self.err("E0512", span, "the robot's URDF file name is empty");
-            return None;
         }
         for p in props {
             match p.key.name.as_str() {
-                "at" => robot.position = self.tuple3(&p.value, "a position (x, y, z)")?,
-                "yaw" => robot.yaw = self.num(&p.value, "a yaw in degrees")?,
-                _ => {
-                    self.unknown_key(&p.key, &["at", "yaw"]);
-                    return None;
+                "at" => {
+                    if let Some(v) = self.tuple3(&p.value, "a position (x, y, z)") {
+                        robot.position = v;
+                    }
                 }
+                "yaw" => {
+                    if let Some(v) = self.num(&p.value, "a yaw in degrees") {
+                        robot.yaw = v;
+                    }
+                }
+                _ => self.unknown_key(&p.key, &["at", "yaw"]),
             }
         }
-        Some(robot)
+        (self.error_count() == before).then_some(robot)
     }
 
     fn camera(&mut self, name: &Ident, props: &[Prop]) -> Option<ir::Camera> {
@@ -173,11 +183,19 @@ impl<'p> Checker<'p> {
             noise: None,
             fov: ir::DEFAULT_FOV,
         };
+        // Every property is checked, so that one run reports each error.
+        let before = self.error_count();
         for p in props {
             match p.key.name.as_str() {
-                "at" => cam.position = self.tuple3(&p.value, "a position (x, y, z)")?,
+                "at" => {
+                    if let Some(v) = self.tuple3(&p.value, "a position (x, y, z)") {
+                        cam.position = v;
+                    }
+                }
                 "resolution" => {
-                    let v = self.tuple(&p.value, 2, "a resolution (width, height)")?;
+                    let Some(v) = self.tuple(&p.value, 2, "a resolution (width, height)") else {
+                        continue;
+                    };
                     if v.iter()
                         .any(|x| *x < 1.0 || x.fract() != 0.0 || *x > 8192.0)
                     {
@@ -186,30 +204,29 @@ impl<'p> Checker<'p> {
                             p.value.span(),
                             "a resolution is two whole numbers of pixels between 1 and 8192",
                         );
-                        return None;
+                        continue;
                     }
                     cam.resolution = [v[0] as u32, v[1] as u32];
                 }
-                "noise" => cam.noise = Some(self.noise(&p.value)?),
+                "noise" => cam.noise = self.noise(&p.value),
                 "fov" => {
-                    let f = self.num(&p.value, "a field of view in degrees")?;
+                    let Some(f) = self.num(&p.value, "a field of view in degrees") else {
+                        continue;
+                    };
                     if !(1.0..=170.0).contains(&f) {
                         self.err(
                             "E0512",
                             p.value.span(),
                             "a field of view is between 1 and 170 degrees",
                         );
-                        return None;
+                        continue;
                     }
                     cam.fov = f;
                 }
-                _ => {
-                    self.unknown_key(&p.key, &["at", "resolution", "noise", "fov"]);
-                    return None;
-                }
+                _ => self.unknown_key(&p.key, &["at", "resolution", "noise", "fov"]),
             }
         }
-        Some(cam)
+        (self.error_count() == before).then_some(cam)
     }
 
     fn placement(&mut self, object: &Ident, props: &[Prop]) -> Option<ir::Placement> {
@@ -238,14 +255,21 @@ impl<'p> Checker<'p> {
             friction: ir::DEFAULT_FRICTION,
             restitution: ir::DEFAULT_RESTITUTION,
         };
+        // Every property is checked, so that one run reports each error;
+        // unknown ones are reported by `material`.
+        let before = self.error_count();
         let mut has_at = false;
+        let mut has_size = false;
         for prop in props {
             match prop.key.name.as_str() {
                 "at" => {
-                    p.position = self.tuple3(&prop.value, "a position (x, y, z)")?;
                     has_at = true;
+                    if let Some(v) = self.tuple3(&prop.value, "a position (x, y, z)") {
+                        p.position = v;
+                    }
                 }
                 "size" => {
+                    has_size = true;
                     if is_tool {
                         self.err(
                             "E0514",
@@ -255,61 +279,52 @@ impl<'p> Checker<'p> {
                                 object.name
                             ),
                         );
-                        return None;
+                        continue;
                     }
-                    let s = self.tuple3(&prop.value, "a size (x, y, z)")?;
+                    let Some(s) = self.tuple3(&prop.value, "a size (x, y, z)") else {
+                        continue;
+                    };
                     if s.iter().any(|v| *v <= 0.0) {
                         self.err("E0509", prop.value.span(), "sizes must be positive");
-                        return None;
+                        continue;
                     }
                     p.size = Some(s);
                 }
-                "yaw" => p.yaw = self.num(&prop.value, "an angle in degrees")?,
+                "yaw" => {
+                    if let Some(v) = self.num(&prop.value, "an angle in degrees") {
+                        p.yaw = v;
+                    }
+                }
                 "mass" => {
-                    let m = self.num(&prop.value, "a mass in kilograms")?;
+                    let Some(m) = self.num(&prop.value, "a mass in kilograms") else {
+                        continue;
+                    };
                     if m <= 0.0 {
                         self.err("E0512", prop.value.span(), "a mass must be positive");
-                        return None;
+                        continue;
                     }
                     p.mass = Some(m);
                 }
-                "shape" => {
-                    p.shape = match &prop.value {
-                        PropValue::Name(n) if n.name == "box" => ir::Shape::Box,
-                        PropValue::Call(f, args, _)
-                            if f.name == "tube" && args.len() == 1 && args[0].value > 0.0 =>
-                        {
-                            ir::Shape::Tube {
-                                wall: args[0].value,
-                            }
-                        }
-                        v => {
-                            self.err(
-                                "E0512",
-                                v.span(),
-                                "a shape is `box` or `tube(wall_thickness)`",
-                            );
-                            return None;
+                "shape" => match &prop.value {
+                    PropValue::Name(n) if n.name == "box" => p.shape = ir::Shape::Box,
+                    PropValue::Call(f, args, _)
+                        if f.name == "tube" && args.len() == 1 && args[0].value > 0.0 =>
+                    {
+                        p.shape = ir::Shape::Tube {
+                            wall: args[0].value,
                         }
                     }
-                }
-                // Read with the scene's defaults by `material`.
-                "friction" | "restitution" => {}
-                _ => {
-                    self.unknown_key(
-                        &prop.key,
-                        &[
-                            "at",
-                            "size",
-                            "yaw",
-                            "mass",
-                            "shape",
-                            "friction",
-                            "restitution",
-                        ],
-                    );
-                    return None;
-                }
+                    v => {
+                        self.err(
+                            "E0512",
+                            v.span(),
+                            "a shape is `box` or `tube(wall_thickness)`",
+                        );
+                    }
+                },
+                // Read with the scene's defaults by `material`, which also
+                // reports unknown properties.
+                _ => {}
             }
         }
         if !has_at {
@@ -318,15 +333,13 @@ impl<'p> Checker<'p> {
                 object.span,
                 format!("`{}` needs a position: `at (x, y, z)`", object.name),
             );
-            return None;
         }
-        if !is_tool && p.size.is_none() {
+        if !is_tool && !has_size {
             self.err(
                 "E0515",
                 object.span,
                 format!("`{}` needs a size: `size (x, y, z)`", object.name),
             );
-            return None;
         }
         if let (ir::Shape::Tube { wall }, Some(size)) = (p.shape, p.size)
             && 2.0 * wall >= size[0]
@@ -339,9 +352,8 @@ impl<'p> Checker<'p> {
                     object.name, size[0]
                 ),
             );
-            return None;
         }
-        Some(p)
+        (self.error_count() == before).then_some(p)
     }
 
     /// The `friction` and `restitution` of an entry; other keys are
@@ -375,7 +387,14 @@ impl<'p> Checker<'p> {
                     })
                 }
                 k if others.contains(&k) => {}
-                _ => self.unknown_key(&p.key, &["friction", "restitution"]),
+                _ => {
+                    let valid: Vec<&str> = others
+                        .iter()
+                        .copied()
+                        .chain(["friction", "restitution"])
+                        .collect();
+                    self.unknown_key(&p.key, &valid);
+                }
             }
         }
         m

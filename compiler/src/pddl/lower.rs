@@ -7,7 +7,8 @@
 //! predicates as [`PredKind::Derived`] with one clause per normalised rule
 //! (`head :- l1, l2, …` with `\+` for `not`, `=`/`\=` for equality, body
 //! variables numbered after the head's), action
-//! parameters as `Var(i)`, `=`/2 for equality), but its sort table starts
+//! parameters as `Var(i)`, `=`/2 for equality, conditional effects in
+//! [`ir::Domain::cond_effects`]), but its sort table starts
 //! at `object` (`SortId(0)`), without the checker's other built-in sorts.
 //!
 //! [`pddl_names`] keeps what the mangling of names lost: the PDDL spelling
@@ -164,6 +165,24 @@ pub fn lower(domain: &model::Domain, problem: Option<&model::Problem>) -> ir::Do
             span: Some(a.span),
         };
         out.actions.push(schema);
+        for e in &a.cond_effects {
+            let ce = ir::CondEffect {
+                action: out.actions.len() - 1,
+                vars: e
+                    .vars
+                    .iter()
+                    .map(|p| Param {
+                        name: l.symbols.intern(&p.name.name),
+                        sort: l.sort(&p.ty.name),
+                    })
+                    .collect(),
+                cond: e.cond.iter().map(|x| l.lit(x)).collect(),
+                add: e.add.iter().map(|x| l.atom(x)).collect(),
+                del: e.del.iter().map(|x| l.atom(x)).collect(),
+                span: Some(e.span),
+            };
+            out.cond_effects.push(ce);
+        }
     }
     let problem_rules = problem.map_or(&[][..], |p| &p.rules[..]);
     for r in domain.rules.iter().chain(problem_rules) {
@@ -219,14 +238,7 @@ impl Lower {
             span: r.span,
         };
         let head = self.atom(&head_atom);
-        let mut lits: Vec<Term> = r.body.iter().map(|x| self.goal(x)).collect();
-        let mut body = lits
-            .pop()
-            .unwrap_or_else(|| Term::Atom(self.symbols.intern("true")));
-        let and = self.symbols.intern(",");
-        while let Some(x) = lits.pop() {
-            body = Term::Compound(and, vec![x, body]);
-        }
+        let body: Vec<Term> = r.body.iter().map(|x| self.goal(x)).collect();
         let var_names = super::to_ast::var_names(r)
             .iter()
             .map(|n| self.symbols.intern(n))

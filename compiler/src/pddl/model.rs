@@ -4,6 +4,7 @@
 //! (see [`super::mangle`]); each [`Name`] keeps the text as written in the
 //! PDDL file too, so that export and messages can show it.
 
+pub use super::cond::Cond;
 use crate::span::Span;
 
 /// A name with its original PDDL spelling and its span.
@@ -113,7 +114,72 @@ pub struct Action {
     pub add: Vec<Atom>,
     /// Delete effects.
     pub del: Vec<Atom>,
+    /// Conditional and universal effects (`when`, `forall`), in order.
+    pub cond_effects: Vec<CondEffect>,
+    /// The action as written, before normalisation (for a validator that
+    /// gives ADL its meaning directly).
+    pub written: WrittenAction,
     /// The whole action.
+    pub span: Span,
+}
+
+/// An action's conditions and effects as written: ADL conditions whole.
+/// `Arg::Param(i)` is `vars[i]` everywhere (the parameters first).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct WrittenAction {
+    /// Every variable: parameters, then quantified ones, in reading order.
+    pub vars: Vec<Typed>,
+    /// The precondition.
+    pub pre: Option<Cond>,
+    /// The conditional and universal effects (the unconditional ones are
+    /// [`Action::add`] and [`Action::del`]).
+    pub effects: Vec<WrittenEffect>,
+}
+
+/// A conditional or universal effect as written.
+#[derive(Debug, Clone, PartialEq)]
+pub struct WrittenEffect {
+    /// The variables the enclosing `forall`s bind (indices into `vars`).
+    pub vars: Vec<usize>,
+    /// The `when` condition, if any.
+    pub cond: Option<Cond>,
+    /// Atoms made true.
+    pub add: Vec<Atom>,
+    /// Atoms made false.
+    pub del: Vec<Atom>,
+}
+
+/// A `(:derived …)` form as written.
+#[derive(Debug, Clone, PartialEq)]
+pub struct WrittenRule {
+    /// The derived predicate.
+    pub head: Name,
+    /// Its head variables, then the body's quantified ones.
+    pub vars: Vec<Typed>,
+    /// How many of `vars` are the head's.
+    pub arity: usize,
+    /// The body.
+    pub body: Cond,
+}
+
+/// One conditional effect, `(forall (?y …) (when CONDITION EFFECTS))`; a
+/// universal effect without `when` has no condition, and a `when` outside
+/// any `forall` no variables. In its atoms `Arg::Param(i)` is the action's
+/// parameter `i` below the parameter count, and `vars[i - count]` above.
+/// The condition is evaluated in the state before the action, as
+/// Fast Downward's translator keeps it: a conjunction of literals (a
+/// condition beyond that is the atom of a helper derived predicate).
+#[derive(Debug, Clone, PartialEq)]
+pub struct CondEffect {
+    /// The variables the enclosing `forall`s bind, typed.
+    pub vars: Vec<Typed>,
+    /// The condition's literals (`(and)` when empty).
+    pub cond: Vec<Lit>,
+    /// Atoms made true when the condition holds.
+    pub add: Vec<Atom>,
+    /// Atoms made false when the condition holds.
+    pub del: Vec<Atom>,
+    /// The `when` (or `forall`) form.
     pub span: Span,
 }
 
@@ -134,6 +200,8 @@ pub struct Domain {
     pub actions: Vec<Action>,
     /// The rules of derived predicates, helpers' included, in order.
     pub rules: Vec<Rule>,
+    /// The `(:derived …)` forms as written (no helpers).
+    pub written_rules: Vec<WrittenRule>,
     /// Static predicates the reader added to type a body variable no atom
     /// types (`(type_t ?x)` holds of each object of type `t`), with the
     /// type; each problem's `:init` gets their atoms.
@@ -161,8 +229,22 @@ pub struct Problem {
     pub predicates: Vec<PredSig>,
     /// Their rules.
     pub rules: Vec<Rule>,
+    /// The goal as written, with the variables its quantifiers bind.
+    pub written_goal: Option<(Cond, Vec<Typed>)>,
     /// The whole `(define …)`.
     pub span: Span,
+}
+
+impl Action {
+    /// Every atom an effect of the action adds or deletes, conditional
+    /// effects' included.
+    pub fn effect_atoms(&self) -> impl Iterator<Item = &Atom> {
+        self.add.iter().chain(&self.del).chain(
+            self.cond_effects
+                .iter()
+                .flat_map(|e| e.add.iter().chain(&e.del)),
+        )
+    }
 }
 
 impl Domain {

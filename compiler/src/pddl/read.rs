@@ -18,7 +18,10 @@
 
 use super::cond::{Cond, Normaliser, nnf};
 use super::mangle;
-use super::model::{Action, Arg, Atom, Domain, Lit, Name, PredSig, Problem, Rule, Typed};
+use super::model::{
+    Action, Arg, Atom, CondEffect, Domain, Lit, Name, PredSig, Problem, Rule, Typed, WrittenAction,
+    WrittenEffect, WrittenRule,
+};
 use super::sexp::{self, Sexp, SexpKind};
 use crate::diag::Diagnostic;
 use crate::span::{FileId, Span};
@@ -35,6 +38,8 @@ pub const SUPPORTED_REQUIREMENTS: &[&str] = &[
     ":universal-preconditions",
     ":quantified-preconditions",
     ":derived-predicates",
+    ":conditional-effects",
+    ":adl",
 ];
 
 /// Reads a domain file: the domain when it has no errors, and every
@@ -289,6 +294,7 @@ impl Reader {
             predicates: Vec::new(),
             actions: Vec::new(),
             rules: Vec::new(),
+            written_rules: Vec::new(),
             type_guards: Vec::new(),
             span: whole,
         };
@@ -405,12 +411,14 @@ impl Reader {
         let mut guards = Vec::new();
         let mut helpers = Vec::new();
         let mut rules = Vec::new();
+        let mut written_rules = Vec::new();
         for sec in &derived_forms {
             if let Some(head) = self.derived_head(sec, &d) {
                 for t in &head.1 {
                     check_ty(self, &t.ty);
                 }
-                let mut n = self.derived(sec, head, &d, &mut taken, &mut guards);
+                let mut n =
+                    self.derived(sec, head, &d, &mut taken, &mut guards, &mut written_rules);
                 rules.append(&mut n.rules);
                 helpers.append(&mut n.preds);
             }
@@ -432,12 +440,13 @@ impl Reader {
         }
         d.predicates.extend(helpers);
         d.rules = rules;
+        d.written_rules = written_rules;
         for (g, ty) in &guards {
             d.predicates.push(guard_sig(g, ty));
         }
         d.type_guards = guards;
         for a in &d.actions {
-            for e in a.add.iter().chain(&a.del) {
+            for e in a.effect_atoms() {
                 if d.predicate(&e.pred.name).is_some_and(|p| p.derived) {
                     self.derived_changed(e, "an action's effect");
                 }
@@ -448,7 +457,7 @@ impl Reader {
         let changed: Vec<String> = d
             .actions
             .iter()
-            .flat_map(|a| a.add.iter().chain(&a.del))
+            .flat_map(Action::effect_atoms)
             .map(|a| a.pred.name.clone())
             .collect();
         for p in &mut d.predicates {
@@ -532,6 +541,7 @@ impl Reader {
         d: &'d Domain,
         taken: &'d mut HashSet<String>,
         guards: &'d mut Vec<(Name, Name)>,
+        written: &mut Vec<WrittenRule>,
     ) -> Normaliser<'d> {
         let arity = vars.len();
         let mut scope = Scope {
@@ -542,6 +552,14 @@ impl Reader {
         };
         let body = sec.list().and_then(|l| l.get(2));
         let cond = body.and_then(|b| self.cond(b, &mut scope));
+        if let Some(c) = &cond {
+            written.push(WrittenRule {
+                head: head.clone(),
+                vars: scope.vars.clone(),
+                arity,
+                body: c.clone(),
+            });
+        }
         let mut n = Normaliser {
             domain: d,
             vars: scope.vars,
@@ -611,10 +629,11 @@ impl Reader {
             objects: None,
         };
         let cond = pre_form.and_then(|f| self.cond(f, &mut scope));
-        let mut add = Vec::new();
-        let mut del = Vec::new();
+        let cond_written = cond.clone();
+        let mut top = RawEffect::new(sec.span);
+        let mut raw = Vec::new();
         if let Some(f) = eff_form {
-            self.effect(f, &scope, &mut add, &mut del, None);
+            self.effect(f, &mut scope, &mut top, &mut raw);
         }
         let mut n = Normaliser {
             domain: d,
@@ -635,12 +654,33 @@ impl Reader {
             Some(c) => n.literals(c, params.len()),
             None => Vec::new(),
         };
+        let written = WrittenAction {
+            vars: n.vars.clone(),
+            pre: cond_written,
+            effects: raw
+                .iter()
+                .map(|r| WrittenEffect {
+                    vars: r.vars.clone(),
+                    cond: r.cond.as_ref().map(|(c, _)| c.clone()),
+                    add: r.add.clone(),
+                    del: r.del.clone(),
+                })
+                .collect(),
+        };
+        let prefix = std::mem::replace(&mut n.prefix, format!("{}_when", name.name));
+        let cond_effects = raw
+            .into_iter()
+            .map(|r| r.finish(params.len(), &mut n))
+            .collect();
+        n.prefix = prefix;
         let a = Action {
             name,
             params,
             pre,
-            add,
-            del,
+            add: top.add,
+            del: top.del,
+            cond_effects,
+            written,
             span: sec.span,
         };
         Some((a, n))
@@ -733,15 +773,16 @@ impl Reader {
         }
     }
 
-    /// Add and delete effects; `forall` is the universal effect around a
-    /// nested `when`, if any (the `when` is what is reported then).
+    /// Effects into `eff` (what holds in the current context: the whole
+    /// action, or a `forall` or `when` around), with each `forall` and
+    /// `when` a new [`RawEffect`] in `out` (its variables join the scope's
+    /// table).
     fn effect(
         &mut self,
         f: &Sexp,
-        scope: &Scope,
-        add: &mut Vec<Atom>,
-        del: &mut Vec<Atom>,
-        forall: Option<Span>,
+        scope: &mut Scope,
+        eff: &mut RawEffect,
+        out: &mut Vec<RawEffect>,
     ) {
         let Some(items) = f.list() else {
             self.err("E0806", f.span, "expected an effect `(…)`");
@@ -752,13 +793,13 @@ impl Reader {
             "" if items.is_empty() => {}
             "and" => {
                 for c in &items[1..] {
-                    self.effect(c, scope, add, del, forall);
+                    self.effect(c, scope, eff, out);
                 }
             }
             "not" => match items.get(1) {
                 Some(a) if items.len() == 2 && a.list().is_some() => {
                     if let Some(atom) = self.atom(a, scope) {
-                        del.push(atom);
+                        eff.del.push(atom);
                     }
                 }
                 _ => {
@@ -766,17 +807,47 @@ impl Reader {
                 }
             },
             "exists" | "or" | "imply" => self.unsupported(f, &format!("`{head}` in an effect")),
-            "forall" if contains_when(f) => {
-                if let Some(body) = items.get(2) {
-                    self.effect(body, scope, add, del, Some(f.span));
+            "forall" | "when" if eff.cond.is_some() => {
+                self.unsupported(f, &format!("`{head}` inside a conditional effect (`when`)"))
+            }
+            "forall" => {
+                let (Some(vl), Some(body), 3) = (items[1].list(), items.get(2), items.len()) else {
+                    self.err("E0806", f.span, "expected `(forall (?x - type …) EFFECT)`");
+                    return;
+                };
+                let typed = self.typed_list(vl, true);
+                let names: Vec<&Name> = typed.iter().map(|t| &t.name).collect();
+                self.check_unique("variable", &names);
+                self.check_types(&typed, scope);
+                let first = scope.vars.len();
+                let ids: Vec<usize> = (first..first + typed.len()).collect();
+                scope.vars.extend(typed);
+                let depth = scope.visible.len();
+                scope.visible.extend(&ids);
+                let mut inner = RawEffect::new(f.span);
+                inner.vars = eff.vars.iter().chain(&ids).copied().collect();
+                let at = out.len();
+                self.effect(body, scope, &mut inner, out);
+                scope.visible.truncate(depth);
+                if !inner.add.is_empty() || !inner.del.is_empty() {
+                    out.insert(at, inner);
                 }
             }
-            "forall" => self.unsupported(f, "a universal effect (`forall`)"),
             "when" => {
-                self.unsupported(f, "a conditional effect (`when`)");
-                if let (Some(outer), Some(d)) = (forall, self.diags.pop()) {
-                    self.diags
-                        .push(d.with_label(outer, "inside this universal effect (`forall`)"));
+                let (Some(c), Some(body), 3) = (items.get(1), items.get(2), items.len()) else {
+                    self.err("E0806", f.span, "expected `(when CONDITION EFFECT)`");
+                    return;
+                };
+                let scope_len = scope.vars.len();
+                let depth = scope.visible.len();
+                let cond = self.cond(c, scope);
+                scope.visible.truncate(depth);
+                let mut inner = RawEffect::new(f.span);
+                inner.vars = eff.vars.clone();
+                inner.cond = Some((cond.unwrap_or(Cond::And(vec![])), scope_len));
+                self.effect(body, scope, &mut inner, out);
+                if !inner.add.is_empty() || !inner.del.is_empty() {
+                    out.push(inner);
                 }
             }
             "increase" | "decrease" | "assign" | "scale-up" | "scale-down" => {
@@ -787,9 +858,25 @@ impl Reader {
                     if atom.pred.name == "=" {
                         self.err("E0806", f.span, "equality cannot be an effect");
                     } else {
-                        add.push(atom);
+                        eff.add.push(atom);
                     }
                 }
+            }
+        }
+    }
+
+    /// `E0803` for each quantified variable's unknown type.
+    fn check_types(&mut self, typed: &[Typed], scope: &Scope) {
+        for t in typed {
+            let known = t.ty.name == "object"
+                || scope.domain.types.iter().any(|u| u.name.name == t.ty.name);
+            if !known {
+                self.err(
+                    "E0803",
+                    t.ty.span,
+                    format!("unknown type `{}`", t.ty.original),
+                )
+                .help = Some("declare it in `(:types …)`".into());
             }
         }
     }
@@ -804,6 +891,13 @@ impl Reader {
             );
             return None;
         };
+        if matches!(
+            pred.original.as_str(),
+            "and" | "or" | "not" | "imply" | "exists" | "forall" | "when"
+        ) {
+            self.unsupported(f, &format!("`{}` where an atom must be", pred.original));
+            return None;
+        }
         let mut ok = true;
         let arity = if pred.original == "=" {
             if !scope
@@ -920,6 +1014,7 @@ impl Reader {
             goal: Vec::new(),
             predicates: Vec::new(),
             rules: Vec::new(),
+            written_goal: None,
             span: whole,
         };
         let mut init_form = None;
@@ -1013,6 +1108,7 @@ impl Reader {
         match goal_form {
             Some(g) if g.list().is_some() => {
                 if let Some(c) = self.cond(g, &mut scope) {
+                    p.written_goal = Some((c.clone(), scope.vars.clone()));
                     goal = self.goal(c, g.span, domain, &scope.vars, &mut p);
                 }
             }
@@ -1113,9 +1209,79 @@ fn guard_atoms(g: &Name, ty: &Name, d: &Domain, objects: &[Typed]) -> Vec<Atom> 
         .collect()
 }
 
-/// True when a `when` occurs anywhere inside the form.
-fn contains_when(f: &Sexp) -> bool {
-    f.is_form("when") || f.list().is_some_and(|l| l.iter().any(contains_when))
+/// A conditional effect as read: the enclosing `forall`s' variables and
+/// the `when`'s condition (with the size of the variable table before it:
+/// variables from there on are the condition's own) as indices into the
+/// action's table.
+struct RawEffect {
+    vars: Vec<usize>,
+    cond: Option<(Cond, usize)>,
+    add: Vec<Atom>,
+    del: Vec<Atom>,
+    span: Span,
+}
+
+impl RawEffect {
+    fn new(span: Span) -> RawEffect {
+        RawEffect {
+            vars: Vec::new(),
+            cond: None,
+            add: Vec::new(),
+            del: Vec::new(),
+            span,
+        }
+    }
+
+    /// The model's effect: the condition as literals (helpers of `n` for
+    /// more), variables renumbered after the action's `params` ones.
+    fn finish(self, params: usize, n: &mut Normaliser) -> CondEffect {
+        let RawEffect {
+            vars,
+            cond,
+            add,
+            del,
+            span,
+        } = self;
+        n.span = span;
+        let cond = match cond {
+            None => Vec::new(),
+            Some((c, _)) if c.is_simple() => {
+                let mut out = Vec::new();
+                c.literals(&mut out);
+                out
+            }
+            Some((c, scope)) => n.literals(c, scope),
+        };
+        let local = |i: usize| {
+            if i < params {
+                i
+            } else {
+                params + vars.iter().position(|&v| v == i).unwrap_or(0)
+            }
+        };
+        let renumber = |mut a: Atom| {
+            for x in &mut a.args {
+                if let Arg::Param(i, s) = x {
+                    *x = Arg::Param(local(*i), *s);
+                }
+            }
+            a
+        };
+        let cond = cond
+            .into_iter()
+            .map(|l| Lit {
+                atom: renumber(l.atom),
+                ..l
+            })
+            .collect();
+        CondEffect {
+            vars: vars.iter().map(|&v| n.vars[v].clone()).collect(),
+            cond,
+            add: add.into_iter().map(renumber).collect(),
+            del: del.into_iter().map(renumber).collect(),
+            span,
+        }
+    }
 }
 
 /// What names mean while reading atoms: the variables (parameters, then
@@ -1182,5 +1348,55 @@ mod tests {
             .expect_err("unknown object");
         assert_eq!(errs[0].code, "E0803");
         assert_eq!(&bad[errs[0].primary.range()], "c");
+    }
+
+    #[test]
+    fn conditional_effects_keep_their_variables_after_the_parameters() {
+        let text = "(define (domain d) (:requirements :adl)
+  (:types item box)
+  (:predicates (in ?x - item ?b - box) (here ?b - box) (lid ?b - box))
+  (:action move :parameters (?from ?to - box)
+    :precondition (exists (?y - item) (in ?y ?from))
+    :effect (and (here ?to) (not (here ?from))
+      (forall (?x - item) (when (and (in ?x ?from) (not (lid ?to))) (and (in ?x ?to) (not (in ?x ?from)))))
+      (when (exists (?x - item) (in ?x ?to)) (lid ?to)))))";
+        let (d, _) = read_domain(FileId(0), text).into_result().expect("reads");
+        let a = &d.actions[0];
+        assert_eq!((a.add.len(), a.del.len()), (1, 1));
+        let [e1, e2] = a.cond_effects.as_slice() else {
+            panic!("{:#?}", a.cond_effects)
+        };
+        // `?x` is variable 2, after the two parameters (the precondition's
+        // `?y` is not among the effect's variables).
+        assert_eq!(e1.vars.len(), 1);
+        assert_eq!(e1.vars[0].name.name, "x");
+        assert_eq!(e1.cond.len(), 2);
+        assert_eq!(
+            e1.cond[0].atom.args[0],
+            Arg::Param(2, e1.cond[0].atom.args[0].span())
+        );
+        assert!(!e1.cond[1].positive);
+        assert_eq!((e1.add.len(), e1.del.len()), (1, 1));
+        // A quantified condition becomes a helper over the parameters.
+        assert!(e2.vars.is_empty());
+        assert_eq!(e2.cond.len(), 1);
+        assert_eq!(e2.cond[0].atom.pred.name, "move_when_pre_1");
+        assert!(d.predicate("move_when_pre_1").is_some_and(|p| p.derived));
+        // Predicates changed only by conditional effects are fluents.
+        assert!(d.predicate("lid").is_some_and(|p| !p.is_static));
+    }
+
+    #[test]
+    fn a_quantifier_where_an_atom_must_be_is_e0802_not_an_unknown_predicate() {
+        let text = DOMAIN.replace(
+            "(not (handempty))",
+            "(not (exists (?y - block) (on ?y ?x)))",
+        );
+        let errs = read_domain(FileId(0), &text)
+            .into_result()
+            .expect_err("exists in an effect");
+        assert_eq!(errs[0].code, "E0802");
+        assert!(errs[0].message.contains("`exists`"), "{}", errs[0].message);
+        assert!(text[errs[0].primary.range()].starts_with("(exists"));
     }
 }

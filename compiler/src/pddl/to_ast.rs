@@ -371,6 +371,12 @@ pub fn to_ast(file: FileId, d: &model::Domain, problems: &[model::Problem]) -> I
         }));
     }
     let mut header = format!("% Imported from PDDL domain `{}`.\n", d.name.original);
+    for a in d.actions.iter().filter(|a| !a.cond_effects.is_empty()) {
+        header.push_str(&format!(
+            "% Left out: the conditional effects of `{}` (faber's actions have none).\n",
+            a.name.original
+        ));
+    }
     if !c.renames.is_empty() {
         let mut line = String::from("% Renamed (PDDL -> faber):");
         let n = c.renames.len();

@@ -146,12 +146,8 @@ fn has_rules(d: &Domain, f: ir::Symbol, n: usize) -> bool {
             Term::Compound(g, args) => *g == f && args.len() == n,
             _ => false,
         };
-        head_matches && !body_is_true(d, &c.body)
+        head_matches && !c.is_fact()
     })
-}
-
-fn body_is_true(d: &Domain, t: &Term) -> bool {
-    matches!(t, Term::Atom(a) if d.name(*a) == "true")
 }
 
 fn atoms_of(t: &Term, out: &mut BTreeSet<ir::Symbol>) {
@@ -186,6 +182,11 @@ fn used_preds(d: &Domain) -> BTreeSet<(ir::Symbol, usize)> {
             out.extend(key(t));
         }
     }
+    for e in &d.cond_effects {
+        for t in e.cond.iter().map(|l| &l.atom).chain(&e.add).chain(&e.del) {
+            out.extend(key(t));
+        }
+    }
     for p in &d.problems {
         for l in &p.goal {
             out.extend(key(&l.atom));
@@ -198,7 +199,7 @@ fn used_preds(d: &Domain) -> BTreeSet<(ir::Symbol, usize)> {
         }
         for c in d.clauses.iter().filter(|c| key(&c.head) == Some((f, n))) {
             let mut atoms = Vec::new();
-            body_atoms(d, &c.body, &mut atoms);
+            c.body.iter().for_each(|g| body_atoms(d, g, &mut atoms));
             for k in atoms.iter().filter_map(|t| key(t)) {
                 if out.insert(k) {
                     todo.push(k);
@@ -241,7 +242,7 @@ fn rule_constants(d: &Domain) -> BTreeSet<ir::Symbol> {
             && used.contains(&(f, n))
         {
             atoms_of(&c.head, &mut out);
-            atoms_of(&c.body, &mut out);
+            c.body.iter().for_each(|g| atoms_of(g, &mut out));
         }
     }
     out
@@ -374,12 +375,22 @@ impl Writer<'_> {
                 }
             }
         }
-        let mut body = self.cond(&c.body, &vars, &what, needs)?;
+        let mut body = match c.body.as_slice() {
+            [] => "(and)".to_string(),
+            [g] => self.cond(g, &vars, &what, needs)?,
+            goals => {
+                let parts: Result<Vec<String>, ExportError> = goals
+                    .iter()
+                    .map(|g| self.cond(g, &vars, &what, needs))
+                    .collect();
+                format!("(and {})", parts?.join(" "))
+            }
+        };
         if !eqs.is_empty() {
             body = format!("(and {} {body})", eqs.join(" "));
         }
         let local: Vec<usize> = (0..nvars)
-            .filter(|&v| !in_head[v] && occurs(&c.body, v as u32))
+            .filter(|&v| !in_head[v] && c.body.iter().any(|g| occurs(g, v as u32)))
             .collect();
         if !local.is_empty() {
             needs.exists = true;
@@ -416,7 +427,7 @@ fn occurs(t: &Term, v: u32) -> bool {
 /// then the body's atoms in order: how the planner types it.
 fn var_sort(d: &Domain, c: &ir::Clause, v: u32) -> Option<SortId> {
     let mut atoms = vec![&c.head];
-    body_atoms(d, &c.body, &mut atoms);
+    c.body.iter().for_each(|g| body_atoms(d, g, &mut atoms));
     atoms.into_iter().find_map(|t| {
         let (f, n) = key(t)?;
         let Term::Compound(_, args) = t else {
@@ -463,6 +474,18 @@ pub fn write_domain(d: &Domain) -> Result<String, ExportError> {
             atoms_of(t, &mut constants);
         }
     }
+    for e in &d.cond_effects {
+        for l in &e.cond {
+            let is_eq =
+                matches!(&l.atom, Term::Compound(f, args) if d.name(*f) == "=" && args.len() == 2);
+            eq |= is_eq;
+            neg |= !l.positive && !is_eq;
+            atoms_of(&l.atom, &mut constants);
+        }
+        for t in e.add.iter().chain(&e.del) {
+            atoms_of(t, &mut constants);
+        }
+    }
     let used = used_preds(d);
     let mut needs = Needs::default();
     let mut rules = String::new();
@@ -497,6 +520,9 @@ pub fn write_domain(d: &Domain) -> Result<String, ExportError> {
     }
     if !rules.is_empty() {
         req.push(":derived-predicates");
+    }
+    if !d.cond_effects.is_empty() {
+        req.push(":conditional-effects");
     }
     let _ = writeln!(s, "  (:requirements {})", req.join(" "));
     if w.typed {
@@ -600,6 +626,40 @@ pub fn write_domain(d: &Domain) -> Result<String, ExportError> {
         for t in &a.del {
             eff.push(format!("(not {})", w.atom(t, &names)?));
         }
+        let ai = d.actions.iter().position(|x| std::ptr::eq(x, a));
+        for e in d.cond_effects.iter().filter(|e| Some(e.action) == ai) {
+            let mut all = names.clone();
+            let mut vars = Vec::new();
+            for (j, p) in e.vars.iter().enumerate() {
+                let mut n = format!("?{}", d.name(p.name));
+                if all.contains(&n) {
+                    n = format!("{n}_v{j}");
+                }
+                all.push(n.clone());
+                vars.push(n);
+            }
+            let sorts: Vec<SortId> = e.vars.iter().map(|p| p.sort).collect();
+            let cond: Vec<String> = e
+                .cond
+                .iter()
+                .map(|l| w.lit(l, &all))
+                .collect::<Result<_, _>>()?;
+            let mut inner: Vec<String> = Vec::new();
+            for t in &e.add {
+                inner.push(w.atom(t, &all)?);
+            }
+            for t in &e.del {
+                inner.push(format!("(not {})", w.atom(t, &all)?));
+            }
+            let mut one = format!("(and {})", inner.join(" "));
+            if !cond.is_empty() {
+                one = format!("(when (and {}) {one})", cond.join(" "));
+            }
+            if !vars.is_empty() {
+                one = format!("(forall ({}) {one})", w.typed_params(&vars, &sorts));
+            }
+            eff.push(one);
+        }
         let _ = writeln!(s, "    :effect (and {}))", eff.join(" "));
     }
     s.push_str(")\n");
@@ -682,7 +742,7 @@ pub fn write_problem(d: &Domain, p: &ir::Problem) -> Result<String, ExportError>
     }
     // Structural facts written as clauses of the domain.
     for c in &d.clauses {
-        if !body_is_true(d, &c.body) {
+        if !c.is_fact() {
             continue;
         }
         let (f, n) = match &c.head {

@@ -12,7 +12,6 @@ use crate::diag::Diagnostic;
 use crate::ops;
 use crate::span::{FileId, Span};
 use pest::iterators::{Pair, Pairs};
-use pest::pratt_parser::{Assoc, Op, PrattParser};
 use std::sync::LazyLock;
 
 type P<'i> = Pair<'i, Rule>;
@@ -45,13 +44,13 @@ const OP_RULES: [(Rule, &str, bool); 14] = [
     (Rule::op_caret, "^", false),
 ];
 
-static TERM_PRATT: LazyLock<PrattParser<Rule>> = LazyLock::new(term_pratt);
+static TERM_TABLE: LazyLock<Table> = LazyLock::new(term_table);
 
 /// The Pratt table of [`OP_RULES`], loosest first: by priority, and at one
 /// priority prefix operators before infix ones (`- a ^ b` is `-(a ^ b)`, as
 /// a `fy` argument may have its operator's priority). `xfy` groups to the
 /// right, `xfx` and `yfx` to the left.
-fn term_pratt() -> PrattParser<Rule> {
+fn term_table() -> Table {
     let mut rules: Vec<(u16, bool, Rule, bool)> = OP_RULES
         .iter()
         .filter_map(|&(rule, name, pre)| {
@@ -64,28 +63,132 @@ fn term_pratt() -> PrattParser<Rule> {
         })
         .collect();
     rules.sort_by_key(|&(priority, pre, ..)| (std::cmp::Reverse(priority), !pre));
-    let mut pratt = PrattParser::new();
+    let mut table = Vec::new();
+    let mut power = 0;
     for level in rules.chunk_by(|a, b| (a.0, a.1) == (b.0, b.1)) {
-        let group = level
-            .iter()
-            .map(|&(_, pre, rule, right)| match (pre, right) {
-                (true, _) => Op::prefix(rule),
-                (false, true) => Op::infix(rule, Assoc::Right),
-                (false, false) => Op::infix(rule, Assoc::Left),
-            });
-        if let Some(ops) = group.reduce(|a, b| a | b) {
-            pratt = pratt.op(ops);
+        power += 10;
+        for &(_, pre, rule, right) in level {
+            let affix = match (pre, right) {
+                (true, _) => Affix::Prefix,
+                (false, true) => Affix::Right,
+                (false, false) => Affix::Left,
+            };
+            table.push((rule, affix, power));
         }
     }
-    pratt
+    Table(table)
 }
 
-static EXPR_PRATT: LazyLock<PrattParser<Rule>> = LazyLock::new(|| {
-    PrattParser::new()
-        .op(Op::infix(Rule::expr_add, Assoc::Left) | Op::infix(Rule::expr_sub, Assoc::Left))
-        .op(Op::infix(Rule::expr_mul, Assoc::Left) | Op::infix(Rule::expr_div, Assoc::Left))
-        .op(Op::prefix(Rule::expr_neg))
+static EXPR_TABLE: LazyLock<Table> = LazyLock::new(|| {
+    Table(vec![
+        (Rule::expr_add, Affix::Left, 10),
+        (Rule::expr_sub, Affix::Left, 10),
+        (Rule::expr_mul, Affix::Left, 20),
+        (Rule::expr_div, Affix::Left, 20),
+        (Rule::expr_neg, Affix::Prefix, 30),
+    ])
 });
+
+/// The deepest nesting of terms and expressions the reader accepts: a term
+/// nested deeper (by brackets, prefix operators or operator chains other
+/// than a clause body's conjunction) is reported as E0009 at the place where
+/// it passes the limit, and its item is dropped. Every later stage walks
+/// terms recursively, so the bound keeps them within their stack; a clause
+/// body's conjunction is kept flat (one `,` with one argument per goal) and
+/// may be of any length.
+pub const MAX_NESTING: u32 = 500;
+
+/// The code of the "nesting too deep" diagnostic.
+pub(super) const TOO_DEEP: &str = "E0009";
+
+/// How an operator rule of a Pratt table combines.
+#[derive(Clone, Copy, PartialEq)]
+enum Affix {
+    Prefix,
+    Left,
+    Right,
+}
+
+/// A Pratt table: each operator rule's affix and binding power (higher
+/// binds tighter).
+struct Table(Vec<(Rule, Affix, u32)>);
+
+impl Table {
+    fn get(&self, r: Rule) -> Option<(Affix, u32)> {
+        self.0.iter().find(|e| e.0 == r).map(|e| (e.1, e.2))
+    }
+}
+
+/// What [`pratt_iter`] builds from primaries and operators.
+trait Build<'i> {
+    /// The value of an expression.
+    type T;
+    /// A primary.
+    fn primary(&mut self, p: P<'i>) -> Self::T;
+    /// A prefix operator applied to its operand.
+    fn prefix(&mut self, op: P<'i>, t: Self::T) -> Self::T;
+    /// An infix operator applied to its operands.
+    fn infix(&mut self, l: Self::T, op: P<'i>, r: Self::T) -> Self::T;
+}
+
+/// A pending operator of [`pratt_iter`]: the expression parsed before it
+/// (for an infix one) and the binding power of the enclosing expression.
+enum Pending<'i, T> {
+    Prefix(P<'i>, u32),
+    Infix(T, P<'i>, u32),
+}
+
+/// Pratt parsing without recursion: the pending operators are kept on a
+/// heap stack, so a chain of a million operators needs no deeper native
+/// stack than one. The grouping is that of a recursive Pratt parser (a
+/// prefix operator takes an operand of binding power one below its own; a
+/// left-grouping infix one a right operand of its own power, a
+/// right-grouping one of one below). `None` for an empty sequence.
+fn pratt_iter<'i, B: Build<'i>>(table: &Table, pairs: Pairs<'i, Rule>, b: &mut B) -> Option<B::T> {
+    let mut pairs = pairs.peekable();
+    let mut stack: Vec<Pending<'i, B::T>> = Vec::new();
+    let mut rbp = 0;
+    loop {
+        // The start of an expression: prefix operators, then a primary.
+        let mut lhs = loop {
+            let pair = pairs.next()?;
+            match table.get(pair.as_rule()) {
+                Some((Affix::Prefix, prec)) => {
+                    stack.push(Pending::Prefix(pair, rbp));
+                    rbp = prec - 1;
+                }
+                _ => break b.primary(pair),
+            }
+        };
+        // Infix operators while they bind tighter than the expression's
+        // context; an expression that ends completes its pending operator.
+        loop {
+            let next = pairs
+                .peek()
+                .and_then(|p| table.get(p.as_rule()))
+                .filter(|(a, _)| *a != Affix::Prefix);
+            if let Some((affix, prec)) = next
+                && rbp < prec
+                && let Some(op) = pairs.next()
+            {
+                stack.push(Pending::Infix(lhs, op, rbp));
+                rbp = if affix == Affix::Left { prec } else { prec - 1 };
+                break;
+            }
+            match stack.pop() {
+                None => return Some(lhs),
+                Some(Pending::Prefix(op, r)) => {
+                    lhs = b.prefix(op, lhs);
+                    rbp = r;
+                }
+                Some(Pending::Infix(l, op, r)) => {
+                    lhs = b.infix(l, op, lhs);
+                    rbp = r;
+                }
+            }
+        }
+    }
+}
 
 impl Cx<'_> {
     fn span(&self, p: &P) -> Span {
@@ -106,6 +209,17 @@ impl Cx<'_> {
 
     /// One top-level item: a dispatch on its rule to the method for its kind.
     pub fn item(&mut self, p: P) -> Option<Item> {
+        let before = self.diags.len();
+        let item = self.item_inner(p);
+        // An item with a term too deep to keep is left out: its stand-ins
+        // would only cause more errors.
+        if self.diags[before..].iter().any(|d| d.code == TOO_DEEP) {
+            return None;
+        }
+        item
+    }
+
+    fn item_inner(&mut self, p: P) -> Option<Item> {
         let span = self.span(&p);
         let rule = p.as_rule();
         let mut it = p.into_inner();
@@ -525,38 +639,39 @@ impl Cx<'_> {
     }
 
     fn expr(&mut self, p: P) -> Option<Expr> {
-        let file = self.file;
-        let offset = self.offset;
-        let sp = |p: &P| {
-            let s = p.as_span();
-            Span::new(file, offset + s.start(), offset + s.end())
-        };
-        EXPR_PRATT
-            .map_primary(|prim| match prim.as_rule() {
-                Rule::unsigned => Some(Expr::Num(self.number(prim))),
-                Rule::attr_ref => {
-                    let mut ai = prim.into_inner();
-                    let object = self.ident(ai.next()?);
-                    let attr = self.ident(ai.next()?);
-                    Some(Expr::Attr { object, attr })
-                }
-                Rule::ident => Some(Expr::Name(self.ident(prim))),
-                _ => self.expr(prim),
-            })
-            .map_prefix(|op, e| {
-                let e = e?;
-                Some(Expr::Neg(Box::new(e.clone()), sp(&op).to(e.span())))
-            })
-            .map_infix(|l, op, r| {
-                let o = match op.as_rule() {
-                    Rule::expr_add => BinOp::Add,
-                    Rule::expr_sub => BinOp::Sub,
-                    Rule::expr_mul => BinOp::Mul,
-                    _ => BinOp::Div,
-                };
-                Some(Expr::Bin(o, Box::new(l?), Box::new(r?)))
-            })
-            .parse(p.into_inner())
+        self.expr_d(p).map(|(e, _)| e)
+    }
+
+    /// An expression and its nesting depth.
+    fn expr_d(&mut self, p: P) -> Option<(Expr, u32)> {
+        pratt_iter(&EXPR_TABLE, p.into_inner(), &mut ExprB(self))?.map(|(e, d, _)| (e, d))
+    }
+
+    /// Whether `depth` passes [`MAX_NESTING`]; if so, reports E0009 at
+    /// `at` (once for the nodes around one place: a node that contains the
+    /// last reported place is not reported again).
+    fn too_deep(&mut self, depth: u32, at: Span, node: Span) -> bool {
+        if depth <= MAX_NESTING {
+            return false;
+        }
+        let seen = self.diags.iter().rev().find(|d| d.code == TOO_DEEP);
+        if !seen.is_some_and(|d| {
+            d.primary.file == node.file
+                && d.primary.start >= node.start
+                && d.primary.start < node.end.max(node.start + 1)
+        }) {
+            self.diags.push(
+                Diagnostic::error(
+                    TOO_DEEP,
+                    at,
+                    format!("nesting too deep: terms and expressions may nest at most {MAX_NESTING} levels"),
+                )
+                .with_primary_label(format!("more than {MAX_NESTING} levels deep here"))
+                .with_note("a list nests a level per element, and a chain of an operator such as `1 + 1 + …` a level per operator")
+                .with_help("build so deep a term at run time, or split it; a clause body may have any number of goals"),
+            );
+        }
+        true
     }
 
     fn number(&mut self, p: P) -> Number {
@@ -882,95 +997,96 @@ impl Cx<'_> {
         })
     }
 
-    /// A term (rule `term` or `arg`, or any primary).
+    /// A term (rule `term` or `arg`, or any primary), at the top of an
+    /// item: a conjunction there may be of any length.
     pub fn term(&mut self, p: P) -> Term {
+        let (t, _, flat) = self.term_d(p);
+        if self.too_deep(flat, first_char(t.span), t.span) {
+            return placeholder(t.span);
+        }
+        t
+    }
+
+    /// A term that is an argument of another: its depth is checked, so a
+    /// conjunction counts as nested `,`/2 here.
+    fn arg_d(&mut self, p: P) -> (Term, u32) {
+        let (t, depth, _) = self.term_d(p);
+        if self.too_deep(depth, first_char(t.span), t.span) {
+            return (placeholder(t.span), 1);
+        }
+        (t, depth)
+    }
+
+    /// A term with its depth as an argument (a conjunction as nested
+    /// `,`/2) and as an item's top (a conjunction as one level).
+    fn term_d(&mut self, p: P) -> (Term, u32, u32) {
         match p.as_rule() {
             Rule::term | Rule::arg => {
                 let span = self.span(&p);
-                self.pratt(p.into_inner()).unwrap_or(Term {
-                    kind: TermKind::Atom("[]".into()),
-                    span,
-                })
+                // A lone primary (most arguments) needs no operator parsing.
+                let mut inner = p.clone().into_inner();
+                if let (Some(only), None) = (inner.next(), inner.next())
+                    && TERM_TABLE.get(only.as_rule()).is_none()
+                {
+                    return self.primary(only);
+                }
+                match pratt_iter(&TERM_TABLE, p.into_inner(), &mut TermB(self)) {
+                    Some(n) => n.finish(),
+                    None => (placeholder(span), 1, 1),
+                }
             }
             _ => self.primary(p),
         }
     }
 
-    fn pratt(&mut self, pairs: Pairs<Rule>) -> Option<Term> {
-        let file = self.file;
-        let offset = self.offset;
-        let sp = move |p: &P| {
-            let s = p.as_span();
-            Span::new(file, offset + s.start(), offset + s.end())
-        };
-        TERM_PRATT
-            .map_primary(|prim| Some(self.primary(prim)))
-            .map_prefix(|op, t| {
-                let t = t?;
-                let span = sp(&op).to(t.span);
-                Some(Term {
-                    kind: TermKind::Compound {
-                        functor: op.as_str().to_string(),
-                        args: vec![t],
-                    },
-                    span,
-                })
-            })
-            .map_infix(|l, op, r| {
-                let (l, r) = (l?, r?);
-                let functor = match op.as_str() {
-                    "|" => ";".to_string(),
-                    s => s.to_string(),
-                };
-                let span = l.span.to(r.span);
-                Some(Term {
-                    kind: TermKind::Compound {
-                        functor,
-                        args: vec![l, r],
-                    },
-                    span,
-                })
-            })
-            .parse(pairs)
-    }
-
-    fn primary(&mut self, p: P) -> Term {
+    /// A primary with its depths (see [`Cx::term_d`]).
+    fn primary(&mut self, p: P) -> (Term, u32, u32) {
         let span = self.span(&p);
         let text = p.as_str();
+        let mut depth = 1;
         let kind = match p.as_rule() {
             Rule::paren => {
-                return p
-                    .into_inner()
-                    .next()
-                    .map(|t| {
-                        let mut t = self.term(t);
+                return match p.into_inner().next() {
+                    Some(t) => {
+                        let (mut t, d, f) = self.term_d(t);
                         t.span = span;
-                        t
-                    })
-                    .unwrap_or(Term {
-                        kind: TermKind::Atom("[]".into()),
-                        span,
-                    });
+                        (t, d, f)
+                    }
+                    None => (placeholder(span), 1, 1),
+                };
             }
             Rule::curly => {
-                let inner: Vec<Term> = p.into_inner().map(|t| self.term(t)).collect();
+                let mut inner = Vec::new();
+                for t in p.into_inner() {
+                    let (t, d) = self.arg_d(t);
+                    depth = depth.max(d + 1);
+                    inner.push(t);
+                }
                 TermKind::Compound {
                     functor: "{}".into(),
                     args: inner,
                 }
             }
             Rule::list => {
+                // A list is a chain of cells, `[a, b]` is `'[|]'(a,
+                // '[|]'(b, []))`: element i (from 1) is i + 1 levels down.
                 let mut items = vec![];
                 let mut tail = None;
+                let mut tail_depth = 1;
                 for c in p.into_inner() {
                     if c.as_rule() == Rule::list_tail {
                         if let Some(t) = c.into_inner().next() {
-                            tail = Some(Box::new(self.term(t)));
+                            let (t, d) = self.arg_d(t);
+                            tail_depth = d;
+                            tail = Some(Box::new(t));
                         }
                     } else {
-                        items.push(self.term(c));
+                        let (t, d) = self.arg_d(c);
+                        items.push(t);
+                        depth = depth.max(d.saturating_add(items.len() as u32));
                     }
                 }
+                depth = depth.max(tail_depth.saturating_add(items.len() as u32));
                 if items.is_empty() && tail.is_none() {
                     TermKind::Atom("[]".into())
                 } else {
@@ -1006,13 +1122,18 @@ impl Cx<'_> {
             Rule::compound => {
                 let mut it = p.into_inner();
                 let functor = it.next().map(|f| self.atom_name(&f)).unwrap_or_default();
-                let args = it.map(|a| self.term(a)).collect();
+                let mut args = Vec::new();
+                for a in it {
+                    let (t, d) = self.arg_d(a);
+                    depth = depth.max(d + 1);
+                    args.push(t);
+                }
                 TermKind::Compound { functor, args }
             }
             Rule::atom => TermKind::Atom(self.atom_name(&p)),
             _ => TermKind::Atom(text.to_string()),
         };
-        Term { kind, span }
+        (Term { kind, span }, depth, depth)
     }
 
     fn atom_name(&mut self, p: &P) -> String {
@@ -1027,6 +1148,343 @@ impl Cx<'_> {
         } else {
             s.to_string()
         }
+    }
+}
+
+/// The offset of the first bracket (`(`, `[`, `{`) opened more than
+/// [`MAX_NESTING`] deep in `text`, outside comments, quotes and character
+/// codes (`0'(`): the parser would need a native stack frame per level.
+fn deep_bracket(text: &str) -> Option<usize> {
+    let b = text.as_bytes();
+    let mut depth = 0u32;
+    let mut i = 0;
+    while i < b.len() {
+        match b[i] {
+            b'%' => {
+                while i < b.len() && b[i] != b'\n' {
+                    i += 1;
+                }
+            }
+            b'/' if b.get(i + 1) == Some(&b'*') => {
+                i += 2;
+                while i < b.len() && !(b[i] == b'*' && b.get(i + 1) == Some(&b'/')) {
+                    i += 1;
+                }
+                i += 1;
+            }
+            q @ (b'\'' | b'"') => {
+                // A quote after `0` is a character code; otherwise skip to
+                // the closing quote (`\` escapes, a doubled quote is one).
+                if q == b'\''
+                    && i > 0
+                    && b[i - 1] == b'0'
+                    && !b
+                        .get(i.wrapping_sub(2))
+                        .is_some_and(u8::is_ascii_alphanumeric)
+                {
+                    i += if b.get(i + 1) == Some(&b'\\') { 2 } else { 1 };
+                } else {
+                    i += 1;
+                    while i < b.len() {
+                        if b[i] == b'\\' {
+                            i += 1;
+                        } else if b[i] == q {
+                            if b.get(i + 1) == Some(&q) {
+                                i += 1;
+                            } else {
+                                break;
+                            }
+                        }
+                        i += 1;
+                    }
+                }
+            }
+            b'(' | b'[' | b'{' => {
+                depth += 1;
+                if depth > MAX_NESTING {
+                    return Some(i);
+                }
+            }
+            b')' | b']' | b'}' => depth = depth.saturating_sub(1),
+            _ => {}
+        }
+        i += 1;
+    }
+    None
+}
+
+/// For a text with brackets nested deeper than [`MAX_NESTING`]: the text
+/// with each such item blanked out (spaces for its bytes, line breaks
+/// kept, so every offset stays), and an E0009 error at each place. An item
+/// runs from the line, at or before the place, that starts with a
+/// lowercase letter or `:-` to the next such line. `None` when nothing is
+/// that deep.
+pub(super) fn mask_deep(file: FileId, text: &str) -> Option<(String, Vec<Diagnostic>)> {
+    let mut at = deep_bracket(text)?;
+    let mut bytes = text.as_bytes().to_vec();
+    let mut diags = Vec::new();
+    loop {
+        let starts_item = |b: &[u8], j: usize| {
+            (j == 0 || b[j - 1] == b'\n')
+                && (b.get(j).is_some_and(u8::is_ascii_lowercase) || b[j..].starts_with(b":-"))
+        };
+        let mut start = at;
+        while start > 0 && !starts_item(&bytes, start) {
+            start -= 1;
+        }
+        let mut end = at + 1;
+        while end < bytes.len() && !starts_item(&bytes, end) {
+            end += 1;
+        }
+        diags.push(
+            Diagnostic::error(
+                TOO_DEEP,
+                Span::new(file, at, at + 1),
+                format!("nesting too deep: brackets may nest at most {MAX_NESTING} levels"),
+            )
+            .with_primary_label(format!("opened more than {MAX_NESTING} levels deep"))
+            .with_help("build so deep a term at run time, or split it"),
+        );
+        for b in &mut bytes[start..end] {
+            if *b != b'\n' {
+                *b = b' ';
+            }
+        }
+        // Only ASCII spaces replaced whole items' bytes: still UTF-8.
+        let masked = String::from_utf8(bytes).ok()?;
+        match deep_bracket(&masked) {
+            Some(next) => {
+                at = next;
+                bytes = masked.into_bytes();
+            }
+            None => return Some((masked, diags)),
+        }
+    }
+}
+
+/// The first byte of a span (every term starts with an ASCII character).
+fn first_char(s: Span) -> Span {
+    Span::new(
+        s.file,
+        s.start as usize,
+        (s.start as usize + 1).min(s.end as usize),
+    )
+}
+
+/// The stand-in for a term too deep to keep (its item is dropped).
+fn placeholder(span: Span) -> Term {
+    Term {
+        kind: TermKind::Atom("true".into()),
+        span,
+    }
+}
+
+/// Builds expressions with their depths for [`pratt_iter`].
+struct ExprB<'c, 'd>(&'c mut Cx<'d>);
+
+/// An expression with its depth and span (kept here: [`Expr::span`] walks
+/// down the tree).
+type ExprD = Option<(Expr, u32, Span)>;
+
+impl<'i> Build<'i> for ExprB<'_, '_> {
+    type T = ExprD;
+
+    fn primary(&mut self, prim: P<'i>) -> Self::T {
+        let span = self.0.span(&prim);
+        match prim.as_rule() {
+            Rule::unsigned => Some((Expr::Num(self.0.number(prim)), 1, span)),
+            Rule::attr_ref => {
+                let mut ai = prim.into_inner();
+                let object = self.0.ident(ai.next()?);
+                let attr = self.0.ident(ai.next()?);
+                Some((Expr::Attr { object, attr }, 1, span))
+            }
+            Rule::ident => Some((Expr::Name(self.0.ident(prim)), 1, span)),
+            _ => {
+                let (e, d) = self.0.expr_d(prim)?;
+                let span = e.span();
+                Some((e, d, span))
+            }
+        }
+    }
+
+    fn prefix(&mut self, op: P<'i>, e: Self::T) -> Self::T {
+        let (e, d, es) = e?;
+        let at = self.0.span(&op);
+        let span = at.to(es);
+        if self.0.too_deep(d + 1, at, span) {
+            return Some((zero(span), 1, span));
+        }
+        Some((Expr::Neg(Box::new(e), span), d + 1, span))
+    }
+
+    fn infix(&mut self, l: Self::T, op: P<'i>, r: Self::T) -> Self::T {
+        let ((l, dl, ls), (r, dr, rs)) = (l?, r?);
+        let o = match op.as_rule() {
+            Rule::expr_add => BinOp::Add,
+            Rule::expr_sub => BinOp::Sub,
+            Rule::expr_mul => BinOp::Mul,
+            _ => BinOp::Div,
+        };
+        let depth = dl.max(dr) + 1;
+        let span = ls.to(rs);
+        if self.0.too_deep(depth, self.0.span(&op), span) {
+            return Some((zero(span), 1, span));
+        }
+        Some((Expr::Bin(o, Box::new(l), Box::new(r)), depth, span))
+    }
+}
+
+/// The stand-in for an expression too deep to keep.
+fn zero(span: Span) -> Expr {
+    Expr::Num(Number {
+        value: 0.0,
+        text: "0".into(),
+        span,
+    })
+}
+
+/// A term being built by [`pratt_iter`], with its depth as an argument
+/// (`depth`) and as the top of an item (`flat`, which differs for a
+/// conjunction: its goals are one level down).
+struct Node {
+    kind: NodeKind,
+    span: Span,
+    depth: u32,
+    flat: u32,
+}
+
+enum NodeKind {
+    Term(TermKind),
+    /// A conjunction's goals, the last first (the chain is built from the
+    /// right).
+    Conj(Vec<Term>),
+}
+
+impl Node {
+    fn finish(self) -> (Term, u32, u32) {
+        let kind = match self.kind {
+            NodeKind::Term(k) => k,
+            NodeKind::Conj(mut goals) => {
+                goals.reverse();
+                TermKind::Compound {
+                    functor: ",".into(),
+                    args: goals,
+                }
+            }
+        };
+        (
+            Term {
+                kind,
+                span: self.span,
+            },
+            self.depth,
+            self.flat,
+        )
+    }
+}
+
+/// Builds terms for [`pratt_iter`]: operators become compounds, except
+/// that a chain of `,` becomes one `,` with a goal per argument.
+struct TermB<'c, 'd>(&'c mut Cx<'d>);
+
+impl TermB<'_, '_> {
+    /// A node as an operand: its term and depth (`flat` for the body of
+    /// `:-`), or a stand-in where that is too deep.
+    fn operand(&mut self, n: Node, flat: bool) -> (Term, u32) {
+        let (t, depth, top) = n.finish();
+        let d = if flat { top } else { depth };
+        if self.0.too_deep(d, first_char(t.span), t.span) {
+            return (placeholder(t.span), 1);
+        }
+        (t, d)
+    }
+
+    fn leaf(t: Term, depth: u32) -> Node {
+        Node {
+            span: t.span,
+            kind: NodeKind::Term(t.kind),
+            depth,
+            flat: depth,
+        }
+    }
+}
+
+impl<'i> Build<'i> for TermB<'_, '_> {
+    type T = Node;
+
+    fn primary(&mut self, p: P<'i>) -> Node {
+        let (t, depth, flat) = self.0.primary(p);
+        let mut n = Self::leaf(t, depth);
+        n.flat = flat;
+        n
+    }
+
+    fn prefix(&mut self, op: P<'i>, t: Node) -> Node {
+        let (t, d) = self.operand(t, false);
+        let at = self.0.span(&op);
+        let span = at.to(t.span);
+        if self.0.too_deep(d + 1, at, span) {
+            return Self::leaf(placeholder(span), 1);
+        }
+        let kind = TermKind::Compound {
+            functor: op.as_str().to_string(),
+            args: vec![t],
+        };
+        Self::leaf(Term { kind, span }, d + 1)
+    }
+
+    fn infix(&mut self, l: Node, op: P<'i>, r: Node) -> Node {
+        let functor = match op.as_str() {
+            "|" => ";".to_string(),
+            s => s.to_string(),
+        };
+        let span = l.span.to(r.span);
+        if functor == "," {
+            let (l, dl) = self.operand(l, false);
+            let (mut goals, dr, flat) = match r.kind {
+                NodeKind::Conj(goals) => (goals, r.depth, r.flat),
+                NodeKind::Term(TermKind::Compound { functor, args })
+                    if functor == "," && args.len() >= 2 =>
+                {
+                    // `a, (b, c)` is the term `a, b, c`.
+                    let mut goals = args;
+                    goals.reverse();
+                    (goals, r.depth, r.flat)
+                }
+                kind => {
+                    let (r, dr) = self.operand(
+                        Node {
+                            kind,
+                            span: r.span,
+                            depth: r.depth,
+                            flat: r.flat,
+                        },
+                        false,
+                    );
+                    (vec![r], dr, dr + 1)
+                }
+            };
+            goals.push(l);
+            return Node {
+                kind: NodeKind::Conj(goals),
+                span,
+                depth: dl.max(dr) + 1,
+                flat: flat.max(dl + 1),
+            };
+        }
+        let neck = functor == ":-" || functor == "-->";
+        let (l, dl) = self.operand(l, false);
+        let (r, dr) = self.operand(r, neck);
+        let depth = dl.max(dr) + 1;
+        if self.0.too_deep(depth, self.0.span(&op), span) {
+            return Self::leaf(placeholder(span), 1);
+        }
+        let kind = TermKind::Compound {
+            functor,
+            args: vec![l, r],
+        };
+        Self::leaf(Term { kind, span }, depth)
     }
 }
 

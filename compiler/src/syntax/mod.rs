@@ -2,13 +2,18 @@
 //!
 //! pest lives here and nowhere else: the grammar is `faber.pest`, the pest
 //! tree is lowered to the AST at once (`lower.rs`), and pest's errors become
-//! [`Diagnostic`]s that say what was expected in words. Items are parsed one
+//! [`Diagnostic`]s that say what was expected in words, or the cause where
+//! it is known: a mistyped keyword (with the keyword meant), a comment or
+//! quote never closed (where it opens), a nested comment, a directive
+//! (`E0307`). Items are parsed one
 //! at a time; after a syntax error the parser skips to the next line that
 //! starts an item (a lowercase letter or `:-` in the first column) and goes
 //! on, so one run reports several errors.
 
 mod comments;
 mod lower;
+
+pub use lower::MAX_NESTING;
 
 use crate::ast::{Module, Term};
 use crate::diag::Diagnostic;
@@ -28,6 +33,23 @@ use grammar::{FaberParser, Rule};
 /// Parses a whole file. Always returns a module (with the items that parsed)
 /// and the syntax errors found.
 pub fn parse(file: FileId, text: &str) -> (Module, Vec<Diagnostic>) {
+    parse_in(file, text, true)
+}
+
+/// Parses a Prolog file as [`parse`] does, but its syntax errors are never
+/// said to be a faber item or a directive (which Prolog files may hold).
+pub fn parse_prolog(file: FileId, text: &str) -> (Module, Vec<Diagnostic>) {
+    parse_in(file, text, false)
+}
+
+fn parse_in(file: FileId, text: &str, faber: bool) -> (Module, Vec<Diagnostic>) {
+    // Brackets nested too deep for the parser: reported, their items left out.
+    if let Some((masked, mut deep)) = lower::mask_deep(file, text) {
+        let (module, diags) = parse(file, &masked);
+        deep.extend(diags);
+        deep.sort_by_key(|d| d.primary.start);
+        return (module, deep);
+    }
     let mut items = Vec::new();
     let mut diags = Vec::new();
     // Fast path: one pest run over the whole file; only a file with a syntax
@@ -84,7 +106,7 @@ pub fn parse(file: FileId, text: &str) -> (Module, Vec<Diagnostic>) {
             Err(e) => {
                 let d = syntax_error(&e, file, text, pos);
                 let at = d.primary.start as usize;
-                diags.push(d);
+                diags.push(refine(d, file, text, pos, faber));
                 match recover(text, at, pos) {
                     Some(next) if next > pos => pos = next,
                     _ => break,
@@ -113,6 +135,9 @@ pub fn parse_term(file: FileId, text: &str) -> crate::Reported<Term> {
 }
 
 fn parse_term_inner(file: FileId, text: &str) -> Result<Term, Vec<Diagnostic>> {
+    if let Some((_, deep)) = lower::mask_deep(file, text) {
+        return Err(deep);
+    }
     match parse_detailed(Rule::goal_text, text) {
         Ok(mut pairs) => {
             let mut diags = Vec::new();
@@ -214,10 +239,22 @@ fn syntax_error(
     // Keep messages short: names of things first, then punctuation.
     expected_words.sort_by_key(|w| (w.starts_with('`'), w.clone()));
     let list = join_or(&expected_words);
-    let message = if list.is_empty() {
-        format!("unexpected {}", found.0)
-    } else {
-        format!("expected {list}, found {}", found.0)
+    // A word where keywords were expected: the keyword it was meant to be.
+    let word = &text[abs..end];
+    let keywords = expected_words.iter().filter_map(|w| {
+        w.strip_prefix('`')
+            .and_then(|w| w.strip_suffix('`'))
+            .filter(|k| k.chars().all(|c| c.is_ascii_lowercase()))
+            // Operators are no keywords: `bar` is no misspelt `xor`.
+            .filter(|k| !matches!(*k, "is" | "mod" | "rem" | "div" | "rdiv" | "xor"))
+    });
+    let guess = (word.len() <= 24 && word.starts_with(|c: char| c.is_ascii_lowercase()))
+        .then(|| crate::check::closest(word, keywords))
+        .flatten();
+    let message = match guess {
+        _ if list.is_empty() => format!("unexpected {}", found.0),
+        Some(k) => format!("expected {list}, found {}; did you mean `{k}`?", found.0),
+        None => format!("expected {list}, found {}", found.0),
     };
     Diagnostic::error("E0001", Span::new(file, abs, end), message).with_primary_label(
         if list.is_empty() {
@@ -226,6 +263,163 @@ fn syntax_error(
             format!("expected {list}")
         },
     )
+}
+
+/// The words that start an item (besides clauses and directives).
+const ITEM_KEYWORDS: &[&str] = &[
+    "action",
+    "behaviour",
+    "demo",
+    "derived",
+    "examples",
+    "fluent",
+    "hypothesis",
+    "learn",
+    "module",
+    "object",
+    "problem",
+    "scene",
+    "sort",
+    "spatial",
+    "state",
+    "structural",
+    "tool",
+    "use",
+];
+
+/// A syntax error of the item starting at `pos` (with its layout) said
+/// more exactly where its cause is known: a comment, string or quoted atom
+/// that is never closed (at its opening), a `*/` left over by a nested
+/// comment, a directive (`E0307`, as for directives that parse), or a
+/// mistyped item keyword (`sotr box;`, at the word); the last two only in
+/// `faber` files. Otherwise `d`.
+fn refine(d: Diagnostic, file: FileId, text: &str, pos: usize, faber: bool) -> Diagnostic {
+    let at = d.primary.start as usize;
+    let start = comments::skip_layout(text, pos);
+    let span = |s: usize, e: usize| Span::new(file, s, e.min(text.len()));
+    let error_line_end = text[at.min(text.len())..]
+        .find('\n')
+        .map_or(text.len(), |n| at + n);
+    // Where the parse ran off the end of the text, an unclosed comment or
+    // quote is the cause.
+    let scanned = if comments::skip_layout(text, at) >= text.len() {
+        comments::lex(text, pos, text.len())
+    } else {
+        comments::lex(text, pos, error_line_end)
+    };
+    for l in &scanned {
+        match *l {
+            comments::Lexed::Block {
+                start: open,
+                closed: false,
+                ..
+            } => {
+                return Diagnostic::error("E0001", span(open, open + 2), "unclosed comment")
+                    .with_primary_label("this `/*` has no `*/`")
+                    .with_help("close the comment with `*/` (comments do not nest)");
+            }
+            comments::Lexed::Unclosed { start: open, quote } => {
+                let (what, q) = if quote == b'"' {
+                    ("string", "\"")
+                } else {
+                    ("quoted atom", "'")
+                };
+                return Diagnostic::error(
+                    "E0001",
+                    span(open, open + 1),
+                    format!("unclosed {what}"),
+                )
+                .with_primary_label(format!("this {what} opens here and is never closed"))
+                .with_help(format!(
+                    "close it with `{q}` (a `{q}` inside it is written `\\{q}`)"
+                ));
+            }
+            _ => {}
+        }
+    }
+    // A `*/` that closes nothing, after a comment holding a `/*`: the
+    // writer took comments to nest.
+    let stray = scanned.iter().find_map(|l| match l {
+        comments::Lexed::StrayClose(c) => Some(*c),
+        _ => None,
+    });
+    if let Some(close) = stray {
+        let nested = scanned.iter().rev().find_map(|l| match *l {
+            comments::Lexed::Block {
+                end,
+                inner: Some(inner),
+                ..
+            } if end <= close => Some((inner, end)),
+            _ => None,
+        });
+        if let Some((inner, end)) = nested {
+            return Diagnostic::error(
+                "E0001",
+                span(close, close + 2),
+                "comments do not nest: this `*/` closes no comment",
+            )
+            .with_primary_label("no comment is open here")
+            .with_label(span(inner, inner + 2), "this `/*` is inside a comment and opens nothing")
+            .with_label(span(end - 2, end), "the comment ends at its first `*/`")
+            .with_help("a `/*` inside a comment is plain text: close each comment before opening another, or use `%` line comments");
+        }
+    }
+    if !faber {
+        return d;
+    }
+    if text[start..].starts_with(":-") {
+        let end = scanned
+            .iter()
+            .find_map(|l| match l {
+                comments::Lexed::EndDot(e) if *e >= start => Some(e + 1),
+                _ => None,
+            })
+            .unwrap_or(error_line_end);
+        return Diagnostic::error(
+            "E0307",
+            span(start, end),
+            "directives (`:- goal.`) are not part of faber",
+        )
+        .with_help("state facts and rules as clauses; run goals with `faber query`");
+    }
+    if let Some(d) = unknown_item(file, text, start, at) {
+        return d;
+    }
+    d
+}
+
+/// An item that starts with a name and another word (`sotr box <: object;`,
+/// the parse failing at the second word): the first word is a mistyped
+/// keyword, or no item at all.
+fn unknown_item(file: FileId, text: &str, start: usize, at: usize) -> Option<Diagnostic> {
+    let rest = &text[start..];
+    if !rest.starts_with(|c: char| c.is_ascii_lowercase()) {
+        return None;
+    }
+    let len = rest
+        .find(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
+        .unwrap_or(rest.len());
+    let word = &rest[..len];
+    let next = comments::skip_layout(text, start + len);
+    let next_is_word = text[next..].starts_with(|c: char| c.is_alphanumeric() || c == '_');
+    if ITEM_KEYWORDS.contains(&word) || next != at || next == start + len || !next_is_word {
+        return None;
+    }
+    let guess = if word.len() <= 24 {
+        crate::check::closest(word, ITEM_KEYWORDS.iter().copied())
+    } else {
+        None
+    };
+    let span = Span::new(file, start, start + len);
+    Some(match guess {
+        Some(k) => Diagnostic::error("E0001", span, format!("unknown item `{word}`; did you mean `{k}`?"))
+            .with_primary_label(format!("did you mean `{k}`?")),
+        None => Diagnostic::error("E0001", span, format!("unknown item `{word}`"))
+            .with_primary_label("not an item")
+            .with_help(
+                "an item starts with a keyword (`sort`, `object`, `derived`, `tool`, `action`, `scene`, …) or is a clause ending in `.`",
+            ),
+    })
 }
 
 fn push_unique(v: &mut Vec<String>, w: String) {

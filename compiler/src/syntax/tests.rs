@@ -3,6 +3,7 @@
 
 use super::*;
 use crate::ast::{Item, TermKind};
+use crate::diag::Diagnostic;
 
 fn parse_ok(text: &str) -> Module {
     let (m, d) = parse(FileId(0), text);
@@ -152,4 +153,87 @@ fn errors_are_in_words_and_recovery_finds_more() {
             .iter()
             .any(|i| matches!(i, Item::Sort(s) if s.name.name == "ok"))
     );
+}
+
+/// The one error of `src`.
+fn one_error(src: &str) -> Diagnostic {
+    let (_, d) = parse(FileId(0), src);
+    assert_eq!(d.len(), 1, "{src}: {d:#?}");
+    d.into_iter().next().expect("one diagnostic")
+}
+
+#[test]
+fn a_mistyped_keyword_is_an_unknown_item_at_the_word() {
+    let d = one_error("sort a;\nsotr box <: object;\n");
+    assert_eq!(d.message, "unknown item `sotr`; did you mean `sort`?");
+    assert_eq!(d.primary.range(), 8..12);
+    let d = one_error("acton grab(x: box) { pre: p(x); }\n");
+    assert_eq!(d.message, "unknown item `acton`; did you mean `action`?");
+    assert_eq!(d.primary.range(), 0..5);
+    let d = one_error("frobnicate box;\n");
+    assert_eq!(d.message, "unknown item `frobnicate`");
+    // A keyword followed by a bad word is still the plain syntax error.
+    let d = one_error("sort Box;\n");
+    assert!(d.message.starts_with("expected"), "{}", d.message);
+}
+
+#[test]
+fn a_directive_that_does_not_parse_is_a_directive_error() {
+    let src = "derived p;\n:- dynamic foo/1.\np.\n";
+    let d = one_error(src);
+    assert_eq!(d.code, "E0307");
+    assert_eq!(&src[d.primary.range()], ":- dynamic foo/1.");
+}
+
+#[test]
+fn unclosed_comments_and_quotes_point_where_they_open() {
+    let src = "derived p;\np.\n/* open\np.\n";
+    let d = one_error(src);
+    assert_eq!(d.message, "unclosed comment");
+    assert_eq!(d.primary.range(), 14..16);
+    let src = "derived p;\np :- X = \"abc.\np.\n";
+    let d = one_error(src);
+    assert_eq!(d.message, "unclosed string");
+    assert_eq!(d.primary.range(), 20..21);
+    let src = "derived p;\np :- X = 'abc.\np.\n";
+    assert_eq!(one_error(src).message, "unclosed quoted atom");
+}
+
+#[test]
+fn a_nested_comment_is_said_not_to_nest() {
+    let src = "derived p;\n/* a /* b */ c */\np.\n";
+    let d = one_error(src);
+    assert!(d.message.contains("comments do not nest"), "{}", d.message);
+    assert_eq!(&src[d.primary.range()], "*/");
+    assert_eq!(d.primary.start, 26);
+    assert_eq!(d.labels.len(), 2, "{d:#?}");
+    assert_eq!(d.labels[0].span.start, 16);
+}
+
+#[test]
+fn a_mistyped_keyword_inside_an_item_gets_a_suggestion() {
+    let src = "sort box <: object;\nderived p(x: box);\naction grab(x: box) { pr: p(x); }\n";
+    let d = one_error(src);
+    assert!(
+        d.message.ends_with("found `pr`; did you mean `pre`?"),
+        "{}",
+        d.message
+    );
+    // No operator is suggested for a word in a clause.
+    let d = one_error("derived p;\np :- foo bar.\n");
+    assert!(!d.message.contains("did you mean"), "{}", d.message);
+}
+
+#[test]
+fn prolog_files_get_no_faber_item_or_directive_errors() {
+    let (_, d) = parse_prolog(FileId(0), ":- dynamic foo/1.\nsotr box.\n");
+    assert_eq!(d.len(), 2, "{d:#?}");
+    assert!(d.iter().all(|d| d.code == "E0001"), "{d:#?}");
+    assert!(
+        !d.iter().any(|d| d.message.contains("unknown item")),
+        "{d:#?}"
+    );
+    // Unclosed comments are said so in Prolog too.
+    let (_, d) = parse_prolog(FileId(0), "p.\n/* open\n");
+    assert_eq!(d[0].message, "unclosed comment");
 }

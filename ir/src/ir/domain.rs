@@ -5,8 +5,9 @@ use super::*;
 use crate::span::Span;
 use serde::{Deserialize, Serialize};
 
-/// Bumped whenever the serialised shape of [`Domain`] changes.
-pub const FORMAT_VERSION: u32 = 3;
+/// Bumped whenever the serialised shape of [`Domain`] changes (4: clause
+/// bodies are lists of goals; the table of source files).
+pub const FORMAT_VERSION: u32 = 4;
 
 /// A compiled domain.
 #[derive(Debug, Clone, Default, Serialize, Deserialize)]
@@ -15,6 +16,12 @@ pub struct Domain {
     pub format_version: u32,
     /// The root module's name.
     pub name: String,
+    /// The source files' names (paths as given, `std::…` for the standard
+    /// library), indexed by [`crate::span::FileId`]: what the `file` of
+    /// every span in the domain refers to. Empty for a domain built without
+    /// sources.
+    #[serde(default)]
+    pub files: Vec<String>,
     /// All names.
     pub symbols: Interner,
     /// The sort lattice (built-in sorts first).
@@ -34,6 +41,10 @@ pub struct Domain {
     pub behaviours: Vec<BehaviourDef>,
     /// STRIPS action schemas.
     pub actions: Vec<ActionSchema>,
+    /// Conditional effects of actions (from PDDL `when` and `forall`
+    /// effects; faber source has none), in action order.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub cond_effects: Vec<CondEffect>,
     /// Scenes.
     pub scenes: Vec<Scene>,
     /// Named primitive states.
@@ -177,8 +188,14 @@ impl Domain {
         self.objects.iter().find(|o| o.name == s)
     }
 
-    /// Serialises to JSON.
+    /// Serialises to compact JSON (one line; its size grows linearly with
+    /// the domain).
     pub fn to_json(&self) -> Result<String, serde_json::Error> {
+        serde_json::to_string(self)
+    }
+
+    /// Serialises to indented JSON, for reading by eye.
+    pub fn to_json_pretty(&self) -> Result<String, serde_json::Error> {
         serde_json::to_string_pretty(self)
     }
 

@@ -178,7 +178,9 @@ impl Cx<'_> {
     fn clause(&mut self, c: &Clause, what: &str) {
         let n = c.var_names.len();
         self.term(&c.head, Some(n), what);
-        self.term(&c.body, Some(n), what);
+        for g in &c.body {
+            self.term(g, Some(n), what);
+        }
         for &v in &c.var_names {
             self.symbol(v, what);
         }
@@ -418,7 +420,7 @@ mod tests {
             }],
             clauses: vec![Clause {
                 head: Term::Compound(on, vec![Term::Atom(a)]),
-                body: Term::Atom(a),
+                body: vec![Term::Atom(a)],
                 var_names: vec![],
                 span: None,
             }],
@@ -510,7 +512,7 @@ mod tests {
     #[test]
     fn variables_beyond_a_clause_numbering_and_built_in_sorts_late_are_found() {
         let mut d = domain();
-        d.clauses[0].body = Term::Var(3);
+        d.clauses[0].body = vec![Term::Var(3)];
         let found = d.check_invariants();
         assert!(found.iter().any(|m| m.contains("variable 3")), "{found:?}");
 

@@ -155,7 +155,7 @@ impl Hypothesis {
         let sym = |s: Symbol, to: &mut Interner| to.intern(from.name(s));
         let clause = |c: &Clause, to: &mut Interner| Clause {
             head: term(&c.head, from, to),
-            body: term(&c.body, from, to),
+            body: c.body.iter().map(|g| term(g, from, to)).collect(),
             var_names: c
                 .var_names
                 .iter()

@@ -21,13 +21,15 @@ pub enum Term {
     Compound(Symbol, Vec<Term>),
 }
 
-/// A Horn clause `head :- body`; a fact has the body `true`.
+/// A Horn clause `head :- g1, …, gn`; a fact has no goals.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Clause {
     /// An atom or compound.
     pub head: Term,
-    /// A goal term (control constructs as compounds).
-    pub body: Term,
+    /// The body's goals in order (control constructs within a goal as
+    /// compounds): a flat list, so a body of any length nests no deeper
+    /// than its goals. Empty for a fact.
+    pub body: Vec<Term>,
     /// Source names of the variables, by number (`_` for anonymous ones).
     pub var_names: Vec<Symbol>,
     /// Where it came from (none for derived structural facts).
@@ -59,9 +61,56 @@ impl Clause {
     /// How many variables the clause numbers: its names, or more where a
     /// variable past them occurs (machine-made clauses may name none).
     pub fn var_count(&self) -> usize {
-        let m = self.head.max_var().max(self.body.max_var());
+        let m = self
+            .head
+            .max_var()
+            .max(self.body.iter().filter_map(Term::max_var).max());
         self.var_names.len().max(m.map_or(0, |m| m as usize + 1))
     }
+}
+
+impl Clause {
+    /// Whether the clause is a fact (no goals).
+    pub fn is_fact(&self) -> bool {
+        self.body.is_empty()
+    }
+
+    /// The body as one goal term: `true` for a fact, the goal itself for
+    /// one goal, else `,`/2 nested to the right (`comma` and `true_` are
+    /// the domain's symbols for `,` and `true`). Its depth grows with the
+    /// number of goals: walk [`Clause::body`] where the body may be long.
+    pub fn body_term(&self, comma: Symbol, true_: Symbol) -> Term {
+        conjunction(&self.body, comma, true_)
+    }
+}
+
+/// The conjunction of `goals` as one term (see [`Clause::body_term`]).
+pub fn conjunction(goals: &[Term], comma: Symbol, true_: Symbol) -> Term {
+    let mut it = goals.iter().rev();
+    let Some(last) = it.next() else {
+        return Term::Atom(true_);
+    };
+    it.fold(last.clone(), |acc, g| {
+        Term::Compound(comma, vec![g.clone(), acc])
+    })
+}
+
+/// The goals of a conjunction term, in order: the arguments of `,`/2
+/// nested to the right (found without recursion); none for `true`.
+pub fn goals_of(t: &Term, comma: Symbol, true_: Symbol) -> Vec<Term> {
+    let mut goals = Vec::new();
+    let mut t = t;
+    while let Term::Compound(f, args) = t
+        && *f == comma
+        && args.len() == 2
+    {
+        goals.push(args[0].clone());
+        t = &args[1];
+    }
+    if !(goals.is_empty() && *t == Term::Atom(true_)) {
+        goals.push(t.clone());
+    }
+    goals
 }
 
 /// A possibly negated atom.

@@ -61,6 +61,27 @@ pub struct ActionSchema {
     pub span: Option<Span>,
 }
 
+/// A conditional effect of an action (PDDL's `when`, under `forall`s):
+/// when every literal of `cond` holds in the state the action is taken in,
+/// `add` becomes true and `del` false with the action's own effects. In
+/// its terms `Var(i)` is the action's parameter `i` below the parameter
+/// count `n`, and `vars[i - n]` above (a `forall` variable).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CondEffect {
+    /// Index of the action in [`Domain::actions`].
+    pub action: usize,
+    /// The variables the effect quantifies over, each over its sort.
+    pub vars: Vec<Param>,
+    /// The condition (a conjunction; empty for a universal effect).
+    pub cond: Vec<Literal>,
+    /// Atoms it makes true.
+    pub add: Vec<Term>,
+    /// Atoms it makes false.
+    pub del: Vec<Term>,
+    /// Definition site.
+    pub span: Option<Span>,
+}
+
 /// A planning problem.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Problem {

@@ -13,9 +13,9 @@ use std::collections::HashMap;
 
 /// The literals of a body: `,`/2 flattened, in order; `true` is the empty
 /// conjunction.
-pub fn literals(bg: &Background, body: &Term) -> Vec<Term> {
+pub fn literals(bg: &Background, body: &[Term]) -> Vec<Term> {
     let mut out = Vec::new();
-    let mut stack = vec![body];
+    let mut stack: Vec<&Term> = body.iter().rev().collect();
     while let Some(t) = stack.pop() {
         match t {
             Term::Compound(f, a) if *f == bg.comma() && a.len() == 2 => {
@@ -29,16 +29,19 @@ pub fn literals(bg: &Background, body: &Term) -> Vec<Term> {
     out
 }
 
-/// A body from literals: `true` for none, else their right-nested
-/// conjunction.
-pub fn body(bg: &Background, lits: &[Term]) -> Term {
-    let mut it = lits.iter().rev();
-    let Some(last) = it.next() else {
-        return Term::Atom(bg.truth());
-    };
-    it.fold(last.clone(), |acc, l| {
-        Term::Compound(bg.comma(), vec![l.clone(), acc])
-    })
+/// A body from literals: the IR keeps a clause body as its list of goals
+/// (none for a fact); `true` literals are left out.
+pub fn body(bg: &Background, lits: &[Term]) -> Vec<Term> {
+    lits.iter()
+        .filter(|l| **l != Term::Atom(bg.truth()))
+        .cloned()
+        .collect()
+}
+
+/// The conjunction of literals as one goal term: `true` for none, else
+/// their right-nested `,`/2.
+pub fn conjunction(bg: &Background, lits: &[Term]) -> Term {
+    faber_ir::ir::conjunction(lits, bg.comma(), bg.truth())
 }
 
 /// A clause from a head and literals, its variables renumbered canonically
@@ -351,7 +354,8 @@ mod tests {
         );
         assert_eq!(c.var_names.len(), 2);
         assert_ne!(c.var_names[0], c.var_names[1]);
-        assert_eq!(body(&bg, &[]), Term::Atom(bg.truth()));
+        assert!(body(&bg, &[]).is_empty());
+        assert_eq!(conjunction(&bg, &[]), Term::Atom(bg.truth()));
     }
 
     #[test]

@@ -228,7 +228,7 @@ pub fn initial(
         bg,
         &Clause {
             head: hs.head.clone(),
-            body: Term::Atom(bg.truth()),
+            body: Vec::new(),
             var_names: hs.var_names.clone(),
             span: None,
         },
@@ -332,7 +332,7 @@ pub fn saturate(bg: &mut Background, atom: &Term, state: &State) -> Result<Claus
     // Structural facts about role objects only.
     let mut lits: Vec<Term> = Vec::new();
     for c in &d.clauses {
-        if c.body != Term::Atom(bg.truth()) || bg.kind(&c.head) != Some(PredKind::Structural) {
+        if !c.is_fact() || bg.kind(&c.head) != Some(PredKind::Structural) {
             continue;
         }
         let Term::Compound(p, fargs) = &c.head else {

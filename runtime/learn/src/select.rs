@@ -110,11 +110,11 @@ pub fn score(
             out.primary += 1;
         }
     }
-    out.qualifies = bg.holds(&clause::body(bg, &primary), state)?;
+    out.qualifies = bg.holds(&clause::conjunction(bg, &primary), state)?;
     for l in &secondary {
         let mut conj = primary.clone();
         conj.push(l.clone());
-        if bg.holds(&clause::body(bg, &conj), state)? {
+        if bg.holds(&clause::conjunction(bg, &conj), state)? {
             out.secondary += 1;
         }
     }

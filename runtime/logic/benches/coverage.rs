@@ -246,24 +246,7 @@ fn main() {
         return;
     }
     let hs = &clauses[0];
-    let lits = {
-        let mut n = 0;
-        let mut t = &hs.body;
-        while let ir::Term::Compound(_, a) = t {
-            if a.len() == 2
-                && db.symbols().name(match t {
-                    ir::Term::Compound(f, _) => *f,
-                    _ => break,
-                }) == ","
-            {
-                n += 1;
-                t = &a[1];
-            } else {
-                break;
-            }
-        }
-        n + 1
-    };
+    let lits = hs.body.len();
     let n = 10_000;
     let sts = states(&mut db, n);
     let tp = db.intern("tool_pose");

@@ -106,6 +106,9 @@ pub(crate) enum Builtin {
     Format2,
     Statistics,
     MustBe,
+    Bagof,
+    Setof,
+    Listing,
 }
 
 /// `(name, arity, builtin)`: every built-in predicate.
@@ -207,6 +210,9 @@ pub(crate) const BUILTINS: &[(&str, u32, Builtin)] = {
         ("format", 2, Format2),
         ("statistics", 2, Statistics),
         ("must_be", 2, MustBe),
+        ("bagof", 3, Bagof),
+        ("setof", 3, Setof),
+        ("listing", 1, Listing),
     ]
 };
 
@@ -361,6 +367,8 @@ impl Machine<'_> {
             B::Format1 | B::Format2 => self.bi_format(b == B::Format2, a0, a1)?,
             B::Statistics => self.bi_statistics(a0, a1)?,
             B::MustBe => self.bi_must_be(a0, a1)?,
+            B::Bagof | B::Setof => return self.bi_bagof(b == B::Setof, a0, a1, a2, after),
+            B::Listing => self.bi_listing(a0)?,
             B::AtomConcat | B::SubAtom => return self.bi_text_nondet(b, after),
             _ => self.bi_text(b, a0, a1, a2)?,
         };
@@ -1287,6 +1295,189 @@ impl Machine<'_> {
             return Err(self.type_error(expected, c));
         }
         Ok(true)
+    }
+
+    /// `bagof/3` and `setof/3`: `V^` prefixes of the goal stripped, the
+    /// witness (the goal's variables that are neither in the template nor
+    /// quantified) found here, the grouping done by `'$bag_pick'/4`
+    /// (`stdlib::BAGS`), as SWI-Prolog's `boot/bags.pl` does it.
+    fn bi_bagof(
+        &mut self,
+        set: bool,
+        templ: Cell,
+        goal: Cell,
+        list: Cell,
+        after: u32,
+    ) -> Result<()> {
+        let mut g = self.deref(goal);
+        let mut bound = vec![templ];
+        while let Cell::Str(p) = g
+            && let Cell::Fun(f) = self.heap[p as usize]
+            && {
+                let (n, a) = self.functor_of(f);
+                a == 2 && self.atom_name(n) == "^"
+            }
+        {
+            bound.push(self.heap[p as usize + 1]);
+            g = self.deref(self.heap[p as usize + 2]);
+        }
+        match g {
+            Cell::Ref(_) => return Err(EngineError::instantiation()),
+            Cell::Str(_) | Cell::Lis(_) | Cell::Atom(_) => {}
+            other => return Err(self.type_error("callable", other)),
+        }
+        let mut excluded = crate::db::FxMap::default();
+        for &b in &bound {
+            for v in self.term_vars(b) {
+                excluded.insert(v, ());
+            }
+        }
+        let witness: Vec<Cell> = self
+            .term_vars(g)
+            .into_iter()
+            .filter(|v| !excluded.contains_key(v))
+            .map(Cell::Ref)
+            .collect();
+        let nil = Cell::Atom(self.db.atoms.nil);
+        let call = if witness.is_empty() {
+            let all = self.new_var();
+            let found = self.compound("findall", &[templ, g, all]);
+            let some = self.compound("\\==", &[all, nil]);
+            let out = if set {
+                self.compound("sort", &[all, list])
+            } else {
+                self.compound("=", &[all, list])
+            };
+            let rest = self.compound(",", &[some, out]);
+            self.compound(",", &[found, rest])
+        } else {
+            let w = self.compound("v", &witness);
+            let pair = self.compound("-", &[w, templ]);
+            let pairs = self.new_var();
+            let found = self.compound("findall", &[pair, g, pairs]);
+            let mode = Cell::Atom(if set {
+                self.db.atoms.set
+            } else {
+                self.db.atoms.bag
+            });
+            let pick = self.compound("$bag_pick", &[pairs, w, list, mode]);
+            self.compound(",", &[found, pick])
+        };
+        self.call_opaque(call, after)
+    }
+
+    /// `listing(+Spec)`: the clauses of `Name` (every arity) or
+    /// `Name/Arity`, laid out as SWI-Prolog lists them
+    /// ([`crate::write::ClauseLayout`]), a blank line after each predicate.
+    /// The engine's library is not listed; a predicate with no clauses
+    /// lists nothing.
+    fn bi_listing(&mut self, spec: Cell) -> Result<bool> {
+        let (name, arity) = match self.deref(spec) {
+            Cell::Atom(s) => (s, None),
+            Cell::Str(p) => {
+                let Cell::Fun(f) = self.heap[p as usize] else {
+                    return Err(self.type_error("predicate_indicator", spec));
+                };
+                let (n, a) = self.functor_of(f);
+                let (pn, pa) = (
+                    self.deref(self.heap[p as usize + 1]),
+                    self.deref(self.heap[p as usize + 2]),
+                );
+                match (self.atom_name(n), a, pn, pa) {
+                    ("/", 2, Cell::Atom(s), Cell::Int(k)) if k >= 0 => (s, Some(k as u32)),
+                    ("/", 2, Cell::Ref(_), _) | ("/", 2, _, Cell::Ref(_)) => {
+                        return Err(EngineError::instantiation());
+                    }
+                    _ => return Err(self.type_error("predicate_indicator", spec)),
+                }
+            }
+            Cell::Ref(_) => return Err(EngineError::instantiation()),
+            other => return Err(self.type_error("predicate_indicator", other)),
+        };
+        let mut preds: Vec<u32> = self
+            .db
+            .functors
+            .iter()
+            .enumerate()
+            .filter(|&(f, &(n, a))| {
+                n == name
+                    && arity.is_none_or(|k| k == a)
+                    && !self.db.preds[f].library
+                    && !self.db.preds[f].clauses.is_empty()
+            })
+            .map(|(f, _)| f as u32)
+            .collect();
+        preds.sort_by_key(|&f| self.db.functors[f as usize].1);
+        let mut text = String::new();
+        for f in preds {
+            for c in &self.db.preds[f as usize].clauses {
+                text.push_str(&self.listing_clause(&c.source));
+            }
+            text.push('\n');
+        }
+        self.out.push_str(&text);
+        Ok(true)
+    }
+
+    /// One clause as `listing/1` writes it: variables by their source
+    /// names, `_` for one that occurs once without a name, `A`, `B`, … for
+    /// the other nameless ones.
+    fn listing_clause(&self, c: &faber_compiler::ir::Clause) -> String {
+        let db = self.db;
+        use faber_compiler::ir::Term;
+        let body = match c.body.as_slice() {
+            [] => None,
+            [g] => Some(g.clone()),
+            gs => Some(Term::Compound(db.atoms.comma, gs.to_vec())),
+        };
+        let has_body = body.is_some();
+        let mut parts = vec![c.head.clone()];
+        parts.extend(body);
+        let whole = Term::Compound(db.atoms.neck, parts);
+        let v = crate::write::value_of(&whole);
+        let mut counts: std::collections::HashMap<u32, usize> = Default::default();
+        let mut order = Vec::new();
+        for n in &v.nodes {
+            if let crate::term::Node::Var(x) = n {
+                let k = counts.entry(*x).or_insert(0);
+                if *k == 0 {
+                    order.push(*x);
+                }
+                *k += 1;
+            }
+        }
+        let source = |x: u32| -> Option<String> {
+            let s = c.var_names.get(x as usize)?;
+            let name = db.syms.try_name(*s)?;
+            (name != "_").then(|| name.to_string())
+        };
+        let taken: Vec<String> = order.iter().filter_map(|&x| source(x)).collect();
+        let mut names: std::collections::HashMap<u32, String> = Default::default();
+        let mut next = 0usize;
+        for &x in &order {
+            let name = match source(x) {
+                Some(n) => n,
+                None if counts.get(&x).copied().unwrap_or(0) < 2 => "_".to_string(),
+                None => loop {
+                    let letter = (b'A' + (next % 26) as u8) as char;
+                    let n = if next >= 26 {
+                        format!("{letter}{}", next / 26)
+                    } else {
+                        letter.to_string()
+                    };
+                    next += 1;
+                    if !taken.contains(&n) {
+                        break n;
+                    }
+                },
+            };
+            names.insert(x, name);
+        }
+        let var_name = |x: u32| names.get(&x).cloned().unwrap_or_else(|| "_".into());
+        let atom_names = |s| self.atom_name(s).to_string();
+        let layout = crate::write::ClauseLayout::new(&atom_names, &var_name);
+        let args = v.arg_indices(0);
+        layout.clause(&v, args.start, has_body.then_some(args.start + 1))
     }
 
     /// A term as `write`/`print` would write it.

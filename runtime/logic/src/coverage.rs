@@ -63,7 +63,7 @@ impl Database {
     /// Prepares a clause for coverage tests: its body becomes a query over
     /// the clause's variables.
     pub fn prepare_coverage(&mut self, clause: &ir::Clause) -> Result<Coverage> {
-        let query = self.prepare(&clause.body, &[])?;
+        let query = self.prepare_goals(&clause.body, &[])?;
         let mut n = query.nvars;
         let mut stack = vec![&clause.head];
         while let Some(t) = stack.pop() {

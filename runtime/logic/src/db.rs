@@ -323,9 +323,10 @@ struct VarMap {
 }
 
 impl VarMap {
-    fn of(head: &ir::Term, body: &ir::Term) -> VarMap {
+    fn of(head: &ir::Term, body: &[ir::Term]) -> VarMap {
         let mut counts: Vec<u32> = Vec::new();
-        let mut stack = vec![head, body];
+        let mut stack = vec![head];
+        stack.extend(body);
         while let Some(t) = stack.pop() {
             match t {
                 ir::Term::Var(v) => {
@@ -632,10 +633,10 @@ impl Database {
         }
         let vars = VarMap::of(&c.head, &c.body);
         let head = self.emit_block(args, &vars);
-        let body = if matches!(&c.body, ir::Term::Atom(a) if *a == self.atoms.true_) {
+        let body = if c.body.is_empty() {
             None
         } else {
-            let s = self.compile_seq(&c.body, &vars)?;
+            let s = self.compile_goals(&c.body, &vars)?;
             if let Some(Goal::Call(f, at)) = self.seqs[s as usize].last().copied()
                 && let Some(g) = self.seqs[s as usize].last_mut()
             {
@@ -714,9 +715,15 @@ impl Database {
     /// Compiles a query goal; `var_names[i]` names IR variable `i` (names
     /// starting with `_` are not reported in answers).
     pub fn prepare(&mut self, goal: &ir::Term, var_names: &[Symbol]) -> Result<Query> {
+        self.prepare_goals(std::slice::from_ref(goal), var_names)
+    }
+
+    /// Compiles the conjunction of `goals` as a query (see
+    /// [`Database::prepare`]); a clause body's goals, of any number.
+    pub fn prepare_goals(&mut self, goals: &[ir::Term], var_names: &[Symbol]) -> Result<Query> {
         // Every query variable gets a slot so that answers can read it.
         let mut n = 0u32;
-        let mut stack = vec![goal];
+        let mut stack: Vec<&ir::Term> = goals.iter().collect();
         while let Some(t) = stack.pop() {
             match t {
                 ir::Term::Var(v) => n = n.max(v + 1),
@@ -729,10 +736,10 @@ impl Database {
             slots: (0..n).map(Some).collect(),
             next: n,
         };
-        let seq = self.compile_seq(goal, &vars)?;
+        let seq = self.compile_goals(goals, &vars)?;
         let mut seen = vec![false; n as usize];
         let mut order = Vec::new();
-        let mut stack = vec![goal];
+        let mut stack: Vec<&ir::Term> = goals.iter().rev().collect();
         while let Some(t) = stack.pop() {
             match t {
                 ir::Term::Var(v) if !seen[*v as usize] => {
@@ -798,8 +805,14 @@ impl Database {
     }
 
     fn compile_seq(&mut self, t: &ir::Term, vars: &VarMap) -> Result<u32> {
+        self.compile_goals(std::slice::from_ref(t), vars)
+    }
+
+    /// Compiles the conjunction of `roots` (each split further at `,`/2)
+    /// to one goal sequence, without recursion down the chain.
+    fn compile_goals(&mut self, roots: &[ir::Term], vars: &VarMap) -> Result<u32> {
         let mut goals = Vec::new();
-        let mut stack = vec![t];
+        let mut stack: Vec<&ir::Term> = roots.iter().rev().collect();
         while let Some(g) = stack.pop() {
             match g {
                 ir::Term::Compound(f, a) if *f == self.atoms.comma && a.len() == 2 => {

@@ -311,7 +311,7 @@ impl Database {
         report: &mut LoadReport,
     ) -> Option<Diagnostic> {
         let dynamic = self.intern("dynamic");
-        if let ir::Term::Compound(f, args) = &c.body
+        if let [ir::Term::Compound(f, args)] = c.body.as_slice()
             && *f == dynamic
             && args.len() == 1
         {
@@ -332,7 +332,7 @@ impl Database {
             }
             return None;
         }
-        let q = match self.prepare(&c.body, &c.var_names) {
+        let q = match self.prepare_goals(&c.body, &c.var_names) {
             Ok(q) => q,
             Err(e) => return Some(load_warning(&e, span)),
         };

@@ -1,8 +1,11 @@
 //! The Prolog top level: a [`Session`] runs one goal and replies as a top
-//! level does, and [`format_answer`] writes an answer as one prints it:
-//! `X = a, Y = [1,2]`, `true`, `false`, variables shared between bindings
-//! named after the first query variable bound to them, other fresh variables
-//! `_A`, `_B` (or `_` when they occur once).
+//! level does, and [`format_answer`] writes an answer as SWI-Prolog 9's top
+//! level prints it: `X = a,\nY = [1, 2]`, `true`, variables bound to the
+//! same value joined (`X = Y, Y = 1`), an unbound variable shared between
+//! bindings named after the last query variable bound to it, other fresh
+//! variables `_A`, `_B` (or `_` when they occur once), subterms deeper than
+//! 10 cut (`[1, 2, 3, 4, 5, 6, 7, 8, 9|...]`) unless asked in full
+//! ([`format_answer_with`]).
 //!
 //! The session is the protocol only: which reply comes next, and whether an
 //! answer is the last (a top level ends it with `.`, otherwise with ` ;`),
@@ -145,62 +148,159 @@ impl Iterator for Session<'_> {
     }
 }
 
-/// Formats one answer's bindings (`true` when there are none to show).
+/// The depth at which SWI-Prolog's top level cuts answers (its
+/// `answer_write_options` flag has `max_depth(10)`).
+pub const ANSWER_MAX_DEPTH: usize = 10;
+
+/// Formats one answer as SWI-Prolog 9's top level prints it (`true` when
+/// there is nothing to show), cut at [`ANSWER_MAX_DEPTH`]: see
+/// [`format_answer_with`].
 pub fn format_answer(db: &Database, a: &Answer) -> String {
-    // an unbound query variable is named by the first query variable bound to it
-    let mut alias: HashMap<u32, String> = HashMap::new();
-    let mut counts: HashMap<u32, usize> = HashMap::new();
+    format_answer_with(db, a, Some(ANSWER_MAX_DEPTH))
+}
+
+/// Formats one answer as SWI-Prolog 9's top level does, with subterms
+/// deeper than `max_depth` cut (`None`: in full). Query variables bound to
+/// the same value are joined (`X = Y, Y = f(a)`), an unbound one is named
+/// after the last query variable bound to it, other variables are `_A`,
+/// `_B`, … where they occur more than once and `_` where once; each binding
+/// is on its own line (`X = 1,\nY = 2`), written with a space after
+/// argument commas (`f(A, B)`, `[1, 2]`) and in parentheses when its
+/// priority is above 699 (`X = (a:-b)`).
+///
+/// One difference remains: query variables named `_X` are not among an
+/// answer's bindings (the engine leaves them out), where SWI-Prolog 9.0.4
+/// shows `_X = 1`; inside other bindings they print as fresh variables.
+pub fn format_answer_with(db: &Database, a: &Answer, max_depth: Option<usize>) -> String {
+    // join the query variables bound to the same value, in order
+    let mut groups: Vec<(Vec<&str>, &Value)> = Vec::new();
     for b in &a.bindings {
-        for n in &b.value.nodes {
-            if let Node::Var(v) = n {
-                *counts.entry(*v).or_insert(0) += 1;
-            }
-        }
-        if let Node::Var(v) = b.value.root() {
-            alias.entry(*v).or_insert_with(|| b.name.clone());
+        match groups
+            .iter_mut()
+            .find(|(_, v)| same_term(v, 0, &b.value, 0))
+        {
+            Some((names, _)) => names.push(&b.name),
+            None => groups.push((vec![&b.name], &b.value)),
         }
     }
+    // an unbound group is named after its last variable, which is not shown
+    let mut alias: HashMap<u32, String> = HashMap::new();
+    for (names, v) in &mut groups {
+        if let Node::Var(n) = v.root()
+            && let Some(last) = names.pop()
+        {
+            alias.insert(*n, last.to_string());
+        }
+    }
+    groups.retain(|(names, _)| !names.is_empty());
+    // the other variables: `_A`, `_B`, … when they occur more than once
+    let mut counts: HashMap<u32, usize> = HashMap::new();
+    let mut order: Vec<u32> = Vec::new();
+    for (_, v) in &groups {
+        for_each_var(v, |n| {
+            let c = counts.entry(n).or_insert(0);
+            if *c == 0 {
+                order.push(n);
+            }
+            *c += 1;
+        });
+    }
     let mut fresh: HashMap<u32, String> = HashMap::new();
-    let mut last: HashMap<u32, String> = HashMap::new();
+    for n in order {
+        if !alias.contains_key(&n) && counts.get(&n).copied().unwrap_or(0) > 1 {
+            let name = format!("_{}", letters(fresh.len()));
+            fresh.insert(n, name);
+        }
+    }
+    let var_name = |n: u32| -> String {
+        alias
+            .get(&n)
+            .or_else(|| fresh.get(&n))
+            .cloned()
+            .unwrap_or_else(|| "_".into())
+    };
+    let names = |s| a.name(db, s).to_string();
     let mut out = Vec::new();
-    for b in &a.bindings {
-        if let Node::Var(v) = b.value.root() {
-            // `X = Y, Y = Z` for three aliased query variables, as SWI prints
-            match last.get(v) {
-                Some(prev) => {
-                    out.push(format!("{prev} = {}", b.name));
-                    last.insert(*v, b.name.clone());
-                }
-                None => {
-                    last.insert(*v, b.name.clone());
-                }
-            }
-            continue;
+    for (group, v) in &groups {
+        let mut w = crate::write::Writer::new(&names, true);
+        w.var_name = Some(&var_name);
+        w.spacing = true;
+        w.max_depth = max_depth;
+        let text = w.write_prec(v, 699);
+        let mut line = String::new();
+        for pair in group.windows(2) {
+            line.push_str(&format!("{} = {}, ", pair[0], pair[1]));
         }
-        for node in &b.value.nodes {
-            if let Node::Var(v) = node
-                && !alias.contains_key(v)
-                && counts.get(v).copied().unwrap_or(0) > 1
-                && !fresh.contains_key(v)
-            {
-                let name = format!("_{}", letters(fresh.len()));
-                fresh.insert(*v, name);
-            }
-        }
-        let var_name = |n: u32| -> String {
-            if let Some(q) = alias.get(&n) {
-                return q.clone();
-            }
-            fresh.get(&n).cloned().unwrap_or_else(|| "_".into())
-        };
-        let text = write_with(db, a, &b.value, &var_name);
-        out.push(format!("{} = {}", b.name, text));
+        let last = group.last().copied().unwrap_or_default();
+        line.push_str(&format!("{last} = {text}"));
+        out.push(line);
     }
     if out.is_empty() {
         "true".into()
     } else {
-        out.join(", ")
+        out.join(",\n")
     }
+}
+
+/// The answer as SWI-Prolog's top level ends it: ` ;` when another answer
+/// follows, `.` after the last (` .` after a symbol character, so that the
+/// stop does not glue to it).
+pub fn answer_end(text: &str, last: bool) -> &'static str {
+    if !last {
+        " ;"
+    } else if text
+        .chars()
+        .last()
+        .is_some_and(|c| "#$&*+-./:<=>?@^~\\".contains(c))
+    {
+        " ."
+    } else {
+        "."
+    }
+}
+
+/// Calls `f` on each variable of a value, in order of appearance (depth
+/// first, left to right; iterative).
+fn for_each_var(v: &Value, mut f: impl FnMut(u32)) {
+    let mut todo = vec![0usize];
+    while let Some(i) = todo.pop() {
+        match &v.nodes[i] {
+            Node::Var(n) => f(*n),
+            Node::Compound { .. } => todo.extend(v.arg_indices(i).rev()),
+            _ => {}
+        }
+    }
+}
+
+/// True when two subterms are the same term (`==`; variables are numbered
+/// across an answer). Iterative.
+fn same_term(a: &Value, i: usize, b: &Value, j: usize) -> bool {
+    let mut todo = vec![(i, j)];
+    while let Some((i, j)) = todo.pop() {
+        let same = match (&a.nodes[i], &b.nodes[j]) {
+            (Node::Var(x), Node::Var(y)) => x == y,
+            (Node::Atom(x), Node::Atom(y)) => x == y,
+            (Node::Int(x), Node::Int(y)) => x == y,
+            (Node::Float(x), Node::Float(y)) => x.to_bits() == y.to_bits(),
+            (Node::Str(x), Node::Str(y)) => x == y,
+            (
+                Node::Compound {
+                    name: f, arity: n, ..
+                },
+                Node::Compound {
+                    name: g, arity: m, ..
+                },
+            ) if f == g && n == m => {
+                todo.extend(a.arg_indices(i).zip(b.arg_indices(j)));
+                true
+            }
+            _ => false,
+        };
+        if !same {
+            return false;
+        }
+    }
+    true
 }
 
 fn letters(n: usize) -> String {
@@ -309,4 +409,101 @@ fn binding_needs_parens(db: &Database, a: &Answer, v: &Value) -> bool {
         }
         _ => false,
     }
+}
+
+/// An engine error as a diagnostic at `span` (the goal's text), with what
+/// the database knows for an unknown procedure: when the name is defined
+/// with other arities, the checker's arity message (`` `app` takes 3
+/// arguments, found 2 arguments ``, with the arities defined); otherwise a
+/// predicate of a similar name, if there is one, as a did-you-mean. The
+/// code stays the engine's (`E0904`: the error is `existence_error` at run
+/// time).
+pub fn error_diagnostic(
+    db: &Database,
+    e: &EngineError,
+    span: faber_compiler::Span,
+) -> faber_compiler::Diagnostic {
+    use crate::db::PredKind;
+    let d = e.to_diagnostic(span);
+    let EngineError::UnknownProcedure { indicator } = e else {
+        return d;
+    };
+    let Some((name, arity)) = indicator
+        .rsplit_once('/')
+        .and_then(|(n, a)| Some((n.trim_matches('\''), a.parse::<u32>().ok()?)))
+    else {
+        return d;
+    };
+    let defined: Vec<(&str, u32)> = db
+        .functors
+        .iter()
+        .zip(&db.preds)
+        .filter(|(_, p)| match p.kind {
+            PredKind::User => !p.clauses.is_empty(),
+            PredKind::Builtin(_) | PredKind::Spatial(_) => true,
+            PredKind::Undefined => false,
+        })
+        .filter_map(|(&(n, a), _)| Some((db.symbols().try_name(n)?, a)))
+        .filter(|(n, _)| !n.starts_with('$'))
+        .collect();
+    let plural = |k: u32| if k == 1 { "" } else { "s" };
+    let mut arities: Vec<u32> = defined
+        .iter()
+        .filter(|(n, _)| *n == name)
+        .map(|&(_, a)| a)
+        .collect();
+    arities.sort_unstable();
+    arities.dedup();
+    if !arities.is_empty() {
+        let takes = match arities.as_slice() {
+            [k] => format!("{k} argument{}", plural(*k)),
+            ks => {
+                let list: Vec<String> = ks.iter().map(u32::to_string).collect();
+                format!("{} arguments", list.join(" or "))
+            }
+        };
+        let list: Vec<String> = arities.iter().map(|a| format!("`{name}/{a}`")).collect();
+        return faber_compiler::Diagnostic::error(
+            d.code,
+            span,
+            format!(
+                "`{name}` takes {takes}, found {arity} argument{}",
+                plural(arity)
+            ),
+        )
+        .with_primary_label(format!("{arity} argument{}", plural(arity)))
+        .with_note(format!("defined: {}", list.join(", ")));
+    }
+    let mut best: Option<(usize, u32, &str)> = None;
+    for &(n, a) in &defined {
+        let dist = edit_distance(name, n);
+        // a predicate of the same arity first, then the nearest, then by name
+        let key = (dist, u32::from(a != arity), n);
+        if dist <= 2 && dist < name.chars().count() && best.is_none_or(|b| key < b) {
+            best = Some(key);
+        }
+    }
+    let d = d.with_primary_label("no clauses and not a built-in");
+    match best {
+        Some((_, _, n)) => d.with_help(format!("a predicate with a similar name exists: `{n}`")),
+        None => d.with_help(format!(
+            "define `{name}/{arity}` with clauses, or check its spelling"
+        )),
+    }
+}
+
+/// Levenshtein distance between two names (characters).
+fn edit_distance(a: &str, b: &str) -> usize {
+    let a: Vec<char> = a.chars().collect();
+    let b: Vec<char> = b.chars().collect();
+    let mut prev: Vec<usize> = (0..=b.len()).collect();
+    for i in 1..=a.len() {
+        let mut cur = vec![i; b.len() + 1];
+        for j in 1..=b.len() {
+            let cost = usize::from(a[i - 1] != b[j - 1]);
+            cur[j] = (prev[j] + 1).min(cur[j - 1] + 1).min(prev[j - 1] + cost);
+        }
+        prev = cur;
+    }
+    prev[b.len()]
 }

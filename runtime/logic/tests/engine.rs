@@ -235,10 +235,9 @@ fn assert_and_retract_between_queries() {
     let (t, names) = faber_compiler::prolog::parse_query("fact(1)", d.symbols_mut())
         .value
         .expect("reads");
-    let true_ = d.intern("true");
     let c = ir::Clause {
         head: t,
-        body: ir::Term::Atom(true_),
+        body: vec![],
         var_names: names,
         span: None,
     };
@@ -271,7 +270,7 @@ fn top_level_answers_print_as_swi_does() {
         .expect("ok");
     assert_eq!(
         toplevel::format_answer(&d, &a),
-        "X = [1,2], Y = 'A b', Z = f(W,W), V = U"
+        "X = [1, 2],\nY = 'A b',\nZ = f(W, W),\nV = U"
     );
     let q = d.query_text("true").value.expect("reads");
     let a = d
@@ -291,8 +290,43 @@ fn top_level_answers_print_as_swi_does() {
         .expect("ok");
     assert_eq!(
         toplevel::format_answer(&d, &a),
-        "X = 6.0, Y = - 1, Z = 1- -1"
+        "X = 6.0,\nY = - 1,\nZ = 1- -1"
     );
+}
+
+/// Answers are cut at depth 10 as SWI's top level cuts them, or printed in
+/// full; a term a million deep prints either way without recursion.
+#[test]
+fn long_answers_are_cut_at_depth_ten_or_printed_in_full() {
+    let mut d = db("deep(0, a) :- !.\ndeep(N, f(T)) :- N1 is N - 1, deep(N1, T).\n");
+    let q = d
+        .query_text("numlist(1, 12, L), deep(12, T)")
+        .value
+        .expect("reads");
+    let a = d
+        .solve(&q, Options::default(), None)
+        .next()
+        .expect("answer")
+        .expect("ok");
+    assert_eq!(
+        toplevel::format_answer(&d, &a),
+        "L = [1, 2, 3, 4, 5, 6, 7, 8, 9|...],\nT = f(f(f(f(f(f(f(f(f(f(...))))))))))"
+    );
+    assert_eq!(
+        toplevel::format_answer_with(&d, &a, None),
+        "L = [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12],\nT = f(f(f(f(f(f(f(f(f(f(f(f(a))))))))))))"
+    );
+    let q = d.query_text("deep(1000000, T)").value.expect("reads");
+    let opts = Options {
+        max_cells: 1 << 26,
+        ..Options::default()
+    };
+    let a = d.solve(&q, opts, None).next().expect("answer").expect("ok");
+    let cut = toplevel::format_answer(&d, &a);
+    assert_eq!(cut, "T = f(f(f(f(f(f(f(f(f(f(...))))))))))");
+    let full = toplevel::format_answer_with(&d, &a, None);
+    assert_eq!(full.len(), "T = ".len() + 1_000_000 * 3 + 1);
+    assert!(full.starts_with("T = f(f(f(") && full.contains("f(f(a))"));
 }
 
 #[test]
@@ -460,7 +494,6 @@ fn from_domain_loads_clauses_declarations_and_spatial() {
     let q = dom.symbols.intern("unused");
     let a = dom.symbols.intern("handle");
     let b = dom.symbols.intern("hook");
-    let true_ = dom.symbols.intern("true");
     dom.predicates.push(ir::PredicateDef {
         name: p,
         kind: ir::PredKind::Structural,
@@ -477,7 +510,7 @@ fn from_domain_loads_clauses_declarations_and_spatial() {
     });
     dom.clauses.push(ir::Clause {
         head: ir::Term::Compound(p, vec![ir::Term::Atom(a), ir::Term::Atom(b)]),
-        body: ir::Term::Atom(true_),
+        body: vec![],
         var_names: vec![],
         span: None,
     });
@@ -571,7 +604,7 @@ fn a_session_ends_with_the_error_after_the_answers_before_it() {
     let mut d = db("");
     assert_eq!(
         replies(&mut d, "member(X, [1, a]), Y is X + 1", usize::MAX).0,
-        ["X = 1, Y = 2.", "error E0903"]
+        ["X = 1,\nY = 2.", "error E0903"]
     );
     assert_eq!(
         replies(&mut d, "X is foo + 1", usize::MAX).0,

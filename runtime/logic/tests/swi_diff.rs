@@ -1,5 +1,8 @@
 //! Differential tests against SWI-Prolog: the corpus in `tests/prolog/` and
-//! 200+ random Horn programs, answer for answer and in order.
+//! 200+ random Horn programs, answer for answer and in order, twice: as
+//! terms (below), and as the top levels print answers, text for text
+//! (`corpus_toplevel_matches_swi`: SWI's own `'$toplevel'` code against
+//! `toplevel::format_answer`, spaces, line breaks and depth cuts included).
 //!
 //! Each corpus file is a program with goals on `%? GOAL` lines. Both systems
 //! print every answer of every goal (at most 50) as the list of bindings
@@ -65,8 +68,63 @@ fn goals_of(text: &str) -> Vec<String> {
         .collect()
 }
 
+/// The driver's `run/1` that prints each answer as the binding list `['X'=…]`.
+fn print_driver() -> String {
+    format!(
+        r#"
+main :- forall(goal(A), run(A)).
+run(A) :-
+    (   catch(read_term_from_atom(A, G, [variable_names(Bs0)]), _, fail)
+    ->  exclude([N=_]>>sub_atom(N, 0, 1, _, '_'), Bs0, Bs),
+        catch(forall(limit({MAX_ANSWERS}, G), (copy_term(Bs, B), numbervars(B, 0, _), print(B), nl)),
+              E, (E = error(F, _) -> print(error(F)), nl ; print(error(E)), nl))
+    ;   writeln(syntax_error)
+    ),
+    writeln(end).
+"#
+    )
+}
+
+/// The driver's `run/1` that prints each answer as SWI's top level does, by
+/// its own code: `'$toplevel':translate_bindings/4` (joining, naming),
+/// `'$toplevel':name_vars/3` (`_A`, `_`) and the `query(yes(…))` message
+/// (layout, `answer_write_options`: spacing and `max_depth(10)`); no answer
+/// is the `query(no)` message.
+fn toplevel_driver() -> String {
+    format!(
+        r#"
+main :- forall(goal(A), run(A)).
+show(Bs) :-
+    \+ \+ ( '$toplevel':translate_bindings(Bs, B1, [], user:Res),
+            '$toplevel':name_vars(B1, Res, true),
+            '$messages':translate_message(query(yes(B1, true, Res)), Lines, []),
+            print_message_lines(user_output, '', Lines) ).
+run(A) :-
+    (   catch(read_term_from_atom(A, G, [variable_names(Bs0)]), _, fail)
+    ->  exclude([N=_]>>sub_atom(N, 0, 1, _, '_'), Bs0, Bs),
+        nb_setval(answers, 0),
+        catch(( forall(limit({MAX_ANSWERS}, G),
+                       ( nb_getval(answers, K), K1 is K + 1, nb_setval(answers, K1), show(Bs) )),
+                (   nb_getval(answers, 0)
+                ->  '$messages':translate_message(query(no), NL, []),
+                    print_message_lines(user_output, '', NL)
+                ;   true
+                ) ),
+              E, (E = error(F, _) -> print(error(F)), nl ; print(error(E)), nl))
+    ;   writeln(syntax_error)
+    ),
+    writeln(end).
+"#
+    )
+}
+
 /// Runs the goals in SWI-Prolog; the program is in `prog`.
 fn run_swi(prog: &Path, goals: &[String], tag: &str) -> String {
+    run_swi_with(prog, goals, tag, &print_driver())
+}
+
+/// Runs the goals in SWI-Prolog with the driver's `main/0` and `run/1`.
+fn run_swi_with(prog: &Path, goals: &[String], tag: &str, driver_main: &str) -> String {
     let dir = std::env::temp_dir().join(format!("faber_swi_{}_{tag}", std::process::id()));
     let _ = std::fs::create_dir_all(&dir);
     let driver = dir.join("driver.pl");
@@ -81,20 +139,7 @@ fn run_swi(prog: &Path, goals: &[String], tag: &str) -> String {
     for g in goals {
         let _ = writeln!(d, "goal({}).", swi_quote(g));
     }
-    let _ = writeln!(
-        d,
-        r#"
-main :- forall(goal(A), run(A)).
-run(A) :-
-    (   catch(read_term_from_atom(A, G, [variable_names(Bs0)]), _, fail)
-    ->  exclude([N=_]>>sub_atom(N, 0, 1, _, '_'), Bs0, Bs),
-        catch(forall(limit({MAX_ANSWERS}, G), (copy_term(Bs, B), numbervars(B, 0, _), print(B), nl)),
-              E, (E = error(F, _) -> print(error(F)), nl ; print(error(E)), nl))
-    ;   writeln(syntax_error)
-    ),
-    writeln(end).
-"#
-    );
+    d.push_str(driver_main);
     let _ = std::fs::write(&driver, d);
     let out = Command::new("swipl")
         .args(["-q", "-g", "main", "-t", "halt"])
@@ -156,6 +201,58 @@ fn run_faber(program: &str, goals: &[String]) -> String {
                 }
                 None => break,
             }
+        }
+        let _ = writeln!(out, "end");
+    }
+    out
+}
+
+/// Runs the goals in faber, printing each answer as `faber query` does
+/// (`toplevel::format_answer`), each followed by a blank line as SWI's
+/// messages are.
+fn run_faber_toplevel(program: &str, goals: &[String]) -> String {
+    let mut db = Database::new();
+    let r = db.consult_text("program.pl", program);
+    if r.has_errors() {
+        let mut out = String::new();
+        for d in &r.diagnostics {
+            let _ = writeln!(out, "load: {} {}", d.code, d.message);
+        }
+        return out;
+    }
+    let mut out = String::new();
+    for g in goals {
+        let Some(q) = db.query_text(g).value else {
+            let _ = writeln!(out, "syntax_error\nend");
+            continue;
+        };
+        let opts = Options {
+            max_steps: Some(50_000_000),
+            max_cells: 1 << 24,
+            ..Options::default()
+        };
+        let mut sols = db.solve(&q, opts, None);
+        let mut n = 0;
+        while n < MAX_ANSWERS {
+            let next = sols.next();
+            out.push_str(&sols.take_output());
+            match next {
+                Some(Ok(a)) => {
+                    let text = toplevel::format_answer(&db, &a);
+                    let end = toplevel::answer_end(&text, true);
+                    let _ = writeln!(out, "{text}{end}\n");
+                    n += 1;
+                }
+                Some(Err(e)) => {
+                    let _ = writeln!(out, "error({})", e.formal());
+                    n = usize::MAX;
+                    break;
+                }
+                None => break,
+            }
+        }
+        if n == 0 {
+            let _ = writeln!(out, "false.\n");
         }
         let _ = writeln!(out, "end");
     }
@@ -237,6 +334,52 @@ fn corpus_matches_swi() {
     );
     eprintln!(
         "{} programs, {total_goals} goals: identical to SWI-Prolog",
+        files.len()
+    );
+}
+
+/// The corpus files, sorted.
+fn corpus_files() -> Vec<PathBuf> {
+    let mut files: Vec<PathBuf> = std::fs::read_dir(corpus_dir())
+        .expect("tests/prolog exists")
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "pl"))
+        .collect();
+    files.sort();
+    files
+}
+
+/// The corpus again, each answer printed as the top levels print it: the
+/// texts (spaces, line breaks, `_A`/`_`, joined bindings, `|...` cuts)
+/// must be identical.
+#[test]
+fn corpus_toplevel_matches_swi() {
+    if !swipl_available("corpus_toplevel_matches_swi") {
+        return;
+    }
+    let files = corpus_files();
+    let mut failures = String::new();
+    let mut total_goals = 0;
+    for f in &files {
+        let text = std::fs::read_to_string(f).expect("readable");
+        let goals = goals_of(&text);
+        total_goals += goals.len();
+        let name = f
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        let swi = run_swi_with(f, &goals, &format!("top_{name}"), &toplevel_driver());
+        let faber = run_faber_toplevel(&text, &goals);
+        if let Some(r) = compare(&name, &goals, &swi, &faber) {
+            failures.push_str(&r);
+        }
+    }
+    assert!(
+        failures.is_empty(),
+        "top-level answers differ from SWI-Prolog's:\n{failures}"
+    );
+    eprintln!(
+        "{} programs, {total_goals} goals: printed as SWI-Prolog's top level prints them",
         files.len()
     );
 }
@@ -364,6 +507,15 @@ fn random_programs_match_swi() {
     if let Some(r) = compare("random", &goals, &swi, &faber) {
         panic!(
             "random programs differ from SWI-Prolog (program in {}):\n{r}",
+            prog.display()
+        );
+    }
+    // the same answers, printed as the top levels print them
+    let swi = run_swi_with(&prog, &goals, "random_top", &toplevel_driver());
+    let faber = run_faber_toplevel(&all, &goals);
+    if let Some(r) = compare("random (top level)", &goals, &swi, &faber) {
+        panic!(
+            "random programs' answers print differently from SWI-Prolog's top level (program in {}):\n{r}",
             prog.display()
         );
     }

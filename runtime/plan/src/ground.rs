@@ -29,7 +29,7 @@
 //! same for the same input. Operators keep their objects as the domain's
 //! symbols, so a plan is a list of [`crate::Step`]s.
 
-use crate::task::{Axiom, DeriveScratch, Operator, Task};
+use crate::task::{Axiom, DeriveScratch, Effect, Operator, RELAXED_EFFECT, Task};
 use faber_compiler::ir::{self, Domain, Problem, SortId, Symbol, Term};
 use std::collections::{HashMap, HashSet};
 
@@ -73,6 +73,13 @@ struct Schema {
     free: Vec<u32>,
     /// False for a rule's variable numbers that occur nowhere (never bound).
     used: Vec<bool>,
+    /// An action's conditional effects, each a schema over the action's
+    /// parameters (bound first) and its own `forall` variables after them,
+    /// whose positive preconditions are the condition's.
+    when: Vec<Schema>,
+    /// How many parameters are bound before the join (the action's, for
+    /// a conditional effect; none otherwise).
+    prebound: usize,
 }
 
 struct Grounder<'a> {
@@ -252,7 +259,7 @@ pub fn ground(d: &Domain, problem: &Problem) -> Result<Task, GroundError> {
         g.join_order(s);
     }
     let ops = g.reachable(&schemas, &init_set);
-    let (mut task, fact_id) = g.task(&schemas, actions, &layers, ops, &init_atoms)?;
+    let (mut task, fact_id) = g.task(&schemas, actions, &layers, ops, &init_atoms, &init_set)?;
     g.goal(problem, &init_set, &fact_id, &mut task)?;
     Ok(task)
 }
@@ -291,16 +298,34 @@ impl Grounder<'_> {
         for a in &d.actions {
             schemas.push(self.schema(a)?);
         }
+        for e in &d.cond_effects {
+            let w = self.cond_effect(e)?;
+            match schemas.get_mut(e.action) {
+                Some(s) => s.when.push(w),
+                None => {
+                    return Err(GroundError(format!(
+                        "a conditional effect of action {}, which does not exist",
+                        e.action
+                    )));
+                }
+            }
+        }
         for s in &schemas {
-            for p in s.add.iter().chain(&s.del) {
+            for p in s
+                .add
+                .iter()
+                .chain(&s.del)
+                .chain(s.when.iter().flat_map(|w| w.add.iter().chain(&w.del)))
+            {
                 self.is_static[p.pred as usize] = false;
             }
         }
         Ok(schemas)
     }
 
-    /// Negative conditions on static predicates set apart, in actions and
-    /// rules alike (they are decided while binding).
+    /// Negative conditions on static predicates set apart, in actions,
+    /// their conditional effects and rules alike (they are decided while
+    /// binding).
     fn split_negatives(&self, schemas: &mut [Schema]) {
         for s in schemas {
             let (st, fl): (Vec<Pat>, Vec<Pat>) = std::mem::take(&mut s.neg_fluent)
@@ -308,7 +333,57 @@ impl Grounder<'_> {
                 .partition(|p| self.is_static[p.pred as usize]);
             s.neg_static = st;
             s.neg_fluent = fl;
+            self.split_negatives(&mut s.when);
         }
+    }
+
+    /// A conditional effect as a schema: the action's parameters, then
+    /// its own variables; its condition as preconditions.
+    fn cond_effect(&mut self, e: &ir::CondEffect) -> Result<Schema, GroundError> {
+        let d = self.d;
+        let Some(a) = d.actions.get(e.action) else {
+            return Err(GroundError(format!(
+                "a conditional effect of action {}, which does not exist",
+                e.action
+            )));
+        };
+        let what = format!("a conditional effect of action `{}`", d.name(a.name));
+        let params: Vec<SortId> = a.params.iter().chain(&e.vars).map(|p| p.sort).collect();
+        let n = params.len();
+        let mut s = Schema {
+            params,
+            pos: vec![],
+            neg_static: vec![],
+            neg_fluent: vec![],
+            eq: vec![],
+            add: vec![],
+            del: vec![],
+            order: vec![],
+            free: vec![],
+            used: vec![true; n],
+            when: vec![],
+            prebound: a.params.len(),
+        };
+        for t in &e.add {
+            s.add.push(self.pat(t, n, &what)?);
+        }
+        for t in &e.del {
+            s.del.push(self.pat(t, n, &what)?);
+        }
+        for l in &e.cond {
+            let p = self.pat(&l.atom, n, &what)?;
+            if let Term::Compound(f, args) = &l.atom
+                && d.name(*f) == "="
+                && args.len() == 2
+            {
+                s.eq.push((p.args[0], p.args[1], l.positive));
+            } else if l.positive {
+                s.pos.push(p);
+            } else {
+                s.neg_fluent.push(p);
+            }
+        }
+        Ok(s)
     }
 
     /// The rules of the axiom predicates (declared derived, with clauses)
@@ -329,7 +404,7 @@ impl Grounder<'_> {
             .collect();
         let mut rules = Vec::new();
         for c in derived {
-            for body in dnf(d, &c.body).map_err(|e| GroundError(self.rule_what(c, &e)))? {
+            for body in dnf_body(d, &c.body).map_err(|e| GroundError(self.rule_what(c, &e)))? {
                 rules.push(self.rule(c, &body)?);
             }
         }
@@ -392,6 +467,8 @@ impl Grounder<'_> {
             order: vec![],
             free: vec![],
             used,
+            when: vec![],
+            prebound: 0,
         };
         for l in body {
             match l {
@@ -462,6 +539,8 @@ impl Grounder<'_> {
             order: vec![],
             free: vec![],
             used: vec![true; n],
+            when: vec![],
+            prebound: 0,
         };
         for t in &a.add {
             s.add.push(self.pat(t, n, &what)?);
@@ -505,7 +584,7 @@ impl Grounder<'_> {
             }
         }
         for c in &d.clauses {
-            if matches!(&c.body, Term::Atom(a) if d.name(*a) == "true")
+            if c.is_fact()
                 && let Some(a) = self.ground_atom(&c.head)
                 && !self.is_derived[a.0 as usize]
             {
@@ -534,7 +613,12 @@ impl Grounder<'_> {
     /// first, static before fluent, fewer atoms first; and the parameters
     /// none of them binds.
     fn join_order(&self, s: &mut Schema) {
-        let mut bound = vec![false; s.params.len()];
+        let mut when = std::mem::take(&mut s.when);
+        for w in &mut when {
+            self.join_order(w);
+        }
+        s.when = when;
+        let mut bound: Vec<bool> = (0..s.params.len()).map(|i| i < s.prebound).collect();
         let mut left: Vec<usize> = (0..s.pos.len()).collect();
         while !left.is_empty() {
             let score = |i: &usize| {
@@ -578,6 +662,9 @@ impl Grounder<'_> {
     /// nothing new is reached.
     fn reachable(&mut self, schemas: &[Schema], init: &HashSet<Key>) -> Vec<(usize, Vec<u32>)> {
         let mut ops: HashSet<(usize, Vec<u32>)> = HashSet::new();
+        // Operators with conditional effects, whose conditions may be
+        // reached later than the operator: tried again every round.
+        let mut with_when: Vec<(usize, Vec<u32>)> = Vec::new();
         loop {
             let mut changed = false;
             for (si, s) in schemas.iter().enumerate() {
@@ -592,7 +679,20 @@ impl Grounder<'_> {
                         let args: Vec<u32> = p.args.iter().map(|&a| resolve(a, &b)).collect();
                         changed |= self.add_reached(p.pred, args);
                     }
+                    if !s.when.is_empty() {
+                        with_when.push((si, b.clone()));
+                    }
                     ops.insert((si, b));
+                }
+            }
+            for (si, b) in &with_when {
+                for w in &schemas[*si].when {
+                    for wb in self.instances(init, w, b) {
+                        for p in &w.add {
+                            let args: Vec<u32> = p.args.iter().map(|&a| resolve(a, &wb)).collect();
+                            changed |= self.add_reached(p.pred, args);
+                        }
+                    }
                 }
             }
             if !changed {
@@ -616,6 +716,7 @@ impl Grounder<'_> {
         layers: &[u32],
         ops: Vec<(usize, Vec<u32>)>,
         init_atoms: &[Key],
+        init_set: &HashSet<Key>,
     ) -> Result<(Task, HashMap<Key, u32>), GroundError> {
         let mut fluent: Vec<Key> = self
             .reached
@@ -683,7 +784,7 @@ impl Grounder<'_> {
                 .into_iter()
                 .filter(|f| add.binary_search(f).is_err())
                 .collect();
-            task.ops.push(Operator {
+            let op = Operator {
                 schema: si,
                 args: self.binding_symbols(si, &b)?,
                 pre: ids(fluent_pre, &b),
@@ -691,7 +792,30 @@ impl Grounder<'_> {
                 add,
                 del,
                 derives: false,
-            });
+                effects: vec![],
+            };
+            if s.when.is_empty() {
+                task.ops.push(op);
+                continue;
+            }
+            let mut effects = Vec::new();
+            for w in &s.when {
+                let pos: Vec<Pat> = w
+                    .pos
+                    .iter()
+                    .filter(|p| !self.is_static[p.pred as usize])
+                    .cloned()
+                    .collect();
+                for wb in self.instances(init_set, w, &b) {
+                    effects.push(Effect {
+                        pre: ids(&pos, &wb),
+                        pre_neg: ids(&w.neg_fluent, &wb),
+                        add: ids(&w.add, &wb),
+                        del: ids(&w.del, &wb),
+                    });
+                }
+            }
+            split_effects(op, effects, &mut task.ops, &mut task.axioms);
         }
         self.axioms(&mut task, &fluent);
         Ok((task, fact_id))
@@ -700,7 +824,8 @@ impl Grounder<'_> {
     /// The axioms in layer order, the derived facts and which axioms each
     /// fact is a condition of; then the initial state's derived facts.
     fn axioms(&self, task: &mut Task, facts: &[Key]) {
-        if task.axioms.is_empty() {
+        if !task.axioms.iter().any(|a| a.layer != RELAXED_EFFECT) {
+            task.pre_axioms = vec![Vec::new(); facts.len()];
             return;
         }
         task.axioms.sort_by_key(|a| a.layer);
@@ -713,6 +838,9 @@ impl Grounder<'_> {
         task.pre_axioms = vec![Vec::new(); facts.len()];
         let mut read = vec![false; facts.len()];
         for (i, a) in task.axioms.iter().enumerate() {
+            if a.layer == RELAXED_EFFECT {
+                continue;
+            }
             for &f in &a.pre {
                 task.pre_axioms[f as usize].push(i as u32);
             }
@@ -721,11 +849,27 @@ impl Grounder<'_> {
             }
         }
         for o in &mut task.ops {
-            o.derives = o.add.iter().chain(&o.del).any(|&f| read[f as usize]);
+            o.derives = o
+                .add
+                .iter()
+                .chain(&o.del)
+                .chain(o.effects.iter().flat_map(|e| e.add.iter().chain(&e.del)))
+                .any(|&f| read[f as usize]);
         }
         let mut init = std::mem::take(&mut task.init);
         task.derive(&mut init, &mut DeriveScratch::default());
         task.init = init;
+    }
+
+    /// The bindings of a conditional effect's schema `w` that extend the
+    /// action's binding `b`: its condition's positive atoms reached, its
+    /// static negative ones false, its equalities true.
+    fn instances(&self, init: &HashSet<Key>, w: &Schema, b: &[u32]) -> Vec<Vec<u32>> {
+        let mut binding = b.to_vec();
+        binding.resize(w.params.len(), UNBOUND);
+        let mut found = Vec::new();
+        enumerate(self, init, w, 0, &mut binding, &mut found);
+        found
     }
 
     /// The objects of a binding. A parameter is only ever bound to a
@@ -796,6 +940,130 @@ impl Grounder<'_> {
         task.goal_neg.dedup();
         Ok(())
     }
+}
+
+/// At most this many operators are made of one ground operator with
+/// conditional effects; past it the effects stay conditional.
+const MAX_VARIANTS: usize = 256;
+
+/// Adds a ground operator with conditional effects to `ops`. Effects are
+/// first simplified against the operator's precondition (a condition it
+/// implies is dropped, one it contradicts drops the effect, an empty one
+/// makes the effect unconditional). The rest are compiled away when few:
+/// one operator per way the conditions can go (an effect fires, or fails
+/// at its first false literal), each a plain STRIPS operator whose
+/// precondition says which; the cases exclude each other, so a state has
+/// exactly one of them applicable. Past [`MAX_VARIANTS`] the operator
+/// keeps its effects, and each added fact gets a relaxation-only axiom
+/// (layer [`RELAXED_EFFECT`]) from the operator's and the effect's
+/// conditions, so that the heuristics see it.
+fn split_effects(
+    mut op: Operator,
+    effects: Vec<Effect>,
+    ops: &mut Vec<Operator>,
+    axioms: &mut Vec<Axiom>,
+) {
+    let mut kept: Vec<Effect> = Vec::new();
+    for mut e in effects {
+        if e.pre.iter().any(|f| op.pre_neg.contains(f))
+            || e.pre_neg.iter().any(|f| op.pre.contains(f))
+            || e.pre.iter().any(|f| e.pre_neg.contains(f))
+            || (e.add.is_empty() && e.del.is_empty())
+        {
+            continue;
+        }
+        e.pre.retain(|f| !op.pre.contains(f));
+        e.pre_neg.retain(|f| !op.pre_neg.contains(f));
+        if e.pre.is_empty() && e.pre_neg.is_empty() {
+            op.add.extend(&e.add);
+            op.del.extend(&e.del);
+        } else if !kept.contains(&e) {
+            kept.push(e);
+        }
+    }
+    let cases: usize = kept
+        .iter()
+        .map(|e| e.pre.len() + e.pre_neg.len() + 1)
+        .try_fold(1usize, |acc, n| acc.checked_mul(n))
+        .unwrap_or(usize::MAX);
+    if kept.is_empty() || cases > MAX_VARIANTS {
+        for e in &kept {
+            let mut pre: Vec<u32> = op.pre.iter().chain(&e.pre).copied().collect();
+            pre.sort_unstable();
+            pre.dedup();
+            for &f in &e.add {
+                axioms.push(Axiom {
+                    head: f,
+                    pre: pre.clone(),
+                    pre_neg: vec![],
+                    layer: RELAXED_EFFECT,
+                });
+            }
+        }
+        op.effects = kept;
+        ops.push(finish_op(op));
+        return;
+    }
+    let mut cur = vec![op];
+    for e in &kept {
+        let lits: Vec<(u32, bool)> = e
+            .pre
+            .iter()
+            .map(|&f| (f, true))
+            .chain(e.pre_neg.iter().map(|&f| (f, false)))
+            .collect();
+        let mut next = Vec::with_capacity(cur.len() * (lits.len() + 1));
+        for v in &cur {
+            // The effect fires.
+            let mut fired = v.clone();
+            fired.pre.extend(&e.pre);
+            fired.pre_neg.extend(&e.pre_neg);
+            fired.add.extend(&e.add);
+            fired.del.extend(&e.del);
+            if consistent(&fired) {
+                next.push(fired);
+            }
+            // It fails at literal `j`, the ones before it holding.
+            for j in 0..lits.len() {
+                let mut failed = v.clone();
+                for &(f, positive) in &lits[..j] {
+                    if positive {
+                        failed.pre.push(f);
+                    } else {
+                        failed.pre_neg.push(f);
+                    }
+                }
+                let (f, positive) = lits[j];
+                if positive {
+                    failed.pre_neg.push(f);
+                } else {
+                    failed.pre.push(f);
+                }
+                if consistent(&failed) {
+                    next.push(failed);
+                }
+            }
+        }
+        cur = next;
+    }
+    ops.extend(cur.into_iter().map(finish_op));
+}
+
+/// True when no fact is both needed and excluded.
+fn consistent(op: &Operator) -> bool {
+    !op.pre.iter().any(|f| op.pre_neg.contains(f))
+}
+
+/// Sorted, duplicate-free conditions and effects; a delete that is also
+/// an add is no delete.
+fn finish_op(mut op: Operator) -> Operator {
+    for v in [&mut op.pre, &mut op.pre_neg, &mut op.add, &mut op.del] {
+        v.sort_unstable();
+        v.dedup();
+    }
+    let add = &op.add;
+    op.del.retain(|f| add.binary_search(f).is_err());
+    op
 }
 
 fn enumerate(
@@ -885,6 +1153,22 @@ enum BodyLit<'t> {
 
 /// A rule body as a disjunction of conjunctions of literals: `,`, `;`,
 /// `not`/`\+` of an atom, `=`, `\=` and `true`, over declared predicates.
+/// The DNF of a clause body: the product of its goals' DNFs.
+fn dnf_body<'t>(d: &Domain, goals: &'t [Term]) -> Result<Vec<Vec<BodyLit<'t>>>, String> {
+    let mut out = vec![vec![]];
+    for g in goals {
+        let b = dnf(d, g)?;
+        let mut next = Vec::with_capacity(out.len() * b.len());
+        for x in &out {
+            for y in &b {
+                next.push(x.iter().chain(y).cloned().collect());
+            }
+        }
+        out = next;
+    }
+    Ok(out)
+}
+
 fn dnf<'t>(d: &Domain, t: &'t Term) -> Result<Vec<Vec<BodyLit<'t>>>, String> {
     let Some((f, args)) = functor(t) else {
         return Err(format!("`{t:?}` is not a condition"));
@@ -933,7 +1217,7 @@ fn var_used(c: &ir::Clause, v: u32) -> bool {
             _ => false,
         }
     }
-    occurs(&c.head, v) || occurs(&c.body, v)
+    occurs(&c.head, v) || c.body.iter().any(|g| occurs(g, v))
 }
 
 /// The declared sort of the position variable `v` takes in atom `t`.

@@ -1,6 +1,6 @@
 //! The ground planning task: facts, operators and bitset states.
 //!
-//! Produced by [`crate::ground`] from an [`faber_compiler::ir::Domain`] and
+//! Produced by [`crate::ground()`] from an [`faber_compiler::ir::Domain`] and
 //! one of its problems. Only *fluent* facts (atoms some action adds or
 //! deletes, and that are reachable) and *derived* facts (reachable atoms of
 //! predicates defined by rules) get an index; static facts were checked
@@ -35,7 +35,30 @@ pub struct Operator {
     /// True when an effect is a fact some axiom reads: only then can
     /// applying it change the derived facts.
     pub derives: bool,
+    /// Conditional effects left after grounding (most are split into
+    /// operators of their own: see [`crate::ground()`]); each fires when its
+    /// condition holds in the state the operator is applied in.
+    pub effects: Vec<Effect>,
 }
+
+/// A ground conditional effect of an [`Operator`].
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Effect {
+    /// Facts that must hold for it to fire (sorted).
+    pub pre: Vec<u32>,
+    /// Facts that must not hold for it to fire (sorted).
+    pub pre_neg: Vec<u32>,
+    /// Facts it makes true.
+    pub add: Vec<u32>,
+    /// Facts it makes false (an add of the operator or of another fired
+    /// effect wins).
+    pub del: Vec<u32>,
+}
+
+/// The layer of the relaxation-only axioms that stand for conditional
+/// effects in the heuristics (`pre` the operator's and the effect's
+/// conditions, `head` one fact it adds): [`Task::derive`] never fires them.
+pub const RELAXED_EFFECT: u32 = u32::MAX;
 
 impl Operator {
     /// The plan step this operator takes.
@@ -70,9 +93,12 @@ pub struct DeriveScratch {
     unsat: Vec<u32>,
     /// Derived facts set and not yet propagated.
     queue: Vec<u32>,
+    /// Conditional effects that fire, while applying an operator.
+    fired: Vec<u32>,
 }
 
-/// A ground STRIPS task with unit action costs.
+/// A ground task with unit action costs: STRIPS operators (a few with
+/// conditional effects) and axioms.
 #[derive(Debug, Clone, Default)]
 pub struct Task {
     /// Display names of fluent facts (`on(a, b)`).
@@ -142,12 +168,33 @@ impl Task {
     /// the derived facts (with `scratch`, reused across calls).
     #[inline]
     pub fn apply(&self, op: &Operator, state: &mut [u64], scratch: &mut DeriveScratch) {
+        if !op.effects.is_empty() {
+            // Conditions read the state before the step; deletes go first.
+            scratch.fired.clear();
+            for (i, e) in op.effects.iter().enumerate() {
+                if e.pre.iter().all(|&f| has(state, f)) && !e.pre_neg.iter().any(|&f| has(state, f))
+                {
+                    scratch.fired.push(i as u32);
+                }
+            }
+            for &i in &scratch.fired {
+                for &f in &op.effects[i as usize].del {
+                    clear(state, f);
+                }
+            }
+        }
         for &f in &op.del {
             clear(state, f);
         }
         for &f in &op.add {
             set(state, f);
         }
+        for &i in &scratch.fired {
+            for &f in &op.effects[i as usize].add {
+                set(state, f);
+            }
+        }
+        scratch.fired.clear();
         if op.derives {
             self.derive(state, scratch);
         }
@@ -165,12 +212,15 @@ impl Task {
             clear(state, f);
         }
         // Every entry of a layer is written (counted) before it is read.
-        let DeriveScratch { unsat, queue } = scratch;
+        let DeriveScratch { unsat, queue, .. } = scratch;
         unsat.resize(self.axioms.len(), 0);
         queue.clear();
         let mut start = 0;
         while start < self.axioms.len() {
             let layer = self.axioms[start].layer;
+            if layer == RELAXED_EFFECT {
+                break;
+            }
             let end = start
                 + self.axioms[start..]
                     .iter()

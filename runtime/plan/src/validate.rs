@@ -8,6 +8,11 @@
 //! the replay and is reported with the ground precondition that failed;
 //! after the last step every goal literal must hold.
 //!
+//! A conditional effect ([`faber_compiler::ir::CondEffect`]) is replayed
+//! by its meaning: for every binding of its variables to objects of their
+//! sorts whose condition holds in the state before the step, its deletes
+//! and adds join the step's (all deletes first, then all adds).
+//!
 //! Predicates declared derived and defined by clauses hold by their rules
 //! alone: after the initial state and after every step, the validator
 //! drops them and evaluates the rules anew, bottom-up and naively (every
@@ -21,6 +26,8 @@
 //! unknown action or object (or wrong number of objects) it meets.
 //! Messages show steps as the caller writes them (a plan file's own text,
 //! or [`crate::texts`] of a plan), one text per step.
+
+pub mod adl;
 
 use crate::step::Step;
 use faber_compiler::diag::Diagnostic;
@@ -197,7 +204,7 @@ pub fn initial_state(d: &Domain, p: &Problem) -> HashSet<String> {
     let rules = Rules::new(d);
     let mut s: HashSet<String> = p.init.iter().map(|t| show(d, t)).collect();
     for c in &d.clauses {
-        if matches!(&c.body, Term::Atom(a) if d.name(*a) == "true") {
+        if c.is_fact() {
             s.insert(show(d, &c.head));
         }
     }
@@ -305,9 +312,13 @@ pub fn validate(d: &Domain, p: &Problem, steps: &[Step]) -> Result<HashSet<Strin
                 });
             }
         }
-        let adds: Vec<String> = a.add.iter().map(|t| show(d, &subst(t, args))).collect();
-        for t in &a.del {
-            state.remove(&show(d, &subst(t, args)));
+        let mut adds: Vec<String> = a.add.iter().map(|t| show(d, &subst(t, args))).collect();
+        let mut dels: Vec<String> = a.del.iter().map(|t| show(d, &subst(t, args))).collect();
+        for e in d.cond_effects.iter().filter(|e| e.action == st.schema) {
+            fired(d, &objs, &state, e, args, &mut adds, &mut dels);
+        }
+        for f in &dels {
+            state.remove(f);
         }
         state.extend(adds);
         rules.derive(d, &objs, &mut state);
@@ -320,6 +331,63 @@ pub fn validate(d: &Domain, p: &Problem, steps: &[Step]) -> Result<HashSet<Strin
         }
     }
     Ok(state)
+}
+
+/// The effects of conditional effect `e` of a step with objects `args`,
+/// for every binding of its own variables to objects of their sorts whose
+/// condition holds in `state` (the state before the step).
+fn fired(
+    d: &Domain,
+    objs: &[(Symbol, SortId)],
+    state: &HashSet<String>,
+    e: &faber_compiler::ir::CondEffect,
+    args: &[Symbol],
+    adds: &mut Vec<String>,
+    dels: &mut Vec<String>,
+) {
+    let mut binding = args.to_vec();
+    let mut k = vec![0usize; e.vars.len()];
+    let choices: Vec<Vec<Symbol>> = e
+        .vars
+        .iter()
+        .map(|v| {
+            objs.iter()
+                .filter(|(_, s)| d.is_subsort(*s, v.sort))
+                .map(|(o, _)| *o)
+                .collect()
+        })
+        .collect();
+    if choices.iter().any(Vec::is_empty) {
+        return;
+    }
+    loop {
+        binding.truncate(args.len());
+        binding.extend(k.iter().zip(&choices).map(|(&i, c)| c[i]));
+        let on = e.cond.iter().all(|l| {
+            let g = Literal {
+                positive: l.positive,
+                atom: subst(&l.atom, &binding),
+            };
+            holds(d, state, &g)
+        });
+        if on {
+            adds.extend(e.add.iter().map(|t| show(d, &subst(t, &binding))));
+            dels.extend(e.del.iter().map(|t| show(d, &subst(t, &binding))));
+        }
+        // The next binding, the last variable fastest.
+        let mut j = k.len();
+        loop {
+            if j == 0 {
+                return;
+            }
+            j -= 1;
+            k[j] += 1;
+            if k[j] < choices[j].len() {
+                break;
+            }
+            k[j] = 0;
+        }
+    }
 }
 
 /// The rules of the derived predicates (declared derived, with clauses),
@@ -343,6 +411,21 @@ fn pred_of(d: &Domain, t: &Term) -> Option<(String, usize)> {
 
 /// A body as alternatives of conjunctions of literals (`,`, `;`, `not`,
 /// `\+`, `\=` as a negated `=`); `None` for what has no such form.
+/// The alternatives of a clause body: the product of its goals'.
+fn alternatives_body(d: &Domain, goals: &[Term]) -> Option<Vec<Vec<Literal>>> {
+    let mut out = vec![vec![]];
+    for g in goals {
+        let b = alternatives(d, g)?;
+        out = out
+            .iter()
+            .flat_map(|x: &Vec<Literal>| {
+                b.iter().map(move |y| x.iter().chain(y).cloned().collect())
+            })
+            .collect();
+    }
+    Some(out)
+}
+
 fn alternatives(d: &Domain, t: &Term) -> Option<Vec<Vec<Literal>>> {
     let lit = |positive: bool, atom: &Term| Literal {
         positive,
@@ -391,7 +474,7 @@ impl<'d> Rules<'d> {
                 continue;
             };
             heads.insert(h);
-            for mut body in alternatives(d, &c.body).unwrap_or_default() {
+            for mut body in alternatives_body(d, &c.body).unwrap_or_default() {
                 body.sort_by_key(|l| !l.positive || matches!(&l.atom, Term::Compound(f, a) if a.len() == 2 && d.name(*f) == "="));
                 rules.push((0, &c.head, body));
             }

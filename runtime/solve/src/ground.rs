@@ -10,8 +10,10 @@ use faber_ir::ir::{Clause, Domain, PredKind, Term};
 /// variable left unbound, or a binding to a name the domain does not know,
 /// is left out.
 pub fn spatial_literals(domain: &Domain, clause: &Clause, bindings: &[(&str, &str)]) -> Vec<Term> {
-    conjuncts(domain, &clause.body)
-        .into_iter()
+    clause
+        .body
+        .iter()
+        .flat_map(|g| conjuncts(domain, g))
         .filter(|a| is_spatial(domain, a))
         .filter_map(|a| substitute(domain, clause, a, bindings))
         .collect()

@@ -37,7 +37,11 @@ pub fn bindings(
             }
         }
     }
-    let body = conjuncts(domain, &clause.body);
+    let body: Vec<&Term> = clause
+        .body
+        .iter()
+        .flat_map(|g| conjuncts(domain, g))
+        .collect();
     while body
         .iter()
         .any(|lit| bind_one(domain, lit, state, parts, &mut vars))
@@ -129,7 +133,7 @@ fn from_facts(
         let Term::Compound(g, fact) = &c.head else {
             return None;
         };
-        let is_fact = matches!(c.body, Term::Atom(t) if domain.name(t) == "true");
+        let is_fact = c.is_fact();
         if *g != f || fact.len() != args.len() || !is_fact {
             return None;
         }

@@ -1,5 +1,5 @@
-; expect: E0802 at 5:26
+; expect: E0802 at 5:39
 (define (domain d) (:requirements :adl)
   (:predicates (p ?x) (q ?x))
   (:action a :parameters ()
-    :effect (forall (?y) (when (p ?y) (q ?y)))))
+    :effect (forall (?y) (when (p ?y) (when (q ?y) (p ?y))))))

@@ -1,5 +1,5 @@
-; expect: E0802 at 5:13
+; expect: E0802 at 5:18
 (define (domain d) (:requirements :adl)
   (:predicates (p ?x) (q ?x))
   (:action a :parameters (?x)
-    :effect (forall (?y) (q ?y))))
+    :effect (not (exists (?y) (q ?y)))))

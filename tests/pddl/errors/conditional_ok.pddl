@@ -1,0 +1,10 @@
+; expect: ok
+(define (domain d) (:requirements :adl)
+  (:types item box)
+  (:predicates (in ?x - item ?b - box) (at ?x - item ?b - box) (here ?b - box) (full ?b - box))
+  (:action move :parameters (?from ?to - box)
+    :precondition (and (here ?from) (not (= ?from ?to)))
+    :effect (and (here ?to) (not (here ?from))
+      (forall (?x - item) (when (in ?x ?from) (and (at ?x ?to) (not (at ?x ?from)))))
+      (when (exists (?x - item) (in ?x ?to)) (full ?to))
+      (when (forall (?x - item) (imply (in ?x ?from) (at ?x ?from))) (not (full ?from))))))
