@@ -6,26 +6,10 @@
 //! left hook in the domain's own scene). Each run takes 1–3 s in the dev
 //! profile, so there are few.
 
-use faber_tests::workspace_root;
+mod common;
+
+use common::{faber, json, text};
 use serde_json::Value;
-use std::process::{Command, Output};
-
-fn faber(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_faber"))
-        .args(args)
-        .current_dir(workspace_root())
-        .output()
-        .expect("faber runs")
-}
-
-fn text(b: &[u8]) -> String {
-    String::from_utf8_lossy(b).into_owned()
-}
-
-fn json(o: &Output) -> Value {
-    serde_json::from_slice(&o.stdout)
-        .unwrap_or_else(|e| panic!("{e}: {}\n{}", text(&o.stdout), text(&o.stderr)))
-}
 
 fn unit(v: &Value) -> f64 {
     let x = v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"));

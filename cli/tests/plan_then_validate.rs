@@ -4,20 +4,10 @@
 //! `bench/data/pddl`, as text and as `--json` — and the same report with
 //! one step removed does not.
 
-use faber_tests::workspace_root;
-use std::process::{Command, Output};
+mod common;
 
-fn faber(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_faber"))
-        .args(args)
-        .current_dir(workspace_root())
-        .output()
-        .expect("faber runs")
-}
-
-fn text(b: &[u8]) -> String {
-    String::from_utf8_lossy(b).into_owned()
-}
+use common::{faber, text};
+use std::process::Output;
 
 /// Plans, saves the report, validates it; returns the report and the
 /// validator's output.

@@ -5,35 +5,12 @@
 //! `faber sim`, writing its before and after views. Each simulated trial
 //! takes 1–3 s in the dev profile, so there are three.
 
+mod common;
+
+use common::{faber, json, temp, text};
 use faber_tests::workspace_root;
 use serde_json::Value;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn faber(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_faber"))
-        .args(args)
-        .current_dir(workspace_root())
-        .output()
-        .expect("faber runs")
-}
-
-fn text(b: &[u8]) -> String {
-    String::from_utf8_lossy(b).into_owned()
-}
-
-fn json(o: &Output) -> Value {
-    serde_json::from_slice(&o.stdout)
-        .unwrap_or_else(|e| panic!("{e}: {}\n{}", text(&o.stdout), text(&o.stderr)))
-}
-
-/// A fresh temporary folder for one test.
-fn temp(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("faber-cli-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).expect("temp folder");
-    dir
-}
+use std::path::Path;
 
 #[test]
 fn a_trial_repeats_for_a_seed_and_the_final_hypothesis_pulls_the_cube_out() {

@@ -476,7 +476,7 @@ pub fn error_diagnostic(
     }
     let mut best: Option<(usize, u32, &str)> = None;
     for &(n, a) in &defined {
-        let dist = edit_distance(name, n);
+        let dist = faber_compiler::check::edit_distance(name, n);
         // a predicate of the same arity first, then the nearest, then by name
         let key = (dist, u32::from(a != arity), n);
         if dist <= 2 && dist < name.chars().count() && best.is_none_or(|b| key < b) {
@@ -490,20 +490,4 @@ pub fn error_diagnostic(
             "define `{name}/{arity}` with clauses, or check its spelling"
         )),
     }
-}
-
-/// Levenshtein distance between two names (characters).
-fn edit_distance(a: &str, b: &str) -> usize {
-    let a: Vec<char> = a.chars().collect();
-    let b: Vec<char> = b.chars().collect();
-    let mut prev: Vec<usize> = (0..=b.len()).collect();
-    for i in 1..=a.len() {
-        let mut cur = vec![i; b.len() + 1];
-        for j in 1..=b.len() {
-            let cost = usize::from(a[i - 1] != b[j - 1]);
-            cur[j] = (prev[j] + 1).min(cur[j - 1] + 1).min(prev[j - 1] + cost);
-        }
-        prev = cur;
-    }
-    prev[b.len()]
 }
