@@ -99,6 +99,10 @@ pub struct TrialRecord {
 pub struct Checkpoint {
     /// The run's seed.
     pub seed: u64,
+    /// How the run chose experiments and labelled trials; a checkpoint
+    /// written before this was recorded reads as [`Policy::default`].
+    #[serde(default)]
+    pub policy: Policy,
     /// Every trial so far.
     pub trials: Vec<TrialRecord>,
 }
@@ -487,7 +491,7 @@ pub fn learn_from(
 }
 
 /// How the learner chooses its experiments and labels its trials.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Policy {
     /// With `carry` the hypothesis is carried over to the cube's new place
     /// ([`crate::experiment`]); without it, as the paper's algorithm 1
@@ -495,6 +499,18 @@ pub struct Policy {
     pub carry: bool,
     /// How a repeated trial is labelled.
     pub labels: Labels,
+}
+
+impl std::fmt::Display for Policy {
+    /// As the command line's options: `--experiments carry --labels clear`.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let experiments = if self.carry { "carry" } else { "paper" };
+        let labels = match self.labels {
+            Labels::Clear => "clear",
+            Labels::Majority => "majority",
+        };
+        write!(f, "--experiments {experiments} --labels {labels}")
+    }
 }
 
 impl Default for Policy {
@@ -507,7 +523,8 @@ impl Default for Policy {
 }
 
 /// How a trial repeated with fresh noise is labelled from its success rate.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
 pub enum Labels {
     /// The majority's label: positive at 50 % or more, negative below.
     Majority,
@@ -612,6 +629,20 @@ pub fn learn_with(
         ));
     }
     let seed = seed.or(t.seed).unwrap_or(0);
+    if let Some(c) = resume {
+        if c.seed != seed {
+            return Err(RunError::Setup(format!(
+                "the checkpoint was made with seed {}, not {seed}; resume with --seed {} or start afresh",
+                c.seed, c.seed
+            )));
+        }
+        if c.policy != policy {
+            return Err(RunError::Setup(format!(
+                "the checkpoint was made with {}, not {}; resume with those options or start afresh",
+                c.policy, policy
+            )));
+        }
+    }
     let offer = if t.offer == 0 {
         pool.len()
     } else {
@@ -757,6 +788,7 @@ pub fn learn_with(
             records.push(record);
             on_trial(&Checkpoint {
                 seed,
+                policy,
                 trials: records.clone(),
             });
         }

@@ -2,87 +2,48 @@
 //! pull) in simulated seconds per wall second, against bare rapier stepping
 //! of the same world (the same bodies, colliders and arm, motors holding,
 //! no faber layer: no IK, no contact checks, no streaming), and the effect
-//! of the step size and the solver's iterations.
+//! of the step size and the solver's iterations (bare, and in whole trials).
 //!
 //! `cargo bench -p faber-sim --bench sim` (release, one core). Prints a
 //! table; `--json` prints one JSON object.
 
+#[path = "../tests/common/mod.rs"]
+mod common;
+
+use common::{cube_out, trial_with};
 use faber_compiler::ir::{Domain, Scene};
-use faber_plan::Step;
-use faber_sim::sim::{Options, Sim};
+use faber_sim::sim::Options;
 use faber_sim::world::{DT, World};
-use faber_world::{Backend, execute};
 use std::time::Instant;
 
-fn urdf() -> String {
-    std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../domains/robots/baxter_left_arm.urdf"
-    ))
-    .expect("the URDF is shipped")
-}
-
-fn sym(d: &Domain, s: &str) -> faber_compiler::ir::Symbol {
-    d.symbols.get(s).unwrap_or_else(|| panic!("no symbol {s}"))
-}
-
-/// One trial as the learner runs it: the plan pick_up → position_tool →
-/// pull for hook_n3 through the executive, the pose solved from the
-/// paper's final hs against the true state; (physics steps, wall seconds,
-/// completed with the cube out of the tube, seconds inside rapier's steps).
-fn trial(d: &Domain, urdf: &str, seed: u64) -> (u64, f64, bool, f64) {
-    let schema = |n: &str| {
-        let s = sym(d, n);
-        d.actions.iter().position(|a| a.name == s).expect("action")
-    };
-    let (t, h, c) = (sym(d, "hook_n3"), sym(d, "hook_n3_handle"), sym(d, "cube"));
-    let steps = vec![
-        Step {
-            schema: schema("pick_up"),
-            args: vec![t],
-        },
-        Step {
-            schema: schema("position_tool"),
-            args: vec![t, h, c],
-        },
-        Step {
-            schema: schema("pull"),
-            args: vec![t, h, c],
-        },
-    ];
-    let problem = d
-        .problems
-        .iter()
-        .position(|p| d.name(p.name) == "cube_out")
-        .expect("cube_out");
-    let mut sim = Sim::new(
-        d.clone(),
-        Some(urdf.to_string()),
-        Options {
-            perceive: false,
-            ..Options::default()
-        },
-    );
-    let options = faber_world::Options {
-        seed,
-        ..faber_world::Options::default()
-    };
+/// One trial as the learner runs it ([`common::trial_with`]: the plan
+/// pick_up → position_tool → pull for hook_n3 through the executive, the
+/// pose solved from the paper's final hs against the true state) at the
+/// simulator's `options`: (physics steps, wall seconds, completed with the
+/// cube out of the tube, seconds inside rapier's steps).
+fn trial(d: &Domain, seed: u64, options: Options) -> (u64, f64, bool, f64) {
     let t0 = Instant::now();
-    let trace = execute(d, problem, &steps, &mut sim, &d.hypotheses, &options).expect("trial");
+    let (trace, sim) = trial_with(d, d.scenes[0].clone(), "hook_n3", seed, options);
     let wall = t0.elapsed().as_secs_f64();
-    let out = sim.ground_truth().is_some_and(|st| {
-        let e = |o| {
-            st.extents
-                .iter()
-                .find(|(x, _)| *x == o)
-                .map(|(_, e)| *e)
-                .expect("extent")
-        };
-        let (cube, tube) = (e(c), e(sym(d, "tube")));
-        cube.ymax <= tube.ymin || cube.ymin >= tube.ymax
-    });
+    let out = cube_out(&sim, d).0;
     let stepping = sim.world().map_or(0.0, |w| w.stepping.as_secs_f64());
     (sim.steps(), wall, trace.stop.is_none() && out, stepping)
+}
+
+/// The best (fastest) of five trials at `options` after a warm-up, and how
+/// many of the five completed with the cube out.
+fn best_of_five(d: &Domain, options: Options) -> ((u64, f64, bool, f64), usize) {
+    let _ = trial(d, 0, options);
+    let mut best = (0u64, f64::INFINITY, true, 0.0);
+    let mut completed = 0;
+    for seed in 1..=5 {
+        let t = trial(d, seed, options);
+        completed += usize::from(t.2);
+        if t.1 < best.1 {
+            best = t;
+        }
+    }
+    (best, completed)
 }
 
 /// Bare stepping of the same world for `steps` steps: wall seconds.
@@ -125,23 +86,14 @@ fn main() {
     let json = std::env::args().any(|a| a == "--json");
     let d = faber_tests::compile_shipped("domains/tube_pull/expected/final.fab");
     let scene = d.scenes[0].clone();
-    let urdf = urdf();
+    let urdf = common::urdf();
     let iterations = faber_sim::world::World::build(&d, &scene, Some(&urdf))
         .expect("world")
         .physics
         .integration_parameters
         .num_solver_iterations;
     // Warm up, then the best of five trials.
-    let _ = trial(&d, &urdf, 0);
-    let mut best = (0u64, f64::INFINITY, true, 0.0);
-    let mut completed = 0;
-    for seed in 1..=5 {
-        let t = trial(&d, &urdf, seed);
-        completed += usize::from(t.2);
-        if t.1 < best.1 {
-            best = t;
-        }
-    }
+    let (best, completed) = best_of_five(&d, Options::default());
     let (steps, wall, _, stepping) = best;
     let ok = completed == 5;
     let sim_seconds = steps as f64 * DT;
@@ -186,17 +138,37 @@ fn main() {
         (name, sim_seconds / wall)
     })
     .collect();
+    // The same whole trial with fewer solver iterations: what it gains, and
+    // whether the grasp, the place and the pull still work.
+    let whole: Vec<(usize, f64, f64, usize)> = [2usize, 1]
+        .into_iter()
+        .map(|n| {
+            let options = Options {
+                solver_iterations: Some(n),
+                ..Options::default()
+            };
+            let ((steps, wall, _, _), completed) = best_of_five(&d, options);
+            (n, steps as f64 / wall, steps as f64 * DT / wall, completed)
+        })
+        .collect();
     if json {
+        let ws: Vec<String> = whole
+            .iter()
+            .map(|(n, sps, rt, c)| {
+                format!("{{\"solver_iterations\":{n},\"steps_per_s\":{sps:.0},\"realtime\":{rt:.1},\"completed_of_5\":{c}}}")
+            })
+            .collect();
         let vs: Vec<String> = variants
             .iter()
             .map(|(n, r)| format!("{{\"variant\":\"{n}\",\"realtime\":{r:.1}}}"))
             .collect();
         println!(
-            "{{\"trial_completed\":{ok},\"steps\":{steps},\"simulated_s\":{sim_seconds:.3},\"wall_s\":{wall:.4},\"steps_per_s\":{:.0},\"realtime\":{:.1},\"bare_steps_per_s\":{:.0},\"stepping_s\":{stepping:.4},\"overhead\":{overhead:.4},\"variants\":[{}]}}",
+            "{{\"trial_completed\":{ok},\"steps\":{steps},\"simulated_s\":{sim_seconds:.3},\"wall_s\":{wall:.4},\"steps_per_s\":{:.0},\"realtime\":{:.1},\"bare_steps_per_s\":{:.0},\"stepping_s\":{stepping:.4},\"overhead\":{overhead:.4},\"variants\":[{}],\"whole_trial_variants\":[{}]}}",
             steps as f64 / wall,
             sim_seconds / wall,
             steps as f64 / bare_wall,
-            vs.join(",")
+            vs.join(","),
+            ws.join(",")
         );
         return;
     }
@@ -218,5 +190,11 @@ fn main() {
     println!("what would make it faster (bare stepping, simulated s / wall s):");
     for (n, r) in &variants {
         println!("  {n:<34} {r:.1}");
+    }
+    println!("the whole trial with fewer solver iterations (best of 5):");
+    for (n, sps, rt, c) in &whole {
+        println!(
+            "  solver iterations {n}: {sps:.0} steps/s, {rt:.1} simulated s / wall s, completed with the cube out {c} of 5"
+        );
     }
 }

@@ -70,6 +70,10 @@ pub struct Options {
     pub friction: Option<f64>,
     /// The camera's pixel noise instead of the scene's, where given.
     pub camera_noise: Option<faber_ir::ir::Noise>,
+    /// The physics solver's iterations per step instead of rapier's
+    /// default (4), where given: fewer make a step cheaper and contacts
+    /// softer (measured in the sim bench).
+    pub solver_iterations: Option<usize>,
 }
 
 impl Default for Options {
@@ -82,6 +86,7 @@ impl Default for Options {
             perceive: true,
             friction: None,
             camera_noise: None,
+            solver_iterations: None,
         }
     }
 }
@@ -574,6 +579,9 @@ impl Backend for Sim {
                 BuildError::Placement(m) => m,
             })
         })?;
+        if let Some(n) = self.options.solver_iterations {
+            world.physics.integration_parameters.num_solver_iterations = n.max(1);
+        }
         self.rng = Rng::new(seed);
         self.seed = seed;
         self.observations = 0;

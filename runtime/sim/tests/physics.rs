@@ -2,34 +2,15 @@
 //! tool, the constraint solver places it from the paper's final hs, the arm
 //! pulls; success is read from the cube's final pose only.
 
-use faber_compiler::ir::{Domain, Extent, Scene, State, Symbol};
-use faber_plan::Step;
+mod common;
+
+use common::{cube_out, extent, sym, trial, urdf};
+use faber_compiler::ir::{Domain, Scene};
 use faber_sim::sim::{Options, Sim};
-use faber_world::{Arg, Backend, Call, Failure, Outcome, Pose, execute};
+use faber_world::{Arg, Backend, Call, Failure, Outcome, Pose};
 
 fn final_domain() -> Domain {
     faber_tests::compile_shipped("domains/tube_pull/expected/final.fab")
-}
-
-fn urdf() -> String {
-    std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../domains/robots/baxter_left_arm.urdf"
-    ))
-    .expect("the URDF is shipped")
-}
-
-fn sym(d: &Domain, s: &str) -> Symbol {
-    d.symbols.get(s).unwrap_or_else(|| panic!("no symbol {s}"))
-}
-
-fn extent(st: &State, d: &Domain, o: &str) -> Extent {
-    let s = sym(d, o);
-    st.extents
-        .iter()
-        .find(|(x, _)| *x == s)
-        .map(|(_, e)| *e)
-        .expect("extent")
 }
 
 /// The scene with the cube at `place` (the domain's `place_centre` facts).
@@ -51,65 +32,6 @@ fn scene_at(d: &Domain, place: &str) -> Scene {
     p.position[0] = x;
     p.position[1] = y;
     s
-}
-
-/// Whether the cube ended out of the tube: its true extent no longer
-/// overlaps the tube's along y.
-fn cube_out(sim: &Sim, d: &Domain) -> (bool, Extent) {
-    let st = sim.ground_truth().expect("a simulator knows the truth");
-    let (c, t) = (extent(&st, d, "cube"), extent(&st, d, "tube"));
-    (c.ymax <= t.ymin || c.ymin >= t.ymax, c)
-}
-
-/// The plan pick_up → position_tool → pull for `tool`, as the planner
-/// gives it, run through the executive with the final hypothesis.
-fn trial(d: &Domain, scene: Scene, tool: &str, seed: u64) -> (faber_world::Trace, Sim) {
-    let mut d2 = d.clone();
-    let name = d2.scenes[0].name;
-    d2.scenes[0] = Scene { name, ..scene };
-    let t = sym(&d2, tool);
-    let handle = sym(&d2, &format!("{tool}_handle"));
-    let cube = sym(&d2, "cube");
-    let schema = |n: &str| {
-        let s = sym(&d2, n);
-        d2.actions.iter().position(|a| a.name == s).expect("action")
-    };
-    let steps = vec![
-        Step {
-            schema: schema("pick_up"),
-            args: vec![t],
-        },
-        Step {
-            schema: schema("position_tool"),
-            args: vec![t, handle, cube],
-        },
-        Step {
-            schema: schema("pull"),
-            args: vec![t, handle, cube],
-        },
-    ];
-    let problem = d2
-        .problems
-        .iter()
-        .position(|p| d2.name(p.name) == "cube_out")
-        .expect("cube_out");
-    // The physics is under test here: the executive reads the true state
-    // (perception is measured in tests/perception.rs).
-    let mut sim = Sim::new(
-        d2.clone(),
-        Some(urdf()),
-        Options {
-            perceive: false,
-            ..Options::default()
-        },
-    );
-    let options = faber_world::Options {
-        seed,
-        ..faber_world::Options::default()
-    };
-    let trace = execute(&d2, problem, &steps, &mut sim, &d2.hypotheses, &options)
-        .unwrap_or_else(|e| panic!("{e}"));
-    (trace, sim)
 }
 
 #[test]

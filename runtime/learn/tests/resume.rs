@@ -1,0 +1,83 @@
+//! A checkpoint records the run's seed and policy, and a resume that asks
+//! for another seed or policy is refused before any world is built: its
+//! replayed trials would have been chosen and labelled otherwise.
+
+use faber_learn::run::{Checkpoint, Labels, Policy, RunError, Worlds, learn_with};
+use faber_world::Backend;
+
+/// Worlds that must never be asked for: a refused resume builds none.
+struct NoWorlds;
+
+impl Worlds for NoWorlds {
+    fn backend(&self, _: faber_ir::ir::Medium) -> Box<dyn Backend + Send> {
+        panic!("a refused resume must not build a world")
+    }
+    fn name(&self, _: faber_ir::ir::Medium) -> String {
+        "none".into()
+    }
+}
+
+fn resume(checkpoint: &Checkpoint, seed: u64, policy: Policy) -> Result<(), String> {
+    let d = faber_tests::compile_shipped("domains/tube_pull/tube_pull.fab");
+    let r = learn_with(
+        &d,
+        0,
+        &NoWorlds,
+        Some(seed),
+        None,
+        Some(checkpoint),
+        policy,
+        &mut |_| {},
+        &mut |_| {},
+    );
+    match r {
+        Ok(_) => Ok(()),
+        Err(RunError::Setup(m)) => Err(m),
+        Err(e) => panic!("not a setup error: {e}"),
+    }
+}
+
+fn checkpoint(seed: u64, policy: Policy) -> Checkpoint {
+    Checkpoint {
+        seed,
+        policy,
+        trials: vec![],
+    }
+}
+
+#[test]
+fn a_resume_with_another_policy_is_refused_naming_the_checkpoints() {
+    let paper = Policy {
+        carry: false,
+        labels: Labels::Majority,
+    };
+    let e = resume(&checkpoint(0, paper), 0, Policy::default()).expect_err("refused");
+    assert!(
+        e.contains("--experiments paper --labels majority")
+            && e.contains("not --experiments carry --labels clear"),
+        "{e}"
+    );
+}
+
+#[test]
+fn a_resume_with_another_seed_is_refused() {
+    let e = resume(&checkpoint(3, Policy::default()), 4, Policy::default()).expect_err("refused");
+    assert!(e.contains("seed 3, not 4") && e.contains("--seed 3"), "{e}");
+}
+
+#[test]
+fn the_policy_round_trips_and_an_older_checkpoint_reads_as_the_default() {
+    let c = checkpoint(
+        5,
+        Policy {
+            carry: false,
+            labels: Labels::Majority,
+        },
+    );
+    let text = serde_json::to_string(&c).expect("serialises");
+    assert!(text.contains(r#""labels":"majority""#), "{text}");
+    let back: Checkpoint = serde_json::from_str(&text).expect("reads back");
+    assert_eq!(back, c);
+    let old: Checkpoint = serde_json::from_str(r#"{"seed":5,"trials":[]}"#).expect("reads");
+    assert_eq!(old.policy, Policy::default());
+}
