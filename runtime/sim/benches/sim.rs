@@ -138,9 +138,10 @@ fn main() {
         (name, sim_seconds / wall)
     })
     .collect();
-    // The same whole trial with fewer solver iterations: what it gains, and
-    // whether the grasp, the place and the pull still work.
-    let whole: Vec<(usize, f64, f64, usize)> = [2usize, 1]
+    // The same whole trial at rapier's default 4 solver iterations (faber
+    // uses `SOLVER_ITERATIONS`) and at 1: what it costs or gains, and whether
+    // the grasp, the place and the pull still work.
+    let whole: Vec<(usize, f64, f64, usize)> = [4usize, 1]
         .into_iter()
         .map(|n| {
             let options = Options {
@@ -191,7 +192,10 @@ fn main() {
     for (n, r) in &variants {
         println!("  {n:<34} {r:.1}");
     }
-    println!("the whole trial with fewer solver iterations (best of 5):");
+    println!(
+        "the whole trial at other solver iterations (faber uses {}; best of 5):",
+        faber_sim::world::SOLVER_ITERATIONS
+    );
     for (n, sps, rt, c) in &whole {
         println!(
             "  solver iterations {n}: {sps:.0} steps/s, {rt:.1} simulated s / wall s, completed with the cube out {c} of 5"

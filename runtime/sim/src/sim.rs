@@ -70,9 +70,9 @@ pub struct Options {
     pub friction: Option<f64>,
     /// The camera's pixel noise instead of the scene's, where given.
     pub camera_noise: Option<faber_ir::ir::Noise>,
-    /// The physics solver's iterations per step instead of rapier's
-    /// default (4), where given: fewer make a step cheaper and contacts
-    /// softer (measured in the sim bench).
+    /// The physics solver's iterations per step instead of
+    /// [`crate::world::SOLVER_ITERATIONS`], where given: fewer make a step
+    /// cheaper and contacts softer (measured in the sim bench).
     pub solver_iterations: Option<usize>,
 }
 

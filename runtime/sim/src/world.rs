@@ -24,6 +24,14 @@ pub const TOOL_DENSITY: f64 = 1000.0;
 /// The physics step (seconds).
 pub const DT: f64 = 1.0 / 240.0;
 
+/// The physics solver's iterations per step (rapier's default is 4). Two
+/// make a whole trial about 1.6 times faster (the sim bench: 7,700 against
+/// 4,750 steps/s) and every physics test still passes: the grasp holds, the
+/// place lands within its margins, the right hook pulls the cube out and the
+/// wrong ones miss. Contacts are a little softer; `sim::Options` can set
+/// another count.
+pub const SOLVER_ITERATIONS: usize = 2;
+
 /// What an object is in the physics.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Kind {
@@ -186,6 +194,7 @@ impl World {
             ..PhysicsWorld::default()
         };
         physics.integration_parameters.dt = DT as f32;
+        physics.integration_parameters.num_solver_iterations = SOLVER_ITERATIONS;
         let mut bodies = vec![];
         for (i, p) in scene.placements.iter().enumerate() {
             let bx = boxes(domain, p)?;
