@@ -41,6 +41,8 @@ enum Command {
     Demo(cmd::demo::Args),
     /// Learn a tool-use concept by experiments: the paper's experiment.
     Learn(cmd::learn::Args),
+    /// Run the language server (LSP over stdin/stdout) for editors.
+    Lsp(cmd::lsp::Args),
     /// Find a plan for a problem (faber or PDDL inputs).
     Plan(cmd::plan::Args),
     /// Run a trial in the simulated world: plan, solve, act, judge.
@@ -111,6 +113,7 @@ fn run() -> ExitCode {
         Command::Fmt(a) => cmd::fmt::run(a).into(),
         Command::Perceive(a) => cmd::perceive::run(a).into(),
         Command::Learn(a) => cmd::learn::run(a).into(),
+        Command::Lsp(a) => cmd::lsp::run(a).into(),
         Command::Demo(a) => cmd::demo::run(a).into(),
         Command::Plan(a) => cmd::plan::run(a).into(),
         Command::Sim(a) => cmd::sim::run(a).into(),

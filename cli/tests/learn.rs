@@ -4,26 +4,25 @@
 //! hypothesis file and trial log byte for byte, and a run killed at several
 //! points and resumed ends with exactly what an uninterrupted run writes.
 
+mod common;
+
+use common::{faber, temp, text};
+use faber_tests::workspace_root;
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
-fn faber() -> Command {
-    let mut c = Command::new(env!("CARGO_BIN_EXE_faber"));
-    c.current_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/.."));
-    c
+/// A temporary path as an argument (temporary folders have UTF-8 names).
+fn arg(p: &Path) -> &str {
+    p.to_str().expect("a UTF-8 temporary path")
 }
 
-fn out_dir(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("faber-learn-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).expect("temp dir");
-    d
-}
-
+/// `faber learn` on tube_pull with seed 7, writing `out`, started and not
+/// waited for (unlike [`common::faber`]), so that it can be killed.
 fn learn(out: &Path, resume: bool) -> Child {
-    let mut c = faber();
-    c.args(["learn", "domains/tube_pull", "--seed", "7", "-o"])
+    let mut c = Command::new(env!("CARGO_BIN_EXE_faber"));
+    c.current_dir(workspace_root())
+        .args(["learn", "domains/tube_pull", "--seed", "7", "-o"])
         .arg(out)
         .stdout(Stdio::null())
         .stderr(Stdio::null());
@@ -67,11 +66,11 @@ fn kill_after(out: &Path, resume: bool, trials: usize) {
 
 #[test]
 fn learning_converges_repeats_for_a_seed_and_resumes_to_the_same_end() {
-    let a_dir = out_dir("a");
+    let a_dir = temp("learn-a");
     let a = a_dir.join("tool_pose.fab");
     let status = learn(&a, false).wait().expect("faber learn");
     assert!(status.success(), "the run converges (exit 0): {status}");
-    let text = std::fs::read_to_string(&a).expect("the hypothesis is written");
+    let learned = std::fs::read_to_string(&a).expect("the hypothesis is written");
     for lit in [
         "in_tube_side(Cube, Tube, Side)",
         "in_tube_side(Hook, Tube, Side)",
@@ -81,40 +80,42 @@ fn learning_converges_repeats_for_a_seed_and_resumes_to_the_same_end() {
         "touching(Handle, Cube, Side)",
         "touching(Hook, Cube, back)",
     ] {
-        assert!(text.contains(lit), "hs has {lit}:\n{text}");
+        assert!(learned.contains(lit), "hs has {lit}:\n{learned}");
     }
-    let check = faber().arg("check").arg(&a).output().expect("check");
+    let check = faber(&["check", arg(&a)]);
     assert!(
         check.status.success(),
         "faber check passes on the learned file: {}",
-        String::from_utf8_lossy(&check.stderr)
+        text(&check.stderr)
     );
-    let fmt = faber()
-        .args(["fmt", "--check"])
-        .arg(&a)
-        .output()
-        .expect("fmt");
+    let fmt = faber(&["fmt", "--check", arg(&a)]);
     assert!(
         fmt.status.success(),
         "the learned file is in the formatter's layout: {}",
-        String::from_utf8_lossy(&fmt.stdout)
+        text(&fmt.stdout)
     );
 
     // Cumulative learning: started from the learned file, the run only
     // confirms it (examples added, hg and hs unchanged).
     let c = a_dir.join("again.fab");
-    let status = faber()
-        .args(["learn", "domains/tube_pull", "--seed", "8", "--from"])
-        .arg(&a)
-        .arg("-o")
-        .arg(&c)
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .status()
-        .expect("faber learn --from");
-    assert!(status.success(), "the confirming run converges: {status}");
-    let diff = faber().arg("diff").arg(&a).arg(&c).output().expect("diff");
-    let shown = String::from_utf8_lossy(&diff.stdout);
+    let again = faber(&[
+        "learn",
+        "domains/tube_pull",
+        "--seed",
+        "8",
+        "--from",
+        arg(&a),
+        "-o",
+        arg(&c),
+    ]);
+    assert!(
+        again.status.success(),
+        "the confirming run converges: {}\n{}",
+        again.status,
+        text(&again.stderr)
+    );
+    let diff = faber(&["diff", arg(&a), arg(&c)]);
+    let shown = text(&diff.stdout);
     assert!(shown.contains("examples"), "examples were added: {shown}");
     assert!(
         !shown.contains("hg") && !shown.contains("hs"),
@@ -123,7 +124,7 @@ fn learning_converges_repeats_for_a_seed_and_resumes_to_the_same_end() {
 
     // Killed after 2 trials, resumed, killed again after 5, resumed to the
     // end: the same file and log as the uninterrupted run.
-    let b_dir = out_dir("b");
+    let b_dir = temp("learn-b");
     let b = b_dir.join("tool_pose.fab");
     kill_after(&b, false, 2);
     kill_after(&b, true, 5);
@@ -131,7 +132,7 @@ fn learning_converges_repeats_for_a_seed_and_resumes_to_the_same_end() {
     assert!(status.success(), "the resumed run converges: {status}");
     assert_eq!(
         std::fs::read_to_string(&b).expect("written"),
-        text,
+        learned,
         "a resumed run writes the same hypothesis file"
     );
     assert_eq!(log(&b), log(&a), "and the same trial log");
@@ -141,42 +142,35 @@ fn learning_converges_repeats_for_a_seed_and_resumes_to_the_same_end() {
 
 #[test]
 fn a_demonstration_recorded_in_simulation_checks_and_names_the_placed_tool() {
-    let dir = out_dir("demo");
+    let dir = temp("learn-demo");
     let file = dir.join("left.fab");
-    let out = faber()
-        .args([
-            "demo",
-            "domains/tube_pull",
-            "--tool",
-            "hook_n4",
-            "--place",
-            "left_back",
-            "--pose",
-            "-0.015,0.562,0",
-            "-o",
-        ])
-        .arg(&file)
-        .output()
-        .expect("faber demo");
+    let out = faber(&[
+        "demo",
+        "domains/tube_pull",
+        "--tool",
+        "hook_n4",
+        "--place",
+        "left_back",
+        "--pose",
+        "-0.015,0.562,0",
+        "-o",
+        arg(&file),
+    ]);
+    assert!(out.status.success(), "faber demo: {}", text(&out.stderr));
+    let demo = std::fs::read_to_string(&file).expect("written");
     assert!(
-        out.status.success(),
-        "faber demo: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let text = std::fs::read_to_string(&file).expect("written");
-    assert!(
-        text.contains("action position_tool(hook_n4, hook_n4_handle, cube);"),
-        "{text}"
+        demo.contains("action position_tool(hook_n4, hook_n4_handle, cube);"),
+        "{demo}"
     );
     assert!(
-        text.contains("hook_n4_hook: ("),
-        "the placed tool is seen: {text}"
+        demo.contains("hook_n4_hook: ("),
+        "the placed tool is seen: {demo}"
     );
-    let check = faber().arg("check").arg(&file).output().expect("check");
+    let check = faber(&["check", arg(&file)]);
     assert!(
         check.status.success(),
         "faber check: {}",
-        String::from_utf8_lossy(&check.stderr)
+        text(&check.stderr)
     );
     let _ = std::fs::remove_dir_all(&dir);
 }

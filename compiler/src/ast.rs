@@ -293,7 +293,7 @@ impl BinOp {
 }
 
 /// Numeric expressions of spatial constraints and tool dimensions.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug)]
 pub enum Expr {
     /// A literal.
     Num(Number),
@@ -312,26 +312,86 @@ pub enum Expr {
     Bin(BinOp, Box<Expr>, Box<Expr>),
 }
 
+impl Clone for Expr {
+    fn clone(&self) -> Expr {
+        crate::terms::with_stack(|| match self {
+            Expr::Num(n) => Expr::Num(n.clone()),
+            Expr::Name(i) => Expr::Name(i.clone()),
+            Expr::Attr { object, attr } => Expr::Attr {
+                object: object.clone(),
+                attr: attr.clone(),
+            },
+            Expr::Neg(e, s) => Expr::Neg(e.clone(), *s),
+            Expr::Bin(op, a, b) => Expr::Bin(*op, a.clone(), b.clone()),
+        })
+    }
+}
+
+impl PartialEq for Expr {
+    fn eq(&self, other: &Expr) -> bool {
+        crate::terms::with_stack(|| match (self, other) {
+            (Expr::Num(a), Expr::Num(b)) => a == b,
+            (Expr::Name(a), Expr::Name(b)) => a == b,
+            (
+                Expr::Attr { object, attr },
+                Expr::Attr {
+                    object: o2,
+                    attr: a2,
+                },
+            ) => object == o2 && attr == a2,
+            (Expr::Neg(a, s), Expr::Neg(b, t)) => s == t && a == b,
+            (Expr::Bin(o, a, b), Expr::Bin(p, c, d)) => o == p && a == c && b == d,
+            _ => false,
+        })
+    }
+}
+
 impl Expr {
-    /// The span of the expression.
+    /// The span of the expression (found without recursion: a sum may be
+    /// of any length).
     pub fn span(&self) -> Span {
-        match self {
-            Expr::Num(n) => n.span,
-            Expr::Name(i) => i.span,
-            Expr::Attr { object, attr } => object.span.to(attr.span),
-            Expr::Neg(_, s) => *s,
-            Expr::Bin(_, a, b) => a.span().to(b.span()),
+        self.end(true).to(self.end(false))
+    }
+
+    /// The span of the leftmost (`left`) or rightmost operand.
+    fn end(&self, left: bool) -> Span {
+        let mut e = self;
+        loop {
+            match e {
+                Expr::Bin(_, a, b) => e = if left { a } else { b },
+                Expr::Num(n) => return n.span,
+                Expr::Name(i) => return i.span,
+                Expr::Attr { object, attr } => return object.span.to(attr.span),
+                Expr::Neg(_, s) => return *s,
+            }
         }
     }
 }
 
-/// A Prolog term.
-#[derive(Debug, Clone, PartialEq)]
+/// A Prolog term. Its `Clone` and `PartialEq` (and those of [`Expr`]) grow
+/// the stack on the heap where they run low (`terms::with_stack`): a chain
+/// of infix operators of any length is a term as deep.
+#[derive(Debug)]
 pub struct Term {
     /// What it is.
     pub kind: TermKind,
     /// Where.
     pub span: Span,
+}
+
+impl Clone for Term {
+    fn clone(&self) -> Term {
+        crate::terms::with_stack(|| Term {
+            kind: self.kind.clone(),
+            span: self.span,
+        })
+    }
+}
+
+impl PartialEq for Term {
+    fn eq(&self, other: &Term) -> bool {
+        crate::terms::with_stack(|| self.span == other.span && self.kind == other.kind)
+    }
 }
 
 /// The kinds of terms.

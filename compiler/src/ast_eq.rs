@@ -174,6 +174,13 @@ impl Unspan for SpatialBody {
 
 impl Unspan for Expr {
     fn unspan(&mut self) {
+        // on the heap's stack where a long chain runs the thread's low
+        crate::terms::with_stack(|| self.unspan_here())
+    }
+}
+
+impl Expr {
+    fn unspan_here(&mut self) {
         match self {
             Expr::Num(n) => n.unspan(),
             Expr::Name(i) => i.unspan(),
@@ -195,6 +202,13 @@ impl Unspan for Expr {
 
 impl Unspan for TermKind {
     fn unspan(&mut self) {
+        // on the heap's stack where a long chain runs the thread's low
+        crate::terms::with_stack(|| self.unspan_here())
+    }
+}
+
+impl TermKind {
+    fn unspan_here(&mut self) {
         match self {
             TermKind::Compound { args, .. } => args.unspan(),
             TermKind::List { items, tail } => {

@@ -161,13 +161,12 @@ Save the file as UTF-8; `iconv -f latin1 -t utf-8` converts one."#,
         code: "E0009",
         title: "nesting too deep",
         explanation: r#"A term or expression nests deeper than the reader accepts: 500
-levels. Each pair of brackets counts, as does each compound, each prefix
-operator (`- - - 1`), each operator of a chain (`1 + 1 + … + 1` is `+`/2
-nested once per `+`) and each element of a list (a chain of cells). The
-error points where the nesting passes the limit; that item is left out
-and the rest of the file is checked. The later stages walk terms by their
-nesting, and the bound keeps them within their stack. A clause body is a
-flat list of goals: it may have any number of them.
+levels. Each pair of brackets counts, as does each compound and each
+prefix operator (`- - - 1`). Chains of infix operators (`1 + 1 + … + 1`,
+`a ; b ; …`, a clause body's goals) and the elements of a list do not
+count: they may be of any length. The error points where the nesting
+passes the limit; that item is left out and the rest of the file is
+checked.
 
 Erroneous example (`[…]` stands for 501 nested pairs of brackets):
 
@@ -2751,6 +2750,33 @@ Change what the rules read instead (here `lit`), or make the predicate a
 fluent by removing its rules."#,
     },
     CodeInfo {
+        code: "E0812",
+        title: "conditional effect cannot be imported into faber",
+        explanation: r#"A faber action's `add:` and `del:` lists are atoms over its parameters,
+made true or false whatever the state. A conditional effect (`when`) or
+a universal one (`forall` in an effect) depends on the state or ranges
+over objects, which no faber action can say: `faber pddl import` refuses
+the domain (nothing is written) and reports each such effect.
+
+Erroneous example:
+
+    (define (domain d) (:requirements :strips :conditional-effects)
+      (:predicates (on ?x) (lit ?x))
+      (:action light :parameters (?x) :precondition (and)
+        :effect (when (on ?x) (lit ?x))))
+
+Corrected example (the condition made a precondition):
+
+    (define (domain d) (:requirements :strips)
+      (:predicates (on ?x) (lit ?x))
+      (:action light :parameters (?x) :precondition (on ?x)
+        :effect (lit ?x)))
+
+The PDDL files themselves are planned and validated with their
+conditional effects: `faber plan DOMAIN.pddl PROBLEM.pddl`, `faber
+validate DOMAIN.pddl PROBLEM.pddl PLAN`."#,
+    },
+    CodeInfo {
         code: "W0801",
         title: "PDDL requirement not implemented",
         explanation: r#"The domain declares a requirement (for example `:fluents` or
@@ -3123,7 +3149,8 @@ mod tests {
     /// their examples must read cleanly.
     #[test]
     fn pddl_examples_report_their_code_and_fixes_are_clean() {
-        let wrong = run_examples(PDDL, &["E0808", "E0809", "E0810"], pddl_reported);
+        // E0812 is `faber pddl import`'s, whose tests run its examples.
+        let wrong = run_examples(PDDL, &["E0808", "E0809", "E0810", "E0812"], pddl_reported);
         assert!(wrong.is_empty(), "{}", wrong.join("\n"));
     }
 }

@@ -16,6 +16,7 @@ pub mod check;
 pub mod codes;
 pub mod diff;
 pub mod escape;
+pub mod ide;
 pub mod ops;
 pub mod pddl;
 pub mod print;

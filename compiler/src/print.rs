@@ -1208,6 +1208,53 @@ fn call_text(c: &Call) -> String {
 /// The text of an expression and its binding level: 1 `+ -`, 2 `* /`,
 /// 3 prefix `-`, 4 primary.
 fn expr_text(e: &Expr) -> (String, u8) {
+    crate::terms::with_stack(|| expr_text_at(e))
+}
+
+/// The level of a binary operator of an expression.
+fn bin_level(op: BinOp) -> u8 {
+    match op {
+        BinOp::Add | BinOp::Sub => 1,
+        BinOp::Mul | BinOp::Div => 2,
+    }
+}
+
+fn expr_text_at(e: &Expr) -> (String, u8) {
+    // A chain down the left operands that prints without brackets (`a + b
+    // - c`) is written in one pass, so a sum of any length takes linear
+    // time (and no recursion along it).
+    if let Expr::Bin(op, ..) = e {
+        let mut chain = vec![e];
+        while let Some(Expr::Bin(o, a, _)) = chain.last().copied()
+            && let Expr::Bin(ao, ..) = &**a
+            && bin_level(*ao) >= bin_level(*o)
+        {
+            chain.push(a);
+        }
+        if chain.len() > 1 {
+            let mut out = String::new();
+            for (i, n) in chain.iter().rev().enumerate() {
+                let Expr::Bin(o, a, b) = n else { continue };
+                let level = bin_level(*o);
+                if i == 0 {
+                    let (at, al) = expr_text(a);
+                    out = if al < level { format!("({at})") } else { at };
+                }
+                let (bt, bl) = expr_text(b);
+                out.push(' ');
+                out.push_str(o.as_str());
+                out.push(' ');
+                if bl <= level {
+                    out.push('(');
+                    out.push_str(&bt);
+                    out.push(')');
+                } else {
+                    out.push_str(&bt);
+                }
+            }
+            return (out, bin_level(*op));
+        }
+    }
     match e {
         Expr::Num(n) => (n.text.clone(), 4),
         Expr::Name(i) => (i.name.clone(), 4),
@@ -1309,6 +1356,87 @@ fn operand(t: &Term, level: u16, assoc: Assoc, side: Side) -> String {
 /// A term's text, its priority and the associativity of its principal
 /// operator.
 fn term_text(t: &Term) -> (String, u16, Assoc) {
+    crate::terms::with_stack(|| term_text_at(t))
+}
+
+/// An infix compound other than `,`: its operator, operands, priority and
+/// grouping.
+fn infix_of(t: &Term) -> Option<(&str, &Term, &Term, u16, Assoc)> {
+    match &t.kind {
+        TermKind::Compound { functor, args } if functor != "," && args.len() == 2 => {
+            let (level, assoc) = infix(functor)?;
+            Some((functor, &args[0], &args[1], level, assoc))
+        }
+        _ => None,
+    }
+}
+
+/// Whether `child`, an infix compound, is bare as the operand on `side` of
+/// an operator of priority `level` and grouping `assoc` (as [`operand`]).
+fn bare_infix(child: &Term, level: u16, assoc: Assoc, side: Side) -> bool {
+    let Some((_, _, _, l, a)) = infix_of(child) else {
+        return false;
+    };
+    let same = match side {
+        Side::Left => assoc == Assoc::Left && a == Assoc::Left,
+        Side::Right => assoc == Assoc::Right && a == Assoc::Right,
+    };
+    l < level || (l == level && same)
+}
+
+/// An infix compound's text, written in one pass along the chain of bare
+/// infix operands below it (down the left operands, as `1 + 2 - 3`, or else
+/// down the right ones, as `a ; b ; c`), so that a chain of any length
+/// takes linear time and no recursion along it.
+fn infix_text(t: &Term) -> Option<(String, u16, Assoc)> {
+    let (_, _, _, level, assoc) = infix_of(t)?;
+    let mut left = vec![t];
+    while let Some((_, a, _, l, asc)) = left.last().and_then(|n| infix_of(n))
+        && bare_infix(a, l, asc, Side::Left)
+    {
+        left.push(a);
+    }
+    let mut s = String::new();
+    if left.len() > 1 {
+        for (i, n) in left.iter().rev().enumerate() {
+            let Some((f, a, b, l, asc)) = infix_of(n) else {
+                continue;
+            };
+            if i == 0 {
+                s = operand(a, l, asc, Side::Left);
+            }
+            s.push(' ');
+            s.push_str(f);
+            s.push(' ');
+            s.push_str(&operand(b, l, asc, Side::Right));
+        }
+        return Some((s, level, assoc));
+    }
+    let mut right = vec![t];
+    while let Some((_, _, b, l, asc)) = right.last().and_then(|n| infix_of(n))
+        && bare_infix(b, l, asc, Side::Right)
+    {
+        right.push(b);
+    }
+    for n in &right {
+        let Some((f, a, _, l, asc)) = infix_of(n) else {
+            continue;
+        };
+        s.push_str(&operand(a, l, asc, Side::Left));
+        s.push(' ');
+        s.push_str(f);
+        s.push(' ');
+    }
+    if let Some((_, _, b, l, asc)) = right.last().and_then(|n| infix_of(n)) {
+        s.push_str(&operand(b, l, asc, Side::Right));
+    }
+    Some((s, level, assoc))
+}
+
+fn term_text_at(t: &Term) -> (String, u16, Assoc) {
+    if let Some(r) = infix_text(t) {
+        return r;
+    }
     match &t.kind {
         TermKind::Var(v) => (v.clone(), PRIMARY, Assoc::None),
         TermKind::Anon => ("_".to_string(), PRIMARY, Assoc::None),

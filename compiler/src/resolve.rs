@@ -73,9 +73,34 @@ pub fn resolve(
     loader: &mut dyn Loader,
     diags: &mut Vec<Diagnostic>,
 ) -> Program {
+    resolve_with(sources, root, loader, diags, &mut syntax::parse)
+}
+
+/// A parser of one file's text, as [`syntax::parse`] is.
+pub type Parser<'a> = dyn FnMut(FileId, &str) -> (Module, Vec<Diagnostic>) + 'a;
+
+/// [`resolve`] with the files parsed by `parse` (which must return what
+/// [`syntax::parse`] returns): for a language server that reuses the
+/// items of unchanged parts of a file (`crate::ide`).
+pub fn resolve_with(
+    sources: &mut SourceMap,
+    root: FileId,
+    loader: &mut dyn Loader,
+    diags: &mut Vec<Diagnostic>,
+    parse: &mut Parser<'_>,
+) -> Program {
     let mut program = Program::default();
     let mut seen: Vec<FileId> = Vec::new();
-    visit(sources, root, false, loader, diags, &mut program, &mut seen);
+    let mut cx = (loader, parse);
+    visit(
+        sources,
+        root,
+        false,
+        &mut cx,
+        diags,
+        &mut program,
+        &mut seen,
+    );
     namespace::scope(&mut program, sources, diags);
     program
 }
@@ -84,7 +109,7 @@ fn visit(
     sources: &mut SourceMap,
     file: FileId,
     is_std: bool,
-    loader: &mut dyn Loader,
+    cx: &mut (&mut dyn Loader, &mut Parser<'_>),
     diags: &mut Vec<Diagnostic>,
     program: &mut Program,
     seen: &mut Vec<FileId>,
@@ -93,7 +118,7 @@ fn visit(
         return;
     }
     seen.push(file);
-    let (ast, mut ds) = syntax::parse(file, &sources.get(file).text);
+    let (ast, mut ds) = (cx.1)(file, &sources.get(file).text);
     diags.append(&mut ds);
     let from = sources.get(file).name.clone();
     let mut uses = vec![];
@@ -131,7 +156,7 @@ fn visit(
                     }
                 }
             }
-            UseTarget::File(path) => match loader.load(&from, path) {
+            UseTarget::File(path) => match cx.0.load(&from, path) {
                 Ok((display, text)) => match sources.find(&display) {
                     Some(id) => Some((id, false)),
                     None => Some((sources.add(display, text), false)),
@@ -148,7 +173,7 @@ fn visit(
         };
         if let Some((id, std)) = dep {
             uses.push((index, id));
-            visit(sources, id, std, loader, diags, program, seen);
+            visit(sources, id, std, cx, diags, program, seen);
         }
     }
     program.modules.push(LoadedModule {

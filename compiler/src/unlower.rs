@@ -111,22 +111,24 @@ impl<'a> Unlowerer<'a> {
     }
 
     fn term(&mut self, t: &ir::Term) -> ast::Term {
-        let kind = match t {
-            ir::Term::Var(v) => match self.names.get(*v as usize).cloned().flatten() {
-                Some(n) => TermKind::Var(n),
-                None => TermKind::Anon,
-            },
-            ir::Term::Atom(a) => TermKind::Atom(self.symbols.name(*a).to_string()),
-            ir::Term::Int(i) => TermKind::Int(*i),
-            ir::Term::Float(f) => TermKind::Float(*f),
-            ir::Term::Str(s) => TermKind::Str(s.clone()),
-            ir::Term::Compound(f, args) if self.is_cons(*f, args.len()) => self.list(t),
-            ir::Term::Compound(f, args) => TermKind::Compound {
-                functor: self.symbols.name(*f).to_string(),
-                args: args.iter().map(|a| self.term(a)).collect(),
-            },
-        };
-        ast::Term { kind, span: DUMMY }
+        crate::terms::with_stack(|| {
+            let kind = match t {
+                ir::Term::Var(v) => match self.names.get(*v as usize).cloned().flatten() {
+                    Some(n) => TermKind::Var(n),
+                    None => TermKind::Anon,
+                },
+                ir::Term::Atom(a) => TermKind::Atom(self.symbols.name(*a).to_string()),
+                ir::Term::Int(i) => TermKind::Int(*i),
+                ir::Term::Float(f) => TermKind::Float(*f),
+                ir::Term::Str(s) => TermKind::Str(s.clone()),
+                ir::Term::Compound(f, args) if self.is_cons(*f, args.len()) => self.list(t),
+                ir::Term::Compound(f, args) => TermKind::Compound {
+                    functor: self.symbols.name(*f).to_string(),
+                    args: args.iter().map(|a| self.term(a)).collect(),
+                },
+            };
+            ast::Term { kind, span: DUMMY }
+        })
     }
 
     fn is_cons(&self, f: Symbol, arity: usize) -> bool {

@@ -1,18 +1,21 @@
 //! Deep and long inputs (issue 12, items 1 and 2), generated at ten times
-//! the sizes that used to crash: a clause body of 200,000 goals compiles
-//! (its IR body is a flat list); `1 + 1 + …` of 500,000 terms, 500,000
-//! prefix `-`, a spatial sum of 500,000 terms, a list of 200,000 elements
-//! and 1,000,000 nested brackets are each one E0009 ("nesting too deep",
-//! with the limit) at the place the nesting passes the limit, and the rest
-//! of the file is still read. Everything runs on a thread with a 2 MiB
-//! stack, so the bound, not a large stack, is what keeps it from crashing.
+//! the sizes that used to crash. Long flat chains work at any length: a
+//! clause body of 200,000 goals (its IR body is a flat list), `1 + 1 + …`
+//! of 500,000 terms, a spatial sum of 200,000 terms, a `;` chain, a mixed
+//! `-`/`+`/`*` chain and a list of 200,000 elements each check, format to a
+//! fixed point and compile, and their IR (chains written flat) reads back,
+//! in Rust and in Python. Nesting is bounded: 500,000 prefix `-` and
+//! 1,000,000 nested brackets are each one E0009 ("nesting too deep", with
+//! the limit) at the place the nesting passes the limit, and the rest of
+//! the file is still read. Everything runs on a thread with a 2 MiB stack:
+//! the walks along chains iterate or grow their stack on the heap.
 //! The compiled IR grows linearly with a body's length (1,000 against
 //! 10,000 goals), is compact JSON, names the files its spans refer to, and
 //! reads with Python's `json` module (when `python3` is on the path).
 
 use faber_compiler::resolve::NoFiles;
-use faber_compiler::syntax::MAX_NESTING;
-use faber_compiler::{Diagnostic, SourceMap, compile, ir};
+use faber_compiler::syntax::{self, MAX_NESTING};
+use faber_compiler::{Diagnostic, FileId, SourceMap, compile, ir, print};
 
 /// Runs `f` on a thread with a 2 MiB stack (the test harness's default,
 /// made explicit).
@@ -80,14 +83,208 @@ fn a_body_of_200000_goals_compiles_to_a_flat_body() {
     small_stack(move || drop(d));
 }
 
+/// The length of the chain of binary compounds down argument `side` from
+/// `t` (found without recursion), and the term at its end.
+fn chain(mut t: &ir::Term, side: usize) -> (usize, &ir::Term) {
+    let mut n = 0;
+    while let ir::Term::Compound(_, args) = t
+        && args.len() == 2
+    {
+        n += 1;
+        t = &args[side];
+    }
+    (n, t)
+}
+
+/// Prints `text` as `faber fmt` does, checks that the result parses
+/// cleanly and is a fixed point, and returns it.
+fn formatted(text: String) -> String {
+    small_stack(move || {
+        let (m, diags) = syntax::parse(FileId(0), &text);
+        assert!(diags.is_empty(), "{diags:#?}");
+        let once = print::module(&m, &text);
+        drop(m);
+        let (again, diags) = syntax::parse(FileId(0), &once);
+        assert!(
+            diags.is_empty(),
+            "the printed text does not parse: {diags:#?}"
+        );
+        let twice = print::module(&again, &once);
+        assert!(once == twice, "the printer is not at a fixed point");
+        once
+    })
+}
+
+/// The domain written as JSON and read back (on the small stack), and the
+/// JSON.
+fn json_round_trip(d: ir::Domain) -> (ir::Domain, String) {
+    small_stack(move || {
+        let json = d.to_json().expect("serialises");
+        let back = ir::Domain::from_json(&json).expect("reads back");
+        assert_eq!(back.to_json().expect("serialises again"), json);
+        (back, json)
+    })
+}
+
+/// What `python3` prints for `expr` (over the JSON in `d`) on the IR,
+/// or `None` when there is no `python3`.
+fn python(json: &str, expr: &str) -> Option<String> {
+    let path = std::env::temp_dir().join(format!(
+        "faber_ir_{}_{}.json",
+        std::process::id(),
+        json.len()
+    ));
+    std::fs::write(&path, json).expect("write the IR");
+    let out = std::process::Command::new("python3")
+        .arg("-c")
+        .arg(format!(
+            "import json,sys; d = json.load(open(sys.argv[1])); print({expr})"
+        ))
+        .arg(&path)
+        .output();
+    let _ = std::fs::remove_file(&path);
+    match out {
+        Err(e) => {
+            eprintln!("python3 is not available ({e}): the Python reader was not tried");
+            None
+        }
+        Ok(out) => {
+            assert!(
+                out.status.success(),
+                "python3 could not read the IR: {}",
+                String::from_utf8_lossy(&out.stderr)
+            );
+            Some(String::from_utf8_lossy(&out.stdout).trim().to_string())
+        }
+    }
+}
+
 #[test]
-fn a_sum_of_500000_terms_is_too_deep_at_the_operator_past_the_limit() {
-    let head = "module m;\nderived r(x: number);\nr(X) :- X is 1";
-    let text = format!("{head}{}.\nok.\n", " + 1".repeat(500_000));
-    // The `+` that makes the chain MAX_NESTING + 1 deep: the k-th `+` is
-    // at depth k + 1.
-    let at = head.len() + 4 * (MAX_NESTING as usize - 1) + 1;
-    assert_too_deep("`1 + 1 + …`", text, at);
+fn a_sum_of_500000_terms_compiles_formats_and_reads_back() {
+    let n = 500_000;
+    let text = format!(
+        "module m;\nderived r(x: number);\nr(X) :- X is 1{}.\n",
+        " + 1".repeat(n - 1)
+    );
+    let printed = formatted(text.clone());
+    assert!(
+        printed.contains("    X is 1 + 1 + 1 + 1"),
+        "{}",
+        &printed[..200]
+    );
+    assert_eq!(printed.matches(" + 1").count(), n - 1);
+    let (d, diags) = compile_text(text);
+    assert!(diags.is_empty(), "{diags:#?}");
+    let d = d.expect("a domain");
+    let (d, json) = json_round_trip(d);
+    let c = &d.clauses[0];
+    let ir::Term::Compound(_, is_args) = &c.body[0] else {
+        panic!("not `is`/2: {:?}", d.clauses[0].head)
+    };
+    let (len, first) = chain(&is_args[1], 0);
+    assert_eq!((len, first), (n - 1, &ir::Term::Int(1)));
+    // Written flat: one `Left` with a link per `+`, so a reader needs no
+    // recursion along the chain (Python's `json` stops at ~1,000 levels).
+    assert!(
+        json.contains("{\"Left\":[{\"Int\":1},[["),
+        "{}",
+        &json[..json.len().min(600)]
+    );
+    assert!(json.len() < 40 * n, "{} bytes", json.len());
+    if let Some(out) = python(
+        &json,
+        "len(d['clauses'][0]['body'][0]['Compound'][1][1]['Left'][1])",
+    ) {
+        assert_eq!(out, (n - 1).to_string());
+    }
+    small_stack(move || drop(d));
+}
+
+#[test]
+fn a_spatial_sum_of_200000_terms_compiles_formats_and_reads_back() {
+    let n = 200_000;
+    let text = format!(
+        "module m;\nspatial s(a: object, b: object) {{\n    a.xmin{} <= b.xmax - 2 * b.xmin;\n}}\n",
+        " + a.xmin".repeat(n - 1)
+    );
+    let printed = formatted(text.clone());
+    assert_eq!(printed.matches(" + a.xmin").count(), n - 1);
+    let (d, diags) = compile_text(text);
+    assert!(diags.is_empty(), "{diags:#?}");
+    let (d, json) = json_round_trip(d.expect("a domain"));
+    let ir::SpatialBody::All(cs) = &d.spatial[0].body else {
+        panic!("not one list of constraints")
+    };
+    // a.xmin · n − b.xmax + 2 · b.xmin <= 0
+    let mut terms = cs[0].expr.terms.clone();
+    terms.sort_by(|x, y| x.0.total_cmp(&y.0));
+    assert_eq!(
+        terms,
+        vec![
+            (-1.0, 1, ir::Attr::Xmax),
+            (2.0, 1, ir::Attr::Xmin),
+            (n as f64, 0, ir::Attr::Xmin)
+        ]
+    );
+    assert!(
+        json.len() < 100_000,
+        "the IR keeps the sum linear: {} bytes",
+        json.len()
+    );
+}
+
+#[test]
+fn long_chains_of_other_operators_and_long_lists_compile() {
+    // `;` groups to the right, `-` and `*` to the left, mixed in one chain;
+    // a list of 200,000 elements is a chain of cells.
+    let n = 200_000;
+    let alts = vec!["q(X)"; n].join(" ; ");
+    let mixed: String = (0..n)
+        .map(|i| {
+            if i % 3 == 0 {
+                " - 2"
+            } else if i % 3 == 1 {
+                " + 3 * 2"
+            } else {
+                " + 1"
+            }
+        })
+        .collect();
+    let list = vec!["a"; n].join(", ");
+    let text = format!(
+        "module m;\nderived p(x: object);\nderived q(x: object);\nderived r(x: number);\nderived l;\nq(X) :- X = X.\np(X) :- ({alts}).\nr(X) :- X is 0{mixed}.\nl :- L = [{list}], L = L.\n"
+    );
+    let printed = formatted(text.clone());
+    assert!(
+        printed.contains("    X is 0 - 2 + 3 * 2 + 1 - 2"),
+        "{}",
+        &printed[..300]
+    );
+    let (d, diags) = compile_text(text);
+    assert!(diags.is_empty(), "{diags:#?}");
+    let (d, json) = json_round_trip(d.expect("a domain"));
+    assert_eq!(chain(&d.clauses[1].body[0], 1).0, n - 1);
+    let ir::Term::Compound(_, is_args) = &d.clauses[2].body[0] else {
+        panic!("not `is`/2")
+    };
+    assert_eq!(chain(&is_args[1], 0).0, n);
+    let ir::Term::Compound(_, l_args) = &d.clauses[3].body[0] else {
+        panic!("not `=`/2")
+    };
+    let (cells, nil) = chain(&l_args[1], 1);
+    assert_eq!(cells, n);
+    assert_eq!(
+        d.symbols.name(match nil {
+            ir::Term::Atom(a) => *a,
+            other => panic!("not `[]`: {other:?}"),
+        }),
+        "[]"
+    );
+    if let Some(out) = python(&json, "len(d['clauses'][3]['body'][0]['Right'][0])") {
+        // One chain down the second arguments: `=` and then every cell.
+        assert_eq!(out, (n + 1).to_string());
+    }
+    small_stack(move || drop(d));
 }
 
 #[test]
@@ -98,17 +295,6 @@ fn half_a_million_prefix_minus_is_too_deep() {
     // Built from the inside out: the operator MAX_NESTING levels above `1`.
     let at = head.len() + 2 * (n - MAX_NESTING as usize);
     assert_too_deep("prefix `-`", text, at);
-}
-
-#[test]
-fn a_spatial_sum_of_500000_terms_is_too_deep() {
-    let head = "module m;\nspatial s(a: object, b: object) {\n    a.xmin";
-    let text = format!(
-        "{head}{} <= b.xmax;\n}}\nok.\n",
-        " + a.xmin".repeat(500_000)
-    );
-    let at = head.len() + 9 * (MAX_NESTING as usize - 1) + 1;
-    assert_too_deep("spatial sum", text, at);
 }
 
 #[test]
@@ -124,13 +310,6 @@ fn a_million_nested_brackets_are_too_deep_at_the_bracket_past_the_limit() {
 }
 
 #[test]
-fn a_list_of_200000_elements_is_too_deep() {
-    let head = "module m;\nderived r(x: object);\nr(X) :- X = ";
-    let text = format!("{head}[{}].\nok.\n", vec!["a"; 200_000].join(", "));
-    assert_too_deep("a long list", text, head.len());
-}
-
-#[test]
 fn nesting_up_to_the_limit_is_accepted() {
     // `f(…(a)…)` of n levels is n + 1 deep, under `=` and `:-` n + 3.
     let n = MAX_NESTING as usize - 3;
@@ -141,7 +320,10 @@ fn nesting_up_to_the_limit_is_accepted() {
     );
     let (d, diags) = compile_text(text);
     assert!(diags.is_empty(), "{diags:#?}");
-    assert!(d.is_some());
+    // The IR of a term nested to the limit reads back (serde_json alone
+    // stops at 128 JSON levels, about 40 term levels).
+    let (back, _) = json_round_trip(d.expect("a domain"));
+    assert_eq!(back.clauses.len(), 1);
 }
 
 /// The compact IR of a body of `n` goals.

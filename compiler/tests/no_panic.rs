@@ -189,11 +189,12 @@ impl Loader for Corpus<'_> {
 }
 
 /// Inputs at ten times the sizes of issue 12's crashes, each with a good
-/// item after it: a body of 200,000 goals (must parse cleanly and print
-/// to a fixed point), a `1 + 1 + …` of 500,000 terms, 500,000 prefix `-`,
-/// a spatial sum of 500,000 terms, a list of 200,000 elements and
-/// 1,000,000 nested `(`, `[`, `{` and `f(` (each one "nesting too deep"
-/// error). `true` for the inputs that must parse cleanly.
+/// item after it. Flat chains, which must parse cleanly, check and print
+/// to a fixed point: a body of 200,000 goals, a `1 + 1 + …` of 500,000
+/// terms, a spatial sum of 200,000 terms and a list of 200,000 elements.
+/// Nesting, each one "nesting too deep" error: 500,000 prefix `-` and
+/// 1,000,000 nested `(`, `[`, `{` and `f(`. `true` for the inputs that
+/// must parse cleanly.
 fn deep_inputs() -> Vec<(String, bool)> {
     let decl = "object a: object;\nderived p(x: object);\nderived r(x: number);\n";
     let nested = |open: &str, close: &str| {
@@ -217,7 +218,7 @@ fn deep_inputs() -> Vec<(String, bool)> {
         ),
         (
             format!("{decl}r(X) :- X is 1{}.\np(a).\n", " + 1".repeat(500_000)),
-            false,
+            true,
         ),
         (
             format!("{decl}r(X) :- X is {}1.\np(a).\n", "- ".repeat(500_000)),
@@ -225,17 +226,17 @@ fn deep_inputs() -> Vec<(String, bool)> {
         ),
         (
             format!(
-                "spatial s(a: object, b: object) {{\n    a.xmin{} <= b.xmax;\n}}\np(a).\n",
-                " + a.xmin".repeat(500_000)
+                "{decl}spatial s(a: object, b: object) {{\n    a.xmin{} <= b.xmax;\n}}\np(a).\n",
+                " + a.xmin".repeat(200_000)
             ),
-            false,
+            true,
         ),
         (
             format!(
-                "{decl}p(X) :- X = [{}].\np(a).\n",
+                "{decl}derived l;\nl :- L = [{}], L = L.\np(a).\n",
                 vec!["a"; 200_000].join(", ")
             ),
-            false,
+            true,
         ),
         nested("(", ")"),
         nested("[", "]"),
@@ -248,7 +249,8 @@ fn deep_inputs() -> Vec<(String, bool)> {
 fn deep_and_long_inputs_do_not_panic() {
     for (i, (input, clean)) in deep_inputs().into_iter().enumerate() {
         // A 2 MiB stack (the harness's default, made explicit): the depth
-        // bound, not a large stack, keeps every stage within it.
+        // bound on nesting, and walks along chains that iterate or grow
+        // their stack on the heap, keep every stage within it.
         let outcome = std::thread::Builder::new()
             .stack_size(2 << 20)
             .spawn(move || check_invariants(&input, &mut NoFiles))

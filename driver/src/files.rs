@@ -45,7 +45,7 @@ impl FsLoader {
     /// and line.
     pub fn read(&self, path: &Path) -> Result<(String, String), Error> {
         let name = self.display(path);
-        match self.read_bytes(path)? {
+        match utf8(self.read_bytes(path)?) {
             Ok(text) => Ok((name, text)),
             Err(bad) => Err(Error::Io {
                 path: path.to_path_buf(),
@@ -65,49 +65,64 @@ impl FsLoader {
         path: &Path,
     ) -> Result<(FileId, Option<Diagnostic>), Error> {
         let name = self.display(path);
-        Ok(match self.read_bytes(path)? {
-            Ok(text) => (sources.add(name, text), None),
-            Err(bad) => {
-                let message = bad.describe(Some(&name));
-                let text = String::from_utf8_lossy(&bad.bytes).into_owned();
-                let file = sources.add(name, text);
-                let at = bad.offset;
-                let d = Diagnostic::error(
-                    "E0006",
-                    Span::new(file, at, at + '\u{fffd}'.len_utf8()),
-                    message,
-                )
-                .with_primary_label(format!(
-                    "the byte 0x{:02X} is not UTF-8 here",
-                    bad.bytes[at]
-                ))
-                .with_help("save the file as UTF-8: faber reads no other encoding");
-                (file, Some(d))
-            }
-        })
+        Ok(add_source(sources, name, self.read_bytes(path)?))
     }
 
-    /// A file's bytes as text, or where they are not UTF-8.
-    fn read_bytes(&self, path: &Path) -> Result<Result<String, NotUtf8>, Error> {
+    /// A file's bytes.
+    fn read_bytes(&self, path: &Path) -> Result<Vec<u8>, Error> {
         let full = match &self.base {
             Some(b) => b.join(path),
             None => path.to_path_buf(),
         };
-        let bytes = std::fs::read(full).map_err(|error| Error::Io {
+        std::fs::read(full).map_err(|error| Error::Io {
             path: path.to_path_buf(),
             error,
-        })?;
-        Ok(String::from_utf8(bytes).map_err(|e| {
-            let offset = e.utf8_error().valid_up_to();
-            let bytes = e.into_bytes();
-            let line = bytes[..offset].iter().filter(|b| **b == b'\n').count() + 1;
-            NotUtf8 {
-                bytes,
-                offset,
-                line,
-            }
-        }))
+        })
     }
+}
+
+/// Adds source text read from elsewhere (standard input) to `sources`
+/// under `name`, as [`FsLoader::read_source`] adds a file: its id, and
+/// `E0006` at the first bad byte when the bytes are not UTF-8.
+pub fn add_source(
+    sources: &mut SourceMap,
+    name: String,
+    bytes: Vec<u8>,
+) -> (FileId, Option<Diagnostic>) {
+    match utf8(bytes) {
+        Ok(text) => (sources.add(name, text), None),
+        Err(bad) => {
+            let message = bad.describe(Some(&name));
+            let text = String::from_utf8_lossy(&bad.bytes).into_owned();
+            let file = sources.add(name, text);
+            let at = bad.offset;
+            let d = Diagnostic::error(
+                "E0006",
+                Span::new(file, at, at + '\u{fffd}'.len_utf8()),
+                message,
+            )
+            .with_primary_label(format!(
+                "the byte 0x{:02X} is not UTF-8 here",
+                bad.bytes[at]
+            ))
+            .with_help("save the file as UTF-8: faber reads no other encoding");
+            (file, Some(d))
+        }
+    }
+}
+
+/// Bytes as text, or where they are not UTF-8.
+fn utf8(bytes: Vec<u8>) -> Result<String, NotUtf8> {
+    String::from_utf8(bytes).map_err(|e| {
+        let offset = e.utf8_error().valid_up_to();
+        let bytes = e.into_bytes();
+        let line = bytes[..offset].iter().filter(|b| **b == b'\n').count() + 1;
+        NotUtf8 {
+            bytes,
+            offset,
+            line,
+        }
+    })
 }
 
 /// A file's bytes that are not valid UTF-8, and where the first bad byte is.

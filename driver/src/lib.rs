@@ -5,7 +5,8 @@
 //!   files a user names, with display names either as given or relative
 //!   to a base folder (machine-independent names for tests); a source
 //!   file that is not UTF-8 is the diagnostic `E0006` at its first bad
-//!   byte ([`FsLoader::read_source`]).
+//!   byte ([`FsLoader::read_source`]; [`add_source`] for text from
+//!   standard input).
 //! - [`fab_files`] (the `.fab` files under the paths named) and
 //!   [`write_atomic`] (a temporary file beside the target, then a rename).
 //! - [`compile_file`] and [`load_problem`]: a domain with the problem
@@ -24,7 +25,7 @@ mod files;
 mod load;
 pub mod robot;
 
-pub use files::{FsLoader, fab_files, write_atomic};
+pub use files::{FsLoader, add_source, fab_files, write_atomic};
 pub use load::{Loaded, compile_file, is_pddl, load_problem};
 pub use robot::{domain_file, robot_path, robot_urdf};
 

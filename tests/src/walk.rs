@@ -23,8 +23,8 @@ pub fn workspace_root() -> PathBuf {
 }
 
 /// Every file under `dir` whose name ends with `.{ext}`, sorted; build
-/// output (`target/`) and hidden folders are skipped. A missing folder has
-/// no files.
+/// output (`target/`), npm's `node_modules/` and hidden folders are
+/// skipped. A missing folder has no files.
 pub fn files_with_extension(dir: &Path, ext: &str) -> Vec<PathBuf> {
     let mut out = vec![];
     let mut stack = vec![dir.to_path_buf()];
@@ -36,7 +36,7 @@ pub fn files_with_extension(dir: &Path, ext: &str) -> Vec<PathBuf> {
             let name = p.file_name().map(|n| n.to_string_lossy().into_owned());
             let name = name.unwrap_or_default();
             if p.is_dir() {
-                if name != "target" && !name.starts_with('.') {
+                if name != "target" && name != "node_modules" && !name.starts_with('.') {
                     stack.push(p);
                 }
             } else if p.extension().is_some_and(|x| x == ext) {

@@ -2,12 +2,14 @@
 //!
 //! Files are rewritten atomically (temporary file, then rename); a file with
 //! syntax errors is reported and left as it is. `--check` changes nothing,
-//! shows a diff of what would change and exits 1 if anything would.
+//! shows a diff of what would change and exits 1 if anything would. A
+//! file (or standard input) that is not UTF-8 is `E0006` at its first bad
+//! byte, exit 1, and the other files are still formatted.
 
 use super::Exit;
 use crate::render;
-use faber_compiler::{SourceMap, print, syntax};
-use faber_driver::{FsLoader, fab_files, write_atomic};
+use faber_compiler::{FileId, SourceMap, print, syntax};
+use faber_driver::{FsLoader, add_source, fab_files, write_atomic};
 use similar::{ChangeTag, TextDiff};
 use std::io::Read;
 use std::path::PathBuf;
@@ -26,9 +28,17 @@ pub struct Args {
     pub check: bool,
 }
 
-/// Formats one text; `None` (with diagnostics shown) when it does not parse.
-fn format(sources: &mut SourceMap, name: &str, text: String) -> Option<String> {
-    let id = sources.add(name, text);
+/// Formats one file read into `sources` (`not_utf8` its `E0006`, if it is
+/// not UTF-8); `None` (with diagnostics shown) when it cannot be read as
+/// text or does not parse.
+fn format(
+    sources: &SourceMap,
+    (id, not_utf8): (FileId, Option<faber_compiler::Diagnostic>),
+) -> Option<String> {
+    if let Some(d) = not_utf8 {
+        render::emit(sources, &[d], false);
+        return None;
+    }
     let (module, diags) = syntax::parse(id, &sources.get(id).text);
     if diags.iter().any(|d| d.is_error()) {
         render::emit(sources, &diags, false);
@@ -41,11 +51,13 @@ fn format(sources: &mut SourceMap, name: &str, text: String) -> Option<String> {
 pub fn run(args: &Args) -> Exit {
     let mut sources = SourceMap::new();
     if args.paths.len() == 1 && args.paths[0].as_os_str() == "-" {
-        let mut text = String::new();
-        if let Err(e) = std::io::stdin().read_to_string(&mut text) {
+        let mut bytes = Vec::new();
+        if let Err(e) = std::io::stdin().read_to_end(&mut bytes) {
             return super::usage(format!("standard input: {e}"));
         }
-        return match format(&mut sources, "<stdin>", text.clone()) {
+        let read = add_source(&mut sources, "<stdin>".into(), bytes);
+        let text = sources.get(read.0).text.clone();
+        return match format(&sources, read) {
             Some(out) => {
                 print!("{out}");
                 if args.check && out != text {
@@ -65,11 +77,13 @@ pub fn run(args: &Args) -> Exit {
     let loader = FsLoader::new();
     let (mut changed, mut failed) = (0, 0);
     for f in &files {
-        let (name, text) = match loader.read(f) {
+        let read = match loader.read_source(&mut sources, f) {
             Ok(r) => r,
             Err(e) => return super::usage(e),
         };
-        let Some(out) = format(&mut sources, &name, text.clone()) else {
+        let file = sources.get(read.0);
+        let (name, text) = (file.name.clone(), file.text.clone());
+        let Some(out) = format(&sources, read) else {
             failed += 1;
             continue;
         };
@@ -99,7 +113,12 @@ pub fn run(args: &Args) -> Exit {
 }
 
 fn print_diff(name: &str, old: &str, new: &str) {
-    let diff = TextDiff::from_lines(old, new);
+    // Myers' diff is quadratic in the worst case (one 200,000-goal line
+    // against its formatted 200,000 lines): past the deadline `similar`
+    // gives a coarser but correct diff.
+    let diff = TextDiff::configure()
+        .timeout(std::time::Duration::from_secs(2))
+        .diff_lines(old, new);
     println!("--- {name}\n+++ {name} (formatted)");
     for group in diff.grouped_ops(2) {
         for op in group {

@@ -14,6 +14,7 @@ pub mod eval;
 pub mod explain;
 pub mod fmt;
 pub mod learn;
+pub mod lsp;
 pub mod pddl;
 pub mod perceive;
 pub mod plan;

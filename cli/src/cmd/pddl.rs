@@ -2,18 +2,22 @@
 //!
 //! * `import DOMAIN.pddl [PROBLEM.pddl …] [-o OUT.fab]` reads a PDDL domain
 //!   and any of its problems and prints one faber module (canonical layout,
-//!   renames listed in a comment). Errors point into the PDDL files.
+//!   renames listed in a comment). Errors point into the PDDL files. A
+//!   conditional or universal effect (`when`, `forall` in an effect) is
+//!   refused (`E0812` at the effect): faber's actions add and delete
+//!   atoms of their parameters, unconditionally.
 //! * `export FILE.fab [--problem NAME] -o DIR` writes `DIR/domain.pddl` and
 //!   one `DIR/<problem>.pddl` per problem (or the one named).
 //!
-//! Exit codes: 0 done, 1 errors in the input (nothing is written), 2 an
-//! unreadable input, an unwritable output or a problem that is not there.
+//! Exit codes: 0 done, 1 errors in the input (nothing is written; a file
+//! that is not UTF-8 is `E0006`), 2 an unreadable input, an unwritable
+//! output or a problem that is not there.
 
 use super::Exit;
 use super::write_output;
 use crate::render::emit_some;
 use faber_compiler::diag::Diagnostic;
-use faber_compiler::pddl::{read, to_ast, write};
+use faber_compiler::pddl::{model, read, to_ast, write};
 use faber_compiler::{SourceMap, print};
 use faber_driver::{FsLoader, write_atomic};
 use std::path::PathBuf;
@@ -76,14 +80,51 @@ pub fn run(args: &Args) -> Exit {
     }
 }
 
+/// `E0812` for each conditional or universal effect of the domain's
+/// actions, at the effect: faber cannot write one.
+fn inexpressible(domain: &model::Domain) -> Vec<Diagnostic> {
+    let mut out = Vec::new();
+    for a in &domain.actions {
+        for e in &a.cond_effects {
+            let what = match (e.vars.is_empty(), e.cond.is_empty()) {
+                (true, _) => "a conditional effect (`when`)",
+                (false, true) => "a universal effect (`forall`)",
+                (false, false) => "a universal conditional effect (`forall` … `when`)",
+            };
+            out.push(
+                Diagnostic::error(
+                    "E0812",
+                    e.span,
+                    format!(
+                        "action `{}` has {what}, which faber's actions cannot express",
+                        a.name.original
+                    ),
+                )
+                .with_primary_label("an effect that depends on the state or ranges over objects")
+                .with_note(
+                    "a faber action adds and deletes atoms of its parameters, whatever the state",
+                )
+                .with_help(
+                    "plan on the PDDL files themselves (`faber plan DOMAIN.pddl PROBLEM.pddl`), which keeps conditional effects",
+                ),
+            );
+        }
+    }
+    out
+}
+
 fn import(args: &ImportArgs) -> Exit {
     let mut sources = SourceMap::new();
     let loader = FsLoader::new();
-    let (dn, dt) = match loader.read(&args.domain) {
-        Ok(r) => r,
+    let df = match loader.read_source(&mut sources, &args.domain) {
+        Ok((df, None)) => df,
+        Ok((_, Some(not_utf8))) => {
+            emit_some(&sources, &[not_utf8], args.json);
+            return Exit::Finding;
+        }
         Err(e) => return super::usage(e),
     };
-    let df = sources.add(dn, dt.clone());
+    let dt = sources.get(df).text.clone();
     let mut warnings: Vec<Diagnostic> = Vec::new();
     let domain = match read::read_domain(df, &dt).into_result() {
         Ok((d, w)) => {
@@ -96,13 +137,17 @@ fn import(args: &ImportArgs) -> Exit {
         }
     };
     let mut problems = Vec::new();
-    let mut errors = Vec::new();
+    let mut errors = inexpressible(&domain);
     for p in &args.problems {
-        let (pn, pt) = match loader.read(p) {
-            Ok(r) => r,
+        let pf = match loader.read_source(&mut sources, p) {
+            Ok((pf, None)) => pf,
+            Ok((_, Some(not_utf8))) => {
+                errors.push(not_utf8);
+                continue;
+            }
             Err(e) => return super::usage(e),
         };
-        let pf = sources.add(pn, pt.clone());
+        let pt = sources.get(pf).text.clone();
         match read::read_problem(pf, &pt, &domain).into_result() {
             Ok((prob, w)) => {
                 warnings.extend(w);

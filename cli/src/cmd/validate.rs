@@ -13,16 +13,29 @@
 //! and reported at its first failing step: an object of the wrong sort
 //! (`E0808`), the precondition that does not hold (`E0809`), or the goal
 //! literal left false (`E0810`). Exit codes: 0 valid, 1 invalid (or errors
-//! in the inputs), 2 a usage problem or an unreadable file.
+//! in the inputs, a plan file that is not UTF-8: `E0006`), 2 a usage
+//! problem or an unreadable file.
+//!
+//! A PDDL domain beyond STRIPS (ADL conditions in preconditions, goals or
+//! derived predicates' bodies, or conditional and universal effects) is
+//! replayed as the files write it ([`faber_plan::validate::adl`]), not on
+//! the normalised IR the planner runs on, so that the check does not share
+//! the compilation it checks; its failures show the precondition as
+//! written, with the step's objects, and point at the literal that
+//! decides it in the domain file, with the binding of its quantified
+//! variables.
 
 use super::Exit;
 use crate::render::{emit_some, to_json};
+use faber_compiler::pddl::model;
 use faber_compiler::pddl::plan::read_plan;
+use faber_compiler::pddl::read::{read_domain, read_problem};
 use faber_compiler::span::Span;
 use faber_compiler::{Diagnostic, SourceMap};
-use faber_driver::{FsLoader, load_problem};
+use faber_driver::{FsLoader, is_pddl, load_problem};
+use faber_plan::validate::adl::validate_written;
 use faber_plan::{resolve, step_text, validate};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// Arguments of `faber validate`.
 #[derive(clap::Args, Debug)]
@@ -172,6 +185,67 @@ fn faber_plan_json(
     Ok(String::from_utf8(out).ok())
 }
 
+/// For a PDDL DOMAIN beyond STRIPS, the domain and problem as written
+/// (read again from the texts `load_problem` added to `sources`, which
+/// read without errors); `None` for faber input and for STRIPS PDDL,
+/// which the IR validator replays.
+fn written_adl(
+    sources: &SourceMap,
+    loader: &FsLoader,
+    args: &Args,
+) -> Option<(model::Domain, model::Problem)> {
+    if !is_pddl(&args.domain) {
+        return None;
+    }
+    let df = sources.find(&loader.display(&args.domain))?;
+    let pf = sources.find(&loader.display(Path::new(&args.problem)))?;
+    let (d, _) = read_domain(df, &sources.get(df).text).into_result().ok()?;
+    let (p, _) = read_problem(pf, &sources.get(pf).text, &d)
+        .into_result()
+        .ok()?;
+    let adl = |c: &Option<model::Cond>| c.as_ref().is_some_and(|c| !strips(c));
+    let beyond_strips = d
+        .actions
+        .iter()
+        .any(|a| !a.written.effects.is_empty() || adl(&a.written.pre))
+        || d.written_rules.iter().any(|r| !strips(&r.body))
+        || p.written_goal.as_ref().is_some_and(|(g, _)| !strips(g));
+    beyond_strips.then_some((d, p))
+}
+
+/// A conjunction of literals, negated ones included: what STRIPS (with
+/// negative preconditions) writes.
+fn strips(c: &model::Cond) -> bool {
+    match c {
+        model::Cond::Lit(_) => true,
+        model::Cond::Not(x) => matches!(x.as_ref(), model::Cond::Lit(_)),
+        model::Cond::And(cs) => cs.iter().all(strips),
+        _ => false,
+    }
+}
+
+/// A plan file's step in the spelling of the PDDL files (`(assemble
+/// hack-34 connector-26)`); a name the files do not have is shown as read.
+fn pddl_step_text(
+    d: &model::Domain,
+    p: &model::Problem,
+    s: &faber_compiler::pddl::plan::Step,
+) -> String {
+    let action = d
+        .actions
+        .iter()
+        .find(|a| a.name.name == s.action)
+        .map_or(s.action.as_str(), |a| a.name.original.as_str());
+    let args = s.args.iter().map(|o| {
+        d.constants
+            .iter()
+            .chain(&p.objects)
+            .find(|t| t.name.name == *o)
+            .map_or(o.as_str(), |t| t.name.original.as_str())
+    });
+    step_text(action, args)
+}
+
 /// Runs `faber validate`.
 pub fn run(args: &Args) -> Exit {
     let mut sources = SourceMap::new();
@@ -181,11 +255,15 @@ pub fn run(args: &Args) -> Exit {
         Err(e) => return super::report(&sources, e, args.json),
     };
     emit_some(&sources, &loaded.warnings, args.json);
-    let (name, text) = match loader.read(&args.plan) {
-        Ok(r) => r,
+    let file = match loader.read_source(&mut sources, &args.plan) {
+        Ok((file, None)) => file,
+        Ok((_, Some(not_utf8))) => {
+            emit_some(&sources, &[not_utf8], args.json);
+            return Exit::Finding;
+        }
         Err(e) => return super::usage(e),
     };
-    let file = sources.add(name, text.clone());
+    let text = sources.get(file).text.clone();
     let plan_text = match faber_plan_output(file, &text) {
         Ok(Some(t)) => t,
         Ok(None) => text.clone(),
@@ -201,16 +279,25 @@ pub fn run(args: &Args) -> Exit {
             return Exit::Finding;
         }
     };
-    // Steps are shown as the plan file names them (in faber's spelling).
+    let adl = written_adl(&sources, &loader, args);
+    // Steps are shown as the plan file names them: in faber's spelling, or
+    // for a domain replayed as written, in the PDDL files'.
     let texts: Vec<String> = written
         .iter()
-        .map(|s| step_text(&s.action, s.args.iter().map(String::as_str)))
+        .map(|s| match &adl {
+            Some((md, mp)) => pddl_step_text(md, mp, s),
+            None => step_text(&s.action, s.args.iter().map(String::as_str)),
+        })
         .collect();
     let spans: Vec<Span> = written.iter().map(|s| s.span).collect();
     let d = &loaded.domain;
     let p = &d.problems[loaded.problem];
     let pname = d.name(p.name).to_string();
-    match resolve(d, p, &written).and_then(|steps| validate(d, p, &steps)) {
+    let outcome = match &adl {
+        Some((md, mp)) => validate_written(md, mp, &written).map(drop),
+        None => resolve(d, p, &written).and_then(|steps| validate(d, p, &steps).map(drop)),
+    };
+    match outcome {
         Ok(_) => {
             if args.json {
                 let v = serde_json::json!({

@@ -358,26 +358,32 @@ impl Checker<'_> {
         for (n, _) in params {
             lw.bind(&format!("%{n}"));
         }
-        lw.lower(&renamed)
+        let lowered = lw.lower(&renamed);
+        crate::terms::drop_term(renamed);
+        lowered
     }
 }
 
 /// Parameters are lowercase atoms in source; they become variables named
 /// `%name` (a name no source variable can have) before lowering.
 fn rename_params(t: &Term, params: &[(String, SortId)]) -> Term {
-    let kind = match &t.kind {
-        TermKind::Atom(a) if params.iter().any(|(n, _)| n == a) => TermKind::Var(format!("%{a}")),
-        TermKind::Compound { functor, args } => TermKind::Compound {
-            functor: functor.clone(),
-            args: args.iter().map(|a| rename_params(a, params)).collect(),
-        },
-        TermKind::List { items, tail } => TermKind::List {
-            items: items.iter().map(|a| rename_params(a, params)).collect(),
-            tail: tail.as_ref().map(|t| Box::new(rename_params(t, params))),
-        },
-        k => k.clone(),
-    };
-    Term { kind, span: t.span }
+    crate::terms::with_stack(|| {
+        let kind = match &t.kind {
+            TermKind::Atom(a) if params.iter().any(|(n, _)| n == a) => {
+                TermKind::Var(format!("%{a}"))
+            }
+            TermKind::Compound { functor, args } => TermKind::Compound {
+                functor: functor.clone(),
+                args: args.iter().map(|a| rename_params(a, params)).collect(),
+            },
+            TermKind::List { items, tail } => TermKind::List {
+                items: items.iter().map(|a| rename_params(a, params)).collect(),
+                tail: tail.as_ref().map(|t| Box::new(rename_params(t, params))),
+            },
+            k => k.clone(),
+        };
+        Term { kind, span: t.span }
+    })
 }
 
 /// A predicate as name and arity.
@@ -394,25 +400,27 @@ fn ir_functor(t: &ir::Term) -> Option<Key> {
 /// The atoms a rule body calls, each with whether it is under a negation
 /// (`not`, `\+`, or the condition of `->`).
 fn body_atoms(d: &ir::Domain, t: &ir::Term, negated: bool, out: &mut Vec<(Key, bool)>) {
-    let Some((f, n)) = ir_functor(t) else {
-        return;
-    };
-    let args: &[ir::Term] = match t {
-        ir::Term::Compound(_, a) => a,
-        _ => &[],
-    };
-    match (d.name(f), n) {
-        ("," | ";", 2) => {
-            body_atoms(d, &args[0], negated, out);
-            body_atoms(d, &args[1], negated, out);
+    crate::terms::with_stack(|| {
+        let Some((f, n)) = ir_functor(t) else {
+            return;
+        };
+        let args: &[ir::Term] = match t {
+            ir::Term::Compound(_, a) => a,
+            _ => &[],
+        };
+        match (d.name(f), n) {
+            ("," | ";", 2) => {
+                body_atoms(d, &args[0], negated, out);
+                body_atoms(d, &args[1], negated, out);
+            }
+            ("->", 2) => {
+                body_atoms(d, &args[0], true, out);
+                body_atoms(d, &args[1], negated, out);
+            }
+            ("\\+" | "not", 1) => body_atoms(d, &args[0], true, out),
+            _ => out.push(((f, n), negated)),
         }
-        ("->", 2) => {
-            body_atoms(d, &args[0], true, out);
-            body_atoms(d, &args[1], negated, out);
-        }
-        ("\\+" | "not", 1) => body_atoms(d, &args[0], true, out),
-        _ => out.push(((f, n), negated)),
-    }
+    })
 }
 
 /// The negative edges `head → b` that lie on a cycle of the dependency

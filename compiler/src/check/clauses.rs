@@ -182,42 +182,44 @@ impl Checker<'_> {
 
     /// Checks a goal of a clause body.
     pub(super) fn goal(&mut self, t: &Term, uses: &mut VarUses) {
-        match &t.kind {
-            TermKind::Var(_) | TermKind::Anon => {}
-            // The reader's conjunction of any length: one `,`, a goal per
-            // argument (checked in a loop, not by recursion down a chain).
-            TermKind::Compound { functor, args } if functor == "," && args.len() > 2 => {
-                for a in args {
-                    self.goal(a, uses);
+        crate::terms::with_stack(|| {
+            match &t.kind {
+                TermKind::Var(_) | TermKind::Anon => {}
+                // The reader's conjunction of any length: one `,`, a goal per
+                // argument (checked in a loop, not by recursion down a chain).
+                TermKind::Compound { functor, args } if functor == "," && args.len() > 2 => {
+                    for a in args {
+                        self.goal(a, uses);
+                    }
                 }
-            }
-            TermKind::Atom(_) | TermKind::Compound { .. } => {
-                let Some((name, arity)) = callable(t) else {
-                    return;
-                };
-                match self.lookup(name, arity, t.span, false) {
-                    Lookup::Declared(p) => self.atom_args(p, args_of(t), Mode::Clause, uses),
-                    Lookup::Builtin => {
-                        self.builtin_flow(name, args_of(t), uses);
-                        let goals = builtins::goal_args(name, arity);
-                        for (i, a) in args_of(t).iter().enumerate() {
-                            if goals.contains(&i) {
-                                self.goal(a, uses);
+                TermKind::Atom(_) | TermKind::Compound { .. } => {
+                    let Some((name, arity)) = callable(t) else {
+                        return;
+                    };
+                    match self.lookup(name, arity, t.span, false) {
+                        Lookup::Declared(p) => self.atom_args(p, args_of(t), Mode::Clause, uses),
+                        Lookup::Builtin => {
+                            self.builtin_flow(name, args_of(t), uses);
+                            let goals = builtins::goal_args(name, arity);
+                            for (i, a) in args_of(t).iter().enumerate() {
+                                if goals.contains(&i) {
+                                    self.goal(a, uses);
+                                }
                             }
                         }
+                        Lookup::Implicit | Lookup::Missing => {}
                     }
-                    Lookup::Implicit | Lookup::Missing => {}
+                }
+                _ => {
+                    self.err(
+                        "E0305",
+                        t.span,
+                        "this is not a goal: numbers, strings and lists cannot be called",
+                    )
+                    .primary_label = "not callable".into();
                 }
             }
-            _ => {
-                self.err(
-                    "E0305",
-                    t.span,
-                    "this is not a goal: numbers, strings and lists cannot be called",
-                )
-                .primary_label = "not callable".into();
-            }
-        }
+        })
     }
 
     /// Resolves `name/arity`, reporting an unknown predicate.
@@ -502,20 +504,23 @@ impl Checker<'_> {
     }
 }
 
+/// Counts each variable's occurrences, in order of first occurrence
+/// (without recursion: a term may be a chain of any length).
 fn walk_vars(t: &Term, seen: &mut Vec<(String, usize, Span)>) {
-    match &t.kind {
-        TermKind::Var(v) => match seen.iter_mut().find(|(n, _, _)| n == v) {
-            Some(e) => e.1 += 1,
-            None => seen.push((v.clone(), 1, t.span)),
-        },
-        TermKind::Compound { args, .. } => args.iter().for_each(|a| walk_vars(a, seen)),
-        TermKind::List { items, tail } => {
-            items.iter().for_each(|a| walk_vars(a, seen));
-            if let Some(t) = tail {
-                walk_vars(t, seen);
+    let mut stack = vec![t];
+    while let Some(t) = stack.pop() {
+        match &t.kind {
+            TermKind::Var(v) => match seen.iter_mut().find(|(n, _, _)| n == v) {
+                Some(e) => e.1 += 1,
+                None => seen.push((v.clone(), 1, t.span)),
+            },
+            TermKind::Compound { args, .. } => stack.extend(args.iter().rev()),
+            TermKind::List { items, tail } => {
+                stack.extend(tail.as_deref());
+                stack.extend(items.iter().rev());
             }
+            _ => {}
         }
-        _ => {}
     }
 }
 

@@ -76,14 +76,17 @@ impl Checker<'_> {
 
 /// The variables of an arithmetic expression are numbers.
 fn numeric_vars(t: &Term, uses: &mut VarUses) {
-    match &t.kind {
-        TermKind::Var(v) => uses.uses.push((v.clone(), NUMBER, t.span)),
-        TermKind::Compound { functor, args } if ARITH.contains(&functor.as_str()) => {
-            for a in args {
-                numeric_vars(a, uses);
+    // in order, without recursion: an expression may be a chain of any
+    // length
+    let mut stack = vec![t];
+    while let Some(t) = stack.pop() {
+        match &t.kind {
+            TermKind::Var(v) => uses.uses.push((v.clone(), NUMBER, t.span)),
+            TermKind::Compound { functor, args } if ARITH.contains(&functor.as_str()) => {
+                stack.extend(args.iter().rev());
             }
+            _ => {}
         }
-        _ => {}
     }
 }
 

@@ -341,7 +341,7 @@ impl Checker<'_> {
 
 /// The variables of a term, each once, in order.
 fn collect_vars(t: &Term, out: &mut Vec<(String, Span)>) {
-    match &t.kind {
+    crate::terms::with_stack(|| match &t.kind {
         TermKind::Var(v) if !out.iter().any(|(n, _)| n == v) => out.push((v.clone(), t.span)),
         TermKind::Compound { args, .. } => args.iter().for_each(|a| collect_vars(a, out)),
         TermKind::List { items, tail } => {
@@ -351,27 +351,29 @@ fn collect_vars(t: &Term, out: &mut Vec<(String, Span)>) {
             }
         }
         _ => {}
-    }
+    })
 }
 
 /// The term with its variables replaced by object atoms.
 fn substitute(t: &Term, subst: &HashMap<String, String>) -> Term {
-    let kind = match &t.kind {
-        TermKind::Var(v) => match subst.get(v) {
-            Some(o) => TermKind::Atom(o.clone()),
-            None => t.kind.clone(),
-        },
-        TermKind::Compound { functor, args } => TermKind::Compound {
-            functor: functor.clone(),
-            args: args.iter().map(|a| substitute(a, subst)).collect(),
-        },
-        TermKind::List { items, tail } => TermKind::List {
-            items: items.iter().map(|a| substitute(a, subst)).collect(),
-            tail: tail.as_ref().map(|t| Box::new(substitute(t, subst))),
-        },
-        k => k.clone(),
-    };
-    Term { kind, span: t.span }
+    crate::terms::with_stack(|| {
+        let kind = match &t.kind {
+            TermKind::Var(v) => match subst.get(v) {
+                Some(o) => TermKind::Atom(o.clone()),
+                None => t.kind.clone(),
+            },
+            TermKind::Compound { functor, args } => TermKind::Compound {
+                functor: functor.clone(),
+                args: args.iter().map(|a| substitute(a, subst)).collect(),
+            },
+            TermKind::List { items, tail } => TermKind::List {
+                items: items.iter().map(|a| substitute(a, subst)).collect(),
+                tail: tail.as_ref().map(|t| Box::new(substitute(t, subst))),
+            },
+            k => k.clone(),
+        };
+        Term { kind, span: t.span }
+    })
 }
 
 /// The axis-aligned box around points of the table plane.

@@ -49,6 +49,40 @@ pub fn check(program: &Program) -> crate::Reported<ir::Domain> {
     crate::Reported::new(Some(domain), diags)
 }
 
+/// What a check leaves for tools that work on programs with errors (the
+/// language server, through [`crate::ide`]): the IR as far as it was
+/// built, every diagnostic, and the name → definition table of the
+/// item-level names (`("behaviour", name)`, `("tool", …)`, `("object", …)`,
+/// `("scene", …)`, `("state", …)`, `("demo", …)`, `("problem", …)`,
+/// `("action", …)`) that [`check`] throws away.
+#[derive(Debug, Clone)]
+pub struct Checked {
+    /// The IR, best effort: complete only when there are no errors.
+    pub domain: ir::Domain,
+    /// Every diagnostic, in the order the passes found them.
+    pub diagnostics: Vec<Diagnostic>,
+    /// Namespace and name → the span of the first definition.
+    pub definitions: HashMap<(&'static str, String), Span>,
+}
+
+/// Checks a program as [`check`] does but keeps the partial IR and the
+/// definition table.
+pub fn check_keeping(program: &Program) -> Checked {
+    let mut cx = Checker::new(program);
+    cx.run();
+    let Checker {
+        domain,
+        diags,
+        defined,
+        ..
+    } = cx;
+    Checked {
+        domain,
+        diagnostics: diags,
+        definitions: defined,
+    }
+}
+
 /// Checks a query goal against a checked domain as the checker checks a
 /// clause body: every predicate exists with that arity (with a did-you-mean
 /// when not), every argument has its parameter's sort (objects and

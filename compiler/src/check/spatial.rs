@@ -256,76 +256,80 @@ impl Checker<'_> {
     }
 
     fn linear(&mut self, e: &Expr, params: &[(String, SortId)]) -> Option<LinExpr> {
-        Some(match e {
-            Expr::Num(n) => LinExpr {
-                terms: vec![],
-                constant: n.value,
-            },
-            Expr::Name(i) => {
-                self.err(
-                    "E0404",
-                    i.span,
-                    format!("`{}` alone is not a number", i.name),
-                )
-                .help = Some(format!(
-                    "constraints use the parameters' extents, e.g. `{}.xmin`",
-                    i.name
-                ));
-                return None;
-            }
-            Expr::Attr { object, attr: a } => {
-                let Some(pi) = params.iter().position(|(n, _)| *n == object.name) else {
-                    let names: Vec<String> = params.iter().map(|(n, _)| format!("`{n}`")).collect();
+        crate::terms::with_stack(|| {
+            Some(match e {
+                Expr::Num(n) => LinExpr {
+                    terms: vec![],
+                    constant: n.value,
+                },
+                Expr::Name(i) => {
                     self.err(
                         "E0404",
-                        object.span,
-                        format!("`{}` is not a parameter", object.name),
+                        i.span,
+                        format!("`{}` alone is not a number", i.name),
                     )
-                    .help = Some(format!("the parameters are {}", names.join(", ")));
+                    .help = Some(format!(
+                        "constraints use the parameters' extents, e.g. `{}.xmin`",
+                        i.name
+                    ));
                     return None;
-                };
-                let Some(at) = attr(&a.name) else {
-                    self.err("E0405", a.span, format!("unknown attribute `{}`", a.name))
-                        .help = Some(
-                        "an extent has xmin, xmax, ymin, ymax, xmid, ymid, xsize and ysize".into(),
-                    );
-                    return None;
-                };
-                LinExpr {
-                    terms: vec![(1.0, pi as u32, at)],
-                    constant: 0.0,
                 }
-            }
-            Expr::Neg(x, _) => scale(self.linear(x, params)?, -1.0),
-            Expr::Bin(op, a, b) => {
-                let (l, r) = (self.linear(a, params)?, self.linear(b, params)?);
-                match op {
-                    BinOp::Add => add(l, r),
-                    BinOp::Sub => sub(l, r),
-                    BinOp::Mul => {
-                        if l.terms.is_empty() {
-                            scale(r, l.constant)
-                        } else if r.terms.is_empty() {
-                            scale(l, r.constant)
-                        } else {
-                            self.err("E0406", e.span(), "this product of two extents is not linear")
-                                .help = Some("spatial constraints must be linear: multiply extents only by numbers".into());
-                            return None;
-                        }
-                    }
-                    BinOp::Div => {
-                        if !r.terms.is_empty() {
-                            self.err("E0406", e.span(), "dividing by an extent is not linear");
-                            return None;
-                        }
-                        if r.constant == 0.0 {
-                            self.err("E0406", b.span(), "division by zero");
-                            return None;
-                        }
-                        scale(l, 1.0 / r.constant)
+                Expr::Attr { object, attr: a } => {
+                    let Some(pi) = params.iter().position(|(n, _)| *n == object.name) else {
+                        let names: Vec<String> =
+                            params.iter().map(|(n, _)| format!("`{n}`")).collect();
+                        self.err(
+                            "E0404",
+                            object.span,
+                            format!("`{}` is not a parameter", object.name),
+                        )
+                        .help = Some(format!("the parameters are {}", names.join(", ")));
+                        return None;
+                    };
+                    let Some(at) = attr(&a.name) else {
+                        self.err("E0405", a.span, format!("unknown attribute `{}`", a.name))
+                            .help = Some(
+                            "an extent has xmin, xmax, ymin, ymax, xmid, ymid, xsize and ysize"
+                                .into(),
+                        );
+                        return None;
+                    };
+                    LinExpr {
+                        terms: vec![(1.0, pi as u32, at)],
+                        constant: 0.0,
                     }
                 }
-            }
+                Expr::Neg(x, _) => scale(self.linear(x, params)?, -1.0),
+                Expr::Bin(op, a, b) => {
+                    let (l, r) = (self.linear(a, params)?, self.linear(b, params)?);
+                    match op {
+                        BinOp::Add => add(l, r),
+                        BinOp::Sub => sub(l, r),
+                        BinOp::Mul => {
+                            if l.terms.is_empty() {
+                                scale(r, l.constant)
+                            } else if r.terms.is_empty() {
+                                scale(l, r.constant)
+                            } else {
+                                self.err("E0406", e.span(), "this product of two extents is not linear")
+                                    .help = Some("spatial constraints must be linear: multiply extents only by numbers".into());
+                                return None;
+                            }
+                        }
+                        BinOp::Div => {
+                            if !r.terms.is_empty() {
+                                self.err("E0406", e.span(), "dividing by an extent is not linear");
+                                return None;
+                            }
+                            if r.constant == 0.0 {
+                                self.err("E0406", b.span(), "division by zero");
+                                return None;
+                            }
+                            scale(l, 1.0 / r.constant)
+                        }
+                    }
+                }
+            })
         })
     }
 }

@@ -18,36 +18,38 @@ fn round9(x: f64) -> f64 {
 
 /// Evaluates a numeric expression of a tool definition.
 pub(super) fn eval(e: &Expr, env: &[(String, f64)]) -> Result<f64, (Span, String)> {
-    Ok(match e {
-        Expr::Num(n) => n.value,
-        Expr::Name(i) => match env.iter().find(|(n, _)| *n == i.name) {
-            Some((_, v)) => *v,
-            None => return Err((i.span, format!("unknown name `{}`", i.name))),
-        },
-        Expr::Attr { object, .. } => {
-            return Err((
-                e.span(),
-                format!(
-                    "`{}.…` refers to an object's extent, which a tool's size cannot use",
-                    object.name
-                ),
-            ));
-        }
-        Expr::Neg(x, _) => -eval(x, env)?,
-        Expr::Bin(op, a, b) => {
-            let (a, b) = (eval(a, env)?, eval(b, env)?);
-            match op {
-                BinOp::Add => a + b,
-                BinOp::Sub => a - b,
-                BinOp::Mul => a * b,
-                BinOp::Div => {
-                    if b == 0.0 {
-                        return Err((e.span(), "division by zero".into()));
+    crate::terms::with_stack(|| {
+        Ok(match e {
+            Expr::Num(n) => n.value,
+            Expr::Name(i) => match env.iter().find(|(n, _)| *n == i.name) {
+                Some((_, v)) => *v,
+                None => return Err((i.span, format!("unknown name `{}`", i.name))),
+            },
+            Expr::Attr { object, .. } => {
+                return Err((
+                    e.span(),
+                    format!(
+                        "`{}.…` refers to an object's extent, which a tool's size cannot use",
+                        object.name
+                    ),
+                ));
+            }
+            Expr::Neg(x, _) => -eval(x, env)?,
+            Expr::Bin(op, a, b) => {
+                let (a, b) = (eval(a, env)?, eval(b, env)?);
+                match op {
+                    BinOp::Add => a + b,
+                    BinOp::Sub => a - b,
+                    BinOp::Mul => a * b,
+                    BinOp::Div => {
+                        if b == 0.0 {
+                            return Err((e.span(), "division by zero".into()));
+                        }
+                        a / b
                     }
-                    a / b
                 }
             }
-        }
+        })
     })
 }
 

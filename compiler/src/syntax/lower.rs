@@ -90,12 +90,13 @@ static EXPR_TABLE: LazyLock<Table> = LazyLock::new(|| {
 });
 
 /// The deepest nesting of terms and expressions the reader accepts: a term
-/// nested deeper (by brackets, prefix operators or operator chains other
-/// than a clause body's conjunction) is reported as E0009 at the place where
-/// it passes the limit, and its item is dropped. Every later stage walks
-/// terms recursively, so the bound keeps them within their stack; a clause
-/// body's conjunction is kept flat (one `,` with one argument per goal) and
-/// may be of any length.
+/// nested deeper by brackets, compounds and prefix operators is reported as
+/// E0009 at the place where it passes the limit, and its item is dropped.
+/// Chains of infix operators (`1 + 1 + …`, `a ; b ; …`, a clause body's
+/// conjunction) and the elements of a list do not count: they may be of any
+/// length. Such a chain is a deep term all the same (`+(+(1, 1), 1)`), so
+/// every later walk over terms either iterates along it or grows its stack
+/// on the heap (`stacker`), and the IR writes it flat (`ir::Term`'s JSON).
 pub const MAX_NESTING: u32 = 500;
 
 /// The code of the "nesting too deep" diagnostic.
@@ -667,8 +668,8 @@ impl Cx<'_> {
                     format!("nesting too deep: terms and expressions may nest at most {MAX_NESTING} levels"),
                 )
                 .with_primary_label(format!("more than {MAX_NESTING} levels deep here"))
-                .with_note("a list nests a level per element, and a chain of an operator such as `1 + 1 + …` a level per operator")
-                .with_help("build so deep a term at run time, or split it; a clause body may have any number of goals"),
+                .with_note("brackets, compound terms and prefix operators each nest a level; chains of infix operators such as `1 + 1 + …` and the elements of a list do not")
+                .with_help("build so deep a term at run time, or split it"),
             );
         }
         true
@@ -1069,7 +1070,8 @@ impl Cx<'_> {
             }
             Rule::list => {
                 // A list is a chain of cells, `[a, b]` is `'[|]'(a,
-                // '[|]'(b, []))`: element i (from 1) is i + 1 levels down.
+                // '[|]'(b, []))`, but like an operator chain its length
+                // does not count: its elements and tail are a level down.
                 let mut items = vec![];
                 let mut tail = None;
                 let mut tail_depth = 1;
@@ -1083,10 +1085,10 @@ impl Cx<'_> {
                     } else {
                         let (t, d) = self.arg_d(c);
                         items.push(t);
-                        depth = depth.max(d.saturating_add(items.len() as u32));
+                        depth = depth.max(d + 1);
                     }
                 }
-                depth = depth.max(tail_depth.saturating_add(items.len() as u32));
+                depth = depth.max(tail_depth + 1);
                 if items.is_empty() && tail.is_none() {
                     TermKind::Atom("[]".into())
                 } else {
@@ -1326,7 +1328,8 @@ impl<'i> Build<'i> for ExprB<'_, '_> {
             Rule::expr_mul => BinOp::Mul,
             _ => BinOp::Div,
         };
-        let depth = dl.max(dr) + 1;
+        // An operator chain is as deep as its deepest operand.
+        let depth = dl.max(dr);
         let span = ls.to(rs);
         if self.0.too_deep(depth, self.0.span(&op), span) {
             return Some((zero(span), 1, span));
@@ -1462,24 +1465,22 @@ impl<'i> Build<'i> for TermB<'_, '_> {
                         },
                         false,
                     );
-                    (vec![r], dr, dr + 1)
+                    (vec![r], dr, dr)
                 }
             };
             goals.push(l);
             return Node {
                 kind: NodeKind::Conj(goals),
                 span,
-                depth: dl.max(dr) + 1,
-                flat: flat.max(dl + 1),
+                depth: dl.max(dr),
+                flat: flat.max(dl),
             };
         }
         let neck = functor == ":-" || functor == "-->";
         let (l, dl) = self.operand(l, false);
         let (r, dr) = self.operand(r, neck);
-        let depth = dl.max(dr) + 1;
-        if self.0.too_deep(depth, self.0.span(&op), span) {
-            return Self::leaf(placeholder(span), 1);
-        }
+        // An operator chain is as deep as its deepest operand.
+        let depth = dl.max(dr);
         let kind = TermKind::Compound {
             functor,
             args: vec![l, r],

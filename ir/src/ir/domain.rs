@@ -6,8 +6,9 @@ use crate::span::Span;
 use serde::{Deserialize, Serialize};
 
 /// Bumped whenever the serialised shape of [`Domain`] changes (4: clause
-/// bodies are lists of goals; the table of source files).
-pub const FORMAT_VERSION: u32 = 4;
+/// bodies are lists of goals; the table of source files; 5: chains of
+/// binary compounds written flat, `Left` and `Right`, see [`Term`]).
+pub const FORMAT_VERSION: u32 = 5;
 
 /// A compiled domain.
 #[derive(Debug, Clone, Default, Serialize, Deserialize)]
@@ -200,8 +201,15 @@ impl Domain {
     }
 
     /// Reads JSON written by [`Domain::to_json`], checking the format version.
+    /// Terms nested at any depth are read (serde_json's recursion limit is
+    /// off; the stack grows on the heap instead of overflowing).
     pub fn from_json(text: &str) -> Result<Domain, String> {
-        let d: Domain = serde_json::from_str(text).map_err(|e| format!("invalid IR: {e}"))?;
+        use serde::Deserialize;
+        let bad = |e: serde_json::Error| format!("invalid IR: {e}");
+        let mut de = serde_json::Deserializer::from_str(text);
+        de.disable_recursion_limit();
+        let d = Domain::deserialize(serde_stacker::Deserializer::new(&mut de)).map_err(bad)?;
+        de.end().map_err(bad)?;
         if d.format_version != FORMAT_VERSION {
             return Err(format!(
                 "IR format version {} is not {FORMAT_VERSION}, the version this faber reads",

@@ -79,24 +79,26 @@ impl Cx<'_> {
         ok
     }
 
-    /// Symbols of a term, and its variables below `vars` when given.
+    /// Symbols of a term, and its variables below `vars` when given (in
+    /// order, without recursion: a term may be a chain of any length).
     fn term(&mut self, t: &Term, vars: Option<usize>, what: &str) {
-        match t {
-            Term::Var(i) => {
-                if let Some(n) = vars
-                    && *i as usize >= n
-                {
-                    self.fail(format!("{what}: variable {i} with only {n} numbered"));
+        let mut stack = vec![t];
+        while let Some(t) = stack.pop() {
+            match t {
+                Term::Var(i) => {
+                    if let Some(n) = vars
+                        && *i as usize >= n
+                    {
+                        self.fail(format!("{what}: variable {i} with only {n} numbered"));
+                    }
                 }
-            }
-            Term::Atom(s) => self.symbol(*s, what),
-            Term::Compound(f, args) => {
-                self.symbol(*f, what);
-                for a in args {
-                    self.term(a, vars, what);
+                Term::Atom(s) => self.symbol(*s, what),
+                Term::Compound(f, args) => {
+                    self.symbol(*f, what);
+                    stack.extend(args.iter().rev());
                 }
+                Term::Int(_) | Term::Float(_) | Term::Str(_) => {}
             }
-            Term::Int(_) | Term::Float(_) | Term::Str(_) => {}
         }
     }
 

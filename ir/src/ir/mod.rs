@@ -9,7 +9,9 @@
 //! clause bodies are terms built from `','/2`, `';'/2`, `'->'/2`, `'\+'/1`
 //! and `!`; lists are `'[|]'(H, T)` ending in the atom `[]` (SWI-Prolog 7's
 //! list functor). Variables are numbered per clause (or per action schema,
-//! where variable `i` is parameter `i`).
+//! where variable `i` is parameter `i`). A chain of binary compounds (`1 +
+//! 1 + …`, a list) is as deep as it is long; its JSON is flat (format 5,
+//! see [`Term`]).
 //!
 //! The types live in submodules by concern and are all re-exported here, so
 //! `ir::Domain`, `ir::Term` and `ir::Extent` are the paths to use.

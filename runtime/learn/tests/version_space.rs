@@ -36,10 +36,9 @@ fn trial(bg: &Background, name: &str) -> ir::Clause {
     let Term::Compound(_, args) = &c.head else {
         unreachable!("matched above")
     };
-    ir::Clause {
-        head: Term::Compound(tp, args.clone()),
-        ..c.clone()
-    }
+    let mut out = c.clone();
+    out.head = Term::Compound(tp, args.clone());
+    out
 }
 
 fn show(bg: &Background, c: &ir::Clause) -> String {

@@ -82,6 +82,28 @@ struct Schema {
     prebound: usize,
 }
 
+impl Schema {
+    /// A schema over parameters of these sorts with no conditions and no
+    /// effects yet: `used[i]` false for a variable number that occurs
+    /// nowhere, and the first `prebound` parameters bound before the join.
+    fn new(params: Vec<SortId>, used: Vec<bool>, prebound: usize) -> Schema {
+        Schema {
+            params,
+            pos: vec![],
+            neg_static: vec![],
+            neg_fluent: vec![],
+            eq: vec![],
+            add: vec![],
+            del: vec![],
+            order: vec![],
+            free: vec![],
+            used,
+            when: vec![],
+            prebound,
+        }
+    }
+}
+
 struct Grounder<'a> {
     d: &'a Domain,
     /// Display names of constants (objects, enum values, numbers).
@@ -350,20 +372,7 @@ impl Grounder<'_> {
         let what = format!("a conditional effect of action `{}`", d.name(a.name));
         let params: Vec<SortId> = a.params.iter().chain(&e.vars).map(|p| p.sort).collect();
         let n = params.len();
-        let mut s = Schema {
-            params,
-            pos: vec![],
-            neg_static: vec![],
-            neg_fluent: vec![],
-            eq: vec![],
-            add: vec![],
-            del: vec![],
-            order: vec![],
-            free: vec![],
-            used: vec![true; n],
-            when: vec![],
-            prebound: a.params.len(),
-        };
+        let mut s = Schema::new(params, vec![true; n], a.params.len());
         for t in &e.add {
             s.add.push(self.pat(t, n, &what)?);
         }
@@ -456,20 +465,8 @@ impl Grounder<'_> {
                 None => params.push(SortId(0)),
             }
         }
-        let mut s = Schema {
-            params,
-            pos: vec![],
-            neg_static: vec![],
-            neg_fluent: vec![],
-            eq: vec![],
-            add: vec![self.pat(&c.head, n, what)?],
-            del: vec![],
-            order: vec![],
-            free: vec![],
-            used,
-            when: vec![],
-            prebound: 0,
-        };
+        let mut s = Schema::new(params, used, 0);
+        s.add.push(self.pat(&c.head, n, what)?);
         for l in body {
             match l {
                 BodyLit::Atom(true, t) => s.pos.push(self.pat(t, n, what)?),
@@ -528,20 +525,7 @@ impl Grounder<'_> {
         let d = self.d;
         let what = format!("action `{}`", d.name(a.name));
         let n = a.params.len();
-        let mut s = Schema {
-            params: a.params.iter().map(|p| p.sort).collect(),
-            pos: vec![],
-            neg_static: vec![],
-            neg_fluent: vec![],
-            eq: vec![],
-            add: vec![],
-            del: vec![],
-            order: vec![],
-            free: vec![],
-            used: vec![true; n],
-            when: vec![],
-            prebound: 0,
-        };
+        let mut s = Schema::new(a.params.iter().map(|p| p.sort).collect(), vec![true; n], 0);
         for t in &a.add {
             s.add.push(self.pat(t, n, &what)?);
         }

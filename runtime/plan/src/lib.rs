@@ -30,7 +30,7 @@ pub use ground::{GroundError, ground};
 pub use search::{Algorithm, Heuristic, Limit, Limits, Outcome, Stats};
 pub use step::{Step, step_text, texts};
 pub use task::Task;
-pub use validate::{Failure, resolve, validate};
+pub use validate::{Failure, Why, resolve, validate};
 
 use faber_compiler::ir::{Domain, Problem};
 use std::time::Instant;

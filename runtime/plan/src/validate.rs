@@ -75,12 +75,30 @@ pub enum Failure {
         step: usize,
         /// The ground precondition, as `clear(b)` or `not on(a, b)`.
         precondition: String,
+        /// Why it is false, where more than its text says it: the literal
+        /// that decides it and its quantified variables' binding.
+        why: Option<Why>,
     },
     /// The plan ends in a state where a goal literal is false.
     GoalNotReached {
         /// The ground goal literal.
         goal: String,
+        /// Why it is false, as for [`Failure::NotApplicable`].
+        why: Option<Why>,
     },
+}
+
+/// What makes a precondition or goal as the domain writes it false: the
+/// literal whose value decides it (for a quantified or disjunctive
+/// condition, one inside it), where it is written, and the binding of the
+/// quantified variables under which it decides (given by the validator
+/// that reads conditions as written, [`adl::validate_written`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Why {
+    /// Where the deciding literal is written in the domain or problem.
+    pub at: Span,
+    /// One line, as "`(served p2)` is false, with `?p` = `p2`".
+    pub text: String,
 }
 
 impl Failure {
@@ -111,10 +129,12 @@ impl Failure {
                 "{}: `{object}` is not of sort `{sort}` (parameter `{param}`)",
                 at(*step)
             ),
-            Failure::NotApplicable { step, precondition } => {
+            Failure::NotApplicable {
+                step, precondition, ..
+            } => {
                 format!("{}: precondition `{precondition}` does not hold", at(*step))
             }
-            Failure::GoalNotReached { goal } => {
+            Failure::GoalNotReached { goal, .. } => {
                 format!("the plan ends without reaching the goal: `{goal}` does not hold")
             }
         }
@@ -134,12 +154,19 @@ impl Failure {
         };
         let span = step.and_then(|i| spans.get(i)).copied().unwrap_or(whole);
         let d = Diagnostic::error(code, span, self.message(texts));
-        match self {
-            Failure::NotApplicable { .. } => {
-                d.with_primary_label("not applicable in the state reached by the steps before it")
+        let (d, why) = match self {
+            Failure::NotApplicable { why, .. } => (
+                d.with_primary_label("not applicable in the state reached by the steps before it"),
+                why,
+            ),
+            Failure::GoalNotReached { why, .. } => {
+                (d.with_help("the plan is incomplete for this goal"), why)
             }
-            Failure::GoalNotReached { .. } => d.with_help("the plan is incomplete for this goal"),
-            _ => d,
+            _ => return d,
+        };
+        match why {
+            Some(w) => d.with_label(w.at, w.text.clone()),
+            None => d,
         }
     }
 
@@ -309,6 +336,7 @@ pub fn validate(d: &Domain, p: &Problem, steps: &[Step]) -> Result<HashSet<Strin
                 return Err(Failure::NotApplicable {
                     step: i,
                     precondition: show_lit(d, &g),
+                    why: None,
                 });
             }
         }
@@ -327,6 +355,7 @@ pub fn validate(d: &Domain, p: &Problem, steps: &[Step]) -> Result<HashSet<Strin
         if !holds(d, &state, l) {
             return Err(Failure::GoalNotReached {
                 goal: show_lit(d, l),
+                why: None,
             });
         }
     }

@@ -407,3 +407,89 @@ fn conditional_effects_are_exported_as_pddl_that_reads_back_to_the_same_plans() 
     assert_eq!(texts(&d, a, None), texts(&d2, b, None));
     validate(&d2, &d2.problems[0], b).expect("valid");
 }
+
+#[test]
+fn a_false_adl_condition_names_the_literal_that_decides_it_and_the_binding() {
+    // assembly p01 with its first two steps swapped: `assemble` needs
+    // every resource its whole requires committed to it, and the pliers
+    // are not yet. The precondition is shown as written with the step's
+    // objects; the literal inside the `forall` that fails is pointed at in
+    // the domain file, with the binding that falsifies it.
+    let (dp, pp) = (
+        dir().join("assembly").join("domain.pddl"),
+        dir().join("assembly").join("p01.pddl"),
+    );
+    let (dt, pt) = (
+        std::fs::read_to_string(&dp).expect("reads"),
+        std::fs::read_to_string(&pp).expect("reads"),
+    );
+    let (d, names, steps) = solve("assembly", "p01");
+    let mut all = texts(&d, &steps, Some(&names));
+    assert_eq!(
+        all[..2],
+        ["(commit pliers wire)", "(assemble contraption wire)"]
+    );
+    all.swap(0, 1);
+    let (md, mp) = written(&dt, &pt);
+    let f = faber_plan::validate::adl::validate_written(&md, &mp, &as_written(&all))
+        .expect_err("the pliers are not committed");
+    let faber_plan::Failure::NotApplicable {
+        step: 0,
+        precondition,
+        why: Some(why),
+    } = &f
+    else {
+        panic!("{f:?}");
+    };
+    assert_eq!(
+        precondition,
+        "(forall (?res - resource) (imply (requires wire ?res) (committed ?res wire)))"
+    );
+    assert_eq!(
+        why.text,
+        "`(committed pliers wire)` does not hold, with `?res` = `pliers`"
+    );
+    assert_eq!(&dt[why.at.range()], "(committed ?res ?whole)");
+    // The diagnostic points at the step and labels the literal.
+    let plan_span =
+        |i: usize| faber_compiler::span::Span::new(faber_compiler::span::FileId(2), i, i + 1);
+    let diag = f.diagnostic(&all, &[plan_span(0), plan_span(1)], plan_span(0));
+    assert_eq!(diag.code, "E0809");
+    assert!(
+        diag.labels
+            .iter()
+            .any(|l| l.span == why.at && l.message == why.text),
+        "{diag:?}"
+    );
+
+    // miconic-fulladl p01 without its last step: the universal goal is
+    // false for the passenger left unserved.
+    let (dp, pp) = (
+        dir().join("miconic-fulladl").join("domain.pddl"),
+        dir().join("miconic-fulladl").join("p01.pddl"),
+    );
+    let (dt, pt) = (
+        std::fs::read_to_string(&dp).expect("reads"),
+        std::fs::read_to_string(&pp).expect("reads"),
+    );
+    let (d, names, steps) = solve("miconic-fulladl", "p01");
+    let all = texts(&d, &steps, Some(&names));
+    let (md, mp) = written(&dt, &pt);
+    let f =
+        faber_plan::validate::adl::validate_written(&md, &mp, &as_written(&all[..all.len() - 1]))
+            .expect_err("a passenger is left");
+    let faber_plan::Failure::GoalNotReached {
+        goal,
+        why: Some(why),
+    } = &f
+    else {
+        panic!("{f:?}");
+    };
+    assert_eq!(goal, "(forall (?p - passenger) (served ?p))");
+    assert!(
+        why.text.starts_with("`(served p") && why.text.contains("does not hold, with `?p` = `p"),
+        "{}",
+        why.text
+    );
+    assert_eq!(&pt[why.at.range()], "(served ?p)");
+}

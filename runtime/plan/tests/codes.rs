@@ -3,7 +3,10 @@
 //! example; this one replays those three codes' examples (a domain, a
 //! problem and a plan, split by `codes::pddl_example`) through the
 //! validator: the erroneous plan must fail with its code, the corrected
-//! one must be valid.
+//! one must be valid. Both replays give the same code: the one on the IR
+//! ([`faber_plan::validate`]) and the one on the files as written
+//! ([`faber_plan::validate::adl::validate_written`], `faber validate`'s
+//! for ADL domains).
 
 use faber_compiler::codes::{PDDL, examples, pddl_example};
 use faber_compiler::pddl::{self, plan::read_plan};
@@ -32,9 +35,21 @@ fn validated(block: &str) -> Result<Option<&'static str>, String> {
         Ok(steps) => validate(&d, p, &steps).err(),
         Err(f) => Some(f),
     };
+    let (md, _) = pddl::read::read_domain(FileId(0), &domain)
+        .into_result()
+        .map_err(|e| format!("does not read: {e:?}"))?;
+    let (mp, _) = pddl::read::read_problem(FileId(1), &problem, &md)
+        .into_result()
+        .map_err(|e| format!("does not read: {e:?}"))?;
+    let as_written = faber_plan::validate::adl::validate_written(&md, &mp, &written).err();
     let spans: Vec<Span> = written.iter().map(|s| s.span).collect();
     let whole = Span::new(FileId(2), 0, plan.len());
-    Ok(failure.map(|f| f.diagnostic(&[], &spans, whole).code))
+    let code = |f: Option<faber_plan::Failure>| f.map(|f| f.diagnostic(&[], &spans, whole).code);
+    let (a, b) = (code(failure), code(as_written));
+    if a != b {
+        return Err(format!("the IR replay gives {a:?}, the written one {b:?}"));
+    }
+    Ok(a)
 }
 
 #[test]

@@ -67,7 +67,8 @@ fn the_first_failing_step_and_its_precondition_are_named() {
         f,
         Failure::NotApplicable {
             step: 2,
-            precondition: "holding(a)".into()
+            precondition: "holding(a)".into(),
+            why: None,
         }
     );
     let (texts, spans) = written(plan);
@@ -91,7 +92,8 @@ fn an_incomplete_plan_names_the_goal_left_false() {
     assert_eq!(
         f,
         Failure::GoalNotReached {
-            goal: "on(a, b)".into()
+            goal: "on(a, b)".into(),
+            why: None,
         }
     );
     let mut map = SourceMap::new();

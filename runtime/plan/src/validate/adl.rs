@@ -15,8 +15,16 @@
 //!
 //! Atoms are strings of mangled names (`at(p0, f1)`), so that a plan file
 //! in the PDDL spelling and one in faber's both resolve.
+//!
+//! A failure shows the precondition (or goal conjunct) as the file writes
+//! it, the action's parameters replaced by the step's objects, and says
+//! why it is false ([`Why`]): the literal inside it that decides (the one
+//! false in a conjunction, the consequent of an `imply` whose antecedent
+//! holds, the body of a `forall` under the first binding that falsifies
+//! it, the body of a negated `exists` under the binding that satisfies
+//! it), where it is written and under which binding.
 
-use super::Failure;
+use super::{Failure, Why};
 use faber_compiler::pddl::mangle;
 use faber_compiler::pddl::model::{self, Arg, Atom, Cond, Typed};
 use faber_compiler::pddl::plan::Step as Written;
@@ -68,9 +76,17 @@ pub fn validate_written(
         if let Some(pre) = &a.written.pre {
             for c in conjuncts(pre) {
                 if !w.eval(c, vars, &mut env, &state) {
+                    let n = a.params.len();
+                    let name = |v: usize| match env.get(v).filter(|_| v < n) {
+                        Some(o) => w.spelt(o).to_string(),
+                        None => vars.get(v).map_or("?", |t| &t.name.original).to_string(),
+                    };
+                    let precondition = show(c, vars, &name);
+                    let why = w.why(c, true, vars, &mut env.clone(), &state, &mut Vec::new());
                     return Err(Failure::NotApplicable {
                         step: i,
-                        precondition: show(c, vars),
+                        precondition,
+                        why,
                     });
                 }
             }
@@ -99,8 +115,10 @@ pub fn validate_written(
         let mut env = vec![String::new(); vars.len()];
         for c in conjuncts(goal) {
             if !w.eval(c, vars, &mut env, &state) {
+                let name = |v: usize| vars.get(v).map_or("?", |t| &t.name.original).to_string();
                 return Err(Failure::GoalNotReached {
-                    goal: show(c, vars),
+                    goal: show(c, vars, &name),
+                    why: w.why(c, true, vars, &mut env, &state, &mut Vec::new()),
                 });
             }
         }
@@ -116,10 +134,12 @@ fn conjuncts(c: &Cond) -> Vec<&Cond> {
     }
 }
 
-/// A condition in PDDL syntax, with its variables' names.
-fn show(c: &Cond, vars: &[Typed]) -> String {
+/// A condition in PDDL syntax; `name(i)` shows variable `i` (its name,
+/// or the object bound to it). A quantifier lists its variables `vars`
+/// by name and type (`?p - passenger`).
+fn show(c: &Cond, vars: &[Typed], name: &dyn Fn(usize) -> String) -> String {
     let many = |op: &str, cs: &[Cond]| {
-        let parts: Vec<String> = cs.iter().map(|c| show(c, vars)).collect();
+        let parts: Vec<String> = cs.iter().map(|c| show(c, vars, name)).collect();
         format!("({op} {})", parts.join(" "))
     };
     let quant = |op: &str, vs: &[usize], c: &Cond| {
@@ -128,27 +148,11 @@ fn show(c: &Cond, vars: &[Typed]) -> String {
             .filter_map(|&v| vars.get(v))
             .map(|t| format!("{} - {}", t.name.original, t.ty.original))
             .collect();
-        format!("({op} ({}) {})", vs.join(" "), show(c, vars))
+        format!("({op} ({}) {})", vs.join(" "), show(c, vars, name))
     };
     match c {
         Cond::Lit(l) => {
-            let args: Vec<String> = l
-                .atom
-                .args
-                .iter()
-                .map(|a| match a {
-                    Arg::Param(i, _) => vars.get(*i).map_or("?", |t| &t.name.original).to_string(),
-                    Arg::Const(n) => n.original.clone(),
-                })
-                .collect();
-            let atom = format!(
-                "({})",
-                [l.atom.pred.original.clone()]
-                    .into_iter()
-                    .chain(args)
-                    .collect::<Vec<_>>()
-                    .join(" ")
-            );
+            let atom = show_atom(&l.atom, name);
             if l.positive {
                 atom
             } else {
@@ -157,11 +161,25 @@ fn show(c: &Cond, vars: &[Typed]) -> String {
         }
         Cond::And(cs) => many("and", cs),
         Cond::Or(cs) => many("or", cs),
-        Cond::Not(c) => format!("(not {})", show(c, vars)),
-        Cond::Imply(a, b) => format!("(imply {} {})", show(a, vars), show(b, vars)),
+        Cond::Not(c) => format!("(not {})", show(c, vars, name)),
+        Cond::Imply(a, b) => format!("(imply {} {})", show(a, vars, name), show(b, vars, name)),
         Cond::Exists(vs, c) => quant("exists", vs, c),
         Cond::Forall(vs, c) => quant("forall", vs, c),
     }
+}
+
+/// An atom in PDDL syntax, `name` showing its variables.
+fn show_atom(a: &Atom, name: &dyn Fn(usize) -> String) -> String {
+    let mut out = format!("({}", a.pred.original);
+    for x in &a.args {
+        out.push(' ');
+        match x {
+            Arg::Param(i, _) => out.push_str(&name(*i)),
+            Arg::Const(n) => out.push_str(&n.original),
+        }
+    }
+    out.push(')');
+    out
 }
 
 /// The objects and the derived predicates' rules, by stratum.
@@ -171,6 +189,8 @@ struct World<'d> {
     objects: HashMap<String, String>,
     /// Objects in declaration order with their types.
     ordered: Vec<(String, String)>,
+    /// Each object's and constant's spelling in the file, by mangled name.
+    spelling: HashMap<String, String>,
     /// The derived predicates' names.
     derived: HashSet<String>,
     /// The written rules grouped by stratum, lowest first.
@@ -186,6 +206,12 @@ impl<'d> World<'d> {
             .map(|o| (o.name.name.clone(), o.ty.name.clone()))
             .collect();
         let objects = ordered.iter().cloned().collect();
+        let spelling = d
+            .constants
+            .iter()
+            .chain(&p.objects)
+            .map(|o| (o.name.name.clone(), o.name.original.clone()))
+            .collect();
         let derived: HashSet<String> = d
             .written_rules
             .iter()
@@ -224,9 +250,124 @@ impl<'d> World<'d> {
             d,
             objects,
             ordered,
+            spelling,
             derived,
             strata,
         }
+    }
+
+    /// An object as the file spells it (`o` is its mangled name).
+    fn spelt<'a>(&'a self, o: &'a str) -> &'a str {
+        self.spelling.get(o).map_or(o, String::as_str)
+    }
+
+    /// Why `c` is not `want` under `env` (the caller knows it is not): the
+    /// literal that decides it, ground, with the binding of the variables
+    /// quantified on the way to it (`bound`, indices into `vars`). `None`
+    /// where no one literal decides (a conjunction that should be false,
+    /// a disjunction that should be true, a quantifier with no witness).
+    fn why(
+        &self,
+        c: &Cond,
+        want: bool,
+        vars: &[Typed],
+        env: &mut Vec<String>,
+        state: &HashSet<String>,
+        bound: &mut Vec<usize>,
+    ) -> Option<Why> {
+        match c {
+            Cond::Lit(l) => {
+                let name = |v: usize| env.get(v).map_or("?", |o| self.spelt(o)).to_string();
+                let atom = show_atom(&l.atom, &name);
+                let holds = self.eval(
+                    &Cond::Lit(model::Lit {
+                        positive: true,
+                        ..l.clone()
+                    }),
+                    vars,
+                    &mut env.clone(),
+                    state,
+                );
+                let mut text =
+                    format!("`{atom}` {}", if holds { "holds" } else { "does not hold" });
+                let binding: Vec<String> = bound
+                    .iter()
+                    .filter_map(|&v| Some((vars.get(v)?, env.get(v)?)))
+                    .map(|(t, o)| format!("`{}` = `{}`", t.name.original, self.spelt(o)))
+                    .collect();
+                if !binding.is_empty() {
+                    text.push_str(&format!(", with {}", binding.join(", ")));
+                }
+                Some(Why { at: l.span, text })
+            }
+            Cond::Not(x) => self.why(x, !want, vars, env, state, bound),
+            Cond::And(cs) if want => {
+                let x = cs
+                    .iter()
+                    .find(|x| !self.eval(x, vars, &mut env.clone(), state))?;
+                self.why(x, true, vars, env, state, bound)
+            }
+            Cond::Or(cs) if !want => {
+                let x = cs
+                    .iter()
+                    .find(|x| self.eval(x, vars, &mut env.clone(), state))?;
+                self.why(x, false, vars, env, state, bound)
+            }
+            Cond::And(_) | Cond::Or(_) => None,
+            Cond::Imply(a, b) => {
+                // False: the antecedent holds and the consequent does not;
+                // true when it should not be: either one decides.
+                if want || self.eval(b, vars, &mut env.clone(), state) {
+                    self.why(b, want, vars, env, state, bound)
+                } else {
+                    self.why(a, true, vars, env, state, bound)
+                }
+            }
+            Cond::Forall(vs, x) if want => {
+                if !self.find(vs, x, false, vars, env, state) {
+                    return None;
+                }
+                bound.extend(vs);
+                self.why(x, true, vars, env, state, bound)
+            }
+            Cond::Exists(vs, x) if !want => {
+                if !self.find(vs, x, true, vars, env, state) {
+                    return None;
+                }
+                bound.extend(vs);
+                self.why(x, false, vars, env, state, bound)
+            }
+            Cond::Forall(..) | Cond::Exists(..) => None,
+        }
+    }
+
+    /// Binds `vs` in `env` to the first objects of their types under
+    /// which `c` is `value`; false (and `env` as it was) when none do.
+    fn find(
+        &self,
+        vs: &[usize],
+        c: &Cond,
+        value: bool,
+        vars: &[Typed],
+        env: &mut Vec<String>,
+        state: &HashSet<String>,
+    ) -> bool {
+        let Some((&v, rest)) = vs.split_first() else {
+            return self.eval(c, vars, &mut env.clone(), state) == value;
+        };
+        if env.len() <= v {
+            env.resize(v + 1, String::new());
+        }
+        let before = env[v].clone();
+        let ty = vars.get(v).map_or("object", |t| t.ty.name.as_str());
+        for o in self.of_type(ty) {
+            env[v] = o.to_string();
+            if self.find(rest, c, value, vars, env, state) {
+                return true;
+            }
+        }
+        env[v] = before;
+        false
     }
 
     /// An atom with its variables bound by `env`, as a state key.

@@ -1,0 +1,16 @@
+; A briefcase: what is in it moves with it (a universal conditional
+; effect), and opening it empties a full one (a conditional effect).
+(define (domain briefcase)
+  (:requirements :typing :conditional-effects :negative-preconditions)
+  (:types room item)
+  (:predicates (at ?x - item ?r - room) (here ?r - room) (in ?x - item) (open) (full))
+  (:action move :parameters (?from ?to - room)
+    :precondition (and (here ?from) (not (here ?to)))
+    :effect (and (here ?to) (not (here ?from))
+      (forall (?x - item) (when (in ?x) (and (at ?x ?to) (not (at ?x ?from)))))))
+  (:action open-case :parameters ()
+    :precondition (not (open))
+    :effect (and (open) (when (full) (not (full)))))
+  (:action put-in :parameters (?x - item ?r - room)
+    :precondition (and (at ?x ?r) (here ?r) (not (in ?x)))
+    :effect (in ?x)))

@@ -1,0 +1,3 @@
+; café au lait
+(define (domain d) (:requirements :strips)
+  (:predicates (p)))
