@@ -102,6 +102,17 @@ fn check_dir_reports_each_deep_file_and_goes_on() {
 fn a_long_body_formats_compiles_and_runs() {
     let dir = scratch("long");
     std::fs::write(dir.join("long.fab"), long_body(200_000)).expect("write");
+    // Unformatted (every goal on one line): `--check` says so with a diff,
+    // one line against 200,000 (a plain Myers diff of these ran for more
+    // than 30 minutes; it has a deadline now).
+    let out = faber(&["fmt", "--check", "long.fab"], &dir);
+    assert_eq!(out.status.code(), Some(1), "{}", tail(&out.stderr));
+    let diff = String::from_utf8_lossy(&out.stdout);
+    assert!(diff.starts_with("--- long.fab"), "{}", tail(&out.stdout));
+    assert!(
+        diff.lines().filter(|l| l.starts_with('+')).count() > 200_000,
+        "the diff adds a line per goal"
+    );
     let out = faber(&["fmt", "long.fab"], &dir);
     assert_eq!(out.status.code(), Some(0), "{}", tail(&out.stderr));
     let out = faber(&["fmt", "--check", "long.fab"], &dir);
