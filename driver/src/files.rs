@@ -146,17 +146,23 @@ impl NotUtf8 {
     }
 }
 
+/// The file that `use "path";` in the file named `from` names: relative to
+/// `from`'s folder (to the working folder from a stdlib module), normalised.
+pub fn use_target(from: &str, path: &str) -> PathBuf {
+    let dir = if from.starts_with("std::") {
+        PathBuf::new()
+    } else {
+        Path::new(from)
+            .parent()
+            .map(Path::to_path_buf)
+            .unwrap_or_default()
+    };
+    normalise_path(&dir.join(path))
+}
+
 impl Loader for FsLoader {
     fn load(&mut self, from: &str, path: &str) -> Result<(String, String), String> {
-        let dir = if from.starts_with("std::") {
-            PathBuf::new()
-        } else {
-            Path::new(from)
-                .parent()
-                .map(Path::to_path_buf)
-                .unwrap_or_default()
-        };
-        self.read(&normalise_path(&dir.join(path)))
+        self.read(&use_target(from, path))
             .map_err(|e| e.to_string())
     }
 }

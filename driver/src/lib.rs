@@ -25,7 +25,7 @@ mod files;
 mod load;
 pub mod robot;
 
-pub use files::{FsLoader, add_source, fab_files, write_atomic};
+pub use files::{FsLoader, add_source, fab_files, use_target, write_atomic};
 pub use load::{Loaded, compile_file, is_pddl, load_problem};
 pub use robot::{domain_file, robot_path, robot_urdf};
 

@@ -49,15 +49,7 @@ struct Overlay<'a> {
 
 impl Loader for Overlay<'_> {
     fn load(&mut self, from: &str, path: &str) -> Result<(String, String), String> {
-        let dir = if from.starts_with("std::") {
-            PathBuf::new()
-        } else {
-            Path::new(from)
-                .parent()
-                .map(Path::to_path_buf)
-                .unwrap_or_default()
-        };
-        let full = normalise_path(&dir.join(path));
+        let full = faber_driver::use_target(from, path);
         let display = full.display().to_string();
         if let Some(text) = self.docs.get(&display) {
             return Ok((display, text.to_string()));

@@ -168,6 +168,17 @@ fn benchmark_problems(name: &str) -> Vec<(std::path::PathBuf, std::path::PathBuf
     out
 }
 
+/// `ir` keeps the IR's own invariants and the conditional effects' ones;
+/// `what` names it in a failure.
+fn assert_keeps_invariants(ir: &Domain, sources: &SourceMap, what: &dyn std::fmt::Display) {
+    assert_eq!(ir.check_invariants(), Vec::<String>::new(), "{what}");
+    assert_eq!(
+        cond_effect_invariants(ir, sources),
+        Vec::<String>::new(),
+        "{what}"
+    );
+}
+
 #[test]
 fn every_shipped_domain_compiles_to_an_ir_that_keeps_its_invariants() {
     let root = workspace_root();
@@ -185,18 +196,7 @@ fn every_shipped_domain_compiles_to_an_ir_that_keeps_its_invariants() {
         let Some(domain) = domain else {
             panic!("{} does not compile: {diags:#?}", rel.display());
         };
-        assert_eq!(
-            domain.check_invariants(),
-            Vec::<String>::new(),
-            "{}",
-            rel.display()
-        );
-        assert_eq!(
-            cond_effect_invariants(&domain, &sources),
-            Vec::<String>::new(),
-            "{}",
-            rel.display()
-        );
+        assert_keeps_invariants(&domain, &sources, &rel.display());
         checked += 1;
     }
     assert!(checked >= 5, "only {checked} shipped files found");
@@ -207,18 +207,7 @@ fn every_benchmark_problem_lowers_from_pddl_to_an_ir_that_keeps_its_invariants()
     let mut checked = 0;
     for (domain, problem) in benchmark_problems("pddl") {
         let (ir, sources) = lowered(&domain, &problem);
-        assert_eq!(
-            ir.check_invariants(),
-            Vec::<String>::new(),
-            "{}",
-            problem.display()
-        );
-        assert_eq!(
-            cond_effect_invariants(&ir, &sources),
-            Vec::<String>::new(),
-            "{}",
-            problem.display()
-        );
+        assert_keeps_invariants(&ir, &sources, &problem.display());
         checked += 1;
     }
     assert!(checked >= 40, "only {checked} benchmark problems found");
@@ -231,18 +220,7 @@ fn every_derived_and_adl_benchmark_problem_keeps_the_invariants_conditional_effe
     for set in ["pddl-derived", "pddl-adl"] {
         for (domain, problem) in benchmark_problems(set) {
             let (ir, sources) = lowered(&domain, &problem);
-            assert_eq!(
-                ir.check_invariants(),
-                Vec::<String>::new(),
-                "{}",
-                problem.display()
-            );
-            assert_eq!(
-                cond_effect_invariants(&ir, &sources),
-                Vec::<String>::new(),
-                "{}",
-                problem.display()
-            );
+            assert_keeps_invariants(&ir, &sources, &problem.display());
             checked += 1;
             with_cond_effects += usize::from(!ir.cond_effects.is_empty());
         }

@@ -256,38 +256,26 @@ fn a_program_replaces_a_library_predicate() {
     assert_eq!(ask(&mut d, "append(a, b, X)"), ["['X'=mine]"]);
 }
 
+/// The first answer to `goal`, at the default options.
+fn first_answer(d: &mut Database, goal: &str) -> faber_logic::Answer {
+    let q = d.query_text(goal).value.expect("reads");
+    d.solve(&q, Options::default(), None)
+        .next()
+        .expect("answer")
+        .expect("ok")
+}
+
 #[test]
 fn top_level_answers_print_as_swi_does() {
     let mut d = db("");
-    let q = d
-        .query_text("X = [1,2], Y = 'A b', Z = f(W, W), V = U")
-        .value
-        .expect("reads");
-    let a = d
-        .solve(&q, Options::default(), None)
-        .next()
-        .expect("answer")
-        .expect("ok");
+    let a = first_answer(&mut d, "X = [1,2], Y = 'A b', Z = f(W, W), V = U");
     assert_eq!(
         toplevel::format_answer(&d, &a),
         "X = [1, 2],\nY = 'A b',\nZ = f(W, W),\nV = U"
     );
-    let q = d.query_text("true").value.expect("reads");
-    let a = d
-        .solve(&q, Options::default(), None)
-        .next()
-        .expect("answer")
-        .expect("ok");
+    let a = first_answer(&mut d, "true");
     assert_eq!(toplevel::format_answer(&d, &a), "true");
-    let q = d
-        .query_text("X is 2.0 * 3, Y = -(1), Z = 1 - -1")
-        .value
-        .expect("reads");
-    let a = d
-        .solve(&q, Options::default(), None)
-        .next()
-        .expect("answer")
-        .expect("ok");
+    let a = first_answer(&mut d, "X is 2.0 * 3, Y = -(1), Z = 1 - -1");
     assert_eq!(
         toplevel::format_answer(&d, &a),
         "X = 6.0,\nY = - 1,\nZ = 1- -1"
@@ -299,15 +287,7 @@ fn top_level_answers_print_as_swi_does() {
 #[test]
 fn long_answers_are_cut_at_depth_ten_or_printed_in_full() {
     let mut d = db("deep(0, a) :- !.\ndeep(N, f(T)) :- N1 is N - 1, deep(N1, T).\n");
-    let q = d
-        .query_text("numlist(1, 12, L), deep(12, T)")
-        .value
-        .expect("reads");
-    let a = d
-        .solve(&q, Options::default(), None)
-        .next()
-        .expect("answer")
-        .expect("ok");
+    let a = first_answer(&mut d, "numlist(1, 12, L), deep(12, T)");
     assert_eq!(
         toplevel::format_answer(&d, &a),
         "L = [1, 2, 3, 4, 5, 6, 7, 8, 9|...],\nT = f(f(f(f(f(f(f(f(f(f(...))))))))))"

@@ -163,54 +163,21 @@ fn swi_quote(s: &str) -> String {
     o
 }
 
-/// Runs the goals in faber.
+/// Runs the goals in faber, each answer as `format_bindings_list` gives it.
 fn run_faber(program: &str, goals: &[String]) -> String {
-    let mut db = Database::new();
-    let r = db.consult_text("program.pl", program);
-    if r.has_errors() {
-        let mut out = String::new();
-        for d in &r.diagnostics {
-            let _ = writeln!(out, "load: {} {}", d.code, d.message);
-        }
-        return out;
-    }
-    let mut out = String::new();
-    for g in goals {
-        let Some(q) = db.query_text(g).value else {
-            let _ = writeln!(out, "syntax_error\nend");
-            continue;
-        };
-        let opts = Options {
-            max_steps: Some(50_000_000),
-            max_cells: 1 << 24,
-            ..Options::default()
-        };
-        let mut sols = db.solve(&q, opts, None);
-        let mut n = 0;
-        while n < MAX_ANSWERS {
-            let next = sols.next();
-            out.push_str(&sols.take_output());
-            match next {
-                Some(Ok(a)) => {
-                    let _ = writeln!(out, "{}", toplevel::format_bindings_list(&db, &a));
-                    n += 1;
-                }
-                Some(Err(e)) => {
-                    let _ = writeln!(out, "error({})", e.formal());
-                    break;
-                }
-                None => break,
-            }
-        }
-        let _ = writeln!(out, "end");
-    }
-    out
+    run_goals(program, goals, false)
 }
 
 /// Runs the goals in faber, printing each answer as `faber query` does
 /// (`toplevel::format_answer`), each followed by a blank line as SWI's
 /// messages are.
 fn run_faber_toplevel(program: &str, goals: &[String]) -> String {
+    run_goals(program, goals, true)
+}
+
+/// Runs the goals in faber: each answer as a bindings list, or with
+/// `top_level` as the top level prints it (and `false.` when there is none).
+fn run_goals(program: &str, goals: &[String], top_level: bool) -> String {
     let mut db = Database::new();
     let r = db.consult_text("program.pl", program);
     if r.has_errors() {
@@ -237,10 +204,14 @@ fn run_faber_toplevel(program: &str, goals: &[String]) -> String {
             let next = sols.next();
             out.push_str(&sols.take_output());
             match next {
-                Some(Ok(a)) => {
+                Some(Ok(a)) if top_level => {
                     let text = toplevel::format_answer(&db, &a);
                     let end = toplevel::answer_end(&text, true);
                     let _ = writeln!(out, "{text}{end}\n");
+                    n += 1;
+                }
+                Some(Ok(a)) => {
+                    let _ = writeln!(out, "{}", toplevel::format_bindings_list(&db, &a));
                     n += 1;
                 }
                 Some(Err(e)) => {
@@ -251,7 +222,7 @@ fn run_faber_toplevel(program: &str, goals: &[String]) -> String {
                 None => break,
             }
         }
-        if n == 0 {
+        if top_level && n == 0 {
             let _ = writeln!(out, "false.\n");
         }
         let _ = writeln!(out, "end");
