@@ -3,7 +3,9 @@
 //! against the solids (of the objects named right), how many are found and
 //! named right, render and perception time, and every view's objects not
 //! found or not named right.
-//! `cargo bench -p faber-sim --bench perception`.
+//! `cargo bench -p faber-sim --bench perception`; the environment
+//! variables `PERCEPTION_VIEWS` (default 100) and `PERCEPTION_SEED` (the
+//! first view's noise seed, default 1000) choose other views.
 
 use faber_compiler::ir::{Camera, Extent, Noise};
 use faber_sim::camera::{render, renderables_from_solids, shades};
@@ -29,7 +31,14 @@ fn main() {
     let (mut t_render, mut t_perceive) = (0.0, 0.0);
     // The objects not found or not named right: (view, object, worst error).
     let mut failures: Vec<(u64, String, Option<f64>)> = vec![];
-    for k in 0..100u64 {
+    let var = |name: &str, default: u64| {
+        std::env::var(name)
+            .ok()
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(default)
+    };
+    let (views, first) = (var("PERCEPTION_VIEWS", 100), var("PERCEPTION_SEED", 1000));
+    for k in 0..views {
         let mut s = base.clone();
         let cam = s.camera.clone().expect("camera");
         s.camera = Some(Camera {
@@ -52,7 +61,7 @@ fn main() {
         let objects: Vec<_> = items.iter().map(|(o, _)| *o).collect();
         let rs: Vec<_> = items.into_iter().map(|(_, r)| r).collect();
         let t = Instant::now();
-        let img = render(&cam, &rs, shades::BACKGROUND, 1000 + k);
+        let img = render(&cam, &rs, shades::BACKGROUND, first + k);
         t_render += t.elapsed().as_secs_f64();
         let t = Instant::now();
         let p = perceive(&img, &cam, &d, &s);
@@ -113,12 +122,13 @@ fn main() {
         }
     }
     println!(
-        "perception: 100 views of tube_world, 640x480, fov 50, σ 0.21, cube at each place in turn"
+        "perception: {views} views of tube_world (noise seeds {first}–{}), 640x480, fov 50, σ 0.21, cube at each place in turn",
+        first + views - 1
     );
     println!(
         "render {:.1} ms, perceive {:.1} ms per view (mean)",
-        t_render * 10.0,
-        t_perceive * 10.0
+        t_render * 1000.0 / views as f64,
+        t_perceive * 1000.0 / views as f64
     );
     println!();
     println!("| kind | objects | found | named right | mean error | max error |");

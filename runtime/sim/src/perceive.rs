@@ -12,7 +12,8 @@
 //!    convexity (area over hull area) and the perimeter.
 //! 4. Each region is classified by its shape, not its intensity: a cube is
 //!    a compact, convex, full square of the cube's size; a tube wall a long,
-//!    thin, full rectangle of the tube's length and wall thickness (the tube
+//!    thin, full rectangle of the wall's thickness and at least half the
+//!    tube's length (the tube
 //!    seen from above is two such strips, its open channel between them; its
 //!    extent is their union, the tube's outer box); a tool candidate a
 //!    region at least a handle wide and a third of a handle long or more
@@ -20,18 +21,32 @@
 //!    handle, or two tools whose regions merged); the table the large
 //!    rectangle of the table's size.
 //! 5. A tool candidate's handles are its strips of full one-pixel bins
-//!    across its long axis; each is then fitted on the smoothed image, not
-//!    on the region: its direction by turning it to where the profile
+//!    across its long axis (the direction of the region's axis, its hull's
+//!    long edges, or every 2° when those find none, whose profile across
+//!    is most concentrated); each is then fitted on the smoothed image,
+//!    not on the region: its direction by turning it to where the profile
 //!    across it has the sharpest two edges, its sides at those edges, its
-//!    ends by following its darkness along it; it is a handle only if its
-//!    length is the handle's. Its hook is fitted beside it: in a window at
-//!    each end on each side, the rectangle of cells touching the handle
-//!    whose darkness (between the table's level and the tool's) sums
-//!    highest, the other handles masked and a gap of three columns ending it.
-//!    The hook's reach (width across the handle), thickness (along it) and
-//!    side (left or right of the handle looking toward the hook's end) name
-//!    the tool: the best overall assignment of detections to the scene's
-//!    tools.
+//!    ends where its summed darkness along it peaks; it is a handle only if
+//!    its length is the handle's. Its hook is measured beside it: in a
+//!    window at each end on each side, the rectangle of cells touching the
+//!    handle whose darkness (between the table's level and the tool's)
+//!    sums highest, the other handles masked and a gap of three columns
+//!    ending it.
+//!    **Naming by templates.** Every tool of the scene is then tried at
+//!    every handle: its hook as its definition gives it (size, end, side),
+//!    slid up to three pixels along the handle, scored on the raw image as
+//!    a log-likelihood ratio against bare table, with the other handles
+//!    and the other tools' hooks masked (twice: the second time with the
+//!    hooks as first named) and cells hidden by a brighter, taller object
+//!    counting as nothing. The best overall assignment of handles to the
+//!    scene's tools (dynamic programming over the tools used) names them.
+//!    A named tool's hook is the measured one where that agrees with the
+//!    tool's to 6 mm, and otherwise the tool's hook placed at the measured
+//!    handle (its size a prior from the scene, its position measured).
+//!    **The tube's walls** are the pair of long bright strips whose union
+//!    is nearest the tube's size; when noise broke one wall into pieces too
+//!    short to find, its twin is looked for on the image beside the whole
+//!    one, at the tube's width on either side, by the same kind of score.
 //!
 //! 6. Every side of a rectangle found is moved onto the image's edge to a
 //!    fraction of a pixel: the intensity profile across the side, averaged
@@ -358,7 +373,7 @@ pub fn perceive(
     let edges = canny(&smooth, CANNY_LOW, CANNY_HIGH);
     let level = gaussian_blur_f32(image, REGION_SMOOTHING);
     let regions = regions(&edges, &smooth);
-    let detections = classify((&smooth, &level), &regions, &model, &priors, domain);
+    let detections = classify(image, (&smooth, &level), &regions, &model, &priors, domain);
     if detections.is_empty() {
         return Err(PerceptionError::NothingFound);
     }
@@ -620,13 +635,47 @@ fn box_corners(b: [f64; 4]) -> [[f64; 2]; 4] {
 struct ToolSeen {
     region: usize,
     handle: Extent,
-    hook: Extent,
-    measure: Hook,
+    /// The hook as measured, when one was fitted beside the handle.
+    measured: Option<Measured>,
+    /// Each of the scene's tools tried at this handle (by prior index).
+    templates: Vec<Template>,
+    /// The handle's silhouette on the plane of its top.
+    silhouette: WRect,
+    /// The handle's footprint.
+    handle_rect: WRect,
+    /// The tool's level and the table's beside it.
+    levels: [f64; 2],
     z: f64,
+}
+
+/// A hook measured beside its handle.
+#[derive(Debug, Clone, Copy)]
+struct Measured {
+    /// Its footprint.
+    rect: WRect,
+    /// Its size and side.
+    hook: Hook,
+    /// Whether it lies at the handle's high `s` end.
+    high_end: bool,
+}
+
+/// A tool of the scene tried at a seen handle: its hook's footprint at the
+/// end of the handle where the image bears it out best, and how well.
+#[derive(Debug, Clone, Copy)]
+struct Template {
+    /// The log-likelihood ratio of the hook against bare table (in pixels
+    /// of darkness: each one-pixel cell of the hook scores its darkness,
+    /// between the table's level and the tool's, less a half).
+    score: f64,
+    /// Whether the hook lies at the handle's high `s` end.
+    high_end: bool,
+    /// The hook's footprint.
+    hook: WRect,
 }
 
 /// Classifies the regions and names the detections.
 fn classify(
+    raw: &GrayImage,
     img: Views<'_>,
     regions: &[Region],
     model: &CameraModel,
@@ -697,21 +746,43 @@ fn classify(
                 None => walls.push((e, u, c)),
             }
         }
-        let walls: Vec<Extent> = walls
+        // Walls of at least half the tube's length (noise may cut a wall
+        // short at one end: the pair's union is then still whole).
+        let walls: Vec<(Extent, [f64; 2])> = walls
             .into_iter()
-            .map(|w| w.0)
-            .filter(|e| near((e.xmax - e.xmin).max(e.ymax - e.ymin), length, 0.15))
+            .filter(|(e, _, _)| (e.xmax - e.xmin).max(e.ymax - e.ymin) >= 0.5 * length)
+            .map(|(e, u, _)| (e, u))
             .collect();
         // The pair whose union is nearest the tube's size.
+        let tube_cost = |e: Extent| {
+            let (ex, ey) = (e.xmax - e.xmin, e.ymax - e.ymin);
+            (ex.max(ey) - size[0].max(size[1])).abs() + (ex.min(ey) - size[0].min(size[1])).abs()
+        };
         let mut best: Option<(f64, Extent)> = None;
         for i in 0..walls.len() {
             for j in i + 1..walls.len() {
-                let e = union(walls[i], walls[j]);
-                let (ex, ey) = (e.xmax - e.xmin, e.ymax - e.ymin);
-                let cost = (ex.max(ey) - size[0].max(size[1])).abs()
-                    + (ex.min(ey) - size[0].min(size[1])).abs();
+                let e = union(walls[i].0, walls[j].0);
+                let cost = tube_cost(e);
                 if best.is_none_or(|b| cost < b.0) {
                     best = Some((cost, e));
+                }
+            }
+        }
+        // No pair: a whole wall, and its twin looked for on the image at
+        // the tube's width on either side (noise may break the other wall
+        // into pieces too short to find).
+        if best.is_none_or(|b| b.0 >= 0.3 * size[0].min(size[1])) {
+            let whole = walls
+                .iter()
+                .filter(|(e, _)| near((e.xmax - e.xmin).max(e.ymax - e.ymin), length, 0.1));
+            for &(e, u) in whole {
+                if let Some(twin) = twin_wall(img.0, model, top, e, u, size[0].min(size[1]) - wall)
+                {
+                    let e = union(e, twin);
+                    let cost = tube_cost(e);
+                    if best.is_none_or(|b| cost < b.0) {
+                        best = Some((cost, e));
+                    }
                 }
             }
         }
@@ -785,6 +856,7 @@ fn classify(
     }
     // Tools: L shapes of a handle's length.
     let mut seen = vec![];
+    let mut names = vec![];
     if let Some(first) = priors.tools.first() {
         let (hl, hw) = (first.handle.1.length, first.handle.1.width);
         let top = first.top;
@@ -801,7 +873,11 @@ fn classify(
             if r.border || l < 0.3 * hl * s || l > 1.2 * hl * s || w < 0.5 * hw * s || w > 0.8 * l {
                 continue;
             }
-            for (h, ri) in split_tool(img, r, ri, model, top, shape) {
+            let mut split = split_tool(img, r, ri, model, top, shape, false);
+            if split.is_empty() {
+                split = split_tool(img, r, ri, model, top, shape, true);
+            }
+            for (h, ri) in split {
                 // Pieces of one handle find it more than once.
                 let dup = handles
                     .iter()
@@ -814,6 +890,7 @@ fn classify(
         // The hooks, each fitted with the other handles masked (a hook
         // ends short of its neighbour's handle).
         let limits = HookLimits::of(&priors.tools);
+        let height = first.handle.1.height;
         for (k, &(h, ri)) in handles.iter().enumerate() {
             let others: Vec<WRect> = handles
                 .iter()
@@ -821,28 +898,143 @@ fn classify(
                 .filter(|&(j, _)| j != k)
                 .map(|(_, o)| o.0)
                 .collect();
-            let height = first.handle.1.height;
             if let Some(t) = tool_seen(img, model, top, height, limits, h, &others) {
                 seen.push(ToolSeen { region: ri, ..t });
             }
         }
+        // Each of the scene's tools tried at each seen handle, the other
+        // handles masked; then again with the other tools' hooks as first
+        // named masked too (a neighbour's hook that points at this handle
+        // is not this tool's).
+        let measured = |t: &ToolSeen| t.measured.map_or(t.handle_rect, |h| h.rect);
+        let mut hooks: Vec<WRect> = seen.iter().map(measured).collect();
+        for _ in 0..2 {
+            for k in 0..seen.len() {
+                let masks: Vec<WRect> = seen
+                    .iter()
+                    .zip(&hooks)
+                    .enumerate()
+                    .filter(|&(j, _)| j != k)
+                    .flat_map(|(_, (o, h))| [o.silhouette, *h])
+                    .collect();
+                let t = &seen[k];
+                let templates = priors
+                    .tools
+                    .iter()
+                    .map(|p| {
+                        let at = (t.silhouette, t.handle_rect);
+                        template((raw, img.0), model, (top, height), at, t.levels, p, &masks)
+                    })
+                    .collect();
+                seen[k].templates = templates;
+            }
+            names = assign(&seen, &priors.tools);
+            hooks = seen
+                .iter()
+                .zip(&names)
+                .map(|(t, n)| n.map_or(measured(t), |j| t.templates[j].hook))
+                .collect();
+        }
     }
-    let names = assign(&seen, &priors.tools);
     for (k, t) in seen.iter().enumerate() {
         let Some(ti) = names[k] else { continue };
         let p = &priors.tools[ti];
+        // The hook as measured where it agrees with the named tool's;
+        // otherwise (noise cut it short, or a neighbour's hook drew it on)
+        // the tool's hook placed at the measured handle.
+        let tpl = t.templates[ti];
+        let hook = match t.measured {
+            Some(h)
+                if h.hook.side == p.side
+                    && h.high_end == tpl.high_end
+                    && (h.hook.reach - p.hook.1.length).abs() <= HOOK_TOLERANCE
+                    && (h.hook.thickness - p.hook.1.width).abs() <= HOOK_TOLERANCE =>
+            {
+                h.rect.extent()
+            }
+            _ => tpl.hook.extent(),
+        };
         out.push(Detection {
             name: domain.name(p.name).to_string(),
             object: p.name,
             class: Class::Tool,
-            extent: union(t.handle, t.hook),
+            extent: union(t.handle, hook),
             z: t.z,
             corners: regions[t.region].corners(),
-            parts: vec![(p.handle.0, t.handle), (p.hook.0, t.hook)],
-            hook: Some(t.measure),
+            parts: vec![(p.handle.0, t.handle), (p.hook.0, hook)],
+            hook: t.measured.map(|h| h.hook),
         });
     }
     out
+}
+
+/// The tube's other wall, looked for beside the wall `e` (an extent on the
+/// plane of the walls' tops at `z`, running along the unit vector `u`
+/// given in world axes): the wall's box moved `apart` across it to either
+/// side, each scored on the image as a log-likelihood ratio against bare
+/// table (the wall's level from inside `e`, the table's from a band beside
+/// it) in one-pixel cells; the side that scores higher, if it scores above
+/// nothing.
+fn twin_wall(
+    img: &GrayImage,
+    model: &CameraModel,
+    z: f64,
+    e: Extent,
+    u: [f64; 2],
+    apart: f64,
+) -> Option<Extent> {
+    let m = 1.0 / model.pixels_per_metre(z);
+    let at = |p: [f64; 2]| sample(img, model.project([p[0], p[1], z]));
+    let across = [-u[1], u[0]];
+    let shift = |e: Extent, d: f64| Extent {
+        xmin: e.xmin + d * across[0],
+        xmax: e.xmax + d * across[0],
+        ymin: e.ymin + d * across[1],
+        ymax: e.ymax + d * across[1],
+    };
+    // One-pixel cells inside an extent, a pixel in from its sides.
+    let cells = |e: Extent| {
+        let (w, h) = (e.xmax - e.xmin - 2.0 * m, e.ymax - e.ymin - 2.0 * m);
+        let (nx, ny) = (
+            ((w / m).round() as usize).max(1),
+            ((h / m).round() as usize).max(1),
+        );
+        let mut out = Vec::with_capacity(nx * ny);
+        for i in 0..nx {
+            for j in 0..ny {
+                out.push([
+                    e.xmin + m + w * (i as f64 + 0.5) / nx as f64,
+                    e.ymin + m + h * (j as f64 + 0.5) / ny as f64,
+                ]);
+            }
+        }
+        out
+    };
+    let fg = median(cells(e).into_iter().map(at).collect());
+    let band = 3.0 * m;
+    let beside: Vec<f64> = [-1.0, 1.0]
+        .iter()
+        .flat_map(|&d| {
+            let half =
+                ((e.xmax - e.xmin) * across[0].abs() + (e.ymax - e.ymin) * across[1].abs()) / 2.0;
+            cells(shift(e, d * (half + band)))
+        })
+        .map(at)
+        .collect();
+    let bg = median(beside);
+    if (fg - bg).abs() < 10.0 {
+        return None;
+    }
+    let score = |e: Extent| {
+        cells(e)
+            .into_iter()
+            .map(|p| ((at(p) - bg) / (fg - bg)).clamp(-1.0, 2.0) - 0.5)
+            .sum::<f64>()
+    };
+    let (a, b) = (shift(e, apart), shift(e, -apart));
+    let (sa, sb) = (score(a), score(b));
+    let (twin, best) = if sa >= sb { (a, sa) } else { (b, sb) };
+    (best > 0.0).then_some(twin)
 }
 
 /// A rectangle in a world plane: `s` along the unit vector `u`, `t` along
@@ -905,12 +1097,24 @@ impl WRect {
         e
     }
 
+    /// The silhouette on the plane at `top` of a box whose footprint this
+    /// is and whose bottom is at `bottom`: the inverse of
+    /// [`WRect::footprint`].
+    fn silhouette(&self, model: &CameraModel, top: f64, bottom: f64) -> WRect {
+        self.near_sides_scaled(model, (model.centre[2] - top) / (model.centre[2] - bottom))
+    }
+
     /// The footprint of a box whose silhouette this is (back-projected on
     /// its top plane at `top`) and whose bottom is at `bottom`: a side face
     /// the camera looks at shows below the top edge, so that side of the
     /// silhouette is the bottom edge and moves toward the box.
     fn footprint(&self, model: &CameraModel, top: f64, bottom: f64) -> WRect {
-        let k = (model.centre[2] - bottom) / (model.centre[2] - top);
+        self.near_sides_scaled(model, (model.centre[2] - bottom) / (model.centre[2] - top))
+    }
+
+    /// Its sides that face the camera's nadir (the camera lies beyond
+    /// them) moved by the factor `k` about it.
+    fn near_sides_scaled(&self, model: &CameraModel, k: f64) -> WRect {
         let c = [model.centre[0], model.centre[1]];
         let (u, v) = (self.u, [-self.u[1], self.u[0]]);
         let (cs, ct) = (c[0] * u[0] + c[1] * u[1], c[0] * v[0] + c[1] * v[1]);
@@ -1057,8 +1261,11 @@ fn sample(img: &GrayImage, p: [f64; 2]) -> f64 {
         + (v(x0, y1) * (1.0 - fx) + v(x1, y1) * fx) * fy
 }
 
-/// Splits a tool's region into its handle and hook, in the world plane of
-/// its top at `z`; `height` is the tool's.
+/// Finds the handles in a tool candidate's region, in the world plane of
+/// its top at `z`: the direction along them is the one (of the region's
+/// axis and its hull's long edges, and with `sweep` every 2°) whose
+/// profile across is most concentrated; each strip of full bins across it
+/// is then fitted as a handle.
 fn split_tool(
     img: Views<'_>,
     r: &Region,
@@ -1066,6 +1273,7 @@ fn split_tool(
     model: &CameraModel,
     z: f64,
     shape: HandleShape,
+    sweep: bool,
 ) -> Vec<(WRect, usize)> {
     let m = 1.0 / model.pixels_per_metre(z);
     let pts: Vec<[f64; 2]> = r.pixels.iter().map(|&p| model.unproject(p, z)).collect();
@@ -1105,6 +1313,11 @@ fn split_tool(
             angles.push((b.y - a.y).atan2(b.x - a.x));
         }
     }
+    if sweep {
+        // Every direction in 2° steps: two tools whose regions merged may
+        // have no hull edge along their handles.
+        angles.extend((0..90).map(|k| f64::from(k) * 2f64.to_radians()));
+    }
     let dir = |a: f64| [a.cos(), a.sin()];
     let mut best = (0usize, angles[0]);
     for &a in &angles {
@@ -1113,7 +1326,8 @@ fn split_tool(
             best = (sc, a);
         }
     }
-    // Refine it on the handle's strip alone: its principal axis.
+    // Refine it on the handle's strip alone: its principal axis, while that
+    // makes the profile more concentrated.
     let mut u = dir(best.1);
     for _ in 0..3 {
         let (bins, t0) = profile(u);
@@ -1134,11 +1348,17 @@ fn split_tool(
         let Some(axis) = principal_axis(&strip) else {
             break;
         };
-        u = if axis[0] * u[0] + axis[1] * u[1] < 0.0 {
+        let turned = if axis[0] * u[0] + axis[1] * u[1] < 0.0 {
             [-axis[0], -axis[1]]
         } else {
             axis
         };
+        if score(turned) < score(u) {
+            // Less concentrated: the strip held more than one handle (two
+            // tools' regions merged), and its axis is neither's.
+            break;
+        }
+        u = turned;
     }
     // Every strip of bins at least half the fullest one is a handle (two
     // tools whose regions merged give two).
@@ -1201,11 +1421,33 @@ fn tool_seen(
     seen: WRect,
     others: &[WRect],
 ) -> Option<ToolSeen> {
-    let (u, v) = (seen.u, [-seen.u[1], seen.u[0]]);
     let handle = seen.footprint(model, z, z - height);
     // The hook: fitted on the image beside the handle's ends, not read off
     // the region (noise often cuts a thin hook off its handle's region).
-    let fit = fit_hook(img.0, model, z, seen, limits, others)?;
+    let (levels, fit) = fit_hook(img.0, model, z, seen, limits, others)?;
+    Some(ToolSeen {
+        region: 0,
+        handle: handle.extent(),
+        measured: fit.map(|fit| measure_hook(img, model, (z, height), (seen, handle), fit)),
+        templates: vec![],
+        silhouette: seen,
+        handle_rect: handle,
+        levels,
+        z,
+    })
+}
+
+/// The hook fitted beside a seen handle (`seen`, its silhouette on the
+/// plane of its top at `z`, and `handle`, its footprint; `height` the
+/// tool's), its sides moved onto the image's edges, as a footprint.
+fn measure_hook(
+    img: Views<'_>,
+    model: &CameraModel,
+    (z, height): (f64, f64),
+    (seen, handle): (WRect, WRect),
+    fit: HookFit,
+) -> Measured {
+    let (u, v) = (seen.u, [-seen.u[1], seen.u[0]]);
     let handle_low = fit.side_high;
     let hook_r = WRect {
         u,
@@ -1255,17 +1497,112 @@ fn tool_seen(
     } else {
         -1
     };
-    Some(ToolSeen {
-        region: 0,
-        handle: handle.extent(),
-        hook: hook_r.extent(),
-        measure: Hook {
+    Measured {
+        rect: hook_r,
+        hook: Hook {
             reach: hook_r.t[1] - hook_r.t[0],
             thickness: hook_r.s[1] - hook_r.s[0],
             side,
         },
-        z,
-    })
+        high_end: back > 0.0,
+    }
+}
+
+/// The scene's tool `p` tried at a seen handle (`seen`, its silhouette on
+/// the plane of its top at `z`, and `handle`, its footprint; `height` the
+/// tool's): its hook's footprint placed at each end of the handle on the
+/// side the tool's definition gives, and scored on the raw image (whose
+/// noise is white) as a log-likelihood ratio against bare table (`levels`:
+/// the tool's intensity and the table's). The score is summed over the
+/// hook's silhouette outside the handle's, in one-pixel cells: a cell of a
+/// mask (other tools' handles and hooks) counts as table, and a cell far
+/// brighter than the table on the smoothed image (a taller object hiding
+/// the hook) as nothing. The hook is tried at each end, slid up to
+/// [`SLIDE`] pixels along the handle; the best is kept.
+fn template(
+    (raw, smooth): (&GrayImage, &GrayImage),
+    model: &CameraModel,
+    (z, height): (f64, f64),
+    (seen, handle): (WRect, WRect),
+    [fg, bg]: [f64; 2],
+    p: &ToolPrior,
+    masks: &[WRect],
+) -> Template {
+    let m = 1.0 / model.pixels_per_metre(z);
+    let (u, v) = (seen.u, [-seen.u[1], seen.u[0]]);
+    let (reach, thick) = (p.hook.1.length, p.hook.1.width);
+    let mut best: Option<Template> = None;
+    for high_end in [false, true] {
+        let s = if high_end {
+            [handle.s[1] - p.offset - thick, handle.s[1] - p.offset]
+        } else {
+            [handle.s[0] + p.offset, handle.s[0] + p.offset + thick]
+        };
+        // Looking toward the hook's end, right of the handle is low `t`
+        // at the high end and high `t` at the low end.
+        let out_high = (if high_end { -1 } else { 1 }) * i32::from(p.side) > 0;
+        let t = if out_high {
+            [handle.t[1], handle.t[1] + reach]
+        } else {
+            [handle.t[0] - reach, handle.t[0]]
+        };
+        let mut sil = WRect { u, s, t }.silhouette(model, z, z - height);
+        if out_high {
+            sil.t[0] = sil.t[0].max(seen.t[1]);
+        } else {
+            sil.t[1] = sil.t[1].min(seen.t[0]);
+        }
+        let cells = |a: [f64; 2]| (((a[1] - a[0]) / m).round() as usize).max(1);
+        let (ns, nt) = (cells(sil.s), cells(sil.t));
+        let (ps, pt) = (
+            (sil.s[1] - sil.s[0]) / ns as f64,
+            (sil.t[1] - sil.t[0]) / nt as f64,
+        );
+        let weight = ps.max(0.0) * pt.max(0.0) / (m * m);
+        // Rows of cells across the hook, from SLIDE rows before it to
+        // SLIDE after: the hook slid k rows is the sum of ns of them (its
+        // end is measured to a pixel or two).
+        let slide = SLIDE as usize;
+        let rows: Vec<f64> = (0..ns + 2 * slide)
+            .map(|i| {
+                let a = sil.s[0] + ps * (i as f64 + 0.5 - slide as f64);
+                (0..nt)
+                    .map(|j| {
+                        let b = sil.t[0] + pt * (j as f64 + 0.5);
+                        let q = [a * u[0] + b * v[0], a * u[1] + b * v[1]];
+                        if masks.iter().any(|o| o.holds(q, m)) {
+                            return -0.5 * weight;
+                        }
+                        let at = model.project([q[0], q[1], z]);
+                        let level = |x: f64| (x - bg) / (fg - bg);
+                        // Far brighter than the table on the smoothed
+                        // image: an object in front (the taller cube)
+                        // hides it, and it tells nothing.
+                        if level(sample(smooth, at)) < OCCLUDED {
+                            return 0.0;
+                        }
+                        weight * (level(sample(raw, at)) - 0.5)
+                    })
+                    .sum()
+            })
+            .collect();
+        for k in 0..=2 * slide {
+            let score: f64 = rows[k..k + ns].iter().sum();
+            if best.is_none_or(|b| score > b.score) {
+                let d = ps * (k as f64 - slide as f64);
+                best = Some(Template {
+                    score,
+                    high_end,
+                    hook: WRect {
+                        u,
+                        s: [s[0] + d, s[1] + d],
+                        t,
+                    },
+                });
+            }
+        }
+    }
+    best.expect("two ends tried")
 }
 
 /// Fits a handle's silhouette on the smoothed image from a rough one
@@ -1273,7 +1610,8 @@ fn tool_seen(
 /// centre to where the profile across it, averaged along it, has the
 /// sharpest two edges; its sides, at those edges' gradient peaks; its ends,
 /// by following the strip's darkness (between the table's level beside it
-/// and the tool's inside it) along its axis until a gap of three pixels.
+/// and the tool's inside it) along its axis to where its sum less a half
+/// peaks (eight lighter pixels in a row end the search).
 /// `None` when no strip of about the handle's width is found.
 fn fit_handle(
     img: &GrayImage,
@@ -1347,7 +1685,7 @@ fn fit_handle(
         x + y
     };
     let mut best = (score(0.0), 0.0);
-    for (step, n) in [(0.25f64, 6), (0.05, 5)] {
+    for (step, n) in [(1.0f64, 4), (0.25, 3), (0.05, 5)] {
         let base = best.1;
         for k in -n..=n {
             let a = base + f64::from(k) * step.to_radians();
@@ -1384,25 +1722,28 @@ fn fit_handle(
     }
     let dark = |s: f64| {
         let mut x = 0.0;
-        for k in 0..3 {
-            x += at(u, s, ta + (tb - ta) * (0.3 + 0.2 * f64::from(k)));
+        for k in 0..5 {
+            x += at(u, s, ta + (tb - ta) * (0.2 + 0.15 * f64::from(k)));
         }
-        (x / 3.0 - bg) / (fg - bg)
+        (x / 5.0 - bg) / (fg - bg)
     };
+    // Out from the centre to where the summed darkness less a half peaks:
+    // a few pixels that noise lightens inside the handle do not end it,
+    // eight in a row do.
     let walk = |dir: f64| {
-        let mut last = cs;
+        let (mut cum, mut best, mut last) = (0.0, 0.0, cs);
         let mut gap = 0;
         let mut k = 1.0;
-        while k * m < 1.5 * shape.length {
+        while k * m < shape.length {
             let s = cs + dir * k * m;
-            if dark(s) > 0.5 {
-                last = s;
-                gap = 0;
-            } else {
-                gap += 1;
-                if gap >= 3 {
-                    break;
-                }
+            let d = dark(s).clamp(-1.0, 2.0);
+            cum += d - 0.5;
+            if cum > best {
+                (best, last) = (cum, s);
+            }
+            gap = if d > 0.5 { 0 } else { gap + 1 };
+            if gap >= 8 {
+                break;
             }
             k += 1.0;
         }
@@ -1477,8 +1818,9 @@ fn median(mut xs: Vec<f64>) -> f64 {
 /// than table), crosses no [`GAP`] columns more table than tool in a row,
 /// and holds the highest sum (a column more table than tool counting
 /// thrice). The windows reach a little beyond the longest hook of the
-/// scene; the cells of `others` (the other handles) count as table. `None`
-/// when no window holds a hook two pixels long.
+/// scene; the cells of `others` (the other handles) count as table. With
+/// it, the tool's level and the table's; `None` when they do not differ,
+/// and no fit when no window holds a hook two pixels long.
 fn fit_hook(
     img: &GrayImage,
     model: &CameraModel,
@@ -1486,7 +1828,7 @@ fn fit_hook(
     h: WRect,
     lim: HookLimits,
     others: &[WRect],
-) -> Option<HookFit> {
+) -> Option<([f64; 2], Option<HookFit>)> {
     let m = 1.0 / model.pixels_per_metre(z);
     let (u, v) = (h.u, [-h.u[1], h.u[0]]);
     let at = |s: f64, t: f64| {
@@ -1588,8 +1930,21 @@ fn fit_hook(
             }
         }
     }
-    best
+    Some(([fg, bg], best))
 }
+
+/// A template's cell darker than this (0 the table's level, 1 the tool's;
+/// negative is brighter than the table) is hidden by a brighter object.
+const OCCLUDED: f64 = -0.6;
+
+/// How far (pixels) a tool's hook is slid along its handle's measured end
+/// to meet the image.
+const SLIDE: u32 = 3;
+
+/// How far (metres) a measured hook's reach or thickness may lie from the
+/// named tool's before the tool's own hook, placed at the measured handle,
+/// stands for it.
+const HOOK_TOLERANCE: f64 = 0.006;
 
 /// How many columns more table than tool end a hook.
 const GAP: usize = 3;
@@ -1618,24 +1973,17 @@ fn principal_axis(points: &[[f64; 2]]) -> Option<[f64; 2]> {
 /// The best overall assignment of seen tools to the scene's tools (each
 /// used at most once): `names[k]` is the prior of seen tool `k`.
 fn assign(seen: &[ToolSeen], tools: &[ToolPrior]) -> Vec<Option<usize>> {
-    // A hook measured far from every tool's (most of it lost in noise)
-    // names nothing: naming it would push the others off their names. A
-    // thin one still names (a cube in front of it hides part of it).
-    let reach =
-        |f: fn(f64, f64) -> f64, init: f64| tools.iter().map(|p| p.hook.1.length).fold(init, f);
-    let thick =
-        |f: fn(f64, f64) -> f64, init: f64| tools.iter().map(|p| p.hook.1.width).fold(init, f);
-    let (rmin, rmax) = (reach(f64::min, f64::INFINITY), reach(f64::max, 0.0));
-    let tmax = thick(f64::max, 0.0);
-    let cost = |t: &ToolSeen, p: &ToolPrior| {
-        let m = t.measure;
-        if m.reach < 0.6 * rmin || m.reach > 1.4 * rmax || m.thickness > 1.6 * tmax {
+    // Each seen tool's templates are log-likelihood ratios: naming one
+    // costs what its template falls short of the seen tool's best. A
+    // template that the image does not bear out (more table than tool)
+    // names nothing.
+    let cost = |t: &ToolSeen, j: usize| {
+        let sc = t.templates[j].score;
+        if sc <= 0.0 {
             return f64::INFINITY;
         }
-        let side = if t.measure.side == p.side { 0.0 } else { 50.0 };
-        let dr = (t.measure.reach - p.hook.1.length) / 0.005;
-        let dt = (t.measure.thickness - p.hook.1.width) / 0.003;
-        side + dr * dr + dt * dt
+        let best = t.templates.iter().map(|x| x.score).fold(sc, f64::max);
+        best - sc
     };
     const UNNAMED: f64 = 400.0;
     let (n, m) = (seen.len(), tools.len());
@@ -1655,12 +2003,12 @@ fn assign(seen: &[ToolSeen], tools: &[ToolPrior]) -> Vec<Option<usize>> {
                     dp[k + 1][mask] = base + UNNAMED;
                     choice[k + 1][mask] = Some((mask, None));
                 }
-                for (j, p) in tools.iter().enumerate() {
+                for j in 0..m {
                     if mask & (1 << j) != 0 {
                         continue;
                     }
                     let nm = mask | (1 << j);
-                    let c = base + cost(&seen[k], p);
+                    let c = base + cost(&seen[k], j);
                     if c < dp[k + 1][nm] {
                         dp[k + 1][nm] = c;
                         choice[k + 1][nm] = Some((mask, Some(j)));
@@ -1687,7 +2035,8 @@ fn assign(seen: &[ToolSeen], tools: &[ToolPrior]) -> Vec<Option<usize>> {
             .map(|t| {
                 let j = (0..m)
                     .filter(|&j| !used[j])
-                    .min_by(|&a, &b| cost(t, &tools[a]).total_cmp(&cost(t, &tools[b])))?;
+                    .filter(|&j| cost(t, j).is_finite())
+                    .min_by(|&a, &b| cost(t, a).total_cmp(&cost(t, b)))?;
                 used[j] = true;
                 Some(j)
             })

@@ -175,18 +175,20 @@ fn a_noiseless_view_is_perceived_within_a_pixel() {
 }
 
 #[test]
-fn noisy_views_name_nearly_every_object_right() {
+fn noisy_views_name_every_object_right() {
     let d = domain();
     let s = scene(&d, 0.21);
     let (mut right, mut total, mut sum) = (0usize, 0usize, 0.0);
     for seed in 0..20 {
         let (_, p) = view(&d, &s, seed);
         let p = p.expect("perceived");
-        for (_name, max, mean) in errors(&d, &s, &p) {
+        for (name, max, mean) in errors(&d, &s, &p) {
             total += 1;
             if max < 0.015 {
                 right += 1;
                 sum += mean;
+            } else {
+                eprintln!("seed {seed}: {name} {:.1} mm off", max * 1e3);
             }
         }
     }
@@ -196,8 +198,12 @@ fn noisy_views_name_nearly_every_object_right() {
         "σ 0.21, 20 views: {right} of {total} found and named right, mean error {:.2} mm",
         mean * 1e3
     );
-    // Measured: 455 of 460 (98.9 %), mean 0.98 mm.
-    assert!(rate >= 0.985, "{right} of {total} found and named right");
+    // Measured: 460 of 460, mean 0.97 mm (455 before tools were named by
+    // their templates).
+    assert_eq!(
+        right, total,
+        "{right} of {total} found and named right ({rate})"
+    );
     assert!(mean <= 0.0015, "mean error {:.2} mm", mean * 1e3);
 }
 
@@ -302,7 +308,7 @@ fn the_cube_is_found_at_each_of_its_four_places() {
             "noisy {at:?}: the cube is {:.1} mm off",
             cube.1 * 1e3
         );
-        assert!(missing.len() <= 4, "noisy {at:?}: missed {missing:?}");
+        assert!(missing.is_empty(), "noisy {at:?}: missed {missing:?}");
         assert!(mean <= 0.005, "{at:?}: mean {:.2} mm", mean * 1e3);
     }
 }
@@ -381,8 +387,8 @@ fn a_hook_touching_the_cube_comes_apart_from_it() {
     let mean = assert_named(&d, &s, &p, &[], "touching, noiseless");
     assert!(mean <= 0.0015, "mean {:.2} mm", mean * 1e3);
     // Under σ = 0.21 the thin hook beside the bright cube is not always
-    // measured well enough to be named (an unnamed tool is not reported),
-    // but the cube always comes apart from it.
+    // seen well enough to be named (an unnamed tool is not reported), but
+    // the cube always comes apart from it.
     let s = place(0.21);
     let t = truth(&d, &s);
     let handle = t[&d.symbols.get("hook_n3_handle").expect("part")];
@@ -419,11 +425,11 @@ fn a_hook_touching_the_cube_comes_apart_from_it() {
         handles += usize::from(near);
     }
     eprintln!("touching, σ 0.21: hook_n3's handle found in {handles} of 6 views");
-    // Measured: 3 of 6 (a known weakness: the taller cube hides most of
-    // the 5-pixel hook behind it, and what shows is often lost under
-    // σ = 0.21).
+    // Measured: 5 of 6 (3 before tools were named by their templates,
+    // which count the cells the taller cube hides as nothing: it hides
+    // most of the 5-pixel hook behind it).
     assert!(
-        handles >= 3,
+        handles >= 5,
         "hook_n3's handle found in {handles} of 6 views"
     );
 }
@@ -447,5 +453,30 @@ fn hooks_lost_in_regions_are_fitted_on_the_image() {
         let p = p.expect("perceived");
         let mean = assert_named(&d, &s, &p, &[], &format!("bench view {k}"));
         assert!(mean <= 0.002, "view {k}: mean {:.2} mm", mean * 1e3);
+    }
+}
+
+/// Views of the bench in which the pipeline before templates failed: two
+/// narrow hooks of near reach swapped, one measured short (11, 19, 85); a
+/// hook measured on the wrong side or short (14, 56); two tools whose
+/// regions merged with the handles' direction off by 3° (48); a region
+/// too broken to fit its handle's end or hook (28, 59, 82, 98); a tube
+/// wall cut short or lost (28, 43, 71, 92); and a view of another seed
+/// where a handle measured 7 mm long moved its hook off the image's
+/// (20083). Every object is found and named right now.
+#[test]
+fn tools_are_named_by_their_templates_and_walls_by_their_twins() {
+    let d = domain();
+    let views = [11, 14, 19, 28, 43, 48, 56, 59, 71, 82, 85, 92, 98, 20083];
+    for k in views {
+        let (s, seed) = if k < 1000 {
+            (bench_view(&d, k), 1000 + k)
+        } else {
+            (bench_view(&d, k - 20000), k)
+        };
+        let (_, p) = view(&d, &s, seed);
+        let p = p.expect("perceived");
+        let mean = assert_named(&d, &s, &p, &[], &format!("view of seed {seed}"));
+        assert!(mean <= 0.002, "seed {seed}: mean {:.2} mm", mean * 1e3);
     }
 }
