@@ -3,7 +3,7 @@
 //! learned hypothesis then evaluated on held-out scenes it never saw.
 //!
 //! ```text
-//! cargo run --release -p faber-bench --bin learn_study -- --seeds 100 [--held-out 100] [--first 0] [--domain DIR] [--labels clear|majority] [--experiments carry|paper] [--json]
+//! cargo run --release -p faber-bench --bin learn_study -- --seeds 100 [--held-out 100] [--first 0] [--domain DIR] [--labels clear|majority] [--experiments carry|paper] [--places cover|random] [--json]
 //! ```
 //!
 //! For each seed `first .. first + seeds`: the learning task runs as `faber
@@ -27,7 +27,7 @@ use faber_compiler::SourceMap;
 use faber_compiler::ir::{self, Domain, Medium};
 use faber_driver::FsLoader;
 use faber_learn::eval;
-use faber_learn::run::{Labels, Policy, Worlds, learn_with};
+use faber_learn::run::{Labels, Places, Policy, Worlds, learn_with};
 use faber_sim::worlds::SimWorlds;
 use serde::Serialize;
 use std::path::{Path, PathBuf};
@@ -133,9 +133,16 @@ fn parse_args() -> Result<Args, String> {
                     other => return Err(format!("--experiments is carry or paper, not {other}")),
                 }
             }
+            "--places" => {
+                a.policy.places = match value("--places")?.as_str() {
+                    "cover" => Places::Cover,
+                    "random" => Places::Random,
+                    other => return Err(format!("--places is cover or random, not {other}")),
+                }
+            }
             "-h" | "--help" => {
                 return Err(
-                    "usage: learn_study [--seeds N] [--first S] [--held-out M] [--domain DIR] [--labels clear|majority] [--experiments carry|paper] [--json]"
+                    "usage: learn_study [--seeds N] [--first S] [--held-out M] [--domain DIR] [--labels clear|majority] [--experiments carry|paper] [--places cover|random] [--json]"
                         .into(),
                 );
             }

@@ -7,7 +7,9 @@ use super::Exit;
 use clap::Parser;
 use faber_compiler::ir::{self, Domain, Hypothesis, Label, Medium};
 use faber_driver::{FsLoader, write_atomic};
-use faber_learn::run::{Checkpoint, Event, Labels, Learned, Policy, TrialRecord, learn_with};
+use faber_learn::run::{
+    Checkpoint, Event, Labels, Learned, Places, Policy, TrialRecord, learn_with,
+};
 use faber_sim::worlds::SimWorlds;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -61,6 +63,12 @@ pub struct Args {
     /// between) or `majority` (negative below 50 %).
     #[arg(long, value_name = "clear|majority", default_value = "clear")]
     pub labels: String,
+    /// Where the cube goes after a success: `cover` (where no positive has
+    /// been seen yet, the nearest such: one generalisation tested at a
+    /// time; faber's) or `random` (another place drawn at random, as in the
+    /// paper).
+    #[arg(long, value_name = "cover|random", default_value = "cover")]
+    pub places: String,
     /// Print the table as JSON lines, one object per trial.
     #[arg(long)]
     pub json: bool,
@@ -349,6 +357,15 @@ fn go(args: &Args) -> Result<Exit, Exit> {
             )));
         }
     };
+    let places = match args.places.as_str() {
+        "cover" => Places::Cover,
+        "random" => Places::Random,
+        other => {
+            return Err(super::usage(format!(
+                "--places is `cover` or `random`, not `{other}`"
+            )));
+        }
+    };
     let learned = learn_with(
         &d,
         0,
@@ -356,7 +373,11 @@ fn go(args: &Args) -> Result<Exit, Exit> {
         args.seed,
         from.as_ref(),
         resume.as_ref(),
-        Policy { carry, labels },
+        Policy {
+            carry,
+            labels,
+            places,
+        },
         &mut on_trial,
         &mut progress,
     )

@@ -194,19 +194,28 @@ pub fn evaluate(
     seed: u64,
     progress: &(dyn Fn(&EvalRun) + Sync),
 ) -> Result<Vec<EvalRun>, LearnError> {
+    use rayon::prelude::*;
     let mut bg = Background::new(domain)?;
-    // The choices first (the engine is not shared between threads), then
-    // the physics in parallel.
+    // The robot's look at each situation (physics and perception) in
+    // parallel, then the choices (the engine is not shared between
+    // threads), then the attempts' physics in parallel.
+    let looks: Vec<_> = (1..=runs)
+        .into_par_iter()
+        .map(|r| {
+            let (place, offered) = situation(design, seed, r);
+            let (_, x, y) = design.places[place];
+            let scene = run::trial_scene(&design.scene, design.cube, (x, y), &offered);
+            let mut look = worlds.backend(medium);
+            let seen = look
+                .reset(&scene, mix(seed, u64::from(r), 3))
+                .and_then(|()| look.observe());
+            (r, place, offered, scene, seen)
+        })
+        .collect();
     let mut chosen = vec![];
     let mut out: Vec<Option<EvalRun>> = vec![];
-    for r in 1..=runs {
-        let (place, offered) = situation(design, seed, r);
-        let (p, x, y) = design.places[place];
-        let scene = run::trial_scene(&design.scene, design.cube, (x, y), &offered);
-        let mut look = worlds.backend(medium);
-        let seen = look
-            .reset(&scene, mix(seed, u64::from(r), 3))
-            .and_then(|()| look.observe());
+    for (r, place, offered, scene, seen) in looks {
+        let (p, _, _) = design.places[place];
         let hyp = match &seen {
             Ok(state) => experiment::carry(&mut bg, hypothesis, design.cube, state, 0)?.0,
             Err(_) => hypothesis.clone(),
@@ -238,7 +247,6 @@ pub fn evaluate(
             }
         }
     }
-    use rayon::prelude::*;
     let done: Vec<(usize, EvalRun)> = chosen
         .into_par_iter()
         .map(|(i, d, hyp, mut record)| {

@@ -24,8 +24,10 @@
 //!    LGG; hg is then the negative-based reduction of hs against every
 //!    negative so far (so hg stays more general than hs and excludes every
 //!    negative it can).
-//! 6. After a success the cube moves to another place (drawn with the
-//!    trial's seed), after a failure it stays. A medium ends after
+//! 6. After a success the cube moves to another place ([`Places`]: by
+//!    default where no positive has been seen yet, the nearest such, so
+//!    that the next trial tests one generalisation; or drawn with the
+//!    trial's seed, as in the paper), after a failure it stays. A medium ends after
 //!    `consecutive` successes in a row, or after `trials` trials.
 //!
 //! Everything random is drawn from the run's seed and the trial's number,
@@ -100,8 +102,8 @@ pub struct Checkpoint {
     /// The run's seed.
     pub seed: u64,
     /// How the run chose experiments and labelled trials; a checkpoint
-    /// written before this was recorded reads as [`Policy::default`].
-    #[serde(default)]
+    /// written before this was recorded reads as [`Policy::legacy`].
+    #[serde(default = "Policy::legacy")]
     pub policy: Policy,
     /// Every trial so far.
     pub trials: Vec<TrialRecord>,
@@ -499,17 +501,29 @@ pub struct Policy {
     pub carry: bool,
     /// How a repeated trial is labelled.
     pub labels: Labels,
+    /// Where the cube goes after a success; a policy recorded before this
+    /// was reads as [`Places::Random`], which every run then used.
+    #[serde(default = "Places::random")]
+    pub places: Places,
 }
 
 impl std::fmt::Display for Policy {
-    /// As the command line's options: `--experiments carry --labels clear`.
+    /// As the command line's options:
+    /// `--experiments carry --labels clear --places cover`.
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         let experiments = if self.carry { "carry" } else { "paper" };
         let labels = match self.labels {
             Labels::Clear => "clear",
             Labels::Majority => "majority",
         };
-        write!(f, "--experiments {experiments} --labels {labels}")
+        let places = match self.places {
+            Places::Cover => "cover",
+            Places::Random => "random",
+        };
+        write!(
+            f,
+            "--experiments {experiments} --labels {labels} --places {places}"
+        )
     }
 }
 
@@ -518,8 +532,80 @@ impl Default for Policy {
         Policy {
             carry: true,
             labels: Labels::Clear,
+            places: Places::Cover,
         }
     }
+}
+
+impl Policy {
+    /// The policy of a checkpoint written before policies were recorded:
+    /// the default's experiments and labels, with the cube's places drawn
+    /// at random (the only choice then).
+    pub fn legacy() -> Policy {
+        Policy {
+            places: Places::Random,
+            ..Policy::default()
+        }
+    }
+}
+
+/// Where the cube goes after a success (the experiment's situation: which
+/// generalisation the next trial tests).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Places {
+    /// Another place drawn with the trial's seed (the paper's).
+    Random,
+    /// A place where no positive has been seen yet, the nearest such to
+    /// those where positives were seen (so that it differs from them in as
+    /// little as it can: one generalisation tested at a time; ties drawn
+    /// with the trial's seed); once every place has its positive, another
+    /// drawn at random. A success where a positive was already seen can
+    /// teach hs nothing new (its bottom clause holds the same constants),
+    /// so this puts each trial where a success generalises.
+    Cover,
+}
+
+impl Places {
+    /// [`Places::Random`], for serde's default.
+    pub fn random() -> Places {
+        Places::Random
+    }
+}
+
+/// The cube's next place after a success at `place`, under `places`:
+/// `centres` are the places' centres, `seen` whether a positive has been
+/// seen at each, `draw` a seeded number.
+pub fn next_place(
+    places: Places,
+    place: usize,
+    centres: &[(f64, f64)],
+    seen: &[bool],
+    draw: u64,
+) -> usize {
+    let k = centres.len();
+    if k < 2 {
+        return place;
+    }
+    let random = (place + 1 + (draw % (k as u64 - 1)) as usize) % k;
+    if places == Places::Random {
+        return random;
+    }
+    let near = |i: usize| {
+        (0..k)
+            .filter(|&j| seen[j] || j == place)
+            .map(|j| (centres[i].0 - centres[j].0).hypot(centres[i].1 - centres[j].1))
+            .fold(f64::INFINITY, f64::min)
+    };
+    let open: Vec<usize> = (0..k).filter(|&i| i != place && !seen[i]).collect();
+    let Some(best) = open.iter().map(|&i| near(i)).min_by(f64::total_cmp) else {
+        return random;
+    };
+    let ties: Vec<usize> = open
+        .into_iter()
+        .filter(|&i| near(i) <= best + 1e-9)
+        .collect();
+    ties[(draw % ties.len() as u64) as usize]
 }
 
 /// How a trial repeated with fresh noise is labelled from its success rate.
@@ -676,6 +762,21 @@ pub fn learn_with(
             })
             .unwrap_or(0)
     });
+    // Where positives have been seen: the demonstration's place and the
+    // places of the positives of a hypothesis learned before.
+    let centres: Vec<(f64, f64)> = setup.places.iter().map(|&(_, x, y)| (x, y)).collect();
+    let mut seen: Vec<bool> = setup
+        .places
+        .iter()
+        .map(|(p, _, _)| {
+            hyp.examples
+                .iter()
+                .any(|e| e.label == Label::Positive && e.place == Some(*p))
+        })
+        .collect();
+    if let Some(s) = seen.get_mut(place) {
+        *s = true;
+    }
     let mut negatives: Vec<Example> = hyp
         .examples
         .iter()
@@ -773,13 +874,16 @@ pub fn learn_with(
             if label == Some(Label::Positive) {
                 consecutive += 1;
                 failures = 0;
-                // Another place, drawn with the trial's seed.
+                // Another place (see `Places`), drawn with the trial's seed.
+                seen[place] = true;
                 let mut rng = SplitMix64::new(mix(seed, u64::from(trial), 2));
                 let k = setup.places.len();
-                if k > 1 {
-                    let step = 1 + rng.below(k as u64 - 1) as usize;
-                    place = (place + step) % k;
-                }
+                let draw = if k > 1 { rng.below(k as u64 - 1) } else { 0 };
+                let draw = match policy.places {
+                    Places::Random => draw,
+                    Places::Cover => rng.next_u64() ^ draw,
+                };
+                place = next_place(policy.places, place, &centres, &seen, draw);
             } else {
                 consecutive = 0;
                 failures += 1;

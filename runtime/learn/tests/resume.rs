@@ -2,7 +2,7 @@
 //! for another seed or policy is refused before any world is built: its
 //! replayed trials would have been chosen and labelled otherwise.
 
-use faber_learn::run::{Checkpoint, Labels, Policy, RunError, Worlds, learn_with};
+use faber_learn::run::{Checkpoint, Labels, Places, Policy, RunError, Worlds, learn_with};
 use faber_world::Backend;
 
 /// Worlds that must never be asked for: a refused resume builds none.
@@ -50,11 +50,12 @@ fn a_resume_with_another_policy_is_refused_naming_the_checkpoints() {
     let paper = Policy {
         carry: false,
         labels: Labels::Majority,
+        places: Places::Random,
     };
     let e = resume(&checkpoint(0, paper), 0, Policy::default()).expect_err("refused");
     assert!(
-        e.contains("--experiments paper --labels majority")
-            && e.contains("not --experiments carry --labels clear"),
+        e.contains("--experiments paper --labels majority --places random")
+            && e.contains("not --experiments carry --labels clear --places cover"),
         "{e}"
     );
 }
@@ -66,12 +67,13 @@ fn a_resume_with_another_seed_is_refused() {
 }
 
 #[test]
-fn the_policy_round_trips_and_an_older_checkpoint_reads_as_the_default() {
+fn the_policy_round_trips_and_an_older_checkpoint_reads_as_the_legacy_policy() {
     let c = checkpoint(
         5,
         Policy {
             carry: false,
             labels: Labels::Majority,
+            places: Places::Cover,
         },
     );
     let text = serde_json::to_string(&c).expect("serialises");
@@ -79,5 +81,11 @@ fn the_policy_round_trips_and_an_older_checkpoint_reads_as_the_default() {
     let back: Checkpoint = serde_json::from_str(&text).expect("reads back");
     assert_eq!(back, c);
     let old: Checkpoint = serde_json::from_str(r#"{"seed":5,"trials":[]}"#).expect("reads");
-    assert_eq!(old.policy, Policy::default());
+    assert_eq!(old.policy, Policy::legacy());
+    assert_eq!(old.policy.places, Places::Random);
+    // A policy recorded before `places` was: the cube's places were drawn.
+    let older: Checkpoint =
+        serde_json::from_str(r#"{"seed":5,"policy":{"carry":true,"labels":"clear"},"trials":[]}"#)
+            .expect("reads");
+    assert_eq!(older.policy, Policy::legacy());
 }
