@@ -20,7 +20,8 @@ use std::time::Instant;
     faber learn domains/tube_pull\n  \
     faber learn domains/tube_pull --seed 7 -o out/tool_pose.fab\n  \
     faber learn domains/tube_pull --seed 7 --resume\n  \
-    faber learn domains/tube_pull --from learned/tool_pose.fab -o learned/again.fab\n\n\
+    faber learn domains/tube_pull --from learned/tool_pose.fab -o learned/again.fab\n  \
+    faber learn domains/tube_pull --places random   # the paper's cube moves\n\n\
     Each trial prints one row: the trial, its medium (sim, or sim-gap: the\n\
     second simulated world that stands in for the real robot), the cube's\n\
     place, the tool, the label with the success rate over the repeats, and\n\
