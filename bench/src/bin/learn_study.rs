@@ -21,7 +21,8 @@
 //! (median, max) against the paper's 1 + 11 + 4 (the demonstration, the
 //! simulator, the real robot), the held-out success rate (mean, min;
 //! target ≥ 95 %) and the wall time per run (median). `--json` prints one
-//! JSON object per seed and the summary as a last line instead.
+//! JSON object per seed (with its learned hg and hs and its failed
+//! held-out runs) and the summary as a last line instead.
 
 use faber_compiler::SourceMap;
 use faber_compiler::ir::{self, Domain, Medium};
@@ -78,6 +79,10 @@ struct SeedRun {
     /// The learned hg and hs, as text.
     hg: String,
     hs: String,
+    /// The held-out runs that failed (no tool fitted, or the cube stayed
+    /// in): the place, the tools offered, the tool chosen, the pose and why
+    /// it stopped, for looking into a seed's rate.
+    held_out_failures: Vec<eval::EvalRun>,
 }
 
 struct Args {
@@ -296,6 +301,7 @@ fn main() -> ExitCode {
             eval_seconds,
             hg: text(&learned.hypothesis.hg),
             hs: text(&learned.hypothesis.hs),
+            held_out_failures: runs.iter().filter(|r| !r.success).cloned().collect(),
         };
         eprintln!(
             " {:.0} % of {scenes} ({eval_seconds:.1} s); trials {}; {}",
