@@ -634,7 +634,6 @@ fn box_corners(b: [f64; 4]) -> [[f64; 2]; 4] {
 /// A measured tool before naming.
 struct ToolSeen {
     region: usize,
-    handle: Extent,
     /// The hook as measured, when one was fitted beside the handle.
     measured: Option<Measured>,
     /// Each of the scene's tools tried at this handle (by prior index).
@@ -958,10 +957,10 @@ fn classify(
             name: domain.name(p.name).to_string(),
             object: p.name,
             class: Class::Tool,
-            extent: union(t.handle, hook),
+            extent: union(t.handle_rect.extent(), hook),
             z: t.z,
             corners: regions[t.region].corners(),
-            parts: vec![(p.handle.0, t.handle), (p.hook.0, hook)],
+            parts: vec![(p.handle.0, t.handle_rect.extent()), (p.hook.0, hook)],
             hook: t.measured.map(|h| h.hook),
         });
     }
@@ -1028,7 +1027,7 @@ fn twin_wall(
     let score = |e: Extent| {
         cells(e)
             .into_iter()
-            .map(|p| ((at(p) - bg) / (fg - bg)).clamp(-1.0, 2.0) - 0.5)
+            .map(|p| darkness(at(p), [fg, bg]).clamp(-1.0, 2.0) - 0.5)
             .sum::<f64>()
     };
     let (a, b) = (shift(e, apart), shift(e, -apart));
@@ -1427,7 +1426,6 @@ fn tool_seen(
     let (levels, fit) = fit_hook(img.0, model, z, seen, limits, others)?;
     Some(ToolSeen {
         region: 0,
-        handle: handle.extent(),
         measured: fit.map(|fit| measure_hook(img, model, (z, height), (seen, handle), fit)),
         templates: vec![],
         silhouette: seen,
@@ -1574,7 +1572,7 @@ fn template(
                             return -0.5 * weight;
                         }
                         let at = model.project([q[0], q[1], z]);
-                        let level = |x: f64| (x - bg) / (fg - bg);
+                        let level = |x: f64| darkness(x, [fg, bg]);
                         // Far brighter than the table on the smoothed
                         // image: an object in front (the taller cube)
                         // hides it, and it tells nothing.
@@ -1725,7 +1723,7 @@ fn fit_handle(
         for k in 0..5 {
             x += at(u, s, ta + (tb - ta) * (0.2 + 0.15 * f64::from(k)));
         }
-        (x / 5.0 - bg) / (fg - bg)
+        darkness(x / 5.0, [fg, bg])
     };
     // Out from the centre to where the summed darkness less a half peaks:
     // a few pixels that noise lightens inside the handle do not end it,
@@ -1763,8 +1761,6 @@ struct HookLimits {
     reach: f64,
     /// How far from the handle's end its far face may lie, at most.
     along: f64,
-    /// How far the shortest hook reaches.
-    short: f64,
 }
 
 impl HookLimits {
@@ -1773,17 +1769,14 @@ impl HookLimits {
         let mut out = HookLimits {
             reach: 0.0,
             along: 0.0,
-            short: f64::INFINITY,
         };
         for t in tools {
             out.reach = out.reach.max(t.hook.1.length);
             out.along = out.along.max(t.offset + t.hook.1.width);
-            out.short = out.short.min(t.hook.1.length);
         }
         HookLimits {
             reach: 1.1 * out.reach,
             along: 1.5 * out.along,
-            short: out.short,
         }
     }
 }
@@ -1799,6 +1792,12 @@ struct HookFit {
     far: f64,
     /// Its score (the summed darkness above half, in pixels).
     score: f64,
+}
+
+/// How dark an intensity `x` is between the table's level `bg` (0) and the
+/// tool's `fg` (1); the one scale every fit and template scores on.
+fn darkness(x: f64, [fg, bg]: [f64; 2]) -> f64 {
+    (x - bg) / (fg - bg)
 }
 
 /// The median of some numbers (0 when there are none).
@@ -1890,7 +1889,7 @@ fn fit_hook(
                 if x.is_nan() {
                     -0.5
                 } else {
-                    ((x - bg) / (fg - bg)).clamp(-1.0, 2.0) - 0.5
+                    darkness(x, [fg, bg]).clamp(-1.0, 2.0) - 0.5
                 }
             })
             .collect();
