@@ -121,21 +121,38 @@ fn a_hypothesis_that_needs_a_left_hook_among_right_hooks_finds_no_tool() {
         text(&o.stdout)
     );
     // The control: in the domain's own scene, which places left hooks too,
-    // the same hypothesis finds one.
+    // the same hypothesis finds one wherever a left hook can reach behind
+    // the cube (its left half); in the right half the solver places no
+    // left hook, and that too is "no tool fits", not a doomed plan.
     let o = faber(&[
         "eval",
         "tests/cli/inputs/eval/needs_left.fab",
         "tests/cli/inputs/eval/right_hooks.fab",
         "--runs",
-        "1",
+        "6",
         "--json",
     ]);
     let v = json(&o);
     assert_eq!(v["answer"], "evaluated", "{v}");
-    let tool = v["trials"][0]["tool"]
-        .as_str()
-        .unwrap_or_default()
-        .to_string();
     let left = ["hook_w2", "hook_w4", "hook_n2", "hook_n4", "hook_n5"];
-    assert!(left.contains(&tool.as_str()), "not a left hook: {v}");
+    let (mut found, mut none) = (0, 0);
+    for t in v["trials"].as_array().expect("trials") {
+        let place = t["place"].as_str().unwrap_or_default();
+        match t["tool"].as_str() {
+            Some(tool) => {
+                assert!(left.contains(&tool), "not a left hook: {t}");
+                assert!(
+                    place.starts_with("left"),
+                    "a left hook placed at {place}: {t}"
+                );
+                found += 1;
+            }
+            None => {
+                assert!(place.starts_with("right"), "no tool at {place}: {t}");
+                assert!(t["pose"].is_null(), "no plan may run: {t}");
+                none += 1;
+            }
+        }
+    }
+    assert!(found > 0 && none > 0, "both kinds of place drawn: {v}");
 }

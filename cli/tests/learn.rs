@@ -95,32 +95,60 @@ fn learning_converges_repeats_for_a_seed_and_resumes_to_the_same_end() {
         text(&fmt.stdout)
     );
 
-    // Cumulative learning: started from the learned file, the run only
-    // confirms it (examples added, hg and hs unchanged).
-    let c = a_dir.join("again.fab");
-    let again = faber(&[
-        "learn",
-        "domains/tube_pull",
-        "--seed",
-        "8",
-        "--from",
-        arg(&a),
-        "-o",
-        arg(&c),
-    ]);
-    assert!(
-        again.status.success(),
-        "the confirming run converges: {}\n{}",
-        again.status,
-        text(&again.stderr)
-    );
-    let diff = faber(&["diff", arg(&a), arg(&c)]);
-    let shown = text(&diff.stdout);
+    // Cumulative learning, started from the learned file. Every positive
+    // of seed 7 used a narrow hook, so its hs keeps `narrower(Hook,
+    // Handle)`; seed 8 offers a wide hook that works, and the run refines
+    // the file: hs only loses literals (a positive generalises), hg is
+    // unchanged. Started from that refined file, seed 9 only confirms it
+    // (examples added, hg and hs unchanged).
+    let from = |seed: &str, from: &Path, out: &Path| {
+        let o = faber(&[
+            "learn",
+            "domains/tube_pull",
+            "--seed",
+            seed,
+            "--from",
+            arg(from),
+            "-o",
+            arg(out),
+        ]);
+        assert!(
+            o.status.success(),
+            "the run from {} converges: {}\n{}",
+            from.display(),
+            o.status,
+            text(&o.stderr)
+        );
+        let diff = faber(&["diff", "--json", arg(from), arg(out)]);
+        serde_json::from_slice::<serde_json::Value>(&diff.stdout).expect("faber diff --json")
+    };
+    let c = a_dir.join("refined.fab");
+    let refined = from("8", &a, &c);
+    let shown = refined.to_string();
+    assert!(shown.contains("narrower"), "hs lost narrower: {shown}");
     assert!(shown.contains("examples"), "examples were added: {shown}");
+    let e = a_dir.join("again.fab");
+    let again = from("9", &c, &e);
+    let shown = again.to_string();
+    assert!(shown.contains("examples"), "examples were added: {shown}");
+    let plain = text(&faber(&["diff", arg(&c), arg(&e)]).stdout);
     assert!(
-        !shown.contains("hg") && !shown.contains("hs"),
-        "hg and hs are unchanged: {shown}"
+        !plain.contains("hg") && !plain.contains("hs"),
+        "hg and hs are unchanged: {plain}"
     );
+    let plain = text(&faber(&["diff", arg(&a), arg(&c)]).stdout);
+    assert!(
+        !plain.contains("hg") && plain.contains("hs:"),
+        "only hs changed: {plain}"
+    );
+    let added = plain
+        .lines()
+        .skip_while(|l| !l.trim_start().starts_with("hs:"))
+        .skip(1)
+        .take_while(|l| l.trim_start().starts_with(['+', '-']))
+        .filter(|l| l.trim_start().starts_with('+'))
+        .count();
+    assert_eq!(added, 0, "hs only loses literals: {plain}");
 
     // Killed after 2 trials, resumed, killed again after 5, resumed to the
     // end: the same file and log as the uninterrupted run.

@@ -5,17 +5,18 @@
 //! the task's places and `offer` tools drawn from its pool, both drawn
 //! with the run's seed. The tool and pose are chosen as a trial of the
 //! learner chooses them ([`experiment::carry`] with the first guess, then
-//! [`select::best_tool`]) and the plan is run once through a fresh backend
+//! [`run::choose_tool`]) and the plan is run once through a fresh backend
 //! ([`run::attempt`]); nothing is learned. A run where no offered tool
-//! qualifies is "no tool fits": it is not executed (no doomed plan), and it
-//! is counted apart from successes and failures.
+//! qualifies, or none that qualifies can be placed, is "no tool fits": it
+//! is not executed (no doomed plan), and it is counted apart from
+//! successes and failures.
 //!
 //! Rates come with a 95 % Wilson score interval ([`wilson`]), overall, per
 //! cube place and per tool. Everything random is drawn from the seed and
 //! the run's number, so a seed gives the same runs in any order.
 
 use crate::run::{self, RunError, Worlds};
-use crate::{Background, LearnError, ebl, experiment, select};
+use crate::{Background, LearnError, ebl, experiment};
 use faber_ir::ir::{Domain, Hypothesis, Medium, Scene, Shape, Symbol, Term};
 use faber_solve::rng::{SplitMix64, shuffle};
 use serde::{Deserialize, Serialize};
@@ -220,10 +221,19 @@ pub fn evaluate(
             Ok(state) => experiment::carry(&mut bg, hypothesis, design.cube, state, 0)?.0,
             Err(_) => hypothesis.clone(),
         };
-        let tool = select::best_tool(&mut bg, &hyp.hs, &hyp.hg, &offered)?;
+        let run_seed = mix(seed, u64::from(r), 100);
+        let tool = run::choose_tool(
+            &mut bg,
+            &hyp,
+            &offered,
+            &scene,
+            seen.as_ref().ok(),
+            design.cube,
+            run_seed,
+        )?;
         let record = EvalRun {
             run: r,
-            seed: mix(seed, u64::from(r), 100),
+            seed: run_seed,
             place: domain.name(p).to_string(),
             offered: offered
                 .iter()

@@ -6,7 +6,9 @@
 //! 1. The scene is the demonstration's, with the cube at the trial's place
 //!    and only the tools offered this trial (`offer` of the pool, drawn
 //!    with the trial's seed) left on the table.
-//! 2. The tool is chosen by structural similarity ([`crate::select`]).
+//! 2. The tool is chosen by structural similarity ([`crate::select`]):
+//!    the best of those the constraint solver can place in the state the
+//!    robot sees before it acts ([`choose_tool`]).
 //! 3. The planner plans the task's problem with only that tool on the
 //!    table (`pick_up` → `position_tool` → `pull`); the executive runs the
 //!    plan through a fresh backend, solving the `solve` pose from hg's
@@ -269,6 +271,77 @@ pub fn trial_domain(domain: &Domain, problem: usize, scene: Scene, tool: Symbol)
     d
 }
 
+/// A pose with less room than this (metres) to the nearest boundary of
+/// what it must satisfy is tight: a hook lowered into a gap of a
+/// millimetre or two beside the cube touches the wall about half the time
+/// (the arm sags, perception errs by a millimetre).
+pub const TIGHT: f64 = 0.002;
+
+/// How the learner's plans are executed with `seed`. The pull draws the
+/// held tool toward the robot along −y: only yaw 0 (the handle along y,
+/// its back end away from the robot) can pull, so the learner's
+/// experiments place tools at yaw 0 only.
+fn execute_options(seed: u64) -> faber_world::Options {
+    faber_world::Options {
+        seed,
+        solver: faber_solve::Options {
+            yaws: vec![0.0],
+            ..faber_solve::Options::default()
+        },
+    }
+}
+
+/// The tool of an experiment. Of the `offered` tools that qualify
+/// ([`select::ranked`]), those that the constraint solver can place for
+/// `cube` in `state` (what the robot saw before it acts, with the solver's
+/// `seed` and `scene`'s solids, as the plan's `solve` will); of those, a
+/// tool placed with room before a [`TIGHT`] one (a hook squeezed between
+/// the cube and a wall), then the most similar, then the one with the most
+/// room, then the first in `offered`'s order. A tool that no pose fits
+/// would only be picked up to be put back. With no state, the most
+/// similar. `None` when no offered tool qualifies or none can be placed:
+/// no tool fits.
+pub fn choose_tool(
+    bg: &mut Background,
+    hyp: &Hypothesis,
+    offered: &[Symbol],
+    scene: &Scene,
+    state: Option<&State>,
+    cube: Symbol,
+    seed: u64,
+) -> Result<Option<Symbol>, LearnError> {
+    let ranked = select::ranked(bg, &hyp.hs, &hyp.hg, offered)?;
+    let Some(state) = state else {
+        return Ok(ranked.first().map(|(t, _)| *t));
+    };
+    let d = bg.domain();
+    let options = execute_options(seed);
+    // (roomy, score, slack) of the best so far; compared in that order.
+    let mut best: Option<(Symbol, (bool, usize, f64))> = None;
+    for (t, score) in ranked {
+        let Some(tool) = d.tools.iter().find(|x| x.name == t) else {
+            continue;
+        };
+        let Some(handle) = tool.parts.first() else {
+            continue;
+        };
+        let atom = Term::Compound(
+            hyp.concept,
+            vec![Term::Atom(handle.object), Term::Atom(cube)],
+        );
+        let r = faber_world::pose_for(d, scene, hyp, atom, tool, state.clone(), &options);
+        let Ok(p) = r else { continue };
+        let key = (p.solution.slack >= TIGHT, score, p.solution.slack);
+        let better = best.is_none_or(|(_, b)| {
+            (key.0, key.1) > (b.0, b.1) || ((key.0, key.1) == (b.0, b.1) && key.2 > b.2 + 1e-9)
+        });
+        if better {
+            best = Some((t, key));
+        }
+    }
+    Ok(best.map(|(t, _)| t))
+}
+
 /// Whether the cube is out of the tube in `state`: its extent no longer
 /// overlaps the tube's along y (None when either is not seen).
 pub fn cube_out(state: &State, cube: Symbol, tube: Symbol) -> Option<bool> {
@@ -313,16 +386,7 @@ pub fn attempt(
         },
         Err(e) => return failed(format!("grounding: {e:?}")),
     };
-    // The pull draws the held tool toward the robot along −y: only yaw 0
-    // (the handle along y, its back end away from the robot) can pull, so
-    // the learner's experiments place tools at yaw 0 only.
-    let options = faber_world::Options {
-        seed,
-        solver: faber_solve::Options {
-            yaws: vec![0.0],
-            ..faber_solve::Options::default()
-        },
-    };
+    let options = execute_options(seed);
     let trace: Trace = match faber_world::execute(
         d,
         problem,
@@ -876,13 +940,7 @@ pub fn learn_with(
                 failures = 0;
                 // Another place (see `Places`), drawn with the trial's seed.
                 seen[place] = true;
-                let mut rng = SplitMix64::new(mix(seed, u64::from(trial), 2));
-                let k = setup.places.len();
-                let draw = if k > 1 { rng.below(k as u64 - 1) } else { 0 };
-                let draw = match policy.places {
-                    Places::Random => draw,
-                    Places::Cover => rng.next_u64() ^ draw,
-                };
+                let draw = SplitMix64::new(mix(seed, u64::from(trial), 2)).next_u64();
                 place = next_place(policy.places, place, &centres, &seen, draw);
             } else {
                 consecutive = 0;
@@ -929,7 +987,17 @@ fn live(
         (Ok(state), Some(guess)) => experiment::carry(bg, hyp, setup.cube, state, guess)?.0,
         _ => hyp.clone(),
     };
-    let Some(tool) = select::best_tool(bg, &hyp.hs, &hyp.hg, offered)? else {
+    let first = mix(setup.seed, u64::from(trial), 100);
+    let Some(tool) = choose_tool(
+        bg,
+        hyp,
+        offered,
+        scene,
+        situation.as_ref().ok(),
+        setup.cube,
+        first,
+    )?
+    else {
         return Ok(Outcome {
             tool: None,
             repeats: vec![],

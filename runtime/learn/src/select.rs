@@ -15,7 +15,10 @@
 //!
 //! The best tool is the qualifying one with the highest score, the first
 //! in the given order on a tie. The engine decides every literal against
-//! the domain's structural facts.
+//! the domain's structural facts. The learner and `faber eval` then ask the
+//! constraint solver which of the qualifying tools it can place, and with
+//! how much room ([`crate::run::choose_tool`]): this module judges tools by
+//! their structure alone.
 
 use crate::reduce::align;
 use crate::{Background, LearnError, clause};
@@ -121,6 +124,26 @@ pub fn score(
     Ok(out)
 }
 
+/// The qualifying tools of `tools` with their scores (hs's structural
+/// literals they satisfy), best first: by score, then in `tools`' order.
+pub fn ranked(
+    bg: &mut Background,
+    hs: &Clause,
+    hg: &Clause,
+    tools: &[Symbol],
+) -> Result<Vec<(Symbol, usize)>, LearnError> {
+    let mut scored = vec![];
+    for &t in tools {
+        let s = score(bg, hs, hg, t, None)?;
+        if s.qualifies {
+            scored.push((t, s.secondary));
+        }
+    }
+    // A stable sort keeps `tools`' order among equal scores.
+    scored.sort_by_key(|s| std::cmp::Reverse(s.1));
+    Ok(scored)
+}
+
 /// The best of `tools` for the hypothesis: the qualifying tool with the
 /// highest score, the first in `tools`' order on a tie; `None` when none
 /// qualifies.
@@ -130,12 +153,5 @@ pub fn best_tool(
     hg: &Clause,
     tools: &[Symbol],
 ) -> Result<Option<Symbol>, LearnError> {
-    let mut best: Option<(Symbol, usize)> = None;
-    for &t in tools {
-        let s = score(bg, hs, hg, t, None)?;
-        if s.qualifies && best.is_none_or(|(_, b)| s.secondary > b) {
-            best = Some((t, s.secondary));
-        }
-    }
-    Ok(best.map(|(t, _)| t))
+    Ok(ranked(bg, hs, hg, tools)?.first().map(|(t, _)| *t))
 }

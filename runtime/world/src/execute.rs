@@ -261,48 +261,64 @@ impl Run<'_> {
             .find(|h| h.concept == concept)
             .ok_or(Halt::NoHypothesis(concept))?;
         let tool = tool_of(d, &atom, does, step).ok_or_else(|| Halt::NoTool(atom.clone()))?;
-        let parts: Vec<Symbol> = tool.parts.iter().map(|p| p.object).collect();
-        let ground = |c| {
-            let b = bind::bindings(d, c, &atom, &state, &parts);
-            let b: Vec<(&str, &str)> = b.iter().map(|(v, o)| (v.as_str(), o.as_str())).collect();
-            spatial_literals(d, c, &b)
-        };
-        let (hg, hs) = (ground(&h.hg), ground(&h.hs));
-        let others = State {
-            name: state.name,
-            extents: state
-                .extents
-                .iter()
-                .filter(|(o, _)| !parts.contains(o))
-                .cloned()
-                .collect(),
-        };
-        let problem = Problem {
-            domain: d,
-            tool,
-            state: &others,
-            hg,
-            hs,
-            obstacles: obstacles::from_scene(d, self.scene, &others),
-        };
-        let opts = faber_solve::Options {
-            seed: self.options.seed,
-            ..self.options.solver.clone()
-        };
-        match faber_solve::solve(&problem, &opts) {
-            Ok(solution) => Ok(SolvedPose {
-                literal: atom,
-                tool: tool.name,
-                hg: problem.hg,
-                hs: problem.hs,
-                state,
-                solution,
-            }),
-            Err(infeasible) => Err(Halt::NoPose {
-                literal: atom,
-                infeasible,
-            }),
-        }
+        pose_for(d, self.scene, h, atom, tool, state, self.options)
+    }
+}
+
+/// The pose of `tool` that makes the ground concept atom `atom` true by
+/// `hypothesis` in `state`, among `scene`'s solids: what a `solve`
+/// argument comes to (see the module docs). Also asked before a run, to
+/// know whether a tool can be placed at all.
+pub fn pose_for(
+    d: &Domain,
+    scene: &Scene,
+    hypothesis: &Hypothesis,
+    atom: Term,
+    tool: &ToolDef,
+    state: State,
+    options: &Options,
+) -> Result<SolvedPose, Halt> {
+    let parts: Vec<Symbol> = tool.parts.iter().map(|p| p.object).collect();
+    let ground = |c| {
+        let b = bind::bindings(d, c, &atom, &state, &parts);
+        let b: Vec<(&str, &str)> = b.iter().map(|(v, o)| (v.as_str(), o.as_str())).collect();
+        spatial_literals(d, c, &b)
+    };
+    let (hg, hs) = (ground(&hypothesis.hg), ground(&hypothesis.hs));
+    let others = State {
+        name: state.name,
+        extents: state
+            .extents
+            .iter()
+            .filter(|(o, _)| !parts.contains(o))
+            .cloned()
+            .collect(),
+    };
+    let problem = Problem {
+        domain: d,
+        tool,
+        state: &others,
+        hg,
+        hs,
+        obstacles: obstacles::from_scene(d, scene, &others),
+    };
+    let opts = faber_solve::Options {
+        seed: options.seed,
+        ..options.solver.clone()
+    };
+    match faber_solve::solve(&problem, &opts) {
+        Ok(solution) => Ok(SolvedPose {
+            literal: atom,
+            tool: tool.name,
+            hg: problem.hg,
+            hs: problem.hs,
+            state,
+            solution,
+        }),
+        Err(infeasible) => Err(Halt::NoPose {
+            literal: atom,
+            infeasible,
+        }),
     }
 }
 

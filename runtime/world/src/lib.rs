@@ -24,4 +24,6 @@ pub mod execute;
 pub use backend::{
     Arg, Backend, Call, Failure, Outcome, Pose, WorldError, Worlds, check_behaviours,
 };
-pub use execute::{CallTrace, Halt, Options, SolvedPose, StepTrace, Stop, Trace, execute};
+pub use execute::{
+    CallTrace, Halt, Options, SolvedPose, StepTrace, Stop, Trace, execute, pose_for,
+};

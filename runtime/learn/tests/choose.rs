@@ -1,0 +1,111 @@
+//! The experiment's tool (`run::choose_tool`): the most similar tool that
+//! the constraint solver can place, in the teacher's state of
+//! `domains/tube_pull` (the cube in the right half, at the back) without
+//! the teacher's tool.
+
+use faber_ir::ir::{self, Hypothesis, Symbol, Term};
+use faber_learn::{Background, clause, ebl, run, select};
+
+fn tube_pull() -> (ir::Domain, Background, Hypothesis) {
+    let d = faber_tests::compile_shipped("domains/tube_pull/tube_pull.fab");
+    let mut bg = Background::new(&d).expect("the engine loads tube_pull");
+    let h = ebl::initial_for_task(&mut bg, &d.learning[0]).expect("initial");
+    (d, bg, h)
+}
+
+fn sym(d: &ir::Domain, n: &str) -> Symbol {
+    d.symbols.get(n).expect("tube_pull names it")
+}
+
+/// hg: `attached(Handle, Hook)` (which links the hook to the head) and
+/// hs's literals about the hook of the predicates named.
+fn hg_of(bg: &Background, h: &Hypothesis, names: &[&str]) -> ir::Clause {
+    let d = bg.domain();
+    let var = |t: Option<&Term>, name: &str| matches!(t, Some(Term::Var(v)) if h.hs.var_names.get(*v as usize).is_some_and(|n| d.symbols.name(*n) == name));
+    let lits: Vec<Term> = clause::literals(bg, &h.hs.body)
+        .into_iter()
+        .filter(|l| match l {
+            Term::Compound(f, a) => {
+                let f = d.symbols.name(*f);
+                (f == "attached" && var(a.first(), "Handle") && var(a.get(1), "Hook"))
+                    || (names.contains(&f) && var(a.first(), "Hook"))
+            }
+            _ => false,
+        })
+        .collect();
+    assert_eq!(lits.len(), names.len() + 1, "hs has each literal once");
+    clause::build(bg, h.hs.head.clone(), &lits, &h.hs.var_names)
+}
+
+fn choose(d: &ir::Domain, bg: &mut Background, h: &Hypothesis, offered: &[&str]) -> Option<String> {
+    let offered: Vec<Symbol> = offered.iter().map(|n| sym(d, n)).collect();
+    let cube = sym(d, "cube");
+    // The teacher's state without the teacher's tool, which lies where
+    // the chosen one goes.
+    let mut state = d.demos[0].state.clone();
+    state
+        .extents
+        .retain(|(o, _)| ["bench", "tube", "cube"].contains(&d.symbols.name(*o)));
+    assert_eq!(state.extents.len(), 3);
+    run::choose_tool(bg, h, &offered, &d.scenes[0], Some(&state), cube, 7)
+        .expect("engine")
+        .map(|t| d.symbols.name(t).to_string())
+}
+
+#[test]
+fn the_most_similar_tool_that_can_be_placed_is_chosen() {
+    let (d, mut bg, mut h) = tube_pull();
+    // With hg `true` every tool can be placed: the most similar wins.
+    assert_eq!(
+        choose(&d, &mut bg, &h, &["hook_n4", "hook_w3", "hook_n3"]).as_deref(),
+        Some("hook_n3")
+    );
+    // hg asks the hook to be in the tube's right half, behind the cube.
+    h.hg = hg_of(&bg, &h, &["in_tube_side", "touching"]);
+    // hook_n4 (a narrow left hook) scores as hook_w3 (a wide right one)
+    // and comes first, so similarity alone takes it...
+    let n4 = sym(&d, "hook_n4");
+    let w3 = sym(&d, "hook_w3");
+    assert_eq!(
+        select::best_tool(&mut bg, &h.hs, &h.hg, &[n4, w3]).expect("engine"),
+        Some(n4)
+    );
+    // ...but no pose puts a left hook behind a cube in the right half.
+    assert_eq!(
+        choose(&d, &mut bg, &h, &["hook_n4", "hook_w3"]).as_deref(),
+        Some("hook_w3")
+    );
+    // Only left hooks offered: no tool fits (no doomed plan).
+    assert_eq!(choose(&d, &mut bg, &h, &["hook_n4", "hook_w2"]), None);
+    // Without a state to solve in, similarity alone decides.
+    let none = run::choose_tool(
+        &mut bg,
+        &h,
+        &[n4, w3],
+        &d.scenes[0],
+        None,
+        sym(&d, "cube"),
+        7,
+    )
+    .expect("engine");
+    assert_eq!(none, Some(n4));
+}
+
+#[test]
+fn of_equally_similar_tools_the_one_placed_with_more_room_is_chosen() {
+    let (d, mut bg, mut h) = tube_pull();
+    h.hg = hg_of(&bg, &h, &["in_tube_side", "touching"]);
+    // Two wide right hooks score the same; the longer one (7.5 cm) only
+    // fits between the cube and the tube's right wall with a millimetre to
+    // spare, the shorter (6 cm) with more: it is chosen though offered
+    // second.
+    let w5 = sym(&d, "hook_w5");
+    let w3 = sym(&d, "hook_w3");
+    let ranked = select::ranked(&mut bg, &h.hs, &h.hg, &[w5, w3]).expect("engine");
+    assert_eq!(ranked.len(), 2);
+    assert_eq!(ranked[0].1, ranked[1].1, "equally similar: {ranked:?}");
+    assert_eq!(
+        choose(&d, &mut bg, &h, &["hook_w5", "hook_w3"]).as_deref(),
+        Some("hook_w3")
+    );
+}
