@@ -271,12 +271,6 @@ pub fn trial_domain(domain: &Domain, problem: usize, scene: Scene, tool: Symbol)
     d
 }
 
-/// A pose with less room than this (metres) to the nearest boundary of
-/// what it must satisfy is tight: a hook lowered into a gap of a
-/// millimetre or two beside the cube touches the wall about half the time
-/// (the arm sags, perception errs by a millimetre).
-pub const TIGHT: f64 = 0.002;
-
 /// How the learner's plans are executed with `seed`. The pull draws the
 /// held tool toward the robot along −y: only yaw 0 (the handle along y,
 /// its back end away from the robot) can pull, so the learner's
@@ -294,13 +288,14 @@ fn execute_options(seed: u64) -> faber_world::Options {
 /// The tool of an experiment. Of the `offered` tools that qualify
 /// ([`select::ranked`]), those that the constraint solver can place for
 /// `cube` in `state` (what the robot saw before it acts, with the solver's
-/// `seed` and `scene`'s solids, as the plan's `solve` will); of those, a
-/// tool placed with room before a [`TIGHT`] one (a hook squeezed between
-/// the cube and a wall), then the most similar, then the one with the most
-/// room, then the first in `offered`'s order. A tool that no pose fits
-/// would only be picked up to be put back. With no state, the most
-/// similar. `None` when no offered tool qualifies or none can be placed:
-/// no tool fits.
+/// `seed` and `scene`'s solids, as the plan's `solve` will); of those the
+/// most similar, then the one whose pose keeps the most of the
+/// hypothesis' spatial literals, then the one placed with the most room
+/// (the solver's slack: a long hook squeezed between the cube and a wall
+/// is lowered into a gap of a millimetre), then the first in `offered`'s
+/// order. A tool that no pose fits would only be picked up to be put back.
+/// With no state, the most similar. `None` when no offered tool qualifies
+/// or none can be placed: no tool fits.
 pub fn choose_tool(
     bg: &mut Background,
     hyp: &Hypothesis,
@@ -316,9 +311,12 @@ pub fn choose_tool(
     };
     let d = bg.domain();
     let options = execute_options(seed);
-    // (roomy, score, slack) of the best so far; compared in that order.
-    let mut best: Option<(Symbol, (bool, usize, f64))> = None;
+    // (score, literals kept, slack) of the best so far, compared in turn.
+    let mut best: Option<(Symbol, (usize, usize, f64))> = None;
     for (t, score) in ranked {
+        if best.is_some_and(|(_, b)| score < b.0) {
+            break;
+        }
         let Some(tool) = d.tools.iter().find(|x| x.name == t) else {
             continue;
         };
@@ -329,9 +327,11 @@ pub fn choose_tool(
             hyp.concept,
             vec![Term::Atom(handle.object), Term::Atom(cube)],
         );
-        let r = faber_world::pose_for(d, scene, hyp, atom, tool, state.clone(), &options);
-        let Ok(p) = r else { continue };
-        let key = (p.solution.slack >= TIGHT, score, p.solution.slack);
+        let Ok(p) = faber_world::pose_for(d, scene, hyp, atom, tool, state.clone(), &options)
+        else {
+            continue;
+        };
+        let key = (score, p.solution.kept.len(), p.solution.slack);
         let better = best.is_none_or(|(_, b)| {
             (key.0, key.1) > (b.0, b.1) || ((key.0, key.1) == (b.0, b.1) && key.2 > b.2 + 1e-9)
         });
