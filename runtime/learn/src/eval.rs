@@ -16,7 +16,7 @@
 //! the run's number, so a seed gives the same runs in any order.
 
 use crate::run::{self, RunError, Worlds};
-use crate::{Background, LearnError, ebl, experiment};
+use crate::{Background, LearnError, ebl, experiment, select};
 use faber_ir::ir::{Domain, Hypothesis, Medium, Scene, Shape, Symbol, Term};
 use faber_solve::rng::{SplitMix64, shuffle};
 use serde::{Deserialize, Serialize};
@@ -198,8 +198,9 @@ pub fn evaluate(
     use rayon::prelude::*;
     let mut bg = Background::new(domain)?;
     // The robot's look at each situation (physics and perception) in
-    // parallel, then the choices (the engine is not shared between
-    // threads), then the attempts' physics in parallel.
+    // parallel, then the experiments and the tools' similarity (the
+    // engine is not shared between threads), then the solver's poses and
+    // the attempts' physics in parallel.
     let looks: Vec<_> = (1..=runs)
         .into_par_iter()
         .map(|r| {
@@ -213,74 +214,61 @@ pub fn evaluate(
             (r, place, offered, scene, seen)
         })
         .collect();
-    let mut chosen = vec![];
-    let mut out: Vec<Option<EvalRun>> = vec![];
+    let mut planned = vec![];
     for (r, place, offered, scene, seen) in looks {
-        let (p, _, _) = design.places[place];
         let hyp = match &seen {
             Ok(state) => experiment::carry(&mut bg, hypothesis, design.cube, state, 0)?.0,
             Err(_) => hypothesis.clone(),
         };
-        let run_seed = mix(seed, u64::from(r), 100);
-        let tool = run::choose_tool(
-            &mut bg,
-            &hyp,
-            &offered,
-            &scene,
-            seen.as_ref().ok(),
-            design.cube,
-            run_seed,
-        )?;
-        let record = EvalRun {
-            run: r,
-            seed: run_seed,
-            place: domain.name(p).to_string(),
-            offered: offered
-                .iter()
-                .map(|o| domain.name(*o).to_string())
-                .collect(),
-            tool: tool.map(|t| domain.name(t).to_string()),
-            success: false,
-            stop: None,
-            pose: None,
-        };
-        match tool {
-            Some(t) => {
-                let mut d = run::trial_domain(domain, design.problem, scene, t);
-                d.symbols = bg.domain().symbols.clone();
-                chosen.push((out.len(), d, hyp, record));
-                out.push(None);
-            }
-            None => {
-                progress(&record);
-                out.push(Some(record));
-            }
-        }
+        let ranked = select::ranked(&mut bg, &hyp.hs, &hyp.hg, &offered)?;
+        planned.push((r, place, offered, scene, seen, hyp, ranked));
     }
-    let done: Vec<(usize, EvalRun)> = chosen
+    let learner = bg.domain();
+    Ok(planned
         .into_par_iter()
-        .map(|(i, d, hyp, mut record)| {
-            let mut b = worlds.backend(medium);
-            let (rep, _) = run::attempt(
-                &d,
-                design.problem,
-                &hyp,
-                b.as_mut(),
-                record.seed,
-                design.cube,
-                design.tube,
-            );
-            record.success = rep.success;
-            record.stop = rep.stop;
-            record.pose = rep.pose;
+        .map(|(r, place, offered, scene, seen, hyp, ranked)| {
+            let run_seed = mix(seed, u64::from(r), 100);
+            let tool = match &seen {
+                Ok(state) => {
+                    run::placeable(learner, &hyp, &ranked, &scene, state, design.cube, run_seed)
+                }
+                Err(_) => ranked.first().map(|(t, _)| *t),
+            };
+            let (p, _, _) = design.places[place];
+            let mut record = EvalRun {
+                run: r,
+                seed: run_seed,
+                place: domain.name(p).to_string(),
+                offered: offered
+                    .iter()
+                    .map(|o| domain.name(*o).to_string())
+                    .collect(),
+                tool: tool.map(|t| domain.name(t).to_string()),
+                success: false,
+                stop: None,
+                pose: None,
+            };
+            if let Some(t) = tool {
+                let mut d = run::trial_domain(domain, design.problem, scene, t);
+                d.symbols = learner.symbols.clone();
+                let mut b = worlds.backend(medium);
+                let (rep, _) = run::attempt(
+                    &d,
+                    design.problem,
+                    &hyp,
+                    b.as_mut(),
+                    record.seed,
+                    design.cube,
+                    design.tube,
+                );
+                record.success = rep.success;
+                record.stop = rep.stop;
+                record.pose = rep.pose;
+            }
             progress(&record);
-            (i, record)
+            record
         })
-        .collect();
-    for (i, r) in done {
-        out[i] = Some(r);
-    }
-    Ok(out.into_iter().flatten().collect())
+        .collect())
 }
 
 /// The 95 % Wilson score interval `(low, high)` of `successes` in `n`

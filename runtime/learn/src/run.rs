@@ -306,14 +306,29 @@ pub fn choose_tool(
     seed: u64,
 ) -> Result<Option<Symbol>, LearnError> {
     let ranked = select::ranked(bg, &hyp.hs, &hyp.hg, offered)?;
-    let Some(state) = state else {
-        return Ok(ranked.first().map(|(t, _)| *t));
-    };
-    let d = bg.domain();
+    Ok(match state {
+        Some(state) => placeable(bg.domain(), hyp, &ranked, scene, state, cube, seed),
+        None => ranked.first().map(|(t, _)| *t),
+    })
+}
+
+/// The second half of [`choose_tool`], which needs no engine (so it can
+/// run on many situations at once): of the `ranked` tools (with their
+/// similarity scores, best first), the one chosen by the poses the solver
+/// finds in `state`. `d` is the learner's domain (the hypothesis' symbols).
+pub fn placeable(
+    d: &Domain,
+    hyp: &Hypothesis,
+    ranked: &[(Symbol, usize)],
+    scene: &Scene,
+    state: &State,
+    cube: Symbol,
+    seed: u64,
+) -> Option<Symbol> {
     let options = execute_options(seed);
     // (score, literals kept, slack) of the best so far, compared in turn.
     let mut best: Option<(Symbol, (usize, usize, f64))> = None;
-    for (t, score) in ranked {
+    for &(t, score) in ranked {
         if best.is_some_and(|(_, b)| score < b.0) {
             break;
         }
@@ -339,7 +354,7 @@ pub fn choose_tool(
             best = Some((t, key));
         }
     }
-    Ok(best.map(|(t, _)| t))
+    best.map(|(t, _)| t)
 }
 
 /// Whether the cube is out of the tube in `state`: its extent no longer
