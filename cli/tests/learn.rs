@@ -20,9 +20,16 @@ fn arg(p: &Path) -> &str {
 /// `faber learn` on tube_pull with seed 7, writing `out`, started and not
 /// waited for (unlike [`common::faber`]), so that it can be killed.
 fn learn(out: &Path, resume: bool) -> Child {
+    spawn_learn(out, resume, &["--seed", "7"])
+}
+
+/// `faber learn` on tube_pull with the options `opts`, writing `out`.
+fn spawn_learn(out: &Path, resume: bool, opts: &[&str]) -> Child {
     let mut c = Command::new(env!("CARGO_BIN_EXE_faber"));
     c.current_dir(workspace_root())
-        .args(["learn", "domains/tube_pull", "--seed", "7", "-o"])
+        .args(["learn", "domains/tube_pull"])
+        .args(opts)
+        .arg("-o")
         .arg(out)
         .stdout(Stdio::null())
         .stderr(Stdio::null());
@@ -48,7 +55,10 @@ fn log(out: &Path) -> String {
 
 /// Runs until the checkpoint holds at least `trials` trials, then kills it.
 fn kill_after(out: &Path, resume: bool, trials: usize) {
-    let mut child = learn(out, resume);
+    kill_run_after(learn(out, resume), out, trials);
+}
+
+fn kill_run_after(mut child: Child, out: &Path, trials: usize) {
     let start = Instant::now();
     while checkpoint_trials(out) < trials {
         assert!(
@@ -161,6 +171,56 @@ fn learning_converges_repeats_for_a_seed_and_resumes_to_the_same_end() {
     assert_eq!(log(&b), log(&a), "and the same trial log");
     let _ = std::fs::remove_dir_all(&a_dir);
     let _ = std::fs::remove_dir_all(&b_dir);
+}
+
+/// The checkpoint's trials, as JSON.
+fn checkpoint(out: &Path) -> Vec<serde_json::Value> {
+    let mut p = out.as_os_str().to_owned();
+    p.push(".checkpoint.json");
+    let text = std::fs::read_to_string(PathBuf::from(p)).expect("a checkpoint");
+    let v: serde_json::Value = serde_json::from_str(&text).expect("JSON");
+    v["trials"].as_array().expect("trials").clone()
+}
+
+#[test]
+fn fit_tries_the_carried_guesses_before_it_spends_a_trial_with_no_tool() {
+    // Seed 6: after the first positive at right_back, the cube goes to
+    // left_back. The trial's first guess keeps the hook's side (`right`),
+    // and no offered tool can then be placed: under `carry` trial 3 runs no
+    // tool (no example). Under `fit` the learner tries the next guesses
+    // before the robot acts, and trial 3 runs a left hook, a positive that
+    // shares `Side` between the cube and the hook.
+    let dir = temp("learn-fit");
+    let trial3 = |experiments: &str| {
+        let out = dir.join(format!("{experiments}.fab"));
+        let child = spawn_learn(&out, false, &["--seed", "6", "--experiments", experiments]);
+        kill_run_after(child, &out, 2);
+        let trials = checkpoint(&out);
+        let t = trials
+            .iter()
+            .find(|t| t["trial"] == 3)
+            .unwrap_or_else(|| panic!("trial 3 under {experiments}: {trials:?}"))
+            .clone();
+        assert_eq!(t["place"], "left_back", "{experiments}: {t}");
+        t
+    };
+    let carry = trial3("carry");
+    assert!(
+        carry["outcome"]["tool"].is_null(),
+        "carry: no tool fits: {carry}"
+    );
+    assert!(carry["label"].is_null(), "carry: no example: {carry}");
+    let fit = trial3("fit");
+    let tool = fit["outcome"]["tool"].as_str().expect("fit: a tool");
+    assert!(tool.starts_with("hook_"), "{fit}");
+    assert_eq!(fit["label"], "positive", "{fit}");
+    assert!(
+        fit["hs_change"]
+            .to_string()
+            .contains("in_tube_side(Hook, Tube, Side)"),
+        "the positive generalises the side: {fit}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]

@@ -3,7 +3,7 @@
 //! learned hypothesis then evaluated on held-out scenes it never saw.
 //!
 //! ```text
-//! cargo run --release -p faber-bench --bin learn_study -- --seeds 100 [--held-out 100] [--first 0] [--domain DIR] [--labels clear|majority] [--experiments carry|paper] [--places cover|random] [--json]
+//! cargo run --release -p faber-bench --bin learn_study -- --seeds 100 [--held-out 100] [--first 0] [--domain DIR] [--labels clear|majority] [--experiments carry|fit|paper] [--places cover|random] [--json]
 //! ```
 //!
 //! For each seed `first .. first + seeds`: the learning task runs as `faber
@@ -132,11 +132,10 @@ fn parse_args() -> Result<Args, String> {
                 }
             }
             "--experiments" => {
-                a.policy.carry = match value("--experiments")?.as_str() {
-                    "carry" => true,
-                    "paper" => false,
-                    other => return Err(format!("--experiments is carry or paper, not {other}")),
-                }
+                a.policy = a
+                    .policy
+                    .with_experiments(&value("--experiments")?)
+                    .map_err(|e| format!("--experiments is {e}"))?
             }
             "--places" => {
                 a.policy.places = match value("--places")?.as_str() {
@@ -147,7 +146,7 @@ fn parse_args() -> Result<Args, String> {
             }
             "-h" | "--help" => {
                 return Err(
-                    "usage: learn_study [--seeds N] [--first S] [--held-out M] [--domain DIR] [--labels clear|majority] [--experiments carry|paper] [--places cover|random] [--json]"
+                    "usage: learn_study [--seeds N] [--first S] [--held-out M] [--domain DIR] [--labels clear|majority] [--experiments carry|fit|paper] [--places cover|random] [--json]"
                         .into(),
                 );
             }

@@ -55,9 +55,12 @@ pub struct Args {
     #[arg(long, value_name = "FILE.fab")]
     pub from: Option<PathBuf>,
     /// How experiments are chosen: `carry` carries the hypothesis over to
-    /// the cube's new place (faber's); `paper` takes the tool and the pose
-    /// from hs and hg as they stand (the paper's algorithm 1).
-    #[arg(long, value_name = "carry|paper", default_value = "carry")]
+    /// the cube's new place (faber's), one guess a trial; `fit` carries it
+    /// too, but tries the guesses in turn before the robot acts until one
+    /// lets an offered tool be placed (no trial spent on a guess no tool
+    /// can test); `paper` takes the tool and the pose from hs and hg as
+    /// they stand (the paper's algorithm 1).
+    #[arg(long, value_name = "carry|fit|paper", default_value = "carry")]
     pub experiments: String,
     /// How a trial repeated with fresh noise is labelled: `clear` (positive
     /// at 50 % or more, negative only when every repeat failed, no example
@@ -340,15 +343,6 @@ fn go(args: &Args) -> Result<Exit, Exit> {
             }
         }
     };
-    let carry = match args.experiments.as_str() {
-        "carry" => true,
-        "paper" => false,
-        other => {
-            return Err(super::usage(format!(
-                "--experiments is `carry` or `paper`, not `{other}`"
-            )));
-        }
-    };
     let labels = match args.labels.as_str() {
         "clear" => Labels::Clear,
         "majority" => Labels::Majority,
@@ -375,10 +369,12 @@ fn go(args: &Args) -> Result<Exit, Exit> {
         from.as_ref(),
         resume.as_ref(),
         Policy {
-            carry,
             labels,
             places,
-        },
+            ..Policy::default()
+        }
+        .with_experiments(&args.experiments)
+        .map_err(|e| super::usage(format!("--experiments is {e}")))?,
         &mut on_trial,
         &mut progress,
     )

@@ -578,6 +578,14 @@ pub struct Policy {
     /// ([`crate::experiment`]); without it, as the paper's algorithm 1
     /// reads, the tool and the pose come from hs and hg as they stand.
     pub carry: bool,
+    /// With `fit` (and `carry`) the learner tries the carried guesses in
+    /// turn, before the robot acts, until one lets an offered tool be
+    /// placed by the solver ([`choose_tool`]), so that no trial is spent on
+    /// a guess that no offered tool can test; without it, a guess that no
+    /// tool fits is a trial with no tool, and the next trial takes the
+    /// next guess. A policy recorded before this was reads as without.
+    #[serde(default)]
+    pub fit: bool,
     /// How a repeated trial is labelled.
     pub labels: Labels,
     /// Where the cube goes after a success; a policy recorded before this
@@ -590,7 +598,11 @@ impl std::fmt::Display for Policy {
     /// As the command line's options:
     /// `--experiments carry --labels clear --places cover`.
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        let experiments = if self.carry { "carry" } else { "paper" };
+        let experiments = match (self.carry, self.fit) {
+            (true, true) => "fit",
+            (true, false) => "carry",
+            (false, _) => "paper",
+        };
         let labels = match self.labels {
             Labels::Clear => "clear",
             Labels::Majority => "majority",
@@ -610,6 +622,7 @@ impl Default for Policy {
     fn default() -> Policy {
         Policy {
             carry: true,
+            fit: false,
             labels: Labels::Clear,
             places: Places::Cover,
         }
@@ -617,6 +630,18 @@ impl Default for Policy {
 }
 
 impl Policy {
+    /// The policy with the experiments named as the command line names
+    /// them: `carry`, `fit` or `paper`.
+    pub fn with_experiments(self, name: &str) -> Result<Policy, String> {
+        let (carry, fit) = match name {
+            "carry" => (true, false),
+            "fit" => (true, true),
+            "paper" => (false, false),
+            other => return Err(format!("`carry`, `fit` or `paper`, not `{other}`")),
+        };
+        Ok(Policy { carry, fit, ..self })
+    }
+
     /// The policy of a checkpoint written before policies were recorded:
     /// the default's experiments and labels, with the cube's places drawn
     /// at random (the only choice then).
@@ -894,6 +919,7 @@ pub fn learn_with(
                     worlds,
                     trial,
                     carry.then_some(failures),
+                    policy.fit,
                 )
                 .map_err(RunError::Learn)?,
             };
@@ -991,6 +1017,7 @@ fn live(
     worlds: &dyn Worlds,
     trial: u32,
     guess: Option<usize>,
+    fit: bool,
 ) -> Result<Outcome, LearnError> {
     // The situation as the robot sees it before it acts, and the
     // experiment for it.
@@ -998,27 +1025,47 @@ fn live(
     let situation = look
         .reset(scene, mix(setup.seed, u64::from(trial), 3))
         .and_then(|()| look.observe());
-    let hyp = &match (&situation, guess) {
-        (Ok(state), Some(guess)) => experiment::carry(bg, hyp, setup.cube, state, guess)?.0,
-        _ => hyp.clone(),
+    // The guesses to try: the trial's, then (with `fit`) the others in
+    // turn, until one lets an offered tool be placed.
+    let guesses: Vec<Option<usize>> = match (&situation, guess) {
+        (Ok(_), Some(g)) if fit => (0..experiment::GUESSES).map(|k| Some(g + k)).collect(),
+        (Ok(_), Some(g)) => vec![Some(g)],
+        _ => vec![None],
     };
     let first = mix(setup.seed, u64::from(trial), 100);
-    let Some(tool) = choose_tool(
-        bg,
-        hyp,
-        offered,
-        scene,
-        situation.as_ref().ok(),
-        setup.cube,
-        first,
-    )?
-    else {
+    let mut chosen = None;
+    let mut tried: Vec<Hypothesis> = vec![];
+    for g in guesses {
+        let h = match (&situation, g) {
+            (Ok(state), Some(g)) => experiment::carry(bg, hyp, setup.cube, state, g)?.0,
+            _ => hyp.clone(),
+        };
+        // Guesses that carry nothing differently are one experiment.
+        if tried.contains(&h) {
+            continue;
+        }
+        tried.push(h.clone());
+        if let Some(tool) = choose_tool(
+            bg,
+            &h,
+            offered,
+            scene,
+            situation.as_ref().ok(),
+            setup.cube,
+            first,
+        )? {
+            chosen = Some((h, tool));
+            break;
+        }
+    }
+    let Some((hyp, tool)) = chosen else {
         return Ok(Outcome {
             tool: None,
             repeats: vec![],
             state: None,
         });
     };
+    let hyp = &hyp;
     let mut d = setup.trial_domain(scene.clone(), tool);
     // The hypothesis' variable names live in the learner's symbol table.
     d.symbols = bg.domain().symbols.clone();

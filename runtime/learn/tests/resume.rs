@@ -49,6 +49,7 @@ fn checkpoint(seed: u64, policy: Policy) -> Checkpoint {
 fn a_resume_with_another_policy_is_refused_naming_the_checkpoints() {
     let paper = Policy {
         carry: false,
+        fit: false,
         labels: Labels::Majority,
         places: Places::Random,
     };
@@ -72,6 +73,7 @@ fn the_policy_round_trips_and_an_older_checkpoint_reads_as_the_legacy_policy() {
         5,
         Policy {
             carry: false,
+            fit: false,
             labels: Labels::Majority,
             places: Places::Cover,
         },
@@ -88,4 +90,27 @@ fn the_policy_round_trips_and_an_older_checkpoint_reads_as_the_legacy_policy() {
         serde_json::from_str(r#"{"seed":5,"policy":{"carry":true,"labels":"clear"},"trials":[]}"#)
             .expect("reads");
     assert_eq!(older.policy, Policy::legacy());
+    // A policy recorded before `fit` was: one guess a trial.
+    let no_fit: Checkpoint = serde_json::from_str(
+        r#"{"seed":5,"policy":{"carry":true,"labels":"clear","places":"cover"},"trials":[]}"#,
+    )
+    .expect("reads");
+    assert_eq!(no_fit.policy, Policy::default());
+}
+
+#[test]
+fn experiments_are_named_as_the_command_line_names_them() {
+    for name in ["carry", "fit", "paper"] {
+        let p = Policy::default().with_experiments(name).expect("a name");
+        assert!(
+            p.to_string().starts_with(&format!("--experiments {name} ")),
+            "{name}: {p}"
+        );
+    }
+    let fit = Policy::default().with_experiments("fit").expect("fit");
+    assert!(fit.carry && fit.fit, "fit carries the hypothesis over");
+    let e = Policy::default()
+        .with_experiments("best")
+        .expect_err("not a name");
+    assert!(e.contains("`best`") && e.contains("`fit`"), "{e}");
 }
