@@ -58,7 +58,8 @@ pub struct Args {
     /// the cube's new place (faber's), one guess a trial; `fit` carries it
     /// too, but tries the guesses in turn before the robot acts until one
     /// lets an offered tool be placed (no trial spent on a guess no tool
-    /// can test); `paper` takes the tool and the pose from hs and hg as
+    /// can test, and a trial whose tools fit no guess does not end a run
+    /// of successes); `paper` takes the tool and the pose from hs and hg as
     /// they stand (the paper's algorithm 1).
     #[arg(long, value_name = "carry|fit|paper", default_value = "carry")]
     pub experiments: String,

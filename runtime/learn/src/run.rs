@@ -30,7 +30,9 @@
 //!    default where no positive has been seen yet, the nearest such, so
 //!    that the next trial tests one generalisation; or drawn with the
 //!    trial's seed, as in the paper), after a failure it stays. A medium ends after
-//!    `consecutive` successes in a row, or after `trials` trials.
+//!    `consecutive` successes in a row, or after `trials` trials (with
+//!    `--experiments fit`, a trial in which no offered tool fits tested
+//!    nothing and does not end a run of successes; see [`Policy::fit`]).
 //!
 //! Everything random is drawn from the run's seed and the trial's number,
 //! never from a running stream, so a run killed after any trial resumes
@@ -581,9 +583,12 @@ pub struct Policy {
     /// With `fit` (and `carry`) the learner tries the carried guesses in
     /// turn, before the robot acts, until one lets an offered tool be
     /// placed by the solver ([`choose_tool`]), so that no trial is spent on
-    /// a guess that no offered tool can test; without it, a guess that no
-    /// tool fits is a trial with no tool, and the next trial takes the
-    /// next guess. A policy recorded before this was reads as without.
+    /// a guess that no offered tool can test; a trial whose tools fit no
+    /// guess tested nothing, and leaves the run of successes as it stands
+    /// (it still counts as a trial). Without it, a guess that no tool fits
+    /// is a trial with no tool that ends the run of successes, and the next
+    /// trial takes the next guess. A policy recorded before this was reads
+    /// as without.
     #[serde(default)]
     pub fit: bool,
     /// How a repeated trial is labelled.
@@ -710,6 +715,27 @@ pub fn next_place(
         .filter(|&i| near(i) <= best + 1e-9)
         .collect();
     ties[(draw % ties.len() as u64) as usize]
+}
+
+/// The run of successes and the failures since the cube last moved
+/// (`counts`), after a trial labelled `label` in which a tool was run or
+/// not (`ran`): a positive adds to the run and clears the failures; with
+/// [`Policy::fit`] a trial in which no offered tool fits tested nothing and
+/// leaves both as they are; anything else ends the run and counts a
+/// failure (the next guess, see [`crate::experiment`]).
+pub fn tally(
+    policy: Policy,
+    label: Option<Label>,
+    ran: bool,
+    (consecutive, failures): (u32, usize),
+) -> (u32, usize) {
+    if label == Some(Label::Positive) {
+        (consecutive + 1, 0)
+    } else if policy.fit && !ran {
+        (consecutive, failures)
+    } else {
+        (0, failures + 1)
+    }
 }
 
 /// How a trial repeated with fresh noise is labelled from its success rate.
@@ -976,16 +1002,17 @@ pub fn learn_with(
                 hs_change: changes(&bg, &before.hs, &hyp.hs),
                 hg_change: changes(&bg, &before.hg, &hyp.hg),
             };
+            (consecutive, failures) = tally(
+                policy,
+                label,
+                record.outcome.tool.is_some(),
+                (consecutive, failures),
+            );
             if label == Some(Label::Positive) {
-                consecutive += 1;
-                failures = 0;
                 // Another place (see `Places`), drawn with the trial's seed.
                 seen[place] = true;
                 let draw = SplitMix64::new(mix(seed, u64::from(trial), 2)).next_u64();
                 place = next_place(policy.places, place, &centres, &seen, draw);
-            } else {
-                consecutive = 0;
-                failures += 1;
             }
             progress(Event::Done(&record));
             records.push(record);
@@ -1110,6 +1137,24 @@ fn live(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn under_fit_a_trial_with_no_tool_leaves_the_run_of_successes() {
+        let carry = Policy::default();
+        let fit = carry.with_experiments("fit").expect("fit");
+        let pos = Some(Label::Positive);
+        let neg = Some(Label::Negative);
+        for p in [carry, fit] {
+            assert_eq!(tally(p, pos, true, (2, 1)), (3, 0), "{p}");
+            assert_eq!(tally(p, neg, true, (2, 0)), (0, 1), "{p}");
+            // A tool ran but made no example (a partial success): the run ends.
+            assert_eq!(tally(p, None, true, (3, 0)), (0, 1), "{p}");
+        }
+        // No tool fits: under carry the run ends and the next guess is
+        // taken; under fit every guess was tried and nothing was tested.
+        assert_eq!(tally(carry, None, false, (3, 0)), (0, 1));
+        assert_eq!(tally(fit, None, false, (3, 0)), (3, 0));
+    }
 
     #[test]
     fn clear_labels_make_no_example_of_a_partial_failure() {
