@@ -603,11 +603,10 @@ impl std::fmt::Display for Policy {
     /// As the command line's options:
     /// `--experiments carry --labels clear --places cover`.
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        let experiments = match (self.carry, self.fit) {
-            (true, true) => "fit",
-            (true, false) => "carry",
-            (false, _) => "paper",
-        };
+        let experiments = EXPERIMENTS
+            .iter()
+            .find(|(_, carry, fit)| *carry == self.carry && (*fit == self.fit || !self.carry))
+            .map_or("paper", |(name, _, _)| *name);
         let labels = match self.labels {
             Labels::Clear => "clear",
             Labels::Majority => "majority",
@@ -634,15 +633,20 @@ impl Default for Policy {
     }
 }
 
+/// The experiments as the command line names them, with their
+/// [`Policy::carry`] and [`Policy::fit`].
+const EXPERIMENTS: [(&str, bool, bool); 3] = [
+    ("carry", true, false),
+    ("fit", true, true),
+    ("paper", false, false),
+];
+
 impl Policy {
     /// The policy with the experiments named as the command line names
     /// them: `carry`, `fit` or `paper`.
     pub fn with_experiments(self, name: &str) -> Result<Policy, String> {
-        let (carry, fit) = match name {
-            "carry" => (true, false),
-            "fit" => (true, true),
-            "paper" => (false, false),
-            other => return Err(format!("`carry`, `fit` or `paper`, not `{other}`")),
+        let Some(&(_, carry, fit)) = EXPERIMENTS.iter().find(|(n, _, _)| *n == name) else {
+            return Err(format!("`carry`, `fit` or `paper`, not `{name}`"));
         };
         Ok(Policy { carry, fit, ..self })
     }
@@ -717,10 +721,10 @@ pub fn next_place(
     ties[(draw % ties.len() as u64) as usize]
 }
 
-/// The run of successes and the failures since the cube last moved
-/// (`counts`), after a trial labelled `label` in which a tool was run or
+/// The run of successes and the failures since the cube last moved (the
+/// pair given), after a trial labelled `label` in which a tool was run or
 /// not (`ran`): a positive adds to the run and clears the failures; with
-/// [`Policy::fit`] a trial in which no offered tool fits tested nothing and
+/// [`Policy::fit`] (which carries, [`Policy::carry`]) a trial in which no offered tool fits tested nothing and
 /// leaves both as they are; anything else ends the run and counts a
 /// failure (the next guess, see [`crate::experiment`]).
 pub fn tally(
@@ -731,7 +735,7 @@ pub fn tally(
 ) -> (u32, usize) {
     if label == Some(Label::Positive) {
         (consecutive + 1, 0)
-    } else if policy.fit && !ran {
+    } else if policy.carry && policy.fit && !ran {
         (consecutive, failures)
     } else {
         (0, failures + 1)
@@ -1061,17 +1065,18 @@ fn live(
     };
     let first = mix(setup.seed, u64::from(trial), 100);
     let mut chosen = None;
-    let mut tried: Vec<Hypothesis> = vec![];
+    let mut tried: Vec<(Clause, Clause)> = vec![];
     for g in guesses {
         let h = match (&situation, g) {
             (Ok(state), Some(g)) => experiment::carry(bg, hyp, setup.cube, state, g)?.0,
             _ => hyp.clone(),
         };
-        // Guesses that carry nothing differently are one experiment.
-        if tried.contains(&h) {
+        // Guesses that carry hs and hg alike are one experiment.
+        let carried = (h.hs.clone(), h.hg.clone());
+        if tried.contains(&carried) {
             continue;
         }
-        tried.push(h.clone());
+        tried.push(carried);
         if let Some(tool) = choose_tool(
             bg,
             &h,
