@@ -6,6 +6,7 @@
 
 mod cmd;
 mod render;
+mod setup;
 mod svg;
 
 use clap::{Parser, Subcommand};

@@ -27,27 +27,21 @@
 use faber_compiler::SourceMap;
 use faber_compiler::ir::{self, Domain, Medium};
 use faber_driver::FsLoader;
-use faber_learn::eval;
-use faber_learn::run::{Labels, Places, Policy, Worlds, learn_with};
+use faber_learn::eval::{self, EvalOptions};
+use faber_learn::run::{LearnOptions, Policy, Worlds, learn};
+use faber_learn::scenario::Scenario;
 use faber_sim::worlds::SimWorlds;
 use serde::Serialize;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
 
-/// The worlds `faber learn` builds from the domain's first learning task.
+/// The worlds `faber learn` builds from the domain's first learning task:
+/// its scenario's robot, the task's noise.
 fn worlds(path: &Path, d: &Domain, sources: &SourceMap) -> Result<SimWorlds, String> {
-    let task = d
-        .learning
-        .first()
-        .ok_or("the domain has no learning task")?;
-    let demo = d.demos.iter().find(|x| x.name == task.demo);
-    let scene = demo
-        .and_then(|x| x.scene)
-        .and_then(|s| d.scenes.iter().find(|sc| sc.name == s))
-        .or(d.scenes.first())
-        .ok_or("the learning task's demonstration names no scene")?;
-    let urdf = faber_driver::robot_urdf(sources, &FsLoader::new(), scene, path)
+    let scenario = Scenario::of_task(d.clone(), 0, None).map_err(|e| e.to_string())?;
+    let task = scenario.task().ok_or("the domain has no learning task")?;
+    let urdf = faber_driver::robot_urdf(sources, &FsLoader::new(), scenario.scene(), path)
         .map_err(|e| e.to_string())?;
     Ok(SimWorlds::for_task(d.clone(), urdf, task))
 }
@@ -124,26 +118,9 @@ fn parse_args() -> Result<Args, String> {
             }
             "--domain" => a.domain = PathBuf::from(value("--domain")?),
             "--json" => a.json = true,
-            "--labels" => {
-                a.policy.labels = match value("--labels")?.as_str() {
-                    "clear" => Labels::Clear,
-                    "majority" => Labels::Majority,
-                    other => return Err(format!("--labels is clear or majority, not {other}")),
-                }
-            }
-            "--experiments" => {
-                a.policy = a
-                    .policy
-                    .with_experiments(&value("--experiments")?)
-                    .map_err(|e| format!("--experiments is {e}"))?
-            }
-            "--places" => {
-                a.policy.places = match value("--places")?.as_str() {
-                    "cover" => Places::Cover,
-                    "random" => Places::Random,
-                    other => return Err(format!("--places is cover or random, not {other}")),
-                }
-            }
+            "--labels" => a.policy.labels = value("--labels")?.parse()?,
+            "--experiments" => a.policy.experiments = value("--experiments")?.parse()?,
+            "--places" => a.policy.places = value("--places")?.parse()?,
             "-h" | "--help" => {
                 return Err(
                     "usage: learn_study [--seeds N] [--first S] [--held-out M] [--domain DIR] [--labels clear|majority] [--experiments carry|fit|paper] [--places cover|random] [--json]"
@@ -217,17 +194,12 @@ fn main() -> ExitCode {
     for seed in args.first..args.first + args.seeds {
         eprint!("seed {seed}: learning …");
         let start = Instant::now();
-        let learned = match learn_with(
-            &d,
-            0,
-            &worlds,
-            Some(seed),
-            None,
-            None,
-            args.policy,
-            &mut |_| {},
-            &mut |_| {},
-        ) {
+        let options = LearnOptions {
+            seed: Some(seed),
+            policy: args.policy,
+            ..LearnOptions::default()
+        };
+        let learned = match learn(&d, &worlds, &options, &mut |_| {}, &mut |_| {}) {
             Ok(l) => l,
             Err(e) => {
                 eprintln!("\nlearn_study: seed {seed}: {e}");
@@ -248,23 +220,20 @@ fn main() -> ExitCode {
         dl.symbols = learned.symbols.clone();
         let start = Instant::now();
         let es = eval_seed(seed);
-        let design = match eval::design(&dl, None) {
+        let scenario = match Scenario::of_task(dl, 0, None) {
             Ok(x) => x,
             Err(e) => {
                 eprintln!("\nlearn_study: seed {seed}: {e}");
                 return ExitCode::from(1);
             }
         };
-        let runs = match eval::evaluate(
-            &dl,
-            &design,
-            &learned.hypothesis,
-            &worlds,
-            Medium::Sim,
-            args.held_out,
-            es,
-            &|_| {},
-        ) {
+        let held_out = EvalOptions {
+            medium: Medium::Sim,
+            runs: args.held_out,
+            seed: es,
+        };
+        let runs = match eval::evaluate(&scenario, &learned.hypothesis, &worlds, held_out, &|_| {})
+        {
             Ok(r) => r,
             Err(e) => {
                 eprintln!("\nlearn_study: seed {seed}: {e}");
@@ -272,7 +241,7 @@ fn main() -> ExitCode {
             }
         };
         let eval_seconds = start.elapsed().as_secs_f64();
-        let s = eval::summary(&dl, &design, &runs).overall;
+        let s = eval::summary(&scenario, &runs).overall;
         let scenes = s.runs + s.no_tool_fits;
         let rate = if scenes == 0 {
             0.0

@@ -5,15 +5,14 @@
 //! the perceived state and a `demo` block naming the placing action.
 
 use super::Exit;
-use super::sim::{
-    choose_problem, choose_scene, hypotheses, move_cube, parse_pose, restrict_tools, world_error,
-};
+use crate::setup::{self, world_error};
 use clap::Parser;
-use faber_compiler::ir::Hypothesis;
-use faber_driver::{FsLoader, write_atomic};
+use faber_compiler::ir::{Domain, State, Symbol};
+use faber_driver::write_atomic;
+use faber_learn::scenario::Scenario;
 use faber_sim::sim::{Options as SimOptions, Sim};
-use faber_world::{Arg, Backend, Call, Outcome};
-use std::path::PathBuf;
+use faber_world::{Arg, Backend, Call, Outcome, Shown};
+use std::path::{Path, PathBuf};
 
 /// How many views `faber demo` takes at most to see the placed tool.
 const VIEWS: usize = 10;
@@ -62,21 +61,18 @@ pub fn run(args: &Args) -> Exit {
 }
 
 fn go(args: &Args) -> Result<Exit, Exit> {
-    let (path, mut d, sources) = super::compile_world_domain(&args.domain, false)?;
-    let problem = choose_problem(&d, None)?;
-    let scene_index = choose_scene(&mut d, problem, None)?;
-    restrict_tools(&mut d, problem, &args.tool)?;
+    let (path, d, sources) = super::compile_world_domain(&args.domain, false)?;
+    let mut scenario = Scenario::of_problem(d, None, None).map_err(setup::scenario_error)?;
+    let problem = scenario.problem_or_err().map_err(setup::scenario_error)?;
+    let tool = scenario
+        .restrict_tools(&args.tool)
+        .map_err(setup::scenario_error)?;
     if let Some(p) = &args.place {
-        move_cube(&mut d, scene_index, p)?;
+        scenario.place_target(p).map_err(setup::scenario_error)?;
     }
-    let tool = d
-        .symbols
-        .get(&args.tool)
-        .ok_or_else(|| super::usage(format!("the domain has no tool `{}`", args.tool)))?;
-    let scene = d.scenes[scene_index].clone();
-    let urdf = faber_driver::robot_urdf(&sources, &FsLoader::new(), &scene, &path)
-        .map_err(|e| super::report(&sources, e, false))?;
+    let urdf = setup::robot(&sources, &scenario, &path, false)?;
     // The action that adds the learning task's concept: the one shown.
+    let d = scenario.domain();
     let concept = d
         .learning
         .first()
@@ -96,95 +92,146 @@ fn go(args: &Args) -> Result<Exit, Exit> {
         })?;
     let mut sim = Sim::new(d.clone(), urdf, SimOptions::default());
     match &args.pose {
-        Some(p) => {
-            let pose = parse_pose(p).map_err(super::usage)?;
-            sim.reset(&scene, args.seed).map_err(world_error)?;
-            let call = |b: &str, a: Vec<Arg>| -> Result<Call, Exit> {
-                Ok(Call {
-                    behaviour: d.symbols.get(b).ok_or_else(|| {
-                        super::usage(format!("the domain has no behaviour `{b}`"))
-                    })?,
-                    args: a,
-                })
-            };
-            for c in [
-                call("grasp", vec![Arg::Object(tool)])?,
-                call("place_tool", vec![Arg::Object(tool), Arg::Pose(pose)])?,
-            ] {
-                eprintln!("demo: {} …", d.name(c.behaviour));
-                if let Outcome::Failed(f) = sim.perform(&c) {
-                    eprintln!("faber: the teacher's {} failed: {f:?}", d.name(c.behaviour));
-                    return Err(Exit::Finding);
-                }
-            }
-        }
+        Some(p) => at_pose(d, &scenario, tool, p, args.seed, &mut sim)?,
         None => {
-            let (hyps, file) = hypotheses(&d, &path, args.hypothesis.as_deref(), false)?;
-            let hyps: Vec<Hypothesis> = match file {
-                Some((h, symbols)) => h
-                    .iter()
-                    .map(|h| h.translated(&symbols, &mut d.symbols))
-                    .collect(),
-                None => hyps,
-            };
-            let p = &d.problems[problem];
-            let report = faber_plan::plan(&d, p, &faber_plan::Options::default())
-                .map_err(|e| super::usage(format!("cannot ground the problem: {e}")))?;
-            let Some(steps) = report.outcome.plan() else {
-                eprintln!("faber: no plan for the domain's problem");
-                return Err(Exit::Finding);
-            };
-            // The plan up to the step that places the tool.
-            let upto = steps
-                .iter()
-                .position(|s| s.schema == action)
-                .map_or(steps.len(), |i| i + 1);
-            let options = faber_world::Options {
-                seed: args.seed,
-                solver: faber_solve::Options::default(),
-            };
-            eprintln!("demo: running the plan up to the placing step …");
-            let trace =
-                faber_world::execute(&d, problem, &steps[..upto], &mut sim, &hyps, &options)
-                    .map_err(world_error)?;
-            if let Some(stop) = &trace.stop {
-                eprintln!(
-                    "faber: the teacher's placement failed at step {}: {:?}",
-                    stop.step + 1,
-                    stop.reason
-                );
-                return Err(Exit::Finding);
-            }
+            let hyps = setup::hypotheses(
+                scenario.domain_mut(),
+                &path,
+                args.hypothesis.as_deref(),
+                false,
+            )?;
+            let d = scenario.domain();
+            by_plan(d, problem, action, &hyps, args.seed, &mut sim)?;
         }
     }
-    // The teacher's tool touches the cube, perception's weakest case under
-    // noise: look again (fresh noise) until its parts are seen.
+    let d = scenario.domain();
+    let state = look(d, tool, &args.tool, &mut sim)?;
+    let text = source(args, &path, &scenario, tool, action, &state);
+    if let Some(parent) = args.output.parent()
+        && !parent.as_os_str().is_empty()
+    {
+        std::fs::create_dir_all(parent)
+            .map_err(|e| super::usage(format!("{}: {e}", parent.display())))?;
+    }
+    write_atomic(&args.output, &text).map_err(super::usage)?;
+    eprintln!("wrote {}", args.output.display());
+    Ok(Exit::Ok)
+}
+
+/// The teacher grasps `tool` and places it at `pose` (`X,Y,YAW`).
+fn at_pose(
+    d: &Domain,
+    scenario: &Scenario,
+    tool: Symbol,
+    pose: &str,
+    seed: u64,
+    sim: &mut Sim,
+) -> Result<(), Exit> {
+    let pose = setup::parse_pose(pose).map_err(super::usage)?;
+    sim.reset(scenario.scene(), seed).map_err(world_error)?;
+    let call = |b: &str, a: Vec<Arg>| -> Result<Call, Exit> {
+        Ok(Call {
+            behaviour: d
+                .symbols
+                .get(b)
+                .ok_or_else(|| super::usage(format!("the domain has no behaviour `{b}`")))?,
+            args: a,
+        })
+    };
+    for c in [
+        call("grasp", vec![Arg::Object(tool)])?,
+        call("place_tool", vec![Arg::Object(tool), Arg::Pose(pose)])?,
+    ] {
+        eprintln!("demo: {} …", d.name(c.behaviour));
+        if let Outcome::Failed(f) = sim.perform(&c) {
+            eprintln!(
+                "faber: the teacher's {} failed: {}",
+                d.name(c.behaviour),
+                f.shown(d)
+            );
+            return Err(Exit::Finding);
+        }
+    }
+    Ok(())
+}
+
+/// The teacher runs the problem's plan up to the step of `action` (the
+/// one that places the tool), solving the pose with `hyps`.
+fn by_plan(
+    d: &Domain,
+    problem: usize,
+    action: usize,
+    hyps: &[faber_compiler::ir::Hypothesis],
+    seed: u64,
+    sim: &mut Sim,
+) -> Result<(), Exit> {
+    let p = &d.problems[problem];
+    let report = faber_plan::plan(d, p, &faber_plan::Options::default())
+        .map_err(|e| super::usage(format!("cannot ground the problem: {e}")))?;
+    let Some(steps) = report.outcome.plan() else {
+        eprintln!("faber: no plan for the domain's problem");
+        return Err(Exit::Finding);
+    };
+    let upto = steps
+        .iter()
+        .position(|s| s.schema == action)
+        .map_or(steps.len(), |i| i + 1);
+    let options = faber_world::Options {
+        seed,
+        solver: faber_solve::Options::default(),
+    };
+    eprintln!("demo: running the plan up to the placing step …");
+    let trace = faber_world::execute(d, problem, &steps[..upto], sim, hyps, &options)
+        .map_err(world_error)?;
+    if let Some(stop) = &trace.stop {
+        eprintln!(
+            "faber: the teacher's placement failed at step {}: {}",
+            stop.step + 1,
+            stop.reason.shown(d)
+        );
+        return Err(Exit::Finding);
+    }
+    Ok(())
+}
+
+/// What the camera sees with the tool placed. The teacher's tool touches
+/// the cube, perception's weakest case under noise: look again (fresh
+/// noise) until its parts are seen, at most [`VIEWS`] times.
+fn look(d: &Domain, tool: Symbol, name: &str, sim: &mut Sim) -> Result<State, Exit> {
     let parts: Vec<_> = d
         .tools
         .iter()
         .find(|t| t.name == tool)
         .map(|t| t.parts.iter().map(|p| p.object).collect())
         .unwrap_or_default();
+    let all_seen = |s: &State| parts.iter().all(|p| s.extents.iter().any(|(o, _)| o == p));
     let mut state = sim.observe().map_err(world_error)?;
     for _ in 0..VIEWS {
-        if parts
-            .iter()
-            .all(|p| state.extents.iter().any(|(o, _)| o == p))
-        {
-            break;
+        if all_seen(&state) {
+            return Ok(state);
         }
         state = sim.observe().map_err(world_error)?;
     }
-    if !parts
-        .iter()
-        .all(|p| state.extents.iter().any(|(o, _)| o == p))
-    {
-        eprintln!(
-            "faber: perception did not find all of {}'s parts in {VIEWS} views; the demonstration is not written",
-            args.tool
-        );
-        return Err(Exit::Finding);
+    if all_seen(&state) {
+        return Ok(state);
     }
+    eprintln!(
+        "faber: perception did not find all of {name}'s parts in {VIEWS} views; the demonstration is not written"
+    );
+    Err(Exit::Finding)
+}
+
+/// The demonstration as faber source: the state seen and the `demo` block
+/// naming the placing action with the tool, its handle and the target.
+fn source(
+    args: &Args,
+    path: &Path,
+    scenario: &Scenario,
+    tool: Symbol,
+    action: usize,
+    state: &State,
+) -> String {
+    let d = scenario.domain();
     let handle = d
         .tools
         .iter()
@@ -193,22 +240,16 @@ fn go(args: &Args) -> Result<Exit, Exit> {
         .map(|p| d.name(p.object).to_string())
         .unwrap_or_default();
     let schema = &d.actions[action];
-    let cube = scene
-        .placements
-        .iter()
-        .find(|p| p.mass.is_some() && p.shape == faber_compiler::ir::Shape::Box)
-        .map(|p| d.name(p.object).to_string())
-        .unwrap_or_else(|| "cube".into());
+    let cube = scenario
+        .target()
+        .map_or_else(|| "cube".to_string(), |c| d.name(c).to_string());
     let params: Vec<String> = schema
         .params
         .iter()
-        .map(|p| {
-            let sort = d.name(d.sort(p.sort).name);
-            match sort {
-                "tool" => args.tool.clone(),
-                "part" => handle.clone(),
-                _ => cube.clone(),
-            }
+        .map(|p| match d.name(d.sort(p.sort).name) {
+            "tool" => args.tool.clone(),
+            "part" => handle.clone(),
+            _ => cube.clone(),
         })
         .collect();
     let name = &args.name;
@@ -218,7 +259,7 @@ fn go(args: &Args) -> Result<Exit, Exit> {
          state {name}_placed {{\n",
         args.seed,
         args.tool,
-        super::learn::relative(&args.output, &path)
+        setup::relative(&args.output, path)
     );
     for (o, e) in &state.extents {
         text.push_str(&format!(
@@ -232,17 +273,9 @@ fn go(args: &Args) -> Result<Exit, Exit> {
     }
     text.push_str(&format!(
         "}}\n\ndemo {name} {{\n    scene {};\n    action {}({});\n    state {name}_placed;\n}}\n",
-        d.name(scene.name),
+        d.name(scenario.scene().name),
         d.name(schema.name),
         params.join(", ")
     ));
-    if let Some(parent) = args.output.parent()
-        && !parent.as_os_str().is_empty()
-    {
-        std::fs::create_dir_all(parent)
-            .map_err(|e| super::usage(format!("{}: {e}", parent.display())))?;
-    }
-    write_atomic(&args.output, &text).map_err(super::usage)?;
-    eprintln!("wrote {}", args.output.display());
-    Ok(Exit::Ok)
+    text
 }

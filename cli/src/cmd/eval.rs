@@ -13,8 +13,8 @@
 
 use super::Exit;
 use faber_compiler::ir::Medium;
-use faber_driver::FsLoader;
-use faber_learn::eval::{self, EvalRun, Rate};
+use faber_learn::eval::{self, EvalOptions, EvalRun, Rate};
+use faber_learn::scenario::Scenario;
 use faber_sim::worlds::SimWorlds;
 use serde_json::json;
 use std::path::PathBuf;
@@ -97,16 +97,6 @@ fn go(args: &Args) -> Result<Exit, Exit> {
     };
     let concept = d.predicates.get(task.concept.0 as usize).map(|p| p.name);
     let concept_name = concept.map(|c| d.name(c).to_string()).unwrap_or_default();
-    let scene = match &args.scene {
-        Some(n) => {
-            let names: Vec<&str> = d.scenes.iter().map(|s| d.name(s.name)).collect();
-            let Some(s) = d.scenes.iter().find(|s| d.name(s.name) == n) else {
-                return Err(super::usage(super::unknown_name("scene", n, &names)));
-            };
-            Some(s.name)
-        }
-        None => None,
-    };
     let (h, _) = super::compile_domain(&args.hypothesis, json)?;
     let Some(hyp) = h
         .hypotheses
@@ -120,12 +110,21 @@ fn go(args: &Args) -> Result<Exit, Exit> {
         )));
     };
     let hyp = hyp.translated(&h.symbols, &mut d.symbols);
-    let design = eval::design(&d, scene).map_err(|e| {
+    let scene = match &args.scene {
+        Some(n) => {
+            let names: Vec<&str> = d.scenes.iter().map(|s| d.name(s.name)).collect();
+            let Some(s) = d.scenes.iter().find(|s| d.name(s.name) == n) else {
+                return Err(super::usage(super::unknown_name("scene", n, &names)));
+            };
+            Some(s.name)
+        }
+        None => None,
+    };
+    let scenario = Scenario::of_task(d.clone(), 0, scene).map_err(|e| {
         eprintln!("faber: {}: {e}", path.display());
         Exit::Finding
     })?;
-    let urdf = faber_driver::robot_urdf(&sources, &FsLoader::new(), &design.scene, &path)
-        .map_err(|e| super::report(&sources, e, json))?;
+    let urdf = crate::setup::robot(&sources, &scenario, &path, json)?;
     // The simulator with the learning task's noise: the `sim` medium.
     let world = SimWorlds::for_task(d.clone(), urdf, &d.learning[0]);
     let done = AtomicU32::new(0);
@@ -138,28 +137,23 @@ fn go(args: &Args) -> Result<Exit, Exit> {
             (Some(t), false) => format!(
                 "{t}: failure{}",
                 r.stop
-                    .as_deref()
+                    .as_ref()
                     .map(|s| format!(" ({s})"))
                     .unwrap_or_default()
             ),
         };
         eprintln!("run {k}/{total} (#{} at {}): {what}", r.run, r.place);
     };
-    let runs = eval::evaluate(
-        &d,
-        &design,
-        &hyp,
-        &world,
-        Medium::Sim,
-        args.runs,
-        args.seed,
-        &progress,
-    )
-    .map_err(|e| {
+    let options = EvalOptions {
+        medium: Medium::Sim,
+        runs: args.runs,
+        seed: args.seed,
+    };
+    let runs = eval::evaluate(&scenario, &hyp, &world, options, &progress).map_err(|e| {
         eprintln!("faber: {}: {e}", args.hypothesis.display());
         Exit::Finding
     })?;
-    let s = eval::summary(&d, &design, &runs);
+    let s = eval::summary(&scenario, &runs);
     let wall = start.elapsed().as_secs_f64();
     let none_ran = s.overall.runs == 0;
     let answer = if none_ran {
@@ -171,7 +165,7 @@ fn go(args: &Args) -> Result<Exit, Exit> {
         let v = json!({
             "hypothesis": args.hypothesis.display().to_string(),
             "domain": path.display().to_string(),
-            "scene": d.name(design.scene.name),
+            "scene": d.name(scenario.scene().name),
             "runs": args.runs,
             "seed": args.seed,
             "answer": answer,
@@ -191,7 +185,7 @@ fn go(args: &Args) -> Result<Exit, Exit> {
             "eval: {} on {} in scene `{}`: {} runs, seed {}",
             args.hypothesis.display(),
             path.display(),
-            d.name(design.scene.name),
+            d.name(scenario.scene().name),
             args.runs,
             args.seed
         );

@@ -6,10 +6,12 @@
 use super::Exit;
 use clap::Parser;
 use faber_compiler::ir::{self, Domain, Hypothesis, Label, Medium};
-use faber_driver::{FsLoader, write_atomic};
+use faber_driver::write_atomic;
 use faber_learn::run::{
-    Checkpoint, Event, Labels, Learned, Places, Policy, TrialRecord, learn_with,
+    Checkpoint, Event, Experiments, Labels, LearnOptions, Learned, Places, Policy, TrialRecord,
+    learn,
 };
+use faber_learn::scenario::Scenario;
 use faber_sim::worlds::SimWorlds;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -62,18 +64,18 @@ pub struct Args {
     /// of successes); `paper` takes the tool and the pose from hs and hg as
     /// they stand (the paper's algorithm 1).
     #[arg(long, value_name = "carry|fit|paper", default_value = "carry")]
-    pub experiments: String,
+    pub experiments: Experiments,
     /// How a trial repeated with fresh noise is labelled: `clear` (positive
     /// at 50 % or more, negative only when every repeat failed, no example
     /// between) or `majority` (negative below 50 %).
     #[arg(long, value_name = "clear|majority", default_value = "clear")]
-    pub labels: String,
+    pub labels: Labels,
     /// Where the cube goes after a success: `cover` (where no positive has
     /// been seen yet, the nearest such: one generalisation tested at a
     /// time; faber's) or `random` (another place drawn at random, as in the
     /// paper).
     #[arg(long, value_name = "cover|random", default_value = "cover")]
-    pub places: String,
+    pub places: Places,
     /// Print the table as JSON lines, one object per trial.
     #[arg(long)]
     pub json: bool,
@@ -278,20 +280,11 @@ fn go(args: &Args) -> Result<Exit, Exit> {
         }
         None => None,
     };
-    let demo = d.demos.iter().find(|x| x.name == task.demo);
-    let scene = demo
-        .and_then(|x| x.scene)
-        .and_then(|s| d.scenes.iter().find(|sc| sc.name == s))
-        .or(d.scenes.first())
-        .cloned();
-    let Some(scene) = scene else {
-        return Err(super::usage(
-            "the learning task's demonstration names no scene",
-        ));
-    };
-    let loader = FsLoader::new();
-    let urdf = faber_driver::robot_urdf(&sources, &loader, &scene, &path)
-        .map_err(|e| super::report(&sources, e, args.json))?;
+    let scenario = Scenario::of_task(d.clone(), 0, None).map_err(|e| {
+        eprintln!("faber: {}: {e}", path.display());
+        Exit::Finding
+    })?;
+    let urdf = crate::setup::robot(&sources, &scenario, &path, args.json)?;
     let worlds = SimWorlds::for_task(d.clone(), urdf, &task);
     let checkpoint = checkpoint_path(&args.output);
     let resume: Option<Checkpoint> = if args.resume {
@@ -344,42 +337,18 @@ fn go(args: &Args) -> Result<Exit, Exit> {
             }
         }
     };
-    let labels = match args.labels.as_str() {
-        "clear" => Labels::Clear,
-        "majority" => Labels::Majority,
-        other => {
-            return Err(super::usage(format!(
-                "--labels is `clear` or `majority`, not `{other}`"
-            )));
-        }
+    let options = LearnOptions {
+        task: 0,
+        seed: args.seed,
+        start: from.as_ref(),
+        resume: resume.as_ref(),
+        policy: Policy {
+            experiments: args.experiments,
+            labels: args.labels,
+            places: args.places,
+        },
     };
-    let places = match args.places.as_str() {
-        "cover" => Places::Cover,
-        "random" => Places::Random,
-        other => {
-            return Err(super::usage(format!(
-                "--places is `cover` or `random`, not `{other}`"
-            )));
-        }
-    };
-    let learned = learn_with(
-        &d,
-        0,
-        &worlds,
-        args.seed,
-        from.as_ref(),
-        resume.as_ref(),
-        Policy {
-            labels,
-            places,
-            ..Policy::default()
-        }
-        .with_experiments(&args.experiments)
-        .map_err(|e| super::usage(format!("--experiments is {e}")))?,
-        &mut on_trial,
-        &mut progress,
-    )
-    .map_err(|e| {
+    let learned = learn(&d, &worlds, &options, &mut on_trial, &mut progress).map_err(|e| {
         eprintln!("faber: {}: {e}", path.display());
         Exit::Finding
     })?;
@@ -420,26 +389,6 @@ fn go(args: &Args) -> Result<Exit, Exit> {
     Ok(if converged { Exit::Ok } else { Exit::Finding })
 }
 
-/// The relative path from `from`'s folder to `to`.
-pub(super) fn relative(from: &Path, to: &Path) -> String {
-    let abs = |p: &Path| std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf());
-    let (a, b) = (abs(from), abs(to));
-    let base: Vec<_> = a
-        .parent()
-        .map(|p| p.components().collect())
-        .unwrap_or_default();
-    let target: Vec<_> = b.components().collect();
-    let common = base.iter().zip(&target).take_while(|(x, y)| x == y).count();
-    let mut out = PathBuf::new();
-    for _ in common..base.len() {
-        out.push("..");
-    }
-    for c in &target[common..] {
-        out.push(c);
-    }
-    out.to_string_lossy().replace('\\', "/")
-}
-
 /// The learned hypothesis as faber source, in the formatter's layout.
 fn source(domain_file: &Path, out: &Path, l: &Learned, seed: u64) -> String {
     let mut text = format!(
@@ -447,7 +396,7 @@ fn source(domain_file: &Path, out: &Path, l: &Learned, seed: u64) -> String {
          % {}: hg and hs of the version space, and every labelled example\n\
          % with the state it was tested in.\nuse \"{}\";\n\n",
         domain_file.display(),
-        relative(out, domain_file)
+        crate::setup::relative(out, domain_file)
     );
     text.push_str(&hypothesis(&l.symbols, &l.hypothesis, &l.trials));
     let mut sources = faber_compiler::SourceMap::new();

@@ -16,6 +16,7 @@
 
 use super::Exit;
 use faber_compiler::ir::{Domain, Extent, Placement, Scene, Shape};
+use faber_learn::scenario::Scenario;
 use faber_sim::perceive::{Class, Detection, Perceived, Role, roles};
 use faber_sim::sim::{Options as SimOptions, Sim};
 use faber_world::Backend;
@@ -59,7 +60,10 @@ pub fn run(args: &Args) -> Exit {
 fn perceive(args: &Args) -> Result<Exit, Exit> {
     let json = args.json;
     let (path, d, sources) = super::compile_world_domain(&args.domain, json)?;
-    let scene = choose_scene(&d, args.scene.as_deref())?.clone();
+    let scenario = Scenario::of_problem(d, None, args.scene.as_deref())
+        .map_err(crate::setup::scenario_error)?;
+    let d = scenario.domain();
+    let scene = scenario.scene().clone();
     let Some(camera) = scene.camera.clone() else {
         return Err(super::usage(format!(
             "scene `{}` has no camera to perceive through",
@@ -81,13 +85,11 @@ fn perceive(args: &Args) -> Result<Exit, Exit> {
                     d.name(camera.name)
                 )));
             }
-            faber_sim::perceive::perceive(&img, &camera, &d, &scene)
+            faber_sim::perceive::perceive(&img, &camera, d, &scene)
                 .map_err(|e| finding(format!("perception: {e}")))?
         }
         None => {
-            let urdf =
-                faber_driver::robot_urdf(&sources, &faber_driver::FsLoader::new(), &scene, &path)
-                    .map_err(|e| super::report(&sources, e, json))?;
+            let urdf = crate::setup::robot(&sources, &scenario, &path, json)?;
             let mut sim = Sim::new(d.clone(), urdf, SimOptions::default());
             sim.reset(&scene, args.seed)
                 .map_err(|e| finding(e.to_string()))?;
@@ -104,14 +106,14 @@ fn perceive(args: &Args) -> Result<Exit, Exit> {
     let text = if args.as_scene {
         let robot_dir = faber_driver::robot_path(&sources, &scene, &path)
             .and_then(|p| p.parent().map(|p| p.display().to_string()));
-        scene_text(&d, &scene, &perceived, &source, robot_dir.as_deref())
+        scene_text(d, &scene, &perceived, &source, robot_dir.as_deref())
     } else {
-        state_text(&d, &scene, &perceived, &source)
+        state_text(d, &scene, &perceived, &source)
     };
     if json {
         println!(
             "{}",
-            serde_json::to_string_pretty(&json_of(&d, &scene, &perceived, &text, args))
+            serde_json::to_string_pretty(&json_of(d, &scene, &perceived, &text, args))
                 .unwrap_or_default()
         );
     } else {
@@ -124,26 +126,6 @@ fn perceive(args: &Args) -> Result<Exit, Exit> {
 fn finding(msg: impl std::fmt::Display) -> Exit {
     eprintln!("faber: {msg}");
     Exit::Finding
-}
-
-/// The scene `name`, else the first problem's, else the first.
-fn choose_scene<'a>(d: &'a Domain, name: Option<&str>) -> Result<&'a Scene, Exit> {
-    if let Some(n) = name {
-        let names: Vec<&str> = d.scenes.iter().map(|s| d.name(s.name)).collect();
-        return d
-            .scenes
-            .iter()
-            .find(|s| d.name(s.name) == n)
-            .ok_or_else(|| super::usage(super::unknown_name("scene", n, &names)));
-    }
-    let of_problem = d
-        .problems
-        .first()
-        .and_then(|p| p.scene)
-        .and_then(|s| d.scenes.iter().find(|sc| sc.name == s));
-    of_problem
-        .or(d.scenes.first())
-        .ok_or_else(|| super::usage("the domain has no `scene` to perceive"))
 }
 
 /// A number as faber source: at most four decimals, at least one.

@@ -101,3 +101,37 @@ pub struct Problem {
     /// Definition site.
     pub span: Option<Span>,
 }
+
+/// One step of a plan: an action schema (its index in the domain) with the
+/// objects bound to its parameters. What the planner returns, what the
+/// validator replays and what the executive runs; it lives here, beside
+/// the actions, so that the world and the simulator speak of plans without
+/// linking the planner (`faber_plan` re-exports it).
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
+pub struct Step {
+    /// Index of the action schema in [`Domain::actions`](crate::ir::Domain::actions).
+    pub schema: usize,
+    /// The objects bound to the schema's parameters.
+    pub args: Vec<Symbol>,
+}
+
+impl Step {
+    /// The step in PDDL plan format with the domain's names, `(pick_up
+    /// hook_n3)`; a schema index the domain does not have shows as `?`.
+    /// (`faber_plan::step::pddl_text` writes it in a PDDL input's spelling.)
+    pub fn text(&self, d: &crate::ir::Domain) -> String {
+        let action = d.actions.get(self.schema).map_or("?", |a| d.name(a.name));
+        step_text(action, self.args.iter().map(|&s| d.name(s)))
+    }
+}
+
+/// A step in PDDL plan format: `(action obj …)`.
+pub fn step_text<'a>(action: &str, args: impl IntoIterator<Item = &'a str>) -> String {
+    let mut s = format!("({action}");
+    for a in args {
+        s.push(' ');
+        s.push_str(a);
+    }
+    s.push(')');
+    s
+}

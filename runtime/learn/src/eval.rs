@@ -15,125 +15,12 @@
 //! cube place and per tool. Everything random is drawn from the seed and
 //! the run's number, so a seed gives the same runs in any order.
 
-use crate::run::{self, RunError, Worlds};
-use crate::{Background, LearnError, ebl, experiment, select};
-use faber_ir::ir::{Domain, Hypothesis, Medium, Scene, Shape, Symbol, Term};
+use crate::run::{self, Stop, Worlds};
+use crate::scenario::Scenario;
+use crate::{Background, LearnError, experiment, select};
+use faber_ir::ir::{Hypothesis, Medium, Symbol};
 use faber_solve::rng::{SplitMix64, shuffle};
 use serde::{Deserialize, Serialize};
-
-/// The fixed parts of an evaluation: the scene, the places, the pool.
-#[derive(Debug, Clone)]
-pub struct Design {
-    /// The scene the runs start from.
-    pub scene: Scene,
-    /// The problem planned (its index in the domain's problems).
-    pub problem: usize,
-    /// The object to get out.
-    pub cube: Symbol,
-    /// Its container, when the scene has one.
-    pub tube: Option<Symbol>,
-    /// The places `(place, x, y)` the cube is put at.
-    pub places: Vec<(Symbol, f64, f64)>,
-    /// The tool pool.
-    pub pool: Vec<Symbol>,
-    /// How many of the pool are offered per run.
-    pub offer: usize,
-}
-
-/// The design of the domain's first learning task in `scene` (default: the
-/// task's demonstration's scene): the task's places (else every
-/// `place_centre` fact's), its pool restricted to the tools placed in the
-/// scene (else the scene's tools), and its `offer`.
-pub fn design(domain: &Domain, scene: Option<Symbol>) -> Result<Design, RunError> {
-    let task = domain
-        .learning
-        .first()
-        .ok_or_else(|| RunError::Setup("the domain has no learning task".into()))?;
-    let demo = domain
-        .demos
-        .iter()
-        .find(|d| d.name == task.demo)
-        .ok_or_else(|| RunError::Setup("the task's demonstration is missing".into()))?;
-    let concept = domain
-        .predicates
-        .get(task.concept.0 as usize)
-        .map(|p| p.name)
-        .ok_or_else(|| RunError::Setup("the task's concept is not a predicate".into()))?;
-    let cube = match ebl::demo_example(domain, demo, concept).map_err(RunError::Learn)? {
-        Term::Compound(_, args) if args.len() == 2 => match &args[1] {
-            Term::Atom(b) => *b,
-            _ => {
-                return Err(RunError::Setup(
-                    "the demonstration's atom has no object".into(),
-                ));
-            }
-        },
-        _ => {
-            return Err(RunError::Setup(
-                "the demonstration's atom has no object".into(),
-            ));
-        }
-    };
-    let name = scene.or(demo.scene);
-    let scene = name
-        .and_then(|s| domain.scenes.iter().find(|x| x.name == s))
-        .or(domain.scenes.first())
-        .cloned()
-        .ok_or_else(|| RunError::Setup("no scene to run in".into()))?;
-    if domain.problems.is_empty() {
-        return Err(RunError::Setup("the domain has no problem to plan".into()));
-    }
-    if !scene.placements.iter().any(|p| p.object == cube) {
-        return Err(RunError::Setup(format!(
-            "scene `{}` has no `{}` to get out",
-            domain.name(scene.name),
-            domain.name(cube)
-        )));
-    }
-    let tube = scene
-        .placements
-        .iter()
-        .find(|p| matches!(p.shape, Shape::Tube { .. }))
-        .map(|p| p.object);
-    let placed: Vec<Symbol> = scene
-        .placements
-        .iter()
-        .filter(|p| p.shape == Shape::Tool)
-        .map(|p| p.object)
-        .collect();
-    let mut pool: Vec<Symbol> = task
-        .tools
-        .iter()
-        .copied()
-        .filter(|t| placed.contains(t))
-        .collect();
-    if pool.is_empty() {
-        pool = placed;
-    }
-    let mut places = run::places(domain);
-    if !task.places.is_empty() {
-        places.retain(|(p, _, _)| task.places.contains(p));
-    }
-    if places.is_empty() {
-        return Err(RunError::Setup(
-            "the domain gives no places for the cube (`place_centre(P, X, Y)` facts)".into(),
-        ));
-    }
-    let offer = if task.offer == 0 {
-        pool.len()
-    } else {
-        (task.offer as usize).min(pool.len())
-    };
-    Ok(Design {
-        scene,
-        problem: 0,
-        cube,
-        tube,
-        places,
-        pool,
-        offer,
-    })
-}
 
 /// One evaluation run.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -148,10 +35,11 @@ pub struct EvalRun {
     pub offered: Vec<String>,
     /// The tool chosen; None when no offered tool fits (not executed).
     pub tool: Option<String>,
-    /// The cube ended out of the tube.
+    /// The scenario's success test held at the run's end.
     pub success: bool,
     /// Why the run stopped early, if it did.
-    pub stop: Option<String>,
+    #[serde(default, deserialize_with = "run::read_stop")]
+    pub stop: Option<Stop>,
     /// The solved pose (x, y, yaw), if one was.
     pub pose: Option<[f64; 3]>,
 }
@@ -165,37 +53,45 @@ fn mix(seed: u64, run: u64, k: u64) -> u64 {
 
 /// The situation of run `run` (from 1) under `seed`: the place's index and
 /// the offered tools, in the pool's order.
-pub fn situation(design: &Design, seed: u64, run: u32) -> (usize, Vec<Symbol>) {
+pub fn situation(scenario: &Scenario, seed: u64, run: u32) -> (usize, Vec<Symbol>) {
     let mut rng = SplitMix64::new(mix(seed, u64::from(run), 1));
-    let place = rng.below(design.places.len() as u64) as usize;
-    let mut pool = design.pool.clone();
+    let place = rng.below(scenario.places().len() as u64) as usize;
+    let all = scenario.pool();
+    let mut pool = all.to_vec();
     shuffle(&mut pool, &mut rng);
-    pool.truncate(design.offer);
-    let offered = design
-        .pool
-        .iter()
-        .copied()
-        .filter(|t| pool.contains(t))
-        .collect();
+    pool.truncate(scenario.offer());
+    let offered = all.iter().copied().filter(|t| pool.contains(t)).collect();
     (place, offered)
 }
 
-/// Runs `runs` evaluation runs of `hypothesis` (its symbols `domain`'s)
-/// in `medium`'s world, seeded by `seed`; the attempts run in parallel and
-/// `progress` is called (from any thread) as each ends. The runs are in
-/// order of their numbers.
-#[allow(clippy::too_many_arguments)]
+/// How many runs an evaluation makes, where, and with what seed.
+#[derive(Debug, Clone, Copy)]
+pub struct EvalOptions {
+    /// The medium whose world runs them.
+    pub medium: Medium,
+    /// How many runs.
+    pub runs: u32,
+    /// The seed every run's draws come from.
+    pub seed: u64,
+}
+
+/// Runs `options.runs` evaluation runs of `hypothesis` (its symbols the
+/// scenario's domain's) in `options.medium`'s world; the attempts run in
+/// parallel and `progress` is called (from any thread) as each ends. The
+/// runs are in order of their numbers.
 pub fn evaluate(
-    domain: &Domain,
-    design: &Design,
+    scenario: &Scenario,
     hypothesis: &Hypothesis,
     worlds: &dyn Worlds,
-    medium: Medium,
-    runs: u32,
-    seed: u64,
+    options: EvalOptions,
     progress: &(dyn Fn(&EvalRun) + Sync),
 ) -> Result<Vec<EvalRun>, LearnError> {
     use rayon::prelude::*;
+    let EvalOptions { medium, runs, seed } = options;
+    let domain = scenario.domain();
+    let Some(cube) = scenario.target() else {
+        return Ok(vec![]);
+    };
     let mut bg = Background::new(domain)?;
     // The robot's look at each situation (physics and perception) in
     // parallel, then the experiments and the tools' similarity (the
@@ -204,9 +100,8 @@ pub fn evaluate(
     let looks: Vec<_> = (1..=runs)
         .into_par_iter()
         .map(|r| {
-            let (place, offered) = situation(design, seed, r);
-            let (_, x, y) = design.places[place];
-            let scene = run::trial_scene(&design.scene, design.cube, (x, y), &offered);
+            let (place, offered) = situation(scenario, seed, r);
+            let scene = scenario.trial_scene(place, &offered);
             let mut look = worlds.backend(medium);
             let seen = look
                 .reset(&scene, mix(seed, u64::from(r), 3))
@@ -217,7 +112,7 @@ pub fn evaluate(
     let mut planned = vec![];
     for (r, place, offered, scene, seen) in looks {
         let hyp = match &seen {
-            Ok(state) => experiment::carry(&mut bg, hypothesis, design.cube, state, 0)?.0,
+            Ok(state) => experiment::carry(&mut bg, hypothesis, cube, state, 0)?.0,
             Err(_) => hypothesis.clone(),
         };
         let ranked = select::ranked(&mut bg, &hyp.hs, &hyp.hg, &offered)?;
@@ -229,12 +124,10 @@ pub fn evaluate(
         .map(|(r, place, offered, scene, seen, hyp, ranked)| {
             let run_seed = mix(seed, u64::from(r), 100);
             let tool = match &seen {
-                Ok(state) => {
-                    run::placeable(learner, &hyp, &ranked, &scene, state, design.cube, run_seed)
-                }
+                Ok(state) => run::placeable(learner, &hyp, &ranked, &scene, state, cube, run_seed),
                 Err(_) => ranked.first().map(|(t, _)| *t),
             };
-            let (p, _, _) = design.places[place];
+            let p = scenario.places()[place].name;
             let mut record = EvalRun {
                 run: r,
                 seed: run_seed,
@@ -249,18 +142,10 @@ pub fn evaluate(
                 pose: None,
             };
             if let Some(t) = tool {
-                let mut d = run::trial_domain(domain, design.problem, scene, t);
+                let mut d = scenario.trial_domain(scene, t);
                 d.symbols = learner.symbols.clone();
                 let mut b = worlds.backend(medium);
-                let (rep, _) = run::attempt(
-                    &d,
-                    design.problem,
-                    &hyp,
-                    b.as_mut(),
-                    record.seed,
-                    design.cube,
-                    design.tube,
-                );
+                let (rep, _) = run::attempt(&d, scenario, &hyp, b.as_mut(), record.seed);
                 record.success = rep.success;
                 record.stop = rep.stop;
                 record.pose = rep.pose;
@@ -337,23 +222,24 @@ fn rate<'a>(name: &str, runs: impl Iterator<Item = &'a EvalRun>) -> Rate {
 pub struct Summary {
     /// Over every run.
     pub overall: Rate,
-    /// Per cube place, in the design's order (places no run drew left out).
+    /// Per cube place, in the scenario's order (places no run drew left out).
     pub places: Vec<Rate>,
     /// Per tool chosen, in the pool's order (the runs where it was chosen).
     pub tools: Vec<Rate>,
 }
 
 /// The rates of `runs`, overall, per place and per chosen tool.
-pub fn summary(domain: &Domain, design: &Design, runs: &[EvalRun]) -> Summary {
-    let places = design
-        .places
+pub fn summary(scenario: &Scenario, runs: &[EvalRun]) -> Summary {
+    let domain = scenario.domain();
+    let places = scenario
+        .places()
         .iter()
-        .map(|(p, _, _)| domain.name(*p))
+        .map(|p| domain.name(p.name))
         .filter(|p| runs.iter().any(|r| r.place == *p))
         .map(|p| rate(p, runs.iter().filter(|r| r.place == p)))
         .collect();
-    let tools = design
-        .pool
+    let tools = scenario
+        .pool()
         .iter()
         .map(|t| domain.name(*t))
         .filter(|t| runs.iter().any(|r| r.tool.as_deref() == Some(*t)))

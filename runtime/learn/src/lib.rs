@@ -37,6 +37,7 @@ pub mod experiment;
 pub mod lgg;
 pub mod reduce;
 pub mod run;
+pub mod scenario;
 pub mod select;
 
 pub use ebl::LearnError;

@@ -2,7 +2,9 @@
 //! for another seed or policy is refused before any world is built: its
 //! replayed trials would have been chosen and labelled otherwise.
 
-use faber_learn::run::{Checkpoint, Labels, Places, Policy, RunError, Worlds, learn_with};
+use faber_learn::run::{
+    Checkpoint, Experiments, Labels, LearnOptions, Places, Policy, RunError, Worlds, learn,
+};
 use faber_world::Backend;
 
 /// Worlds that must never be asked for: a refused resume builds none.
@@ -19,20 +21,15 @@ impl Worlds for NoWorlds {
 
 fn resume(checkpoint: &Checkpoint, seed: u64, policy: Policy) -> Result<(), String> {
     let d = faber_tests::compile_shipped("domains/tube_pull/tube_pull.fab");
-    let r = learn_with(
-        &d,
-        0,
-        &NoWorlds,
-        Some(seed),
-        None,
-        Some(checkpoint),
+    let options = LearnOptions {
+        seed: Some(seed),
+        resume: Some(checkpoint),
         policy,
-        &mut |_| {},
-        &mut |_| {},
-    );
-    match r {
+        ..LearnOptions::default()
+    };
+    match learn(&d, &NoWorlds, &options, &mut |_| {}, &mut |_| {}) {
         Ok(_) => Ok(()),
-        Err(RunError::Setup(m)) => Err(m),
+        Err(RunError::Resume(m)) => Err(m),
         Err(e) => panic!("not a setup error: {e}"),
     }
 }
@@ -48,15 +45,14 @@ fn checkpoint(seed: u64, policy: Policy) -> Checkpoint {
 #[test]
 fn a_resume_with_another_policy_is_refused_naming_the_checkpoints() {
     let paper = Policy {
-        carry: false,
-        fit: false,
+        experiments: Experiments::Paper,
         labels: Labels::Majority,
         places: Places::Random,
     };
     let e = resume(&checkpoint(0, paper), 0, Policy::default()).expect_err("refused");
     assert!(
-        e.contains("--experiments paper --labels majority --places random")
-            && e.contains("not --experiments carry --labels clear --places cover"),
+        e.contains("made with experiments paper, labels majority, places random")
+            && e.contains("not experiments carry, labels clear, places cover"),
         "{e}"
     );
 }
@@ -64,7 +60,10 @@ fn a_resume_with_another_policy_is_refused_naming_the_checkpoints() {
 #[test]
 fn a_resume_with_another_seed_is_refused() {
     let e = resume(&checkpoint(3, Policy::default()), 4, Policy::default()).expect_err("refused");
-    assert!(e.contains("seed 3, not 4") && e.contains("--seed 3"), "{e}");
+    assert!(
+        e.contains("seed 3, not 4") && e.contains("with seed 3"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -72,8 +71,7 @@ fn the_policy_round_trips_and_an_older_checkpoint_reads_as_the_legacy_policy() {
     let c = checkpoint(
         5,
         Policy {
-            carry: false,
-            fit: false,
+            experiments: Experiments::Paper,
             labels: Labels::Majority,
             places: Places::Cover,
         },
@@ -99,18 +97,34 @@ fn the_policy_round_trips_and_an_older_checkpoint_reads_as_the_legacy_policy() {
 }
 
 #[test]
-fn experiments_are_named_as_the_command_line_names_them() {
-    for name in ["carry", "fit", "paper"] {
-        let p = Policy::default().with_experiments(name).expect("a name");
-        assert!(
-            p.to_string().starts_with(&format!("--experiments {name} ")),
-            "{name}: {p}"
-        );
-    }
-    let fit = Policy::default().with_experiments("fit").expect("fit");
-    assert!(fit.carry && fit.fit, "fit carries the hypothesis over");
-    let e = Policy::default()
-        .with_experiments("best")
-        .expect_err("not a name");
-    assert!(e.contains("`best`") && e.contains("`fit`"), "{e}");
+fn checkpoints_of_the_two_switches_read_as_the_named_experiments() {
+    // Checkpoints before the policy was an enum recorded `carry` and `fit`.
+    let read = |policy: &str| -> Policy {
+        let text = format!(r#"{{"seed":5,"policy":{policy},"trials":[]}}"#);
+        serde_json::from_str::<Checkpoint>(&text)
+            .expect("reads")
+            .policy
+    };
+    let two = |carry: bool, fit: bool| {
+        read(&format!(
+            r#"{{"carry":{carry},"fit":{fit},"labels":"clear","places":"cover"}}"#
+        ))
+        .experiments
+    };
+    assert_eq!(two(true, false), Experiments::Carry);
+    assert_eq!(two(true, true), Experiments::Fit);
+    assert_eq!(two(false, false), Experiments::Paper);
+    // `fit` without `carry` (only in a hand-edited file) is the paper's.
+    assert_eq!(two(false, true), Experiments::Paper);
+    // Today's form names the experiments.
+    let p = Policy {
+        experiments: Experiments::Fit,
+        ..Policy::default()
+    };
+    let text = serde_json::to_string(&p).expect("serialises");
+    assert_eq!(
+        text,
+        r#"{"experiments":"fit","labels":"clear","places":"cover"}"#
+    );
+    assert_eq!(read(&text), p);
 }

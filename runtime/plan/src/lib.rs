@@ -28,7 +28,7 @@ pub mod validate;
 
 pub use ground::{GroundError, ground};
 pub use search::{Algorithm, Heuristic, Limit, Limits, Outcome, Stats};
-pub use step::{Step, step_text, texts};
+pub use step::{Step, pddl_text, step_text, texts};
 pub use task::Task;
 pub use validate::{Failure, Why, resolve, validate};
 

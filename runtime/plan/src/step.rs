@@ -2,54 +2,33 @@
 //!
 //! A [`Step`] is an action schema (its index in the domain) with objects
 //! (symbols of the domain's table): what the planner returns, what the
-//! validator replays and, later, what the executive runs. Text appears only
-//! on output, through [`step_text`], the one function that writes a step in
-//! PDDL plan format, `(pick-up a)`: for plans, plan files and messages.
+//! validator replays and what the executive runs (defined in faber-ir, so
+//! that the world need not link the planner). Text appears only on output,
+//! through [`step_text`], the one function that writes a step in PDDL plan
+//! format, `(pick-up a)`: for plans, plan files and messages.
 
-use faber_compiler::ir::{Domain, Symbol};
+use faber_compiler::ir::Domain;
 use faber_compiler::pddl::PddlNames;
 
-/// One step of a plan.
-#[derive(Debug, Clone, PartialEq, Eq, Hash)]
-pub struct Step {
-    /// Index of the action schema in [`Domain::actions`].
-    pub schema: usize,
-    /// The objects bound to the schema's parameters.
-    pub args: Vec<Symbol>,
+pub use faber_compiler::ir::{Step, step_text};
+
+/// `step` in PDDL plan format, in the domain's names or, with `names`, in
+/// the spelling of the PDDL input (`pick-up`, not `pick_up`). A schema
+/// index the domain does not have shows as `?`.
+pub fn pddl_text(step: &Step, d: &Domain, names: Option<&PddlNames>) -> String {
+    let Some(names) = names else {
+        return step.text(d);
+    };
+    let action = d
+        .actions
+        .get(step.schema)
+        .map_or("?", |a| names.action(d, a.name));
+    step_text(action, step.args.iter().map(|&s| names.object(d, s)))
 }
 
-impl Step {
-    /// The step in PDDL plan format, in the domain's names or, with
-    /// `names`, in the spelling of the PDDL input (`pick-up`, not
-    /// `pick_up`). A schema index the domain does not have shows as `?`.
-    pub fn text(&self, d: &Domain, names: Option<&PddlNames>) -> String {
-        let action = match (d.actions.get(self.schema), names) {
-            (None, _) => "?",
-            (Some(a), Some(n)) => n.action(d, a.name),
-            (Some(a), None) => d.name(a.name),
-        };
-        let args = self.args.iter().map(|&s| match names {
-            Some(n) => n.object(d, s),
-            None => d.name(s),
-        });
-        step_text(action, args)
-    }
-}
-
-/// The texts of a plan's steps, as [`Step::text`] writes them.
+/// The texts of a plan's steps, as [`pddl_text`] writes them.
 pub fn texts(d: &Domain, steps: &[Step], names: Option<&PddlNames>) -> Vec<String> {
-    steps.iter().map(|s| s.text(d, names)).collect()
-}
-
-/// A step in PDDL plan format: `(action obj …)`.
-pub fn step_text<'a>(action: &str, args: impl IntoIterator<Item = &'a str>) -> String {
-    let mut s = format!("({action}");
-    for a in args {
-        s.push(' ');
-        s.push_str(a);
-    }
-    s.push(')');
-    s
+    steps.iter().map(|s| pddl_text(s, d, names)).collect()
 }
 
 #[cfg(test)]

@@ -18,8 +18,8 @@
 //! added to every pixel, from a seeded generator, and the result clamped to
 //! [0, 1] and stored as 8 bits: the same seed gives the same image.
 
-use crate::perceive::{Role, roles};
 use faber_ir::ir::{Camera, Domain, Extent, Symbol};
+use faber_ir::roles::{Role, roles};
 use image::{GrayImage, Luma, Rgb, RgbImage};
 use rapier3d::math::{Pose, Vec3};
 use rapier3d::parry::query::Ray;
@@ -40,6 +40,19 @@ pub mod shades {
     pub const TOOL: f32 = 0.15;
     /// Anything else.
     pub const OTHER: f32 = 0.35;
+
+    use faber_ir::roles::Role;
+
+    /// The shade an object of `role` is rendered in.
+    pub fn of(role: Role) -> f32 {
+        match role {
+            Role::Table => TABLE,
+            Role::Tube => TUBE,
+            Role::Cube => CUBE,
+            Role::Tool => TOOL,
+            Role::Other => OTHER,
+        }
+    }
 }
 
 /// The pinhole model of a [`Camera`].
@@ -300,7 +313,7 @@ pub fn renderables_from_solids(
             }
         }
         let yaw = (-s.axis[0]).atan2(s.axis[1]);
-        out.push((object, cuboid(s.centre, s.half, yaw, role.shade())));
+        out.push((object, cuboid(s.centre, s.half, yaw, shades::of(role))));
     }
     out
 }

@@ -68,7 +68,7 @@
 //! contour of its region), and only reported when the table lies wholly in
 //! view (its region does not touch the image border).
 
-use crate::camera::{CameraModel, shades};
+use crate::camera::CameraModel;
 use faber_ir::ir::{Bar, Camera, Domain, Extent, Scene, Shape, State, Symbol};
 use image::GrayImage;
 use imageproc::contours::{BorderType, find_contours};
@@ -76,6 +76,8 @@ use imageproc::edges::canny;
 use imageproc::filter::gaussian_blur_f32;
 use imageproc::geometry::{convex_hull, min_area_rect};
 use imageproc::point::Point;
+
+mod detect;
 
 /// The standard deviation of the smoothing before Canny (pixels; Canny
 /// smooths again with σ = 1.4).
@@ -94,61 +96,7 @@ const MIN_PIXELS: usize = 12;
 /// centre (pixels): half a pixel, plus the edge line the region stops at.
 pub const INFLATE: f64 = 1.5;
 
-/// What a scene placement is to perception.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Role {
-    /// The table: the largest box whose top is at or below z = 0.
-    Table,
-    /// The tube (a [`Shape::Tube`]).
-    Tube,
-    /// A box on the table.
-    Cube,
-    /// A tool.
-    Tool,
-    /// Anything else.
-    Other,
-}
-
-impl Role {
-    /// The shade the simulator renders it in.
-    pub fn shade(self) -> f32 {
-        match self {
-            Role::Table => shades::TABLE,
-            Role::Tube => shades::TUBE,
-            Role::Cube => shades::CUBE,
-            Role::Tool => shades::TOOL,
-            Role::Other => shades::OTHER,
-        }
-    }
-}
-
-/// The role of each placement of a scene, in order.
-pub fn roles(domain: &Domain, scene: &Scene) -> Vec<Role> {
-    let top = |p: &faber_ir::ir::Placement| p.size.map(|s| p.position[2] + s[2] / 2.0);
-    let table = scene
-        .placements
-        .iter()
-        .enumerate()
-        .filter(|(_, p)| p.shape == Shape::Box && top(p).is_some_and(|t| t <= 1e-3))
-        .max_by(|(_, a), (_, b)| {
-            let area = |p: &faber_ir::ir::Placement| p.size.map_or(0.0, |s| s[0] * s[1]);
-            area(a).total_cmp(&area(b))
-        })
-        .map(|(i, _)| i);
-    scene
-        .placements
-        .iter()
-        .enumerate()
-        .map(|(i, p)| match p.shape {
-            _ if Some(i) == table => Role::Table,
-            Shape::Tube { .. } => Role::Tube,
-            Shape::Tool => Role::Tool,
-            Shape::Box if domain.tools.iter().any(|t| t.name == p.object) => Role::Tool,
-            Shape::Box if p.size.is_some() && top(p).is_some_and(|t| t > 1e-3) => Role::Cube,
-            Shape::Box => Role::Other,
-        })
-        .collect()
-}
+pub use faber_ir::roles::{Role, roles};
 
 /// The class of a detection.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -672,7 +620,8 @@ struct Template {
     hook: WRect,
 }
 
-/// Classifies the regions and names the detections.
+/// Classifies the regions and names the detections: the table, the tube,
+/// the cubes and the tools, in that order.
 fn classify(
     raw: &GrayImage,
     img: Views<'_>,
@@ -682,288 +631,12 @@ fn classify(
     domain: &Domain,
 ) -> Vec<Detection> {
     let mut out = vec![];
-    // The table: the largest region of its size wholly in view.
-    if let Some((obj, size)) = priors.table {
-        let s = model.pixels_per_metre(0.0);
-        let best = regions
-            .iter()
-            .filter(|r| !r.border)
-            .filter(|r| {
-                let (l, w) = r.sides();
-                let (a, b) = (size[0].max(size[1]) * s, size[0].min(size[1]) * s);
-                near(l, a, 0.1) && near(w, b, 0.1)
-            })
-            .max_by_key(|r| r.contour.len());
-        if let Some(r) = best {
-            out.push(Detection {
-                name: domain.name(obj).to_string(),
-                object: obj,
-                class: Class::Table,
-                extent: world_rect(img, model, r, 0.0)
-                    .footprint(model, 0.0, -size[2])
-                    .extent(),
-                z: 0.0,
-                corners: r.corners(),
-                parts: vec![],
-                hook: None,
-            });
-        }
-    }
-    // The tube: two walls.
-    if let Some((obj, size, wall, top)) = priors.tube {
-        let s = model.pixels_per_metre(top);
-        let length = size[0].max(size[1]);
-        // Wall pieces: noise may break a wall into collinear pieces.
-        let pieces: Vec<&Region> = regions
-            .iter()
-            .filter(|r| !r.border && r.rectangularity > 0.6)
-            .filter(|r| {
-                let (l, w) = r.sides();
-                l >= 0.2 * length * s
-                    && l <= 1.15 * length * s
-                    && w >= 0.4 * wall * s
-                    && w <= 2.5 * wall * s
-            })
-            .collect();
-        let wall_ext = |r: &Region| {
-            world_rect(img, model, r, top)
-                .footprint(model, top, top - size[2])
-                .extent()
-        };
-        // Pieces that are parallel and in line make one wall.
-        let mut walls: Vec<(Extent, [f64; 2], [f64; 2])> = vec![];
-        for r in pieces {
-            let e = wall_ext(r);
-            let c = [(e.xmin + e.xmax) / 2.0, (e.ymin + e.ymax) / 2.0];
-            let u = [r.u[0], -r.u[1]];
-            let joined = walls.iter_mut().find(|(_, gu, gc)| {
-                let across = (c[0] - gc[0]) * -gu[1] + (c[1] - gc[1]) * gu[0];
-                (u[0] * gu[0] + u[1] * gu[1]).abs() > 0.995 && across.abs() < 1.5 * wall
-            });
-            match joined {
-                Some(g) => g.0 = union(g.0, e),
-                None => walls.push((e, u, c)),
-            }
-        }
-        // Walls of at least half the tube's length (noise may cut a wall
-        // short at one end: the pair's union is then still whole).
-        let walls: Vec<(Extent, [f64; 2])> = walls
-            .into_iter()
-            .filter(|(e, _, _)| (e.xmax - e.xmin).max(e.ymax - e.ymin) >= 0.5 * length)
-            .map(|(e, u, _)| (e, u))
-            .collect();
-        // The pair whose union is nearest the tube's size.
-        let tube_cost = |e: Extent| {
-            let (ex, ey) = (e.xmax - e.xmin, e.ymax - e.ymin);
-            (ex.max(ey) - size[0].max(size[1])).abs() + (ex.min(ey) - size[0].min(size[1])).abs()
-        };
-        let mut best: Option<(f64, Extent)> = None;
-        for i in 0..walls.len() {
-            for j in i + 1..walls.len() {
-                let e = union(walls[i].0, walls[j].0);
-                let cost = tube_cost(e);
-                if best.is_none_or(|b| cost < b.0) {
-                    best = Some((cost, e));
-                }
-            }
-        }
-        // No pair: a whole wall, and its twin looked for on the image at
-        // the tube's width on either side (noise may break the other wall
-        // into pieces too short to find).
-        if best.is_none_or(|b| b.0 >= 0.3 * size[0].min(size[1])) {
-            let whole = walls
-                .iter()
-                .filter(|(e, _)| near((e.xmax - e.xmin).max(e.ymax - e.ymin), length, 0.1));
-            for &(e, u) in whole {
-                if let Some(twin) = twin_wall(img.0, model, top, e, u, size[0].min(size[1]) - wall)
-                {
-                    let e = union(e, twin);
-                    let cost = tube_cost(e);
-                    if best.is_none_or(|b| cost < b.0) {
-                        best = Some((cost, e));
-                    }
-                }
-            }
-        }
-        if let Some((cost, extent)) = best
-            && cost < 0.3 * size[0].min(size[1])
-        {
-            let a = model.project([extent.xmin, extent.ymax, top]);
-            let b = model.project([extent.xmax, extent.ymin, top]);
-            out.push(Detection {
-                name: domain.name(obj).to_string(),
-                object: obj,
-                class: Class::Tube,
-                extent,
-                z: top,
-                corners: box_corners([a[0], a[1], b[0], b[1]]),
-                parts: vec![],
-                hook: None,
-            });
-        }
-    }
-    // Cubes: compact full squares of a cube's size.
-    let mut cubes: Vec<(usize, usize)> = vec![];
-    for (ci, (_, size, top, _)) in priors.cubes.iter().enumerate() {
-        let s = model.pixels_per_metre(*top);
-        for (ri, r) in regions.iter().enumerate() {
-            let (l, w) = r.sides();
-            if !r.border
-                && r.rectangularity > 0.8
-                && r.convexity > 0.7
-                && near(l, size[0].max(size[1]) * s, 0.3)
-                && near(w, size[0].min(size[1]) * s, 0.3)
-            {
-                cubes.push((ci, ri));
-            }
-        }
-    }
-    let mut used = vec![false; priors.cubes.len()];
-    let mut taken: Vec<usize> = vec![];
-    // Nearest prior first (identical cubes cannot be told apart by sight).
-    let mut pairs: Vec<(f64, usize, usize, Extent)> = cubes
-        .iter()
-        .map(|&(ci, ri)| {
-            let r = &regions[ri];
-            let (_, size, top, at) = priors.cubes[ci];
-            let e = world_rect(img, model, r, top)
-                .footprint(model, top, top - size[2])
-                .extent();
-            let c = [(e.xmin + e.xmax) / 2.0, (e.ymin + e.ymax) / 2.0];
-            ((c[0] - at[0]).hypot(c[1] - at[1]), ci, ri, e)
-        })
-        .collect();
-    pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
-    for (_, ci, ri, e) in pairs {
-        if used[ci] || taken.contains(&ri) {
-            continue;
-        }
-        used[ci] = true;
-        taken.push(ri);
-        let r = &regions[ri];
-        let (obj, _, top, _) = priors.cubes[ci];
-        out.push(Detection {
-            name: domain.name(obj).to_string(),
-            object: obj,
-            class: Class::Cube,
-            extent: e,
-            z: top,
-            corners: r.corners(),
-            parts: vec![],
-            hook: None,
-        });
-    }
-    // Tools: L shapes of a handle's length.
-    let mut seen = vec![];
-    let mut names = vec![];
-    if let Some(first) = priors.tools.first() {
-        let (hl, hw) = (first.handle.1.length, first.handle.1.width);
-        let top = first.top;
-        let s = model.pixels_per_metre(top);
-        let shape = HandleShape {
-            length: hl,
-            width: hw,
-        };
-        let mut handles: Vec<(WRect, usize)> = vec![];
-        for (ri, r) in regions.iter().enumerate() {
-            // An L of the handle's length, or a piece of one that noise
-            // cut off (its handle is then followed along the image).
-            let (l, w) = r.sides();
-            if r.border || l < 0.3 * hl * s || l > 1.2 * hl * s || w < 0.5 * hw * s || w > 0.8 * l {
-                continue;
-            }
-            let mut split = split_tool(img, r, ri, model, top, shape, false);
-            if split.is_empty() {
-                split = split_tool(img, r, ri, model, top, shape, true);
-            }
-            for (h, ri) in split {
-                // Pieces of one handle find it more than once.
-                let dup = handles
-                    .iter()
-                    .any(|(o, _): &(WRect, usize)| o.centre_distance(&h) < hw);
-                if !dup {
-                    handles.push((h, ri));
-                }
-            }
-        }
-        // The hooks, each fitted with the other handles masked (a hook
-        // ends short of its neighbour's handle).
-        let limits = HookLimits::of(&priors.tools);
-        let height = first.handle.1.height;
-        for (k, &(h, ri)) in handles.iter().enumerate() {
-            let others: Vec<WRect> = handles
-                .iter()
-                .enumerate()
-                .filter(|&(j, _)| j != k)
-                .map(|(_, o)| o.0)
-                .collect();
-            if let Some(t) = tool_seen(img, model, top, height, limits, h, &others) {
-                seen.push(ToolSeen { region: ri, ..t });
-            }
-        }
-        // Each of the scene's tools tried at each seen handle, the other
-        // handles masked; then again with the other tools' hooks as first
-        // named masked too (a neighbour's hook that points at this handle
-        // is not this tool's).
-        let measured = |t: &ToolSeen| t.measured.map_or(t.handle_rect, |h| h.rect);
-        let mut hooks: Vec<WRect> = seen.iter().map(measured).collect();
-        for _ in 0..2 {
-            for k in 0..seen.len() {
-                let masks: Vec<WRect> = seen
-                    .iter()
-                    .zip(&hooks)
-                    .enumerate()
-                    .filter(|&(j, _)| j != k)
-                    .flat_map(|(_, (o, h))| [o.silhouette, *h])
-                    .collect();
-                let t = &seen[k];
-                let templates = priors
-                    .tools
-                    .iter()
-                    .map(|p| {
-                        let at = (t.silhouette, t.handle_rect);
-                        template((raw, img.0), model, (top, height), at, t.levels, p, &masks)
-                    })
-                    .collect();
-                seen[k].templates = templates;
-            }
-            names = assign(&seen, &priors.tools);
-            hooks = seen
-                .iter()
-                .zip(&names)
-                .map(|(t, n)| n.map_or(measured(t), |j| t.templates[j].hook))
-                .collect();
-        }
-    }
-    for (k, t) in seen.iter().enumerate() {
-        let Some(ti) = names[k] else { continue };
-        let p = &priors.tools[ti];
-        // The hook as measured where it agrees with the named tool's;
-        // otherwise (noise cut it short, or a neighbour's hook drew it on)
-        // the tool's hook placed at the measured handle.
-        let tpl = t.templates[ti];
-        let hook = match t.measured {
-            Some(h)
-                if h.hook.side == p.side
-                    && h.high_end == tpl.high_end
-                    && (h.hook.reach - p.hook.1.length).abs() <= HOOK_TOLERANCE
-                    && (h.hook.thickness - p.hook.1.width).abs() <= HOOK_TOLERANCE =>
-            {
-                h.rect.extent()
-            }
-            _ => tpl.hook.extent(),
-        };
-        out.push(Detection {
-            name: domain.name(p.name).to_string(),
-            object: p.name,
-            class: Class::Tool,
-            extent: union(t.handle_rect.extent(), hook),
-            z: t.z,
-            corners: regions[t.region].corners(),
-            parts: vec![(p.handle.0, t.handle_rect.extent()), (p.hook.0, hook)],
-            hook: t.measured.map(|h| h.hook),
-        });
-    }
+    out.extend(detect::detect_table(img, regions, model, priors, domain));
+    out.extend(detect::detect_tube(img, regions, model, priors, domain));
+    out.extend(detect::detect_cubes(img, regions, model, priors, domain));
+    out.extend(detect::detect_tools(
+        raw, img, regions, model, priors, domain,
+    ));
     out
 }
 

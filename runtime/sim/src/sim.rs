@@ -193,14 +193,14 @@ impl Sim {
         let w = self.world.as_ref()?;
         let scene = self.scene.as_ref()?;
         let camera = scene.camera.as_ref()?;
-        let roles = crate::perceive::roles(&self.domain, scene);
+        let roles = faber_ir::roles::roles(&self.domain, scene);
         let mut items = vec![];
         for b in &w.bodies {
             let at = iso(w.physics.bodies[b.body].position());
             let role = roles
                 .get(b.placement)
                 .copied()
-                .unwrap_or(crate::perceive::Role::Other);
+                .unwrap_or(faber_ir::roles::Role::Other);
             for part in &b.boxes {
                 items.push(crate::camera::Renderable {
                     shape: SharedShape::cuboid(
@@ -209,7 +209,7 @@ impl Sim {
                         part.half[2] as f32,
                     ),
                     pose: pose(&(at * iso(&part.local))),
-                    shade: role.shade(),
+                    shade: crate::camera::shades::of(role),
                 });
             }
         }
@@ -610,11 +610,11 @@ impl Backend for Sim {
             // A robot that misses the tube or the cube in a view looks
             // again (a fresh image, fresh noise), up to LOOKS views.
             let needed: Vec<Symbol> = match &self.scene {
-                Some(scene) => crate::perceive::roles(&self.domain, scene)
+                Some(scene) => faber_ir::roles::roles(&self.domain, scene)
                     .iter()
                     .zip(&scene.placements)
                     .filter(|(r, _)| {
-                        matches!(r, crate::perceive::Role::Tube | crate::perceive::Role::Cube)
+                        matches!(r, faber_ir::roles::Role::Tube | faber_ir::roles::Role::Cube)
                     })
                     .map(|(_, p)| p.object)
                     .collect(),

@@ -4,34 +4,13 @@
 
 mod common;
 
-use common::{cube_out, extent, sym, trial, urdf};
+use common::{cube_out, extent, scene_at, sym, trial, urdf};
 use faber_compiler::ir::{Domain, Scene};
 use faber_sim::sim::{Options, Sim};
 use faber_world::{Arg, Backend, Call, Failure, Outcome, Pose};
 
 fn final_domain() -> Domain {
     faber_tests::compile_shipped("domains/tube_pull/expected/final.fab")
-}
-
-/// The scene with the cube at `place` (the domain's `place_centre` facts).
-fn scene_at(d: &Domain, place: &str) -> Scene {
-    let mut s = d.scenes[0].clone();
-    let (x, y) = match place {
-        "left_back" => (-0.05, 0.725),
-        "left_front" => (-0.05, 0.575),
-        "right_back" => (0.05, 0.725),
-        "right_front" => (0.05, 0.575),
-        _ => panic!("place"),
-    };
-    let cube = sym(d, "cube");
-    let p = s
-        .placements
-        .iter_mut()
-        .find(|p| p.object == cube)
-        .expect("cube");
-    p.position[0] = x;
-    p.position[1] = y;
-    s
 }
 
 #[test]

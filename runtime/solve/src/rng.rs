@@ -46,13 +46,30 @@ pub fn shuffle<T>(items: &mut [T], rng: &mut SplitMix64) {
 mod tests {
     use super::*;
 
+    // Committed values, printed once from this code: a checkpoint written
+    // today must replay the same draws tomorrow, so a change to the
+    // generator or the shuffle has to fail here, not in a replay.
+
     #[test]
-    fn the_same_seed_gives_the_same_permutation() {
-        let mut a: Vec<u32> = (0..10).collect();
-        let mut b = a.clone();
-        shuffle(&mut a, &mut SplitMix64::new(7));
-        shuffle(&mut b, &mut SplitMix64::new(7));
-        assert_eq!(a, b);
+    fn seed_7_gives_its_committed_draws() {
+        let mut rng = SplitMix64::new(7);
+        let draws: Vec<u64> = (0..4).map(|_| rng.next_u64()).collect();
+        assert_eq!(
+            draws,
+            [
+                0x63cb_e1e4_5932_0dd7,
+                0x044c_3cd7_f43c_661c,
+                0xe698_4080_bab1_2a02,
+                0x953a_eb70_673e_29cb,
+            ]
+        );
+    }
+
+    #[test]
+    fn seed_7_gives_its_committed_permutation() {
+        let mut items: Vec<u32> = (0..10).collect();
+        shuffle(&mut items, &mut SplitMix64::new(7));
+        assert_eq!(items, [8, 1, 5, 9, 0, 4, 3, 2, 6, 7]);
     }
 
     #[test]

@@ -192,8 +192,12 @@ fn a_narrow_region_is_solved_at_its_centre() {
     assert!((s.slack - 0.01).abs() < 1e-9, "{s:?}");
 }
 
+/// Seed 42's solution of the paper's case, committed as printed once from
+/// the current code: a checkpoint written today must replay the same draws
+/// tomorrow. The pose is the same for every seed here (all eight literals
+/// are kept), so the literals' order is what pins the seed's draws.
 #[test]
-fn the_same_seed_gives_the_same_solution() {
+fn seed_42_gives_its_committed_solution() {
     let d = final_hypothesis();
     let hs = spatial_literals(&d, &d.hypotheses[0].hs, &teacher_bindings());
     let p = problem(&d, vec![], hs);
@@ -201,7 +205,15 @@ fn the_same_seed_gives_the_same_solution() {
         seed: 42,
         ..Options::default()
     };
-    assert_eq!(solved(&p, &o), solved(&p, &o));
+    let s = solved(&p, &o);
+    let close = |got: f64, want: f64| (got - want).abs() < 1e-9;
+    assert!(
+        close(s.x, 0.015) && close(s.y, 0.562) && close(s.yaw, 0.0) && close(s.slack, 0.01),
+        "{s:?}"
+    );
+    assert_eq!(s.order, [3, 1, 6, 2, 4, 0, 7, 5], "{s:?}");
+    assert_eq!(s.kept, s.order, "every literal is kept: {s:?}");
+    assert!(s.dropped.is_empty() && s.separated.is_empty(), "{s:?}");
 }
 
 #[test]

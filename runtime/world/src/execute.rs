@@ -12,11 +12,11 @@
 
 use crate::backend::{Arg, Backend, Call, Failure, Outcome, Pose, WorldError, check_behaviours};
 use crate::bind;
+use faber_ir::ir::Step;
 use faber_ir::ir::{
     ActionSchema, BehaviourArg, BehaviourCall, Domain, Hypothesis, Scene, State, Symbol, Term,
     ToolDef,
 };
-use faber_plan::Step;
 use faber_solve::{Infeasible, Problem, Solution, obstacles, spatial_literals};
 
 /// How to execute.

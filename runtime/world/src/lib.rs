@@ -2,7 +2,7 @@
 //! layers see of a world, simulated or real, and how a plan runs in it.
 //!
 //! ```text
-//! faber_plan::Step ──execute──▶ does: b(…, solve lit) ──bind──▶ faber_solve ──▶ Pose
+//! faber_ir::ir::Step ─execute──▶ does: b(…, solve lit) ──bind──▶ faber_solve ──▶ Pose
 //!                                      │                                         │
 //!                                      └──────────── Call ──▶ Backend::perform ◀─┘
 //!                                                                 │
@@ -20,6 +20,7 @@
 pub mod backend;
 pub mod bind;
 pub mod execute;
+pub mod text;
 
 pub use backend::{
     Arg, Backend, Call, Failure, Outcome, Pose, WorldError, Worlds, check_behaviours,
@@ -27,3 +28,4 @@ pub use backend::{
 pub use execute::{
     CallTrace, Halt, Options, SolvedPose, StepTrace, Stop, Trace, execute, pose_for,
 };
+pub use text::Shown;

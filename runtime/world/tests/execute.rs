@@ -2,7 +2,7 @@
 //! the plan of `cube_out` with the paper's final hypothesis gives the
 //! grasp, the solved placement and the pull, in order; a failure stops the
 //! run at its step; a behaviour the backend lacks is an error when the
-//! world is built; a seed repeats a run.
+//! world is built; seed 11's run is pinned.
 
 use faber_compiler::ir::{Domain, Scene, State, Term};
 use faber_plan::{Outcome as PlanOutcome, Step};
@@ -189,12 +189,42 @@ fn a_behaviour_the_backend_lacks_is_an_error_before_anything_runs() {
     assert!(b.resets.is_empty() && b.calls.is_empty());
 }
 
+/// Seed 11's run, committed as printed once from the current code: a
+/// checkpoint written today must replay the same draws tomorrow. The
+/// backend is reset with the seed, the calls and the pose are pinned, and
+/// the solver's literal order is the part the seed draws.
 #[test]
-fn the_same_seed_gives_the_same_trace() {
+fn seed_11_gives_its_committed_trace() {
     let (d, p) = final_domain();
-    let mut a = Recorder::new(&d, "teacher_placed");
     let mut b = Recorder::new(&d, "teacher_placed");
-    let first = run(&d, p, &mut a, 11);
-    assert_eq!(first, run(&d, p, &mut b, 11));
-    assert_eq!((a.resets, a.calls), (b.resets, b.calls));
+    let trace = run(&d, p, &mut b, 11);
+    assert_eq!(trace.stop, None, "{trace:#?}");
+    assert_eq!(trace.steps.len(), 3);
+    assert_eq!(b.resets, [11]);
+    let calls: Vec<String> = b.calls.iter().map(|c| text(&d, c)).collect();
+    assert_eq!(
+        calls,
+        [
+            "grasp(hook_w1)",
+            "place_tool(hook_w1, <pose>)",
+            "pull_back(hook_w1, 0.3)"
+        ]
+    );
+    let close = |got: f64, want: f64| (got - want).abs() < 1e-9;
+    let Arg::Pose(at) = b.calls[1].args[1] else {
+        panic!("place_tool gets a pose")
+    };
+    assert!(
+        close(at.x, 0.015) && close(at.y, 0.57) && close(at.yaw, 0.0),
+        "{at:?}"
+    );
+    let poses = &trace.steps[1].calls[0].poses;
+    assert_eq!(poses.len(), 1, "position_tool solves one pose");
+    let s = &poses[0].solution;
+    assert!(
+        close(s.x, at.x) && close(s.y, at.y) && close(s.yaw, at.yaw) && close(s.slack, 0.01),
+        "{s:?}"
+    );
+    assert_eq!(s.order, [2, 7, 1, 4, 0, 6, 3, 5], "{s:?}");
+    assert_eq!(s.kept, s.order, "every literal is kept: {s:?}");
 }

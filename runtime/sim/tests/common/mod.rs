@@ -1,10 +1,15 @@
 //! Shared by the physics tests and the sim bench (`#[path]`-included there):
-//! the shipped arm, symbol and extent lookups, and one trial as the learner
-//! runs it, so that what the bench times is what the tests check.
+//! the shipped arm, symbol and extent lookups, the scenario's success test,
+//! and one trial of the learner's plan (pick_up, position_tool, pull, with
+//! the pose solved from the domain's hypotheses), so that what the bench
+//! times is what the tests check. Unlike the learner, the trial's plan is
+//! written here rather than planned, the executive reads the true state
+//! (perception is measured on its own), and the solver may try every yaw.
 
 #![allow(dead_code)]
 
 use faber_compiler::ir::{Domain, Extent, Scene, State, Symbol};
+use faber_learn::scenario::Scenario;
 use faber_plan::Step;
 use faber_sim::sim::{Options, Sim};
 use faber_world::{Backend, Trace, execute};
@@ -33,12 +38,27 @@ pub fn extent(st: &State, d: &Domain, o: &str) -> Extent {
         .expect("extent")
 }
 
-/// Whether the cube ended out of the tube (its true extent no longer
-/// overlaps the tube's along y), and the cube's extent.
+/// The domain's `cube_out` scenario.
+pub fn scenario(d: &Domain) -> Scenario {
+    Scenario::of_problem(d.clone(), Some("cube_out"), None).expect("the cube_out scenario")
+}
+
+/// The scene with the cube at `place` (one of the domain's `place_centre`
+/// facts).
+pub fn scene_at(d: &Domain, place: &str) -> Scene {
+    let mut s = scenario(d);
+    s.place_target(place).expect("a place");
+    s.scene().clone()
+}
+
+/// The scenario's success test on the true final state (the cube out of
+/// the tube), and the cube's extent.
 pub fn cube_out(sim: &Sim, d: &Domain) -> (bool, Extent) {
     let st = sim.ground_truth().expect("a simulator knows the truth");
-    let (c, t) = (extent(&st, d, "cube"), extent(&st, d, "tube"));
-    (c.ymax <= t.ymin || c.ymin >= t.ymax, c)
+    let j = scenario(d)
+        .judge(&st)
+        .expect("the truth shows the cube and the tube");
+    (j.out, j.target)
 }
 
 /// The plan pick_up → position_tool → pull for `tool` in `scene`, as the

@@ -1,0 +1,319 @@
+//! `faber sim`'s report: each step and behaviour call with its outcome,
+//! each solved pose with the literals kept and dropped, the scenario's
+//! verdict (read from the true final state only), the perceived and true
+//! extents with their error, the digest and the times; as text or as one
+//! JSON object; and the camera's views as PNG files.
+
+use super::super::Exit;
+use faber_compiler::ir::{Domain, Extent, Scene, State};
+use faber_driver::write_atomic;
+use faber_learn::scenario::Judgement;
+use faber_sim::perceive::{Class, Perceived};
+use faber_world::{CallTrace, Outcome, Shown, SolvedPose};
+use serde_json::{Value, json};
+use std::path::Path;
+
+/// A step as shown: its text and its calls.
+pub struct ShownStep {
+    /// The step's text.
+    pub text: String,
+    /// Its calls.
+    pub calls: Vec<CallTrace>,
+}
+
+/// What a trial did and came to.
+pub struct TrialReport {
+    /// The domain file.
+    pub domain: String,
+    /// The scene.
+    pub scene: String,
+    /// The problem.
+    pub problem: String,
+    /// The seed.
+    pub seed: u64,
+    /// The steps run.
+    pub steps: Vec<ShownStep>,
+    /// The step it stopped at and why.
+    pub stop: Option<(usize, String)>,
+    /// The scenario's verdict from the true final state.
+    pub verdict: Option<Judgement>,
+    /// The extents after the trial.
+    pub rows: Vec<Row>,
+    /// The trajectory digest.
+    pub digest: u64,
+    /// Physics steps.
+    pub physics_steps: u64,
+    /// Simulated seconds.
+    pub simulated: f64,
+    /// Wall seconds.
+    pub wall: f64,
+}
+
+/// The solver's account of a pose (`Solution::describe`).
+fn account(d: &Domain, p: &SolvedPose) -> Vec<String> {
+    let Some(tool) = d.tools.iter().find(|t| t.name == p.tool) else {
+        return vec![];
+    };
+    let problem = faber_solve::Problem {
+        domain: d,
+        tool,
+        state: &p.state,
+        hg: p.hg.clone(),
+        hs: p.hs.clone(),
+        obstacles: vec![],
+    };
+    p.solution.describe(&problem)
+}
+
+/// One object's true and perceived extents.
+pub struct Row {
+    object: String,
+    truth: Extent,
+    seen: Option<Extent>,
+}
+
+impl Row {
+    /// The largest coordinate error (mm).
+    fn error_mm(&self) -> Option<f64> {
+        let (t, s) = (self.truth, self.seen?);
+        let e = [
+            t.xmin - s.xmin,
+            t.ymin - s.ymin,
+            t.xmax - s.xmax,
+            t.ymax - s.ymax,
+        ]
+        .iter()
+        .fold(0.0f64, |a, v| a.max(v.abs()));
+        Some(e * 1000.0)
+    }
+}
+
+/// Each object of the true state with its perceived extent.
+pub fn compare(d: &Domain, truth: Option<&State>, seen: Option<&State>) -> Vec<Row> {
+    let Some(truth) = truth else { return vec![] };
+    truth
+        .extents
+        .iter()
+        .map(|(o, e)| Row {
+            object: d.name(*o).to_string(),
+            truth: *e,
+            seen: seen.and_then(|s| s.extents.iter().find(|(x, _)| x == o).map(|(_, e)| *e)),
+        })
+        .collect()
+}
+
+/// An extent as text.
+fn ext(e: &Extent) -> String {
+    format!(
+        "({:.3}, {:.3}, {:.3}, {:.3})",
+        e.xmin, e.ymin, e.xmax, e.ymax
+    )
+}
+
+/// An extent as JSON, to the micrometre.
+fn ext_json(e: &Extent) -> Value {
+    let r = |v: f64| (v * 1e6).round() / 1e6;
+    json!({ "xmin": r(e.xmin), "ymin": r(e.ymin), "xmax": r(e.xmax), "ymax": r(e.ymax) })
+}
+
+/// The view with the perceived extents drawn, as PNG bytes.
+fn png(d: &Domain, scene: &Scene, view: &(image::GrayImage, Perceived)) -> Result<Vec<u8>, String> {
+    let Some(camera) = &scene.camera else {
+        return Err("the scene has no camera".into());
+    };
+    let (image, p) = view;
+    let mut boxes = vec![];
+    for det in &p.detections {
+        if det.class == Class::Tool && !det.parts.is_empty() {
+            for (part, e) in &det.parts {
+                boxes.push((d.name(*part).to_string(), *e, det.z));
+            }
+        } else {
+            boxes.push((det.name.clone(), det.extent, det.z));
+        }
+    }
+    let rgb = faber_sim::camera::draw_extents(image, camera, &boxes);
+    let mut bytes = std::io::Cursor::new(Vec::new());
+    rgb.write_to(&mut bytes, image::ImageFormat::Png)
+        .map_err(|e| e.to_string())?;
+    Ok(bytes.into_inner())
+}
+
+/// Writes before.png and after.png into `dir`.
+pub fn write_images(
+    d: &Domain,
+    dir: &Path,
+    scene: &Scene,
+    before: Option<&(image::GrayImage, Perceived)>,
+    after: Option<&(image::GrayImage, Perceived)>,
+) -> Result<(), Exit> {
+    if before.is_none() && after.is_none() {
+        return Err(super::super::usage("--image: the scene has no camera"));
+    }
+    std::fs::create_dir_all(dir)
+        .map_err(|e| super::super::usage(format!("{}: {e}", dir.display())))?;
+    for (name, view) in [("before.png", before), ("after.png", after)] {
+        let Some(view) = view else { continue };
+        let bytes = png(d, scene, view).map_err(super::super::usage)?;
+        let path = dir.join(name);
+        write_atomic(&path, &bytes).map_err(super::super::usage)?;
+        eprintln!("wrote {}", path.display());
+    }
+    Ok(())
+}
+
+impl TrialReport {
+    /// The report as text on standard output.
+    pub fn print(&self, d: &Domain) {
+        println!(
+            "trial: {} scene `{}`, problem `{}`, seed {}",
+            self.domain, self.scene, self.problem, self.seed
+        );
+        for (i, s) in self.steps.iter().enumerate() {
+            println!("  {:>2}. {}", i + 1, s.text);
+            for c in &s.calls {
+                for p in &c.poses {
+                    println!("      solved {}:", faber_solve::literal_text(d, &p.literal));
+                    for line in account(d, p) {
+                        println!("        {line}");
+                    }
+                }
+                println!("      {}: {}", c.call.shown(d), c.outcome.shown(d));
+            }
+        }
+        if let Some((i, why)) = &self.stop {
+            println!("stopped at step {}: {why}", i + 1);
+        }
+        match &self.verdict {
+            Some(o) => println!(
+                "cube: {} (true y {:.3}..{:.3}; the tube's y {:.3}..{:.3})",
+                if o.out {
+                    "out of the tube"
+                } else {
+                    "still in the tube"
+                },
+                o.target.ymin,
+                o.target.ymax,
+                o.container.ymin,
+                o.container.ymax
+            ),
+            None => println!("cube: the scene has no cube and tube to judge by"),
+        }
+        self.print_extents();
+        println!("digest: {:016x}", self.digest);
+        println!(
+            "simulated: {:.2} s ({} steps)",
+            self.simulated, self.physics_steps
+        );
+        println!(
+            "wall time: {:.2} s ({:.1}x real time)",
+            self.wall,
+            if self.wall > 0.0 {
+                self.simulated / self.wall
+            } else {
+                0.0
+            }
+        );
+    }
+
+    /// The table of extents after the trial.
+    fn print_extents(&self) {
+        let rows = &self.rows;
+        if rows.is_empty() {
+            return;
+        }
+        let w = rows.iter().map(|r| r.object.len()).max().unwrap_or(0);
+        println!("extents after the trial:");
+        println!(
+            "  {:w$}  {:32}  {:32}  error",
+            "object", "perceived", "true"
+        );
+        for r in rows {
+            let seen = r.seen.as_ref().map_or("not seen".to_string(), ext);
+            let err = r
+                .error_mm()
+                .map_or("-".to_string(), |e| format!("{e:.1} mm"));
+            println!("  {:w$}  {seen:32}  {:32}  {err}", r.object, ext(&r.truth));
+        }
+    }
+
+    /// The report as one JSON object.
+    pub fn json(&self, d: &Domain) -> Value {
+        let steps: Vec<Value> = self
+            .steps
+            .iter()
+            .map(|s| {
+                let calls: Vec<Value> = s.calls.iter().map(|c| call_json(d, c)).collect();
+                json!({ "step": s.text, "calls": calls })
+            })
+            .collect();
+        let extents: Vec<Value> = self
+            .rows
+            .iter()
+            .map(|r| {
+                json!({
+                    "object": r.object,
+                    "perceived": r.seen.as_ref().map(ext_json),
+                    "true": ext_json(&r.truth),
+                    "error_mm": r.error_mm().map(|e| (e * 100.0).round() / 100.0),
+                })
+            })
+            .collect();
+        let out = self.verdict.as_ref();
+        json!({
+            "domain": self.domain,
+            "scene": self.scene,
+            "problem": self.problem,
+            "seed": self.seed,
+            "steps": steps,
+            "stop": self.stop.as_ref().map(|(i, why)| json!({ "step": i + 1, "reason": why })),
+            "cube_out": out.map(|o| o.out),
+            "cube": out.map(|o| ext_json(&o.target)),
+            "tube": out.map(|o| ext_json(&o.container)),
+            "extents": extents,
+            "digest": format!("{:016x}", self.digest),
+            "physics_steps": self.physics_steps,
+            "simulated_seconds": (self.simulated * 1000.0).round() / 1000.0,
+            "wall_seconds": self.wall,
+        })
+    }
+}
+
+/// A call with its outcome and solved poses, as JSON.
+fn call_json(d: &Domain, c: &CallTrace) -> Value {
+    let poses: Vec<Value> = c.poses.iter().map(|p| pose_json(d, p)).collect();
+    let (outcome, reason) = match &c.outcome {
+        Outcome::Completed => ("completed", None),
+        Outcome::Failed(f) => ("failed", Some(f.shown(d).to_string())),
+    };
+    json!({
+        "call": c.call.shown(d).to_string(),
+        "outcome": outcome,
+        "reason": reason,
+        "poses": poses,
+    })
+}
+
+/// A solved pose, with the literals it kept and dropped, as JSON.
+fn pose_json(d: &Domain, p: &SolvedPose) -> Value {
+    let names = |v: &[usize]| -> Vec<String> {
+        v.iter()
+            .filter_map(|&i| {
+                let n = p.hg.len();
+                let t = if i < n { p.hg.get(i) } else { p.hs.get(i - n) };
+                t.map(|t| faber_solve::literal_text(d, t))
+            })
+            .collect()
+    };
+    let dropped: Vec<usize> = p.solution.dropped.iter().map(|(i, _)| *i).collect();
+    json!({
+        "literal": faber_solve::literal_text(d, &p.literal),
+        "x": p.solution.x,
+        "y": p.solution.y,
+        "yaw": p.solution.yaw,
+        "slack": p.solution.slack,
+        "kept": names(&p.solution.kept),
+        "dropped": names(&dropped),
+        "account": account(d, p),
+    })
+}

@@ -1,0 +1,608 @@
+//! The experiment loop (the paper's algorithm 1): trials in each medium in
+//! turn, each an experiment chosen from the hypothesis, run through a
+//! backend, labelled from the cube's final perceived pose, and learned from.
+//!
+//! A trial:
+//! 1. The scene is the demonstration's, with the cube at the trial's place
+//!    and only the tools offered this trial (`offer` of the pool, drawn
+//!    with the trial's seed) left on the table.
+//! 2. The tool is chosen by structural similarity ([`crate::select`]):
+//!    the best of those the constraint solver can place in the state the
+//!    robot sees before it acts ([`choose_tool`]).
+//! 3. The planner plans the task's problem with only that tool on the
+//!    table (`pick_up` → `position_tool` → `pull`); the executive runs the
+//!    plan through a fresh backend, solving the `solve` pose from hg's
+//!    spatial literals, then hs's in a seeded shuffle (algorithm 3).
+//! 4. In simulation the trial is repeated (`repeats`) with fresh seeds
+//!    (noise, the solver's shuffle) in parallel; each repeat is labelled
+//!    by the scenario's success test ([`crate::scenario::Scenario::judge`]:
+//!    the cube ended out of the tube), as perception sees it; the
+//!    trial is positive when at least half the repeats succeeded, negative
+//!    when none did, and no example between (see [`Labels`]; the
+//!    majority's label is the other choice); its success rate is recorded
+//!    (the paper's "negative (100%)"). The real medium runs once.
+//! 5. The example is the concept's atom in the state the pose was solved
+//!    in, with the tool's parts where the solver put them (the intended
+//!    placement: what the experiment tested). A positive generalises hs by
+//!    LGG; hg is then the negative-based reduction of hs against every
+//!    negative so far (so hg stays more general than hs and excludes every
+//!    negative it can).
+//! 6. After a success the cube moves to another place ([`Places`]: by
+//!    default where no positive has been seen yet, the nearest such, so
+//!    that the next trial tests one generalisation; or drawn with the
+//!    trial's seed, as in the paper), after a failure it stays. A medium ends after
+//!    `consecutive` successes in a row, or after `trials` trials (with
+//!    [`Experiments::Fit`], a trial in which no offered tool fits tested
+//!    nothing and does not end a run of successes).
+//!
+//! The run is a [`Learner`]: [`Learner::new`] sets it up from
+//! [`LearnOptions`] (or refuses a resume made otherwise), and each
+//! [`Learner::step`] runs one trial and learns from it, so a caller can
+//! drive it a trial at a time; [`learn`] drives it to the end.
+//!
+//! Everything random is drawn from the run's seed and the trial's number,
+//! never from a running stream, so a run killed after any trial resumes
+//! from its [`Checkpoint`] to the same end: a resumed run replays the
+//! recorded trials' outcomes (no physics) and goes on live.
+
+mod policy;
+mod trial;
+
+pub use policy::{Experiments, Labels, Places, Policy, label_of, next_place, tally};
+pub use trial::{Cause, Repeat, Stop, TrialOutcome, attempt, choose_tool, placeable, read_stop};
+
+use crate::scenario::{Scenario, ScenarioError};
+use crate::{Background, LearnError, clause, ebl, lgg, reduce};
+use faber_ir::ir::{
+    Clause, Domain, Example, Extent, Hypothesis, Label, Medium, State, Symbol, Term,
+};
+use faber_solve::rng::{SplitMix64, shuffle};
+use serde::{Deserialize, Serialize};
+
+pub use faber_world::Worlds;
+
+/// One trial, for the table, the log and the output file.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TrialRecord {
+    /// Trial number (the demonstration is trial 1).
+    pub trial: u32,
+    /// The medium.
+    pub medium: Medium,
+    /// The medium's world's name.
+    pub world: String,
+    /// The cube's place.
+    pub place: String,
+    /// The tools offered.
+    pub offered: Vec<String>,
+    /// What the physics gave.
+    pub outcome: TrialOutcome,
+    /// The label, when the trial made an example.
+    pub label: Option<Label>,
+    /// Successes over repeats.
+    pub success: f64,
+    /// hs literals removed and added, as text.
+    pub hs_change: Vec<String>,
+    /// hg literals removed and added, as text.
+    pub hg_change: Vec<String>,
+}
+
+/// Where a run stands after a trial: enough to resume it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Checkpoint {
+    /// The run's seed.
+    pub seed: u64,
+    /// How the run chose experiments and labelled trials; a checkpoint
+    /// written before this was recorded reads as [`Policy::legacy`].
+    #[serde(default = "Policy::legacy")]
+    pub policy: Policy,
+    /// Every trial so far.
+    pub trials: Vec<TrialRecord>,
+}
+
+/// What a run came to.
+#[derive(Debug, Clone)]
+pub struct Learned {
+    /// The final hypothesis.
+    pub hypothesis: Hypothesis,
+    /// The symbols its clauses are written in (the domain's, with the
+    /// learner's variable names appended).
+    pub symbols: faber_ir::ir::Interner,
+    /// Every trial.
+    pub trials: Vec<TrialRecord>,
+    /// Per medium: trials run and whether it ended by `consecutive` successes.
+    pub media: Vec<(Medium, u32, bool)>,
+}
+
+/// Why a run cannot start.
+#[derive(Debug, Clone, PartialEq)]
+pub enum RunError {
+    /// From the version-space core.
+    Learn(LearnError),
+    /// The task's problem, scene or places are missing.
+    Scenario(ScenarioError),
+    /// A resume that does not match the run asked for.
+    Resume(String),
+}
+
+impl std::fmt::Display for RunError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            RunError::Learn(e) => write!(f, "{e}"),
+            RunError::Scenario(e) => write!(f, "{e}"),
+            RunError::Resume(m) => write!(f, "{m}"),
+        }
+    }
+}
+
+impl std::error::Error for RunError {}
+
+/// Events for a progress display.
+#[derive(Debug, Clone)]
+pub enum Event<'a> {
+    /// A trial starts.
+    Trial {
+        /// Its number.
+        trial: u32,
+        /// Its medium's world.
+        world: &'a str,
+    },
+    /// A trial ended.
+    Done(&'a TrialRecord),
+}
+
+/// A seeded draw for trial `a`'s purpose `b` under the run's `seed`: every
+/// random choice of a run is drawn from these, never from a running stream.
+pub(crate) fn mix(seed: u64, a: u64, b: u64) -> u64 {
+    let mut r = SplitMix64::new(
+        seed ^ a.wrapping_mul(0x9e37_79b9_7f4a_7c15) ^ b.wrapping_mul(0xc2b2_ae3d_27d4_eb4f),
+    );
+    r.next_u64()
+}
+
+/// How a learning run is set up.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct LearnOptions<'a> {
+    /// The learning task's number in the domain.
+    pub task: usize,
+    /// The run's seed (default: the task's `seed`, else 0).
+    pub seed: Option<u64>,
+    /// A hypothesis learned before to start from (cumulative learning):
+    /// its hg, hs and examples are where the run starts, in place of the
+    /// demonstration's initial hypothesis, and its negatives count for hg.
+    /// A hypothesis that is right is only confirmed; one the scene proves
+    /// wrong is refined. Its symbols must be the domain's.
+    pub start: Option<&'a Hypothesis>,
+    /// A checkpoint to go on from: its trials are replayed, not rerun.
+    pub resume: Option<&'a Checkpoint>,
+    /// How experiments are chosen and trials labelled.
+    pub policy: Policy,
+}
+
+/// A learning run's fixed parts.
+pub(crate) struct Setup {
+    pub(crate) scenario: Scenario,
+    pub(crate) seed: u64,
+}
+
+impl Setup {
+    /// The trial's tools on offer, in the scene's order.
+    fn offered(&self, trial: u32) -> Vec<Symbol> {
+        let mut rng = SplitMix64::new(mix(self.seed, u64::from(trial), 1));
+        let all = self.scenario.pool();
+        let mut pool = all.to_vec();
+        shuffle(&mut pool, &mut rng);
+        pool.truncate(self.scenario.offer());
+        all.iter().copied().filter(|t| pool.contains(t)).collect()
+    }
+}
+
+/// Where the run stands within the medium it is in.
+#[derive(Debug, Clone, Copy, Default)]
+struct InMedium {
+    /// The medium's index in the task's media.
+    index: usize,
+    /// Successes in a row.
+    consecutive: u32,
+    /// Trials run in it.
+    run: u32,
+    /// Failures since the cube last moved: which guess the experiment
+    /// makes (see [`crate::experiment`]).
+    failures: usize,
+}
+
+/// A learning run in progress (the paper's algorithm 1, a trial a
+/// [`Learner::step`]).
+pub struct Learner {
+    setup: Setup,
+    bg: Background,
+    policy: Policy,
+    hyp: Hypothesis,
+    negatives: Vec<Example>,
+    /// The cube's place, and whether a positive was seen at each.
+    place: usize,
+    seen: Vec<bool>,
+    /// The last trial's number.
+    trial: u32,
+    replay: Vec<TrialRecord>,
+    records: Vec<TrialRecord>,
+    media: Vec<(Medium, u32, bool)>,
+    now: InMedium,
+    media_order: Vec<Medium>,
+}
+
+impl Learner {
+    /// Sets up learning task `options.task` of `domain`: its scenario, the
+    /// initial hypothesis (the demonstration's, or `options.start`), and
+    /// the cube at the place nearest the demonstration's. A resume made
+    /// with another seed or policy is refused here, before any world is
+    /// built.
+    pub fn new(domain: &Domain, options: &LearnOptions) -> Result<Learner, RunError> {
+        let scenario =
+            Scenario::of_task(domain.clone(), options.task, None).map_err(RunError::Scenario)?;
+        let t = scenario
+            .task()
+            .ok_or(RunError::Scenario(ScenarioError::None("learning task")))?
+            .clone();
+        let mut bg = Background::new(domain).map_err(RunError::Learn)?;
+        let initial = ebl::initial_for_task(&mut bg, &t).map_err(RunError::Learn)?;
+        let hyp = match options.start {
+            Some(h) => Hypothesis {
+                examples: if h.examples.is_empty() {
+                    initial.examples.clone()
+                } else {
+                    h.examples.clone()
+                },
+                ..h.clone()
+            },
+            None => initial,
+        };
+        let seed = options.seed.or(t.seed).unwrap_or(0);
+        if let Some(c) = options.resume {
+            check_resume(c, seed, options.policy)?;
+        }
+        let demo = domain.demos.iter().find(|d| d.name == t.demo);
+        let place = demo.map_or(0, |d| scenario.nearest_place(&d.state));
+        // Where positives have been seen: the demonstration's place and the
+        // places of the positives of a hypothesis learned before.
+        let mut seen: Vec<bool> = scenario
+            .places()
+            .iter()
+            .map(|p| {
+                hyp.examples
+                    .iter()
+                    .any(|e| e.label == Label::Positive && e.place == Some(p.name))
+            })
+            .collect();
+        if let Some(s) = seen.get_mut(place) {
+            *s = true;
+        }
+        let negatives = hyp
+            .examples
+            .iter()
+            .filter(|e| e.label == Label::Negative)
+            .cloned()
+            .collect();
+        let trial = hyp.examples.iter().map(|e| e.trial).max().unwrap_or(1);
+        Ok(Learner {
+            setup: Setup { scenario, seed },
+            bg,
+            policy: options.policy,
+            hyp,
+            negatives,
+            place,
+            seen,
+            trial,
+            replay: options.resume.map(|c| c.trials.clone()).unwrap_or_default(),
+            records: vec![],
+            media: vec![],
+            now: InMedium::default(),
+            media_order: t.media.clone(),
+        })
+    }
+
+    /// The next trial's number and medium, or None when the run is over
+    /// (every medium ended by its run of successes or its trial budget).
+    pub fn next_trial(&mut self) -> Option<(u32, Medium)> {
+        let t = self.setup.scenario.task()?;
+        let (consecutive, trials) = (t.consecutive, t.trials);
+        loop {
+            let medium = *self.media_order.get(self.now.index)?;
+            if self.now.consecutive < consecutive && self.now.run < trials {
+                return Some((self.trial + 1, medium));
+            }
+            self.media
+                .push((medium, self.now.run, self.now.consecutive >= consecutive));
+            self.now = InMedium {
+                index: self.now.index + 1,
+                ..InMedium::default()
+            };
+        }
+    }
+
+    /// Runs the next trial in `worlds` (replayed from the checkpoint
+    /// resumed, when it holds it) and learns from it: its record, or None
+    /// when the run is over.
+    pub fn step(&mut self, worlds: &dyn Worlds) -> Result<Option<&TrialRecord>, RunError> {
+        let Some((trial, medium)) = self.next_trial() else {
+            return Ok(None);
+        };
+        self.now.run += 1;
+        self.trial = trial;
+        let offered = self.setup.offered(trial);
+        let scene = self.setup.scenario.trial_scene(self.place, &offered);
+        let outcome = match self.replay.iter().find(|r| r.trial == trial) {
+            Some(r) => r.outcome.clone(),
+            None => {
+                let t = trial::Trial {
+                    trial,
+                    medium,
+                    scene: &scene,
+                    offered: &offered,
+                    guess: self.policy.carries().then_some(self.now.failures),
+                    fit: self.policy.experiments == Experiments::Fit,
+                };
+                trial::physics(&self.setup, &mut self.bg, &self.hyp, worlds, t)
+                    .map_err(RunError::Learn)?
+            }
+        };
+        let record = self.learn_from(trial, medium, worlds.name(medium), offered, outcome)?;
+        (self.now.consecutive, self.now.failures) = tally(
+            self.policy,
+            record.label,
+            record.outcome.tool.is_some(),
+            (self.now.consecutive, self.now.failures),
+        );
+        if record.label == Some(Label::Positive) {
+            // Another place (see `Places`), drawn with the trial's seed.
+            self.seen[self.place] = true;
+            let draw = SplitMix64::new(mix(self.setup.seed, u64::from(trial), 2)).next_u64();
+            let centres: Vec<(f64, f64)> = self
+                .setup
+                .scenario
+                .places()
+                .iter()
+                .map(|p| (p.x, p.y))
+                .collect();
+            self.place = next_place(self.policy.places, self.place, &centres, &self.seen, draw);
+        }
+        self.records.push(record);
+        Ok(self.records.last())
+    }
+
+    /// Labels trial `trial`'s `outcome` and updates the version space: a
+    /// positive generalises hs, and hg is reduced anew against every
+    /// negative.
+    fn learn_from(
+        &mut self,
+        trial: u32,
+        medium: Medium,
+        world: String,
+        offered: Vec<Symbol>,
+        outcome: TrialOutcome,
+    ) -> Result<TrialRecord, RunError> {
+        let success = if outcome.repeats.is_empty() {
+            0.0
+        } else {
+            outcome.repeats.iter().filter(|r| r.success).count() as f64
+                / outcome.repeats.len() as f64
+        };
+        let before = self.hyp.clone();
+        let bg = &mut self.bg;
+        let part = outcome.tool.as_ref().and_then(|tool| {
+            let d = bg.domain();
+            d.tools
+                .iter()
+                .find(|t| d.name(t.name) == tool)
+                .and_then(|t| t.parts.first())
+                .map(|p| p.object)
+        });
+        let scenario = &self.setup.scenario;
+        let place = scenario.places()[self.place].name;
+        let label = label_of(success, outcome.repeats.len(), self.policy.labels);
+        let mut made = None;
+        if let (Some(st), Some(part), Some(l), Some(cube)) =
+            (&outcome.state, part, label, scenario.target())
+        {
+            let st = unportable(bg.domain(), scenario.scene().name, st);
+            let atom = Term::Compound(self.hyp.concept, vec![Term::Atom(part), Term::Atom(cube)]);
+            let ex = Example {
+                label: l,
+                trial,
+                medium,
+                atom: atom.clone(),
+                state: st.clone(),
+                place: Some(place),
+                tools: offered.clone(),
+                success: Some(success),
+            };
+            if l == Label::Positive {
+                let bottom = ebl::saturate(bg, &atom, &st).map_err(RunError::Learn)?;
+                self.hyp.hs = lgg::generalise(bg, &self.hyp.hs, &bottom);
+            } else {
+                self.negatives.push(ex.clone());
+            }
+            self.hyp.hg = reduce_all(bg, &self.hyp.hs, &self.negatives).map_err(RunError::Learn)?;
+            self.hyp.examples.push(ex);
+            made = Some(l);
+        }
+        let d = bg.domain();
+        Ok(TrialRecord {
+            trial,
+            medium,
+            world,
+            place: d.name(place).to_string(),
+            offered: offered.iter().map(|o| d.name(*o).to_string()).collect(),
+            outcome,
+            label: made,
+            success,
+            hs_change: changes(bg, &before.hs, &self.hyp.hs),
+            hg_change: changes(bg, &before.hg, &self.hyp.hg),
+        })
+    }
+
+    /// Where the run stands: enough to resume it.
+    pub fn checkpoint(&self) -> Checkpoint {
+        Checkpoint {
+            seed: self.setup.seed,
+            policy: self.policy,
+            trials: self.records.clone(),
+        }
+    }
+
+    /// The hypothesis as it stands.
+    pub fn hypothesis(&self) -> &Hypothesis {
+        &self.hyp
+    }
+
+    /// The run's scenario.
+    pub fn scenario(&self) -> &Scenario {
+        &self.setup.scenario
+    }
+
+    /// The cube's place for the next trial (its index in the scenario's
+    /// places).
+    pub fn place(&self) -> usize {
+        self.place
+    }
+
+    /// What the run came to; the media not yet ended are closed as they
+    /// stand.
+    pub fn finish(mut self) -> Learned {
+        while self.next_trial().is_some() {
+            let medium = self.media_order[self.now.index];
+            let consecutive = self.setup.scenario.task().map_or(0, |t| t.consecutive);
+            self.media
+                .push((medium, self.now.run, self.now.consecutive >= consecutive));
+            self.now = InMedium {
+                index: self.now.index + 1,
+                ..InMedium::default()
+            };
+        }
+        Learned {
+            hypothesis: self.hyp,
+            symbols: self.bg.domain().symbols.clone(),
+            trials: self.records,
+            media: self.media,
+        }
+    }
+}
+
+/// Refuses a resume from `c` by a run with another seed or policy: its
+/// replayed trials would have been chosen and labelled otherwise.
+fn check_resume(c: &Checkpoint, seed: u64, policy: Policy) -> Result<(), RunError> {
+    if c.seed != seed {
+        return Err(RunError::Resume(format!(
+            "the checkpoint was made with seed {}, not {seed}; resume with seed {} or start afresh",
+            c.seed, c.seed
+        )));
+    }
+    if c.policy != policy {
+        return Err(RunError::Resume(format!(
+            "the checkpoint was made with {}, not {policy}; resume with that policy or start afresh",
+            c.policy
+        )));
+    }
+    Ok(())
+}
+
+/// Runs a learning run to its end through `worlds`: `on_trial` is called
+/// with the checkpoint after every trial and `progress` with events.
+pub fn learn(
+    domain: &Domain,
+    worlds: &dyn Worlds,
+    options: &LearnOptions,
+    on_trial: &mut dyn FnMut(&Checkpoint),
+    progress: &mut dyn FnMut(Event),
+) -> Result<Learned, RunError> {
+    let mut learner = Learner::new(domain, options)?;
+    while let Some((trial, medium)) = learner.next_trial() {
+        let world = worlds.name(medium);
+        progress(Event::Trial {
+            trial,
+            world: &world,
+        });
+        if let Some(r) = learner.step(worlds)? {
+            progress(Event::Done(r));
+        }
+        on_trial(&learner.checkpoint());
+    }
+    Ok(learner.finish())
+}
+
+/// A state as names and numbers (for a checkpoint: symbols are not stable
+/// across builds of a domain).
+fn portable(d: &Domain, st: &State) -> Vec<(String, [f64; 4])> {
+    st.extents
+        .iter()
+        .map(|(o, e)| (d.name(*o).to_string(), [e.xmin, e.ymin, e.xmax, e.ymax]))
+        .collect()
+}
+
+/// [`portable`]'s state back in `d`'s symbols, named `name`.
+fn unportable(d: &Domain, name: Symbol, st: &[(String, [f64; 4])]) -> State {
+    State {
+        name,
+        extents: st
+            .iter()
+            .filter_map(|(o, e)| Some((d.symbols.get(o)?, e)))
+            .map(|(o, e)| {
+                (
+                    o,
+                    Extent {
+                        xmin: e[0],
+                        ymin: e[1],
+                        xmax: e[2],
+                        ymax: e[3],
+                    },
+                )
+            })
+            .collect(),
+    }
+}
+
+/// The body literals of a clause as text, for change lists.
+fn literal_texts(bg: &Background, c: &Clause) -> Vec<String> {
+    let d = bg.domain();
+    clause::literals(bg, &c.body)
+        .iter()
+        .map(|l| {
+            faber_compiler::print::term(&faber_compiler::unlower::term(
+                l,
+                &d.symbols,
+                faber_compiler::unlower::VarNames::Table(&c.var_names),
+            ))
+        })
+        .collect()
+}
+
+/// The literals `after` lost (`-l`) and gained (`+l`) against `before`.
+fn changes(bg: &Background, before: &Clause, after: &Clause) -> Vec<String> {
+    let (a, b) = (literal_texts(bg, before), literal_texts(bg, after));
+    let mut out: Vec<String> = a
+        .iter()
+        .filter(|l| !b.contains(l))
+        .map(|l| format!("-{l}"))
+        .collect();
+    out.extend(b.iter().filter(|l| !a.contains(l)).map(|l| format!("+{l}")));
+    out
+}
+
+/// hg anew from hs: `true` specialised against each negative in turn by
+/// negative-based reduction of hs, so that it stays more general than hs
+/// (its literals are hs's) and excludes every negative it can.
+fn reduce_all(
+    bg: &mut Background,
+    hs: &Clause,
+    negatives: &[Example],
+) -> Result<Clause, LearnError> {
+    let mut hg = Clause {
+        head: hs.head.clone(),
+        body: Vec::new(),
+        var_names: hs.var_names.clone(),
+        span: None,
+    };
+    for n in negatives {
+        hg = reduce::specialise(bg, &hg, hs, n)?.clause;
+    }
+    Ok(hg)
+}

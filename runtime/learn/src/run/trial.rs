@@ -1,0 +1,508 @@
+//! One trial's physics: the experiment's tool ([`choose_tool`]), one
+//! attempt of its plan through a backend ([`attempt`]), and a trial's
+//! repeats in parallel ([`physics`]); why an attempt stopped, as a typed
+//! cause ([`Stop`]).
+
+use super::{Setup, mix};
+use crate::scenario::Scenario;
+use crate::{Background, LearnError, experiment, select};
+use faber_ir::ir::{Clause, Domain, Hypothesis, Medium, Scene, State, Symbol, Term};
+use faber_world::{Backend, Failure, Halt, Shown, Trace, Worlds};
+use serde::{Deserialize, Serialize};
+
+/// Why a behaviour failed, in words a checkpoint keeps across builds (the
+/// world's [`Failure`] with names in place of symbols).
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", tag = "failure")]
+pub enum Cause {
+    /// No joint solution reaches the target.
+    Unreachable,
+    /// The arm or the tool collided.
+    Collision {
+        /// With what.
+        with: String,
+    },
+    /// The fingers did not both close on the tool.
+    MissedGrasp,
+    /// The tool slipped out of the hand.
+    LostGrip,
+    /// The motion did not settle in time.
+    Timeout,
+    /// The backend does not implement the behaviour.
+    Unsupported {
+        /// The behaviour.
+        behaviour: String,
+    },
+    /// The call's arguments were wrong.
+    BadCall {
+        /// Why.
+        message: String,
+    },
+}
+
+impl Cause {
+    /// `f` with its symbols named from `d`.
+    pub fn of(d: &Domain, f: &Failure) -> Cause {
+        match f {
+            Failure::Unreachable => Cause::Unreachable,
+            Failure::Collision { with } => Cause::Collision { with: with.clone() },
+            Failure::MissedGrasp => Cause::MissedGrasp,
+            Failure::LostGrip => Cause::LostGrip,
+            Failure::Timeout => Cause::Timeout,
+            Failure::Unsupported(b) => Cause::Unsupported {
+                behaviour: d.name(*b).to_string(),
+            },
+            Failure::BadCall(m) => Cause::BadCall { message: m.clone() },
+        }
+    }
+}
+
+impl std::fmt::Display for Cause {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Cause::Unreachable => write!(f, "unreachable"),
+            Cause::Collision { with } => write!(f, "collision with {with}"),
+            Cause::MissedGrasp => write!(f, "missed grasp"),
+            Cause::LostGrip => write!(f, "lost grip"),
+            Cause::Timeout => write!(f, "timeout"),
+            Cause::Unsupported { behaviour } => write!(f, "`{behaviour}` not implemented"),
+            Cause::BadCall { message } => write!(f, "bad call: {message}"),
+        }
+    }
+}
+
+/// Why an attempt stopped before its plan's end.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", tag = "stop")]
+pub enum Stop {
+    /// A behaviour failed at plan step `step` (from 1).
+    Failed {
+        /// The step.
+        step: usize,
+        /// Why.
+        cause: Cause,
+    },
+    /// No pose made hg true at plan step `step`.
+    NoPose {
+        /// The step.
+        step: usize,
+    },
+    /// The executive halted at plan step `step` for another reason.
+    Halted {
+        /// The step.
+        step: usize,
+        /// Why, as the world words it.
+        reason: String,
+    },
+    /// The problem has no plan.
+    NoPlan {
+        /// The planner's reason.
+        reason: String,
+    },
+    /// The world could not run the plan (a setup fault, not an outcome).
+    World {
+        /// The world's error.
+        reason: String,
+    },
+    /// A cause recorded as text by an earlier build (read from an old
+    /// checkpoint or log).
+    Text(String),
+}
+
+impl std::fmt::Display for Stop {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Stop::Failed { step, cause } => write!(f, "step {step}: {cause}"),
+            Stop::NoPose { step } => write!(f, "step {step}: no pose makes hg true"),
+            Stop::Halted { step, reason } => write!(f, "step {step}: {reason}"),
+            Stop::NoPlan { reason } => write!(f, "no plan: {reason}"),
+            Stop::World { reason } => write!(f, "{reason}"),
+            Stop::Text(t) => write!(f, "{t}"),
+        }
+    }
+}
+
+/// A stop as serde reads it: today's tagged form, or an earlier build's
+/// text (`step 2: MissedGrasp`, `step 3: Collision { with: "tube" }`,
+/// `step 2: no pose makes hg true`).
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum StopRecord {
+    Typed(Stop),
+    Text(String),
+}
+
+impl Stop {
+    /// The stop that an earlier build wrote as `text`.
+    pub fn from_text(text: &str) -> Stop {
+        let Some((step, rest)) = text
+            .strip_prefix("step ")
+            .and_then(|r| r.split_once(": "))
+            .and_then(|(n, rest)| Some((n.parse::<usize>().ok()?, rest)))
+        else {
+            return Stop::Text(text.to_string());
+        };
+        let cause = match rest {
+            "Unreachable" => Cause::Unreachable,
+            "MissedGrasp" => Cause::MissedGrasp,
+            "LostGrip" => Cause::LostGrip,
+            "Timeout" => Cause::Timeout,
+            "no pose makes hg true" => return Stop::NoPose { step },
+            r => match r
+                .strip_prefix("Collision { with: \"")
+                .and_then(|w| w.strip_suffix("\" }"))
+            {
+                Some(with) => Cause::Collision {
+                    with: with.to_string(),
+                },
+                None => return Stop::Text(text.to_string()),
+            },
+        };
+        Stop::Failed { step, cause }
+    }
+}
+
+/// Reads an optional [`Stop`] in either form (for `#[serde(deserialize_with)]`).
+pub fn read_stop<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Option<Stop>, D::Error> {
+    Ok(Option::<StopRecord>::deserialize(d)?.map(|r| match r {
+        StopRecord::Typed(s) => s,
+        StopRecord::Text(t) => Stop::from_text(&t),
+    }))
+}
+
+/// One repeat of a trial.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Repeat {
+    /// Its seed.
+    pub seed: u64,
+    /// The trial's success test held at its end ([`Scenario::success`]).
+    pub success: bool,
+    /// Why the run stopped early, if it did.
+    #[serde(default, deserialize_with = "read_stop")]
+    pub stop: Option<Stop>,
+    /// The solved pose (x, y, yaw), if one was.
+    pub pose: Option<[f64; 3]>,
+}
+
+/// What one trial's physics gave: all a replay needs.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TrialOutcome {
+    /// The tool chosen, if one qualified.
+    pub tool: Option<String>,
+    /// The repeats.
+    pub repeats: Vec<Repeat>,
+    /// The example's state (object, extent), from the first repeat with a
+    /// solved pose.
+    pub state: Option<Vec<(String, [f64; 4])>>,
+}
+
+/// How the learner's plans are executed with `seed`. The pull draws the
+/// held tool toward the robot along −y: only yaw 0 (the handle along y,
+/// its back end away from the robot) can pull, so the learner's
+/// experiments place tools at yaw 0 only.
+pub(super) fn execute_options(seed: u64) -> faber_world::Options {
+    faber_world::Options {
+        seed,
+        solver: faber_solve::Options {
+            yaws: vec![0.0],
+            ..faber_solve::Options::default()
+        },
+    }
+}
+
+/// The tool of an experiment. Of the `offered` tools that qualify
+/// ([`select::ranked`]), those that the constraint solver can place for
+/// `cube` in `state` (what the robot saw before it acts, with the solver's
+/// `seed` and `scene`'s solids, as the plan's `solve` will); of those the
+/// most similar, then the one whose pose keeps the most of the
+/// hypothesis' spatial literals, then the one placed with the most room
+/// (the solver's slack: a long hook squeezed between the cube and a wall
+/// is lowered into a gap of a millimetre), then the first in `offered`'s
+/// order. A tool that no pose fits would only be picked up to be put back.
+/// With no state, the most similar. `None` when no offered tool qualifies
+/// or none can be placed: no tool fits.
+pub fn choose_tool(
+    bg: &mut Background,
+    hyp: &Hypothesis,
+    offered: &[Symbol],
+    scene: &Scene,
+    state: Option<&State>,
+    cube: Symbol,
+    seed: u64,
+) -> Result<Option<Symbol>, LearnError> {
+    let ranked = select::ranked(bg, &hyp.hs, &hyp.hg, offered)?;
+    Ok(match state {
+        Some(state) => placeable(bg.domain(), hyp, &ranked, scene, state, cube, seed),
+        None => ranked.first().map(|(t, _)| *t),
+    })
+}
+
+/// The second half of [`choose_tool`], which needs no engine (so it can
+/// run on many situations at once): of the `ranked` tools (with their
+/// similarity scores, best first), the one chosen by the poses the solver
+/// finds in `state`. `d` is the learner's domain (the hypothesis' symbols).
+pub fn placeable(
+    d: &Domain,
+    hyp: &Hypothesis,
+    ranked: &[(Symbol, usize)],
+    scene: &Scene,
+    state: &State,
+    cube: Symbol,
+    seed: u64,
+) -> Option<Symbol> {
+    let options = execute_options(seed);
+    // (score, literals kept, slack) of the best so far, compared in turn.
+    let mut best: Option<(Symbol, (usize, usize, f64))> = None;
+    for &(t, score) in ranked {
+        if best.is_some_and(|(_, b)| score < b.0) {
+            break;
+        }
+        let Some(tool) = d.tools.iter().find(|x| x.name == t) else {
+            continue;
+        };
+        let Some(handle) = tool.parts.first() else {
+            continue;
+        };
+        let atom = Term::Compound(
+            hyp.concept,
+            vec![Term::Atom(handle.object), Term::Atom(cube)],
+        );
+        let Ok(p) = faber_world::pose_for(d, scene, hyp, atom, tool, state.clone(), &options)
+        else {
+            continue;
+        };
+        let key = (score, p.solution.kept.len(), p.solution.slack);
+        let better = best.is_none_or(|(_, b)| {
+            (key.0, key.1) > (b.0, b.1) || ((key.0, key.1) == (b.0, b.1) && key.2 > b.2 + 1e-9)
+        });
+        if better {
+            best = Some((t, key));
+        }
+    }
+    best.map(|(t, _)| t)
+}
+
+/// Runs one attempt (a repeat of a trial): plans `scenario`'s problem in
+/// `d` (the trial's domain), executes the plan through `backend` with
+/// `hypothesis` for the `solve` poses (yaw 0 only), and judges the state
+/// observed at its end by the scenario's success test. Also returns the
+/// state the pose was solved in, with the tool's parts where the solver
+/// put them (the example's state), when a pose was solved.
+pub fn attempt(
+    d: &Domain,
+    scenario: &Scenario,
+    hypothesis: &Hypothesis,
+    backend: &mut dyn Backend,
+    seed: u64,
+) -> (Repeat, Option<State>) {
+    let failed = |stop: Stop| {
+        (
+            Repeat {
+                seed,
+                success: false,
+                stop: Some(stop),
+                pose: None,
+            },
+            None,
+        )
+    };
+    let Some((problem, p)) = scenario
+        .problem()
+        .and_then(|i| Some((i, d.problems.get(i)?)))
+    else {
+        return failed(Stop::World {
+            reason: "the domain has no problem to plan".into(),
+        });
+    };
+    let steps = match faber_plan::plan(d, p, &faber_plan::Options::default()) {
+        Ok(r) => match r.outcome {
+            faber_plan::Outcome::Solved(steps) => steps,
+            o => {
+                return failed(Stop::NoPlan {
+                    reason: o.reason().unwrap_or_default(),
+                });
+            }
+        },
+        Err(e) => {
+            return failed(Stop::NoPlan {
+                reason: format!("cannot ground: {e}"),
+            });
+        }
+    };
+    let options = execute_options(seed);
+    let trace: Trace = match faber_world::execute(
+        d,
+        problem,
+        &steps,
+        backend,
+        std::slice::from_ref(hypothesis),
+        &options,
+    ) {
+        Ok(t) => t,
+        Err(e) => {
+            return failed(Stop::World {
+                reason: e.to_string(),
+            });
+        }
+    };
+    let solved = trace
+        .steps
+        .iter()
+        .flat_map(|s| s.calls.iter())
+        .flat_map(|c| c.poses.iter())
+        .next();
+    let example_state = solved.map(|p| {
+        let mut st = p.state.clone();
+        for (part, e) in &p.solution.parts {
+            match st.extents.iter_mut().find(|(o, _)| o == part) {
+                Some((_, old)) => *old = *e,
+                None => st.extents.push((*part, *e)),
+            }
+        }
+        st
+    });
+    let stop = trace.stop.as_ref().map(|s| {
+        let step = s.step + 1;
+        match &s.reason {
+            Halt::Failed(f) => Stop::Failed {
+                step,
+                cause: Cause::of(d, f),
+            },
+            Halt::NoPose { .. } => Stop::NoPose { step },
+            other => Stop::Halted {
+                step,
+                reason: other.shown(d).to_string(),
+            },
+        }
+    });
+    let success = trace.stop.is_none()
+        && backend
+            .observe()
+            .ok()
+            .is_some_and(|st| scenario.success(&st));
+    (
+        Repeat {
+            seed,
+            success,
+            stop,
+            pose: solved.map(|p| [p.solution.x, p.solution.y, p.solution.yaw]),
+        },
+        example_state,
+    )
+}
+
+/// A trial's physics: the situation seen, the experiment's tool, and the
+/// repeats run in parallel. `guess` is which carried guess the experiment
+/// makes (None when the hypothesis is not carried, see
+/// [`crate::experiment`]); `fit` tries the guesses in turn until one lets
+/// an offered tool be placed.
+#[derive(Clone, Copy)]
+pub(super) struct Trial<'a> {
+    /// The trial's number.
+    pub trial: u32,
+    /// Its medium.
+    pub medium: Medium,
+    /// Its scene (the cube at its place, the offered tools).
+    pub scene: &'a Scene,
+    /// The tools offered.
+    pub offered: &'a [Symbol],
+    /// The guess the experiment makes, when carried.
+    pub guess: Option<usize>,
+    /// Whether the guesses are tried in turn.
+    pub fit: bool,
+}
+
+/// Runs `t`'s physics in `worlds`.
+pub(super) fn physics(
+    setup: &Setup,
+    bg: &mut Background,
+    hyp: &Hypothesis,
+    worlds: &dyn Worlds,
+    t: Trial,
+) -> Result<TrialOutcome, LearnError> {
+    let scenario = &setup.scenario;
+    let Some(cube) = scenario.target() else {
+        return Ok(TrialOutcome {
+            tool: None,
+            repeats: vec![],
+            state: None,
+        });
+    };
+    // The situation as the robot sees it before it acts, and the
+    // experiment for it.
+    let mut look = worlds.backend(t.medium);
+    let situation = look
+        .reset(t.scene, mix(setup.seed, u64::from(t.trial), 3))
+        .and_then(|()| look.observe());
+    let Some((hyp, tool)) = experiment_tool(setup, bg, hyp, &situation, cube, t)? else {
+        return Ok(TrialOutcome {
+            tool: None,
+            repeats: vec![],
+            state: None,
+        });
+    };
+    let hyp = &hyp;
+    let mut d = scenario.trial_domain(t.scene.clone(), tool);
+    // The hypothesis' variable names live in the learner's symbol table.
+    d.symbols = bg.domain().symbols.clone();
+    let task = scenario.task();
+    let n = match t.medium {
+        Medium::Sim => task.map_or(1, |x| x.repeats.max(1)),
+        Medium::Real => 1,
+    };
+    use rayon::prelude::*;
+    let results: Vec<(Repeat, Option<State>)> = (0..n)
+        .into_par_iter()
+        .map(|j| {
+            let mut b = worlds.backend(t.medium);
+            let seed = mix(setup.seed, u64::from(t.trial), 100 + u64::from(j));
+            attempt(&d, scenario, hyp, b.as_mut(), seed)
+        })
+        .collect();
+    let state = results
+        .iter()
+        .find_map(|(_, s)| s.as_ref().filter(|s| scenario.shows(s)))
+        .map(|s| super::portable(&d, s));
+    Ok(TrialOutcome {
+        tool: Some(scenario.domain().name(tool).to_string()),
+        repeats: results.into_iter().map(|(r, _)| r).collect(),
+        state,
+    })
+}
+
+/// The experiment in the `situation` seen: the hypothesis carried with the
+/// trial's guess (then, with `fit`, the others in turn) and the tool
+/// chosen for it; None when no offered tool fits any guess tried.
+fn experiment_tool(
+    setup: &Setup,
+    bg: &mut Background,
+    hyp: &Hypothesis,
+    situation: &Result<State, faber_world::WorldError>,
+    cube: Symbol,
+    t: Trial,
+) -> Result<Option<(Hypothesis, Symbol)>, LearnError> {
+    let guesses: Vec<Option<usize>> = match (situation, t.guess) {
+        (Ok(_), Some(g)) if t.fit => (0..experiment::GUESSES).map(|k| Some(g + k)).collect(),
+        (Ok(_), Some(g)) => vec![Some(g)],
+        _ => vec![None],
+    };
+    let first = mix(setup.seed, u64::from(t.trial), 100);
+    let mut tried: Vec<(Clause, Clause)> = vec![];
+    for g in guesses {
+        let h = match (situation, g) {
+            (Ok(state), Some(g)) => experiment::carry(bg, hyp, cube, state, g)?.0,
+            _ => hyp.clone(),
+        };
+        // Guesses that carry hs and hg alike are one experiment.
+        let carried = (h.hs.clone(), h.hg.clone());
+        if tried.contains(&carried) {
+            continue;
+        }
+        tried.push(carried);
+        let seen = situation.as_ref().ok();
+        if let Some(tool) = choose_tool(bg, &h, t.offered, t.scene, seen, cube, first)? {
+            return Ok(Some((h, tool)));
+        }
+    }
+    Ok(None)
+}

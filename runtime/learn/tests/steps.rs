@@ -1,0 +1,359 @@
+//! The learning loop a trial at a time, over a SCRIPTED WORLD: a test
+//! double of `faber_world::Backend` with no physics, defined below. It
+//! observes the scene's boxes where the scene puts them, performs every
+//! behaviour as completed, and moves the cube out of the tube after a
+//! `pull_back` exactly when its script says so. The planner, the solver
+//! and the learner run for real; only the world is scripted, so these
+//! tests pin labels, the run of successes, the cube's moves and the
+//! checkpoints in milliseconds.
+
+use faber_ir::ir::{Domain, Extent, Label, Medium, Scene, Shape, State};
+use faber_learn::run::{
+    Checkpoint, Labels, LearnOptions, Learned, Learner, Policy, Stop, TrialRecord, Worlds, learn,
+};
+use faber_world::{Arg, Backend, Call, Outcome, WorldError};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicU32, Ordering};
+
+/// Whether a pull gets the cube out: from the tool grasped, the cube's
+/// place (its centre x, y) and the pull's number over the whole run.
+type Script = dyn Fn(&str, (f64, f64), u32) -> bool + Send + Sync;
+
+/// The scripted worlds: every backend shares the script and the count of
+/// pulls.
+struct Scripted {
+    domain: Domain,
+    script: Arc<Script>,
+    pulls: Arc<AtomicU32>,
+}
+
+/// One scripted backend.
+struct ScriptedBackend {
+    domain: Domain,
+    script: Arc<Script>,
+    pulls: Arc<AtomicU32>,
+    state: Option<State>,
+    cube: (f64, f64),
+    tool: Option<String>,
+}
+
+/// A placement's box in the table plane.
+fn extent(p: &faber_ir::ir::Placement) -> Option<Extent> {
+    let s = p.size?;
+    let (hx, hy) = if (p.yaw.rem_euclid(180.0) - 90.0).abs() < 1e-9 {
+        (s[1] / 2.0, s[0] / 2.0)
+    } else {
+        (s[0] / 2.0, s[1] / 2.0)
+    };
+    Some(Extent {
+        xmin: p.position[0] - hx,
+        ymin: p.position[1] - hy,
+        xmax: p.position[0] + hx,
+        ymax: p.position[1] + hy,
+    })
+}
+
+impl Backend for ScriptedBackend {
+    fn reset(&mut self, scene: &Scene, _seed: u64) -> Result<(), WorldError> {
+        let boxes = scene
+            .placements
+            .iter()
+            .filter(|p| p.shape != Shape::Tool)
+            .filter_map(|p| Some((p.object, extent(p)?)))
+            .collect();
+        let cube = scene
+            .placements
+            .iter()
+            .find(|p| p.shape == Shape::Box && p.mass.is_some())
+            .map_or((0.0, 0.0), |p| (p.position[0], p.position[1]));
+        self.state = Some(State {
+            name: scene.name,
+            extents: boxes,
+        });
+        self.cube = cube;
+        Ok(())
+    }
+    fn observe(&mut self) -> Result<State, WorldError> {
+        self.state
+            .clone()
+            .ok_or_else(|| WorldError::Backend("not reset".into()))
+    }
+    fn perform(&mut self, call: &Call) -> Outcome {
+        let name = self.domain.name(call.behaviour).to_string();
+        if name == "grasp"
+            && let Some(Arg::Object(t)) = call.args.first()
+        {
+            self.tool = Some(self.domain.name(*t).to_string());
+        }
+        if name == "pull_back" {
+            let n = self.pulls.fetch_add(1, Ordering::SeqCst);
+            let tool = self.tool.clone().unwrap_or_default();
+            if (self.script)(&tool, self.cube, n) {
+                let cube = self.domain.symbols.get("cube").expect("cube");
+                if let Some(state) = &mut self.state
+                    && let Some((_, e)) = state.extents.iter_mut().find(|(o, _)| *o == cube)
+                {
+                    // Out of the tube's front end, toward the robot.
+                    e.ymin -= 0.5;
+                    e.ymax -= 0.5;
+                }
+            }
+        }
+        Outcome::Completed
+    }
+    fn behaviours(&self) -> Vec<String> {
+        self.domain
+            .behaviours
+            .iter()
+            .map(|b| self.domain.name(b.name).to_string())
+            .collect()
+    }
+}
+
+impl Worlds for Scripted {
+    fn backend(&self, _: Medium) -> Box<dyn Backend + Send> {
+        Box::new(ScriptedBackend {
+            domain: self.domain.clone(),
+            script: self.script.clone(),
+            pulls: self.pulls.clone(),
+            state: None,
+            cube: (0.0, 0.0),
+            tool: None,
+        })
+    }
+    fn name(&self, medium: Medium) -> String {
+        match medium {
+            Medium::Sim => "scripted".into(),
+            Medium::Real => "scripted-real".into(),
+        }
+    }
+}
+
+fn tube_pull() -> Domain {
+    faber_tests::compile_shipped("domains/tube_pull/tube_pull.fab")
+}
+
+fn scripted(
+    d: &Domain,
+    script: impl Fn(&str, (f64, f64), u32) -> bool + Send + Sync + 'static,
+) -> Scripted {
+    Scripted {
+        domain: d.clone(),
+        script: Arc::new(script),
+        pulls: Arc::new(AtomicU32::new(0)),
+    }
+}
+
+fn run(d: &Domain, w: &Scripted, policy: Policy) -> (Learned, Vec<Checkpoint>) {
+    let mut checkpoints = vec![];
+    let options = LearnOptions {
+        seed: Some(3),
+        policy,
+        ..LearnOptions::default()
+    };
+    let learned = learn(
+        d,
+        w,
+        &options,
+        &mut |c| checkpoints.push(c.clone()),
+        &mut |_| {},
+    )
+    .expect("learns");
+    (learned, checkpoints)
+}
+
+fn labels(trials: &[TrialRecord]) -> Vec<Option<Label>> {
+    trials.iter().map(|t| t.label).collect()
+}
+
+#[test]
+fn when_every_pull_works_each_medium_ends_after_its_run_of_successes() {
+    let d = tube_pull();
+    let w = scripted(&d, |_, _, _| true);
+    let (learned, checkpoints) = run(&d, &w, Policy::default());
+    // The task: 4 successes in a row end a medium; sim, then real.
+    assert_eq!(
+        learned.media,
+        vec![(Medium::Sim, 4, true), (Medium::Real, 4, true)]
+    );
+    assert_eq!(learned.trials.len(), 8);
+    assert!(
+        labels(&learned.trials)
+            .iter()
+            .all(|l| *l == Some(Label::Positive))
+    );
+    // Five repeats a trial in sim, one in the real medium.
+    assert!(
+        learned.trials[..4]
+            .iter()
+            .all(|t| t.outcome.repeats.len() == 5)
+    );
+    assert!(
+        learned.trials[4..]
+            .iter()
+            .all(|t| t.outcome.repeats.len() == 1)
+    );
+    assert_eq!(learned.trials[0].trial, 2, "the demonstration is trial 1");
+    assert_eq!(learned.trials[4].world, "scripted-real");
+    // After each success the cube moves (under `cover`, to a place with no
+    // positive yet while there is one).
+    let places: Vec<&str> = learned.trials.iter().map(|t| t.place.as_str()).collect();
+    for pair in places.windows(2) {
+        assert_ne!(pair[0], pair[1], "{places:?}");
+    }
+    let first_four: std::collections::BTreeSet<&str> = places[..3].iter().copied().collect();
+    assert_eq!(
+        first_four.len(),
+        3,
+        "cover visits a new place each time: {places:?}"
+    );
+    // A checkpoint after every trial, each holding the trials so far.
+    assert_eq!(checkpoints.len(), 8);
+    for (k, c) in checkpoints.iter().enumerate() {
+        assert_eq!(c.trials.len(), k + 1);
+        assert_eq!(c.seed, 3);
+        assert_eq!(c.trials[..], learned.trials[..=k]);
+    }
+}
+
+#[test]
+fn a_failure_is_a_negative_that_keeps_the_cube_where_it_is() {
+    let mut d = tube_pull();
+    // A budget of 8 trials a medium (the domain's is 30).
+    d.learning[0].trials = 8;
+    // Pulls fail whenever the cube is in a left place (x < 0).
+    let w = scripted(&d, |_, (x, _), _| x > 0.0);
+    let (learned, _) = run(&d, &w, Policy::default());
+    let t = &learned.trials;
+    let mut saw_failure = false;
+    for (k, r) in t.iter().enumerate() {
+        let left = r.place.starts_with("left");
+        let ran = r.outcome.tool.is_some();
+        if ran && left {
+            assert_eq!(r.label, Some(Label::Negative), "trial {}", r.trial);
+            assert_eq!(r.success, 0.0);
+            saw_failure = true;
+            // After a failure the cube stays.
+            if let Some(next) = t.get(k + 1)
+                && next.medium == r.medium
+            {
+                assert_eq!(next.place, r.place, "trial {}", next.trial);
+            }
+        }
+        if ran && !left {
+            assert_eq!(r.label, Some(Label::Positive), "trial {}", r.trial);
+        }
+    }
+    assert!(
+        saw_failure,
+        "the run met a left place: {:?}",
+        t.iter().map(|r| &r.place).collect::<Vec<_>>()
+    );
+    // The cube never leaves a left place, so sim spends its whole budget
+    // without four successes in a row.
+    assert_eq!(learned.media[0], (Medium::Sim, 8, false));
+    // A negative specialises hg.
+    assert!(!t.iter().all(|r| r.hg_change.is_empty()));
+}
+
+#[test]
+fn partial_success_is_no_example_under_clear_labels_and_a_negative_under_majority() {
+    let d = tube_pull();
+    // Two pulls in every five succeed: each five-repeat trial is 40 %.
+    let script = |_: &str, _: (f64, f64), n: u32| n % 5 < 2;
+    for (labels, want) in [
+        (Labels::Clear, None),
+        (Labels::Majority, Some(Label::Negative)),
+    ] {
+        let w = scripted(&d, script);
+        let policy = Policy {
+            labels,
+            ..Policy::default()
+        };
+        let mut learner = Learner::new(
+            &d,
+            &LearnOptions {
+                seed: Some(3),
+                policy,
+                ..LearnOptions::default()
+            },
+        )
+        .expect("sets up");
+        assert_eq!(learner.next_trial(), Some((2, Medium::Sim)));
+        let place = learner.place();
+        let r = learner.step(&w).expect("steps").expect("a trial").clone();
+        assert_eq!(r.trial, 2);
+        assert_eq!(r.outcome.repeats.len(), 5);
+        assert!((r.success - 0.4).abs() < 1e-12, "{}", r.success);
+        assert_eq!(r.label, want, "{labels:?}");
+        // Not a success: the cube stays for the next trial.
+        assert_eq!(learner.place(), place);
+        assert_eq!(learner.next_trial(), Some((3, Medium::Sim)));
+        assert_eq!(learner.checkpoint().trials, vec![r]);
+    }
+}
+
+/// Worlds that must never be asked for: a replay needs none.
+struct NoWorlds;
+
+impl Worlds for NoWorlds {
+    fn backend(&self, _: Medium) -> Box<dyn Backend + Send> {
+        panic!("a replayed trial must not build a world")
+    }
+    fn name(&self, medium: Medium) -> String {
+        match medium {
+            Medium::Sim => "scripted".into(),
+            Medium::Real => "scripted-real".into(),
+        }
+    }
+}
+
+#[test]
+fn a_resume_replays_its_checkpoint_without_a_world_to_the_same_end() {
+    let mut d = tube_pull();
+    d.learning[0].trials = 8;
+    let w = scripted(&d, |_, (x, y), _| x > 0.0 || y > 0.7);
+    let (first, checkpoints) = run(&d, &w, Policy::default());
+    let last = checkpoints.last().expect("a checkpoint");
+    let options = LearnOptions {
+        seed: Some(3),
+        resume: Some(last),
+        ..LearnOptions::default()
+    };
+    let again = learn(&d, &NoWorlds, &options, &mut |_| {}, &mut |_| {}).expect("replays");
+    assert_eq!(again.trials.len(), first.trials.len());
+    for (a, b) in again.trials.iter().zip(&first.trials) {
+        assert_eq!(a, b, "trial {}", b.trial);
+    }
+    assert_eq!(again.media, first.media);
+    assert_eq!(again.hypothesis.hs, first.hypothesis.hs);
+    assert_eq!(again.hypothesis.hg, first.hypothesis.hg);
+}
+
+#[test]
+fn a_stop_written_as_text_by_an_earlier_build_reads_as_its_cause() {
+    let text = r#"{"seed":1,"success":false,"stop":"step 2: MissedGrasp","pose":null}"#;
+    let r: faber_learn::run::Repeat = serde_json::from_str(text).expect("reads");
+    assert_eq!(
+        r.stop.as_ref().map(ToString::to_string).as_deref(),
+        Some("step 2: missed grasp")
+    );
+    let wall = r#"{"seed":1,"success":false,"stop":"step 3: Collision { with: \"tube left wall\" }","pose":null}"#;
+    let r: faber_learn::run::Repeat = serde_json::from_str(wall).expect("reads");
+    assert!(
+        matches!(&r.stop, Some(Stop::Failed { step: 3, cause: faber_learn::run::Cause::Collision { with } }) if with == "tube left wall"),
+        "{:?}",
+        r.stop
+    );
+    let pose = r#"{"seed":1,"success":false,"stop":"step 2: no pose makes hg true","pose":null}"#;
+    let r: faber_learn::run::Repeat = serde_json::from_str(pose).expect("reads");
+    assert_eq!(r.stop, Some(Stop::NoPose { step: 2 }));
+    // Today's form is tagged, and reads back.
+    let typed = serde_json::to_string(&r).expect("writes");
+    assert!(
+        typed.contains(r#""stop":{"stop":"no_pose","step":2}"#),
+        "{typed}"
+    );
+    let back: faber_learn::run::Repeat = serde_json::from_str(&typed).expect("reads");
+    assert_eq!(back, r);
+}
