@@ -156,6 +156,78 @@ fn only_the_simulator_depends_on_the_physics() {
     assert!(wrong.is_empty(), "{}", wrong.join("\n"));
 }
 
+/// The normal (not dev or build) dependencies of a manifest: its
+/// `[dependencies]` table only.
+fn normal_dependencies(manifest: &str) -> Vec<String> {
+    let mut out = vec![];
+    let mut in_deps = false;
+    for line in manifest.lines().map(str::trim) {
+        if let Some(header) = line.strip_prefix('[') {
+            in_deps = header.trim_end_matches(']').trim() == "dependencies";
+        } else if in_deps && !line.is_empty() && !line.starts_with('#') {
+            let key = line.split(['=', '.']).next().unwrap_or_default();
+            out.push(key.trim().trim_matches('"').to_string());
+        }
+    }
+    out
+}
+
+/// Every package `krate` links, through the workspace's crates (a
+/// workspace crate's own dependencies are followed; others are leaves).
+fn linked(krate: &str) -> std::collections::BTreeSet<String> {
+    let root = workspace_root();
+    let members: Vec<(String, String)> = manifests()
+        .into_iter()
+        .filter_map(|(_, text)| {
+            let name = text
+                .lines()
+                .find_map(|l| l.trim().strip_prefix("name = "))?
+                .trim_matches('"')
+                .to_string();
+            Some((name, text))
+        })
+        .collect();
+    let mut seen = std::collections::BTreeSet::new();
+    let mut todo = vec![krate.to_string()];
+    while let Some(k) = todo.pop() {
+        if !seen.insert(k.clone()) {
+            continue;
+        }
+        if let Some((_, text)) = members.iter().find(|(n, _)| *n == k) {
+            todo.extend(normal_dependencies(text));
+        }
+    }
+    assert!(
+        members.iter().any(|(n, _)| n == krate),
+        "{krate} is not a crate of {}",
+        display(&root)
+    );
+    seen
+}
+
+#[test]
+fn the_simulator_links_neither_the_compiler_nor_a_parser() {
+    let sim = linked("faber-sim");
+    // What it must link, so that a broken walk cannot pass.
+    for needed in ["faber-ir", "faber-world", "faber-solve", "rapier3d"] {
+        assert!(sim.contains(needed), "faber-sim links {sim:?}");
+    }
+    let wrong: Vec<&String> = sim
+        .iter()
+        .filter(|d| {
+            d.starts_with("pest")
+                || ["faber-compiler", "faber-plan", "faber-logic", "faber-learn"]
+                    .contains(&d.as_str())
+        })
+        .collect();
+    assert!(wrong.is_empty(), "faber-sim links {wrong:?}");
+    let world = linked("faber-world");
+    assert!(
+        !world.contains("faber-plan") && !world.contains("faber-compiler"),
+        "faber-world links {world:?}"
+    );
+}
+
 #[test]
 fn faber_ir_depends_on_no_parser() {
     let text = read(&workspace_root().join("ir/Cargo.toml"));
@@ -203,7 +275,7 @@ fn the_library_crates_use_no_file_system_outside_tests() {
     let mut found = vec![];
     for p in library_files(&pure_crate_sources()) {
         let text = read(&p);
-        let code = text.split("#[cfg(test)]").next().unwrap_or_default();
+        let code = without_tests(&text);
         for (i, line) in code.lines().enumerate() {
             if line.contains("std::fs") && !line.trim_start().starts_with("//") {
                 found.push(format!("{}:{}: {}", display(&p), i + 1, line.trim()));
@@ -221,7 +293,7 @@ fn the_library_crates_use_no_file_system_outside_tests() {
 /// macro: `print!`, `println!`, `eprint!`, `eprintln!` (not `format!` or
 /// `write!`).
 fn print_macros(text: &str) -> Vec<(usize, String)> {
-    let code = text.split("#[cfg(test)]").next().unwrap_or_default();
+    let code = without_tests(text);
     code.lines()
         .enumerate()
         .filter(|(_, l)| !l.trim_start().starts_with("//"))
@@ -234,6 +306,57 @@ fn print_macros(text: &str) -> Vec<(usize, String)> {
         .collect()
 }
 
+/// `text` with every `#[cfg(test)]` item blanked out (its lines kept, as
+/// empty lines, so that line numbers still point into the file): the
+/// item's braces are matched, so code after a test module is still read.
+fn without_tests(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while let Some(at) = rest.find("#[cfg(test)]") {
+        out.push_str(&rest[..at]);
+        let item = &rest[at..];
+        // The item ends at its first `;` before any `{`, or at the brace
+        // that closes its first `{`.
+        let mut depth = 0usize;
+        let mut end = item.len();
+        for (i, c) in item.char_indices() {
+            match c {
+                ';' if depth == 0 => {
+                    end = i + 1;
+                    break;
+                }
+                '{' => depth += 1,
+                '}' => {
+                    depth = depth.saturating_sub(1);
+                    if depth == 0 {
+                        end = i + 1;
+                        break;
+                    }
+                }
+                _ => {}
+            }
+        }
+        out.extend(item[..end].chars().filter(|c| *c == '\n'));
+        rest = &item[end..];
+    }
+    out.push_str(rest);
+    out
+}
+
+#[test]
+fn code_after_a_test_module_is_still_read() {
+    let text = "fn a() {}\n#[cfg(test)]\nmod tests {\n    fn t() { println!(\"ok\"); }\n}\nfn b() { println!(\"late\"); }\n";
+    let code = without_tests(text);
+    assert_eq!(code.lines().count(), text.lines().count());
+    assert!(!code.contains("\"ok\""), "{code}");
+    assert_eq!(
+        print_macros(text),
+        [(6, "fn b() { println!(\"late\"); }".to_string())]
+    );
+    let one_line = "#[cfg(test)]\nmod tests;\nfn c() { eprintln!(\"x\"); }\n";
+    assert_eq!(print_macros(one_line).len(), 1);
+}
+
 #[test]
 fn print_macros_are_found_and_format_is_not_one() {
     let found = print_macros("let a = format!(\"x\");\nprintln!(\"y\");\n// eprintln!(\"z\")\n");
@@ -244,8 +367,15 @@ fn print_macros_are_found_and_format_is_not_one() {
 fn only_the_cli_prints() {
     let mut dirs = pure_crate_sources();
     dirs.push(workspace_root().join("driver/src"));
+    // The language server's library; its binary (`src/bin`) is a front end
+    // like the CLI and may print.
+    dirs.push(workspace_root().join("lsp/src"));
     let mut found = vec![];
-    for p in library_files(&dirs) {
+    let bin = workspace_root().join("lsp/src/bin");
+    for p in library_files(&dirs)
+        .into_iter()
+        .filter(|p| !p.starts_with(&bin))
+    {
         for (line, text) in print_macros(&read(&p)) {
             found.push(format!("{}:{line}: {text}", display(&p)));
         }

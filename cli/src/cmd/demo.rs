@@ -143,7 +143,7 @@ fn at_pose(
         call("place_tool", vec![Arg::Object(tool), Arg::Pose(pose)])?,
     ] {
         eprintln!("demo: {} …", d.name(c.behaviour));
-        if let Outcome::Failed(f) = sim.perform(&c) {
+        if let Outcome::Failed(f) = sim.perform(&c).map_err(world_error)? {
             eprintln!(
                 "faber: the teacher's {} failed: {}",
                 d.name(c.behaviour),

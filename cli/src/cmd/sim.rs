@@ -184,15 +184,15 @@ impl Backend for Progress<'_> {
     fn observe(&mut self) -> Result<State, WorldError> {
         self.sim.observe()
     }
-    fn perform(&mut self, call: &Call) -> Outcome {
+    fn perform(&mut self, call: &Call) -> Result<Outcome, WorldError> {
         eprint!("sim: {} …", call.shown(self.domain));
-        let out = self.sim.perform(call);
+        let out = self.sim.perform(call).inspect_err(|e| eprintln!(" {e}"))?;
         eprintln!(
             " {} (at {:.2} s simulated)",
             out.shown(self.domain),
             self.sim.steps() as f64 * faber_sim::world::DT
         );
-        out
+        Ok(out)
     }
     fn behaviours(&self) -> Vec<String> {
         self.sim.behaviours()
@@ -295,7 +295,7 @@ fn by_hand(
     let mut done = vec![];
     let mut stop = None;
     for call in calls {
-        let outcome = backend.perform(&call);
+        let outcome = backend.perform(&call).map_err(world_error)?;
         let failed = match &outcome {
             Outcome::Failed(f) => Some(f.shown(d).to_string()),
             Outcome::Completed => None,

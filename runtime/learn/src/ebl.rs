@@ -269,51 +269,8 @@ pub fn saturate(bg: &mut Background, atom: &Term, state: &State) -> Result<Claus
             message: "the example is not a compound atom".into(),
         });
     };
+    let (roles, mut names) = roles_of(bg, args);
     let d = bg.domain();
-    let mut roles: Vec<Role> = Vec::new();
-    let mut names: Vec<Symbol> = Vec::new();
-    let tool_of = |o: Symbol| {
-        d.tools
-            .iter()
-            .find(|t| t.parts.iter().any(|p| p.object == o))
-    };
-    let add_role = |roles: &mut Vec<Role>, names: &mut Vec<Symbol>, o: Symbol| {
-        if roles.iter().any(|r| r.object == o) {
-            return;
-        }
-        let tool = tool_of(o);
-        let base = match tool.and_then(|t| t.parts.iter().find(|p| p.object == o)) {
-            Some(p) => d.symbols.name(p.name).to_string(),
-            None => d
-                .objects
-                .iter()
-                .find(|x| x.name == o)
-                .map_or("X".to_string(), |x| {
-                    d.symbols.name(d.sort(x.sort).name).to_string()
-                }),
-        };
-        let name = bg.var_name(&base, names);
-        names.push(name);
-        roles.push(Role {
-            object: o,
-            var: roles.len() as u32,
-            tool: tool.map(|t| t.name),
-        });
-    };
-    let is_object = |o: Symbol| d.objects.iter().any(|x| x.name == o);
-    for a in args {
-        // objects get variables; enumerated values and numbers stay
-        let Term::Atom(o) = a else { continue };
-        if !is_object(*o) {
-            continue;
-        }
-        add_role(&mut roles, &mut names, *o);
-        if let Some(t) = tool_of(*o) {
-            for p in &t.parts {
-                add_role(&mut roles, &mut names, p.object);
-            }
-        }
-    }
     let var_of = |roles: &[Role], o: Symbol| roles.iter().find(|r| r.object == o).map(|r| r.var);
     let head = Term::Compound(
         *concept,
@@ -324,75 +281,13 @@ pub fn saturate(bg: &mut Background, atom: &Term, state: &State) -> Result<Claus
             })
             .collect(),
     );
-    let enum_value = |s: Symbol| {
-        d.sorts
-            .iter()
-            .any(|x| x.values.as_ref().is_some_and(|v| v.contains(&s)))
-    };
     // Structural facts about role objects only.
-    let mut lits: Vec<Term> = Vec::new();
-    for c in &d.clauses {
-        if !c.is_fact() || bg.kind(&c.head) != Some(PredKind::Structural) {
-            continue;
-        }
-        let Term::Compound(p, fargs) = &c.head else {
-            continue;
-        };
-        let mut any_role = false;
-        let mut out = Vec::with_capacity(fargs.len());
-        let mut keep = true;
-        for a in fargs {
-            let role = match a {
-                Term::Atom(o) => var_of(&roles, *o),
-                _ => None,
-            };
-            match a {
-                _ if role.is_some() => {
-                    any_role = true;
-                    out.extend(role.map(Term::Var));
-                }
-                Term::Atom(o) if enum_value(*o) => out.push(a.clone()),
-                Term::Int(n) if *n != 0 => out.push(a.clone()),
-                _ => keep = false,
-            }
-        }
-        if keep && any_role {
-            lits.push(Term::Compound(*p, out));
-        }
-    }
-    // Spatial predicates, classified.
-    let object_sort = d.sort_named("object");
-    let is_proper = |s: SortId| object_sort.is_some_and(|o| s != o && !d.is_subsort(o, s));
-    let mut containment: Vec<(Symbol, Vec<SortId>)> = Vec::new();
-    let mut context_preds: Vec<(Symbol, Vec<SortId>)> = Vec::new();
-    let mut contact: Vec<(Symbol, Vec<SortId>)> = Vec::new();
-    for def in &d.spatial {
-        let Some(p) = d.predicates.get(def.pred.0 as usize) else {
-            continue;
-        };
-        let enums: Vec<bool> = p.args.iter().map(|s| d.sort(*s).values.is_some()).collect();
-        let objs: Vec<usize> = (0..p.args.len()).filter(|i| !enums[*i]).collect();
-        if objs.len() != 2 {
-            continue;
-        }
-        let second_proper = is_proper(p.args[objs[1]]);
-        if second_proper {
-            context_preds.push((p.name, p.args.clone()));
-            if enums.iter().all(|e| !e) {
-                containment.push((p.name, p.args.clone()));
-            }
-        }
-        let has_eq = |cs: &[faber_ir::ir::Constraint]| cs.iter().any(|c| c.rel == Rel::Eq);
-        let is_contact = match &def.body {
-            SpatialBody::All(cs) => has_eq(cs),
-            SpatialBody::Cases { cases, .. } => {
-                !cases.is_empty() && cases.iter().all(|(_, cs)| has_eq(cs))
-            }
-        };
-        if is_contact && !second_proper {
-            contact.push((p.name, p.args.clone()));
-        }
-    }
+    let mut lits = structural_literals(bg, &roles);
+    let Spatial {
+        containment,
+        context: context_preds,
+        contact,
+    } = Spatial::of(d);
     let in_state = |o: Symbol| state.extents.iter().any(|(x, _)| *x == o);
     let fits = |o: Symbol, s: SortId| {
         d.objects
@@ -460,37 +355,9 @@ pub fn saturate(bg: &mut Background, atom: &Term, state: &State) -> Result<Claus
     // Candidate spatial literals, ground, with their enumerated arguments
     // over their values.
     let mut ground: Vec<Term> = Vec::new();
-    let expand = |p: Symbol, sorts: &[SortId], objs: [Symbol; 2], out: &mut Vec<Term>| {
-        let mut partial: Vec<Vec<Term>> = vec![Vec::new()];
-        let mut k = 0;
-        for s in sorts {
-            let next: Vec<Term> = match &d.sort(*s).values {
-                Some(vals) => vals.iter().map(|v| Term::Atom(*v)).collect(),
-                None => {
-                    let o = objs.get(k).copied();
-                    k += 1;
-                    match o {
-                        Some(o) => vec![Term::Atom(o)],
-                        None => vec![],
-                    }
-                }
-            };
-            partial = partial
-                .into_iter()
-                .flat_map(|pre| {
-                    next.iter().map(move |n| {
-                        let mut p = pre.clone();
-                        p.push(n.clone());
-                        p
-                    })
-                })
-                .collect();
-        }
-        out.extend(partial.into_iter().map(|a| Term::Compound(p, a)));
-    };
     for (p, sorts) in &context_preds {
         for &(r, c) in &contained {
-            expand(*p, sorts, [r, c], &mut ground);
+            expand(d, *p, sorts, [r, c], &mut ground);
         }
     }
     for (p, sorts) in &contact {
@@ -499,7 +366,7 @@ pub fn saturate(bg: &mut Background, atom: &Term, state: &State) -> Result<Claus
                 if tx.is_some() && tx == ty {
                     continue;
                 }
-                expand(*p, sorts, [x, y], &mut ground);
+                expand(d, *p, sorts, [x, y], &mut ground);
             }
         }
     }
@@ -515,6 +382,185 @@ pub fn saturate(bg: &mut Background, atom: &Term, state: &State) -> Result<Claus
         span: None,
     };
     Ok(clause::canonical(bg, &c))
+}
+
+/// The role objects of an example's arguments (each object, and every
+/// part of a tool one is a part of), each with its variable, and the
+/// variables' names.
+fn roles_of(bg: &Background, args: &[Term]) -> (Vec<Role>, Vec<Symbol>) {
+    let d = bg.domain();
+    let mut roles: Vec<Role> = Vec::new();
+    let mut names: Vec<Symbol> = Vec::new();
+    let tool_of = |o: Symbol| {
+        d.tools
+            .iter()
+            .find(|t| t.parts.iter().any(|p| p.object == o))
+    };
+    let add_role = |roles: &mut Vec<Role>, names: &mut Vec<Symbol>, o: Symbol| {
+        if roles.iter().any(|r| r.object == o) {
+            return;
+        }
+        let tool = tool_of(o);
+        let base = match tool.and_then(|t| t.parts.iter().find(|p| p.object == o)) {
+            Some(p) => d.symbols.name(p.name).to_string(),
+            None => d
+                .objects
+                .iter()
+                .find(|x| x.name == o)
+                .map_or("X".to_string(), |x| {
+                    d.symbols.name(d.sort(x.sort).name).to_string()
+                }),
+        };
+        let name = bg.var_name(&base, names);
+        names.push(name);
+        roles.push(Role {
+            object: o,
+            var: roles.len() as u32,
+            tool: tool.map(|t| t.name),
+        });
+    };
+    let is_object = |o: Symbol| d.objects.iter().any(|x| x.name == o);
+    for a in args {
+        // objects get variables; enumerated values and numbers stay
+        let Term::Atom(o) = a else { continue };
+        if !is_object(*o) {
+            continue;
+        }
+        add_role(&mut roles, &mut names, *o);
+        if let Some(t) = tool_of(*o) {
+            for p in &t.parts {
+                add_role(&mut roles, &mut names, p.object);
+            }
+        }
+    }
+    (roles, names)
+}
+
+/// The structural facts about the role objects, with the roles'
+/// variables (enumerated values and non-zero numbers kept).
+fn structural_literals(bg: &Background, roles: &[Role]) -> Vec<Term> {
+    let d = bg.domain();
+    let var_of = |o: Symbol| roles.iter().find(|r| r.object == o).map(|r| r.var);
+    let enum_value = |s: Symbol| {
+        d.sorts
+            .iter()
+            .any(|x| x.values.as_ref().is_some_and(|v| v.contains(&s)))
+    };
+    let mut lits: Vec<Term> = Vec::new();
+    for c in &d.clauses {
+        if !c.is_fact() || bg.kind(&c.head) != Some(PredKind::Structural) {
+            continue;
+        }
+        let Term::Compound(p, fargs) = &c.head else {
+            continue;
+        };
+        let mut any_role = false;
+        let mut out = Vec::with_capacity(fargs.len());
+        let mut keep = true;
+        for a in fargs {
+            let role = match a {
+                Term::Atom(o) => var_of(*o),
+                _ => None,
+            };
+            match a {
+                _ if role.is_some() => {
+                    any_role = true;
+                    out.extend(role.map(Term::Var));
+                }
+                Term::Atom(o) if enum_value(*o) => out.push(a.clone()),
+                Term::Int(n) if *n != 0 => out.push(a.clone()),
+                _ => keep = false,
+            }
+        }
+        if keep && any_role {
+            lits.push(Term::Compound(*p, out));
+        }
+    }
+    lits
+}
+
+/// The domain's spatial predicates of two objects, classified for the
+/// bottom clause: `containment` (the second a proper sort, no enumerated
+/// argument), `context` (the second a proper sort) and `contact` (an
+/// equality in every case, the second not a proper sort).
+struct Spatial {
+    containment: Vec<(Symbol, Vec<SortId>)>,
+    context: Vec<(Symbol, Vec<SortId>)>,
+    contact: Vec<(Symbol, Vec<SortId>)>,
+}
+
+impl Spatial {
+    /// The classes of `d`'s spatial predicates.
+    fn of(d: &Domain) -> Spatial {
+        let object_sort = d.sort_named("object");
+        let is_proper = |s: SortId| object_sort.is_some_and(|o| s != o && !d.is_subsort(o, s));
+        let mut containment: Vec<(Symbol, Vec<SortId>)> = Vec::new();
+        let mut context_preds: Vec<(Symbol, Vec<SortId>)> = Vec::new();
+        let mut contact: Vec<(Symbol, Vec<SortId>)> = Vec::new();
+        for def in &d.spatial {
+            let Some(p) = d.predicates.get(def.pred.0 as usize) else {
+                continue;
+            };
+            let enums: Vec<bool> = p.args.iter().map(|s| d.sort(*s).values.is_some()).collect();
+            let objs: Vec<usize> = (0..p.args.len()).filter(|i| !enums[*i]).collect();
+            if objs.len() != 2 {
+                continue;
+            }
+            let second_proper = is_proper(p.args[objs[1]]);
+            if second_proper {
+                context_preds.push((p.name, p.args.clone()));
+                if enums.iter().all(|e| !e) {
+                    containment.push((p.name, p.args.clone()));
+                }
+            }
+            let has_eq = |cs: &[faber_ir::ir::Constraint]| cs.iter().any(|c| c.rel == Rel::Eq);
+            let is_contact = match &def.body {
+                SpatialBody::All(cs) => has_eq(cs),
+                SpatialBody::Cases { cases, .. } => {
+                    !cases.is_empty() && cases.iter().all(|(_, cs)| has_eq(cs))
+                }
+            };
+            if is_contact && !second_proper {
+                contact.push((p.name, p.args.clone()));
+            }
+        }
+        Spatial {
+            containment,
+            context: context_preds,
+            contact,
+        }
+    }
+}
+
+/// The ground atoms of `p` (argument sorts `sorts`) with `objs` as its
+/// object arguments in order and every value of each enumerated argument.
+fn expand(d: &Domain, p: Symbol, sorts: &[SortId], objs: [Symbol; 2], out: &mut Vec<Term>) {
+    let mut partial: Vec<Vec<Term>> = vec![Vec::new()];
+    let mut k = 0;
+    for s in sorts {
+        let next: Vec<Term> = match &d.sort(*s).values {
+            Some(vals) => vals.iter().map(|v| Term::Atom(*v)).collect(),
+            None => {
+                let o = objs.get(k).copied();
+                k += 1;
+                match o {
+                    Some(o) => vec![Term::Atom(o)],
+                    None => vec![],
+                }
+            }
+        };
+        partial = partial
+            .into_iter()
+            .flat_map(|pre| {
+                next.iter().map(move |n| {
+                    let mut p = pre.clone();
+                    p.push(n.clone());
+                    p
+                })
+            })
+            .collect();
+    }
+    out.extend(partial.into_iter().map(|a| Term::Compound(p, a)));
 }
 
 /// The term with each object atom that has a variable replaced by it.

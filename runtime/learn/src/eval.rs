@@ -15,9 +15,9 @@
 //! cube place and per tool. Everything random is drawn from the seed and
 //! the run's number, so a seed gives the same runs in any order.
 
-use crate::run::{self, Stop, Worlds};
+use crate::run::{self, RunError, Stop, Worlds};
 use crate::scenario::Scenario;
-use crate::{Background, LearnError, experiment, select};
+use crate::{Background, experiment, select};
 use faber_ir::ir::{Hypothesis, Medium, Symbol};
 use faber_solve::rng::{SplitMix64, shuffle};
 use serde::{Deserialize, Serialize};
@@ -85,14 +85,14 @@ pub fn evaluate(
     worlds: &dyn Worlds,
     options: EvalOptions,
     progress: &(dyn Fn(&EvalRun) + Sync),
-) -> Result<Vec<EvalRun>, LearnError> {
+) -> Result<Vec<EvalRun>, RunError> {
     use rayon::prelude::*;
     let EvalOptions { medium, runs, seed } = options;
     let domain = scenario.domain();
     let Some(cube) = scenario.target() else {
         return Ok(vec![]);
     };
-    let mut bg = Background::new(domain)?;
+    let mut bg = Background::new(domain).map_err(RunError::Learn)?;
     // The robot's look at each situation (physics and perception) in
     // parallel, then the experiments and the tools' similarity (the
     // engine is not shared between threads), then the solver's poses and
@@ -112,14 +112,19 @@ pub fn evaluate(
     let mut planned = vec![];
     for (r, place, offered, scene, seen) in looks {
         let hyp = match &seen {
-            Ok(state) => experiment::carry(&mut bg, hypothesis, cube, state, 0)?.0,
+            Ok(state) => {
+                experiment::carry(&mut bg, hypothesis, cube, state, 0)
+                    .map_err(RunError::Learn)?
+                    .0
+            }
             Err(_) => hypothesis.clone(),
         };
-        let ranked = select::ranked(&mut bg, &hyp.hs, &hyp.hg, &offered)?;
+        let ranked =
+            select::ranked(&mut bg, &hyp.hs, &hyp.hg, &offered).map_err(RunError::Learn)?;
         planned.push((r, place, offered, scene, seen, hyp, ranked));
     }
     let learner = bg.domain();
-    Ok(planned
+    planned
         .into_par_iter()
         .map(|(r, place, offered, scene, seen, hyp, ranked)| {
             let run_seed = mix(seed, u64::from(r), 100);
@@ -145,15 +150,16 @@ pub fn evaluate(
                 let mut d = scenario.trial_domain(scene, t);
                 d.symbols = learner.symbols.clone();
                 let mut b = worlds.backend(medium);
-                let (rep, _) = run::attempt(&d, scenario, &hyp, b.as_mut(), record.seed);
+                let (rep, _) = run::attempt(&d, scenario, &hyp, b.as_mut(), record.seed)
+                    .map_err(RunError::World)?;
                 record.success = rep.success;
                 record.stop = rep.stop;
                 record.pose = rep.pose;
             }
             progress(&record);
-            record
+            Ok(record)
         })
-        .collect())
+        .collect()
 }
 
 /// The 95 % Wilson score interval `(low, high)` of `successes` in `n`

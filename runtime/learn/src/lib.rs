@@ -17,6 +17,13 @@
 //!   negative-based reduction of hs (as in Golem).
 //! * [`select`]: the tool of an experiment, chosen by structural similarity
 //!   (the paper's algorithm 2).
+//! * [`experiment`]: the experiment for the cube's new place (hs's
+//!   constants mapped to the values that hold there, in guesses of how far
+//!   the change reaches).
+//! * [`scenario`]: a trial's setup and its success test, one type for every
+//!   caller.
+//! * [`run`]: the experiment loop (the paper's algorithm 1), a trial a
+//!   step, with checkpoints and the policy that chooses experiments.
 //! * [`eval`]: a learned hypothesis run on random situations without
 //!   learning, with success rates and their confidence intervals.
 //! * [`clause`]: shared helpers (a body as a list of literals, clauses built
@@ -27,8 +34,10 @@
 //! (`faber-logic`), loaded once with the domain in a [`Background`]; no
 //! geometry is re-implemented here.
 //!
-//! Architecture invariant: this crate depends on the IR and the engine only;
-//! no physics, no simulator, no terminal, no file IO.
+//! Dependencies: `faber-ir`, the engine (`faber-logic`), `faber-compiler`
+//! (its printer, for change lists), `faber-plan`, `faber-solve` and
+//! `faber-world` (the `Backend` and `Worlds` traits only). Architecture
+//! invariant: no physics, no simulator, no terminal, no file IO.
 
 pub mod clause;
 pub mod ebl;

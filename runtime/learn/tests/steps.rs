@@ -78,7 +78,7 @@ impl Backend for ScriptedBackend {
             .clone()
             .ok_or_else(|| WorldError::Backend("not reset".into()))
     }
-    fn perform(&mut self, call: &Call) -> Outcome {
+    fn perform(&mut self, call: &Call) -> Result<Outcome, WorldError> {
         let name = self.domain.name(call.behaviour).to_string();
         if name == "grasp"
             && let Some(Arg::Object(t)) = call.args.first()
@@ -99,7 +99,7 @@ impl Backend for ScriptedBackend {
                 }
             }
         }
-        Outcome::Completed
+        Ok(Outcome::Completed)
     }
     fn behaviours(&self) -> Vec<String> {
         self.domain

@@ -645,13 +645,19 @@ impl Backend for Sim {
         Ok(true_extents(w, name))
     }
 
-    fn perform(&mut self, call: &Call) -> Outcome {
+    fn perform(&mut self, call: &Call) -> Result<Outcome, WorldError> {
+        let Some(w) = &self.world else {
+            return Err(WorldError::NotReset);
+        };
+        if w.tcp().is_none() {
+            return Err(WorldError::NoRobot);
+        }
         let out = match self.run(call) {
             Ok(()) => Outcome::Completed,
             Err(f) => Outcome::Failed(f),
         };
         self.mix();
-        out
+        Ok(out)
     }
 
     fn behaviours(&self) -> Vec<String> {

@@ -53,6 +53,7 @@ fn perform(sim: &mut Sim, d: &Domain, b: &str, args: Vec<Arg>) -> Outcome {
         behaviour: sym(d, b),
         args,
     })
+    .expect("a reset world with a robot")
 }
 
 /// Grasps `tool`, places it at `pose` and pulls it back 0.3 m: the outcomes.
@@ -163,5 +164,25 @@ fn the_same_seed_gives_the_same_trajectory_and_perceived_state() {
     assert_ne!(
         a.0, c.0,
         "another seed, another trajectory (actuator noise)"
+    );
+}
+
+#[test]
+fn a_world_not_reset_or_without_a_robot_is_an_error_not_an_outcome() {
+    let d = final_domain();
+    let grasp = Call {
+        behaviour: sym(&d, "grasp"),
+        args: vec![Arg::Object(sym(&d, "hook_n3"))],
+    };
+    let mut sim = Sim::new(d.clone(), Some(urdf()), Options::default());
+    assert_eq!(sim.perform(&grasp), Err(faber_world::WorldError::NotReset));
+    // The scene without its robot.
+    let mut bare = scene_at(&d, "right_back");
+    bare.robot = None;
+    let mut armless = Sim::new(d.clone(), None, Options::default());
+    armless.reset(&bare, 1).expect("resets");
+    assert_eq!(
+        armless.perform(&grasp),
+        Err(faber_world::WorldError::NoRobot)
     );
 }

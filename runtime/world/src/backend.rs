@@ -92,6 +92,10 @@ pub enum WorldError {
     NoScene,
     /// A plan step names an action schema the domain does not have.
     NoSchema(usize),
+    /// A behaviour was asked of a world that was not reset to a scene.
+    NotReset,
+    /// A behaviour needs the robot, and the world has none.
+    NoRobot,
     /// The backend could not do what was asked, in its words.
     Backend(String),
 }
@@ -106,6 +110,8 @@ impl fmt::Display for WorldError {
             WorldError::NoProblem(i) => write!(f, "the domain has no problem number {i}"),
             WorldError::NoScene => write!(f, "the problem names no scene and the domain has none"),
             WorldError::NoSchema(i) => write!(f, "the domain has no action schema number {i}"),
+            WorldError::NotReset => write!(f, "the world was not reset to a scene"),
+            WorldError::NoRobot => write!(f, "the scene has no robot to act with"),
             WorldError::Backend(m) => write!(f, "backend: {m}"),
         }
     }
@@ -122,7 +128,10 @@ pub trait Backend {
     /// parts named as the compiler names them (`hook_n3_handle`).
     fn observe(&mut self) -> Result<State, WorldError>;
     /// Runs one ground behaviour call to its end or its failure.
-    fn perform(&mut self, call: &Call) -> Outcome;
+    ///
+    /// A world that cannot act at all (not reset, no robot) is an error,
+    /// never an outcome: a learner learns from outcomes.
+    fn perform(&mut self, call: &Call) -> Result<Outcome, WorldError>;
     /// The names of the behaviours this backend implements.
     fn behaviours(&self) -> Vec<String>;
     /// The true state, where the backend knows it (a simulator does, a robot

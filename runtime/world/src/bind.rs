@@ -77,9 +77,18 @@ fn bind_one(
     let def = domain.pred(pred);
     let found = match def.kind {
         PredKind::Structural => from_facts(domain, *f, args, vars),
-        PredKind::Spatial if !mentions(args, vars, parts) => {
-            from_state(domain, *f, args, &def.args, &free, state, parts, vars)
-        }
+        PredKind::Spatial if !mentions(args, vars, parts) => from_state(
+            domain,
+            Spatial {
+                pred: *f,
+                args,
+                sorts: &def.args,
+            },
+            &free,
+            state,
+            parts,
+            vars,
+        ),
         _ => None,
     };
     match found {
@@ -154,19 +163,29 @@ fn from_facts(
     })
 }
 
+/// A spatial literal to bind: its predicate, its arguments and their
+/// parameters' sorts.
+struct Spatial<'a> {
+    pred: Symbol,
+    args: &'a [Term],
+    sorts: &'a [SortId],
+}
+
 /// The first values of the free variables, from their parameters' sorts,
-/// that make the spatial literal true in `state`.
-#[allow(clippy::too_many_arguments)]
+/// that make the spatial literal `lit` true in `state`.
 fn from_state(
     domain: &Domain,
-    f: Symbol,
-    args: &[Term],
-    sorts: &[SortId],
+    lit: Spatial,
     free: &[u32],
     state: &State,
     parts: &[Symbol],
     vars: &[Option<Symbol>],
 ) -> Option<Vec<(u32, Symbol)>> {
+    let Spatial {
+        pred: f,
+        args,
+        sorts,
+    } = lit;
     let choices: Vec<Vec<Symbol>> = free
         .iter()
         .map(|v| {

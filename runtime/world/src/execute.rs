@@ -138,7 +138,7 @@ pub fn execute(
             step: step.clone(),
             calls: vec![],
         };
-        let halt = run.step(schema, step, backend, &mut done.calls);
+        let halt = run.step(schema, step, backend, &mut done.calls)?;
         trace.steps.push(done);
         if let Some(reason) = halt {
             trace.stop = Some(Stop { step: i, reason });
@@ -176,14 +176,14 @@ impl Run<'_> {
         step: &Step,
         backend: &mut dyn Backend,
         calls: &mut Vec<CallTrace>,
-    ) -> Option<Halt> {
+    ) -> Result<Option<Halt>, WorldError> {
         let mut observed: Option<State> = None;
         for does in &schema.does {
             let (call, poses) = match self.ground(does, step, backend, &mut observed) {
                 Ok(c) => c,
-                Err(h) => return Some(h),
+                Err(h) => return Ok(Some(h)),
             };
-            let outcome = backend.perform(&call);
+            let outcome = backend.perform(&call)?;
             let failed = match &outcome {
                 Outcome::Failed(f) => Some(Halt::Failed(f.clone())),
                 Outcome::Completed => None,
@@ -194,10 +194,10 @@ impl Run<'_> {
                 outcome,
             });
             if failed.is_some() {
-                return failed;
+                return Ok(failed);
             }
         }
-        None
+        Ok(None)
     }
 
     /// The ground call of `does` with the step's objects, solving its

@@ -52,11 +52,11 @@ impl Backend for Recorder {
     fn observe(&mut self) -> Result<State, WorldError> {
         Ok(self.state.clone())
     }
-    fn perform(&mut self, call: &Call) -> Outcome {
+    fn perform(&mut self, call: &Call) -> Result<Outcome, WorldError> {
         self.calls.push(call.clone());
         match &self.fail {
-            Some((b, f)) if b == self.domain.name(call.behaviour) => Outcome::Failed(f.clone()),
-            _ => Outcome::Completed,
+            Some((b, f)) if b == self.domain.name(call.behaviour) => Ok(Outcome::Failed(f.clone())),
+            _ => Ok(Outcome::Completed),
         }
     }
     fn behaviours(&self) -> Vec<String> {

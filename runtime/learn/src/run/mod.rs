@@ -122,6 +122,9 @@ pub enum RunError {
     Scenario(ScenarioError),
     /// A resume that does not match the run asked for.
     Resume(String),
+    /// A world that cannot act (not reset, no robot): a setup fault, not
+    /// an outcome to learn from.
+    World(faber_world::WorldError),
 }
 
 impl std::fmt::Display for RunError {
@@ -130,6 +133,7 @@ impl std::fmt::Display for RunError {
             RunError::Learn(e) => write!(f, "{e}"),
             RunError::Scenario(e) => write!(f, "{e}"),
             RunError::Resume(m) => write!(f, "{m}"),
+            RunError::World(e) => write!(f, "{e}"),
         }
     }
 }
@@ -341,8 +345,7 @@ impl Learner {
                     guess: self.policy.carries().then_some(self.now.failures),
                     fit: self.policy.experiments == Experiments::Fit,
                 };
-                trial::physics(&self.setup, &mut self.bg, &self.hyp, worlds, t)
-                    .map_err(RunError::Learn)?
+                trial::physics(&self.setup, &mut self.bg, &self.hyp, worlds, t)?
             }
         };
         let record = self.learn_from(trial, medium, worlds.name(medium), offered, outcome)?;

@@ -3,11 +3,11 @@
 //! repeats in parallel ([`physics`]); why an attempt stopped, as a typed
 //! cause ([`Stop`]).
 
-use super::{Setup, mix};
+use super::{RunError, Setup, mix};
 use crate::scenario::Scenario;
 use crate::{Background, LearnError, experiment, select};
 use faber_ir::ir::{Clause, Domain, Hypothesis, Medium, Scene, State, Symbol, Term};
-use faber_world::{Backend, Failure, Halt, Shown, Trace, Worlds};
+use faber_world::{Backend, Failure, Halt, Shown, Trace, WorldError, Worlds};
 use serde::{Deserialize, Serialize};
 
 /// Why a behaviour failed, in words a checkpoint keeps across builds (the
@@ -99,11 +99,6 @@ pub enum Stop {
         /// The planner's reason.
         reason: String,
     },
-    /// The world could not run the plan (a setup fault, not an outcome).
-    World {
-        /// The world's error.
-        reason: String,
-    },
     /// A cause recorded as text by an earlier build (read from an old
     /// checkpoint or log).
     Text(String),
@@ -116,7 +111,6 @@ impl std::fmt::Display for Stop {
             Stop::NoPose { step } => write!(f, "step {step}: no pose makes hg true"),
             Stop::Halted { step, reason } => write!(f, "step {step}: {reason}"),
             Stop::NoPlan { reason } => write!(f, "no plan: {reason}"),
-            Stop::World { reason } => write!(f, "{reason}"),
             Stop::Text(t) => write!(f, "{t}"),
         }
     }
@@ -287,16 +281,18 @@ pub fn placeable(
 /// `hypothesis` for the `solve` poses (yaw 0 only), and judges the state
 /// observed at its end by the scenario's success test. Also returns the
 /// state the pose was solved in, with the tool's parts where the solver
-/// put them (the example's state), when a pose was solved.
+/// put them (the example's state), when a pose was solved. A world that
+/// cannot run the plan at all (not reset, no robot, no problem) is an
+/// error, not a repeat: nothing is learned from it.
 pub fn attempt(
     d: &Domain,
     scenario: &Scenario,
     hypothesis: &Hypothesis,
     backend: &mut dyn Backend,
     seed: u64,
-) -> (Repeat, Option<State>) {
+) -> Result<(Repeat, Option<State>), WorldError> {
     let failed = |stop: Stop| {
-        (
+        Ok((
             Repeat {
                 seed,
                 success: false,
@@ -304,16 +300,13 @@ pub fn attempt(
                 pose: None,
             },
             None,
-        )
+        ))
     };
-    let Some((problem, p)) = scenario
-        .problem()
-        .and_then(|i| Some((i, d.problems.get(i)?)))
-    else {
-        return failed(Stop::World {
-            reason: "the domain has no problem to plan".into(),
-        });
-    };
+    let problem = scenario.problem().unwrap_or(0);
+    let p = d
+        .problems
+        .get(problem)
+        .ok_or(WorldError::NoProblem(problem))?;
     let steps = match faber_plan::plan(d, p, &faber_plan::Options::default()) {
         Ok(r) => match r.outcome {
             faber_plan::Outcome::Solved(steps) => steps,
@@ -330,21 +323,14 @@ pub fn attempt(
         }
     };
     let options = execute_options(seed);
-    let trace: Trace = match faber_world::execute(
+    let trace: Trace = faber_world::execute(
         d,
         problem,
         &steps,
         backend,
         std::slice::from_ref(hypothesis),
         &options,
-    ) {
-        Ok(t) => t,
-        Err(e) => {
-            return failed(Stop::World {
-                reason: e.to_string(),
-            });
-        }
-    };
+    )?;
     let solved = trace
         .steps
         .iter()
@@ -380,7 +366,7 @@ pub fn attempt(
             .observe()
             .ok()
             .is_some_and(|st| scenario.success(&st));
-    (
+    Ok((
         Repeat {
             seed,
             success,
@@ -388,7 +374,7 @@ pub fn attempt(
             pose: solved.map(|p| [p.solution.x, p.solution.y, p.solution.yaw]),
         },
         example_state,
-    )
+    ))
 }
 
 /// A trial's physics: the situation seen, the experiment's tool, and the
@@ -419,7 +405,7 @@ pub(super) fn physics(
     hyp: &Hypothesis,
     worlds: &dyn Worlds,
     t: Trial,
-) -> Result<TrialOutcome, LearnError> {
+) -> Result<TrialOutcome, RunError> {
     let scenario = &setup.scenario;
     let Some(cube) = scenario.target() else {
         return Ok(TrialOutcome {
@@ -434,7 +420,9 @@ pub(super) fn physics(
     let situation = look
         .reset(t.scene, mix(setup.seed, u64::from(t.trial), 3))
         .and_then(|()| look.observe());
-    let Some((hyp, tool)) = experiment_tool(setup, bg, hyp, &situation, cube, t)? else {
+    let Some((hyp, tool)) =
+        experiment_tool(setup, bg, hyp, &situation, cube, t).map_err(RunError::Learn)?
+    else {
         return Ok(TrialOutcome {
             tool: None,
             repeats: vec![],
@@ -458,7 +446,8 @@ pub(super) fn physics(
             let seed = mix(setup.seed, u64::from(t.trial), 100 + u64::from(j));
             attempt(&d, scenario, hyp, b.as_mut(), seed)
         })
-        .collect();
+        .collect::<Result<_, _>>()
+        .map_err(RunError::World)?;
     let state = results
         .iter()
         .find_map(|(_, s)| s.as_ref().filter(|s| scenario.shows(s)))
