@@ -443,6 +443,15 @@ fn the_one<'s>(svg: &'s Svg, map: &Map, fill: &str, want: [f64; 4], what: &str) 
     found[0]
 }
 
+/// The two drawn parts of tool `t` with its handle centred `at`: its
+/// handle's and its hook's polygon, each the only one where it belongs.
+fn tool_drawn<'s>(svg: &'s Svg, map: &Map, t: &ToolDef, at: [f64; 2]) -> (&'s Poly, &'s Poly) {
+    let (handle_box, hook_box) = tool_boxes(t, at[0], at[1]);
+    let handle = the_one(svg, map, TOOL, handle_box, &format!("{}'s handle", t.name));
+    let hook = the_one(svg, map, TOOL, hook_box, &format!("{}'s hook", t.name));
+    (handle, hook)
+}
+
 // ------------------------------------------------------------------- tests
 
 #[test]
@@ -507,15 +516,7 @@ fn the_scene_draws_the_cube_between_the_tube_walls_and_each_tool_where_it_is_pla
     assert_eq!(svg.filled(TOOL).len(), 2 * tools.len(), "two parts a tool");
     for t in &tools {
         let at = &placed(&ps, &t.name).at;
-        let (handle_box, hook_box) = tool_boxes(t, at[0], at[1]);
-        let handle = the_one(
-            &svg,
-            &map,
-            TOOL,
-            handle_box,
-            &format!("{}'s handle", t.name),
-        );
-        let hook = the_one(&svg, &map, TOOL, hook_box, &format!("{}'s hook", t.name));
+        let (handle, hook) = tool_drawn(&svg, &map, t, [at[0], at[1]]);
         let handle_name = format!("{}_handle", t.name);
         let hook_name = format!("{}_hook", t.name);
         assert!(
@@ -602,15 +603,7 @@ fn each_tool_alone_has_its_hook_at_the_back_end_on_its_definitions_side() {
         };
 
         assert_eq!(svg.polys.len(), 2, "{}: a handle and a hook", t.name);
-        let (handle_box, hook_box) = tool_boxes(t, 0.0, 0.0);
-        let handle = the_one(
-            &svg,
-            &map,
-            TOOL,
-            handle_box,
-            &format!("{}'s handle", t.name),
-        );
-        let hook = the_one(&svg, &map, TOOL, hook_box, &format!("{}'s hook", t.name));
+        let (handle, hook) = tool_drawn(&svg, &map, t, [0.0, 0.0]);
         assert!(
             names(svg.name_of(handle), "handle"),
             "{:?}",

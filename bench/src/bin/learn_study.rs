@@ -25,7 +25,7 @@
 //! held-out runs) and the summary as a last line instead.
 
 use faber_compiler::SourceMap;
-use faber_compiler::ir::{self, Domain, Medium};
+use faber_compiler::ir::{self, Medium};
 use faber_driver::FsLoader;
 use faber_learn::eval::{self, EvalOptions};
 use faber_learn::run::{LearnOptions, Policy, Worlds, learn};
@@ -38,8 +38,8 @@ use std::time::Instant;
 
 /// The worlds `faber learn` builds from the domain's first learning task:
 /// its scenario's robot, the task's noise.
-fn worlds(path: &Path, d: &Domain, sources: &SourceMap) -> Result<SimWorlds, String> {
-    let scenario = Scenario::of_task(d.clone(), 0, None).map_err(|e| e.to_string())?;
+fn worlds(path: &Path, scenario: &Scenario, sources: &SourceMap) -> Result<SimWorlds, String> {
+    let d = scenario.domain();
     let task = scenario.task().ok_or("the domain has no learning task")?;
     let urdf = faber_driver::robot_urdf(sources, &FsLoader::new(), scenario.scene(), path)
         .map_err(|e| e.to_string())?;
@@ -182,7 +182,14 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
-    let worlds = match worlds(&path, &d, &sources) {
+    let scenario = match Scenario::of_task(d.clone(), 0, None) {
+        Ok(s) => s,
+        Err(e) => {
+            eprintln!("learn_study: {e}");
+            return ExitCode::from(1);
+        }
+    };
+    let worlds = match worlds(&path, &scenario, &sources) {
         Ok(w) => w,
         Err(e) => {
             eprintln!("learn_study: {e}");
@@ -199,7 +206,13 @@ fn main() -> ExitCode {
             policy: args.policy,
             ..LearnOptions::default()
         };
-        let learned = match learn(&d, &worlds, &options, &mut |_| {}, &mut |_| {}) {
+        let learned = match learn(
+            scenario.clone(),
+            &worlds,
+            &options,
+            &mut |_| {},
+            &mut |_| {},
+        ) {
             Ok(l) => l,
             Err(e) => {
                 eprintln!("\nlearn_study: seed {seed}: {e}");
@@ -216,24 +229,22 @@ fn main() -> ExitCode {
         eprint!(" {learn_seconds:.1} s; held-out scenes …");
         // The learned clauses are in the learner's symbols, which extend
         // the domain's.
-        let mut dl = d.clone();
-        dl.symbols = learned.symbols.clone();
+        let mut held_out_scenario = scenario.clone();
+        held_out_scenario.domain_mut().symbols = learned.symbols.clone();
         let start = Instant::now();
         let es = eval_seed(seed);
-        let scenario = match Scenario::of_task(dl, 0, None) {
-            Ok(x) => x,
-            Err(e) => {
-                eprintln!("\nlearn_study: seed {seed}: {e}");
-                return ExitCode::from(1);
-            }
-        };
         let held_out = EvalOptions {
             medium: Medium::Sim,
             runs: args.held_out,
             seed: es,
         };
-        let runs = match eval::evaluate(&scenario, &learned.hypothesis, &worlds, held_out, &|_| {})
-        {
+        let runs = match eval::evaluate(
+            &held_out_scenario,
+            &learned.hypothesis,
+            &worlds,
+            held_out,
+            &|_| {},
+        ) {
             Ok(r) => r,
             Err(e) => {
                 eprintln!("\nlearn_study: seed {seed}: {e}");
@@ -241,7 +252,7 @@ fn main() -> ExitCode {
             }
         };
         let eval_seconds = start.elapsed().as_secs_f64();
-        let s = eval::summary(&scenario, &runs).overall;
+        let s = eval::summary(&held_out_scenario, &runs).overall;
         let scenes = s.runs + s.no_tool_fits;
         let rate = if scenes == 0 {
             0.0

@@ -144,11 +144,7 @@ fn at_pose(
     ] {
         eprintln!("demo: {} …", d.name(c.behaviour));
         if let Outcome::Failed(f) = sim.perform(&c).map_err(world_error)? {
-            eprintln!(
-                "faber: the teacher's {} failed: {}",
-                d.name(c.behaviour),
-                f.shown(d)
-            );
+            eprintln!("faber: the teacher's {} failed: {}", d.name(c.behaviour), f);
             return Err(Exit::Finding);
         }
     }

@@ -338,7 +338,6 @@ fn go(args: &Args) -> Result<Exit, Exit> {
         }
     };
     let options = LearnOptions {
-        task: 0,
         seed: args.seed,
         start: from.as_ref(),
         resume: resume.as_ref(),
@@ -348,10 +347,11 @@ fn go(args: &Args) -> Result<Exit, Exit> {
             places: args.places,
         },
     };
-    let learned = learn(&d, &worlds, &options, &mut on_trial, &mut progress).map_err(|e| {
-        eprintln!("faber: {}: {e}", path.display());
-        Exit::Finding
-    })?;
+    let learned =
+        learn(scenario, &worlds, &options, &mut on_trial, &mut progress).map_err(|e| {
+            eprintln!("faber: {}: {e}", path.display());
+            Exit::Finding
+        })?;
     if let Some(e) = save_error {
         eprintln!("faber: could not save the checkpoint: {e}");
     }

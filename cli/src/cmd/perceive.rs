@@ -17,7 +17,7 @@
 use super::Exit;
 use faber_compiler::ir::{Domain, Extent, Placement, Scene, Shape};
 use faber_learn::scenario::Scenario;
-use faber_sim::perceive::{Class, Detection, Perceived, Role, roles};
+use faber_sim::perceive::{Class, Detection, Perceived, Role};
 use faber_sim::sim::{Options as SimOptions, Sim};
 use faber_world::Backend;
 use serde_json::{Value, json};
@@ -106,7 +106,7 @@ fn perceive(args: &Args) -> Result<Exit, Exit> {
     let text = if args.as_scene {
         let robot_dir = faber_driver::robot_path(&sources, &scene, &path)
             .and_then(|p| p.parent().map(|p| p.display().to_string()));
-        scene_text(d, &scene, &perceived, &source, robot_dir.as_deref())
+        scene_text(&scenario, &perceived, &source, robot_dir.as_deref())
     } else {
         state_text(d, &scene, &perceived, &source)
     };
@@ -205,13 +205,8 @@ fn measured_tool(domain: &Domain, det: &Detection) -> Option<([f64; 2], f64)> {
 }
 
 /// The `scene perceived_scene { … }` rebuilt from the image.
-fn scene_text(
-    d: &Domain,
-    scene: &Scene,
-    p: &Perceived,
-    source: &str,
-    robot_dir: Option<&str>,
-) -> String {
+fn scene_text(scenario: &Scenario, p: &Perceived, source: &str, robot_dir: Option<&str>) -> String {
+    let (d, scene) = (scenario.domain(), scenario.scene());
     let mut out = format!(
         "% Scene `{}` as its camera saw it ({source}): positions, sizes and yaws in\n\
          % the plane measured; heights, masses, frictions, the tube's wall, the\n\
@@ -254,7 +249,7 @@ fn scene_text(
         num(scene.friction),
         num(scene.restitution)
     );
-    let roles = roles(d, scene);
+    let roles = scenario.roles();
     for (placement, role) in scene.placements.iter().zip(roles) {
         let name = d.name(placement.object);
         let class = match role {

@@ -88,26 +88,26 @@ struct Done {
     stop: Option<(usize, String)>,
 }
 
-/// The scenario of the command line: the problem and scene named, only
-/// `--tool` on the table, the cube at `--place`.
-fn scenario(args: &Args, d: Domain) -> Result<Scenario, Exit> {
+/// The scenario of the command line (the problem and scene named, only
+/// `--tool` on the table, the cube at `--place`) and its problem.
+fn scenario(args: &Args, d: Domain) -> Result<(Scenario, usize), Exit> {
     let mut s = Scenario::of_problem(d, args.problem.as_deref(), args.scene.as_deref())
         .map_err(setup::scenario_error)?;
-    s.problem_or_err().map_err(setup::scenario_error)?;
+    let problem = s.problem_or_err().map_err(setup::scenario_error)?;
     if let Some(t) = &args.tool {
         s.restrict_tools(t).map_err(setup::scenario_error)?;
     }
     if let Some(p) = &args.place {
         s.place_target(p).map_err(setup::scenario_error)?;
     }
-    Ok(s)
+    Ok((s, problem))
 }
 
 fn trial(args: &Args) -> Result<Exit, Exit> {
     let start = Instant::now();
     let json = args.json;
     let (path, d, sources) = super::compile_world_domain(&args.domain, json)?;
-    let mut scenario = scenario(args, d)?;
+    let (mut scenario, problem) = scenario(args, d)?;
     let hypotheses = setup::hypotheses(
         scenario.domain_mut(),
         &path,
@@ -116,7 +116,6 @@ fn trial(args: &Args) -> Result<Exit, Exit> {
     )?;
     let urdf = setup::robot(&sources, &scenario, &path, json)?;
     let d = scenario.domain();
-    let problem = scenario.problem_or_err().map_err(setup::scenario_error)?;
     let scene = scenario.scene().clone();
     let pose = args
         .pose
@@ -297,7 +296,7 @@ fn by_hand(
     for call in calls {
         let outcome = backend.perform(&call).map_err(world_error)?;
         let failed = match &outcome {
-            Outcome::Failed(f) => Some(f.shown(d).to_string()),
+            Outcome::Failed(f) => Some(f.to_string()),
             Outcome::Completed => None,
         };
         done.push(CallTrace {
@@ -337,19 +336,10 @@ fn pull_distance(d: &Domain) -> Option<f64> {
         (d.name(c.behaviour) == "pull_back")
             .then(|| {
                 c.args.iter().find_map(|a| match a {
-                    ir::BehaviourArg::Term(t) => number(t),
+                    ir::BehaviourArg::Term(t) => t.number(),
                     ir::BehaviourArg::Solve(_) => None,
                 })
             })
             .flatten()
     })
-}
-
-/// A number term's value.
-fn number(t: &Term) -> Option<f64> {
-    match t {
-        Term::Int(i) => Some(*i as f64),
-        Term::Float(x) => Some(*x),
-        _ => None,
-    }
 }

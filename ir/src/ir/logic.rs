@@ -75,6 +75,15 @@ impl Term {
         }
     }
 
+    /// The value of a number term (an integer or a float), else `None`.
+    pub fn number(&self) -> Option<f64> {
+        match self {
+            Term::Int(i) => Some(*i as f64),
+            Term::Float(x) => Some(*x),
+            _ => None,
+        }
+    }
+
     /// The highest variable number in the term, if it has a variable.
     pub fn max_var(&self) -> Option<u32> {
         let mut max = None;

@@ -82,10 +82,13 @@ impl std::fmt::Display for ScenarioError {
             ScenarioError::None(what) => write!(f, "the domain has no {what}"),
             ScenarioError::NoPlaces => write!(
                 f,
-                "the domain gives no places for the cube (`place_centre(P, X, Y)` facts)"
+                "the domain gives no places for the target object (`place_centre(P, X, Y)` facts)"
             ),
             ScenarioError::NoTarget { scene } => {
-                write!(f, "scene `{scene}` has no cube to get out")
+                write!(
+                    f,
+                    "scene `{scene}` has no target object (a box on the table) to move"
+                )
             }
             ScenarioError::Demo(m) => write!(f, "{m}"),
             ScenarioError::Learn(e) => write!(f, "{e}"),
@@ -121,18 +124,23 @@ pub struct Scenario {
     offer: usize,
 }
 
-/// The names of `items`, for [`ScenarioError::Unknown`].
-fn names<T>(d: &Domain, items: &[T], name: impl Fn(&T) -> Symbol) -> Vec<String> {
-    items.iter().map(|i| d.name(name(i)).to_string()).collect()
-}
-
-/// A number term's value.
-fn number(t: &Term) -> Option<f64> {
-    match t {
-        Term::Float(x) => Some(*x),
-        Term::Int(i) => Some(*i as f64),
-        _ => None,
-    }
+/// The index of the item of `items` named `wanted` (`name` gives an item's
+/// name), or [`ScenarioError::Unknown`] listing the names there are.
+fn position_named<T>(
+    d: &Domain,
+    what: &'static str,
+    items: &[T],
+    name: impl Fn(&T) -> Symbol,
+    wanted: &str,
+) -> Result<usize, ScenarioError> {
+    items
+        .iter()
+        .position(|i| d.name(name(i)) == wanted)
+        .ok_or_else(|| ScenarioError::Unknown {
+            what,
+            name: wanted.to_string(),
+            known: items.iter().map(|i| d.name(name(i)).to_string()).collect(),
+        })
 }
 
 /// Every place of `domain`: its `place_centre(P, X, Y)` facts, in order.
@@ -145,7 +153,7 @@ pub fn places(domain: &Domain) -> Vec<Place> {
         .iter()
         .filter_map(|c| match (&c.head, c.is_fact()) {
             (Term::Compound(f, a), true) if *f == pc && a.len() == 3 => {
-                match (&a[0], number(&a[1]), number(&a[2])) {
+                match (&a[0], a[1].number(), a[2].number()) {
                     (Term::Atom(p), Some(x), Some(y)) => Some(Place { name: *p, x, y }),
                     _ => None,
                 }
@@ -188,29 +196,17 @@ impl Scenario {
         scene: Option<&str>,
     ) -> Result<Scenario, ScenarioError> {
         let problem = match problem {
-            Some(n) => Some(
-                domain
-                    .problems
-                    .iter()
-                    .position(|p| domain.name(p.name) == n)
-                    .ok_or_else(|| ScenarioError::Unknown {
-                        what: "problem",
-                        name: n.to_string(),
-                        known: names(&domain, &domain.problems, |p| p.name),
-                    })?,
-            ),
+            Some(n) => Some(position_named(
+                &domain,
+                "problem",
+                &domain.problems,
+                |p| p.name,
+                n,
+            )?),
             None => (!domain.problems.is_empty()).then_some(0),
         };
         let index = match scene {
-            Some(n) => domain
-                .scenes
-                .iter()
-                .position(|s| domain.name(s.name) == n)
-                .ok_or_else(|| ScenarioError::Unknown {
-                    what: "scene",
-                    name: n.to_string(),
-                    known: names(&domain, &domain.scenes, |s| s.name),
-                })?,
+            Some(n) => position_named(&domain, "scene", &domain.scenes, |s| s.name, n)?,
             None => problem
                 .and_then(|p| domain.problems[p].scene)
                 .and_then(|s| domain.scenes.iter().position(|sc| sc.name == s))
@@ -225,7 +221,7 @@ impl Scenario {
         let pool = with_role(&domain, sc, Role::Tool);
         let places = places(&domain);
         Ok(Scenario {
-            container: Self::container_of(sc),
+            container: Self::container_of(&domain, sc),
             offer: pool.len(),
             pool,
             target,
@@ -310,7 +306,7 @@ impl Scenario {
             (t.offer as usize).min(pool.len())
         };
         Ok(Scenario {
-            container: Self::container_of(sc),
+            container: Self::container_of(&domain, sc),
             target: Some(target),
             places: all,
             pool,
@@ -323,12 +319,8 @@ impl Scenario {
     }
 
     /// The scene's first tube.
-    fn container_of(scene: &Scene) -> Option<Symbol> {
-        scene
-            .placements
-            .iter()
-            .find(|p| matches!(p.shape, Shape::Tube { .. }))
-            .map(|p| p.object)
+    fn container_of(domain: &Domain, scene: &Scene) -> Option<Symbol> {
+        with_role(domain, scene, Role::Tube).first().copied()
     }
 
     /// The domain, with the problem set in the scenario's scene and the
@@ -398,18 +390,7 @@ impl Scenario {
     /// symbol.
     pub fn restrict_tools(&mut self, name: &str) -> Result<Symbol, ScenarioError> {
         let d = &self.domain;
-        let Some(tool) = d
-            .tools
-            .iter()
-            .find(|t| d.name(t.name) == name)
-            .map(|t| t.name)
-        else {
-            return Err(ScenarioError::Unknown {
-                what: "tool",
-                name: name.to_string(),
-                known: names(d, &d.tools, |t| t.name),
-            });
-        };
+        let tool = d.tools[position_named(d, "tool", &d.tools, |t| t.name, name)?].name;
         if let Some(p) = self.problem {
             with_only_tool(&mut self.domain, p, tool);
         }
@@ -423,15 +404,7 @@ impl Scenario {
         if self.places.is_empty() {
             return Err(ScenarioError::NoPlaces);
         }
-        let d = &self.domain;
-        self.places
-            .iter()
-            .position(|p| d.name(p.name) == name)
-            .ok_or_else(|| ScenarioError::Unknown {
-                what: "place",
-                name: name.to_string(),
-                known: names(d, &self.places, |p| p.name),
-            })
+        position_named(&self.domain, "place", &self.places, |p| p.name, name)
     }
 
     /// Moves the target to place `name` in the scenario's scene.

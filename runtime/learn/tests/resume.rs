@@ -5,6 +5,7 @@
 use faber_learn::run::{
     Checkpoint, Experiments, Labels, LearnOptions, Places, Policy, RunError, Worlds, learn,
 };
+use faber_learn::scenario::Scenario;
 use faber_world::Backend;
 
 /// Worlds that must never be asked for: a refused resume builds none.
@@ -27,7 +28,8 @@ fn resume(checkpoint: &Checkpoint, seed: u64, policy: Policy) -> Result<(), Stri
         policy,
         ..LearnOptions::default()
     };
-    match learn(&d, &NoWorlds, &options, &mut |_| {}, &mut |_| {}) {
+    let scenario = Scenario::of_task(d, 0, None).expect("the task's scenario");
+    match learn(scenario, &NoWorlds, &options, &mut |_| {}, &mut |_| {}) {
         Ok(_) => Ok(()),
         Err(RunError::Resume(m)) => Err(m),
         Err(e) => panic!("not a setup error: {e}"),

@@ -1,111 +1,142 @@
 //! The learning loop a trial at a time, over a SCRIPTED WORLD: a test
 //! double of `faber_world::Backend` with no physics, defined below. It
-//! observes the scene's boxes where the scene puts them, performs every
-//! behaviour as completed, and moves the cube out of the tube after a
-//! `pull_back` exactly when its script says so. The planner, the solver
-//! and the learner run for real; only the world is scripted, so these
-//! tests pin labels, the run of successes, the cube's moves and the
-//! checkpoints in milliseconds.
+//! observes the scene's boxes where the domain's geometry puts them
+//! (`Domain::solids`), performs every behaviour as completed, and, when it
+//! performs the behaviour that achieves the problem's goal, moves the
+//! scenario's target out of its container exactly when its script says so.
+//! No object or behaviour is named here: they come from the domain and its
+//! scenario. The planner, the solver and the learner run for real; only the
+//! world is scripted, so these tests pin labels, the run of successes, the
+//! cube's moves and the checkpoints in milliseconds.
 
-use faber_ir::ir::{Domain, Extent, Label, Medium, Scene, Shape, State};
+use faber_ir::ir::{Domain, Extent, Label, Medium, Scene, Shape, State, Symbol};
 use faber_learn::run::{
     Checkpoint, Labels, LearnOptions, Learned, Learner, Policy, Stop, TrialRecord, Worlds, learn,
 };
+use faber_learn::scenario::Scenario;
 use faber_world::{Arg, Backend, Call, Outcome, WorldError};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicU32, Ordering};
 
-/// Whether a pull gets the cube out: from the tool grasped, the cube's
+/// Whether a pull gets the target out: from the tool held, the target's
 /// place (its centre x, y) and the pull's number over the whole run.
 type Script = dyn Fn(&str, (f64, f64), u32) -> bool + Send + Sync;
 
-/// The scripted worlds: every backend shares the script and the count of
-/// pulls.
+/// The scripted worlds: every backend shares the scenario, the script and
+/// the count of pulls.
 struct Scripted {
-    domain: Domain,
+    scenario: Arc<Scenario>,
+    /// The behaviour that achieves the problem's goal (the pull).
+    achieves: Symbol,
     script: Arc<Script>,
     pulls: Arc<AtomicU32>,
 }
 
 /// One scripted backend.
 struct ScriptedBackend {
-    domain: Domain,
+    scenario: Arc<Scenario>,
+    achieves: Symbol,
     script: Arc<Script>,
     pulls: Arc<AtomicU32>,
     state: Option<State>,
-    cube: (f64, f64),
-    tool: Option<String>,
+    target: (f64, f64),
+    tool: Option<Symbol>,
 }
 
-/// A placement's box in the table plane.
-fn extent(p: &faber_ir::ir::Placement) -> Option<Extent> {
-    let s = p.size?;
-    let (hx, hy) = if (p.yaw.rem_euclid(180.0) - 90.0).abs() < 1e-9 {
-        (s[1] / 2.0, s[0] / 2.0)
-    } else {
-        (s[0] / 2.0, s[1] / 2.0)
-    };
-    Some(Extent {
-        xmin: p.position[0] - hx,
-        ymin: p.position[1] - hy,
-        xmax: p.position[0] + hx,
-        ymax: p.position[1] + hy,
-    })
+/// The behaviour that achieves the goal of `d`'s first problem: the last
+/// behaviour of the action that adds the goal's first atom.
+fn achieving_behaviour(d: &Domain) -> Symbol {
+    let goal = d.problems[0].goal[0].atom.key().expect("a goal atom").0;
+    let action = d
+        .actions
+        .iter()
+        .find(|a| {
+            a.add
+                .iter()
+                .any(|e| e.key().is_some_and(|(f, _)| f == goal))
+        })
+        .expect("an action achieves the goal");
+    action
+        .does
+        .last()
+        .expect("the action does something")
+        .behaviour
+}
+
+/// The boxes of `scene` but its tools, each as the extent of its solids.
+fn boxes(d: &Domain, scene: &Scene) -> Vec<(Symbol, Extent)> {
+    let solids = d.solids(scene);
+    scene
+        .placements
+        .iter()
+        .enumerate()
+        .filter(|(_, p)| p.shape != Shape::Tool)
+        .filter_map(|(i, p)| {
+            let corners: Vec<[f64; 2]> = solids
+                .iter()
+                .filter(|s| s.placement == i)
+                .flat_map(|s| s.corners())
+                .collect();
+            let (xs, ys) = (corners.iter().map(|c| c[0]), corners.iter().map(|c| c[1]));
+            let e = Extent {
+                xmin: xs.clone().fold(f64::INFINITY, f64::min),
+                ymin: ys.clone().fold(f64::INFINITY, f64::min),
+                xmax: xs.fold(f64::NEG_INFINITY, f64::max),
+                ymax: ys.fold(f64::NEG_INFINITY, f64::max),
+            };
+            (!corners.is_empty()).then_some((p.object, e))
+        })
+        .collect()
 }
 
 impl Backend for ScriptedBackend {
     fn reset(&mut self, scene: &Scene, _seed: u64) -> Result<(), WorldError> {
-        let boxes = scene
+        let target = self.scenario.target().expect("a target");
+        self.target = scene
             .placements
             .iter()
-            .filter(|p| p.shape != Shape::Tool)
-            .filter_map(|p| Some((p.object, extent(p)?)))
-            .collect();
-        let cube = scene
-            .placements
-            .iter()
-            .find(|p| p.shape == Shape::Box && p.mass.is_some())
+            .find(|p| p.object == target)
             .map_or((0.0, 0.0), |p| (p.position[0], p.position[1]));
         self.state = Some(State {
             name: scene.name,
-            extents: boxes,
+            extents: boxes(self.scenario.domain(), scene),
         });
-        self.cube = cube;
         Ok(())
     }
     fn observe(&mut self) -> Result<State, WorldError> {
-        self.state
-            .clone()
-            .ok_or_else(|| WorldError::Backend("not reset".into()))
+        self.state.clone().ok_or(WorldError::NotReset)
     }
     fn perform(&mut self, call: &Call) -> Result<Outcome, WorldError> {
-        let name = self.domain.name(call.behaviour).to_string();
-        if name == "grasp"
-            && let Some(Arg::Object(t)) = call.args.first()
-        {
-            self.tool = Some(self.domain.name(*t).to_string());
-        }
-        if name == "pull_back" {
+        let d = self.scenario.domain();
+        let held = call.args.iter().find_map(|a| match a {
+            Arg::Object(o) if d.tools.iter().any(|t| t.name == *o) => Some(*o),
+            _ => None,
+        });
+        self.tool = self.tool.or(held);
+        if call.behaviour == self.achieves {
             let n = self.pulls.fetch_add(1, Ordering::SeqCst);
-            let tool = self.tool.clone().unwrap_or_default();
-            if (self.script)(&tool, self.cube, n) {
-                let cube = self.domain.symbols.get("cube").expect("cube");
-                if let Some(state) = &mut self.state
-                    && let Some((_, e)) = state.extents.iter_mut().find(|(o, _)| *o == cube)
-                {
-                    // Out of the tube's front end, toward the robot.
-                    e.ymin -= 0.5;
-                    e.ymax -= 0.5;
+            let tool = self.tool.map(|t| d.name(t)).unwrap_or_default();
+            let (target, container) = (self.scenario.target(), self.scenario.container());
+            if (self.script)(tool, self.target, n)
+                && let Some(state) = &mut self.state
+                && let Some(c) = state.extents.iter().find(|(o, _)| Some(*o) == container)
+            {
+                let below = c.1.ymin;
+                if let Some((_, e)) = state.extents.iter_mut().find(|(o, _)| Some(*o) == target) {
+                    // Out of the container's front end, toward the robot.
+                    let shift = e.ymax - below + 0.01;
+                    e.ymin -= shift;
+                    e.ymax -= shift;
                 }
             }
         }
         Ok(Outcome::Completed)
     }
     fn behaviours(&self) -> Vec<String> {
-        self.domain
-            .behaviours
+        let d = self.scenario.domain();
+        d.behaviours
             .iter()
-            .map(|b| self.domain.name(b.name).to_string())
+            .map(|b| d.name(b.name).to_string())
             .collect()
     }
 }
@@ -113,11 +144,12 @@ impl Backend for ScriptedBackend {
 impl Worlds for Scripted {
     fn backend(&self, _: Medium) -> Box<dyn Backend + Send> {
         Box::new(ScriptedBackend {
-            domain: self.domain.clone(),
+            scenario: self.scenario.clone(),
+            achieves: self.achieves,
             script: self.script.clone(),
             pulls: self.pulls.clone(),
             state: None,
-            cube: (0.0, 0.0),
+            target: (0.0, 0.0),
             tool: None,
         })
     }
@@ -129,6 +161,11 @@ impl Worlds for Scripted {
     }
 }
 
+/// The domain's learning task's scenario.
+fn scenario(d: &Domain) -> Scenario {
+    Scenario::of_task(d.clone(), 0, None).expect("the task's scenario")
+}
+
 fn tube_pull() -> Domain {
     faber_tests::compile_shipped("domains/tube_pull/tube_pull.fab")
 }
@@ -138,7 +175,8 @@ fn scripted(
     script: impl Fn(&str, (f64, f64), u32) -> bool + Send + Sync + 'static,
 ) -> Scripted {
     Scripted {
-        domain: d.clone(),
+        scenario: Arc::new(scenario(d)),
+        achieves: achieving_behaviour(d),
         script: Arc::new(script),
         pulls: Arc::new(AtomicU32::new(0)),
     }
@@ -152,7 +190,7 @@ fn run(d: &Domain, w: &Scripted, policy: Policy) -> (Learned, Vec<Checkpoint>) {
         ..LearnOptions::default()
     };
     let learned = learn(
-        d,
+        scenario(d),
         w,
         &options,
         &mut |c| checkpoints.push(c.clone()),
@@ -225,9 +263,14 @@ fn a_failure_is_a_negative_that_keeps_the_cube_where_it_is() {
     let w = scripted(&d, |_, (x, _), _| x > 0.0);
     let (learned, _) = run(&d, &w, Policy::default());
     let t = &learned.trials;
+    let places = scenario(&d);
+    let x_of = |name: &str| {
+        let place = places.places()[places.place_named(name).expect("a place")];
+        place.x
+    };
     let mut saw_failure = false;
     for (k, r) in t.iter().enumerate() {
-        let left = r.place.starts_with("left");
+        let left = x_of(&r.place) < 0.0;
         let ran = r.outcome.tool.is_some();
         if ran && left {
             assert_eq!(r.label, Some(Label::Negative), "trial {}", r.trial);
@@ -271,7 +314,7 @@ fn partial_success_is_no_example_under_clear_labels_and_a_negative_under_majorit
             ..Policy::default()
         };
         let mut learner = Learner::new(
-            &d,
+            scenario(&d),
             &LearnOptions {
                 seed: Some(3),
                 policy,
@@ -320,7 +363,8 @@ fn a_resume_replays_its_checkpoint_without_a_world_to_the_same_end() {
         resume: Some(last),
         ..LearnOptions::default()
     };
-    let again = learn(&d, &NoWorlds, &options, &mut |_| {}, &mut |_| {}).expect("replays");
+    let again =
+        learn(scenario(&d), &NoWorlds, &options, &mut |_| {}, &mut |_| {}).expect("replays");
     assert_eq!(again.trials.len(), first.trials.len());
     for (a, b) in again.trials.iter().zip(&first.trials) {
         assert_eq!(a, b, "trial {}", b.trial);
@@ -335,13 +379,20 @@ fn a_stop_written_as_text_by_an_earlier_build_reads_as_its_cause() {
     let text = r#"{"seed":1,"success":false,"stop":"step 2: MissedGrasp","pose":null}"#;
     let r: faber_learn::run::Repeat = serde_json::from_str(text).expect("reads");
     assert_eq!(
+        r.stop,
+        Some(Stop::Failed {
+            step: 2,
+            cause: faber_world::Failure::MissedGrasp
+        })
+    );
+    assert_eq!(
         r.stop.as_ref().map(ToString::to_string).as_deref(),
-        Some("step 2: missed grasp")
+        Some("step 2: missed grasp: the fingers did not both close on the tool")
     );
     let wall = r#"{"seed":1,"success":false,"stop":"step 3: Collision { with: \"tube left wall\" }","pose":null}"#;
     let r: faber_learn::run::Repeat = serde_json::from_str(wall).expect("reads");
     assert!(
-        matches!(&r.stop, Some(Stop::Failed { step: 3, cause: faber_learn::run::Cause::Collision { with } }) if with == "tube left wall"),
+        matches!(&r.stop, Some(Stop::Failed { step: 3, cause: faber_world::Failure::Collision { with } }) if with == "tube left wall"),
         "{:?}",
         r.stop
     );

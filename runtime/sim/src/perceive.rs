@@ -321,7 +321,14 @@ pub fn perceive(
     let edges = canny(&smooth, CANNY_LOW, CANNY_HIGH);
     let level = gaussian_blur_f32(image, REGION_SMOOTHING);
     let regions = regions(&edges, &smooth);
-    let detections = classify(image, (&smooth, &level), &regions, &model, &priors, domain);
+    let detections = classify(&detect::Frame {
+        raw: image,
+        img: (&smooth, &level),
+        regions: &regions,
+        model: &model,
+        priors: &priors,
+        domain,
+    });
     if detections.is_empty() {
         return Err(PerceptionError::NothingFound);
     }
@@ -622,21 +629,12 @@ struct Template {
 
 /// Classifies the regions and names the detections: the table, the tube,
 /// the cubes and the tools, in that order.
-fn classify(
-    raw: &GrayImage,
-    img: Views<'_>,
-    regions: &[Region],
-    model: &CameraModel,
-    priors: &Priors,
-    domain: &Domain,
-) -> Vec<Detection> {
+fn classify(f: &detect::Frame<'_>) -> Vec<Detection> {
     let mut out = vec![];
-    out.extend(detect::detect_table(img, regions, model, priors, domain));
-    out.extend(detect::detect_tube(img, regions, model, priors, domain));
-    out.extend(detect::detect_cubes(img, regions, model, priors, domain));
-    out.extend(detect::detect_tools(
-        raw, img, regions, model, priors, domain,
-    ));
+    out.extend(detect::detect_table(f));
+    out.extend(detect::detect_tube(f));
+    out.extend(detect::detect_cubes(f));
+    out.extend(detect::detect_tools(f));
     out
 }
 

@@ -233,10 +233,7 @@ impl Sim {
         let Some(image) = self.view() else {
             return Ok(None);
         };
-        let scene = self
-            .scene
-            .as_ref()
-            .ok_or_else(|| WorldError::Backend("the world was not reset".into()))?;
+        let scene = self.scene.as_ref().ok_or(WorldError::NotReset)?;
         let camera = scene
             .camera
             .as_ref()
@@ -281,7 +278,10 @@ impl Sim {
         if self.held.is_some() {
             return Err(Failure::BadCall("the hand already holds a tool".into()));
         }
-        let w = self.world.as_ref().ok_or(Failure::Timeout)?;
+        let w = self
+            .world
+            .as_ref()
+            .ok_or_else(|| Failure::BadCall("the world was not reset".into()))?;
         let body = w
             .body(object)
             .filter(|b| b.kind == Kind::Tool)
@@ -499,7 +499,9 @@ impl Sim {
                     )),
                 }
             }
-            _ => Err(Failure::Unsupported(call.behaviour)),
+            _ => Err(Failure::Unsupported(
+                self.domain.name(call.behaviour).to_string(),
+            )),
         }
     }
 }
@@ -638,10 +640,7 @@ impl Backend for Sim {
             }
         }
         let name = self.domain.symbols.intern("observed");
-        let w = self
-            .world
-            .as_ref()
-            .ok_or_else(|| WorldError::Backend("the world was not reset".into()))?;
+        let w = self.world.as_ref().ok_or(WorldError::NotReset)?;
         Ok(true_extents(w, name))
     }
 

@@ -9,6 +9,7 @@
 
 use faber_ir::ir::{Domain, Scene, State, Symbol};
 use faber_ir::span::Span;
+use serde::{Deserialize, Serialize};
 use std::fmt;
 
 /// A solved target: where the tool's handle centre goes and its yaw.
@@ -42,8 +43,10 @@ pub struct Call {
     pub args: Vec<Arg>,
 }
 
-/// Why a behaviour did not complete.
-#[derive(Debug, Clone, PartialEq)]
+/// Why a behaviour did not complete: names, not symbols, so that a
+/// checkpoint or a log keeps it across builds of a domain.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Failure {
     /// The target is outside the arm's workspace (no inverse kinematics
     /// solution within the joint limits).
@@ -59,9 +62,9 @@ pub enum Failure {
     LostGrip,
     /// The behaviour did not finish in its time.
     Timeout,
-    /// The backend does not implement the behaviour (only reached when
-    /// [`check_behaviours`] was skipped).
-    Unsupported(Symbol),
+    /// The backend does not implement the behaviour, by name (only reached
+    /// when [`check_behaviours`] was skipped).
+    Unsupported(String),
     /// The call's arguments do not fit the behaviour (the wrong number or
     /// kind), with what the backend says.
     BadCall(String),
@@ -98,6 +101,25 @@ pub enum WorldError {
     NoRobot,
     /// The backend could not do what was asked, in its words.
     Backend(String),
+}
+
+impl fmt::Display for Failure {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Failure::Unreachable => {
+                write!(f, "unreachable: no joint solution within the arm's limits")
+            }
+            Failure::Collision { with } => write!(f, "collision with {with}"),
+            Failure::MissedGrasp => write!(
+                f,
+                "missed grasp: the fingers did not both close on the tool"
+            ),
+            Failure::LostGrip => write!(f, "lost grip"),
+            Failure::Timeout => write!(f, "timeout"),
+            Failure::Unsupported(b) => write!(f, "the backend does not implement `{b}`"),
+            Failure::BadCall(m) => write!(f, "bad call: {m}"),
+        }
+    }
 }
 
 impl fmt::Display for WorldError {

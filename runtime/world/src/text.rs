@@ -1,9 +1,10 @@
-//! The world's values in words, for people: a call, a failure, a call's
-//! outcome and a halt, each shown with the domain's names
+//! The world's values in words, for people: a call, a call's outcome and
+//! a halt, each shown with the domain's names (a [`crate::Failure`] names
+//! its objects itself and is a `Display` of its own)
 //! (`value.shown(&domain)` is a [`std::fmt::Display`]). The commands and
 //! the learner's logs print these; nothing here prints.
 
-use crate::backend::{Arg, Call, Failure, Outcome};
+use crate::backend::{Arg, Call, Outcome};
 use crate::execute::Halt;
 use faber_ir::ir::{Domain, Term};
 use std::fmt;
@@ -26,7 +27,6 @@ pub trait Shown {
 }
 
 impl Shown for Call {}
-impl Shown for Failure {}
 impl Shown for Outcome {}
 impl Shown for Halt {}
 
@@ -53,34 +53,11 @@ impl fmt::Display for Named<'_, Call> {
     }
 }
 
-impl fmt::Display for Named<'_, Failure> {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self.value {
-            Failure::Unreachable => {
-                write!(f, "unreachable: no joint solution within the arm's limits")
-            }
-            Failure::Collision { with } => write!(f, "collision with {with}"),
-            Failure::MissedGrasp => write!(
-                f,
-                "missed grasp: the fingers did not both close on the tool"
-            ),
-            Failure::LostGrip => write!(f, "lost grip"),
-            Failure::Timeout => write!(f, "timeout"),
-            Failure::Unsupported(b) => write!(
-                f,
-                "the backend does not implement `{}`",
-                self.domain.name(*b)
-            ),
-            Failure::BadCall(m) => write!(f, "bad call: {m}"),
-        }
-    }
-}
-
 impl fmt::Display for Named<'_, Outcome> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self.value {
             Outcome::Completed => write!(f, "completed"),
-            Outcome::Failed(x) => write!(f, "failed: {}", x.shown(self.domain)),
+            Outcome::Failed(x) => write!(f, "failed: {x}"),
         }
     }
 }
@@ -90,7 +67,7 @@ impl fmt::Display for Named<'_, Halt> {
         let d = self.domain;
         let t = |t: &Term| faber_solve::literal_text(d, t);
         match self.value {
-            Halt::Failed(x) => write!(f, "{}", x.shown(d)),
+            Halt::Failed(x) => write!(f, "{x}"),
             Halt::NoPose {
                 literal,
                 infeasible,

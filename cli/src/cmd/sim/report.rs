@@ -284,7 +284,7 @@ fn call_json(d: &Domain, c: &CallTrace) -> Value {
     let poses: Vec<Value> = c.poses.iter().map(|p| pose_json(d, p)).collect();
     let (outcome, reason) = match &c.outcome {
         Outcome::Completed => ("completed", None),
-        Outcome::Failed(f) => ("failed", Some(f.shown(d).to_string())),
+        Outcome::Failed(f) => ("failed", Some(f.to_string())),
     };
     json!({
         "call": c.call.shown(d).to_string(),

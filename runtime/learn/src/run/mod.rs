@@ -49,7 +49,7 @@ mod policy;
 mod trial;
 
 pub use policy::{Experiments, Labels, Places, Policy, label_of, next_place, tally};
-pub use trial::{Cause, Repeat, Stop, TrialOutcome, attempt, choose_tool, placeable, read_stop};
+pub use trial::{Repeat, Stop, TrialOutcome, attempt, choose_tool, placeable, read_stop};
 
 use crate::scenario::{Scenario, ScenarioError};
 use crate::{Background, LearnError, clause, ebl, lgg, reduce};
@@ -163,11 +163,9 @@ pub(crate) fn mix(seed: u64, a: u64, b: u64) -> u64 {
     r.next_u64()
 }
 
-/// How a learning run is set up.
+/// How a learning run is set up (its task is its [`Scenario`]'s).
 #[derive(Debug, Clone, Copy, Default)]
 pub struct LearnOptions<'a> {
-    /// The learning task's number in the domain.
-    pub task: usize,
     /// The run's seed (default: the task's `seed`, else 0).
     pub seed: Option<u64>,
     /// A hypothesis learned before to start from (cumulative learning):
@@ -231,22 +229,20 @@ pub struct Learner {
     records: Vec<TrialRecord>,
     media: Vec<(Medium, u32, bool)>,
     now: InMedium,
-    media_order: Vec<Medium>,
 }
 
 impl Learner {
-    /// Sets up learning task `options.task` of `domain`: its scenario, the
-    /// initial hypothesis (the demonstration's, or `options.start`), and
-    /// the cube at the place nearest the demonstration's. A resume made
-    /// with another seed or policy is refused here, before any world is
-    /// built.
-    pub fn new(domain: &Domain, options: &LearnOptions) -> Result<Learner, RunError> {
-        let scenario =
-            Scenario::of_task(domain.clone(), options.task, None).map_err(RunError::Scenario)?;
+    /// Sets up the learning task of `scenario` (one made by
+    /// [`Scenario::of_task`]): the initial hypothesis (the
+    /// demonstration's, or `options.start`), and the cube at the place
+    /// nearest the demonstration's. A resume made with another seed or
+    /// policy is refused here, before any world is built.
+    pub fn new(scenario: Scenario, options: &LearnOptions) -> Result<Learner, RunError> {
         let t = scenario
             .task()
             .ok_or(RunError::Scenario(ScenarioError::None("learning task")))?
             .clone();
+        let domain = scenario.domain();
         let mut bg = Background::new(domain).map_err(RunError::Learn)?;
         let initial = ebl::initial_for_task(&mut bg, &t).map_err(RunError::Learn)?;
         let hyp = match options.start {
@@ -300,27 +296,37 @@ impl Learner {
             records: vec![],
             media: vec![],
             now: InMedium::default(),
-            media_order: t.media.clone(),
         })
     }
 
     /// The next trial's number and medium, or None when the run is over
     /// (every medium ended by its run of successes or its trial budget).
     pub fn next_trial(&mut self) -> Option<(u32, Medium)> {
-        let t = self.setup.scenario.task()?;
-        let (consecutive, trials) = (t.consecutive, t.trials);
         loop {
-            let medium = *self.media_order.get(self.now.index)?;
-            if self.now.consecutive < consecutive && self.now.run < trials {
+            let t = self.setup.scenario.task()?;
+            let medium = *t.media.get(self.now.index)?;
+            if self.now.consecutive < t.consecutive && self.now.run < t.trials {
                 return Some((self.trial + 1, medium));
             }
-            self.media
-                .push((medium, self.now.run, self.now.consecutive >= consecutive));
-            self.now = InMedium {
-                index: self.now.index + 1,
-                ..InMedium::default()
-            };
+            self.close_medium();
         }
+    }
+
+    /// Records the medium the run is in as ended where it stands (its
+    /// trials, and whether its run of successes was reached) and moves to
+    /// the next.
+    fn close_medium(&mut self) {
+        let Some(t) = self.setup.scenario.task() else {
+            return;
+        };
+        if let Some(&medium) = t.media.get(self.now.index) {
+            let done = self.now.consecutive >= t.consecutive;
+            self.media.push((medium, self.now.run, done));
+        }
+        self.now = InMedium {
+            index: self.now.index + 1,
+            ..InMedium::default()
+        };
     }
 
     /// Runs the next trial in `worlds` (replayed from the checkpoint
@@ -472,14 +478,7 @@ impl Learner {
     /// stand.
     pub fn finish(mut self) -> Learned {
         while self.next_trial().is_some() {
-            let medium = self.media_order[self.now.index];
-            let consecutive = self.setup.scenario.task().map_or(0, |t| t.consecutive);
-            self.media
-                .push((medium, self.now.run, self.now.consecutive >= consecutive));
-            self.now = InMedium {
-                index: self.now.index + 1,
-                ..InMedium::default()
-            };
+            self.close_medium();
         }
         Learned {
             hypothesis: self.hyp,
@@ -508,16 +507,17 @@ fn check_resume(c: &Checkpoint, seed: u64, policy: Policy) -> Result<(), RunErro
     Ok(())
 }
 
-/// Runs a learning run to its end through `worlds`: `on_trial` is called
-/// with the checkpoint after every trial and `progress` with events.
+/// Runs the learning task of `scenario` to its end through `worlds`:
+/// `on_trial` is called with the checkpoint after every trial and
+/// `progress` with events.
 pub fn learn(
-    domain: &Domain,
+    scenario: Scenario,
     worlds: &dyn Worlds,
     options: &LearnOptions,
     on_trial: &mut dyn FnMut(&Checkpoint),
     progress: &mut dyn FnMut(Event),
 ) -> Result<Learned, RunError> {
-    let mut learner = Learner::new(domain, options)?;
+    let mut learner = Learner::new(scenario, options)?;
     while let Some((trial, medium)) = learner.next_trial() {
         let world = worlds.name(medium);
         progress(Event::Trial {

@@ -122,13 +122,6 @@ macro_rules! by_name {
 }
 by_name!(Experiments, Labels, Places);
 
-impl Experiments {
-    /// Every name, in the order the help lists them.
-    pub fn names() -> Vec<&'static str> {
-        Self::ALL.iter().map(|(n, _)| *n).collect()
-    }
-}
-
 /// How the learner chooses its experiments, labels its trials and moves
 /// the cube.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]

@@ -10,67 +10,6 @@ use faber_ir::ir::{Clause, Domain, Hypothesis, Medium, Scene, State, Symbol, Ter
 use faber_world::{Backend, Failure, Halt, Shown, Trace, WorldError, Worlds};
 use serde::{Deserialize, Serialize};
 
-/// Why a behaviour failed, in words a checkpoint keeps across builds (the
-/// world's [`Failure`] with names in place of symbols).
-#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case", tag = "failure")]
-pub enum Cause {
-    /// No joint solution reaches the target.
-    Unreachable,
-    /// The arm or the tool collided.
-    Collision {
-        /// With what.
-        with: String,
-    },
-    /// The fingers did not both close on the tool.
-    MissedGrasp,
-    /// The tool slipped out of the hand.
-    LostGrip,
-    /// The motion did not settle in time.
-    Timeout,
-    /// The backend does not implement the behaviour.
-    Unsupported {
-        /// The behaviour.
-        behaviour: String,
-    },
-    /// The call's arguments were wrong.
-    BadCall {
-        /// Why.
-        message: String,
-    },
-}
-
-impl Cause {
-    /// `f` with its symbols named from `d`.
-    pub fn of(d: &Domain, f: &Failure) -> Cause {
-        match f {
-            Failure::Unreachable => Cause::Unreachable,
-            Failure::Collision { with } => Cause::Collision { with: with.clone() },
-            Failure::MissedGrasp => Cause::MissedGrasp,
-            Failure::LostGrip => Cause::LostGrip,
-            Failure::Timeout => Cause::Timeout,
-            Failure::Unsupported(b) => Cause::Unsupported {
-                behaviour: d.name(*b).to_string(),
-            },
-            Failure::BadCall(m) => Cause::BadCall { message: m.clone() },
-        }
-    }
-}
-
-impl std::fmt::Display for Cause {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            Cause::Unreachable => write!(f, "unreachable"),
-            Cause::Collision { with } => write!(f, "collision with {with}"),
-            Cause::MissedGrasp => write!(f, "missed grasp"),
-            Cause::LostGrip => write!(f, "lost grip"),
-            Cause::Timeout => write!(f, "timeout"),
-            Cause::Unsupported { behaviour } => write!(f, "`{behaviour}` not implemented"),
-            Cause::BadCall { message } => write!(f, "bad call: {message}"),
-        }
-    }
-}
-
 /// Why an attempt stopped before its plan's end.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case", tag = "stop")]
@@ -80,7 +19,7 @@ pub enum Stop {
         /// The step.
         step: usize,
         /// Why.
-        cause: Cause,
+        cause: Failure,
     },
     /// No pose made hg true at plan step `step`.
     NoPose {
@@ -137,16 +76,16 @@ impl Stop {
             return Stop::Text(text.to_string());
         };
         let cause = match rest {
-            "Unreachable" => Cause::Unreachable,
-            "MissedGrasp" => Cause::MissedGrasp,
-            "LostGrip" => Cause::LostGrip,
-            "Timeout" => Cause::Timeout,
+            "Unreachable" => Failure::Unreachable,
+            "MissedGrasp" => Failure::MissedGrasp,
+            "LostGrip" => Failure::LostGrip,
+            "Timeout" => Failure::Timeout,
             "no pose makes hg true" => return Stop::NoPose { step },
             r => match r
                 .strip_prefix("Collision { with: \"")
                 .and_then(|w| w.strip_suffix("\" }"))
             {
-                Some(with) => Cause::Collision {
+                Some(with) => Failure::Collision {
                     with: with.to_string(),
                 },
                 None => return Stop::Text(text.to_string()),
@@ -352,7 +291,7 @@ pub fn attempt(
         match &s.reason {
             Halt::Failed(f) => Stop::Failed {
                 step,
-                cause: Cause::of(d, f),
+                cause: f.clone(),
             },
             Halt::NoPose { .. } => Stop::NoPose { step },
             other => Stop::Halted {

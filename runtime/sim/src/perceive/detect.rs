@@ -11,14 +11,35 @@ use crate::camera::CameraModel;
 use faber_ir::ir::{Domain, Extent};
 use image::GrayImage;
 
+/// What every detector reads of one view: the raw image, its two smoothed
+/// images, its regions, the camera model, the scene's priors and the
+/// domain (for names).
+#[derive(Clone, Copy)]
+pub(super) struct Frame<'a> {
+    /// The raw image (the tools' templates are scored on it).
+    pub(super) raw: &'a GrayImage,
+    /// The image smoothed for Canny, and smoothed more.
+    pub(super) img: Views<'a>,
+    /// The regions found.
+    pub(super) regions: &'a [Region],
+    /// The camera model.
+    pub(super) model: &'a CameraModel,
+    /// What the scene tells perception.
+    pub(super) priors: &'a Priors,
+    /// The domain.
+    pub(super) domain: &'a Domain,
+}
+
 /// The table: the largest region of its size wholly in view.
-pub(super) fn detect_table(
-    img: Views<'_>,
-    regions: &[Region],
-    model: &CameraModel,
-    priors: &Priors,
-    domain: &Domain,
-) -> Option<Detection> {
+pub(super) fn detect_table(f: &Frame<'_>) -> Option<Detection> {
+    let Frame {
+        img,
+        regions,
+        model,
+        priors,
+        domain,
+        ..
+    } = *f;
     let (obj, size) = priors.table?;
     let s = model.pixels_per_metre(0.0);
     let best = regions
@@ -99,13 +120,15 @@ fn tube_walls(
 
 /// The tube: the pair of walls whose union is nearest its size, or a whole
 /// wall and its twin found on the image beside it.
-pub(super) fn detect_tube(
-    img: Views<'_>,
-    regions: &[Region],
-    model: &CameraModel,
-    priors: &Priors,
-    domain: &Domain,
-) -> Option<Detection> {
+pub(super) fn detect_tube(f: &Frame<'_>) -> Option<Detection> {
+    let Frame {
+        img,
+        regions,
+        model,
+        priors,
+        domain,
+        ..
+    } = *f;
     let (obj, size, wall, top) = priors.tube?;
     let length = size[0].max(size[1]);
     let walls = tube_walls(img, regions, model, (size, wall, top));
@@ -159,13 +182,15 @@ pub(super) fn detect_tube(
 /// The cubes: compact full squares of a cube's size, each region given to
 /// the nearest cube of the scene first (identical cubes cannot be told
 /// apart by sight).
-pub(super) fn detect_cubes(
-    img: Views<'_>,
-    regions: &[Region],
-    model: &CameraModel,
-    priors: &Priors,
-    domain: &Domain,
-) -> Vec<Detection> {
+pub(super) fn detect_cubes(f: &Frame<'_>) -> Vec<Detection> {
+    let Frame {
+        img,
+        regions,
+        model,
+        priors,
+        domain,
+        ..
+    } = *f;
     let mut out = vec![];
     // Cubes: compact full squares of a cube's size.
     let mut cubes: Vec<(usize, usize)> = vec![];
@@ -343,14 +368,16 @@ fn seen_tools(
 
 /// The tools: L shapes of a handle's length, named after the scene's tools
 /// by templates, each with its handle's and hook's extents.
-pub(super) fn detect_tools(
-    raw: &GrayImage,
-    img: Views<'_>,
-    regions: &[Region],
-    model: &CameraModel,
-    priors: &Priors,
-    domain: &Domain,
-) -> Vec<Detection> {
+pub(super) fn detect_tools(f: &Frame<'_>) -> Vec<Detection> {
+    let Frame {
+        raw,
+        img,
+        regions,
+        model,
+        priors,
+        domain,
+        ..
+    } = *f;
     let mut out = vec![];
     let (seen, names) = seen_tools(raw, img, regions, model, priors);
     for (k, t) in seen.iter().enumerate() {
@@ -401,6 +428,7 @@ mod tests {
     use super::*;
     use crate::camera::shades;
     use faber_ir::ir::{Attachment, Bar, Camera, Part, Placement, Scene, Shape, Symbol, ToolDef};
+    use faber_ir::roles::{Role, with_role};
     use imageproc::edges::canny;
     use imageproc::filter::gaussian_blur_f32;
 
@@ -543,13 +571,16 @@ mod tests {
         }
     }
 
-    /// The domain and scene of the synthetic views: `bench`, `tube`,
-    /// `cube` and the tool `hook` (its parts `hook_handle`, `hook_hook`).
+    /// The domain and scene of the synthetic views: a table, a tube, a
+    /// cube and a tool of two parts, a handle and a hook.
     fn world() -> (Domain, Scene) {
         let mut d = Domain::default();
         let mut sym = |n: &str| d.symbols.intern(n);
-        let (bench, tube, cube, tool) = (sym("bench"), sym("tube"), sym("cube"), sym("hook"));
-        let (handle, hook) = (sym("hook_handle"), sym("hook_hook"));
+        // Names unlike any shipped domain's: the detectors go by shape and
+        // by the scene's definitions, and the tests by roles.
+        let (bench, tube, cube, tool) =
+            (sym("surface"), sym("channel"), sym("block"), sym("tool_a"));
+        let (handle, hook) = (sym("tool_a_shaft"), sym("tool_a_tip"));
         let (back, right, right_angle) = (sym("back"), sym("right"), sym("right_angle"));
         let part = |name: Symbol, object: Symbol, length: f64, width: f64| Part {
             name,
@@ -621,6 +652,7 @@ mod tests {
         model: CameraModel,
         priors: Priors,
         domain: Domain,
+        scene: Scene,
     }
 
     impl Input {
@@ -639,6 +671,7 @@ mod tests {
                 model: CameraModel::new(&camera()).expect("model"),
                 priors: Priors::of(&domain, &scene),
                 domain,
+                scene,
             }
         }
 
@@ -647,48 +680,56 @@ mod tests {
             (&self.smooth, &self.level)
         }
 
+        /// The detectors' view of it.
+        fn frame(&self) -> Frame<'_> {
+            Frame {
+                raw: &self.raw,
+                img: (&self.smooth, &self.level),
+                regions: &self.regions,
+                model: &self.model,
+                priors: &self.priors,
+                domain: &self.domain,
+            }
+        }
+
         /// What [`detect_table`] finds.
         fn table(&self) -> Option<Detection> {
-            detect_table(
-                self.views(),
-                &self.regions,
-                &self.model,
-                &self.priors,
-                &self.domain,
-            )
+            detect_table(&self.frame())
         }
 
         /// What [`detect_tube`] finds.
         fn tube(&self) -> Option<Detection> {
-            detect_tube(
-                self.views(),
-                &self.regions,
-                &self.model,
-                &self.priors,
-                &self.domain,
-            )
+            detect_tube(&self.frame())
         }
 
         /// What [`detect_cubes`] finds.
         fn cubes(&self) -> Vec<Detection> {
-            detect_cubes(
-                self.views(),
-                &self.regions,
-                &self.model,
-                &self.priors,
-                &self.domain,
-            )
+            detect_cubes(&self.frame())
         }
 
         /// What [`detect_tools`] finds.
         fn tools(&self) -> Vec<Detection> {
-            let (img, r, m) = (self.views(), &self.regions, &self.model);
-            detect_tools(&self.raw, img, r, m, &self.priors, &self.domain)
+            detect_tools(&self.frame())
         }
 
-        /// The symbol of a name of the domain.
-        fn symbol(&self, name: &str) -> Symbol {
-            self.domain.symbols.get(name).expect("symbol")
+        /// The one object of the scene with `role`.
+        fn of_role(&self, role: Role) -> Symbol {
+            let found = with_role(&self.domain, &self.scene, role);
+            assert_eq!(found.len(), 1, "{role:?}: {found:?}");
+            found[0]
+        }
+
+        /// The name of the one object with `role`.
+        fn name_of(&self, role: Role) -> String {
+            self.domain.name(self.of_role(role)).to_string()
+        }
+
+        /// The parts of the scene's tool, as its definition lists them.
+        fn parts(&self) -> Vec<Symbol> {
+            let tool = self.of_role(Role::Tool);
+            let def = self.domain.tools.iter().find(|t| t.name == tool);
+            def.map(|t| t.parts.iter().map(|p| p.object).collect())
+                .unwrap_or_default()
         }
     }
 
@@ -707,8 +748,8 @@ mod tests {
         let input = Input::of(view(&[]));
         let d = input.table().expect("the table");
         assert_eq!(d.class, Class::Table);
-        assert_eq!(d.object, input.symbol("bench"));
-        assert_eq!(d.name, "bench");
+        assert_eq!(d.object, input.of_role(Role::Table));
+        assert_eq!(d.name, input.name_of(Role::Table));
         assert_eq!(d.z, 0.0);
         assert_extent(d.extent, TABLE.rect);
         assert!(d.parts.is_empty() && d.hook.is_none());
@@ -741,7 +782,7 @@ mod tests {
         }
         let d = input.tube().expect("the tube");
         assert_eq!(d.class, Class::Tube);
-        assert_eq!(d.object, input.symbol("tube"));
+        assert_eq!(d.object, input.of_role(Role::Tube));
         assert_eq!(d.z, 0.04);
         assert_extent(d.extent, TUBE);
         assert!(d.parts.is_empty() && d.hook.is_none());
@@ -789,7 +830,7 @@ mod tests {
         assert_eq!(found.len(), 1, "{found:?}");
         let d = &found[0];
         assert_eq!(d.class, Class::Cube);
-        assert_eq!(d.object, input.symbol("cube"));
+        assert_eq!(d.object, input.of_role(Role::Cube));
         assert_eq!(d.z, 0.04);
         assert_extent(d.extent, CUBE.rect);
     }
@@ -808,7 +849,7 @@ mod tests {
         let mut solids = vec![TABLE, CUBE, near_cube];
         solids.extend(walls());
         let mut input = Input::of(draw(&solids));
-        let other = input.domain.symbols.intern("cube2");
+        let other = input.domain.symbols.intern("block_b");
         let prior = (other, [0.04; 3], 0.04, [0.15, -0.09]);
         input.priors.cubes.insert(0, prior);
         let found = input.cubes();
@@ -816,10 +857,10 @@ mod tests {
         for d in &found {
             assert_eq!(d.class, Class::Cube);
             if d.object == other {
-                assert_eq!(d.name, "cube2");
+                assert_eq!(d.name, "block_b");
                 assert_extent(d.extent, near_cube.rect);
             } else {
-                assert_eq!(d.object, input.symbol("cube"));
+                assert_eq!(d.object, input.of_role(Role::Cube));
                 assert_extent(d.extent, CUBE.rect);
             }
         }
@@ -838,15 +879,13 @@ mod tests {
         assert_eq!(found.len(), 1, "{found:?}");
         let d = &found[0];
         assert_eq!(d.class, Class::Tool);
-        assert_eq!(d.object, input.symbol("hook"));
-        assert_eq!(d.name, "hook");
+        assert_eq!(d.object, input.of_role(Role::Tool));
+        assert_eq!(d.name, input.name_of(Role::Tool));
         assert_eq!(d.z, 0.02);
         assert_extent(d.extent, [-0.01, -0.19, 0.05, 0.01]);
         let parts: Vec<Symbol> = d.parts.iter().map(|p| p.0).collect();
-        assert_eq!(
-            parts,
-            [input.symbol("hook_handle"), input.symbol("hook_hook")]
-        );
+        assert_eq!(parts, input.parts());
+        assert_eq!(parts.len(), 2, "a handle and a hook");
         assert_extent(d.parts[0].1, HANDLE.rect);
         assert_extent(d.parts[1].1, HOOK.rect);
         let hook = d.hook.expect("a measured hook");
@@ -870,7 +909,7 @@ mod tests {
         let found = input.tools();
         assert_eq!(found.len(), 1, "{found:?}");
         let d = &found[0];
-        assert_eq!(d.object, input.symbol("hook"));
+        assert_eq!(d.object, input.of_role(Role::Tool));
         let hook = d.hook.expect("a measured hook");
         assert!((hook.reach - 0.05).abs() <= TOL, "{hook:?}");
         assert_extent(d.parts[1].1, HOOK.rect);
@@ -885,14 +924,7 @@ mod tests {
     #[test]
     fn classify_runs_the_detectors_in_order() {
         let input = Input::of(view(&[]));
-        let found = super::super::classify(
-            &input.raw,
-            input.views(),
-            &input.regions,
-            &input.model,
-            &input.priors,
-            &input.domain,
-        );
+        let found = super::super::classify(&input.frame());
         let classes: Vec<Class> = found.iter().map(|d| d.class).collect();
         assert_eq!(
             classes,
