@@ -16,9 +16,7 @@
 //! element per `<`, numbers to 0.1 px). A shape is named by the label at
 //! its centre: its name, or its legend number.
 
-mod common;
-
-use common::{faber, temp, text};
+use crate::common::{faber, temp, text};
 use faber_tests::workspace_root;
 
 const DOMAIN: &str = "domains/tube_pull/tube_pull.fab";

@@ -6,9 +6,7 @@
 //! left hook in the domain's own scene). Each run takes 1–3 s in the dev
 //! profile, so there are few.
 
-mod common;
-
-use common::{faber, json, text};
+use crate::common::{faber, json, text};
 use serde_json::Value;
 
 fn unit(v: &Value) -> f64 {

@@ -4,9 +4,7 @@
 //! hypothesis file and trial log byte for byte, and a run killed at several
 //! points and resumed ends with exactly what an uninterrupted run writes.
 
-mod common;
-
-use common::{faber, temp, text};
+use crate::common::{faber, temp, text};
 use faber_tests::workspace_root;
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
@@ -18,7 +16,7 @@ fn arg(p: &Path) -> &str {
 }
 
 /// `faber learn` on tube_pull with seed 7, writing `out`, started and not
-/// waited for (unlike [`common::faber`]), so that it can be killed.
+/// waited for (unlike [`crate::common::faber`]), so that it can be killed.
 fn learn(out: &Path, resume: bool) -> Child {
     spawn_learn(out, resume, &["--seed", "7"])
 }

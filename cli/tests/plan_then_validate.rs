@@ -4,9 +4,7 @@
 //! `bench/data/pddl`, as text and as `--json` — and the same report with
 //! one step removed does not.
 
-mod common;
-
-use common::{faber, text};
+use crate::common::{faber, text};
 use std::process::Output;
 
 /// Plans, saves the report, validates it; returns the report and the

@@ -5,9 +5,7 @@
 //! `faber sim`, writing its before and after views. Each simulated trial
 //! takes 1–3 s in the dev profile, so there are three.
 
-mod common;
-
-use common::{faber, json, temp, text};
+use crate::common::{faber, json, temp, text};
 use faber_tests::workspace_root;
 use serde_json::Value;
 use std::path::Path;

@@ -6,9 +6,7 @@
 //! on) gives. Also what reads a source file or standard input as text
 //! (`faber fmt -`), and the examples of `faber pddl import`'s code E0812.
 
-mod common;
-
-use common::{faber, json, temp, text};
+use crate::common::{faber, json, temp, text};
 use faber_compiler::pddl::{self, plan::read_plan};
 use faber_compiler::span::{FileId, SourceMap};
 use faber_tests::workspace_root;

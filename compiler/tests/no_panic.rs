@@ -17,9 +17,6 @@
 use faber_compiler::resolve::{Loader, NoFiles};
 use faber_compiler::testing::{Outcome, check_invariants};
 
-#[path = "../../tests/src/walk.rs"]
-mod walk;
-
 /// A small deterministic generator (splitmix64).
 struct Rng(u64);
 
@@ -90,9 +87,9 @@ const TOKENS: [&str; 40] = [
 
 /// The shipped files (the one walker's list) with their texts.
 fn corpus() -> Vec<(String, String)> {
-    walk::shipped_fab_files()
+    crate::walk::shipped_fab_files()
         .into_iter()
-        .filter_map(|p| Some((walk::display(&p), std::fs::read_to_string(&p).ok()?)))
+        .filter_map(|p| Some((crate::walk::display(&p), std::fs::read_to_string(&p).ok()?)))
         .collect()
 }
 

@@ -13,17 +13,14 @@ use faber_compiler::ast::Module;
 use faber_compiler::print;
 use faber_compiler::syntax::parse;
 
-#[path = "../../tests/src/walk.rs"]
-mod walk;
-
 /// Every shipped file with its text, named relative to the workspace.
 fn shipped() -> Vec<(String, String)> {
-    walk::shipped_fab_files()
+    crate::walk::shipped_fab_files()
         .into_iter()
         .map(|p| {
             let text =
                 std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
-            (walk::display(&p), text)
+            (crate::walk::display(&p), text)
         })
         .collect()
 }

@@ -5,9 +5,7 @@
 //! (`faber_driver::compile_file`, the function `faber check` runs, on the
 //! text written to the same path): the same codes at the same ranges.
 
-mod common;
-
-use common::{Client, temp_dir, uri};
+use crate::common::{Client, temp_dir, uri};
 use faber_compiler::ide::LineIndex;
 use serde_json::{Value, json};
 use std::path::{Path, PathBuf};
@@ -154,7 +152,7 @@ fn published(diags: &[Value]) -> Vec<(String, [u32; 4])> {
 #[test]
 fn a_thousand_random_edit_sequences_match_faber_check_and_never_crash() {
     let root = temp_dir("fuzz");
-    let repo = common::repo();
+    let repo = crate::common::repo();
     let shipped = [
         "domains/tube_pull/tube_pull.fab",
         "domains/tube_pull/variants/near.fab",

@@ -5,9 +5,7 @@
 //! copies too), references across files, completion in argument position,
 //! rename (and its refusals), and formatting to exactly the canonical text.
 
-mod common;
-
-use common::{Client, pos_of, tube_pull_copy, uri};
+use crate::common::{Client, pos_of, tube_pull_copy, uri};
 use serde_json::{Value, json};
 
 fn range(text: &str, needle: &str, skip: usize, delta: usize, len: usize) -> Value {

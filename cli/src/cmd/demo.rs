@@ -11,7 +11,7 @@ use faber_compiler::ir::{Domain, State, Symbol};
 use faber_driver::write_atomic;
 use faber_learn::scenario::Scenario;
 use faber_sim::sim::{Options as SimOptions, Sim};
-use faber_world::{Arg, Backend, Call, Outcome, Shown};
+use faber_world::{Arg, Backend, Call, CallOutcome, Shown};
 use std::path::{Path, PathBuf};
 
 /// How many views `faber demo` takes at most to see the placed tool.
@@ -143,7 +143,7 @@ fn at_pose(
         call("place_tool", vec![Arg::Object(tool), Arg::Pose(pose)])?,
     ] {
         eprintln!("demo: {} …", d.name(c.behaviour));
-        if let Outcome::Failed(f) = sim.perform(&c).map_err(world_error)? {
+        if let CallOutcome::Failed(f) = sim.perform(&c).map_err(world_error)? {
             eprintln!("faber: the teacher's {} failed: {}", d.name(c.behaviour), f);
             return Err(Exit::Finding);
         }

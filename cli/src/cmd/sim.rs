@@ -22,7 +22,9 @@ use crate::setup::{self, world_error};
 use faber_compiler::ir::{self, Domain, Hypothesis, Scene, State, Symbol, Term};
 use faber_learn::scenario::Scenario;
 use faber_sim::sim::{Options as SimOptions, Sim};
-use faber_world::{Arg, Backend, Call, CallTrace, Halt, Outcome, Pose, Shown, Trace, WorldError};
+use faber_world::{
+    Arg, Backend, Call, CallOutcome, CallTrace, Halt, Pose, Shown, Trace, WorldError,
+};
 use report::{ShownStep, TrialReport};
 use std::path::PathBuf;
 use std::time::Instant;
@@ -183,7 +185,7 @@ impl Backend for Progress<'_> {
     fn observe(&mut self) -> Result<State, WorldError> {
         self.sim.observe()
     }
-    fn perform(&mut self, call: &Call) -> Result<Outcome, WorldError> {
+    fn perform(&mut self, call: &Call) -> Result<CallOutcome, WorldError> {
         eprint!("sim: {} …", call.shown(self.domain));
         let out = self.sim.perform(call).inspect_err(|e| eprintln!(" {e}"))?;
         eprintln!(
@@ -296,8 +298,8 @@ fn by_hand(
     for call in calls {
         let outcome = backend.perform(&call).map_err(world_error)?;
         let failed = match &outcome {
-            Outcome::Failed(f) => Some(f.to_string()),
-            Outcome::Completed => None,
+            CallOutcome::Failed(f) => Some(f.to_string()),
+            CallOutcome::Completed => None,
         };
         done.push(CallTrace {
             call,

@@ -14,7 +14,7 @@ use faber_learn::run::{
     Checkpoint, Labels, LearnOptions, Learned, Learner, Policy, Stop, TrialRecord, Worlds, learn,
 };
 use faber_learn::scenario::Scenario;
-use faber_world::{Arg, Backend, Call, Outcome, WorldError};
+use faber_world::{Arg, Backend, Call, CallOutcome, WorldError};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicU32, Ordering};
 
@@ -106,7 +106,7 @@ impl Backend for ScriptedBackend {
     fn observe(&mut self) -> Result<State, WorldError> {
         self.state.clone().ok_or(WorldError::NotReset)
     }
-    fn perform(&mut self, call: &Call) -> Result<Outcome, WorldError> {
+    fn perform(&mut self, call: &Call) -> Result<CallOutcome, WorldError> {
         let d = self.scenario.domain();
         let held = call.args.iter().find_map(|a| match a {
             Arg::Object(o) if d.tools.iter().any(|t| t.name == *o) => Some(*o),
@@ -130,7 +130,7 @@ impl Backend for ScriptedBackend {
                 }
             }
         }
-        Ok(Outcome::Completed)
+        Ok(CallOutcome::Completed)
     }
     fn behaviours(&self) -> Vec<String> {
         let d = self.scenario.domain();

@@ -2,16 +2,14 @@
 //! validates; A* with LM-cut returns the optimal lengths of
 //! `OPTIMAL_PLAN_LENGTHS.tsv` wherever it finishes within a CI-sized bound.
 
-mod common;
-
 use faber_plan::{Algorithm, Heuristic, Limit, Limits, Options, Outcome, plan, texts, validate};
 use std::time::Duration;
 
 #[test]
 fn gbfs_ff_solves_all_46_and_every_plan_validates() {
     let mut failures = Vec::new();
-    for c in common::cases() {
-        let ir = common::load(&c);
+    for c in crate::common::cases() {
+        let ir = crate::common::load(&c);
         let p = &ir.problems[0];
         let opts = Options {
             algorithm: Algorithm::Gbfs,
@@ -50,8 +48,8 @@ fn gbfs_ff_solves_all_46_and_every_plan_validates() {
 fn astar_lmcut_finds_the_optimal_lengths_where_it_finishes() {
     let mut finished = 0;
     let mut wrong = Vec::new();
-    for c in common::cases() {
-        let ir = common::load(&c);
+    for c in crate::common::cases() {
+        let ir = crate::common::load(&c);
         let p = &ir.problems[0];
         let opts = Options {
             algorithm: Algorithm::Astar,

@@ -10,8 +10,6 @@
 //! A plan goes from one IR to another as a plan file would carry it: as
 //! text, read and resolved against the other IR's names.
 
-mod common;
-
 use faber_compiler::pddl::{self, plan::read_plan, read, to_ast, write};
 use faber_compiler::resolve::NoFiles;
 use faber_compiler::span::{FileId, SourceMap};
@@ -108,7 +106,7 @@ fn plans_valid_across(irs: &[&ir::Domain], label: &str) {
 #[test]
 fn pddl_to_faber_to_pddl_keeps_plans_valid_on_every_benchmark_domain() {
     let mut seen_domains = Vec::new();
-    for c in common::cases() {
+    for c in crate::common::cases() {
         // Two problems per domain keep the debug run short; all domains are covered.
         if seen_domains.iter().filter(|d| **d == c.domain).count() >= 2 {
             continue;
@@ -116,7 +114,7 @@ fn pddl_to_faber_to_pddl_keeps_plans_valid_on_every_benchmark_domain() {
         seen_domains.push(c.domain.clone());
         let dt = std::fs::read_to_string(&c.domain_path).expect("domain");
         let pt = std::fs::read_to_string(&c.problem_path).expect("problem");
-        let ir_a = common::load(&c);
+        let ir_a = crate::common::load(&c);
         let fab = faber_source(&dt, &pt);
         let ir_b = compile(&fab);
         let (dt2, pt2) = export(&ir_b);

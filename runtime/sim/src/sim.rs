@@ -23,7 +23,7 @@ use crate::arm::{down_at, iso, pose};
 use crate::camera::Rng;
 use crate::world::{BuildError, Kind, World};
 use faber_ir::ir::{Domain, Extent, Scene, State, Symbol};
-use faber_world::{Arg, Backend, Call, Failure, Outcome, Pose as Target, WorldError};
+use faber_world::{Arg, Backend, Call, CallOutcome, Failure, Pose as Target, WorldError};
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use rapier3d::prelude::*;
 
@@ -644,7 +644,7 @@ impl Backend for Sim {
         Ok(true_extents(w, name))
     }
 
-    fn perform(&mut self, call: &Call) -> Result<Outcome, WorldError> {
+    fn perform(&mut self, call: &Call) -> Result<CallOutcome, WorldError> {
         let Some(w) = &self.world else {
             return Err(WorldError::NotReset);
         };
@@ -652,8 +652,8 @@ impl Backend for Sim {
             return Err(WorldError::NoRobot);
         }
         let out = match self.run(call) {
-            Ok(()) => Outcome::Completed,
-            Err(f) => Outcome::Failed(f),
+            Ok(()) => CallOutcome::Completed,
+            Err(f) => CallOutcome::Failed(f),
         };
         self.mix();
         Ok(out)

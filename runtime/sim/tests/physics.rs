@@ -2,12 +2,10 @@
 //! tool, the constraint solver places it from the paper's final hs, the arm
 //! pulls; success is read from the cube's final pose only.
 
-mod common;
-
-use common::{cube_out, extent, scene_at, sym, trial, urdf};
+use crate::common::{cube_out, extent, scene_at, sym, trial, urdf};
 use faber_compiler::ir::{Domain, Scene};
 use faber_sim::sim::{Options, Sim};
-use faber_world::{Arg, Backend, Call, Failure, Outcome, Pose};
+use faber_world::{Arg, Backend, Call, CallOutcome, Failure, Pose};
 
 fn final_domain() -> Domain {
     faber_tests::compile_shipped("domains/tube_pull/expected/final.fab")
@@ -48,7 +46,7 @@ fn a_hook_pointing_to_the_cubes_side_pulls_it_out_from_each_place() {
     }
 }
 
-fn perform(sim: &mut Sim, d: &Domain, b: &str, args: Vec<Arg>) -> Outcome {
+fn perform(sim: &mut Sim, d: &Domain, b: &str, args: Vec<Arg>) -> CallOutcome {
     sim.perform(&Call {
         behaviour: sym(d, b),
         args,
@@ -57,7 +55,7 @@ fn perform(sim: &mut Sim, d: &Domain, b: &str, args: Vec<Arg>) -> Outcome {
 }
 
 /// Grasps `tool`, places it at `pose` and pulls it back 0.3 m: the outcomes.
-fn by_hand(d: &Domain, scene: &Scene, tool: &str, pose: Pose) -> (Vec<Outcome>, Sim) {
+fn by_hand(d: &Domain, scene: &Scene, tool: &str, pose: Pose) -> (Vec<CallOutcome>, Sim) {
     let mut sim = Sim::new(d.clone(), Some(urdf()), Options::default());
     sim.reset(scene, 5).expect("reset");
     let t = Arg::Object(sym(d, tool));
@@ -91,7 +89,7 @@ fn the_same_tool_at_the_mirrored_place_misses() {
     );
     let (out, c) = cube_out(&sim, &d);
     assert!(
-        outcomes.iter().all(|o| *o == Outcome::Completed),
+        outcomes.iter().all(|o| *o == CallOutcome::Completed),
         "the motions complete: {outcomes:?}"
     );
     assert!(
@@ -119,7 +117,7 @@ fn a_hook_too_short_to_reach_behind_the_cube_misses() {
     );
     let (out, c) = cube_out(&sim, &d);
     assert!(
-        outcomes.iter().all(|o| *o == Outcome::Completed),
+        outcomes.iter().all(|o| *o == CallOutcome::Completed),
         "the motions complete: {outcomes:?}"
     );
     assert!(!out, "a short hook passes beside the cube: {c:?}");
@@ -135,7 +133,7 @@ fn a_target_outside_the_arms_workspace_is_unreachable() {
     let t = Arg::Object(sym(&d, "hook_n3"));
     assert_eq!(
         perform(&mut sim, &d, "grasp", vec![t.clone()]),
-        Outcome::Completed
+        CallOutcome::Completed
     );
     let far = Pose {
         x: 0.5,
@@ -144,7 +142,7 @@ fn a_target_outside_the_arms_workspace_is_unreachable() {
     };
     assert_eq!(
         perform(&mut sim, &d, "place_tool", vec![t, Arg::Pose(far)]),
-        Outcome::Failed(Failure::Unreachable)
+        CallOutcome::Failed(Failure::Unreachable)
     );
 }
 

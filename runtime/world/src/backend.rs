@@ -72,7 +72,7 @@ pub enum Failure {
 
 /// What one behaviour call came to.
 #[derive(Debug, Clone, PartialEq)]
-pub enum Outcome {
+pub enum CallOutcome {
     /// The behaviour ran to its end.
     Completed,
     /// It stopped, and why.
@@ -153,7 +153,7 @@ pub trait Backend {
     ///
     /// A world that cannot act at all (not reset, no robot) is an error,
     /// never an outcome: a learner learns from outcomes.
-    fn perform(&mut self, call: &Call) -> Result<Outcome, WorldError>;
+    fn perform(&mut self, call: &Call) -> Result<CallOutcome, WorldError>;
     /// The names of the behaviours this backend implements.
     fn behaviours(&self) -> Vec<String>;
     /// The true state, where the backend knows it (a simulator does, a robot

@@ -10,7 +10,9 @@
 //! solve; the [`Trace`] says which step and why. Everything random is drawn
 //! from [`Options::seed`], so a run repeats for a seed.
 
-use crate::backend::{Arg, Backend, Call, Failure, Outcome, Pose, WorldError, check_behaviours};
+use crate::backend::{
+    Arg, Backend, Call, CallOutcome, Failure, Pose, WorldError, check_behaviours,
+};
 use crate::bind;
 use faber_ir::ir::Step;
 use faber_ir::ir::{
@@ -54,7 +56,7 @@ pub struct CallTrace {
     /// The poses solved for its `solve` arguments.
     pub poses: Vec<SolvedPose>,
     /// What it came to.
-    pub outcome: Outcome,
+    pub outcome: CallOutcome,
 }
 
 /// One plan step run.
@@ -185,8 +187,8 @@ impl Run<'_> {
             };
             let outcome = backend.perform(&call)?;
             let failed = match &outcome {
-                Outcome::Failed(f) => Some(Halt::Failed(f.clone())),
-                Outcome::Completed => None,
+                CallOutcome::Failed(f) => Some(Halt::Failed(f.clone())),
+                CallOutcome::Completed => None,
             };
             calls.push(CallTrace {
                 call,

@@ -6,7 +6,7 @@
 //!                                      │                                         │
 //!                                      └──────────── Call ──▶ Backend::perform ◀─┘
 //!                                                                 │
-//!                                                    Trace ◀── Outcome
+//!                                                Trace ◀── CallOutcome
 //! ```
 //!
 //! [`Backend`] is the one interface a world implements: reset to a compiled
@@ -23,7 +23,7 @@ pub mod execute;
 pub mod text;
 
 pub use backend::{
-    Arg, Backend, Call, Failure, Outcome, Pose, WorldError, Worlds, check_behaviours,
+    Arg, Backend, Call, CallOutcome, Failure, Pose, WorldError, Worlds, check_behaviours,
 };
 pub use execute::{
     CallTrace, Halt, Options, SolvedPose, StepTrace, Stop, Trace, execute, pose_for,

@@ -4,7 +4,7 @@
 //! (`value.shown(&domain)` is a [`std::fmt::Display`]). The commands and
 //! the learner's logs print these; nothing here prints.
 
-use crate::backend::{Arg, Call, Outcome};
+use crate::backend::{Arg, Call, CallOutcome};
 use crate::execute::Halt;
 use faber_ir::ir::{Domain, Term};
 use std::fmt;
@@ -27,7 +27,7 @@ pub trait Shown {
 }
 
 impl Shown for Call {}
-impl Shown for Outcome {}
+impl Shown for CallOutcome {}
 impl Shown for Halt {}
 
 /// A metre figure: four decimals.
@@ -53,11 +53,11 @@ impl fmt::Display for Named<'_, Call> {
     }
 }
 
-impl fmt::Display for Named<'_, Outcome> {
+impl fmt::Display for Named<'_, CallOutcome> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self.value {
-            Outcome::Completed => write!(f, "completed"),
-            Outcome::Failed(x) => write!(f, "failed: {x}"),
+            CallOutcome::Completed => write!(f, "completed"),
+            CallOutcome::Failed(x) => write!(f, "failed: {x}"),
         }
     }
 }

@@ -8,7 +8,7 @@ use faber_compiler::ir::{Domain, Scene, State, Term};
 use faber_plan::{Outcome as PlanOutcome, Step};
 use faber_solve::holds_at;
 use faber_world::{
-    Arg, Backend, Call, Failure, Halt, Options, Outcome, Trace, WorldError, execute,
+    Arg, Backend, Call, CallOutcome, Failure, Halt, Options, Trace, WorldError, execute,
 };
 
 /// A TEST DOUBLE, not a world: it observes a fixed state (the teacher's),
@@ -52,11 +52,13 @@ impl Backend for Recorder {
     fn observe(&mut self) -> Result<State, WorldError> {
         Ok(self.state.clone())
     }
-    fn perform(&mut self, call: &Call) -> Result<Outcome, WorldError> {
+    fn perform(&mut self, call: &Call) -> Result<CallOutcome, WorldError> {
         self.calls.push(call.clone());
         match &self.fail {
-            Some((b, f)) if b == self.domain.name(call.behaviour) => Ok(Outcome::Failed(f.clone())),
-            _ => Ok(Outcome::Completed),
+            Some((b, f)) if b == self.domain.name(call.behaviour) => {
+                Ok(CallOutcome::Failed(f.clone()))
+            }
+            _ => Ok(CallOutcome::Completed),
         }
     }
     fn behaviours(&self) -> Vec<String> {

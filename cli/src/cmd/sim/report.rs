@@ -9,7 +9,7 @@ use faber_compiler::ir::{Domain, Extent, Scene, State};
 use faber_driver::write_atomic;
 use faber_learn::scenario::Judgement;
 use faber_sim::perceive::{Class, Perceived};
-use faber_world::{CallTrace, Outcome, Shown, SolvedPose};
+use faber_world::{CallOutcome, CallTrace, Shown, SolvedPose};
 use serde_json::{Value, json};
 use std::path::Path;
 
@@ -283,8 +283,8 @@ impl TrialReport {
 fn call_json(d: &Domain, c: &CallTrace) -> Value {
     let poses: Vec<Value> = c.poses.iter().map(|p| pose_json(d, p)).collect();
     let (outcome, reason) = match &c.outcome {
-        Outcome::Completed => ("completed", None),
-        Outcome::Failed(f) => ("failed", Some(f.to_string())),
+        CallOutcome::Completed => ("completed", None),
+        CallOutcome::Failed(f) => ("failed", Some(f.to_string())),
     };
     json!({
         "call": c.call.shown(d).to_string(),

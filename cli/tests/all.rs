@@ -1,0 +1,14 @@
+//! Every integration test of this crate in one binary: each file of
+//! `tests/` is a module here, so the crate links one test binary
+//! instead of 9 (CI time; see `.ci/run`).
+
+mod cli;
+mod common;
+mod deep_input;
+mod draw_geometry;
+mod eval;
+mod learn;
+mod plan_then_validate;
+mod sim;
+mod snapshots;
+mod validate_adl;

@@ -1,0 +1,10 @@
+//! Every integration test of this crate in one binary: each file of
+//! `tests/` is a module here, so the crate links one test binary
+//! instead of 6 (CI time; see `.ci/run`).
+
+mod choose;
+mod ebl;
+mod places;
+mod resume;
+mod steps;
+mod version_space;

@@ -1,0 +1,10 @@
+//! Every integration test of this crate in one binary: each file of
+//! `tests/` is a module here, so the crate links one test binary
+//! instead of 6 (CI time; see `.ci/run`).
+
+mod codes;
+mod engine;
+mod issue_index_past_eight_keys;
+mod listing_and_bags;
+mod sorts;
+mod swi_diff;
