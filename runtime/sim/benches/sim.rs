@@ -26,7 +26,7 @@ fn trial(d: &Domain, seed: u64, options: Options) -> (u64, f64, bool, f64) {
     let (trace, sim) = trial_with(d, d.scenes[0].clone(), "hook_n3", seed, options);
     let wall = t0.elapsed().as_secs_f64();
     let out = cube_out(&sim, d).0;
-    let stepping = sim.world().map_or(0.0, |w| w.stepping.as_secs_f64());
+    let stepping = sim.world().map_or(0.0, |w| w.steps_taken().1.as_secs_f64());
     (sim.steps(), wall, trace.stop.is_none() && out, stepping)
 }
 
@@ -58,26 +58,14 @@ fn bare(
 ) -> f64 {
     let mut w = World::build(d, scene, Some(urdf)).expect("world");
     if sleep {
-        let handles: Vec<_> = w.bodies.iter().map(|b| b.body).collect();
-        for h in handles {
-            if let Some(rb) = w.physics.bodies.get_mut(h)
-                && rb.is_dynamic()
-            {
-                let a = rb.activation_mut();
-                a.normalized_linear_threshold =
-                    rapier3d::prelude::RigidBodyActivation::default_normalized_linear_threshold();
-                a.angular_threshold =
-                    rapier3d::prelude::RigidBodyActivation::default_angular_threshold();
-            }
-        }
+        w.let_bodies_sleep();
     }
-    w.physics.integration_parameters.dt = dt as f32;
-    w.physics.integration_parameters.num_solver_iterations = iterations;
+    w.set_stepping(dt, iterations);
     let q = [0.0, -0.55, 0.0, 0.75, 0.0, 1.26, 0.0];
     w.teleport_arm(&q);
     let t0 = Instant::now();
     for _ in 0..steps {
-        w.physics.step();
+        w.step();
     }
     t0.elapsed().as_secs_f64()
 }
@@ -89,9 +77,8 @@ fn main() {
     let urdf = common::urdf();
     let iterations = faber_sim::world::World::build(&d, &scene, Some(&urdf))
         .expect("world")
-        .physics
-        .integration_parameters
-        .num_solver_iterations;
+        .stepping_with()
+        .1;
     // Warm up, then the best of five trials.
     let (best, completed) = best_of_five(&d, Options::default());
     let (steps, wall, _, stepping) = best;

@@ -76,7 +76,7 @@ impl World {
     }
 
     /// The arm's joint values now.
-    pub fn arm_q(&self) -> [f64; DOF] {
+    pub(crate) fn arm_q(&self) -> [f64; DOF] {
         let mut q = [0.0; DOF];
         if let Some(r) = &self.robot {
             for (v, h) in q.iter_mut().zip(&r.joints) {
@@ -90,28 +90,13 @@ impl World {
         q
     }
 
-    /// Each finger's closing (0 open, the stroke closed).
-    pub fn finger_q(&self) -> [f64; 2] {
-        let mut q = [0.0; 2];
-        if let Some(r) = &self.robot {
-            for (v, h) in q.iter_mut().zip(&r.fingers) {
-                if let Some((mb, id)) = self.physics.multibody_joints.get(*h)
-                    && let Some(link) = mb.link(id)
-                {
-                    *v = f64::from(link.joint().coords()[0]);
-                }
-            }
-        }
-        q
-    }
-
     /// The tool point's pose now (by the kinematics from the joint values).
-    pub fn tcp(&self) -> Option<Isometry3<f64>> {
+    pub(crate) fn tcp(&self) -> Option<Isometry3<f64>> {
         self.robot.as_ref().map(|r| r.chain.tcp(&self.arm_q()))
     }
 
     /// Sets the arm motors' targets.
-    pub fn set_arm_targets(&mut self, q: &[f64; DOF]) {
+    pub(crate) fn set_arm_targets(&mut self, q: &[f64; DOF]) {
         let Some(r) = &self.robot else { return };
         for (h, v) in r.joints.iter().zip(q) {
             if let Some((mb, id)) = self.physics.multibody_joints.get_mut(*h)
@@ -125,7 +110,7 @@ impl World {
     }
 
     /// Drives the fingers toward `closing` (0 open … the stroke closed).
-    pub fn set_fingers(&mut self, closing: f64) {
+    pub(crate) fn set_fingers(&mut self, closing: f64) {
         let Some(r) = &self.robot else { return };
         for h in r.fingers {
             if let Some((mb, id)) = self.physics.multibody_joints.get_mut(h)
@@ -177,7 +162,7 @@ impl World {
     }
 
     /// Whether colliders `a` and `b` touch now.
-    pub fn touching(&self, a: ColliderHandle, b: ColliderHandle) -> bool {
+    pub(crate) fn touching(&self, a: ColliderHandle, b: ColliderHandle) -> bool {
         self.physics
             .narrow_phase
             .contact_pair(a, b)
@@ -185,7 +170,7 @@ impl World {
     }
 
     /// The distance between colliders `a` and `b` (0 when they overlap).
-    pub fn gap(&self, a: ColliderHandle, b: ColliderHandle) -> f64 {
+    pub(crate) fn gap(&self, a: ColliderHandle, b: ColliderHandle) -> f64 {
         let (Some(ca), Some(cb)) = (self.physics.colliders.get(a), self.physics.colliders.get(b))
         else {
             return f64::INFINITY;
@@ -196,7 +181,7 @@ impl World {
 
     /// The first object the arm (its links other than the fingers) touches,
     /// other than `ignore` (the held tool): the link's name and the object.
-    pub fn arm_contact(
+    pub(crate) fn arm_contact(
         &self,
         ignore: Option<ColliderHandle>,
     ) -> Option<(String, faber_ir::ir::Symbol)> {
@@ -216,7 +201,7 @@ impl World {
 
     /// Plans the joint path through `waypoints` from the arm's pose now:
     /// every waypoint solved, or the first unreachable one is the failure.
-    pub fn plan_path(&self, waypoints: &[Target]) -> Result<Vec<[f64; DOF]>, Failure> {
+    pub(crate) fn plan_path(&self, waypoints: &[Target]) -> Result<Vec<[f64; DOF]>, Failure> {
         let r = self.robot_ref()?;
         let mut seed = self.arm_q();
         let mut from = r.chain.tcp(&seed);
@@ -257,7 +242,7 @@ impl World {
     /// solved from the arm's pose now, then the joints interpolated, each
     /// step at most [`JOINT_STEP`] (streamed like a Cartesian path's
     /// waypoints: at the tool point's speed of 0.25 m/s, 0.5 rad/s).
-    pub fn plan_joint(&self, target: &Target) -> Result<Vec<[f64; DOF]>, Failure> {
+    pub(crate) fn plan_joint(&self, target: &Target) -> Result<Vec<[f64; DOF]>, Failure> {
         let r = self.robot_ref()?;
         let from = self.arm_q();
         let to = r.chain.solve(target, &from).ok_or(Failure::Unreachable)?;
@@ -278,7 +263,7 @@ impl World {
     /// the tool point, about [`SPACING`] per waypoint), steps the physics,
     /// and waits for the tool point to settle. `during` is called after every
     /// step and may stop the motion with a failure.
-    pub fn follow(
+    pub(crate) fn follow(
         &mut self,
         path: &[[f64; DOF]],
         speed: f64,
@@ -332,7 +317,7 @@ impl World {
 
     /// Holds the arm at the end of `path` until the tool point is within
     /// `tolerance` of it in the table plane, or `seconds` have passed.
-    pub fn settle(&mut self, path: &[[f64; DOF]], tolerance: f64, seconds: f64) {
+    pub(crate) fn settle(&mut self, path: &[[f64; DOF]], tolerance: f64, seconds: f64) {
         let (Some(last), Some(r)) = (path.last(), self.robot.as_ref()) else {
             return;
         };
@@ -347,7 +332,7 @@ impl World {
     }
 
     /// Steps the physics for `seconds` with the motors holding.
-    pub fn wait(&mut self, seconds: f64) {
+    pub(crate) fn wait(&mut self, seconds: f64) {
         for _ in 0..(seconds / crate::world::DT).ceil() as usize {
             self.step();
         }

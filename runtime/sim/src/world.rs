@@ -49,66 +49,64 @@ pub enum Kind {
 #[derive(Debug, Clone)]
 pub struct PartBox {
     /// The part's object (`hook_n3_hook`).
-    pub object: Symbol,
+    pub(crate) object: Symbol,
     /// Its pose in the tool's frame.
-    pub local: Pose,
+    pub(crate) local: Pose,
     /// Its half sizes along its own x, y, z.
-    pub half: [f64; 3],
+    pub(crate) half: [f64; 3],
 }
 
 /// A placed object's body.
 #[derive(Debug, Clone)]
 pub struct Body {
     /// The object.
-    pub object: Symbol,
+    pub(crate) object: Symbol,
     /// Its placement's index in the scene.
-    pub placement: usize,
+    pub(crate) placement: usize,
     /// What it is.
-    pub kind: Kind,
+    pub(crate) kind: Kind,
     /// Its rigid body.
-    pub body: RigidBodyHandle,
+    pub(crate) body: RigidBodyHandle,
     /// Its first collider (a tool's handle).
-    pub collider: ColliderHandle,
+    pub(crate) collider: ColliderHandle,
     /// Its colliders, one per box of [`Body::boxes`].
-    pub colliders: Vec<ColliderHandle>,
+    pub(crate) colliders: Vec<ColliderHandle>,
     /// Its boxes in its own frame: the box itself, the tube's two walls,
     /// a tool's parts.
-    pub boxes: Vec<PartBox>,
-    /// The object's size at yaw 0 (a box's or a tube's; none for a tool).
-    pub size: Option<[f64; 3]>,
+    pub(crate) boxes: Vec<PartBox>,
 }
 
 /// The robot in the world.
 #[derive(Debug, Clone)]
 pub struct Robot {
     /// The arm's kinematics, its root where the scene stands it.
-    pub chain: Chain,
+    pub(crate) chain: Chain,
     /// The multibody joint handle of each arm joint, root first.
-    pub joints: [MultibodyJointHandle; DOF],
+    pub(crate) joints: [MultibodyJointHandle; DOF],
     /// The two fingers' joints (left, right).
-    pub fingers: [MultibodyJointHandle; 2],
+    pub(crate) fingers: [MultibodyJointHandle; 2],
     /// The finger bodies' colliders (left, right).
-    pub finger_colliders: [ColliderHandle; 2],
+    pub(crate) finger_colliders: [ColliderHandle; 2],
     /// The hand's body.
-    pub hand: RigidBodyHandle,
+    pub(crate) hand: RigidBodyHandle,
     /// Every collider of the robot.
-    pub colliders: Vec<(String, ColliderHandle)>,
+    pub(crate) colliders: Vec<(String, ColliderHandle)>,
     /// Each finger's stroke limit (metres).
-    pub finger_stroke: f64,
+    pub(crate) finger_stroke: f64,
 }
 
 /// The world: physics and what is where in it.
 pub struct World {
     /// rapier's world.
-    pub physics: PhysicsWorld,
+    pub(crate) physics: PhysicsWorld,
     /// The placed objects, in scene order.
-    pub bodies: Vec<Body>,
+    pub(crate) bodies: Vec<Body>,
     /// The robot, when the scene has one.
-    pub robot: Option<Robot>,
+    pub(crate) robot: Option<Robot>,
     /// Physics steps taken.
-    pub steps: u64,
+    pub(crate) steps: u64,
     /// Wall time spent inside rapier's steps (for the overhead figure).
-    pub stepping: std::time::Duration,
+    pub(crate) stepping: std::time::Duration,
 }
 
 /// Why a world cannot be built.
@@ -246,7 +244,6 @@ impl World {
                 collider,
                 colliders,
                 boxes: bx,
-                size: p.size,
             });
         }
         let robot = match (&scene.robot, urdf) {
@@ -290,6 +287,42 @@ impl World {
         let t0 = std::time::Instant::now();
         self.physics.step();
         self.stepping += t0.elapsed();
+    }
+
+    /// The step's length (seconds) and the solver's iterations per step.
+    pub fn stepping_with(&self) -> (f64, usize) {
+        let p = &self.physics.integration_parameters;
+        (f64::from(p.dt), p.num_solver_iterations)
+    }
+
+    /// Steps of `dt` seconds with `iterations` solver iterations from now
+    /// on (the sim bench compares settings).
+    pub fn set_stepping(&mut self, dt: f64, iterations: usize) {
+        let p = &mut self.physics.integration_parameters;
+        p.dt = dt as f32;
+        p.num_solver_iterations = iterations;
+    }
+
+    /// Lets the dynamic bodies fall asleep at rest, at rapier's default
+    /// thresholds (faber keeps them awake: see the README; the sim bench
+    /// measures what sleeping would save).
+    pub fn let_bodies_sleep(&mut self) {
+        for b in &self.bodies {
+            if let Some(rb) = self.physics.bodies.get_mut(b.body)
+                && rb.is_dynamic()
+            {
+                let a = rb.activation_mut();
+                a.normalized_linear_threshold =
+                    rapier3d::prelude::RigidBodyActivation::default_normalized_linear_threshold();
+                a.angular_threshold =
+                    rapier3d::prelude::RigidBodyActivation::default_angular_threshold();
+            }
+        }
+    }
+
+    /// Physics steps taken, and the wall time spent inside them.
+    pub fn steps_taken(&self) -> (u64, std::time::Duration) {
+        (self.steps, self.stepping)
     }
 }
 
