@@ -76,7 +76,7 @@ pub fn serve(
             stdlib::Stdlib::materialise(Some(dir))?
         }
     };
-    let world = world::World::new(stdlib);
+    let world = world::Workspace::new(stdlib);
     server::Server::new(conn, world, options, log).run()
 }
 

@@ -2,7 +2,7 @@
 //! workspace and into the stdlib), rename (refusing clashes and the
 //! read-only stdlib), the outline and workspace symbols.
 
-use crate::world::{Snapshot, World};
+use crate::world::{Snapshot, Workspace};
 use faber_compiler::ast::{self, Item};
 use faber_compiler::ide::Key;
 use lsp_types as lsp;
@@ -103,7 +103,7 @@ fn renamed(key: &Key, name: &str) -> Key {
 /// Renames `key` to `new` in every snapshot; an error message when the
 /// rename is refused.
 pub fn rename(
-    world: &World,
+    world: &Workspace,
     snaps: &[&Snapshot],
     key: &Key,
     new: &str,

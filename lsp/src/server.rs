@@ -4,7 +4,7 @@
 //! error response and a log line, never the end of the server.
 
 use crate::transport::BAD_MESSAGE;
-use crate::world::{Doc, Snapshot, World};
+use crate::world::{Doc, Snapshot, Workspace};
 use crate::{Options, complete, diagnostics, format, hover, nav, semantic};
 use crossbeam_channel::RecvTimeoutError;
 use lsp_server::{Connection, ErrorCode, Message, Notification, Request, Response};
@@ -23,7 +23,7 @@ const MAX_HOLD: Duration = Duration::from_millis(300);
 pub struct Server<'a> {
     conn: Connection,
     log: &'a mut dyn FnMut(&str),
-    world: World,
+    world: Workspace,
     snapshots: HashMap<lsp::Url, Rc<Snapshot>>,
     /// Each open document's parses, for reparsing only what changed.
     parses: HashMap<lsp::Url, faber_compiler::ide::ParseCache>,
@@ -97,7 +97,7 @@ impl<'a> Server<'a> {
     /// A server on a connection that has not been initialised yet.
     pub fn new(
         conn: Connection,
-        world: World,
+        world: Workspace,
         options: &Options,
         log: &'a mut dyn FnMut(&str),
     ) -> Server<'a> {

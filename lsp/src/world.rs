@@ -22,7 +22,7 @@ pub struct Doc {
 
 /// Documents, folders and the stdlib.
 #[derive(Debug)]
-pub struct World {
+pub struct Workspace {
     /// Open documents by URI.
     pub docs: HashMap<Url, Doc>,
     /// The workspace folders (for references, rename and workspace symbols).
@@ -60,10 +60,10 @@ impl Loader for Overlay<'_> {
     }
 }
 
-impl World {
+impl Workspace {
     /// A world with no documents.
-    pub fn new(stdlib: Stdlib) -> World {
-        World {
+    pub fn new(stdlib: Stdlib) -> Workspace {
+        Workspace {
             docs: HashMap::new(),
             folders: vec![],
             stdlib,

@@ -13,7 +13,7 @@ mod common;
 use common::{cube_out, trial_with};
 use faber_compiler::ir::{Domain, Scene};
 use faber_sim::sim::Options;
-use faber_sim::world::{DT, World};
+use faber_sim::world::{DT, SimScene};
 use std::time::Instant;
 
 /// One trial as the learner runs it ([`common::trial_with`]: the plan
@@ -56,7 +56,7 @@ fn bare(
     steps: u64,
     (dt, iterations, sleep): (f64, usize, bool),
 ) -> f64 {
-    let mut w = World::build(d, scene, Some(urdf)).expect("world");
+    let mut w = SimScene::build(d, scene, Some(urdf)).expect("world");
     if sleep {
         w.let_bodies_sleep();
     }
@@ -75,7 +75,7 @@ fn main() {
     let d = faber_tests::compile_shipped("domains/tube_pull/expected/final.fab");
     let scene = d.scenes[0].clone();
     let urdf = common::urdf();
-    let iterations = faber_sim::world::World::build(&d, &scene, Some(&urdf))
+    let iterations = faber_sim::world::SimScene::build(&d, &scene, Some(&urdf))
         .expect("world")
         .stepping_with()
         .1;

@@ -14,7 +14,7 @@
 //! [`GRIP_FORCE`]).
 
 use crate::kin::{DOF, Target};
-use crate::world::{Robot, World};
+use crate::world::{Robot, SimScene};
 use faber_world::Failure;
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion, Vector3};
 use rapier3d::prelude::*;
@@ -68,7 +68,7 @@ pub fn pose(i: &Isometry3<f64>) -> Pose {
     )
 }
 
-impl World {
+impl SimScene {
     fn robot_ref(&self) -> Result<&Robot, Failure> {
         self.robot
             .as_ref()
@@ -267,7 +267,7 @@ impl World {
         &mut self,
         path: &[[f64; DOF]],
         speed: f64,
-        during: &mut dyn FnMut(&World) -> Option<Failure>,
+        during: &mut dyn FnMut(&SimScene) -> Option<Failure>,
     ) -> Result<(), Failure> {
         let Some(&last) = path.last() else {
             return Ok(());

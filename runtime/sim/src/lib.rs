@@ -6,7 +6,7 @@
 //! run's media), and [`perceive`] (the paper's algorithm 4 on a camera
 //! image). The modules stay public for the tests and the benches that
 //! measure their parts (the camera model and renderer, the arm's
-//! kinematics, a bare [`world::World`] to time rapier's steps); the
+//! kinematics, a bare [`world::SimScene`] to time rapier's steps); the
 //! world's bodies and the arm's motions are the crate's own (`arm` is
 //! private, and the world's fields are `pub(crate)`).
 //!

@@ -1,5 +1,5 @@
 //! The simulated backend: [`Sim`] implements [`faber_world::Backend`] on a
-//! [`World`], with the behaviours of `std::gripper` and `tube_pull`.
+//! [`SimScene`], with the behaviours of `std::gripper` and `tube_pull`.
 //!
 //! The behaviours, each a joint trajectory run by the motors in the physics
 //! (nothing is scripted to succeed: contacts decide what moves):
@@ -21,7 +21,7 @@
 
 use crate::arm::{down_at, iso, pose};
 use crate::camera::Rng;
-use crate::world::{BuildError, Kind, World};
+use crate::world::{BuildError, Kind, SimScene};
 use faber_ir::ir::{Domain, Extent, Scene, State, Symbol};
 use faber_world::{Arg, Backend, Call, CallOutcome, Failure, Pose as Target, WorldError};
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
@@ -106,7 +106,7 @@ pub struct Sim {
     domain: Domain,
     urdf: Option<String>,
     options: Options,
-    world: Option<World>,
+    world: Option<SimScene>,
     scene: Option<Scene>,
     held: Option<Held>,
     rng: Rng,
@@ -134,7 +134,7 @@ impl Sim {
     }
 
     /// The world, once reset.
-    pub fn world(&self) -> Option<&World> {
+    pub fn world(&self) -> Option<&SimScene> {
         self.world.as_ref()
     }
 
@@ -265,7 +265,7 @@ impl Sim {
     }
 
     /// The world and the domain, apart, and the held tool's collider.
-    fn parts(&mut self) -> Result<(&mut World, &Domain, Option<ColliderHandle>), Failure> {
+    fn parts(&mut self) -> Result<(&mut SimScene, &Domain, Option<ColliderHandle>), Failure> {
         let held = self.held.as_ref().map(|h| h.collider);
         let w = self
             .world
@@ -430,7 +430,7 @@ impl Sim {
             .flat_map(|b| b.colliders.iter().copied())
             .collect();
         let parts = body.colliders.clone();
-        w.follow(&path, SLOW, &mut |w: &World| {
+        w.follow(&path, SLOW, &mut |w: &SimScene| {
             arm_free(d, held_c)(w).or_else(|| {
                 tube.iter()
                     .any(|t| parts.iter().any(|p| w.gap(*p, *t) < 5e-4))
@@ -511,8 +511,8 @@ impl Sim {
 fn arm_free<'a>(
     domain: &'a Domain,
     held: Option<ColliderHandle>,
-) -> impl FnMut(&World) -> Option<Failure> + 'a {
-    move |w: &World| {
+) -> impl FnMut(&SimScene) -> Option<Failure> + 'a {
+    move |w: &SimScene| {
         w.arm_contact(held).map(|(link, o)| Failure::Collision {
             with: format!("{} (the arm's {link})", domain.name(o)),
         })
@@ -520,7 +520,7 @@ fn arm_free<'a>(
 }
 
 /// Each object's extent at its body's pose.
-pub fn true_extents(w: &World, name: Symbol) -> State {
+pub fn true_extents(w: &SimScene, name: Symbol) -> State {
     let mut extents: Vec<(Symbol, Extent)> = vec![];
     for b in &w.bodies {
         let at = iso(w.physics.bodies[b.body].position());
@@ -575,12 +575,13 @@ impl Backend for Sim {
             c.noise = Some(n);
         }
         let scene = &scene;
-        let mut world = World::build(&self.domain, scene, self.urdf.as_deref()).map_err(|e| {
-            WorldError::Backend(match e {
-                BuildError::Robot(m) => format!("robot: {m}"),
-                BuildError::Placement(m) => m,
-            })
-        })?;
+        let mut world =
+            SimScene::build(&self.domain, scene, self.urdf.as_deref()).map_err(|e| {
+                WorldError::Backend(match e {
+                    BuildError::Robot(m) => format!("robot: {m}"),
+                    BuildError::Placement(m) => m,
+                })
+            })?;
         if let Some(n) = self.options.solver_iterations {
             world.physics.integration_parameters.num_solver_iterations = n.max(1);
         }

@@ -95,8 +95,10 @@ pub struct Robot {
     pub(crate) finger_stroke: f64,
 }
 
-/// The world: physics and what is where in it.
-pub struct World {
+/// A scene built in the simulator: rapier's world, the placed bodies and
+/// the robot (`faber_world` is the interface; `SimWorlds` the worlds of a
+/// learning run's media).
+pub struct SimScene {
     /// rapier's world.
     pub(crate) physics: PhysicsWorld,
     /// The placed objects, in scene order.
@@ -183,10 +185,14 @@ fn cuboid(half: [f64; 3]) -> SharedShape {
     SharedShape::cuboid(half[0] as f32, half[1] as f32, half[2] as f32)
 }
 
-impl World {
+impl SimScene {
     /// Builds `scene`'s world; `urdf` is the text of the scene's robot file
     /// (read by the caller), required when the scene names a robot.
-    pub fn build(domain: &Domain, scene: &Scene, urdf: Option<&str>) -> Result<World, BuildError> {
+    pub fn build(
+        domain: &Domain,
+        scene: &Scene,
+        urdf: Option<&str>,
+    ) -> Result<SimScene, BuildError> {
         let mut physics = PhysicsWorld {
             gravity: Vec3::new(0.0, 0.0, -9.81),
             ..PhysicsWorld::default()
@@ -256,7 +262,7 @@ impl World {
             }
             (None, _) => None,
         };
-        let mut w = World {
+        let mut w = SimScene {
             physics,
             bodies,
             robot,
