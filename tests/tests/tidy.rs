@@ -8,7 +8,9 @@
 //!   (ARCHITECTURE.md states them): only the CLI depends on `clap` or
 //!   `ariadne`; the library crates below it (`ir/`, `compiler/`,
 //!   `runtime/*`) use no `std::fs` outside their tests, benches and
-//!   examples; they and the driver print nothing (only the CLI prints);
+//!   examples; they, the driver and the language server's library print
+//!   nothing (only the CLI and the `faber-lsp` binary print); the
+//!   simulator's dependency tree holds no compiler, planner or pest;
 //!   `faber-ir` depends on no parser; no `include_str!` or
 //!   `include_bytes!` reaches outside its crate's folder.
 //!

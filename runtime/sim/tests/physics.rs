@@ -157,6 +157,12 @@ fn the_same_seed_gives_the_same_trajectory_and_perceived_state() {
     let a = run(21);
     let b = run(21);
     assert_eq!(a.0, b.0, "same digest");
+    // Seed 21's trajectory, committed: a change to the physics, the arm or
+    // the behaviours that moves any body shows here, and so does a rapier
+    // that steps otherwise. Pinned on x86_64 with this workspace's pinned
+    // rapier; rapier's `enhanced-determinism` is not enabled, so another
+    // architecture may step otherwise (the README says so).
+    assert_eq!(a.0, 0x19df_c91e_8ff8_1d37, "seed 21's committed digest");
     assert_eq!(a.1, b.1, "same perceived state");
     let c = run(22);
     assert_ne!(
