@@ -146,8 +146,11 @@ fn only_the_simulator_depends_on_the_physics() {
     let wrong: Vec<String> = manifests()
         .into_iter()
         .filter(|(dir, _)| *dir != sim)
-        // The CLI and the benches run the simulator; nothing below them may.
-        .filter(|(dir, _)| !dir.ends_with("cli") && !dir.ends_with("bench"))
+        // The CLI, the benches and the simulator's own tests run it;
+        // nothing below them may.
+        .filter(|(dir, _)| {
+            !dir.ends_with("cli") && !dir.ends_with("bench") && !dir.ends_with("sim-tests")
+        })
         .flat_map(|(dir, text)| {
             dependencies(&text)
                 .into_iter()

@@ -3,7 +3,7 @@
 //! against the solids (of the objects named right), how many are found and
 //! named right, render and perception time, and every view's objects not
 //! found or not named right.
-//! `cargo bench -p faber-sim --bench perception`; the environment
+//! `cargo bench -p faber-sim-tests --bench perception`; the environment
 //! variables `PERCEPTION_VIEWS` (default 100) and `PERCEPTION_SEED` (the
 //! first view's noise seed, default 1000) choose other views.
 

@@ -4,7 +4,7 @@
 //! no faber layer: no IK, no contact checks, no streaming), and the effect
 //! of the step size and the solver's iterations (bare, and in whole trials).
 //!
-//! `cargo bench -p faber-sim --bench sim` (release, one core). Prints a
+//! `cargo bench -p faber-sim-tests --bench sim` (release, one core). Prints a
 //! table; `--json` prints one JSON object.
 
 #[path = "../tests/common/mod.rs"]
