@@ -3,7 +3,10 @@
 //! and repeats its trajectory for a seed; what perception prints passes
 //! `faber check` after a `use` of the domain, and a perceived scene runs in
 //! `faber sim`, writing its before and after views. Each simulated trial
-//! takes 1–3 s in the dev profile, so there are three.
+//! takes 1–3 s in the dev profile, so there are few. A trial succeeds
+//! when the problem's goal holds: with two cubes in the tube and a goal
+//! that names the second, pulling the second out succeeds and pulling only
+//! the first out fails.
 
 use crate::common::{faber, json, temp, text};
 use faber_tests::workspace_root;
@@ -35,12 +38,17 @@ fn a_trial_repeats_for_a_seed_and_the_final_hypothesis_pulls_the_cube_out() {
         .collect();
     assert_eq!(calls.len(), 3, "grasp, place_tool, pull_back: {calls:?}");
     assert_eq!(
-        ja["cube_out"],
+        ja["goal"]["seen"]["achieved"],
         Value::Bool(true),
-        "the cube stayed in the tube: stop {}, cube {}, tube {}",
+        "the goal is not seen to hold: stop {}, goal {}",
         ja["stop"],
-        ja["cube"],
-        ja["tube"]
+        ja["goal"]
+    );
+    assert_eq!(
+        ja["goal"]["true"]["achieved"],
+        Value::Bool(true),
+        "{}",
+        ja["goal"]
     );
     assert_eq!(a.status.code(), Some(0), "{}", text(&a.stderr));
 }
@@ -120,6 +128,93 @@ fn perception_prints_a_state_and_a_scene_that_check_and_the_scene_runs() {
     let _ = std::fs::remove_dir_all(&dir);
     assert_eq!(j["scene"], "perceived_scene");
     assert!(j["stop"].is_null(), "{}", j["stop"]);
-    assert_eq!(j["cube_out"], Value::Bool(true), "{j}");
+    assert_eq!(j["goal"]["seen"]["achieved"], Value::Bool(true), "{j}");
     assert_eq!(sizes, vec![Some((640, 480)); 2]);
+}
+
+/// The extent of `object` in a sim report's `extents`, from `which`
+/// (`perceived` or `true`).
+fn extent(report: &Value, object: &str, which: &str) -> [f64; 4] {
+    let row = report["extents"]
+        .as_array()
+        .into_iter()
+        .flatten()
+        .find(|r| r["object"] == object)
+        .unwrap_or_else(|| panic!("no row for {object}: {report}"));
+    let e = &row[which];
+    ["xmin", "ymin", "xmax", "ymax"].map(|k| e[k].as_f64().unwrap_or(f64::NAN))
+}
+
+#[test]
+fn the_goal_names_the_second_cube_and_only_its_coming_out_succeeds() {
+    let dir = temp("two_cubes");
+    let file = dir.join("two_cubes.fab");
+    // Two cubes in the tube; the goal names the one in the right back,
+    // which the compiler finds from the `where` conditions.
+    with_domain(
+        &file,
+        "object cube_a: cube;\n\n\
+         scene two_cubes = tube_world with {\n    \
+             cube_a at (-0.05, 0.725, 0.025) size (0.05, 0.05, 0.05) mass 0.1 friction 0.5;\n}\n\n\
+         problem second_out in two_cubes {\n    \
+             init: hand_empty, on_table(hook_n3), on_table(hook_n4);\n    \
+             goal: out_of_tube(C, tube) where C: cube, in_tube(C, tube), in_tube_side(C, tube, right);\n}\n",
+    );
+    let path = file.display().to_string();
+    let checked = faber(&["check", &path]);
+    assert_eq!(checked.status.code(), Some(0), "{}", text(&checked.stderr));
+    let run = |tool: &str, pose: &str| {
+        let out = faber(&[
+            "sim",
+            &path,
+            "--problem",
+            "second_out",
+            "--tool",
+            tool,
+            "--pose",
+            pose,
+            "--json",
+        ]);
+        (out.status.code(), json(&out))
+    };
+    // The right hook behind the right cube (the goal's): it comes out.
+    let (code, right) = run("hook_n3", "0.015,0.562,0");
+    let literal = &right["goal"]["true"]["literals"][0]["literal"];
+    assert_eq!(literal, "out_of_tube(cube, tube)", "{}", right["goal"]);
+    assert_eq!(
+        right["goal"]["true"]["achieved"],
+        Value::Bool(true),
+        "{right}"
+    );
+    assert_eq!(
+        right["goal"]["seen"]["achieved"],
+        Value::Bool(true),
+        "{right}"
+    );
+    assert_eq!(code, Some(0), "{right}");
+    // The left hook behind the left cube: that one comes out, the goal's
+    // stays in, and the trial fails.
+    let (code, left) = run("hook_n4", "-0.015,0.562,0");
+    let tube = extent(&left, "tube", "true");
+    let first = extent(&left, "cube_a", "true");
+    let second = extent(&left, "cube", "true");
+    assert!(
+        first[3] <= tube[1],
+        "cube_a is out of the tube: {first:?} {tube:?}"
+    );
+    assert!(
+        second[3] > tube[1],
+        "the goal's cube stayed in: {second:?} {tube:?}"
+    );
+    assert_eq!(
+        left["goal"]["true"]["achieved"],
+        Value::Bool(false),
+        "{left}"
+    );
+    assert_eq!(
+        left["goal"]["seen"]["achieved"],
+        Value::Bool(false),
+        "{left}"
+    );
+    assert_eq!(code, Some(1), "{left}");
 }

@@ -78,13 +78,13 @@ fn the_shipped_domain_has_no_diagnostics_and_each_kind_of_error_shows_at_its_ran
         ),
         (
             "arity",
+            "add: out_of_tube(b, c);",
             "add: out_of_tube(b);",
-            "add: out_of_tube(b, h);",
             "E0304",
-            "out_of_tube(b, h)",
+            "out_of_tube(b)",
             0,
             0,
-            17,
+            14,
         ),
         (
             "unknown predicate",
@@ -195,8 +195,8 @@ fn hover_shows_kinds_sorts_docs_parts_and_explanations() {
     assert!(h.contains("std::gripper"), "{h}");
     // A spatial predicate shows its constraints.
     let with_spatial = text.replacen(
-        "goal: out_of_tube(cube);",
-        "goal: out_of_tube(cube), in_tube_side(cube, tube, left);",
+        "goal: out_of_tube(cube, tube);",
+        "goal: out_of_tube(cube, tube), in_tube_side(cube, tube, left);",
         1,
     );
     c.change(&u, 1, &with_spatial);
@@ -326,7 +326,7 @@ fn references_span_files_and_rename_edits_them_or_refuses() {
     let mut c = Client::start(&root);
     c.open(&u, &text);
     c.diagnostics(&u, Some(0));
-    let at = pos_of(&text, "fluent out_of_tube", 0, 8);
+    let at = pos_of(&text, "spatial out_of_tube", 0, 8);
     let refs = c.request(
         "textDocument/references",
         json!({"textDocument": {"uri": u}, "position": at, "context": {"includeDeclaration": true}}),
@@ -340,7 +340,7 @@ fn references_span_files_and_rename_edits_them_or_refuses() {
     got.sort();
     let line = |t: &str, n: &str| t[..t.find(n).expect("there")].matches('\n').count() as u64;
     let mut want = vec![
-        (u.clone(), line(&text, "fluent out_of_tube")),
+        (u.clone(), line(&text, "spatial out_of_tube")),
         (u.clone(), line(&text, "add: out_of_tube")),
         (u.clone(), line(&text, "goal: out_of_tube")),
         (nu.clone(), line(&near_text, "goal: out_of_tube")),
@@ -373,10 +373,10 @@ fn references_span_files_and_rename_edits_them_or_refuses() {
     // Refusals: a clash with a predicate of the same arity, a clash of
     // sorts, a name used in the read-only stdlib, an invalid name.
     for (needle, delta, new, why) in [
-        ("fluent out_of_tube", 8, "on_table", "exists already"),
+        ("spatial out_of_tube", 8, "in_tube", "exists already"),
         ("sort cube", 5, "table", "exists already"),
         ("in_gripper(t), gripping", 1, "held", "read-only stdlib"),
-        ("fluent out_of_tube", 8, "Out", "not a valid name"),
+        ("spatial out_of_tube", 8, "Out", "not a valid name"),
     ] {
         let r = c.request_raw(
             "textDocument/rename",
@@ -407,8 +407,8 @@ fn completion_offers_what_fits_the_argument() {
     let text = std::fs::read_to_string(&file).expect("copy");
     let u = uri(&file);
     let half = text.replacen(
-        "goal: out_of_tube(cube);",
-        "goal: out_of_tube(cube), in_tube_end(cube, tube, );",
+        "goal: out_of_tube(cube, tube);",
+        "goal: out_of_tube(cube, tube), in_tube_end(cube, tube, );",
         1,
     );
     let mut c = Client::start(&root);
@@ -443,7 +443,7 @@ fn completion_offers_what_fits_the_argument() {
     // At the start of a goal: predicates as snippets with their sorts.
     let r = c.request(
         "textDocument/completion",
-        tdp(&u, pos_of(&half, "out_of_tube(cube), in", 0, 19)),
+        tdp(&u, pos_of(&half, "out_of_tube(cube, tube), in", 0, 25)),
     );
     let item = r
         .as_array()
@@ -483,8 +483,8 @@ fn formatting_gives_exactly_the_canonical_text() {
         .replacen("object bench: table;", "object   bench :table ;", 1)
         .replacen("sort cube <: object;", "sort cube<:object;", 1)
         .replacen(
-            "    goal: out_of_tube(cube);",
-            "  goal:out_of_tube( cube );",
+            "    goal: out_of_tube(cube, tube);",
+            "  goal:out_of_tube( cube,tube );",
             1,
         );
     let mut c = Client::start(&root);

@@ -4,15 +4,16 @@
 //! argument solved with the concept's hypothesis; or, with `--pose`, the
 //! behaviours `grasp`, `place_tool` and `pull_back` run directly at that
 //! pose. The report: each step and behaviour call with its outcome, each
-//! solved pose with the literals kept and dropped, whether the cube ended
-//! out of the tube (the scenario's success test, read from the true final
-//! state only), the perceived and
+//! solved pose with the literals kept and dropped, whether the problem's
+//! goal holds (the scenario's success test: on the perceived final state,
+//! which decides, and on the true one beside it), the perceived and
 //! true extents after the trial with their error, the trajectory digest,
 //! the simulated time and the wall time.
 //!
 //! Progress goes to standard error, a line per behaviour as the physics
-//! runs. Exit codes: 0 the trial ran and the cube is out, 1 a finding (a
-//! behaviour failed, no pose, no plan, the cube stayed in, or errors in the
+//! runs. Exit codes: 0 the trial ran and its goal holds as seen, 1 a
+//! finding (a behaviour failed, no pose, no plan, the goal not reached, or
+//! errors in the
 //! input), 2 a usage problem.
 
 mod report;
@@ -155,7 +156,11 @@ fn trial(args: &Args) -> Result<Exit, Exit> {
         seed: args.seed,
         steps: done.steps,
         stop: done.stop,
-        verdict: truth.as_ref().and_then(|t| scenario.judge(t)),
+        seen: judged(
+            &scenario,
+            after.as_ref().map(|(_, p)| &p.state).or(truth.as_ref()),
+        ),
+        truth: judged(&scenario, truth.as_ref()),
         rows: report::compare(d, truth.as_ref(), after.as_ref().map(|(_, p)| &p.state)),
         digest: sim.digest(),
         physics_steps: sim.steps(),
@@ -168,8 +173,17 @@ fn trial(args: &Args) -> Result<Exit, Exit> {
     } else {
         report.print(d);
     }
-    let ok = report.stop.is_none() && report.verdict.is_none_or(|o| o.out);
+    let ok = report.stop.is_none() && report.achieved();
     Ok(if ok { Exit::Ok } else { Exit::Finding })
+}
+
+/// The problem's goal judged on `state` (none: the world shows no state).
+fn judged(
+    scenario: &Scenario,
+    state: Option<&State>,
+) -> Result<faber_learn::scenario::Judgement, String> {
+    let state = state.ok_or_else(|| "the world shows no state".to_string())?;
+    scenario.judge(state).map_err(|e| e.to_string())
 }
 
 /// The simulator with a progress line on standard error per behaviour.

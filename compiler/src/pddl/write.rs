@@ -10,7 +10,9 @@
 //! `exists` (typed by the first atom position they take, as the planner
 //! types them), and a head that repeats a variable or names a constant gets
 //! fresh variables and equalities. What PDDL cannot say is an error naming
-//! the item: spatial predicates in an action, goal or rule, a rule body with
+//! the item: spatial predicates in an action, goal or rule (unless an action
+//! adds or deletes it: then the planner reads it as a fluent, and so does
+//! PDDL), a rule body with
 //! a built-in (arithmetic, lists), a sort with two parents. Behaviours, and
 //! spatial or rule-defined predicates no action or goal uses, are left out
 //! (they have no STRIPS meaning; the plans are the same).
@@ -30,6 +32,21 @@ pub struct ExportError {
 
 fn err(message: String, span: Option<crate::span::Span>) -> ExportError {
     ExportError { message, span }
+}
+
+/// Whether an action adds or deletes `name/arity`: a spatial predicate
+/// that is an effect is planned as a fluent (its numeric meaning is the
+/// executive's, to judge what the camera sees), so PDDL writes it as a
+/// plain predicate.
+fn is_effect(d: &Domain, name: &str, arity: usize) -> bool {
+    let named = |t: &Term| match t {
+        Term::Atom(a) => arity == 0 && d.name(*a) == name,
+        Term::Compound(f, args) => args.len() == arity && d.name(*f) == name,
+        _ => false,
+    };
+    d.actions
+        .iter()
+        .any(|a| a.add.iter().chain(&a.del).any(named))
 }
 
 struct Writer<'a> {
@@ -101,7 +118,7 @@ impl Writer<'_> {
         };
         let def = self.d.pred(p);
         match def.kind {
-            PredKind::Spatial => Err(err(
+            PredKind::Spatial if !is_effect(self.d, name, n) => Err(err(
                 format!(
                     "{what} uses the spatial predicate `{name}`, which has no STRIPS PDDL form"
                 ),
@@ -586,7 +603,7 @@ pub fn write_domain(d: &Domain) -> Result<String, ExportError> {
         // Spatial predicates and rule-defined ones have no STRIPS form; they
         // are background knowledge here (an action or goal using one was
         // reported above).
-        if p.kind == PredKind::Spatial
+        if (p.kind == PredKind::Spatial && !is_effect(d, d.name(p.name), p.args.len()))
             || (p.kind != PredKind::Derived && has_rules(d, p.name, p.args.len()))
             || !used.contains(&(p.name, p.args.len()))
         {
@@ -756,7 +773,10 @@ pub fn write_problem(d: &Domain, p: &ir::Problem) -> Result<String, ExportError>
         if !used.contains(&(f, n)) || is_derived(d, f, n) {
             continue;
         }
-        if d.pred(pid).kind == PredKind::Spatial || !is_ground(&c.head) || seen.contains(&&c.head) {
+        if (d.pred(pid).kind == PredKind::Spatial && !is_effect(d, d.name(f), n))
+            || !is_ground(&c.head)
+            || seen.contains(&&c.head)
+        {
             continue;
         }
         seen.push(&c.head);

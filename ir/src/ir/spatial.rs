@@ -150,3 +150,78 @@ impl Constraint {
 pub fn holds(constraints: &[Constraint], params: &[Option<&Extent>]) -> bool {
     constraints.iter().all(|c| c.holds(params))
 }
+
+/// Why a ground atom cannot be judged on a primitive state.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Unjudged {
+    /// The atom is not a ground atom of a declared predicate.
+    NotAtom,
+    /// Its predicate has no numeric meaning (it is a fluent, derived or
+    /// structural predicate, or a spatial one without a definition).
+    NoMeaning {
+        /// The predicate's name.
+        pred: Symbol,
+        /// Its kind.
+        kind: PredKind,
+    },
+    /// The state has no extent for this argument.
+    NotSeen(Symbol),
+}
+
+impl Domain {
+    /// Whether the ground atom `atom` (`in_front(cube, tube)`) holds in
+    /// `state` by its predicate's numeric meaning (its `spatial`
+    /// definition, the case of a `match` chosen by the enumerated
+    /// argument). An error when the predicate has no such meaning or the
+    /// state does not show an object argument.
+    pub fn spatial_truth(&self, atom: &Term, state: &State) -> Result<bool, Unjudged> {
+        let (name, args): (Symbol, &[Term]) = match atom {
+            Term::Atom(a) => (*a, &[]),
+            Term::Compound(f, args) => (*f, args),
+            _ => return Err(Unjudged::NotAtom),
+        };
+        let id = self
+            .predicate(self.name(name), args.len())
+            .ok_or(Unjudged::NotAtom)?;
+        let p = self.pred(id);
+        let def = self
+            .spatial
+            .iter()
+            .find(|d| d.pred == id)
+            .filter(|_| p.kind == PredKind::Spatial)
+            .ok_or(Unjudged::NoMeaning {
+                pred: p.name,
+                kind: p.kind,
+            })?;
+        let mut extents: Vec<Option<&Extent>> = Vec::with_capacity(args.len());
+        for (a, sort) in args.iter().zip(&def.params) {
+            let Term::Atom(o) = a else {
+                return Err(Unjudged::NotAtom);
+            };
+            if self.sort(*sort).values.is_some() {
+                extents.push(None);
+                continue;
+            }
+            let e = state
+                .extents
+                .iter()
+                .find(|(s, _)| s == o)
+                .map(|(_, e)| e)
+                .ok_or(Unjudged::NotSeen(*o))?;
+            extents.push(Some(e));
+        }
+        let constraints = match &def.body {
+            SpatialBody::All(cs) => cs,
+            SpatialBody::Cases { param, cases } => {
+                let Some(Term::Atom(v)) = args.get(*param as usize) else {
+                    return Err(Unjudged::NotAtom);
+                };
+                match cases.iter().find(|(c, _)| c == v) {
+                    Some((_, cs)) => cs,
+                    None => return Ok(false),
+                }
+            }
+        };
+        Ok(holds(constraints, &extents))
+    }
+}

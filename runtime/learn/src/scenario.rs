@@ -15,18 +15,23 @@
 //!   placed in the scene) and how many a trial offers; a trial's scene
 //!   with only the offered tools on the table ([`Scenario::trial_scene`]),
 //!   and the domain a trial plans in with one tool ([`Scenario::trial_domain`]);
-//! - the **success test** of a trial ([`Scenario::judge`]): the target is
-//!   out of its container.
+//! - the **success test** of a trial ([`Scenario::judge`]): the problem's
+//!   goal holds in a state (the perceived one for the learner, the true one
+//!   beside it in `faber sim`), each goal literal by its predicate's
+//!   numeric meaning (its `spatial` definition). An existential goal
+//!   (`where C: cube, in_tube(C, tube)`) was bound by the compiler to the
+//!   object that meets it, so the target is the goal's object, not the
+//!   scene's first cube.
 //!
 //! The robot's file (the scene's URDF) is read by the caller (the driver
 //! reads files; this crate does no IO) and handed to the world.
 //!
-//! Simplified: the success test is the paper's, "the cube is out of the
-//! tube": the target's extent no longer overlaps its container's along y
-//! (the tube's channel runs along y in every scene faber ships).
+//! A goal literal is judged only by a spatial meaning: a goal of a fluent
+//! or derived predicate (which no camera sees) cannot be judged, and
+//! [`Scenario::judge`] says which literal and why.
 
 use crate::{LearnError, ebl};
-use faber_ir::ir::{Domain, Extent, LearnTask, Scene, Shape, State, Symbol, Term};
+use faber_ir::ir::{Domain, LearnTask, Literal, Scene, Shape, State, Symbol, Term, Unjudged};
 use faber_ir::roles::{Role, with_role};
 
 /// A place the target is put at: a `place_centre(P, X, Y)` fact.
@@ -98,16 +103,53 @@ impl std::fmt::Display for ScenarioError {
 
 impl std::error::Error for ScenarioError {}
 
-/// How a trial ended, judged from a state: whether the target is out of
-/// its container, with both extents.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// How a trial ended, judged from a state: whether the problem's goal
+/// holds, literal by literal.
+#[derive(Debug, Clone, PartialEq)]
 pub struct Judgement {
-    /// The target is out of its container.
-    pub out: bool,
-    /// The target's extent.
-    pub target: Extent,
-    /// The container's extent.
-    pub container: Extent,
+    /// Every goal literal holds.
+    pub achieved: bool,
+    /// Each goal literal and whether it holds.
+    pub literals: Vec<(Literal, bool)>,
+}
+
+/// Why a state cannot be judged.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Unjudgeable {
+    /// The scenario has no problem, hence no goal.
+    NoGoal,
+    /// A goal literal's predicate has no numeric meaning.
+    NoMeaning {
+        /// The literal, as written.
+        literal: String,
+        /// What its predicate is (`fluent`, `derived`, …).
+        kind: &'static str,
+    },
+    /// The state does not show an object a goal literal names.
+    NotSeen {
+        /// The literal.
+        literal: String,
+        /// The object.
+        object: String,
+    },
+}
+
+impl std::fmt::Display for Unjudgeable {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Unjudgeable::NoGoal => write!(f, "there is no problem, so no goal to judge by"),
+            Unjudgeable::NoMeaning { literal, kind } => write!(
+                f,
+                "the goal `{literal}` cannot be seen: its predicate is {kind}, with no numeric meaning (declare it `spatial` with a body to judge trials by it)"
+            ),
+            Unjudgeable::NotSeen { literal, object } => {
+                write!(
+                    f,
+                    "the goal `{literal}` cannot be judged: `{object}` is not seen"
+                )
+            }
+        }
+    }
 }
 
 /// A trial's setup and its success test (see the module's doc).
@@ -119,6 +161,7 @@ pub struct Scenario {
     task: Option<usize>,
     target: Option<Symbol>,
     container: Option<Symbol>,
+    goal: Vec<Literal>,
     places: Vec<Place>,
     pool: Vec<Symbol>,
     offer: usize,
@@ -188,7 +231,8 @@ impl Scenario {
     /// first; none when the domain has no problem and none is named), in
     /// scene `scene` (which the problem is then set to run in), else the
     /// problem's, else the domain's first. Its target is the scene's first
-    /// cube, its container the first tube, its places every
+    /// cube the goal names (else the scene's first cube), its container
+    /// the first tube, its places every
     /// `place_centre` fact, its tools the scene's.
     pub fn of_problem(
         mut domain: Domain,
@@ -217,11 +261,17 @@ impl Scenario {
             domain.problems[p].scene = Some(domain.scenes[index].name);
         }
         let sc = &domain.scenes[index];
-        let target = with_role(&domain, sc, Role::Cube).first().copied();
+        let goal = problem.map_or_else(Vec::new, |p| domain.problems[p].goal.clone());
+        let cubes = with_role(&domain, sc, Role::Cube);
+        let target = goal_objects(&goal)
+            .into_iter()
+            .find(|o| cubes.contains(o))
+            .or(cubes.first().copied());
         let pool = with_role(&domain, sc, Role::Tool);
         let places = places(&domain);
         Ok(Scenario {
             container: Self::container_of(&domain, sc),
+            goal,
             offer: pool.len(),
             pool,
             target,
@@ -307,6 +357,7 @@ impl Scenario {
         };
         Ok(Scenario {
             container: Self::container_of(&domain, sc),
+            goal: domain.problems[0].goal.clone(),
             target: Some(target),
             places: all,
             pool,
@@ -472,30 +523,125 @@ impl Scenario {
         })
     }
 
-    /// Whether `state` shows what a trial is judged by (the target and its
-    /// container, when there is one): an example is learned only from such
+    /// The problem's goal (ground: the compiler resolved its variables).
+    pub fn goal(&self) -> &[Literal] {
+        &self.goal
+    }
+
+    /// Whether `state` shows what a trial is judged by (the target and
+    /// every object the goal names): an example is learned only from such
     /// a state (perception can miss an object under noise).
     pub fn shows(&self, state: &State) -> bool {
-        let has = |o: Symbol| state.extents.iter().any(|(x, _)| *x == o);
-        self.target.is_some_and(has) && self.container.is_none_or(has)
+        let seen = self
+            .target
+            .is_some_and(|t| state.extents.iter().any(|(x, _)| *x == t));
+        seen && !matches!(self.judge(state), Err(Unjudgeable::NotSeen { .. }))
     }
 
     /// The success test of a trial in `state` (perceived, or the true
-    /// state for a report): the target is out of its container. None when
-    /// the scenario has no target or container, or `state` does not show
-    /// them.
-    pub fn judge(&self, state: &State) -> Option<Judgement> {
-        let get = |o: Symbol| state.extents.iter().find(|(s, _)| *s == o).map(|(_, e)| *e);
-        let (target, container) = (get(self.target?)?, get(self.container?)?);
-        Some(Judgement {
-            out: target.ymax <= container.ymin || target.ymin >= container.ymax,
-            target,
-            container,
+    /// state for a report): whether the problem's goal holds there, each
+    /// literal by its predicate's `spatial` meaning.
+    pub fn judge(&self, state: &State) -> Result<Judgement, Unjudgeable> {
+        if self.goal.is_empty() {
+            return Err(Unjudgeable::NoGoal);
+        }
+        let d = &self.domain;
+        let mut literals = Vec::with_capacity(self.goal.len());
+        for l in &self.goal {
+            let shown = || literal_text(d, l);
+            let holds = match d.spatial_truth(&l.atom, state) {
+                Ok(t) => t,
+                Err(Unjudged::NotSeen(o)) => {
+                    return Err(Unjudgeable::NotSeen {
+                        literal: shown(),
+                        object: d.name(o).to_string(),
+                    });
+                }
+                Err(Unjudged::NoMeaning { kind, .. }) => {
+                    return Err(Unjudgeable::NoMeaning {
+                        literal: shown(),
+                        kind: kind_name(kind),
+                    });
+                }
+                Err(Unjudged::NotAtom) => {
+                    return Err(Unjudgeable::NoMeaning {
+                        literal: shown(),
+                        kind: "not a declared predicate",
+                    });
+                }
+            };
+            literals.push((l.clone(), holds == l.positive));
+        }
+        Ok(Judgement {
+            achieved: literals.iter().all(|(_, h)| *h),
+            literals,
         })
+    }
+
+    /// Whether the goal can be judged on a state that shows every object
+    /// it names: an error naming the first literal that has no numeric
+    /// meaning (checked before a run spends trials on a goal no camera
+    /// sees).
+    pub fn judgeable(&self) -> Result<(), Unjudgeable> {
+        let everything = State {
+            name: self.scene().name,
+            extents: goal_objects(&self.goal)
+                .into_iter()
+                .map(|o| {
+                    let e = faber_ir::ir::Extent {
+                        xmin: 0.0,
+                        ymin: 0.0,
+                        xmax: 0.0,
+                        ymax: 0.0,
+                    };
+                    (o, e)
+                })
+                .collect(),
+        };
+        self.judge(&everything).map(|_| ())
     }
 
     /// [`Scenario::judge`]'s verdict alone: `false` when it cannot judge.
     pub fn success(&self, state: &State) -> bool {
-        self.judge(state).is_some_and(|j| j.out)
+        self.judge(state).is_ok_and(|j| j.achieved)
+    }
+}
+
+/// The atoms a goal's literals name (objects, and the values of
+/// enumerated arguments), in order, once each.
+fn goal_objects(goal: &[Literal]) -> Vec<Symbol> {
+    let mut out = vec![];
+    for l in goal {
+        if let Term::Compound(_, args) = &l.atom {
+            for a in args {
+                if let Term::Atom(o) = a
+                    && !out.contains(o)
+                {
+                    out.push(*o);
+                }
+            }
+        }
+    }
+    out
+}
+
+/// A goal literal as written (`not in_tube(cube, tube)`).
+pub fn literal_text(d: &Domain, l: &Literal) -> String {
+    let atom = faber_solve::literal_text(d, &l.atom);
+    if l.positive {
+        atom
+    } else {
+        format!("not {atom}")
+    }
+}
+
+/// A predicate kind as the language writes it.
+fn kind_name(k: faber_ir::ir::PredKind) -> &'static str {
+    use faber_ir::ir::PredKind;
+    match k {
+        PredKind::Structural => "structural",
+        PredKind::Spatial => "spatial without a definition",
+        PredKind::Fluent => "a fluent",
+        PredKind::Derived => "derived",
     }
 }

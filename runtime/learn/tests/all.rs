@@ -4,6 +4,7 @@
 
 mod choose;
 mod ebl;
+mod goal;
 mod places;
 mod resume;
 mod steps;

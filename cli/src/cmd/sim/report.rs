@@ -1,13 +1,14 @@
 //! `faber sim`'s report: each step and behaviour call with its outcome,
 //! each solved pose with the literals kept and dropped, the scenario's
-//! verdict (read from the true final state only), the perceived and true
+//! verdict (the problem's goal on the perceived final state, which decides,
+//! and on the true one beside it), the perceived and true
 //! extents with their error, the digest and the times; as text or as one
 //! JSON object; and the camera's views as PNG files.
 
 use super::super::Exit;
 use faber_compiler::ir::{Domain, Extent, Scene, State};
 use faber_driver::write_atomic;
-use faber_learn::scenario::Judgement;
+use faber_learn::scenario::{Judgement, literal_text};
 use faber_sim::perceive::{Class, Perceived};
 use faber_world::{CallOutcome, CallTrace, Shown, SolvedPose};
 use serde_json::{Value, json};
@@ -35,8 +36,11 @@ pub struct TrialReport {
     pub steps: Vec<ShownStep>,
     /// The step it stopped at and why.
     pub stop: Option<(usize, String)>,
-    /// The scenario's verdict from the true final state.
-    pub verdict: Option<Judgement>,
+    /// The goal judged on the perceived final state (what the robot
+    /// knows: it decides the exit code), or why it cannot be.
+    pub seen: Result<Judgement, String>,
+    /// The goal judged on the true final state.
+    pub truth: Result<Judgement, String>,
     /// The extents after the trial.
     pub rows: Vec<Row>,
     /// The trajectory digest.
@@ -184,21 +188,7 @@ impl TrialReport {
         if let Some((i, why)) = &self.stop {
             println!("stopped at step {}: {why}", i + 1);
         }
-        match &self.verdict {
-            Some(o) => println!(
-                "cube: {} (true y {:.3}..{:.3}; the tube's y {:.3}..{:.3})",
-                if o.out {
-                    "out of the tube"
-                } else {
-                    "still in the tube"
-                },
-                o.target.ymin,
-                o.target.ymax,
-                o.container.ymin,
-                o.container.ymax
-            ),
-            None => println!("cube: the scene has no cube and tube to judge by"),
-        }
+        self.print_goal(d);
         self.print_extents();
         println!("digest: {:016x}", self.digest);
         println!(
@@ -259,7 +249,6 @@ impl TrialReport {
                 })
             })
             .collect();
-        let out = self.verdict.as_ref();
         json!({
             "domain": self.domain,
             "scene": self.scene,
@@ -267,15 +256,74 @@ impl TrialReport {
             "seed": self.seed,
             "steps": steps,
             "stop": self.stop.as_ref().map(|(i, why)| json!({ "step": i + 1, "reason": why })),
-            "cube_out": out.map(|o| o.out),
-            "cube": out.map(|o| ext_json(&o.target)),
-            "tube": out.map(|o| ext_json(&o.container)),
+            "goal": self.goal_json(d),
             "extents": extents,
             "digest": format!("{:016x}", self.digest),
             "physics_steps": self.physics_steps,
             "simulated_seconds": (self.simulated * 1000.0).round() / 1000.0,
             "wall_seconds": self.wall,
         })
+    }
+}
+
+impl TrialReport {
+    /// Whether the trial reached its goal as the robot sees it.
+    pub fn achieved(&self) -> bool {
+        self.seen.as_ref().is_ok_and(|j| j.achieved)
+    }
+
+    /// `goal out_of_tube(cube, tube): achieved as seen (true state:
+    /// achieved)`, a line per literal when there are several.
+    fn print_goal(&self, d: &Domain) {
+        let word = |j: &Result<Judgement, String>| match j {
+            Ok(j) if j.achieved => "achieved".to_string(),
+            Ok(_) => "not achieved".to_string(),
+            Err(why) => format!("not judged ({why})"),
+        };
+        let goal: Vec<String> = match (&self.seen, &self.truth) {
+            (Ok(j), _) | (_, Ok(j)) => j.literals.iter().map(|(l, _)| literal_text(d, l)).collect(),
+            _ => vec![],
+        };
+        println!(
+            "goal {}: {} as seen (true state: {})",
+            goal.join(", "),
+            word(&self.seen),
+            word(&self.truth)
+        );
+        if goal.len() > 1 {
+            let holds = |j: &Result<Judgement, String>, i: usize| match j {
+                Ok(j) => {
+                    if j.literals[i].1 {
+                        "holds"
+                    } else {
+                        "fails"
+                    }
+                }
+                Err(_) => "-",
+            };
+            for (i, g) in goal.iter().enumerate() {
+                println!(
+                    "  {g}: {} as seen, {} in truth",
+                    holds(&self.seen, i),
+                    holds(&self.truth, i)
+                );
+            }
+        }
+    }
+
+    /// The goal's verdicts as JSON.
+    fn goal_json(&self, d: &Domain) -> Value {
+        let one = |j: &Result<Judgement, String>| match j {
+            Ok(j) => json!({
+                "achieved": j.achieved,
+                "literals": j.literals.iter().map(|(l, h)| json!({
+                    "literal": literal_text(d, l),
+                    "holds": h,
+                })).collect::<Vec<_>>(),
+            }),
+            Err(why) => json!({ "achieved": null, "unjudged": why }),
+        };
+        json!({ "seen": one(&self.seen), "true": one(&self.truth) })
     }
 }
 

@@ -51,14 +51,20 @@ pub fn scene_at(d: &Domain, place: &str) -> Scene {
     s.scene().clone()
 }
 
-/// The scenario's success test on the true final state (the cube out of
-/// the tube), and the cube's extent.
+/// The scenario's success test on the true final state (the problem's
+/// goal: the cube out of the tube), and the cube's extent.
 pub fn cube_out(sim: &Sim, d: &Domain) -> (bool, Extent) {
     let st = sim.ground_truth().expect("a simulator knows the truth");
-    let j = scenario(d)
-        .judge(&st)
-        .expect("the truth shows the cube and the tube");
-    (j.out, j.target)
+    let s = scenario(d);
+    let j = s.judge(&st).expect("the truth shows the goal's objects");
+    let cube = s.target().expect("a target");
+    let e = st
+        .extents
+        .iter()
+        .find(|(o, _)| *o == cube)
+        .map(|(_, e)| *e)
+        .expect("the truth shows the cube");
+    (j.achieved, e)
 }
 
 /// The plan pick_up → position_tool → pull for `tool` in `scene`, as the
@@ -79,6 +85,7 @@ pub fn trial_with(
     let t = sym(&d2, tool);
     let handle = sym(&d2, &format!("{tool}_handle"));
     let cube = sym(&d2, "cube");
+    let tube = sym(&d2, "tube");
     let schema = |n: &str| {
         let s = sym(&d2, n);
         d2.actions.iter().position(|a| a.name == s).expect("action")
@@ -94,7 +101,7 @@ pub fn trial_with(
         },
         Step {
             schema: schema("pull"),
-            args: vec![t, handle, cube],
+            args: vec![t, handle, cube, tube],
         },
     ];
     let problem = d2
