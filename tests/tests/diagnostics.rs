@@ -134,6 +134,7 @@ fn registered() -> BTreeSet<&'static str> {
         .chain(PDDL)
         .chain(faber_logic::codes::ENGINE)
         .chain(faber_driver::codes::ROBOT)
+        .chain(faber_world::codes::BACKEND)
         .map(|c| c.code)
         .collect()
 }

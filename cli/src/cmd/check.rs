@@ -1,4 +1,6 @@
-//! `faber check FILES…`: parse, resolve and type-check, report every finding.
+//! `faber check FILES…`: parse, resolve and type-check, report every finding;
+//! and each behaviour that the simulator cannot run (W1101, at its
+//! declaration, listing the primitives it has).
 
 use super::Exit;
 use crate::render;
@@ -23,6 +25,32 @@ pub struct Args {
     pub deny_warnings: bool,
 }
 
+/// W1101 at each behaviour the simulator cannot run, listing what it has.
+fn unbound_behaviours(d: &faber_compiler::ir::Domain) -> Vec<faber_compiler::Diagnostic> {
+    let has: Vec<String> = faber_sim::PRIMITIVES
+        .iter()
+        .map(|p| p.signature())
+        .collect();
+    faber_world::unbound(d, &faber_sim::PRIMITIVES)
+        .into_iter()
+        .filter_map(|u| {
+            let span = u.span?;
+            Some(
+                faber_compiler::Diagnostic::warning(
+                    "W1101",
+                    span,
+                    format!(
+                        "the simulator cannot run behaviour `{}`: {}",
+                        u.behaviour, u.why
+                    ),
+                )
+                .with_note(format!("the simulator's primitives: {}", has.join(", ")))
+                .with_help("a behaviour binds to the primitive of its name; see docs/backends.md"),
+            )
+        })
+        .collect()
+}
+
 /// Runs `faber check`.
 pub fn run(args: &Args) -> Exit {
     let files = match fab_files(&args.paths) {
@@ -35,8 +63,12 @@ pub fn run(args: &Args) -> Exit {
     for f in &files {
         match super::compile_file(&mut sources, f) {
             Ok(faber_compiler::Reported {
-                diagnostics: diags, ..
+                diagnostics: mut diags,
+                value,
             }) => {
+                if let Some(d) = &value {
+                    diags.extend(unbound_behaviours(d));
+                }
                 for d in diags {
                     // A module used by several roots is checked with each: report once.
                     let name = &sources.get(d.primary.file).name;

@@ -60,6 +60,22 @@ pub fn run(args: &Args) -> Exit {
     }
 }
 
+/// The action a demonstration shows (see `go`).
+fn shown_action(d: &Domain) -> Option<usize> {
+    let concept = match d.learning.first() {
+        Some(t) => Some(d.predicates.get(t.concept.0 as usize)?.name),
+        None => None,
+    };
+    d.actions.iter().position(|a| match concept {
+        Some(c) => a.add.iter().any(|e| e.key().is_some_and(|(f, _)| f == c)),
+        None => a.does.iter().any(|call| {
+            call.args
+                .iter()
+                .any(|x| matches!(x, faber_compiler::ir::BehaviourArg::Solve(_)))
+        }),
+    })
+}
+
 fn go(args: &Args) -> Result<Exit, Exit> {
     let (path, d, sources) = super::compile_world_domain(&args.domain, false)?;
     let mut scenario = Scenario::of_problem(d, None, None).map_err(setup::scenario_error)?;
@@ -71,25 +87,17 @@ fn go(args: &Args) -> Result<Exit, Exit> {
         scenario.place_target(p).map_err(setup::scenario_error)?;
     }
     let urdf = setup::robot(&sources, &scenario, &path, false)?;
-    // The action that adds the learning task's concept: the one shown.
+    // The action shown: the one that adds the learning task's concept;
+    // without a learning task, the first whose behaviour solves a literal
+    // (`does: place_tool(t, solve c(…))`), and its literal is the concept.
     let d = scenario.domain();
-    let concept = d
-        .learning
-        .first()
-        .and_then(|t| d.predicates.get(t.concept.0 as usize))
-        .map(|p| p.name)
-        .or_else(|| d.symbols.get("tool_pose"));
-    let action = d
-        .actions
-        .iter()
-        .position(|a| {
-            a.add
-                .iter()
-                .any(|e| e.key().is_some_and(|(f, _)| Some(f) == concept))
+    let action = shown_action(d).ok_or_else(|| {
+        super::usage(if d.learning.is_empty() {
+            "the domain has no action whose behaviour solves a literal (`does: b(…, solve c(…))`) to demonstrate"
+        } else {
+            "the domain has no action that adds the learning task's concept"
         })
-        .ok_or_else(|| {
-            super::usage("the domain has no action that adds the learning task's concept")
-        })?;
+    })?;
     let mut sim = Sim::new(d.clone(), urdf, SimOptions::default());
     match &args.pose {
         Some(p) => at_pose(d, &scenario, tool, p, args.seed, &mut sim)?,

@@ -5,7 +5,8 @@
 //! [`CodeInfo`] (one format, examples executed by each crate's tests):
 //! the compiler's language and PDDL codes (`faber_compiler::codes`) and the
 //! engine's runtime codes (`faber_logic::codes`) and the driver's codes of
-//! the files a domain names (`faber_driver::codes`). [`REGISTRIES`] chains
+//! the files a domain names (`faber_driver::codes`) and the simulator's
+//! codes of behaviours a backend cannot run (`faber_world::codes`). [`REGISTRIES`] chains
 //! them, here and nowhere else: this is the one crate that sees them all.
 
 use faber_compiler::CodeInfo;
@@ -24,12 +25,13 @@ pub struct Args {
 }
 
 /// Every registry, in the order `--list` shows them (by range: the
-/// language, PDDL, the engine, the driver's robot files).
-pub const REGISTRIES: [&[CodeInfo]; 4] = [
+/// language, PDDL, the engine, the driver's robot files, the simulator).
+pub const REGISTRIES: [&[CodeInfo]; 5] = [
     codes::LANGUAGE,
     codes::PDDL,
     faber_logic::codes::ENGINE,
     faber_driver::codes::ROBOT,
+    faber_world::codes::BACKEND,
 ];
 
 /// Every registered code.

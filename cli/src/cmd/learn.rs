@@ -35,14 +35,10 @@ pub struct Args {
     /// The run's seed (default: the learning task's `seed`, else 0).
     #[arg(long, value_name = "N")]
     pub seed: Option<u64>,
-    /// Where the learned hypothesis goes.
-    #[arg(
-        short,
-        long,
-        value_name = "OUT.fab",
-        default_value = "learned/tool_pose.fab"
-    )]
-    pub output: PathBuf,
+    /// Where the learned hypothesis goes (default: learned/CONCEPT.fab,
+    /// after the learning task's concept).
+    #[arg(short, long, value_name = "OUT.fab")]
+    pub output: Option<PathBuf>,
     /// Go on from OUT.checkpoint.json (the trials recorded there are not
     /// rerun).
     #[arg(long)]
@@ -104,6 +100,24 @@ fn start_from(
     Ok(found.translated(&h.symbols, &mut d.symbols))
 }
 
+/// The tool of the task's demonstration: the first argument of its action
+/// that names a tool (`-` when none does).
+fn demo_tool(d: &Domain, task: &ir::LearnTask) -> String {
+    d.demos
+        .iter()
+        .find(|x| x.name == task.demo)
+        .and_then(|demo| match &demo.action {
+            ir::Term::Compound(_, args) => args.iter().find_map(|a| match a {
+                ir::Term::Atom(o) if d.tools.iter().any(|t| t.name == *o) => {
+                    Some(d.name(*o).to_string())
+                }
+                _ => None,
+            }),
+            _ => None,
+        })
+        .unwrap_or_else(|| "-".into())
+}
+
 fn checkpoint_path(out: &Path) -> PathBuf {
     let mut p = out.as_os_str().to_owned();
     p.push(".checkpoint.json");
@@ -117,7 +131,7 @@ fn timeline_path(out: &Path) -> PathBuf {
 /// The trials as a timeline, the paper's figure 5 as a picture: one box a
 /// trial in the order run, coloured by its label, under a band per medium,
 /// with the cube's place, the tool and the success rate over the repeats.
-fn timeline(trials: &[TrialRecord]) -> String {
+fn timeline(trials: &[TrialRecord], teacher_tool: &str) -> String {
     let (w, h, left, top) = (92.0, 96.0, 16.0, 44.0);
     let n = trials.len() + 1;
     let width = left * 2.0 + w * n as f64;
@@ -130,19 +144,26 @@ fn timeline(trials: &[TrialRecord]) -> String {
     let mut cells: Vec<(String, String, String, String, &str)> = vec![(
         "1".into(),
         "teacher".into(),
-        "hook_n3".into(),
+        teacher_tool.to_string(),
         "positive".into(),
         "real",
     )];
     for t in trials {
-        let label = match t.label {
-            Some(Label::Positive) => format!("positive {:.0}%", t.success * 100.0),
-            Some(Label::Negative) => format!("negative {:.0}%", (1.0 - t.success) * 100.0),
-            None => "no example".into(),
+        // The same words and rate as the table's row: the success rate
+        // over the repeats, whatever the label.
+        let word = match t.label {
+            Some(Label::Positive) => "positive",
+            Some(Label::Negative) => "negative",
+            None => "no example",
+        };
+        let label = if t.outcome.repeats.is_empty() {
+            word.to_string()
+        } else {
+            format!("{word} ({:.0}%)", t.success * 100.0)
         };
         cells.push((
             t.trial.to_string(),
-            t.place.replace('_', "-"),
+            t.place.clone(),
             t.outcome.tool.clone().unwrap_or_else(|| "no tool".into()),
             label,
             if t.medium == Medium::Sim {
@@ -269,6 +290,17 @@ fn go(args: &Args) -> Result<Exit, Exit> {
         )));
     };
     let task = task.clone();
+    let concept_name = d
+        .predicates
+        .get(task.concept.0 as usize)
+        .map_or("concept", |p| d.name(p.name))
+        .to_string();
+    let output = args
+        .output
+        .clone()
+        .unwrap_or_else(|| PathBuf::from(format!("learned/{concept_name}.fab")));
+    let output = &output;
+    let teacher_tool = demo_tool(&d, &task);
     let from = match &args.from {
         Some(f) => {
             let concept = d
@@ -286,7 +318,7 @@ fn go(args: &Args) -> Result<Exit, Exit> {
     })?;
     let urdf = crate::setup::robot(&sources, &scenario, &path, args.json)?;
     let worlds = SimWorlds::for_task(d.clone(), urdf, &task);
-    let checkpoint = checkpoint_path(&args.output);
+    let checkpoint = checkpoint_path(output);
     let resume: Option<Checkpoint> = if args.resume {
         match std::fs::read_to_string(&checkpoint) {
             Ok(text) => Some(serde_json::from_str(&text).map_err(|e| {
@@ -299,7 +331,7 @@ fn go(args: &Args) -> Result<Exit, Exit> {
     } else {
         None
     };
-    if let Some(parent) = args.output.parent()
+    if let Some(parent) = output.parent()
         && !parent.as_os_str().is_empty()
     {
         std::fs::create_dir_all(parent)
@@ -357,14 +389,18 @@ fn go(args: &Args) -> Result<Exit, Exit> {
     }
     let text = source(
         &path,
-        &args.output,
+        output,
         &learned,
         args.seed.or(task.seed).unwrap_or(0),
     );
-    write_atomic(&args.output, &text).map_err(super::usage)?;
+    write_atomic(output, &text).map_err(super::usage)?;
     let log = serde_json::to_string_pretty(&learned.trials).unwrap_or_default();
-    write_atomic(&log_path(&args.output), log).map_err(super::usage)?;
-    write_atomic(&timeline_path(&args.output), timeline(&learned.trials)).map_err(super::usage)?;
+    write_atomic(&log_path(output), log).map_err(super::usage)?;
+    write_atomic(
+        &timeline_path(output),
+        timeline(&learned.trials, &teacher_tool),
+    )
+    .map_err(super::usage)?;
     let converged = learned.media.iter().all(|(_, _, done)| *done);
     if !args.json {
         for (m, n, done) in &learned.media {
@@ -381,9 +417,9 @@ fn go(args: &Args) -> Result<Exit, Exit> {
     }
     eprintln!(
         "wrote {}, {} and {} ({:.1} s)",
-        args.output.display(),
-        log_path(&args.output).display(),
-        timeline_path(&args.output).display(),
+        output.display(),
+        log_path(output).display(),
+        timeline_path(output).display(),
         start.elapsed().as_secs_f64()
     );
     Ok(if converged { Exit::Ok } else { Exit::Finding })

@@ -88,6 +88,7 @@ pub fn evaluate(
 ) -> Result<Vec<EvalRun>, RunError> {
     use rayon::prelude::*;
     let EvalOptions { medium, runs, seed } = options;
+    scenario.judgeable().map_err(RunError::Scenario)?;
     let domain = scenario.domain();
     let Some(cube) = scenario.target() else {
         return Ok(vec![]);

@@ -71,6 +71,8 @@ pub enum ScenarioError {
     Demo(String),
     /// From the learner.
     Learn(LearnError),
+    /// The problem's goal cannot be judged on what the robot sees.
+    Goal(Unjudgeable),
 }
 
 impl std::fmt::Display for ScenarioError {
@@ -97,6 +99,7 @@ impl std::fmt::Display for ScenarioError {
             }
             ScenarioError::Demo(m) => write!(f, "{m}"),
             ScenarioError::Learn(e) => write!(f, "{e}"),
+            ScenarioError::Goal(e) => write!(f, "{e}"),
         }
     }
 }
@@ -582,7 +585,11 @@ impl Scenario {
     /// it names: an error naming the first literal that has no numeric
     /// meaning (checked before a run spends trials on a goal no camera
     /// sees).
-    pub fn judgeable(&self) -> Result<(), Unjudgeable> {
+    pub fn judgeable(&self) -> Result<(), ScenarioError> {
+        self.goal_judgeable().map_err(ScenarioError::Goal)
+    }
+
+    fn goal_judgeable(&self) -> Result<(), Unjudgeable> {
         let everything = State {
             name: self.scene().name,
             extents: goal_objects(&self.goal)

@@ -55,7 +55,7 @@ fn the_goal_holds_when_the_cube_is_wholly_in_front_of_the_tube() {
     );
     assert!(!s.shows(&state(&d, None)));
     assert!(s.shows(&state(&d, Some(cube_at(0.7)))));
-    assert_eq!(s.judgeable(), Ok(()));
+    assert!(s.judgeable().is_ok());
 }
 
 #[test]
@@ -66,6 +66,9 @@ fn a_goal_no_camera_sees_is_refused_naming_its_literal() {
     d.predicates[id.0 as usize].kind = PredKind::Fluent;
     let s = Scenario::of_problem(d.clone(), Some("cube_out"), None).expect("a scenario");
     let e = s.judgeable().expect_err("a fluent has no numeric meaning");
+    let faber_learn::scenario::ScenarioError::Goal(e) = e else {
+        panic!("{e:?}")
+    };
     assert!(
         matches!(&e, Unjudgeable::NoMeaning { literal, kind } if literal == "out_of_tube(cube, tube)" && *kind == "a fluent"),
         "{e:?}"

@@ -190,3 +190,70 @@ fn a_world_not_reset_or_without_a_robot_is_an_error_not_an_outcome() {
         Err(faber_world::WorldError::NoRobot)
     );
 }
+
+#[test]
+fn the_held_tool_moves_as_push_forward_and_slide_say() {
+    let mut d = final_domain();
+    for b in ["push_forward", "slide"] {
+        d.symbols.intern(b);
+    }
+    let scene = scene_at(&d, "left_back");
+    let mut sim = Sim::new(d.clone(), Some(urdf()), Options::default());
+    sim.reset(&scene, 5).expect("reset");
+    let t = Arg::Object(sym(&d, "hook_n3"));
+    // The teacher's pose in the tube's empty right half (the cube is in
+    // the left back).
+    let pose = Pose {
+        x: 0.015,
+        y: 0.562,
+        yaw: 0.0,
+    };
+    let handle = |sim: &Sim| {
+        let st = sim.ground_truth().expect("truth");
+        extent(&st, &d, "hook_n3_handle")
+    };
+    assert_eq!(
+        perform(&mut sim, &d, "grasp", vec![t.clone()]),
+        CallOutcome::Completed
+    );
+    let placed = perform(&mut sim, &d, "place_tool", vec![t.clone(), Arg::Pose(pose)]);
+    assert_eq!(placed, CallOutcome::Completed);
+    // The arm lags under load and the move ends when its path does, so the
+    // tool ends within about a centimetre of the commanded displacement.
+    let near = |a: f64, b: f64| (a - b).abs() < 0.015;
+    let at = handle(&sim);
+    let pushed = perform(
+        &mut sim,
+        &d,
+        "push_forward",
+        vec![t.clone(), Arg::Number(0.05)],
+    );
+    assert_eq!(pushed, CallOutcome::Completed);
+    let there = handle(&sim);
+    assert!(
+        near(there.ymin - at.ymin, 0.05) && near(there.xmin, at.xmin),
+        "pushed 5 cm away from the robot: {at:?} → {there:?}"
+    );
+    let slid = perform(
+        &mut sim,
+        &d,
+        "slide",
+        vec![t.clone(), Arg::Number(-0.02), Arg::Number(-0.05)],
+    );
+    assert_eq!(slid, CallOutcome::Completed);
+    let last = handle(&sim);
+    assert!(
+        near(last.xmin - there.xmin, -0.02) && near(last.ymin - there.ymin, -0.05),
+        "slid 2 cm left and 5 cm toward the robot: {there:?} → {last:?}"
+    );
+    let bad = perform(
+        &mut sim,
+        &d,
+        "slide",
+        vec![t, Arg::Number(2.0), Arg::Number(0.0)],
+    );
+    assert!(
+        matches!(&bad, CallOutcome::Failed(Failure::BadCall(m)) if m.contains("from -1 to 1")),
+        "{bad:?}"
+    );
+}

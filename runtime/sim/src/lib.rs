@@ -24,6 +24,6 @@ pub mod world;
 pub mod worlds;
 
 pub use perceive::{Perceived, PerceptionError, perceive};
-pub use sim::{Options, Sim};
+pub use sim::{Options, PRIMITIVES, Sim};
 pub use world::{DT, SOLVER_ITERATIONS};
 pub use worlds::SimWorlds;

@@ -23,12 +23,60 @@ use crate::arm::{down_at, iso, pose};
 use crate::camera::Rng;
 use crate::world::{BuildError, Kind, SimScene};
 use faber_ir::ir::{Domain, Extent, Scene, State, Symbol};
-use faber_world::{Arg, Backend, Call, CallOutcome, Failure, Pose as Target, WorldError};
+use faber_world::{
+    Arg, Backend, Call, CallOutcome, Failure, ParamKind, Pose as Target, Primitive, WorldError,
+};
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use rapier3d::prelude::*;
 
-/// The behaviours this backend implements.
-pub const BEHAVIOURS: [&str; 5] = ["grasp", "open_hand", "move_held", "place_tool", "pull_back"];
+/// The simulator's motion primitives, which a domain's behaviours bind to
+/// by name (`docs/backends.md` lists them, and a test checks that it
+/// does).
+pub const PRIMITIVES: [Primitive; 8] = {
+    use ParamKind::{Number, Object, Pose};
+    [
+        Primitive {
+            name: "grasp",
+            params: &[("o", Object)],
+            meaning: "open the hand, reach o's handle from above and close the fingers on it",
+        },
+        Primitive {
+            name: "open_hand",
+            params: &[("o", Object)],
+            meaning: "open the fingers, let o go where it is and lift the hand clear",
+        },
+        Primitive {
+            name: "move_held",
+            params: &[("o", Object), ("target", Pose)],
+            meaning: "carry the held o over the target pose and lower it until it rests there (as place_tool)",
+        },
+        Primitive {
+            name: "place_tool",
+            params: &[("t", Object), ("target", Pose)],
+            meaning: "carry the held tool over the solved pose (its handle's centre and yaw) and lower it onto the table there",
+        },
+        Primitive {
+            name: "pull_back",
+            params: &[("t", Object), ("distance", Number)],
+            meaning: "move the held tool straight toward the robot (-y) by distance metres, 0 to 1, at its height",
+        },
+        Primitive {
+            name: "push_forward",
+            params: &[("t", Object), ("distance", Number)],
+            meaning: "move the held tool straight away from the robot (+y) by distance metres, 0 to 1, at its height",
+        },
+        Primitive {
+            name: "slide",
+            params: &[("t", Object), ("dx", Number), ("dy", Number)],
+            meaning: "move the held tool in a straight line by (dx, dy) metres in the table plane (x to the robot's right, y away from it), each within 1 m",
+        },
+        Primitive {
+            name: "lift",
+            params: &[("t", Object), ("height", Number)],
+            meaning: "raise the held tool straight up by height metres, 0 to 0.5",
+        },
+    ]
+};
 
 /// How many views `observe` takes at most when a view misses the tube or
 /// the cube.
@@ -441,12 +489,13 @@ impl Sim {
         })
     }
 
-    fn pull(&mut self, object: Symbol, distance: f64) -> Result<(), Failure> {
+    /// The held tool moved in a straight line by `by` (metres), slowly,
+    /// stopped if the arm touches anything (the tool may push objects).
+    fn straight(&mut self, object: Symbol, by: Vector3<f64>) -> Result<(), Failure> {
         self.held(object)?;
         let (w, d, held_c) = self.parts()?;
         let now = w.tcp().ok_or(Failure::LostGrip)?;
-        let mut end = now.translation.vector;
-        end.y -= distance;
+        let end = now.translation.vector + by;
         let path = w.plan_path(&[crate::kin::Target {
             position: end,
             rotation: now.rotation,
@@ -488,21 +537,39 @@ impl Sim {
                 let o = self.object(call, 0)?;
                 self.place(o, pose_arg(1)?)
             }
-            "pull_back" => {
+            "pull_back" | "push_forward" => {
                 let o = self.object(call, 0)?;
-                match call.args.get(1) {
-                    Some(Arg::Number(d)) if d.is_finite() && *d >= 0.0 && *d <= 1.0 => {
-                        self.pull(o, *d)
-                    }
-                    _ => Err(Failure::BadCall(
-                        "argument 2 of `pull_back` must be a distance from 0 to 1 m".into(),
-                    )),
-                }
+                let d = number_arg(call, 1, &name, 0.0, 1.0)?;
+                let dy = if name == "pull_back" { -d } else { d };
+                self.straight(o, Vector3::new(0.0, dy, 0.0))
+            }
+            "slide" => {
+                let o = self.object(call, 0)?;
+                let dx = number_arg(call, 1, &name, -1.0, 1.0)?;
+                let dy = number_arg(call, 2, &name, -1.0, 1.0)?;
+                self.straight(o, Vector3::new(dx, dy, 0.0))
+            }
+            "lift" => {
+                let o = self.object(call, 0)?;
+                let h = number_arg(call, 1, &name, 0.0, 0.5)?;
+                self.straight(o, Vector3::new(0.0, 0.0, h))
             }
             _ => Err(Failure::Unsupported(
                 self.domain.name(call.behaviour).to_string(),
             )),
         }
+    }
+}
+
+/// Argument `i` of `call` (behaviour `name`): a finite number from `lo` to
+/// `hi` (metres).
+fn number_arg(call: &Call, i: usize, name: &str, lo: f64, hi: f64) -> Result<f64, Failure> {
+    match call.args.get(i) {
+        Some(Arg::Number(v)) if v.is_finite() && *v >= lo && *v <= hi => Ok(*v),
+        _ => Err(Failure::BadCall(format!(
+            "argument {} of `{name}` must be a number from {lo} to {hi} m",
+            i + 1
+        ))),
     }
 }
 
@@ -661,7 +728,7 @@ impl Backend for Sim {
     }
 
     fn behaviours(&self) -> Vec<String> {
-        BEHAVIOURS.iter().map(|s| s.to_string()).collect()
+        PRIMITIVES.iter().map(|p| p.name.to_string()).collect()
     }
 
     fn ground_truth(&self) -> Option<State> {

@@ -88,6 +88,8 @@ pub enum WorldError {
         behaviour: String,
         /// Its declaration.
         span: Option<Span>,
+        /// The behaviours the backend implements.
+        has: Vec<String>,
     },
     /// The problem index is out of range.
     NoProblem(usize),
@@ -125,9 +127,10 @@ impl fmt::Display for Failure {
 impl fmt::Display for WorldError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            WorldError::MissingBehaviour { behaviour, .. } => write!(
+            WorldError::MissingBehaviour { behaviour, has, .. } => write!(
                 f,
-                "the domain declares behaviour `{behaviour}`, which the backend does not implement"
+                "the domain declares behaviour `{behaviour}`, which the backend does not implement (it implements {}; see docs/backends.md)",
+                has.join(", ")
             ),
             WorldError::NoProblem(i) => write!(f, "the domain has no problem number {i}"),
             WorldError::NoScene => write!(f, "the problem names no scene and the domain has none"),
@@ -175,6 +178,7 @@ pub fn check_behaviours(domain: &Domain, backend: &dyn Backend) -> Result<(), Wo
         Some(b) => Err(WorldError::MissingBehaviour {
             behaviour: domain.name(b.name).to_string(),
             span: b.span,
+            has: has.clone(),
         }),
         None => Ok(()),
     }

@@ -19,7 +19,9 @@
 
 pub mod backend;
 pub mod bind;
+pub mod codes;
 pub mod execute;
+pub mod primitive;
 pub mod text;
 
 pub use backend::{
@@ -28,4 +30,5 @@ pub use backend::{
 pub use execute::{
     CallTrace, Halt, Options, SolvedPose, StepTrace, Stop, Trace, execute, pose_for,
 };
+pub use primitive::{ParamKind, Primitive, Unbound, unbound};
 pub use text::Shown;

@@ -182,7 +182,10 @@ fn a_behaviour_the_backend_lacks_is_an_error_before_anything_runs() {
     let steps = plan(&d, p);
     let e = execute(&d, p, &steps, &mut b, &d.hypotheses, &Options::default())
         .expect_err("pull_back is missing");
-    let WorldError::MissingBehaviour { behaviour, span } = &e else {
+    let WorldError::MissingBehaviour {
+        behaviour, span, ..
+    } = &e
+    else {
         panic!("{e:?}")
     };
     assert_eq!(behaviour, "pull_back");

@@ -242,6 +242,7 @@ impl Learner {
             .task()
             .ok_or(RunError::Scenario(ScenarioError::None("learning task")))?
             .clone();
+        scenario.judgeable().map_err(RunError::Scenario)?;
         let domain = scenario.domain();
         let mut bg = Background::new(domain).map_err(RunError::Learn)?;
         let initial = ebl::initial_for_task(&mut bg, &t).map_err(RunError::Learn)?;
