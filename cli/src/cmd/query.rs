@@ -85,6 +85,22 @@ pub struct QueryArgs {
     /// Wall-clock limit in milliseconds (E0902 when exceeded).
     #[arg(long)]
     pub timeout_ms: Option<u64>,
+    /// Unify with the occurs check, as SWI-Prolog's `occurs_check` flag
+    /// set to `true`: `X = f(X)` fails instead of making a cyclic term.
+    #[arg(long)]
+    pub occurs_check: bool,
+}
+
+/// The engine's memory limit for this machine: a quarter of the smallest of
+/// the address-space limit (`ulimit -v`), the cgroup's memory limit and the
+/// physical memory (E0906 when exceeded; see `faber_logic::limits`).
+fn machine_max_cells() -> usize {
+    let read = |p: &str| std::fs::read_to_string(p).ok();
+    faber_logic::limits::fitted_max_cells(
+        read("/proc/self/limits").as_deref(),
+        read("/sys/fs/cgroup/memory.max").as_deref(),
+        read("/proc/meminfo").as_deref(),
+    )
 }
 
 fn is_prolog(p: &Path) -> bool {
@@ -413,6 +429,8 @@ fn answer(args: &QueryArgs) -> Result<Exit, Exit> {
     let opts = Options {
         max_steps: Some(args.max_steps),
         timeout: args.timeout_ms.map(Duration::from_millis),
+        max_cells: machine_max_cells(),
+        occurs_check: args.occurs_check,
         ..Options::default()
     };
     let mut session =

@@ -5,7 +5,15 @@
 //! `loop_nrev(N, L)` minus `loop_dummy(N, L)` as the file's own `bench/1`
 //! does (496 logical inferences per nrev30), and alternates with
 //! `swipl -O -g 'bench(100000)' -t halt nrev.pl`, parsing SWI's printed LIPS.
-//! Prints the medians and the ratio. No assertions: figures only.
+//! Prints the medians and the ratio.
+//!
+//! Then the whole-process figures of the review's query,
+//! `range(1, 30, L), loop_nrev(200000, L)` (99 million inferences), for
+//! both systems in the same run: `/usr/bin/time` runs this bench's own
+//! binary in child mode (`FABER_NREV_CHILD=N`: load, run the query once,
+//! exit) and `swipl -O`, and the wall, user and system times and the peak
+//! resident memory are printed side by side with their ratios. No
+//! assertions: figures only.
 
 use faber_logic::{Database, Options};
 use std::process::Command;
@@ -69,8 +77,94 @@ fn median(mut v: Vec<f64>) -> f64 {
     v[v.len() / 2]
 }
 
+/// Child mode: one `loop_nrev(n, L)` query, nothing printed but errors.
+fn child(path: &str, n: u64) {
+    let Ok(text) = std::fs::read_to_string(path) else {
+        eprintln!("nrev bench: cannot read {path}");
+        std::process::exit(2);
+    };
+    let mut db = Database::new();
+    db.consult_text(path, &text);
+    let read = db.query_text(&format!("range(1, 30, L), loop_nrev({n}, L)"));
+    let Some(q) = read.value else {
+        std::process::exit(2);
+    };
+    let opts = Options {
+        max_steps: None,
+        ..Options::default()
+    };
+    let mut sols = db.solve(&q, opts, None);
+    match sols.next() {
+        Some(Ok(_)) => {}
+        other => {
+            eprintln!("loop_nrev({n}): {other:?}");
+            std::process::exit(2);
+        }
+    }
+}
+
+/// `(wall s, user s, system s, peak KiB)` of a command under `/usr/bin/time`.
+fn whole_process(cmd: &mut Command) -> Option<(f64, f64, f64, f64)> {
+    let out = cmd.output().ok()?;
+    let text = String::from_utf8_lossy(&out.stderr);
+    let line = text.lines().rev().find(|l| l.starts_with("FABER_TIME "))?;
+    let v: Vec<f64> = line
+        .split_whitespace()
+        .skip(1)
+        .filter_map(|x| x.parse().ok())
+        .collect();
+    match v[..] {
+        [e, u, s, m] => Some((e, u, s, m)),
+        _ => None,
+    }
+}
+
+/// The review's whole-process comparison, in this run.
+fn whole_process_side_by_side(path: &str, n: u64) {
+    let fmt = "FABER_TIME %e %U %S %M";
+    let Ok(me) = std::env::current_exe() else {
+        return;
+    };
+    let faber = whole_process(
+        Command::new("/usr/bin/time")
+            .args(["-f", fmt])
+            .arg(&me)
+            .env("FABER_NREV_CHILD", n.to_string()),
+    );
+    let goal = format!("range(1, 30, L), loop_nrev({n}, L)");
+    let swi = whole_process(
+        Command::new("/usr/bin/time")
+            .args(["-f", fmt, "swipl", "-O", "-g", &goal, "-t", "halt", path]),
+    );
+    println!("whole process, {goal}:");
+    println!("  system  wall s  user s  sys s  peak MiB");
+    for (name, r) in [("faber", faber), ("swipl", swi)] {
+        match r {
+            Some((e, u, s, m)) => {
+                println!("  {name:<6} {e:7.2} {u:7.2} {s:6.2} {:9.1}", m / 1024.0)
+            }
+            None => println!("  {name:<6} not measured (no /usr/bin/time or {name})"),
+        }
+    }
+    if let (Some(f), Some(s)) = (faber, swi) {
+        println!(
+            "  faber/swipl: wall {:.2}x, user {:.2}x, peak memory {:.2}x",
+            f.0 / s.0,
+            f.1 / s.1,
+            f.3 / s.3
+        );
+    }
+}
+
 fn main() {
     let path = nrev_path();
+    if let Some(n) = std::env::var("FABER_NREV_CHILD")
+        .ok()
+        .and_then(|n| n.parse().ok())
+    {
+        child(&path, n);
+        return;
+    }
     let Ok(text) = std::fs::read_to_string(&path) else {
         eprintln!("nrev bench: cannot read {path} (set FABER_NREV)");
         return;
@@ -103,4 +197,5 @@ fn main() {
         println!("nrev30: swipl -O median {:.2} MLIPS", s / 1e6);
         println!("nrev30: ratio faber/swipl = {:.2}", f / s);
     }
+    whole_process_side_by_side(&path, 200_000);
 }

@@ -14,7 +14,7 @@
 
 use crate::arith::{Num, cmp_num};
 use crate::error::{EngineError, Result};
-use crate::machine::{Alt, BagMode, FK, Frame, Machine};
+use crate::machine::{Alt, BagMode, FK, Frame, Machine, WALK_TICK, seen_before};
 use crate::term::Cell;
 use std::cmp::Ordering;
 
@@ -241,7 +241,13 @@ impl Machine<'_> {
     /// Runs built-in `b` on `self.args`. Built-ins raise errors without
     /// naming their goal; it is named here, once, as the call `f(args)`.
     pub(crate) fn builtin(&mut self, b: Builtin, f: u32, after: u32) -> Result<()> {
-        self.builtin_inner(b, after).map_err(|e| {
+        let r = self.builtin_inner(b, after);
+        // a walk that ran into a limit gave up with a neutral result: the
+        // limit is the error, whatever the built-in made of that result
+        if let Some(e) = self.take_interrupt() {
+            return Err(e);
+        }
+        r.map_err(|e| {
             if self.args.len() == self.functor_of(f).1 as usize {
                 e.in_goal(|| self.show_goal(f))
             } else {
@@ -360,7 +366,9 @@ impl Machine<'_> {
             }
             B::Tab => {
                 if let Num::I(n) = self.eval(a0)? {
-                    self.out.extend(std::iter::repeat_n(' ', n.max(0) as usize));
+                    let n = usize::try_from(n).unwrap_or(0);
+                    self.reserve(n / 16)?;
+                    self.out.extend(std::iter::repeat_n(' ', n));
                 }
                 true
             }
@@ -804,7 +812,18 @@ impl Machine<'_> {
     /// Standard order of terms.
     pub(crate) fn compare(&self, a: Cell, b: Cell) -> Ordering {
         let mut stack = vec![(a, b)];
+        let mut tick = 0u32;
+        // pairs of compounds met, once the walk is long (cyclic terms)
+        let mut seen: Option<crate::db::FxSet<u64>> = None;
         while let Some((a, b)) = stack.pop() {
+            tick += 1;
+            if tick == WALK_TICK {
+                tick = 0;
+                seen.get_or_insert_with(Default::default);
+                if self.walk_poll(WALK_TICK, 2 * stack.len()) {
+                    return Ordering::Equal;
+                }
+            }
             let a = self.deref(a);
             let b = self.deref(b);
             if a == b {
@@ -840,7 +859,7 @@ impl Machine<'_> {
                     let o = na
                         .cmp(&nb)
                         .then_with(|| self.atom_name(fa).cmp(self.atom_name(fb)));
-                    if o == Ordering::Equal {
+                    if o == Ordering::Equal && !seen_before(&mut seen, pa, pb) {
                         for i in (0..na).rev() {
                             stack
                                 .push((self.heap[(pa + i) as usize], self.heap[(pb + i) as usize]));
@@ -892,8 +911,22 @@ impl Machine<'_> {
     pub(crate) fn list_shape(&self, c: Cell) -> ListShape {
         let mut items = Vec::new();
         let mut cur = self.deref(c);
+        let mut tick = 0u32;
+        // list cells met, once the list is long: a cyclic list never ends
+        let mut seen: Option<crate::db::FxSet<u32>> = None;
         loop {
+            tick += 1;
+            if tick == WALK_TICK {
+                tick = 0;
+                seen.get_or_insert_with(Default::default);
+                if self.walk_poll(WALK_TICK, items.len()) {
+                    return ListShape::Not;
+                }
+            }
             match cur {
+                Cell::Lis(p) if seen.as_mut().is_some_and(|s| !s.insert(p)) => {
+                    return ListShape::Not;
+                }
                 Cell::Lis(p) => {
                     items.push(self.heap[p as usize]);
                     cur = self.deref(self.heap[p as usize + 1]);
@@ -915,11 +948,25 @@ impl Machine<'_> {
 
     fn is_ground(&self, c: Cell) -> bool {
         let mut stack = vec![c];
+        let mut tick = 0u32;
+        // compounds met, once the walk is long (shared and cyclic terms)
+        let mut seen: Option<crate::db::FxSet<u32>> = None;
         while let Some(c) = stack.pop() {
+            tick += 1;
+            if tick == WALK_TICK {
+                tick = 0;
+                seen.get_or_insert_with(Default::default);
+                if self.walk_poll(WALK_TICK, stack.len()) {
+                    return false;
+                }
+            }
             match self.deref(c) {
                 Cell::Ref(_) => return false,
                 t @ (Cell::Str(_) | Cell::Lis(_)) => {
                     let (_, n, p) = self.compound_parts(t);
+                    if seen.as_mut().is_some_and(|s| !s.insert(p)) {
+                        continue;
+                    }
                     for i in 0..n {
                         stack.push(self.heap[(p + i) as usize]);
                     }
@@ -935,13 +982,27 @@ impl Machine<'_> {
         let mut seen = crate::db::FxMap::default();
         let mut out = Vec::new();
         let mut stack = vec![c];
+        let mut tick = 0u32;
+        // compounds met, once the walk is long (shared and cyclic terms)
+        let mut met: Option<crate::db::FxSet<u32>> = None;
         while let Some(c) = stack.pop() {
+            tick += 1;
+            if tick == WALK_TICK {
+                tick = 0;
+                met.get_or_insert_with(Default::default);
+                if self.walk_poll(WALK_TICK, stack.len() + 2 * out.len()) {
+                    break;
+                }
+            }
             match self.deref(c) {
                 Cell::Ref(v) if seen.insert(v, ()).is_none() => {
                     out.push(v);
                 }
                 t @ (Cell::Str(_) | Cell::Lis(_)) => {
                     let (_, n, p) = self.compound_parts(t);
+                    if met.as_mut().is_some_and(|s| !s.insert(p)) {
+                        continue;
+                    }
                     for i in (0..n).rev() {
                         stack.push(self.heap[(p + i) as usize]);
                     }
@@ -966,6 +1027,7 @@ impl Machine<'_> {
                 if arity < 0 {
                     return Err(self.domain_error("not_less_than_zero", a));
                 }
+                self.reserve(usize::try_from(arity).unwrap_or(usize::MAX))?;
                 if arity == 0 {
                     if matches!(name, Cell::Str(_) | Cell::Lis(_)) {
                         return Err(self.type_error("atomic", name));
@@ -1178,7 +1240,8 @@ impl Machine<'_> {
                         if w < have {
                             self.failing = true;
                         } else {
-                            let fresh = self.fresh_list((w - have) as usize);
+                            let fresh =
+                                self.fresh_list(usize::try_from(w - have).unwrap_or(usize::MAX))?;
                             self.bind(tail, fresh);
                             self.check_resources()?;
                             self.k = after;

@@ -26,7 +26,10 @@ pub const ENGINE: &[CodeInfo] = &[
         code: "E0901",
         title: "step limit exceeded",
         explanation: r#"The query made more inferences (predicate calls) than its step limit
-allows, which usually means it recurses without end.
+allows, which usually means it recurses without end. Built-ins count too:
+each retry of `between/3`, `length/2` and the like is a step, and a walk
+over a big term (unification, comparison, copying) costs a step per 64
+cells it visits.
 
 Erroneous example:
 
@@ -123,8 +126,13 @@ Bind the argument first (reorder the goals)."#,
     CodeInfo {
         code: "E0906",
         title: "memory limit exceeded",
-        explanation: r#"The term store grew past its limit (`Options::max_cells`, 16 bytes a
-cell), which usually means a recursion that builds ever larger terms.
+        explanation: r#"The query's memory grew past its limit (`Options::max_cells`, 16 bytes
+a cell: the heap of terms, environments, choicepoints and the answers a
+`findall/3` has collected), which usually means a recursion that builds
+ever larger terms, or a built-in asked for more than fits
+(`length(L, 9223372036854775807)`). `faber query` sets the limit to a
+quarter of the memory the process may use (the smallest of `ulimit -v`,
+the cgroup's limit and the machine's memory).
 
 Erroneous example:
 
@@ -137,9 +145,9 @@ Corrected example:
     grow(N, L, R) :- N > 0, M is N - 1, grow(M, [x|L], R).
     ?- grow(3, [], L).
 
-The engine reclaims memory on backtracking but has no garbage collector:
-a very long deterministic computation that keeps building terms also
-ends here."#,
+The engine reclaims memory on backtracking and collects the garbage of
+its heap as it runs, so a long computation ends here only when the terms
+it keeps alive do not fit."#,
     },
     CodeInfo {
         code: "E0907",

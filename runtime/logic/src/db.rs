@@ -22,6 +22,12 @@ use faber_compiler::ir::{self, Interner, Symbol};
 use std::collections::HashMap;
 use std::hash::{BuildHasherDefault, Hasher};
 
+/// The stack a recursive walk needs left before its next level (see
+/// [`Database::compile_seq`]).
+pub(crate) const RED_ZONE: usize = 128 * 1024;
+/// The size of each stack segment such a walk adds.
+pub(crate) const STACK_SEGMENT: usize = 2 * 1024 * 1024;
+
 /// A fast non-cryptographic hasher for small integer keys (FxHash).
 #[derive(Default, Clone, Copy)]
 pub(crate) struct FxHasher(u64);
@@ -54,6 +60,8 @@ impl Hasher for FxHasher {
 
 /// A `HashMap` with [`FxHasher`].
 pub(crate) type FxMap<K, V> = HashMap<K, V, BuildHasherDefault<FxHasher>>;
+/// A `HashSet` with [`FxHasher`].
+pub(crate) type FxSet<K> = std::collections::HashSet<K, BuildHasherDefault<FxHasher>>;
 
 /// A first-argument index key.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -804,8 +812,14 @@ impl Database {
         start as u32
     }
 
+    /// Compiles one control construct's argument to a sequence of its own.
+    /// Control constructs nest as deep as the source does (a chain of
+    /// 50,000 `->` is 50,000 levels), so each level runs on a fresh stack
+    /// segment on the heap when the thread's stack runs low.
     fn compile_seq(&mut self, t: &ir::Term, vars: &VarMap) -> Result<u32> {
-        self.compile_goals(std::slice::from_ref(t), vars)
+        stacker::maybe_grow(RED_ZONE, STACK_SEGMENT, || {
+            self.compile_goals(std::slice::from_ref(t), vars)
+        })
     }
 
     /// Compiles the conjunction of `roots` (each split further at `,`/2)

@@ -47,6 +47,7 @@ pub mod codes;
 pub mod coverage;
 pub mod db;
 pub mod error;
+pub mod limits;
 mod machine;
 pub mod spatial;
 pub mod stdlib;
@@ -131,6 +132,16 @@ impl Solutions<'_> {
         self.m.steps
     }
 
+    /// Cells on the query's heap now (16 bytes each).
+    pub fn heap_cells(&self) -> usize {
+        self.m.heap.len()
+    }
+
+    /// Garbage collections of the heap so far.
+    pub fn collections(&self) -> u64 {
+        self.m.gcs
+    }
+
     fn answer(&mut self) -> Answer {
         let mut vars = Default::default();
         let mut bindings = Vec::with_capacity(self.names.len());
@@ -172,7 +183,18 @@ impl Iterator for Solutions<'_> {
         }
         self.started = true;
         match self.m.run() {
-            Ok(true) => Some(Ok(self.answer())),
+            Ok(true) => {
+                let a = self.answer();
+                // an answer too big to copy out (a cyclic one, made
+                // without the occurs check) ends the query at its limit
+                match self.m.take_interrupt() {
+                    Some(e) => {
+                        self.done = true;
+                        Some(Err(e))
+                    }
+                    None => Some(Ok(a)),
+                }
+            }
             Ok(false) => {
                 self.done = true;
                 None

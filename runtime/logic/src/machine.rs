@@ -26,9 +26,29 @@
 //!
 //! Memory: heap, environments and frames are reclaimed on backtracking; a
 //! frame that no choicepoint can see is reused in place, so deterministic
-//! tail-recursive loops run in constant continuation space. There is no
-//! garbage collector: a long deterministic run grows the heap until the
-//! query ends or the cell limit stops it with an error.
+//! tail-recursive loops run in constant continuation space; and when the
+//! heap reaches a threshold (at least [`GC_MIN`] cells, then twice what was
+//! live after the last collection) the main loop collects its garbage
+//! between two goals ([`Machine::collect_garbage`], a sliding mark-compact
+//! collector), so a long deterministic run holds only its live data.
+//!
+//! Limits: every inference and every retry of a built-in's alternative
+//! (`between/3`, `length/2`, …) counts a step; the clock and the memory
+//! (heap, environments, trails, frames, choicepoints and `findall` bags,
+//! see [`Machine::cells_used`]) are looked at every 4096 steps, and a
+//! built-in that allocates much (`length/2`, `functor/3`, `findall/3`,
+//! `tab/1`) asks first ([`Machine::reserve`]). Walks over terms
+//! (unification, comparison, copying, `ground/1`, answers) look at all
+//! three every [`WALK_TICK`] cells and charge one step per
+//! [`WORK_PER_STEP`] cells; one that runs into a limit gives up and the
+//! limit's error is raised when its built-in returns.
+//!
+//! Cyclic terms (made by `X = f(X)` without the occurs check) are rational
+//! trees: a walk that has gone [`WALK_TICK`] cells remembers the compounds
+//! (or pairs of them) it met and does not go into one twice, so
+//! unification, comparison, `ground/1` and `term_variables/2` end; copies
+//! keep the cycles; answers write a compound met again inside itself as
+//! `...`.
 
 use crate::db::{Database, Goal, Key, PredKind};
 use crate::error::{EngineError, Result};
@@ -44,9 +64,17 @@ pub struct Options {
     pub max_steps: Option<u64>,
     /// Wall-clock limit.
     pub timeout: Option<Duration>,
-    /// Maximum number of heap cells (16 bytes each).
+    /// Maximum number of term cells (16 bytes each) the query may hold:
+    /// its heap, environments, trail, choicepoints and `findall/3` bags
+    /// together. The default fits the machine
+    /// ([`crate::limits::default_max_cells`]).
     pub max_cells: usize,
-    /// Unify with the occurs check.
+    /// Unify with the occurs check (SWI-Prolog's `occurs_check` flag set
+    /// to `true`): a unification that would make a cyclic term fails. Off
+    /// by default, as in SWI-Prolog: `X = f(X)` then makes a cyclic term
+    /// (a rational tree), which unification, comparison, copying,
+    /// `ground/1`, `term_variables/2` and writing handle (see
+    /// `docs/engine.md`).
     pub occurs_check: bool,
     /// Let calls of unknown procedures fail instead of raising an error.
     pub unknown_fails: bool,
@@ -57,7 +85,7 @@ impl Default for Options {
         Options {
             max_steps: Some(100_000_000),
             timeout: None,
-            max_cells: 128 << 20,
+            max_cells: crate::limits::default_max_cells(),
             occurs_check: false,
             unknown_fails: false,
         }
@@ -67,6 +95,37 @@ impl Default for Options {
 /// The index of the bottom frame (`FK::Done`) in the continuation arena:
 /// a continuation that reaches it has answered the query.
 pub(crate) const DONE: u32 = 0;
+
+/// A limit a walk over terms ran into (see [`Machine::walk_poll`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Limit {
+    /// `Options::max_steps`.
+    Steps,
+    /// `Options::timeout`.
+    Time,
+    /// `Options::max_cells`.
+    Memory,
+}
+
+/// Cells a walker (unification, comparison, copying, …) visits between two
+/// looks at the limits.
+pub(crate) const WALK_TICK: u32 = 1 << 12;
+/// Cells visited by walkers that count as one inference against the step
+/// limit: a built-in that walks a term of a million cells costs ~16,000
+/// inferences, so that `--max-steps` bounds built-ins too.
+pub(crate) const WORK_PER_STEP: u64 = 64;
+/// The heap length below which the garbage collector does not run.
+pub(crate) const GC_MIN: usize = 1 << 20;
+
+/// True when the pair of compounds at `p` and `q` is in `seen` (and adds it
+/// if not); false when no pairs are remembered.
+#[inline]
+pub(crate) fn seen_before(seen: &mut Option<crate::db::FxSet<u64>>, p: u32, q: u32) -> bool {
+    match seen {
+        Some(s) => !s.insert(u64::from(p) << 32 | u64::from(q)),
+        None => false,
+    }
+}
 
 /// True for a compound code node.
 #[inline(always)]
@@ -310,6 +369,20 @@ pub(crate) struct Machine<'d> {
     /// The work stack of building code on the heap: `(code node, heap
     /// slot)` of compound arguments still to build; same discipline.
     pub bstack: Vec<(u32, u32)>,
+    /// The work stack of [`Machine::occurs`].
+    ostack: Vec<Cell>,
+    /// Set by a walker that ran into a limit (walkers borrow the machine
+    /// immutably and give up with a neutral result): the built-in that
+    /// called it, or the main loop, raises the limit's error.
+    pub interrupt: std::cell::Cell<Option<Limit>>,
+    /// Cells visited by walkers so far (see [`WORK_PER_STEP`]).
+    pub work: std::cell::Cell<u64>,
+    /// The heap length at which the main loop next collects garbage.
+    pub gc_at: usize,
+    /// Garbage collections so far.
+    pub gcs: u64,
+    /// The mark bits of the collector (kept to reuse the allocation).
+    gc_marks: Vec<u64>,
 }
 
 thread_local! {
@@ -372,6 +445,12 @@ impl<'d> Machine<'d> {
             ustack: Vec::new(),
             hstack: Vec::new(),
             bstack: Vec::new(),
+            ostack: Vec::new(),
+            interrupt: std::cell::Cell::new(None),
+            work: std::cell::Cell::new(0),
+            gc_at: GC_MIN,
+            gcs: 0,
+            gc_marks: Vec::new(),
         }
     }
 
@@ -397,6 +476,9 @@ impl<'d> Machine<'d> {
         self.local_strings.clear();
         self.state = state;
         self.out.clear();
+        self.interrupt.set(None);
+        self.work.set(0);
+        self.gc_at = GC_MIN;
     }
 
     /// Sets up a query: its environment (all slots fresh variables) and frame.
@@ -525,13 +607,28 @@ impl<'d> Machine<'d> {
     }
 
     /// Unifies two heap cells.
+    ///
+    /// Cyclic terms (rational trees) unify too: a unification that has
+    /// visited [`WALK_TICK`] pairs remembers the pairs of compounds it has
+    /// met and does not go into one twice, which ends the walk on a cycle.
     pub fn unify(&mut self, a: Cell, b: Cell) -> bool {
         let base = self.ustack.len();
         self.ustack.push((a, b));
+        let mut tick = 0u32;
+        let mut seen: Option<crate::db::FxSet<u64>> = None;
         while self.ustack.len() > base {
             let Some((a, b)) = self.ustack.pop() else {
                 break;
             };
+            tick += 1;
+            if tick == WALK_TICK {
+                tick = 0;
+                seen.get_or_insert_with(Default::default);
+                if self.walk_poll(WALK_TICK, self.ustack.len()) {
+                    self.ustack.truncate(base);
+                    return false;
+                }
+            }
             let a = self.deref(a);
             let b = self.deref(b);
             if a == b {
@@ -550,23 +647,29 @@ impl<'d> Machine<'d> {
                 (_, Cell::Ref(y)) => self.bind_checked(y, a),
                 (Cell::Str(p), Cell::Str(q)) => {
                     let (fp, fq) = (self.heap[p as usize], self.heap[q as usize]);
-                    if fp != fq {
-                        false
-                    } else {
-                        let Cell::Fun(f) = fp else { return false };
-                        let n = self.functor_of(f).1;
-                        for i in (1..=n).rev() {
-                            self.ustack
-                                .push((self.heap[(p + i) as usize], self.heap[(q + i) as usize]));
+                    match fp {
+                        _ if fp != fq => false,
+                        _ if seen_before(&mut seen, p, q) => true,
+                        Cell::Fun(f) => {
+                            let n = self.functor_of(f).1;
+                            for i in (1..=n).rev() {
+                                self.ustack.push((
+                                    self.heap[(p + i) as usize],
+                                    self.heap[(q + i) as usize],
+                                ));
+                            }
+                            true
                         }
-                        true
+                        _ => false,
                     }
                 }
                 (Cell::Lis(p), Cell::Lis(q)) => {
-                    self.ustack
-                        .push((self.heap[p as usize + 1], self.heap[q as usize + 1]));
-                    self.ustack
-                        .push((self.heap[p as usize], self.heap[q as usize]));
+                    if !seen_before(&mut seen, p, q) {
+                        self.ustack
+                            .push((self.heap[p as usize + 1], self.heap[q as usize + 1]));
+                        self.ustack
+                            .push((self.heap[p as usize], self.heap[q as usize]));
+                    }
                     true
                 }
                 (Cell::Flt(x), Cell::Flt(y)) => x.to_bits() == y.to_bits(),
@@ -590,7 +693,6 @@ impl<'d> Machine<'d> {
         true
     }
 
-    #[cold]
     #[inline(never)]
     fn bind_occurs(&mut self, v: u32, t: Cell) -> bool {
         if self.occurs(v, t) {
@@ -600,28 +702,59 @@ impl<'d> Machine<'d> {
         true
     }
 
-    /// True when variable `v` occurs in `t`.
-    pub fn occurs(&self, v: u32, t: Cell) -> bool {
-        let mut stack = vec![t];
+    /// True when variable `v` occurs in `t` (also when the walk ran into a
+    /// limit: the unification then fails and the limit is raised).
+    pub fn occurs(&mut self, v: u32, t: Cell) -> bool {
+        // the common case in a head: a list cell or compound just built,
+        // of atomic arguments and fresh or atomic-valued variables
+        let mut stack = std::mem::take(&mut self.ostack);
+        stack.clear();
+        stack.push(t);
+        let mut found = false;
+        let mut tick = 0u32;
+        // compounds met, once the walk is long (shared subterms)
+        let mut met: Option<crate::db::FxSet<u32>> = None;
         while let Some(c) = stack.pop() {
+            tick += 1;
+            if tick == WALK_TICK {
+                tick = 0;
+                met.get_or_insert_with(Default::default);
+                if self.walk_poll(WALK_TICK, stack.len()) {
+                    found = true;
+                    break;
+                }
+            }
             match self.deref(c) {
-                Cell::Ref(a) if a == v => return true,
+                Cell::Ref(a) if a == v => {
+                    found = true;
+                    break;
+                }
+                Cell::Str(p) | Cell::Lis(p) if met.as_mut().is_some_and(|s| !s.insert(p)) => {}
                 Cell::Str(p) => {
                     if let Cell::Fun(f) = self.heap[p as usize] {
                         let n = self.functor_of(f).1;
                         for i in 1..=n {
-                            stack.push(self.heap[(p + i) as usize]);
+                            let a = self.heap[(p + i) as usize];
+                            if !matches!(a, Cell::Atom(_) | Cell::Int(_)) {
+                                stack.push(a);
+                            }
                         }
                     }
                 }
                 Cell::Lis(p) => {
-                    stack.push(self.heap[p as usize]);
-                    stack.push(self.heap[p as usize + 1]);
+                    let (h, t) = (self.heap[p as usize], self.heap[p as usize + 1]);
+                    if !matches!(h, Cell::Atom(_) | Cell::Int(_)) {
+                        stack.push(h);
+                    }
+                    if !matches!(t, Cell::Atom(_) | Cell::Int(_)) {
+                        stack.push(t);
+                    }
                 }
                 _ => {}
             }
         }
-        false
+        self.ostack = stack;
+        found
     }
 
     /// Builds the argument registers of a call from a block of code nodes,
@@ -1127,6 +1260,239 @@ impl<'d> Machine<'d> {
         self.after_pop();
     }
 
+    // ----- garbage collection ----------------------------------------------
+
+    /// Collects the heap's garbage: marks the cells reachable from the
+    /// machine's roots and slides them down in order (a sliding mark-compact
+    /// collector), so that a deterministic computation runs in memory
+    /// bounded by its live data.
+    ///
+    /// Roots: every environment slot, the argument registers (empty at the
+    /// safe point) and the saved arguments, every continuation frame and every choicepoint's cells.
+    /// What a choicepoint would restore is reachable from these (slots and
+    /// cells are written once, frames it can see are not changed in place),
+    /// so backtracking after a collection finds what it left. Sliding keeps
+    /// the order of cells, so each choicepoint's heap mark becomes the
+    /// number of live cells below it and bindings keep their trailing test
+    /// (`a < hb`). Trail entries of dead cells are dropped.
+    ///
+    /// Runs only at the main loop's safe point (between goals, no cell held
+    /// in a Rust local); marking uses an explicit stack, so cyclic and deep
+    /// terms are fine.
+    pub fn collect_garbage(&mut self) {
+        let n = self.heap.len();
+        let words = n.div_ceil(64) + 1;
+        let mut marks = std::mem::take(&mut self.gc_marks);
+        marks.clear();
+        marks.resize(words, 0);
+        let mut stack: Vec<u32> = Vec::new();
+        // roots
+        let root = |c: Cell, marks: &mut Vec<u64>, stack: &mut Vec<u32>| {
+            Self::mark_value(
+                &self.heap,
+                c,
+                marks,
+                stack,
+                &self.db.functors,
+                &self.local_functors,
+            );
+        };
+        for &c in &self.envs {
+            root(c, &mut marks, &mut stack);
+        }
+        for &c in self.args.iter().chain(&self.argstack) {
+            root(c, &mut marks, &mut stack);
+        }
+        for f in &self.conts {
+            if let FK::Goal(c) | FK::Collect(c) = f.kind {
+                root(c, &mut marks, &mut stack);
+            }
+        }
+        for cp in &self.cps {
+            match &cp.alt {
+                Alt::Findall { result, mode, goal } => {
+                    root(*result, &mut marks, &mut stack);
+                    root(*goal, &mut marks, &mut stack);
+                    if let BagMode::ListTail(t) = mode {
+                        root(*t, &mut marks, &mut stack);
+                    }
+                }
+                Alt::Between { var, .. } => root(Cell::Ref(*var), &mut marks, &mut stack),
+                Alt::Cells { args, alts, .. } => {
+                    for &c in args.iter().chain(alts.iter().flatten()) {
+                        root(c, &mut marks, &mut stack);
+                    }
+                }
+                Alt::Length { tail, n, .. } => {
+                    root(Cell::Ref(*tail), &mut marks, &mut stack);
+                    root(*n, &mut marks, &mut stack);
+                }
+                Alt::Catch {
+                    catcher, recovery, ..
+                } => {
+                    root(*catcher, &mut marks, &mut stack);
+                    root(*recovery, &mut marks, &mut stack);
+                }
+                Alt::Clauses { .. } | Alt::Resume(_) => {}
+            }
+        }
+        // the cells reachable from the roots
+        while let Some(a) = stack.pop() {
+            let c = self.heap[a as usize];
+            Self::mark_value(
+                &self.heap,
+                c,
+                &mut marks,
+                &mut stack,
+                &self.db.functors,
+                &self.local_functors,
+            );
+        }
+        // forwarding: the new address of cell `a` is the number of live
+        // cells below it (`before[w]` counts those of the words below `w`)
+        let mut before = Vec::with_capacity(words);
+        let mut total = 0u32;
+        for &w in &marks {
+            before.push(total);
+            total += w.count_ones();
+        }
+        let fwd = |a: u32| -> u32 {
+            let (w, b) = ((a / 64) as usize, a % 64);
+            before[w] + (marks[w] & ((1u64 << b) - 1)).count_ones()
+        };
+        let move_cell = |c: Cell| -> Cell {
+            match c {
+                Cell::Ref(a) => Cell::Ref(fwd(a)),
+                Cell::Str(p) => Cell::Str(fwd(p)),
+                Cell::Lis(p) => Cell::Lis(fwd(p)),
+                other => other,
+            }
+        };
+        let mut to = 0usize;
+        for (w, &bits) in marks.iter().enumerate() {
+            let mut bits = bits;
+            while bits != 0 {
+                let a = w * 64 + bits.trailing_zeros() as usize;
+                bits &= bits - 1;
+                self.heap[to] = move_cell(self.heap[a]);
+                to += 1;
+            }
+        }
+        self.heap.truncate(to);
+        for c in self
+            .envs
+            .iter_mut()
+            .chain(&mut self.args)
+            .chain(&mut self.argstack)
+        {
+            *c = move_cell(*c);
+        }
+        for f in &mut self.conts {
+            match &mut f.kind {
+                FK::Goal(c) | FK::Collect(c) => *c = move_cell(*c),
+                _ => {}
+            }
+        }
+        // trail entries of live cells, and each choicepoint's trail length
+        // as the number of entries kept below it
+        let mut kept = 0usize;
+        let mut ci = 0usize;
+        for j in 0..self.trail.len() {
+            while ci < self.cps.len() && self.cps[ci].trail as usize <= j {
+                self.cps[ci].trail = kept as u32;
+                ci += 1;
+            }
+            let a = self.trail[j];
+            if marks[(a / 64) as usize] & (1u64 << (a % 64)) != 0 {
+                self.trail[kept] = fwd(a);
+                kept += 1;
+            }
+        }
+        for cp in &mut self.cps[ci..] {
+            cp.trail = kept as u32;
+        }
+        self.trail.truncate(kept);
+        for cp in &mut self.cps {
+            cp.heap = fwd(cp.heap);
+            match &mut cp.alt {
+                Alt::Findall { result, mode, goal } => {
+                    *result = move_cell(*result);
+                    *goal = move_cell(*goal);
+                    if let BagMode::ListTail(t) = mode {
+                        *t = move_cell(*t);
+                    }
+                }
+                Alt::Between { var, .. } => *var = fwd(*var),
+                Alt::Cells { args, alts, .. } => {
+                    for c in args.iter_mut().chain(alts.iter_mut().flatten()) {
+                        *c = move_cell(*c);
+                    }
+                }
+                Alt::Length { tail, n, .. } => {
+                    *tail = fwd(*tail);
+                    *n = move_cell(*n);
+                }
+                Alt::Catch {
+                    catcher, recovery, ..
+                } => {
+                    *catcher = move_cell(*catcher);
+                    *recovery = move_cell(*recovery);
+                }
+                Alt::Clauses { .. } | Alt::Resume(_) => {}
+            }
+        }
+        self.hb = self.cps.last().map_or(0, |c| c.heap);
+        self.gc_marks = marks;
+        self.gcs += 1;
+        // next time when the heap has doubled (at least GC_MIN), within the
+        // limit while there is room
+        let live = self.heap.len();
+        let room = self.opts.max_cells.saturating_sub(live);
+        self.gc_at = live + (live.max(GC_MIN)).min(room / 2).max(1 << 12);
+    }
+
+    /// Marks what cell value `c` points at and queues the newly marked
+    /// cells whose contents are still to be looked at.
+    #[inline]
+    fn mark_value(
+        heap: &[Cell],
+        c: Cell,
+        marks: &mut [u64],
+        stack: &mut Vec<u32>,
+        functors: &[(Symbol, u32)],
+        local: &[(Symbol, u32)],
+    ) {
+        let mut mark = |a: u32, stack: &mut Vec<u32>| {
+            let (w, b) = ((a / 64) as usize, 1u64 << (a % 64));
+            if (a as usize) < heap.len() && marks[w] & b == 0 {
+                marks[w] |= b;
+                stack.push(a);
+            }
+        };
+        match c {
+            Cell::Ref(a) => mark(a, stack),
+            Cell::Lis(p) => {
+                mark(p, stack);
+                mark(p + 1, stack);
+            }
+            Cell::Str(p) => {
+                let Cell::Fun(f) = heap[p as usize] else {
+                    return;
+                };
+                let n = match functors.get(f as usize) {
+                    Some(&(_, n)) => n,
+                    None => local
+                        .get(f as usize - functors.len())
+                        .map_or(0, |&(_, n)| n),
+                };
+                for i in 0..=n {
+                    mark(p + i, stack);
+                }
+            }
+            _ => {}
+        }
+    }
+
     // ----- the main loop ---------------------------------------------------
 
     /// Runs until an answer (`Ok(true)`) or until no alternatives are left.
@@ -1155,6 +1521,9 @@ impl<'d> Machine<'d> {
 
     fn run_inner(&mut self) -> Result<bool> {
         loop {
+            if self.heap.len() >= self.gc_at || self.interrupt.get().is_some() {
+                self.safe_point()?;
+            }
             if self.failing {
                 self.failing = false;
                 self.body = None;
@@ -1213,7 +1582,7 @@ impl<'d> Machine<'d> {
                     self.failing = true;
                 }
                 FK::Collect(t) => {
-                    self.collect(t);
+                    self.collect(t)?;
                     self.failing = true;
                 }
                 FK::PopCatch(idx) => {
@@ -1357,7 +1726,7 @@ impl<'d> Machine<'d> {
     #[inline(never)]
     fn step_slow(&mut self) -> Result<()> {
         if let Some(max) = self.opts.max_steps
-            && self.steps > max
+            && self.steps.saturating_add(self.work.get() / WORK_PER_STEP) > max
         {
             return Err(EngineError::StepLimit { limit: max });
         }
@@ -1376,10 +1745,103 @@ impl<'d> Machine<'d> {
                 millis: t.as_millis() as u64,
             });
         }
-        if self.heap.len() > self.opts.max_cells {
-            return Err(EngineError::MemoryLimit {
+        if self.cells_used() > self.opts.max_cells {
+            return Err(self.limit_error(Limit::Memory));
+        }
+        Ok(())
+    }
+
+    /// The memory the query holds, in cells: its heap, environments,
+    /// trails, frames, choicepoints, saved arguments, `findall` bags and
+    /// output (each counted at its size in 16-byte cells).
+    pub fn cells_used(&self) -> usize {
+        let bags: usize = self
+            .bags
+            .iter()
+            .map(|b| b.cells.len() + b.starts.len() / 4)
+            .sum();
+        self.heap.len()
+            + self.envs.len()
+            + (self.trail.len() + self.etrail.len()) / 4
+            + self.conts.len() * 3
+            + self.cps.len() * 6
+            + self.argstack.len()
+            + bags
+            + self.out.len() / 16
+    }
+
+    /// Fails with the memory limit's error unless `extra` more cells fit.
+    pub fn reserve(&self, extra: usize) -> Result<()> {
+        if self.cells_used().saturating_add(extra) > self.opts.max_cells {
+            return Err(self.limit_error(Limit::Memory));
+        }
+        Ok(())
+    }
+
+    /// The error of a limit.
+    pub fn limit_error(&self, l: Limit) -> EngineError {
+        match l {
+            Limit::Steps => EngineError::StepLimit {
+                limit: self.opts.max_steps.unwrap_or(u64::MAX),
+            },
+            Limit::Time => EngineError::TimeLimit {
+                millis: self.opts.timeout.map_or(0, |t| t.as_millis() as u64),
+            },
+            Limit::Memory => EngineError::MemoryLimit {
                 cells: self.opts.max_cells,
-            });
+            },
+        }
+    }
+
+    /// Called by a walker every [`WALK_TICK`] cells (`n` visited since the
+    /// last call, `extra` cells of its own work space): true when a limit
+    /// is reached, which is then recorded in `interrupt` for the built-in
+    /// or the main loop to raise. The walker gives up with a neutral result.
+    #[cold]
+    #[inline(never)]
+    pub fn walk_poll(&self, n: u32, extra: usize) -> bool {
+        if self.interrupt.get().is_some() {
+            return true;
+        }
+        let w = self.work.get() + u64::from(n);
+        self.work.set(w);
+        let hit = if self
+            .opts
+            .max_steps
+            .is_some_and(|m| self.steps.saturating_add(w / WORK_PER_STEP) > m)
+        {
+            Some(Limit::Steps)
+        } else if self.opts.timeout.is_some_and(|t| self.start.elapsed() > t) {
+            Some(Limit::Time)
+        } else if self.cells_used().saturating_add(extra) > self.opts.max_cells {
+            Some(Limit::Memory)
+        } else {
+            None
+        };
+        self.interrupt.set(hit);
+        hit.is_some()
+    }
+
+    /// The limit a walker ran into, as an error (clearing it).
+    pub fn take_interrupt(&self) -> Option<EngineError> {
+        self.interrupt.take().map(|l| self.limit_error(l))
+    }
+
+    /// Where the main loop stops between goals when the heap reached
+    /// `gc_at` or a walker ran into a limit: raises the limit, or collects
+    /// garbage.
+    #[cold]
+    #[inline(never)]
+    fn safe_point(&mut self) -> Result<()> {
+        if let Some(e) = self.take_interrupt() {
+            return Err(e);
+        }
+        if self.heap.len() >= self.gc_at {
+            // between goals the argument registers are spent (head
+            // unification has used them; saved ones are in `argstack`)
+            self.args.clear();
+            self.collect_garbage();
+            self.check_resources()?;
         }
         Ok(())
     }
@@ -1578,6 +2040,7 @@ impl<'d> Machine<'d> {
                     }
                 }
                 Alt::Between { var, next, hi } => {
+                    self.count_step()?;
                     if hi == Some(next) {
                         self.pop_cp();
                     } else if let Alt::Between { next: n, .. } = &mut self.cps[top].alt {
@@ -1588,6 +2051,7 @@ impl<'d> Machine<'d> {
                     return Ok(true);
                 }
                 Alt::Cells { args, alts, pos } => {
+                    self.count_step()?;
                     if pos + 1 == alts.len() {
                         self.pop_cp();
                     } else if let Alt::Cells { pos: p, .. } = &mut self.cps[top].alt {
@@ -1611,10 +2075,11 @@ impl<'d> Machine<'d> {
                     prefix,
                     extra,
                 } => {
+                    self.count_step()?;
                     if let Alt::Length { extra: e, .. } = &mut self.cps[top].alt {
                         *e += 1;
                     }
-                    let list = self.fresh_list(extra as usize);
+                    let list = self.fresh_list(extra as usize)?;
                     self.bind(tail, list);
                     if self.unify(n, Cell::Int(prefix + extra)) {
                         self.k = k;
@@ -1628,8 +2093,10 @@ impl<'d> Machine<'d> {
         }
     }
 
-    /// A list of `n` fresh variables.
-    pub fn fresh_list(&mut self, n: usize) -> Cell {
+    /// A list of `n` fresh variables (the memory limit's error when it
+    /// does not fit).
+    pub fn fresh_list(&mut self, n: usize) -> Result<Cell> {
+        self.reserve(n.saturating_mul(2))?;
         let mut tail = Cell::Atom(self.db.atoms.nil);
         for _ in 0..n {
             let p = self.heap.len() as u32;
@@ -1637,7 +2104,7 @@ impl<'d> Machine<'d> {
             self.heap.push(tail);
             tail = Cell::Lis(p);
         }
-        tail
+        Ok(tail)
     }
 
     /// Runs a goal term from the heap with barrier `cutb`, then `after`.
@@ -1818,14 +2285,21 @@ impl<'d> Machine<'d> {
         self.call_term(goal, b, col)
     }
 
-    fn collect(&mut self, t: Cell) {
+    fn collect(&mut self, t: Cell) -> Result<()> {
         let mut bag = self.bags.pop().unwrap_or_default();
         bag.starts.push(bag.cells.len() as u32);
         self.copy_out(t, &mut bag.cells);
         self.bags.push(bag);
+        if let Some(e) = self.take_interrupt() {
+            return Err(e);
+        }
+        self.reserve(0)
     }
 
     fn finish_bag(&mut self, result: Cell, mode: BagMode, goal: Cell) -> Result<bool> {
+        // the answers come onto the heap and, as a list, take two cells more each
+        let need = self.bags.last().map_or(0, |b| b.starts.len() * 2);
+        self.reserve(need)?;
         let bag = self.bags.pop().unwrap_or_default();
         let mut items = Vec::with_capacity(bag.starts.len());
         for (i, &s) in bag.starts.iter().enumerate() {
@@ -1893,14 +2367,57 @@ impl<'d> Machine<'d> {
     }
 
     /// Copies a term out of the heap into `out` (addresses relative to the
-    /// start of `out`'s block); unbound variables become fresh ones.
+    /// start of `out`'s block); unbound variables become fresh ones. A long
+    /// copy looks once whether the term is cyclic; if it is, the copy
+    /// starts again sharing each compound's copy, so that a cyclic term is
+    /// copied as the same cyclic term.
     pub fn copy_out(&self, t: Cell, out: &mut Vec<Cell>) {
+        let base = out.len();
+        if !self.copy_walk(t, out, false) {
+            out.truncate(base);
+            self.copy_walk(t, out, true);
+        }
+    }
+
+    /// [`Machine::copy_out`]'s walk: false when, not `sharing`, the term
+    /// turned out to be cyclic.
+    fn copy_walk(&self, t: Cell, out: &mut Vec<Cell>, sharing: bool) -> bool {
         let base = out.len() as u32;
         let mut map: crate::db::FxMap<u32, u32> = Default::default();
+        // compound address → its copy's cell
+        let mut shared: Option<crate::db::FxMap<u32, Cell>> = sharing.then(Default::default);
+        let mut checked = false;
         out.push(Cell::Unset);
         let mut work = vec![(t, base)];
+        let mut tick = 0u32;
         while let Some((c, slot)) = work.pop() {
-            let v = match self.deref(c) {
+            tick += 1;
+            if tick == WALK_TICK {
+                tick = 0;
+                if !sharing && !checked {
+                    checked = true;
+                    if self.is_cyclic(t) {
+                        return false;
+                    }
+                }
+                if self.walk_poll(WALK_TICK, out.len() + work.len()) {
+                    // a cyclic term (made without the occurs check) or one
+                    // too big: the limit is raised by the caller
+                    out[slot as usize] = Cell::Atom(self.db.atoms.nil);
+                    for (_, s) in work.drain(..) {
+                        out[s as usize] = Cell::Atom(self.db.atoms.nil);
+                    }
+                    break;
+                }
+            }
+            let c = self.deref(c);
+            if let (Cell::Str(p) | Cell::Lis(p), Some(sh)) = (c, &shared)
+                && let Some(&copy) = sh.get(&p)
+            {
+                out[slot as usize] = copy;
+                continue;
+            }
+            let v = match c {
                 Cell::Ref(a) => {
                     let r = *map.entry(a).or_insert(slot - base);
                     Cell::Ref(r)
@@ -1928,8 +2445,12 @@ impl<'d> Machine<'d> {
                 }
                 other => other,
             };
+            if let (Cell::Str(p) | Cell::Lis(p), Some(sh)) = (c, &mut shared) {
+                sh.insert(p, v);
+            }
             out[slot as usize] = v;
         }
+        true
     }
 
     /// Copies a block made by [`Machine::copy_out`] onto the heap.
@@ -1960,18 +2481,83 @@ impl<'d> Machine<'d> {
     /// Copies a heap term into an owned [`Value`]; `vars` numbers unbound
     /// variables across the terms of one answer.
     pub fn extract(&self, t: Cell, vars: &mut crate::db::FxMap<u32, u32>) -> Value {
+        let mut added = Vec::new();
+        match self.extract_walk(t, vars, false, &mut added) {
+            Some(v) => v,
+            None => {
+                // cyclic: again, cutting each cycle
+                for a in added.drain(..) {
+                    vars.remove(&a);
+                }
+                self.extract_walk(t, vars, true, &mut added)
+                    .unwrap_or_else(|| Value {
+                        nodes: vec![Node::Atom(self.intern_existing("..."))],
+                    })
+            }
+        }
+    }
+
+    /// [`Machine::extract`]'s walk. Without `cycles` it gives up (`None`)
+    /// when a long walk finds the term cyclic; with it, the compounds on
+    /// the path from the root are remembered and a compound met again
+    /// inside itself is written `...`. Variables numbered here are added
+    /// to `added`.
+    fn extract_walk(
+        &self,
+        t: Cell,
+        vars: &mut crate::db::FxMap<u32, u32>,
+        cycles: bool,
+        added: &mut Vec<u32>,
+    ) -> Option<Value> {
+        // a `(Fun(p), LEAVE)` item: the walk leaves the compound at `p`
+        const LEAVE: usize = usize::MAX;
         let mut nodes = vec![Node::Int(0)];
         let mut work = vec![(t, 0usize)];
+        let mut on_path: crate::db::FxSet<u32> = Default::default();
+        let mut tick = 0u32;
+        let mut cut = false;
+        let mut checked = false;
+        let dots = || Node::Atom(self.intern_existing("..."));
         while let Some((c, slot)) = work.pop() {
-            if nodes.len() > self.opts.max_cells {
-                // a cyclic term (made without the occurs check): cut it off
-                nodes[slot] = Node::Atom(self.intern_existing("..."));
+            if slot == LEAVE {
+                if let Cell::Fun(p) = c {
+                    on_path.remove(&p);
+                }
                 continue;
             }
-            let node = match self.deref(c) {
+            tick += 1;
+            if tick == WALK_TICK {
+                tick = 0;
+                if !cycles && !checked {
+                    // a long walk: once, whether the term ends at all
+                    checked = true;
+                    if self.is_cyclic(t) {
+                        return None;
+                    }
+                }
+                // a node is 32 bytes: two cells
+                cut = cut || self.walk_poll(WALK_TICK, 2 * nodes.len());
+            }
+            if cut {
+                // a term too big: cut it off (the limit is raised by the caller)
+                nodes[slot] = dots();
+                continue;
+            }
+            let c = self.deref(c);
+            if cycles && let Cell::Str(p) | Cell::Lis(p) = c {
+                if !on_path.insert(p) {
+                    nodes[slot] = dots();
+                    continue;
+                }
+                work.push((Cell::Fun(p), LEAVE));
+            }
+            let node = match c {
                 Cell::Ref(a) => {
                     let n = vars.len() as u32;
-                    Node::Var(*vars.entry(a).or_insert(n))
+                    Node::Var(*vars.entry(a).or_insert_with(|| {
+                        added.push(a);
+                        n
+                    }))
                 }
                 Cell::Atom(s) => Node::Atom(s),
                 Cell::Int(i) => Node::Int(i),
@@ -2011,7 +2597,55 @@ impl<'d> Machine<'d> {
             };
             nodes[slot] = node;
         }
-        Value { nodes }
+        Some(Value { nodes })
+    }
+
+    /// True when `t` is a cyclic term (a compound that contains itself).
+    /// A depth-first walk that colours each compound: on the path, or done.
+    pub fn is_cyclic(&self, t: Cell) -> bool {
+        // compound address → done (false while it is on the path)
+        let mut color: crate::db::FxMap<u32, bool> = Default::default();
+        // (address, next argument, arity, first argument address)
+        let mut path: Vec<(u32, u32, u32, u32)> = Vec::new();
+        let mut next = Some(t);
+        let mut tick = 0u32;
+        loop {
+            if let Some(c) = next.take() {
+                tick += 1;
+                if tick == WALK_TICK {
+                    tick = 0;
+                    if self.walk_poll(WALK_TICK, path.len() + color.len()) {
+                        return false;
+                    }
+                }
+                let c = self.deref(c);
+                if let Cell::Str(_) | Cell::Lis(_) = c {
+                    let (_, n, first) = self.compound_parts(c);
+                    let key = match c {
+                        Cell::Str(p) | Cell::Lis(p) => p,
+                        _ => 0,
+                    };
+                    match color.get(&key) {
+                        Some(false) => return true,
+                        Some(true) => {}
+                        None => {
+                            color.insert(key, false);
+                            path.push((key, 0, n, first));
+                        }
+                    }
+                }
+            }
+            let Some(top) = path.last_mut() else {
+                return false;
+            };
+            if top.1 < top.2 {
+                next = Some(self.heap[(top.3 + top.1) as usize]);
+                top.1 += 1;
+            } else {
+                color.insert(top.0, true);
+                path.pop();
+            }
+        }
     }
 
     /// A term as text (quoted, operators), for error messages.

@@ -4,6 +4,7 @@
 
 mod codes;
 mod engine;
+mod issue_25_engine_limits;
 mod issue_index_past_eight_keys;
 mod listing_and_bags;
 mod sorts;
