@@ -1,6 +1,7 @@
 //! `faber learn` end to end on the paper's domain: it converges to an hs
 //! whose cube and hook literals share `Side` and `End`, the output passes
-//! `faber check` and `faber fmt --check`, the same seed gives the same
+//! `faber check`, `faber fmt --check` and `faber test` (its negatives no
+//! literal separates marked `unexplained`), the same seed gives the same
 //! hypothesis file and trial log byte for byte, and a run killed at several
 //! points and resumed ends with exactly what an uninterrupted run writes.
 
@@ -101,6 +102,33 @@ fn learning_converges_repeats_for_a_seed_and_resumes_to_the_same_end() {
         fmt.status.success(),
         "the learned file is in the formatter's layout: {}",
         text(&fmt.stdout)
+    );
+
+    // What the learner cannot explain is said: the negatives of trials 5
+    // and 6 are covered by hs and hg once trial 8 generalises hs, so the
+    // file marks them and `faber test` passes naming them; without the
+    // marks, it fails on them.
+    let reason =
+        "unexplained \"no literal separates it from the positives (covered by hs and hg)\"";
+    assert_eq!(learned.matches(reason).count(), 2, "{learned}");
+    let test = faber(&["test", arg(&a)]);
+    let out = text(&test.stdout);
+    assert!(test.status.success(), "faber test passes: {out}");
+    assert!(
+        out.contains(&format!(
+            "15 examples: 13 agree with their labels, 2 disagree as marked unexplained ({}: examples 5, 6)",
+            a.display()
+        )),
+        "{out}"
+    );
+    let unmarked = a_dir.join("unmarked.fab");
+    std::fs::write(&unmarked, learned.replace(&format!(" {reason}"), "")).expect("written");
+    let test = faber(&["test", arg(&unmarked)]);
+    let out = text(&test.stdout);
+    assert_eq!(test.status.code(), Some(1), "unmarked, it fails: {out}");
+    assert!(
+        out.contains("15 examples: 2 disagree with their labels"),
+        "{out}"
     );
 
     // Cumulative learning, started from the learned file: a run refines

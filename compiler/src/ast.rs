@@ -794,7 +794,8 @@ pub struct LearnDecl {
     pub span: Span,
 }
 
-/// `example 3 negative sim: atom in { … } place p tools t1, t2 success 0.2;`
+/// `example 3 negative sim: atom in { … } place p tools t1, t2 success 0.2
+/// unexplained "why";`
 #[derive(Debug, Clone, PartialEq)]
 pub struct ExampleDecl {
     /// Trial number.
@@ -813,7 +814,19 @@ pub struct ExampleDecl {
     pub tools: Vec<Ident>,
     /// `success 0.8`: the success rate over the trial's repeats.
     pub success: Option<Number>,
+    /// `unexplained "why"`: the learner could not explain the example (a
+    /// negative no literal separates from the positives), and why.
+    pub unexplained: Option<StrLit>,
     /// The whole entry.
+    pub span: Span,
+}
+
+/// A string as written (`"…"`), unescaped, with its span.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StrLit {
+    /// The text, unescaped.
+    pub value: String,
+    /// The string, quotes included.
     pub span: Span,
 }
 

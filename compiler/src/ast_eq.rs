@@ -123,7 +123,8 @@ unspan_fields! {
     StateDecl { name, entries, span }
     DemoDecl { name, scene, action, state, span }
     LearnDecl { concept, demo, media, settings, media_settings, span }
-    ExampleDecl { trial, label, medium, atom, state, place, tools, success, span }
+    ExampleDecl { trial, label, medium, atom, state, place, tools, success, unexplained, span }
+    StrLit { span }
     HypothesisDecl { concept, hg, hs, examples, span }
     ExampleSetDecl { concept, examples, span }
     ProblemDecl { name, scene, objects, init, goal, goal_where, span }

@@ -767,6 +767,10 @@ impl<'a> Printer<'a> {
                 tail.push_str(&format!(" success {}", n.text));
                 tail_end = n.span.end as usize;
             }
+            if let Some(why) = &ex.unexplained {
+                tail.push_str(&format!(" unexplained {}", quote_string(&why.value)));
+                tail_end = why.span.end as usize;
+            }
             let start = ex.span.start as usize;
             self.state_ref_with(lead, &ex.state, INDENT, start, &tail, tail_end);
         }
@@ -1698,6 +1702,29 @@ mod tests {
                 (None, 0, None),
             ]
         );
+    }
+
+    #[test]
+    fn an_unexplained_mark_prints_as_written() {
+        let src = "hypothesis c {\n    hg: c(X).\n    hs: c(X).\n    example 2 negative sim: c(a) in {\n        a: (0.0, 0.0, 0.1, 0.1);\n    } place p success 0.00 unexplained \"no literal separates it (\\\"a\\\")\";\n    example 3 negative sim: c(a) in s unexplained \"why\";\n}\n";
+        let (m, d) = parse(FileId(0), src);
+        assert!(d.is_empty(), "{d:?}");
+        assert_eq!(module(&m, src), src);
+        let Some(Item::Hypothesis(h)) = m.items.first() else {
+            panic!("{m:?}")
+        };
+        let why: Vec<Option<&str>> = h
+            .examples
+            .iter()
+            .map(|e| e.unexplained.as_ref().map(|s| s.value.as_str()))
+            .collect();
+        assert_eq!(why, [Some("no literal separates it (\"a\")"), Some("why")]);
+        // The mark comes last: after it, the older notes do not parse.
+        let (_, d) = parse(
+            FileId(0),
+            "examples c { example 1 negative sim: c(a) in s unexplained \"x\" success 0.0; }",
+        );
+        assert!(d.iter().any(|x| x.is_error()), "{d:?}");
     }
 
     #[test]

@@ -693,18 +693,27 @@ mod arb {
     }
 
     fn example() -> impl Strategy<Value = ExampleDecl> {
-        let notes = (option::of(ident()), idents(0, 3), option::of(number(true)));
+        let why = option::of(text().prop_map(|value| StrLit { value, span: DUMMY }));
+        let notes = (
+            option::of(ident()),
+            idents(0, 3),
+            option::of(number(true)),
+            why,
+        );
         (number(false), ident(), ident(), term(), state_ref(), notes).prop_map(
-            |(trial, label, medium, atom, state, (place, tools, success))| ExampleDecl {
-                trial,
-                label,
-                medium,
-                atom,
-                state,
-                place,
-                tools,
-                success,
-                span: DUMMY,
+            |(trial, label, medium, atom, state, (place, tools, success, unexplained))| {
+                ExampleDecl {
+                    trial,
+                    label,
+                    medium,
+                    atom,
+                    state,
+                    place,
+                    tools,
+                    success,
+                    unexplained,
+                    span: DUMMY,
+                }
             },
         )
     }

@@ -8,8 +8,8 @@ use clap::Parser;
 use faber_compiler::ir::{self, Domain, Hypothesis, Label, Medium};
 use faber_driver::write_atomic;
 use faber_learn::run::{
-    Checkpoint, Event, Experiments, Labels, LearnOptions, Learned, Places, Policy, TrialRecord,
-    learn,
+    Checkpoint, Event, Experiments, Labels, LearnOptions, Learned, NotExcluded, Places, Policy,
+    TrialRecord, learn,
 };
 use faber_learn::scenario::Scenario;
 use faber_sim::worlds::SimWorlds;
@@ -27,8 +27,10 @@ use std::time::Instant;
     Each trial prints one row: the trial, its medium (sim, or sim-gap: the\n\
     second simulated world that stands in for the real robot), the cube's\n\
     place, the tool, the label with the success rate over the repeats, and\n\
-    what changed in hs and hg. The run's state is saved after every trial\n\
-    (OUT.checkpoint.json); --resume goes on from it.")]
+    what changed in hs and hg; a negative that hg cannot exclude is said\n\
+    there and marked `unexplained` in OUT.fab (`faber test` names it). The\n\
+    run's state is saved after every trial (OUT.checkpoint.json); --resume\n\
+    goes on from it.")]
 pub struct Args {
     /// The domain: a `.fab` file, or a folder holding one named after it.
     pub domain: PathBuf,
@@ -259,6 +261,7 @@ fn row(r: &TrialRecord) -> String {
     };
     let mut changes: Vec<String> = r.hs_change.iter().map(|c| format!("hs {c}")).collect();
     changes.extend(r.hg_change.iter().map(|c| format!("hg {c}")));
+    changes.extend(not_excluded(r.trial, &r.unexplained));
     format!(
         "{:>5}  {:<7}  {:<11}  {:<8}  {:<16}  {}",
         r.trial,
@@ -272,6 +275,33 @@ fn row(r: &TrialRecord) -> String {
             changes.join("; ")
         }
     )
+}
+
+/// The negatives a trial left unexplained, in words, one phrase per
+/// reason: `negative not excluded: …` for the trial's own, `negatives 5, 6
+/// no longer excluded: …` for earlier ones.
+fn not_excluded(trial: u32, marked: &[NotExcluded]) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut whys: Vec<_> = marked.iter().map(|m| m.why).collect();
+    whys.dedup();
+    for why in whys {
+        let trials: Vec<u32> = marked
+            .iter()
+            .filter(|m| m.why == why)
+            .map(|m| m.trial)
+            .collect();
+        let several = trials.len() > 1;
+        let which = match trials.as_slice() {
+            [t] if *t == trial => "negative not excluded".to_string(),
+            [t] => format!("negative {t} no longer excluded"),
+            ts => {
+                let ns: Vec<String> = ts.iter().map(u32::to_string).collect();
+                format!("negatives {} not excluded", ns.join(", "))
+            }
+        };
+        out.push(format!("{which}: {}", why.text(several)));
+    }
+    out
 }
 
 fn go(args: &Args) -> Result<Exit, Exit> {
@@ -490,6 +520,12 @@ fn hypothesis(symbols: &ir::Interner, h: &Hypothesis, trials: &[TrialRecord]) ->
                 notes.push_str(&format!(" tools {}", t.offered.join(", ")));
             }
             notes.push_str(&format!(" success {:.2}", t.success));
+        }
+        if let Some(why) = &e.unexplained {
+            notes.push_str(&format!(
+                " unexplained {}",
+                faber_compiler::escape::quoted(why, faber_compiler::escape::Quote::Str)
+            ));
         }
         s.push_str(&format!(
             "    example {} {label} {medium}: {atom} in {state}{notes};\n",

@@ -10,7 +10,10 @@
 //! in the plane as measured (a tool at its handle's centre, with the yaw of
 //! its handle measured toward its hook), heights, masses, frictions, the
 //! tube's wall, the robot and the camera as the scene has them; an object
-//! not seen keeps the scene's placement, with a comment saying so.
+//! not seen keeps the scene's placement, with a comment saying so. What
+//! perception could not be sure of (a handle it could not name, a tool
+//! named with too small a margin, which is left out, a tool not found) is a
+//! warning on standard error (in `warnings` with `--json`).
 //! Exit codes: 0 perceived, 1 nothing recognised or errors in the input,
 //! 2 a usage problem.
 
@@ -117,6 +120,9 @@ fn perceive(args: &Args) -> Result<Exit, Exit> {
                 .unwrap_or_default()
         );
     } else {
+        for w in &perceived.warnings {
+            eprintln!("warning: perception: {w}");
+        }
         print!("{text}");
     }
     Ok(Exit::Ok)
@@ -320,6 +326,7 @@ fn json_of(d: &Domain, scene: &Scene, p: &Perceived, text: &str, args: &Args) ->
                 Class::Tube => "tube",
                 Class::Cube => "cube",
                 Class::Tool => "tool",
+                Class::Unnamed => "unnamed",
             };
             let parts: Vec<Value> = det
                 .parts
@@ -332,6 +339,7 @@ fn json_of(d: &Domain, scene: &Scene, p: &Perceived, text: &str, args: &Args) ->
                 "extent": ext_json(&det.extent),
                 "z": det.z,
                 "parts": parts,
+                "margin": det.margin,
                 "hook": det.hook.map(|h| json!({
                     "reach": h.reach,
                     "thickness": h.thickness,
@@ -346,6 +354,7 @@ fn json_of(d: &Domain, scene: &Scene, p: &Perceived, text: &str, args: &Args) ->
         "image": args.image.as_ref().map(|p| p.display().to_string()),
         "state": state,
         "detections": detections,
+        "warnings": p.warnings,
         "text": text,
     })
 }

@@ -23,7 +23,17 @@
 //! no label to agree with there; it shows what a hypothesis would say of a
 //! new scene).
 //!
-//! Exit codes: 0 every example agrees; 1 an example disagrees, an example
+//! An example the learner could not explain is marked so in the file
+//! (`example 5 negative sim: … unexplained "no literal separates it from
+//! the positives (covered by hs and hg)";`, as `faber learn` writes it): its
+//! disagreement is a marked exception, shown with the reason and listed in
+//! the summary, and does not fail the test; an unmarked disagreement does.
+//! A marked example that agrees is said to need its mark no more. In JSON,
+//! a marked example carries its `"unexplained"` reason, `"disagreements"`
+//! counts the unmarked ones only, and `"unexplained"` the marked
+//! exceptions (when there are any).
+//!
+//! Exit codes: 0 every example agrees or is a marked exception; 1 an example disagrees, an example
 //! set has no hypothesis to test it, or a file has errors; 2 an unreadable file, a missing state, or an engine error
 //! (a limit) while testing.
 
@@ -92,6 +102,9 @@ pub fn run(args: &Args) -> Exit {
             "examples": tally.examples,
             "disagreements": tally.disagree,
         });
+        if !tally.marked.is_empty() {
+            v["unexplained"] = json!(tally.marked.len());
+        }
         if tally.untested > 0 {
             v["untested"] = json!(tally.untested);
         }
@@ -112,12 +125,14 @@ fn worse(a: Exit, b: Exit) -> Exit {
     if rank(b) > rank(a) { b } else { a }
 }
 
-/// Examples seen and disagreements found, over all files, and examples
-/// left untested for want of a hypothesis.
+/// Examples seen and disagreements found, over all files, the marked
+/// exceptions (disagreements the file marks `unexplained`: file and
+/// trial), and examples left untested for want of a hypothesis.
 #[derive(Default)]
 struct Tally {
     examples: usize,
     disagree: usize,
+    marked: Vec<(String, u32)>,
     untested: usize,
 }
 
@@ -130,11 +145,49 @@ impl Tally {
             0 => format!("{n} example{s}: all agree with their labels"),
             d => format!("{n} example{s}: {d} disagree with their labels"),
         };
+        let verb = if self.marked.len() == 1 {
+            "disagrees"
+        } else {
+            "disagree"
+        };
+        let tested = match (self.marked.len(), self.disagree) {
+            (0, _) => tested,
+            (m, 0) => format!(
+                "{n} example{s}: {} agree with their labels, {m} {verb} as marked unexplained ({})",
+                n - m,
+                self.marked_list()
+            ),
+            (m, _) => format!(
+                "{tested}; {m} more {verb} as marked unexplained ({})",
+                self.marked_list()
+            ),
+        };
         match self.untested {
             0 => tested,
             1 => format!("{tested}; 1 example untested (no hypothesis)"),
             u => format!("{tested}; {u} examples untested (no hypothesis)"),
         }
+    }
+}
+
+impl Tally {
+    /// The marked exceptions, by file: `f.fab: examples 5, 6`.
+    fn marked_list(&self) -> String {
+        let mut files: Vec<(&str, Vec<String>)> = Vec::new();
+        for (file, trial) in &self.marked {
+            match files.iter_mut().find(|(f, _)| f == file) {
+                Some((_, ts)) => ts.push(trial.to_string()),
+                None => files.push((file, vec![trial.to_string()])),
+            }
+        }
+        let parts: Vec<String> = files
+            .iter()
+            .map(|(f, ts)| {
+                let s = if ts.len() == 1 { "" } else { "s" };
+                format!("{f}: example{s} {}", ts.join(", "))
+            })
+            .collect();
+        parts.join("; ")
     }
 }
 
@@ -283,7 +336,14 @@ impl FileRun<'_> {
             let ex = &examples[t.index];
             let agrees = t.own.agrees(ex.label);
             tally.examples += 1;
-            tally.disagree += usize::from(!agrees);
+            if !agrees {
+                match ex.unexplained {
+                    Some(_) => tally
+                        .marked
+                        .push((self.path.display().to_string(), ex.trial)),
+                    None => tally.disagree += 1,
+                }
+            }
             let shown = Shown::new(self.d, ex, t, self.given);
             if !self.args.json {
                 shown.print(agrees, indent);
@@ -384,7 +444,14 @@ impl<'a> Shown<'a> {
     /// The example's line at `indent` columns, and its coverage in the
     /// `--state` state below it.
     fn print(&self, agrees: bool, indent: usize) {
-        let verdict = if agrees {
+        let verdict = if let Some(why) = &self.ex.unexplained {
+            if agrees {
+                "agrees (marked unexplained, but the hypothesis explains it now: the mark can go)"
+                    .to_string()
+            } else {
+                format!("disagrees as marked: unexplained: {why}")
+            }
+        } else if agrees {
             "agrees".to_string()
         } else {
             let want = match self.ex.label {
@@ -413,7 +480,7 @@ impl<'a> Shown<'a> {
             (Some(c), Some(name)) => json!({ "state": name, "hs": c.hs, "hg": c.hg }),
             _ => Value::Null,
         };
-        json!({
+        let mut v = json!({
             "trial": self.ex.trial,
             "label": self.label(),
             "medium": self.medium(),
@@ -423,7 +490,11 @@ impl<'a> Shown<'a> {
             "hg": self.test.own.hg,
             "agrees": agrees,
             "given": given,
-        })
+        });
+        if let Some(why) = &self.ex.unexplained {
+            v["unexplained"] = json!(why);
+        }
+        v
     }
 }
 

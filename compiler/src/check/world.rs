@@ -1256,6 +1256,7 @@ impl<'p> Checker<'p> {
             place,
             tools,
             success,
+            unexplained: e.unexplained.as_ref().map(|s| s.value.clone()),
         })
     }
 

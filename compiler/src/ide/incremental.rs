@@ -310,6 +310,9 @@ fn examples(es: &mut [ExampleDecl], f: FileId, d: u32) {
         if let Some(s) = &mut e.success {
             num(s, f, d);
         }
+        if let Some(s) = &mut e.unexplained {
+            shift(&mut s.span, f, d);
+        }
         shift(&mut e.span, f, d);
     }
 }

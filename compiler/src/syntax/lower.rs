@@ -958,7 +958,7 @@ impl Cx<'_> {
             }
             _ => StateRef::Named(self.ident(st)),
         };
-        let (mut place, mut tools, mut success) = (None, vec![], None);
+        let (mut place, mut tools, mut success, mut unexplained) = (None, vec![], None, None);
         for note in it.next()?.into_inner() {
             let rule = note.as_rule();
             let mut ni = note.into_inner();
@@ -966,6 +966,12 @@ impl Cx<'_> {
             match rule {
                 Rule::note_place => place = Some(self.ident(ni.next()?)),
                 Rule::note_tools => tools = ni.map(|t| self.ident(t)).collect(),
+                Rule::note_unexplained => {
+                    let s = ni.next()?;
+                    let span = self.span(&s);
+                    let value = self.string(&s);
+                    unexplained = Some(StrLit { value, span });
+                }
                 _ => success = Some(self.number(ni.next()?)),
             }
         }
@@ -978,6 +984,7 @@ impl Cx<'_> {
             place,
             tools,
             success,
+            unexplained,
             span,
         })
     }
@@ -1527,6 +1534,7 @@ fn is_keyword(r: Rule) -> bool {
             | Rule::kw_place
             | Rule::kw_tools
             | Rule::kw_success
+            | Rule::kw_unexplained
             | Rule::kw_in
             | Rule::kw_init
             | Rule::kw_learn

@@ -497,6 +497,7 @@ mod tests {
                 place: Some(Symbol(96)),
                 tools: vec![],
                 success: Some(1.5),
+                unexplained: None,
             }],
             span: None,
         });

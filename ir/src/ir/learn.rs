@@ -106,6 +106,12 @@ pub struct Example {
     /// 0.8`), where recorded.
     #[serde(default)]
     pub success: Option<f64>,
+    /// Why the learner could not explain this example, when it could not
+    /// (`unexplained "…"`): a negative that no literal separates from the
+    /// positives, so that hs and hg cover it. `faber test` reports such an
+    /// example's disagreement as a marked exception, not a failure.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub unexplained: Option<String>,
 }
 
 /// A version-space hypothesis for one concept.
@@ -185,6 +191,7 @@ impl Hypothesis {
                 place: e.place.map(|p| sym(p, to)),
                 tools: e.tools.iter().map(|t| sym(*t, to)).collect(),
                 success: e.success,
+                unexplained: e.unexplained.clone(),
             })
             .collect();
         Hypothesis {
@@ -207,6 +214,7 @@ mod tests {
             "atom": {"Atom": 3}, "state": {"name": 4, "extents": []}}"#;
         let e: Example = serde_json::from_str(example).expect("an old example");
         assert_eq!((e.place, e.tools.len(), e.success), (None, 0, None));
+        assert_eq!(e.unexplained, None);
         let task = r#"{"concept": 0, "demo": 1, "media": ["sim", "real"], "trials": 30,
             "consecutive": 4, "repeats": 5, "camera_noise": null, "actuator_noise": null,
             "seed": 1, "span": null}"#;

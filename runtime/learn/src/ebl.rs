@@ -246,6 +246,7 @@ pub fn initial(
             place: None,
             tools: vec![],
             success: None,
+            unexplained: None,
         }],
         span: demo.span,
     })

@@ -1,6 +1,6 @@
 //! Every integration test of this crate in one binary: each file of
 //! `tests/` is a module here, so the crate links one test binary
-//! instead of 6 (CI time; see `.ci/run`).
+//! instead of 8 (CI time; see `.ci/run`).
 
 mod choose;
 mod ebl;
@@ -8,4 +8,5 @@ mod goal;
 mod places;
 mod resume;
 mod steps;
+mod unexplained;
 mod version_space;

@@ -250,6 +250,7 @@ fn example(d: &ir::Domain, cube_at: usize, tool_for: usize, label: Label) -> ir:
         place: Some(ps[cube_at].0),
         tools: vec![],
         success: None,
+        unexplained: None,
     }
 }
 
@@ -518,6 +519,7 @@ fn when_no_single_literal_excludes_golems_prefix_step_finds_a_set() {
         place: None,
         tools: vec![],
         success: None,
+        unexplained: None,
     };
     assert!(!bg.covers(&hs, &neg.atom, &neg.state).expect("engine"));
     let r = reduce::specialise(&mut bg, &hg, &hs, &neg).expect("engine");

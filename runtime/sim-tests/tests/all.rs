@@ -7,3 +7,4 @@ mod common;
 mod kin;
 mod perception;
 mod physics;
+mod zoo;

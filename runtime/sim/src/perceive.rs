@@ -69,7 +69,7 @@
 //! view (its region does not touch the image border).
 
 use crate::camera::CameraModel;
-use faber_ir::ir::{Bar, Camera, Domain, Extent, Scene, Shape, State, Symbol};
+use faber_ir::ir::{Bar, Camera, Domain, Extent, PartPose, Scene, Shape, State, Symbol};
 use image::GrayImage;
 use imageproc::contours::{BorderType, find_contours};
 use imageproc::edges::canny;
@@ -107,8 +107,10 @@ pub enum Class {
     Tube,
     /// A cube.
     Cube,
-    /// A tool (handle and hook).
+    /// A tool (its handle and attached parts).
     Tool,
+    /// A tool's handle that no tool of the scene could be named for.
+    Unnamed,
 }
 
 /// What a tool's hook measures.
@@ -142,7 +144,13 @@ pub struct Detection {
     pub parts: Vec<(Symbol, Extent)>,
     /// A tool's hook as measured.
     pub hook: Option<Hook>,
+    /// A named tool's margin: how far its template scored above every
+    /// other tool's at its handle (pixels of darkness); below
+    /// [`MIN_MARGIN`] the name is uncertain.
+    pub margin: Option<f64>,
 }
+
+pub use detect::MIN_MARGIN;
 
 /// What perception found.
 #[derive(Debug, Clone, PartialEq)]
@@ -152,6 +160,11 @@ pub struct Perceived {
     pub state: State,
     /// Every detection.
     pub detections: Vec<Detection>,
+    /// What perception could not be sure of, in words: a handle no tool
+    /// of the scene could be named for, a tool named with a margin below
+    /// [`MIN_MARGIN`] (left out of the state), a tool of the scene not
+    /// found.
+    pub warnings: Vec<String>,
 }
 
 /// Why perception failed.
@@ -195,11 +208,22 @@ type Views<'a> = (&'a GrayImage, &'a GrayImage);
 struct ToolPrior {
     name: Symbol,
     handle: (Symbol, Bar),
+    /// The one hook of a [`ToolPrior::simple`] tool (else the first
+    /// attached part, or the handle for a bare handle).
     hook: (Symbol, Bar),
     side: i8,
     /// How far the hook's near face lies from its end of the handle.
     offset: f64,
     top: f64,
+    /// Every part (the handle first): its object, its box and its pose in
+    /// the tool frame (the definition's geometry, `ToolDef::poses`).
+    parts: Vec<(Symbol, Bar, PartPose)>,
+    /// A handle with one hook at a right angle to one side: the shape
+    /// whose hook is fitted and measured beside the handle
+    /// ([`measure_hook`]). Other tools (crossbars, angled or leaning
+    /// parts, several parts, a bare handle) are named by templates of all
+    /// their parts ([`template_parts`]).
+    simple: bool,
 }
 
 /// What the scene tells perception.
@@ -230,13 +254,21 @@ impl Priors {
                     let Some(t) = domain.tools.iter().find(|t| t.name == p.object) else {
                         continue;
                     };
-                    let (Some(h), Some(k)) = (t.parts.first(), t.parts.get(1)) else {
+                    let Some(h) = t.parts.first() else {
                         continue;
                     };
+                    let k = t.parts.get(1).unwrap_or(h);
                     let side = k
                         .attachment
                         .as_ref()
                         .map_or(0, |a| domain.attach_frame(a).side);
+                    let poses = t.poses(|a| domain.attach_frame(a));
+                    let simple = t.parts.len() == 2
+                        && side != 0
+                        && k.attachment.as_ref().is_some_and(|a| {
+                            a.lean.is_none()
+                                && (a.degrees - 90.0).abs() <= faber_ir::ir::RIGHT_ANGLE_TOLERANCE
+                        });
                     out.tools.push(ToolPrior {
                         name: t.name,
                         handle: (h.object, h.bar),
@@ -244,6 +276,13 @@ impl Priors {
                         side,
                         offset: k.attachment.as_ref().map_or(0.0, |a| a.offset),
                         top: p.position[2] + h.bar.height / 2.0,
+                        parts: t
+                            .parts
+                            .iter()
+                            .zip(poses)
+                            .map(|(q, pose)| (q.object, q.bar, pose))
+                            .collect(),
+                        simple,
                     });
                 }
                 _ => {}
@@ -338,13 +377,28 @@ pub fn perceive(
             extents.push((d.object, d.extent));
         }
     }
+    let mut warnings = vec![];
     for t in &priors.tools {
-        if let Some(d) = detections
+        let name = domain.name(t.name);
+        match detections
             .iter()
             .find(|d| d.class == Class::Tool && d.object == t.name)
         {
-            extents.extend(d.parts.iter().copied());
+            Some(d) if d.margin.is_some_and(|m| m < MIN_MARGIN) => warnings.push(format!(
+                "`{name}` is named with a margin of {:.1} (below {MIN_MARGIN}): another tool of the scene fits the image almost as well, so it is left out of the state",
+                d.margin.unwrap_or(0.0)
+            )),
+            Some(d) => extents.extend(d.parts.iter().copied()),
+            None => warnings.push(format!("`{name}` was not found")),
         }
+    }
+    for d in detections.iter().filter(|d| d.class == Class::Unnamed) {
+        let e = d.extent;
+        warnings.push(format!(
+            "a handle at ({:.3}, {:.3}) could not be named as any tool of the scene",
+            (e.xmin + e.xmax) / 2.0,
+            (e.ymin + e.ymax) / 2.0
+        ));
     }
     Ok(Perceived {
         state: State {
@@ -352,6 +406,7 @@ pub fn perceive(
             extents,
         },
         detections,
+        warnings,
     })
 }
 
@@ -625,7 +680,14 @@ struct Template {
     high_end: bool,
     /// The hook's footprint.
     hook: WRect,
+    /// Every attached part's footprint, in the tool's part order (the
+    /// handle's excluded; for a simple tool, the hook).
+    parts: [Option<WRect>; MAX_PARTS],
 }
+
+/// At most this many attached parts of a tool are templated (the rest are
+/// ignored in naming and not reported).
+pub const MAX_PARTS: usize = 6;
 
 /// Classifies the regions and names the detections: the table, the tube,
 /// the cubes and the tools, in that order.
@@ -1197,6 +1259,9 @@ fn template(
     p: &ToolPrior,
     masks: &[WRect],
 ) -> Template {
+    if !p.simple {
+        return template_parts((raw, smooth), model, z, (seen, handle), [fg, bg], p, masks);
+    }
     let m = 1.0 / model.pixels_per_metre(z);
     let (u, v) = (seen.u, [-seen.u[1], seen.u[0]]);
     let (reach, thick) = (p.hook.1.length, p.hook.1.width);
@@ -1259,19 +1324,135 @@ fn template(
             let score: f64 = rows[k..k + ns].iter().sum();
             if best.is_none_or(|b| score > b.score) {
                 let d = ps * (k as f64 - slide as f64);
+                let hook = WRect {
+                    u,
+                    s: [s[0] + d, s[1] + d],
+                    t,
+                };
+                let mut parts = [None; MAX_PARTS];
+                parts[0] = Some(hook);
                 best = Some(Template {
                     score,
                     high_end,
-                    hook: WRect {
-                        u,
-                        s: [s[0] + d, s[1] + d],
-                        t,
-                    },
+                    hook,
+                    parts,
                 });
             }
         }
     }
     best.expect("two ends tried")
+}
+
+/// The footprint of a part at `pose` (the tool frame) of a tool whose
+/// handle's footprint is `handle` (axis `u`), with the tool's back end at
+/// the handle's high `s` end when `high_end`, moved `d` along the handle.
+fn part_rect(handle: &WRect, high_end: bool, bar: Bar, pose: &PartPose, d: f64) -> WRect {
+    let u = handle.u;
+    let v = [-u[1], u[0]];
+    let (cs, ct) = (
+        (handle.s[0] + handle.s[1]) / 2.0 + d,
+        (handle.t[0] + handle.t[1]) / 2.0,
+    );
+    let centre = [cs * u[0] + ct * v[0], cs * u[1] + ct * v[1]];
+    // The tool frame's +y (toward the back end) and +x (its right).
+    let (ay, ax) = if high_end {
+        (u, [-v[0], -v[1]])
+    } else {
+        ([-u[0], -u[1]], v)
+    };
+    let world = |x: f64, y: f64| [x * ax[0] + y * ay[0], x * ax[1] + y * ay[1]];
+    let c = world(pose.centre[0], pose.centre[1]);
+    let c = [centre[0] + c[0], centre[1] + c[1]];
+    let a = world(pose.axis[0], pose.axis[1]);
+    let b = [-a[1], a[0]];
+    let (s, t) = (c[0] * a[0] + c[1] * a[1], c[0] * b[0] + c[1] * b[1]);
+    WRect {
+        u: a,
+        s: [s - bar.length / 2.0, s + bar.length / 2.0],
+        t: [t - bar.width / 2.0, t + bar.width / 2.0],
+    }
+}
+
+/// How a bare handle scores: a little above nothing, so that it names a
+/// handle with nothing beside it, and any tool whose parts the image bears
+/// out beats it.
+const BARE_HANDLE: f64 = 1.0;
+
+/// [`template`] for a tool that is not simple: every attached part placed
+/// by the tool's definition at the seen handle (`handle`, its footprint;
+/// `seen`, its silhouette), with the back end at either end of the handle
+/// and slid up to [`SLIDE`] pixels along it, each part's top face scored in
+/// one-pixel cells as [`template`] scores a hook (cells on the handle's
+/// silhouette or on an earlier part count once, masks as table, occluded
+/// cells as nothing); the best placement is kept.
+fn template_parts(
+    (raw, smooth): (&GrayImage, &GrayImage),
+    model: &CameraModel,
+    z: f64,
+    (seen, handle): (WRect, WRect),
+    [fg, bg]: [f64; 2],
+    p: &ToolPrior,
+    masks: &[WRect],
+) -> Template {
+    let m = 1.0 / model.pixels_per_metre(z);
+    let attached = &p.parts[1.min(p.parts.len())..];
+    let attached = &attached[..attached.len().min(MAX_PARTS)];
+    let mut best: Option<Template> = None;
+    for high_end in [false, true] {
+        for k in -(SLIDE as i32)..=(SLIDE as i32) {
+            let d = f64::from(k) * m;
+            let rects: Vec<WRect> = attached
+                .iter()
+                .map(|(_, bar, pose)| part_rect(&handle, high_end, *bar, pose, d))
+                .collect();
+            let mut score = if rects.is_empty() { BARE_HANDLE } else { 0.0 };
+            for (i, r) in rects.iter().enumerate() {
+                let cells = |a: [f64; 2]| (((a[1] - a[0]) / m).round() as usize).max(1);
+                let (ns, nt) = (cells(r.s), cells(r.t));
+                let (ps, pt) = ((r.s[1] - r.s[0]) / ns as f64, (r.t[1] - r.t[0]) / nt as f64);
+                let weight = ps.max(0.0) * pt.max(0.0) / (m * m);
+                let (u, v) = (r.u, [-r.u[1], r.u[0]]);
+                for a in 0..ns {
+                    for b in 0..nt {
+                        let sa = r.s[0] + ps * (a as f64 + 0.5);
+                        let tb = r.t[0] + pt * (b as f64 + 0.5);
+                        let q = [sa * u[0] + tb * v[0], sa * u[1] + tb * v[1]];
+                        if seen.holds(q, 0.0) || rects[..i].iter().any(|o| o.holds(q, 0.0)) {
+                            continue;
+                        }
+                        if masks.iter().any(|o| o.holds(q, m)) {
+                            score -= 0.5 * weight;
+                            continue;
+                        }
+                        let at = model.project([q[0], q[1], z]);
+                        let level = |x: f64| darkness(x, [fg, bg]);
+                        if level(sample(smooth, at)) < OCCLUDED {
+                            continue;
+                        }
+                        score += weight * (level(sample(raw, at)) - 0.5);
+                    }
+                }
+            }
+            if best.is_none_or(|b| score > b.score) {
+                let mut parts = [None; MAX_PARTS];
+                for (slot, r) in parts.iter_mut().zip(&rects) {
+                    *slot = Some(*r);
+                }
+                best = Some(Template {
+                    score,
+                    high_end,
+                    hook: rects.first().copied().unwrap_or(handle),
+                    parts,
+                });
+            }
+        }
+    }
+    best.unwrap_or(Template {
+        score: BARE_HANDLE,
+        high_end: true,
+        hook: handle,
+        parts: [None; MAX_PARTS],
+    })
 }
 
 /// Fits a handle's silhouette on the smoothed image from a rough one
@@ -1441,7 +1622,7 @@ impl HookLimits {
             reach: 0.0,
             along: 0.0,
         };
-        for t in tools {
+        for t in tools.iter().filter(|t| t.simple) {
             out.reach = out.reach.max(t.hook.1.length);
             out.along = out.along.max(t.offset + t.hook.1.width);
         }

@@ -26,7 +26,11 @@
 //!    placement: what the experiment tested). A positive generalises hs by
 //!    LGG; hg is then the negative-based reduction of hs against every
 //!    negative so far (so hg stays more general than hs and excludes every
-//!    negative it can).
+//!    negative it can). A negative that hg still covers is one the learner
+//!    cannot explain: it is marked on its example with the reason
+//!    ([`Why`]: usually that hs covers it too, so no literal true of every
+//!    positive separates it from them), and the trial that left it so says
+//!    it ([`TrialRecord::unexplained`]).
 //! 6. After a success the cube moves to another place ([`Places`]: by
 //!    default where no positive has been seen yet, the nearest such, so
 //!    that the next trial tests one generalisation; or drawn with the
@@ -84,6 +88,46 @@ pub struct TrialRecord {
     pub hs_change: Vec<String>,
     /// hg literals removed and added, as text.
     pub hg_change: Vec<String>,
+    /// The negatives this trial left unexplained (covered by hg although
+    /// they were excluded before, or this trial's own negative when hg
+    /// cannot exclude it), in trial order; empty in records written
+    /// before this was recorded.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub unexplained: Vec<NotExcluded>,
+}
+
+/// A negative example that hg covers: the learner cannot explain it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct NotExcluded {
+    /// The negative's trial.
+    pub trial: u32,
+    /// Why it is not excluded.
+    pub why: Why,
+}
+
+/// Why a negative example is not excluded by hg.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Why {
+    /// hs covers it too: every literal true of all the positives is true
+    /// of it, so no literal of the language separates it from them (the
+    /// trial failed for a reason the language does not describe).
+    Inseparable,
+    /// hs excludes it but no reduction of hg does.
+    Unreduced,
+}
+
+impl Why {
+    /// The reason in words, of one example (`it`) or of several (`them`).
+    pub fn text(self, several: bool) -> String {
+        let it = if several { "them" } else { "it" };
+        match self {
+            Why::Inseparable => {
+                format!("no literal separates {it} from the positives (covered by hs and hg)")
+            }
+            Why::Unreduced => format!("no reduction of hg excludes {it} (covered by hg only)"),
+        }
+    }
 }
 
 /// Where a run stands after a trial: enough to resume it.
@@ -424,6 +468,7 @@ impl Learner {
                 place: Some(place),
                 tools: offered.clone(),
                 success: Some(success),
+                unexplained: None,
             };
             if l == Label::Positive {
                 let bottom = ebl::saturate(bg, &atom, &st).map_err(RunError::Learn)?;
@@ -435,6 +480,11 @@ impl Learner {
             self.hyp.examples.push(ex);
             made = Some(l);
         }
+        let unexplained = if made.is_some() {
+            mark_unexplained(bg, &mut self.hyp).map_err(RunError::Learn)?
+        } else {
+            Vec::new()
+        };
         let d = bg.domain();
         Ok(TrialRecord {
             trial,
@@ -447,6 +497,7 @@ impl Learner {
             success,
             hs_change: changes(bg, &before.hs, &self.hyp.hs),
             hg_change: changes(bg, &before.hg, &self.hyp.hg),
+            unexplained,
         })
     }
 
@@ -589,6 +640,39 @@ fn changes(bg: &Background, before: &Clause, after: &Clause) -> Vec<String> {
         .collect();
     out.extend(b.iter().filter(|l| !a.contains(l)).map(|l| format!("+{l}")));
     out
+}
+
+/// Marks every negative example of `h` that hg covers with the reason
+/// ([`Why`]) and clears the mark of those it excludes: the negatives newly
+/// marked, in trial order.
+fn mark_unexplained(
+    bg: &mut Background,
+    h: &mut Hypothesis,
+) -> Result<Vec<NotExcluded>, LearnError> {
+    let mut out = Vec::new();
+    for e in &mut h.examples {
+        if e.label != Label::Negative {
+            continue;
+        }
+        let why = if !bg.covers(&h.hg, &e.atom, &e.state)? {
+            None
+        } else if bg.covers(&h.hs, &e.atom, &e.state)? {
+            Some(Why::Inseparable)
+        } else {
+            Some(Why::Unreduced)
+        };
+        let mark = why.map(|w| w.text(false));
+        if let Some(why) = why
+            && e.unexplained != mark
+        {
+            out.push(NotExcluded {
+                trial: e.trial,
+                why,
+            });
+        }
+        e.unexplained = mark;
+    }
+    Ok(out)
 }
 
 /// hg anew from hs: `true` specialised against each negative in turn by

@@ -62,6 +62,7 @@ pub(super) fn detect_table(f: &Frame<'_>) -> Option<Detection> {
         corners: best.corners(),
         parts: vec![],
         hook: None,
+        margin: None,
     })
 }
 
@@ -176,6 +177,7 @@ pub(super) fn detect_tube(f: &Frame<'_>) -> Option<Detection> {
         corners: box_corners([a[0], a[1], b[0], b[1]]),
         parts: vec![],
         hook: None,
+        margin: None,
     })
 }
 
@@ -241,6 +243,7 @@ pub(super) fn detect_cubes(f: &Frame<'_>) -> Vec<Detection> {
             corners: r.corners(),
             parts: vec![],
             hook: None,
+            margin: None,
         });
     }
     out
@@ -295,8 +298,8 @@ fn name_tools(
     seen: &mut [ToolSeen],
 ) -> Vec<Option<usize>> {
     let mut names = vec![];
-    let measured = |t: &ToolSeen| t.measured.map_or(t.handle_rect, |h| h.rect);
-    let mut hooks: Vec<WRect> = seen.iter().map(measured).collect();
+    let measured = |t: &ToolSeen| vec![t.measured.map_or(t.handle_rect, |h| h.rect)];
+    let mut hooks: Vec<Vec<WRect>> = seen.iter().map(measured).collect();
     for _ in 0..2 {
         for k in 0..seen.len() {
             let masks: Vec<WRect> = seen
@@ -304,7 +307,7 @@ fn name_tools(
                 .zip(&hooks)
                 .enumerate()
                 .filter(|&(j, _)| j != k)
-                .flat_map(|(_, (o, h))| [o.silhouette, *h])
+                .flat_map(|(_, (o, h))| std::iter::once(o.silhouette).chain(h.iter().copied()))
                 .collect();
             let t = &seen[k];
             let templates = priors
@@ -321,7 +324,11 @@ fn name_tools(
         hooks = seen
             .iter()
             .zip(&names)
-            .map(|(t, n)| n.map_or(measured(t), |j| t.templates[j].hook))
+            .map(|(t, n)| {
+                n.map_or(measured(t), |j| {
+                    t.templates[j].parts.iter().flatten().copied().collect()
+                })
+            })
             .collect();
     }
     names
@@ -342,11 +349,38 @@ fn seen_tools(
         return (seen, vec![]);
     };
     let top = first.top;
-    let shape = HandleShape {
-        length: first.handle.1.length,
-        width: first.handle.1.width,
-    };
-    let handles = find_handles(img, regions, model, top, shape);
+    // Handles of each length and width the scene's tools have (once each:
+    // one found for two shapes is kept for the first).
+    let mut handles: Vec<(WRect, usize)> = vec![];
+    let mut shapes: Vec<(f64, f64)> = vec![];
+    for t in &priors.tools {
+        let shape = (t.handle.1.length, t.handle.1.width);
+        if shapes
+            .iter()
+            .any(|s| (s.0 - shape.0).abs() < 1e-3 && (s.1 - shape.1).abs() < 1e-3)
+        {
+            continue;
+        }
+        shapes.push(shape);
+        let found = find_handles(
+            img,
+            regions,
+            model,
+            top,
+            HandleShape {
+                length: shape.0,
+                width: shape.1,
+            },
+        );
+        for (h, ri) in found {
+            if !handles
+                .iter()
+                .any(|(o, _)| o.centre_distance(&h) < shape.1 && o.holds(centre(&h), 0.0))
+            {
+                handles.push((h, ri));
+            }
+        }
+    }
     // The hooks, each fitted with the other handles masked (a hook
     // ends short of its neighbour's handle).
     let limits = HookLimits::of(&priors.tools);
@@ -366,6 +400,19 @@ fn seen_tools(
     (seen, names)
 }
 
+/// The centre of a rectangle.
+fn centre(r: &WRect) -> [f64; 2] {
+    let (u, v) = (r.u, [-r.u[1], r.u[0]]);
+    let (s, t) = ((r.s[0] + r.s[1]) / 2.0, (r.t[0] + r.t[1]) / 2.0);
+    [s * u[0] + t * v[0], s * u[1] + t * v[1]]
+}
+
+/// How far (in the templates' units: pixels of darkness) a named tool's
+/// template must score above every other tool's at its handle for the
+/// name to be trusted; below it the tool is reported as uncertain and left
+/// out of the state (never a silent wrong name).
+pub const MIN_MARGIN: f64 = 2.0;
+
 /// The tools: L shapes of a handle's length, named after the scene's tools
 /// by templates, each with its handle's and hook's extents.
 pub(super) fn detect_tools(f: &Frame<'_>) -> Vec<Detection> {
@@ -381,8 +428,45 @@ pub(super) fn detect_tools(f: &Frame<'_>) -> Vec<Detection> {
     let mut out = vec![];
     let (seen, names) = seen_tools(raw, img, regions, model, priors);
     for (k, t) in seen.iter().enumerate() {
-        let Some(ti) = names[k] else { continue };
+        let Some(ti) = names[k] else {
+            out.push(Detection {
+                name: String::new(),
+                object: faber_ir::ir::Symbol(u32::MAX),
+                class: Class::Unnamed,
+                extent: t.handle_rect.extent(),
+                z: t.z,
+                corners: regions[t.region].corners(),
+                parts: vec![],
+                hook: t.measured.map(|h| h.hook),
+                margin: None,
+            });
+            continue;
+        };
         let p = &priors.tools[ti];
+        let margin = naming_margin(&seen, &names, k);
+        if !p.simple {
+            let tpl = t.templates[ti];
+            let mut parts = vec![(p.handle.0, t.handle_rect.extent())];
+            let mut extent = t.handle_rect.extent();
+            for ((object, _, _), r) in p.parts[1..].iter().zip(tpl.parts.iter()) {
+                let Some(r) = r else { break };
+                let e = measured_part(img, model, t.z, r);
+                extent = union(extent, e);
+                parts.push((*object, e));
+            }
+            out.push(Detection {
+                name: domain.name(p.name).to_string(),
+                object: p.name,
+                class: Class::Tool,
+                extent,
+                z: t.z,
+                corners: regions[t.region].corners(),
+                parts,
+                hook: None,
+                margin: Some(margin),
+            });
+            continue;
+        }
         // The hook as measured where it agrees with the named tool's;
         // otherwise (noise cut it short, or a neighbour's hook drew it on)
         // the tool's hook placed at the measured handle.
@@ -407,9 +491,54 @@ pub(super) fn detect_tools(f: &Frame<'_>) -> Vec<Detection> {
             corners: regions[t.region].corners(),
             parts: vec![(p.handle.0, t.handle_rect.extent()), (p.hook.0, hook)],
             hook: t.measured.map(|h| h.hook),
+            margin: Some(margin),
         });
     }
     out
+}
+
+/// How much better the naming of seen tool `k` scores than its best
+/// alternative by one change: naming it after a tool that names nothing
+/// seen (its template's score against the named one's), or swapping names
+/// with another seen tool (the two templates' scores against the swapped
+/// ones'). In the templates' units (pixels of darkness); infinite when no
+/// other tool could take its name.
+fn naming_margin(seen: &[ToolSeen], names: &[Option<usize>], k: usize) -> f64 {
+    let Some(j) = names[k] else {
+        return f64::NEG_INFINITY;
+    };
+    let score = |a: usize, b: usize| seen[a].templates[b].score;
+    let used: Vec<usize> = names.iter().flatten().copied().collect();
+    let mut margin = f64::INFINITY;
+    for i in 0..seen[k].templates.len() {
+        if i != j && !used.contains(&i) {
+            margin = margin.min(score(k, j) - score(k, i));
+        }
+    }
+    for (o, n) in names.iter().enumerate() {
+        if let (true, Some(i)) = (o != k, *n) {
+            let kept = score(k, j) + score(o, i);
+            let swapped = score(k, i) + score(o, j);
+            margin = margin.min(kept - swapped);
+        }
+    }
+    margin
+}
+
+/// A part's extent: its template's footprint (the definition's box at the
+/// seen handle) with each side moved onto the image's edge where one lies
+/// within a pixel and a half of it (a side with no clear edge, or one
+/// drawn onto a neighbour's, stays where the definition puts it).
+fn measured_part(img: Views<'_>, model: &CameraModel, z: f64, r: &WRect) -> Extent {
+    let fine = super::refine(img, model, z, *r, [true; 4]);
+    let m = 1.0 / model.pixels_per_metre(z);
+    let keep = |a: f64, b: f64| if (a - b).abs() <= 1.5 * m { a } else { b };
+    WRect {
+        u: r.u,
+        s: [keep(fine.s[0], r.s[0]), keep(fine.s[1], r.s[1])],
+        t: [keep(fine.t[0], r.t[0]), keep(fine.t[1], r.t[1])],
+    }
+    .extent()
 }
 
 #[cfg(test)]
