@@ -283,3 +283,46 @@ fn a_demonstration_recorded_in_simulation_checks_and_names_the_placed_tool() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn a_file_learned_from_another_domains_file_checks() {
+    // The domain copied with its teacher's state renamed: the examples the
+    // shipped hypothesis names `teacher_placed` are written in full.
+    let dir = temp("learn-other");
+    let root = workspace_root();
+    let source = std::fs::read_to_string(root.join("domains/tube_pull/tube_pull.fab"))
+        .expect("the domain")
+        .replace("teacher_placed", "seen_placed")
+        .replace("module tube_pull;", "module tube_other;");
+    std::fs::create_dir_all(dir.join("other")).expect("dir");
+    std::fs::create_dir_all(dir.join("robots")).expect("dir");
+    std::fs::copy(
+        root.join("domains/robots/baxter_left_arm.urdf"),
+        dir.join("robots/baxter_left_arm.urdf"),
+    )
+    .expect("the robot");
+    let domain = dir.join("other/tube_other.fab");
+    std::fs::write(&domain, source).expect("written");
+    let out = dir.join("other/out/tool_pose.fab");
+    let from = root.join("domains/tube_pull/expected/final.fab");
+    let run = faber(&[
+        "learn",
+        arg(&domain),
+        "--seed",
+        "3",
+        "--from",
+        arg(&from),
+        "-o",
+        arg(&out),
+    ]);
+    assert!(
+        run.status.code().is_some_and(|c| c <= 1),
+        "{}",
+        text(&run.stderr)
+    );
+    let learned = std::fs::read_to_string(&out).expect("the learned file");
+    assert!(!learned.contains("teacher_placed"), "{learned}");
+    let check = faber(&["check", arg(&out)]);
+    assert!(check.status.success(), "{}", text(&check.stderr));
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -417,11 +417,17 @@ fn go(args: &Args) -> Result<Exit, Exit> {
     if let Some(e) = save_error {
         eprintln!("faber: could not save the checkpoint: {e}");
     }
+    let states: Vec<String> = d
+        .states
+        .iter()
+        .map(|s| d.name(s.name).to_string())
+        .collect();
     let text = source(
         &path,
         output,
         &learned,
         args.seed.or(task.seed).unwrap_or(0),
+        &states,
     );
     write_atomic(output, &text).map_err(super::usage)?;
     let log = serde_json::to_string_pretty(&learned.trials).unwrap_or_default();
@@ -456,7 +462,7 @@ fn go(args: &Args) -> Result<Exit, Exit> {
 }
 
 /// The learned hypothesis as faber source, in the formatter's layout.
-fn source(domain_file: &Path, out: &Path, l: &Learned, seed: u64) -> String {
+fn source(domain_file: &Path, out: &Path, l: &Learned, seed: u64, states: &[String]) -> String {
     let mut text = format!(
         "% Learned by `faber learn` (seed {seed}) from the demonstration in\n\
          % {}: hg and hs of the version space, and every labelled example\n\
@@ -464,7 +470,7 @@ fn source(domain_file: &Path, out: &Path, l: &Learned, seed: u64) -> String {
         domain_file.display(),
         crate::setup::relative(out, domain_file)
     );
-    text.push_str(&hypothesis(&l.symbols, &l.hypothesis, &l.trials));
+    text.push_str(&hypothesis(&l.symbols, &l.hypothesis, &l.trials, states));
     let mut sources = faber_compiler::SourceMap::new();
     let id = sources.add("learned", text.clone());
     let (module, diags) = faber_compiler::syntax::parse(id, &sources.get(id).text);
@@ -474,7 +480,16 @@ fn source(domain_file: &Path, out: &Path, l: &Learned, seed: u64) -> String {
     faber_compiler::print::module(&module, &sources.get(id).text)
 }
 
-fn hypothesis(symbols: &ir::Interner, h: &Hypothesis, trials: &[TrialRecord]) -> String {
+/// The hypothesis item; an example's state is written by name only when
+/// the learned domain defines a state of that name (`states`: the
+/// teacher's, from the domain the file `use`s), else in full, so that a
+/// file learned `--from` another domain's file checks.
+fn hypothesis(
+    symbols: &ir::Interner,
+    h: &Hypothesis,
+    trials: &[TrialRecord],
+    states: &[String],
+) -> String {
     use faber_compiler::print::ir_clause;
     use faber_compiler::unlower::VarNames;
     let clause = |c: &ir::Clause| ir_clause(c, symbols, VarNames::Table(&c.var_names));
@@ -496,7 +511,7 @@ fn hypothesis(symbols: &ir::Interner, h: &Hypothesis, trials: &[TrialRecord]) ->
             symbols,
             VarNames::Letters,
         ));
-        let state = if e.trial == 1 {
+        let state = if e.trial == 1 && states.contains(&name(e.state.name)) {
             name(e.state.name)
         } else {
             let mut b = String::from("{ ");
