@@ -183,6 +183,26 @@ with `numlist/3` or a recursive predicate): the engine has no such
 limit."#,
     },
     CodeInfo {
+        code: "E0010",
+        title: "too many errors in one file",
+        explanation: r#"faber reports at most 100 errors for each file. The errors after the
+hundredth are not shown: this one error says how many there are and
+where the first of them is. A file with so many errors is often not a
+faber file at all (a binary or encoded file, or the wrong path).
+
+Erroneous example (`…` stands for 100 more lines like the first):
+
+    sort 1;
+    …
+
+Corrected example:
+
+    sort one;
+
+Fix the errors shown (or check the right file) and check again: the
+ones not shown then come into view."#,
+    },
+    CodeInfo {
         code: "E0101",
         title: "unknown module",
         explanation: r#"A `use` names a module that does not exist. `use std::NAME;` loads a
@@ -3062,6 +3082,12 @@ mod tests {
         // E0009's example needs brackets past the limit: `[…]` stands for them.
         let deep = |n: u32| format!("{}a{}", "[".repeat(n as usize), "]".repeat(n as usize));
         let text = text.replace("[…]", &deep(crate::syntax::MAX_NESTING + 1));
+        // E0010's example needs more errors than the cap: `…` stands for them.
+        let text = if code == "E0010" {
+            text.replace("…\n", &"sort 1;\n".repeat(crate::MAX_ERRORS_PER_FILE))
+        } else {
+            text
+        };
         let root = sources.add("example.fab", text);
         let crate::Reported {
             value: _,

@@ -58,5 +58,57 @@ pub fn compile(
         );
     }
     diag::sort(&mut diags);
+    cap_errors(&mut diags);
     Reported::new(domain, diags)
+}
+
+/// The errors reported per file at most; the rest are counted in one more
+/// error, `E0010`.
+pub const MAX_ERRORS_PER_FILE: usize = 100;
+
+/// Keeps the first [`MAX_ERRORS_PER_FILE`] errors of each file of `diags`
+/// (sorted by position, as [`diag::sort`] leaves them) and replaces the
+/// others by one `E0010` where the first of them was, saying how many they
+/// are. Warnings are kept. A file of garbage has an error on every line;
+/// its first hundred say what is wrong, and writing each of 20,000 costs
+/// every later stage (rendering, an editor) time for nothing.
+pub fn cap_errors(diags: &mut Vec<Diagnostic>) {
+    use std::collections::HashMap;
+    let mut count: HashMap<FileId, usize> = HashMap::new();
+    let mut hidden: HashMap<FileId, (Span, usize)> = HashMap::new();
+    diags.retain(|d| {
+        if !d.is_error() {
+            return true;
+        }
+        let n = count.entry(d.primary.file).or_default();
+        *n += 1;
+        if *n <= MAX_ERRORS_PER_FILE {
+            return true;
+        }
+        hidden.entry(d.primary.file).or_insert((d.primary, 0)).1 += 1;
+        false
+    });
+    if hidden.is_empty() {
+        return;
+    }
+    let mut hidden: Vec<(FileId, (Span, usize))> = hidden.into_iter().collect();
+    hidden.sort_by_key(|(f, _)| *f);
+    for (_, (span, n)) in hidden {
+        diags.push(
+            Diagnostic::error(
+                "E0010",
+                span,
+                format!(
+                    "and {n} more error{} in this file",
+                    if n == 1 { "" } else { "s" }
+                ),
+            )
+            .with_primary_label("the next error is here")
+            .with_note(format!(
+                "at most {MAX_ERRORS_PER_FILE} errors are shown for each file"
+            ))
+            .with_help("fix the errors shown and check again"),
+        );
+    }
+    diag::sort(diags);
 }

@@ -53,6 +53,8 @@ pub fn parse_program(
             ),
         }
     }
+    // At most 100 errors a file, as `compile` reports them.
+    crate::cap_errors(&mut diags);
     (clauses, diags)
 }
 

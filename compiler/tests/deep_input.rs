@@ -12,6 +12,9 @@
 //! The compiled IR grows linearly with a body's length (1,000 against
 //! 10,000 goals), is compact JSON, names the files its spans refer to, and
 //! reads with Python's `json` module (when `python3` is on the path).
+//! The editor's index of a 200,000-link `->` chain is built, and PDDL
+//! conditions nested 20,000 deep (`not`, `and`, `or`) read, lower to IR
+//! and import, as 200,000 nested `not` read (issue 25, item 4).
 
 use faber_compiler::resolve::NoFiles;
 use faber_compiler::syntax::{self, MAX_NESTING};
@@ -378,4 +381,110 @@ fn python_reads_the_ir_of_10000_goals() {
             assert_eq!(String::from_utf8_lossy(&out.stdout).trim(), "10000");
         }
     }
+}
+
+/// A clause `p :- q -> q -> … -> q` of `n` links.
+fn arrow_chain(n: usize) -> String {
+    format!(
+        "module m;\nderived p;\nderived q;\nq.\np :- {}.\n",
+        vec!["q"; n + 1].join(" -> ")
+    )
+}
+
+#[test]
+fn the_editor_index_of_a_200000_link_arrow_chain_is_built() {
+    // `->` groups to the right: a term 200,000 deep, walked by the index
+    // the language server builds on every change (issue 25, item 4).
+    let n = 200_000;
+    let uses = small_stack(move || {
+        let mut sources = SourceMap::new();
+        let root = sources.add("deep.fab", arrow_chain(n));
+        let a = faber_compiler::ide::analyse(sources, root, &mut NoFiles);
+        assert!(a.diagnostics.is_empty(), "{:#?}", a.diagnostics);
+        let q = faber_compiler::ide::Key::Pred("q".into(), 0);
+        let uses = a.index.references(&q).count();
+        small_stack(move || drop(a));
+        uses
+    });
+    // The declaration, the fact and every link.
+    assert_eq!(uses, n + 3);
+}
+
+/// `n` nested `(HEAD …)` around `inner`: `(not (not … inner …))`.
+fn nested(head: &str, n: usize, inner: &str) -> String {
+    format!("{}{inner}{}", format!("({head} ").repeat(n), ")".repeat(n))
+}
+
+/// A PDDL domain whose precondition, derived rule and conditional effect
+/// nest `wrap` `n` levels, and a problem whose goal does.
+fn deep_pddl(wrap: &str, n: usize) -> (String, String) {
+    let cond = nested(wrap, n, "(p ?x)");
+    let domain = format!(
+        "(define (domain deep) (:requirements :adl :derived-predicates)\n\
+         (:predicates (p ?x) (q ?x) (r ?x))\n\
+         (:derived (r ?x) {cond})\n\
+         (:action a :parameters (?x) :precondition {cond}\n\
+         :effect (and (q ?x) (when {cond} (p ?x)))))\n"
+    );
+    let goal = nested(wrap, n, "(p b)");
+    let problem =
+        format!("(define (problem d1) (:domain deep) (:objects b) (:init (q b)) (:goal {goal}))\n");
+    (domain, problem)
+}
+
+#[test]
+fn pddl_conditions_nested_20000_deep_are_read_lowered_and_imported() {
+    // `faber pddl import` and `faber plan` on a `.pddl` file (issue 25,
+    // item 4): 10,000 nested `(not` used to overflow the stack.
+    use faber_compiler::pddl::{read, read_ir, to_ast};
+    for (wrap, n) in [("not", 20_000), ("and", 20_000), ("or", 20_000)] {
+        let summary = small_stack(move || {
+            let (dt, pt) = deep_pddl(wrap, n);
+            let r = read_ir(FileId(0), &dt, FileId(1), &pt);
+            let (ir, _) = r
+                .value
+                .unwrap_or_else(|| panic!("{wrap}: {:#?}", r.diagnostics));
+            let clauses = ir.clauses.len();
+            small_stack(move || drop(ir));
+            let (d, _) = read::read_domain(FileId(0), &dt)
+                .into_result()
+                .expect("the domain reads");
+            let (p, _) = read::read_problem(FileId(1), &pt, &d)
+                .into_result()
+                .expect("the problem reads");
+            let imported = to_ast::to_ast(FileId(0), &d, &[p]);
+            let text = print::module(&imported.module, "");
+            (clauses, text.len())
+        });
+        assert!(summary.0 > 0 && summary.1 > 0, "{wrap}: {summary:?}");
+    }
+}
+
+#[test]
+fn pddl_nested_200000_deep_is_read_without_overflow() {
+    use faber_compiler::pddl::read;
+    let (dt, _) = deep_pddl("not", 200_000);
+    let reported = small_stack(move || {
+        let r = read::read_domain(FileId(0), &dt);
+        (r.value.is_some(), r.diagnostics.len())
+    });
+    assert_eq!(reported, (true, 0));
+}
+
+#[test]
+fn errors_are_capped_at_100_a_file_in_faber_and_prolog_files() {
+    // Issue 25, item 7: a file of garbage has an error on every line.
+    let bad = "sort 1;\n".repeat(150);
+    let (_, diags) = compile_text(bad);
+    let codes: Vec<&str> = diags.iter().map(|d| d.code).collect();
+    assert_eq!(codes.len(), 101, "{codes:?}");
+    assert!(codes[..100].iter().all(|c| *c == "E0001"), "{codes:?}");
+    assert_eq!(diags[100].code, "E0010");
+    assert_eq!(diags[100].message, "and 50 more errors in this file");
+    let mut sources = SourceMap::new();
+    let file = sources.add("bad.pl", "p(.\n".repeat(150));
+    let mut symbols = ir::Interner::default();
+    let (_, diags) = faber_compiler::prolog::parse_program(&sources, file, &mut symbols);
+    assert_eq!(diags.len(), 101);
+    assert_eq!(diags[100].message, "and 50 more errors in this file");
 }

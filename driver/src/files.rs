@@ -217,39 +217,141 @@ fn walk(dir: &Path, out: &mut Vec<PathBuf>) -> std::io::Result<()> {
 }
 
 /// Writes a file atomically: a temporary file beside it, then a rename, so
-/// that a failure never leaves a half-written file. The contents are text
-/// or bytes (a PNG).
+/// that a failure never leaves a half-written file, nor the temporary
+/// file. The contents are text or bytes (a PNG).
+///
+/// A symbolic link is written through: its target (followed link by link,
+/// and made if missing) is replaced and the link is kept. A target that
+/// exists and is not a regular file (a folder, a FIFO, a device, a socket)
+/// is refused, and left as it is: renaming over it would replace it.
 pub fn write_atomic(path: &Path, contents: impl AsRef<[u8]>) -> Result<(), Error> {
-    write_via_temporary(path, contents.as_ref()).map_err(|error| Error::Io {
+    write_via_temporary(path, contents.as_ref(), |_| Ok(())).map_err(|error| Error::Io {
         path: path.to_path_buf(),
         error,
     })
 }
 
-fn write_via_temporary(path: &Path, contents: &[u8]) -> std::io::Result<()> {
+/// How many symbolic links [`link_target`] follows (Linux's own limit).
+const MAX_LINKS: usize = 40;
+
+/// The file a write to `path` must replace: `path` itself, or the end of
+/// the chain of symbolic links it starts (a relative link is relative to
+/// its own folder). The file need not exist.
+fn link_target(path: &Path) -> std::io::Result<PathBuf> {
+    let mut at = path.to_path_buf();
+    for _ in 0..MAX_LINKS {
+        match std::fs::symlink_metadata(&at) {
+            Ok(m) if m.file_type().is_symlink() => {
+                let to = std::fs::read_link(&at)?;
+                at = match at.parent() {
+                    Some(dir) if to.is_relative() => dir.join(to),
+                    _ => to,
+                };
+            }
+            _ => return Ok(at),
+        }
+    }
+    Err(std::io::Error::other(format!(
+        "more than {MAX_LINKS} symbolic links in a row: is there a cycle?"
+    )))
+}
+
+/// What a file that is not a regular one is, for the refusal.
+fn kind_of(t: std::fs::FileType) -> &'static str {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::FileTypeExt;
+        if t.is_fifo() {
+            return "a FIFO";
+        }
+        if t.is_char_device() || t.is_block_device() {
+            return "a device";
+        }
+        if t.is_socket() {
+            return "a socket";
+        }
+    }
+    if t.is_dir() {
+        "a folder"
+    } else {
+        "not a regular file"
+    }
+}
+
+/// A temporary file that is removed when dropped unless it was renamed
+/// into place: no error path (nor a panic) leaves it behind.
+struct Temporary {
+    path: PathBuf,
+    kept: bool,
+}
+
+impl Drop for Temporary {
+    fn drop(&mut self) {
+        if !self.kept {
+            let _ = std::fs::remove_file(&self.path);
+        }
+    }
+}
+
+/// [`write_atomic`]'s work, with `before_rename` run on the temporary file
+/// once written (the tests make it fail).
+fn write_via_temporary(
+    path: &Path,
+    contents: &[u8],
+    before_rename: impl FnOnce(&Path) -> std::io::Result<()>,
+) -> std::io::Result<()> {
     use std::io::Write;
-    let dir = path
+    use std::sync::atomic::{AtomicU64, Ordering};
+    static COUNTER: AtomicU64 = AtomicU64::new(0);
+    let target = link_target(path)?;
+    let existing = match std::fs::metadata(&target) {
+        Ok(m) if !m.file_type().is_file() => {
+            let what = kind_of(m.file_type());
+            let through = if target == path {
+                String::new()
+            } else {
+                format!(" (the link's target, {})", target.display())
+            };
+            return Err(std::io::Error::new(
+                std::io::ErrorKind::InvalidInput,
+                format!("is {what}{through}, not a regular file: faber writes only regular files"),
+            ));
+        }
+        Ok(m) => Some(m),
+        Err(_) => None,
+    };
+    let dir = target
         .parent()
         .filter(|d| !d.as_os_str().is_empty())
         .unwrap_or(Path::new("."));
-    let name = path
+    let name = target
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_default();
-    let tmp = dir.join(format!(".{name}.faber-tmp-{}", std::process::id()));
-    let result = (|| {
-        let mut f = std::fs::File::create(&tmp)?;
-        f.write_all(contents)?;
-        f.sync_all()?;
-        if let Ok(meta) = std::fs::metadata(path) {
-            std::fs::set_permissions(&tmp, meta.permissions())?;
-        }
-        std::fs::rename(&tmp, path)
-    })();
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
+    let n = COUNTER.fetch_add(1, Ordering::Relaxed);
+    let mut tmp = Temporary {
+        path: dir.join(format!(".{name}.faber-tmp-{}-{n}", std::process::id())),
+        kept: false,
+    };
+    let mut f = std::fs::OpenOptions::new()
+        .write(true)
+        .create_new(true)
+        .open(&tmp.path)?;
+    f.write_all(contents)?;
+    f.sync_all()?;
+    drop(f);
+    if let Some(meta) = existing {
+        std::fs::set_permissions(&tmp.path, meta.permissions())?;
     }
-    result
+    before_rename(&tmp.path)?;
+    std::fs::rename(&tmp.path, &target)?;
+    tmp.kept = true;
+    // The rename is durable once the folder is; not every platform can
+    // sync a folder, so this is best effort.
+    if let Ok(d) = std::fs::File::open(dir) {
+        let _ = d.sync_all();
+    }
+    Ok(())
 }
 
 #[cfg(test)]
@@ -345,5 +447,132 @@ mod tests {
             matches!(&missing, Err(e @ Error::Missing(_)) if e.to_string().ends_with("gone: no such file or directory")),
             "{missing:?}"
         );
+    }
+
+    /// The names in a folder, sorted.
+    fn names(dir: &Path) -> Vec<String> {
+        let mut v: Vec<String> = std::fs::read_dir(dir)
+            .map(|r| {
+                r.filter_map(|e| e.ok())
+                    .map(|e| e.file_name().to_string_lossy().into_owned())
+                    .collect()
+            })
+            .unwrap_or_default();
+        v.sort();
+        v
+    }
+
+    /// A fresh folder for one test.
+    fn scratch(name: &str) -> PathBuf {
+        let dir = std::env::temp_dir().join(format!("faber-driver-{name}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).expect("temp folder");
+        dir
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn a_write_to_a_symbolic_link_replaces_its_target_and_keeps_the_link() {
+        use std::os::unix::fs::symlink;
+        let dir = scratch("link");
+        std::fs::create_dir_all(dir.join("a")).expect("folder");
+        std::fs::create_dir_all(dir.join("b")).expect("folder");
+        std::fs::write(dir.join("b/real.fab"), "old").expect("writes");
+        // A relative link to a relative link in another folder.
+        symlink("../b/real.fab", dir.join("a/mid.fab")).expect("link");
+        symlink("mid.fab", dir.join("a/link.fab")).expect("link");
+        let wrote = write_atomic(&dir.join("a/link.fab"), "new");
+        // A dangling link: its target is made.
+        symlink("made.fab", dir.join("a/dangling.fab")).expect("link");
+        let made = write_atomic(&dir.join("a/dangling.fab"), "made");
+        // A cycle of links is an error, not a hang.
+        symlink("loop2", dir.join("loop1")).expect("link");
+        symlink("loop1", dir.join("loop2")).expect("link");
+        let cycle = write_atomic(&dir.join("loop1"), "x");
+        let is_link = |p: &str| {
+            std::fs::symlink_metadata(dir.join(p)).is_ok_and(|m| m.file_type().is_symlink())
+        };
+        let (a, b) = (names(&dir.join("a")), names(&dir.join("b")));
+        let real = std::fs::read_to_string(dir.join("b/real.fab")).ok();
+        let made_text = std::fs::read_to_string(dir.join("a/made.fab")).ok();
+        let links = (
+            is_link("a/link.fab"),
+            is_link("a/mid.fab"),
+            is_link("a/dangling.fab"),
+        );
+        let _ = std::fs::remove_dir_all(&dir);
+        assert!(wrote.is_ok() && made.is_ok(), "{wrote:?} {made:?}");
+        assert_eq!(real.as_deref(), Some("new"));
+        assert_eq!(made_text.as_deref(), Some("made"));
+        assert_eq!(links, (true, true, true));
+        assert_eq!(a, ["dangling.fab", "link.fab", "made.fab", "mid.fab"]);
+        assert_eq!(b, ["real.fab"]);
+        assert!(
+            cycle
+                .as_ref()
+                .is_err_and(|e| e.to_string().contains("symbolic links in a row")),
+            "{cycle:?}"
+        );
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn a_fifo_or_a_folder_is_refused_and_left_as_it_is() {
+        use std::os::unix::fs::{FileTypeExt, symlink};
+        let dir = scratch("special");
+        std::fs::create_dir_all(dir.join("sub")).expect("folder");
+        let folder = write_atomic(&dir.join("sub"), "x");
+        assert!(
+            folder.as_ref().is_err_and(|e| e.to_string().ends_with(
+                "sub: is a folder, not a regular file: faber writes only regular files"
+            )),
+            "{folder:?}"
+        );
+        let fifo = dir.join("pipe");
+        let made = std::process::Command::new("mkfifo").arg(&fifo).status();
+        if made.is_ok_and(|s| s.success()) {
+            symlink("pipe", dir.join("to_pipe")).expect("link");
+            let direct = write_atomic(&fifo, "x");
+            let through = write_atomic(&dir.join("to_pipe"), "x");
+            let still = std::fs::symlink_metadata(&fifo).is_ok_and(|m| m.file_type().is_fifo());
+            assert!(still, "the FIFO was replaced");
+            assert!(
+                direct.as_ref().is_err_and(|e| e
+                    .to_string()
+                    .contains("pipe: is a FIFO, not a regular file")),
+                "{direct:?}"
+            );
+            assert!(
+                through.as_ref().is_err_and(|e| e
+                    .to_string()
+                    .contains("to_pipe: is a FIFO (the link's target, ")),
+                "{through:?}"
+            );
+        } else {
+            eprintln!("mkfifo is not available: the FIFO case was not tried");
+        }
+        let left = names(&dir);
+        let _ = std::fs::remove_dir_all(&dir);
+        assert!(
+            left.iter().all(|n| !n.contains("faber-tmp")),
+            "temporary files left: {left:?}"
+        );
+    }
+
+    #[test]
+    fn a_failed_write_leaves_the_old_file_and_no_temporary() {
+        let dir = scratch("fail");
+        let out = dir.join("out.txt");
+        std::fs::write(&out, "old").expect("writes");
+        let failed = write_via_temporary(&out, b"new", |tmp| {
+            assert!(tmp.exists(), "the temporary is written before the rename");
+            Err(std::io::Error::other("disk on fire"))
+        });
+        let left = names(&dir);
+        let text = std::fs::read_to_string(&out).ok();
+        let _ = std::fs::remove_dir_all(&dir);
+        assert!(failed.is_err_and(|e| e.to_string() == "disk on fire"));
+        assert_eq!(text.as_deref(), Some("old"));
+        assert_eq!(left, ["out.txt"]);
     }
 }

@@ -10,7 +10,7 @@
 
 use crossbeam_channel::{Receiver, Sender, unbounded};
 use lsp_server::{Connection, Message, Notification};
-use std::io::{BufRead, Write};
+use std::io::{BufRead, Read, Write};
 use std::thread::JoinHandle;
 
 /// The method of the notification the reader makes of a frame it could
@@ -63,9 +63,13 @@ fn write_loop(mut output: impl Write, messages: Receiver<Message>) {
     }
 }
 
-fn read_loop(mut input: impl BufRead, sender: Sender<Message>) {
+fn read_loop(input: impl BufRead, sender: Sender<Message>) {
+    let mut frames = Frames {
+        input,
+        pending: Vec::new(),
+    };
     loop {
-        let frame = match read_frame(&mut input) {
+        let frame = match frames.next_frame() {
             Ok(Some(f)) => f,
             Ok(None) => return,
             Err(reason) => {
@@ -75,10 +79,16 @@ fn read_loop(mut input: impl BufRead, sender: Sender<Message>) {
                 continue;
             }
         };
-        let text = String::from_utf8_lossy(&frame);
-        let msg = match serde_json::from_str::<Message>(&text) {
+        let msg = match serde_json::from_slice::<Message>(&frame) {
             Ok(m) => m,
-            Err(e) => bad(format!("not a JSON-RPC message: {e}")),
+            Err(_) if std::str::from_utf8(&frame).is_err() => {
+                let text = String::from_utf8_lossy(&frame);
+                match serde_json::from_str::<Message>(&text) {
+                    Ok(m) => m,
+                    Err(e) => frames.not_a_message(&frame, e),
+                }
+            }
+            Err(e) => frames.not_a_message(&frame, e),
         };
         let exit = matches!(&msg, Message::Notification(n) if n.method == "exit");
         if sender.send(msg).is_err() || exit {
@@ -91,44 +101,138 @@ fn bad(reason: String) -> Message {
     Message::Notification(Notification::new(BAD_MESSAGE.to_string(), reason))
 }
 
-/// One frame's body; `Ok(None)` at the end of the input; `Err` for a
-/// frame whose header is unreadable (its bytes are skipped).
-fn read_frame(input: &mut impl BufRead) -> Result<Option<Vec<u8>>, String> {
-    let mut length: Option<usize> = None;
-    let mut seen_any = false;
-    loop {
-        let mut line = Vec::new();
-        match input.read_until(b'\n', &mut line) {
-            Ok(0) => return Ok(None),
-            Ok(_) => {}
-            Err(_) => return Ok(None),
+/// The longest body the reader takes (a 2 MB document is about 2.2 MB of
+/// JSON): a longer `Content-Length` is refused before anything is
+/// allocated, and its frame skipped.
+pub const MAX_BODY: usize = 64 << 20;
+
+/// The header that starts a frame, as the reader looks for it to find the
+/// next frame after a bad one.
+const HEADER: &[u8] = b"content-length:";
+
+/// The frames of a byte stream, with the bytes read too far (a body whose
+/// `Content-Length` was too long, holding the next frame) put back.
+struct Frames<R> {
+    input: R,
+    /// Bytes to read before `input`'s.
+    pending: Vec<u8>,
+}
+
+impl<R: BufRead> Frames<R> {
+    /// One line (its `\n` included); empty at the end of the input.
+    fn line(&mut self) -> Vec<u8> {
+        if let Some(n) = self.pending.iter().position(|b| *b == b'\n') {
+            let rest = self.pending.split_off(n + 1);
+            return std::mem::replace(&mut self.pending, rest);
         }
-        let line = String::from_utf8_lossy(&line);
-        let line = line.trim_end_matches(['\r', '\n']);
-        if line.is_empty() {
-            if !seen_any {
+        let mut line = std::mem::take(&mut self.pending);
+        // A header line is short: a longer one is junk, read in pieces
+        // that overlap by a header's length less one, so that a header in
+        // it is found whole in one of them.
+        let mut limited = (&mut self.input).take(4096);
+        let _ = limited.read_until(b'\n', &mut line);
+        if !line.ends_with(b"\n") && line.len() >= 4096 {
+            let keep = line.len() - (HEADER.len() - 1);
+            self.pending = line[keep..].to_vec();
+            line.truncate(keep);
+        }
+        line
+    }
+
+    /// `n` bytes of body; `None` when the input ends first.
+    fn body(&mut self, n: usize) -> Option<Vec<u8>> {
+        let mut body = std::mem::take(&mut self.pending);
+        if body.len() > n {
+            self.pending = body.split_off(n);
+            return Some(body);
+        }
+        // Read as the bytes come: a length the sender does not follow up
+        // allocates nothing.
+        let want = (n - body.len()) as u64;
+        let got = (&mut self.input).take(want).read_to_end(&mut body).ok()?;
+        (got as u64 == want).then_some(body)
+    }
+
+    /// The next frame's body; `Ok(None)` at the end of the input; `Err`
+    /// for a frame that cannot be read. Bytes that are no header (what is
+    /// left of a body whose `Content-Length` was too short) are skipped up
+    /// to the next `Content-Length` header, even one in mid-line.
+    fn next_frame(&mut self) -> Result<Option<Vec<u8>>, String> {
+        // `Some(None)`: a `Content-Length` whose value is no number.
+        let mut length: Option<Option<usize>> = None;
+        let mut other_header = false;
+        loop {
+            let line = self.line();
+            if line.is_empty() {
+                return Ok(None);
+            }
+            let line = trim_line(&line);
+            if line.is_empty() {
+                if length.is_some() {
+                    break;
+                }
+                if other_header {
+                    return Err("a message header without a Content-Length".to_string());
+                }
                 continue;
             }
-            break;
+            let lower = line.to_ascii_lowercase();
+            if let Some(at) = find(&lower, HEADER) {
+                let value = String::from_utf8_lossy(&line[at + HEADER.len()..]);
+                length = Some(value.trim().parse().ok());
+            } else if is_header(line) {
+                other_header = true;
+            }
         }
-        seen_any = true;
-        if let Some((name, value)) = line.split_once(':')
-            && name.trim().eq_ignore_ascii_case("content-length")
-        {
-            length = value.trim().parse().ok();
+        let Some(Some(n)) = length else {
+            return Err("a message header without a valid Content-Length".to_string());
+        };
+        if n > MAX_BODY {
+            return Err(format!(
+                "a message of {n} bytes is longer than the limit of {MAX_BODY}: it is skipped"
+            ));
         }
+        Ok(self.body(n))
     }
-    let Some(n) = length else {
-        return Err("a message header without a valid Content-Length".to_string());
-    };
-    if n > 1 << 30 {
-        return Err(format!("a message of {n} bytes is too long"));
+
+    /// A frame that is not a JSON-RPC message: its notification. When its
+    /// `Content-Length` was too long, the body ran into the next frame:
+    /// that frame's bytes are put back, to be read next.
+    fn not_a_message(&mut self, frame: &[u8], e: serde_json::Error) -> Message {
+        let lower = frame.to_ascii_lowercase();
+        if let Some(at) = find(&lower, HEADER).filter(|&at| at > 0) {
+            let rest = frame[at..].to_vec();
+            self.pending.splice(0..0, rest);
+            return bad(format!(
+                "not a JSON-RPC message: {e} (its Content-Length ran into the next message, which is read next)"
+            ));
+        }
+        bad(format!("not a JSON-RPC message: {e}"))
     }
-    let mut body = vec![0; n];
-    match input.read_exact(&mut body) {
-        Ok(()) => Ok(Some(body)),
-        Err(_) => Ok(None),
+}
+
+/// Whether a line reads `Name: value`, a header.
+fn is_header(line: &[u8]) -> bool {
+    match line.iter().position(|b| *b == b':') {
+        Some(at) if at > 0 => line[..at]
+            .iter()
+            .all(|b| b.is_ascii_alphanumeric() || *b == b'-'),
+        _ => false,
     }
+}
+
+/// A line without its `\r\n`.
+fn trim_line(line: &[u8]) -> &[u8] {
+    let mut end = line.len();
+    while end > 0 && matches!(line[end - 1], b'\r' | b'\n') {
+        end -= 1;
+    }
+    &line[..end]
+}
+
+/// Where `needle` first occurs in `hay`.
+fn find(hay: &[u8], needle: &[u8]) -> Option<usize> {
+    hay.windows(needle.len()).position(|w| w == needle)
 }
 
 #[cfg(test)]
@@ -158,5 +262,69 @@ mod tests {
             })
             .collect();
         assert_eq!(got, ["a", BAD_MESSAGE, BAD_MESSAGE, "exit"]);
+    }
+
+    /// What `read_loop` makes of `input`: each message's method, or the
+    /// reason of a bad one (`!reason`).
+    fn read_all(input: Vec<u8>) -> Vec<String> {
+        let (tx, rx) = unbounded();
+        read_loop(std::io::Cursor::new(input), tx);
+        rx.iter()
+            .map(|m| match m {
+                Message::Notification(n) if n.method == BAD_MESSAGE => {
+                    format!("!{}", n.params.as_str().unwrap_or(""))
+                }
+                Message::Notification(n) => n.method,
+                other => format!("{other:?}"),
+            })
+            .collect()
+    }
+
+    fn note(method: &str) -> Vec<u8> {
+        frame(format!("{{\"jsonrpc\":\"2.0\",\"method\":\"{method}\"}}").as_bytes())
+    }
+
+    #[test]
+    fn a_huge_content_length_is_refused_and_the_next_frame_read() {
+        // Issue 25, item 8: a header could make the reader allocate 1 GiB.
+        let mut input = b"Content-Length: 1073741824\r\n\r\n{\"jsonrpc\":".to_vec();
+        input.extend(note("after"));
+        let got = read_all(input);
+        assert_eq!(got.len(), 2, "{got:?}");
+        assert!(got[0].starts_with("!a message of 1073741824 bytes is longer than the limit"));
+        assert_eq!(got[1], "after");
+        // Just over the limit, with nothing after: refused, not awaited.
+        let got = read_all(format!("Content-Length: {}\r\n\r\n", MAX_BODY + 1).into_bytes());
+        assert_eq!(got.len(), 1, "{got:?}");
+    }
+
+    #[test]
+    fn after_a_lying_content_length_the_next_frame_is_found() {
+        // Too short: the rest of the body is skipped up to the next header.
+        let body = b"{\"jsonrpc\":\"2.0\",\"method\":\"short\"}";
+        let mut input = format!("Content-Length: {}\r\n\r\n", body.len() - 10).into_bytes();
+        input.extend(body);
+        input.extend(note("second"));
+        input.extend(note("third"));
+        let got = read_all(input);
+        assert_eq!(got.len(), 3, "{got:?}");
+        assert!(got[0].starts_with("!not a JSON-RPC message"), "{got:?}");
+        assert_eq!(got[1..], ["second", "third"]);
+        // Too long: the body runs into the next frame, which is read next.
+        let body = b"{\"jsonrpc\":\"2.0\",\"method\":\"long\"}";
+        let mut input = format!("Content-Length: {}\r\n\r\n", body.len() + 20).into_bytes();
+        input.extend(body);
+        input.extend(note("second"));
+        input.extend(note("third"));
+        let got = read_all(input);
+        assert_eq!(got.len(), 3, "{got:?}");
+        assert!(got[0].contains("ran into the next message"), "{got:?}");
+        assert_eq!(got[1..], ["second", "third"]);
+        // Junk between frames, a header broken across a long junk line.
+        let mut input = note("first");
+        input.extend(vec![b'x'; 4090]);
+        input.extend(note("second"));
+        let got = read_all(input);
+        assert_eq!(got, ["first", "second"]);
     }
 }

@@ -6,3 +6,4 @@ mod common;
 mod fuzz;
 mod neovim;
 mod protocol;
+mod scale;

@@ -426,16 +426,31 @@ fn body_atoms(d: &ir::Domain, t: &ir::Term, negated: bool, out: &mut Vec<(Key, b
 /// The negative edges `head → b` that lie on a cycle of the dependency
 /// graph: each is a violation of stratification, reported once per head.
 fn negative_cycles(edges: &[(Key, Key, bool)]) -> Vec<(Key, Key, bool)> {
+    // A body repeats a call as often as it is written (a chain of 200,000
+    // `->` is as many edges): the graph keeps each edge once, in order, so
+    // the walk is linear in the distinct edges, not quadratic in the text.
+    let mut seen_edges = std::collections::HashSet::new();
+    let unique: Vec<(Key, Key, bool)> = edges
+        .iter()
+        .copied()
+        .filter(|e| seen_edges.insert(*e))
+        .collect();
+    let mut next: std::collections::HashMap<Key, Vec<Key>> = std::collections::HashMap::new();
+    for &(h, b, _) in &unique {
+        let v = next.entry(h).or_default();
+        if !v.contains(&b) {
+            v.push(b);
+        }
+    }
     let reaches = |from: Key, to: Key| {
-        let mut seen = vec![from];
+        let mut seen = std::collections::HashSet::from([from]);
         let mut stack = vec![from];
         while let Some(x) = stack.pop() {
             if x == to {
                 return true;
             }
-            for &(h, b, _) in edges {
-                if h == x && !seen.contains(&b) {
-                    seen.push(b);
+            for &b in next.get(&x).into_iter().flatten() {
+                if seen.insert(b) {
                     stack.push(b);
                 }
             }
@@ -443,8 +458,8 @@ fn negative_cycles(edges: &[(Key, Key, bool)]) -> Vec<(Key, Key, bool)> {
         false
     };
     let mut out: Vec<(Key, Key, bool)> = vec![];
-    for &(h, b, neg) in edges {
-        if neg && reaches(b, h) && !out.iter().any(|(oh, _, _)| *oh == h) {
+    for &(h, b, neg) in &unique {
+        if neg && !out.iter().any(|(oh, _, _)| *oh == h) && reaches(b, h) {
             out.push((h, b, neg));
         }
     }

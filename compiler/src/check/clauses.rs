@@ -173,11 +173,13 @@ impl Checker<'_> {
         self.infer(&uses);
     }
 
+    /// The errors so far, follow-on errors (not reported) included.
     pub(super) fn error_count(&self) -> usize {
         self.diags
             .iter()
             .filter(|d| d.severity == Severity::Error)
             .count()
+            + self.hidden
     }
 
     /// Checks a goal of a clause body.
@@ -368,6 +370,10 @@ impl Checker<'_> {
             }
             (TermKind::Atom(name), _) => {
                 if self.atom_fits(name, s) {
+                    return;
+                }
+                if self.constant(name) == Const::Unknown && self.broken.contains(name) {
+                    self.follow_on();
                     return;
                 }
                 if self.constant(name) == Const::Unknown {

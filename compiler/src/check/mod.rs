@@ -39,7 +39,7 @@ use crate::diag::Diagnostic;
 use crate::ir::{self, ObjectId, PredId, SortId};
 use crate::resolve::Program;
 use crate::span::Span;
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 
 /// Checks a program and builds its IR. The IR is `None` when there are errors.
 pub fn check(program: &Program) -> crate::Reported<ir::Domain> {
@@ -149,6 +149,13 @@ pub(crate) struct Checker<'p> {
     demos: HashMap<String, usize>,
     /// Objects declared inside a problem: (index the problem gets, object).
     problem_locals: Vec<(usize, ObjectId)>,
+    /// Tools whose definition had errors, and the objects of their parts:
+    /// a use of one is a follow-on error, counted but not shown.
+    broken: HashSet<String>,
+    /// Follow-on errors: counted by [`Checker::error_count`], so that what
+    /// depends on a broken item is not built either, but not reported (the
+    /// cause is, once).
+    hidden: usize,
 }
 
 impl<'p> Checker<'p> {
@@ -186,6 +193,8 @@ impl<'p> Checker<'p> {
             states: HashMap::new(),
             demos: HashMap::new(),
             problem_locals: Vec::new(),
+            broken: HashSet::new(),
+            hidden: 0,
         }
     }
 
@@ -253,6 +262,19 @@ impl<'p> Checker<'p> {
 
     fn push(&mut self, d: Diagnostic) {
         self.diags.push(d);
+    }
+
+    /// Counts an error that follows from one already reported (a use of a
+    /// broken tool, scene, state or demo) without reporting it.
+    fn follow_on(&mut self) {
+        self.hidden += 1;
+    }
+
+    /// Whether a use of `name` in namespace `ns` that found nothing is a
+    /// follow-on error: the item is defined (its name is taken) but was
+    /// not built, because its own errors were reported.
+    fn defined_but_broken(&self, ns: &'static str, name: &str) -> bool {
+        self.defined.contains_key(&(ns, name.to_string()))
     }
 
     /// Records a name in a namespace; reports a duplicate.

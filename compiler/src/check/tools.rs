@@ -114,6 +114,7 @@ impl<'p> Checker<'p> {
                 }
                 Item::ToolInstance(inst) => {
                     let Some(fam) = self.families.get(&inst.family.name).copied() else {
+                        self.broken.insert(inst.name.name.clone());
                         let mut d = Diagnostic::error(
                             "E0504",
                             inst.family.span,
@@ -129,6 +130,7 @@ impl<'p> Checker<'p> {
                         continue;
                     };
                     if fam.params.len() != inst.args.len() {
+                        self.mark_broken(fam, &inst.name);
                         self.push(
                             Diagnostic::error(
                                 "E0503",
@@ -154,7 +156,9 @@ impl<'p> Checker<'p> {
                             }
                         }
                     }
-                    if args.len() == inst.args.len() {
+                    if args.len() != inst.args.len() {
+                        self.mark_broken(fam, &inst.name);
+                    } else {
                         let family = Some((self.sym(&fam.name.name), args.clone()));
                         // The family's shape was checked once where it is
                         // defined; here only what depends on the values.
@@ -172,6 +176,16 @@ impl<'p> Checker<'p> {
                 }
                 _ => {}
             }
+        }
+    }
+
+    /// Records that the tool `name` (of definition `decl`) was not built,
+    /// its errors reported: uses of it and of its parts' objects are
+    /// follow-on errors.
+    fn mark_broken(&mut self, decl: &ToolDecl, name: &Ident) {
+        self.broken.insert(name.name.clone());
+        for p in &decl.parts {
+            self.broken.insert(format!("{}_{}", name.name, p.name.name));
         }
     }
 
@@ -227,6 +241,7 @@ impl<'p> Checker<'p> {
                 decl.name.span,
                 "a tool needs at least one part (its handle)",
             );
+            self.mark_broken(decl, name);
             return;
         }
         if self.add_object(name, tool_sort).is_none() {
@@ -261,6 +276,7 @@ impl<'p> Checker<'p> {
             }
         }
         if !ok {
+            self.mark_broken(decl, name);
             return;
         }
         let facts = self.derive_facts(&name.name, &parts);

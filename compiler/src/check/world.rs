@@ -14,6 +14,10 @@ use crate::ir::{self, Medium};
 use crate::span::Span;
 use crate::terms::TermLowerer;
 
+/// The largest count a learning task's `trials`, `consecutive`, `repeats`
+/// and `offer` take.
+const MAX_COUNT: u32 = 1_000_000;
+
 impl<'p> Checker<'p> {
     pub(super) fn check_world(&mut self) {
         let items: Vec<&'p Item> = self.items().collect();
@@ -230,6 +234,10 @@ impl<'p> Checker<'p> {
     }
 
     fn placement(&mut self, object: &Ident, props: &[Prop]) -> Option<ir::Placement> {
+        if self.broken.contains(&object.name) {
+            self.follow_on();
+            return None;
+        }
         let Some(&oid) = self.objects.get(&object.name) else {
             self.err(
                 "E0511",
@@ -484,6 +492,10 @@ impl<'p> Checker<'p> {
                 continue;
             }
             seen.push((&e.object.name, e.object.span));
+            if !self.objects.contains_key(&e.object.name) && self.broken.contains(&e.object.name) {
+                self.follow_on();
+                continue;
+            }
             if !self.objects.contains_key(&e.object.name) {
                 let mut d = Diagnostic::error(
                     "E0511",
@@ -543,6 +555,10 @@ impl<'p> Checker<'p> {
             StateRef::Inline(entries, _) => self.extents(entries, None),
             StateRef::Named(n) => match self.states.get(&n.name) {
                 Some(&i) => Some(self.domain.states[i].clone()),
+                None if self.defined_but_broken("state", &n.name) => {
+                    self.follow_on();
+                    None
+                }
                 None => {
                     self.err("E0703", n.span, format!("unknown state `{}`", n.name));
                     None
@@ -580,6 +596,10 @@ impl<'p> Checker<'p> {
         let before = self.error_count();
         let scene = match &d.scene {
             Some(s) if self.scenes.contains_key(&s.name) => Some(self.sym(&s.name)),
+            Some(s) if self.defined_but_broken("scene", &s.name) => {
+                self.follow_on();
+                None
+            }
             Some(s) => {
                 self.err("E0701", s.span, format!("unknown scene `{}`", s.name));
                 None
@@ -714,7 +734,9 @@ impl<'p> Checker<'p> {
     fn learn(&mut self, l: &LearnDecl) {
         let before = self.error_count();
         let concept = self.concept(&l.concept);
-        if !self.demos.contains_key(&l.demo.name) {
+        if !self.demos.contains_key(&l.demo.name) && self.defined_but_broken("demo", &l.demo.name) {
+            self.follow_on();
+        } else if !self.demos.contains_key(&l.demo.name) {
             self.err(
                 "E0712",
                 l.demo.span,
@@ -778,12 +800,30 @@ impl<'p> Checker<'p> {
             let count = |cx: &mut Self, v: &PropValue| -> Option<u32> {
                 match v {
                     PropValue::Num(n)
-                        if n.value >= 1.0 && n.value.fract() == 0.0 && n.value <= 1e6 =>
+                        if n.value >= 1.0
+                            && n.value.fract() == 0.0
+                            && n.value <= f64::from(MAX_COUNT) =>
                     {
                         Some(n.value as u32)
                     }
+                    PropValue::Num(n) if n.value.fract() == 0.0 && n.value > 1.0 => {
+                        cx.err(
+                            "E0714",
+                            v.span(),
+                            format!(
+                                "`{}` is at most {MAX_COUNT}, not {}",
+                                key.replace('_', " "),
+                                n.text
+                            ),
+                        );
+                        None
+                    }
                     _ => {
-                        cx.err("E0714", v.span(), "expected a whole number of at least 1");
+                        cx.err(
+                            "E0714",
+                            v.span(),
+                            format!("expected a whole number from 1 to {MAX_COUNT}"),
+                        );
                         None
                     }
                 }
@@ -1075,6 +1115,10 @@ impl<'p> Checker<'p> {
                 continue;
             };
             let sym = self.domain.symbols.get(&n.name);
+            if self.broken.contains(&n.name) {
+                self.follow_on();
+                continue;
+            }
             if sym.is_none_or(|t| !is_tool(&self.domain, t)) {
                 let what = if self.objects.contains_key(&n.name) {
                     format!("`{}` is not a tool", n.name)

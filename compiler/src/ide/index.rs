@@ -694,8 +694,14 @@ impl<'a> Walker<'a> {
         self.push(key, span, first);
     }
 
-    /// A term in goal position.
+    /// A term in goal position. Control constructs nest as deep as their
+    /// chains are long (`a -> b -> …` is one level per link), so each level
+    /// runs where the stack can grow ([`crate::terms::with_stack`]).
     fn goal(&mut self, t: &Term, file: FileId, scope: u32) {
+        crate::terms::with_stack(|| self.goal_here(t, file, scope));
+    }
+
+    fn goal_here(&mut self, t: &Term, file: FileId, scope: u32) {
         match &t.kind {
             TermKind::Atom(a) => {
                 if self.is_pred(a, 0) {
@@ -722,6 +728,10 @@ impl<'a> Walker<'a> {
     /// A term in argument position (or any term: a compound that names a
     /// predicate is still a reference to it, e.g. under `findall`).
     fn data(&mut self, t: &Term, file: FileId, scope: u32) {
+        crate::terms::with_stack(|| self.data_here(t, file, scope));
+    }
+
+    fn data_here(&mut self, t: &Term, file: FileId, scope: u32) {
         match &t.kind {
             TermKind::Var(v) => self.var(v, t.span, file, scope),
             TermKind::Atom(a) => {

@@ -2,13 +2,21 @@
 //! and columns in UTF-16 code units, to and from byte offsets.
 
 /// The line starts of one text, for converting byte offsets to LSP
-/// positions and back in `O(log lines)` plus the length of one line.
+/// positions in `O(log n)`, and back in `O(log lines)` plus, on a line with
+/// characters outside ASCII, the length of that line. (A position counted
+/// along its line made the tokens of a one-line clause of 200,000 names
+/// quadratic.)
 #[derive(Debug, Clone)]
 pub struct LineIndex {
     /// Byte offset of each line's first byte (the first is 0).
     starts: Vec<usize>,
     /// The text's length in bytes.
     len: usize,
+    /// Byte offset of each character outside ASCII, in order.
+    wide: Vec<usize>,
+    /// `shrink[k]`: how many more bytes than UTF-16 units the first `k`
+    /// characters of `wide` take (`wide.len() + 1` entries).
+    shrink: Vec<usize>,
 }
 
 /// A 0-based line and UTF-16 column.
@@ -27,10 +35,28 @@ impl LineIndex {
         let starts = std::iter::once(0)
             .chain(text.match_indices('\n').map(|(i, _)| i + 1))
             .collect();
+        let mut wide = Vec::new();
+        let mut shrink = vec![0];
+        if !text.is_ascii() {
+            let mut total = 0;
+            for (i, c) in text.char_indices().filter(|(_, c)| !c.is_ascii()) {
+                wide.push(i);
+                total += c.len_utf8() - c.len_utf16();
+                shrink.push(total);
+            }
+        }
         LineIndex {
             starts,
             len: text.len(),
+            wide,
+            shrink,
         }
+    }
+
+    /// How many more bytes than UTF-16 units the text before `offset` (a
+    /// character boundary) takes.
+    fn shrink_before(&self, offset: usize) -> usize {
+        self.shrink[self.wide.partition_point(|&w| w < offset)]
     }
 
     /// Number of lines (a text ending in a newline has an empty last line).
@@ -48,9 +74,7 @@ impl LineIndex {
         }
         let line = self.starts.partition_point(|&s| s <= offset).max(1) - 1;
         let start = self.starts[line];
-        let col: usize = text
-            .get(start..offset)
-            .map_or(0, |s| s.chars().map(char::len_utf16).sum());
+        let col = (offset - start) - (self.shrink_before(offset) - self.shrink_before(start));
         LineCol {
             line: line as u32,
             col: col as u32,
@@ -70,18 +94,37 @@ impl LineIndex {
             .get(pos.line as usize + 1)
             .map_or(text.len(), |&e| e.saturating_sub(1))
             .min(text.len());
-        let Some(line) = text.get(start..end) else {
+        if text.get(start..end).is_none() {
             return text.len();
-        };
-        let mut units = 0usize;
-        for (i, c) in line.char_indices() {
-            let next = units + c.len_utf16();
-            if next > pos.col as usize {
-                return start + i;
-            }
-            units = next;
         }
-        end
+        let at = |o: usize| self.wide.partition_point(|&w| w < o);
+        let (first, past) = (at(start), at(end));
+        let col = pos.col as usize;
+        // The UTF-16 units of the line before its wide character `k`.
+        let units = |k: usize| (self.wide[k] - start) - (self.shrink[k] - self.shrink[first]);
+        // The first wide character past the column (all before it are not).
+        let (mut lo, mut hi) = (first, past);
+        while lo < hi {
+            let mid = lo + (hi - lo) / 2;
+            if units(mid) <= col {
+                lo = mid + 1;
+            } else {
+                hi = mid;
+            }
+        }
+        let limit = if lo < past { self.wide[lo] } else { end };
+        if lo == first {
+            // Only ASCII before the column: a unit is a byte.
+            return (start + col).min(limit);
+        }
+        let k = lo - 1;
+        let c = text[self.wide[k]..].chars().next().unwrap_or(' ');
+        let u = units(k);
+        if col < u + c.len_utf16() {
+            // At the character, or inside its surrogate pair.
+            return self.wide[k];
+        }
+        (self.wide[k] + c.len_utf8() + (col - u - c.len_utf16())).min(limit)
     }
 }
 
@@ -117,6 +160,63 @@ mod tests {
             ix.position(text, clef).col + 2
         );
         assert_eq!(ix.position(text, text.len()), LineCol { line: 4, col: 4 });
+    }
+
+    #[test]
+    fn positions_on_a_long_line_are_found_without_walking_it() {
+        // 200,000 names on one line, with wide characters among them.
+        let text = format!("p :- {}.\n", vec!["qé𝄞"; 200_000].join(" -> "));
+        let ix = LineIndex::new(&text);
+        let t = std::time::Instant::now();
+        let mut last = LineCol { line: 0, col: 0 };
+        for (i, _) in text.match_indices('q') {
+            let p = ix.position(&text, i);
+            assert!(p > last || i == 5, "{p:?} after {last:?}");
+            assert_eq!(ix.offset(&text, p), i);
+            last = p;
+        }
+        // "qé𝄞 -> ": 1 + 1 + 2 + 4 units.
+        assert_eq!(last.col as usize, 5 + 8 * 199_999);
+        assert!(
+            t.elapsed() < std::time::Duration::from_secs(20),
+            "{:?}",
+            t.elapsed()
+        );
+    }
+
+    #[test]
+    fn offsets_of_every_column_are_those_a_walk_along_the_line_finds() {
+        for text in [
+            "ab\nçé 𝄞x\n\r\n  y\nlast",
+            "𝄞𝄞a\né",
+            "plain\ntext",
+            "aé\n\n𝄞",
+        ] {
+            let ix = LineIndex::new(text);
+            let starts: Vec<usize> = std::iter::once(0)
+                .chain(text.match_indices('\n').map(|(i, _)| i + 1))
+                .collect();
+            for (l, &start) in starts.iter().enumerate() {
+                let end = starts.get(l + 1).map_or(text.len(), |e| e - 1);
+                for col in 0..12u32 {
+                    // The walk: the first character whose units pass `col`.
+                    let mut units = 0;
+                    let mut want = end;
+                    for (i, c) in text[start..end].char_indices() {
+                        if units + c.len_utf16() > col as usize {
+                            want = start + i;
+                            break;
+                        }
+                        units += c.len_utf16();
+                    }
+                    let pos = LineCol {
+                        line: l as u32,
+                        col,
+                    };
+                    assert_eq!(ix.offset(text, pos), want, "{text:?} {pos:?}");
+                }
+            }
+        }
     }
 
     #[test]

@@ -30,7 +30,8 @@ pub struct Analysis {
     pub root: FileId,
     /// The resolved modules (dependencies first, the root last).
     pub program: Program,
-    /// Every diagnostic, sorted, as [`crate::compile`] reports them.
+    /// Every diagnostic, sorted and capped per file, as [`crate::compile`]
+    /// reports them.
     pub diagnostics: Vec<Diagnostic>,
     /// The IR, best effort (complete only without errors).
     pub domain: ir::Domain,
@@ -62,6 +63,7 @@ pub fn analyse_cached(
     let checked = check::check_keeping(&program);
     diags.extend(checked.diagnostics);
     diag::sort(&mut diags);
+    crate::cap_errors(&mut diags);
     let index = index::index(&program, &sources, &checked.domain);
     Analysis {
         sources,

@@ -22,7 +22,11 @@ use crate::span::Span;
 use std::collections::HashSet;
 
 /// A condition as read; variables are indices into the reader's table.
-#[derive(Debug, Clone, PartialEq)]
+///
+/// Conditions nest as deep as the file does (`(not (not …))` 100,000
+/// deep): every walk here grows its stack ([`crate::terms::with_stack`]),
+/// and a condition is cloned the same way and dropped without recursion.
+#[derive(Debug, PartialEq)]
 pub enum Cond {
     /// An atom or its negation.
     Lit(Lit),
@@ -40,46 +44,114 @@ pub enum Cond {
     Forall(Vec<usize>, Box<Cond>),
 }
 
+/// `(and)`: true, and the placeholder left where a subcondition was taken.
+const TRUE: Cond = Cond::And(Vec::new());
+
+impl Clone for Cond {
+    fn clone(&self) -> Self {
+        crate::terms::with_stack(|| match self {
+            Cond::Lit(l) => Cond::Lit(l.clone()),
+            Cond::And(cs) => Cond::And(cs.clone()),
+            Cond::Or(cs) => Cond::Or(cs.clone()),
+            Cond::Not(c) => Cond::Not(c.clone()),
+            Cond::Imply(a, b) => Cond::Imply(a.clone(), b.clone()),
+            Cond::Exists(vs, c) => Cond::Exists(vs.clone(), c.clone()),
+            Cond::Forall(vs, c) => Cond::Forall(vs.clone(), c.clone()),
+        })
+    }
+}
+
+impl Drop for Cond {
+    fn drop(&mut self) {
+        let mut stack = Vec::new();
+        self.take_children(&mut stack);
+        while let Some(mut c) = stack.pop() {
+            c.take_children(&mut stack);
+        }
+    }
+}
+
 impl Cond {
+    /// Moves the subconditions onto `out`, leaving `(and)` in their place.
+    fn take_children(&mut self, out: &mut Vec<Cond>) {
+        match self {
+            Cond::Lit(_) => {}
+            Cond::And(cs) | Cond::Or(cs) => out.append(cs),
+            Cond::Not(c) | Cond::Exists(_, c) | Cond::Forall(_, c) => {
+                if !matches!(**c, Cond::Lit(_)) {
+                    out.push(std::mem::replace(&mut **c, TRUE));
+                }
+            }
+            Cond::Imply(a, b) => {
+                out.push(std::mem::replace(&mut **a, TRUE));
+                out.push(std::mem::replace(&mut **b, TRUE));
+            }
+        }
+    }
+
     /// True for a literal or a conjunction of literals: what STRIPS says.
     pub fn is_simple(&self) -> bool {
-        match self {
+        crate::terms::with_stack(|| match self {
             Cond::Lit(_) => true,
             Cond::And(cs) => cs.iter().all(Cond::is_simple),
             _ => false,
-        }
+        })
     }
 
     /// The literals of a simple condition, in order.
     pub fn literals(&self, out: &mut Vec<Lit>) {
-        match self {
+        crate::terms::with_stack(|| match self {
             Cond::Lit(l) => out.push(l.clone()),
             Cond::And(cs) => cs.iter().for_each(|c| c.literals(out)),
             _ => {}
-        }
+        })
     }
 
     /// The conjuncts of a top-level `and` (the condition itself otherwise).
-    pub fn conjuncts(self) -> Vec<Cond> {
-        match self {
-            Cond::And(cs) => cs.into_iter().flat_map(Cond::conjuncts).collect(),
-            c => vec![c],
+    pub fn conjuncts(mut self) -> Vec<Cond> {
+        let mut out = Vec::new();
+        let mut stack = vec![];
+        match &mut self {
+            Cond::And(cs) => stack.extend(std::mem::take(cs).into_iter().rev()),
+            _ => return vec![self],
         }
+        while let Some(mut c) = stack.pop() {
+            match &mut c {
+                Cond::And(cs) => stack.extend(std::mem::take(cs).into_iter().rev()),
+                _ => out.push(c),
+            }
+        }
+        out
     }
 }
 
 /// Negation normal form: no `Not` or `Imply` left, literals carry the
 /// sign (`(and)` is true, `(or)` false, and negation swaps them).
-pub fn nnf(c: Cond, positive: bool) -> Cond {
-    match c {
-        Cond::Lit(mut l) => {
+pub fn nnf(c: &Cond, positive: bool) -> Cond {
+    // A chain of `not` is one step: only its parity counts.
+    let (mut c, mut positive) = (c, positive);
+    while let Cond::Not(inner) = c {
+        c = inner;
+        positive = !positive;
+    }
+    crate::terms::with_stack(|| match c {
+        Cond::Lit(l) => {
+            let mut l = l.clone();
             l.positive = l.positive == positive;
             Cond::Lit(l)
         }
-        Cond::Not(c) => nnf(*c, !positive),
-        Cond::Imply(a, b) => nnf(Cond::Or(vec![Cond::Not(a), *b]), positive),
+        // Not reached: the loop above skipped every `not`.
+        Cond::Not(c) => nnf(c, !positive),
+        Cond::Imply(a, b) => {
+            let cs = vec![nnf(a, !positive), nnf(b, positive)];
+            if positive {
+                Cond::Or(cs)
+            } else {
+                Cond::And(cs)
+            }
+        }
         Cond::And(cs) => {
-            let cs = cs.into_iter().map(|c| nnf(c, positive)).collect();
+            let cs = cs.iter().map(|c| nnf(c, positive)).collect();
             if positive {
                 Cond::And(cs)
             } else {
@@ -87,7 +159,7 @@ pub fn nnf(c: Cond, positive: bool) -> Cond {
             }
         }
         Cond::Or(cs) => {
-            let cs = cs.into_iter().map(|c| nnf(c, positive)).collect();
+            let cs = cs.iter().map(|c| nnf(c, positive)).collect();
             if positive {
                 Cond::Or(cs)
             } else {
@@ -95,27 +167,30 @@ pub fn nnf(c: Cond, positive: bool) -> Cond {
             }
         }
         Cond::Exists(vs, c) => {
-            let c = Box::new(nnf(*c, positive));
+            let c = Box::new(nnf(c, positive));
             if positive {
-                Cond::Exists(vs, c)
+                Cond::Exists(vs.clone(), c)
             } else {
-                Cond::Forall(vs, c)
+                Cond::Forall(vs.clone(), c)
             }
         }
         Cond::Forall(vs, c) => {
-            let c = Box::new(nnf(*c, positive));
+            let c = Box::new(nnf(c, positive));
             if positive {
-                Cond::Forall(vs, c)
+                Cond::Forall(vs.clone(), c)
             } else {
-                Cond::Exists(vs, c)
+                Cond::Exists(vs.clone(), c)
             }
         }
-    }
+    })
 }
 
 /// The variables a condition uses and does not bind itself, ascending.
 pub fn free_vars(c: &Cond) -> Vec<usize> {
     fn walk(c: &Cond, bound: &mut Vec<usize>, out: &mut Vec<usize>) {
+        crate::terms::with_stack(|| walk_here(c, bound, out));
+    }
+    fn walk_here(c: &Cond, bound: &mut Vec<usize>, out: &mut Vec<usize>) {
         match c {
             Cond::Lit(l) => {
                 for a in &l.atom.args {
@@ -190,6 +265,10 @@ impl Normaliser<'_> {
     /// conjunction; `exists` variables stay as they are (local to the
     /// rule that gets the conjunction), `forall` becomes a helper.
     pub fn dnf(&mut self, c: &Cond) -> Vec<Vec<Lit>> {
+        crate::terms::with_stack(|| self.dnf_here(c))
+    }
+
+    fn dnf_here(&mut self, c: &Cond) -> Vec<Vec<Lit>> {
         match c {
             Cond::Lit(l) => vec![vec![l.clone()]],
             Cond::And(cs) => {
@@ -211,7 +290,7 @@ impl Normaliser<'_> {
                     .filter(|v| !vs.contains(v))
                     .collect();
                 let name = self.fresh("some_not");
-                let counter = self.dnf(&nnf((**body).clone(), false));
+                let counter = self.dnf(&nnf(body, false));
                 let atom = self.define(&name, &free, counter);
                 vec![vec![Lit {
                     positive: false,
@@ -219,7 +298,7 @@ impl Normaliser<'_> {
                     atom,
                 }]]
             }
-            Cond::Not(_) | Cond::Imply(..) => self.dnf(&nnf(c.clone(), true)),
+            Cond::Not(_) | Cond::Imply(..) => self.dnf(&nnf(c, true)),
         }
     }
 
@@ -229,7 +308,7 @@ impl Normaliser<'_> {
     /// over the variables it uses (`PREFIX_pre_K`).
     pub fn literals(&mut self, c: Cond, scope: usize) -> Vec<Lit> {
         let mut out = Vec::new();
-        for c in nnf(c, true).conjuncts() {
+        for c in nnf(&c, true).conjuncts() {
             let d = self.dnf(&c);
             let local = |l: &Lit| {
                 l.atom

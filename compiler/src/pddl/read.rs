@@ -572,7 +572,7 @@ impl Reader {
         };
         if let Some(c) = cond {
             let head_vars: Vec<usize> = (0..arity).collect();
-            for conj in n.dnf(&nnf(c, true)) {
+            for conj in n.dnf(&nnf(&c, true)) {
                 let mut r: Rule = n.rule(&head, &head_vars, &conj);
                 r.span = sec.span;
                 n.rules.push(r);
@@ -689,6 +689,12 @@ impl Reader {
     /// A condition: literals under `and`, `or`, `not`, `imply`, `exists`
     /// and `forall` (quantified variables join the scope's table).
     fn cond(&mut self, f: &Sexp, scope: &mut Scope) -> Option<Cond> {
+        // Conditions nest as deep as the file does: each level runs where
+        // the stack can grow.
+        crate::terms::with_stack(|| self.cond_here(f, scope))
+    }
+
+    fn cond_here(&mut self, f: &Sexp, scope: &mut Scope) -> Option<Cond> {
         let Some(items) = f.list() else {
             self.err("E0806", f.span, "expected a condition `(…)`");
             return None;
@@ -778,6 +784,16 @@ impl Reader {
     /// `when` a new [`RawEffect`] in `out` (its variables join the scope's
     /// table).
     fn effect(
+        &mut self,
+        f: &Sexp,
+        scope: &mut Scope,
+        eff: &mut RawEffect,
+        out: &mut Vec<RawEffect>,
+    ) {
+        crate::terms::with_stack(|| self.effect_here(f, scope, eff, out));
+    }
+
+    fn effect_here(
         &mut self,
         f: &Sexp,
         scope: &mut Scope,

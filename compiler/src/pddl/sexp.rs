@@ -3,7 +3,10 @@
 //! PDDL is case-insensitive: atoms are lowercased here, once, so that every
 //! later stage compares names directly. `;` starts a comment to the end of
 //! the line. An unbalanced parenthesis is reported as `E0801` at the place
-//! it was found (or where the unclosed list opened).
+//! it was found (or where the unclosed list opened). Reading is a loop and
+//! dropping takes lists apart without recursion, so nesting of any depth
+//! reads; the walks over conditions grow their stack
+//! ([`crate::terms::with_stack`]).
 
 use crate::diag::Diagnostic;
 use crate::span::{FileId, Span};
@@ -24,6 +27,25 @@ pub enum SexpKind {
     Atom(String),
     /// `( … )`
     List(Vec<Sexp>),
+}
+
+/// Takes a list apart without recursion: the drop glue of a list nested
+/// 100,000 deep would recurse once per level.
+impl Drop for Sexp {
+    fn drop(&mut self) {
+        let SexpKind::List(items) = &mut self.kind else {
+            return;
+        };
+        if items.iter().all(|s| matches!(s.kind, SexpKind::Atom(_))) {
+            return;
+        }
+        let mut stack = std::mem::take(items);
+        while let Some(mut s) = stack.pop() {
+            if let SexpKind::List(items) = &mut s.kind {
+                stack.append(items);
+            }
+        }
+    }
 }
 
 impl Sexp {

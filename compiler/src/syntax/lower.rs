@@ -1592,28 +1592,31 @@ fn unreachable_fact(span: Span) -> Clause {
     }
 }
 
+/// An integer literal's value; `None` when it does not fit in 64 bits.
+/// The magnitude is read wider than 64 bits, so that `-9223372036854775808`
+/// (whose magnitude alone does not fit) is read.
 fn parse_int(text: &str) -> Option<i64> {
     let (neg, t) = match text.strip_prefix('-') {
         Some(t) => (true, t),
         None => (false, text),
     };
-    let v: i64 = if let Some(c) = t.strip_prefix("0'") {
+    let v: i128 = if let Some(c) = t.strip_prefix("0'") {
         let mut chars = c.chars();
         match (chars.next(), chars.next()) {
-            (Some('\\'), Some(e)) => escape_char(e)? as i64,
-            (Some(ch), _) => ch as i64,
+            (Some('\\'), Some(e)) => i128::from(u32::from(escape_char(e)?)),
+            (Some(ch), _) => i128::from(u32::from(ch)),
             _ => return None,
         }
     } else if let Some(h) = t.strip_prefix("0x") {
-        i64::from_str_radix(h, 16).ok()?
+        i128::from_str_radix(h, 16).ok()?
     } else if let Some(o) = t.strip_prefix("0o") {
-        i64::from_str_radix(o, 8).ok()?
+        i128::from_str_radix(o, 8).ok()?
     } else if let Some(b) = t.strip_prefix("0b") {
-        i64::from_str_radix(b, 2).ok()?
+        i128::from_str_radix(b, 2).ok()?
     } else {
         t.parse().ok()?
     };
-    Some(if neg { -v } else { v })
+    i64::try_from(if neg { -v } else { v }).ok()
 }
 
 fn escape_char(c: char) -> Option<char> {

@@ -43,9 +43,20 @@ pub fn parse_prolog(file: FileId, text: &str) -> (Module, Vec<Diagnostic>) {
 }
 
 fn parse_in(file: FileId, text: &str, faber: bool) -> (Module, Vec<Diagnostic>) {
+    parse_windowed(file, text, faber, true)
+}
+
+/// [`parse_in`]; without `windowed`, each item is parsed from all the rest
+/// of the text (the tests compare the two).
+fn parse_windowed(
+    file: FileId,
+    text: &str,
+    faber: bool,
+    windowed: bool,
+) -> (Module, Vec<Diagnostic>) {
     // Brackets nested too deep for the parser: reported, their items left out.
     if let Some((masked, mut deep)) = lower::mask_deep(file, text) {
-        let (module, diags) = parse(file, &masked);
+        let (module, diags) = parse_windowed(file, &masked, faber, windowed);
         deep.extend(diags);
         deep.sort_by_key(|d| d.primary.start);
         return (module, deep);
@@ -82,8 +93,7 @@ fn parse_in(file: FileId, text: &str, faber: bool) -> (Module, Vec<Diagnostic>) 
     // A byte-order mark is not part of the text.
     let mut pos = if text.starts_with('\u{feff}') { 3 } else { 0 };
     while pos < text.len() {
-        let rest = &text[pos..];
-        match parse_detailed(Rule::next_item, rest) {
+        match next_item(text, pos, windowed) {
             Ok(mut pairs) => {
                 let Some(next) = pairs.next() else { break };
                 let Some(child) = next.into_inner().next() else {
@@ -123,6 +133,67 @@ fn parse_in(file: FileId, text: &str, faber: bool) -> (Module, Vec<Diagnostic>) 
         },
         diags,
     )
+}
+
+/// Parses the item at `pos` (with the layout before it) as pest would
+/// parse all of `text[pos..]`, but from a window of the text: the text a
+/// failed parse is given is what its error costs (pest finds the error's
+/// line by scanning from the end of its input), so a parse of all the rest
+/// for each of 20,000 errors made a file of garbage quadratic. The window
+/// ends at a line that may start an item ([`window_end`]). A parse that
+/// tried a token at the window's end may have needed the text beyond it
+/// (as one that found only layout there), so it runs again on a window
+/// twice as long, up to the whole rest; one that failed earlier never
+/// looked past its furthest attempt, and its error is the one the whole
+/// rest gives.
+fn next_item(
+    text: &str,
+    pos: usize,
+    windowed: bool,
+) -> Result<pest::iterators::Pairs<'_, Rule>, Box<pest::error::Error<Rule>>> {
+    let mut end = if windowed {
+        window_end(text, pos, 1)
+    } else {
+        text.len()
+    };
+    loop {
+        let rest = &text[pos..end];
+        let parsed = parse_detailed(Rule::next_item, rest);
+        let again = end < text.len()
+            && match &parsed {
+                Err(e) => reached(e, rest.len()),
+                Ok(pairs) => pairs
+                    .clone()
+                    .next()
+                    .and_then(|p| p.into_inner().next())
+                    .is_none_or(|c| c.as_rule() == Rule::EOI),
+            };
+        if !again {
+            return parsed;
+        }
+        end = window_end(text, pos, 2 * (end - pos));
+    }
+}
+
+/// Whether a failed parse of a text `len` long tried to read at its end
+/// (or cannot tell).
+fn reached(e: &pest::error::Error<Rule>, len: usize) -> bool {
+    match e.parse_attempts() {
+        Some(a) => a.max_position >= len,
+        None => true,
+    }
+}
+
+/// The end of a window of at least `min` bytes from `pos`: the start of the
+/// first line from there on whose first column may start an item (a
+/// lowercase letter or `:-`, as [`recover`] finds them), or the end of the
+/// text.
+fn window_end(text: &str, pos: usize, min: usize) -> usize {
+    let from = pos.saturating_add(min.max(1)).min(text.len());
+    match recover(text, from, pos) {
+        Some(next) if next > pos => next,
+        _ => text.len(),
+    }
 }
 
 /// Parses one term, e.g. a query goal (`member(X, [1,2])`); a final `.` is
@@ -232,10 +303,17 @@ fn syntax_error(
             }
         }
     }
-    let abs = (offset + at).min(text.len());
+    let mut abs = (offset + at).min(text.len());
+    // Symbol characters run together into one token (`..` is an atom), so
+    // a parse that stops inside a run stops at its first character.
+    if text[abs..].starts_with(|c: char| SYM_CHARS.contains(c)) {
+        while abs > offset && text[..abs].ends_with(|c: char| SYM_CHARS.contains(c)) {
+            abs -= 1;
+        }
+    }
     let found = found_at(text, abs);
     let end = (abs + found.1).min(text.len());
-    let mut expected_words = expected;
+    let mut expected_words = drop_described(expected);
     // Keep messages short: names of things first, then punctuation.
     expected_words.sort_by_key(|w| (w.starts_with('`'), w.clone()));
     let list = join_or(&expected_words);
@@ -422,6 +500,24 @@ fn unknown_item(file: FileId, text: &str, start: usize, at: usize) -> Option<Dia
     })
 }
 
+/// The expected words without a token that the description of a rule
+/// repeats: "`.`" beside "`.` ending the clause" is said once, by the
+/// description (never "`.` or `.` ending the clause").
+fn drop_described(expected: Vec<String>) -> Vec<String> {
+    let described = |w: &String| {
+        w.starts_with('`')
+            && expected.iter().any(|o| {
+                o.len() > w.len() && o.starts_with(w.as_str()) && o[w.len()..].starts_with(' ')
+            })
+    };
+    let keep: Vec<bool> = expected.iter().map(|w| !described(w)).collect();
+    expected
+        .into_iter()
+        .zip(keep)
+        .filter_map(|(w, k)| k.then_some(w))
+        .collect()
+}
+
 fn push_unique(v: &mut Vec<String>, w: String) {
     if !v.contains(&w) {
         v.push(w);
@@ -459,9 +555,25 @@ fn found_at(text: &str, at: usize) -> (String, usize) {
                 .unwrap_or(rest.len());
             (format!("`{}`", &rest[..len]), len)
         }
+        // A run of symbol characters reads as one token (`..`, `=>`), so
+        // that "expected `.`, found `..`" says what is wrong.
+        Some(c) if SYM_CHARS.contains(c) => {
+            let len = rest
+                .find(|ch: char| !SYM_CHARS.contains(ch))
+                .unwrap_or(rest.len())
+                .min(24);
+            let len = (1..=len)
+                .rev()
+                .find(|&n| rest.is_char_boundary(n))
+                .unwrap_or(1);
+            (format!("`{}`", &rest[..len]), len)
+        }
         Some(c) => (format!("`{c}`"), c.len_utf8()),
     }
 }
+
+/// The grammar's `sym_char`: the characters of symbolic atoms.
+const SYM_CHARS: &str = "+-*/\\^<>=~:.?@#&$";
 
 /// Rules described in words for error messages; `None` hides a rule.
 fn describe(rule: Rule) -> Option<&'static str> {

@@ -237,3 +237,123 @@ fn prolog_files_get_no_faber_item_or_directive_errors() {
     let (_, d) = parse_prolog(FileId(0), "p.\n/* open\n");
     assert_eq!(d[0].message, "unclosed comment");
 }
+
+/// Text like `base64 -w100 /dev/urandom | head -c LEN`, from a fixed seed.
+fn garbage(len: usize, seed: u64) -> String {
+    const B64: &[u8] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    let mut x = seed;
+    let mut out = String::with_capacity(len);
+    while out.len() < len {
+        x = x
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        if out.len() % 101 == 100 {
+            out.push('\n');
+        } else {
+            out.push(B64[(x >> 58) as usize] as char);
+        }
+    }
+    out
+}
+
+/// `text` with a few characters deleted, doubled or inserted, from a seed.
+fn mutated(text: &str, seed: u64) -> String {
+    let mut x = seed;
+    let mut next = |n: usize| {
+        x = x
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        ((x >> 33) as usize) % n.max(1)
+    };
+    let mut t: Vec<char> = text.chars().collect();
+    for _ in 0..1 + next(3) {
+        let i = next(t.len());
+        match next(3) {
+            0 => {
+                t.remove(i);
+            }
+            1 => t.insert(i, t[i]),
+            _ => t.insert(
+                i,
+                ".;,()[]{}:-+*/ \n'\"%|"[next(20)..]
+                    .chars()
+                    .next()
+                    .unwrap_or(' '),
+            ),
+        }
+    }
+    t.into_iter().collect()
+}
+
+#[test]
+fn windowed_parsing_reports_what_parsing_all_the_rest_does() {
+    // Issue 25, item 7: the parser recovers from an error on a window of
+    // the text, not all of it; the items and diagnostics must be the same.
+    let mut texts: Vec<String> = vec![garbage(30_000, 1), garbage(5_000, 2)];
+    let mut files = walk::shipped_fab_files();
+    files.extend(walk::files_with_extension(
+        &walk::workspace_root().join("tests/diagnostics"),
+        "fab",
+    ));
+    for (k, f) in files.iter().enumerate() {
+        let text = std::fs::read_to_string(f).unwrap_or_default();
+        texts.push(text.clone());
+        for seed in 0..6 {
+            texts.push(mutated(&text, (k * 100 + seed) as u64));
+        }
+    }
+    assert!(texts.len() > 100, "{} texts", texts.len());
+    let mut with_errors = 0;
+    for (i, t) in texts.iter().enumerate() {
+        for faber in [true, false] {
+            let windowed = parse_windowed(FileId(0), t, faber, true);
+            let whole = parse_windowed(FileId(0), t, faber, false);
+            if !whole.1.is_empty() {
+                with_errors += 1;
+            }
+            assert!(
+                windowed == whole,
+                "text {i} (faber {faber}) parses differently in windows:\n{t}\n\nwindowed: {:#?}\n\nwhole: {:#?}",
+                windowed.1,
+                whole.1
+            );
+        }
+    }
+    assert!(with_errors > 100, "only {with_errors} texts had errors");
+}
+
+#[test]
+fn errors_in_garbage_cost_linear_time() {
+    // Each error's construction scanned the rest of the file (pest finds
+    // an error's line from the end of its input): 1 MB took 2.3 s, 40 KB
+    // 20 ms. Twenty-five times the text must take about twenty-five times
+    // as long, not 625 times.
+    let time = |len: usize| {
+        let text = garbage(len, 7);
+        (0..2)
+            .map(|_| {
+                let t = std::time::Instant::now();
+                let (_, diags) = parse(FileId(0), &text);
+                assert!(diags.len() > len / 2_000, "{} errors", diags.len());
+                t.elapsed()
+            })
+            .min()
+            .unwrap_or_default()
+    };
+    let (small, large) = (time(40_000), time(1_000_000));
+    let ratio = large.as_secs_f64() / small.as_secs_f64().max(1e-6);
+    assert!(
+        ratio < 60.0,
+        "40 KB: {small:?}, 1 MB: {large:?} (ratio {ratio:.1}): not linear"
+    );
+}
+
+#[test]
+fn a_token_a_description_repeats_is_said_once() {
+    let words = |ws: &[&str]| ws.iter().map(|w| w.to_string()).collect::<Vec<_>>();
+    assert_eq!(
+        drop_described(words(&["`.`", "a term", "`.` ending the clause", "`..`"])),
+        words(&["a term", "`.` ending the clause", "`..`"])
+    );
+    assert_eq!(join_or(&words(&["`;`", "`=`"])), "`;` or `=`");
+}

@@ -1,0 +1,2 @@
+(define (problem lamp) (:domain deepnot) (:objects lamp)
+  (:init (on lamp)) (:goal (lit lamp)))
