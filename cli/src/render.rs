@@ -316,7 +316,21 @@ fn render_one(sources: &SourceMap, d: &Diagnostic, colour: bool, out: &mut Vec<u
             cache.push((id.clone(), cut_of(span.file).text.clone()));
         }
     }
-    let _ = report.finish().write(ariadne::sources(cache), &mut *out);
+    let mut shown = Vec::new();
+    let _ = report.finish().write(ariadne::sources(cache), &mut shown);
+    // ariadne heads the report with the primary's line:col in the text it
+    // was given, which on a cut line counts from the cut: write the real
+    // column.
+    let mut shown = String::from_utf8_lossy(&shown).into_owned();
+    let f = sources.get(d.primary.file);
+    let (line, col) = f.line_col((d.primary.start as usize).min(f.text.len()));
+    let head = format!("{}:{line}:", f.name);
+    if let Some(at) = shown.find(&head)
+        && let Some(len) = shown[at + head.len()..].find(|c: char| !c.is_ascii_digit())
+    {
+        shown.replace_range(at + head.len()..at + head.len() + len, &col.to_string());
+    }
+    out.extend_from_slice(shown.as_bytes());
 }
 
 /// The JSON shape of diagnostics: one object each, positions 1-based.

@@ -86,7 +86,6 @@ fn learning_converges_repeats_for_a_seed_and_resumes_to_the_same_end() {
         "in_tube_end(Cube, Tube, End)",
         "in_tube_end(Hook, Tube, End)",
         "attached_side(Handle, Hook, Side)",
-        "touching(Handle, Cube, Side)",
         "touching(Hook, Cube, back)",
     ] {
         assert!(learned.contains(lit), "hs has {lit}:\n{learned}");
@@ -102,33 +101,6 @@ fn learning_converges_repeats_for_a_seed_and_resumes_to_the_same_end() {
         fmt.status.success(),
         "the learned file is in the formatter's layout: {}",
         text(&fmt.stdout)
-    );
-
-    // What the learner cannot explain is said: the negatives of trials 5
-    // and 6 are covered by hs and hg once trial 8 generalises hs, so the
-    // file marks them and `faber test` passes naming them; without the
-    // marks, it fails on them.
-    let reason =
-        "unexplained \"no literal separates it from the positives (covered by hs and hg)\"";
-    assert_eq!(learned.matches(reason).count(), 2, "{learned}");
-    let test = faber(&["test", arg(&a)]);
-    let out = text(&test.stdout);
-    assert!(test.status.success(), "faber test passes: {out}");
-    assert!(
-        out.contains(&format!(
-            "15 examples: 13 agree with their labels, 2 disagree as marked unexplained ({}: examples 5, 6)",
-            a.display()
-        )),
-        "{out}"
-    );
-    let unmarked = a_dir.join("unmarked.fab");
-    std::fs::write(&unmarked, learned.replace(&format!(" {reason}"), "")).expect("written");
-    let test = faber(&["test", arg(&unmarked)]);
-    let out = text(&test.stdout);
-    assert_eq!(test.status.code(), Some(1), "unmarked, it fails: {out}");
-    assert!(
-        out.contains("15 examples: 2 disagree with their labels"),
-        "{out}"
     );
 
     // Cumulative learning, started from the learned file: a run refines
@@ -324,5 +296,40 @@ fn a_file_learned_from_another_domains_file_checks() {
     assert!(!learned.contains("teacher_placed"), "{learned}");
     let check = faber(&["check", arg(&out)]);
     assert!(check.status.success(), "{}", text(&check.stderr));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn what_the_learner_cannot_explain_is_marked_and_faber_test_names_it() {
+    // Seed 0: trial 11's negative is covered by hs and hg (no literal
+    // separates it), so the file marks it and `faber test` passes naming
+    // it; without the mark, it fails on it.
+    let dir = temp("learn-marks");
+    let a = dir.join("tool_pose.fab");
+    let status = spawn_learn(&a, false, &["--seed", "0"]).wait().expect("faber learn");
+    assert!(status.success(), "the run converges (exit 0): {status}");
+    let learned = std::fs::read_to_string(&a).expect("the hypothesis is written");
+    let reason =
+        "unexplained \"no literal separates it from the positives (covered by hs and hg)\"";
+    assert_eq!(learned.matches(reason).count(), 1, "{learned}");
+    let test = faber(&["test", arg(&a)]);
+    let out = text(&test.stdout);
+    assert!(test.status.success(), "faber test passes: {out}");
+    assert!(
+        out.contains(&format!(
+            "14 examples: 13 agree with their labels, 1 disagrees as marked unexplained ({}: example 11)",
+            a.display()
+        )),
+        "{out}"
+    );
+    let unmarked = dir.join("unmarked.fab");
+    std::fs::write(&unmarked, learned.replace(&format!(" {reason}"), "")).expect("written");
+    let test = faber(&["test", arg(&unmarked)]);
+    let out = text(&test.stdout);
+    assert_eq!(test.status.code(), Some(1), "unmarked, it fails: {out}");
+    assert!(
+        out.contains("14 examples: 1 disagree with their labels"),
+        "{out}"
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }

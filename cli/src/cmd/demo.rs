@@ -11,7 +11,7 @@ use faber_compiler::ir::{Domain, State, Symbol};
 use faber_driver::write_atomic;
 use faber_learn::scenario::Scenario;
 use faber_sim::sim::{Options as SimOptions, Sim};
-use faber_world::{Arg, Backend, Call, CallOutcome, Shown};
+use faber_world::{Backend, Shown};
 use std::path::{Path, PathBuf};
 
 /// How many views `faber demo` takes at most to see the placed tool.
@@ -100,7 +100,10 @@ fn go(args: &Args) -> Result<Exit, Exit> {
     })?;
     let mut sim = Sim::new(d.clone(), urdf, SimOptions::default());
     match &args.pose {
-        Some(p) => at_pose(d, &scenario, tool, p, args.seed, &mut sim)?,
+        Some(p) => {
+            let pose = setup::parse_pose(p).map_err(super::usage)?;
+            by_plan(d, problem, action, (&[], Some(pose)), args.seed, &mut sim)?;
+        }
         None => {
             let hyps = setup::hypotheses(
                 scenario.domain_mut(),
@@ -109,7 +112,7 @@ fn go(args: &Args) -> Result<Exit, Exit> {
                 false,
             )?;
             let d = scenario.domain();
-            by_plan(d, problem, action, &hyps, args.seed, &mut sim)?;
+            by_plan(d, problem, action, (&hyps, None), args.seed, &mut sim)?;
         }
     }
     let d = scenario.domain();
@@ -126,46 +129,14 @@ fn go(args: &Args) -> Result<Exit, Exit> {
     Ok(Exit::Ok)
 }
 
-/// The teacher grasps `tool` and places it at `pose` (`X,Y,YAW`).
-fn at_pose(
-    d: &Domain,
-    scenario: &Scenario,
-    tool: Symbol,
-    pose: &str,
-    seed: u64,
-    sim: &mut Sim,
-) -> Result<(), Exit> {
-    let pose = setup::parse_pose(pose).map_err(super::usage)?;
-    sim.reset(scenario.scene(), seed).map_err(world_error)?;
-    let call = |b: &str, a: Vec<Arg>| -> Result<Call, Exit> {
-        Ok(Call {
-            behaviour: d
-                .symbols
-                .get(b)
-                .ok_or_else(|| super::usage(format!("the domain has no behaviour `{b}`")))?,
-            args: a,
-        })
-    };
-    for c in [
-        call("grasp", vec![Arg::Object(tool)])?,
-        call("place_tool", vec![Arg::Object(tool), Arg::Pose(pose)])?,
-    ] {
-        eprintln!("demo: {} …", d.name(c.behaviour));
-        if let CallOutcome::Failed(f) = sim.perform(&c).map_err(world_error)? {
-            eprintln!("faber: the teacher's {} failed: {}", d.name(c.behaviour), f);
-            return Err(Exit::Finding);
-        }
-    }
-    Ok(())
-}
-
 /// The teacher runs the problem's plan up to the step of `action` (the
-/// one that places the tool), solving the pose with `hyps`.
+/// one that places the tool), at `pose` when one is given, else solving
+/// the pose with `hyps`.
 fn by_plan(
     d: &Domain,
     problem: usize,
     action: usize,
-    hyps: &[faber_compiler::ir::Hypothesis],
+    (hyps, pose): (&[faber_compiler::ir::Hypothesis], Option<faber_world::Pose>),
     seed: u64,
     sim: &mut Sim,
 ) -> Result<(), Exit> {
@@ -183,6 +154,7 @@ fn by_plan(
     let options = faber_world::Options {
         seed,
         solver: faber_solve::Options::default(),
+        pose,
     };
     eprintln!("demo: running the plan up to the placing step …");
     let trace = faber_world::execute(d, problem, &steps[..upto], sim, hyps, &options)

@@ -1,9 +1,9 @@
 //! `faber sim DOMAIN`: one trial in the simulated world. The domain's
 //! problem is planned and the plan executed through the simulator
 //! (`faber_world::execute` on a `faber_sim::sim::Sim`), each `solve`
-//! argument solved with the concept's hypothesis; or, with `--pose`, the
-//! behaviours `grasp`, `place_tool` and `pull_back` run directly at that
-//! pose. The report: each step and behaviour call with its outcome, each
+//! argument solved with the concept's hypothesis; or, with `--pose`, every
+//! `solve` argument given that pose instead (no hypothesis needed, whatever
+//! the domain's actions and behaviours are). The report: each step and behaviour call with its outcome, each
 //! solved pose with the literals kept and dropped, whether the problem's
 //! goal holds (the scenario's success test: on the perceived final state,
 //! which decides, and on the true one beside it), the perceived and
@@ -20,12 +20,10 @@ mod report;
 
 use super::Exit;
 use crate::setup::{self, world_error};
-use faber_compiler::ir::{self, Domain, Hypothesis, Scene, State, Symbol, Term};
+use faber_compiler::ir::{Domain, Hypothesis, Scene, State};
 use faber_learn::scenario::Scenario;
 use faber_sim::sim::{Options as SimOptions, Sim};
-use faber_world::{
-    Arg, Backend, Call, CallOutcome, CallTrace, Halt, Pose, Shown, Trace, WorldError,
-};
+use faber_world::{Backend, Call, CallOutcome, Halt, Pose, Shown, Trace, WorldError};
 use report::{ShownStep, TrialReport};
 use std::path::PathBuf;
 use std::time::Instant;
@@ -54,8 +52,8 @@ pub struct Args {
     /// Move the cube to this place first (the domain's `place_centre` facts).
     #[arg(long, value_name = "P")]
     pub place: Option<String>,
-    /// Skip the planner and solver: grasp the tool, place its handle's
-    /// centre at X,Y (metres) with YAW (degrees), pull it back.
+    /// Skip the solver: every `solve` argument of the plan is this pose,
+    /// the handle's centre at X,Y (metres) with YAW (degrees).
     #[arg(long, value_name = "X,Y,YAW", allow_hyphen_values = true)]
     pub pose: Option<String>,
     /// The seed of every random draw (noise, the solver's literal order).
@@ -139,10 +137,7 @@ fn trial(args: &Args) -> Result<Exit, Exit> {
         }
         None => None,
     };
-    let done = match pose {
-        Some(p) => by_hand(d, problem, &scene, args, p, &mut sim)?,
-        None => planned(d, problem, args, &hypotheses, &mut sim)?,
-    };
+    let done = planned(d, problem, args, &hypotheses, pose, &mut sim)?;
     let truth = sim.ground_truth();
     let after = sim.perceive_view().map_err(world_error)?;
     if let Some(dir) = &args.image {
@@ -217,12 +212,14 @@ impl Backend for Progress<'_> {
     }
 }
 
-/// Plans the problem and executes the plan.
+/// Plans the problem and executes the plan, each `solve` argument at
+/// `pose` when one is given, else solved from the hypotheses.
 fn planned(
     d: &Domain,
     problem: usize,
     args: &Args,
     hypotheses: &[Hypothesis],
+    pose: Option<Pose>,
     sim: &mut Sim,
 ) -> Result<Done, Exit> {
     let p = &d.problems[problem];
@@ -236,6 +233,7 @@ fn planned(
     let options = faber_world::Options {
         seed: args.seed,
         solver: faber_solve::Options::default(),
+        pose,
     };
     let mut backend = Progress { sim, domain: d };
     let trace = faber_world::execute(d, problem, steps, &mut backend, hypotheses, &options)
@@ -261,101 +259,4 @@ fn shown_trace(d: &Domain, trace: &Trace) -> Done {
         (s.step, format!("{}{hint}", s.reason.shown(d)))
     });
     Done { steps, stop }
-}
-
-/// `grasp(T)`, `place_tool(T, pose)`, `pull_back(T, d)` performed
-/// directly, `d` from the domain's `pull` action.
-fn by_hand(
-    d: &Domain,
-    problem: usize,
-    scene: &Scene,
-    args: &Args,
-    pose: Pose,
-    sim: &mut Sim,
-) -> Result<Done, Exit> {
-    let tool = match &args.tool {
-        Some(t) => d.symbols.get(t),
-        None => first_tool(d, problem),
-    };
-    let Some(tool) = tool else {
-        return Err(super::usage(
-            "--pose needs a tool: name one with --tool T (the problem puts none on the table)",
-        ));
-    };
-    let distance = pull_distance(d).ok_or_else(|| {
-        super::usage("--pose pulls by the distance of the domain's `pull` action's `pull_back`, and the domain has none")
-    })?;
-    faber_world::check_behaviours(d, sim).map_err(world_error)?;
-    let mut backend = Progress { sim, domain: d };
-    backend.reset(scene, args.seed).map_err(world_error)?;
-    let behaviour = |n: &str| {
-        d.symbols
-            .get(n)
-            .ok_or_else(|| super::usage(format!("the domain has no behaviour `{n}`")))
-    };
-    let calls = [
-        Call {
-            behaviour: behaviour("grasp")?,
-            args: vec![Arg::Object(tool)],
-        },
-        Call {
-            behaviour: behaviour("place_tool")?,
-            args: vec![Arg::Object(tool), Arg::Pose(pose)],
-        },
-        Call {
-            behaviour: behaviour("pull_back")?,
-            args: vec![Arg::Object(tool), Arg::Number(distance)],
-        },
-    ];
-    let mut done = vec![];
-    let mut stop = None;
-    for call in calls {
-        let outcome = backend.perform(&call).map_err(world_error)?;
-        let failed = match &outcome {
-            CallOutcome::Failed(f) => Some(f.to_string()),
-            CallOutcome::Completed => None,
-        };
-        done.push(CallTrace {
-            call,
-            poses: vec![],
-            outcome,
-        });
-        if let Some(f) = failed {
-            stop = Some((0, f));
-            break;
-        }
-    }
-    Ok(Done {
-        steps: vec![ShownStep {
-            text: format!("behaviours at --pose {},{},{}", pose.x, pose.y, pose.yaw),
-            calls: done,
-        }],
-        stop,
-    })
-}
-
-/// The first tool the problem puts on the table.
-fn first_tool(d: &Domain, problem: usize) -> Option<Symbol> {
-    d.problems[problem].init.iter().find_map(|a| match a {
-        Term::Compound(f, args) if d.name(*f) == "on_table" => match args.first() {
-            Some(Term::Atom(o)) if d.tools.iter().any(|t| t.name == *o) => Some(*o),
-            _ => None,
-        },
-        _ => None,
-    })
-}
-
-/// The distance of the `pull` action's `pull_back(t, d)`.
-fn pull_distance(d: &Domain) -> Option<f64> {
-    let pull = d.actions.iter().find(|a| d.name(a.name) == "pull")?;
-    pull.does.iter().find_map(|c| {
-        (d.name(c.behaviour) == "pull_back")
-            .then(|| {
-                c.args.iter().find_map(|a| match a {
-                    ir::BehaviourArg::Term(t) => t.number(),
-                    ir::BehaviourArg::Solve(_) => None,
-                })
-            })
-            .flatten()
-    })
 }

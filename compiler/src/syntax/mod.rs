@@ -161,7 +161,10 @@ fn next_item(
         let parsed = parse_detailed(Rule::next_item, rest);
         let again = end < text.len()
             && match &parsed {
-                Err(e) => reached(e, rest.len()),
+                // An error at the window's last token may have been read
+                // differently with what follows (pest's lookahead after a
+                // clause's `.`): widen then too.
+                Err(e) => reached(e, rest.trim_end().len().saturating_sub(1)),
                 Ok(pairs) => pairs
                     .clone()
                     .next()

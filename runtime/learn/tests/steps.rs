@@ -209,35 +209,71 @@ fn when_every_pull_works_each_medium_ends_after_its_run_of_successes() {
     let d = tube_pull();
     let w = scripted(&d, |_, _, _| true);
     let (learned, checkpoints) = run(&d, &w, Policy::default());
-    // The task: 4 successes in a row end a medium; sim, then real.
+    // The task: 4 successes in a row end a medium; sim, then real. A trial
+    // whose offered tools the solver cannot place beside the tube's walls
+    // (with its clearance) runs nothing and ends the run of successes.
+    assert_eq!(learned.media.len(), 2);
+    assert!(
+        learned.media.iter().all(|(_, n, done)| *done && *n >= 4),
+        "{:?}",
+        learned.media
+    );
+    let n = learned.trials.len();
     assert_eq!(
-        learned.media,
-        vec![(Medium::Sim, 4, true), (Medium::Real, 4, true)]
-    );
-    assert_eq!(learned.trials.len(), 8);
-    assert!(
-        labels(&learned.trials)
+        n,
+        learned
+            .media
             .iter()
-            .all(|l| *l == Some(Label::Positive))
+            .map(|(_, k, _)| *k as usize)
+            .sum::<usize>()
     );
-    // Five repeats a trial in sim, one in the real medium.
+    let tried: Vec<&TrialRecord> = learned
+        .trials
+        .iter()
+        .filter(|t| t.outcome.tool.is_some())
+        .collect();
     assert!(
-        learned.trials[..4]
-            .iter()
-            .all(|t| t.outcome.repeats.len() == 5)
+        tried.iter().all(|t| t.label == Some(Label::Positive)),
+        "every pull works"
     );
     assert!(
-        learned.trials[4..]
+        learned
+            .trials
             .iter()
-            .all(|t| t.outcome.repeats.len() == 1)
+            .all(|t| t.outcome.tool.is_some() || t.label.is_none()),
+        "a trial with no tool is no example"
     );
+    for (m, k, _) in &learned.media {
+        let last: Vec<&TrialRecord> = learned.trials.iter().filter(|t| t.medium == *m).collect();
+        assert_eq!(last.len(), *k as usize);
+        assert!(
+            last[last.len() - 4..]
+                .iter()
+                .all(|t| t.label == Some(Label::Positive)),
+            "{m:?} ends on 4 successes"
+        );
+        // Five repeats a trial in sim, one in the real medium.
+        let want = if *m == Medium::Sim { 5 } else { 1 };
+        assert!(
+            last.iter()
+                .filter(|t| t.outcome.tool.is_some())
+                .all(|t| t.outcome.repeats.len() == want)
+        );
+    }
     assert_eq!(learned.trials[0].trial, 2, "the demonstration is trial 1");
-    assert_eq!(learned.trials[4].world, "scripted-real");
+    let first_real = learned
+        .trials
+        .iter()
+        .find(|t| t.medium == Medium::Real)
+        .expect("a real trial");
+    assert_eq!(first_real.world, "scripted-real");
     // After each success the cube moves (under `cover`, to a place with no
     // positive yet while there is one).
     let places: Vec<&str> = learned.trials.iter().map(|t| t.place.as_str()).collect();
-    for pair in places.windows(2) {
-        assert_ne!(pair[0], pair[1], "{places:?}");
+    for (pair, t) in places.windows(2).zip(&learned.trials) {
+        if t.label == Some(Label::Positive) {
+            assert_ne!(pair[0], pair[1], "{places:?}");
+        }
     }
     let first_four: std::collections::BTreeSet<&str> = places[..3].iter().copied().collect();
     assert_eq!(
@@ -246,7 +282,7 @@ fn when_every_pull_works_each_medium_ends_after_its_run_of_successes() {
         "cover visits a new place each time: {places:?}"
     );
     // A checkpoint after every trial, each holding the trials so far.
-    assert_eq!(checkpoints.len(), 8);
+    assert_eq!(checkpoints.len(), n);
     for (k, c) in checkpoints.iter().enumerate() {
         assert_eq!(c.trials.len(), k + 1);
         assert_eq!(c.seed, 3);

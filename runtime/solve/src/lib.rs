@@ -61,7 +61,14 @@ pub struct Options {
     pub margin: f64,
     /// The seed of the hs literals' order.
     pub seed: u64,
+    /// How far every part keeps from a fixed obstacle (a tube's wall),
+    /// metres: three times the simulator's actuator noise (1 mm), so that
+    /// the arm's error does not put a part placed beside a wall into it.
+    pub clearance: f64,
 }
+
+/// The default [`Options::clearance`].
+pub const CLEARANCE: f64 = 0.003;
 
 impl Default for Options {
     fn default() -> Options {
@@ -69,6 +76,7 @@ impl Default for Options {
             yaws: vec![0.0, 90.0, 180.0, 270.0],
             margin: 0.02,
             seed: 0,
+            clearance: CLEARANCE,
         }
     }
 }
@@ -170,7 +178,7 @@ pub fn solve(problem: &Problem, options: &Options) -> Result<Solution, Infeasibl
     let mut best: Option<Solution> = None;
     let mut failures = vec![];
     for &yaw in &options.yaws {
-        match solve_at(problem, options.margin, yaw, &order) {
+        match solve_at(problem, (options.margin, options.clearance), yaw, &order) {
             Ok(s) => {
                 let better = best.as_ref().is_none_or(|b| {
                     (s.kept.len(), s.slack) > (b.kept.len(), b.slack + lp::FEASIBILITY_EPS)
@@ -217,7 +225,7 @@ fn all_halves(kept: &Kept, extra: &[Half]) -> Vec<Half> {
 /// Algorithm 3 at one yaw.
 fn solve_at(
     problem: &Problem,
-    margin: f64,
+    (margin, clearance): (f64, f64),
     yaw: f64,
     order: &[usize],
 ) -> Result<Solution, YawFailure> {
@@ -258,7 +266,7 @@ fn solve_at(
         Some(c) => c,
         None => centre(&[], margin).ok_or(YawFailure::Unsolved)?,
     };
-    let (c, separated) = separate(problem, &parts, &kept, margin, start)?;
+    let (c, separated) = separate(problem, &parts, &kept, (margin, clearance), start)?;
     Ok(Solution {
         yaw,
         x: c.x,
@@ -299,7 +307,7 @@ fn separate(
     problem: &Problem,
     parts: &[PlacedPart],
     kept: &Kept,
-    margin: f64,
+    (margin, clearance): (f64, f64),
     start: Centre,
 ) -> Result<(Centre, Vec<(Symbol, String)>), YawFailure> {
     let mut extra: Vec<Half> = vec![];
@@ -311,13 +319,18 @@ fn separate(
             problem
                 .obstacles
                 .iter()
-                .find(|o| obstacles::collide(&e, &o.extent))
+                .find(|o| obstacles::too_near(&e, o, clearance))
                 .map(|o| (p, o))
         });
         let Some((part, obstacle)) = hit else {
             return Ok((c, separated));
         };
-        let mut sides = separations(part, &obstacle.extent, c);
+        let gap = if obstacle.fixed {
+            clearance
+        } else {
+            -CONTACT_TOLERANCE
+        };
+        let mut sides = separations(part, &obstacle.extent, c, gap);
         sides.sort_by(|a, b| a.0.total_cmp(&b.0));
         let mut moved = None;
         for (_, h) in sides {
@@ -356,10 +369,10 @@ fn at_least(f: Affine, k: f64) -> Half {
 /// The four ways to keep `part` out of `o` (left, right, in front, behind;
 /// touching within the contact tolerance is allowed), each with how far the
 /// part would move from `c`.
-fn separations(part: &PlacedPart, o: &Extent, c: Centre) -> [(f64, Half); 4] {
+fn separations(part: &PlacedPart, o: &Extent, c: Centre, gap: f64) -> [(f64, Half); 4] {
     use faber_ir::ir::Attr;
     let e = part.extent(c.x, c.y);
-    let tol = CONTACT_TOLERANCE;
+    let tol = -gap;
     [
         (
             e.xmax - o.xmin,

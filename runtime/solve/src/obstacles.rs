@@ -17,6 +17,10 @@ pub struct Obstacle {
     pub name: String,
     /// Its extent.
     pub extent: Extent,
+    /// Whether it is fixed (a tube's wall): a part keeps the solver's
+    /// clearance from it ([`crate::Options::clearance`]); a movable box
+    /// (the object a tool pushes or pulls) may be touched.
+    pub fixed: bool,
 }
 
 /// The obstacles of `scene` at their extents in `state`: every box that is
@@ -34,6 +38,7 @@ pub fn from_scene(domain: &Domain, scene: &Scene, state: &State) -> Vec<Obstacle
                 out.push(Obstacle {
                     name: name.to_string(),
                     extent: *e,
+                    fixed: p.mass.is_none(),
                 });
             }
             (Shape::Tube { wall }, _) => out.extend(walls(name, *e, wall, p.yaw)),
@@ -50,6 +55,7 @@ fn walls(name: &str, e: Extent, wall: f64, yaw: f64) -> [Obstacle; 2] {
     let wall_at = |side: &str, extent: Extent| Obstacle {
         name: format!("{name} {side} wall"),
         extent,
+        fixed: true,
     };
     if c.abs() >= s.abs() {
         [
@@ -99,4 +105,15 @@ pub fn overlap(a: &Extent, b: &Extent) -> f64 {
 /// True when the extents overlap by more than [`ir::CONTACT_TOLERANCE`].
 pub fn collide(a: &Extent, b: &Extent) -> bool {
     overlap(a, b) > ir::CONTACT_TOLERANCE
+}
+
+/// True when a part at `a` comes nearer than `clearance` to obstacle `o`
+/// (for a movable obstacle: overlaps it by more than the contact
+/// tolerance, as [`collide`]).
+pub fn too_near(a: &Extent, o: &Obstacle, clearance: f64) -> bool {
+    if o.fixed && clearance > 0.0 {
+        overlap(a, &o.extent) > -clearance
+    } else {
+        collide(a, &o.extent)
+    }
 }

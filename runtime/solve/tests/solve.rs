@@ -225,6 +225,7 @@ fn a_part_is_moved_out_of_an_obstacle_in_its_way() {
     let free = solved(&p, &o);
     let hook = free.parts[1].1;
     p.obstacles = vec![faber_solve::Obstacle {
+        fixed: true,
         name: "block".into(),
         extent: ir::Extent {
             xmin: hook.xmin - 0.01,

@@ -28,6 +28,9 @@ pub struct Options {
     pub seed: u64,
     /// The solver's yaws and margin (its seed is [`Options::seed`]).
     pub solver: faber_solve::Options,
+    /// A pose given by hand: every `solve` argument takes it instead of a
+    /// pose solved from a hypothesis (`faber sim --pose`); none is solved.
+    pub pose: Option<Pose>,
 }
 
 /// A pose solved for a `solve` argument, with the literals it was solved
@@ -216,6 +219,9 @@ impl Run<'_> {
         for a in &does.args {
             match a {
                 BehaviourArg::Term(t) => args.push(term_arg(t, step)?),
+                BehaviourArg::Solve(_) if self.options.pose.is_some() => {
+                    args.extend(self.options.pose.map(Arg::Pose));
+                }
                 BehaviourArg::Solve(lit) => {
                     let state = match observed {
                         Some(s) => s.clone(),

@@ -140,6 +140,7 @@ pub(super) fn execute_options(seed: u64) -> faber_world::Options {
             yaws: vec![0.0],
             ..faber_solve::Options::default()
         },
+        pose: None,
     }
 }
 
