@@ -306,7 +306,9 @@ fn what_the_learner_cannot_explain_is_marked_and_faber_test_names_it() {
     // it; without the mark, it fails on it.
     let dir = temp("learn-marks");
     let a = dir.join("tool_pose.fab");
-    let status = spawn_learn(&a, false, &["--seed", "0"]).wait().expect("faber learn");
+    let status = spawn_learn(&a, false, &["--seed", "0"])
+        .wait()
+        .expect("faber learn");
     assert!(status.success(), "the run converges (exit 0): {status}");
     let learned = std::fs::read_to_string(&a).expect("the hypothesis is written");
     let reason =

@@ -200,10 +200,6 @@ fn run(d: &Domain, w: &Scripted, policy: Policy) -> (Learned, Vec<Checkpoint>) {
     (learned, checkpoints)
 }
 
-fn labels(trials: &[TrialRecord]) -> Vec<Option<Label>> {
-    trials.iter().map(|t| t.label).collect()
-}
-
 #[test]
 fn when_every_pull_works_each_medium_ends_after_its_run_of_successes() {
     let d = tube_pull();
