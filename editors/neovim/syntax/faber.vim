@@ -26,7 +26,7 @@ syn match   faberVariable "\<[A-Z_]\w*\>"
 
 syn keyword faberItem module use sort object tool part behaviour action scene state demo learn hypothesis examples example problem
 syn keyword faberPredKind structural spatial derived fluent
-syn keyword faberKeyword tolerance match attached to at side angle across percent from default robot camera media then place tools success in as with where solve
+syn keyword faberKeyword tolerance match attached to at side angle across percent from default robot camera media then place tools success unexplained in as with where solve
 syn keyword faberOperatorWord not is mod rem div rdiv xor
 syn keyword faberConstant true fail false
 syn match   faberField "\<\(pre\|add\|del\|does\|init\|goal\|hg\|hs\)\ze\s*:"

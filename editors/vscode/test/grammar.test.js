@@ -189,7 +189,7 @@ async function main() {
   e('learn tool_pose from teacher', 'learn', 'storage.type.learn');
   e('learn tool_pose from teacher', 'from', 'keyword.other');
   e('problem cube_out {', 'problem', 'storage.type.problem');
-  e('goal: out_of_tube(cube)', 'goal', 'keyword.other.field');
+  e('goal: out_of_tube(cube, tube)', 'goal', 'keyword.other.field');
 
   // Variables, clauses and a match body in the stdlib and the hypotheses.
   const hrel = 'domains/tube_pull/expected/final.fab';
