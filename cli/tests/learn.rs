@@ -335,3 +335,97 @@ fn what_the_learner_cannot_explain_is_marked_and_faber_test_names_it() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn a_run_that_cannot_keep_what_it_learns_is_refused_before_its_first_trial() {
+    let dir = temp("learn-refused");
+    let run = |out: &Path, extra: &[&str]| {
+        let mut args = vec!["learn", "domains/tube_pull", "--seed", "7", "-o", arg(out)];
+        args.extend_from_slice(extra);
+        faber(&args)
+    };
+    // The output is a folder.
+    let folder = dir.join("out.fab");
+    std::fs::create_dir_all(&folder).expect("dir");
+    let o = run(&folder, &[]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o.stderr));
+    assert!(
+        text(&o.stderr).contains("is a folder"),
+        "{}",
+        text(&o.stderr)
+    );
+    assert!(
+        !text(&o.stderr).contains("running the physics"),
+        "refused before any trial"
+    );
+    // A read-only checkpoint is refused, not replaced.
+    let out = dir.join("ro.fab");
+    let cp = dir.join("ro.fab.checkpoint.json");
+    std::fs::write(&cp, "{}").expect("written");
+    let mut perms = std::fs::metadata(&cp).expect("meta").permissions();
+    perms.set_readonly(true);
+    std::fs::set_permissions(&cp, perms).expect("read-only");
+    let o = run(&out, &[]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o.stderr));
+    assert!(text(&o.stderr).contains("read-only"), "{}", text(&o.stderr));
+    assert_eq!(std::fs::read_to_string(&cp).expect("kept"), "{}");
+    // An output another run holds (its lock names a live process: this
+    // test's own) is refused.
+    let held = dir.join("held.fab");
+    std::fs::write(dir.join("held.fab.lock"), std::process::id().to_string()).expect("lock");
+    let o = run(&held, &[]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o.stderr));
+    assert!(
+        text(&o.stderr).contains("another `faber learn`"),
+        "{}",
+        text(&o.stderr)
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn a_resume_from_another_domains_checkpoint_is_a_usage_error() {
+    // A checkpoint recorded from a domain whose digest differs (its
+    // provenance edited to another digest) is refused on resume, exit 2.
+    let dir = temp("learn-provenance");
+    let out = dir.join("tool_pose.fab");
+    kill_after(&out, false, 1);
+    let cp = PathBuf::from(format!("{}.checkpoint.json", out.display()));
+    let text_cp = std::fs::read_to_string(&cp).expect("a checkpoint");
+    let mut v: serde_json::Value = serde_json::from_str(&text_cp).expect("json");
+    assert!(
+        v["provenance"]["domain"].is_string(),
+        "the checkpoint records its domain: {v}"
+    );
+    v["provenance"]["domain"] = serde_json::Value::String("0000000000000000".into());
+    std::fs::write(&cp, v.to_string()).expect("written");
+    let o = faber(&[
+        "learn",
+        "domains/tube_pull",
+        "--seed",
+        "7",
+        "-o",
+        arg(&out),
+        "--resume",
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o.stderr));
+    assert!(
+        text(&o.stderr).contains("another domain"),
+        "{}",
+        text(&o.stderr)
+    );
+    // And a wrong seed is a usage error too, not "did not converge".
+    v["provenance"] = serde_json::Value::Null;
+    std::fs::write(&cp, v.to_string()).expect("written");
+    let o = faber(&[
+        "learn",
+        "domains/tube_pull",
+        "--seed",
+        "8",
+        "-o",
+        arg(&out),
+        "--resume",
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o.stderr));
+    let _ = std::fs::remove_dir_all(&dir);
+}

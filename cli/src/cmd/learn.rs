@@ -9,7 +9,7 @@ use faber_compiler::ir::{self, Domain, Hypothesis, Label, Medium};
 use faber_driver::write_atomic;
 use faber_learn::run::{
     Checkpoint, Event, Experiments, Labels, LearnOptions, Learned, NotExcluded, Places, Policy,
-    TrialRecord, learn,
+    Provenance, RunError, TrialRecord, digest, learn,
 };
 use faber_learn::scenario::Scenario;
 use faber_sim::worlds::SimWorlds;
@@ -118,6 +118,87 @@ fn demo_tool(d: &Domain, task: &ir::LearnTask) -> String {
             _ => None,
         })
         .unwrap_or_else(|| "-".into())
+}
+
+/// Whether the learned file and its checkpoint can be written, checked
+/// before the first trial: the output is not a folder, a checkpoint that
+/// is there is not read-only (it is refused, not replaced), and a file can
+/// be made in the output's folder.
+fn writable(out: &Path, checkpoint: &Path) -> Result<(), String> {
+    if out.is_dir() {
+        return Err(format!(
+            "{} is a folder: name the learned file",
+            out.display()
+        ));
+    }
+    for f in [out, checkpoint] {
+        if let Ok(m) = std::fs::metadata(f)
+            && m.permissions().readonly()
+        {
+            return Err(format!(
+                "{} is read-only: faber will not replace it (make it writable, or write elsewhere with -o)",
+                f.display()
+            ));
+        }
+    }
+    let dir = match out.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    let probe = dir.join(format!(".faber-probe-{}", std::process::id()));
+    std::fs::OpenOptions::new()
+        .write(true)
+        .create_new(true)
+        .open(&probe)
+        .map_err(|e| format!("cannot write in {}: {e}", dir.display()))?;
+    let _ = std::fs::remove_file(&probe);
+    Ok(())
+}
+
+/// `OUT.lock`, held while a run writes OUT: a second `faber learn` to the
+/// same file is refused while the first runs (a lock whose process is gone
+/// is taken over). Removed when dropped.
+struct Lock(PathBuf);
+
+impl Lock {
+    fn take(out: &Path) -> Result<Lock, String> {
+        let mut p = out.as_os_str().to_owned();
+        p.push(".lock");
+        let path = PathBuf::from(p);
+        for _ in 0..2 {
+            match std::fs::OpenOptions::new()
+                .write(true)
+                .create_new(true)
+                .open(&path)
+            {
+                Ok(mut f) => {
+                    use std::io::Write as _;
+                    let _ = write!(f, "{}", std::process::id());
+                    return Ok(Lock(path));
+                }
+                Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => {
+                    let pid = std::fs::read_to_string(&path).unwrap_or_default();
+                    let pid = pid.trim();
+                    if !pid.is_empty() && Path::new("/proc").join(pid).exists() {
+                        return Err(format!(
+                            "{} is being written by another `faber learn` (pid {pid}): wait for it, or write elsewhere with -o",
+                            out.display()
+                        ));
+                    }
+                    // The process that held it is gone.
+                    let _ = std::fs::remove_file(&path);
+                }
+                Err(e) => return Err(format!("{}: {e}", path.display())),
+            }
+        }
+        Err(format!("{}: cannot take the lock", path.display()))
+    }
+}
+
+impl Drop for Lock {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_file(&self.0);
+    }
 }
 
 fn checkpoint_path(out: &Path) -> PathBuf {
@@ -313,6 +394,16 @@ fn go(args: &Args) -> Result<Exit, Exit> {
         )));
     }
     let (path, mut d, sources) = super::compile_world_domain(&args.domain, args.json)?;
+    // What the run learns from, recorded in its checkpoint: a resume from
+    // another domain or another `--from` is refused.
+    let provenance = Provenance {
+        domain: digest(d.to_json().unwrap_or_default().as_bytes()),
+        from: args
+            .from
+            .as_ref()
+            .and_then(|f| std::fs::read(f).ok())
+            .map(|b| digest(&b)),
+    };
     let Some(task) = d.learning.first() else {
         return Err(super::usage(format!(
             "{} has no learning task (`learn concept from demo {{ … }}`)",
@@ -367,6 +458,8 @@ fn go(args: &Args) -> Result<Exit, Exit> {
         std::fs::create_dir_all(parent)
             .map_err(|e| super::usage(format!("{}: {e}", parent.display())))?;
     }
+    writable(output, &checkpoint).map_err(super::usage)?;
+    let _lock = Lock::take(output).map_err(super::usage)?;
     if !args.json {
         println!(
             "{:>5}  {:<7}  {:<11}  {:<8}  {:<16}  changes",
@@ -378,10 +471,25 @@ fn go(args: &Args) -> Result<Exit, Exit> {
         );
     }
     let mut save_error = None;
+    // While a resume replays the recorded trials, the checkpoint it writes
+    // holds fewer than the one it resumed from: it is not written until it
+    // holds as many (a kill during the replay never shrinks it).
+    let resumed = resume.as_ref().map_or(0, |c| c.trials.len());
     let mut on_trial = |c: &Checkpoint| {
+        if c.trials.len() < resumed {
+            return;
+        }
         if let Ok(text) = serde_json::to_string(c)
             && let Err(e) = write_atomic(&checkpoint, text)
         {
+            // Said at once, not at the end: the run goes on, but a kill
+            // now would lose what the checkpoint does not hold.
+            if save_error.is_none() {
+                eprintln!(
+                    "\nfaber: could not save the checkpoint {}: {e}",
+                    checkpoint.display()
+                );
+            }
             save_error = Some(e.to_string());
         }
     };
@@ -408,11 +516,18 @@ fn go(args: &Args) -> Result<Exit, Exit> {
             labels: args.labels,
             places: args.places,
         },
+        provenance: Some(&provenance),
     };
     let learned =
         learn(scenario, &worlds, &options, &mut on_trial, &mut progress).map_err(|e| {
             eprintln!("faber: {}: {e}", path.display());
-            Exit::Finding
+            // A resume that does not fit its checkpoint is a usage error,
+            // not a run that did not converge.
+            if matches!(e, RunError::Resume(_)) {
+                Exit::Usage
+            } else {
+                Exit::Finding
+            }
         })?;
     if let Some(e) = save_error {
         eprintln!("faber: could not save the checkpoint: {e}");

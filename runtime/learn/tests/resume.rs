@@ -41,6 +41,7 @@ fn checkpoint(seed: u64, policy: Policy) -> Checkpoint {
         seed,
         policy,
         trials: vec![],
+        provenance: None,
     }
 }
 

@@ -141,6 +141,34 @@ pub struct Checkpoint {
     pub policy: Policy,
     /// Every trial so far.
     pub trials: Vec<TrialRecord>,
+    /// What the run learns from (a digest of the compiled domain, and of
+    /// the `--from` hypothesis), when its caller recorded it: a resume
+    /// from another is refused. A checkpoint written before this was
+    /// recorded has none, and is not checked.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub provenance: Option<Provenance>,
+}
+
+/// What a learning run learns from, as digests (see
+/// [`Checkpoint::provenance`]).
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Provenance {
+    /// A digest of the compiled domain.
+    pub domain: String,
+    /// A digest of the hypothesis the run started from (`--from`), if any.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub from: Option<String>,
+}
+
+/// FNV-1a over `bytes`, as 16 hex digits: a digest stable across runs and
+/// machines (for [`Provenance`]).
+pub fn digest(bytes: &[u8]) -> String {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in bytes {
+        h ^= u64::from(*b);
+        h = h.wrapping_mul(0x0100_0000_01b3);
+    }
+    format!("{h:016x}")
 }
 
 /// What a run came to.
@@ -222,6 +250,9 @@ pub struct LearnOptions<'a> {
     pub resume: Option<&'a Checkpoint>,
     /// How experiments are chosen and trials labelled.
     pub policy: Policy,
+    /// What the run learns from, recorded in every checkpoint and checked
+    /// against a resumed one's.
+    pub provenance: Option<&'a Provenance>,
 }
 
 /// A learning run's fixed parts.
@@ -273,6 +304,7 @@ pub struct Learner {
     records: Vec<TrialRecord>,
     media: Vec<(Medium, u32, bool)>,
     now: InMedium,
+    provenance: Option<Provenance>,
 }
 
 impl Learner {
@@ -303,7 +335,7 @@ impl Learner {
         };
         let seed = options.seed.or(t.seed).unwrap_or(0);
         if let Some(c) = options.resume {
-            check_resume(c, seed, options.policy)?;
+            check_resume(c, seed, options.policy, options.provenance)?;
         }
         let demo = domain.demos.iter().find(|d| d.name == t.demo);
         let place = demo.map_or(0, |d| scenario.nearest_place(&d.state));
@@ -341,6 +373,7 @@ impl Learner {
             records: vec![],
             media: vec![],
             now: InMedium::default(),
+            provenance: options.provenance.cloned(),
         })
     }
 
@@ -507,6 +540,7 @@ impl Learner {
             seed: self.setup.seed,
             policy: self.policy,
             trials: self.records.clone(),
+            provenance: self.provenance.clone(),
         }
     }
 
@@ -543,7 +577,32 @@ impl Learner {
 
 /// Refuses a resume from `c` by a run with another seed or policy: its
 /// replayed trials would have been chosen and labelled otherwise.
-fn check_resume(c: &Checkpoint, seed: u64, policy: Policy) -> Result<(), RunError> {
+fn check_resume(
+    c: &Checkpoint,
+    seed: u64,
+    policy: Policy,
+    provenance: Option<&Provenance>,
+) -> Result<(), RunError> {
+    if let (Some(was), Some(now)) = (&c.provenance, provenance) {
+        if was.domain != now.domain {
+            return Err(RunError::Resume(format!(
+                "the checkpoint was made from another domain (digest {}, this one's is {}): the domain changed since; start afresh",
+                was.domain, now.domain
+            )));
+        }
+        if was.from != now.from {
+            let said = |f: &Option<String>| {
+                f.as_ref().map_or("no --from".to_string(), |d| {
+                    format!("--from a hypothesis with digest {d}")
+                })
+            };
+            return Err(RunError::Resume(format!(
+                "the checkpoint was made with {}, not {}; resume as it was started or start afresh",
+                said(&was.from),
+                said(&now.from)
+            )));
+        }
+    }
     if c.seed != seed {
         return Err(RunError::Resume(format!(
             "the checkpoint was made with seed {}, not {seed}; resume with seed {} or start afresh",
