@@ -157,6 +157,10 @@ fn trial(args: &Args) -> Result<Exit, Exit> {
         ),
         truth: judged(&scenario, truth.as_ref()),
         rows: report::compare(d, truth.as_ref(), after.as_ref().map(|(_, p)| &p.state)),
+        warnings: after
+            .as_ref()
+            .map(|(_, p)| p.warnings.clone())
+            .unwrap_or_default(),
         digest: sim.digest(),
         physics_steps: sim.steps(),
         simulated,

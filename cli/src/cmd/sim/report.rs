@@ -43,6 +43,9 @@ pub struct TrialReport {
     pub truth: Result<Judgement, String>,
     /// The extents after the trial.
     pub rows: Vec<Row>,
+    /// What perception could not be sure of in the final view (a tool it
+    /// could not name, or named with too small a margin, or did not find).
+    pub warnings: Vec<String>,
     /// The trajectory digest.
     pub digest: u64,
     /// Physics steps.
@@ -189,6 +192,9 @@ impl TrialReport {
             println!("stopped at step {}: {why}", i + 1);
         }
         self.print_goal(d);
+        for w in &self.warnings {
+            println!("perception: {w}");
+        }
         self.print_extents();
         println!("digest: {:016x}", self.digest);
         println!(
@@ -258,6 +264,7 @@ impl TrialReport {
             "stop": self.stop.as_ref().map(|(i, why)| json!({ "step": i + 1, "reason": why })),
             "goal": self.goal_json(d),
             "extents": extents,
+            "perception_warnings": self.warnings,
             "digest": format!("{:016x}", self.digest),
             "physics_steps": self.physics_steps,
             "simulated_seconds": (self.simulated * 1000.0).round() / 1000.0,
