@@ -50,6 +50,10 @@ fn a_trial_repeats_for_a_seed_and_the_final_hypothesis_pulls_the_cube_out() {
         "{}",
         ja["goal"]
     );
+    // What perception was not sure of in the final view is reported (the
+    // same for the same seed).
+    assert!(ja["perception_warnings"].is_array(), "{ja}");
+    assert_eq!(ja["perception_warnings"], jb["perception_warnings"]);
     assert_eq!(a.status.code(), Some(0), "{}", text(&a.stderr));
 }
 
