@@ -102,6 +102,19 @@ pub struct Extent {
 }
 
 impl Extent {
+    /// The largest of the four coordinates' differences from `other`
+    /// (metres): how far a perceived extent is off a true one.
+    pub fn largest_difference(&self, other: &Extent) -> f64 {
+        [
+            self.xmin - other.xmin,
+            self.ymin - other.ymin,
+            self.xmax - other.xmax,
+            self.ymax - other.ymax,
+        ]
+        .iter()
+        .fold(0.0f64, |a, v| a.max(v.abs()))
+    }
+
     /// The value of an attribute of this extent.
     pub fn attr(&self, a: Attr) -> f64 {
         match a {
@@ -175,24 +188,7 @@ impl Domain {
     /// argument). An error when the predicate has no such meaning or the
     /// state does not show an object argument.
     pub fn spatial_truth(&self, atom: &Term, state: &State) -> Result<bool, Unjudged> {
-        let (name, args): (Symbol, &[Term]) = match atom {
-            Term::Atom(a) => (*a, &[]),
-            Term::Compound(f, args) => (*f, args),
-            _ => return Err(Unjudged::NotAtom),
-        };
-        let id = self
-            .predicate(self.name(name), args.len())
-            .ok_or(Unjudged::NotAtom)?;
-        let p = self.pred(id);
-        let def = self
-            .spatial
-            .iter()
-            .find(|d| d.pred == id)
-            .filter(|_| p.kind == PredKind::Spatial)
-            .ok_or(Unjudged::NoMeaning {
-                pred: p.name,
-                kind: p.kind,
-            })?;
+        let (def, args) = self.spatial_meaning(atom)?;
         let mut extents: Vec<Option<&Extent>> = Vec::with_capacity(args.len());
         for (a, sort) in args.iter().zip(&def.params) {
             let Term::Atom(o) = a else {
@@ -223,5 +219,33 @@ impl Domain {
             }
         };
         Ok(holds(constraints, &extents))
+    }
+
+    /// The `spatial` definition of ground atom `atom`'s predicate, with the
+    /// atom's arguments: an error when it is not an atom of a declared
+    /// predicate, or its predicate has no numeric meaning.
+    pub fn spatial_meaning<'t>(
+        &self,
+        atom: &'t Term,
+    ) -> Result<(&SpatialDef, &'t [Term]), Unjudged> {
+        let (name, args): (Symbol, &[Term]) = match atom {
+            Term::Atom(a) => (*a, &[]),
+            Term::Compound(f, args) => (*f, args),
+            _ => return Err(Unjudged::NotAtom),
+        };
+        let id = self
+            .predicate(self.name(name), args.len())
+            .ok_or(Unjudged::NotAtom)?;
+        let p = self.pred(id);
+        let def = self
+            .spatial
+            .iter()
+            .find(|d| d.pred == id)
+            .filter(|_| p.kind == PredKind::Spatial)
+            .ok_or(Unjudged::NoMeaning {
+                pred: p.name,
+                kind: p.kind,
+            })?;
+        Ok((def, args))
     }
 }

@@ -551,28 +551,9 @@ impl Scenario {
         let d = &self.domain;
         let mut literals = Vec::with_capacity(self.goal.len());
         for l in &self.goal {
-            let shown = || literal_text(d, l);
-            let holds = match d.spatial_truth(&l.atom, state) {
-                Ok(t) => t,
-                Err(Unjudged::NotSeen(o)) => {
-                    return Err(Unjudgeable::NotSeen {
-                        literal: shown(),
-                        object: d.name(o).to_string(),
-                    });
-                }
-                Err(Unjudged::NoMeaning { kind, .. }) => {
-                    return Err(Unjudgeable::NoMeaning {
-                        literal: shown(),
-                        kind: kind_name(kind),
-                    });
-                }
-                Err(Unjudged::NotAtom) => {
-                    return Err(Unjudgeable::NoMeaning {
-                        literal: shown(),
-                        kind: "not a declared predicate",
-                    });
-                }
-            };
+            let holds = d
+                .spatial_truth(&l.atom, state)
+                .map_err(|e| unjudgeable(d, l, e))?;
             literals.push((l.clone(), holds == l.positive));
         }
         Ok(Judgement {
@@ -590,22 +571,15 @@ impl Scenario {
     }
 
     fn goal_judgeable(&self) -> Result<(), Unjudgeable> {
-        let everything = State {
-            name: self.scene().name,
-            extents: goal_objects(&self.goal)
-                .into_iter()
-                .map(|o| {
-                    let e = faber_ir::ir::Extent {
-                        xmin: 0.0,
-                        ymin: 0.0,
-                        xmax: 0.0,
-                        ymax: 0.0,
-                    };
-                    (o, e)
-                })
-                .collect(),
-        };
-        self.judge(&everything).map(|_| ())
+        if self.goal.is_empty() {
+            return Err(Unjudgeable::NoGoal);
+        }
+        let d = &self.domain;
+        for l in &self.goal {
+            d.spatial_meaning(&l.atom)
+                .map_err(|e| unjudgeable(d, l, e))?;
+        }
+        Ok(())
     }
 
     /// [`Scenario::judge`]'s verdict alone: `false` when it cannot judge.
@@ -639,6 +613,25 @@ pub fn literal_text(d: &Domain, l: &Literal) -> String {
         atom
     } else {
         format!("not {atom}")
+    }
+}
+
+/// Why goal literal `l` cannot be judged, in the scenario's words.
+fn unjudgeable(d: &Domain, l: &Literal, e: Unjudged) -> Unjudgeable {
+    let literal = literal_text(d, l);
+    match e {
+        Unjudged::NotSeen(o) => Unjudgeable::NotSeen {
+            literal,
+            object: d.name(o).to_string(),
+        },
+        Unjudged::NoMeaning { kind, .. } => Unjudgeable::NoMeaning {
+            literal,
+            kind: kind_name(kind),
+        },
+        Unjudged::NotAtom => Unjudgeable::NoMeaning {
+            literal,
+            kind: "not a declared predicate",
+        },
     }
 }
 

@@ -41,12 +41,6 @@ fn main() {
         sim.reset(&scene, seed).expect("reset");
         let truth = sim.ground_truth().expect("truth");
         let (_, p) = sim.perceive_view().expect("a view").expect("a camera");
-        let centre = |e: &faber_sim::perceive::Detection| {
-            (
-                (e.extent.xmin + e.extent.xmax) / 2.0,
-                (e.extent.ymin + e.extent.ymax) / 2.0,
-            )
-        };
         for t in &tools {
             let name = d.name(t.name).to_string();
             let c = counts.entry(name.clone()).or_default();
@@ -68,7 +62,6 @@ fn main() {
                     (cx - hx).hypot(cy - hy) < 0.02
                 });
             let Some(det) = det else { continue };
-            let _ = centre(det);
             c[1] += 1;
             if det.class == Class::Unnamed {
                 continue;
@@ -85,14 +78,7 @@ fn main() {
             c[2] += 1;
             for (o, e) in &det.parts {
                 if let Some((_, tr)) = truth.extents.iter().find(|(x, _)| x == o) {
-                    let err = [
-                        e.xmin - tr.xmin,
-                        e.ymin - tr.ymin,
-                        e.xmax - tr.xmax,
-                        e.ymax - tr.ymax,
-                    ]
-                    .iter()
-                    .fold(0.0f64, |m, v| m.max(v.abs()));
+                    let err = e.largest_difference(tr);
                     errors.entry(name.clone()).or_default().push(err);
                 }
             }

@@ -70,14 +70,7 @@ fn every_tool_of_the_zoo_is_found_and_named_right_or_held_back() {
             );
             for (o, e) in &det.parts {
                 let tr = truth.extents.iter().find(|(x, _)| x == o).expect("truth").1;
-                let err = [
-                    e.xmin - tr.xmin,
-                    e.ymin - tr.ymin,
-                    e.xmax - tr.xmax,
-                    e.ymax - tr.ymax,
-                ]
-                .iter()
-                .fold(0.0f64, |m, v| m.max(v.abs()));
+                let err = e.largest_difference(&tr);
                 assert!(
                     err < 0.012,
                     "seed {seed}: {} off by {:.1} mm",

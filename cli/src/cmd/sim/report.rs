@@ -82,16 +82,7 @@ pub struct Row {
 impl Row {
     /// The largest coordinate error (mm).
     fn error_mm(&self) -> Option<f64> {
-        let (t, s) = (self.truth, self.seen?);
-        let e = [
-            t.xmin - s.xmin,
-            t.ymin - s.ymin,
-            t.xmax - s.xmax,
-            t.ymax - s.ymax,
-        ]
-        .iter()
-        .fold(0.0f64, |a, v| a.max(v.abs()));
-        Some(e * 1000.0)
+        Some(self.truth.largest_difference(&self.seen?) * 1000.0)
     }
 }
 
