@@ -429,3 +429,30 @@ fn a_resume_from_another_domains_checkpoint_is_a_usage_error() {
     assert_eq!(o.status.code(), Some(2), "{}", text(&o.stderr));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn push_channel_converges_centred_on_the_block_and_its_file_passes_faber_test() {
+    // The domain's own learning block (seed 1): the stick and the spatula
+    // push the block out; `std::fit`'s `aligned` keeps the handle square on
+    // the block's face, so a hook (whose hook would reach into a wall) is
+    // never placed.
+    let dir = temp("learn-push");
+    let out = dir.join("push.fab");
+    let run = faber(&["learn", "domains/push_channel", "-o", arg(&out)]);
+    assert!(run.status.success(), "converges: {}", text(&run.stderr));
+    let table = text(&run.stdout);
+    assert!(table.contains("sim: 4 trials, converged"), "{table}");
+    assert!(!table.contains(" hook_"), "no hook is tried: {table}");
+    let learned = std::fs::read_to_string(&out).expect("the learned file");
+    let hs = &learned[learned.find("hs:").expect("an hs")..];
+    assert!(hs.contains("aligned(Handle, Block)"), "{learned}");
+    assert!(hs.contains("touching(Handle, Block, front)"), "{learned}");
+    let test = faber(&["test", arg(&out)]);
+    assert!(test.status.success(), "{}", text(&test.stdout));
+    assert!(
+        text(&test.stdout).contains("all agree with their labels"),
+        "{}",
+        text(&test.stdout)
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

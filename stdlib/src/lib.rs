@@ -7,6 +7,8 @@
 //! - `tools`: the structural predicates the compiler derives from tool
 //!   definitions;
 //! - `gripper`: `pick_up`, `release`, `move_to` and their behaviours;
+//! - `fit`: how a part sits on the object it acts on (`aligned`), for the
+//!   domains that use it;
 //! - `lists`: list predicates in Edinburgh syntax, which the engine loads
 //!   into every database (and the checker knows without a `use`).
 
@@ -15,6 +17,7 @@ pub const MODULES: &[(&str, &str)] = &[
     ("geometry", include_str!("../geometry.fab")),
     ("tools", include_str!("../tools.fab")),
     ("gripper", include_str!("../gripper.fab")),
+    ("fit", include_str!("../fit.fab")),
 ];
 
 /// The source of `std::lists`, the engine's list library.

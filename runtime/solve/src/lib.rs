@@ -9,9 +9,11 @@
 //! that mentions no part of the tool is only checked against the observed
 //! state. The pose is the point furthest from the kept constraints'
 //! boundaries, up to a margin ([`lp::centre`], good_lp with microlp).
-//! Then no part may sit inside an obstacle ([`obstacles`]): the point is
-//! checked, and for each collision a separating half-plane (the part on the
-//! side of the obstacle it penetrates least) is added and the point solved
+//! Then no part may sit inside an obstacle ([`obstacles`]; a part is its
+//! bar, an oriented box, there, while the literals read its axis-aligned
+//! extent): the point is checked, and for each collision a separating
+//! half-plane (the part on the side of the obstacle it penetrates least,
+//! along the obstacle's axes or the bar's) is added and the point solved
 //! again; a yaw where no side is feasible is rejected. Of the yaws that
 //! remain, the one keeping the most literals wins, then the larger slack.
 //!
@@ -315,11 +317,10 @@ fn separate(
     let mut c = start;
     for _ in 0..=parts.len() * problem.obstacles.len() {
         let hit = parts.iter().find_map(|p| {
-            let e = p.extent(c.x, c.y);
             problem
                 .obstacles
                 .iter()
-                .find(|o| obstacles::too_near(&e, o, clearance))
+                .find(|o| obstacles::part_too_near(p, (c.x, c.y), o, clearance))
                 .map(|o| (p, o))
         });
         let Some((part, obstacle)) = hit else {
@@ -366,10 +367,34 @@ fn at_least(f: Affine, k: f64) -> Half {
     }
 }
 
-/// The four ways to keep `part` out of `o` (left, right, in front, behind;
-/// touching within the contact tolerance is allowed), each with how far the
-/// part would move from `c`.
-fn separations(part: &PlacedPart, o: &Extent, c: Centre, gap: f64) -> [(f64, Half); 4] {
+/// The ways to keep `part` out of `o`, each with how far the part would
+/// move from `c`: its extent left of, right of, in front of or behind `o`
+/// (touching within the contact tolerance is allowed) and, for a turned
+/// bar, the bar on either side of `o` along its own two axes (the
+/// separating axes of [`obstacles::part_gap`]).
+fn separations(part: &PlacedPart, o: &Extent, c: Centre, gap: f64) -> Vec<(f64, Half)> {
+    let mut sides = extent_separations(part, o, c, gap).to_vec();
+    if !part.is_axis_aligned() {
+        let oc = [(o.xmin + o.xmax) / 2.0, (o.ymin + o.ymax) / 2.0];
+        let oh = [(o.xmax - o.xmin) / 2.0, (o.ymax - o.ymin) / 2.0];
+        for n in obstacles::own_axes(part) {
+            let reach = part.radius(n) + oh[0] * n[0].abs() + oh[1] * n[1].abs() + gap;
+            // The bar's centre minus o's along n, as a function of (x, y).
+            let d = Affine {
+                a: n,
+                b: (part.offset[0] - oc[0]) * n[0] + (part.offset[1] - oc[1]) * n[1],
+            };
+            let now = d.a[0] * c.x + d.a[1] * c.y + d.b;
+            sides.push((reach + now, at_most(d, -reach)));
+            sides.push((reach - now, at_least(d, reach)));
+        }
+    }
+    sides
+}
+
+/// The four ways to keep `part`'s extent out of `o` (left, right, in front,
+/// behind).
+fn extent_separations(part: &PlacedPart, o: &Extent, c: Centre, gap: f64) -> [(f64, Half); 4] {
     use faber_ir::ir::Attr;
     let e = part.extent(c.x, c.y);
     let tol = -gap;

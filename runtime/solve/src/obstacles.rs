@@ -1,6 +1,11 @@
 //! What a target must not put a part inside: the other objects' boxes and
 //! the tube's walls, as axis-aligned extents from the observed state.
 //!
+//! A part is its bar, an oriented box ([`PlacedPart`]), not its bounds: how
+//! near it is to an obstacle is the separating-axis distance along the
+//! obstacle's two axes and the bar's two ([`part_gap`]); for a bar along x
+//! or y that is the distance between the extents.
+//!
 //! The tube is a channel (see [`ir::Shape::Tube`] and [`ir::Domain::solids`]):
 //! a part may lie inside its outer box but not inside its two walls, each
 //! `wall` thick along the tube's own y axis. Tables (boxes whose top is at
@@ -8,6 +13,7 @@
 //! other tools are left out: they lie where the scene put them, which the
 //! state's extents do not say apart from their parts.
 
+use crate::pose::PlacedPart;
 use faber_ir::ir::{self, CONTACT_TOLERANCE, Domain, Extent, Scene, Shape, State};
 
 /// One box a part must stay out of.
@@ -115,5 +121,45 @@ pub fn too_near(a: &Extent, o: &Obstacle, clearance: f64) -> bool {
         overlap(a, &o.extent) > -clearance
     } else {
         collide(a, &o.extent)
+    }
+}
+
+/// How far apart a part at tool position (x, y) and the box `o` are: the
+/// largest gap along a separating axis (x, y and, for a turned bar, its
+/// length and width axes). Positive when apart, zero when touching,
+/// negative when they overlap (its magnitude the least penetration).
+pub fn part_gap(part: &PlacedPart, (x, y): (f64, f64), o: &Extent) -> f64 {
+    let e = part.extent(x, y);
+    let along_xy = -overlap(&e, o);
+    if part.is_axis_aligned() {
+        return along_xy;
+    }
+    let c = [x + part.offset[0], y + part.offset[1]];
+    let oc = [(o.xmin + o.xmax) / 2.0, (o.ymin + o.ymax) / 2.0];
+    let oh = [(o.xmax - o.xmin) / 2.0, (o.ymax - o.ymin) / 2.0];
+    own_axes(part)
+        .iter()
+        .map(|n| {
+            let d = (c[0] - oc[0]) * n[0] + (c[1] - oc[1]) * n[1];
+            d.abs() - part.radius(*n) - (oh[0] * n[0].abs() + oh[1] * n[1].abs())
+        })
+        .fold(along_xy, f64::max)
+}
+
+/// A turned bar's length and width axes (unit vectors).
+pub fn own_axes(part: &PlacedPart) -> [[f64; 2]; 2] {
+    let u = part.axis;
+    [u, [u[1], -u[0]]]
+}
+
+/// True when a part at tool position (x, y) comes nearer than `clearance`
+/// to obstacle `o` (for a movable obstacle: overlaps it by more than the
+/// contact tolerance): [`too_near`] for the bar, not its bounds.
+pub fn part_too_near(part: &PlacedPart, at: (f64, f64), o: &Obstacle, clearance: f64) -> bool {
+    let gap = part_gap(part, at, &o.extent);
+    if o.fixed && clearance > 0.0 {
+        gap < clearance
+    } else {
+        gap < -CONTACT_TOLERANCE
     }
 }

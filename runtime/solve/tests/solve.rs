@@ -304,3 +304,96 @@ fn the_papers_final_hs_puts_the_hook_behind_the_cube_on_its_right() {
         }
     }
 }
+
+/// The barb of `tests/data/angled.fab` (a hook at 45°) placed with its
+/// hook against the cube's back: the problem and the free solution.
+fn barb_problem(d: &Domain) -> Problem<'_> {
+    Problem {
+        domain: d,
+        tool: tool(d, "barb"),
+        state: state(d, "seen"),
+        hg: vec![],
+        hs: vec![atom(d, "touching", &["barb_hook", "cube", "back"])],
+        obstacles: vec![],
+    }
+}
+
+/// A fixed box of side `2·half` centred at `c`.
+fn fixed_box(c: [f64; 2], half: f64) -> faber_solve::Obstacle {
+    faber_solve::Obstacle {
+        name: "box".into(),
+        extent: ir::Extent {
+            xmin: c[0] - half,
+            ymin: c[1] - half,
+            xmax: c[0] + half,
+            ymax: c[1] + half,
+        },
+        fixed: true,
+    }
+}
+
+#[test]
+fn a_box_inside_a_turned_hooks_bounds_but_clear_of_its_bar_is_no_obstacle() {
+    let d = domain("runtime/solve/tests/data/angled.fab");
+    let o = Options {
+        yaws: vec![0.0],
+        ..Options::default()
+    };
+    let mut p = barb_problem(&d);
+    let free = solved(&p, &o);
+    let hook = faber_solve::pose::placed_parts(&d, p.tool, 0.0)[1];
+    assert!(!hook.is_axis_aligned());
+    let at = (free.x, free.y);
+    let e = hook.extent(free.x, free.y);
+    // The corner of the hook's bounds furthest from its bar, and a 6 mm box
+    // just inside it.
+    let half = 0.003;
+    let corners = [
+        [e.xmin + half, e.ymin + half],
+        [e.xmax - half, e.ymin + half],
+        [e.xmin + half, e.ymax - half],
+        [e.xmax - half, e.ymax - half],
+    ];
+    let gap = |c: [f64; 2]| obstacles::part_gap(&hook, at, &fixed_box(c, half).extent);
+    let corner = corners
+        .into_iter()
+        .max_by(|a, b| gap(*a).total_cmp(&gap(*b)))
+        .expect("four corners");
+    let b = fixed_box(corner, half);
+    assert!(
+        obstacles::overlap(&e, &b.extent) > 0.0,
+        "the box lies in the bounds"
+    );
+    assert!(
+        gap(corner) > faber_solve::CLEARANCE,
+        "the box is clear of the bar: {}",
+        gap(corner)
+    );
+    p.obstacles = vec![b];
+    let s = solved(&p, &o);
+    assert!(s.separated.is_empty(), "{s:?}");
+    assert_eq!((s.x, s.y), (free.x, free.y));
+}
+
+#[test]
+fn a_turned_hook_is_kept_its_clearance_from_a_box_on_its_bar() {
+    let d = domain("runtime/solve/tests/data/angled.fab");
+    let o = Options {
+        yaws: vec![0.0],
+        ..Options::default()
+    };
+    let mut p = barb_problem(&d);
+    let free = solved(&p, &o);
+    let parts = faber_solve::pose::placed_parts(&d, p.tool, 0.0);
+    let hook = parts[1];
+    // A box on the middle of the hook's bar.
+    let c = [free.x + hook.offset[0], free.y + hook.offset[1]];
+    p.obstacles = vec![fixed_box(c, 0.004)];
+    assert!(obstacles::part_gap(&hook, (free.x, free.y), &p.obstacles[0].extent) < 0.0);
+    let s = solved(&p, &o);
+    assert!(!s.separated.is_empty(), "{s:?}");
+    for part in &parts {
+        let g = obstacles::part_gap(part, (s.x, s.y), &p.obstacles[0].extent);
+        assert!(g >= faber_solve::CLEARANCE - 1e-9, "{g}");
+    }
+}

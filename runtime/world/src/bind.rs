@@ -3,14 +3,20 @@
 //!
 //! The head binds its variables to the atom's objects (`tool_pose(Handle,
 //! Box)` with `tool_pose(hook_n3_handle, cube)`). The body's other
-//! variables are bound greedily, repeating until nothing changes: a
-//! structural literal by the first of the domain's facts that matches
+//! variables are bound literal by literal, repeating until nothing
+//! changes: a structural literal by a domain fact that matches
 //! (`attached(Handle, Hook)` binds `Hook`), a spatial literal that mentions
 //! none of the tool's parts by the first objects or enumeration values of
 //! its parameters' sorts that make it true in the state (`in_tube(Box,
 //! Tube)` binds `Tube`). Literals about the tool's parts are the solver's to
-//! make true, so they bind nothing. Greedy, not a search: a clause whose
-//! first match leads nowhere is the logic engine's business, not this one.
+//! make true, so they bind nothing.
+//!
+//! A structural literal may match several facts: `attached(Handle, Hook)`
+//! of a tool with two hooks. [`groundings`] then branches, one grounding
+//! per consistent choice of facts (up to [`MAX_GROUNDINGS`]), so that the
+//! solver can try the clause with each hook; [`bindings`] is the first of
+//! them. Spatial literals bind greedily (the first values that hold): a
+//! grounding whose context leads nowhere is not searched further.
 
 use faber_ir::ir::{Clause, Domain, PredKind, SortId, State, Symbol, Term};
 use faber_solve::ground::conjuncts;
@@ -27,6 +33,29 @@ pub fn bindings(
     state: &State,
     parts: &[Symbol],
 ) -> Vec<(String, String)> {
+    groundings(domain, clause, atom, state, parts)
+        .into_iter()
+        .next()
+        .unwrap_or_default()
+}
+
+/// One grounding: (variable, object or value) by source name.
+pub type Grounding = Vec<(String, String)>;
+
+/// The most groundings [`groundings`] gives for one clause.
+pub const MAX_GROUNDINGS: usize = 16;
+
+/// Every binding of `clause`'s variables, as [`bindings`] makes one, with
+/// each structural literal tried at every fact it matches (in the domain's
+/// order, so the first grounding is [`bindings`]'); distinct, at most
+/// [`MAX_GROUNDINGS`], never empty.
+pub fn groundings(
+    domain: &Domain,
+    clause: &Clause,
+    atom: &Term,
+    state: &State,
+    parts: &[Symbol],
+) -> Vec<Grounding> {
     let mut vars: Vec<Option<Symbol>> = vec![None; clause.var_names.len()];
     if let (Term::Compound(_, pattern), Term::Compound(_, objects)) = (&clause.head, atom) {
         for (p, o) in pattern.iter().zip(objects) {
@@ -42,38 +71,84 @@ pub fn bindings(
         .iter()
         .flat_map(|g| conjuncts(domain, g))
         .collect();
-    while body
-        .iter()
-        .any(|lit| bind_one(domain, lit, state, parts, &mut vars))
-    {}
-    vars.iter()
-        .enumerate()
-        .filter_map(|(v, s)| {
-            let name = domain.name(*clause.var_names.get(v)?);
-            Some((name.to_string(), domain.name((*s)?).to_string()))
+    let mut done: Vec<Vec<Option<Symbol>>> = vec![];
+    let mut todo = vec![vars];
+    while let Some(mut vars) = todo.pop() {
+        if done.len() >= MAX_GROUNDINGS {
+            break;
+        }
+        let ways = loop {
+            match body
+                .iter()
+                .find_map(|lit| bind_one(domain, lit, state, parts, &vars))
+            {
+                Some(mut ways) if ways.len() == 1 => {
+                    for (v, s) in ways.remove(0) {
+                        vars[v as usize] = Some(s);
+                    }
+                }
+                other => break other.unwrap_or_default(),
+            }
+        };
+        if ways.is_empty() {
+            if !done.contains(&vars) {
+                done.push(vars);
+            }
+            continue;
+        }
+        // Depth first, the first way first.
+        for values in ways.into_iter().rev() {
+            let mut next = vars.clone();
+            for (v, s) in values {
+                next[v as usize] = Some(s);
+            }
+            todo.push(next);
+        }
+    }
+    // A grounding whose ground structural literals are not facts (a hook
+    // on the wrong side) is no grounding of the clause; when every one
+    // fails, the first stands, so that the solver still says what holds.
+    if done.len() > 1 {
+        let fits = |vars: &Vec<Option<Symbol>>| {
+            body.iter()
+                .all(|lit| structure_holds(domain, lit, vars) != Some(false))
+        };
+        if done.iter().any(fits) {
+            done.retain(fits);
+        }
+    }
+    done.iter()
+        .map(|vars| {
+            vars.iter()
+                .enumerate()
+                .filter_map(|(v, s)| {
+                    let name = domain.name(*clause.var_names.get(v)?);
+                    Some((name.to_string(), domain.name((*s)?).to_string()))
+                })
+                .collect()
         })
         .collect()
 }
 
-/// Binds the unbound variables of one literal where it can; true when it
-/// bound any.
+/// The ways to bind the unbound variables of `lit`, each a list of
+/// (variable, value); `None` when it binds none. A structural literal
+/// gives one way per fact it matches, a spatial one the first values that
+/// hold.
 fn bind_one(
     domain: &Domain,
     lit: &Term,
     state: &State,
     parts: &[Symbol],
-    vars: &mut [Option<Symbol>],
-) -> bool {
+    vars: &[Option<Symbol>],
+) -> Option<Vec<Vec<(u32, Symbol)>>> {
     let Term::Compound(f, args) = lit else {
-        return false;
+        return None;
     };
     let free = free_vars(args, vars);
     if free.is_empty() {
-        return false;
+        return None;
     }
-    let Some(pred) = domain.predicate(domain.name(*f), args.len()) else {
-        return false;
-    };
+    let pred = domain.predicate(domain.name(*f), args.len())?;
     let def = domain.pred(pred);
     let found = match def.kind {
         PredKind::Structural => from_facts(domain, *f, args, vars),
@@ -88,18 +163,24 @@ fn bind_one(
             state,
             parts,
             vars,
-        ),
+        )
+        .map(|v| vec![v]),
         _ => None,
     };
-    match found {
-        Some(values) => {
-            for (v, s) in values {
-                vars[v as usize] = Some(s);
-            }
-            true
-        }
-        None => false,
+    found.filter(|ways| !ways.is_empty())
+}
+
+/// Whether a structural literal with every argument bound is one of the
+/// domain's facts; `None` for any other literal.
+fn structure_holds(domain: &Domain, lit: &Term, vars: &[Option<Symbol>]) -> Option<bool> {
+    let Term::Compound(f, args) = lit else {
+        return None;
+    };
+    let pred = domain.predicate(domain.name(*f), args.len())?;
+    if domain.pred(pred).kind != PredKind::Structural || !free_vars(args, vars).is_empty() {
+        return None;
     }
+    Some(from_facts(domain, *f, args, vars).is_some_and(|ways| !ways.is_empty()))
 }
 
 /// The literal's variables that are not bound yet, each once, in order.
@@ -131,14 +212,16 @@ fn value(arg: &Term, vars: &[Option<Symbol>]) -> Option<Symbol> {
     }
 }
 
-/// The bindings of the first fact of `f` that matches `args`.
+/// The bindings of each fact of `f` that matches `args`, in the domain's
+/// order, each once.
 fn from_facts(
     domain: &Domain,
     f: Symbol,
     args: &[Term],
     vars: &[Option<Symbol>],
-) -> Option<Vec<(u32, Symbol)>> {
-    domain.clauses.iter().find_map(|c| {
+) -> Option<Vec<Vec<(u32, Symbol)>>> {
+    let mut ways: Vec<Vec<(u32, Symbol)>> = vec![];
+    let matches = domain.clauses.iter().filter_map(|c| {
         let Term::Compound(g, fact) = &c.head else {
             return None;
         };
@@ -148,7 +231,14 @@ fn from_facts(
         }
         let mut out: Vec<(u32, Symbol)> = vec![];
         for (a, x) in args.iter().zip(fact) {
-            let Term::Atom(x) = x else { return None };
+            // A number matches the same number (`num_attachment(Handle, 1)`);
+            // a variable binds objects and values only.
+            let Term::Atom(x) = x else {
+                if matches!(a, Term::Var(_)) || a != x {
+                    return None;
+                }
+                continue;
+            };
             let bound = value(a, vars).or_else(|| match a {
                 Term::Var(v) => out.iter().find(|(w, _)| w == v).map(|(_, s)| *s),
                 _ => None,
@@ -160,7 +250,13 @@ fn from_facts(
             }
         }
         Some(out)
-    })
+    });
+    for m in matches {
+        if !ways.contains(&m) {
+            ways.push(m);
+        }
+    }
+    Some(ways)
 }
 
 /// A spatial literal to bind: its predicate, its arguments and their

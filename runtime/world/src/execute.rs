@@ -287,12 +287,8 @@ pub fn pose_for(
     options: &Options,
 ) -> Result<SolvedPose, Halt> {
     let parts: Vec<Symbol> = tool.parts.iter().map(|p| p.object).collect();
-    let ground = |c| {
-        let b = bind::bindings(d, c, &atom, &state, &parts);
-        let b: Vec<(&str, &str)> = b.iter().map(|(v, o)| (v.as_str(), o.as_str())).collect();
-        spatial_literals(d, c, &b)
-    };
-    let (hg, hs) = (ground(&hypothesis.hg), ground(&hypothesis.hs));
+    let groundings = |c| bind::groundings(d, c, &atom, &state, &parts);
+    let pairs = consistent_pairs(groundings(&hypothesis.hg), groundings(&hypothesis.hs));
     let others = State {
         name: state.name,
         extents: state
@@ -302,20 +298,43 @@ pub fn pose_for(
             .cloned()
             .collect(),
     };
-    let problem = Problem {
-        domain: d,
-        tool,
-        state: &others,
-        hg,
-        hs,
-        obstacles: obstacles::from_scene(d, scene, &others),
-    };
     let opts = faber_solve::Options {
         seed: options.seed,
         ..options.solver.clone()
     };
-    match faber_solve::solve(&problem, &opts) {
-        Ok(solution) => Ok(SolvedPose {
+    let obstacles = obstacles::from_scene(d, scene, &others);
+    let mut best: Option<(Problem, Solution)> = None;
+    let mut first_failure = None;
+    for (g, h) in pairs {
+        let ground = |c, b: &[(String, String)]| {
+            let b: Vec<(&str, &str)> = b.iter().map(|(v, o)| (v.as_str(), o.as_str())).collect();
+            spatial_literals(d, c, &b)
+        };
+        let problem = Problem {
+            domain: d,
+            tool,
+            state: &others,
+            hg: ground(&hypothesis.hg, &g),
+            hs: ground(&hypothesis.hs, &h),
+            obstacles: obstacles.clone(),
+        };
+        match faber_solve::solve(&problem, &opts) {
+            Ok(s) => {
+                let better = best.as_ref().is_none_or(|(_, b)| {
+                    (s.kept.len(), s.slack)
+                        > (b.kept.len(), b.slack + faber_solve::lp::FEASIBILITY_EPS)
+                });
+                if better {
+                    best = Some((problem, s));
+                }
+            }
+            Err(infeasible) => {
+                first_failure.get_or_insert(infeasible);
+            }
+        }
+    }
+    match (best, first_failure) {
+        (Some((problem, solution)), _) => Ok(SolvedPose {
             literal: atom,
             tool: tool.name,
             hg: problem.hg,
@@ -323,11 +342,40 @@ pub fn pose_for(
             state,
             solution,
         }),
-        Err(infeasible) => Err(Halt::NoPose {
+        (None, infeasible) => Err(Halt::NoPose {
             literal: atom,
-            infeasible,
+            infeasible: infeasible.unwrap_or(Infeasible { yaws: vec![] }),
         }),
     }
+}
+
+/// The (hg, hs) groundings to solve: each pair whose shared variables (the
+/// two clauses name the same roles alike: `Hook` in both) are bound alike,
+/// hg's first; at most [`bind::MAX_GROUNDINGS`]. A tool with one hook has
+/// one pair.
+fn consistent_pairs(
+    hg: Vec<bind::Grounding>,
+    hs: Vec<bind::Grounding>,
+) -> Vec<(bind::Grounding, bind::Grounding)> {
+    let agree = |g: &[(String, String)], h: &[(String, String)]| {
+        g.iter()
+            .all(|(v, o)| h.iter().all(|(w, p)| v != w || o == p))
+    };
+    let mut out = vec![];
+    for g in &hg {
+        for h in &hs {
+            if out.len() < bind::MAX_GROUNDINGS && agree(g, h) {
+                out.push((g.clone(), h.clone()));
+            }
+        }
+    }
+    if out.is_empty() {
+        out.push((
+            hg.into_iter().next().unwrap_or_default(),
+            hs.into_iter().next().unwrap_or_default(),
+        ));
+    }
+    out
 }
 
 /// A parameter, constant or number as a call argument.

@@ -2,7 +2,8 @@
 //! the plan of `cube_out` with the paper's final hypothesis gives the
 //! grasp, the solved placement and the pull, in order; a failure stops the
 //! run at its step; a behaviour the backend lacks is an error when the
-//! world is built; seed 11's run is pinned.
+//! world is built; seed 11's run is pinned; a tool with two hooks is
+//! placed with the hook its hypothesis can use.
 
 use faber_compiler::ir::{Domain, Scene, State, Term};
 use faber_plan::{Outcome as PlanOutcome, Step};
@@ -232,4 +233,105 @@ fn seed_11_gives_its_committed_trace() {
     );
     assert_eq!(s.order, [2, 7, 1, 4, 0, 6, 3, 5], "{s:?}");
     assert_eq!(s.kept, s.order, "every literal is kept: {s:?}");
+}
+
+/// The two-hook tool of `runtime/world/tests/data/two_hooks.fab` placed
+/// for `cube` with the hypothesis of `file`, at yaw 0.
+/// Also the hooks `Hook` is bound to, one per grounding of hs.
+fn place_double(file: &str) -> (Domain, faber_world::SolvedPose, Vec<String>) {
+    let d = compile(&format!("runtime/world/tests/data/{file}.fab"));
+    let sym = |n: &str| d.symbols.get(n).unwrap_or_else(|| panic!("{n}"));
+    let tool = d
+        .tools
+        .iter()
+        .find(|t| t.name == sym("double"))
+        .expect("the two-hook tool");
+    let state = d
+        .states
+        .iter()
+        .find(|s| s.name == sym("seen"))
+        .expect("the state seen")
+        .clone();
+    let atom = Term::Compound(
+        sym("tool_pose"),
+        vec![Term::Atom(sym("double_handle")), Term::Atom(sym("cube"))],
+    );
+    let options = Options {
+        solver: faber_solve::Options {
+            yaws: vec![0.0],
+            ..faber_solve::Options::default()
+        },
+        ..Options::default()
+    };
+    let pose = faber_world::pose_for(
+        &d,
+        &d.scenes[0],
+        &d.hypotheses[0],
+        atom.clone(),
+        tool,
+        state.clone(),
+        &options,
+    )
+    .unwrap_or_else(|h| panic!("{h:?}"));
+    let parts: Vec<_> = tool.parts.iter().map(|p| p.object).collect();
+    let hooks = faber_world::bind::groundings(&d, &d.hypotheses[0].hs, &atom, &state, &parts)
+        .iter()
+        .map(|g| {
+            g.iter()
+                .find(|(v, _)| v == "Hook")
+                .map(|(_, o)| o.clone())
+                .expect("Hook is bound")
+        })
+        .collect();
+    (d, pose, hooks)
+}
+
+/// Whether a ground spatial literal holds at the solved pose.
+fn holds_at_pose(d: &Domain, pose: &faber_world::SolvedPose, pred: &str, args: &[&str]) -> bool {
+    let sym = |n: &str| d.symbols.get(n).unwrap_or_else(|| panic!("{n}"));
+    let lit = Term::Compound(sym(pred), args.iter().map(|a| Term::Atom(sym(a))).collect());
+    holds_at(d, &pose.state, &pose.solution.parts, &lit) == Some(true)
+}
+
+#[test]
+fn a_hypothesis_about_a_left_hook_places_the_tools_left_hook_not_its_first() {
+    let (d, pose, hooks) = place_double("two_hooks_side");
+    // `attached(Handle, Hook)` matches both hooks, the right one first;
+    // `attached_side(Handle, Hook, left)` leaves the left one.
+    assert_eq!(hooks, ["double_front_hook"]);
+    let text: Vec<String> = pose
+        .hg
+        .iter()
+        .map(|t| faber_solve::literal_text(&d, t))
+        .collect();
+    assert_eq!(text, ["touching(double_front_hook, cube, back)"]);
+    assert!(pose.solution.dropped.is_empty(), "{:?}", pose.solution);
+    assert!(holds_at_pose(
+        &d,
+        &pose,
+        "touching",
+        &["double_front_hook", "cube", "back"]
+    ));
+}
+
+#[test]
+fn of_two_hooks_the_one_that_keeps_more_literals_is_placed() {
+    let (d, pose, hooks) = place_double("two_hooks_reach");
+    assert_eq!(hooks, ["double_back_hook", "double_front_hook"]);
+    // With the right hook, the handle on the cube's right leaves the hook
+    // beside the wall, not behind the cube: one literal is dropped. The
+    // left hook keeps both.
+    assert!(pose.solution.dropped.is_empty(), "{:?}", pose.solution);
+    assert!(holds_at_pose(
+        &d,
+        &pose,
+        "touching",
+        &["double_front_hook", "cube", "back"]
+    ));
+    assert!(holds_at_pose(
+        &d,
+        &pose,
+        "touching",
+        &["double_handle", "cube", "left"]
+    ));
 }
