@@ -3,10 +3,13 @@
 //! rate, interval and per-place and per-tool rates, the same for a seed;
 //! and a hypothesis whose hg needs a left hook, in a scene that places only
 //! right hooks, answers "no tool fits" without running a plan (and finds a
-//! left hook in the domain's own scene). Each run takes 1–3 s in the dev
+//! left hook in the domain's own scene); and in a scene with two tools
+//! perception cannot tell apart, the runs whose views were in doubt say
+//! so, and neither twin is chosen in them. Each run takes 1–3 s in the dev
 //! profile, so there are few.
 
-use crate::common::{faber, json, text};
+use crate::common::{faber, json, temp, text};
+use faber_tests::workspace_root;
 use serde_json::Value;
 
 fn unit(v: &Value) -> f64 {
@@ -153,4 +156,77 @@ fn a_hypothesis_that_needs_a_left_hook_among_right_hooks_finds_no_tool() {
         }
     }
     assert!(found > 0 && none > 0, "both kinds of place drawn: {v}");
+}
+
+#[test]
+fn runs_whose_view_was_in_doubt_say_so_and_choose_neither_twin() {
+    // tube_pull with hook_w5 made a near-twin of hook_n3 (6.1 cm by 1.2 cm
+    // against 6 cm by 1.2 cm): perception names them with a margin below
+    // MIN_MARGIN in some views, and leaves both out of the state.
+    let dir = temp("eval-twin");
+    let root = workspace_root();
+    std::fs::create_dir_all(dir.join("tube_twin")).expect("dir");
+    std::fs::create_dir_all(dir.join("robots")).expect("dir");
+    std::fs::copy(
+        root.join("domains/robots/baxter_left_arm.urdf"),
+        dir.join("robots/baxter_left_arm.urdf"),
+    )
+    .expect("the robot");
+    let source = std::fs::read_to_string(root.join("domains/tube_pull/tube_pull.fab"))
+        .expect("the domain")
+        .replace(
+            "tool hook_w5 = right_hook(0.075, 0.02);",
+            "tool hook_w5 = right_hook(0.061, 0.012);",
+        )
+        .replace("module tube_pull;", "module tube_twin;");
+    assert!(source.contains("right_hook(0.061, 0.012)"), "the twin");
+    std::fs::write(dir.join("tube_twin/tube_twin.fab"), source).expect("written");
+    let domain = dir.join("tube_twin");
+    let o = faber(&[
+        "eval",
+        "domains/tube_pull/expected/final.fab",
+        domain.to_str().expect("a UTF-8 path"),
+        "--runs",
+        "6",
+        "--seed",
+        "3",
+        "--json",
+    ]);
+    assert!(
+        o.status.code().is_some_and(|c| c <= 1),
+        "{}",
+        text(&o.stderr)
+    );
+    let v = json(&o);
+    let runs = v["trials"].as_array().expect("the runs");
+    let unsure: Vec<&Value> = runs
+        .iter()
+        .filter(|r| r["warnings"].as_array().is_some_and(|w| !w.is_empty()))
+        .collect();
+    assert!(!unsure.is_empty(), "some view is in doubt: {v}");
+    assert_eq!(
+        v["runs_with_perception_warnings"].as_u64(),
+        Some(unsure.len() as u64)
+    );
+    for r in unsure {
+        let w = r["warnings"].to_string();
+        assert!(w.contains("hook_n3") && w.contains("hook_w5"), "{w}");
+        let tool = r["tool"].as_str().unwrap_or("");
+        assert!(tool != "hook_n3" && tool != "hook_w5", "{r}");
+    }
+    let plain = faber(&[
+        "eval",
+        "domains/tube_pull/expected/final.fab",
+        domain.to_str().expect("a UTF-8 path"),
+        "--runs",
+        "6",
+        "--seed",
+        "3",
+    ]);
+    assert!(
+        text(&plain.stdout).contains("perception was not sure in"),
+        "{}",
+        text(&plain.stdout)
+    );
+    let _ = std::fs::remove_dir_all(&dir);
 }

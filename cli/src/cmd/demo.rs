@@ -155,6 +155,7 @@ fn by_plan(
         seed,
         solver: faber_solve::Options::default(),
         pose,
+        seen_yaws: true,
     };
     eprintln!("demo: running the plan up to the placing step …");
     let trace = faber_world::execute(d, problem, &steps[..upto], sim, hyps, &options)

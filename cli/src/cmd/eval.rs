@@ -176,6 +176,7 @@ fn go(args: &Args) -> Result<Exit, Exit> {
             "interval": [s.overall.low, s.overall.high],
             "places": s.places,
             "tools": s.tools,
+            "runs_with_perception_warnings": runs.iter().filter(|r| !r.warnings.is_empty()).count(),
             "trials": runs,
             "wall_seconds": wall,
         });
@@ -227,7 +228,35 @@ fn go(args: &Args) -> Result<Exit, Exit> {
                 println!("{}", rate_line(r, w));
             }
         }
+        for line in warning_lines(&runs) {
+            println!("{line}");
+        }
         println!("wall time: {wall:.2} s");
     }
     Ok(if none_ran { Exit::Finding } else { Exit::Ok })
+}
+
+/// What perception was not sure of over the runs, for people: how many
+/// runs' views had a warning, then the warnings of the first five such
+/// runs; nothing when every view was sure.
+fn warning_lines(runs: &[EvalRun]) -> Vec<String> {
+    let unsure: Vec<&EvalRun> = runs.iter().filter(|r| !r.warnings.is_empty()).collect();
+    if unsure.is_empty() {
+        return vec![];
+    }
+    let mut out = vec![format!(
+        "perception was not sure in {} of {} runs' views (a tool in doubt is left out of the state, so it is not chosen):",
+        unsure.len(),
+        runs.len()
+    )];
+    for r in unsure.iter().take(5) {
+        out.push(format!("  run #{}: {}", r.run, r.warnings.join("; ")));
+    }
+    if unsure.len() > 5 {
+        out.push(format!(
+            "  … and {} more runs (`--json` lists each run's)",
+            unsure.len() - 5
+        ));
+    }
+    out
 }

@@ -238,6 +238,7 @@ fn planned(
         seed: args.seed,
         solver: faber_solve::Options::default(),
         pose,
+        seen_yaws: true,
     };
     let mut backend = Progress { sim, domain: d };
     let trace = faber_world::execute(d, problem, steps, &mut backend, hypotheses, &options)

@@ -42,6 +42,11 @@ pub struct EvalRun {
     pub stop: Option<Stop>,
     /// The solved pose (x, y, yaw), if one was.
     pub pose: Option<[f64; 3]>,
+    /// What perception was not sure of in the view the tool was chosen
+    /// from ([`faber_world::Backend::observation_warnings`]): a tool in
+    /// doubt is left out of the state, so it is not chosen.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub warnings: Vec<String>,
 }
 
 fn mix(seed: u64, run: u64, k: u64) -> u64 {
@@ -107,11 +112,12 @@ pub fn evaluate(
             let seen = look
                 .reset(&scene, mix(seed, u64::from(r), 3))
                 .and_then(|()| look.observe());
-            (r, place, offered, scene, seen)
+            let warnings = look.observation_warnings();
+            (r, place, offered, scene, (seen, warnings))
         })
         .collect();
     let mut planned = vec![];
-    for (r, place, offered, scene, seen) in looks {
+    for (r, place, offered, scene, (seen, warnings)) in looks {
         let hyp = match &seen {
             Ok(state) => {
                 experiment::carry(&mut bg, hypothesis, cube, state, 0)
@@ -122,12 +128,12 @@ pub fn evaluate(
         };
         let ranked =
             select::ranked(&mut bg, &hyp.hs, &hyp.hg, &offered).map_err(RunError::Learn)?;
-        planned.push((r, place, offered, scene, seen, hyp, ranked));
+        planned.push((r, place, offered, scene, seen, warnings, hyp, ranked));
     }
     let learner = bg.domain();
     planned
         .into_par_iter()
-        .map(|(r, place, offered, scene, seen, hyp, ranked)| {
+        .map(|(r, place, offered, scene, seen, warnings, hyp, ranked)| {
             let run_seed = mix(seed, u64::from(r), 100);
             let tool = match &seen {
                 Ok(state) => run::placeable(learner, &hyp, &ranked, &scene, state, cube, run_seed),
@@ -146,6 +152,7 @@ pub fn evaluate(
                 success: false,
                 stop: None,
                 pose: None,
+                warnings,
             };
             if let Some(t) = tool {
                 let mut d = scenario.trial_domain(scene, t);

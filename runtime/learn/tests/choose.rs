@@ -1,7 +1,8 @@
 //! The experiment's tool (`run::choose_tool`): the most similar tool that
 //! the constraint solver can place, in the teacher's state of
 //! `domains/tube_pull` (the cube in the right half, at the back) without
-//! the teacher's tool.
+//! the teacher's tool, with the offered tools where the scene lays them;
+//! a tool the state does not show is not chosen.
 
 use faber_ir::ir::{self, Hypothesis, Symbol, Term};
 use faber_learn::{Background, clause, ebl, run, select};
@@ -37,16 +38,63 @@ fn hg_of(bg: &Background, h: &Hypothesis, names: &[&str]) -> ir::Clause {
     clause::build(bg, h.hs.head.clone(), &lits, &h.hs.var_names)
 }
 
+/// The extents of the parts of `tools` where tube_pull's scene lays them.
+fn on_table(d: &ir::Domain, tools: &[Symbol]) -> Vec<(Symbol, ir::Extent)> {
+    let scene = &d.scenes[0];
+    let solids = d.solids(scene);
+    let mut out = vec![];
+    for (i, p) in scene.placements.iter().enumerate() {
+        let Some(tool) = d.tools.iter().find(|t| t.name == p.object) else {
+            continue;
+        };
+        if !tools.contains(&tool.name) {
+            continue;
+        }
+        let parts = solids.iter().filter(|s| s.placement == i);
+        for (part, solid) in tool.parts.iter().zip(parts) {
+            let c = solid.corners();
+            let xs = c.map(|q| q[0]);
+            let ys = c.map(|q| q[1]);
+            let lo = |v: [f64; 4]| v.iter().copied().fold(f64::INFINITY, f64::min);
+            let hi = |v: [f64; 4]| v.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            out.push((
+                part.object,
+                ir::Extent {
+                    xmin: lo(xs),
+                    ymin: lo(ys),
+                    xmax: hi(xs),
+                    ymax: hi(ys),
+                },
+            ));
+        }
+    }
+    out
+}
+
 fn choose(d: &ir::Domain, bg: &mut Background, h: &Hypothesis, offered: &[&str]) -> Option<String> {
+    choose_seeing(d, bg, h, offered, offered)
+}
+
+/// [`choose`] with only the tools `seen` in the state.
+fn choose_seeing(
+    d: &ir::Domain,
+    bg: &mut Background,
+    h: &Hypothesis,
+    offered: &[&str],
+    seen: &[&str],
+) -> Option<String> {
     let offered: Vec<Symbol> = offered.iter().map(|n| sym(d, n)).collect();
+    let seen: Vec<Symbol> = seen.iter().map(|n| sym(d, n)).collect();
     let cube = sym(d, "cube");
     // The teacher's state without the teacher's tool, which lies where
-    // the chosen one goes.
+    // the chosen one goes, and the offered tools where the scene lays
+    // them (the robot picks up only a tool it sees).
     let mut state = d.demos[0].state.clone();
     state
         .extents
         .retain(|(o, _)| ["bench", "tube", "cube"].contains(&d.symbols.name(*o)));
     assert_eq!(state.extents.len(), 3);
+    state.extents.extend(on_table(d, &seen));
     run::choose_tool(bg, h, &offered, &d.scenes[0], Some(&state), cube, 7)
         .expect("engine")
         .map(|t| d.symbols.name(t).to_string())
@@ -59,6 +107,24 @@ fn the_most_similar_tool_that_can_be_placed_is_chosen() {
     assert_eq!(
         choose(&d, &mut bg, &h, &["hook_n4", "hook_w3", "hook_n3"]).as_deref(),
         Some("hook_n3")
+    );
+    // A tool the state does not show (out of view, or left out by
+    // perception as in doubt) is not picked up: another one is.
+    let unseen = choose_seeing(
+        &d,
+        &mut bg,
+        &h,
+        &["hook_n4", "hook_w3", "hook_n3"],
+        &["hook_n4", "hook_w3"],
+    );
+    assert!(
+        unseen.as_deref().is_some_and(|t| t != "hook_n3"),
+        "{unseen:?}"
+    );
+    // Seeing none of them, the robot picks up none.
+    assert_eq!(
+        choose_seeing(&d, &mut bg, &h, &["hook_n4", "hook_w3", "hook_n3"], &[]),
+        None
     );
     // hg asks the hook to be in the tube's right half, behind the cube.
     h.hg = hg_of(&bg, &h, &["in_tube_side", "touching"]);

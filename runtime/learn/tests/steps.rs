@@ -63,30 +63,41 @@ fn achieving_behaviour(d: &Domain) -> Symbol {
         .behaviour
 }
 
-/// The boxes of `scene` but its tools, each as the extent of its solids.
+/// What a camera would see of `scene`: each box and tube as the extent of
+/// its solids, each tool part as its own (named as the compiler names
+/// parts).
 fn boxes(d: &Domain, scene: &Scene) -> Vec<(Symbol, Extent)> {
     let solids = d.solids(scene);
-    scene
-        .placements
-        .iter()
-        .enumerate()
-        .filter(|(_, p)| p.shape != Shape::Tool)
-        .filter_map(|(i, p)| {
-            let corners: Vec<[f64; 2]> = solids
-                .iter()
-                .filter(|s| s.placement == i)
-                .flat_map(|s| s.corners())
-                .collect();
-            let (xs, ys) = (corners.iter().map(|c| c[0]), corners.iter().map(|c| c[1]));
-            let e = Extent {
-                xmin: xs.clone().fold(f64::INFINITY, f64::min),
-                ymin: ys.clone().fold(f64::INFINITY, f64::min),
-                xmax: xs.fold(f64::NEG_INFINITY, f64::max),
-                ymax: ys.fold(f64::NEG_INFINITY, f64::max),
+    let extent = |corners: &[[f64; 2]]| Extent {
+        xmin: corners.iter().map(|c| c[0]).fold(f64::INFINITY, f64::min),
+        ymin: corners.iter().map(|c| c[1]).fold(f64::INFINITY, f64::min),
+        xmax: corners
+            .iter()
+            .map(|c| c[0])
+            .fold(f64::NEG_INFINITY, f64::max),
+        ymax: corners
+            .iter()
+            .map(|c| c[1])
+            .fold(f64::NEG_INFINITY, f64::max),
+    };
+    let mut out = vec![];
+    for (i, p) in scene.placements.iter().enumerate() {
+        let of: Vec<&faber_ir::ir::Solid> = solids.iter().filter(|s| s.placement == i).collect();
+        if p.shape == Shape::Tool {
+            let Some(tool) = d.tools.iter().find(|t| t.name == p.object) else {
+                continue;
             };
-            (!corners.is_empty()).then_some((p.object, e))
-        })
-        .collect()
+            for (part, s) in tool.parts.iter().zip(&of) {
+                out.push((part.object, extent(&s.corners())));
+            }
+        } else {
+            let corners: Vec<[f64; 2]> = of.iter().flat_map(|s| s.corners()).collect();
+            if !corners.is_empty() {
+                out.push((p.object, extent(&corners)));
+            }
+        }
+    }
+    out
 }
 
 impl Backend for ScriptedBackend {

@@ -161,6 +161,8 @@ pub struct Sim {
     seed: u64,
     observations: u64,
     digest: u64,
+    /// The last observation's perception warnings.
+    warnings: Vec<String>,
 }
 
 impl Sim {
@@ -175,6 +177,7 @@ impl Sim {
             scene: None,
             held: None,
             rng: Rng::new(0),
+            warnings: vec![],
             seed: 0,
             observations: 0,
             digest: 0xcbf2_9ce4_8422_2325,
@@ -691,6 +694,7 @@ impl Backend for Sim {
                 None => vec![],
             };
             let mut last = None;
+            self.warnings.clear();
             for _ in 0..LOOKS {
                 let Some((_, p)) = self.perceive_view()? else {
                     break;
@@ -699,6 +703,7 @@ impl Backend for Sim {
                     .iter()
                     .all(|o| p.state.extents.iter().any(|(x, _)| x == o));
                 last = Some(p.state);
+                self.warnings = p.warnings;
                 if complete {
                     break;
                 }
@@ -735,5 +740,9 @@ impl Backend for Sim {
         let w = self.world.as_ref()?;
         let name = self.scene.as_ref()?.name;
         Some(true_extents(w, name))
+    }
+
+    fn observation_warnings(&self) -> Vec<String> {
+        self.warnings.clone()
     }
 }

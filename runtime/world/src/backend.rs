@@ -164,6 +164,13 @@ pub trait Backend {
     fn ground_truth(&self) -> Option<State> {
         None
     }
+    /// What the last [`Backend::observe`] was not sure of, in words (a
+    /// handle no tool could be named for, a tool named with a low margin
+    /// and left out of the state); empty when it was sure, or when the
+    /// backend does not say.
+    fn observation_warnings(&self) -> Vec<String> {
+        vec![]
+    }
 }
 
 /// Checks that `backend` implements every behaviour `domain` declares: the

@@ -31,6 +31,13 @@ pub struct Options {
     /// A pose given by hand: every `solve` argument takes it instead of a
     /// pose solved from a hypothesis (`faber sim --pose`); none is solved.
     pub pose: Option<Pose>,
+    /// Place a tool only at the yaws the hypothesis' positive examples show
+    /// their tools at ([`crate::yaw::example_yaws`], read among the
+    /// solver's candidates), or when none does, the domain's
+    /// demonstrations ([`crate::yaw::demo_yaws`]): the teacher's tool lay
+    /// along y, so the learner's tools do. Else, and when false, at every
+    /// candidate of [`Options::solver`].
+    pub seen_yaws: bool,
 }
 
 /// A pose solved for a `solve` argument, with the literals it was solved
@@ -298,10 +305,19 @@ pub fn pose_for(
             .cloned()
             .collect(),
     };
-    let opts = faber_solve::Options {
+    let mut opts = faber_solve::Options {
         seed: options.seed,
         ..options.solver.clone()
     };
+    if options.seen_yaws {
+        let mut seen = crate::yaw::example_yaws(d, hypothesis, &opts.yaws);
+        if seen.is_empty() {
+            seen = crate::yaw::demo_yaws(d, &opts.yaws);
+        }
+        if !seen.is_empty() {
+            opts.yaws = seen;
+        }
+    }
     let obstacles = obstacles::from_scene(d, scene, &others);
     let mut best: Option<(Problem, Solution)> = None;
     let mut first_failure = None;

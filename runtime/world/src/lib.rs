@@ -23,6 +23,7 @@ pub mod codes;
 pub mod execute;
 pub mod primitive;
 pub mod text;
+pub mod yaw;
 
 pub use backend::{
     Arg, Backend, Call, CallOutcome, Failure, Pose, WorldError, Worlds, check_behaviours,

@@ -335,3 +335,97 @@ fn of_two_hooks_the_one_that_keeps_more_literals_is_placed() {
         &["double_handle", "cube", "left"]
     ));
 }
+
+/// The paper's final hypothesis' teacher example, its state turned by
+/// `yaw` degrees about the handle's centre (extents of the turned boxes).
+fn teacher_turned(d: &Domain, yaw: f64) -> faber_compiler::ir::Example {
+    let h = &d.hypotheses[0];
+    let mut e = h.examples[0].clone();
+    let handle = d.symbols.get("hook_n3_handle").expect("the handle");
+    let c = e
+        .state
+        .extents
+        .iter()
+        .find(|(o, _)| *o == handle)
+        .map(|(_, x)| [(x.xmin + x.xmax) / 2.0, (x.ymin + x.ymax) / 2.0])
+        .expect("the handle is seen");
+    let (s, k) = yaw.to_radians().sin_cos();
+    for (_, x) in &mut e.state.extents {
+        let m = [
+            (x.xmin + x.xmax) / 2.0 - c[0],
+            (x.ymin + x.ymax) / 2.0 - c[1],
+        ];
+        let half = [(x.xmax - x.xmin) / 2.0, (x.ymax - x.ymin) / 2.0];
+        let m = [k * m[0] - s * m[1], s * m[0] + k * m[1]];
+        let half = [
+            (k * half[0]).abs() + (s * half[1]).abs(),
+            (s * half[0]).abs() + (k * half[1]).abs(),
+        ];
+        *x = faber_compiler::ir::Extent {
+            xmin: c[0] + m[0] - half[0],
+            ymin: c[1] + m[1] - half[1],
+            xmax: c[0] + m[0] + half[0],
+            ymax: c[1] + m[1] + half[1],
+        };
+    }
+    e
+}
+
+#[test]
+fn the_yaw_a_tool_is_placed_at_is_the_one_its_positive_examples_show() {
+    let (d, _) = final_domain();
+    let candidates = [0.0, 90.0, 180.0, 270.0];
+    for yaw in candidates {
+        assert_eq!(
+            faber_world::yaw::seen_yaw(&d, &teacher_turned(&d, yaw), &candidates),
+            Some(yaw),
+            "turned by {yaw}"
+        );
+    }
+    // A state without the hook shows no yaw; a yaw no candidate has, none.
+    let mut partial = teacher_turned(&d, 0.0);
+    partial
+        .state
+        .extents
+        .retain(|(o, _)| d.name(*o) != "hook_n3_hook");
+    assert_eq!(faber_world::yaw::seen_yaw(&d, &partial, &candidates), None);
+    assert_eq!(
+        faber_world::yaw::seen_yaw(&d, &teacher_turned(&d, 45.0), &candidates),
+        None
+    );
+    // The executive then solves at that yaw only: turned, the teacher's
+    // example makes the solver place the tool turned.
+    let mut h = d.hypotheses[0].clone();
+    h.examples = vec![teacher_turned(&d, 90.0)];
+    assert_eq!(faber_world::yaw::example_yaws(&d, &h, &candidates), [90.0]);
+    let tool = d
+        .tools
+        .iter()
+        .find(|t| d.name(t.name) == "hook_n3")
+        .expect("hook_n3");
+    let atom = h.examples[0].atom.clone();
+    let options = Options {
+        seen_yaws: true,
+        ..Options::default()
+    };
+    let pose = faber_world::pose_for(
+        &d,
+        &d.scenes[0],
+        &h,
+        atom,
+        tool,
+        d.hypotheses[0].examples[0].state.clone(),
+        &options,
+    );
+    match pose {
+        Ok(p) => assert_eq!(p.solution.yaw, 90.0),
+        Err(Halt::NoPose { infeasible, .. }) => {
+            assert_eq!(
+                infeasible.yaws.iter().map(|(y, _)| *y).collect::<Vec<_>>(),
+                [90.0],
+                "only the seen yaw is tried"
+            );
+        }
+        Err(h) => panic!("{h:?}"),
+    }
+}

@@ -129,23 +129,24 @@ pub struct TrialOutcome {
     pub state: Option<Vec<(String, [f64; 4])>>,
 }
 
-/// How the learner's plans are executed with `seed`. The pull draws the
-/// held tool toward the robot along −y: only yaw 0 (the handle along y,
-/// its back end away from the robot) can pull, so the learner's
-/// experiments place tools at yaw 0 only.
+/// How the learner's plans are executed with `seed`: a tool is placed at
+/// the yaws its hypothesis' positive examples show (the teacher's, and
+/// those of the experiments that succeeded, read among the solver's
+/// candidates; `faber_world::yaw`), so the yaw is what the demonstration
+/// showed, not a convention of the runtime's. Trying other yaws than the
+/// examples' is not built.
 pub(super) fn execute_options(seed: u64) -> faber_world::Options {
     faber_world::Options {
         seed,
-        solver: faber_solve::Options {
-            yaws: vec![0.0],
-            ..faber_solve::Options::default()
-        },
+        solver: faber_solve::Options::default(),
         pose: None,
+        seen_yaws: true,
     }
 }
 
 /// The tool of an experiment. Of the `offered` tools that qualify
-/// ([`select::ranked`]), those that the constraint solver can place for
+/// ([`select::ranked`]) and that `state` shows (the robot picks up only a
+/// tool it sees), those that the constraint solver can place for
 /// `cube` in `state` (what the robot saw before it acts, with the solver's
 /// `seed` and `scene`'s solids, as the plan's `solve` will); of those the
 /// most similar, then the one whose pose keeps the most of the
@@ -197,6 +198,16 @@ pub fn placeable(
         let Some(handle) = tool.parts.first() else {
             continue;
         };
+        // The robot chooses among the tools it sees: an offered tool of
+        // which the state shows no part (out of view, or left out by
+        // perception as in doubt) is not picked up.
+        let seen = tool
+            .parts
+            .iter()
+            .any(|p| state.extents.iter().any(|(o, _)| *o == p.object));
+        if !seen {
+            continue;
+        }
         let atom = Term::Compound(
             hyp.concept,
             vec![Term::Atom(handle.object), Term::Atom(cube)],
@@ -218,7 +229,7 @@ pub fn placeable(
 
 /// Runs one attempt (a repeat of a trial): plans `scenario`'s problem in
 /// `d` (the trial's domain), executes the plan through `backend` with
-/// `hypothesis` for the `solve` poses (yaw 0 only), and judges the state
+/// `hypothesis` for the `solve` poses (at its examples' yaws), and judges the state
 /// observed at its end by the scenario's success test. Also returns the
 /// state the pose was solved in, with the tool's parts where the solver
 /// put them (the example's state), when a pose was solved. A world that
