@@ -112,12 +112,12 @@ pub fn evaluate(
             let seen = look
                 .reset(&scene, mix(seed, u64::from(r), 3))
                 .and_then(|()| look.observe());
-            let warnings = look.observation_warnings();
-            (r, place, offered, scene, (seen, warnings))
+            let look_said = (look.observation_warnings(), look.actuator_noise());
+            (r, place, offered, scene, (seen, look_said))
         })
         .collect();
     let mut planned = vec![];
-    for (r, place, offered, scene, (seen, warnings)) in looks {
+    for (r, place, offered, scene, (seen, (warnings, noise))) in looks {
         let hyp = match &seen {
             Ok(state) => {
                 experiment::carry(&mut bg, hypothesis, cube, state, 0)
@@ -128,45 +128,59 @@ pub fn evaluate(
         };
         let ranked =
             select::ranked(&mut bg, &hyp.hs, &hyp.hg, &offered).map_err(RunError::Learn)?;
-        planned.push((r, place, offered, scene, seen, warnings, hyp, ranked));
+        planned.push((
+            r,
+            place,
+            offered,
+            scene,
+            seen,
+            (warnings, noise),
+            hyp,
+            ranked,
+        ));
     }
     let learner = bg.domain();
     planned
         .into_par_iter()
-        .map(|(r, place, offered, scene, seen, warnings, hyp, ranked)| {
-            let run_seed = mix(seed, u64::from(r), 100);
-            let tool = match &seen {
-                Ok(state) => run::placeable(learner, &hyp, &ranked, &scene, state, cube, run_seed),
-                Err(_) => ranked.first().map(|(t, _)| *t),
-            };
-            let p = scenario.places()[place].name;
-            let mut record = EvalRun {
-                run: r,
-                seed: run_seed,
-                place: domain.name(p).to_string(),
-                offered: offered
-                    .iter()
-                    .map(|o| domain.name(*o).to_string())
-                    .collect(),
-                tool: tool.map(|t| domain.name(t).to_string()),
-                success: false,
-                stop: None,
-                pose: None,
-                warnings,
-            };
-            if let Some(t) = tool {
-                let mut d = scenario.trial_domain(scene, t);
-                d.symbols = learner.symbols.clone();
-                let mut b = worlds.backend(medium);
-                let (rep, _) = run::attempt(&d, scenario, &hyp, b.as_mut(), record.seed)
-                    .map_err(RunError::World)?;
-                record.success = rep.success;
-                record.stop = rep.stop;
-                record.pose = rep.pose;
-            }
-            progress(&record);
-            Ok(record)
-        })
+        .map(
+            |(r, place, offered, scene, seen, (warnings, noise), hyp, ranked)| {
+                let run_seed = mix(seed, u64::from(r), 100);
+                let tool = match &seen {
+                    Ok(state) => {
+                        let options = run::execute_options(run_seed, noise);
+                        run::placeable(learner, &hyp, &ranked, &scene, state, cube, &options)
+                    }
+                    Err(_) => ranked.first().map(|(t, _)| *t),
+                };
+                let p = scenario.places()[place].name;
+                let mut record = EvalRun {
+                    run: r,
+                    seed: run_seed,
+                    place: domain.name(p).to_string(),
+                    offered: offered
+                        .iter()
+                        .map(|o| domain.name(*o).to_string())
+                        .collect(),
+                    tool: tool.map(|t| domain.name(t).to_string()),
+                    success: false,
+                    stop: None,
+                    pose: None,
+                    warnings,
+                };
+                if let Some(t) = tool {
+                    let mut d = scenario.trial_domain(scene, t);
+                    d.symbols = learner.symbols.clone();
+                    let mut b = worlds.backend(medium);
+                    let (rep, _) = run::attempt(&d, scenario, &hyp, b.as_mut(), record.seed)
+                        .map_err(RunError::World)?;
+                    record.success = rep.success;
+                    record.stop = rep.stop;
+                    record.pose = rep.pose;
+                }
+                progress(&record);
+                Ok(record)
+            },
+        )
         .collect()
 }
 

@@ -95,9 +95,17 @@ fn choose_seeing(
         .retain(|(o, _)| ["bench", "tube", "cube"].contains(&d.symbols.name(*o)));
     assert_eq!(state.extents.len(), 3);
     state.extents.extend(on_table(d, &seen));
-    run::choose_tool(bg, h, &offered, &d.scenes[0], Some(&state), cube, 7)
-        .expect("engine")
-        .map(|t| d.symbols.name(t).to_string())
+    run::choose_tool(
+        bg,
+        h,
+        &offered,
+        &d.scenes[0],
+        Some(&state),
+        cube,
+        &run::execute_options(7, None),
+    )
+    .expect("engine")
+    .map(|t| d.symbols.name(t).to_string())
 }
 
 #[test]
@@ -151,7 +159,7 @@ fn the_most_similar_tool_that_can_be_placed_is_chosen() {
         &d.scenes[0],
         None,
         sym(&d, "cube"),
-        7,
+        &run::execute_options(7, None),
     )
     .expect("engine");
     assert_eq!(none, Some(n4));

@@ -745,4 +745,8 @@ impl Backend for Sim {
     fn observation_warnings(&self) -> Vec<String> {
         self.warnings.clone()
     }
+
+    fn actuator_noise(&self) -> Option<f64> {
+        Some(self.options.noise.position)
+    }
 }

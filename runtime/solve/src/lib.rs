@@ -64,12 +64,19 @@ pub struct Options {
     /// The seed of the hs literals' order.
     pub seed: u64,
     /// How far every part keeps from a fixed obstacle (a tube's wall),
-    /// metres: three times the simulator's actuator noise (1 mm), so that
-    /// the arm's error does not put a part placed beside a wall into it.
+    /// metres: [`CLEARANCE_PER_NOISE`] times the backend's actuator noise
+    /// (the executive sets it from the backend), so that the arm's error
+    /// does not put a part placed beside a wall into it.
     pub clearance: f64,
 }
 
-/// The default [`Options::clearance`].
+/// How many standard deviations of the actuator's noise a part keeps from
+/// a fixed obstacle: the arm's error puts a part placed so into a wall
+/// about once in 700 placements (a normal beyond three sigmas, one side).
+pub const CLEARANCE_PER_NOISE: f64 = 3.0;
+
+/// The default [`Options::clearance`]: [`CLEARANCE_PER_NOISE`] times the
+/// simulator's default actuator noise (1 mm).
 pub const CLEARANCE: f64 = 0.003;
 
 impl Default for Options {

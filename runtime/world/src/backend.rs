@@ -164,6 +164,13 @@ pub trait Backend {
     fn ground_truth(&self) -> Option<State> {
         None
     }
+    /// The standard deviation of where the arm puts a commanded target
+    /// (metres), where the backend knows it: the solver keeps parts
+    /// [`faber_solve::CLEARANCE_PER_NOISE`] times this from fixed obstacles
+    /// ([`crate::clearance_for`]).
+    fn actuator_noise(&self) -> Option<f64> {
+        None
+    }
     /// What the last [`Backend::observe`] was not sure of, in words (a
     /// handle no tool could be named for, a tool named with a low margin
     /// and left out of the state); empty when it was sure, or when the

@@ -134,6 +134,14 @@ pub fn execute(
     check_behaviours(domain, backend)?;
     let scene = scene_of(domain, problem)?;
     backend.reset(scene, options.seed)?;
+    // The solver's clearance follows this backend's actuator noise.
+    let options = &Options {
+        solver: faber_solve::Options {
+            clearance: clearance_for(backend.actuator_noise()),
+            ..options.solver.clone()
+        },
+        ..options.clone()
+    };
     let run = Run {
         domain,
         scene,
@@ -158,6 +166,16 @@ pub fn execute(
         }
     }
     Ok(trace)
+}
+
+/// The solver's clearance from fixed obstacles for an arm whose targets
+/// have the standard deviation `actuator_noise` (metres):
+/// [`faber_solve::CLEARANCE_PER_NOISE`] times it, or
+/// [`faber_solve::CLEARANCE`] when the backend does not say.
+pub fn clearance_for(actuator_noise: Option<f64>) -> f64 {
+    actuator_noise.map_or(faber_solve::CLEARANCE, |s| {
+        faber_solve::CLEARANCE_PER_NOISE * s.abs()
+    })
 }
 
 /// The scene problem `index` runs in.

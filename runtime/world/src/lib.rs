@@ -29,7 +29,7 @@ pub use backend::{
     Arg, Backend, Call, CallOutcome, Failure, Pose, WorldError, Worlds, check_behaviours,
 };
 pub use execute::{
-    CallTrace, Halt, Options, SolvedPose, StepTrace, Stop, Trace, execute, pose_for,
+    CallTrace, Halt, Options, SolvedPose, StepTrace, Stop, Trace, clearance_for, execute, pose_for,
 };
 pub use primitive::{ParamKind, Primitive, Unbound, unbound};
 pub use text::Shown;

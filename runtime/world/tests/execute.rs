@@ -22,6 +22,8 @@ struct Recorder {
     calls: Vec<Call>,
     resets: Vec<u64>,
     domain: Domain,
+    /// The actuator noise it says it has.
+    noise: Option<f64>,
 }
 
 impl Recorder {
@@ -41,6 +43,7 @@ impl Recorder {
             calls: vec![],
             resets: vec![],
             domain: domain.clone(),
+            noise: None,
         }
     }
 }
@@ -64,6 +67,9 @@ impl Backend for Recorder {
     }
     fn behaviours(&self) -> Vec<String> {
         self.names.clone()
+    }
+    fn actuator_noise(&self) -> Option<f64> {
+        self.noise
     }
 }
 
@@ -428,4 +434,72 @@ fn the_yaw_a_tool_is_placed_at_is_the_one_its_positive_examples_show() {
         }
         Err(h) => panic!("{h:?}"),
     }
+}
+
+#[test]
+fn the_solvers_clearance_from_the_walls_follows_the_backends_actuator_noise() {
+    let (mut d, p) = final_domain();
+    // Only the teacher's hook on the table: its 6 cm hook, behind the
+    // cube, ends 5 mm from the tube's right wall.
+    let (w1, w3) = (
+        d.symbols.get("hook_w1").expect("hook_w1"),
+        d.symbols.get("hook_w3").expect("hook_w3"),
+    );
+    d.problems[p].init.retain(|t| match t {
+        Term::Compound(_, args) => {
+            !args.contains(&Term::Atom(w1)) && !args.contains(&Term::Atom(w3))
+        }
+        _ => true,
+    });
+    let d = d;
+    let scene = d.scenes.first().expect("the scene");
+    // The nearest any part of the solved pose comes to the tube's walls,
+    // with the backend saying `noise`.
+    let nearest = |noise: Option<f64>| {
+        let mut b = Recorder::new(&d, "teacher_placed");
+        b.noise = noise;
+        let trace = run(&d, p, &mut b, 7);
+        let pose = trace
+            .steps
+            .iter()
+            .flat_map(|s| &s.calls)
+            .flat_map(|c| &c.poses)
+            .next()
+            .expect("a solved pose")
+            .clone();
+        assert_eq!(d.name(pose.tool), "hook_n3");
+        let walls: Vec<_> = faber_solve::obstacles::from_scene(&d, scene, &pose.state)
+            .into_iter()
+            .filter(|o| o.fixed)
+            .collect();
+        assert_eq!(walls.len(), 2, "the tube's two walls");
+        let tool = d
+            .tools
+            .iter()
+            .find(|t| t.name == pose.tool)
+            .expect("the tool");
+        let parts = faber_solve::pose::placed_parts(&d, tool, pose.solution.yaw);
+        parts
+            .iter()
+            .flat_map(|part| {
+                walls.iter().map(move |w| {
+                    faber_solve::obstacles::part_gap(
+                        part,
+                        (pose.solution.x, pose.solution.y),
+                        &w.extent,
+                    )
+                })
+            })
+            .fold(f64::INFINITY, f64::min)
+    };
+    assert_eq!(faber_world::clearance_for(Some(0.002)), 0.006);
+    let default = nearest(None);
+    let noisy = nearest(Some(0.002));
+    // The teacher's hook ends 5 mm from the right wall: the default 3 mm
+    // keeps it; an arm twice as noisy needs 6 mm, and gets it.
+    assert!(
+        (faber_solve::CLEARANCE - 1e-9..0.006).contains(&default),
+        "{default}"
+    );
+    assert!(noisy >= 0.006 - 1e-9, "{noisy}");
 }

@@ -53,7 +53,9 @@ mod policy;
 mod trial;
 
 pub use policy::{Experiments, Labels, Places, Policy, label_of, next_place, tally};
-pub use trial::{Repeat, Stop, TrialOutcome, attempt, choose_tool, placeable, read_stop};
+pub use trial::{
+    Repeat, Stop, TrialOutcome, attempt, choose_tool, execute_options, placeable, read_stop,
+};
 
 use crate::scenario::{Scenario, ScenarioError};
 use crate::{Background, LearnError, clause, ebl, lgg, reduce};

@@ -134,11 +134,16 @@ pub struct TrialOutcome {
 /// those of the experiments that succeeded, read among the solver's
 /// candidates; `faber_world::yaw`), so the yaw is what the demonstration
 /// showed, not a convention of the runtime's. Trying other yaws than the
-/// examples' is not built.
-pub(super) fn execute_options(seed: u64) -> faber_world::Options {
+/// examples' is not built. The solver keeps parts from walls by the
+/// clearance of `actuator_noise` (the world's, [`faber_world::clearance_for`]),
+/// as the executive will when it runs the plan in that world.
+pub fn execute_options(seed: u64, actuator_noise: Option<f64>) -> faber_world::Options {
     faber_world::Options {
         seed,
-        solver: faber_solve::Options::default(),
+        solver: faber_solve::Options {
+            clearance: faber_world::clearance_for(actuator_noise),
+            ..faber_solve::Options::default()
+        },
         pose: None,
         seen_yaws: true,
     }
@@ -147,8 +152,9 @@ pub(super) fn execute_options(seed: u64) -> faber_world::Options {
 /// The tool of an experiment. Of the `offered` tools that qualify
 /// ([`select::ranked`]) and that `state` shows (the robot picks up only a
 /// tool it sees), those that the constraint solver can place for
-/// `cube` in `state` (what the robot saw before it acts, with the solver's
-/// `seed` and `scene`'s solids, as the plan's `solve` will); of those the
+/// `cube` in `state` (what the robot saw before it acts, with `options`'
+/// seed and clearance and `scene`'s solids, as the plan's `solve` will:
+/// [`execute_options`]); of those the
 /// most similar, then the one whose pose keeps the most of the
 /// hypothesis' spatial literals, then the one placed with the most room
 /// (the solver's slack: a long hook squeezed between the cube and a wall
@@ -163,11 +169,11 @@ pub fn choose_tool(
     scene: &Scene,
     state: Option<&State>,
     cube: Symbol,
-    seed: u64,
+    options: &faber_world::Options,
 ) -> Result<Option<Symbol>, LearnError> {
     let ranked = select::ranked(bg, &hyp.hs, &hyp.hg, offered)?;
     Ok(match state {
-        Some(state) => placeable(bg.domain(), hyp, &ranked, scene, state, cube, seed),
+        Some(state) => placeable(bg.domain(), hyp, &ranked, scene, state, cube, options),
         None => ranked.first().map(|(t, _)| *t),
     })
 }
@@ -183,9 +189,8 @@ pub fn placeable(
     scene: &Scene,
     state: &State,
     cube: Symbol,
-    seed: u64,
+    options: &faber_world::Options,
 ) -> Option<Symbol> {
-    let options = execute_options(seed);
     // (score, literals kept, slack) of the best so far, compared in turn.
     let mut best: Option<(Symbol, (usize, usize, f64))> = None;
     for &(t, score) in ranked {
@@ -212,8 +217,7 @@ pub fn placeable(
             hyp.concept,
             vec![Term::Atom(handle.object), Term::Atom(cube)],
         );
-        let Ok(p) = faber_world::pose_for(d, scene, hyp, atom, tool, state.clone(), &options)
-        else {
+        let Ok(p) = faber_world::pose_for(d, scene, hyp, atom, tool, state.clone(), options) else {
             continue;
         };
         let key = (score, p.solution.kept.len(), p.solution.slack);
@@ -273,7 +277,7 @@ pub fn attempt(
             });
         }
     };
-    let options = execute_options(seed);
+    let options = execute_options(seed, backend.actuator_noise());
     let trace: Trace = faber_world::execute(
         d,
         problem,
@@ -371,8 +375,9 @@ pub(super) fn physics(
     let situation = look
         .reset(t.scene, mix(setup.seed, u64::from(t.trial), 3))
         .and_then(|()| look.observe());
+    let noise = look.actuator_noise();
     let Some((hyp, tool)) =
-        experiment_tool(setup, bg, hyp, &situation, cube, t).map_err(RunError::Learn)?
+        experiment_tool(setup, bg, hyp, (&situation, noise), cube, t).map_err(RunError::Learn)?
     else {
         return Ok(TrialOutcome {
             tool: None,
@@ -417,7 +422,7 @@ fn experiment_tool(
     setup: &Setup,
     bg: &mut Background,
     hyp: &Hypothesis,
-    situation: &Result<State, faber_world::WorldError>,
+    (situation, noise): (&Result<State, faber_world::WorldError>, Option<f64>),
     cube: Symbol,
     t: Trial,
 ) -> Result<Option<(Hypothesis, Symbol)>, LearnError> {
@@ -440,7 +445,8 @@ fn experiment_tool(
         }
         tried.push(carried);
         let seen = situation.as_ref().ok();
-        if let Some(tool) = choose_tool(bg, &h, t.offered, t.scene, seen, cube, first)? {
+        let options = execute_options(first, noise);
+        if let Some(tool) = choose_tool(bg, &h, t.offered, t.scene, seen, cube, &options)? {
             return Ok(Some((h, tool)));
         }
     }
