@@ -257,3 +257,54 @@ fn the_held_tool_moves_as_push_forward_and_slide_say() {
         "{bad:?}"
     );
 }
+
+#[test]
+fn a_hook_that_brushes_the_tubes_wall_still_pulls_the_cube_out() {
+    let d = final_domain();
+    let scene = scene_at(&d, "right_back");
+    // hook_n3's 6 cm hook from the handle's right face: with the handle's
+    // centre at x 0.0205 the hook's tip is commanded to x 0.0905, half a
+    // millimetre into the right wall (x 0.09..0.1). The simulator once
+    // stopped any lowering within 0.5 mm of a wall; now the contact decides,
+    // and the hook slides past the wall's face (seed 5 pinned).
+    let pose = Pose {
+        x: 0.0205,
+        y: 0.562,
+        yaw: 0.0,
+    };
+    let tip = pose.x + 0.01 + 0.06;
+    assert!(tip > 0.09, "the commanded tip is in the wall: {tip}");
+    let (outcomes, sim) = by_hand(&d, &scene, "hook_n3", pose);
+    assert!(
+        outcomes.iter().all(|o| *o == CallOutcome::Completed),
+        "the motions complete: {outcomes:?}"
+    );
+    let (out, c) = cube_out(&sim, &d);
+    assert!(out, "the cube comes out: {c:?}");
+}
+
+#[test]
+fn a_tool_lowered_onto_the_tubes_wall_jams_there() {
+    let d = final_domain();
+    let scene = scene_at(&d, "right_back");
+    // The handle's centre over the right wall: it comes to rest on the
+    // wall's top, 8 cm above the table, and the lowering cannot finish.
+    let (outcomes, _) = by_hand(
+        &d,
+        &scene,
+        "hook_n3",
+        Pose {
+            x: 0.095,
+            y: 0.562,
+            yaw: 0.0,
+        },
+    );
+    assert_eq!(outcomes[0], CallOutcome::Completed, "{outcomes:?}");
+    assert_eq!(
+        outcomes[1],
+        CallOutcome::Failed(Failure::Jammed {
+            against: "the tube's wall".into()
+        }),
+        "{outcomes:?}"
+    );
+}

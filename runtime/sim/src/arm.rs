@@ -169,14 +169,20 @@ impl SimScene {
             .is_some_and(|p| p.has_any_active_contact())
     }
 
-    /// The distance between colliders `a` and `b` (0 when they overlap).
-    pub(crate) fn gap(&self, a: ColliderHandle, b: ColliderHandle) -> f64 {
-        let (Some(ca), Some(cb)) = (self.physics.colliders.get(a), self.physics.colliders.get(b))
-        else {
-            return f64::INFINITY;
-        };
-        rapier3d::parry::query::distance(ca.position(), ca.shape(), cb.position(), cb.shape())
-            .map_or(f64::INFINITY, |d| f64::from(d.distance))
+    /// How deep colliders `a` and `b` interpenetrate now, as the physics'
+    /// contact points report it (metres; 0 when they do not).
+    pub(crate) fn penetration(&self, a: ColliderHandle, b: ColliderHandle) -> f64 {
+        self.physics
+            .narrow_phase
+            .contact_pair(a, b)
+            .filter(|p| p.has_any_active_contact())
+            .map_or(0.0, |p| {
+                p.manifolds()
+                    .iter()
+                    .flat_map(|m| m.points.iter())
+                    .map(|c| -f64::from(c.dist))
+                    .fold(0.0, f64::max)
+            })
     }
 
     /// The first object the arm (its links other than the fingers) touches,

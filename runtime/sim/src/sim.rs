@@ -9,7 +9,11 @@
 //!   plugin does); else the grasp missed. Then lift to the carrying height.
 //! - `place_tool(t, pose)` and `move_held(o, pose)`: carry the held tool
 //!   over its target at the carrying height, turn it to the target's yaw,
-//!   lower it to rest on the table at the target.
+//!   lower it to rest on the table at the target. What a fixed obstacle
+//!   (a tube's wall, a box without mass) does to the tool on the way down
+//!   is the contact's: a hook that brushes a wall slides past it; a tool
+//!   pressed into one deeper than [`JAM_DEPTH`], or resting on one so that
+//!   the lowering cannot finish, fails as `Jammed`.
 //! - `pull_back(t, d)`: draw the held tool toward the robot (−y) by `d`
 //!   metres along the table.
 //! - `open_hand(o)`: open the fingers, let go, lift the hand.
@@ -473,23 +477,30 @@ impl Sim {
         };
         let fix = w.plan_path(&[correct(here)])?;
         w.follow(&fix, SLOW, &mut arm_free(d, held_c))?;
+        // Straight down onto the table. What a fixed obstacle (a tube's
+        // wall, a box without mass) does to the tool is the physics': a
+        // hook that brushes a wall slides past it; one pressed into it
+        // (deeper than JAM_DEPTH) or resting on it, so that the lowering
+        // cannot finish, is jammed.
         let path = w.plan_path(&[correct(tcp_for(rest_z))])?;
-        let tube: Vec<ColliderHandle> = w
-            .bodies
-            .iter()
-            .filter(|b| b.kind == Kind::Tube)
-            .flat_map(|b| b.colliders.iter().copied())
-            .collect();
+        let fixed = fixed_obstacles(w);
         let parts = body.colliders.clone();
-        w.follow(&path, SLOW, &mut |w: &SimScene| {
+        let lowered = w.follow(&path, SLOW, &mut |w: &SimScene| {
             arm_free(d, held_c)(w).or_else(|| {
-                tube.iter()
-                    .any(|t| parts.iter().any(|p| w.gap(*p, *t) < 5e-4))
-                    .then(|| Failure::Collision {
-                        with: "the tube's wall".into(),
-                    })
+                against(w, &parts, &fixed, JAM_DEPTH).map(|o| Failure::Jammed {
+                    against: o.to_string(),
+                })
             })
-        })
+        });
+        match lowered {
+            Err(Failure::Timeout) => Err(against(w, &parts, &fixed, 0.0).map_or(
+                Failure::Timeout,
+                |o| Failure::Jammed {
+                    against: o.to_string(),
+                },
+            )),
+            other => other,
+        }
     }
 
     /// The held tool moved in a straight line by `by` (metres), slowly,
@@ -578,6 +589,53 @@ fn number_arg(call: &Call, i: usize, name: &str, lo: f64, hi: f64) -> Result<f64
 
 /// A check, after every step of a motion, that stops it when the arm
 /// (other than its fingers) touches an object other than the held one.
+/// How deep a held tool may press into a fixed obstacle before it counts
+/// as jammed there (metres): the contact solver keeps a resting contact
+/// within a millimetre.
+pub const JAM_DEPTH: f64 = 0.002;
+
+/// The colliders a tool can jam against, each with what to call it: the
+/// walls of tubes and boxes without mass above the table.
+fn fixed_obstacles(w: &SimScene) -> Vec<(ColliderHandle, &'static str)> {
+    w.bodies
+        .iter()
+        .filter_map(|b| match b.kind {
+            Kind::Tube => Some((b, "the tube's wall")),
+            Kind::Fixed
+                if iso(w.physics.bodies[b.body].position()).translation.z
+                    + b.boxes.iter().map(|x| x.half[2]).fold(0.0, f64::max)
+                    > 1e-3 =>
+            {
+                Some((b, "a fixed box"))
+            }
+            _ => None,
+        })
+        .flat_map(|(b, what)| b.colliders.iter().map(move |c| (*c, what)))
+        .collect()
+}
+
+/// The first fixed obstacle one of `parts` touches, pressed in deeper than
+/// `depth` (0: any contact).
+fn against(
+    w: &SimScene,
+    parts: &[ColliderHandle],
+    fixed: &[(ColliderHandle, &'static str)],
+    depth: f64,
+) -> Option<&'static str> {
+    fixed.iter().find_map(|(o, what)| {
+        parts
+            .iter()
+            .any(|p| {
+                if depth > 0.0 {
+                    w.penetration(*p, *o) > depth
+                } else {
+                    w.touching(*p, *o)
+                }
+            })
+            .then_some(*what)
+    })
+}
+
 fn arm_free<'a>(
     domain: &'a Domain,
     held: Option<ColliderHandle>,

@@ -56,6 +56,13 @@ pub enum Failure {
         /// What was hit, for people (`tube left wall`, `cube`).
         with: String,
     },
+    /// The held tool is stuck against something fixed: pressed into it, or
+    /// resting on it so that the move cannot go on (a hook lowered onto a
+    /// tube's wall). A tool that only brushes past goes on.
+    Jammed {
+        /// What it is stuck against, for people (`the tube's wall`).
+        against: String,
+    },
     /// The fingers closed on nothing: a grasp that missed.
     MissedGrasp,
     /// The held object slipped out of the hand.
@@ -112,6 +119,7 @@ impl fmt::Display for Failure {
                 write!(f, "unreachable: no joint solution within the arm's limits")
             }
             Failure::Collision { with } => write!(f, "collision with {with}"),
+            Failure::Jammed { against } => write!(f, "jammed against {against}"),
             Failure::MissedGrasp => write!(
                 f,
                 "missed grasp: the fingers did not both close on the tool"
