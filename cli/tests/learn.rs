@@ -301,25 +301,47 @@ fn a_file_learned_from_another_domains_file_checks() {
 
 #[test]
 fn what_the_learner_cannot_explain_is_marked_and_faber_test_names_it() {
-    // Seed 0: trial 11's negative is covered by hs and hg (no literal
-    // separates it), so the file marks it and `faber test` passes naming
-    // it; without the mark, it fails on it.
+    // push_channel without `std::fit`: no literal says that a handle is
+    // square on the block, so the sim-gap negatives of trials 6, 10, 11
+    // and 12 (pushes off centre that turned the block) are covered by hs
+    // and hg. The file marks them and `faber test` passes naming them;
+    // without the marks, it fails on them.
     let dir = temp("learn-marks");
+    let root = workspace_root();
+    std::fs::create_dir_all(dir.join("push_nofit")).expect("dir");
+    std::fs::create_dir_all(dir.join("robots")).expect("dir");
+    std::fs::copy(
+        root.join("domains/robots/baxter_left_arm.urdf"),
+        dir.join("robots/baxter_left_arm.urdf"),
+    )
+    .expect("the robot");
+    let source = std::fs::read_to_string(root.join("domains/push_channel/push_channel.fab"))
+        .expect("the domain");
+    assert!(
+        source.contains("use std::fit;\n"),
+        "the domain uses std::fit"
+    );
+    let source = source
+        .replace("use std::fit;\n", "")
+        .replace("module push_channel;", "module push_nofit;");
+    std::fs::write(dir.join("push_nofit/push_nofit.fab"), source).expect("written");
     let a = dir.join("tool_pose.fab");
-    let status = spawn_learn(&a, false, &["--seed", "0"])
-        .wait()
-        .expect("faber learn");
-    assert!(status.success(), "the run converges (exit 0): {status}");
+    let run = faber(&["learn", arg(&dir.join("push_nofit")), "-o", arg(&a)]);
+    assert!(
+        run.status.success(),
+        "the run converges (exit 0): {}",
+        text(&run.stderr)
+    );
     let learned = std::fs::read_to_string(&a).expect("the hypothesis is written");
     let reason =
         "unexplained \"no literal separates it from the positives (covered by hs and hg)\"";
-    assert_eq!(learned.matches(reason).count(), 1, "{learned}");
+    assert_eq!(learned.matches(reason).count(), 4, "{learned}");
     let test = faber(&["test", arg(&a)]);
     let out = text(&test.stdout);
     assert!(test.status.success(), "faber test passes: {out}");
     assert!(
         out.contains(&format!(
-            "14 examples: 13 agree with their labels, 1 disagrees as marked unexplained ({}: example 11)",
+            "16 examples: 12 agree with their labels, 4 disagree as marked unexplained ({}: examples 6, 10, 11, 12)",
             a.display()
         )),
         "{out}"
@@ -330,7 +352,7 @@ fn what_the_learner_cannot_explain_is_marked_and_faber_test_names_it() {
     let out = text(&test.stdout);
     assert_eq!(test.status.code(), Some(1), "unmarked, it fails: {out}");
     assert!(
-        out.contains("14 examples: 1 disagree with their labels"),
+        out.contains("16 examples: 4 disagree with their labels"),
         "{out}"
     );
     let _ = std::fs::remove_dir_all(&dir);

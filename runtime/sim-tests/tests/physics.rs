@@ -308,3 +308,30 @@ fn a_tool_lowered_onto_the_tubes_wall_jams_there() {
         "{outcomes:?}"
     );
 }
+
+#[test]
+fn a_hand_that_passes_close_to_the_tube_without_pressing_on_it_goes_on() {
+    let d = final_domain();
+    let scene = scene_at(&d, "right_back");
+    // hook_w5 (a 7.5 cm hook) with its handle well left of the cube: the
+    // hand comes down just in front of the tube's front end, in a contact
+    // the physics predicts at no force and no depth. That stopped the
+    // motion as a collision (a held-out failure of seed 1's hypothesis);
+    // only pressing on the tube does now (seed 5 pinned).
+    let (outcomes, sim) = by_hand(
+        &d,
+        &scene,
+        "hook_w5",
+        Pose {
+            x: -0.0395,
+            y: 0.5692,
+            yaw: 0.0,
+        },
+    );
+    assert!(
+        outcomes.iter().all(|o| *o == CallOutcome::Completed),
+        "the motions complete: {outcomes:?}"
+    );
+    let (out, c) = cube_out(&sim, &d);
+    assert!(out, "the cube comes out: {c:?}");
+}

@@ -43,6 +43,14 @@ pub const CHECK_EVERY: u64 = 4;
 /// motion has run its time (metres); further, the motion timed out.
 pub const BLOCKED: f64 = 0.015;
 
+/// The contact force above which an arm link touching an object is a
+/// collision (newtons): a brush is lighter, a blow or a push heavier.
+pub const TOUCH_FORCE: f64 = 5.0;
+
+/// The depth above which an arm link touching an object is a collision
+/// (metres), whatever the force.
+pub const TOUCH_DEPTH: f64 = 0.001;
+
 /// A rapier pose as an isometry.
 pub fn iso(p: &Pose) -> Isometry3<f64> {
     let t = p.translation;
@@ -169,6 +177,23 @@ impl SimScene {
             .is_some_and(|p| p.has_any_active_contact())
     }
 
+    /// Whether colliders `a` and `b` are in contact and press on each other:
+    /// deeper than [`TOUCH_DEPTH`] or harder than [`TOUCH_FORCE`], as the
+    /// physics reports the contact (a contact the solver only predicts, at
+    /// no depth and no force, is not one).
+    pub(crate) fn pressed(&self, a: ColliderHandle, b: ColliderHandle) -> bool {
+        let Some(p) = self
+            .physics
+            .narrow_phase
+            .contact_pair(a, b)
+            .filter(|p| p.has_any_active_contact())
+        else {
+            return false;
+        };
+        let force = f64::from(p.total_impulse_magnitude()) / crate::world::DT;
+        force > TOUCH_FORCE || self.penetration(a, b) > TOUCH_DEPTH
+    }
+
     /// How deep colliders `a` and `b` interpenetrate now, as the physics'
     /// contact points report it (metres; 0 when they do not).
     pub(crate) fn penetration(&self, a: ColliderHandle, b: ColliderHandle) -> f64 {
@@ -185,8 +210,9 @@ impl SimScene {
             })
     }
 
-    /// The first object the arm (its links other than the fingers) touches,
-    /// other than `ignore` (the held tool): the link's name and the object.
+    /// The first object the arm (its links other than the fingers) presses
+    /// on ([`SimScene::pressed`]), other than `ignore` (the held tool): the
+    /// link's name and the object.
     pub(crate) fn arm_contact(
         &self,
         ignore: Option<ColliderHandle>,
@@ -197,7 +223,7 @@ impl SimScene {
                 continue;
             }
             for b in &self.bodies {
-                if Some(b.collider) != ignore && b.colliders.iter().any(|o| self.touching(*c, *o)) {
+                if Some(b.collider) != ignore && b.colliders.iter().any(|o| self.pressed(*c, *o)) {
                     return Some((link.clone(), b.object));
                 }
             }
