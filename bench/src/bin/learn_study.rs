@@ -20,7 +20,11 @@
 //! The table at the end: how many runs converged, trials per medium
 //! (median, max) against the paper's 1 + 11 + 4 (the demonstration, the
 //! simulator, the real robot), the held-out success rate (mean, min;
-//! target ≥ 95 %) and the wall time per run (median). `--json` prints one
+//! target ≥ 95 %), the held-out failures counted by cause (the physical
+//! failure of the behaviour that stopped, as the simulator names it: jammed
+//! against a wall, a collision of the arm, a timeout, …; no tool fits; or
+//! the goal not holding after a plan that ran) and the wall time per run
+//! (median). `--json` prints one
 //! JSON object per seed (with its learned hg and hs and its failed
 //! held-out runs) and the summary as a last line instead.
 
@@ -306,9 +310,41 @@ fn main() -> ExitCode {
     ExitCode::SUCCESS
 }
 
+/// Why a held-out run failed, in a few words: the behaviour's failure
+/// with its step left out (`jammed against the tube's wall`, `collision
+/// with tube (the arm's hand)`, `timeout`, …), no tool fits, no pose, or a
+/// plan that ran with the goal not holding at its end.
+fn cause(r: &eval::EvalRun) -> String {
+    use faber_learn::run::Stop;
+    match (&r.tool, &r.stop) {
+        (None, _) => "no tool fits".into(),
+        (_, Some(Stop::Failed { step, cause })) => format!("{cause} (step {step})"),
+        (_, Some(Stop::NoPose { step })) => format!("no pose after the pick-up (step {step})"),
+        (_, Some(other)) => other.to_string(),
+        (_, None) => "the plan ran; the goal did not hold".into(),
+    }
+}
+
+/// The held-out failures of every row by [`cause`], the commonest first.
+fn causes(rows: &[SeedRun]) -> Vec<(String, usize)> {
+    let mut out: Vec<(String, usize)> = vec![];
+    for c in rows
+        .iter()
+        .flat_map(|r| r.held_out_failures.iter().map(cause))
+    {
+        match out.iter_mut().find(|(x, _)| *x == c) {
+            Some((_, n)) => *n += 1,
+            None => out.push((c, 1)),
+        }
+    }
+    out.sort_by(|a, b| b.1.cmp(&a.1).then(a.0.cmp(&b.0)));
+    out
+}
+
 /// The summary: as a table, or as one JSON object with `--json`.
 fn report(rows: &[SeedRun], args: &Args, total: f64) {
     let n = rows.len();
+    let failures = causes(rows);
     let converged = rows.iter().filter(|r| r.converged).count();
     let worlds: Vec<String> = rows
         .first()
@@ -366,6 +402,7 @@ fn report(rows: &[SeedRun], args: &Args, total: f64) {
             "held_out_rate_min": min,
             "seeds_at_target": at_target,
             "no_tool_fits": no_fit,
+            "failures_by_cause": failures.iter().map(|(c, k)| serde_json::json!({"cause": c, "runs": k})).collect::<Vec<_>>(),
             "learn_seconds_median": learn_median,
             "learn_seconds_max": learn_max,
             "eval_seconds_median": eval_median,
@@ -395,6 +432,12 @@ fn report(rows: &[SeedRun], args: &Args, total: f64) {
         mean * 100.0,
         min * 100.0
     );
+    if !failures.is_empty() {
+        println!("held-out failures by cause:");
+        for (c, k) in &failures {
+            println!("  {k:>5}  {c}");
+        }
+    }
     println!(
         "wall time per run: learning median {learn_median:.1} s (max {learn_max:.1} s), held-out evaluation median {eval_median:.1} s"
     );
