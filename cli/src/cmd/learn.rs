@@ -13,6 +13,7 @@ use faber_learn::run::{
 };
 use faber_learn::scenario::Scenario;
 use faber_sim::worlds::SimWorlds;
+use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -494,12 +495,20 @@ fn go(args: &Args) -> Result<Exit, Exit> {
         }
     };
     let json = args.json;
+    // On a terminal the progress line is rewritten in place (`\r`); to a
+    // file or a pipe each trial's start is one line of its own.
+    let tty = std::io::stderr().is_terminal();
     let mut progress = |e: Event| match e {
-        Event::Trial { trial, world } => {
+        Event::Trial { trial, world } if tty => {
             eprint!("\rtrial {trial} ({world}): running the physics …");
         }
+        Event::Trial { trial, world } => {
+            eprintln!("trial {trial} ({world}): running the physics …");
+        }
         Event::Done(r) => {
-            eprint!("\r{:60}\r", "");
+            if tty {
+                eprint!("\r{:60}\r", "");
+            }
             if json {
                 println!("{}", serde_json::to_string(r).unwrap_or_default());
             } else {
