@@ -12,9 +12,13 @@ mod svg;
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
+/// The version and the commit it was built from (`cli/build.rs`).
+const VERSION: &str = concat!(env!("CARGO_PKG_VERSION"), " (", env!("FABER_COMMIT"), ")");
+
 /// faber: write, check, plan and learn robot tool use.
+
 #[derive(Parser, Debug)]
-#[command(name = "faber", version, about, long_about = None)]
+#[command(name = "faber", version = VERSION, about, long_about = None)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
