@@ -61,10 +61,11 @@ pub fn load_problem(
         };
         return load_pddl(sources, loader, domain, Path::new(problem));
     }
-    // faber: PROBLEM is a `.fab` file that uses the domain, or a problem name.
+    // faber: PROBLEM is a `.fab` file that uses the domain, or a problem
+    // name; DOMAIN a `.fab` file or the folder holding it.
     let (root, name) = match problem {
         Some(p) if p.ends_with(".fab") => (PathBuf::from(p), None),
-        other => (domain.to_path_buf(), other),
+        other => (crate::domain_file(domain)?, other),
     };
     let faber_compiler::Reported {
         value: ir,

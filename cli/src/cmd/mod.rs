@@ -43,7 +43,9 @@ pub fn compile_file(
 /// 1 when it has errors.
 pub fn compile_domain(path: &Path, json: bool) -> Result<(ir::Domain, SourceMap), Exit> {
     let mut sources = SourceMap::new();
-    let reported = compile_file(&mut sources, path).map_err(usage)?;
+    // A folder stands for the domain file it holds, as for every command.
+    let file = faber_driver::domain_file(path).map_err(usage)?;
+    let reported = compile_file(&mut sources, &file).map_err(usage)?;
     render::emit_some(&sources, &reported.diagnostics, json);
     Ok((reported.value.ok_or(Exit::Finding)?, sources))
 }
