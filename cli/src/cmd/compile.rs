@@ -14,7 +14,7 @@ use std::path::PathBuf;
 pub struct Args {
     /// The root file.
     pub file: PathBuf,
-    /// Where to write the IR (JSON); standard output when absent.
+    /// Where to write the IR (JSON); standard output when absent or `-`.
     #[arg(short, long)]
     pub output: Option<PathBuf>,
     /// Print diagnostics as JSON.

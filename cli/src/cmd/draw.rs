@@ -33,7 +33,7 @@ pub struct Args {
     /// Draw this tool alone, from its definition.
     #[arg(long)]
     pub tool: Option<String>,
-    /// The SVG file to write (atomically).
+    /// The SVG file to write (atomically); `-` for standard output.
     #[arg(short, long, value_name = "FILE.svg")]
     pub output: PathBuf,
     /// Print a JSON summary of what was drawn on standard output.
@@ -43,6 +43,11 @@ pub struct Args {
 
 /// Runs `faber draw`.
 pub fn run(args: &Args) -> Exit {
+    if args.json && args.output == std::path::Path::new("-") {
+        return super::usage(
+            "`-o -` writes the SVG to standard output, where `--json` would write its summary too: give a file, or leave out --json",
+        );
+    }
     let d = match super::compile_domain(&args.domain, false) {
         Ok((d, _)) => d,
         Err(e) => return e,

@@ -88,10 +88,10 @@ pub fn database(path: &Path, d: &ir::Domain) -> Result<Database, Exit> {
 }
 
 /// A command's output: to `path` (`-o FILE`) atomically, saying `wrote
-/// FILE` on standard error, or else to standard output, ending in a
-/// newline.
+/// FILE` on standard error, or else (no `-o`, or `-o -`) to standard
+/// output, ending in a newline.
 pub fn write_output(path: Option<&Path>, text: &str) -> Result<(), Error> {
-    match path {
+    match path.filter(|p| *p != Path::new("-")) {
         Some(p) => {
             faber_driver::write_atomic(p, text)?;
             eprintln!("wrote {}", p.display());
