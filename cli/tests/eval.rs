@@ -8,8 +8,7 @@
 //! so, and neither twin is chosen in them. Each run takes 1–3 s in the dev
 //! profile, so there are few.
 
-use crate::common::{faber, json, temp, text};
-use faber_tests::workspace_root;
+use crate::common::{faber, json, temp, text, twin_domain};
 use serde_json::Value;
 
 fn unit(v: &Value) -> f64 {
@@ -164,24 +163,7 @@ fn runs_whose_view_was_in_doubt_say_so_and_choose_neither_twin() {
     // against 6 cm by 1.2 cm): perception names them with a margin below
     // MIN_MARGIN in some views, and leaves both out of the state.
     let dir = temp("eval-twin");
-    let root = workspace_root();
-    std::fs::create_dir_all(dir.join("tube_twin")).expect("dir");
-    std::fs::create_dir_all(dir.join("robots")).expect("dir");
-    std::fs::copy(
-        root.join("domains/robots/baxter_left_arm.urdf"),
-        dir.join("robots/baxter_left_arm.urdf"),
-    )
-    .expect("the robot");
-    let source = std::fs::read_to_string(root.join("domains/tube_pull/tube_pull.fab"))
-        .expect("the domain")
-        .replace(
-            "tool hook_w5 = right_hook(0.075, 0.02);",
-            "tool hook_w5 = right_hook(0.061, 0.012);",
-        )
-        .replace("module tube_pull;", "module tube_twin;");
-    assert!(source.contains("right_hook(0.061, 0.012)"), "the twin");
-    std::fs::write(dir.join("tube_twin/tube_twin.fab"), source).expect("written");
-    let domain = dir.join("tube_twin");
+    let domain = twin_domain(&dir);
     let o = faber(&[
         "eval",
         "domains/tube_pull/expected/final.fab",

@@ -5,7 +5,7 @@
 //! hypothesis file and trial log byte for byte, and a run killed at several
 //! points and resumed ends with exactly what an uninterrupted run writes.
 
-use crate::common::{faber, temp, text};
+use crate::common::{faber, temp, text, twin_domain};
 use faber_tests::workspace_root;
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
@@ -476,5 +476,31 @@ fn push_channel_converges_centred_on_the_block_and_its_file_passes_faber_test() 
         "{}",
         text(&test.stdout)
     );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn a_trial_whose_look_doubted_a_tool_says_so_and_does_not_pick_it_up() {
+    // The twin domain, seed 1: in trial 4 (right_front) the README's run
+    // takes hook_n3; here perception cannot tell it from hook_w5, leaves
+    // both out, and another hook is taken; the row says so, and so does
+    // the trial log.
+    let dir = temp("learn-twin");
+    let domain = twin_domain(&dir);
+    let out = dir.join("twin.fab");
+    let run = faber(&["learn", arg(&domain), "-o", arg(&out)]);
+    assert!(run.status.success(), "{}", text(&run.stderr));
+    let table = text(&run.stdout);
+    let doubted: Vec<&str> = table
+        .lines()
+        .filter(|l| l.contains("perception in doubt, left out: hook_n3, hook_w5"))
+        .collect();
+    assert!(!doubted.is_empty(), "{table}");
+    for row in &doubted {
+        let tool = row.split_whitespace().nth(3).unwrap_or("");
+        assert!(tool != "hook_n3" && tool != "hook_w5", "{row}");
+    }
+    let log = std::fs::read_to_string(dir.join("twin.fab.log.json")).expect("the trial log");
+    assert!(log.contains("is named with a margin of"), "{log}");
     let _ = std::fs::remove_dir_all(&dir);
 }

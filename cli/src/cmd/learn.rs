@@ -344,6 +344,7 @@ fn row(r: &TrialRecord) -> String {
     let mut changes: Vec<String> = r.hs_change.iter().map(|c| format!("hs {c}")).collect();
     changes.extend(r.hg_change.iter().map(|c| format!("hg {c}")));
     changes.extend(not_excluded(r.trial, &r.unexplained));
+    changes.extend(in_doubt(&r.outcome.warnings));
     format!(
         "{:>5}  {:<7}  {:<11}  {:<8}  {:<16}  {}",
         r.trial,
@@ -357,6 +358,20 @@ fn row(r: &TrialRecord) -> String {
             changes.join("; ")
         }
     )
+}
+
+/// What perception doubted in the trial's look, in a phrase: the objects
+/// its warnings name (each warning names its object first, in backquotes),
+/// which were left out of the state and so not chosen.
+fn in_doubt(warnings: &[String]) -> Option<String> {
+    let mut names: Vec<&str> = vec![];
+    for w in warnings {
+        let name = w.split('`').nth(1).unwrap_or(w.as_str());
+        if !names.contains(&name) {
+            names.push(name);
+        }
+    }
+    (!names.is_empty()).then(|| format!("perception in doubt, left out: {}", names.join(", ")))
 }
 
 /// The negatives a trial left unexplained, in words, one phrase per

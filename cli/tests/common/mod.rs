@@ -1,11 +1,12 @@
 //! Helpers the CLI's end-to-end tests share: running the built `faber`
 //! from the workspace root, reading its output as text or JSON, and a
-//! fresh temporary folder. Each test binary uses a part of them.
+//! fresh temporary folder, and a domain with two tools perception cannot
+//! tell apart. Each test binary uses a part of them.
 #![allow(dead_code)]
 
 use faber_tests::workspace_root;
 use serde_json::Value;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 /// Runs `faber args…` in the workspace root and waits for it.
@@ -34,4 +35,30 @@ pub fn temp(name: &str) -> PathBuf {
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).expect("temp folder");
     dir
+}
+
+/// tube_pull with `hook_w5` made a near-twin of `hook_n3` (6.1 cm by 1.2 cm
+/// against 6 cm by 1.2 cm), written as `dir/tube_twin/tube_twin.fab` with
+/// the robot beside it: perception names the two with a margin below
+/// `MIN_MARGIN` in some views and leaves both out of the state. The
+/// domain's folder.
+pub fn twin_domain(dir: &Path) -> PathBuf {
+    let root = workspace_root();
+    std::fs::create_dir_all(dir.join("tube_twin")).expect("dir");
+    std::fs::create_dir_all(dir.join("robots")).expect("dir");
+    std::fs::copy(
+        root.join("domains/robots/baxter_left_arm.urdf"),
+        dir.join("robots/baxter_left_arm.urdf"),
+    )
+    .expect("the robot");
+    let source = std::fs::read_to_string(root.join("domains/tube_pull/tube_pull.fab"))
+        .expect("the domain")
+        .replace(
+            "tool hook_w5 = right_hook(0.075, 0.02);",
+            "tool hook_w5 = right_hook(0.061, 0.012);",
+        )
+        .replace("module tube_pull;", "module tube_twin;");
+    assert!(source.contains("right_hook(0.061, 0.012)"), "the twin");
+    std::fs::write(dir.join("tube_twin/tube_twin.fab"), source).expect("written");
+    dir.join("tube_twin")
 }

@@ -127,6 +127,11 @@ pub struct TrialOutcome {
     /// The example's state (object, extent), from the first repeat with a
     /// solved pose.
     pub state: Option<Vec<(String, [f64; 4])>>,
+    /// What perception was not sure of in the look before the robot acted
+    /// ([`faber_world::Backend::observation_warnings`]): a tool in doubt is
+    /// left out of the state, so it is not chosen.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub warnings: Vec<String>,
 }
 
 /// How the learner's plans are executed with `seed`: a tool is placed at
@@ -367,6 +372,7 @@ pub(super) fn physics(
             tool: None,
             repeats: vec![],
             state: None,
+            warnings: vec![],
         });
     };
     // The situation as the robot sees it before it acts, and the
@@ -376,6 +382,7 @@ pub(super) fn physics(
         .reset(t.scene, mix(setup.seed, u64::from(t.trial), 3))
         .and_then(|()| look.observe());
     let noise = look.actuator_noise();
+    let warnings = look.observation_warnings();
     let Some((hyp, tool)) =
         experiment_tool(setup, bg, hyp, (&situation, noise), cube, t).map_err(RunError::Learn)?
     else {
@@ -383,6 +390,7 @@ pub(super) fn physics(
             tool: None,
             repeats: vec![],
             state: None,
+            warnings,
         });
     };
     let hyp = &hyp;
@@ -412,6 +420,7 @@ pub(super) fn physics(
         tool: Some(scenario.domain().name(tool).to_string()),
         repeats: results.into_iter().map(|(r, _)| r).collect(),
         state,
+        warnings,
     })
 }
 
