@@ -1917,9 +1917,11 @@ Corrected example:
         code: "E0711",
         title: "invalid concept to learn",
         explanation: r#"A `learn` task or a `hypothesis` names a concept that is not a declared
-`derived` predicate: it is unknown, it is structural or spatial, or it is
-declared with several arities. The learner produces clauses for the
-concept, so it must be a derived predicate with one arity.
+fluent or `derived` predicate: it is unknown, it is structural or
+spatial, or it is declared with several arities. The learner produces
+clauses for the concept, so it must be a fluent or derived predicate with
+one arity (in practice a fluent: the demonstration's action adds it, and
+no action may add a derived predicate, E0611).
 
 Erroneous example:
 

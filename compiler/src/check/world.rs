@@ -709,7 +709,7 @@ impl<'p> Checker<'p> {
                     "E0711",
                     c.span,
                     format!(
-                        "`{}` is {kind}; a concept to learn must be a derived predicate",
+                        "`{}` is {kind}; a concept to learn must be a fluent or derived predicate",
                         c.name
                     ),
                 );
@@ -717,7 +717,7 @@ impl<'p> Checker<'p> {
             }
             [] => {
                 self.err("E0711", c.span, format!("unknown concept `{}`", c.name))
-                    .help = Some(format!("declare it: `derived {}(…);`", c.name));
+                    .help = Some(format!("declare it: `fluent {}(…);`", c.name));
                 None
             }
             _ => {
