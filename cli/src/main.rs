@@ -5,6 +5,7 @@
 //! read and written (atomically) by the `faber_driver` library.
 
 mod cmd;
+mod progress;
 mod render;
 mod setup;
 mod svg;
@@ -16,10 +17,13 @@ use std::process::ExitCode;
 const VERSION: &str = concat!(env!("CARGO_PKG_VERSION"), " (", env!("FABER_COMMIT"), ")");
 
 /// faber: write, check, plan and learn robot tool use.
-
 #[derive(Parser, Debug)]
 #[command(name = "faber", version = VERSION, about, long_about = None)]
 struct Cli {
+    /// No progress on standard error (results, warnings and errors are
+    /// still printed).
+    #[arg(short, long, global = true)]
+    quiet: bool,
     #[command(subcommand)]
     command: Command,
 }
@@ -107,6 +111,7 @@ fn run() -> ExitCode {
             return exit.into();
         }
     };
+    progress::set_quiet(cli.quiet);
     // `Exit` into `ExitCode` (`explain` still returns an `ExitCode`).
     match &cli.command {
         Command::Check(a) => cmd::check::run(a).into(),

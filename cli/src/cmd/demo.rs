@@ -5,6 +5,7 @@
 //! the perceived state and a `demo` block naming the placing action.
 
 use super::Exit;
+use crate::progress::progressln;
 use crate::setup::{self, world_error};
 use clap::Parser;
 use faber_compiler::ir::{Domain, State, Symbol};
@@ -157,7 +158,7 @@ fn by_plan(
         pose,
         seen_yaws: true,
     };
-    eprintln!("demo: running the plan up to the placing step …");
+    progressln!("demo: running the plan up to the placing step …");
     let trace = faber_world::execute(d, problem, &steps[..upto], sim, hyps, &options)
         .map_err(world_error)?;
     if let Some(stop) = &trace.stop {

@@ -12,6 +12,7 @@
 //! the input), 2 a usage problem.
 
 use super::Exit;
+use crate::progress::progressln;
 use faber_compiler::ir::Medium;
 use faber_learn::eval::{self, EvalOptions, EvalRun, Rate};
 use faber_learn::scenario::Scenario;
@@ -142,7 +143,7 @@ fn go(args: &Args) -> Result<Exit, Exit> {
                     .unwrap_or_default()
             ),
         };
-        eprintln!("run {k}/{total} (#{} at {}): {what}", r.run, r.place);
+        progressln!("run {k}/{total} (#{} at {}): {what}", r.run, r.place);
     };
     let options = EvalOptions {
         medium: Medium::Sim,

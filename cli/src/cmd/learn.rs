@@ -4,6 +4,7 @@
 //! the terminal, the learned hypothesis written as faber source.
 
 use super::Exit;
+use crate::progress::{progress, progressln};
 use clap::Parser;
 use faber_compiler::ir::{self, Domain, Hypothesis, Label, Medium};
 use faber_driver::write_atomic;
@@ -515,14 +516,14 @@ fn go(args: &Args) -> Result<Exit, Exit> {
     let tty = std::io::stderr().is_terminal();
     let mut progress = |e: Event| match e {
         Event::Trial { trial, world } if tty => {
-            eprint!("\rtrial {trial} ({world}): running the physics …");
+            progress!("\rtrial {trial} ({world}): running the physics …");
         }
         Event::Trial { trial, world } => {
-            eprintln!("trial {trial} ({world}): running the physics …");
+            progressln!("trial {trial} ({world}): running the physics …");
         }
         Event::Done(r) => {
             if tty {
-                eprint!("\r{:60}\r", "");
+                progress!("\r{:60}\r", "");
             }
             if json {
                 println!("{}", serde_json::to_string(r).unwrap_or_default());

@@ -19,6 +19,7 @@
 mod report;
 
 use super::Exit;
+use crate::progress::{progress, progressln};
 use crate::setup::{self, world_error};
 use faber_compiler::ir::{Domain, Hypothesis, Scene, State};
 use faber_learn::scenario::Scenario;
@@ -199,9 +200,12 @@ impl Backend for Progress<'_> {
         self.sim.observe()
     }
     fn perform(&mut self, call: &Call) -> Result<CallOutcome, WorldError> {
-        eprint!("sim: {} …", call.shown(self.domain));
-        let out = self.sim.perform(call).inspect_err(|e| eprintln!(" {e}"))?;
-        eprintln!(
+        progress!("sim: {} …", call.shown(self.domain));
+        let out = self
+            .sim
+            .perform(call)
+            .inspect_err(|e| progressln!(" {e}"))?;
+        progressln!(
             " {} (at {:.2} s simulated)",
             out.shown(self.domain),
             self.sim.steps() as f64 * faber_sim::world::DT
