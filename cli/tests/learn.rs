@@ -5,7 +5,7 @@
 //! hypothesis file and trial log byte for byte, and a run killed at several
 //! points and resumed ends with exactly what an uninterrupted run writes.
 
-use crate::common::{faber, temp, text, twin_domain};
+use crate::common::{faber, temp, text, twin_domain, variant_domain};
 use faber_tests::workspace_root;
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
@@ -307,26 +307,14 @@ fn what_the_learner_cannot_explain_is_marked_and_faber_test_names_it() {
     // and hg. The file marks them and `faber test` passes naming them;
     // without the marks, it fails on them.
     let dir = temp("learn-marks");
-    let root = workspace_root();
-    std::fs::create_dir_all(dir.join("push_nofit")).expect("dir");
-    std::fs::create_dir_all(dir.join("robots")).expect("dir");
-    std::fs::copy(
-        root.join("domains/robots/baxter_left_arm.urdf"),
-        dir.join("robots/baxter_left_arm.urdf"),
-    )
-    .expect("the robot");
-    let source = std::fs::read_to_string(root.join("domains/push_channel/push_channel.fab"))
-        .expect("the domain");
-    assert!(
-        source.contains("use std::fit;\n"),
-        "the domain uses std::fit"
+    let domain = variant_domain(
+        &dir,
+        "push_channel",
+        "push_nofit",
+        &[("use std::fit;\n", "")],
     );
-    let source = source
-        .replace("use std::fit;\n", "")
-        .replace("module push_channel;", "module push_nofit;");
-    std::fs::write(dir.join("push_nofit/push_nofit.fab"), source).expect("written");
     let a = dir.join("tool_pose.fab");
-    let run = faber(&["learn", arg(&dir.join("push_nofit")), "-o", arg(&a)]);
+    let run = faber(&["learn", arg(&domain), "-o", arg(&a)]);
     assert!(
         run.status.success(),
         "the run converges (exit 0): {}",

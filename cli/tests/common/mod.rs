@@ -37,28 +37,43 @@ pub fn temp(name: &str) -> PathBuf {
     dir
 }
 
-/// tube_pull with `hook_w5` made a near-twin of `hook_n3` (6.1 cm by 1.2 cm
-/// against 6 cm by 1.2 cm), written as `dir/tube_twin/tube_twin.fab` with
-/// the robot beside it: perception names the two with a margin below
-/// `MIN_MARGIN` in some views and leaves both out of the state. The
-/// domain's folder.
-pub fn twin_domain(dir: &Path) -> PathBuf {
+/// A shipped domain (`domains/NAME/NAME.fab`) copied to
+/// `dir/MODULE/MODULE.fab` with the robot beside it, its module renamed and
+/// each `(from, to)` of `edits` made (each must be found): the variant's
+/// folder.
+pub fn variant_domain(dir: &Path, name: &str, module: &str, edits: &[(&str, &str)]) -> PathBuf {
     let root = workspace_root();
-    std::fs::create_dir_all(dir.join("tube_twin")).expect("dir");
+    std::fs::create_dir_all(dir.join(module)).expect("dir");
     std::fs::create_dir_all(dir.join("robots")).expect("dir");
     std::fs::copy(
         root.join("domains/robots/baxter_left_arm.urdf"),
         dir.join("robots/baxter_left_arm.urdf"),
     )
     .expect("the robot");
-    let source = std::fs::read_to_string(root.join("domains/tube_pull/tube_pull.fab"))
+    let mut source = std::fs::read_to_string(root.join(format!("domains/{name}/{name}.fab")))
         .expect("the domain")
-        .replace(
+        .replace(&format!("module {name};"), &format!("module {module};"));
+    for (from, to) in edits {
+        assert!(source.contains(from), "{name} has `{from}`");
+        source = source.replace(from, to);
+    }
+    std::fs::write(dir.join(format!("{module}/{module}.fab")), source).expect("written");
+    dir.join(module)
+}
+
+/// tube_pull with `hook_w5` made a near-twin of `hook_n3` (6.1 cm by 1.2 cm
+/// against 6 cm by 1.2 cm), written as `dir/tube_twin/tube_twin.fab` with
+/// the robot beside it: perception names the two with a margin below
+/// `MIN_MARGIN` in some views and leaves both out of the state. The
+/// domain's folder.
+pub fn twin_domain(dir: &Path) -> PathBuf {
+    variant_domain(
+        dir,
+        "tube_pull",
+        "tube_twin",
+        &[(
             "tool hook_w5 = right_hook(0.075, 0.02);",
             "tool hook_w5 = right_hook(0.061, 0.012);",
-        )
-        .replace("module tube_pull;", "module tube_twin;");
-    assert!(source.contains("right_hook(0.061, 0.012)"), "the twin");
-    std::fs::write(dir.join("tube_twin/tube_twin.fab"), source).expect("written");
-    dir.join("tube_twin")
+        )],
+    )
 }
