@@ -164,7 +164,7 @@ fn runs_whose_view_was_in_doubt_say_so_and_choose_neither_twin() {
     // MIN_MARGIN in some views, and leaves both out of the state.
     let dir = temp("eval-twin");
     let domain = twin_domain(&dir);
-    let o = faber(&[
+    let args = [
         "eval",
         "domains/tube_pull/expected/final.fab",
         domain.to_str().expect("a UTF-8 path"),
@@ -172,8 +172,8 @@ fn runs_whose_view_was_in_doubt_say_so_and_choose_neither_twin() {
         "6",
         "--seed",
         "3",
-        "--json",
-    ]);
+    ];
+    let o = faber(&[&args[..], &["--json"]].concat());
     assert!(
         o.status.code().is_some_and(|c| c <= 1),
         "{}",
@@ -196,15 +196,7 @@ fn runs_whose_view_was_in_doubt_say_so_and_choose_neither_twin() {
         let tool = r["tool"].as_str().unwrap_or("");
         assert!(tool != "hook_n3" && tool != "hook_w5", "{r}");
     }
-    let plain = faber(&[
-        "eval",
-        "domains/tube_pull/expected/final.fab",
-        domain.to_str().expect("a UTF-8 path"),
-        "--runs",
-        "6",
-        "--seed",
-        "3",
-    ]);
+    let plain = faber(&args);
     assert!(
         text(&plain.stdout).contains("perception was not sure in"),
         "{}",

@@ -49,6 +49,15 @@ pub struct EvalRun {
     pub warnings: Vec<String>,
 }
 
+/// What the robot's look at a run's situation gave: the state seen, what
+/// perception doubted in it and the arm's actuator noise (the solver's
+/// clearance follows it).
+struct Look {
+    seen: Result<faber_ir::ir::State, faber_world::WorldError>,
+    warnings: Vec<String>,
+    noise: Option<f64>,
+}
+
 fn mix(seed: u64, run: u64, k: u64) -> u64 {
     let mut r = SplitMix64::new(
         seed ^ run.wrapping_mul(0xd6e8_feb8_6659_fd93) ^ k.wrapping_mul(0xa076_1d64_78bd_642f),
@@ -112,12 +121,17 @@ pub fn evaluate(
             let seen = look
                 .reset(&scene, mix(seed, u64::from(r), 3))
                 .and_then(|()| look.observe());
-            let look_said = (look.observation_warnings(), look.actuator_noise());
-            (r, place, offered, scene, (seen, look_said))
+            let looked = Look {
+                seen,
+                warnings: look.observation_warnings(),
+                noise: look.actuator_noise(),
+            };
+            (r, place, offered, scene, looked)
         })
         .collect();
     let mut planned = vec![];
-    for (r, place, offered, scene, (seen, (warnings, noise))) in looks {
+    for (r, place, offered, scene, looked) in looks {
+        let seen = &looked.seen;
         let hyp = match &seen {
             Ok(state) => {
                 experiment::carry(&mut bg, hypothesis, cube, state, 0)
@@ -128,59 +142,48 @@ pub fn evaluate(
         };
         let ranked =
             select::ranked(&mut bg, &hyp.hs, &hyp.hg, &offered).map_err(RunError::Learn)?;
-        planned.push((
-            r,
-            place,
-            offered,
-            scene,
-            seen,
-            (warnings, noise),
-            hyp,
-            ranked,
-        ));
+        planned.push((r, place, offered, scene, looked, hyp, ranked));
     }
     let learner = bg.domain();
     planned
         .into_par_iter()
-        .map(
-            |(r, place, offered, scene, seen, (warnings, noise), hyp, ranked)| {
-                let run_seed = mix(seed, u64::from(r), 100);
-                let tool = match &seen {
-                    Ok(state) => {
-                        let options = run::execute_options(run_seed, noise);
-                        run::placeable(learner, &hyp, &ranked, &scene, state, cube, &options)
-                    }
-                    Err(_) => ranked.first().map(|(t, _)| *t),
-                };
-                let p = scenario.places()[place].name;
-                let mut record = EvalRun {
-                    run: r,
-                    seed: run_seed,
-                    place: domain.name(p).to_string(),
-                    offered: offered
-                        .iter()
-                        .map(|o| domain.name(*o).to_string())
-                        .collect(),
-                    tool: tool.map(|t| domain.name(t).to_string()),
-                    success: false,
-                    stop: None,
-                    pose: None,
-                    warnings,
-                };
-                if let Some(t) = tool {
-                    let mut d = scenario.trial_domain(scene, t);
-                    d.symbols = learner.symbols.clone();
-                    let mut b = worlds.backend(medium);
-                    let (rep, _) = run::attempt(&d, scenario, &hyp, b.as_mut(), record.seed)
-                        .map_err(RunError::World)?;
-                    record.success = rep.success;
-                    record.stop = rep.stop;
-                    record.pose = rep.pose;
+        .map(|(r, place, offered, scene, looked, hyp, ranked)| {
+            let run_seed = mix(seed, u64::from(r), 100);
+            let tool = match &looked.seen {
+                Ok(state) => {
+                    let options = run::execute_options(run_seed, looked.noise);
+                    run::placeable(learner, &hyp, &ranked, &scene, state, cube, &options)
                 }
-                progress(&record);
-                Ok(record)
-            },
-        )
+                Err(_) => ranked.first().map(|(t, _)| *t),
+            };
+            let p = scenario.places()[place].name;
+            let mut record = EvalRun {
+                run: r,
+                seed: run_seed,
+                place: domain.name(p).to_string(),
+                offered: offered
+                    .iter()
+                    .map(|o| domain.name(*o).to_string())
+                    .collect(),
+                tool: tool.map(|t| domain.name(t).to_string()),
+                success: false,
+                stop: None,
+                pose: None,
+                warnings: looked.warnings,
+            };
+            if let Some(t) = tool {
+                let mut d = scenario.trial_domain(scene, t);
+                d.symbols = learner.symbols.clone();
+                let mut b = worlds.backend(medium);
+                let (rep, _) = run::attempt(&d, scenario, &hyp, b.as_mut(), record.seed)
+                    .map_err(RunError::World)?;
+                record.success = rep.success;
+                record.stop = rep.stop;
+                record.pose = rep.pose;
+            }
+            progress(&record);
+            Ok(record)
+        })
         .collect()
 }
 

@@ -51,6 +51,16 @@ pub const TOUCH_FORCE: f64 = 5.0;
 /// (metres), whatever the force.
 pub const TOUCH_DEPTH: f64 = 0.001;
 
+/// The deepest interpenetration of a contact pair's points (metres; 0
+/// when none penetrates).
+fn depth(p: &ContactPair) -> f64 {
+    p.manifolds()
+        .iter()
+        .flat_map(|m| m.points.iter())
+        .map(|c| -f64::from(c.dist))
+        .fold(0.0, f64::max)
+}
+
 /// A rapier pose as an isometry.
 pub fn iso(p: &Pose) -> Isometry3<f64> {
     let t = p.translation;
@@ -191,7 +201,7 @@ impl SimScene {
             return false;
         };
         let force = f64::from(p.total_impulse_magnitude()) / crate::world::DT;
-        force > TOUCH_FORCE || self.penetration(a, b) > TOUCH_DEPTH
+        force > TOUCH_FORCE || depth(p) > TOUCH_DEPTH
     }
 
     /// How deep colliders `a` and `b` interpenetrate now, as the physics'
@@ -201,13 +211,7 @@ impl SimScene {
             .narrow_phase
             .contact_pair(a, b)
             .filter(|p| p.has_any_active_contact())
-            .map_or(0.0, |p| {
-                p.manifolds()
-                    .iter()
-                    .flat_map(|m| m.points.iter())
-                    .map(|c| -f64::from(c.dist))
-                    .fold(0.0, f64::max)
-            })
+            .map_or(0.0, depth)
     }
 
     /// The first object the arm (its links other than the fingers) presses

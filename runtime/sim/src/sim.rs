@@ -587,8 +587,6 @@ fn number_arg(call: &Call, i: usize, name: &str, lo: f64, hi: f64) -> Result<f64
     }
 }
 
-/// A check, after every step of a motion, that stops it when the arm
-/// (other than its fingers) touches an object other than the held one.
 /// How deep a held tool may press into a fixed obstacle before it counts
 /// as jammed there (metres): the contact solver keeps a resting contact
 /// within a millimetre.
@@ -636,6 +634,9 @@ fn against(
     })
 }
 
+/// A check, after every step of a motion, that stops it when the arm
+/// (other than its fingers) presses on an object other than the held one
+/// ([`SimScene::arm_contact`]).
 fn arm_free<'a>(
     domain: &'a Domain,
     held: Option<ColliderHandle>,
@@ -737,6 +738,7 @@ impl Backend for Sim {
     }
 
     fn observe(&mut self) -> Result<State, WorldError> {
+        self.warnings.clear();
         if self.options.perceive {
             // A robot that misses the tube or the cube in a view looks
             // again (a fresh image, fresh noise), up to LOOKS views.
@@ -752,7 +754,6 @@ impl Backend for Sim {
                 None => vec![],
             };
             let mut last = None;
-            self.warnings.clear();
             for _ in 0..LOOKS {
                 let Some((_, p)) = self.perceive_view()? else {
                     break;

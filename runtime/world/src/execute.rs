@@ -337,13 +337,13 @@ pub fn pose_for(
         }
     }
     let obstacles = obstacles::from_scene(d, scene, &others);
+    let ground = |c, b: &[(String, String)]| {
+        let b: Vec<(&str, &str)> = b.iter().map(|(v, o)| (v.as_str(), o.as_str())).collect();
+        spatial_literals(d, c, &b)
+    };
     let mut best: Option<(Problem, Solution)> = None;
     let mut first_failure = None;
     for (g, h) in pairs {
-        let ground = |c, b: &[(String, String)]| {
-            let b: Vec<(&str, &str)> = b.iter().map(|(v, o)| (v.as_str(), o.as_str())).collect();
-            spatial_literals(d, c, &b)
-        };
         let problem = Problem {
             domain: d,
             tool,
@@ -386,7 +386,8 @@ pub fn pose_for(
 /// The (hg, hs) groundings to solve: each pair whose shared variables (the
 /// two clauses name the same roles alike: `Hook` in both) are bound alike,
 /// hg's first; at most [`bind::MAX_GROUNDINGS`]. A tool with one hook has
-/// one pair.
+/// one pair. When no pair agrees, the first of each is solved, as before
+/// there were groundings, so that the solver still says what holds.
 fn consistent_pairs(
     hg: Vec<bind::Grounding>,
     hs: Vec<bind::Grounding>,

@@ -23,28 +23,30 @@ pub const YAW_MATCH: f64 = 0.02;
 /// each from `candidates` ([`seen_yaw`]); empty when no positive shows its
 /// tool.
 pub fn example_yaws(d: &Domain, hypothesis: &Hypothesis, candidates: &[f64]) -> Vec<f64> {
-    let mut out: Vec<f64> = vec![];
-    for e in &hypothesis.examples {
-        if e.label != Label::Positive {
-            continue;
-        }
-        if let Some(y) = seen_yaw(d, e, candidates)
-            && !out.contains(&y)
-        {
-            out.push(y);
-        }
-    }
-    out
+    distinct(
+        hypothesis
+            .examples
+            .iter()
+            .filter(|e| e.label == Label::Positive)
+            .filter_map(|e| seen_yaw(d, e, candidates)),
+    )
 }
 
 /// The distinct yaws of `d`'s demonstrations (the tool of each one's action
 /// in its state), in the domain's order.
 pub fn demo_yaws(d: &Domain, candidates: &[f64]) -> Vec<f64> {
+    distinct(
+        d.demos
+            .iter()
+            .filter_map(|demo| yaw_in(d, &demo.action, &demo.state, candidates)),
+    )
+}
+
+/// `yaws` each once, in order.
+fn distinct(yaws: impl Iterator<Item = f64>) -> Vec<f64> {
     let mut out: Vec<f64> = vec![];
-    for demo in &d.demos {
-        if let Some(y) = yaw_in(d, &demo.action, &demo.state, candidates)
-            && !out.contains(&y)
-        {
+    for y in yaws {
+        if !out.contains(&y) {
             out.push(y);
         }
     }
