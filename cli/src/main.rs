@@ -5,6 +5,8 @@
 //! read and written (atomically) by the `faber_driver` library.
 
 mod cmd;
+mod learning;
+mod plot;
 mod progress;
 mod render;
 mod setup;
@@ -56,6 +58,8 @@ enum Command {
     Plan(cmd::plan::Args),
     /// Run a trial in the simulated world: plan, solve, act, judge.
     Sim(cmd::sim::Args),
+    /// Learn once per seed and evaluate each on held-out scenes, here or on Slurm.
+    Study(cmd::study::Args),
     /// Check a plan step by step against a domain and problem.
     Validate(cmd::validate::Args),
     /// Import PDDL into faber, or export faber to PDDL.
@@ -127,6 +131,7 @@ fn run() -> ExitCode {
         Command::Demo(a) => cmd::demo::run(a).into(),
         Command::Plan(a) => cmd::plan::run(a).into(),
         Command::Sim(a) => cmd::sim::run(a).into(),
+        Command::Study(a) => cmd::study::run(a).into(),
         Command::Validate(a) => cmd::validate::run(a).into(),
         Command::Pddl(a) => cmd::pddl::run(a).into(),
         Command::Query(a) => cmd::query::run(a).into(),

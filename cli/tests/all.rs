@@ -11,4 +11,5 @@ mod learn;
 mod plan_then_validate;
 mod sim;
 mod snapshots;
+mod study;
 mod validate_adl;

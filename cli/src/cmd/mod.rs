@@ -20,6 +20,7 @@ pub mod perceive;
 pub mod plan;
 pub mod query;
 pub mod sim;
+pub mod study;
 pub mod test;
 pub mod validate;
 

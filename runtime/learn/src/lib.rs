@@ -26,6 +26,8 @@
 //!   step, with checkpoints and the policy that chooses experiments.
 //! * [`eval`]: a learned hypothesis run on random situations without
 //!   learning, with success rates and their confidence intervals.
+//! * [`study`]: a study's data (one learning run per seed, evaluated on
+//!   held-out scenes): a seed's result, failure causes, the summary.
 //! * [`clause`]: shared helpers (a body as a list of literals, clauses built
 //!   from literals, canonical variable numbering, comparison modulo
 //!   renaming and literal order).
@@ -48,6 +50,7 @@ pub mod reduce;
 pub mod run;
 pub mod scenario;
 pub mod select;
+pub mod study;
 
 pub use ebl::LearnError;
 

@@ -96,6 +96,14 @@ pub struct TrialRecord {
     /// before this was recorded.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub unexplained: Vec<NotExcluded>,
+    /// The literals of hs and of hg after the trial: how far apart the
+    /// version space's boundaries stand (a study's learning curve); 0 in
+    /// records written before this was recorded.
+    #[serde(default)]
+    pub hs_literals: usize,
+    /// See `hs_literals`.
+    #[serde(default)]
+    pub hg_literals: usize,
 }
 
 /// A negative example that hg covers: the learner cannot explain it.
@@ -533,6 +541,8 @@ impl Learner {
             hs_change: changes(bg, &before.hs, &self.hyp.hs),
             hg_change: changes(bg, &before.hg, &self.hyp.hg),
             unexplained,
+            hs_literals: clause::literals(bg, &self.hyp.hs.body).len(),
+            hg_literals: clause::literals(bg, &self.hyp.hg.body).len(),
         })
     }
 

@@ -1,0 +1,270 @@
+//! `faber study` end to end: a local study interrupted and resumed, run
+//! again (nothing to do) and refused with other options; its report; and
+//! the same study as a Slurm job array on the real one-node cluster that
+//! `.ci/run` starts (`.ci/slurm.sh`), one of whose tasks is killed mid-run,
+//! requeued and resumed, with results identical to the local study's.
+
+use crate::common::{faber, json, temp, text};
+use faber_tests::workspace_root;
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command};
+use std::time::{Duration, Instant};
+
+/// Starts `faber args…` in its own process group (so that the test can
+/// stop it and its children at once).
+fn spawn(args: &[&str]) -> Child {
+    use std::os::unix::process::CommandExt;
+    Command::new(env!("CARGO_BIN_EXE_faber"))
+        .args(args)
+        .current_dir(workspace_root())
+        .process_group(0)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("faber starts")
+}
+
+/// Trials recorded in a seed's checkpoint (0 before the first).
+fn recorded(study: &Path, seed: u64) -> usize {
+    std::fs::read_to_string(study.join(format!("seed-{seed}/learned.fab.checkpoint.json")))
+        .ok()
+        .and_then(|t| serde_json::from_str::<Value>(&t).ok())
+        .and_then(|v| v["trials"].as_array().map(Vec::len))
+        .unwrap_or(0)
+}
+
+/// Waits (at most `limit`) until `seed` has recorded at least `trials`.
+fn wait_for_trials(study: &Path, seed: u64, trials: usize, limit: Duration) {
+    let start = Instant::now();
+    while recorded(study, seed) < trials {
+        assert!(
+            start.elapsed() < limit,
+            "seed {seed} recorded {} trials in {limit:?}",
+            recorded(study, seed)
+        );
+        std::thread::sleep(Duration::from_millis(100));
+    }
+}
+
+/// The pid in a seed's lock (the process running it), once there.
+fn task_pid(study: &Path, seed: u64) -> Option<u32> {
+    std::fs::read_to_string(study.join(format!("seed-{seed}/learned.fab.lock")))
+        .ok()?
+        .trim()
+        .parse()
+        .ok()
+}
+
+fn kill(pid: &str) {
+    let ok = Command::new("kill")
+        .args(["-KILL", "--", pid])
+        .status()
+        .expect("kill runs")
+        .success();
+    assert!(ok, "kill {pid}");
+}
+
+/// A seed's result without its wall times (which differ between runs).
+fn result(study: &Path, seed: u64) -> Value {
+    let t = std::fs::read_to_string(study.join(format!("seed-{seed}/result.json")))
+        .unwrap_or_else(|e| panic!("seed {seed} of {}: {e}", study.display()));
+    let mut v: Value = serde_json::from_str(&t).expect("a result");
+    for k in ["learn_seconds", "eval_seconds"] {
+        v.as_object_mut().expect("an object").remove(k);
+    }
+    v
+}
+
+fn learned(study: &Path, seed: u64) -> String {
+    std::fs::read_to_string(study.join(format!("seed-{seed}/learned.fab"))).expect("learned")
+}
+
+const SEEDS: u64 = 4;
+
+fn study_args<'a>(out: &'a str, extra: &[&'a str]) -> Vec<&'a str> {
+    let mut a = vec![
+        "study",
+        "domains/tube_pull",
+        "--seeds",
+        "4",
+        "--held-out",
+        "3",
+        "-o",
+        out,
+    ];
+    a.extend_from_slice(extra);
+    a
+}
+
+/// Whether the one-node cluster of `.ci/slurm.sh` is up (SLURM_CONF set,
+/// `sinfo` answers). In CI it must be: the Slurm half is not skipped there.
+fn slurm_up() -> bool {
+    let up = std::env::var_os("SLURM_CONF").is_some()
+        && Command::new("sinfo")
+            .args(["-h", "-o", "%T"])
+            .output()
+            .is_ok_and(|o| o.status.success() && !o.stdout.is_empty());
+    if !up {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "CI runs the study on Slurm: start the cluster (.ci/slurm.sh start) and export SLURM_CONF"
+        );
+        eprintln!(
+            "the Slurm study is not run: no cluster (start one with `.ci/slurm.sh start` and export SLURM_CONF)"
+        );
+    }
+    up
+}
+
+#[test]
+fn a_study_resumes_refuses_other_options_and_agrees_with_slurm() {
+    let dir = temp("study");
+    let local: PathBuf = dir.join("local");
+    let local_s = local.display().to_string();
+
+    // A local study, stopped (the whole process group, as Ctrl-C would)
+    // once seed 0 has recorded two trials.
+    let mut run = spawn(&study_args(&local_s, &["--jobs", "2"]));
+    wait_for_trials(&local, 0, 2, Duration::from_secs(240));
+    kill(&format!("-{}", run.id()));
+    let _ = run.wait();
+    // Until the killed tasks are gone.
+    let start = Instant::now();
+    let st = loop {
+        let st = json(&faber(&["study", "--status", &local_s, "--json"]));
+        if st["running"].as_array().is_some_and(Vec::is_empty) {
+            break st;
+        }
+        assert!(start.elapsed() < Duration::from_secs(10), "{st}");
+        std::thread::sleep(Duration::from_millis(100));
+    };
+    assert_eq!(st["seeds"], 4);
+    let left = st["left"].as_array().expect("left");
+    assert!(
+        left.iter()
+            .any(|s| s["seed"] == 0 && s["trials_recorded"].as_u64() >= Some(2)),
+        "seed 0 interrupted with its trials: {st}"
+    );
+
+    // The same command resumes it and runs the rest.
+    let o = faber(&study_args(&local_s, &["--jobs", "2"]));
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    assert!(
+        text(&o.stdout).contains("4 of 4 seeds done"),
+        "{}",
+        text(&o.stdout)
+    );
+    let log0 = std::fs::read_to_string(local.join("seed-0/task.log")).expect("log");
+    assert!(log0.contains("resuming from its checkpoint"), "{log0}");
+
+    // Again: nothing to do, nothing rewritten.
+    let stamp = std::fs::metadata(local.join("seed-3/result.json"))
+        .and_then(|m| m.modified())
+        .expect("stamp");
+    let o = faber(&study_args(&local_s, &[]));
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    assert!(
+        text(&o.stderr).contains("all 4 seeds are done"),
+        "{}",
+        text(&o.stderr)
+    );
+    assert_eq!(
+        std::fs::metadata(local.join("seed-3/result.json"))
+            .and_then(|m| m.modified())
+            .expect("stamp"),
+        stamp
+    );
+
+    // Other options into the same folder: refused, nothing run.
+    let o = faber(&[
+        "study",
+        "domains/tube_pull",
+        "--seeds",
+        "4",
+        "--held-out",
+        "5",
+        "-o",
+        &local_s,
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        text(&o.stderr).contains("--held-out 3 there, 5 now"),
+        "{}",
+        text(&o.stderr)
+    );
+
+    // The report: its table, JSON and plots.
+    let o = faber(&["study", "--report", &local_s, "--json"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let doc = json(&o);
+    assert_eq!(doc["summary"]["seeds"], 4);
+    assert_eq!(doc["options"]["held_out"], 3);
+    let md = std::fs::read_to_string(local.join("report.md")).expect("report.md");
+    assert!(md.contains("| sim |"), "{md}");
+    for plot in ["trials", "held_out", "curves", "causes", "wall"] {
+        let svg = std::fs::read_to_string(local.join(format!("plots/{plot}.svg")))
+            .unwrap_or_else(|e| panic!("{plot}: {e}"));
+        assert!(
+            svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"),
+            "{plot}"
+        );
+    }
+    let curves = std::fs::read_to_string(local.join("plots/curves.svg")).expect("curves");
+    assert!(curves.contains("median over seeds"), "{curves}");
+
+    if !slurm_up() {
+        return;
+    }
+    // The same study as a job array, with seed 2's task killed once it has
+    // recorded two trials: its script requeues it, and it resumes.
+    let cluster = dir.join("slurm");
+    let cluster_s = cluster.display().to_string();
+    let mut run = spawn(&study_args(&cluster_s, &["--slurm", "--wait"]));
+    wait_for_trials(&cluster, 2, 2, Duration::from_secs(240));
+    let pid = task_pid(&cluster, 2).expect("seed 2's task holds its lock");
+    kill(&pid.to_string());
+    let status = faber(&["study", "--status", &cluster_s]);
+    assert!(
+        text(&status.stdout).contains("study "),
+        "{}",
+        text(&status.stdout)
+    );
+    let start = Instant::now();
+    let out = loop {
+        if let Some(s) = run.try_wait().expect("wait") {
+            break s;
+        }
+        assert!(
+            start.elapsed() < Duration::from_secs(300),
+            "the Slurm study did not finish in 300 s"
+        );
+        std::thread::sleep(Duration::from_millis(200));
+    };
+    let mut stderr = String::new();
+    if let Some(mut e) = run.stderr.take() {
+        use std::io::Read;
+        let _ = e.read_to_string(&mut stderr);
+    }
+    assert!(out.success(), "{stderr}");
+    let jobs: Value = serde_json::from_str(
+        &std::fs::read_to_string(cluster.join("slurm.json")).expect("slurm.json"),
+    )
+    .expect("jobs");
+    let job = jobs[0]["id"].as_str().expect("a job id").to_string();
+    let task_out =
+        std::fs::read_to_string(cluster.join(format!("slurm/{job}_2.out"))).expect("task output");
+    assert!(task_out.contains("requeued"), "{task_out}");
+    assert!(
+        task_out.contains("resuming from its checkpoint"),
+        "{task_out}"
+    );
+    for seed in 0..SEEDS {
+        assert_eq!(result(&local, seed), result(&cluster, seed), "seed {seed}");
+        assert_eq!(
+            learned(&local, seed),
+            learned(&cluster, seed),
+            "seed {seed}"
+        );
+    }
+}
