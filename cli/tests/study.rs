@@ -268,3 +268,75 @@ fn a_study_resumes_refuses_other_options_and_agrees_with_slurm() {
         );
     }
 }
+
+#[test]
+fn a_slurm_task_that_keeps_failing_is_reported_after_three_attempts() {
+    if !slurm_up() {
+        return;
+    }
+    let dir = temp("study-fails");
+    let domain = crate::common::variant_domain(&dir, "tube_pull", "tube_fails", &[]);
+    let file = domain.join("tube_fails.fab");
+    let study = dir.join("study");
+    let (domain_s, study_s) = (domain.display().to_string(), study.display().to_string());
+    // Submitted held, so that the domain is edited before any task runs:
+    // every attempt then finds it changed since the study began.
+    let o = faber(&[
+        "study",
+        &domain_s,
+        "--seeds",
+        "1",
+        "--held-out",
+        "1",
+        "-o",
+        &study_s,
+        "--slurm",
+        "--sbatch=--hold",
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let job = json(&o)["job"].as_str().expect("a job id").to_string();
+    let source = std::fs::read_to_string(&file).expect("the domain");
+    let edited = source.replace(
+        "tool hook_w5 = right_hook(0.075, 0.02);",
+        "tool hook_w5 = right_hook(0.075, 0.021);",
+    );
+    assert_ne!(edited, source);
+    std::fs::write(&file, edited).expect("edited");
+    let released = Command::new("scontrol")
+        .args(["release", &job])
+        .status()
+        .expect("scontrol runs");
+    assert!(released.success());
+    let start = Instant::now();
+    loop {
+        let q = Command::new("squeue")
+            .args(["-h", "-j", &job, "-o", "%i"])
+            .output()
+            .expect("squeue runs");
+        if q.stdout.is_empty() {
+            break;
+        }
+        assert!(
+            start.elapsed() < Duration::from_secs(180),
+            "job {job} still queued after 180 s"
+        );
+        std::thread::sleep(Duration::from_millis(250));
+    }
+    let failed: Value = serde_json::from_str(
+        &std::fs::read_to_string(study.join("seed-0/failed.json")).expect("failed.json"),
+    )
+    .expect("json");
+    assert_eq!(failed["attempt"], 3, "{failed}");
+    assert!(
+        failed["reason"]
+            .as_str()
+            .is_some_and(|r| r.contains("has changed since the study began")),
+        "{failed}"
+    );
+    let out = std::fs::read_to_string(study.join(format!("slurm/{job}_0.out"))).expect("output");
+    assert_eq!(out.matches("requeued").count(), 2, "{out}");
+    let st = faber(&["study", "--status", &study_s, "--json"]);
+    assert_eq!(st.status.code(), Some(1), "a failed seed is a finding");
+    assert_eq!(json(&st)["failed"][0]["seed"], 0);
+}
