@@ -211,7 +211,10 @@ fn a_study_resumes_refuses_other_options_and_agrees_with_slurm() {
         );
     }
     let curves = std::fs::read_to_string(local.join("plots/curves.svg")).expect("curves");
-    assert!(curves.contains("median over seeds"), "{curves}");
+    assert!(
+        curves.contains("hs, median over seeds") && curves.contains("hg, median over seeds"),
+        "{curves}"
+    );
 
     if !slurm_up() {
         return;

@@ -8,7 +8,7 @@ use super::super::Exit;
 use super::folder::Folder;
 use crate::plot::{self, Labels, Line, Series};
 use faber_driver::write_atomic;
-use faber_learn::study::{SeedResult, Summary, median};
+use faber_learn::study::{CurvePoint, SeedResult, Summary, median};
 
 /// The summary as Markdown.
 pub fn markdown(folder: &Folder, rows: &[SeedResult], s: &Summary) -> String {
@@ -199,46 +199,54 @@ fn charts(rows: &[SeedResult], s: &Summary) -> Vec<(&'static str, String)> {
         Some(1.0),
         Some((0.95, "target 95 %")),
     );
-    // Learning curves: literals of hs that hg has not taken (|hs| − |hg|)
-    // after each trial, a thin line per seed and the median across seeds.
-    let gap = |p: &faber_learn::study::CurvePoint| p.hs_literals as f64 - p.hg_literals as f64;
-    let mut lines: Vec<Line> = rows
-        .iter()
-        .map(|r| Line {
-            name: "each seed".into(),
-            points: r
-                .curve
-                .iter()
-                .map(|p| (f64::from(p.trial), gap(p)))
-                .collect(),
-            strong: false,
-        })
-        .collect();
+    // Learning curves: the literals of hs (which generalisation shrinks)
+    // and of hg (which negatives grow) after each trial, a thin line per
+    // seed and the median across seeds; a seed that has stopped keeps its
+    // last value.
     let last = rows
         .iter()
         .flat_map(|r| r.curve.iter().map(|p| p.trial))
         .max()
         .unwrap_or(0);
-    let med: Vec<(f64, f64)> = (2..=last)
-        .filter_map(|t| {
-            // A seed that has stopped keeps its last value.
-            let at: Vec<f64> = rows
-                .iter()
-                .filter_map(|r| r.curve.iter().rev().find(|p| p.trial <= t).map(gap))
-                .collect();
-            (!at.is_empty()).then(|| (f64::from(t), median(&at)))
-        })
-        .collect();
-    lines.push(Line {
-        name: "median over seeds".into(),
-        points: med,
-        strong: true,
-    });
+    let mut lines: Vec<Line> = vec![];
+    for (name, of) in [
+        (
+            "hs",
+            (|p: &CurvePoint| p.hs_literals as f64) as fn(&CurvePoint) -> f64,
+        ),
+        ("hg", |p: &CurvePoint| p.hg_literals as f64),
+    ] {
+        lines.extend(rows.iter().map(|r| {
+            Line {
+                name: "each seed".into(),
+                points: r
+                    .curve
+                    .iter()
+                    .map(|p| (f64::from(p.trial), of(p)))
+                    .collect(),
+                strong: false,
+            }
+        }));
+        let med: Vec<(f64, f64)> = (2..=last)
+            .filter_map(|t| {
+                let at: Vec<f64> = rows
+                    .iter()
+                    .filter_map(|r| r.curve.iter().rev().find(|p| p.trial <= t).map(of))
+                    .collect();
+                (!at.is_empty()).then(|| (f64::from(t), median(&at)))
+            })
+            .collect();
+        lines.push(Line {
+            name: format!("{name}, median over seeds"),
+            points: med,
+            strong: true,
+        });
+    }
     let curves = plot::lines(
         &Labels {
-            title: "Learning curves: literals of hs that hg does not hold",
-            x: "trial",
-            y: "|hs| - |hg| (literals)",
+            title: "Learning curves: the literals of hs and hg after each trial",
+            x: "trial (the demonstration is 1)",
+            y: "literals",
         },
         &lines,
     );
