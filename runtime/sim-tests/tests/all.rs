@@ -7,4 +7,5 @@ mod common;
 mod kin;
 mod perception;
 mod physics;
+mod transit;
 mod zoo;

@@ -77,3 +77,28 @@ fn a_point_beyond_the_arms_length_is_unreachable() {
         assert_eq!(c.solve(&t, &[0.0; 7]), None, "({x}, {y}) is out of reach");
     }
 }
+
+/// The URDF's velocity and effort limits reach the chain (the motors cap
+/// their force at the effort, and no joint is streamed faster than its
+/// velocity: `arm.rs`).
+#[test]
+fn the_chain_carries_the_urdfs_velocity_and_effort_limits() {
+    let c = chain([0.0, -0.25, 0.3], 90.0);
+    let limits: Vec<(&str, f64, f64)> = c
+        .joints
+        .iter()
+        .map(|j| (j.name.as_str(), j.velocity, j.effort))
+        .collect();
+    assert_eq!(
+        limits,
+        vec![
+            ("s0", 2.5, 60.0),
+            ("s1", 2.5, 60.0),
+            ("e0", 2.5, 60.0),
+            ("e1", 2.5, 60.0),
+            ("w0", 5.0, 20.0),
+            ("w1", 5.0, 20.0),
+            ("w2", 5.0, 20.0),
+        ]
+    );
+}

@@ -113,16 +113,20 @@ impl SimScene {
         self.robot.as_ref().map(|r| r.chain.tcp(&self.arm_q()))
     }
 
-    /// Sets the arm motors' targets.
+    /// Sets the arm motors' targets; each motor's force is capped at its
+    /// joint's URDF effort limit.
     pub(crate) fn set_arm_targets(&mut self, q: &[f64; DOF]) {
         let Some(r) = &self.robot else { return };
-        for (h, v) in r.joints.iter().zip(q) {
+        for ((h, v), j) in r.joints.iter().zip(q).zip(&r.chain.joints) {
             if let Some((mb, id)) = self.physics.multibody_joints.get_mut(*h)
                 && let Some(link) = mb.link_mut(id)
             {
                 let d = &mut link.joint.data;
                 d.set_motor_model(JointAxis::AngX, MotorModel::AccelerationBased);
                 d.set_motor_position(JointAxis::AngX, *v as f32, ARM_MOTOR.0, ARM_MOTOR.1);
+                if j.effort > 0.0 {
+                    d.set_motor_max_force(JointAxis::AngX, j.effort as f32);
+                }
             }
         }
     }
@@ -309,8 +313,26 @@ impl SimScene {
             return Ok(());
         };
         let per = ((SPACING / speed) / crate::world::DT).ceil().max(1.0) as usize;
+        // No joint faster than its URDF velocity limit: a waypoint whose
+        // joint change would need more is streamed over more steps.
+        let limits: Vec<f64> = self
+            .robot_ref()?
+            .chain
+            .joints
+            .iter()
+            .map(|j| j.velocity)
+            .collect();
         let mut prev = self.arm_q();
         for q in path {
+            let need = q
+                .iter()
+                .zip(&prev)
+                .zip(&limits)
+                .filter(|(_, v)| **v > 0.0)
+                .map(|((a, b), v)| (a - b).abs() / (v * crate::world::DT))
+                .fold(0.0, f64::max)
+                .ceil() as usize;
+            let per = per.max(need);
             for k in 1..=per {
                 let s = k as f64 / per as f64;
                 let mut t = [0.0; DOF];

@@ -34,6 +34,10 @@ pub struct Revolute {
     pub lower: f64,
     /// Its upper limit (radians).
     pub upper: f64,
+    /// Its velocity limit (rad/s), from the URDF's `<limit velocity>`.
+    pub velocity: f64,
+    /// Its effort limit (N m), from the URDF's `<limit effort>`.
+    pub effort: f64,
 }
 
 /// The arm from its root to the tool point.
@@ -109,6 +113,8 @@ impl Chain {
                         axis: a.normalize(),
                         lower: j.limit.lower,
                         upper: j.limit.upper,
+                        velocity: j.limit.velocity,
+                        effort: j.limit.effort,
                     });
                     pending = Isometry3::identity();
                 }
@@ -131,7 +137,7 @@ impl Chain {
     }
 
     /// Each joint's frame (after its rotation) and the tool point, in the world.
-    fn frames(&self, q: &[f64; DOF]) -> ([Isometry3<f64>; DOF], Isometry3<f64>) {
+    pub fn frames(&self, q: &[f64; DOF]) -> ([Isometry3<f64>; DOF], Isometry3<f64>) {
         let mut t = self.base;
         let mut out = [Isometry3::identity(); DOF];
         for (i, j) in self.joints.iter().enumerate() {

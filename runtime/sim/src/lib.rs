@@ -8,7 +8,8 @@
 //! measure their parts (the camera model and renderer, the arm's
 //! kinematics, a bare [`world::SimScene`] to time rapier's steps); the
 //! world's bodies and the arm's motions are the crate's own (`arm` is
-//! private, and the world's fields are `pub(crate)`).
+//! private, and the world's fields are `pub(crate)`); `transit` plans the
+//! arm's moves through free space around the scene's objects.
 //!
 //! Dependencies: `faber-ir`, `faber-world` (the `Backend` it implements),
 //! rapier3d with rapier3d-urdf and urdf-rs, nalgebra (the arm's
@@ -20,6 +21,7 @@ pub mod camera;
 pub mod kin;
 pub mod perceive;
 pub mod sim;
+pub mod transit;
 pub mod world;
 pub mod worlds;
 

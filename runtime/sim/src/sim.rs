@@ -358,7 +358,7 @@ impl Sim {
         let (w, d, held_c) = self.parts()?;
         let stroke = w.robot.as_ref().map_or(0.04, |r| r.finger_stroke);
         w.set_fingers(0.0);
-        let path = w.plan_joint(&above)?;
+        let path = w.plan_transit(&above, held_c)?.path;
         w.follow(&path, SPEED, &mut arm_free(d, held_c))?;
         let path = w.plan_path(&[down])?;
         w.follow(&path, SLOW, &mut arm_free(d, held_c))?;
@@ -455,7 +455,7 @@ impl Sim {
         // the tube's wall.
         let rise = w.plan_path(&[up])?;
         w.follow(&rise, SPEED, &mut arm_free(d, held_c))?;
-        let over = w.plan_joint(&carry)?;
+        let over = w.plan_transit(&carry, held_c)?.path;
         w.follow(&over, SPEED, &mut arm_free(d, held_c))?;
         w.settle(&over, 0.0005, 1.0);
         // The arm sags and lags under the tool's load: correct once for the

@@ -93,6 +93,10 @@ pub struct Robot {
     pub(crate) colliders: Vec<(String, ColliderHandle)>,
     /// Each finger's stroke limit (metres).
     pub(crate) finger_stroke: f64,
+    /// The colliders that move with the arm, each with the index of the
+    /// arm joint whose frame carries it (a finger's, the hand's: the last);
+    /// the links before the first arm joint stand still.
+    pub(crate) moving: Vec<(ColliderHandle, usize)>,
 }
 
 /// A scene built in the simulator: rapier's world, the placed bodies and
@@ -410,6 +414,26 @@ fn insert_robot(
         .zip(&link_names)
         .flat_map(|(l, n)| l.colliders.iter().map(move |c| (n.clone(), c.handle)))
         .collect();
+    // Which arm joint carries each link: up through fixed and finger joints
+    // to the first arm joint on the way to the root.
+    let carried_by = |link: &str| -> Option<usize> {
+        let mut name = link.to_string();
+        for _ in 0..=urdf.joints.len() {
+            let j = urdf.joints.iter().find(|j| j.child.link == name)?;
+            if let Some(i) = chain.joints.iter().position(|r| r.name == j.name) {
+                return Some(i);
+            }
+            name = j.parent.link.clone();
+        }
+        None
+    };
+    let moving = handles
+        .links
+        .iter()
+        .zip(&link_names)
+        .filter_map(|(l, n)| carried_by(n).map(|i| (l, i)))
+        .flat_map(|(l, i)| l.colliders.iter().map(move |c| (c.handle, i)))
+        .collect();
     let finger_stroke = urdf
         .joints
         .iter()
@@ -423,5 +447,6 @@ fn insert_robot(
         hand,
         colliders,
         finger_stroke,
+        moving,
     })
 }
