@@ -301,11 +301,10 @@ fn a_file_learned_from_another_domains_file_checks() {
 
 #[test]
 fn what_the_learner_cannot_explain_is_marked_and_faber_test_names_it() {
-    // push_channel without `std::fit`: no literal says that a handle is
-    // square on the block, so the sim-gap negatives of trials 6, 10, 11
-    // and 12 (pushes off centre that turned the block) are covered by hs
-    // and hg. The file marks them and `faber test` passes naming them;
-    // without the marks, it fails on them.
+    // push_channel without `std::fit`: no literal says that a tool sits
+    // square on the block, so the sim-gap negative of trial 6 (the hook
+    // pushed off centre) is covered by hs and hg. The file marks it and
+    // `faber test` passes naming it; without the mark, it fails on it.
     let dir = temp("learn-marks");
     let domain = variant_domain(
         &dir,
@@ -323,13 +322,13 @@ fn what_the_learner_cannot_explain_is_marked_and_faber_test_names_it() {
     let learned = std::fs::read_to_string(&a).expect("the hypothesis is written");
     let reason =
         "unexplained \"no literal separates it from the positives (covered by hs and hg)\"";
-    assert_eq!(learned.matches(reason).count(), 4, "{learned}");
+    assert_eq!(learned.matches(reason).count(), 1, "{learned}");
     let test = faber(&["test", arg(&a)]);
     let out = text(&test.stdout);
     assert!(test.status.success(), "faber test passes: {out}");
     assert!(
         out.contains(&format!(
-            "16 examples: 12 agree with their labels, 4 disagree as marked unexplained ({}: examples 6, 10, 11, 12)",
+            "10 examples: 9 agree with their labels, 1 disagrees as marked unexplained ({}: example 6)",
             a.display()
         )),
         "{out}"
@@ -340,7 +339,7 @@ fn what_the_learner_cannot_explain_is_marked_and_faber_test_names_it() {
     let out = text(&test.stdout);
     assert_eq!(test.status.code(), Some(1), "unmarked, it fails: {out}");
     assert!(
-        out.contains("16 examples: 4 disagree with their labels"),
+        out.contains("10 examples: 1 disagrees with its label"),
         "{out}"
     );
     let _ = std::fs::remove_dir_all(&dir);

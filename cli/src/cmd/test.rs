@@ -143,6 +143,7 @@ impl Tally {
         let tested = match self.disagree {
             0 if n == 0 => "no examples to test".to_string(),
             0 => format!("{n} example{s}: all agree with their labels"),
+            1 => format!("{n} example{s}: 1 disagrees with its label"),
             d => format!("{n} example{s}: {d} disagree with their labels"),
         };
         let verb = if self.marked.len() == 1 {

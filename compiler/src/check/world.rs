@@ -927,6 +927,20 @@ impl<'p> Checker<'p> {
             let mut seen: Vec<String> = vec![];
             for s in &b.settings {
                 let (key, key_span) = setting_name(s, b.span);
+                let Some(first) = s.values.first() else {
+                    continue;
+                };
+                // `camera offset (dx, dy, yaw)` reads as the key `camera`
+                // and a call `offset(…)`: the call's name is the key's last
+                // word and its arguments a tuple (a noise is a call).
+                let owned;
+                let (key, value) = match first {
+                    PropValue::Call(f, args, span) if f.name != "gaussian" => {
+                        owned = PropValue::Tuple(args.clone(), *span);
+                        (format!("{key}_{}", f.name), &owned)
+                    }
+                    v => (key, v),
+                };
                 if seen.contains(&key) {
                     self.err(
                         "E0714",
@@ -936,9 +950,6 @@ impl<'p> Checker<'p> {
                     continue;
                 }
                 seen.push(key.clone());
-                let Some(value) = s.values.first() else {
-                    continue;
-                };
                 if let Some(extra) = s.values.get(1) {
                     self.err(
                         "E0714",
@@ -956,6 +967,44 @@ impl<'p> Checker<'p> {
                     },
                     "camera_noise" => gap.camera_noise = self.noise(value),
                     "actuator_noise" => gap.actuator_noise = self.noise(value),
+                    "camera_offset" => match value {
+                        PropValue::Tuple(v, _) if v.len() == 3 => {
+                            gap.camera_offset = Some([v[0].value, v[1].value, v[2].value]);
+                        }
+                        v => {
+                            self.err(
+                                "E0714",
+                                v.span(),
+                                "a camera offset is `(dx, dy, yaw)`: metres, metres, degrees",
+                            );
+                        }
+                    },
+                    "joint_offset" | "backlash" | "latency" | "tool_tolerance"
+                    | "placement_jitter" => match value {
+                        PropValue::Num(n) if n.value >= 0.0 => {
+                            let slot = match key.as_str() {
+                                "joint_offset" => &mut gap.joint_offset,
+                                "backlash" => &mut gap.backlash,
+                                "latency" => &mut gap.latency,
+                                "tool_tolerance" => &mut gap.tool_tolerance,
+                                _ => &mut gap.placement_jitter,
+                            };
+                            *slot = Some(n.value);
+                        }
+                        v => {
+                            self.err(
+                                "E0714",
+                                v.span(),
+                                format!("`{}` is a number of at least 0", key.replace('_', " ")),
+                            );
+                        }
+                    },
+                    "mass" => match value {
+                        PropValue::Num(n) if n.value > 0.0 => gap.mass = Some(n.value),
+                        v => {
+                            self.err("E0714", v.span(), "`mass` is a factor above 0");
+                        }
+                    },
                     _ => {
                         self.err(
                             "E0714",
@@ -963,7 +1012,7 @@ impl<'p> Checker<'p> {
                             format!("unknown setting `{}` of `real`", key.replace('_', " ")),
                         )
                         .help = Some(
-                            "the settings of `real` are `friction`, `camera noise` and `actuator noise`".into(),
+                            "the settings of `real` are `friction`, `camera noise`, `actuator noise`, `camera offset`, `joint offset`, `backlash`, `latency`, `mass`, `tool tolerance` and `placement jitter`".into(),
                         );
                     }
                 }

@@ -70,6 +70,33 @@ pub struct Gap {
     /// Actuator noise (the task's `actuator noise` when `None`).
     #[serde(default)]
     pub actuator_noise: Option<Noise>,
+    /// The camera's calibration error (`camera offset (dx, dy, yaw)`:
+    /// metres, metres, degrees): where the camera truly is against where
+    /// perception believes it (the world's default when `None`).
+    #[serde(default)]
+    pub camera_offset: Option<[f64; 3]>,
+    /// The standard deviation of each arm joint's constant offset between
+    /// what its encoder says and where it is (`joint offset D`, degrees).
+    #[serde(default)]
+    pub joint_offset: Option<f64>,
+    /// Each arm joint's backlash (`backlash D`, degrees): the dead band a
+    /// joint lags by when its motion turns.
+    #[serde(default)]
+    pub backlash: Option<f64>,
+    /// The delay between a command and the motion (`latency S`, seconds).
+    #[serde(default)]
+    pub latency: Option<f64>,
+    /// The factor on every object's mass (`mass F`).
+    #[serde(default)]
+    pub mass: Option<f64>,
+    /// A tool part's length and width within ± this of its definition
+    /// (`tool tolerance M`, metres; drawn at each reset).
+    #[serde(default)]
+    pub tool_tolerance: Option<f64>,
+    /// The standard deviation of each object's place against the scene's
+    /// (`placement jitter M`, metres, in the table plane; at each reset).
+    #[serde(default)]
+    pub placement_jitter: Option<f64>,
 }
 
 /// The label of an example.

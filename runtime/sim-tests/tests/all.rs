@@ -7,5 +7,6 @@ mod common;
 mod kin;
 mod perception;
 mod physics;
+mod realism;
 mod transit;
 mod zoo;

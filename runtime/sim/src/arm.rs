@@ -86,6 +86,23 @@ pub fn pose(i: &Isometry3<f64>) -> Pose {
     )
 }
 
+/// How the arm's joints differ from their commands, as a real arm's do:
+/// each joint's constant offset between its encoder and its position, its
+/// backlash, and the latency between a command and the motion (all zero in
+/// the simulator; the `real` medium's world sets them, `sim::Realism`).
+#[derive(Debug, Clone, Default)]
+pub(crate) struct Actuation {
+    /// Each joint's position less its encoder's reading (radians).
+    pub(crate) offsets: [f64; DOF],
+    /// Each joint's dead band (radians).
+    pub(crate) backlash: f64,
+    /// Steps between a command and the motors' taking it.
+    pub(crate) latency_steps: u64,
+    pending: std::collections::VecDeque<(u64, [f64; DOF])>,
+    last: Option<[f64; DOF]>,
+    side: [f64; DOF],
+}
+
 impl SimScene {
     fn robot_ref(&self) -> Result<&Robot, Failure> {
         self.robot
@@ -93,7 +110,8 @@ impl SimScene {
             .ok_or_else(|| Failure::BadCall("the scene has no robot".into()))
     }
 
-    /// The arm's joint values now.
+    /// The arm's joint values now, as its encoders read them (each joint's
+    /// position less its offset, [`Actuation`]).
     pub(crate) fn arm_q(&self) -> [f64; DOF] {
         let mut q = [0.0; DOF];
         if let Some(r) = &self.robot {
@@ -105,6 +123,9 @@ impl SimScene {
                 }
             }
         }
+        for (v, o) in q.iter_mut().zip(&self.actuation.offsets) {
+            *v -= o;
+        }
         q
     }
 
@@ -113,9 +134,51 @@ impl SimScene {
         self.robot.as_ref().map(|r| r.chain.tcp(&self.arm_q()))
     }
 
-    /// Sets the arm motors' targets; each motor's force is capped at its
-    /// joint's URDF effort limit.
+    /// Commands the arm to joint values `q` (as its encoders read them):
+    /// the motors' targets are `q` plus each joint's offset, less half its
+    /// backlash on the side it last moved from, applied after the
+    /// actuation's latency ([`Actuation`]).
     pub(crate) fn set_arm_targets(&mut self, q: &[f64; DOF]) {
+        let a = &mut self.actuation;
+        if let Some(last) = a.last {
+            for i in 0..DOF {
+                if q[i] > last[i] + 1e-9 {
+                    a.side[i] = 1.0;
+                } else if q[i] < last[i] - 1e-9 {
+                    a.side[i] = -1.0;
+                }
+            }
+        }
+        a.last = Some(*q);
+        let mut t = *q;
+        for ((v, o), side) in t.iter_mut().zip(&a.offsets).zip(&a.side) {
+            *v += o - side * a.backlash / 2.0;
+        }
+        if a.latency_steps == 0 {
+            self.motor_targets(&t);
+        } else {
+            let due = self.steps + a.latency_steps;
+            a.pending.push_back((due, t));
+        }
+    }
+
+    /// Applies the commands whose latency has passed (each step).
+    pub(crate) fn apply_due_targets(&mut self) {
+        let mut due = None;
+        while let Some((at, _)) = self.actuation.pending.front() {
+            if *at > self.steps {
+                break;
+            }
+            due = self.actuation.pending.pop_front().map(|(_, t)| t);
+        }
+        if let Some(t) = due {
+            self.motor_targets(&t);
+        }
+    }
+
+    /// Sets the arm motors' targets (joint positions, offsets included);
+    /// each motor's force is capped at its joint's URDF effort limit.
+    fn motor_targets(&mut self, q: &[f64; DOF]) {
         let Some(r) = &self.robot else { return };
         for ((h, v), j) in r.joints.iter().zip(q).zip(&r.chain.joints) {
             if let Some((mb, id)) = self.physics.multibody_joints.get_mut(*h)
@@ -180,7 +243,16 @@ impl SimScene {
             mb.forward_kinematics(&self.physics.bodies, false);
             mb.update_rigid_bodies(&mut self.physics.bodies, true);
         }
-        self.set_arm_targets(q);
+        // At once, whatever the latency; the backlash starts centred.
+        let a = &mut self.actuation;
+        a.pending.clear();
+        a.last = None;
+        a.side = [0.0; DOF];
+        let mut t = *q;
+        for (v, o) in t.iter_mut().zip(&a.offsets) {
+            *v += o;
+        }
+        self.motor_targets(&t);
     }
 
     /// Whether colliders `a` and `b` touch now.

@@ -26,6 +26,6 @@ pub mod world;
 pub mod worlds;
 
 pub use perceive::{Perceived, PerceptionError, perceive};
-pub use sim::{Options, PRIMITIVES, Sim};
+pub use sim::{Options, PRIMITIVES, Realism, Sim};
 pub use world::{DT, SOLVER_ITERATIONS};
 pub use worlds::SimWorlds;

@@ -126,6 +126,51 @@ pub struct Options {
     /// [`crate::world::SOLVER_ITERATIONS`], where given: fewer make a step
     /// cheaper and contacts softer (measured in the sim bench).
     pub solver_iterations: Option<usize>,
+    /// How this world differs from the scene as a real robot's does
+    /// (none in the simulator; the learner's `sim-gap` sets them).
+    pub real: Realism,
+}
+
+/// What breaks sim-to-real transfer, as settings of a world: each zero (or
+/// 1, the mass factor) leaves the world as the scene says. Everything drawn
+/// is drawn at each reset from the reset's seed, on a stream apart from the
+/// actuator noise's.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Realism {
+    /// The camera's calibration error: where it truly is against where
+    /// perception believes it (dx, dy in metres, yaw in degrees about its
+    /// vertical axis).
+    pub camera_offset: [f64; 3],
+    /// The standard deviation of each arm joint's constant offset between
+    /// its encoder and its position (degrees).
+    pub joint_offset: f64,
+    /// Each arm joint's backlash (degrees): the joint lags the command by
+    /// half of it, on the side it last moved from.
+    pub backlash: f64,
+    /// The delay between a command and the motion (seconds).
+    pub latency: f64,
+    /// The factor on every dynamic object's mass.
+    pub mass: f64,
+    /// Each tool part's length and width within ± this of its definition
+    /// (metres, uniform).
+    pub tool_tolerance: f64,
+    /// The standard deviation of each object's place in the table plane
+    /// against the scene's (metres; the table stays).
+    pub placement_jitter: f64,
+}
+
+impl Default for Realism {
+    fn default() -> Realism {
+        Realism {
+            camera_offset: [0.0; 3],
+            joint_offset: 0.0,
+            backlash: 0.0,
+            latency: 0.0,
+            mass: 1.0,
+            tool_tolerance: 0.0,
+            placement_jitter: 0.0,
+        }
+    }
 }
 
 impl Default for Options {
@@ -139,6 +184,7 @@ impl Default for Options {
             friction: None,
             camera_noise: None,
             solver_iterations: None,
+            real: Realism::default(),
         }
     }
 }
@@ -191,6 +237,12 @@ impl Sim {
     /// The world, once reset.
     pub fn world(&self) -> Option<&SimScene> {
         self.world.as_ref()
+    }
+
+    /// The world, once reset, to drive the arm directly (tests and tools;
+    /// a behaviour's motions go through [`Backend::perform`]).
+    pub fn world_mut(&mut self) -> Option<&mut SimScene> {
+        self.world.as_mut()
     }
 
     /// The domain.
@@ -249,9 +301,18 @@ impl Sim {
         let scene = self.scene.as_ref()?;
         let camera = scene.camera.as_ref()?;
         let roles = faber_ir::roles::roles(&self.domain, scene);
+        // A camera off its calibration by (dx, dy, yaw) sees the world as
+        // the calibrated camera would see it moved by the inverse.
+        let [dx, dy, dyaw] = self.options.real.camera_offset;
+        let c = Vector3::new(camera.position[0], camera.position[1], 0.0);
+        let off = Isometry3::from_parts(
+            Translation3::from(c + Vector3::new(dx, dy, 0.0)),
+            UnitQuaternion::from_axis_angle(&Vector3::z_axis(), dyaw.to_radians()),
+        ) * Translation3::from(-c);
+        let seen_from = off.inverse();
         let mut items = vec![];
         for b in &w.bodies {
-            let at = iso(w.physics.bodies[b.body].position());
+            let at = seen_from * iso(w.physics.bodies[b.body].position());
             let role = roles
                 .get(b.placement)
                 .copied()
@@ -703,9 +764,30 @@ impl Backend for Sim {
         if let (Some(n), Some(c)) = (self.options.camera_noise, scene.camera.as_mut()) {
             c.noise = Some(n);
         }
+        // The real world's differences, drawn from the reset's seed on a
+        // stream of their own: the objects placed where the scene says
+        // within a jitter (the table stays), the tools made within their
+        // tolerance, the masses off, the arm's joints offset.
+        let real = self.options.real;
+        let mut draw = Rng::new(seed ^ 0x5245_414c_574f_524c);
+        let mut placed = scene.clone();
+        if real.placement_jitter > 0.0 {
+            let roles = faber_ir::roles::roles(&self.domain, &scene);
+            for (p, role) in placed.placements.iter_mut().zip(roles) {
+                if role != faber_ir::roles::Role::Table {
+                    p.position[0] += real.placement_jitter * draw.normal();
+                    p.position[1] += real.placement_jitter * draw.normal();
+                }
+            }
+        }
+        let vary = crate::world::Variation {
+            mass: real.mass,
+            tool_tolerance: real.tool_tolerance,
+            seed: draw.next_u64(),
+        };
         let scene = &scene;
-        let mut world =
-            SimScene::build(&self.domain, scene, self.urdf.as_deref()).map_err(|e| {
+        let mut world = SimScene::build_varied(&self.domain, &placed, self.urdf.as_deref(), &vary)
+            .map_err(|e| {
                 WorldError::Backend(match e {
                     BuildError::Robot(m) => format!("robot: {m}"),
                     BuildError::Placement(m) => m,
@@ -714,6 +796,13 @@ impl Backend for Sim {
         if let Some(n) = self.options.solver_iterations {
             world.physics.integration_parameters.num_solver_iterations = n.max(1);
         }
+        let mut offsets = [0.0; crate::kin::DOF];
+        if real.joint_offset > 0.0 {
+            for o in &mut offsets {
+                *o = (real.joint_offset * draw.normal()).to_radians();
+            }
+        }
+        world.set_joint_errors(offsets, real.backlash.to_radians(), real.latency);
         self.rng = Rng::new(seed);
         self.seed = seed;
         self.observations = 0;

@@ -113,6 +113,30 @@ pub struct SimScene {
     pub(crate) steps: u64,
     /// Wall time spent inside rapier's steps (for the overhead figure).
     pub(crate) stepping: std::time::Duration,
+    /// How the arm's joints differ from their commands.
+    pub(crate) actuation: crate::arm::Actuation,
+}
+
+/// How the objects of a built world differ from their definitions.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Variation {
+    /// The factor on every dynamic object's mass.
+    pub mass: f64,
+    /// Each tool part's length and width within ± this of its definition
+    /// (metres, uniform).
+    pub tool_tolerance: f64,
+    /// The seed of the draws.
+    pub seed: u64,
+}
+
+impl Default for Variation {
+    fn default() -> Variation {
+        Variation {
+            mass: 1.0,
+            tool_tolerance: 0.0,
+            seed: 0,
+        }
+    }
 }
 
 /// Why a world cannot be built.
@@ -197,6 +221,18 @@ impl SimScene {
         scene: &Scene,
         urdf: Option<&str>,
     ) -> Result<SimScene, BuildError> {
+        SimScene::build_varied(domain, scene, urdf, &Variation::default())
+    }
+
+    /// [`SimScene::build`] with the objects made as `vary` says: masses
+    /// scaled, tool parts' lengths and widths within a tolerance.
+    pub fn build_varied(
+        domain: &Domain,
+        scene: &Scene,
+        urdf: Option<&str>,
+        vary: &Variation,
+    ) -> Result<SimScene, BuildError> {
+        let mut rng = crate::camera::Rng::new(vary.seed ^ 0x544f_4c45_5241_4e43);
         let mut physics = PhysicsWorld {
             gravity: Vec3::new(0.0, 0.0, -9.81),
             ..PhysicsWorld::default()
@@ -205,7 +241,15 @@ impl SimScene {
         physics.integration_parameters.num_solver_iterations = SOLVER_ITERATIONS;
         let mut bodies = vec![];
         for (i, p) in scene.placements.iter().enumerate() {
-            let bx = boxes(domain, p)?;
+            let mut bx = boxes(domain, p)?;
+            if matches!(p.shape, Shape::Tool) && vary.tool_tolerance > 0.0 {
+                for b in &mut bx {
+                    for h in &mut b.half[..2] {
+                        *h = (*h + vary.tool_tolerance * (2.0 * rng.uniform() - 1.0) / 2.0)
+                            .max(1e-4);
+                    }
+                }
+            }
             let dynamic = matches!(p.shape, Shape::Tool) || p.mass.is_some();
             let kind = match (p.shape, dynamic) {
                 (Shape::Tube { .. }, _) => Kind::Tube,
@@ -225,7 +269,7 @@ impl SimScene {
                 .iter()
                 .map(|b| 8.0 * b.half[0] * b.half[1] * b.half[2])
                 .sum();
-            let mass = p.mass.unwrap_or(volume * TOOL_DENSITY);
+            let mass = p.mass.unwrap_or(volume * TOOL_DENSITY) * vary.mass;
             // One collider per box on the one body (a tool's parts, the
             // tube's walls), each with its share of the mass by volume.
             let mut colliders = vec![];
@@ -272,6 +316,7 @@ impl SimScene {
             robot,
             steps: 0,
             stepping: std::time::Duration::ZERO,
+            actuation: crate::arm::Actuation::default(),
         };
         // One step with zero time settles the multibody's bookkeeping
         // (its degrees of freedom are counted right only after it).
@@ -293,6 +338,7 @@ impl SimScene {
 
     /// One physics step.
     pub fn step(&mut self) {
+        self.apply_due_targets();
         self.steps += 1;
         let t0 = std::time::Instant::now();
         self.physics.step();
