@@ -343,3 +343,52 @@ fn a_slurm_task_that_keeps_failing_is_reported_after_three_attempts() {
     assert_eq!(st.status.code(), Some(1), "a failed seed is a finding");
     assert_eq!(json(&st)["failed"][0]["seed"], 0);
 }
+
+#[test]
+fn a_study_measures_the_transfer_gap_when_asked() {
+    let dir = temp("study-transfer");
+    let out = dir.join("t");
+    let out_s = out.display().to_string();
+    let o = faber(&[
+        "study",
+        "domains/tube_pull",
+        "--seeds",
+        "1",
+        "--held-out",
+        "2",
+        "--transfer",
+        "-o",
+        &out_s,
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let doc = json(&o);
+    let t = &doc["summary"]["transfer"];
+    assert_eq!(t["world"], "sim-gap", "{doc}");
+    assert_eq!(
+        (t["runs"].as_u64(), t["scenes"].as_u64()),
+        (Some(1), Some(2))
+    );
+    for k in ["first_in_sim", "first_in_last", "final_in_last"] {
+        let r = t[k].as_f64().expect("a rate");
+        assert!((0.0..=1.0).contains(&r), "{k} {r}");
+    }
+    let seed: Value = serde_json::from_str(
+        &std::fs::read_to_string(out.join("seed-0/result.json")).expect("result"),
+    )
+    .expect("json");
+    assert_eq!(seed["transfer"]["scenes"], 2);
+    // Without --transfer into the same folder: other options, refused.
+    let o = faber(&[
+        "study",
+        "domains/tube_pull",
+        "--seeds",
+        "1",
+        "--held-out",
+        "2",
+        "-o",
+        &out_s,
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o.stderr).contains("the transfer gap measured there, not measured now"));
+}

@@ -84,6 +84,28 @@ pub struct SeedResult {
     /// hold): the place, the tools offered, the tool chosen, the pose and
     /// why it stopped.
     pub held_out_failures: Vec<EvalRun>,
+    /// The transfer gap, when the study measures it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub transfer: Option<Transfer>,
+}
+
+/// The transfer gap of one run: the hypothesis as the first medium (the
+/// simulator) left it, on the held-out scenes in the simulator and in the
+/// last medium's world (`sim-gap`), and the final hypothesis there too:
+/// what learning in simulation alone is worth in the other world, and what
+/// the other world's trials added.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Transfer {
+    /// The last medium's world.
+    pub world: String,
+    /// Scenes in each of the three evaluations (the same scenes).
+    pub scenes: u32,
+    /// Successes of the first medium's hypothesis in the simulator.
+    pub first_in_sim: u32,
+    /// Successes of the first medium's hypothesis in the last world.
+    pub first_in_last: u32,
+    /// Successes of the final hypothesis in the last world.
+    pub final_in_last: u32,
 }
 
 impl SeedResult {
@@ -143,6 +165,7 @@ impl SeedResult {
                 })
                 .collect(),
             held_out_failures: runs.iter().filter(|r| !r.success).cloned().collect(),
+            transfer: None,
         }
     }
 
@@ -236,6 +259,29 @@ pub struct Summary {
     pub eval_seconds_median: f64,
     /// See `learn_seconds_median`.
     pub seconds_total: f64,
+    /// The transfer gap over the runs that measured it: held-out success
+    /// (of all their scenes) of the first medium's hypothesis in the
+    /// simulator and in the last world, and of the final one there.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub transfer: Option<TransferSummary>,
+}
+
+/// [`Transfer`] over a study's runs.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TransferSummary {
+    /// The last medium's world.
+    pub world: String,
+    /// Runs that measured it, and scenes in each evaluation in all.
+    pub runs: usize,
+    /// See `runs`.
+    pub scenes: u32,
+    /// Success rates: the first medium's hypothesis in the simulator, in
+    /// the last world; the final one in the last world.
+    pub first_in_sim: f64,
+    /// See `first_in_sim`.
+    pub first_in_last: f64,
+    /// See `first_in_sim`.
+    pub final_in_last: f64,
 }
 
 /// The paper's trials per medium: 11 in simulation, 4 on the robot.
@@ -310,6 +356,21 @@ impl Summary {
             learn_seconds_max: learn.iter().copied().fold(0.0, f64::max),
             eval_seconds_median: median(&evals),
             seconds_total: learn.iter().sum::<f64>() + evals.iter().sum::<f64>(),
+            transfer: {
+                let t: Vec<&Transfer> = rows.iter().filter_map(|r| r.transfer.as_ref()).collect();
+                let scenes: u32 = t.iter().map(|x| x.scenes).sum();
+                let rate = |f: fn(&Transfer) -> u32| {
+                    f64::from(t.iter().map(|x| f(x)).sum::<u32>()) / f64::from(scenes.max(1))
+                };
+                t.first().map(|x| TransferSummary {
+                    world: x.world.clone(),
+                    runs: t.len(),
+                    scenes,
+                    first_in_sim: rate(|x| x.first_in_sim),
+                    first_in_last: rate(|x| x.first_in_last),
+                    final_in_last: rate(|x| x.final_in_last),
+                })
+            },
         }
     }
 }
@@ -347,6 +408,7 @@ mod tests {
             hs: String::new(),
             curve: vec![],
             held_out_failures: failures,
+            transfer: None,
         }
     }
 
@@ -396,6 +458,33 @@ mod tests {
             ]
         );
         assert_eq!(s.seconds_total, 18.0 + 3.0);
+    }
+
+    #[test]
+    fn the_transfer_gap_is_summed_over_the_runs_that_measured_it() {
+        let mut a = row(0, 5, 4, 1.0, vec![]);
+        a.transfer = Some(Transfer {
+            world: "sim-gap".into(),
+            scenes: 10,
+            first_in_sim: 10,
+            first_in_last: 6,
+            final_in_last: 9,
+        });
+        let mut b = row(1, 5, 4, 1.0, vec![]);
+        b.transfer = Some(Transfer {
+            world: "sim-gap".into(),
+            scenes: 10,
+            first_in_sim: 8,
+            first_in_last: 8,
+            final_in_last: 10,
+        });
+        let c = row(2, 5, 4, 1.0, vec![]);
+        let t = Summary::of(&[a, b, c]).transfer.expect("measured");
+        assert_eq!((t.runs, t.scenes), (2, 20));
+        assert!((t.first_in_sim - 0.9).abs() < 1e-12);
+        assert!((t.first_in_last - 0.7).abs() < 1e-12);
+        assert!((t.final_in_last - 0.95).abs() < 1e-12);
+        assert!(Summary::of(&[row(3, 5, 4, 1.0, vec![])]).transfer.is_none());
     }
 
     #[test]

@@ -32,6 +32,9 @@ pub struct StudyOptions {
     pub scenes: Vec<String>,
     /// The learning policy.
     pub policy: Policy,
+    /// Whether each seed also measures the transfer gap (`--transfer`).
+    #[serde(default)]
+    pub transfer: bool,
 }
 
 impl StudyOptions {
@@ -44,6 +47,7 @@ impl StudyOptions {
         held_out: u32,
         scenes: Vec<String>,
         policy: Policy,
+        transfer: bool,
         json: bool,
     ) -> Result<StudyOptions, Exit> {
         // The canonical path is compiled, as every task compiles it: the
@@ -74,6 +78,7 @@ impl StudyOptions {
             held_out,
             scenes,
             policy,
+            transfer,
         })
     }
 
@@ -270,6 +275,21 @@ fn differences(a: &StudyOptions, b: &StudyOptions) -> Vec<String> {
     }
     if a.policy != b.policy {
         out.push(format!("policy {} there, {} now", a.policy, b.policy));
+    }
+    if a.transfer != b.transfer {
+        out.push(format!(
+            "the transfer gap {} there, {} now",
+            if a.transfer {
+                "measured"
+            } else {
+                "not measured"
+            },
+            if b.transfer {
+                "measured"
+            } else {
+                "not measured"
+            }
+        ));
     }
     out
 }

@@ -29,6 +29,7 @@ use std::path::PathBuf;
 #[command(after_help = "Examples:\n  \
     faber study domains/tube_pull --seeds 25 --held-out 100 -o studies/tube_pull\n  \
     faber study domains/tube_pull --seeds 100 --experiments fit --places random -o studies/fit-random\n  \
+    faber study domains/tube_pull --seeds 25 --held-out 50 --transfer -o studies/transfer\n  \
     faber study domains/tube_pull --seeds 100 -o studies/tube_pull --slurm --partition debug --time 2:00:00\n  \
     faber study --status studies/tube_pull\n  \
     faber study --report studies/tube_pull --json\n\n\
@@ -64,6 +65,11 @@ pub struct Args {
     /// Where the cube goes after a success (as `faber learn --places`).
     #[arg(long, value_name = "cover|random", default_value = "cover")]
     pub places: Places,
+    /// Also measure the transfer gap: the hypothesis as the simulator left
+    /// it, on the held-out scenes in the simulator and in the second
+    /// medium's world, and the final one there.
+    #[arg(long)]
+    pub transfer: bool,
     /// The study folder.
     #[arg(short, long, value_name = "DIR")]
     pub output: Option<PathBuf>,
@@ -160,6 +166,7 @@ fn go(args: &Args) -> Result<Exit, Exit> {
             labels: args.labels,
             places: args.places,
         },
+        args.transfer,
         args.json,
     )?;
     let folder = Folder::create(out, &options).map_err(super::usage)?;

@@ -65,6 +65,18 @@ pub fn markdown(folder: &Folder, rows: &[SeedResult], s: &Summary) -> String {
         s.no_tool_fits,
         s.held_out_scenes
     ));
+    if let Some(x) = &s.transfer {
+        t.push_str(&format!(
+            "\nThe transfer gap ({} runs, {} held-out scenes each way): the hypothesis learned in sim alone, then after {}'s trials.\n\n| held-out success | sim only, in sim | sim only, in {w} | after {w}'s trials, in {w} |\n|---|---:|---:|---:|\n| all runs | {:.1} % | {:.1} % | {:.1} % |\n",
+            x.runs,
+            x.scenes,
+            x.world,
+            x.first_in_sim * 100.0,
+            x.first_in_last * 100.0,
+            x.final_in_last * 100.0,
+            w = x.world
+        ));
+    }
     if !s.failures_by_cause.is_empty() {
         t.push_str("\n| held-out failures by cause | runs |\n|---|---:|\n");
         for (c, k) in &s.failures_by_cause {

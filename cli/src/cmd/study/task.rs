@@ -192,6 +192,43 @@ fn go(folder: &Folder, seed: u64) -> Result<(), String> {
                 .map_err(|e| e.to_string())?,
         );
     }
+    // The transfer gap: the first medium's hypothesis and the final one on
+    // the same scenes in the last medium's world.
+    let transfer = match (o.transfer, learned.after_media.first(), task.media.last()) {
+        (true, Some(first), Some(&last)) if task.media.len() > 1 => {
+            let mut t = faber_learn::study::Transfer {
+                world: worlds.name(last),
+                scenes: 0,
+                first_in_sim: 0,
+                first_in_last: 0,
+                final_in_last: 0,
+            };
+            for (k, scene) in scenes.iter().enumerate() {
+                let s = Scenario::of_task(held_out.domain().clone(), 0, *scene)
+                    .map_err(|e| e.to_string())?;
+                let successes = |h: &ir::Hypothesis, medium: Medium| -> Result<u32, String> {
+                    let options = EvalOptions {
+                        medium,
+                        runs: o.held_out,
+                        seed: eval_seed(seed).wrapping_add(k as u64),
+                    };
+                    let runs = eval::evaluate(&s, h, &worlds, options, &|_| {})
+                        .map_err(|e| e.to_string())?;
+                    Ok(runs.iter().filter(|r| r.success).count() as u32)
+                };
+                eprintln!(
+                    "seed {seed}: the transfer gap, {} scenes three times",
+                    o.held_out
+                );
+                t.scenes += o.held_out;
+                t.first_in_sim += successes(first, Medium::Sim)?;
+                t.first_in_last += successes(first, last)?;
+                t.final_in_last += successes(&learned.hypothesis, last)?;
+            }
+            Some(t)
+        }
+        _ => None,
+    };
     let eval_seconds = start.elapsed().as_secs_f64();
     let text = |c: &ir::Clause| {
         faber_compiler::print::ir_clause(
@@ -209,6 +246,7 @@ fn go(folder: &Folder, seed: u64) -> Result<(), String> {
         &runs,
         (learn_seconds, eval_seconds),
     );
+    let result = SeedResult { transfer, ..result };
     let json = serde_json::to_string_pretty(&result).map_err(|e| e.to_string())?;
     write_atomic(&dir.join("result.json"), json).map_err(|e| e.to_string())?;
     eprintln!(

@@ -193,6 +193,10 @@ pub struct Learned {
     pub trials: Vec<TrialRecord>,
     /// Per medium: trials run and whether it ended by `consecutive` successes.
     pub media: Vec<(Medium, u32, bool)>,
+    /// The hypothesis as each medium ended, in the media's order (the
+    /// last is `hypothesis`): what learning in simulation alone gave,
+    /// before the second medium refined it.
+    pub after_media: Vec<Hypothesis>,
 }
 
 /// Why a run cannot start.
@@ -313,6 +317,7 @@ pub struct Learner {
     replay: Vec<TrialRecord>,
     records: Vec<TrialRecord>,
     media: Vec<(Medium, u32, bool)>,
+    after_media: Vec<Hypothesis>,
     now: InMedium,
     provenance: Option<Provenance>,
 }
@@ -382,6 +387,7 @@ impl Learner {
             replay: options.resume.map(|c| c.trials.clone()).unwrap_or_default(),
             records: vec![],
             media: vec![],
+            after_media: vec![],
             now: InMedium::default(),
             provenance: options.provenance.cloned(),
         })
@@ -410,6 +416,7 @@ impl Learner {
         if let Some(&medium) = t.media.get(self.now.index) {
             let done = self.now.consecutive >= t.consecutive;
             self.media.push((medium, self.now.run, done));
+            self.after_media.push(self.hyp.clone());
         }
         self.now = InMedium {
             index: self.now.index + 1,
@@ -583,6 +590,7 @@ impl Learner {
             symbols: self.bg.domain().symbols.clone(),
             trials: self.records,
             media: self.media,
+            after_media: self.after_media,
         }
     }
 }
