@@ -38,12 +38,12 @@ pub struct StudyOptions {
 }
 
 impl StudyOptions {
-    /// The options of a study of `domain`, which is compiled (its
-    /// diagnostics shown) to record its digest and check the scenes.
+    /// The options of a study of `domain` over `seeds` from `first`, which
+    /// is compiled (its diagnostics shown) to record its digest and check
+    /// the scenes.
     pub fn new(
         domain: &Path,
-        first: u64,
-        seeds: u64,
+        (first, seeds): (u64, u64),
         held_out: u32,
         scenes: Vec<String>,
         policy: Policy,

@@ -157,8 +157,7 @@ fn go(args: &Args) -> Result<Exit, Exit> {
     }
     let options = StudyOptions::new(
         domain,
-        args.first,
-        args.seeds,
+        (args.first, args.seeds),
         args.held_out,
         args.scenes.clone(),
         Policy {
