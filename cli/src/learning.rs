@@ -6,7 +6,7 @@
 
 use faber_compiler::ir::{self, Domain, Hypothesis, Label, Medium};
 use faber_driver::write_atomic;
-use faber_learn::run::{Checkpoint, Learned, TrialRecord};
+use faber_learn::run::{Checkpoint, Experiments, Labels, Learned, Places, Policy, TrialRecord};
 use std::path::{Path, PathBuf};
 
 /// The tool of the task's demonstration: the first argument of its action
@@ -333,6 +333,43 @@ pub fn hypothesis(
     s
 }
 
+/// The learning policy's options, as `faber learn` and `faber study` take
+/// them.
+#[derive(Debug, clap::Args)]
+pub struct PolicyArgs {
+    /// How experiments are chosen: `carry` carries the hypothesis over to
+    /// the cube's new place (faber's), one guess a trial; `fit` carries it
+    /// too, but tries the guesses in turn before the robot acts until one
+    /// lets an offered tool be placed (no trial spent on a guess no tool
+    /// can test, and a trial whose tools fit no guess does not end a run
+    /// of successes); `paper` takes the tool and the pose from hs and hg as
+    /// they stand (the paper's algorithm 1).
+    #[arg(long, value_name = "carry|fit|paper", default_value = "carry")]
+    pub experiments: Experiments,
+    /// How a trial repeated with fresh noise is labelled: `clear` (positive
+    /// at 50 % or more, negative only when every repeat failed, no example
+    /// between) or `majority` (negative below 50 %).
+    #[arg(long, value_name = "clear|majority", default_value = "clear")]
+    pub labels: Labels,
+    /// Where the cube goes after a success: `cover` (where no positive has
+    /// been seen yet, the nearest such: one generalisation tested at a
+    /// time; faber's) or `random` (another place drawn at random, as in the
+    /// paper).
+    #[arg(long, value_name = "cover|random", default_value = "cover")]
+    pub places: Places,
+}
+
+impl PolicyArgs {
+    /// The policy they say.
+    pub fn policy(&self) -> Policy {
+        Policy {
+            experiments: self.experiments,
+            labels: self.labels,
+            places: self.places,
+        }
+    }
+}
+
 /// Saves a run's checkpoint after every trial. While a resume replays the
 /// recorded trials, the checkpoint it would write holds fewer than the one
 /// it resumed from: it is not written until it holds as many (a kill
@@ -382,16 +419,22 @@ pub fn read_checkpoint(path: &Path) -> Result<Checkpoint, String> {
 }
 
 /// Writes a finished run's files: the learned hypothesis as source at
-/// `output`, the trial log and the timeline beside it, each atomically.
+/// `output` (an example's state by name when `domain` defines it), the
+/// trial log and the timeline beside it, each atomically.
 pub fn write_results(
     domain_file: &Path,
     output: &Path,
     learned: &Learned,
     seed: u64,
-    states: &[String],
+    domain: &Domain,
     teacher_tool: &str,
 ) -> Result<(), String> {
-    let text = source(domain_file, output, learned, seed, states);
+    let states: Vec<String> = domain
+        .states
+        .iter()
+        .map(|s| domain.name(s.name).to_string())
+        .collect();
+    let text = source(domain_file, output, learned, seed, &states);
     write_atomic(output, &text).map_err(|e| e.to_string())?;
     let log = serde_json::to_string_pretty(&learned.trials).unwrap_or_default();
     write_atomic(&log_path(output), log).map_err(|e| e.to_string())?;

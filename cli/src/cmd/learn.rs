@@ -9,8 +9,7 @@ use crate::progress::{progress, progressln};
 use clap::Parser;
 use faber_compiler::ir::{self, Domain, Hypothesis, Label};
 use faber_learn::run::{
-    Checkpoint, Event, Experiments, Labels, LearnOptions, NotExcluded, Places, Policy, Provenance,
-    RunError, TrialRecord, digest, learn,
+    Checkpoint, Event, LearnOptions, NotExcluded, Provenance, RunError, TrialRecord, digest, learn,
 };
 use faber_learn::scenario::Scenario;
 use faber_sim::worlds::SimWorlds;
@@ -56,26 +55,8 @@ pub struct Args {
     /// it when the scene has changed.
     #[arg(long, value_name = "FILE.fab")]
     pub from: Option<PathBuf>,
-    /// How experiments are chosen: `carry` carries the hypothesis over to
-    /// the cube's new place (faber's), one guess a trial; `fit` carries it
-    /// too, but tries the guesses in turn before the robot acts until one
-    /// lets an offered tool be placed (no trial spent on a guess no tool
-    /// can test, and a trial whose tools fit no guess does not end a run
-    /// of successes); `paper` takes the tool and the pose from hs and hg as
-    /// they stand (the paper's algorithm 1).
-    #[arg(long, value_name = "carry|fit|paper", default_value = "carry")]
-    pub experiments: Experiments,
-    /// How a trial repeated with fresh noise is labelled: `clear` (positive
-    /// at 50 % or more, negative only when every repeat failed, no example
-    /// between) or `majority` (negative below 50 %).
-    #[arg(long, value_name = "clear|majority", default_value = "clear")]
-    pub labels: Labels,
-    /// Where the cube goes after a success: `cover` (where no positive has
-    /// been seen yet, the nearest such: one generalisation tested at a
-    /// time; faber's) or `random` (another place drawn at random, as in the
-    /// paper).
-    #[arg(long, value_name = "cover|random", default_value = "cover")]
-    pub places: Places,
+    #[command(flatten)]
+    pub policy: learning::PolicyArgs,
     /// Print the table as JSON lines, one object per trial.
     #[arg(long)]
     pub json: bool,
@@ -288,11 +269,7 @@ fn go(args: &Args) -> Result<Exit, Exit> {
         seed: args.seed,
         start: from.as_ref(),
         resume: resume.as_ref(),
-        policy: Policy {
-            experiments: args.experiments,
-            labels: args.labels,
-            places: args.places,
-        },
+        policy: args.policy.policy(),
         provenance: Some(&provenance),
     };
     let learned =
@@ -309,17 +286,12 @@ fn go(args: &Args) -> Result<Exit, Exit> {
     if let Some(e) = &saver.error {
         eprintln!("faber: could not save the checkpoint: {e}");
     }
-    let states: Vec<String> = d
-        .states
-        .iter()
-        .map(|s| d.name(s.name).to_string())
-        .collect();
     learning::write_results(
         &path,
         output,
         &learned,
         args.seed.or(task.seed).unwrap_or(0),
-        &states,
+        &d,
         &teacher_tool,
     )
     .map_err(super::usage)?;

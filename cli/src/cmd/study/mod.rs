@@ -20,7 +20,6 @@ mod slurm;
 mod task;
 
 use super::Exit;
-use faber_learn::run::{Experiments, Labels, Places, Policy};
 use folder::{Folder, StudyOptions};
 use std::path::PathBuf;
 
@@ -56,15 +55,8 @@ pub struct Args {
     /// task's demonstration's).
     #[arg(long, value_name = "SCENE", num_args = 1..)]
     pub scenes: Vec<String>,
-    /// How experiments are chosen (as `faber learn --experiments`).
-    #[arg(long, value_name = "carry|fit|paper", default_value = "carry")]
-    pub experiments: Experiments,
-    /// How repeats are labelled (as `faber learn --labels`).
-    #[arg(long, value_name = "clear|majority", default_value = "clear")]
-    pub labels: Labels,
-    /// Where the cube goes after a success (as `faber learn --places`).
-    #[arg(long, value_name = "cover|random", default_value = "cover")]
-    pub places: Places,
+    #[command(flatten)]
+    pub policy: crate::learning::PolicyArgs,
     /// Also measure the transfer gap: the hypothesis as the simulator left
     /// it, on the held-out scenes in the simulator and in the second
     /// medium's world, and the final one there.
@@ -160,11 +152,7 @@ fn go(args: &Args) -> Result<Exit, Exit> {
         (args.first, args.seeds),
         args.held_out,
         args.scenes.clone(),
-        Policy {
-            experiments: args.experiments,
-            labels: args.labels,
-            places: args.places,
-        },
+        args.policy.policy(),
         args.transfer,
         args.json,
     )?;

@@ -141,17 +141,12 @@ fn go(folder: &Folder, seed: u64) -> Result<(), String> {
         return Err(format!("could not save the checkpoint: {e}"));
     }
     let learn_seconds = start.elapsed().as_secs_f64();
-    let states: Vec<String> = d
-        .states
-        .iter()
-        .map(|s| d.name(s.name).to_string())
-        .collect();
     learning::write_results(
         &o.domain,
         &output,
         &learned,
         seed,
-        &states,
+        &d,
         &learning::demo_tool(&d, &task),
     )?;
     // The held-out runs, in the learner's symbols (which extend the
