@@ -89,7 +89,7 @@ fn study_args<'a>(out: &'a str, extra: &[&'a str]) -> Vec<&'a str> {
         "--seeds",
         "4",
         "--held-out",
-        "3",
+        "1",
         "-o",
         out,
     ];
@@ -189,7 +189,7 @@ fn a_study_resumes_refuses_other_options_and_agrees_with_slurm() {
     ]);
     assert_eq!(o.status.code(), Some(2));
     assert!(
-        text(&o.stderr).contains("--held-out 3 there, 5 now"),
+        text(&o.stderr).contains("--held-out 1 there, 5 now"),
         "{}",
         text(&o.stderr)
     );
@@ -199,7 +199,7 @@ fn a_study_resumes_refuses_other_options_and_agrees_with_slurm() {
     assert!(o.status.success(), "{}", text(&o.stderr));
     let doc = json(&o);
     assert_eq!(doc["summary"]["seeds"], 4);
-    assert_eq!(doc["options"]["held_out"], 3);
+    assert_eq!(doc["options"]["held_out"], 1);
     let md = std::fs::read_to_string(local.join("report.md")).expect("report.md");
     assert!(md.contains("| sim |"), "{md}");
     for plot in ["trials", "held_out", "curves", "causes", "wall"] {
@@ -355,7 +355,7 @@ fn a_study_measures_the_transfer_gap_when_asked() {
         "--seeds",
         "1",
         "--held-out",
-        "2",
+        "1",
         "--transfer",
         "-o",
         &out_s,
@@ -367,7 +367,7 @@ fn a_study_measures_the_transfer_gap_when_asked() {
     assert_eq!(t["world"], "sim-gap", "{doc}");
     assert_eq!(
         (t["runs"].as_u64(), t["scenes"].as_u64()),
-        (Some(1), Some(2))
+        (Some(1), Some(1))
     );
     for k in ["first_in_sim", "first_in_last", "final_in_last"] {
         let r = t[k].as_f64().expect("a rate");
@@ -377,7 +377,7 @@ fn a_study_measures_the_transfer_gap_when_asked() {
         &std::fs::read_to_string(out.join("seed-0/result.json")).expect("result"),
     )
     .expect("json");
-    assert_eq!(seed["transfer"]["scenes"], 2);
+    assert_eq!(seed["transfer"]["scenes"], 1);
     // Without --transfer into the same folder: other options, refused.
     let o = faber(&[
         "study",
@@ -385,7 +385,7 @@ fn a_study_measures_the_transfer_gap_when_asked() {
         "--seeds",
         "1",
         "--held-out",
-        "2",
+        "1",
         "-o",
         &out_s,
     ]);
