@@ -70,9 +70,7 @@ pub struct Lock(PathBuf);
 impl Lock {
     /// Takes the lock of `out`.
     pub fn take(out: &Path) -> Result<Lock, String> {
-        let mut p = out.as_os_str().to_owned();
-        p.push(".lock");
-        let path = PathBuf::from(p);
+        let path = lock_path(out);
         for _ in 0..2 {
             match std::fs::OpenOptions::new()
                 .write(true)
@@ -122,6 +120,14 @@ pub fn alive(pid: u32) -> bool {
     }
 }
 
+/// The lock of a run writing `out` (`OUT.lock`, holding its pid).
+pub fn lock_path(out: &Path) -> PathBuf {
+    let mut p = out.as_os_str().to_owned();
+    p.push(".lock");
+    PathBuf::from(p)
+}
+
+/// The checkpoint of a run writing `out` (`OUT.checkpoint.json`).
 pub fn checkpoint_path(out: &Path) -> PathBuf {
     let mut p = out.as_os_str().to_owned();
     p.push(".checkpoint.json");

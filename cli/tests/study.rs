@@ -5,6 +5,7 @@
 //! requeued and resumed, with results identical to the local study's.
 
 use crate::common::{faber, json, temp, text};
+use faber_learn::study::SeedResult;
 use faber_tests::workspace_root;
 use serde_json::Value;
 use std::path::{Path, PathBuf};
@@ -65,15 +66,11 @@ fn kill(pid: &str) {
     assert!(ok, "kill {pid}");
 }
 
-/// A seed's result without its wall times (which differ between runs).
-fn result(study: &Path, seed: u64) -> Value {
+/// A seed's result.
+fn result(study: &Path, seed: u64) -> SeedResult {
     let t = std::fs::read_to_string(study.join(format!("seed-{seed}/result.json")))
         .unwrap_or_else(|e| panic!("seed {seed} of {}: {e}", study.display()));
-    let mut v: Value = serde_json::from_str(&t).expect("a result");
-    for k in ["learn_seconds", "eval_seconds"] {
-        v.as_object_mut().expect("an object").remove(k);
-    }
-    v
+    serde_json::from_str(&t).expect("a result")
 }
 
 fn learned(study: &Path, seed: u64) -> String {
@@ -263,7 +260,8 @@ fn a_study_resumes_refuses_other_options_and_agrees_with_slurm() {
         "{task_out}"
     );
     for seed in 0..SEEDS {
-        assert_eq!(result(&local, seed), result(&cluster, seed), "seed {seed}");
+        let (a, b) = (result(&local, seed), result(&cluster, seed));
+        assert!(a.same_run(&b), "seed {seed}: {a:?}\n{b:?}");
         assert_eq!(
             learned(&local, seed),
             learned(&cluster, seed),

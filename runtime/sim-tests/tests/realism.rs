@@ -65,14 +65,13 @@ fn tools_are_made_within_their_tolerance_and_masses_scaled() {
         seed: 9,
     };
     let made = SimScene::build_varied(&d, &scene, Some(&urdf()), &vary).expect("world");
-    let hook = sym(&d, "hook_n3");
     let cube = sym(&d, "cube");
     let ratio = made.mass_of(cube).expect("mass") / exact.mass_of(cube).expect("mass");
     assert!((ratio - 1.25).abs() < 1e-4, "{ratio}");
-    let name = d.symbols.get("state").unwrap_or(cube);
+    // The states' name does not matter here.
     let (a, b) = (
-        faber_sim::sim::true_extents(&exact, name),
-        faber_sim::sim::true_extents(&made, name),
+        faber_sim::sim::true_extents(&exact, cube),
+        faber_sim::sim::true_extents(&made, cube),
     );
     let part = |st, p: &str| extent(st, &d, p);
     let mut differ = 0;
@@ -86,7 +85,6 @@ fn tools_are_made_within_their_tolerance_and_masses_scaled() {
         }
     }
     assert!(differ > 0, "the tolerance changes some part");
-    let _ = hook;
 }
 
 #[test]

@@ -15,6 +15,7 @@
 
 use crate::kin::{DOF, Target};
 use crate::world::{Robot, SimScene};
+use faber_ir::ir::Symbol;
 use faber_world::Failure;
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion, Vector3};
 use rapier3d::prelude::*;
@@ -475,5 +476,59 @@ pub fn down_at(p: Vector3<f64>, yaw: f64) -> Target {
     Target {
         position: p,
         rotation: crate::kin::Chain::down(yaw),
+    }
+}
+
+/// What tests and tools read of the arm, and the real medium's joint
+/// errors (`sim::Realism`), set at each reset.
+impl SimScene {
+    /// Where the tool point is now (by the kinematics from the joint
+    /// values).
+    pub fn tool_point(&self) -> Option<Isometry3<f64>> {
+        self.tcp()
+    }
+
+    /// Where the tool point truly is now: the kinematics of the joints'
+    /// positions, offsets included (what [`SimScene::tool_point`], from the
+    /// encoders, is off by).
+    pub fn true_tool_point(&self) -> Option<Isometry3<f64>> {
+        let r = self.robot.as_ref()?;
+        let mut q = self.arm_q();
+        for (v, o) in q.iter_mut().zip(&self.actuation.offsets) {
+            *v += o;
+        }
+        Some(r.chain.tcp(&q))
+    }
+
+    /// Sets how the arm's joints differ from their commands: each joint's
+    /// offset between its position and its encoder (radians), the backlash
+    /// (radians) and the latency of commands (seconds). The arm is moved at
+    /// once to where its encoders now read what they read before.
+    pub fn set_joint_errors(&mut self, offsets: [f64; DOF], backlash: f64, latency: f64) {
+        let believed = self.arm_q();
+        let a = &mut self.actuation;
+        a.backlash = backlash;
+        a.latency_steps = (latency / crate::world::DT).round() as u64;
+        a.offsets = offsets;
+        if self.robot.is_some() {
+            self.teleport_arm(&believed);
+        }
+    }
+
+    /// The arm's joint values as its encoders read them.
+    pub fn arm_joints(&self) -> [f64; DOF] {
+        self.arm_q()
+    }
+
+    /// The mass of `object`'s body (kg).
+    pub fn mass_of(&self, object: Symbol) -> Option<f64> {
+        let b = self.bodies.iter().find(|b| b.object == object)?;
+        Some(f64::from(self.physics.bodies.get(b.body)?.mass()))
+    }
+
+    /// The arm's joint values for `target`, solved from its pose now.
+    pub fn arm_solution(&self, target: &Target) -> Option<[f64; DOF]> {
+        let r = self.robot.as_ref()?;
+        r.chain.solve(target, &self.arm_q())
     }
 }

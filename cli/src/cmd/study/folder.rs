@@ -7,6 +7,7 @@
 //! in the queue (running or pending there).
 
 use super::super::Exit;
+use crate::learning;
 use faber_driver::write_atomic;
 use faber_learn::run::{Policy, digest};
 use faber_learn::study::SeedResult;
@@ -211,17 +212,21 @@ impl Folder {
             .collect()
     }
 
+    /// Whether `seed`'s result is written (one file's metadata: for
+    /// loops that wait).
+    pub fn is_done(&self, seed: u64) -> bool {
+        self.seed_dir(seed).join("result.json").exists()
+    }
+
     /// Where `seed` stands.
     pub fn state(&self, seed: u64) -> SeedState {
         let dir = self.seed_dir(seed);
-        if dir.join("result.json").exists() {
+        if self.is_done(seed) {
             return SeedState::Done;
         }
-        let mut lock = self.learned(seed).into_os_string();
-        lock.push(".lock");
-        if let Ok(pid) = std::fs::read_to_string(PathBuf::from(lock))
+        if let Ok(pid) = std::fs::read_to_string(learning::lock_path(&self.learned(seed)))
             && let Ok(pid) = pid.trim().parse::<u32>()
-            && crate::learning::alive(pid)
+            && learning::alive(pid)
         {
             return SeedState::Running(pid);
         }
@@ -232,9 +237,7 @@ impl Folder {
                 .unwrap_or(text);
             return SeedState::Failed(reason);
         }
-        let mut ck = self.learned(seed).into_os_string();
-        ck.push(".checkpoint.json");
-        let trials = std::fs::read_to_string(PathBuf::from(ck))
+        let trials = std::fs::read_to_string(learning::checkpoint_path(&self.learned(seed)))
             .ok()
             .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok())
             .and_then(|v| v["trials"].as_array().map(Vec::len))

@@ -46,7 +46,8 @@ pub fn run(folder: &Folder, jobs: usize, json: bool) -> Result<Exit, Exit> {
     }
     // Each seed's run parallelises its repeats and held-out scenes
     // (rayon); `jobs` of them share the cores (2 seeds with a thread each
-    // ran 17 % faster here than with two each, whose idle threads spin).
+    // took 14 % less time here than with two each, 19.4 s against 22.6 s,
+    // debug: idle rayon threads spin).
     let cores = std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get);
     let threads = std::env::var("RAYON_NUM_THREADS")
         .unwrap_or_else(|_| (cores / jobs.max(1)).max(1).to_string());
@@ -56,7 +57,7 @@ pub fn run(folder: &Folder, jobs: usize, json: bool) -> Result<Exit, Exit> {
     let mut running: Vec<(u64, Child, Instant)> = vec![];
     let mut finished = 0usize;
     let mut failed: Vec<u64> = vec![];
-    let mut last_line = String::new();
+    let mut last_running: Vec<u64> = vec![];
     loop {
         while running.len() < jobs
             && let Some(seed) = queue.next()
@@ -123,7 +124,8 @@ pub fn run(folder: &Folder, jobs: usize, json: bool) -> Result<Exit, Exit> {
                 }
             }
         }
-        let names: Vec<String> = running.iter().map(|(s, _, _)| s.to_string()).collect();
+        let now: Vec<u64> = running.iter().map(|(s, _, _)| *s).collect();
+        let names: Vec<String> = now.iter().map(u64::to_string).collect();
         let line = format!(
             "{}/{total} seeds done, running {} ({:.0} s)",
             already + finished - failed.len(),
@@ -138,10 +140,10 @@ pub fn run(folder: &Folder, jobs: usize, json: bool) -> Result<Exit, Exit> {
         // line when what runs changes.
         if tty {
             progress!("\r{line:78}");
-        } else if line.split(" (").next() != last_line.split(" (").next() && !running.is_empty() {
+        } else if now != last_running && !now.is_empty() {
             progressln!("{line}");
         }
-        last_line = line;
+        last_running = now;
         std::thread::sleep(Duration::from_millis(if tty { 500 } else { 200 }));
     }
     if tty {

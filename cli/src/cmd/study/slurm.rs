@@ -236,7 +236,7 @@ pub fn submit(folder: &Folder, args: &super::Args) -> Result<Exit, Exit> {
     let undone: Vec<u64> = todo
         .iter()
         .copied()
-        .filter(|s| folder.state(*s) != SeedState::Done)
+        .filter(|s| !folder.is_done(*s))
         .collect();
     if undone.is_empty() {
         Ok(Exit::Ok)
@@ -269,10 +269,7 @@ fn wait(folder: &Folder, id: &str, seeds: &[u64]) {
             // A job that has left Slurm's memory is done.
             _ => 0,
         };
-        let done = seeds
-            .iter()
-            .filter(|s| folder.state(**s) == SeedState::Done)
-            .count();
+        let done = seeds.iter().filter(|s| folder.is_done(**s)).count();
         let line = format!(
             "job {id}: {done}/{} seeds done, {left} tasks in the queue ({:.0} s)",
             seeds.len(),

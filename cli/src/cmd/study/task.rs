@@ -162,35 +162,43 @@ fn go(folder: &Folder, seed: u64) -> Result<(), String> {
                 d.scenes
                     .iter()
                     .find(|s| d.name(s.name) == n)
-                    .map(|s| s.name)
+                    .map(|s| Some(s.name))
+                    .ok_or_else(|| format!("the domain has no scene `{n}`"))
             })
-            .collect()
+            .collect::<Result<_, _>>()?
     };
-    let start = Instant::now();
-    let mut runs = vec![];
-    let mut scene_names = vec![];
-    for (k, scene) in scenes.iter().enumerate() {
-        let s =
-            Scenario::of_task(held_out.domain().clone(), 0, *scene).map_err(|e| e.to_string())?;
-        scene_names.push(d.name(s.scene().name).to_string());
+    let held: Vec<Scenario> = scenes
+        .iter()
+        .map(|scene| Scenario::of_task(held_out.domain().clone(), 0, *scene))
+        .collect::<Result<_, _>>()
+        .map_err(|e| e.to_string())?;
+    let scene_names: Vec<String> = held
+        .iter()
+        .map(|s| d.name(s.scene().name).to_string())
+        .collect();
+    // The k-th scene's held-out runs of `h` in `medium`: the same
+    // situations whatever the hypothesis and the world.
+    let evaluate = |k: usize, h: &ir::Hypothesis, medium: Medium| {
         let options = EvalOptions {
-            medium: Medium::Sim,
+            medium,
             runs: o.held_out,
             seed: eval_seed(seed).wrapping_add(k as u64),
         };
-        eprintln!(
-            "seed {seed}: {} held-out scenes in `{}`",
-            o.held_out, scene_names[k]
-        );
-        runs.extend(
-            eval::evaluate(&s, &learned.hypothesis, &worlds, options, &|_| {})
-                .map_err(|e| e.to_string())?,
-        );
+        eval::evaluate(&held[k], h, &worlds, options, &|_| {}).map_err(|e| e.to_string())
+    };
+    let start = Instant::now();
+    let mut runs = vec![];
+    for (k, name) in scene_names.iter().enumerate() {
+        eprintln!("seed {seed}: {} held-out scenes in `{name}`", o.held_out);
+        runs.extend(evaluate(k, &learned.hypothesis, Medium::Sim)?);
     }
     // The transfer gap: the first medium's hypothesis and the final one on
     // the same scenes in the last medium's world.
     let transfer = match (o.transfer, learned.after_media.first(), task.media.last()) {
         (true, Some(first), Some(&last)) if task.media.len() > 1 => {
+            let successes = |runs: Vec<faber_learn::eval::EvalRun>| {
+                runs.iter().filter(|r| r.success).count() as u32
+            };
             let mut t = faber_learn::study::Transfer {
                 world: worlds.name(last),
                 scenes: 0,
@@ -198,27 +206,15 @@ fn go(folder: &Folder, seed: u64) -> Result<(), String> {
                 first_in_last: 0,
                 final_in_last: 0,
             };
-            for (k, scene) in scenes.iter().enumerate() {
-                let s = Scenario::of_task(held_out.domain().clone(), 0, *scene)
-                    .map_err(|e| e.to_string())?;
-                let successes = |h: &ir::Hypothesis, medium: Medium| -> Result<u32, String> {
-                    let options = EvalOptions {
-                        medium,
-                        runs: o.held_out,
-                        seed: eval_seed(seed).wrapping_add(k as u64),
-                    };
-                    let runs = eval::evaluate(&s, h, &worlds, options, &|_| {})
-                        .map_err(|e| e.to_string())?;
-                    Ok(runs.iter().filter(|r| r.success).count() as u32)
-                };
+            for k in 0..held.len() {
                 eprintln!(
                     "seed {seed}: the transfer gap, {} scenes three times",
                     o.held_out
                 );
                 t.scenes += o.held_out;
-                t.first_in_sim += successes(first, Medium::Sim)?;
-                t.first_in_last += successes(first, last)?;
-                t.final_in_last += successes(&learned.hypothesis, last)?;
+                t.first_in_sim += successes(evaluate(k, first, Medium::Sim)?);
+                t.first_in_last += successes(evaluate(k, first, last)?);
+                t.final_in_last += successes(evaluate(k, &learned.hypothesis, last)?);
             }
             Some(t)
         }
