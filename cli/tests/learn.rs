@@ -301,10 +301,11 @@ fn a_file_learned_from_another_domains_file_checks() {
 
 #[test]
 fn what_the_learner_cannot_explain_is_marked_and_faber_test_names_it() {
-    // push_channel without `std::fit`: no literal says that a tool sits
-    // square on the block, so the sim-gap negative of trial 6 (the hook
-    // pushed off centre) is covered by hs and hg. The file marks it and
-    // `faber test` passes naming it; without the mark, it fails on it.
+    // push_channel without `std::fit` (seed 3): no literal says that a
+    // tool sits square on the block, so the sim-gap negative of trial 8
+    // (the spatula pushed off centre) is covered by hs and hg. The file
+    // marks it and `faber test` passes naming it; without the mark, it
+    // fails on it.
     let dir = temp("learn-marks");
     let domain = variant_domain(
         &dir,
@@ -313,7 +314,7 @@ fn what_the_learner_cannot_explain_is_marked_and_faber_test_names_it() {
         &[("use std::fit;\n", "")],
     );
     let a = dir.join("tool_pose.fab");
-    let run = faber(&["learn", arg(&domain), "-o", arg(&a)]);
+    let run = faber(&["learn", arg(&domain), "--seed", "3", "-o", arg(&a)]);
     assert!(
         run.status.success(),
         "the run converges (exit 0): {}",
@@ -328,7 +329,7 @@ fn what_the_learner_cannot_explain_is_marked_and_faber_test_names_it() {
     assert!(test.status.success(), "faber test passes: {out}");
     assert!(
         out.contains(&format!(
-            "10 examples: 9 agree with their labels, 1 disagrees as marked unexplained ({}: example 6)",
+            "12 examples: 11 agree with their labels, 1 disagrees as marked unexplained ({}: example 8)",
             a.display()
         )),
         "{out}"
@@ -339,7 +340,7 @@ fn what_the_learner_cannot_explain_is_marked_and_faber_test_names_it() {
     let out = text(&test.stdout);
     assert_eq!(test.status.code(), Some(1), "unmarked, it fails: {out}");
     assert!(
-        out.contains("10 examples: 1 disagrees with its label"),
+        out.contains("12 examples: 1 disagrees with its label"),
         "{out}"
     );
     let _ = std::fs::remove_dir_all(&dir);

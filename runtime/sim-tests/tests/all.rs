@@ -2,6 +2,7 @@
 //! `tests/` is a module here, so the crate links one test binary
 //! instead of 3 (CI time; see `.ci/run`).
 
+mod acting;
 mod codes;
 mod common;
 mod kin;

@@ -354,6 +354,21 @@ fn turned_tools_are_split_and_named() {
             .collect();
         assert_eq!(tools.len(), 4);
         for t in tools {
+            // Its pose: where the placement puts its frame, turned 90°.
+            let placed = s
+                .placements
+                .iter()
+                .find(|p| p.object == t.object)
+                .expect("placed");
+            let pose = t.pose.expect("a named tool's pose");
+            let off = (pose.x - placed.position[0]).hypot(pose.y - placed.position[1]);
+            let turn = (pose.yaw - placed.yaw + 540.0).rem_euclid(360.0) - 180.0;
+            assert!(
+                off < 0.003 && turn.abs() < 1.0,
+                "σ {sigma}: {} seen {:.1} mm and {turn:.2}° off",
+                t.name,
+                off * 1e3
+            );
             let hook = t.hook.expect("hook measured");
             let want = if ["hook_w1", "hook_w5", "hook_n3"].contains(&t.name.as_str()) {
                 1

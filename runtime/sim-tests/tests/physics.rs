@@ -54,9 +54,16 @@ fn perform(sim: &mut Sim, d: &Domain, b: &str, args: Vec<Arg>) -> CallOutcome {
     .expect("a reset world with a robot")
 }
 
-/// Grasps `tool`, places it at `pose` and pulls it back 0.3 m: the outcomes.
+/// Grasps `tool`, places it at `pose` and pulls it back 0.3 m: the
+/// outcomes. With perfect sight (perception off: the behaviours act on the
+/// true poses), so that what these tests pin is the contacts' doing, not
+/// perception's millimetre (`acting.rs` tests acting on what is seen).
 fn by_hand(d: &Domain, scene: &Scene, tool: &str, pose: Pose) -> (Vec<CallOutcome>, Sim) {
-    let mut sim = Sim::new(d.clone(), Some(urdf()), Options::default());
+    let options = Options {
+        perceive: false,
+        ..Options::default()
+    };
+    let mut sim = Sim::new(d.clone(), Some(urdf()), options);
     sim.reset(scene, 5).expect("reset");
     let t = Arg::Object(sym(d, tool));
     let mut out = vec![perform(&mut sim, d, "grasp", vec![t.clone()])];
@@ -162,7 +169,7 @@ fn the_same_seed_gives_the_same_trajectory_and_perceived_state() {
     // that steps otherwise. Pinned on x86_64 with this workspace's pinned
     // rapier; rapier's `enhanced-determinism` is not enabled, so another
     // architecture may step otherwise (the README says so).
-    assert_eq!(a.0, 0x19df_c91e_8ff8_1d37, "seed 21's committed digest");
+    assert_eq!(a.0, 0xc287_98d9_311d_001c, "seed 21's committed digest");
     assert_eq!(a.1, b.1, "same perceived state");
     let c = run(22);
     assert_ne!(

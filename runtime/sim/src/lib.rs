@@ -9,7 +9,8 @@
 //! kinematics, a bare [`world::SimScene`] to time rapier's steps); the
 //! world's bodies and the arm's motions are the crate's own (`arm` is
 //! private, and the world's fields are `pub(crate)`); `transit` plans the
-//! arm's moves through free space around the scene's objects.
+//! arm's moves through free space around the scene's objects; `look` finds
+//! where the camera sees a held tool clear of the rest.
 //!
 //! Dependencies: `faber-ir`, `faber-world` (the `Backend` it implements),
 //! rapier3d with rapier3d-urdf and urdf-rs, nalgebra (the arm's
@@ -19,6 +20,7 @@
 mod arm;
 pub mod camera;
 pub mod kin;
+pub mod look;
 pub mod perceive;
 pub mod sim;
 pub mod transit;

@@ -148,6 +148,26 @@ pub struct Detection {
     /// other tool's at its handle (pixels of darkness); below
     /// [`MIN_MARGIN`] the name is uncertain.
     pub margin: Option<f64>,
+    /// A named tool's pose in the plane ([`ToolPose`]), as its handle and
+    /// its template's end tell it (`None` for other classes).
+    pub pose: Option<ToolPose>,
+}
+
+/// Where a tool seen lies: its frame (the handle's centre, +y toward the
+/// handle's back end, where the definition attaches its parts) in the
+/// plane.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ToolPose {
+    /// The handle's centre (metres).
+    pub x: f64,
+    /// See `x`.
+    pub y: f64,
+    /// The tool frame's yaw about +z (degrees; 0 when its +y is the
+    /// world's).
+    pub yaw: f64,
+    /// The height of the handle's top the image was read on (a prior, as
+    /// for every object: see the module documentation).
+    pub top: f64,
 }
 
 pub use detect::MIN_MARGIN;
@@ -408,6 +428,73 @@ pub fn perceive(
         detections,
         warnings,
     })
+}
+
+/// Where one tool lies in a view: `tool` looked for alone, its handle's top
+/// on the plane at `top` (a held tool's height as the arm's kinematics
+/// tell it; `None`: resting on the table as the scene places it). Of the
+/// handles named `tool` the one nearest `near` (a point in the plane where
+/// the caller expects it) is kept; `None` when none is seen, or none within
+/// `within` metres of `near`.
+pub fn locate_tool(
+    image: &GrayImage,
+    camera: &Camera,
+    domain: &Domain,
+    scene: &Scene,
+    (tool, top): (Symbol, Option<f64>),
+    (near, within): ([f64; 2], f64),
+) -> Result<Option<ToolPose>, PerceptionError> {
+    let model = CameraModel::new(camera).ok_or(PerceptionError::BadCamera)?;
+    let found = [image.width(), image.height()];
+    if found != camera.resolution {
+        return Err(PerceptionError::ImageSize {
+            expected: camera.resolution,
+            found,
+        });
+    }
+    let mut priors = Priors::of(domain, scene);
+    priors.tools.retain(|t| t.name == tool);
+    let Some(t) = priors.tools.first_mut() else {
+        return Ok(None);
+    };
+    if let Some(z) = top {
+        t.top = z;
+    }
+    if found[0] < 3 || found[1] < 3 {
+        return Ok(None);
+    }
+    let smooth = gaussian_blur_f32(image, SMOOTHING);
+    let edges = canny(&smooth, CANNY_LOW, CANNY_HIGH);
+    let level = gaussian_blur_f32(image, REGION_SMOOTHING);
+    // Only the regions that reach within `within` of where the tool is
+    // expected: its handle runs through its centre, and a tool elsewhere
+    // (one on the table, seen on the wrong plane) must not take its name.
+    let z = priors.tools[0].top;
+    let at = model.project([near[0], near[1], z]);
+    let r = within * model.pixels_per_metre(z);
+    let regions: Vec<Region> = regions(&edges, &smooth)
+        .into_iter()
+        .filter(|g| {
+            g.pixels
+                .iter()
+                .any(|p| (p[0] - at[0]).hypot(p[1] - at[1]) <= r)
+        })
+        .collect();
+    let seen = detect::detect_tools(&detect::Frame {
+        raw: image,
+        img: (&smooth, &level),
+        regions: &regions,
+        model: &model,
+        priors: &priors,
+        domain,
+    });
+    let distance = |p: &ToolPose| (p.x - near[0]).hypot(p.y - near[1]);
+    Ok(seen
+        .iter()
+        .filter(|d| d.object == tool)
+        .filter_map(|d| d.pose)
+        .filter(|p| distance(p) <= within)
+        .min_by(|a, b| distance(a).total_cmp(&distance(b))))
 }
 
 /// The regions of the image: grown over non-edge pixels (4-connected) near
@@ -813,6 +900,24 @@ impl WRect {
     }
 
     /// Its axis-aligned extent.
+    /// The pose of a tool whose handle's footprint this is, its back end
+    /// at the high `s` end when `high_end` (`top`: the plane it was read
+    /// on).
+    fn tool_pose(&self, high_end: bool, top: f64) -> ToolPose {
+        let [x, y] = detect::centre(self);
+        let ay = if high_end {
+            self.u
+        } else {
+            [-self.u[0], -self.u[1]]
+        };
+        ToolPose {
+            x,
+            y,
+            yaw: (-ay[0]).atan2(ay[1]).to_degrees(),
+            top,
+        }
+    }
+
     fn extent(&self) -> Extent {
         let mut e = Extent {
             xmin: f64::INFINITY,

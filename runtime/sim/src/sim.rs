@@ -3,25 +3,37 @@
 //!
 //! The behaviours, each a joint trajectory run by the motors in the physics
 //! (nothing is scripted to succeed: contacts decide what moves):
-//! - `grasp(o)`: open the fingers, come down over the handle 0.1 m from its
-//!   front end, close; the tool is held only when both fingers touch it,
-//!   and then a fixed joint holds it rigidly to the hand (as Gazebo's grasp
-//!   plugin does); else the grasp missed. Then lift to the carrying height.
-//! - `place_tool(t, pose)` and `move_held(o, pose)`: carry the held tool
-//!   over its target at the carrying height, turn it to the target's yaw,
-//!   lower it to rest on the table at the target. What a fixed obstacle
-//!   (a tube's wall, a box without mass) does to the tool on the way down
-//!   is the contact's: a hook that brushes a wall slides past it; a tool
-//!   pressed into one deeper than [`JAM_DEPTH`], or resting on one so that
-//!   the lowering cannot finish, fails as `Jammed`.
+//! - `grasp(o)`: look at the scene, open the fingers, come down over the
+//!   handle where the camera sees it, 0.1 m from its front end as its
+//!   definition measures it, close; the tool is held only when both
+//!   fingers touch it, and then a fixed joint holds it rigidly to the hand
+//!   (as Gazebo's grasp plugin does: a simplification the README states);
+//!   else the grasp missed. Then lift to the carrying height. The robot
+//!   believes the tool where it saw it, against the tool point where the
+//!   fingers closed.
+//! - `place_tool(t, pose)` and `move_held(o, pose)`: the in-hand view
+//!   first (carry the tool to the nearest place where the camera sees it
+//!   clear of the rest, [`crate::look`], look, and believe what is seen:
+//!   a grasp that shifted or turned the tool is corrected here), then carry
+//!   it over its target at the carrying height, turn it to the target's
+//!   yaw, correct once for the arm's sag by its encoders and the pose seen
+//!   in the hand, and lower it to rest on the table at the target. What a
+//!   fixed obstacle (a tube's wall, a box without mass) does to the tool on
+//!   the way down is the contact's: a hook that brushes a wall slides past
+//!   it; a tool pressed into one deeper than [`JAM_DEPTH`], or resting on
+//!   one so that the lowering cannot finish, fails as `Jammed`. A tool the
+//!   camera does not find fails as `NotSeen`.
 //! - `pull_back(t, d)`: draw the held tool toward the robot (−y) by `d`
 //!   metres along the table.
 //! - `open_hand(o)`: open the fingers, let go, lift the hand.
 //!
-//! Targets carry actuator noise (seeded, Gaussian, [`Options::noise`]). The
-//! behaviours read the objects' true poses where they act on them (the
-//! handle to grasp): a simulated robot's shortcut, which the README
-//! states. What the learner sees comes only from [`Sim::observe`].
+//! Targets carry actuator noise (seeded, Gaussian, [`Options::noise`]).
+//! The behaviours act on what the robot perceives (the camera's views, the
+//! arm's encoders, the fingers' contacts); the world's true poses are read
+//! only to render the camera's view, for the true state of tests and
+//! tables, and when perception is off ([`Options::perceive`]: a robot with
+//! perfect sight). A test (`sim-tests`' `acting`) checks which functions
+//! read them.
 
 use crate::arm::{down_at, iso, pose};
 use crate::camera::Rng;
@@ -86,6 +98,14 @@ pub const PRIMITIVES: [Primitive; 8] = {
 /// the cube.
 pub const LOOKS: usize = 3;
 
+/// How many of the nearest clear places the in-hand view considers (those
+/// the arm's kinematics reach), and how many transit moves it tries.
+pub const LOOK_PLACES: usize = 200;
+/// See [`LOOK_PLACES`].
+pub const LOOK_TRIES: usize = 3;
+/// How far from where the robot believes its held tool is the camera
+/// looks for it (metres).
+pub const HELD_SEARCH: f64 = 0.05;
 /// The tool point's height over the table when carrying (metres).
 pub const CARRY: f64 = 0.16;
 /// The fingertips' height over a handle's bottom when grasping.
@@ -129,6 +149,10 @@ pub struct Options {
     /// How this world differs from the scene as a real robot's does
     /// (none in the simulator; the learner's `sim-gap` sets them).
     pub real: Realism,
+    /// Look at the held tool over its target before lowering it, and
+    /// correct for where it is seen (else trust the pose seen before the
+    /// grasp: tests show what the view is worth).
+    pub in_hand_view: bool,
 }
 
 /// What breaks sim-to-real transfer, as settings of a world: each zero (or
@@ -185,6 +209,7 @@ impl Default for Options {
             camera_noise: None,
             solver_iterations: None,
             real: Realism::default(),
+            in_hand_view: true,
         }
     }
 }
@@ -213,6 +238,9 @@ pub struct Sim {
     digest: u64,
     /// The last observation's perception warnings.
     warnings: Vec<String>,
+    /// The table's extent and every other object's, as the view before the
+    /// last grasp found them (where the in-hand view looks: `look`).
+    clutter: Option<(Extent, Vec<Extent>)>,
 }
 
 impl Sim {
@@ -228,6 +256,7 @@ impl Sim {
             held: None,
             rng: Rng::new(0),
             warnings: vec![],
+            clutter: None,
             seed: 0,
             observations: 0,
             digest: 0xcbf2_9ce4_8422_2325,
@@ -254,6 +283,32 @@ impl Sim {
     /// (FNV-1a over the poses' bits): equal digests, equal trajectories.
     pub fn digest(&self) -> u64 {
         self.digest
+    }
+
+    /// Moves the held tool in the hand by (`dx`, `dy`) metres and `dyaw`
+    /// degrees in its own frame, as a grasp that shifted or turned it
+    /// would; what the robot believes of it stays (tests: the in-hand view
+    /// must see it). An error when the hand holds nothing.
+    pub fn slip(&mut self, dx: f64, dy: f64, dyaw: f64) -> Result<(), Failure> {
+        let held = self
+            .held
+            .clone()
+            .ok_or_else(|| Failure::BadCall("the hand holds nothing".into()))?;
+        let (w, _, _) = self.parts()?;
+        let hand = w.robot.as_ref().map(|r| r.hand).ok_or(Failure::LostGrip)?;
+        let body = w.body(held.object).ok_or(Failure::LostGrip)?.body;
+        w.physics.impulse_joints.remove(held.joint, true);
+        let moved = iso(w.physics.bodies[body].position())
+            * Isometry3::from_parts(
+                Translation3::new(dx, dy, 0.0),
+                UnitQuaternion::from_axis_angle(&Vector3::z_axis(), dyaw.to_radians()),
+            );
+        w.physics.bodies[body].set_position(pose(&moved), true);
+        let joint = weld(w, hand, body);
+        if let Some(h) = self.held.as_mut() {
+            h.joint = joint;
+        }
+        Ok(())
     }
 
     /// Physics steps taken since the reset.
@@ -390,6 +445,186 @@ impl Sim {
         Ok((w, &self.domain, held))
     }
 
+    /// The handle of `object`'s definition (its bar as the domain gives
+    /// it: the robot knows a tool's nominal size, not the one it was made
+    /// to), or `None` when `object` is not a tool.
+    fn handle_bar(&self, object: Symbol) -> Option<faber_ir::ir::Bar> {
+        self.domain
+            .tools
+            .iter()
+            .find(|t| t.name == object)
+            .and_then(|t| t.parts.first())
+            .map(|p| p.bar)
+    }
+
+    /// Where the robot believes tool `object`'s frame is: as the camera
+    /// sees it (perception on and a camera in the scene), else as the world
+    /// tells it (the true pose: perception off is a robot with perfect
+    /// sight, as `observe` then gives the true state). `held`: the tool is
+    /// in the hand, believed at that pose (the camera reads it on the plane
+    /// of its handle's top there, and takes the handle seen nearest it);
+    /// `None`: it rests on the table, seen in a view of the whole scene.
+    fn locate(
+        &mut self,
+        object: Symbol,
+        held: Option<&Isometry3<f64>>,
+    ) -> Result<Isometry3<f64>, Failure> {
+        let bar = self.handle_bar(object).ok_or_else(|| {
+            Failure::BadCall(format!("`{}` is not a tool", self.domain.name(object)))
+        })?;
+        let unseen = Failure::NotSeen {
+            what: format!(
+                "{} `{}`",
+                if held.is_some() {
+                    "the held tool"
+                } else {
+                    "the tool"
+                },
+                self.domain.name(object)
+            ),
+        };
+        let what = || unseen.clone();
+        let has_camera = self.scene.as_ref().is_some_and(|s| s.camera.is_some());
+        if !self.options.perceive || !has_camera {
+            let w = self
+                .world
+                .as_ref()
+                .ok_or_else(|| Failure::BadCall("the world was not reset".into()))?;
+            let body = w.body(object).ok_or_else(what)?;
+            return Ok(iso(w.physics.bodies[body.body].position()));
+        }
+        let image = self.view().ok_or_else(what)?;
+        let (Some(scene), Some(camera)) = (
+            self.scene.as_ref(),
+            self.scene.as_ref().and_then(|s| s.camera.as_ref()),
+        ) else {
+            return Err(what());
+        };
+        let seen = match held {
+            None => {
+                let p = crate::perceive::perceive(&image, camera, &self.domain, scene).ok();
+                let ds = p.map(|p| p.detections).unwrap_or_default();
+                use crate::perceive::Class;
+                let table = ds.iter().find(|d| d.class == Class::Table);
+                self.clutter = table.map(|t| {
+                    let others = ds
+                        .iter()
+                        .filter(|d| d.class != Class::Table && d.object != object)
+                        .map(|d| d.extent)
+                        .collect();
+                    (t.extent, others)
+                });
+                ds.iter()
+                    .find(|d| d.object == object && d.class == Class::Tool)
+                    .and_then(|d| d.pose)
+            }
+            Some(at) => {
+                let top = at.translation.z + bar.height / 2.0;
+                let near = [at.translation.x, at.translation.y];
+                crate::perceive::locate_tool(
+                    &image,
+                    camera,
+                    &self.domain,
+                    scene,
+                    (object, Some(top)),
+                    (near, HELD_SEARCH),
+                )
+                .ok()
+                .flatten()
+            }
+        };
+        let p = seen.ok_or_else(what)?;
+        // A bare handle looks the same both ways round: its frame is taken
+        // the way nearest where it is expected (as held, or as the scene
+        // lays it), so that "its front end" stays the same end.
+        let mut yaw = p.yaw;
+        let bare = self
+            .domain
+            .tools
+            .iter()
+            .any(|t| t.name == object && t.parts.len() == 1);
+        let expected = match held {
+            Some(at) => {
+                let a = at.rotation * Vector3::y();
+                Some((-a.x).atan2(a.y).to_degrees())
+            }
+            None => scene
+                .placements
+                .iter()
+                .find(|q| q.object == object)
+                .map(|q| q.yaw),
+        };
+        if let (true, Some(e)) = (bare, expected)
+            && ((yaw - e + 540.0).rem_euclid(360.0) - 180.0).abs() > 90.0
+        {
+            yaw += 180.0;
+        }
+        Ok(Isometry3::from_parts(
+            Translation3::new(p.x, p.y, p.top - bar.height / 2.0),
+            UnitQuaternion::from_axis_angle(&Vector3::z_axis(), yaw.to_radians()),
+        ))
+    }
+
+    /// The in-hand view: the held tool carried, at its height and yaw, to
+    /// the nearest place where the camera sees it clear of everything the
+    /// grasp's view found ([`crate::look`]), looked at there, and believed
+    /// where it is seen from then on. Perception off, the world tells its
+    /// pose.
+    fn look_in_hand(&mut self, object: Symbol) -> Result<(), Failure> {
+        let held = self.held(object)?;
+        let bar = self.handle_bar(object).ok_or(Failure::LostGrip)?;
+        let camera = self
+            .scene
+            .as_ref()
+            .and_then(|s| s.camera.as_ref())
+            .map(|c| c.position);
+        let perceive = self.options.perceive;
+        let clutter = self.clutter.clone();
+        let (w, d, held_c) = self.parts()?;
+        let now = w.tcp().ok_or(Failure::LostGrip)?;
+        let believed = now * held.tool_in_tcp;
+        if let (true, Some(camera), Some((table, clutter))) = (perceive, camera, clutter.as_ref()) {
+            let corners = crate::look::footprint(d, object);
+            let top = believed.translation.z + bar.height / 2.0;
+            let places =
+                crate::look::clear_places(&corners, &believed, (camera, top), table, clutter);
+            // The nearest places the arm reaches (by its kinematics), and
+            // of those the first a transit move gets to.
+            let mut tries = 0;
+            for p in places.iter().take(LOOK_PLACES) {
+                let mut at = believed;
+                at.translation.x = p[0];
+                at.translation.y = p[1];
+                let t = at * held.tool_in_tcp.inverse();
+                let target = crate::kin::Target {
+                    position: t.translation.vector,
+                    rotation: t.rotation,
+                };
+                if w.arm_solution(&target).is_none() {
+                    continue;
+                }
+                tries += 1;
+                let Ok(path) = w.plan_transit(&target, held_c).map(|t| t.path) else {
+                    if tries == LOOK_TRIES {
+                        break;
+                    }
+                    continue;
+                };
+                w.follow(&path, SPEED, &mut arm_free(d, held_c))?;
+                w.settle(&path, 0.0005, 1.0);
+                break;
+            }
+        }
+        let (w, _, _) = self.parts()?;
+        let now = w.tcp().ok_or(Failure::LostGrip)?;
+        let believed = now * held.tool_in_tcp;
+        let seen = self.locate(object, Some(&believed))?;
+        if let Some(h) = self.held.as_mut() {
+            h.tool_in_tcp = now.inverse() * seen;
+        }
+        Ok(())
+    }
+
     fn grasp(&mut self, object: Symbol) -> Result<(), Failure> {
         if self.held.is_some() {
             return Err(Failure::BadCall("the hand already holds a tool".into()));
@@ -405,13 +640,16 @@ impl Sim {
                 Failure::BadCall(format!("`{}` is not a tool", self.domain.name(object)))
             })?
             .clone();
-        let handle = &body.boxes[0];
-        let tool_pose = iso(w.physics.bodies[body.body].position());
-        let handle_pose = tool_pose * iso(&handle.local);
-        let axis = handle_pose.rotation * Vector3::y();
+        let bar = self.handle_bar(object).ok_or_else(|| {
+            Failure::BadCall(format!("`{}` is not a tool", self.domain.name(object)))
+        })?;
+        // The handle as the robot sees it, taken GRASP_FROM_FRONT from its
+        // front end as its definition measures it.
+        let seen = self.locate(object, None)?;
+        let axis = seen.rotation * Vector3::y();
         let yaw = (-axis.x).atan2(axis.y).to_degrees();
-        let at = handle_pose.translation.vector - axis * (handle.half[1] - GRASP_FROM_FRONT);
-        let bottom = handle_pose.translation.z - handle.half[2];
+        let at = seen.translation.vector - axis * (bar.length / 2.0 - GRASP_FROM_FRONT);
+        let bottom = seen.translation.z - bar.height / 2.0;
         let (x, y, yaw) = self.noisy(at.x, at.y, yaw);
         let z = bottom + TIP_CLEARANCE + TIP_BELOW_TCP;
         let above = down_at(Vector3::new(x, y, CARRY), yaw);
@@ -449,23 +687,15 @@ impl Sim {
             .as_ref()
             .map(|r| r.hand)
             .ok_or(Failure::MissedGrasp)?;
-        let hand_pose = iso(w.physics.bodies[hand].position());
-        let tool_now = iso(w.physics.bodies[body.body].position());
-        let frame1 = pose(&(hand_pose.inverse() * tool_now));
-        let joint = FixedJointBuilder::new()
-            .local_frame1(frame1)
-            .local_frame2(Pose::IDENTITY)
-            .build();
-        let jh = w
-            .physics
-            .impulse_joints
-            .insert(hand, body.body, joint, true);
+        let jh = weld(w, hand, body.body);
+        // What the robot believes it holds: the tool where it was seen,
+        // against the tool point where the fingers closed (encoders).
         let tcp = w.tcp().ok_or(Failure::MissedGrasp)?;
         self.held = Some(Held {
             object,
             joint: jh,
             collider: body.collider,
-            tool_in_tcp: tcp.inverse() * tool_now,
+            tool_in_tcp: tcp.inverse() * seen,
         });
         let (w, d, held_c) = self.parts()?;
         let up = down_at(Vector3::new(x, y, CARRY), yaw);
@@ -484,28 +714,32 @@ impl Sim {
     }
 
     fn place(&mut self, object: Symbol, target: Target) -> Result<(), Failure> {
+        if self.options.in_hand_view {
+            self.look_in_hand(object)?;
+        }
         let held = self.held(object)?;
+        let bar = self.handle_bar(object).ok_or(Failure::LostGrip)?;
         let (x, y, yaw) = self.noisy(target.x, target.y, target.yaw);
         let (w, d, held_c) = self.parts()?;
         let body = w.body(object).ok_or(Failure::LostGrip)?.clone();
-        let handle = &body.boxes[0];
-        // Where the tool's frame goes: resting on the table at the target.
-        let rest_z = handle.half[2] + 0.002;
+        // Where the tool's frame goes: resting on the table at the target
+        // (its handle's nominal height).
+        let rest_z = bar.height / 2.0 + 0.002;
         let tool_at = |z: f64| {
             Isometry3::from_parts(
                 Translation3::new(x, y, z),
                 UnitQuaternion::from_axis_angle(&Vector3::z_axis(), yaw.to_radians()),
             )
         };
-        let tcp_for = |z: f64| {
-            let t = tool_at(z) * held.tool_in_tcp.inverse();
+        let tcp_for = |tool_in_tcp: &Isometry3<f64>, z: f64| {
+            let t = tool_at(z) * tool_in_tcp.inverse();
             crate::kin::Target {
                 position: t.translation.vector,
                 rotation: t.rotation,
             }
         };
         let lift = held.tool_in_tcp.translation.z;
-        let carry = tcp_for(CARRY + lift);
+        let carry = tcp_for(&held.tool_in_tcp, CARRY + lift);
         let now = w.tcp().ok_or(Failure::LostGrip)?;
         let mut up = carry;
         up.position.x = now.translation.x;
@@ -520,10 +754,11 @@ impl Sim {
         w.follow(&over, SPEED, &mut arm_free(d, held_c))?;
         w.settle(&over, 0.0005, 1.0);
         // The arm sags and lags under the tool's load: correct once for the
-        // tool's pose error seen at the carrying height (the arm's own
-        // encoders and the grasp tell it; a real arm would do the same).
+        // tool's pose error against where it should be, by the encoders
+        // and the tool's pose in the hand as last seen.
+        let now = w.tcp().ok_or(Failure::LostGrip)?;
+        let actual = now * held.tool_in_tcp;
         let desired = tool_at(CARRY + lift);
-        let actual = iso(w.physics.bodies[body.body].position());
         let err = desired.translation.vector - actual.translation.vector;
         let turn = desired.rotation * actual.rotation.inverse();
         let yaw_err = turn.euler_angles().2;
@@ -531,7 +766,7 @@ impl Sim {
             position: t.position + Vector3::new(err.x, err.y, 0.0),
             rotation: UnitQuaternion::from_axis_angle(&Vector3::z_axis(), yaw_err) * t.rotation,
         };
-        let now = w.tcp().ok_or(Failure::LostGrip)?;
+        let (w, d, held_c) = self.parts()?;
         let here = crate::kin::Target {
             position: now.translation.vector,
             rotation: now.rotation,
@@ -543,7 +778,7 @@ impl Sim {
         // hook that brushes a wall slides past it; one pressed into it
         // (deeper than JAM_DEPTH) or resting on it, so that the lowering
         // cannot finish, is jammed.
-        let path = w.plan_path(&[correct(tcp_for(rest_z))])?;
+        let path = w.plan_path(&[correct(tcp_for(&held.tool_in_tcp, rest_z))])?;
         let fixed = fixed_obstacles(w);
         let parts = body.colliders.clone();
         let lowered = w.follow(&path, SLOW, &mut |w: &SimScene| {
@@ -646,6 +881,20 @@ fn number_arg(call: &Call, i: usize, name: &str, lo: f64, hi: f64) -> Result<f64
             i + 1
         ))),
     }
+}
+
+/// Holds `tool` rigidly to `hand` where it is now (the simulator's grasp:
+/// a fixed joint, as Gazebo's grasp plugin does; the physics' own state,
+/// not anything the robot knows).
+fn weld(w: &mut SimScene, hand: RigidBodyHandle, tool: RigidBodyHandle) -> ImpulseJointHandle {
+    let hand_pose = iso(w.physics.bodies[hand].position());
+    let tool_now = iso(w.physics.bodies[tool].position());
+    let frame1 = pose(&(hand_pose.inverse() * tool_now));
+    let joint = FixedJointBuilder::new()
+        .local_frame1(frame1)
+        .local_frame2(Pose::IDENTITY)
+        .build();
+    w.physics.impulse_joints.insert(hand, tool, joint, true)
 }
 
 /// How deep a held tool may press into a fixed obstacle before it counts
@@ -807,6 +1056,7 @@ impl Backend for Sim {
         self.seed = seed;
         self.observations = 0;
         self.held = None;
+        self.clutter = None;
         self.digest = 0xcbf2_9ce4_8422_2325;
         if let Some(r) = &world.robot {
             // Start at rest over the middle of the bench, the hand down.

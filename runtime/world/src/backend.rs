@@ -67,6 +67,12 @@ pub enum Failure {
     MissedGrasp,
     /// The held object slipped out of the hand.
     LostGrip,
+    /// The robot could not see what it was to act on (the camera did not
+    /// find it where the behaviour looked).
+    NotSeen {
+        /// What was not seen, for people (`the held hook`).
+        what: String,
+    },
     /// The behaviour did not finish in its time.
     Timeout,
     /// The backend does not implement the behaviour, by name (only reached
@@ -125,6 +131,7 @@ impl fmt::Display for Failure {
                 "missed grasp: the fingers did not both close on the tool"
             ),
             Failure::LostGrip => write!(f, "lost grip"),
+            Failure::NotSeen { what } => write!(f, "not seen: the camera did not find {what}"),
             Failure::Timeout => write!(f, "timeout"),
             Failure::Unsupported(b) => write!(f, "the backend does not implement `{b}`"),
             Failure::BadCall(m) => write!(f, "bad call: {m}"),

@@ -68,17 +68,9 @@ pub fn cube_out(sim: &Sim, d: &Domain) -> (bool, Extent) {
 }
 
 /// The plan pick_up → position_tool → pull for `tool` in `scene`, as the
-/// planner gives it, run through the executive with the domain's
-/// hypotheses (the pose solved from hs and hg); the executive reads the
-/// true state (perception is measured on its own). `options` are the
-/// simulator's.
-pub fn trial_with(
-    d: &Domain,
-    scene: Scene,
-    tool: &str,
-    seed: u64,
-    options: Options,
-) -> (Trace, Sim) {
+/// planner gives it: the domain with `scene` as its first, the
+/// `cube_out` problem's index, and the steps.
+pub fn trial_plan(d: &Domain, scene: Scene, tool: &str) -> (Domain, usize, Vec<Step>) {
     let mut d2 = d.clone();
     let name = d2.scenes[0].name;
     d2.scenes[0] = Scene { name, ..scene };
@@ -109,6 +101,21 @@ pub fn trial_with(
         .iter()
         .position(|p| d2.name(p.name) == "cube_out")
         .expect("cube_out");
+    (d2, problem, steps)
+}
+
+/// [`trial_plan`] run through the executive with the domain's
+/// hypotheses (the pose solved from hs and hg); the executive reads the
+/// true state (perception is measured on its own). `options` are the
+/// simulator's.
+pub fn trial_with(
+    d: &Domain,
+    scene: Scene,
+    tool: &str,
+    seed: u64,
+    options: Options,
+) -> (Trace, Sim) {
+    let (d2, problem, steps) = trial_plan(d, scene, tool);
     let mut sim = Sim::new(
         d2.clone(),
         Some(urdf()),

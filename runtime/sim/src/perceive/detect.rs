@@ -63,6 +63,7 @@ pub(super) fn detect_table(f: &Frame<'_>) -> Option<Detection> {
         parts: vec![],
         hook: None,
         margin: None,
+        pose: None,
     })
 }
 
@@ -178,6 +179,7 @@ pub(super) fn detect_tube(f: &Frame<'_>) -> Option<Detection> {
         parts: vec![],
         hook: None,
         margin: None,
+        pose: None,
     })
 }
 
@@ -244,6 +246,7 @@ pub(super) fn detect_cubes(f: &Frame<'_>) -> Vec<Detection> {
             parts: vec![],
             hook: None,
             margin: None,
+            pose: None,
         });
     }
     out
@@ -401,7 +404,7 @@ fn seen_tools(
 }
 
 /// The centre of a rectangle.
-fn centre(r: &WRect) -> [f64; 2] {
+pub(super) fn centre(r: &WRect) -> [f64; 2] {
     let (u, v) = (r.u, [-r.u[1], r.u[0]]);
     let (s, t) = ((r.s[0] + r.s[1]) / 2.0, (r.t[0] + r.t[1]) / 2.0);
     [s * u[0] + t * v[0], s * u[1] + t * v[1]]
@@ -439,6 +442,7 @@ pub(super) fn detect_tools(f: &Frame<'_>) -> Vec<Detection> {
                 parts: vec![],
                 hook: t.measured.map(|h| h.hook),
                 margin: None,
+                pose: None,
             });
             continue;
         };
@@ -464,6 +468,7 @@ pub(super) fn detect_tools(f: &Frame<'_>) -> Vec<Detection> {
                 parts,
                 hook: None,
                 margin: Some(margin),
+                pose: Some(t.handle_rect.tool_pose(tpl.high_end, t.z)),
             });
             continue;
         }
@@ -492,6 +497,7 @@ pub(super) fn detect_tools(f: &Frame<'_>) -> Vec<Detection> {
             parts: vec![(p.handle.0, t.handle_rect.extent()), (p.hook.0, hook)],
             hook: t.measured.map(|h| h.hook),
             margin: Some(margin),
+            pose: Some(t.handle_rect.tool_pose(tpl.high_end, t.z)),
         });
     }
     out
