@@ -49,6 +49,14 @@ fn the_final_hypothesis_is_evaluated_with_its_rates() {
     for t in trials {
         assert!(places.contains(&t["place"].as_str().expect("place")), "{t}");
         assert_eq!(t["offered"].as_array().map(Vec::len), Some(5), "{t}");
+        // A plan that ran says how far the cube moved (the world's truth,
+        // for the causes' table): out of the tube, well over a centimetre.
+        if t["stop"].is_null() && !t["tool"].is_null() {
+            let moved = t["moved"].as_f64().unwrap_or_else(|| panic!("moved: {t}"));
+            if t["success"] == true {
+                assert!(moved > 0.05, "{t}");
+            }
+        }
     }
     // The per-place and per-tool rates add up to the overall one.
     for key in ["places", "tools"] {

@@ -42,6 +42,9 @@ pub struct EvalRun {
     pub stop: Option<Stop>,
     /// The solved pose (x, y, yaw), if one was.
     pub pose: Option<[f64; 3]>,
+    /// How far the target moved, by the world's truth ([`run::Repeat::moved`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub moved: Option<f64>,
     /// What perception was not sure of in the view the tool was chosen
     /// from ([`faber_world::Backend::observation_warnings`]): a tool in
     /// doubt is left out of the state, so it is not chosen.
@@ -169,6 +172,7 @@ pub fn evaluate(
                 success: false,
                 stop: None,
                 pose: None,
+                moved: None,
                 warnings: looked.warnings,
             };
             if let Some(t) = tool {
@@ -180,6 +184,7 @@ pub fn evaluate(
                 record.success = rep.success;
                 record.stop = rep.stop;
                 record.pose = rep.pose;
+                record.moved = rep.moved;
             }
             progress(&record);
             Ok(record)

@@ -191,7 +191,11 @@ pub fn cause(r: &EvalRun) -> String {
         (_, Some(Stop::Failed { step, cause })) => format!("{cause} (step {step})"),
         (_, Some(Stop::NoPose { step })) => format!("no pose after the pick-up (step {step})"),
         (_, Some(other)) => other.to_string(),
-        (_, None) => "the plan ran; the goal did not hold".into(),
+        (_, None) => match r.moved {
+            Some(m) if m < crate::run::MOVED => "the plan ran; the target was not moved".into(),
+            Some(_) => "the plan ran; the target moved but the goal did not hold".into(),
+            None => "the plan ran; the goal did not hold".into(),
+        },
     }
 }
 
@@ -422,8 +426,26 @@ mod tests {
             success: false,
             stop,
             pose: None,
+            moved: None,
             warnings: vec![],
         }
+    }
+
+    #[test]
+    fn a_plan_that_ran_and_failed_is_named_by_how_far_the_target_moved() {
+        let with = |moved| EvalRun {
+            moved,
+            ..failed(Some("h"), None)
+        };
+        assert_eq!(
+            cause(&with(Some(0.002))),
+            "the plan ran; the target was not moved"
+        );
+        assert_eq!(
+            cause(&with(Some(0.08))),
+            "the plan ran; the target moved but the goal did not hold"
+        );
+        assert_eq!(cause(&with(None)), "the plan ran; the goal did not hold");
     }
 
     #[test]

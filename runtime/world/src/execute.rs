@@ -178,8 +178,8 @@ pub fn clearance_for(actuator_noise: Option<f64>) -> f64 {
     })
 }
 
-/// The scene problem `index` runs in.
-fn scene_of(domain: &Domain, index: usize) -> Result<&Scene, WorldError> {
+/// The scene problem `index` runs in (its own, or the domain's first).
+pub fn scene_of(domain: &Domain, index: usize) -> Result<&Scene, WorldError> {
     let p = domain
         .problems
         .get(index)

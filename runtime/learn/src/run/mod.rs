@@ -54,7 +54,7 @@ mod trial;
 
 pub use policy::{Experiments, Labels, Places, Policy, label_of, next_place, tally};
 pub use trial::{
-    Repeat, Stop, TrialOutcome, attempt, choose_tool, execute_options, placeable, read_stop,
+    MOVED, Repeat, Stop, TrialOutcome, attempt, choose_tool, execute_options, placeable, read_stop,
 };
 
 use crate::scenario::{Scenario, ScenarioError};

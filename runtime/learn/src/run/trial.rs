@@ -115,7 +115,17 @@ pub struct Repeat {
     pub stop: Option<Stop>,
     /// The solved pose (x, y, yaw), if one was.
     pub pose: Option<[f64; 3]>,
+    /// How far the scenario's target moved in the plane between where the
+    /// scene places it and where it ended (metres), by the world's true
+    /// state: for the tables of causes only, never for the learner. None
+    /// when the world knows no truth or the plan stopped early.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub moved: Option<f64>,
 }
+
+/// How far (metres) a target must move to count as moved in a failure's
+/// cause ([`Repeat::moved`]).
+pub const MOVED: f64 = 0.01;
 
 /// What one trial's physics gave: all a replay needs.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -258,6 +268,7 @@ pub fn attempt(
                 success: false,
                 stop: Some(stop),
                 pose: None,
+                moved: None,
             },
             None,
         ))
@@ -326,15 +337,38 @@ pub fn attempt(
             .observe()
             .ok()
             .is_some_and(|st| scenario.success(&st));
+    let moved = if trace.stop.is_none() {
+        target_moved(d, problem, scenario, backend)
+    } else {
+        None
+    };
     Ok((
         Repeat {
             seed,
             success,
             stop,
             pose: solved.map(|p| [p.solution.x, p.solution.y, p.solution.yaw]),
+            moved,
         },
         example_state,
     ))
+}
+
+/// How far the scenario's target moved: from its placement in the
+/// problem's scene to its extent's centre in the world's true state now.
+fn target_moved(
+    d: &Domain,
+    problem: usize,
+    scenario: &Scenario,
+    backend: &dyn Backend,
+) -> Option<f64> {
+    let target = scenario.target()?;
+    let scene = faber_world::scene_of(d, problem).ok()?;
+    let placed = scene.placements.iter().find(|p| p.object == target)?;
+    let truth = backend.ground_truth()?;
+    let (_, e) = truth.extents.iter().find(|(o, _)| *o == target)?;
+    let (x, y) = ((e.xmin + e.xmax) / 2.0, (e.ymin + e.ymax) / 2.0);
+    Some((x - placed.position[0]).hypot(y - placed.position[1]))
 }
 
 /// A trial's physics: the situation seen, the experiment's tool, and the
