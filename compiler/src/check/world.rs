@@ -999,10 +999,20 @@ impl<'p> Checker<'p> {
                             );
                         }
                     },
-                    "mass" => match value {
-                        PropValue::Num(n) if n.value > 0.0 => gap.mass = Some(n.value),
+                    "mass" | "camera_focal" => match value {
+                        PropValue::Num(n) if n.value > 0.0 => {
+                            if key == "mass" {
+                                gap.mass = Some(n.value);
+                            } else {
+                                gap.camera_focal = Some(n.value);
+                            }
+                        }
                         v => {
-                            self.err("E0714", v.span(), "`mass` is a factor above 0");
+                            self.err(
+                                "E0714",
+                                v.span(),
+                                format!("`{}` is a factor above 0", key.replace('_', " ")),
+                            );
                         }
                     },
                     _ => {
@@ -1012,7 +1022,7 @@ impl<'p> Checker<'p> {
                             format!("unknown setting `{}` of `real`", key.replace('_', " ")),
                         )
                         .help = Some(
-                            "the settings of `real` are `friction`, `camera noise`, `actuator noise`, `camera offset`, `joint offset`, `backlash`, `latency`, `mass`, `tool tolerance` and `placement jitter`".into(),
+                            "the settings of `real` are `friction`, `camera noise`, `actuator noise`, `camera offset`, `camera focal`, `joint offset`, `backlash`, `latency`, `mass`, `tool tolerance` and `placement jitter`".into(),
                         );
                     }
                 }

@@ -75,6 +75,11 @@ pub struct Gap {
     /// perception believes it (the world's default when `None`).
     #[serde(default)]
     pub camera_offset: Option<[f64; 3]>,
+    /// The camera's intrinsic calibration error (`camera focal F`): its
+    /// true focal length over the one perception reads from the scene (1:
+    /// as calibrated; the world's default when `None`).
+    #[serde(default)]
+    pub camera_focal: Option<f64>,
     /// The standard deviation of each arm joint's constant offset between
     /// what its encoder says and where it is (`joint offset D`, degrees).
     #[serde(default)]

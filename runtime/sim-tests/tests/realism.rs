@@ -107,6 +107,34 @@ fn a_camera_off_its_calibration_shifts_what_perception_sees() {
 }
 
 #[test]
+fn a_focal_length_off_its_calibration_scales_what_perception_sees() {
+    // A focal length 3 % longer than calibrated: everything is seen 3 %
+    // farther from the point under the camera (0, 0.5), the cube at the
+    // right back about 23 cm out, so about 7 mm farther; and the table's
+    // width 3 % more.
+    let d = domain();
+    let seen = |real| {
+        let mut s = sim(&d, real, 5);
+        let st = s.observe().expect("a look");
+        (centre(&extent(&st, &d, "cube")), extent(&st, &d, "bench"))
+    };
+    let (calibrated, bench) = seen(Realism::default());
+    let (long, bench_long) = seen(Realism {
+        camera_focal: 1.03,
+        ..Realism::default()
+    });
+    let out = |p: [f64; 2]| p[0].hypot(p[1] - 0.5);
+    let ratio = out(long) / out(calibrated);
+    assert!(
+        (ratio - 1.03).abs() < 0.01,
+        "the cube {ratio:.4}× as far out"
+    );
+    let width = |e: &Extent| e.xmax - e.xmin;
+    let w = width(&bench_long) / width(&bench);
+    assert!((w - 1.03).abs() < 0.003, "the table {w:.4}× as wide");
+}
+
+#[test]
 fn joint_offsets_put_the_hand_where_the_encoders_do_not_say() {
     let d = domain();
     let gap = |real| {

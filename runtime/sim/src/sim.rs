@@ -165,6 +165,10 @@ pub struct Realism {
     /// perception believes it (dx, dy in metres, yaw in degrees about its
     /// vertical axis).
     pub camera_offset: [f64; 3],
+    /// The camera's true focal length over its calibration's (1: as
+    /// calibrated): perception reads the scene's camera, the image is taken
+    /// with this one.
+    pub camera_focal: f64,
     /// The standard deviation of each arm joint's constant offset between
     /// its encoder and its position (degrees).
     pub joint_offset: f64,
@@ -187,6 +191,7 @@ impl Default for Realism {
     fn default() -> Realism {
         Realism {
             camera_offset: [0.0; 3],
+            camera_focal: 1.0,
             joint_offset: 0.0,
             backlash: 0.0,
             latency: 0.0,
@@ -354,7 +359,15 @@ impl Sim {
     pub fn view(&mut self) -> Option<image::GrayImage> {
         let w = self.world.as_ref()?;
         let scene = self.scene.as_ref()?;
-        let camera = scene.camera.as_ref()?;
+        let mut camera = scene.camera.clone()?;
+        // A focal length off its calibration by a factor: the same image
+        // size, the field of view narrower (factor above 1) or wider.
+        let f = self.options.real.camera_focal;
+        if f > 0.0 && (f - 1.0).abs() > 1e-12 {
+            let half = (camera.fov / 2.0).to_radians();
+            camera.fov = 2.0 * (half.tan() / f).atan().to_degrees();
+        }
+        let camera = &camera;
         let roles = faber_ir::roles::roles(&self.domain, scene);
         // A camera off its calibration by (dx, dy, yaw) sees the world as
         // the calibrated camera would see it moved by the inverse.

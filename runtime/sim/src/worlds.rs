@@ -16,13 +16,15 @@ use faber_ir::ir::{Domain, LearnTask, Medium};
 use faber_world::{Backend, Worlds};
 
 /// How `sim-gap` differs from the scene when `real { … }` does not say:
-/// the camera 2 mm and 1 mm off its calibration and turned 0.2°, each
+/// the camera 2 mm and 1 mm off its calibration and turned 0.2° (its
+/// focal length as calibrated: `camera focal` sets an error), each
 /// joint offset by a draw of 0.05° (about 1 mm at the hand) with 0.05° of
 /// backlash, 20 ms between a command and the motion, every mass 10 %
 /// above the scene's, each tool part within ±1 mm of its definition, every
 /// object within a 2 mm draw of its place.
 pub const REAL_DEFAULTS: Realism = Realism {
     camera_offset: [0.002, -0.001, 0.2],
+    camera_focal: 1.0,
     joint_offset: 0.05,
     backlash: 0.05,
     latency: 0.02,
@@ -61,6 +63,7 @@ impl SimWorlds {
         let d = REAL_DEFAULTS;
         gap.real = Realism {
             camera_offset: g.camera_offset.unwrap_or(d.camera_offset),
+            camera_focal: g.camera_focal.unwrap_or(d.camera_focal),
             joint_offset: g.joint_offset.unwrap_or(d.joint_offset),
             backlash: g.backlash.unwrap_or(d.backlash),
             latency: g.latency.unwrap_or(d.latency),
