@@ -10,7 +10,7 @@
 #[path = "../tests/common/mod.rs"]
 mod common;
 
-use common::{cube_out, trial_with};
+use common::{cube_out, trial_plan, trial_with, urdf};
 use faber_compiler::ir::{Domain, Scene};
 use faber_sim::sim::Options;
 use faber_sim::world::{DT, SimScene};
@@ -28,6 +28,26 @@ fn trial(d: &Domain, seed: u64, options: Options) -> (u64, f64, bool, f64) {
     let out = cube_out(&sim, d).0;
     let stepping = sim.world().map_or(0.0, |w| w.steps_taken().1.as_secs_f64());
     (sim.steps(), wall, trace.stop.is_none() && out, stepping)
+}
+
+/// The same trial as the learner runs it, perceiving: the executive reads
+/// the camera's state, the grasp comes down where a view finds the handle
+/// and the in-hand view looks at the held tool before it is placed
+/// (`Options::default()`): (physics steps, wall seconds, completed with
+/// the cube out).
+fn trial_seeing(d: &Domain, seed: u64) -> (u64, f64, bool) {
+    let t0 = Instant::now();
+    let (d2, problem, steps) = trial_plan(d, d.scenes[0].clone(), "hook_n3");
+    let mut sim = faber_sim::Sim::new(d2.clone(), Some(urdf()), Options::default());
+    let options = faber_world::Options {
+        seed,
+        ..faber_world::Options::default()
+    };
+    let trace = faber_world::execute(&d2, problem, &steps, &mut sim, &d2.hypotheses, &options)
+        .unwrap_or_else(|e| panic!("{e}"));
+    let wall = t0.elapsed().as_secs_f64();
+    let out = cube_out(&sim, &d2).0;
+    (sim.steps(), wall, trace.stop.is_none() && out)
 }
 
 /// The best (fastest) of five trials at `options` after a warm-up, and how
@@ -87,6 +107,15 @@ fn main() {
     let bare_wall = (0..3)
         .map(|_| bare(&d, &scene, &urdf, steps, (DT, iterations, false)))
         .fold(f64::INFINITY, f64::min);
+    // The same trial perceiving, in the same run.
+    let _ = trial_seeing(&d, 0);
+    let seeing: Vec<(u64, f64, bool)> = (1..=5).map(|s| trial_seeing(&d, s)).collect();
+    let seeing_ok = seeing.iter().filter(|t| t.2).count();
+    let (seeing_steps, seeing_wall) = seeing
+        .iter()
+        .map(|t| (t.0, t.1))
+        .fold((0, f64::INFINITY), |a, b| if b.1 < a.1 { b } else { a });
+    let seeing_rt = seeing_steps as f64 * DT / seeing_wall;
     // faber's layers (IK, paths, streaming, contact checks, building the
     // world) over the time rapier's steps took in the same trial.
     let overhead = wall / stepping - 1.0;
@@ -151,7 +180,7 @@ fn main() {
             .map(|(n, r)| format!("{{\"variant\":\"{n}\",\"realtime\":{r:.1}}}"))
             .collect();
         println!(
-            "{{\"trial_completed\":{ok},\"steps\":{steps},\"simulated_s\":{sim_seconds:.3},\"wall_s\":{wall:.4},\"steps_per_s\":{:.0},\"realtime\":{:.1},\"bare_steps_per_s\":{:.0},\"stepping_s\":{stepping:.4},\"overhead\":{overhead:.4},\"variants\":[{}],\"whole_trial_variants\":[{}]}}",
+            "{{\"seeing\":{{\"steps\":{seeing_steps},\"wall_s\":{seeing_wall:.4},\"realtime\":{seeing_rt:.1},\"completed_of_5\":{seeing_ok}}},\"trial_completed\":{ok},\"steps\":{steps},\"simulated_s\":{sim_seconds:.3},\"wall_s\":{wall:.4},\"steps_per_s\":{:.0},\"realtime\":{:.1},\"bare_steps_per_s\":{:.0},\"stepping_s\":{stepping:.4},\"overhead\":{overhead:.4},\"variants\":[{}],\"whole_trial_variants\":[{}]}}",
             steps as f64 / wall,
             sim_seconds / wall,
             steps as f64 / bare_wall,
@@ -169,6 +198,16 @@ fn main() {
     println!("  steps per second     {:.0}", steps as f64 / wall);
     println!("  simulated s / wall s {:.1}", sim_seconds / wall);
     println!("  inside rapier's step {:.3} s", stepping);
+    println!(
+        "the same trial perceiving (the executive reads the camera; the grasp and the in-hand view look), best of 5:"
+    );
+    println!("  completed, cube out  {seeing_ok} of 5");
+    println!(
+        "  physics steps        {seeing_steps} ({:.2} s simulated)",
+        seeing_steps as f64 * DT
+    );
+    println!("  wall                 {seeing_wall:.3} s");
+    println!("  simulated s / wall s {seeing_rt:.1}");
     println!(
         "faber's overhead over the trial's own rapier steps: {:.1} %",
         overhead * 100.0
