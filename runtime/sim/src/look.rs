@@ -6,7 +6,10 @@
 //! cannot tell the two apart. Before it places a tool the robot therefore
 //! carries it, at the carrying height and the yaw it holds it at, to a
 //! place where the camera sees it clear of everything the last view found,
-//! and looks there ([`crate::sim::Sim`]'s in-hand view). The geometry is
+//! and looks there ([`crate::sim::Sim`]'s in-hand view; a look that does
+//! not find the tool is made once more from another place; where no place
+//! is clear by [`CLEARANCE`], it looks where it is first, then from places
+//! clear by half of it, then by nothing). The geometry is
 //! the camera's: a point at height `h` is seen where the ray from the
 //! camera's centre through it meets the table plane, so a raised tool's
 //! shadow on the table is its footprint scaled about the point under the
@@ -15,9 +18,16 @@
 use faber_ir::ir::{Domain, Extent, Symbol};
 use nalgebra::{Isometry3, Point3};
 
-/// How far (metres) a held tool's shadow must stay from every other
-/// object's extent, and inside the table's, at a place it is looked at.
+/// How far (metres) a held tool's shadow stays from every other object's
+/// extent, and inside the table's, at a place it is looked at: the first
+/// of these that leaves a place ([`clearances`]).
 pub const CLEARANCE: f64 = 0.03;
+
+/// The clearances tried in turn: [`CLEARANCE`], half of it, none (the
+/// shadow only not overlapping anything).
+pub fn clearances() -> [f64; 3] {
+    [CLEARANCE, CLEARANCE / 2.0, 0.0]
+}
 /// The grid the places are tried on (metres).
 pub const GRID: f64 = 0.02;
 
@@ -75,13 +85,13 @@ fn overlaps(a: &Extent, b: &Extent, margin: f64) -> bool {
 
 /// The places (the tool frame's x, y) on a [`GRID`] over `table` where the
 /// tool, held at `pose`'s height and yaw, is seen clear of `clutter` by
-/// [`CLEARANCE`] and inside the table by as much, nearest `pose`'s first.
+/// `clearance` and inside the table by as much, nearest `pose`'s first.
 pub fn clear_places(
     corners: &[[f64; 2]],
     pose: &Isometry3<f64>,
     (camera, top): ([f64; 3], f64),
-    table: &Extent,
-    clutter: &[Extent],
+    (table, clutter): (&Extent, &[Extent]),
+    clearance: f64,
 ) -> Vec<[f64; 2]> {
     let mut out = vec![];
     let steps = |a: f64, b: f64| ((b - a) / GRID).floor().max(0.0) as usize;
@@ -93,11 +103,11 @@ pub fn clear_places(
             at.translation.x = x;
             at.translation.y = y;
             let s = shadow(corners, &at, camera, top);
-            let inside = s.xmin >= table.xmin + CLEARANCE
-                && s.xmax <= table.xmax - CLEARANCE
-                && s.ymin >= table.ymin + CLEARANCE
-                && s.ymax <= table.ymax - CLEARANCE;
-            if inside && !clutter.iter().any(|c| overlaps(&s, c, CLEARANCE)) {
+            let inside = s.xmin >= table.xmin + clearance
+                && s.xmax <= table.xmax - clearance
+                && s.ymin >= table.ymin + clearance
+                && s.ymax <= table.ymax - clearance;
+            if inside && !clutter.iter().any(|c| overlaps(&s, c, clearance)) {
                 out.push([x, y]);
             }
         }
@@ -154,7 +164,13 @@ mod tests {
         let clutter = [ext(-0.1, 0.4, 0.1, 0.8)];
         let pose = at(0.0, 0.5, 0.0);
         let camera = [0.0, 0.5, 1.5];
-        let places = clear_places(&handle(), &pose, (camera, 0.17), &table, &clutter);
+        let places = clear_places(
+            &handle(),
+            &pose,
+            (camera, 0.17),
+            (&table, &clutter),
+            CLEARANCE,
+        );
         assert!(!places.is_empty());
         for p in &places {
             let mut q = pose;
@@ -171,8 +187,15 @@ mod tests {
         assert!(places.windows(2).all(|w| d(&w[0]) <= d(&w[1]) + 1e-12));
         // The nearest clear place is just beside the clutter.
         assert!(d(&places[0]) < 0.2, "{:?}", places[0]);
+        // A table barely longer than the raised handle's shadow (0.45 m):
+        // no place at the full clearance, some at half of it.
+        let narrow = ext(-0.6, 0.3, 0.6, 0.8);
+        let at = |c| clear_places(&handle(), &pose, (camera, 0.17), (&narrow, &[]), c);
+        assert!(at(CLEARANCE).is_empty());
+        assert!(!at(CLEARANCE / 2.0).is_empty());
+        assert_eq!(clearances(), [CLEARANCE, CLEARANCE / 2.0, 0.0]);
         // Clutter over the whole table leaves none.
-        let none = clear_places(&handle(), &pose, (camera, 0.17), &table, &[table]);
+        let none = clear_places(&handle(), &pose, (camera, 0.17), (&table, &[table]), 0.0);
         assert!(none.is_empty());
     }
 }

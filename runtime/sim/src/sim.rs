@@ -103,6 +103,11 @@ pub const LOOKS: usize = 3;
 pub const LOOK_PLACES: usize = 200;
 /// See [`LOOK_PLACES`].
 pub const LOOK_TRIES: usize = 3;
+/// How many looks the in-hand view makes before the held tool counts as
+/// not seen, each from a place at least [`LOOK_APART`] from the last.
+pub const IN_HAND_LOOKS: usize = 2;
+/// See [`IN_HAND_LOOKS`] (metres).
+pub const LOOK_APART: f64 = 0.06;
 /// How far from where the robot believes its held tool is the camera
 /// looks for it (metres).
 pub const HELD_SEARCH: f64 = 0.05;
@@ -593,41 +598,109 @@ impl Sim {
             .map(|c| c.position);
         let perceive = self.options.perceive;
         let clutter = self.clutter.clone();
-        let (w, d, held_c) = self.parts()?;
-        let now = w.tcp().ok_or(Failure::LostGrip)?;
-        let believed = now * held.tool_in_tcp;
-        if let (true, Some(camera), Some((table, clutter))) = (perceive, camera, clutter.as_ref()) {
-            let corners = crate::look::footprint(d, object);
-            let top = believed.translation.z + bar.height / 2.0;
-            let places =
-                crate::look::clear_places(&corners, &believed, (camera, top), table, clutter);
-            // The nearest places the arm reaches (by its kinematics), and
-            // of those the first a transit move gets to.
-            let mut tries = 0;
-            for p in places.iter().take(LOOK_PLACES) {
-                let mut at = believed;
-                at.translation.x = p[0];
-                at.translation.y = p[1];
-                let t = at * held.tool_in_tcp.inverse();
-                let target = crate::kin::Target {
-                    position: t.translation.vector,
-                    rotation: t.rotation,
-                };
-                if w.arm_solution(&target).is_none() {
-                    continue;
+        let w = self
+            .world
+            .as_ref()
+            .ok_or_else(|| Failure::BadCall("the world was not reset".into()))?;
+        let believed = w.tcp().ok_or(Failure::LostGrip)? * held.tool_in_tcp;
+        // The clear places at each clearance in turn (none with perception
+        // off, or without the grasp's view of the table).
+        let lists: Vec<Vec<[f64; 2]>> = match (perceive, camera, clutter.as_ref()) {
+            (true, Some(camera), Some((table, clutter))) => {
+                let corners = crate::look::footprint(&self.domain, object);
+                let top = believed.translation.z + bar.height / 2.0;
+                crate::look::clearances()
+                    .into_iter()
+                    .map(|c| {
+                        crate::look::clear_places(
+                            &corners,
+                            &believed,
+                            (camera, top),
+                            (table, clutter),
+                            c,
+                        )
+                    })
+                    .collect()
+            }
+            _ => vec![],
+        };
+        match lists.first() {
+            Some(clear) if !clear.is_empty() => self
+                .look_from(object, &held, &believed, clear)
+                .unwrap_or_else(|| self.see_held(object, &held)),
+            // Nowhere clear by the full clearance: look where it is, and
+            // if the tool is not found there, from the nearest places
+            // clear by less.
+            _ => match self.see_held(object, &held) {
+                Ok(()) => Ok(()),
+                Err(e) => lists[1.min(lists.len())..]
+                    .iter()
+                    .find(|l| !l.is_empty())
+                    .and_then(|l| self.look_from(object, &held, &believed, l))
+                    .unwrap_or(Err(e)),
+            },
+        }
+    }
+
+    /// The in-hand view from `places` (nearest first): the first the arm's
+    /// kinematics reach and a transit gets to, and if the tool is not
+    /// found there, the next such place [`LOOK_APART`] away, up to
+    /// [`IN_HAND_LOOKS`] looks. `None` when no place was reached.
+    fn look_from(
+        &mut self,
+        object: Symbol,
+        held: &Held,
+        believed: &Isometry3<f64>,
+        places: &[[f64; 2]],
+    ) -> Option<Result<(), Failure>> {
+        let (mut tries, mut looks) = (0, 0);
+        let mut looked_from: Option<[f64; 2]> = None;
+        let mut unseen = None;
+        for p in places.iter().take(LOOK_PLACES) {
+            if looked_from.is_some_and(|q| (p[0] - q[0]).hypot(p[1] - q[1]) < LOOK_APART) {
+                continue;
+            }
+            let Ok((w, d, held_c)) = self.parts() else {
+                break;
+            };
+            let mut at = *believed;
+            at.translation.x = p[0];
+            at.translation.y = p[1];
+            let t = at * held.tool_in_tcp.inverse();
+            let target = crate::kin::Target {
+                position: t.translation.vector,
+                rotation: t.rotation,
+            };
+            if w.arm_solution(&target).is_none() {
+                continue;
+            }
+            tries += 1;
+            let Ok(path) = w.plan_transit(&target, held_c).map(|t| t.path) else {
+                if tries >= LOOK_TRIES * IN_HAND_LOOKS {
+                    break;
                 }
-                tries += 1;
-                let Ok(path) = w.plan_transit(&target, held_c).map(|t| t.path) else {
-                    if tries == LOOK_TRIES {
-                        break;
-                    }
-                    continue;
-                };
-                w.follow(&path, SPEED, &mut arm_free(d, held_c))?;
-                w.settle(&path, 0.0005, 1.0);
+                continue;
+            };
+            if let Err(f) = w.follow(&path, SPEED, &mut arm_free(d, held_c)) {
+                return Some(Err(f));
+            }
+            w.settle(&path, 0.0005, 1.0);
+            looks += 1;
+            looked_from = Some(*p);
+            match self.see_held(object, held) {
+                Ok(()) => return Some(Ok(())),
+                Err(e) => unseen = Some(Err(e)),
+            }
+            if looks >= IN_HAND_LOOKS {
                 break;
             }
         }
+        unseen
+    }
+
+    /// One look at the held tool where the arm holds it now: believed
+    /// where it is seen from then on.
+    fn see_held(&mut self, object: Symbol, held: &Held) -> Result<(), Failure> {
         let (w, _, _) = self.parts()?;
         let now = w.tcp().ok_or(Failure::LostGrip)?;
         let believed = now * held.tool_in_tcp;
