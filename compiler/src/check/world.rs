@@ -1001,11 +1001,12 @@ impl<'p> Checker<'p> {
                     },
                     "mass" | "camera_focal" => match value {
                         PropValue::Num(n) if n.value > 0.0 => {
-                            if key == "mass" {
-                                gap.mass = Some(n.value);
+                            let slot = if key == "mass" {
+                                &mut gap.mass
                             } else {
-                                gap.camera_focal = Some(n.value);
-                            }
+                                &mut gap.camera_focal
+                            };
+                            *slot = Some(n.value);
                         }
                         v => {
                             self.err(

@@ -102,6 +102,29 @@ pub struct Extent {
 }
 
 impl Extent {
+    /// The smallest extent around `points` of the table plane (an empty,
+    /// inverted one for no points).
+    pub fn around(points: impl IntoIterator<Item = [f64; 2]>) -> Extent {
+        let mut e = Extent {
+            xmin: f64::INFINITY,
+            ymin: f64::INFINITY,
+            xmax: f64::NEG_INFINITY,
+            ymax: f64::NEG_INFINITY,
+        };
+        for [x, y] in points {
+            e.xmin = e.xmin.min(x);
+            e.ymin = e.ymin.min(y);
+            e.xmax = e.xmax.max(x);
+            e.ymax = e.ymax.max(y);
+        }
+        e
+    }
+
+    /// Its centre in the table plane.
+    pub fn centre(&self) -> [f64; 2] {
+        [self.attr(Attr::Xmid), self.attr(Attr::Ymid)]
+    }
+
     /// The largest of the four coordinates' differences from `other`
     /// (metres): how far a perceived extent is off a true one.
     pub fn largest_difference(&self, other: &Extent) -> f64 {

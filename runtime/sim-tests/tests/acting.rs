@@ -13,10 +13,12 @@ fn domain() -> Domain {
 
 /// The simulator, with the held tool moved in the hand by `slip` (dx, dy
 /// metres and dyaw degrees in the tool's frame) once each grasp has
-/// closed: a grasp that shifted the tool.
+/// closed: a grasp that shifted the tool. It keeps the true state after
+/// the last placement.
 struct Slipping {
     sim: Sim,
     slip: [f64; 3],
+    placed: Option<State>,
 }
 
 impl Backend for Slipping {
@@ -28,11 +30,15 @@ impl Backend for Slipping {
     }
     fn perform(&mut self, call: &Call) -> Result<CallOutcome, WorldError> {
         let out = self.sim.perform(call)?;
-        if self.sim.domain().name(call.behaviour) == "grasp" && out == CallOutcome::Completed {
+        let name = self.sim.domain().name(call.behaviour).to_string();
+        if name == "grasp" && out == CallOutcome::Completed {
             let [dx, dy, dyaw] = self.slip;
             self.sim
                 .slip(dx, dy, dyaw)
                 .map_err(|f| WorldError::Backend(f.to_string()))?;
+        }
+        if name == "place_tool" {
+            self.placed = self.sim.ground_truth();
         }
         Ok(out)
     }
@@ -50,7 +56,8 @@ impl Backend for Slipping {
 /// The trial (pick_up, position_tool, pull) with `tool` at `place`,
 /// perceiving, the tool slipped by `slip` in the hand after the grasp,
 /// with the in-hand view or without: its trace, whether the cube came out,
-/// and how far the placed handle's centre lay from its target (metres).
+/// and how far the placed handle's centre lay from its target (metres;
+/// infinite when the placement did not run).
 fn slipped_trial(
     d: &Domain,
     place: &str,
@@ -63,39 +70,32 @@ fn slipped_trial(
         in_hand_view: view,
         ..Options::default()
     };
-    let new = || Slipping {
+    let mut b = Slipping {
         sim: Sim::new(d2.clone(), Some(urdf()), options),
         slip,
+        placed: None,
     };
     let options = faber_world::Options {
         seed: 7,
         ..faber_world::Options::default()
     };
-    let run = |b: &mut Slipping, n: usize| {
-        execute(&d2, problem, &steps[..n], b, &d2.hypotheses, &options)
-            .unwrap_or_else(|e| panic!("{e}"))
-    };
-    // Placed: the handle's true centre against the target's.
-    let mut b = new();
-    let placed = run(&mut b, 2);
-    let target = placed
-        .steps
-        .iter()
-        .flat_map(|s| &s.calls)
-        .find_map(|c| {
-            c.call.args.iter().find_map(|a| match a {
-                faber_world::Arg::Pose(p) => Some(*p),
-                _ => None,
-            })
-        })
-        .expect("position_tool's target");
-    let truth = b.sim.ground_truth().expect("the truth");
-    let h = extent(&truth, &d2, &format!("{tool}_handle"));
-    let off = ((h.xmin + h.xmax) / 2.0 - target.x).hypot((h.ymin + h.ymax) / 2.0 - target.y);
-    // The whole trial.
-    let mut b = new();
-    let trace = run(&mut b, steps.len());
+    let trace = execute(&d2, problem, &steps, &mut b, &d2.hypotheses, &options)
+        .unwrap_or_else(|e| panic!("{e}"));
     let (out, _) = cube_out(&b.sim, &d2);
+    // Placed: the handle's true centre against the target's.
+    let target = trace.steps.iter().flat_map(|s| &s.calls).find_map(|c| {
+        c.call.args.iter().find_map(|a| match a {
+            faber_world::Arg::Pose(p) => Some(*p),
+            _ => None,
+        })
+    });
+    let off = match (target, &b.placed) {
+        (Some(t), Some(truth)) => {
+            let [x, y] = extent(truth, &d2, &format!("{tool}_handle")).centre();
+            (x - t.x).hypot(y - t.y)
+        }
+        _ => f64::INFINITY,
+    };
     (trace, out, off)
 }
 

@@ -27,7 +27,15 @@ fn sim(d: &Domain, real: Realism, seed: u64) -> Sim {
 }
 
 fn centre(e: &Extent) -> [f64; 2] {
-    [(e.xmin + e.xmax) / 2.0, (e.ymin + e.ymax) / 2.0]
+    e.centre()
+}
+
+/// What perception makes of the right-back scene (seed 5) in a world
+/// that differs by `real`: the cube's centre and the table's extent.
+fn seen(d: &Domain, real: Realism) -> ([f64; 2], Extent) {
+    let mut s = sim(d, real, 5);
+    let st = s.observe().expect("a look");
+    (centre(&extent(&st, d, "cube")), extent(&st, d, "bench"))
 }
 
 #[test]
@@ -90,16 +98,14 @@ fn tools_are_made_within_their_tolerance_and_masses_scaled() {
 #[test]
 fn a_camera_off_its_calibration_shifts_what_perception_sees() {
     let d = domain();
-    let seen = |real| {
-        let mut s = sim(&d, real, 5);
-        let st = s.observe().expect("a look");
-        centre(&extent(&st, &d, "cube"))
-    };
-    let calibrated = seen(Realism::default());
-    let off = seen(Realism {
-        camera_offset: [0.01, -0.006, 0.0],
-        ..Realism::default()
-    });
+    let (calibrated, _) = seen(&d, Realism::default());
+    let (off, _) = seen(
+        &d,
+        Realism {
+            camera_offset: [0.01, -0.006, 0.0],
+            ..Realism::default()
+        },
+    );
     // The camera 1 cm to the right sees the cube 1 cm to the left of it.
     let (dx, dy) = (off[0] - calibrated[0], off[1] - calibrated[1]);
     assert!((dx + 0.01).abs() < 0.002, "dx {dx}");
@@ -113,16 +119,14 @@ fn a_focal_length_off_its_calibration_scales_what_perception_sees() {
     // right back about 23 cm out, so about 7 mm farther; and the table's
     // width 3 % more.
     let d = domain();
-    let seen = |real| {
-        let mut s = sim(&d, real, 5);
-        let st = s.observe().expect("a look");
-        (centre(&extent(&st, &d, "cube")), extent(&st, &d, "bench"))
-    };
-    let (calibrated, bench) = seen(Realism::default());
-    let (long, bench_long) = seen(Realism {
-        camera_focal: 1.03,
-        ..Realism::default()
-    });
+    let (calibrated, bench) = seen(&d, Realism::default());
+    let (long, bench_long) = seen(
+        &d,
+        Realism {
+            camera_focal: 1.03,
+            ..Realism::default()
+        },
+    );
     let out = |p: [f64; 2]| p[0].hypot(p[1] - 0.5);
     let ratio = out(long) / out(calibrated);
     assert!(

@@ -77,6 +77,14 @@ pub fn iso(p: &Pose) -> Isometry3<f64> {
     )
 }
 
+/// The isometry at (`x`, `y`, `z`) turned `yaw` degrees about +z.
+pub fn planar_iso(x: f64, y: f64, z: f64, yaw: f64) -> Isometry3<f64> {
+    Isometry3::from_parts(
+        Translation3::new(x, y, z),
+        UnitQuaternion::from_axis_angle(&Vector3::z_axis(), yaw.to_radians()),
+    )
+}
+
 /// An isometry as a rapier pose.
 pub fn pose(i: &Isometry3<f64>) -> Pose {
     let t = i.translation.vector;

@@ -15,7 +15,7 @@
 //! shadow on the table is its footprint scaled about the point under the
 //! camera by `H / (H - h)`.
 
-use faber_ir::ir::{Domain, Extent, Symbol};
+use faber_ir::ir::{Domain, Extent, Solid, Symbol};
 use nalgebra::{Isometry3, Point3};
 
 /// How far (metres) a held tool's shadow stays from every other object's
@@ -28,6 +28,7 @@ pub const CLEARANCE: f64 = 0.03;
 pub fn clearances() -> [f64; 3] {
     [CLEARANCE, CLEARANCE / 2.0, 0.0]
 }
+
 /// The grid the places are tried on (metres).
 pub const GRID: f64 = 0.02;
 
@@ -39,18 +40,20 @@ pub fn footprint(domain: &Domain, tool: Symbol) -> Vec<[f64; 2]> {
         return vec![];
     };
     let poses = t.poses(|a| domain.attach_frame(a));
-    let mut out = vec![];
-    for (part, pose) in t.parts.iter().zip(poses) {
-        let (a, r) = (pose.axis, pose.right());
-        let (hl, hw) = (part.bar.length / 2.0, part.bar.width / 2.0);
-        for (s, t) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
-            out.push([
-                pose.centre[0] + s * hl * a[0] + t * hw * r[0],
-                pose.centre[1] + s * hl * a[1] + t * hw * r[1],
-            ]);
-        }
-    }
-    out
+    t.parts
+        .iter()
+        .zip(poses)
+        .flat_map(|(part, pose)| {
+            let b = part.bar;
+            Solid {
+                placement: 0,
+                centre: [pose.centre[0], pose.centre[1], pose.z],
+                axis: pose.axis,
+                half: [b.width / 2.0, b.length / 2.0, b.height / 2.0],
+            }
+            .corners()
+        })
+        .collect()
 }
 
 /// The box a tool's footprint (`corners`, in its frame) at `pose` is seen
@@ -58,22 +61,13 @@ pub fn footprint(domain: &Domain, tool: Symbol) -> Vec<[f64; 2]> {
 /// height over the table), the tool's top at height `top`.
 pub fn shadow(corners: &[[f64; 2]], pose: &Isometry3<f64>, camera: [f64; 3], top: f64) -> Extent {
     let k = camera[2] / (camera[2] - top).max(1e-6);
-    let mut e = Extent {
-        xmin: f64::INFINITY,
-        ymin: f64::INFINITY,
-        xmax: f64::NEG_INFINITY,
-        ymax: f64::NEG_INFINITY,
-    };
-    for c in corners {
+    Extent::around(corners.iter().map(|c| {
         let w = pose * Point3::new(c[0], c[1], 0.0);
-        let x = camera[0] + (w.x - camera[0]) * k;
-        let y = camera[1] + (w.y - camera[1]) * k;
-        e.xmin = e.xmin.min(x);
-        e.ymin = e.ymin.min(y);
-        e.xmax = e.xmax.max(x);
-        e.ymax = e.ymax.max(y);
-    }
-    e
+        [
+            camera[0] + (w.x - camera[0]) * k,
+            camera[1] + (w.y - camera[1]) * k,
+        ]
+    }))
 }
 
 fn overlaps(a: &Extent, b: &Extent, margin: f64) -> bool {

@@ -364,21 +364,13 @@ pub fn perceive(
     domain: &Domain,
     scene: &Scene,
 ) -> Result<Perceived, PerceptionError> {
-    let model = CameraModel::new(camera).ok_or(PerceptionError::BadCamera)?;
-    let found = [image.width(), image.height()];
-    if found != camera.resolution {
-        return Err(PerceptionError::ImageSize {
-            expected: camera.resolution,
-            found,
-        });
-    }
-    if found[0] < 3 || found[1] < 3 {
-        return Err(PerceptionError::NothingFound);
-    }
+    let Prepared {
+        model,
+        smooth,
+        edges,
+        level,
+    } = prepare(image, camera)?;
     let priors = Priors::of(domain, scene);
-    let smooth = gaussian_blur_f32(image, SMOOTHING);
-    let edges = canny(&smooth, CANNY_LOW, CANNY_HIGH);
-    let level = gaussian_blur_f32(image, REGION_SMOOTHING);
     let regions = regions(&edges, &smooth);
     let detections = classify(&detect::Frame {
         raw: image,
@@ -430,6 +422,42 @@ pub fn perceive(
     })
 }
 
+/// An image checked against its camera and smoothed for perception.
+struct Prepared {
+    model: CameraModel,
+    /// Smoothed for Canny.
+    smooth: GrayImage,
+    /// Canny's edges.
+    edges: GrayImage,
+    /// Smoothed more, for the regions' levels.
+    level: GrayImage,
+}
+
+/// `image` checked against `camera` (its pinhole model and resolution; an
+/// image under 3 pixels a side shows nothing) and smoothed.
+fn prepare(image: &GrayImage, camera: &Camera) -> Result<Prepared, PerceptionError> {
+    let model = CameraModel::new(camera).ok_or(PerceptionError::BadCamera)?;
+    let found = [image.width(), image.height()];
+    if found != camera.resolution {
+        return Err(PerceptionError::ImageSize {
+            expected: camera.resolution,
+            found,
+        });
+    }
+    if found[0] < 3 || found[1] < 3 {
+        return Err(PerceptionError::NothingFound);
+    }
+    let smooth = gaussian_blur_f32(image, SMOOTHING);
+    let edges = canny(&smooth, CANNY_LOW, CANNY_HIGH);
+    let level = gaussian_blur_f32(image, REGION_SMOOTHING);
+    Ok(Prepared {
+        model,
+        smooth,
+        edges,
+        level,
+    })
+}
+
 /// Where one tool lies in a view: `tool` looked for alone, its handle's top
 /// on the plane at `top` (a held tool's height as the arm's kinematics
 /// tell it; `None`: resting on the table as the scene places it). Of the
@@ -444,14 +472,15 @@ pub fn locate_tool(
     (tool, top): (Symbol, Option<f64>),
     (near, within): ([f64; 2], f64),
 ) -> Result<Option<ToolPose>, PerceptionError> {
-    let model = CameraModel::new(camera).ok_or(PerceptionError::BadCamera)?;
-    let found = [image.width(), image.height()];
-    if found != camera.resolution {
-        return Err(PerceptionError::ImageSize {
-            expected: camera.resolution,
-            found,
-        });
-    }
+    let Prepared {
+        model,
+        smooth,
+        edges,
+        level,
+    } = match prepare(image, camera) {
+        Err(PerceptionError::NothingFound) => return Ok(None),
+        other => other?,
+    };
     let mut priors = Priors::of(domain, scene);
     priors.tools.retain(|t| t.name == tool);
     let Some(t) = priors.tools.first_mut() else {
@@ -460,16 +489,10 @@ pub fn locate_tool(
     if let Some(z) = top {
         t.top = z;
     }
-    if found[0] < 3 || found[1] < 3 {
-        return Ok(None);
-    }
-    let smooth = gaussian_blur_f32(image, SMOOTHING);
-    let edges = canny(&smooth, CANNY_LOW, CANNY_HIGH);
-    let level = gaussian_blur_f32(image, REGION_SMOOTHING);
+    let z = t.top;
     // Only the regions that reach within `within` of where the tool is
     // expected: its handle runs through its centre, and a tool elsewhere
     // (one on the table, seen on the wrong plane) must not take its name.
-    let z = priors.tools[0].top;
     let at = model.project([near[0], near[1], z]);
     let r = within * model.pixels_per_metre(z);
     let regions: Vec<Region> = regions(&edges, &smooth)
@@ -899,7 +922,6 @@ impl WRect {
         ]
     }
 
-    /// Its axis-aligned extent.
     /// The pose of a tool whose handle's footprint this is, its back end
     /// at the high `s` end when `high_end` (`top`: the plane it was read
     /// on).
@@ -913,25 +935,14 @@ impl WRect {
         ToolPose {
             x,
             y,
-            yaw: (-ay[0]).atan2(ay[1]).to_degrees(),
+            yaw: crate::world::axis_yaw(ay),
             top,
         }
     }
 
+    /// Its axis-aligned extent.
     fn extent(&self) -> Extent {
-        let mut e = Extent {
-            xmin: f64::INFINITY,
-            ymin: f64::INFINITY,
-            xmax: f64::NEG_INFINITY,
-            ymax: f64::NEG_INFINITY,
-        };
-        for p in self.corners() {
-            e.xmin = e.xmin.min(p[0]);
-            e.xmax = e.xmax.max(p[0]);
-            e.ymin = e.ymin.min(p[1]);
-            e.ymax = e.ymax.max(p[1]);
-        }
-        e
+        Extent::around(self.corners())
     }
 
     /// The silhouette on the plane at `top` of a box whose footprint this

@@ -35,8 +35,9 @@
 //! perfect sight). A test (`sim-tests`' `acting`) checks which functions
 //! read them.
 
-use crate::arm::{down_at, iso, pose};
+use crate::arm::{down_at, iso, planar_iso, pose};
 use crate::camera::Rng;
+use crate::world::axis_yaw;
 use crate::world::{BuildError, Kind, SimScene};
 use faber_ir::ir::{Domain, Extent, Scene, State, Symbol};
 use faber_world::{
@@ -98,10 +99,11 @@ pub const PRIMITIVES: [Primitive; 8] = {
 /// the cube.
 pub const LOOKS: usize = 3;
 
-/// How many of the nearest clear places the in-hand view considers (those
-/// the arm's kinematics reach), and how many transit moves it tries.
+/// How many of the nearest clear places the in-hand view considers (it
+/// skips those the arm's kinematics do not reach).
 pub const LOOK_PLACES: usize = 200;
-/// See [`LOOK_PLACES`].
+/// How many transit moves the in-hand view tries for each of its
+/// [`IN_HAND_LOOKS`] looks.
 pub const LOOK_TRIES: usize = 3;
 /// How many looks the in-hand view makes before the held tool counts as
 /// not seen, each from a place at least [`LOOK_APART`] from the last.
@@ -154,9 +156,10 @@ pub struct Options {
     /// How this world differs from the scene as a real robot's does
     /// (none in the simulator; the learner's `sim-gap` sets them).
     pub real: Realism,
-    /// Look at the held tool over its target before lowering it, and
-    /// correct for where it is seen (else trust the pose seen before the
-    /// grasp: tests show what the view is worth).
+    /// Look at the held tool before placing it (the in-hand view: carried
+    /// to a place where the camera sees it clear of the rest) and believe
+    /// where it is seen (else trust the pose seen before the grasp: tests
+    /// show what the view is worth).
     pub in_hand_view: bool,
 }
 
@@ -308,11 +311,7 @@ impl Sim {
         let hand = w.robot.as_ref().map(|r| r.hand).ok_or(Failure::LostGrip)?;
         let body = w.body(held.object).ok_or(Failure::LostGrip)?.body;
         w.physics.impulse_joints.remove(held.joint, true);
-        let moved = iso(w.physics.bodies[body].position())
-            * Isometry3::from_parts(
-                Translation3::new(dx, dy, 0.0),
-                UnitQuaternion::from_axis_angle(&Vector3::z_axis(), dyaw.to_radians()),
-            );
+        let moved = iso(w.physics.bodies[body].position()) * planar_iso(dx, dy, 0.0, dyaw);
         w.physics.bodies[body].set_position(pose(&moved), true);
         let joint = weld(w, hand, body);
         if let Some(h) = self.held.as_mut() {
@@ -481,7 +480,8 @@ impl Sim {
     /// sight, as `observe` then gives the true state). `held`: the tool is
     /// in the hand, believed at that pose (the camera reads it on the plane
     /// of its handle's top there, and takes the handle seen nearest it);
-    /// `None`: it rests on the table, seen in a view of the whole scene.
+    /// `None`: it rests on the table, seen in a view of the whole scene,
+    /// whose table and other objects are kept as the in-hand view's clutter.
     fn locate(
         &mut self,
         object: Symbol,
@@ -501,22 +501,24 @@ impl Sim {
                 self.domain.name(object)
             ),
         };
-        let what = || unseen.clone();
         let has_camera = self.scene.as_ref().is_some_and(|s| s.camera.is_some());
         if !self.options.perceive || !has_camera {
             let w = self
                 .world
                 .as_ref()
                 .ok_or_else(|| Failure::BadCall("the world was not reset".into()))?;
-            let body = w.body(object).ok_or_else(what)?;
+            let body = w.body(object).ok_or(unseen)?;
             return Ok(iso(w.physics.bodies[body.body].position()));
         }
-        let image = self.view().ok_or_else(what)?;
-        let (Some(scene), Some(camera)) = (
-            self.scene.as_ref(),
-            self.scene.as_ref().and_then(|s| s.camera.as_ref()),
-        ) else {
-            return Err(what());
+        let Some(image) = self.view() else {
+            return Err(unseen);
+        };
+        let Some((scene, camera)) = self
+            .scene
+            .as_ref()
+            .and_then(|s| Some((s, s.camera.as_ref()?)))
+        else {
+            return Err(unseen);
         };
         let seen = match held {
             None => {
@@ -551,7 +553,7 @@ impl Sim {
                 .flatten()
             }
         };
-        let p = seen.ok_or_else(what)?;
+        let p = seen.ok_or(unseen)?;
         // A bare handle looks the same both ways round: its frame is taken
         // the way nearest where it is expected (as held, or as the scene
         // lays it), so that "its front end" stays the same end.
@@ -564,7 +566,7 @@ impl Sim {
         let expected = match held {
             Some(at) => {
                 let a = at.rotation * Vector3::y();
-                Some((-a.x).atan2(a.y).to_degrees())
+                Some(axis_yaw([a.x, a.y]))
             }
             None => scene
                 .placements
@@ -577,10 +579,7 @@ impl Sim {
         {
             yaw += 180.0;
         }
-        Ok(Isometry3::from_parts(
-            Translation3::new(p.x, p.y, p.top - bar.height / 2.0),
-            UnitQuaternion::from_axis_angle(&Vector3::z_axis(), yaw.to_radians()),
-        ))
+        Ok(planar_iso(p.x, p.y, p.top - bar.height / 2.0, yaw))
     }
 
     /// The in-hand view: the held tool carried, at its height and yaw, to
@@ -603,43 +602,36 @@ impl Sim {
             .as_ref()
             .ok_or_else(|| Failure::BadCall("the world was not reset".into()))?;
         let believed = w.tcp().ok_or(Failure::LostGrip)? * held.tool_in_tcp;
-        // The clear places at each clearance in turn (none with perception
-        // off, or without the grasp's view of the table).
-        let lists: Vec<Vec<[f64; 2]>> = match (perceive, camera, clutter.as_ref()) {
-            (true, Some(camera), Some((table, clutter))) => {
-                let corners = crate::look::footprint(&self.domain, object);
-                let top = believed.translation.z + bar.height / 2.0;
-                crate::look::clearances()
-                    .into_iter()
-                    .map(|c| {
-                        crate::look::clear_places(
-                            &corners,
-                            &believed,
-                            (camera, top),
-                            (table, clutter),
-                            c,
-                        )
-                    })
-                    .collect()
-            }
+        // The clear places at a clearance (none with perception off, or
+        // without the grasp's view of the table).
+        let corners = crate::look::footprint(&self.domain, object);
+        let top = believed.translation.z + bar.height / 2.0;
+        let clear = |clearance: f64| match (perceive, camera, clutter.as_ref()) {
+            (true, Some(camera), Some((table, clutter))) => crate::look::clear_places(
+                &corners,
+                &believed,
+                (camera, top),
+                (table, clutter),
+                clearance,
+            ),
             _ => vec![],
         };
-        match lists.first() {
-            Some(clear) if !clear.is_empty() => self
-                .look_from(object, &held, &believed, clear)
-                .unwrap_or_else(|| self.see_held(object, &held)),
-            // Nowhere clear by the full clearance: look where it is, and
-            // if the tool is not found there, from the nearest places
-            // clear by less.
-            _ => match self.see_held(object, &held) {
-                Ok(()) => Ok(()),
-                Err(e) => lists[1.min(lists.len())..]
-                    .iter()
-                    .find(|l| !l.is_empty())
-                    .and_then(|l| self.look_from(object, &held, &believed, l))
-                    .unwrap_or(Err(e)),
-            },
+        let [first, rest @ ..] = crate::look::clearances();
+        let places = clear(first);
+        if !places.is_empty() {
+            return self
+                .look_from(object, &held, &believed, &places)
+                .unwrap_or_else(|| self.see_held(object, &held));
         }
+        // Nowhere clear by the full clearance: look where it is, and if the
+        // tool is not found there, from the nearest places clear by less.
+        self.see_held(object, &held).or_else(|e| {
+            rest.into_iter()
+                .map(clear)
+                .find(|p| !p.is_empty())
+                .and_then(|p| self.look_from(object, &held, &believed, &p))
+                .unwrap_or(Err(e))
+        })
     }
 
     /// The in-hand view from `places` (nearest first): the first the arm's
@@ -733,7 +725,7 @@ impl Sim {
         // front end as its definition measures it.
         let seen = self.locate(object, None)?;
         let axis = seen.rotation * Vector3::y();
-        let yaw = (-axis.x).atan2(axis.y).to_degrees();
+        let yaw = axis_yaw([axis.x, axis.y]);
         let at = seen.translation.vector - axis * (bar.length / 2.0 - GRASP_FROM_FRONT);
         let bottom = seen.translation.z - bar.height / 2.0;
         let (x, y, yaw) = self.noisy(at.x, at.y, yaw);
@@ -811,12 +803,7 @@ impl Sim {
         // Where the tool's frame goes: resting on the table at the target
         // (its handle's nominal height).
         let rest_z = bar.height / 2.0 + 0.002;
-        let tool_at = |z: f64| {
-            Isometry3::from_parts(
-                Translation3::new(x, y, z),
-                UnitQuaternion::from_axis_angle(&Vector3::z_axis(), yaw.to_radians()),
-            )
-        };
+        let tool_at = |z: f64| planar_iso(x, y, z, yaw);
         let tcp_for = |tool_in_tcp: &Isometry3<f64>, z: f64| {
             let t = tool_at(z) * tool_in_tcp.inverse();
             crate::kin::Target {

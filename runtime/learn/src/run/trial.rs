@@ -367,7 +367,7 @@ fn target_moved(
     let placed = scene.placements.iter().find(|p| p.object == target)?;
     let truth = backend.ground_truth()?;
     let (_, e) = truth.extents.iter().find(|(o, _)| *o == target)?;
-    let (x, y) = ((e.xmin + e.xmax) / 2.0, (e.ymin + e.ymax) / 2.0);
+    let [x, y] = e.centre();
     Some((x - placed.position[0]).hypot(y - placed.position[1]))
 }
 
