@@ -5,6 +5,7 @@
 //! read and written (atomically) by the `faber_driver` library.
 
 mod cmd;
+mod document;
 mod learning;
 mod plot;
 mod progress;
@@ -20,7 +21,20 @@ const VERSION: &str = concat!(env!("CARGO_PKG_VERSION"), " (", env!("FABER_COMMI
 
 /// faber: write, check, plan and learn robot tool use.
 #[derive(Parser, Debug)]
-#[command(name = "faber", version = VERSION, about, long_about = None)]
+#[command(
+    name = "faber",
+    version = VERSION,
+    about,
+    long_about = None,
+    after_help = "Examples:\n  \
+    faber check domains/tube_pull\n  \
+    faber plan domains/blocks/blocks.fab sussman\n  \
+    faber sim domains/tube_pull --seed 3\n  \
+    faber query examples/family.pl 'ancestor(tom, X)'\n  \
+    faber explain E0204\n\n\
+    Each command's --help has examples of its own. --json makes a command\n\
+    print one JSON document (docs/json.md)."
+)]
 struct Cli {
     /// No progress on standard error (results, warnings and errors are
     /// still printed).
@@ -93,7 +107,13 @@ fn main() -> ExitCode {
                 .downcast_ref::<String>()
                 .map(String::as_str)
                 .or_else(|| payload.downcast_ref::<&str>().copied());
-            ExitCode::from(if is_broken_pipe(msg) { 141 } else { 101 })
+            if is_broken_pipe(msg) {
+                return ExitCode::from(141);
+            }
+            // `--json` promised one document: the error document, exit 101.
+            document::error("internal error: this is a bug in faber");
+            document::end(101);
+            ExitCode::from(101)
         }
     }
 }
@@ -108,6 +128,9 @@ fn run() -> ExitCode {
         Err(e) => {
             let _ = e.print();
             let exit = if e.use_stderr() {
+                let args: Vec<String> = std::env::args().collect();
+                let text = e.render().to_string();
+                document::argument_error(&args, text.lines().next().unwrap_or_default());
                 cmd::Exit::Usage
             } else {
                 cmd::Exit::Ok
@@ -116,25 +139,29 @@ fn run() -> ExitCode {
         }
     };
     progress::set_quiet(cli.quiet);
-    // `Exit` into `ExitCode` (`explain` still returns an `ExitCode`).
-    match &cli.command {
-        Command::Check(a) => cmd::check::run(a).into(),
-        Command::Compile(a) => cmd::compile::run(a).into(),
-        Command::Diff(a) => cmd::diff::run(a).into(),
-        Command::Draw(a) => cmd::draw::run(a).into(),
-        Command::Eval(a) => cmd::eval::run(a).into(),
-        Command::Explain(a) => cmd::explain::run(a),
-        Command::Fmt(a) => cmd::fmt::run(a).into(),
-        Command::Perceive(a) => cmd::perceive::run(a).into(),
-        Command::Learn(a) => cmd::learn::run(a).into(),
-        Command::Lsp(a) => cmd::lsp::run(a).into(),
-        Command::Demo(a) => cmd::demo::run(a).into(),
-        Command::Plan(a) => cmd::plan::run(a).into(),
-        Command::Sim(a) => cmd::sim::run(a).into(),
-        Command::Study(a) => cmd::study::run(a).into(),
-        Command::Validate(a) => cmd::validate::run(a).into(),
-        Command::Pddl(a) => cmd::pddl::run(a).into(),
-        Command::Query(a) => cmd::query::run(a).into(),
-        Command::Test(a) => cmd::test::run(a).into(),
-    }
+    // `explain` still returns an `ExitCode`; every other command an `Exit`,
+    // after which a `--json` run that printed no document prints the error
+    // document (`document::end`).
+    let exit = match &cli.command {
+        Command::Explain(a) => return cmd::explain::run(a),
+        Command::Check(a) => cmd::check::run(a),
+        Command::Compile(a) => cmd::compile::run(a),
+        Command::Diff(a) => cmd::diff::run(a),
+        Command::Draw(a) => cmd::draw::run(a),
+        Command::Eval(a) => cmd::eval::run(a),
+        Command::Fmt(a) => cmd::fmt::run(a),
+        Command::Perceive(a) => cmd::perceive::run(a),
+        Command::Learn(a) => cmd::learn::run(a),
+        Command::Lsp(a) => cmd::lsp::run(a),
+        Command::Demo(a) => cmd::demo::run(a),
+        Command::Plan(a) => cmd::plan::run(a),
+        Command::Sim(a) => cmd::sim::run(a),
+        Command::Study(a) => cmd::study::run(a),
+        Command::Validate(a) => cmd::validate::run(a),
+        Command::Pddl(a) => cmd::pddl::run(a),
+        Command::Query(a) => cmd::query::run(a),
+        Command::Test(a) => cmd::test::run(a),
+    };
+    document::end(exit.code());
+    exit.into()
 }

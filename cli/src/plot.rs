@@ -450,6 +450,36 @@ pub fn lines(labels: &Labels, lines: &[Line]) -> String {
     doc.finish(&area, labels, LEFT - 50.0, &keys)
 }
 
+/// Charts (each a document from this module) one above the other in one
+/// SVG document, each kept whole as a nested `<svg>` (`faber eval --svg`:
+/// success per place above success per tool).
+pub fn stack(charts: &[String]) -> String {
+    let height = |c: &str| -> f64 {
+        c.split_once("height=\"")
+            .and_then(|(_, rest)| rest.split_once('"'))
+            .and_then(|(h, _)| h.parse().ok())
+            .unwrap_or(H)
+    };
+    let total: f64 = charts.iter().map(|c| height(c)).sum();
+    let mut out = format!(
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{}" height="{}" viewBox="0 0 {} {}">"#,
+        n(W),
+        n(total),
+        n(W),
+        n(total)
+    );
+    out.push('\n');
+    let mut y = 0.0;
+    for c in charts {
+        // The chart's root opens at `<svg `: placed at its offset.
+        let placed = c.replacen("<svg ", &format!(r#"<svg x="0" y="{}" "#, n(y)), 1);
+        out.push_str(&placed);
+        y += height(c);
+    }
+    out.push_str("</svg>\n");
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -56,8 +56,32 @@ pub fn render(sources: &SourceMap, diags: &[Diagnostic], colour: bool) -> String
             ));
         }
         let _ = writeln!(out, "{}", parts.join(", "));
+        if let Some(line) = explain_hint(diags) {
+            let _ = writeln!(out, "{line}");
+        }
     }
     String::from_utf8_lossy(&out).into_owned()
+}
+
+/// The last line of a report: which of its codes `faber explain` explains
+/// (as rustc's "For more information about this error, try `rustc
+/// --explain E0308`"), each code once in the order met; `None` when none.
+fn explain_hint(diags: &[Diagnostic]) -> Option<String> {
+    let mut codes: Vec<&str> = vec![];
+    for d in diags {
+        let c = d.code;
+        if !codes.contains(&c) && crate::cmd::explain::has_explanation(c) {
+            codes.push(c);
+        }
+    }
+    match codes.as_slice() {
+        [] => None,
+        [one] => Some(format!("For more about {one}, run `faber explain {one}`.")),
+        [first, ..] => Some(format!(
+            "Explained by `faber explain CODE`: {} (for example `faber explain {first}`).",
+            codes.join(", ")
+        )),
+    }
 }
 
 /// A source as ariadne sees it: a file's display name, and which group of

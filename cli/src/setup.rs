@@ -42,10 +42,7 @@ pub fn robot(
 /// could not run it, 2 when the input is wrong).
 pub fn world_error(e: WorldError) -> Exit {
     match &e {
-        WorldError::MissingBehaviour { .. } | WorldError::Backend(_) => {
-            eprintln!("faber: {e}");
-            Exit::Finding
-        }
+        WorldError::MissingBehaviour { .. } | WorldError::Backend(_) => cmd::finding(e),
         _ => cmd::usage(e),
     }
 }

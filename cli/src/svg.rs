@@ -22,7 +22,8 @@ pub enum Kind {
 }
 
 impl Kind {
-    fn fill(self) -> &'static str {
+    /// Its fill colour (the legends of other pictures name it).
+    pub fn fill(self) -> &'static str {
         match self {
             Kind::Surface => "#f4efe4",
             Kind::Tube => "#c9d6e6",
@@ -221,7 +222,8 @@ pub fn metres(v: f64, d: usize) -> String {
     }
 }
 
-fn escape(s: &str) -> String {
+/// `s` as SVG text (XML's five escapes but `'`).
+pub fn escape(s: &str) -> String {
     s.replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")
@@ -376,6 +378,49 @@ pub fn render(d: &Drawing) -> String {
     axes(&mut out, &f);
     legend(&mut out, d, &labels, LEFT + w + 20.0);
     out.push_str("</svg>\n");
+    out
+}
+
+/// A drawing small, for a picture of many (the learning timeline's one
+/// scene a trial): its outlines alone, largest first as [`render`] draws
+/// them, `view` (default: the drawing's bounds; one view for all keeps
+/// one scale) fitted into the `size` box (pixels) whose top-left corner is `at`,
+/// without grid, labels or legend; each outline carries its name as a
+/// tooltip (`<title>`). A `<g>` element, to go inside another SVG.
+pub fn sketch(d: &Drawing, view: Option<Bounds>, at: [f64; 2], size: [f64; 2]) -> String {
+    let b = view.unwrap_or_else(|| d.bounds());
+    let (bw, bh) = ((b[2] - b[0]).max(1e-6), (b[3] - b[1]).max(1e-6));
+    let scale = (size[0] / bw).min(size[1] / bh);
+    // Centred in the box.
+    let ox = at[0] + (size[0] - bw * scale) / 2.0;
+    let oy = at[1] + (size[1] - bh * scale) / 2.0;
+    let px = |p: &[f64; 2]| [ox + (p[0] - b[0]) * scale, oy + (b[3] - p[1]) * scale];
+    let area = |s: &Shape| {
+        let r = bounds_of(&s.points);
+        (r[2] - r[0]) * (r[3] - r[1])
+    };
+    let mut order: Vec<&Shape> = d.shapes.iter().collect();
+    order.sort_by(|a, c| area(c).total_cmp(&area(a)));
+    let mut out = format!(r#"<g class="sketch"><title>{}</title>"#, escape(&d.title));
+    out.push('\n');
+    for s in order {
+        let pts: Vec<String> = s
+            .points
+            .iter()
+            .map(|p| {
+                let q = px(p);
+                format!("{},{}", n(q[0]), n(q[1]))
+            })
+            .collect();
+        let _ = writeln!(
+            out,
+            r##"<polygon points="{}" fill="{}" stroke="#333333" stroke-width="0.5"><title>{}</title></polygon>"##,
+            pts.join(" "),
+            s.kind.fill(),
+            escape(&s.name)
+        );
+    }
+    out.push_str("</g>\n");
     out
 }
 

@@ -75,8 +75,8 @@ fn check_dir_reports_each_deep_file_and_goes_on() {
     .expect("write");
     let out = faber(&["check", "--json", "."], &dir);
     assert_eq!(out.status.code(), Some(1), "{}", tail(&out.stderr));
-    let diags: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON diagnostics");
-    let found: Vec<(String, String)> = diags
+    let doc: serde_json::Value = serde_json::from_slice(&out.stdout).expect("a JSON document");
+    let found: Vec<(String, String)> = doc["diagnostics"]
         .as_array()
         .expect("a list")
         .iter()

@@ -5,7 +5,8 @@
 //! right hooks, answers "no tool fits" without running a plan (and finds a
 //! left hook in the domain's own scene); and in a scene with two tools
 //! perception cannot tell apart, the runs whose views were in doubt say
-//! so, and neither twin is chosen in them. Each run takes 1–3 s in the dev
+//! so, and neither twin is chosen in them; `--svg` draws the rates as
+//! bars per place and per tool. Each run takes 1–3 s in the dev
 //! profile, so there are few.
 
 use crate::common::{faber, json, temp, text, twin_domain};
@@ -89,6 +90,37 @@ fn the_final_hypothesis_is_evaluated_with_its_rates() {
             .unwrap_or_default()
     };
     assert_eq!(pick(&v), pick(&w));
+
+    // `--svg`: the same runs as bars per place and per tool, an SVG that
+    // parses and names each place and tool the runs drew.
+    let dir = temp("eval-svg");
+    let file = dir.join("eval.svg");
+    let file_arg = file.to_str().expect("a UTF-8 temporary path");
+    let with_svg: Vec<&str> = args.iter().copied().chain(["--svg", file_arg]).collect();
+    let o = faber(&with_svg);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    let svg = std::fs::read_to_string(&file).expect("eval --svg writes its file");
+    let doc = roxmltree::Document::parse(&svg).unwrap_or_else(|e| panic!("{e}:\n{svg}"));
+    let words: String = doc
+        .descendants()
+        .filter_map(|n| n.text())
+        .collect::<Vec<_>>()
+        .join("\n");
+    assert!(words.contains("success per cube place"), "{words}");
+    assert!(words.contains("success per tool"), "{words}");
+    for t in trials {
+        for key in ["place", "tool"] {
+            if let Some(name) = t[key].as_str() {
+                assert!(words.contains(name), "{name} is not named:\n{words}");
+            }
+        }
+    }
+    let bars = doc
+        .descendants()
+        .filter(|n| n.attribute("class") == Some("bar"))
+        .count();
+    assert!(bars >= 2, "a bar a place and a tool at least: {svg}");
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]

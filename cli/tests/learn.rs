@@ -3,7 +3,9 @@
 //! `faber check`, `faber fmt --check` and `faber test` (its negatives no
 //! literal separates marked `unexplained`), the same seed gives the same
 //! hypothesis file and trial log byte for byte, and a run killed at several
-//! points and resumed ends with exactly what an uninterrupted run writes.
+//! points and resumed ends with exactly what an uninterrupted run writes;
+//! the timeline shows each trial's scene, place, tool and changes under a
+//! legend of its colours, and the table's rows align with its header.
 
 use crate::common::{faber, temp, text, twin_domain, variant_domain};
 use faber_tests::workspace_root;
@@ -126,9 +128,11 @@ fn learning_converges_repeats_for_a_seed_and_resumes_to_the_same_end() {
             o.status,
             text(&o.stderr)
         );
+        table_aligns(&text(&o.stdout));
         let diff = faber(&["diff", "--json", arg(from), arg(out)]);
         serde_json::from_slice::<serde_json::Value>(&diff.stdout).expect("faber diff --json")
     };
+    timeline_is_drawn(&a, "hook_n3");
     let c = a_dir.join("refined.fab");
     let refined = from("8", &a, &c);
     let shown = refined.to_string();
@@ -167,8 +171,108 @@ fn learning_converges_repeats_for_a_seed_and_resumes_to_the_same_end() {
         "a resumed run writes the same hypothesis file"
     );
     assert_eq!(log(&b), log(&a), "and the same trial log");
+    let timeline = |out: &Path| std::fs::read_to_string(out.with_extension("timeline.svg"));
+    assert_eq!(
+        timeline(&b).expect("the timeline"),
+        timeline(&a).expect("the timeline"),
+        "and the same timeline"
+    );
     let _ = std::fs::remove_dir_all(&a_dir);
     let _ = std::fs::remove_dir_all(&b_dir);
+}
+
+/// The timeline beside `out` parses as SVG and shows what the table does:
+/// the teacher's tool (`teacher`, as the domain names it) in trial 1, the
+/// places with their underscores, a change of hs in `faber diff`'s words,
+/// one sketch of the scene for every trial that solved a pose (and a note
+/// for any that did not), and a legend entry for every colour.
+fn timeline_is_drawn(out: &Path, teacher: &str) {
+    let svg = std::fs::read_to_string(out.with_extension("timeline.svg")).expect("the timeline");
+    let doc = roxmltree::Document::parse(&svg).unwrap_or_else(|e| panic!("{e}:\n{svg}"));
+    let text_of = |n: roxmltree::Node| -> String {
+        n.descendants()
+            .filter(|x| x.is_text() && x.parent().is_some_and(|p| p.tag_name().name() != "title"))
+            .filter_map(|x| x.text())
+            .collect::<Vec<_>>()
+            .join("\n")
+    };
+    let class = |c: &str| -> Vec<roxmltree::Node> {
+        doc.descendants()
+            .filter(|n| n.attribute("class") == Some(c))
+            .collect()
+    };
+    let trials = class("trial");
+    assert!(trials.len() >= 5, "a box a trial: {svg}");
+    let first = text_of(trials[0]);
+    assert!(
+        first.contains("trial 1") && first.contains(teacher),
+        "trial 1 shows the teacher's {teacher}: {first}"
+    );
+    let all = text_of(doc.root());
+    assert!(
+        !all.contains("right-back") && !all.contains("left-front"),
+        "{all}"
+    );
+    assert!(
+        ["right_back", "right_front", "left_back", "left_front"]
+            .iter()
+            .any(|p| all.contains(p)),
+        "the places as the domain writes them: {all}"
+    );
+    assert!(
+        all.contains("hs ~ ") || all.contains("hs - "),
+        "a change of hs in faber diff's words: {all}"
+    );
+    for key in ["positive:", "negative:", "no example:", "tube", "the cube"] {
+        assert!(
+            class("legend").iter().any(|l| text_of(*l).contains(key)),
+            "the legend says {key}: {svg}"
+        );
+    }
+    for t in &trials {
+        let sketches = t
+            .descendants()
+            .filter(|n| n.attribute("class") == Some("sketch"))
+            .count();
+        let unsolved = text_of(*t).contains("no pose solved");
+        assert_eq!(
+            sketches + usize::from(unsolved),
+            1,
+            "one scene a trial: {}",
+            text_of(*t)
+        );
+    }
+    assert!(
+        class("sketch").len() >= 2,
+        "the trials' scenes are drawn: {svg}"
+    );
+}
+
+/// The learn table's rows align with its header: every row's label and
+/// changes start where the header's do, and no line runs past 160
+/// characters (long changes are wrapped under the changes column).
+fn table_aligns(table: &str) {
+    let mut lines = table.lines();
+    let header = lines.next().expect("the header");
+    let label = header.find("label").expect("a label column");
+    let changes = header.find("changes").expect("a changes column");
+    for line in lines.take_while(|l| !l.starts_with("sim")) {
+        assert!(line.chars().count() <= 160, "a long line: {line}");
+        if line.trim_start().starts_with(|c: char| c.is_ascii_digit()) {
+            let at = |i: usize| line.get(i - 2..i).unwrap_or_default();
+            assert_eq!(at(label), "  ", "the label column: {line}\n{header}");
+            assert_eq!(at(changes), "  ", "the changes column: {line}\n{header}");
+            assert!(
+                !line[label..].starts_with(' ') && !line[changes..].starts_with(' '),
+                "misaligned:\n{header}\n{line}"
+            );
+        } else {
+            assert!(
+                line.get(..changes).is_some_and(|l| l.trim().is_empty()),
+                "a wrapped line starts under the changes column:\n{header}\n{line}"
+            );
+        }
+    }
 }
 
 /// The checkpoint's trials, as JSON.

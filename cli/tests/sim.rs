@@ -2,20 +2,39 @@
 //! domain: a trial with the default (final) hypothesis pulls the cube out
 //! and repeats its trajectory for a seed; what perception prints passes
 //! `faber check` after a `use` of the domain, and a perceived scene runs in
-//! `faber sim`, writing its before and after views. Each simulated trial
+//! `faber sim`, writing its before and after views (labelled, compressed
+//! PNGs) and its solved pose (`--svg`). Each simulated trial
 //! takes 1–3 s in the dev profile, so there are few. A trial succeeds
 //! when the problem's goal holds: with two cubes in the tube and a goal
 //! that names the second, pulling the second out succeeds and pulling only
 //! the first out fails.
 
-use crate::common::{faber, json, temp, text};
+use crate::common::{faber, json, temp, text, variant_domain};
 use faber_tests::workspace_root;
 use serde_json::Value;
 use std::path::Path;
 
 #[test]
 fn a_trial_repeats_for_a_seed_and_the_final_hypothesis_pulls_the_cube_out() {
-    let args = ["sim", "domains/tube_pull", "--seed", "3", "--json"];
+    // The views and the pose are drawn too (`--image`, `--svg`), which
+    // changes nothing of the trial.
+    let dir = temp("sim-pictures");
+    let images = dir.join("views");
+    let (images_arg, svg_arg) = (
+        images.display().to_string(),
+        dir.join("pose.svg").display().to_string(),
+    );
+    let args = [
+        "sim",
+        "domains/tube_pull",
+        "--seed",
+        "3",
+        "--json",
+        "--image",
+        &images_arg,
+        "--svg",
+        &svg_arg,
+    ];
     let (a, b) = (faber(&args), faber(&args));
     let (ja, jb) = (json(&a), json(&b));
     assert!(ja["digest"].as_str().is_some_and(|d| d.len() == 16), "{ja}");
@@ -55,9 +74,82 @@ fn a_trial_repeats_for_a_seed_and_the_final_hypothesis_pulls_the_cube_out() {
     assert!(ja["perception_warnings"].is_array(), "{ja}");
     assert_eq!(ja["perception_warnings"], jb["perception_warnings"]);
     assert_eq!(a.status.code(), Some(0), "{}", text(&a.stderr));
+
+    // `--image`: labelled, compressed PNGs.
+    let views: Vec<(u64, Option<image::RgbImage>)> = ["before.png", "after.png"]
+        .iter()
+        .map(|n| {
+            let path = images.join(n);
+            let bytes = std::fs::metadata(&path).map_or(0, |m| m.len());
+            (bytes, image::open(&path).ok().map(|i| i.to_rgb8()))
+        })
+        .collect();
+    let svg = std::fs::read_to_string(dir.join("pose.svg")).unwrap_or_default();
+    let _ = std::fs::remove_dir_all(&dir);
+    for (bytes, view) in views {
+        let view = view.expect("the PNG decodes");
+        // The camera's 640 × 480 view and a 46-pixel label strip below.
+        assert_eq!(view.dimensions(), (640, 526));
+        // Compressed: a raw frame was 922 KB; these are about 125 KB.
+        assert!(bytes < 300_000, "{bytes} bytes");
+        // The strip is labelled: white text on its dark ground.
+        let white = (480..526)
+            .flat_map(|y| (0..640).map(move |x| (x, y)))
+            .filter(|&(x, y)| view.get_pixel(x, y).0.iter().all(|&c| c > 160))
+            .count();
+        assert!(white > 500, "{white} light pixels in the label strip");
+        // And the boxes are named: white text on each box's colour.
+        let named = view.pixels().filter(|p| p.0 == [255, 255, 255]).count();
+        assert!(named > 20, "{named} white pixels of names");
+    }
+    // `--svg`: the pose over the perceived scene, an SVG that parses, with
+    // the tool placed and the outcome in its title.
+    let j = &ja;
+    let doc = roxmltree::Document::parse(&svg).unwrap_or_else(|e| panic!("{e}:\n{svg}"));
+    let words: Vec<&str> = doc.descendants().filter_map(|n| n.text()).collect();
+    let literal = j["steps"]
+        .as_array()
+        .into_iter()
+        .flatten()
+        .flat_map(|s| s["calls"].as_array().into_iter().flatten())
+        .flat_map(|c| c["poses"].as_array().into_iter().flatten())
+        .find_map(|p| p["literal"].as_str())
+        .expect("a solved pose")
+        .to_string();
+    let title = words
+        .iter()
+        .find(|w| w.contains(" at x ") && w.contains("the goal holds as seen"))
+        .unwrap_or_else(|| panic!("no title with the pose and the outcome: {words:?}"));
+    let tool = title.split(' ').next().unwrap_or_default();
+    assert!(
+        tool.starts_with("hook_") && literal.contains(tool),
+        "the title names the tool of {literal}: {title}"
+    );
+    for name in ["tube", "cube", "pose"] {
+        assert!(words.iter().any(|w| w.contains(name)), "{name}: {words:?}");
+    }
 }
 
 /// `use "<domain>";` then `body`, written to `path`.
+#[test]
+fn a_plan_with_no_hypothesis_to_solve_with_is_refused_before_the_physics() {
+    // A copy of tube_pull without its expected/ folder: no hypothesis.
+    let dir = temp("no_hypothesis");
+    let domain = variant_domain(&dir, "tube_pull", "bare", &[]);
+    let out = faber(&["sim", &domain.display().to_string(), "--seed", "1"]);
+    let err = text(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("step 2 `(position_tool")
+            && err.contains("solves `tool_pose`, which has no hypothesis")
+            && err.contains("--hypothesis FILE"),
+        "{err}"
+    );
+    // Nothing ran: no behaviour's progress, no grasp.
+    assert!(!err.contains("grasp("), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 fn with_domain(path: &Path, body: &str) {
     let domain = workspace_root().join("domains/tube_pull/tube_pull.fab");
     let text = format!("use {:?};\n\n{body}", domain.display().to_string());
@@ -67,13 +159,29 @@ fn with_domain(path: &Path, body: &str) {
 #[test]
 fn perception_prints_a_state_and_a_scene_that_check_and_the_scene_runs() {
     let dir = temp("perceive");
+    // On standard output the text `use`s the domain from the current
+    // folder (the workspace root here), so it checks written there.
     let state = faber(&["perceive", "domains/tube_pull", "--seed", "1"]);
     assert_eq!(state.status.code(), Some(0), "{}", text(&state.stderr));
     let state_text = text(&state.stdout);
     assert!(state_text.contains("state perceived {"), "{state_text}");
     assert!(state_text.contains("    cube: ("), "{state_text}");
+    assert!(
+        state_text.contains("use \"domains/tube_pull/tube_pull.fab\";"),
+        "{state_text}"
+    );
+    // With `-o`, the `use` line and the robot's path are relative to the
+    // file written, wherever it is: it checks as it is.
     let file = dir.join("state.fab");
-    with_domain(&file, &state_text);
+    let written = faber(&[
+        "perceive",
+        "domains/tube_pull",
+        "--seed",
+        "1",
+        "-o",
+        &file.display().to_string(),
+    ]);
+    assert_eq!(written.status.code(), Some(0), "{}", text(&written.stderr));
     let checked = faber(&["check", &file.display().to_string()]);
     assert_eq!(
         checked.status.code(),
@@ -82,24 +190,23 @@ fn perception_prints_a_state_and_a_scene_that_check_and_the_scene_runs() {
         text(&checked.stderr)
     );
 
-    // The scene keeps the robot's path as written beside the domain
-    // (`../robots/…`), so it is written one folder down, beside a copy.
-    let scene = faber(&["perceive", "domains/tube_pull", "--seed", "1", "--as-scene"]);
+    std::fs::create_dir_all(dir.join("perceived")).expect("temp folder");
+    let file = dir.join("perceived/scene.fab");
+    let scene = faber(&[
+        "perceive",
+        "domains/tube_pull",
+        "--seed",
+        "1",
+        "--as-scene",
+        "-o",
+        &file.display().to_string(),
+    ]);
     assert_eq!(scene.status.code(), Some(0), "{}", text(&scene.stderr));
-    let scene_text = text(&scene.stdout);
+    let scene_text = std::fs::read_to_string(&file).expect("the scene is written");
     assert!(
         scene_text.contains("scene perceived_scene {"),
         "{scene_text}"
     );
-    std::fs::create_dir_all(dir.join("robots")).expect("temp folder");
-    std::fs::create_dir_all(dir.join("perceived")).expect("temp folder");
-    std::fs::copy(
-        workspace_root().join("domains/robots/baxter_left_arm.urdf"),
-        dir.join("robots/baxter_left_arm.urdf"),
-    )
-    .expect("copies the URDF");
-    let file = dir.join("perceived/scene.fab");
-    with_domain(&file, &scene_text);
     let file = file.display().to_string();
     let checked = faber(&["check", &file]);
     assert_eq!(
@@ -133,7 +240,8 @@ fn perception_prints_a_state_and_a_scene_that_check_and_the_scene_runs() {
     assert_eq!(j["scene"], "perceived_scene");
     assert!(j["stop"].is_null(), "{}", j["stop"]);
     assert_eq!(j["goal"]["seen"]["achieved"], Value::Bool(true), "{j}");
-    assert_eq!(sizes, vec![Some((640, 480)); 2]);
+    // The camera's 640 × 480 view and the label strip below it.
+    assert_eq!(sizes, vec![Some((640, 526)); 2]);
 }
 
 /// The extent of `object` in a sim report's `extents`, from `which`

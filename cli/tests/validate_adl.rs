@@ -183,7 +183,8 @@ fn the_e0812_examples_are_refused_and_accepted_by_pddl_import() {
     let _ = std::fs::remove_dir_all(&dir);
     assert_eq!(refused.status.code(), Some(1), "{}", text(&refused.stderr));
     let v = json(&refused);
-    let codes: Vec<&str> = v
+    assert_eq!(v["command"], "pddl import", "{v}");
+    let codes: Vec<&str> = v["diagnostics"]
         .as_array()
         .expect("a list of diagnostics")
         .iter()

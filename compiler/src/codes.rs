@@ -38,7 +38,10 @@ Erroneous example:
     derived facing(s: side);
 
 The sort declaration is missing its final `;`, so `derived` is read where
-`;` or `|` was expected.
+`;` or `|` was expected. Where the parser stops at the first word of a
+line and a `.` or `;` would have done, the error is said at the end of the
+line before ("missing `;` after this item?"), with the place the parser
+stopped as a second label.
 
 Corrected example:
 

@@ -17,7 +17,7 @@
 
 use crate::ir::{self, Domain, Interner};
 use crate::unlower::{self, VarNames};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::collections::HashMap;
 
 /// What differs between two domains' clauses.
@@ -81,7 +81,7 @@ pub struct ExampleKey {
 }
 
 /// One literal and its counterpart: a generalised or specialised term.
-#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
 pub struct LiteralPair {
     /// The literal in the first clause (the head included), as source.
     pub a: String,
@@ -91,7 +91,7 @@ pub struct LiteralPair {
 
 /// A constant that became a variable, or a variable that became a
 /// constant, with the literals where it did.
-#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Change {
     /// The first clause's term (`right`, or a variable's name).
     pub from: String,
@@ -102,7 +102,7 @@ pub struct Change {
 }
 
 /// How two clauses differ, modulo renaming and literal order.
-#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct ClauseDiff {
     /// The first clause as source (empty when absent).
     pub a: String,

@@ -293,13 +293,32 @@ impl Drop for Temporary {
     }
 }
 
-/// [`write_atomic`]'s work, with `before_rename` run on the temporary file
-/// once written (the tests make it fail).
-fn write_via_temporary(
-    path: &Path,
-    contents: &[u8],
-    before_rename: impl FnOnce(&Path) -> std::io::Result<()>,
-) -> std::io::Result<()> {
+/// A file written in full beside its target, ready to be renamed over it
+/// ([`Prepared::commit`]); dropped uncommitted, it is removed.
+struct Prepared {
+    tmp: Temporary,
+    target: PathBuf,
+    dir: PathBuf,
+}
+
+impl Prepared {
+    /// Renames the temporary file over the target.
+    fn commit(mut self) -> std::io::Result<()> {
+        std::fs::rename(&self.tmp.path, &self.target)?;
+        self.tmp.kept = true;
+        // The rename is durable once the folder is; not every platform can
+        // sync a folder, so this is best effort.
+        if let Ok(d) = std::fs::File::open(&self.dir) {
+            let _ = d.sync_all();
+        }
+        Ok(())
+    }
+}
+
+/// Writes `contents` to a temporary file beside `path`'s target (through
+/// symbolic links), synced, with the permissions of the file it will
+/// replace; refuses a target that is not a regular file.
+fn prepare(path: &Path, contents: &[u8]) -> std::io::Result<Prepared> {
     use std::io::Write;
     use std::sync::atomic::{AtomicU64, Ordering};
     static COUNTER: AtomicU64 = AtomicU64::new(0);
@@ -323,13 +342,14 @@ fn write_via_temporary(
     let dir = target
         .parent()
         .filter(|d| !d.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
+        .unwrap_or(Path::new("."))
+        .to_path_buf();
     let name = target
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_default();
     let n = COUNTER.fetch_add(1, Ordering::Relaxed);
-    let mut tmp = Temporary {
+    let tmp = Temporary {
         path: dir.join(format!(".{name}.faber-tmp-{}-{n}", std::process::id())),
         kept: false,
     };
@@ -343,13 +363,89 @@ fn write_via_temporary(
     if let Some(meta) = existing {
         std::fs::set_permissions(&tmp.path, meta.permissions())?;
     }
-    before_rename(&tmp.path)?;
-    std::fs::rename(&tmp.path, &target)?;
-    tmp.kept = true;
-    // The rename is durable once the folder is; not every platform can
-    // sync a folder, so this is best effort.
-    if let Ok(d) = std::fs::File::open(dir) {
-        let _ = d.sync_all();
+    Ok(Prepared { tmp, target, dir })
+}
+
+/// [`write_atomic`]'s work, with `before_rename` run on the temporary file
+/// once written (the tests make it fail).
+fn write_via_temporary(
+    path: &Path,
+    contents: &[u8],
+    before_rename: impl FnOnce(&Path) -> std::io::Result<()>,
+) -> std::io::Result<()> {
+    let prepared = prepare(path, contents)?;
+    before_rename(&prepared.tmp.path)?;
+    prepared.commit()
+}
+
+/// Removes the temporary files a killed writer left beside `path` (its
+/// link target): `.NAME.faber-tmp-PID-N` whose process `PID` no longer
+/// runs. A write that is killed (SIGKILL, a power cut) between creating its
+/// temporary and renaming it cannot remove it itself; the next writer of
+/// the same file calls this. Returns how many were removed. Where the
+/// processes cannot be looked up (no `/proc`), nothing is removed.
+pub fn remove_stale_temporaries(path: &Path) -> usize {
+    let Ok(target) = link_target(path) else {
+        return 0;
+    };
+    let dir = target
+        .parent()
+        .filter(|d| !d.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    let Some(name) = target.file_name().map(|n| n.to_string_lossy().into_owned()) else {
+        return 0;
+    };
+    if !Path::new("/proc/self").exists() {
+        return 0;
+    }
+    let prefix = format!(".{name}.faber-tmp-");
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return 0;
+    };
+    let mut removed = 0;
+    for e in entries.flatten() {
+        let file = e.file_name().to_string_lossy().into_owned();
+        let Some(pid) = file
+            .strip_prefix(&prefix)
+            .and_then(|rest| rest.split('-').next())
+            .and_then(|pid| pid.parse::<u32>().ok())
+        else {
+            continue;
+        };
+        let running = pid == std::process::id()
+            || std::fs::read_to_string(format!("/proc/{pid}/stat")).is_ok_and(|stat| {
+                stat.rsplit_once(')')
+                    .and_then(|(_, rest)| rest.trim_start().chars().next())
+                    .is_some_and(|state| state != 'Z' && state != 'X')
+            });
+        if !running && std::fs::remove_file(e.path()).is_ok() {
+            removed += 1;
+        }
+    }
+    removed
+}
+
+/// Writes several files as one set: every file is first written in full
+/// beside its target (as [`write_atomic`] does), and only when all of them
+/// are written are they renamed into place, in the order given. A failure
+/// while writing any of them (a folder in the way, a full disk, a
+/// read-only file's folder) replaces none: the old set stays whole and no
+/// temporary file is left. What is left open is a crash between two of
+/// the renames (microseconds apart), after which the files renamed are
+/// new and the rest old; put the file that says the set is complete last.
+pub fn write_atomic_set(files: &[(&Path, &[u8])]) -> Result<(), Error> {
+    let mut prepared = Vec::with_capacity(files.len());
+    for (path, contents) in files {
+        prepared.push(prepare(path, contents).map_err(|error| Error::Io {
+            path: path.to_path_buf(),
+            error,
+        })?);
+    }
+    for ((path, _), p) in files.iter().zip(prepared) {
+        p.commit().map_err(|error| Error::Io {
+            path: path.to_path_buf(),
+            error,
+        })?;
     }
     Ok(())
 }
@@ -357,6 +453,40 @@ fn write_via_temporary(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_set_is_written_whole_or_not_at_all() {
+        let dir = std::env::temp_dir().join(format!("faber-set-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(dir.join("c")).expect("temp folder");
+        let (a, b, c) = (dir.join("a"), dir.join("b"), dir.join("c"));
+        std::fs::write(&a, "old a").expect("writes");
+        std::fs::write(&b, "old b").expect("writes");
+        // The third target is a folder: nothing may change.
+        let failed = write_atomic_set(&[(&a, b"new a"), (&b, b"new b"), (&c, b"new c")]);
+        let after: Vec<String> = [&a, &b]
+            .iter()
+            .map(|p| std::fs::read_to_string(p).unwrap_or_default())
+            .collect();
+        let names: Vec<String> = std::fs::read_dir(&dir)
+            .map(|r| {
+                r.filter_map(|e| e.ok())
+                    .map(|e| e.file_name().to_string_lossy().into_owned())
+                    .collect()
+            })
+            .unwrap_or_default();
+        let written = write_atomic_set(&[(&a, b"new a"), (&b, b"new b")]);
+        let now: Vec<String> = [&a, &b]
+            .iter()
+            .map(|p| std::fs::read_to_string(p).unwrap_or_default())
+            .collect();
+        let _ = std::fs::remove_dir_all(&dir);
+        assert!(failed.is_err_and(|e| e.to_string().contains("a folder")));
+        assert_eq!(after, ["old a", "old b"]);
+        assert_eq!(names.len(), 3, "temporaries left: {names:?}");
+        assert!(written.is_ok());
+        assert_eq!(now, ["new a", "new b"]);
+    }
 
     #[test]
     fn display_names_are_as_given_without_a_base_and_slash_joined_with_one() {

@@ -8,7 +8,8 @@
 //!   byte ([`FsLoader::read_source`]; [`add_source`] for text from
 //!   standard input).
 //! - [`fab_files`] (the `.fab` files under the paths named) and
-//!   [`write_atomic`] (a temporary file beside the target, then a rename).
+//!   [`write_atomic`] (a temporary file beside the target, then a rename),
+//!   and [`write_atomic_set`] for files that must change together.
 //! - [`compile_file`] and [`load_problem`]: a domain with the problem
 //!   chosen, from faber (`.fab`) or PDDL (`.pddl`, with the PDDL spelling
 //!   of renamed names, [`PddlNames`]).
@@ -25,7 +26,10 @@ mod files;
 mod load;
 pub mod robot;
 
-pub use files::{FsLoader, add_source, fab_files, use_target, write_atomic};
+pub use files::{
+    FsLoader, add_source, fab_files, remove_stale_temporaries, use_target, write_atomic,
+    write_atomic_set,
+};
 pub use load::{Loaded, compile_file, is_pddl, load_problem};
 pub use robot::{domain_file, robot_path, robot_urdf};
 
@@ -75,7 +79,7 @@ impl Error {
 impl std::fmt::Display for Error {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            Error::Io { path, error } => write!(f, "{}: {error}", path.display()),
+            Error::Io { path, error } => f.write_str(&io_message(path, error)),
             Error::Missing(path) => write!(f, "{}: no such file or directory", path.display()),
             Error::Invalid(diags) => {
                 let n = diags.iter().filter(|d| d.is_error()).count();
@@ -87,3 +91,52 @@ impl std::fmt::Display for Error {
 }
 
 impl std::error::Error for Error {}
+
+/// The one wording of a file error, for every command: `PATH: what went
+/// wrong`, in lower case and without the operating system's error number
+/// (`domains/x.fab: no such file or directory`, never `No such file or
+/// directory (os error 2)`).
+pub fn io_message(path: &std::path::Path, error: &std::io::Error) -> String {
+    format!("{}: {}", path.display(), io_words(error))
+}
+
+/// What an IO error says, in the words of [`io_message`].
+pub fn io_words(error: &std::io::Error) -> String {
+    let text = error.to_string();
+    let text = match text.rfind(" (os error ") {
+        Some(i) if text.ends_with(')') => &text[..i],
+        _ => &text,
+    };
+    let mut chars = text.chars();
+    match chars.next() {
+        // Lower the first letter only where the second is lower too (not in
+        // a name such as `UTF-8`).
+        Some(c) if chars.next().is_none_or(char::is_lowercase) => c
+            .to_lowercase()
+            .chain(text[c.len_utf8()..].chars())
+            .collect(),
+        _ => text.to_string(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn file_errors_have_one_wording() {
+        let missing = std::fs::read("/no/such/faber/file.fab").expect_err("the file is absent");
+        assert_eq!(
+            io_message(std::path::Path::new("x.fab"), &missing),
+            "x.fab: no such file or directory"
+        );
+        let shown = Error::Io {
+            path: "x.fab".into(),
+            error: missing,
+        }
+        .to_string();
+        assert_eq!(shown, Error::Missing("x.fab".into()).to_string());
+        let utf8 = std::io::Error::new(std::io::ErrorKind::InvalidData, "UTF-8 broken at 3");
+        assert_eq!(io_words(&utf8), "UTF-8 broken at 3");
+    }
+}

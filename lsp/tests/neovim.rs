@@ -210,9 +210,9 @@ fn check(faber: &Path, file: &Path) -> Vec<(String, u64, u64)> {
         .file_name()
         .and_then(|n| n.to_str())
         .unwrap_or_default();
-    let mut out: Vec<_> = v
+    let mut out: Vec<_> = v["diagnostics"]
         .as_array()
-        .expect("an array of diagnostics")
+        .expect("the document's diagnostics")
         .iter()
         .filter(|d| {
             d["span"]["file"]

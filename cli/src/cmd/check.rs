@@ -3,7 +3,6 @@
 //! declaration, listing the primitives it has).
 
 use super::Exit;
-use crate::render;
 use faber_compiler::SourceMap;
 use faber_driver::fab_files;
 use std::path::PathBuf;
@@ -17,7 +16,7 @@ pub struct Args {
     /// Files or directories (searched recursively for `.fab` files).
     #[arg(required = true)]
     pub paths: Vec<PathBuf>,
-    /// Print diagnostics as JSON on standard output.
+    /// Print one JSON document (the diagnostics) on standard output.
     #[arg(long)]
     pub json: bool,
     /// Treat warnings as errors.
@@ -53,6 +52,9 @@ fn unbound_behaviours(d: &faber_compiler::ir::Domain) -> Vec<faber_compiler::Dia
 
 /// Runs `faber check`.
 pub fn run(args: &Args) -> Exit {
+    if args.json {
+        crate::document::begin("check");
+    }
     let files = match fab_files(&args.paths) {
         Ok(f) if f.is_empty() => return super::usage("no `.fab` files found"),
         Ok(f) => f,
@@ -89,8 +91,15 @@ pub fn run(args: &Args) -> Exit {
         }
     }
     let diags: Vec<_> = all.into_iter().map(|(_, d)| d).collect();
-    render::emit(&sources, &diags, args.json);
+    super::emit(&sources, &diags, args.json);
     let errors = diags.iter().filter(|d| d.is_error()).count();
+    if args.json {
+        crate::document::finish(serde_json::json!({
+            "files": files.iter().map(|f| f.display().to_string()).collect::<Vec<_>>(),
+            "errors": errors,
+            "warnings": diags.len() - errors,
+        }));
+    }
     if errors > 0 || (args.deny_warnings && !diags.is_empty()) {
         Exit::Finding
     } else {

@@ -20,7 +20,6 @@
 //! cannot be read or has errors (two files that cannot be compared).
 
 use super::Exit;
-use crate::render;
 use faber_compiler::diff::{Change, ClauseDiff, Diff, ExampleKey, Presence, diff_domains};
 use faber_compiler::{SourceMap, ir};
 use std::fmt::Write as _;
@@ -29,7 +28,7 @@ use std::path::{Path, PathBuf};
 /// Arguments of `faber diff`.
 #[derive(clap::Args, Debug)]
 #[command(
-    after_help = "Examples:\n  faber diff domains/tube_pull/expected/initial.fab domains/tube_pull/expected/final.fab\n  faber diff learned/tool_pose.fab domains/tube_pull/expected/final.fab --json"
+    after_help = "Examples:\n  faber diff domains/tube_pull/expected/initial.fab domains/tube_pull/expected/final.fab   # exit 1: they differ\n  faber diff domains/tube_pull/expected/final.fab domains/tube_pull/expected/final.fab --json"
 )]
 pub struct Args {
     /// The first file (the old side).
@@ -53,7 +52,7 @@ fn load(path: &Path, json: bool) -> Result<ir::Domain, Exit> {
         .cloned()
         .collect();
     if !errors.is_empty() {
-        render::emit_some(&sources, &errors, json);
+        super::emit(&sources, &errors, json);
         return Err(super::usage(format!(
             "{}: has errors, so it cannot be compared",
             path.display()
@@ -66,6 +65,9 @@ fn load(path: &Path, json: bool) -> Result<ir::Domain, Exit> {
 
 /// Runs `faber diff`.
 pub fn run(args: &Args) -> Exit {
+    if args.json {
+        crate::document::begin("diff");
+    }
     let a = match load(&args.a, args.json) {
         Ok(d) => d,
         Err(e) => return e,
@@ -82,7 +84,7 @@ pub fn run(args: &Args) -> Exit {
             o.insert("a".into(), args.a.display().to_string().into());
             o.insert("b".into(), args.b.display().to_string().into());
         }
-        println!("{}", serde_json::to_string_pretty(&v).unwrap_or_default());
+        crate::document::finish(v);
     } else if diff.is_empty() {
         eprintln!(
             "{} and {}: the same clauses (up to variable names and literal order)",
@@ -168,10 +170,49 @@ fn changes(out: &mut String, c: &ClauseDiff, indent: &str) {
 }
 
 fn change(out: &mut String, c: &Change, what: &str, indent: &str) {
-    let _ = writeln!(out, "{indent}~ {} -> {} ({what})", c.from, c.to);
+    let _ = writeln!(out, "{indent}{}", change_head(c, what));
     for l in &c.literals {
         let _ = writeln!(out, "{indent}    {} -> {}", l.a, l.b);
     }
+}
+
+/// `~ right -> Side (generalised)`: a changed term, as this command and
+/// the summaries ([`summary`]) word it.
+fn change_head(c: &Change, what: &str) -> String {
+    format!("~ {} -> {} ({what})", c.from, c.to)
+}
+
+/// How many removed (or added) literals a [`summary`] names before it
+/// counts the rest.
+const NAMED: usize = 3;
+
+/// A clause's changes in short phrases, worded as this command words them,
+/// each after `which` (`hs`, `hg`): `hs ~ right -> Side (generalised, in 3
+/// literals)`, `hs - touching(Handle, Cube, right)`, `hs + …`; past
+/// [`NAMED`] removed (or added) literals the rest are counted (`hs - 4
+/// more`). For the table and the timeline of `faber learn`.
+pub fn summary(which: &str, c: &ClauseDiff) -> Vec<String> {
+    let mut out = vec![];
+    let mut changed = |list: &[Change], what: &str| {
+        for g in list {
+            let head = change_head(g, what);
+            out.push(match g.literals.len() {
+                0 | 1 => format!("{which} {head}"),
+                n => format!("{which} {}, in {n} literals)", head.trim_end_matches(')')),
+            });
+        }
+    };
+    changed(&c.generalised, "generalised");
+    changed(&c.specialised, "specialised");
+    for (sign, list) in [('-', &c.removed), ('+', &c.added)] {
+        for l in list.iter().take(NAMED) {
+            out.push(format!("{which} {sign} {l}"));
+        }
+        if list.len() > NAMED {
+            out.push(format!("{which} {sign} {} more", list.len() - NAMED));
+        }
+    }
+    out
 }
 
 fn example(out: &mut String, sign: char, e: &ExampleKey) {

@@ -43,12 +43,15 @@ pub struct Args {
 
 /// Runs `faber draw`.
 pub fn run(args: &Args) -> Exit {
+    if args.json {
+        crate::document::begin("draw");
+    }
     if args.json && args.output == std::path::Path::new("-") {
         return super::usage(
             "`-o -` writes the SVG to standard output, where `--json` would write its summary too: give a file, or leave out --json",
         );
     }
-    let d = match super::compile_domain(&args.domain, false) {
+    let d = match super::compile_domain(&args.domain, args.json) {
         Ok((d, _)) => d,
         Err(e) => return e,
     };
@@ -66,8 +69,7 @@ pub fn run(args: &Args) -> Exit {
         return super::usage(e);
     }
     if args.json {
-        let text = serde_json::to_string_pretty(&summary(&drawing, args)).unwrap_or_default();
-        println!("{text}");
+        crate::document::finish(summary(&drawing, args));
     }
     Exit::Ok
 }
@@ -111,7 +113,7 @@ fn is_a(d: &ir::Domain, object: ir::Symbol, sort: &str) -> bool {
 }
 
 /// What an object of a state or scene is drawn as.
-fn kind_of(d: &ir::Domain, object: ir::Symbol) -> Kind {
+pub fn kind_of(d: &ir::Domain, object: ir::Symbol) -> Kind {
     let is_part = d
         .tools
         .iter()
@@ -133,14 +135,30 @@ fn state(d: &ir::Domain, name: &str) -> Result<Drawing, String> {
         let names: Vec<&str> = d.states.iter().map(|s| d.name(s.name)).collect();
         return Err(unknown("state", name, &names));
     };
+    Ok(extents(
+        d,
+        format!("state {name}: extents seen from above"),
+        s.extents.iter().map(|(o, e)| (*o, *e)),
+    ))
+}
+
+/// Extents (a state's, or the parts of a placed tool) as their
+/// rectangles, each named by its object and filled by what it is
+/// ([`kind_of`]); a tube's halves dashed. `faber draw --state`, and the
+/// scenes of `faber sim --svg` and of the learning timeline.
+pub fn extents(
+    d: &ir::Domain,
+    title: String,
+    extents: impl IntoIterator<Item = (ir::Symbol, ir::Extent)>,
+) -> Drawing {
     let mut out = Drawing {
-        title: format!("state {name}: extents seen from above"),
+        title,
         ..Drawing::default()
     };
-    for (object, e) in &s.extents {
-        let kind = kind_of(d, *object);
+    for (object, e) in extents {
+        let kind = kind_of(d, object);
         out.shapes.push(Shape {
-            name: d.name(*object).to_string(),
+            name: d.name(object).to_string(),
             detail: format!(
                 "({}, {})–({}, {})",
                 m(e.xmin),
@@ -148,14 +166,14 @@ fn state(d: &ir::Domain, name: &str) -> Result<Drawing, String> {
                 m(e.xmax),
                 m(e.ymax)
             ),
-            points: corners(e),
+            points: corners(&e),
             kind,
         });
         if kind == Kind::Tube {
-            out.lines.extend(halves(d.name(*object), e));
+            out.lines.extend(halves(d.name(object), &e));
         }
     }
-    Ok(out)
+    out
 }
 
 /// A tube's halves: left/right split at its x mid (`in_tube_side`),

@@ -25,8 +25,9 @@ use std::time::Instant;
 /// Arguments of `faber eval`.
 #[derive(clap::Args, Debug)]
 #[command(after_help = "Examples:\n  \
-    faber eval learned/tool_pose.fab domains/tube_pull\n  \
-    faber eval domains/tube_pull/expected/final.fab domains/tube_pull --runs 50 --seed 3 --json\n\n\
+    faber eval domains/tube_pull/expected/final.fab domains/tube_pull --runs 5\n  \
+    faber eval domains/tube_pull/expected/final.fab domains/tube_pull --runs 5 --seed 3 --json\n  \
+    faber eval domains/tube_pull/expected/final.fab domains/tube_pull --runs 5 --svg eval.svg\n\n\
     Each run draws the cube's place and the tools offered (the learning\n\
     task's `places`, `tools` and `offer`), chooses the tool and pose as the\n\
     learner does, and runs the plan once in the simulator. A run where no\n\
@@ -47,6 +48,10 @@ pub struct Args {
     /// The seed of every draw (places, tools, noise).
     #[arg(long, value_name = "N", default_value_t = 0)]
     pub seed: u64,
+    /// Write an SVG of the results: the success rate per cube place and
+    /// per tool, as bars (each with its runs and 95 % interval).
+    #[arg(long, value_name = "FILE.svg")]
+    pub svg: Option<PathBuf>,
     /// Print one JSON object instead of the report.
     #[arg(long)]
     pub json: bool,
@@ -86,6 +91,9 @@ fn rate_line(r: &Rate, w: usize) -> String {
 fn go(args: &Args) -> Result<Exit, Exit> {
     let start = Instant::now();
     let json = args.json;
+    if json {
+        crate::document::begin("eval");
+    }
     if args.runs == 0 {
         return Err(super::usage("--runs must be at least 1"));
     }
@@ -121,10 +129,8 @@ fn go(args: &Args) -> Result<Exit, Exit> {
         }
         None => None,
     };
-    let scenario = Scenario::of_task(d.clone(), 0, scene).map_err(|e| {
-        eprintln!("faber: {}: {e}", path.display());
-        Exit::Finding
-    })?;
+    let scenario = Scenario::of_task(d.clone(), 0, scene)
+        .map_err(|e| super::finding(format!("{}: {e}", path.display())))?;
     let urdf = crate::setup::robot(&sources, &scenario, &path, json)?;
     // The simulator with the learning task's noise: the `sim` medium.
     let world = SimWorlds::for_task(d.clone(), urdf, &d.learning[0]);
@@ -150,13 +156,21 @@ fn go(args: &Args) -> Result<Exit, Exit> {
         runs: args.runs,
         seed: args.seed,
     };
-    let runs = eval::evaluate(&scenario, &hyp, &world, options, &progress).map_err(|e| {
-        eprintln!("faber: {}: {e}", args.hypothesis.display());
-        Exit::Finding
-    })?;
+    let runs = eval::evaluate(&scenario, &hyp, &world, options, &progress)
+        .map_err(|e| super::finding(format!("{}: {e}", args.hypothesis.display())))?;
     let s = eval::summary(&scenario, &runs);
     let wall = start.elapsed().as_secs_f64();
     let none_ran = s.overall.runs == 0;
+    if let Some(file) = &args.svg {
+        let file_name = args.hypothesis.file_name().unwrap_or_default();
+        let title = format!(
+            "{}, {}/{} runs",
+            file_name.to_string_lossy(),
+            s.overall.successes,
+            s.overall.runs
+        );
+        super::write_output(Some(file), &chart(&title, &s)).map_err(super::usage)?;
+    }
     let answer = if none_ran {
         "no tool fits"
     } else {
@@ -181,7 +195,7 @@ fn go(args: &Args) -> Result<Exit, Exit> {
             "trials": runs,
             "wall_seconds": wall,
         });
-        println!("{}", serde_json::to_string_pretty(&v).unwrap_or_default());
+        crate::document::finish(v);
     } else {
         println!(
             "eval: {} on {} in scene `{}`: {} runs, seed {}",
@@ -235,6 +249,44 @@ fn go(args: &Args) -> Result<Exit, Exit> {
         println!("wall time: {wall:.2} s");
     }
     Ok(if none_ran { Exit::Finding } else { Exit::Ok })
+}
+
+/// The results as one SVG: bars of the success rate (%) per cube place,
+/// then per tool, each bar's category named with its successes over its
+/// runs (and the runs where no tool fitted, which are not in the rate).
+fn chart(title: &str, s: &eval::Summary) -> String {
+    let one = |what: &str, rates: &[Rate]| {
+        let categories: Vec<String> = rates
+            .iter()
+            .map(|r| {
+                let none = if r.no_tool_fits > 0 {
+                    format!(" +{} no fit", r.no_tool_fits)
+                } else {
+                    String::new()
+                };
+                format!("{} {}/{}{none}", r.name, r.successes, r.runs)
+            })
+            .collect();
+        let series = [crate::plot::Series {
+            name: "success rate".into(),
+            values: rates
+                .iter()
+                .map(|r| if r.runs > 0 { r.rate * 100.0 } else { f64::NAN })
+                .collect(),
+        }];
+        let heading = format!("{title}: success per {what}");
+        let labels = crate::plot::Labels {
+            title: &heading,
+            x: what,
+            y: "success rate (%)",
+        };
+        crate::plot::bars(&labels, &categories, &series, Some(100.0), None)
+    };
+    let mut charts = vec![one("cube place", &s.places)];
+    if !s.tools.is_empty() {
+        charts.push(one("tool", &s.tools));
+    }
+    crate::plot::stack(&charts)
 }
 
 /// What perception was not sure of over the runs, for people: how many

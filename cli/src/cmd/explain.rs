@@ -44,6 +44,11 @@ fn lookup(code: &str) -> Option<&'static CodeInfo> {
     all().find(|c| c.code.eq_ignore_ascii_case(code))
 }
 
+/// Whether `faber explain CODE` has an explanation for this code.
+pub fn has_explanation(code: &str) -> bool {
+    lookup(code).is_some()
+}
+
 /// Runs `faber explain`.
 pub fn run(args: &Args) -> ExitCode {
     let Some(code) = args.code.as_deref().filter(|_| !args.list) else {

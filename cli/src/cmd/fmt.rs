@@ -17,7 +17,7 @@ use std::path::PathBuf;
 /// Arguments of `faber fmt`.
 #[derive(clap::Args, Debug)]
 #[command(
-    after_help = "Examples:\n  faber fmt domains stdlib\n  faber fmt --check domains/tube_pull/tube_pull.fab\n  faber fmt - < in.fab > out.fab"
+    after_help = "Examples:\n  faber fmt domains stdlib\n  faber fmt --check domains/tube_pull/tube_pull.fab\n  faber fmt - < domains/blocks/blocks.fab > blocks.fab"
 )]
 pub struct Args {
     /// Files or directories (searched recursively for `.fab` files); `-` reads standard input and writes standard output.

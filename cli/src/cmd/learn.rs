@@ -7,9 +7,9 @@ use super::Exit;
 use crate::learning;
 use crate::progress::{progress, progressln};
 use clap::Parser;
-use faber_compiler::ir::{self, Domain, Hypothesis, Label};
+use faber_compiler::ir::{self, Domain, Hypothesis};
 use faber_learn::run::{
-    Checkpoint, Event, LearnOptions, NotExcluded, Provenance, RunError, TrialRecord, digest, learn,
+    Checkpoint, Event, LearnOptions, Provenance, RunError, TrialRecord, digest, learn,
 };
 use faber_learn::scenario::Scenario;
 use faber_sim::worlds::SimWorlds;
@@ -20,18 +20,18 @@ use std::time::Instant;
 /// Arguments of `faber learn`.
 #[derive(Debug, Parser)]
 #[command(after_help = "Examples:\n  \
-    faber learn domains/tube_pull\n  \
-    faber learn domains/tube_pull --seed 7 -o out/tool_pose.fab\n  \
-    faber learn domains/tube_pull --seed 7 --resume\n  \
-    faber learn domains/tube_pull --from learned/tool_pose.fab -o learned/again.fab\n  \
-    faber learn domains/tube_pull --places random   # the paper's cube moves\n\n\
+    faber learn domains/tube_pull --seed 3\n  \
+    faber learn domains/tube_pull --seed 3 --resume\n  \
+    faber learn domains/tube_pull --seed 4 --from learned/tool_pose.fab -o learned/again.fab\n  \
+    faber learn domains/tube_pull --seed 3 --places random -o out/random.fab --json > random.json\n\n\
     Each trial prints one row: the trial, its medium (sim, or sim-gap: the\n\
     second simulated world that stands in for the real robot), the cube's\n\
     place, the tool, the label with the success rate over the repeats, and\n\
     what changed in hs and hg; a negative that hg cannot exclude is said\n\
     there and marked `unexplained` in OUT.fab (`faber test` names it). The\n\
     run's state is saved after every trial (OUT.checkpoint.json); --resume\n\
-    goes on from it.")]
+    goes on from it. OUT.timeline.svg draws the trials (scene, tool, label,\n\
+    changes), OUT.log.json records them.")]
 pub struct Args {
     /// The domain: a `.fab` file, or a folder holding one named after it.
     pub domain: PathBuf,
@@ -57,7 +57,9 @@ pub struct Args {
     pub from: Option<PathBuf>,
     #[command(flatten)]
     pub policy: learning::PolicyArgs,
-    /// Print the table as JSON lines, one object per trial.
+    /// Print one JSON document at the end: every trial, each medium's
+    /// count, whether the run converged and the files written (progress
+    /// stays on standard error).
     #[arg(long)]
     pub json: bool,
 }
@@ -92,79 +94,103 @@ pub fn run(args: &Args) -> Exit {
     }
 }
 
-fn row(r: &TrialRecord) -> String {
-    let label = match r.label {
-        Some(Label::Positive) => "positive",
-        Some(Label::Negative) => "negative",
-        None => "no example",
-    };
-    let rate = if r.outcome.repeats.is_empty() {
-        String::new()
-    } else {
-        format!(" ({:.0}%)", r.success * 100.0)
-    };
-    let mut changes: Vec<String> = r.hs_change.iter().map(|c| format!("hs {c}")).collect();
-    changes.extend(r.hg_change.iter().map(|c| format!("hg {c}")));
-    changes.extend(not_excluded(r.trial, &r.unexplained));
-    changes.extend(in_doubt(&r.outcome.warnings));
-    format!(
-        "{:>5}  {:<7}  {:<11}  {:<8}  {:<16}  {}",
-        r.trial,
-        r.world,
-        r.place,
-        r.outcome.tool.as_deref().unwrap_or("-"),
-        format!("{label}{rate}"),
-        if changes.is_empty() {
-            "-".to_string()
-        } else {
-            changes.join("; ")
-        }
-    )
+/// The widths of the table's place and tool columns: wide enough for the
+/// domain's longest place and tool names, so that every row aligns with
+/// the header (rows are printed as trials end, so the widths are fixed
+/// before the first).
+struct Columns {
+    place: usize,
+    tool: usize,
 }
 
-/// What perception doubted in the trial's look, in a phrase: the objects
-/// its warnings name (each warning names its object first, in backquotes),
-/// which were left out of the state and so not chosen.
-fn in_doubt(warnings: &[String]) -> Option<String> {
-    let mut names: Vec<&str> = vec![];
-    for w in warnings {
-        let name = w.split('`').nth(1).unwrap_or(w.as_str());
-        if !names.contains(&name) {
-            names.push(name);
-        }
-    }
-    (!names.is_empty()).then(|| format!("perception in doubt, left out: {}", names.join(", ")))
-}
+/// How wide the changes column is wrapped (characters).
+const CHANGES_WIDTH: usize = 72;
 
-/// The negatives a trial left unexplained, in words, one phrase per
-/// reason: `negative not excluded: …` for the trial's own, `negatives 5, 6
-/// no longer excluded: …` for earlier ones.
-fn not_excluded(trial: u32, marked: &[NotExcluded]) -> Vec<String> {
-    let mut out = Vec::new();
-    let mut whys: Vec<_> = marked.iter().map(|m| m.why).collect();
-    whys.dedup();
-    for why in whys {
-        let trials: Vec<u32> = marked
+impl Columns {
+    fn of(scenario: &Scenario, teacher_tool: &str) -> Columns {
+        let d = scenario.domain();
+        let place = scenario
+            .places()
             .iter()
-            .filter(|m| m.why == why)
-            .map(|m| m.trial)
-            .collect();
-        let several = trials.len() > 1;
-        let which = match trials.as_slice() {
-            [t] if *t == trial => "negative not excluded".to_string(),
-            [t] => format!("negative {t} no longer excluded"),
-            ts => {
-                let ns: Vec<String> = ts.iter().map(u32::to_string).collect();
-                format!("negatives {} not excluded", ns.join(", "))
-            }
-        };
-        out.push(format!("{which}: {}", why.text(several)));
+            .map(|p| d.name(p.name).chars().count())
+            .chain([10, "(teacher)".len()])
+            .max()
+            .unwrap_or(11);
+        let tool = d
+            .tools
+            .iter()
+            .map(|t| d.name(t.name).chars().count())
+            .chain([8, teacher_tool.chars().count()])
+            .max()
+            .unwrap_or(8);
+        Columns { place, tool }
     }
-    out
+
+    fn header(&self) -> String {
+        self.line(
+            "trial",
+            "medium",
+            "cube place",
+            "tool",
+            "label",
+            &["changes".into()],
+        )
+    }
+
+    /// A row, its changes wrapped under the changes column.
+    fn line(
+        &self,
+        trial: &str,
+        medium: &str,
+        place: &str,
+        tool: &str,
+        label: &str,
+        changes: &[String],
+    ) -> String {
+        let lead = format!(
+            "{trial:>5}  {medium:<7}  {place:<pw$}  {tool:<tw$}  {label:<16}  ",
+            pw = self.place,
+            tw = self.tool
+        );
+        let indent = " ".repeat(lead.chars().count());
+        let mut out = lead;
+        let mut width = 0;
+        for (i, c) in changes.iter().enumerate() {
+            let n = c.chars().count();
+            if i > 0 && width + 2 + n > CHANGES_WIDTH {
+                out.push_str(";\n");
+                out.push_str(&indent);
+                width = 0;
+            } else if i > 0 {
+                out.push_str("; ");
+                width += 2;
+            }
+            out.push_str(c);
+            width += n;
+        }
+        if changes.is_empty() {
+            out.push('-');
+        }
+        out
+    }
+
+    fn row(&self, r: &TrialRecord) -> String {
+        self.line(
+            &r.trial.to_string(),
+            &r.world,
+            &r.place,
+            r.outcome.tool.as_deref().unwrap_or("-"),
+            &learning::label_text(r),
+            &learning::notes(r),
+        )
+    }
 }
 
 fn go(args: &Args) -> Result<Exit, Exit> {
     let start = Instant::now();
+    if args.json {
+        crate::document::begin("learn");
+    }
     if args.real != "sim-gap" {
         return Err(super::usage(format!(
             "no backend `{}` for the real medium: this build has `sim-gap` (the ROS backend is not built yet)",
@@ -211,10 +237,8 @@ fn go(args: &Args) -> Result<Exit, Exit> {
         }
         None => None,
     };
-    let scenario = Scenario::of_task(d.clone(), 0, None).map_err(|e| {
-        eprintln!("faber: {}: {e}", path.display());
-        Exit::Finding
-    })?;
+    let scenario = Scenario::of_task(d.clone(), 0, None)
+        .map_err(|e| super::finding(format!("{}: {e}", path.display())))?;
     let urdf = crate::setup::robot(&sources, &scenario, &path, args.json)?;
     let worlds = SimWorlds::for_task(d.clone(), urdf, &task);
     let checkpoint = learning::checkpoint_path(output);
@@ -231,19 +255,19 @@ fn go(args: &Args) -> Result<Exit, Exit> {
     }
     learning::writable(output, &checkpoint).map_err(super::usage)?;
     let _lock = learning::Lock::take(output).map_err(super::usage)?;
+    let columns = Columns::of(&scenario, &teacher_tool);
     if !args.json {
+        println!("{}", columns.header());
         println!(
-            "{:>5}  {:<7}  {:<11}  {:<8}  {:<16}  changes",
-            "trial", "medium", "cube place", "tool", "label"
-        );
-        println!(
-            "{:>5}  {:<7}  {:<11}  {:<8}  {:<16}  -",
-            1, "real", "(teacher)", "(teacher)", "positive"
+            "{}",
+            columns.line("1", "real", "(teacher)", &teacher_tool, "positive", &[])
         );
     }
     let mut saver = learning::Saver::new(checkpoint, resume.as_ref().map_or(0, |c| c.trials.len()));
     let mut on_trial = |c: &Checkpoint| saver.save(c);
     let json = args.json;
+    // With --json, the trials go into the document at the end.
+    let mut trials: Vec<serde_json::Value> = vec![];
     // On a terminal the progress line is rewritten in place (`\r`); to a
     // file or a pipe each trial's start is one line of its own.
     let tty = std::io::stderr().is_terminal();
@@ -259,9 +283,9 @@ fn go(args: &Args) -> Result<Exit, Exit> {
                 progress!("\r{:60}\r", "");
             }
             if json {
-                println!("{}", serde_json::to_string(r).unwrap_or_default());
+                trials.push(serde_json::to_value(r).unwrap_or_default());
             } else {
-                println!("{}", row(r));
+                println!("{}", columns.row(r));
             }
         }
     };
@@ -274,13 +298,13 @@ fn go(args: &Args) -> Result<Exit, Exit> {
     };
     let learned =
         learn(scenario, &worlds, &options, &mut on_trial, &mut progress).map_err(|e| {
-            eprintln!("faber: {}: {e}", path.display());
+            let msg = format!("{}: {e}", path.display());
             // A resume that does not fit its checkpoint is a usage error,
             // not a run that did not converge.
             if matches!(e, RunError::Resume(_)) {
-                Exit::Usage
+                super::usage(msg)
             } else {
-                Exit::Finding
+                super::finding(msg)
             }
         })?;
     if let Some(e) = &saver.error {
@@ -296,6 +320,30 @@ fn go(args: &Args) -> Result<Exit, Exit> {
     )
     .map_err(super::usage)?;
     let converged = learned.media.iter().all(|(_, _, done)| *done);
+    if json {
+        let media: Vec<serde_json::Value> = learned
+            .media
+            .iter()
+            .map(|(m, n, done)| {
+                serde_json::json!({ "medium": learning::medium_name(*m), "trials": n, "converged": done })
+            })
+            .collect();
+        crate::document::finish(serde_json::json!({
+            "domain": path.display().to_string(),
+            "seed": args.seed.or(task.seed).unwrap_or(0),
+            "trials": trials,
+            "media": media,
+            "converged": converged,
+            "checkpoint_error": saver.error,
+            "files": {
+                "learned": output.display().to_string(),
+                "checkpoint": learning::checkpoint_path(output).display().to_string(),
+                "log": learning::log_path(output).display().to_string(),
+                "timeline": learning::timeline_path(output).display().to_string(),
+            },
+            "wall_seconds": start.elapsed().as_secs_f64(),
+        }));
+    }
     if !args.json {
         for (m, n, done) in &learned.media {
             println!(
@@ -310,8 +358,9 @@ fn go(args: &Args) -> Result<Exit, Exit> {
         }
     }
     eprintln!(
-        "wrote {}, {} and {} ({:.1} s)",
+        "wrote {}, {}, {} and {} ({:.1} s)",
         output.display(),
+        learning::checkpoint_path(output).display(),
         learning::log_path(output).display(),
         learning::timeline_path(output).display(),
         start.elapsed().as_secs_f64()

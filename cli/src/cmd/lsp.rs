@@ -7,7 +7,7 @@ use std::path::PathBuf;
 /// Arguments of `faber lsp`.
 #[derive(clap::Args, Debug)]
 #[command(
-    after_help = "An editor starts it and speaks LSP over stdin/stdout; logs go to stderr.\n\nExamples:\n  faber lsp\n  faber lsp --stdlib-dir ~/.cache/faber/stdlib\n\nNeovim: vim.lsp.start({ name = 'faber', cmd = { 'faber', 'lsp' } })"
+    after_help = "An editor starts it and speaks LSP over stdin/stdout; logs go to stderr.\n\nExamples:\n  faber lsp\n  faber lsp --stdlib-dir stdlib-cache\n\nNeovim: vim.lsp.start({ name = 'faber', cmd = { 'faber', 'lsp' } })"
 )]
 pub struct Args {
     /// Where to write the read-only copies of the stdlib that definitions

@@ -3,7 +3,10 @@
 //! the input, an unformatted file, no plan, no answer), 2 a usage problem or
 //! input that cannot be read. Files are read and written through
 //! `faber_driver`; a driver [`Error`] becomes output and an exit code in
-//! [`report`]. No command module uses another.
+//! [`report`]. No command module uses another. With `--json` a command
+//! begins its document (`crate::document`) and shows diagnostics with
+//! [`emit`] and problems with [`usage`] and [`finding`], which the
+//! document keeps: standard output is one JSON object whatever happens.
 
 pub mod check;
 pub mod compile;
@@ -19,6 +22,7 @@ pub mod pddl;
 pub mod perceive;
 pub mod plan;
 pub mod query;
+pub mod repl;
 pub mod sim;
 pub mod study;
 pub mod test;
@@ -47,7 +51,7 @@ pub fn compile_domain(path: &Path, json: bool) -> Result<(ir::Domain, SourceMap)
     // A folder stands for the domain file it holds, as for every command.
     let file = faber_driver::domain_file(path).map_err(usage)?;
     let reported = compile_file(&mut sources, &file).map_err(usage)?;
-    render::emit_some(&sources, &reported.diagnostics, json);
+    emit(&sources, &reported.diagnostics, json);
     Ok((reported.value.ok_or(Exit::Finding)?, sources))
 }
 
@@ -82,7 +86,7 @@ pub fn unknown_name(what: &str, name: &str, names: &[&str]) -> String {
 pub fn database(path: &Path, d: &ir::Domain) -> Result<Database, Exit> {
     Database::from_domain(d).map_err(|errs| {
         for e in errs {
-            eprintln!("faber: {}: {e}", path.display());
+            finding(format!("{}: {e}", path.display()));
         }
         Exit::Finding
     })
@@ -129,6 +133,17 @@ pub enum Exit {
     Usage,
 }
 
+impl Exit {
+    /// The exit code: 0, 1 or 2.
+    pub fn code(self) -> u8 {
+        match self {
+            Exit::Ok => 0,
+            Exit::Finding => 1,
+            Exit::Usage => 2,
+        }
+    }
+}
+
 impl From<Exit> for std::process::ExitCode {
     fn from(e: Exit) -> std::process::ExitCode {
         match e {
@@ -139,10 +154,32 @@ impl From<Exit> for std::process::ExitCode {
     }
 }
 
-/// Prints a usage or IO problem as `faber: …`: exit 2.
+/// Prints a usage or IO problem as `faber: …` (kept for the JSON
+/// document too, with `--json`): exit 2.
 pub fn usage(msg: impl std::fmt::Display) -> Exit {
+    let msg = msg.to_string();
     eprintln!("faber: {msg}");
+    crate::document::error(&msg);
     Exit::Usage
+}
+
+/// Prints a finding that is not a diagnostic as `faber: …` (kept for the
+/// JSON document too, with `--json`): exit 1.
+pub fn finding(msg: impl std::fmt::Display) -> Exit {
+    let msg = msg.to_string();
+    eprintln!("faber: {msg}");
+    crate::document::error(&msg);
+    Exit::Finding
+}
+
+/// Shows diagnostics: rendered on standard error, or with `--json` kept
+/// for the command's JSON document (`crate::document`).
+pub fn emit(sources: &SourceMap, diags: &[faber_compiler::Diagnostic], json: bool) {
+    if json && crate::document::active() {
+        crate::document::diagnostics(render::to_json(sources, diags));
+    } else {
+        render::emit(sources, diags, false);
+    }
 }
 
 /// The [`usage`] message with its exit code as an `ExitCode`, for a
@@ -157,14 +194,14 @@ pub fn fail(msg: impl std::fmt::Display) -> std::process::ExitCode {
 pub fn report(sources: &SourceMap, e: Error, json: bool) -> Exit {
     match e {
         Error::Invalid(diags) => {
-            render::emit_some(sources, &diags, json);
+            emit(sources, &diags, json);
             Exit::Finding
         }
         Error::Usage {
             message,
             diagnostics,
         } => {
-            render::emit_some(sources, &diagnostics, json);
+            emit(sources, &diagnostics, json);
             usage(message)
         }
         other => usage(other),

@@ -15,15 +15,17 @@
 
 use super::Exit;
 use super::write_output;
-use crate::render::emit_some;
 use faber_compiler::diag::Diagnostic;
 use faber_compiler::pddl::{model, read, to_ast, write};
 use faber_compiler::{SourceMap, print};
 use faber_driver::{FsLoader, write_atomic};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// Arguments of `faber pddl`.
 #[derive(clap::Args, Debug)]
+#[command(
+    after_help = "Examples:\n  faber pddl import bench/data/pddl/gripper/domain.pddl bench/data/pddl/gripper/prob02.pddl -o gripper.fab\n  faber pddl export domains/blocks/blocks.fab -o blocks_pddl/"
+)]
 pub struct Args {
     /// What to do.
     #[command(subcommand)]
@@ -41,7 +43,9 @@ pub enum Command {
 
 /// Arguments of `faber pddl import`.
 #[derive(clap::Args, Debug)]
-#[command(after_help = "Example:\n  faber pddl import domain.pddl p01.pddl -o logistics.fab")]
+#[command(
+    after_help = "Examples:\n  faber pddl import bench/data/pddl/gripper/domain.pddl bench/data/pddl/gripper/prob02.pddl -o gripper.fab\n  faber pddl import bench/data/pddl/blocks/domain.pddl --json"
+)]
 pub struct ImportArgs {
     /// The PDDL domain file.
     pub domain: PathBuf,
@@ -50,14 +54,17 @@ pub struct ImportArgs {
     /// Where to write the faber module; standard output when absent.
     #[arg(short, long)]
     pub output: Option<PathBuf>,
-    /// Print diagnostics as JSON.
+    /// Print one JSON document: the diagnostics, and the module under
+    /// `text` when it goes to standard output.
     #[arg(long)]
     pub json: bool,
 }
 
 /// Arguments of `faber pddl export`.
 #[derive(clap::Args, Debug)]
-#[command(after_help = "Example:\n  faber pddl export domains/blocks/blocks.fab -o out/")]
+#[command(
+    after_help = "Examples:\n  faber pddl export domains/blocks/blocks.fab -o out/\n  faber pddl export domains/blocks/blocks.fab --problem sussman -o sussman/ --json"
+)]
 pub struct ExportArgs {
     /// The faber file.
     pub file: PathBuf,
@@ -67,7 +74,7 @@ pub struct ExportArgs {
     /// The folder to write `domain.pddl` and `<problem>.pddl` into.
     #[arg(short, long)]
     pub output: PathBuf,
-    /// Print diagnostics as JSON.
+    /// Print one JSON document: the diagnostics and the files written.
     #[arg(long)]
     pub json: bool,
 }
@@ -114,12 +121,15 @@ fn inexpressible(domain: &model::Domain) -> Vec<Diagnostic> {
 }
 
 fn import(args: &ImportArgs) -> Exit {
+    if args.json {
+        crate::document::begin("pddl import");
+    }
     let mut sources = SourceMap::new();
     let loader = FsLoader::new();
     let df = match loader.read_source(&mut sources, &args.domain) {
         Ok((df, None)) => df,
         Ok((_, Some(not_utf8))) => {
-            emit_some(&sources, &[not_utf8], args.json);
+            super::emit(&sources, &[not_utf8], args.json);
             return Exit::Finding;
         }
         Err(e) => return super::usage(e),
@@ -132,7 +142,7 @@ fn import(args: &ImportArgs) -> Exit {
             d
         }
         Err(diags) => {
-            emit_some(&sources, &diags, args.json);
+            super::emit(&sources, &diags, args.json);
             return Exit::Finding;
         }
     };
@@ -157,7 +167,7 @@ fn import(args: &ImportArgs) -> Exit {
         }
     }
     warnings.extend(errors.iter().cloned());
-    emit_some(&sources, &warnings, args.json);
+    super::emit(&sources, &warnings, args.json);
     if !errors.is_empty() {
         return Exit::Finding;
     }
@@ -167,13 +177,28 @@ fn import(args: &ImportArgs) -> Exit {
         imported.header,
         print::module(&imported.module, "")
     );
+    let to_stdout = args.output.as_deref().is_none_or(|p| p == Path::new("-"));
+    if args.json && to_stdout {
+        // The module inside the document: standard output holds one value.
+        crate::document::finish(serde_json::json!({ "output": null, "text": text }));
+        return Exit::Ok;
+    }
     match write_output(args.output.as_deref(), &text) {
-        Ok(()) => Exit::Ok,
+        Ok(()) => {
+            if args.json {
+                let output = args.output.as_ref().map(|p| p.display().to_string());
+                crate::document::finish(serde_json::json!({ "output": output }));
+            }
+            Exit::Ok
+        }
         Err(e) => super::usage(e),
     }
 }
 
 fn export(args: &ExportArgs) -> Exit {
+    if args.json {
+        crate::document::begin("pddl export");
+    }
     let mut sources = SourceMap::new();
     let faber_compiler::Reported {
         value: ir,
@@ -182,7 +207,7 @@ fn export(args: &ExportArgs) -> Exit {
         Ok(r) => r,
         Err(e) => return super::usage(e),
     };
-    emit_some(&sources, &diags, args.json);
+    super::emit(&sources, &diags, args.json);
     let Some(ir) = ir else {
         return Exit::Finding;
     };
@@ -199,7 +224,7 @@ fn export(args: &ExportArgs) -> Exit {
         Err(e) => return super::usage(format!("cannot export to PDDL: {}", e.message)),
     };
     if let Err(e) = std::fs::create_dir_all(&args.output) {
-        return super::usage(format!("{}: {e}", args.output.display()));
+        return super::usage(faber_driver::io_message(&args.output, &e));
     }
     let mut written = vec![args.output.join("domain.pddl")];
     if let Err(e) = write_atomic(&written[0], &domain_text) {
@@ -216,8 +241,15 @@ fn export(args: &ExportArgs) -> Exit {
         }
         written.push(path);
     }
-    for w in written {
+    for w in &written {
         eprintln!("wrote {}", w.display());
+    }
+    if args.json {
+        let written: Vec<String> = written.iter().map(|w| w.display().to_string()).collect();
+        crate::document::finish(serde_json::json!({
+            "output": args.output.display().to_string(),
+            "written": written,
+        }));
     }
     Exit::Ok
 }

@@ -5,11 +5,14 @@
 //! or, with `--image FILE.png`, that image is taken as the camera's (it
 //! must be of the camera's resolution). The perceived state is printed as
 //! a `state perceived { obj: (xmin, ymin, xmax, ymax); … }` block that
-//! passes `faber check` after a `use` of the domain. With `--as-scene`, a
+//! passes `faber check` as it is: it starts with a `use` of the domain,
+//! relative to the output file (`-o FILE`) or, on standard output, to the
+//! current folder (where `> perceived.fab` puts it). With `--as-scene`, a
 //! `scene perceived_scene { … }` instead: each object's position and size
 //! in the plane as measured (a tool at its handle's centre, with the yaw of
 //! its handle measured toward its hook), heights, masses, frictions, the
-//! tube's wall, the robot and the camera as the scene has them; an object
+//! tube's wall, the robot (its path relative to where the text goes) and
+//! the camera as the scene has them; an object
 //! not seen keeps the scene's placement, with a comment saying so. What
 //! perception could not be sure of (a handle it could not name, a tool
 //! named with too small a margin, which is left out, a tool not found) is a
@@ -32,7 +35,9 @@ use std::path::PathBuf;
 #[command(after_help = "Examples:\n  \
     faber perceive domains/tube_pull --seed 1\n  \
     faber perceive domains/tube_pull --as-scene > perceived.fab\n  \
-    faber perceive domains/tube_pull --image view.png --json")]
+    faber perceive domains/tube_pull --seed 2 --json\n\n\
+    --image FILE.png takes a grey image of the camera's resolution (the\n\
+    scene's `camera … resolution`) instead of a simulated view.")]
 pub struct Args {
     /// The domain: a `.fab` file, or a folder holding one named after it.
     pub domain: PathBuf,
@@ -51,6 +56,10 @@ pub struct Args {
     /// Print JSON (the state, every detection and the faber text).
     #[arg(long)]
     pub json: bool,
+    /// Write the faber text to this file (atomically) instead of standard
+    /// output; its `use` line and robot path are then relative to it.
+    #[arg(short, long, value_name = "FILE.fab")]
+    pub output: Option<PathBuf>,
 }
 
 /// Runs `faber perceive`.
@@ -62,6 +71,9 @@ pub fn run(args: &Args) -> Exit {
 
 fn perceive(args: &Args) -> Result<Exit, Exit> {
     let json = args.json;
+    if json {
+        crate::document::begin("perceive");
+    }
     let (path, d, sources) = super::compile_world_domain(&args.domain, json)?;
     let scenario = Scenario::of_problem(d, None, args.scene.as_deref())
         .map_err(crate::setup::scenario_error)?;
@@ -106,32 +118,40 @@ fn perceive(args: &Args) -> Result<Exit, Exit> {
         Some(f) => format!("{}", f.display()),
         None => format!("a view with seed {}", args.seed),
     };
+    // The text `use`s the domain, so that it checks as it is: from the
+    // output file, or (on standard output) from the current folder, where
+    // `> perceived.fab` puts it.
+    let written_at = args
+        .output
+        .clone()
+        .filter(|o| o.as_os_str() != "-")
+        .unwrap_or_else(|| PathBuf::from("perceived.fab"));
+    let uses = format!(
+        "use \"{}\";\n\n",
+        crate::setup::relative(&written_at, &path)
+    );
     let text = if args.as_scene {
-        let robot_dir = faber_driver::robot_path(&sources, &scene, &path)
-            .and_then(|p| p.parent().map(|p| p.display().to_string()));
-        scene_text(&scenario, &perceived, &source, robot_dir.as_deref())
+        let robot = faber_driver::robot_path(&sources, &scene, &path)
+            .map(|p| crate::setup::relative(&written_at, &p));
+        scene_text(&scenario, &perceived, &source, &uses, robot.as_deref())
     } else {
-        state_text(d, &scene, &perceived, &source)
+        state_text(d, &scene, &perceived, &source, &uses)
     };
     if json {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&json_of(d, &scene, &perceived, &text, args))
-                .unwrap_or_default()
-        );
+        crate::document::finish(json_of(d, &scene, &perceived, &text, args));
     } else {
         for w in &perceived.warnings {
             eprintln!("warning: perception: {w}");
         }
-        print!("{text}");
+        super::write_output(args.output.as_deref(), &text)
+            .map_err(|e| super::report(&sources, e, false))?;
     }
     Ok(Exit::Ok)
 }
 
 /// A finding: one line, exit 1.
 fn finding(msg: impl std::fmt::Display) -> Exit {
-    eprintln!("faber: {msg}");
-    Exit::Finding
+    super::finding(msg)
 }
 
 /// A number as faber source: at most four decimals, at least one.
@@ -152,9 +172,9 @@ fn tuple(values: &[f64]) -> String {
 }
 
 /// The `state perceived { … }` block.
-fn state_text(d: &Domain, scene: &Scene, p: &Perceived, source: &str) -> String {
+fn state_text(d: &Domain, scene: &Scene, p: &Perceived, source: &str, uses: &str) -> String {
     let mut out = format!(
-        "% What the camera of scene `{}` saw ({source}), as faber perception gives it.\n",
+        "% What the camera of scene `{}` saw ({source}), as faber perception gives it.\n{uses}",
         d.name(scene.name)
     );
     out.push_str("state perceived {\n");
@@ -211,26 +231,26 @@ fn measured_tool(domain: &Domain, det: &Detection) -> Option<([f64; 2], f64)> {
 }
 
 /// The `scene perceived_scene { … }` rebuilt from the image.
-fn scene_text(scenario: &Scenario, p: &Perceived, source: &str, robot_dir: Option<&str>) -> String {
+fn scene_text(
+    scenario: &Scenario,
+    p: &Perceived,
+    source: &str,
+    uses: &str,
+    robot: Option<&str>,
+) -> String {
     let (d, scene) = (scenario.domain(), scenario.scene());
     let mut out = format!(
         "% Scene `{}` as its camera saw it ({source}): positions, sizes and yaws in\n\
          % the plane measured; heights, masses, frictions, the tube's wall, the\n\
-         % robot and the camera as the scene has them.\n",
+         % robot and the camera as the scene has them.\n{uses}",
         d.name(scene.name)
     );
-    if let Some(dir) = robot_dir {
-        let _ = writeln!(
-            out,
-            "% The robot's path is relative to {dir}/.. as in the scene: write this beside it."
-        );
-    }
     out.push_str("scene perceived_scene {\n");
     if let Some(r) = &scene.robot {
         let _ = writeln!(
             out,
             "    robot {:?} at {} yaw {};",
-            r.path,
+            robot.unwrap_or(&r.path),
             tuple(&r.position),
             num(r.yaw)
         );

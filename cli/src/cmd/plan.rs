@@ -47,7 +47,7 @@ pub enum HeuristicArg {
 #[derive(clap::Args, Debug)]
 #[command(after_help = "Examples:\n  \
     faber plan domains/tube_pull/tube_pull.fab cube_out\n  \
-    faber plan domain.pddl p01.pddl --search astar --heuristic lmcut --json")]
+    faber plan bench/data/pddl/blocks/domain.pddl bench/data/pddl/blocks/probBLOCKS-4-0.pddl --search astar --heuristic lmcut --json")]
 pub struct Args {
     /// The domain: a `.fab` file (which may hold the problem too) or a PDDL domain.
     pub domain: PathBuf,
@@ -79,6 +79,9 @@ pub struct Args {
 /// Runs `faber plan`.
 pub fn run(args: &Args) -> Exit {
     let start = std::time::Instant::now();
+    if args.json {
+        crate::document::begin("plan");
+    }
     let mut sources = SourceMap::new();
     let loaded = match load_problem(
         &mut sources,
@@ -89,7 +92,7 @@ pub fn run(args: &Args) -> Exit {
         Ok(l) => l,
         Err(e) => return super::report(&sources, e, args.json),
     };
-    crate::render::emit_some(&sources, &loaded.warnings, args.json);
+    super::emit(&sources, &loaded.warnings, args.json);
     let algorithm = match args.search {
         SearchArg::Gbfs => Algorithm::Gbfs,
         SearchArg::Astar => Algorithm::Astar,
@@ -149,10 +152,7 @@ pub fn run(args: &Args) -> Exit {
         steps: &steps,
     };
     if args.json {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&shown.json()).unwrap_or_default()
-        );
+        crate::document::finish(shown.json());
     } else {
         shown.print();
     }

@@ -1,5 +1,7 @@
 //! `faber query FILE GOAL`: answers of a goal against a `.pl` program or a
-//! `.fab` domain, printed as a Prolog top level prints them.
+//! `.fab` domain, printed as a Prolog top level prints them. Without a
+//! GOAL, `faber query FILE` is an interactive top level (`super::repl`),
+//! which uses this module's loading and checking.
 //!
 //! ```text
 //! $ faber query family.pl 'parent(tom, X)'
@@ -10,7 +12,8 @@
 //! `--state STATE.fab` gives the primitive state (object extents) that
 //! spatial predicates are evaluated on: the file's `state NAME { … }` item
 //! (the first, or `--state-name NAME`), its objects interned by name in the
-//! database's symbol table. The protocol (which reply comes next, ` ;` or
+//! database's symbol table. Without `--state`, a `.fab` FILE that has a
+//! `state` item is its own state (`--state-name`, or its first). The protocol (which reply comes next, ` ;` or
 //! `.`) is `faber_logic::toplevel::Session`'s; this module prints its
 //! replies, as text or as one JSON object. Errors of the goal (syntax, or
 //! an engine error such as a limit) are diagnostics at the goal's text.
@@ -37,10 +40,10 @@
 //! `message`, and for an engine error its ISO `formal` term) and
 //! `diagnostics` (spans with line and column, as `faber check --json`).
 //!
-//! Exit codes: 0 at least one answer; 1 none (`false.`), or errors in the
-//! file, the state file or the goal; 2 an unreadable file, a missing state,
-//! or an engine error while answering (answers found before it are printed
-//! first).
+//! Exit codes: 0 at least one answer; 1 none (`false.`), errors in the
+//! file, the state file or the goal, or an engine error while answering (a
+//! limit, an unknown procedure; answers found before it are printed
+//! first); 2 an unreadable file or a missing state.
 
 use super::{Exit, usage};
 use faber_compiler::{Diagnostic, FileId, SourceMap, Span, ast, ir};
@@ -52,13 +55,14 @@ use std::time::Duration;
 /// Arguments of `faber query`.
 #[derive(clap::Args, Debug)]
 #[command(
-    after_help = "Examples:\n  faber query family.pl 'ancestor(tom, X)'\n  faber query domains/tube_pull/tube_pull.fab 'in_tube_side(cube, tube, S)' --state demo_state.fab\n  faber query domains/tube_pull/expected/initial.fab 'tool_pose(H, cube)' --hypothesis tool_pose.hs --state domains/tube_pull/tube_pull.fab\n  faber query lists.pl 'member(X, [a,b,c])' --limit 2 --json"
+    after_help = "Examples:\n  faber query examples/family.pl 'ancestor(tom, X)'\n  faber query domains/tube_pull/tube_pull.fab 'in_tube_side(cube, tube, S)' --state domains/tube_pull/tube_pull.fab\n  faber query domains/tube_pull/expected/initial.fab 'tool_pose(H, cube)' --hypothesis tool_pose.hs --state domains/tube_pull/tube_pull.fab\n  faber query examples/family.pl 'member(X, [a,b,c])' --limit 2 --json\n  faber query examples/family.pl   # a top level: ?- ancestor(tom, X).  then ; the next answer, Enter stop, halt. leaves"
 )]
 pub struct QueryArgs {
     /// A Prolog program (`.pl`) or a faber domain (`.fab`).
     pub file: PathBuf,
-    /// The goal, in Edinburgh syntax (a final `.` is optional).
-    pub goal: String,
+    /// The goal, in Edinburgh syntax (a final `.` is optional); without
+    /// one, an interactive top level (`?- ` prompt; `halt.` leaves).
+    pub goal: Option<String>,
     /// Stop after this many answers.
     #[arg(long)]
     pub limit: Option<usize>,
@@ -94,7 +98,7 @@ pub struct QueryArgs {
 /// The engine's memory limit for this machine: a quarter of the smallest of
 /// the address-space limit (`ulimit -v`), the cgroup's memory limit and the
 /// physical memory (E0906 when exceeded; see `faber_logic::limits`).
-fn machine_max_cells() -> usize {
+pub(super) fn machine_max_cells() -> usize {
     let read = |p: &str| std::fs::read_to_string(p).ok();
     faber_logic::limits::fitted_max_cells(
         read("/proc/self/limits").as_deref(),
@@ -103,7 +107,7 @@ fn machine_max_cells() -> usize {
     )
 }
 
-fn is_prolog(p: &Path) -> bool {
+pub(super) fn is_prolog(p: &Path) -> bool {
     p.extension()
         .is_some_and(|e| e == "pl" || e == "pro" || e == "prolog")
 }
@@ -111,7 +115,7 @@ fn is_prolog(p: &Path) -> bool {
 /// Loads FILE into a database: a Prolog program (its directives' output
 /// printed, load warnings on standard error) or a compiled domain, which is
 /// returned too (for checking the goal and finding hypotheses).
-fn load(args: &QueryArgs) -> Result<(Database, Option<ir::Domain>), Exit> {
+pub(super) fn load(args: &QueryArgs) -> Result<(Database, Option<ir::Domain>), Exit> {
     if !is_prolog(&args.file) {
         let domain = compile(args, &args.file)?;
         let db = Database::from_domain(&domain).map_err(|errs| {
@@ -139,7 +143,13 @@ fn load(args: &QueryArgs) -> Result<(Database, Option<ir::Domain>), Exit> {
     let mut db = Database::new();
     let loaded = db.consult_source(&sources, file);
     if let Some(report) = &loaded.value {
-        print!("{}", report.output);
+        // with --json standard output is the document: the directives'
+        // output goes to standard error
+        if args.json {
+            eprint!("{}", report.output);
+        } else {
+            print!("{}", report.output);
+        }
     }
     if loaded.has_errors() {
         return Err(fail_diags(args, &sources, &loaded.diagnostics));
@@ -153,7 +163,7 @@ fn load(args: &QueryArgs) -> Result<(Database, Option<ir::Domain>), Exit> {
 
 /// Compiles a `.fab` file (FILE or `--state`): its warnings on standard
 /// error, its errors ending the command.
-fn compile(args: &QueryArgs, path: &Path) -> Result<ir::Domain, Exit> {
+pub(super) fn compile(args: &QueryArgs, path: &Path) -> Result<ir::Domain, Exit> {
     let mut sources = SourceMap::new();
     let reported = super::compile_file(&mut sources, path).map_err(|e| fail_usage(args, e))?;
     match reported.value {
@@ -182,7 +192,7 @@ fn json_report(
         "error": error,
         "diagnostics": diagnostics,
     });
-    println!("{}", serde_json::to_string_pretty(&v).unwrap_or_default());
+    crate::document::finish(v);
 }
 
 /// Ends the command on diagnostics with errors (exit 1): rendered, or
@@ -220,7 +230,11 @@ fn fail_usage(args: &QueryArgs, msg: impl std::fmt::Display) -> Exit {
 }
 
 /// Loads the clauses `--hypothesis` names (`CONCEPT.hs`, `CONCEPT.hg`).
-fn load_hypotheses(args: &QueryArgs, db: &mut Database, d: &ir::Domain) -> Result<(), Exit> {
+pub(super) fn load_hypotheses(
+    args: &QueryArgs,
+    db: &mut Database,
+    d: &ir::Domain,
+) -> Result<(), Exit> {
     for spec in &args.hypothesis {
         let Some((name, which)) = spec
             .rsplit_once('.')
@@ -311,7 +325,7 @@ fn called_predicates<'t>(t: &'t ast::Term, out: &mut Vec<(&'t str, usize)>) {
 /// Checks a goal against the domain (diagnostics at the goal); true when it
 /// may run. A goal that does not parse is left to the engine's reader,
 /// which reports it.
-fn goal_checks(args: &QueryArgs, d: &ir::Domain, goal: &Goal) -> bool {
+pub(super) fn goal_checks(args: &QueryArgs, d: &ir::Domain, goal: &Goal) -> bool {
     let text = &goal.sources.get(goal.file).text;
     let Some(term) = faber_compiler::syntax::parse_term(goal.file, text).value else {
         return true;
@@ -328,10 +342,23 @@ fn goal_checks(args: &QueryArgs, d: &ir::Domain, goal: &Goal) -> bool {
     true
 }
 
-/// The primitive state of `--state`, interned by name in `db`'s table.
-fn load_state(args: &QueryArgs, db: &mut Database) -> Result<Option<StateIndex>, Exit> {
+/// The primitive state spatial literals are evaluated on, interned by name
+/// in `db`'s table: `--state`'s, or else the state FILE itself defines
+/// (a `.fab` domain with a `state` item: `--state-name`, or its first).
+pub(super) fn load_state(
+    args: &QueryArgs,
+    db: &mut Database,
+    domain: Option<&ir::Domain>,
+) -> Result<Option<StateIndex>, Exit> {
     let Some(path) = &args.state else {
-        return Ok(None);
+        let Some(d) = domain.filter(|d| !d.states.is_empty()) else {
+            return Ok(None);
+        };
+        let state = super::named_state(d, args.state_name.as_deref())
+            .map_err(|what| fail_usage(args, format!("{}: {what}", args.file.display())))?;
+        return StateIndex::from_state(db, state, &d.symbols)
+            .map(Some)
+            .map_err(|e| fail_usage(args, format!("{}: {e}", args.file.display())));
     };
     let d = compile(args, path)?;
     let state = super::named_state(&d, args.state_name.as_deref())
@@ -342,23 +369,23 @@ fn load_state(args: &QueryArgs, db: &mut Database) -> Result<Option<StateIndex>,
 }
 
 /// The goal as a source of its own, so that its diagnostics point into it.
-struct Goal {
-    sources: SourceMap,
-    file: FileId,
+pub(super) struct Goal {
+    pub(super) sources: SourceMap,
+    pub(super) file: FileId,
 }
 
 impl Goal {
-    fn new(text: &str) -> Goal {
+    pub(super) fn new(text: &str) -> Goal {
         let mut sources = SourceMap::new();
         let file = sources.add("<goal>", text.to_string());
         Goal { sources, file }
     }
 
-    fn span(&self) -> Span {
+    pub(super) fn span(&self) -> Span {
         Span::new(self.file, 0, self.sources.get(self.file).text.len())
     }
 
-    fn emit(&self, diags: &[Diagnostic], json: bool) {
+    pub(super) fn emit(&self, diags: &[Diagnostic], json: bool) {
         crate::render::emit(&self.sources, diags, json);
     }
 }
@@ -395,33 +422,44 @@ fn reply_all(db: &Database, session: &mut Session<'_>, json: bool, full: bool) -
     out
 }
 
-/// An answer as a JSON object: each binding's value as text, variables `_G<n>`.
+/// An answer as a JSON object: each binding's value as text, variables
+/// `_G<n>`; a cyclic answer's `% where` substitutions (`_S1`, …) as keys of
+/// their own, so that the values stay finite and say the whole term.
 fn answer_json(db: &Database, a: &Answer) -> serde_json::Value {
     let mut obj = serde_json::Map::new();
+    let text = |v| toplevel::write_with(db, a, v, &|n| format!("_G{n}"));
     for b in &a.bindings {
-        let text = toplevel::write_with(db, a, &b.value, &|n| format!("_G{n}"));
-        obj.insert(b.name.clone(), serde_json::Value::String(text));
+        obj.insert(b.name.clone(), serde_json::Value::String(text(&b.value)));
+        for (name, v) in &b.cycles {
+            obj.insert(name.clone(), serde_json::Value::String(text(v)));
+        }
     }
     serde_json::Value::Object(obj)
 }
 
 /// Runs `faber query`.
 pub fn run(args: &QueryArgs) -> Exit {
-    match answer(args) {
+    let Some(goal) = &args.goal else {
+        return super::repl::run(args);
+    };
+    if args.json {
+        crate::document::begin("query");
+    }
+    match answer(args, goal) {
         Ok(e) | Err(e) => e,
     }
 }
 
-fn answer(args: &QueryArgs) -> Result<Exit, Exit> {
+fn answer(args: &QueryArgs, goal: &str) -> Result<Exit, Exit> {
     let (mut db, domain) = load(args)?;
-    let goal = Goal::new(&args.goal);
+    let goal = Goal::new(goal);
     if let Some(d) = &domain {
         load_hypotheses(args, &mut db, d)?;
         if !goal_checks(args, d, &goal) {
             return Err(Exit::Finding);
         }
     }
-    let state = load_state(args, &mut db)?;
+    let state = load_state(args, &mut db, domain.as_ref())?;
     let prepared = db.query_source(&goal.sources, goal.file);
     let Some(q) = prepared.value else {
         return Err(fail_diags(args, &goal.sources, &prepared.diagnostics));
@@ -461,7 +499,9 @@ fn answer(args: &QueryArgs) -> Result<Exit, Exit> {
         if !args.json {
             goal.emit(&[d], false);
         }
-        return Ok(Exit::Usage);
+        // An engine error (a limit, an unknown procedure) is a finding, as
+        // a goal's syntax error is: the README's exit codes.
+        return Ok(Exit::Finding);
     }
     Ok(if session.answers() == 0 {
         Exit::Finding

@@ -34,6 +34,7 @@ use std::time::Instant;
 #[command(after_help = "Examples:\n  \
     faber sim domains/tube_pull --seed 3\n  \
     faber sim domains/tube_pull --tool hook_n3 --place right_back --image out/\n  \
+    faber sim domains/tube_pull --seed 3 --svg pose.svg\n  \
     faber sim domains/tube_pull --tool hook_n3 --pose 0.015,0.562,0 --json\n\n\
     The hypothesis for each `solve` argument comes from --hypothesis, else\n\
     the domain's own `hypothesis` items, else expected/final.fab beside the\n\
@@ -63,10 +64,16 @@ pub struct Args {
     /// A file that `use`s the domain and defines the concept's `hypothesis`.
     #[arg(long, value_name = "FILE.fab")]
     pub hypothesis: Option<PathBuf>,
-    /// Write before.png and after.png (the camera's view with the
-    /// perceived extents drawn) into this folder.
+    /// Write before.png and after.png into this folder: the camera's view
+    /// with the perceived extents drawn and named, labelled with the tool,
+    /// the pose and the outcome (compressed PNG).
     #[arg(long, value_name = "DIR")]
     pub image: Option<PathBuf>,
+    /// Write a top-down SVG of the solved pose over the scene the robot
+    /// perceived: the tool's parts where the solver put them, the tube,
+    /// the cube and the other objects seen, the outcome in the title.
+    #[arg(long, value_name = "FILE.svg")]
+    pub svg: Option<PathBuf>,
     /// Solve poses in the true state instead of the perceived one (to tell
     /// perception's errors from the physics').
     #[arg(long)]
@@ -108,6 +115,9 @@ fn scenario(args: &Args, d: Domain) -> Result<(Scenario, usize), Exit> {
 fn trial(args: &Args) -> Result<Exit, Exit> {
     let start = Instant::now();
     let json = args.json;
+    if json {
+        crate::document::begin("sim");
+    }
     let (path, d, sources) = super::compile_world_domain(&args.domain, json)?;
     let (mut scenario, problem) = scenario(args, d)?;
     let hypotheses = setup::hypotheses(
@@ -141,9 +151,6 @@ fn trial(args: &Args) -> Result<Exit, Exit> {
     let done = planned(d, problem, args, &hypotheses, pose, &mut sim)?;
     let truth = sim.ground_truth();
     let after = sim.perceive_view().map_err(world_error)?;
-    if let Some(dir) = &args.image {
-        report::write_images(d, dir, &scene, before.as_ref(), after.as_ref())?;
-    }
     let simulated = sim.steps() as f64 * faber_sim::world::DT;
     let report = TrialReport {
         domain: path.display().to_string(),
@@ -167,9 +174,17 @@ fn trial(args: &Args) -> Result<Exit, Exit> {
         simulated,
         wall: start.elapsed().as_secs_f64(),
     };
+    if let Some(dir) = &args.image {
+        let caption = report::caption(d, &report);
+        report::write_images(d, dir, &scene, before.as_ref(), after.as_ref(), &caption)?;
+    }
+    if let Some(file) = &args.svg {
+        let seen = after.as_ref().map(|(_, p)| &p.state);
+        let drawing = report::pose_drawing(d, &report, seen.or(truth.as_ref()));
+        super::write_output(Some(file), &crate::svg::render(&drawing)).map_err(super::usage)?;
+    }
     if json {
-        let v = report.json(d);
-        println!("{}", serde_json::to_string_pretty(&v).unwrap_or_default());
+        crate::document::finish(report.json(d));
     } else {
         report.print(d);
     }
@@ -235,9 +250,22 @@ fn planned(
         .map_err(|e| super::usage(format!("cannot ground problem `{}`: {e}", d.name(p.name))))?;
     let Some(steps) = report.outcome.plan() else {
         let why = report.outcome.reason().unwrap_or_default();
-        eprintln!("faber: no plan for `{}`: {why}", d.name(p.name));
-        return Err(Exit::Finding);
+        return Err(super::finding(format!(
+            "no plan for `{}`: {why}",
+            d.name(p.name)
+        )));
     };
+    // Refused before any physics runs: a step the plan cannot solve.
+    if pose.is_none()
+        && let Some((i, concept)) = faber_world::unsolvable(d, steps, hypotheses)
+    {
+        return Err(super::usage(format!(
+            "step {} `{}` solves `{}`, which has no hypothesis: give one with --hypothesis FILE, or a pose with --pose X,Y,YAW",
+            i + 1,
+            steps[i].text(d),
+            d.name(concept)
+        )));
+    }
     let options = faber_world::Options {
         seed: args.seed,
         solver: faber_solve::Options::default(),

@@ -34,8 +34,8 @@
 //! exceptions (when there are any).
 //!
 //! Exit codes: 0 every example agrees or is a marked exception; 1 an example disagrees, an example
-//! set has no hypothesis to test it, or a file has errors; 2 an unreadable file, a missing state, or an engine error
-//! (a limit) while testing.
+//! set has no hypothesis to test it, a file has errors, or an engine error
+//! (a limit) while testing; 2 an unreadable file or a missing state.
 
 use super::Exit;
 use faber_compiler::unlower::VarNames;
@@ -47,7 +47,7 @@ use std::path::{Path, PathBuf};
 /// Arguments of `faber test`.
 #[derive(clap::Args, Debug)]
 #[command(
-    after_help = "Examples:\n  faber test domains/tube_pull/expected/initial.fab\n  faber test domains/tube_pull/expected/*.fab --json\n  faber test domains/tube_pull/expected/initial.fab --state mirrored.fab --state-name teacher_mirrored"
+    after_help = "Examples:\n  faber test domains/tube_pull/expected/initial.fab\n  faber test domains/tube_pull/expected/initial.fab domains/tube_pull/expected/final.fab --json\n  faber test domains/tube_pull/expected/final.fab --state examples/teacher_mirrored.fab --state-name teacher_mirrored"
 )]
 pub struct Args {
     /// `.fab` files with `hypothesis` items.
@@ -77,6 +77,9 @@ struct Given {
 
 /// Runs `faber test`.
 pub fn run(args: &Args) -> Exit {
+    if args.json {
+        crate::document::begin("test");
+    }
     let given = match load_given(args) {
         Ok(g) => g,
         Err(e) => return e,
@@ -108,7 +111,7 @@ pub fn run(args: &Args) -> Exit {
         if tally.untested > 0 {
             v["untested"] = json!(tally.untested);
         }
-        println!("{}", serde_json::to_string_pretty(&v).unwrap_or_default());
+        crate::document::finish(v);
     } else {
         println!("{}", tally.summary());
     }
@@ -312,14 +315,16 @@ impl FileRun<'_> {
             .map_err(|e| self.engine_error(h, &e))
     }
 
-    /// An engine error while testing `h`: a usage exit.
+    /// An engine error while testing `h`: a finding (exit 1), as an
+    /// engine error is for every command.
     fn engine_error(&self, h: &ir::Hypothesis, e: &EngineError) -> Exit {
-        super::usage(format!(
-            "{}: hypothesis {}: {e} [{}]",
+        eprintln!(
+            "faber: {}: hypothesis {}: {e} [{}]",
             self.path.display(),
             self.d.name(h.concept),
             e.code()
-        ))
+        );
+        Exit::Finding
     }
 
     /// Tallies and prints (in text mode) tested examples; their JSON, with

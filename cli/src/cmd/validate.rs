@@ -26,7 +26,8 @@
 //! variables.
 
 use super::Exit;
-use crate::render::{emit_some, to_json};
+use super::emit;
+use crate::render::to_json;
 use faber_compiler::pddl::model;
 use faber_compiler::pddl::plan::read_plan;
 use faber_compiler::pddl::read::{read_domain, read_problem};
@@ -40,8 +41,8 @@ use std::path::{Path, PathBuf};
 /// Arguments of `faber validate`.
 #[derive(clap::Args, Debug)]
 #[command(after_help = "Examples:\n  \
-    faber validate domain.pddl p01.pddl p01.plan\n  \
-    faber validate domains/blocks/blocks.fab sussman sussman.plan\n  \
+    faber plan bench/data/pddl/blocks/domain.pddl bench/data/pddl/blocks/probBLOCKS-4-0.pddl --plan-file p01.plan && faber validate bench/data/pddl/blocks/domain.pddl bench/data/pddl/blocks/probBLOCKS-4-0.pddl p01.plan\n  \
+    faber plan domains/blocks/blocks.fab sussman --json > sussman.json && faber validate domains/blocks/blocks.fab sussman sussman.json --json\n  \
     faber plan domains/tube_pull/tube_pull.fab > plan.txt && faber validate domains/tube_pull/tube_pull.fab cube_out plan.txt")]
 pub struct Args {
     /// The domain: a `.fab` file or a PDDL domain.
@@ -248,17 +249,20 @@ fn pddl_step_text(
 
 /// Runs `faber validate`.
 pub fn run(args: &Args) -> Exit {
+    if args.json {
+        crate::document::begin("validate");
+    }
     let mut sources = SourceMap::new();
     let mut loader = FsLoader::new();
     let loaded = match load_problem(&mut sources, &mut loader, &args.domain, Some(&args.problem)) {
         Ok(l) => l,
         Err(e) => return super::report(&sources, e, args.json),
     };
-    emit_some(&sources, &loaded.warnings, args.json);
+    emit(&sources, &loaded.warnings, args.json);
     let file = match loader.read_source(&mut sources, &args.plan) {
         Ok((file, None)) => file,
         Ok((_, Some(not_utf8))) => {
-            emit_some(&sources, &[not_utf8], args.json);
+            emit(&sources, &[not_utf8], args.json);
             return Exit::Finding;
         }
         Err(e) => return super::usage(e),
@@ -268,14 +272,14 @@ pub fn run(args: &Args) -> Exit {
         Ok(Some(t)) => t,
         Ok(None) => text.clone(),
         Err(diag) => {
-            emit_some(&sources, &[*diag], args.json);
+            emit(&sources, &[*diag], args.json);
             return Exit::Finding;
         }
     };
     let written = match read_plan(file, &plan_text).into_result() {
         Ok((s, _)) => s,
         Err(diags) => {
-            emit_some(&sources, &diags, args.json);
+            emit(&sources, &diags, args.json);
             return Exit::Finding;
         }
     };
@@ -303,7 +307,7 @@ pub fn run(args: &Args) -> Exit {
                 let v = serde_json::json!({
                     "valid": true, "problem": pname, "length": written.len(),
                 });
-                println!("{}", serde_json::to_string_pretty(&v).unwrap_or_default());
+                crate::document::finish(v);
             } else {
                 println!(
                     "valid: {} step(s) reach the goal of `{pname}`",
@@ -322,9 +326,9 @@ pub fn run(args: &Args) -> Exit {
                     "message": f.message(&texts),
                     "diagnostics": to_json(&sources, &[diag]),
                 });
-                println!("{}", serde_json::to_string_pretty(&v).unwrap_or_default());
+                crate::document::finish(v);
             } else {
-                emit_some(&sources, &[diag], false);
+                emit(&sources, &[diag], false);
             }
             Exit::Finding
         }

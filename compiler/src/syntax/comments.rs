@@ -158,6 +158,42 @@ pub(super) fn lex(text: &str, from: usize, until: usize) -> Vec<Lexed> {
     out
 }
 
+/// The offset after the last character of code (not whitespace, not a
+/// comment) in `text[from..until]`, where `from` is outside comments and
+/// quotes; `None` when there is none. A quoted text counts as code to its
+/// closing quote.
+pub(super) fn last_code_end(text: &str, from: usize, until: usize) -> Option<usize> {
+    let b = text.as_bytes();
+    let until = until.min(b.len());
+    let mut last = None;
+    let mut i = from;
+    while i < until {
+        match b[i] {
+            c if c.is_ascii_whitespace() => i += 1,
+            b'%' => i = text[i..].find('\n').map_or(b.len(), |n| i + n),
+            b'/' if b.get(i + 1) == Some(&b'*') => {
+                i = text[i + 2..].find("*/").map_or(b.len(), |n| i + 2 + n + 2);
+            }
+            q @ (b'\'' | b'"') if !(q == b'\'' && i > 0 && b[i - 1] == b'0') => {
+                i += 1;
+                while i < b.len() && b[i] != q {
+                    if b[i] == b'\\' {
+                        i += 1;
+                    }
+                    i += 1;
+                }
+                i = (i + 1).min(b.len());
+                last = Some(i.min(until));
+            }
+            _ => {
+                i += text[i..].chars().next().map_or(1, char::len_utf8);
+                last = Some(i);
+            }
+        }
+    }
+    last
+}
+
 /// The first offset from `from` on that is not layout (whitespace or a
 /// comment); an unclosed comment is layout to the end.
 pub(super) fn skip_layout(text: &str, mut from: usize) -> usize {

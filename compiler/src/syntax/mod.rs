@@ -114,9 +114,9 @@ fn parse_windowed(
                 pos += end.max(1);
             }
             Err(e) => {
-                let d = syntax_error(&e, file, text, pos);
+                let (d, expected) = syntax_error(&e, file, text, pos);
                 let at = d.primary.start as usize;
-                diags.push(refine(d, file, text, pos, faber));
+                diags.push(refine(d, &expected, file, text, pos, faber));
                 match recover(text, at, pos) {
                     Some(next) if next > pos => pos = next,
                     _ => break,
@@ -228,7 +228,7 @@ fn parse_term_inner(file: FileId, text: &str) -> Result<Term, Vec<Diagnostic>> {
                 _ => Err(diags),
             }
         }
-        Err(e) => Err(vec![syntax_error(&e, file, text, 0)]),
+        Err(e) => Err(vec![syntax_error(&e, file, text, 0).0]),
     }
 }
 
@@ -276,12 +276,14 @@ fn recover(text: &str, at: usize, item_start: usize) -> Option<usize> {
     None
 }
 
+/// The diagnostic of a failed parse, and the words for what the parser
+/// would have accepted there (for [`refine`]).
 fn syntax_error(
     e: &pest::error::Error<Rule>,
     file: FileId,
     text: &str,
     offset: usize,
-) -> Diagnostic {
+) -> (Diagnostic, Vec<String>) {
     let (mut at, mut expected) = match e.location {
         InputLocation::Pos(p) => (p, Vec::new()),
         InputLocation::Span((s, _)) => (s, Vec::new()),
@@ -337,13 +339,14 @@ fn syntax_error(
         Some(k) => format!("expected {list}, found {}; did you mean `{k}`?", found.0),
         None => format!("expected {list}, found {}", found.0),
     };
-    Diagnostic::error("E0001", Span::new(file, abs, end), message).with_primary_label(
+    let d = Diagnostic::error("E0001", Span::new(file, abs, end), message).with_primary_label(
         if list.is_empty() {
             "not valid here".to_string()
         } else {
             format!("expected {list}")
         },
-    )
+    );
+    (d, expected_words)
 }
 
 /// The words that start an item (besides clauses and directives).
@@ -373,8 +376,17 @@ const ITEM_KEYWORDS: &[&str] = &[
 /// that is never closed (at its opening), a `*/` left over by a nested
 /// comment, a directive (`E0307`, as for directives that parse), or a
 /// mistyped item keyword (`sotr box;`, at the word); the last two only in
-/// `faber` files. Otherwise `d`.
-fn refine(d: Diagnostic, file: FileId, text: &str, pos: usize, faber: bool) -> Diagnostic {
+/// `faber` files; a missing `.` or `;` (at the end of the item that lacks
+/// it: [`missing_end`]). Otherwise `d`. `expected` is what the parser would
+/// have accepted where it stopped, in words.
+fn refine(
+    d: Diagnostic,
+    expected: &[String],
+    file: FileId,
+    text: &str,
+    pos: usize,
+    faber: bool,
+) -> Diagnostic {
     let at = d.primary.start as usize;
     let start = comments::skip_layout(text, pos);
     let span = |s: usize, e: usize| Span::new(file, s, e.min(text.len()));
@@ -445,6 +457,9 @@ fn refine(d: Diagnostic, file: FileId, text: &str, pos: usize, faber: bool) -> D
             .with_help("a `/*` inside a comment is plain text: close each comment before opening another, or use `%` line comments");
         }
     }
+    if let Some(m) = missing_end(&d, expected, file, text, pos, faber) {
+        return m;
+    }
     if !faber {
         return d;
     }
@@ -467,6 +482,57 @@ fn refine(d: Diagnostic, file: FileId, text: &str, pos: usize, faber: bool) -> D
         return d;
     }
     d
+}
+
+/// A parse that stopped at the first token of a line, where a `.` or `;`
+/// would have been accepted: the item above lacks its end, and the error is
+/// said there ("missing `.` after this clause?"), with the token the parser
+/// stopped at as a second label. `;` ends the items that start with a
+/// keyword, `.` clauses (and, in a Prolog file, everything).
+fn missing_end(
+    d: &Diagnostic,
+    expected: &[String],
+    file: FileId,
+    text: &str,
+    pos: usize,
+    faber: bool,
+) -> Option<Diagnostic> {
+    let at = (d.primary.start as usize).min(text.len());
+    let last = comments::last_code_end(text, pos, at)?;
+    if !text[last..at].contains('\n') {
+        return None;
+    }
+    let accepts = |tok: &str| {
+        expected
+            .iter()
+            .any(|w| w == tok || w.strip_prefix(tok).is_some_and(|r| r.starts_with(' ')))
+    };
+    let start = comments::skip_layout(text, pos);
+    let word_len = text[start..]
+        .find(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
+        .unwrap_or(text.len() - start);
+    let keyword = faber && ITEM_KEYWORDS.contains(&&text[start..start + word_len]);
+    let (end, what) = match (accepts("`;`"), accepts("`.`")) {
+        (true, _) if keyword => (";", "item"),
+        (_, true) if !keyword => (".", "clause"),
+        (true, false) => (";", "item"),
+        _ => return None,
+    };
+    let prev = text[..last].chars().next_back().map_or(1, char::len_utf8);
+    let found = found_at(text, at).0;
+    Some(
+        Diagnostic::error(
+            "E0001",
+            Span::new(file, last - prev, last),
+            format!("missing `{end}` after this {what}?"),
+        )
+        .with_primary_label(format!("expected `{end}` after this"))
+        .with_label(
+            Span::new(file, d.primary.start as usize, d.primary.end as usize),
+            format!("the parser went on to {found} here"),
+        )
+        .with_help(format!("end the {what} with `{end}`")),
+    )
 }
 
 /// An item that starts with a name and another word (`sotr box <: object;`,

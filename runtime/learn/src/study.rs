@@ -186,12 +186,18 @@ impl SeedResult {
 /// `timeout (step 4)`, …), no tool fits, no pose after the pick-up, or a
 /// plan that ran with the goal not holding at its end.
 pub fn cause(r: &EvalRun) -> String {
-    match (&r.tool, &r.stop) {
+    cause_of(r.tool.as_deref(), r.stop.as_ref(), r.moved)
+}
+
+/// [`cause`] of a run that chose `tool`, stopped at `stop` and moved the
+/// target `moved` (a learning trial's repeat as much as a held-out run).
+pub fn cause_of(tool: Option<&str>, stop: Option<&Stop>, moved: Option<f64>) -> String {
+    match (tool, stop) {
         (None, _) => "no tool fits".into(),
         (_, Some(Stop::Failed { step, cause })) => format!("{cause} (step {step})"),
         (_, Some(Stop::NoPose { step })) => format!("no pose after the pick-up (step {step})"),
         (_, Some(other)) => other.to_string(),
-        (_, None) => match r.moved {
+        (_, None) => match moved {
             Some(m) if m < crate::run::MOVED => "the plan ran; the target was not moved".into(),
             Some(_) => "the plan ran; the target moved but the goal did not hold".into(),
             None => "the plan ran; the goal did not hold".into(),

@@ -418,6 +418,65 @@ fn a_resume_replays_its_checkpoint_without_a_world_to_the_same_end() {
 }
 
 #[test]
+fn a_hand_edited_checkpoint_is_refused_with_the_reason() {
+    let mut d = tube_pull();
+    d.learning[0].trials = 8;
+    let w = scripted(&d, |_, (x, y), _| x > 0.0 || y > 0.7);
+    let (first, checkpoints) = run(&d, &w, Policy::default());
+    let last = checkpoints.last().expect("a checkpoint");
+    let resumed = |c: &Checkpoint| {
+        let options = LearnOptions {
+            seed: Some(3),
+            resume: Some(c),
+            ..LearnOptions::default()
+        };
+        match learn(scenario(&d), &NoWorlds, &options, &mut |_| {}, &mut |_| {}) {
+            Ok(_) => Ok(()),
+            Err(faber_learn::run::RunError::Resume(m)) => Err(m),
+            Err(e) => panic!("not a resume error: {e}"),
+        }
+    };
+    assert_eq!(resumed(last), Ok(()), "the checkpoint as written replays");
+    // A positive trial's label flipped: its repeats say otherwise.
+    let positive = first
+        .trials
+        .iter()
+        .position(|t| t.label == Some(Label::Positive))
+        .expect("a positive trial");
+    let mut flipped = last.clone();
+    flipped.trials[positive].label = Some(Label::Negative);
+    let e = resumed(&flipped).expect_err("refused");
+    assert!(
+        e.contains(&format!(
+            "trial {} does not replay",
+            first.trials[positive].trial
+        )) && e.contains("label: recorded negative, its repeats give positive"),
+        "{e}"
+    );
+    // A tool the trial did not offer.
+    let mut other_tool = last.clone();
+    other_tool.trials[positive].outcome.tool = Some("no_such_hook".into());
+    let e = resumed(&other_tool).expect_err("refused");
+    assert!(
+        e.contains("used `no_such_hook`, which the trial did not offer"),
+        "{e}"
+    );
+    // An object the domain lacks, and an extent that is no box.
+    let mut renamed = last.clone();
+    if let Some(st) = renamed.trials[positive].outcome.state.as_mut() {
+        st[0].0 = "ghost".into();
+    }
+    let e = resumed(&renamed).expect_err("refused");
+    assert!(e.contains("names `ghost`, which the domain lacks"), "{e}");
+    let mut inverted = last.clone();
+    if let Some(st) = inverted.trials[positive].outcome.state.as_mut() {
+        st[0].1 = [1.0, 0.0, 0.0, 1.0];
+    }
+    let e = resumed(&inverted).expect_err("refused");
+    assert!(e.contains("is not a box"), "{e}");
+}
+
+#[test]
 fn a_stop_written_as_text_by_an_earlier_build_reads_as_its_cause() {
     let text = r#"{"seed":1,"success":false,"stop":"step 2: MissedGrasp","pose":null}"#;
     let r: faber_learn::run::Repeat = serde_json::from_str(text).expect("reads");

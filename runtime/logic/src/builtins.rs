@@ -1545,13 +1545,7 @@ impl Machine<'_> {
 
     /// A term as `write`/`print` would write it.
     pub(crate) fn write_text(&self, c: Cell, quoted: bool, numbervars: bool) -> String {
-        let v = self.extract(c, &mut Default::default());
-        let names = |s| self.atom_name(s).to_string();
-        let mut w = crate::write::Writer::new(&names, quoted);
-        if !numbervars {
-            w.ignore_numbervars = true;
-        }
-        w.write(&v)
+        self.write_cell(c, quoted, numbervars, None)
     }
 }
 

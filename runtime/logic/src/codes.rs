@@ -15,8 +15,9 @@
 //! example must end with its code (while loading or from a query); the
 //! corrected one must load cleanly and every query must have an answer. A
 //! query line may end with `% --timeout-ms N`, the limit `faber query`
-//! takes; otherwise the test runs with a step limit of 1,000,000 and a
-//! memory limit of 2^20 cells.
+//! takes, or with `% --interrupt`: the query runs with its interrupt flag
+//! already set, as after Ctrl-C at the top level; otherwise the test runs
+//! with a step limit of 1,000,000 and a memory limit of 2^20 cells.
 
 pub use faber_compiler::CodeInfo;
 
@@ -172,8 +173,10 @@ Corrected example:
     state seen { a: (0.0, 0.0, 0.1, 0.1); b: (0.2, 0.0, 0.3, 0.1); }
     ?- left_of(a, b).
 
-Give a state: `faber query FILE GOAL --state STATE.fab` (its `state`
-item), or `Database::solve(..., Some(state))` from Rust."#,
+Give a state: a `state` item in FILE itself (`faber query` then uses its
+first, or `--state-name NAME`), `faber query FILE GOAL --state STATE.fab`
+(that file's `state` item), or `Database::solve(..., Some(state))` from
+Rust."#,
     },
     CodeInfo {
         code: "E0908",
@@ -245,5 +248,32 @@ Corrected example:
     name_length(empty, 0).
 
 Give the predicate a name of its own."#,
+    },
+    CodeInfo {
+        code: "E0912",
+        title: "query interrupted",
+        explanation: r#"The query was stopped from outside before it finished: Ctrl-C (SIGINT)
+at `faber query`'s top level, or a program that set the query's
+`Options::interrupt` flag. The top level prints `% Execution Aborted`, as
+SWI-Prolog's does, and prompts for the next goal; the answers shown
+before stay shown. `catch/3` does not catch it. It usually means the goal
+runs without end: `repeat, fail`, `between(1, inf, X), fail`, or a
+recursion with no base case.
+
+Erroneous example:
+
+    loop(X) :- loop(X).
+    ?- loop(1).   % --interrupt
+
+Corrected example:
+
+    count(N, N).
+    count(I, N) :- I < N, J is I + 1, count(J, N).
+    ?- count(0, 10).
+
+Look for the search that does not end (a missing base case, a generator
+with no bound, a failure-driven loop over an infinite generator); bound a
+long goal with `faber query --max-steps N` or `--timeout-ms N`, which end
+it with E0901 or E0902 instead of waiting for Ctrl-C."#,
     },
 ];

@@ -85,6 +85,9 @@ pub enum EngineError {
         /// What is wrong.
         message: String,
     },
+    /// The query was stopped from outside: its `Options::interrupt` flag
+    /// was set (Ctrl-C at the top level).
+    Interrupted,
 }
 
 impl EngineError {
@@ -163,6 +166,7 @@ impl EngineError {
             EngineError::Type { .. } => "E0909",
             EngineError::Uncaught { .. } => "E0910",
             EngineError::Load { .. } => "E0911",
+            EngineError::Interrupted => "E0912",
         }
     }
 
@@ -189,6 +193,8 @@ impl EngineError {
             } => format!("{kind}({expected},{culprit})"),
             EngineError::Uncaught { ball } => ball.clone(),
             EngineError::Load { message } => format!("load_error({message:?})"),
+            // SWI-Prolog 9's ball of `abort/0` (and of Ctrl-C, then `a`)
+            EngineError::Interrupted => "'$aborted'".into(),
         }
     }
 }
@@ -254,6 +260,7 @@ impl EngineError {
             }
             EngineError::Uncaught { ball } => write!(f, "uncaught exception `{ball}`"),
             EngineError::Load { message } => write!(f, "cannot load: {message}"),
+            EngineError::Interrupted => write!(f, "query interrupted"),
         }
     }
 }

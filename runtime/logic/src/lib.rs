@@ -75,8 +75,15 @@ use machine::Machine;
 pub struct Binding {
     /// The query variable's name.
     pub name: String,
-    /// Its value; variables are numbered across the whole answer.
+    /// Its value; variables are numbered across the whole answer. In a
+    /// cyclic answer, a compound named by a query variable or an `_S<n>`
+    /// (see [`Binding::cycles`]) is the term `'$VAR'(Name)` where the value
+    /// meets it again, so that the value is finite (`X = f(X)`).
     pub value: Value,
+    /// The `% where` substitutions SWI-Prolog's top level writes after the
+    /// binding, `("_S1", g('$VAR'('_S1')))` for `X = f(_S1), % where _S1 =
+    /// g(_S1)`; empty unless the value is cyclic.
+    pub cycles: Vec<(String, Value)>,
 }
 
 /// One answer: the bindings of the query's named variables, in order.
@@ -142,21 +149,36 @@ impl Solutions<'_> {
         self.m.gcs
     }
 
+    /// After an answer: false when the query certainly has no other (no
+    /// choicepoint is left), as SWI-Prolog's top level knows to end an
+    /// answer with `.` instead of waiting for `;`. True means there may
+    /// be one: asking for it may still give none (`false.`).
+    pub fn may_have_more(&self) -> bool {
+        !self.done && self.m.has_alternatives()
+    }
+
     fn answer(&mut self) -> Answer {
-        let mut vars = Default::default();
-        let mut bindings = Vec::with_capacity(self.names.len());
-        for (name, slot) in &self.names {
-            let c = self.m.envs[(self.env + slot) as usize];
-            let value = self.m.extract(c, &mut vars);
-            bindings.push(Binding {
+        let cells: Vec<(&str, term::Cell)> = self
+            .names
+            .iter()
+            .map(|(name, slot)| (name.as_str(), self.m.envs[(self.env + slot) as usize]))
+            .collect();
+        let values = self.m.extract_answer(&cells);
+        let bindings: Vec<Binding> = self
+            .names
+            .iter()
+            .zip(values)
+            .map(|((name, _), (value, cycles))| Binding {
                 name: name.clone(),
                 value,
-            });
-        }
+                cycles,
+            })
+            .collect();
         let n = self.m.db.symbols().len() as u32;
         let mut names = Vec::new();
         for b in &bindings {
-            for node in &b.value.nodes {
+            let values = std::iter::once(&b.value).chain(b.cycles.iter().map(|(_, v)| v));
+            for node in values.flat_map(|v| &v.nodes) {
                 let s = match node {
                     Node::Atom(s) => *s,
                     Node::Compound { name, .. } => *name,

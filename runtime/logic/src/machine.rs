@@ -47,14 +47,17 @@
 //! trees: a walk that has gone [`WALK_TICK`] cells remembers the compounds
 //! (or pairs of them) it met and does not go into one twice, so
 //! unification, comparison, `ground/1` and `term_variables/2` end; copies
-//! keep the cycles; answers write a compound met again inside itself as
-//! `...`.
+//! keep the cycles; answers and `write/1` write the finite forms SWI-Prolog
+//! 9 writes (`X = f(X)`, `_S1` with `% where` lines, `@(S_1,[S_1=f(S_1)])`;
+//! see [`Machine::cycle_heads`] and [`Machine::extract_answer`]).
 
 use crate::db::{Database, Goal, Key, PredKind};
 use crate::error::{EngineError, Result};
 use crate::spatial::StateIndex;
 use crate::term::{Cell, Node, T, Value};
 use faber_compiler::ir::{self, Symbol};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
 /// Limits and switches of one query.
@@ -78,6 +81,12 @@ pub struct Options {
     pub occurs_check: bool,
     /// Let calls of unknown procedures fail instead of raising an error.
     pub unknown_fails: bool,
+    /// A flag another thread may set (a SIGINT handler: Ctrl-C at the top
+    /// level) to stop the query: it is looked at where the wall clock is
+    /// (every 4096 inferences, and by the walkers over big terms), and the
+    /// query then ends with [`EngineError::Interrupted`] (E0912), which
+    /// `catch/3` does not catch. The caller clears it between queries.
+    pub interrupt: Option<Arc<AtomicBool>>,
 }
 
 impl Default for Options {
@@ -88,6 +97,7 @@ impl Default for Options {
             max_cells: crate::limits::default_max_cells(),
             occurs_check: false,
             unknown_fails: false,
+            interrupt: None,
         }
     }
 }
@@ -105,6 +115,8 @@ pub(crate) enum Limit {
     Time,
     /// `Options::max_cells`.
     Memory,
+    /// `Options::interrupt` was set.
+    Interrupt,
 }
 
 /// Cells a walker (unification, comparison, copying, …) visits between two
@@ -116,6 +128,49 @@ pub(crate) const WALK_TICK: u32 = 1 << 12;
 pub(crate) const WORK_PER_STEP: u64 = 64;
 /// The heap length below which the garbage collector does not run.
 pub(crate) const GC_MIN: usize = 1 << 20;
+
+/// What a walk over a cyclic term writes for a compound it does not go
+/// into (see [`Machine::cycle_heads`]): a variable (`write/1`'s `S_1`) or
+/// `'$VAR'(Name)` (an answer's `X`, `_S1`).
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum Leaf {
+    /// A variable of this number.
+    Var(u32),
+    /// `'$VAR'(Name)`.
+    Named(Symbol),
+}
+
+/// The compounds (by address) a walk writes as [`Leaf`]s.
+pub(crate) type Leaves = crate::db::FxMap<u32, Leaf>;
+
+/// An answer's `% where` substitutions: `_S1 = Value`, in order.
+pub(crate) type Substs = Vec<(String, Value)>;
+
+/// The heap address of a compound or list cell.
+fn address(c: Cell) -> u32 {
+    match c {
+        Cell::Str(p) | Cell::Lis(p) => p,
+        _ => u32::MAX,
+    }
+}
+
+/// Puts `v` into `out` at node `slot` (its other nodes appended).
+fn graft(out: &mut Value, slot: usize, v: Value) {
+    let shift = out.nodes.len() as u32 - 1;
+    let moved = |n: Node| match n {
+        Node::Compound { name, first, arity } => Node::Compound {
+            name,
+            first: first + shift,
+            arity,
+        },
+        other => other,
+    };
+    let mut nodes = v.nodes.into_iter();
+    if let Some(root) = nodes.next() {
+        out.nodes[slot] = moved(root);
+    }
+    out.nodes.extend(nodes.map(moved));
+}
 
 /// True when the pair of compounds at `p` and `q` is in `seen` (and adds it
 /// if not); false when no pairs are remembered.
@@ -1738,6 +1793,9 @@ impl<'d> Machine<'d> {
     }
 
     pub fn check_resources(&self) -> Result<()> {
+        if self.interrupted() {
+            return Err(EngineError::Interrupted);
+        }
         if let Some(t) = self.opts.timeout
             && self.start.elapsed() > t
         {
@@ -1749,6 +1807,20 @@ impl<'d> Machine<'d> {
             return Err(self.limit_error(Limit::Memory));
         }
         Ok(())
+    }
+
+    /// True when a choicepoint other than a `catch/3` marker is left: the
+    /// query may have another answer (backtracking into it may still fail).
+    pub fn has_alternatives(&self) -> bool {
+        self.cps.iter().any(|c| !matches!(c.alt, Alt::Catch { .. }))
+    }
+
+    /// True when `Options::interrupt` is set.
+    fn interrupted(&self) -> bool {
+        self.opts
+            .interrupt
+            .as_ref()
+            .is_some_and(|f| f.load(Ordering::Relaxed))
     }
 
     /// The memory the query holds, in cells: its heap, environments,
@@ -1790,6 +1862,7 @@ impl<'d> Machine<'d> {
             Limit::Memory => EngineError::MemoryLimit {
                 cells: self.opts.max_cells,
             },
+            Limit::Interrupt => EngineError::Interrupted,
         }
     }
 
@@ -1805,7 +1878,9 @@ impl<'d> Machine<'d> {
         }
         let w = self.work.get() + u64::from(n);
         self.work.set(w);
-        let hit = if self
+        let hit = if self.interrupted() {
+            Some(Limit::Interrupt)
+        } else if self
             .opts
             .max_steps
             .is_some_and(|m| self.steps.saturating_add(w / WORK_PER_STEP) > m)
@@ -2478,57 +2553,303 @@ impl<'d> Machine<'d> {
 
     // ----- answers ---------------------------------------------------------
 
-    /// Copies a heap term into an owned [`Value`]; `vars` numbers unbound
-    /// variables across the terms of one answer.
-    pub fn extract(&self, t: Cell, vars: &mut crate::db::FxMap<u32, u32>) -> Value {
-        let mut added = Vec::new();
-        match self.extract_walk(t, vars, false, &mut added) {
-            Some(v) => v,
-            None => {
-                // cyclic: again, cutting each cycle
-                for a in added.drain(..) {
-                    vars.remove(&a);
-                }
-                self.extract_walk(t, vars, true, &mut added)
-                    .unwrap_or_else(|| Value {
-                        nodes: vec![Node::Atom(self.intern_existing("..."))],
-                    })
+    /// Copies a heap term into an owned [`Value`] as `write/1` writes it;
+    /// `vars` numbers unbound variables across the terms of one answer. A
+    /// cyclic term comes out as SWI-Prolog's finite form of it,
+    /// `@(Template, [S_1 = Value, …])`, its `S_<k>` as variables numbered
+    /// from the second result on (see [`Machine::cycle_heads`]).
+    pub fn extract(&self, t: Cell, vars: &mut crate::db::FxMap<u32, u32>) -> (Value, u32) {
+        if let Some(v) = self.extract_walk(t, vars, None) {
+            return (v, u32::MAX);
+        }
+        vars.clear();
+        let heads = self.cycle_heads(t, &Default::default());
+        // the `S_<k>` are numbered after the term's variables, once known
+        const S: u32 = u32::MAX / 2;
+        let leaves: Leaves = heads
+            .iter()
+            .enumerate()
+            .map(|(k, &h)| (address(h), Leaf::Var(S + k as u32)))
+            .collect();
+        let template = self.extract_leaves(t, false, &leaves, vars);
+        let substs: Vec<Value> = heads
+            .iter()
+            .map(|&h| self.extract_leaves(h, true, &leaves, vars))
+            .collect();
+        // @(Template, [S_1 = V_1, …])
+        let a = &self.db.atoms;
+        let base = vars.len() as u32;
+        let mut out = Value {
+            nodes: vec![
+                Node::Compound {
+                    name: a.at,
+                    first: 1,
+                    arity: 2,
+                },
+                Node::Int(0),
+                Node::Int(0),
+            ],
+        };
+        graft(&mut out, 1, template);
+        let mut slot = 2;
+        for (k, v) in substs.into_iter().enumerate() {
+            let first = out.nodes.len();
+            out.nodes[slot] = Node::Compound {
+                name: a.dot,
+                first: first as u32,
+                arity: 2,
+            };
+            out.nodes
+                .extend([Node::Int(0), Node::Int(0), Node::Var(S + k as u32)]);
+            out.nodes.push(Node::Int(0));
+            out.nodes[first] = Node::Compound {
+                name: a.eq,
+                first: first as u32 + 2,
+                arity: 2,
+            };
+            graft(&mut out, first + 3, v);
+            slot = first + 1;
+        }
+        out.nodes[slot] = Node::Atom(a.nil);
+        for n in &mut out.nodes {
+            if let Node::Var(x) = n
+                && *x >= S
+            {
+                *x = *x - S + base;
             }
         }
+        (out, base)
     }
 
-    /// [`Machine::extract`]'s walk. Without `cycles` it gives up (`None`)
-    /// when a long walk finds the term cyclic; with it, the compounds on
-    /// the path from the root are remembered and a compound met again
-    /// inside itself is written `...`. Variables numbered here are added
-    /// to `added`.
+    /// The values of an answer's bindings (`(name, cell)`, in order) as
+    /// SWI-Prolog 9's top level writes them, each with its `% where`
+    /// substitutions. An acyclic answer is copied as it is. In a cyclic
+    /// one, the bindings with `==` values are joined (the group's value
+    /// is its last variable's, as SWI's `join_same_bindings` keeps it), and
+    /// each group's value is factorized ([`Machine::cycle_heads`]): when
+    /// the only compound to name is the value itself, it is named after
+    /// the group's last variable (`X = f(X)`); otherwise each compound to
+    /// name is `_S1`, `_S2`, … (names of query variables skipped) and its
+    /// value a `% where` substitution. A compound named so is written by
+    /// its name wherever a later binding meets it below its root
+    /// (`X = f(Y), Y = g(X)` answers `X = f(g(X)), Y = g(X)`). Names are
+    /// `'$VAR'(Name)` terms, which every writer of answers writes as the
+    /// bare name; they are interned here.
+    pub(crate) fn extract_answer(&mut self, named: &[(&str, Cell)]) -> Vec<(Value, Substs)> {
+        let mut vars = Default::default();
+        let mut out = Vec::with_capacity(named.len());
+        for &(_, c) in named {
+            match self.extract_walk(c, &mut vars, None) {
+                Some(v) => out.push((v, Vec::new())),
+                None => break,
+            }
+        }
+        if out.len() == named.len() {
+            return out;
+        }
+        vars.clear();
+        // SWI's join_same_bindings: each binding with the later ones `==` to it
+        let mut group_of = vec![usize::MAX; named.len()];
+        let mut groups: Vec<Vec<usize>> = Vec::new();
+        for i in 0..named.len() {
+            if group_of[i] != usize::MAX {
+                continue;
+            }
+            let mut members = vec![i];
+            group_of[i] = groups.len();
+            for j in i + 1..named.len() {
+                if group_of[j] == usize::MAX
+                    && self.compare(named[i].1, named[j].1) == std::cmp::Ordering::Equal
+                {
+                    group_of[j] = groups.len();
+                    members.push(j);
+                }
+            }
+            groups.push(members);
+        }
+        let mut named_so_far: Leaves = Default::default();
+        let mut next_s = 1usize;
+        let mut values: Vec<Option<(Value, Substs)>> = vec![None; named.len()];
+        for members in &groups {
+            let Some(&last) = members.last() else {
+                continue;
+            };
+            let (name, root) = named[last];
+            let heads = self.cycle_heads(root, &named_so_far);
+            let root_head = match self.deref(root) {
+                Cell::Str(p) | Cell::Lis(p) => heads.len() == 1 && address(heads[0]) == p,
+                _ => false,
+            };
+            let value = if root_head {
+                // SWI's bind_query_vars: `X = f(X)`
+                let s = self.intern(name);
+                named_so_far.insert(address(heads[0]), Leaf::Named(s));
+                (
+                    self.extract_leaves(root, true, &named_so_far, &mut vars),
+                    Vec::new(),
+                )
+            } else {
+                let mut names = Vec::with_capacity(heads.len());
+                for &h in &heads {
+                    let s_name = loop {
+                        let n = format!("_S{next_s}");
+                        next_s += 1;
+                        if named.iter().all(|&(q, _)| q != n) {
+                            break n;
+                        }
+                    };
+                    let s = self.intern(&s_name);
+                    named_so_far.insert(address(h), Leaf::Named(s));
+                    names.push(s_name);
+                }
+                // the root is written as its name only when it is one to name
+                let expand = !matches!(self.deref(root), Cell::Str(p) | Cell::Lis(p)
+                    if heads.iter().any(|&h| address(h) == p));
+                let template = self.extract_leaves(root, expand, &named_so_far, &mut vars);
+                let substs = names
+                    .into_iter()
+                    .zip(&heads)
+                    .map(|(n, &h)| (n, self.extract_leaves(h, true, &named_so_far, &mut vars)))
+                    .collect();
+                (template, substs)
+            };
+            for &m in members {
+                values[m] = Some(value.clone());
+            }
+        }
+        values.into_iter().flatten().collect()
+    }
+
+    /// The compounds a finite form of the cyclic term `t` names, as
+    /// SWI-Prolog's `'$factorize_term'/3` and its top level's
+    /// `only_cycles` choose them: the compounds met twice in a depth-first,
+    /// left-to-right walk from the root, in the order of their second
+    /// meeting, less each one that lies on no cycle once those before it
+    /// that are not named are written in full and the others (and those
+    /// after it) are names. Compounds in `cut` (named already) are not gone
+    /// into, below the root. Empty when the walk runs into a limit.
+    pub(crate) fn cycle_heads(&self, t: Cell, cut: &Leaves) -> Vec<Cell> {
+        /// A compound met twice: not decided yet, named, or written in full.
+        #[derive(Clone, Copy, PartialEq)]
+        enum Head {
+            Pending,
+            Named,
+            Full,
+        }
+        let mut seen: crate::db::FxSet<u32> = Default::default();
+        let mut state: crate::db::FxMap<u32, Head> = Default::default();
+        let mut shared: Vec<Cell> = Vec::new();
+        let mut work = vec![t];
+        let mut root = true;
+        let mut tick = 0u32;
+        while let Some(c) = work.pop() {
+            let at_root = std::mem::replace(&mut root, false);
+            tick += 1;
+            if tick == WALK_TICK {
+                tick = 0;
+                if self.walk_poll(WALK_TICK, seen.len() + work.len()) {
+                    return Vec::new();
+                }
+            }
+            let c = self.deref(c);
+            let (Cell::Str(p) | Cell::Lis(p)) = c else {
+                continue;
+            };
+            if !at_root && cut.contains_key(&p) {
+                continue;
+            }
+            if !seen.insert(p) {
+                if let std::collections::hash_map::Entry::Vacant(e) = state.entry(p) {
+                    e.insert(Head::Pending);
+                    shared.push(c);
+                }
+                continue;
+            }
+            let (_, n, first) = self.compound_parts(c);
+            for i in (0..n).rev() {
+                work.push(self.heap[(first + i) as usize]);
+            }
+        }
+        // only_cycles: is the compound reachable from itself?
+        let mut named = Vec::new();
+        let mut visited: crate::db::FxSet<u32> = Default::default();
+        for &h in &shared {
+            let hp = address(h);
+            visited.clear();
+            work.clear();
+            let (_, n, first) = self.compound_parts(h);
+            work.extend((0..n).map(|i| self.heap[(first + i) as usize]));
+            let mut cycle = false;
+            while let Some(c) = work.pop() {
+                tick += 1;
+                if tick == WALK_TICK {
+                    tick = 0;
+                    if self.walk_poll(WALK_TICK, seen.len() + visited.len() + work.len()) {
+                        return Vec::new();
+                    }
+                }
+                let c = self.deref(c);
+                let (Cell::Str(p) | Cell::Lis(p)) = c else {
+                    continue;
+                };
+                if p == hp {
+                    cycle = true;
+                    break;
+                }
+                if cut.contains_key(&p)
+                    || matches!(state.get(&p), Some(Head::Pending | Head::Named))
+                    || !visited.insert(p)
+                {
+                    continue;
+                }
+                let (_, n, first) = self.compound_parts(c);
+                work.extend((0..n).map(|i| self.heap[(first + i) as usize]));
+            }
+            state.insert(hp, if cycle { Head::Named } else { Head::Full });
+            if cycle {
+                named.push(h);
+            }
+        }
+        named
+    }
+
+    /// A term's copy with the compounds of `leaves` written as their
+    /// names (the root too unless `expand_root`), so that a cyclic term
+    /// whose cycles all pass through them comes out finite.
+    fn extract_leaves(
+        &self,
+        t: Cell,
+        expand_root: bool,
+        leaves: &Leaves,
+        vars: &mut crate::db::FxMap<u32, u32>,
+    ) -> Value {
+        self.extract_walk(t, vars, Some((leaves, expand_root)))
+            .unwrap_or_else(|| Value {
+                nodes: vec![Node::Atom(self.intern_existing("..."))],
+            })
+    }
+
+    /// [`Machine::extract`]'s walk. Without `leaves` it gives up (`None`)
+    /// when a long walk finds the term cyclic; with them, a compound in
+    /// `leaves` is written as its name (the root only when the flag is
+    /// false). A walk that runs into a limit cuts the rest to `...`.
     fn extract_walk(
         &self,
         t: Cell,
         vars: &mut crate::db::FxMap<u32, u32>,
-        cycles: bool,
-        added: &mut Vec<u32>,
+        leaves: Option<(&Leaves, bool)>,
     ) -> Option<Value> {
-        // a `(Fun(p), LEAVE)` item: the walk leaves the compound at `p`
-        const LEAVE: usize = usize::MAX;
         let mut nodes = vec![Node::Int(0)];
         let mut work = vec![(t, 0usize)];
-        let mut on_path: crate::db::FxSet<u32> = Default::default();
         let mut tick = 0u32;
         let mut cut = false;
         let mut checked = false;
         let dots = || Node::Atom(self.intern_existing("..."));
         while let Some((c, slot)) = work.pop() {
-            if slot == LEAVE {
-                if let Cell::Fun(p) = c {
-                    on_path.remove(&p);
-                }
-                continue;
-            }
             tick += 1;
             if tick == WALK_TICK {
                 tick = 0;
-                if !cycles && !checked {
+                if leaves.is_none() && !checked {
                     // a long walk: once, whether the term ends at all
                     checked = true;
                     if self.is_cyclic(t) {
@@ -2544,20 +2865,28 @@ impl<'d> Machine<'d> {
                 continue;
             }
             let c = self.deref(c);
-            if cycles && let Cell::Str(p) | Cell::Lis(p) = c {
-                if !on_path.insert(p) {
-                    nodes[slot] = dots();
-                    continue;
-                }
-                work.push((Cell::Fun(p), LEAVE));
+            if let (Cell::Str(p) | Cell::Lis(p), Some((leaves, expand_root))) = (c, leaves)
+                && (slot != 0 || !expand_root)
+                && let Some(&leaf) = leaves.get(&p)
+            {
+                nodes[slot] = match leaf {
+                    Leaf::Var(n) => Node::Var(n),
+                    Leaf::Named(s) => {
+                        let first = nodes.len() as u32;
+                        nodes.push(Node::Atom(s));
+                        Node::Compound {
+                            name: self.db.atoms.var_,
+                            first,
+                            arity: 1,
+                        }
+                    }
+                };
+                continue;
             }
             let node = match c {
                 Cell::Ref(a) => {
                     let n = vars.len() as u32;
-                    Node::Var(*vars.entry(a).or_insert_with(|| {
-                        added.push(a);
-                        n
-                    }))
+                    Node::Var(*vars.entry(a).or_insert(n))
                 }
                 Cell::Atom(s) => Node::Atom(s),
                 Cell::Int(i) => Node::Int(i),
@@ -2650,10 +2979,30 @@ impl<'d> Machine<'d> {
 
     /// A term as text (quoted, operators), for error messages.
     pub fn show(&self, t: Cell) -> String {
-        let v = self.extract(t, &mut Default::default());
+        self.write_cell(t, true, true, Some(200))
+    }
+
+    /// A term as `write/1` (`quoted`: `writeq/1`) writes it, a cyclic one
+    /// as `@(Template, [S_1 = Value, …])` (its `S_<k>` as `_G<n>` when not
+    /// `numbervars`, as `write_canonical/1` writes them), cut after about
+    /// `limit` characters.
+    pub(crate) fn write_cell(
+        &self,
+        t: Cell,
+        quoted: bool,
+        numbervars: bool,
+        limit: Option<usize>,
+    ) -> String {
+        let (v, s_base) = self.extract(t, &mut Default::default());
         let names = |s: Symbol| self.atom_name(s).to_string();
-        let mut w = crate::write::Writer::new(&names, true);
-        w.limit = Some(200);
+        let var_name = |n: u32| match n.checked_sub(s_base) {
+            Some(k) if numbervars => format!("S_{}", k + 1),
+            _ => format!("_G{n}"),
+        };
+        let mut w = crate::write::Writer::new(&names, quoted);
+        w.var_name = Some(&var_name);
+        w.ignore_numbervars = !numbervars;
+        w.limit = limit;
         w.write(&v)
     }
 

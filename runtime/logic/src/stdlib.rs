@@ -1,7 +1,7 @@
 //! The engine's library: `stdlib/lists.fab`, read with the Prolog reader and
 //! loaded into every database (as SWI-Prolog autoloads `library(lists)`),
 //! and the engine's own helpers in Prolog ([`BAGS`]: the grouping of
-//! `bagof/3` and `setof/3`).
+//! `bagof/3` and `setof/3`; [`CONTROL`]: `repeat/0`).
 
 use crate::db::Database;
 use faber_compiler::SourceMap;
@@ -32,6 +32,20 @@ pub const BAGS: &str = r#"
 '$bag_select'([P|Ps], _, _, W, L) :- '$bag_groups'([P|Ps], W, L).
 "#;
 
+/// Control predicates that are plain Prolog: `repeat/0`, as the ISO
+/// standard defines it (each retry is an inference, so the step limit, the
+/// clock and Ctrl-C at the top level stop `repeat, fail`).
+pub const CONTROL: &str = r#"
+repeat.
+repeat :- repeat.
+"#;
+
+/// The engine's helpers in Prolog, each with the name its diagnostics use.
+const HELPERS: [(&str, &str); 2] = [
+    ("faber_logic::stdlib::BAGS", BAGS),
+    ("faber_logic::stdlib::CONTROL", CONTROL),
+];
+
 /// Loads the library into a fresh database. The library is part of the
 /// engine, so a clause that does not read or load is a bug: debug builds
 /// stop here, and the tests check it too (see `stdlib_loads_cleanly`); a
@@ -43,11 +57,14 @@ pub(crate) fn load(db: &mut Database) {
     debug_assert!(diags.is_empty(), "std::lists does not read: {diags:?}");
     let errors = db.consult(&clauses);
     debug_assert!(errors.is_empty(), "std::lists does not load: {errors:?}");
-    let bags = sources.add("faber_logic::stdlib::BAGS", BAGS);
-    let (clauses, diags) = faber_compiler::prolog::parse_program(&sources, bags, db.symbols_mut());
-    debug_assert!(diags.is_empty(), "the bag helpers do not read: {diags:?}");
-    let errors = db.consult(&clauses);
-    debug_assert!(errors.is_empty(), "the bag helpers do not load: {errors:?}");
+    for (name, text) in HELPERS {
+        let helper = sources.add(name, text);
+        let (clauses, diags) =
+            faber_compiler::prolog::parse_program(&sources, helper, db.symbols_mut());
+        debug_assert!(diags.is_empty(), "{name} does not read: {diags:?}");
+        let errors = db.consult(&clauses);
+        debug_assert!(errors.is_empty(), "{name} does not load: {errors:?}");
+    }
     db.mark_library();
 }
 
@@ -62,9 +79,12 @@ pub fn check() -> Vec<String> {
         .map(|d| format!("{}: {}", d.code, d.message))
         .collect();
     out.extend(db.consult(&clauses).iter().map(|e| e.to_string()));
-    let bags = sources.add("faber_logic::stdlib::BAGS", BAGS);
-    let (clauses, diags) = faber_compiler::prolog::parse_program(&sources, bags, db.symbols_mut());
-    out.extend(diags.iter().map(|d| format!("{}: {}", d.code, d.message)));
-    out.extend(db.consult(&clauses).iter().map(|e| e.to_string()));
+    for (name, text) in HELPERS {
+        let helper = sources.add(name, text);
+        let (clauses, diags) =
+            faber_compiler::prolog::parse_program(&sources, helper, db.symbols_mut());
+        out.extend(diags.iter().map(|d| format!("{}: {}", d.code, d.message)));
+        out.extend(db.consult(&clauses).iter().map(|e| e.to_string()));
+    }
     out
 }

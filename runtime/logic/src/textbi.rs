@@ -585,6 +585,7 @@ impl Machine<'_> {
             EngineError::StepLimit { .. }
             | EngineError::TimeLimit { .. }
             | EngineError::MemoryLimit { .. }
+            | EngineError::Interrupted
             | EngineError::Uncaught { .. }
             | EngineError::Load { .. } => None,
             _ => self

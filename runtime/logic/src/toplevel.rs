@@ -5,7 +5,9 @@
 //! bindings named after the last query variable bound to it, other fresh
 //! variables `_A`, `_B` (or `_` when they occur once), subterms deeper than
 //! 10 cut (`[1, 2, 3, 4, 5, 6, 7, 8, 9|...]`) unless asked in full
-//! ([`format_answer_with`]).
+//! ([`format_answer_with`]), cyclic values with SWI's names and `% where`
+//! lines (`X = f(X)`, `X = f(_S1), % where\n    _S1 = g(_S1)`; see
+//! [`crate::Binding::cycles`]).
 //!
 //! The session is the protocol only: which reply comes next, and whether an
 //! answer is the last (a top level ends it with `.`, otherwise with ` ;`),
@@ -166,44 +168,50 @@ pub fn format_answer(db: &Database, a: &Answer) -> String {
 /// `_B`, … where they occur more than once and `_` where once; each binding
 /// is on its own line (`X = 1,\nY = 2`), written with a space after
 /// argument commas (`f(A, B)`, `[1, 2]`) and in parentheses when its
-/// priority is above 699 (`X = (a:-b)`).
+/// priority is above 699 (`X = (a:-b)`). A binding's `% where`
+/// substitutions ([`crate::Binding::cycles`]) follow it as SWI lays them
+/// out: `X = f(_S1), % where`, then `    _S1 = g(_S1)` a line.
 ///
 /// One difference remains: query variables named `_X` are not among an
 /// answer's bindings (the engine leaves them out), where SWI-Prolog 9.0.4
 /// shows `_X = 1`; inside other bindings they print as fresh variables.
 pub fn format_answer_with(db: &Database, a: &Answer, max_depth: Option<usize>) -> String {
     // join the query variables bound to the same value, in order
-    let mut groups: Vec<(Vec<&str>, &Value)> = Vec::new();
+    // (names, value, `% where` substitutions)
+    type Group<'a> = (Vec<&'a str>, &'a Value, &'a [(String, Value)]);
+    let mut groups: Vec<Group> = Vec::new();
     for b in &a.bindings {
         match groups
             .iter_mut()
-            .find(|(_, v)| same_term(v, 0, &b.value, 0))
+            .find(|(_, v, _)| same_term(v, 0, &b.value, 0))
         {
-            Some((names, _)) => names.push(&b.name),
-            None => groups.push((vec![&b.name], &b.value)),
+            Some((names, _, _)) => names.push(&b.name),
+            None => groups.push((vec![&b.name], &b.value, &b.cycles)),
         }
     }
     // an unbound group is named after its last variable, which is not shown
     let mut alias: HashMap<u32, String> = HashMap::new();
-    for (names, v) in &mut groups {
+    for (names, v, _) in &mut groups {
         if let Node::Var(n) = v.root()
             && let Some(last) = names.pop()
         {
             alias.insert(*n, last.to_string());
         }
     }
-    groups.retain(|(names, _)| !names.is_empty());
+    groups.retain(|(names, _, _)| !names.is_empty());
     // the other variables: `_A`, `_B`, … when they occur more than once
     let mut counts: HashMap<u32, usize> = HashMap::new();
     let mut order: Vec<u32> = Vec::new();
-    for (_, v) in &groups {
-        for_each_var(v, |n| {
-            let c = counts.entry(n).or_insert(0);
-            if *c == 0 {
-                order.push(n);
-            }
-            *c += 1;
-        });
+    for (_, v, cycles) in &groups {
+        for v in std::iter::once(*v).chain(cycles.iter().map(|(_, v)| v)) {
+            for_each_var(v, |n| {
+                let c = counts.entry(n).or_insert(0);
+                if *c == 0 {
+                    order.push(n);
+                }
+                *c += 1;
+            });
+        }
     }
     let mut fresh: HashMap<u32, String> = HashMap::new();
     for n in order {
@@ -221,7 +229,7 @@ pub fn format_answer_with(db: &Database, a: &Answer, max_depth: Option<usize>) -
     };
     let names = |s| a.name(db, s).to_string();
     let mut out = Vec::new();
-    for (group, v) in &groups {
+    for (group, v, cycles) in &groups {
         let mut w = crate::write::Writer::new(&names, true);
         w.var_name = Some(&var_name);
         w.spacing = true;
@@ -233,6 +241,12 @@ pub fn format_answer_with(db: &Database, a: &Answer, max_depth: Option<usize>) -
         }
         let last = group.last().copied().unwrap_or_default();
         line.push_str(&format!("{last} = {text}"));
+        // a cyclic value's substitutions, as SWI lays them out
+        for (k, (name, v)) in cycles.iter().enumerate() {
+            let text = w.write_prec(v, 699);
+            let sep = if k == 0 { ", % where\n    " } else { ",\n    " };
+            line.push_str(&format!("{sep}{name} = {text}"));
+        }
         out.push(line);
     }
     if out.is_empty() {

@@ -9,6 +9,8 @@ use faber_compiler::resolve::NoFiles;
 use faber_compiler::{CodeInfo, SourceMap};
 use faber_logic::codes::ENGINE;
 use faber_logic::{Database, Options, StateIndex};
+use std::sync::Arc;
+use std::sync::atomic::AtomicBool;
 use std::time::Duration;
 
 /// What running one example block gave.
@@ -60,7 +62,8 @@ fn load(program: &str, run: &mut Run) -> (Database, Option<StateIndex>) {
     }
 }
 
-/// The limits of one query line: the test's defaults, or `--timeout-ms N`.
+/// The limits of one query line: the test's defaults, `--timeout-ms N`,
+/// or `--interrupt` (the interrupt flag set).
 fn options(line: &str) -> Options {
     let mut opts = Options {
         max_steps: Some(1_000_000),
@@ -70,6 +73,10 @@ fn options(line: &str) -> Options {
     if let Some((_, ms)) = line.split_once("--timeout-ms ") {
         let ms: u64 = ms.trim().parse().expect("a number of milliseconds");
         opts.timeout = Some(Duration::from_millis(ms));
+    }
+    if line.ends_with("--interrupt") {
+        // as after Ctrl-C: the flag is set before the query looks at it
+        opts.interrupt = Some(Arc::new(AtomicBool::new(true)));
     }
     opts
 }

@@ -127,11 +127,11 @@ fn cyclic_terms_unify_compare_copy_and_print() {
     let o = || steps(1_000_000);
     assert_eq!(
         ask(&mut d, "X = f(X)", o()),
-        Ok(vec!["['X'=f(...)]".to_string()])
+        Ok(vec!["['X'=f(X)]".to_string()])
     );
     assert_eq!(
         ask(&mut d, "X = f(X), Y = f(Y), X = Y", o()),
-        Ok(vec!["['X'=f(...),'Y'=f(...)]".to_string()])
+        Ok(vec!["['X'=f(Y),'Y'=f(Y)]".to_string()])
     );
     assert_eq!(
         ask(&mut d, "X = f(X), Y = f(Y), X == Y", o()).map(|a| a.len()),
@@ -158,7 +158,7 @@ fn cyclic_terms_unify_compare_copy_and_print() {
     );
     assert_eq!(
         ask(&mut d, "X = g(X, V), term_variables(X, Vs)", o()),
-        Ok(vec!["['X'=g(...,A),'V'=A,'Vs'=[A]]".to_string()])
+        Ok(vec!["['X'=g(X,A),'V'=A,'Vs'=[A]]".to_string()])
     );
     assert_eq!(ask(&mut d, "L = [a|L], is_list(L)", o()), Ok(vec![]));
     assert!(matches!(

@@ -319,7 +319,7 @@ pub fn renderables_from_solids(
 }
 
 /// The colours [`draw_extents`] cycles through.
-const PALETTE: [[u8; 3]; 8] = [
+pub const PALETTE: [[u8; 3]; 8] = [
     [230, 25, 75],
     [60, 180, 75],
     [255, 225, 25],

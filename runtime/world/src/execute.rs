@@ -120,6 +120,32 @@ pub struct Trace {
     pub stop: Option<Stop>,
 }
 
+/// The first step of `steps` with a `solve` argument whose concept has no
+/// hypothesis in `hypotheses`, and that concept: a plan that would stop
+/// there, found before anything is run (a caller without a fixed pose
+/// refuses it up front rather than after the physics of the steps before).
+pub fn unsolvable(
+    domain: &Domain,
+    steps: &[Step],
+    hypotheses: &[Hypothesis],
+) -> Option<(usize, Symbol)> {
+    steps.iter().enumerate().find_map(|(i, step)| {
+        let schema = domain.actions.get(step.schema)?;
+        schema
+            .does
+            .iter()
+            .flat_map(|d| &d.args)
+            .find_map(|a| match a {
+                BehaviourArg::Solve(Term::Compound(f, _) | Term::Atom(f))
+                    if !hypotheses.iter().any(|h| h.concept == *f) =>
+                {
+                    Some((i, *f))
+                }
+                _ => None,
+            })
+    })
+}
+
 /// Runs `steps` (a plan of problem `problem`) through `backend`: checks its
 /// behaviours, resets it to the problem's scene (or the domain's first),
 /// then performs each step's calls; see the module documentation.

@@ -30,7 +30,7 @@ pub use backend::{
 };
 pub use execute::{
     CallTrace, Halt, Options, SolvedPose, StepTrace, Stop, Trace, clearance_for, execute, pose_for,
-    scene_of,
+    scene_of, unsolvable,
 };
 pub use primitive::{ParamKind, Primitive, Unbound, unbound};
 pub use text::Shown;

@@ -6,7 +6,9 @@
 //! JSON object; and the camera's views as PNG files.
 
 use super::super::Exit;
-use faber_compiler::ir::{Domain, Extent, Scene, State};
+use crate::cmd::draw;
+use crate::svg::{self, Drawing, Kind, Marker, Shape};
+use faber_compiler::ir::{self, Domain, Extent, Scene, State};
 use faber_driver::write_atomic;
 use faber_learn::scenario::{Judgement, literal_text};
 use faber_sim::perceive::{Class, Perceived};
@@ -114,50 +116,247 @@ fn ext_json(e: &Extent) -> Value {
     json!({ "xmin": r(e.xmin), "ymin": r(e.ymin), "xmax": r(e.xmax), "ymax": r(e.ymax) })
 }
 
-/// The view with the perceived extents drawn, as PNG bytes.
-fn png(d: &Domain, scene: &Scene, view: &(image::GrayImage, Perceived)) -> Result<Vec<u8>, String> {
+/// The font of the PNGs' labels: DejaVu Sans, shipped in `cli/assets/fonts`
+/// (its licence and source beside it).
+const FONT: &[u8] = include_bytes!("../../../assets/fonts/DejaVuSans.ttf");
+
+/// The height of the label strip under a PNG's view (pixels).
+const STRIP: u32 = 46;
+
+/// The view with the perceived extents drawn, each box named in its colour
+/// at its top-left corner, and a strip below saying which view it is and
+/// `caption` (the tool, the pose and the outcome), as PNG bytes at the
+/// best compression.
+fn png(
+    d: &Domain,
+    scene: &Scene,
+    view: &(image::GrayImage, Perceived),
+    which: &str,
+    caption: &str,
+) -> Result<Vec<u8>, String> {
+    use ab_glyph::{FontRef, PxScale};
+    use image::{Rgb, RgbImage};
+    use imageproc::drawing::{draw_filled_rect_mut, draw_text_mut, text_size};
+    use imageproc::rect::Rect;
     let Some(camera) = &scene.camera else {
         return Err("the scene has no camera".into());
     };
+    let font = FontRef::try_from_slice(FONT).map_err(|e| format!("the label font: {e}"))?;
     let (image, p) = view;
     let mut boxes = vec![];
+    // Each name, the box it is written at, and whether below it (a tool's
+    // name once, under its first part, the handle: its parts' names would
+    // crowd each other).
+    let mut names: Vec<(String, usize, bool)> = vec![];
     for det in &p.detections {
         if det.class == Class::Tool && !det.parts.is_empty() {
+            names.push((det.name.clone(), boxes.len(), true));
             for (part, e) in &det.parts {
                 boxes.push((d.name(*part).to_string(), *e, det.z));
             }
         } else {
+            names.push((det.name.clone(), boxes.len(), false));
             boxes.push((det.name.clone(), det.extent, det.z));
         }
     }
-    let rgb = faber_sim::camera::draw_extents(image, camera, &boxes);
-    let mut bytes = std::io::Cursor::new(Vec::new());
-    rgb.write_to(&mut bytes, image::ImageFormat::Png)
-        .map_err(|e| e.to_string())?;
-    Ok(bytes.into_inner())
+    // Shown as perception smooths it before it looks for edges: the
+    // camera's noise hides less, and the picture compresses.
+    let mut smooth = imageproc::filter::gaussian_blur_f32(image, faber_sim::perceive::SMOOTHING);
+    // 32 grey levels are plenty for people and halve the file again.
+    for p in smooth.pixels_mut() {
+        p.0[0] &= 0xf8;
+    }
+    let drawn = faber_sim::camera::draw_extents(&smooth, camera, &boxes);
+    let (w, h) = drawn.dimensions();
+    let mut out = RgbImage::from_pixel(w, h + STRIP, Rgb([32, 32, 32]));
+    image::imageops::replace(&mut out, &drawn, 0, 0);
+    // The names, each at its box's top-left corner (above it when there
+    // is room), white on the box's colour.
+    let small = PxScale::from(12.0);
+    let palette = faber_sim::camera::PALETTE;
+    let mut below = 0;
+    for (name, k, under) in &names {
+        let Some((_, e, z)) = boxes.get(*k) else {
+            continue;
+        };
+        let a = faber_sim::camera::project(camera, [e.xmin, e.ymax, *z]);
+        let b = faber_sim::camera::project(camera, [e.xmax, e.ymin, *z]);
+        let (x0, y0, y1) = (a[0].min(b[0]), a[1].min(b[1]), a[1].max(b[1]));
+        if !(x0.is_finite() && y0.is_finite() && y1.is_finite()) {
+            continue;
+        }
+        let (tw, th) = text_size(small, &font, name);
+        let (tw, th) = (tw as i32, th as i32);
+        let x = (x0 as i32 - 2).clamp(0, (w as i32 - tw - 3).max(0));
+        let y = if *under {
+            // Neighbours' names alternate between two rows.
+            below += 1;
+            (y1 as i32 + 3 + (below % 2) * (th + 6)).min(h as i32 - th - 4)
+        } else if y0 as i32 - th - 4 >= 0 {
+            y0 as i32 - th - 4
+        } else {
+            y0 as i32 + 1
+        };
+        let colour = Rgb(palette[k % palette.len()]);
+        let size = Rect::at(x, y).of_size(tw.max(1) as u32 + 3, th.max(1) as u32 + 4);
+        draw_filled_rect_mut(&mut out, size, colour);
+        draw_text_mut(&mut out, Rgb([255, 255, 255]), x + 1, y, small, &font, name);
+    }
+    let big = PxScale::from(15.0);
+    let white = Rgb([255, 255, 255]);
+    draw_text_mut(&mut out, white, 6, h as i32 + 4, big, &font, which);
+    draw_text_mut(&mut out, white, 6, h as i32 + 24, big, &font, caption);
+    let mut bytes = Vec::new();
+    let encoder = image::codecs::png::PngEncoder::new_with_quality(
+        &mut bytes,
+        image::codecs::png::CompressionType::Best,
+        image::codecs::png::FilterType::Adaptive,
+    );
+    out.write_with_encoder(encoder).map_err(|e| e.to_string())?;
+    Ok(bytes)
 }
 
-/// Writes before.png and after.png into `dir`.
+/// The solved pose over the scene perceived, for `--svg`: the state each
+/// pose was solved in (what the robot saw before it acted; else `last`,
+/// the final state) without the table and without the placed tool where
+/// it lay, the placed tool's parts where the solver put them, its
+/// handle's centre marked with the pose; the tool, the pose and the
+/// outcome in the title.
+pub fn pose_drawing(d: &Domain, report: &TrialReport, last: Option<&State>) -> Drawing {
+    let poses = solved(report);
+    let title = caption(d, report);
+    let placed = |t: ir::Symbol| -> Vec<ir::Symbol> {
+        d.tools
+            .iter()
+            .filter(|x| x.name == t)
+            .flat_map(|x| std::iter::once(x.name).chain(x.parts.iter().map(|p| p.object)))
+            .collect()
+    };
+    let Some(first) = poses.first() else {
+        let shown = last
+            .map(|s| {
+                s.extents
+                    .iter()
+                    .filter(|(o, _)| draw::kind_of(d, *o) != Kind::Surface)
+                    .copied()
+                    .collect::<Vec<_>>()
+            })
+            .unwrap_or_default();
+        return draw::extents(d, title, shown);
+    };
+    let moved: Vec<ir::Symbol> = poses.iter().flat_map(|p| placed(p.tool)).collect();
+    let scene = first
+        .state
+        .extents
+        .iter()
+        .filter(|(o, _)| !moved.contains(o) && draw::kind_of(d, *o) != Kind::Surface)
+        .copied();
+    let mut out = draw::extents(d, title, scene);
+    for p in &poses {
+        for (part, e) in &p.solution.parts {
+            out.shapes.push(Shape {
+                name: d.name(*part).to_string(),
+                detail: format!(
+                    "placed at ({}, {})–({}, {})",
+                    svg::metres(e.xmin, 3),
+                    svg::metres(e.ymin, 3),
+                    svg::metres(e.xmax, 3),
+                    svg::metres(e.ymax, 3)
+                ),
+                points: vec![
+                    [e.xmin, e.ymin],
+                    [e.xmax, e.ymin],
+                    [e.xmax, e.ymax],
+                    [e.xmin, e.ymax],
+                ],
+                kind: Kind::Tool,
+            });
+        }
+        out.markers.push(Marker {
+            name: "pose".to_string(),
+            detail: format!(
+                "{}'s handle centre, yaw {}°",
+                d.name(p.tool),
+                svg::metres(p.solution.yaw, 0)
+            ),
+            at: [p.solution.x, p.solution.y],
+        });
+    }
+    out
+}
+
+/// Writes before.png and after.png into `dir`, each labelled with
+/// `caption` ([`caption`]).
 pub fn write_images(
     d: &Domain,
     dir: &Path,
     scene: &Scene,
     before: Option<&(image::GrayImage, Perceived)>,
     after: Option<&(image::GrayImage, Perceived)>,
+    caption: &str,
 ) -> Result<(), Exit> {
     if before.is_none() && after.is_none() {
         return Err(super::super::usage("--image: the scene has no camera"));
     }
     std::fs::create_dir_all(dir)
         .map_err(|e| super::super::usage(format!("{}: {e}", dir.display())))?;
-    for (name, view) in [("before.png", before), ("after.png", after)] {
+    let views = [
+        (
+            "before.png",
+            "before: the camera's view as the trial starts, and what perception found",
+            before,
+        ),
+        (
+            "after.png",
+            "after: the camera's view at the trial's end, and what perception found",
+            after,
+        ),
+    ];
+    for (name, which, view) in views {
         let Some(view) = view else { continue };
-        let bytes = png(d, scene, view).map_err(super::super::usage)?;
+        let bytes = png(d, scene, view, which, caption).map_err(super::super::usage)?;
         let path = dir.join(name);
         write_atomic(&path, &bytes).map_err(super::super::usage)?;
         eprintln!("wrote {}", path.display());
     }
     Ok(())
+}
+
+/// What a trial did in a line, for the pictures: each tool at its solved
+/// pose (`hook_w1 at x 0.014 y 0.568 yaw 0°`), then the outcome (`the goal
+/// holds as seen`, or where and why it stopped).
+pub fn caption(d: &Domain, report: &TrialReport) -> String {
+    let poses: Vec<String> = solved(report)
+        .iter()
+        .map(|p| {
+            format!(
+                "{} at x {} y {} yaw {}°",
+                d.name(p.tool),
+                svg::metres(p.solution.x, 3),
+                svg::metres(p.solution.y, 3),
+                svg::metres(p.solution.yaw, 0)
+            )
+        })
+        .collect();
+    let outcome = match (&report.stop, report.achieved()) {
+        (Some((i, why)), _) => format!("stopped at step {}: {why}", i + 1),
+        (None, true) => "the goal holds as seen".to_string(),
+        (None, false) => "the goal does not hold as seen".to_string(),
+    };
+    if poses.is_empty() {
+        format!("no pose solved: {outcome}")
+    } else {
+        format!("{}: {outcome}", poses.join(", "))
+    }
+}
+
+/// Every pose the trial solved, in order.
+fn solved(report: &TrialReport) -> Vec<&SolvedPose> {
+    report
+        .steps
+        .iter()
+        .flat_map(|s| s.calls.iter().flat_map(|c| c.poses.iter()))
+        .collect()
 }
 
 impl TrialReport {

@@ -55,7 +55,7 @@ impl StudyOptions {
         // digest covers the source names.
         let file = faber_driver::domain_file(domain).map_err(super::super::usage)?;
         let file = std::fs::canonicalize(&file)
-            .map_err(|e| super::super::usage(format!("{}: {e}", file.display())))?;
+            .map_err(|e| super::super::usage(faber_driver::io_message(&file, &e)))?;
         let (path, d, _) = super::super::compile_world_domain(&file, json)?;
         if d.learning.is_empty() {
             return Err(super::super::usage(format!(
@@ -129,8 +129,8 @@ impl Folder {
     /// Makes `dir` a study folder with `options`, or opens it when it is
     /// one with the same options; one with other options is refused.
     pub fn create(dir: &Path, options: &StudyOptions) -> Result<Folder, String> {
-        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-        let dir = std::fs::canonicalize(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        std::fs::create_dir_all(dir).map_err(|e| faber_driver::io_message(dir, &e))?;
+        let dir = std::fs::canonicalize(dir).map_err(|e| faber_driver::io_message(dir, &e))?;
         let file = dir.join("study.json");
         if file.exists() {
             let f = Folder::open(&dir)?;
@@ -181,7 +181,7 @@ impl Folder {
                 record.format
             ));
         }
-        let dir = std::fs::canonicalize(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        let dir = std::fs::canonicalize(dir).map_err(|e| faber_driver::io_message(dir, &e))?;
         Ok(Folder {
             dir,
             options: record.options,
@@ -327,6 +327,7 @@ pub fn print_status(folder: &Folder, json: bool) -> Exit {
     }
     if json {
         let v = serde_json::json!({
+            "mode": "status",
             "study": folder.dir.display().to_string(),
             "seeds": folder.options.seeds,
             "done": done,
@@ -334,7 +335,7 @@ pub fn print_status(folder: &Folder, json: bool) -> Exit {
             "failed": failed.iter().map(|(s, w)| serde_json::json!({"seed": s, "reason": w})).collect::<Vec<_>>(),
             "left": left.iter().map(|(s, t)| serde_json::json!({"seed": s, "trials_recorded": t})).collect::<Vec<_>>(),
         });
-        println!("{}", serde_json::to_string_pretty(&v).unwrap_or_default());
+        crate::document::finish(v);
     } else {
         println!(
             "study {}: {} seeds ({}..{}): {} done, {} running, {} failed, {} left",

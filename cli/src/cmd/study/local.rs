@@ -64,12 +64,12 @@ pub fn run(folder: &Folder, jobs: usize, json: bool) -> Result<Exit, Exit> {
         {
             let dir = folder.seed_dir(seed);
             std::fs::create_dir_all(&dir)
-                .map_err(|e| super::super::usage(format!("{}: {e}", dir.display())))?;
+                .map_err(|e| super::super::usage(faber_driver::io_message(&dir, &e)))?;
             let log = std::fs::OpenOptions::new()
                 .create(true)
                 .append(true)
                 .open(dir.join("task.log"))
-                .map_err(|e| super::super::usage(format!("{}: {e}", dir.display())))?;
+                .map_err(|e| super::super::usage(faber_driver::io_message(&dir, &e)))?;
             let err = log
                 .try_clone()
                 .map_err(|e| super::super::usage(e.to_string()))?;

@@ -26,12 +26,13 @@ use std::path::PathBuf;
 /// Arguments of `faber study`.
 #[derive(Debug, clap::Args)]
 #[command(after_help = "Examples:\n  \
-    faber study domains/tube_pull --seeds 25 --held-out 100 -o studies/tube_pull\n  \
-    faber study domains/tube_pull --seeds 100 --experiments fit --places random -o studies/fit-random\n  \
-    faber study domains/tube_pull --seeds 25 --held-out 50 --transfer -o studies/transfer\n  \
-    faber study domains/tube_pull --seeds 100 -o studies/tube_pull --slurm --partition debug --time 2:00:00\n  \
+    faber study domains/tube_pull --seeds 1 --held-out 2 -o studies/tube_pull\n  \
     faber study --status studies/tube_pull\n  \
-    faber study --report studies/tube_pull --json\n\n\
+    faber study --report studies/tube_pull --json\n  \
+    faber study domains/tube_pull --first 1 --seeds 1 --held-out 2 --experiments fit --places random --transfer -o studies/fit-random\n  \
+    faber study domains/tube_pull --seeds 2 --held-out 2 -o studies/slurm --slurm --partition debug --time 1:00:00\n\n\
+    The README's studies are larger (`--seeds 25 --held-out 100`, or 100\n\
+    seeds): each seed is a learning run.\n\n\
     Each seed's run (as `faber learn --seed N`) writes DIR/seed-N/: the\n\
     learned file, its checkpoint, trial log and timeline, and result.json\n\
     (trials per medium, the held-out success rate and failures). Running\n\
@@ -121,6 +122,9 @@ pub fn run(args: &Args) -> Exit {
 fn go(args: &Args) -> Result<Exit, Exit> {
     if let (Some(dir), Some(index)) = (&args.task, args.index) {
         return Ok(task::run(&Folder::open(dir).map_err(super::usage)?, index));
+    }
+    if args.json {
+        crate::document::begin("study");
     }
     if let Some(dir) = &args.status {
         let folder = Folder::open(dir).map_err(super::usage)?;

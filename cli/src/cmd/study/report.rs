@@ -104,9 +104,11 @@ fn num(x: f64) -> String {
     }
 }
 
-/// The summary as one JSON document.
-fn json_doc(folder: &Folder, s: &Summary) -> serde_json::Value {
+/// The summary as one JSON document (`mode`: what the command did,
+/// `run` or `report`).
+fn json_doc(folder: &Folder, s: &Summary, mode: &str) -> serde_json::Value {
     serde_json::json!({
+        "mode": mode,
         "study": folder.dir.display().to_string(),
         "options": folder.options,
         "summary": s,
@@ -118,10 +120,7 @@ pub fn summary(folder: &Folder, json: bool) {
     let rows = folder.results();
     let s = Summary::of(&rows);
     if json {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&json_doc(folder, &s)).unwrap_or_default()
-        );
+        crate::document::finish(json_doc(folder, &s, "run"));
     } else {
         print!("{}", markdown(folder, &rows, &s));
     }
@@ -133,14 +132,15 @@ pub fn run(folder: &Folder, json: bool) -> Result<Exit, Exit> {
     let rows = folder.results();
     let s = Summary::of(&rows);
     let md = markdown(folder, &rows, &s);
-    let doc = json_doc(folder, &s);
+    let doc = json_doc(folder, &s, "report");
     let write = |name: &str, text: String| {
         write_atomic(&folder.dir.join(name), text).map_err(super::super::usage)
     };
     write("report.md", md.clone())?;
     write(
         "report.json",
-        serde_json::to_string_pretty(&doc).unwrap_or_default(),
+        serde_json::to_string_pretty(&crate::document::stamped("study", doc.clone()))
+            .unwrap_or_default(),
     )?;
     let plots = folder.dir.join("plots");
     std::fs::create_dir_all(&plots)
@@ -149,7 +149,7 @@ pub fn run(folder: &Folder, json: bool) -> Result<Exit, Exit> {
         write(&format!("plots/{name}"), svg)?;
     }
     if json {
-        println!("{}", serde_json::to_string_pretty(&doc).unwrap_or_default());
+        crate::document::finish(doc);
     } else {
         print!("{md}");
         eprintln!(

@@ -147,7 +147,7 @@ pub fn submit(folder: &Folder, args: &super::Args) -> Result<Exit, Exit> {
         .map_err(|e| super::super::usage(format!("cannot find faber's own binary: {e}")))?;
     let slurm_dir = folder.dir.join("slurm");
     std::fs::create_dir_all(&slurm_dir)
-        .map_err(|e| super::super::usage(format!("{}: {e}", slurm_dir.display())))?;
+        .map_err(|e| super::super::usage(faber_driver::io_message(&slurm_dir, &e)))?;
     let script_path = slurm_dir.join("task.sh");
     write_atomic(
         &script_path,
@@ -224,10 +224,12 @@ pub fn submit(folder: &Folder, args: &super::Args) -> Result<Exit, Exit> {
     );
     if !args.wait {
         if args.json {
-            println!(
-                "{}",
-                serde_json::json!({"study": folder.dir.display().to_string(), "job": id, "seeds": todo})
-            );
+            crate::document::finish(serde_json::json!({
+                "mode": "submitted",
+                "study": folder.dir.display().to_string(),
+                "job": id,
+                "seeds": todo,
+            }));
         }
         return Ok(Exit::Ok);
     }

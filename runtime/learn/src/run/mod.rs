@@ -59,6 +59,7 @@ pub use trial::{
 
 use crate::scenario::{Scenario, ScenarioError};
 use crate::{Background, LearnError, clause, ebl, lgg, reduce};
+use faber_compiler::diff::ClauseDiff;
 use faber_ir::ir::{
     Clause, Domain, Example, Extent, Hypothesis, Label, Medium, State, Symbol, Term,
 };
@@ -104,6 +105,16 @@ pub struct TrialRecord {
     /// See `hs_literals`.
     #[serde(default)]
     pub hg_literals: usize,
+    /// How hs changed, as `faber diff` compares clauses (literals paired
+    /// modulo renaming: `right` generalised to `Side` in three literals,
+    /// rather than three removed and three added); the clauses' own texts
+    /// left out. None when hs did not change, and in records written
+    /// before this was recorded (`hs_change` says it then).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub hs_diff: Option<ClauseDiff>,
+    /// See `hs_diff`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub hg_diff: Option<ClauseDiff>,
 }
 
 /// A negative example that hg covers: the learner cannot explain it.
@@ -435,8 +446,14 @@ impl Learner {
         self.trial = trial;
         let offered = self.setup.offered(trial);
         let scene = self.setup.scenario.trial_scene(self.place, &offered);
-        let outcome = match self.replay.iter().find(|r| r.trial == trial) {
-            Some(r) => r.outcome.clone(),
+        let recorded = self.replay.iter().find(|r| r.trial == trial).cloned();
+        let outcome = match &recorded {
+            Some(r) => {
+                let d = self.bg.domain();
+                let names: Vec<&str> = offered.iter().map(|o| d.name(*o)).collect();
+                check_recorded(d, r, &names)?;
+                r.outcome.clone()
+            }
             None => {
                 let t = trial::Trial {
                     trial,
@@ -450,6 +467,9 @@ impl Learner {
             }
         };
         let record = self.learn_from(trial, medium, worlds.name(medium), offered, outcome)?;
+        if let Some(r) = &recorded {
+            check_replayed(r, &record)?;
+        }
         (self.now.consecutive, self.now.failures) = tally(
             self.policy,
             record.label,
@@ -550,6 +570,8 @@ impl Learner {
             unexplained,
             hs_literals: clause::literals(bg, &self.hyp.hs.body).len(),
             hg_literals: clause::literals(bg, &self.hyp.hg.body).len(),
+            hs_diff: clause_diff(bg, &before.hs, &self.hyp.hs),
+            hg_diff: clause_diff(bg, &before.hg, &self.hyp.hg),
         })
     }
 
@@ -592,6 +614,96 @@ impl Learner {
             media: self.media,
             after_media: self.after_media,
         }
+    }
+}
+
+/// Refuses a recorded trial whose outcome this run could not have had
+/// (a checkpoint edited by hand, or damaged): a tool that was not offered,
+/// an object the domain lacks in its state, an extent that is no box, a
+/// rate outside 0 to 1.
+fn check_recorded(d: &Domain, r: &TrialRecord, offered: &[&str]) -> Result<(), RunError> {
+    let refuse = |what: String| {
+        Err(RunError::Resume(format!(
+            "the checkpoint's trial {} does not validate: {what}; was it edited? start afresh",
+            r.trial
+        )))
+    };
+    if let Some(tool) = &r.outcome.tool
+        && !offered.contains(&tool.as_str())
+    {
+        return refuse(format!(
+            "it used `{tool}`, which the trial did not offer (it offered {})",
+            offered.join(", ")
+        ));
+    }
+    if let Some(st) = &r.outcome.state
+        && let Some((o, _)) = st.iter().find(|(o, _)| d.symbols.get(o).is_none())
+    {
+        return refuse(format!("its state names `{o}`, which the domain lacks"));
+    }
+    if let Some((o, _)) = r
+        .outcome
+        .state
+        .iter()
+        .flatten()
+        .find(|(_, e)| e.iter().any(|v| !v.is_finite()) || e[0] > e[2] || e[1] > e[3])
+    {
+        return refuse(format!("the extent of `{o}` in its state is not a box"));
+    }
+    if !(0.0..=1.0).contains(&r.success) {
+        return refuse(format!(
+            "its success rate {} is not between 0 and 1",
+            r.success
+        ));
+    }
+    Ok(())
+}
+
+/// Refuses a replayed trial that comes out otherwise than its record says:
+/// the label, the place, the tools offered or the changes to hs and hg it
+/// records are not what its recorded outcome gives (an edited checkpoint,
+/// or one written by a faber that learned otherwise).
+fn check_replayed(recorded: &TrialRecord, replayed: &TrialRecord) -> Result<(), RunError> {
+    let word = |l: Option<Label>| match l {
+        Some(Label::Positive) => "positive",
+        Some(Label::Negative) => "negative",
+        None => "no example",
+    };
+    let differs = if recorded.medium != replayed.medium {
+        Some("medium".to_string())
+    } else if recorded.place != replayed.place {
+        Some(format!(
+            "place: recorded `{}`, replayed `{}`",
+            recorded.place, replayed.place
+        ))
+    } else if recorded.offered != replayed.offered {
+        Some(format!(
+            "tools offered: recorded {}, replayed {}",
+            recorded.offered.join(", "),
+            replayed.offered.join(", ")
+        ))
+    } else if recorded.label != replayed.label {
+        Some(format!(
+            "label: recorded {}, its repeats give {}",
+            word(recorded.label),
+            word(replayed.label)
+        ))
+    } else if (recorded.success - replayed.success).abs() > 1e-9 {
+        Some(format!(
+            "success rate: recorded {}, its repeats give {}",
+            recorded.success, replayed.success
+        ))
+    } else if recorded.hs_change != replayed.hs_change || recorded.hg_change != replayed.hg_change {
+        Some("the changes to hs and hg it records".to_string())
+    } else {
+        None
+    };
+    match differs {
+        None => Ok(()),
+        Some(what) => Err(RunError::Resume(format!(
+            "the checkpoint's trial {} does not replay ({what}); was it edited? start afresh",
+            recorded.trial
+        ))),
     }
 }
 
@@ -719,6 +831,19 @@ fn changes(bg: &Background, before: &Clause, after: &Clause) -> Vec<String> {
         .collect();
     out.extend(b.iter().filter(|l| !a.contains(l)).map(|l| format!("+{l}")));
     out
+}
+
+/// How `after` differs from `before` as `faber diff` pairs their
+/// literals ([`faber_compiler::diff::diff_clauses`]), without the clauses'
+/// texts; None when they are the same.
+fn clause_diff(bg: &Background, before: &Clause, after: &Clause) -> Option<ClauseDiff> {
+    let symbols = &bg.domain().symbols;
+    let d = faber_compiler::diff::diff_clauses(before, symbols, after, symbols);
+    (!d.is_empty()).then(|| ClauseDiff {
+        a: String::new(),
+        b: String::new(),
+        ..d
+    })
 }
 
 /// Marks every negative example of `h` that hg covers with the reason
