@@ -30,9 +30,12 @@ pub const VERSION_FIELD: &str = "faber_json";
 const VERSIONS: &[(&str, u64)] = &[
     ("check", 1),
     ("compile", 1),
+    ("demo", 1),
     ("diff", 1),
     ("draw", 1),
+    ("explain", 1),
     ("eval", 1),
+    ("fmt", 1),
     ("learn", 1),
     ("perceive", 1),
     ("plan", 1),

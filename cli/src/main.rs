@@ -139,11 +139,10 @@ fn run() -> ExitCode {
         }
     };
     progress::set_quiet(cli.quiet);
-    // `explain` still returns an `ExitCode`; every other command an `Exit`,
-    // after which a `--json` run that printed no document prints the error
-    // document (`document::end`).
+    // Every command returns an `Exit`, after which a `--json` run that
+    // printed no document prints the error document (`document::end`).
     let exit = match &cli.command {
-        Command::Explain(a) => return cmd::explain::run(a),
+        Command::Explain(a) => cmd::explain::run(a),
         Command::Check(a) => cmd::check::run(a),
         Command::Compile(a) => cmd::compile::run(a),
         Command::Diff(a) => cmd::diff::run(a),

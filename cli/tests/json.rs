@@ -110,6 +110,29 @@ fn the_language_commands_print_one_document() {
     doc("check", &["check", "--json", MISSING], 2);
     doc("check", &["check", "--json", "--bogus", "x.fab"], 2);
 
+    let v = doc("explain", &["explain", "E0204", "--json"], 0);
+    assert_eq!(v["code"], "E0204");
+    assert!(
+        v["explanation"]
+            .as_str()
+            .is_some_and(|e| e.contains("Erroneous example"))
+    );
+    let v = doc("explain", &["explain", "--json"], 0);
+    assert!(v["codes"].as_array().is_some_and(|c| c.len() > 100), "{v}");
+    doc("explain", &["explain", "E9999", "--json"], 2);
+
+    let messy = dir.join("messy.fab");
+    std::fs::write(&messy, "sort   box <: object ;\n").expect("writes");
+    let v = doc("fmt", &["fmt", "--check", "--json", "domains/blocks"], 0);
+    assert_eq!(v["files"][0]["status"], "unchanged", "{v}");
+    let v = doc("fmt", &["fmt", "--check", "--json", &d("messy.fab")], 1);
+    assert_eq!(v["files"][0]["status"], "unformatted", "{v}");
+    std::fs::write(&messy, "sort box <: object\nobject b: box;\n").expect("writes");
+    let v = doc("fmt", &["fmt", "--json", &d("messy.fab")], 1);
+    assert_eq!(v["files"][0]["status"], "failed", "{v}");
+    assert_eq!(codes(&v), ["E0001"], "{v}");
+    doc("fmt", &["fmt", "--json", MISSING], 2);
+
     let v = doc(
         "compile",
         &["compile", "--json", "domains/blocks/blocks.fab"],
@@ -409,6 +432,49 @@ fn the_world_commands_print_one_document_with_the_hypothesis_warnings_inside() {
         2,
     );
 
+    let out = dir.join("demo.fab");
+    let v = doc(
+        "demo",
+        &[
+            "demo",
+            "domains/tube_pull",
+            "--tool",
+            "hook_n3",
+            "--pose",
+            "0.015,0.562,0",
+            "-o",
+            arg(&out),
+            "--json",
+        ],
+        0,
+    );
+    assert_eq!(v["tool"], "hook_n3");
+    assert!(v["state"]["hook_n3_hook"].is_array(), "{v}");
+    assert!(out.exists(), "the demonstration is written");
+    doc(
+        "demo",
+        &["demo", BAD, "--tool", "x", "-o", arg(&out), "--json"],
+        1,
+    );
+    doc(
+        "demo",
+        &["demo", MISSING, "--tool", "x", "-o", arg(&out), "--json"],
+        2,
+    );
+    doc(
+        "demo",
+        &[
+            "demo",
+            "domains/tube_pull",
+            "--tool",
+            "no_such",
+            "-o",
+            arg(&out),
+            "--json",
+        ],
+        2,
+    );
+
     doc("learn", &["learn", BAD, "--json"], 1);
     doc("learn", &["learn", MISSING, "--json"], 2);
     doc(
@@ -505,9 +571,12 @@ fn every_command_with_json_is_checked() {
     let tested: BTreeSet<String> = [
         "check",
         "compile",
+        "demo",
         "diff",
         "draw",
         "eval",
+        "explain",
+        "fmt",
         "learn",
         "perceive",
         "plan",

@@ -22,7 +22,8 @@ const VIEWS: usize = 10;
 #[derive(Debug, Parser)]
 #[command(after_help = "Examples:\n  \
     faber demo domains/tube_pull --tool hook_n3 --place right_back -o demos/teacher.fab\n  \
-    faber demo domains/tube_pull --tool hook_n4 --place left_back --pose -0.015,0.562,0 -o left.fab\n\n\
+    faber demo domains/tube_pull --tool hook_n4 --place left_back --pose -0.015,0.562,0 -o left.fab\n  \
+    faber demo domains/tube_pull --tool hook_n3 -o demos/teacher.fab --json\n\n\
     The written file `use`s the domain, holds `state NAME_placed { … }` (what the\n\
     camera saw with the tool placed) and `demo NAME { scene …; action …; state …; }`;\n\
     a `learn … from NAME { … }` block in it (or in a file that uses it) learns from it.")]
@@ -52,6 +53,10 @@ pub struct Args {
     /// Where the demonstration goes.
     #[arg(short, long, value_name = "FILE.fab")]
     pub output: PathBuf,
+    /// Print a JSON document: the file written, the tool, the action shown
+    /// and the state the camera saw.
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// Runs `faber demo`.
@@ -78,7 +83,10 @@ fn shown_action(d: &Domain) -> Option<usize> {
 }
 
 fn go(args: &Args) -> Result<Exit, Exit> {
-    let (path, d, sources) = super::compile_world_domain(&args.domain, false)?;
+    if args.json {
+        crate::document::begin("demo");
+    }
+    let (path, d, sources) = super::compile_world_domain(&args.domain, args.json)?;
     let mut scenario = Scenario::of_problem(d, None, None).map_err(setup::scenario_error)?;
     let problem = scenario.problem_or_err().map_err(setup::scenario_error)?;
     let tool = scenario
@@ -87,7 +95,7 @@ fn go(args: &Args) -> Result<Exit, Exit> {
     if let Some(p) = &args.place {
         scenario.place_target(p).map_err(setup::scenario_error)?;
     }
-    let urdf = setup::robot(&sources, &scenario, &path, false)?;
+    let urdf = setup::robot(&sources, &scenario, &path, args.json)?;
     // The action shown: the one that adds the learning task's concept;
     // without a learning task, the first whose behaviour solves a literal
     // (`does: place_tool(t, solve c(…))`), and its literal is the concept.
@@ -110,7 +118,7 @@ fn go(args: &Args) -> Result<Exit, Exit> {
                 scenario.domain_mut(),
                 &path,
                 args.hypothesis.as_deref(),
-                false,
+                args.json,
             )?;
             let d = scenario.domain();
             by_plan(d, problem, action, (&hyps, None), args.seed, &mut sim)?;
@@ -127,6 +135,26 @@ fn go(args: &Args) -> Result<Exit, Exit> {
     }
     write_atomic(&args.output, &text).map_err(super::usage)?;
     eprintln!("wrote {}", args.output.display());
+    if args.json {
+        let seen: serde_json::Map<String, serde_json::Value> = state
+            .extents
+            .iter()
+            .map(|(o, e)| {
+                (
+                    d.name(*o).to_string(),
+                    serde_json::json!([e.xmin, e.ymin, e.xmax, e.ymax]),
+                )
+            })
+            .collect();
+        crate::document::finish(serde_json::json!({
+            "output": args.output.display().to_string(),
+            "demo": args.name,
+            "tool": args.tool,
+            "action": d.name(d.actions[action].name),
+            "seed": args.seed,
+            "state": seen,
+        }));
+    }
     Ok(Exit::Ok)
 }
 

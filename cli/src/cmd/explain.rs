@@ -11,17 +11,22 @@
 
 use faber_compiler::CodeInfo;
 use faber_compiler::codes;
-use std::process::ExitCode;
 
 /// Arguments of `faber explain`.
 #[derive(clap::Args, Debug)]
-#[command(after_help = "Examples:\n  faber explain E0204\n  faber explain")]
+#[command(
+    after_help = "Examples:\n  faber explain E0204\n  faber explain\n  faber explain E0204 --json"
+)]
 pub struct Args {
     /// A code such as `E0204` or `W0001`; without one, every code is listed.
     pub code: Option<String>,
     /// List every code with its title (as when no code is given).
     #[arg(long, conflicts_with = "code")]
     pub list: bool,
+    /// Print one JSON document: the code's `code`, `title` and
+    /// `explanation`, or (no code) `codes`, each with its `code` and `title`.
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// Every registry, in the order `--list` shows them (by range: the
@@ -50,19 +55,37 @@ pub fn has_explanation(code: &str) -> bool {
 }
 
 /// Runs `faber explain`.
-pub fn run(args: &Args) -> ExitCode {
+pub fn run(args: &Args) -> super::Exit {
+    if args.json {
+        crate::document::begin("explain");
+    }
     let Some(code) = args.code.as_deref().filter(|_| !args.list) else {
-        for c in all() {
-            println!("{}  {}", c.code, c.title);
+        if args.json {
+            let codes: Vec<serde_json::Value> = all()
+                .map(|c| serde_json::json!({ "code": c.code, "title": c.title }))
+                .collect();
+            crate::document::finish(serde_json::json!({ "codes": codes }));
+        } else {
+            for c in all() {
+                println!("{}  {}", c.code, c.title);
+            }
         }
-        return ExitCode::SUCCESS;
+        return super::Exit::Ok;
     };
     match lookup(code) {
+        Some(c) if args.json => {
+            crate::document::finish(serde_json::json!({
+                "code": c.code,
+                "title": c.title,
+                "explanation": c.explanation.trim_end(),
+            }));
+            super::Exit::Ok
+        }
         Some(c) => {
             println!("{}: {}\n\n{}", c.code, c.title, c.explanation.trim_end());
-            ExitCode::SUCCESS
+            super::Exit::Ok
         }
-        None => super::fail(format!(
+        None => super::usage(format!(
             "unknown code `{code}`; `faber explain --list` lists them"
         )),
     }

@@ -4,10 +4,13 @@
 //! syntax errors is reported and left as it is. `--check` changes nothing,
 //! shows a diff of what would change and exits 1 if anything would. A
 //! file (or standard input) that is not UTF-8 is `E0006` at its first bad
-//! byte, exit 1, and the other files are still formatted.
+//! byte, exit 1, and the other files are still formatted. `--json` prints
+//! one document instead of the diff and the lines on standard error:
+//! `files`, each with `file` and `status` (`unchanged`, `formatted`,
+//! `unformatted` under `--check`, `failed` with its diagnostics), and the
+//! counts.
 
 use super::Exit;
-use crate::render;
 use faber_compiler::{FileId, SourceMap, print, syntax};
 use faber_driver::{FsLoader, add_source, fab_files, write_atomic};
 use similar::{ChangeTag, TextDiff};
@@ -17,7 +20,7 @@ use std::path::PathBuf;
 /// Arguments of `faber fmt`.
 #[derive(clap::Args, Debug)]
 #[command(
-    after_help = "Examples:\n  faber fmt domains stdlib\n  faber fmt --check domains/tube_pull/tube_pull.fab\n  faber fmt - < domains/blocks/blocks.fab > blocks.fab"
+    after_help = "Examples:\n  faber fmt domains stdlib\n  faber fmt --check domains/tube_pull/tube_pull.fab\n  faber fmt --check --json domains\n  faber fmt - < domains/blocks/blocks.fab > blocks.fab"
 )]
 pub struct Args {
     /// Files or directories (searched recursively for `.fab` files); `-` reads standard input and writes standard output.
@@ -26,6 +29,10 @@ pub struct Args {
     /// Change nothing: show what would change and exit 1 if anything would.
     #[arg(long)]
     pub check: bool,
+    /// Print one JSON document: each file's status and the counts (not
+    /// with `-`).
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// Formats one file read into `sources` (`not_utf8` its `E0006`, if it is
@@ -34,14 +41,15 @@ pub struct Args {
 fn format(
     sources: &SourceMap,
     (id, not_utf8): (FileId, Option<faber_compiler::Diagnostic>),
+    json: bool,
 ) -> Option<String> {
     if let Some(d) = not_utf8 {
-        render::emit(sources, &[d], false);
+        super::emit(sources, &[d], json);
         return None;
     }
     let (module, diags) = syntax::parse(id, &sources.get(id).text);
     if diags.iter().any(|d| d.is_error()) {
-        render::emit(sources, &diags, false);
+        super::emit(sources, &diags, json);
         return None;
     }
     Some(print::module(&module, &sources.get(id).text))
@@ -50,14 +58,23 @@ fn format(
 /// Runs `faber fmt`.
 pub fn run(args: &Args) -> Exit {
     let mut sources = SourceMap::new();
+    let json = args.json;
+    if json {
+        crate::document::begin("fmt");
+    }
     if args.paths.len() == 1 && args.paths[0].as_os_str() == "-" {
+        if json {
+            return super::usage(
+                "`--json` and `-` would share standard output: format files, or leave out --json",
+            );
+        }
         let mut bytes = Vec::new();
         if let Err(e) = std::io::stdin().read_to_end(&mut bytes) {
             return super::usage(format!("standard input: {e}"));
         }
         let read = add_source(&mut sources, "<stdin>".into(), bytes);
         let text = sources.get(read.0).text.clone();
-        return match format(&sources, read) {
+        return match format(&sources, read, false) {
             Some(out) => {
                 print!("{out}");
                 if args.check && out != text {
@@ -76,6 +93,7 @@ pub fn run(args: &Args) -> Exit {
     };
     let loader = FsLoader::new();
     let (mut changed, mut failed) = (0, 0);
+    let mut statuses = vec![];
     for f in &files {
         let read = match loader.read_source(&mut sources, f) {
             Ok(r) => r,
@@ -83,21 +101,39 @@ pub fn run(args: &Args) -> Exit {
         };
         let file = sources.get(read.0);
         let (name, text) = (file.name.clone(), file.text.clone());
-        let Some(out) = format(&sources, read) else {
+        let Some(out) = format(&sources, read, json) else {
             failed += 1;
+            statuses.push((name, "failed"));
             continue;
         };
         if out == text {
+            statuses.push((name, "unchanged"));
             continue;
         }
         changed += 1;
         if args.check {
-            print_diff(&name, &text, &out);
+            if !json {
+                print_diff(&name, &text, &out);
+            }
+            statuses.push((name, "unformatted"));
         } else if let Err(e) = write_atomic(f, &out) {
             return super::usage(e);
         } else {
             eprintln!("formatted {name}");
+            statuses.push((name, "formatted"));
         }
+    }
+    if json {
+        let files: Vec<serde_json::Value> = statuses
+            .iter()
+            .map(|(f, s)| serde_json::json!({ "file": f, "status": s }))
+            .collect();
+        crate::document::finish(serde_json::json!({
+            "check": args.check,
+            "files": files,
+            "changed": changed,
+            "failed": failed,
+        }));
     }
     if args.check && changed > 0 {
         eprintln!(

@@ -35,12 +35,14 @@ use faber_logic::Database;
 use std::path::Path;
 
 /// Compiles one root file with the CLI's loader (paths as given); returns
-/// its IR (when clean) and diagnostics.
+/// its IR (when clean) and diagnostics. A folder stands for the domain
+/// file it holds (`faber_driver::domain_file`), as for every command.
 pub fn compile_file(
     sources: &mut SourceMap,
     path: &Path,
 ) -> Result<faber_compiler::Reported<ir::Domain>, Error> {
-    faber_driver::compile_file(sources, &mut FsLoader::new(), path)
+    let file = faber_driver::domain_file(path)?;
+    faber_driver::compile_file(sources, &mut FsLoader::new(), &file)
 }
 
 /// Compiles one root file for a command that runs its IR: its
@@ -180,12 +182,6 @@ pub fn emit(sources: &SourceMap, diags: &[faber_compiler::Diagnostic], json: boo
     } else {
         render::emit(sources, diags, false);
     }
-}
-
-/// The [`usage`] message with its exit code as an `ExitCode`, for a
-/// command that does not return [`Exit`] yet (`explain`).
-pub fn fail(msg: impl std::fmt::Display) -> std::process::ExitCode {
-    usage(msg).into()
 }
 
 /// Shows a driver error and says how the command ends: errors in the
