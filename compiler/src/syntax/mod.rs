@@ -481,7 +481,49 @@ fn refine(
     if let Some(d) = unknown_item(file, text, start, at) {
         return d;
     }
+    if let Some(d) = instance_without_arguments(file, text, start, at) {
+        return d;
+    }
     d
+}
+
+/// `tool NAME = OTHER;`: an instance names a family with its arguments,
+/// and a tool without parameters is no family (the parse fails at the
+/// `;` where `(` was expected).
+fn instance_without_arguments(
+    file: FileId,
+    text: &str,
+    start: usize,
+    at: usize,
+) -> Option<Diagnostic> {
+    let head = text.get(start..at)?;
+    let rest = head.strip_prefix("tool")?;
+    let (name, family) = rest.split_once('=')?;
+    let is_word = |w: &str| {
+        let w = w.trim();
+        !w.is_empty() && w.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
+    };
+    if !rest.starts_with(char::is_whitespace) || !is_word(name) || !is_word(family) {
+        return None;
+    }
+    if !text[at..].starts_with(';') {
+        return None;
+    }
+    let family = family.trim();
+    let fam_start = start + head.rfind(family)?;
+    Some(
+        Diagnostic::error(
+            "E0001",
+            Span::new(file, fam_start, fam_start + family.len()),
+            format!("`{family}` has no arguments: an instance names a family and its arguments"),
+        )
+        .with_primary_label("expected `(` and the family's arguments after this")
+        .with_help(format!(
+            "write `tool {} = {family}(…);` for a family with parameters, or define the tool with its own parts: `tool {} {{ part handle: bar(…); }}`",
+            name.trim(),
+            name.trim()
+        )),
+    )
 }
 
 /// A parse that stopped at the first token of a line, where a `.` or `;`
