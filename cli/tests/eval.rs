@@ -96,9 +96,39 @@ fn the_final_hypothesis_is_evaluated_with_its_rates() {
     let dir = temp("eval-svg");
     let file = dir.join("eval.svg");
     let file_arg = file.to_str().expect("a UTF-8 temporary path");
-    let with_svg: Vec<&str> = args.iter().copied().chain(["--svg", file_arg]).collect();
+    // Without `--json`: the text, with a line a run (its place, tool and
+    // how it ended), the same runs as the JSON's.
+    let with_svg: Vec<&str> = args
+        .iter()
+        .copied()
+        .filter(|a| *a != "--json")
+        .chain(["--svg", file_arg])
+        .collect();
     let o = faber(&with_svg);
     assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    let shown = text(&o.stdout);
+    let lines: Vec<&str> = shown
+        .lines()
+        .skip_while(|l| *l != "runs:")
+        .skip(1)
+        .take(2)
+        .collect();
+    assert_eq!(lines.len(), 2, "{shown}");
+    for (line, t) in lines.iter().zip(trials) {
+        let words: Vec<&str> = line.split_whitespace().collect();
+        assert_eq!(words.get(1).copied(), t["place"].as_str(), "{shown}");
+        assert_eq!(
+            words.get(2).copied(),
+            Some(t["tool"].as_str().unwrap_or("no")),
+            "{shown}"
+        );
+        let ended = if t["success"] == true {
+            "success"
+        } else {
+            "failed:"
+        };
+        assert!(line.contains(ended), "{line} for {t}");
+    }
     let svg = std::fs::read_to_string(&file).expect("eval --svg writes its file");
     let doc = roxmltree::Document::parse(&svg).unwrap_or_else(|e| panic!("{e}:\n{svg}"));
     let words: String = doc

@@ -4,8 +4,10 @@
 //! of its pool, chooses the tool and pose as the learner does, and runs
 //! the plan once through the simulator with fresh noise
 //! (`faber_learn::eval`). The report: the success rate with its 95 %
-//! Wilson interval, overall, per cube place and per tool; runs where no
-//! offered tool fits hg are counted apart and never executed.
+//! Wilson interval, overall, per cube place and per tool, then a line a
+//! run (its place, tool, pose and how it ended, a failure's cause in
+//! `faber study`'s words); runs where no offered tool fits hg are counted
+//! apart and never executed.
 //!
 //! Progress goes to standard error, a line per run. Exit codes: 0 the runs
 //! were evaluated, 1 no run could be (no tool fits in any, or errors in
@@ -243,12 +245,45 @@ fn go(args: &Args) -> Result<Exit, Exit> {
                 println!("{}", rate_line(r, w));
             }
         }
+        println!("runs:");
+        for line in run_lines(&runs) {
+            println!("{line}");
+        }
         for line in warning_lines(&runs) {
             println!("{line}");
         }
         println!("wall time: {wall:.2} s");
     }
     Ok(if none_ran { Exit::Finding } else { Exit::Ok })
+}
+
+/// One line a run: its number, the cube's place, the tool, the pose and
+/// how it ended (a failure's cause in `faber study`'s words).
+fn run_lines(runs: &[faber_learn::eval::EvalRun]) -> Vec<String> {
+    let place_w = runs.iter().map(|r| r.place.len()).max().unwrap_or(0);
+    let tool_w = runs
+        .iter()
+        .map(|r| r.tool.as_deref().map_or(7, str::len))
+        .max()
+        .unwrap_or(0);
+    runs.iter()
+        .map(|r| {
+            let pose = r.pose.map_or("-".to_string(), |[x, y, yaw]| {
+                format!("({x:.3}, {y:.3}, {yaw:.0})")
+            });
+            let end = if r.success {
+                "success".to_string()
+            } else {
+                format!("failed: {}", faber_learn::study::cause(r))
+            };
+            format!(
+                "  {:>3}  {:<place_w$}  {:<tool_w$}  {pose:<22}  {end}",
+                r.run,
+                r.place,
+                r.tool.as_deref().unwrap_or("no tool")
+            )
+        })
+        .collect()
 }
 
 /// The results as one SVG: bars of the success rate (%) per cube place,
