@@ -56,6 +56,17 @@ fn a_trial_repeats_for_a_seed_and_the_final_hypothesis_pulls_the_cube_out() {
         .filter_map(|c| c["call"].as_str())
         .collect();
     assert_eq!(calls.len(), 3, "grasp, place_tool, pull_back: {calls:?}");
+    // What the trial moved that the plan does not name, by the world's
+    // truth: on seed 3 the pulled tool knocks its neighbour `hook_n1` aside
+    // (measured: 7.5 cm); never the tool used nor the cube.
+    let aside = ja["moved_aside"].as_array().expect("moved_aside");
+    let names: Vec<&str> = aside.iter().filter_map(|m| m["object"].as_str()).collect();
+    assert_eq!(names, ["hook_n1"], "{ja}");
+    assert!(
+        aside[0]["metres"].as_f64().is_some_and(|m| m > 0.05),
+        "{ja}"
+    );
+    assert_eq!(ja["moved_aside"], jb["moved_aside"]);
     assert_eq!(
         ja["goal"]["seen"]["achieved"],
         Value::Bool(true),

@@ -6,9 +6,12 @@
 //! the domain's actions and behaviours are). The report: each step and behaviour call with its outcome, each
 //! solved pose with the literals kept and dropped, whether the problem's
 //! goal holds (the scenario's success test: on the perceived final state,
-//! which decides, and on the true one beside it), the perceived and
+//! which decides, and on the true one beside it), the objects the plan
+//! does not name that the trial moved (a neighbour the pulled tool knocked
+//! aside, by the world's truth: `report::knocked`), the perceived and
 //! true extents after the trial with their error, the trajectory digest,
-//! the simulated time and the wall time.
+//! the simulated time and the wall time. A plan with a `solve` argument
+//! the hypotheses cannot solve is refused before the physics runs.
 //!
 //! Progress goes to standard error, a line per behaviour as the physics
 //! runs. Exit codes: 0 the trial ran and its goal holds as seen, 1 a
@@ -95,6 +98,10 @@ struct Done {
     steps: Vec<ShownStep>,
     /// The step it stopped at and why.
     stop: Option<(usize, String)>,
+    /// The true state once the world was reset (before the plan ran).
+    initial: Option<State>,
+    /// The objects the plan names (the tool it uses, the target, …).
+    named: Vec<faber_compiler::ir::Symbol>,
 }
 
 /// The scenario of the command line (the problem and scene named, only
@@ -165,6 +172,7 @@ fn trial(args: &Args) -> Result<Exit, Exit> {
         ),
         truth: judged(&scenario, truth.as_ref()),
         rows: report::compare(d, truth.as_ref(), after.as_ref().map(|(_, p)| &p.state)),
+        knocked: report::knocked(d, done.initial.as_ref(), truth.as_ref(), &done.named),
         warnings: after
             .as_ref()
             .map(|(_, p)| p.warnings.clone())
@@ -205,11 +213,15 @@ fn judged(
 struct Progress<'a> {
     sim: &'a mut Sim,
     domain: &'a Domain,
+    /// The true state right after the reset (for what the trial moved).
+    initial: Option<State>,
 }
 
 impl Backend for Progress<'_> {
     fn reset(&mut self, scene: &Scene, seed: u64) -> Result<(), WorldError> {
-        self.sim.reset(scene, seed)
+        self.sim.reset(scene, seed)?;
+        self.initial = self.sim.ground_truth();
+        Ok(())
     }
     fn observe(&mut self) -> Result<State, WorldError> {
         self.sim.observe()
@@ -272,10 +284,17 @@ fn planned(
         pose,
         seen_yaws: true,
     };
-    let mut backend = Progress { sim, domain: d };
+    let mut backend = Progress {
+        sim,
+        domain: d,
+        initial: None,
+    };
     let trace = faber_world::execute(d, problem, steps, &mut backend, hypotheses, &options)
         .map_err(world_error)?;
-    Ok(shown_trace(d, &trace))
+    let mut done = shown_trace(d, &trace);
+    done.initial = backend.initial.take();
+    done.named = steps.iter().flat_map(|s| s.args.iter().copied()).collect();
+    Ok(done)
 }
 
 /// The trace's steps as text, and where and why it stopped.
@@ -295,5 +314,10 @@ fn shown_trace(d: &Domain, trace: &Trace) -> Done {
         };
         (s.step, format!("{}{hint}", s.reason.shown(d)))
     });
-    Done { steps, stop }
+    Done {
+        steps,
+        stop,
+        initial: None,
+        named: vec![],
+    }
 }

@@ -45,6 +45,10 @@ pub struct TrialReport {
     pub truth: Result<Judgement, String>,
     /// The extents after the trial.
     pub rows: Vec<Row>,
+    /// Objects the plan does not name that the trial moved (a neighbour
+    /// the pulled tool knocked aside), with how far (metres), by the
+    /// world's truth.
+    pub knocked: Vec<(String, f64)>,
     /// What perception could not be sure of in the final view (a tool it
     /// could not name, or named with too small a margin, or did not find).
     pub warnings: Vec<String>,
@@ -382,6 +386,12 @@ impl TrialReport {
             println!("stopped at step {}: {why}", i + 1);
         }
         self.print_goal(d);
+        for (o, m) in &self.knocked {
+            println!(
+                "moved aside: `{o}` by {:.1} cm (the plan does not name it)",
+                m * 100.0
+            );
+        }
         for w in &self.warnings {
             println!("perception: {w}");
         }
@@ -455,12 +465,67 @@ impl TrialReport {
             "goal": self.goal_json(d),
             "extents": extents,
             "perception_warnings": self.warnings,
+            "moved_aside": self
+                .knocked
+                .iter()
+                .map(|(o, m)| json!({ "object": o, "metres": (m * 10000.0).round() / 10000.0 }))
+                .collect::<Vec<_>>(),
             "digest": format!("{:016x}", self.digest),
             "physics_steps": self.physics_steps,
             "simulated_seconds": (self.simulated * 1000.0).round() / 1000.0,
             "wall_seconds": self.wall,
         })
     }
+}
+
+/// How far an object must move to be said moved aside (metres).
+pub const KNOCKED: f64 = 0.01;
+
+/// The objects (a tool by its parts together) that moved more than
+/// [`KNOCKED`] between `before` and `after`, the true states, leaving out
+/// the objects the plan names (`named`: its tool, its target) and the
+/// static ones; the largest move of an object's boxes, largest first.
+pub fn knocked(
+    d: &Domain,
+    before: Option<&State>,
+    after: Option<&State>,
+    named: &[faber_compiler::ir::Symbol],
+) -> Vec<(String, f64)> {
+    let (Some(before), Some(after)) = (before, after) else {
+        return vec![];
+    };
+    // A part's tool, so that a tool is one object.
+    let owner = |o: faber_compiler::ir::Symbol| {
+        d.tools
+            .iter()
+            .find(|t| t.parts.iter().any(|p| p.object == o))
+            .map_or(o, |t| t.name)
+    };
+    let centre =
+        |e: &faber_compiler::ir::Extent| ((e.xmin + e.xmax) / 2.0, (e.ymin + e.ymax) / 2.0);
+    let mut moved: Vec<(faber_compiler::ir::Symbol, f64)> = vec![];
+    for (o, e) in &after.extents {
+        let Some((_, was)) = before.extents.iter().find(|(b, _)| b == o) else {
+            continue;
+        };
+        let whole = owner(*o);
+        if named.contains(&whole) || named.contains(o) {
+            continue;
+        }
+        let ((x0, y0), (x1, y1)) = (centre(was), centre(e));
+        let m = (x1 - x0).hypot(y1 - y0);
+        match moved.iter_mut().find(|(w, _)| *w == whole) {
+            Some((_, best)) => *best = best.max(m),
+            None => moved.push((whole, m)),
+        }
+    }
+    let mut out: Vec<(String, f64)> = moved
+        .into_iter()
+        .filter(|(_, m)| *m > KNOCKED)
+        .map(|(o, m)| (d.name(o).to_string(), m))
+        .collect();
+    out.sort_by(|a, b| b.1.total_cmp(&a.1).then_with(|| a.0.cmp(&b.0)));
+    out
 }
 
 impl TrialReport {
