@@ -38,6 +38,62 @@ fn top_level(dir: &Path) -> Command {
     c
 }
 
+/// Waits (at most [`TIMEOUT`]) until process `pid` has used 0.3 s more
+/// CPU than when called: a runaway goal is running, rather than the
+/// goals before it or the wait for input (a fixed sleep raced with a
+/// loaded machine).
+fn wait_busy(pid: u32) {
+    let cpu = || -> u64 {
+        let stat = std::fs::read_to_string(format!("/proc/{pid}/stat")).unwrap_or_default();
+        // `pid (comm) state …`: utime and stime are the 12th and 13th
+        // fields after the `)`.
+        let rest = stat.rsplit_once(')').map_or("", |(_, r)| r);
+        let f: Vec<u64> = rest
+            .split_whitespace()
+            .skip(11)
+            .take(2)
+            .filter_map(|x| x.parse().ok())
+            .collect();
+        f.iter().sum()
+    };
+    let start = std::time::Instant::now();
+    let before = cpu();
+    while cpu() < before + 30 {
+        assert!(start.elapsed() < TIMEOUT, "the goal never ran (pid {pid})");
+        std::thread::sleep(Duration::from_millis(20));
+    }
+}
+
+/// The pid of the `faber query` running in `dir` (rexpect does not say
+/// its child's pid): the process whose working folder is `dir`.
+#[cfg(unix)]
+fn pid_in(dir: &Path) -> u32 {
+    let dir = std::fs::canonicalize(dir).expect("the folder");
+    let start = std::time::Instant::now();
+    loop {
+        let found = std::fs::read_dir("/proc")
+            .into_iter()
+            .flatten()
+            .flatten()
+            .filter_map(|e| e.file_name().to_str()?.parse::<u32>().ok())
+            .find(|pid| {
+                let cwd = std::fs::read_link(format!("/proc/{pid}/cwd")).ok();
+                let cmd = std::fs::read(format!("/proc/{pid}/cmdline")).unwrap_or_default();
+                cwd.as_deref() == Some(dir.as_path())
+                    && String::from_utf8_lossy(&cmd).contains("query")
+            });
+        if let Some(pid) = found {
+            return pid;
+        }
+        assert!(
+            start.elapsed() < TIMEOUT,
+            "no faber query runs in {}",
+            dir.display()
+        );
+        std::thread::sleep(Duration::from_millis(20));
+    }
+}
+
 /// Sends SIGINT to a process, as Ctrl-C on its terminal would.
 fn interrupt(pid: u32) {
     let ok = Command::new("kill")
@@ -76,10 +132,10 @@ fn the_top_level_on_a_pipe_answers_one_at_a_time_and_survives_ctrl_c() {
     send("parent(tom, X).\n;\nparent(tom,\n  X).\n\n");
     // a runaway goal, stopped by SIGINT once it runs
     send("repeat, fail.\n");
-    std::thread::sleep(Duration::from_millis(700));
+    wait_busy(child.id());
     interrupt(child.id());
     send("between(1, inf, N), fail.\n");
-    std::thread::sleep(Duration::from_millis(700));
+    wait_busy(child.id());
     interrupt(child.id());
     // the top level goes on: a further goal, a consult, its predicate
     send("X = 1.\n[colours].\ncolour(C).\n;\nhalt.\nX = not_reached.\n");
@@ -200,7 +256,7 @@ mod pty {
         // a runaway goal, stopped by Ctrl-C from the terminal
         expect(&mut p, "?- ");
         send(&mut p, "repeat, fail.\r");
-        std::thread::sleep(Duration::from_millis(700));
+        wait_busy(pid_in(&dir));
         p.send_control('c').expect("Ctrl-C");
         expect(&mut p, "% Execution Aborted (E0912: query interrupted)\r\n");
         // Ctrl-C while editing clears the line; the top level stays
