@@ -117,6 +117,12 @@ pub(crate) struct CompiledClause {
     pub head: u32,
     /// Number of environment slots.
     pub nvars: u32,
+    /// Number of `T::First` nodes in the head: they are its variables' first
+    /// occurrences, met in the order of their slots `0..firsts` as the head
+    /// is unified, and each pushes its slot onto the environment (the other
+    /// slots, `firsts..nvars`, are added unset after the head). 0 when the
+    /// head is not flat: all slots are added unset before it.
+    pub firsts: u32,
     /// Body sequence, none for a fact.
     pub body: Option<u32>,
     /// First-argument key, none when the first argument is a variable.
@@ -350,18 +356,26 @@ impl VarMap {
                 _ => {}
             }
         }
+        // slots in order of first occurrence, left to right, head first: a
+        // flat head then sets slots 0, 1, 2, … in the order it is unified
+        // (see `CompiledClause::firsts`)
+        let mut slots = vec![None; counts.len()];
         let mut next = 0;
-        let slots = counts
-            .iter()
-            .map(|&c| {
-                if c > 1 {
-                    next += 1;
-                    Some(next - 1)
-                } else {
-                    None
+        let mut stack: Vec<&ir::Term> = body.iter().rev().collect();
+        stack.push(head);
+        while let Some(t) = stack.pop() {
+            match t {
+                ir::Term::Var(v) => {
+                    let v = *v as usize;
+                    if counts[v] > 1 && slots[v].is_none() {
+                        slots[v] = Some(next);
+                        next += 1;
+                    }
                 }
-            })
-            .collect();
+                ir::Term::Compound(_, args) => stack.extend(args.iter().rev()),
+                _ => {}
+            }
+        }
         VarMap { slots, next }
     }
 
@@ -680,8 +694,10 @@ impl Database {
         let all_flat = args.len() <= 64
             && (0..args.len())
                 .all(|i| flat & (1 << i) != 0 || simple(self.code[head as usize + i]));
+        let mut firsts = 0u32;
         if all_flat {
             let mut seen = vec![false; vars.next as usize];
+            let mut marked = Vec::new();
             for i in 0..args.len() {
                 let (at, n) = match self.code[head as usize + i] {
                     T::Lis(at) => (at, 2),
@@ -694,7 +710,18 @@ impl Database {
                     {
                         seen[v as usize] = true;
                         self.code[j as usize] = T::First(v);
+                        marked.push((j, v));
                     }
+                }
+            }
+            // the machine pushes a `T::First` slot onto the environment: the
+            // first occurrences must come in slot order 0, 1, 2, … (they do,
+            // by `VarMap::of`; if not, they stay plain variables)
+            if marked.iter().enumerate().all(|(k, &(_, v))| v == k as u32) {
+                firsts = marked.len() as u32;
+            } else {
+                for (j, v) in marked {
+                    self.code[j as usize] = T::Var(v);
                 }
             }
         }
@@ -703,6 +730,7 @@ impl Database {
             CompiledClause {
                 head,
                 nvars: vars.next,
+                firsts,
                 body,
                 key,
                 flat,

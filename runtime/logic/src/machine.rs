@@ -19,10 +19,18 @@
 //! compound (all its arguments simple), is matched against the call's cell
 //! or built on the heap directly (as WAM `get_list`/`unify_variable` do);
 //! deeper head terms go through a work stack. In a head made only of such
-//! arguments, first occurrences of variables are `T::First` nodes, stored
-//! without looking at the slot. Cells are written straight to their place:
+//! arguments, first occurrences of variables are `T::First` nodes, met in
+//! the order of their slots: each pushes its slot onto the new environment
+//! (no slot is first written unset and then overwritten; the body's own
+//! variables are added unset after the head). Cells are written straight to their place:
 //! a 16-byte cell assembled in a temporary and copied stalls store
 //! forwarding (see BENCH.md).
+//!
+//! Calls: a clause body starts from the goal register (no frame pushed for
+//! it); a body that is one last call of a user predicate (`app/3`'s
+//! second clause) is called in [`Machine::call_user`]'s own loop, without
+//! the round trip through the main loop (same steps, same order; the main
+//! loop's safe point is not skipped, see there).
 //!
 //! Memory: heap, environments and frames are reclaimed on backtracking; a
 //! frame that no choicepoint can see is reused in place, so deterministic
@@ -51,7 +59,7 @@
 //! 9 writes (`X = f(X)`, `_S1` with `% where` lines, `@(S_1,[S_1=f(S_1)])`;
 //! see [`Machine::cycle_heads`] and [`Machine::extract_answer`]).
 
-use crate::db::{Database, Goal, Key, PredKind};
+use crate::db::{CompiledClause, Database, Goal, Key, Pred, PredKind};
 use crate::error::{EngineError, Result};
 use crate::spatial::StateIndex;
 use crate::term::{Cell, Node, T, Value};
@@ -958,8 +966,10 @@ impl<'d> Machine<'d> {
         let slot = self.heap.len() as u32;
         match t {
             T::First(v) => {
-                // a new environment's slot: above `eb`, never trailed
-                self.envs[(env + v) as usize] = Cell::Ref(slot);
+                // the next slot of a new environment (see
+                // `CompiledClause::firsts`): above `eb`, never trailed
+                debug_assert_eq!(self.envs.len(), (env + v) as usize);
+                self.envs.push(Cell::Ref(slot));
                 self.heap.push(Cell::Ref(slot));
             }
             T::Var(v) => {
@@ -1006,7 +1016,8 @@ impl<'d> Machine<'d> {
         Some(match t {
             T::Void => true,
             T::First(v) => {
-                self.envs[(env + v) as usize] = c;
+                debug_assert_eq!(self.envs.len(), (env + v) as usize);
+                self.envs.push(c);
                 true
             }
             T::Var(v) => {
@@ -1925,28 +1936,31 @@ impl<'d> Machine<'d> {
     #[inline(always)]
     pub fn call_pred(&mut self, f: u32, after: u32) -> Result<()> {
         self.count_step()?;
-        let kind = match self.db.preds.get(f as usize) {
-            Some(p) => p.kind,
-            None => PredKind::Undefined,
+        let db = self.db;
+        let Some(pred) = db.preds.get(f as usize) else {
+            return self.call_undefined(f);
         };
-        match kind {
-            PredKind::User => {
-                self.call_user(f, after);
-                Ok(())
-            }
+        match pred.kind {
+            PredKind::User => self.call_user(pred, f, after),
             PredKind::Builtin(b) => self.builtin(b, f, after),
             PredKind::Spatial(i) => self.call_spatial(i, f, after),
-            PredKind::Undefined => {
-                if self.opts.unknown_fails {
-                    self.failing = true;
-                    Ok(())
-                } else {
-                    let (n, a) = self.functor_of(f);
-                    Err(EngineError::UnknownProcedure {
-                        indicator: format!("{}/{a}", crate::write::quote_atom(self.atom_name(n))),
-                    })
-                }
-            }
+            PredKind::Undefined => self.call_undefined(f),
+        }
+    }
+
+    /// A call of predicate `f`, which has no definition: fails under
+    /// `Options::unknown_fails`, else an existence error.
+    #[cold]
+    #[inline(never)]
+    fn call_undefined(&mut self, f: u32) -> Result<()> {
+        if self.opts.unknown_fails {
+            self.failing = true;
+            Ok(())
+        } else {
+            let (n, a) = self.functor_of(f);
+            Err(EngineError::UnknownProcedure {
+                indicator: format!("{}/{a}", crate::write::quote_atom(self.atom_name(n))),
+            })
         }
     }
 
@@ -1964,69 +1978,124 @@ impl<'d> Machine<'d> {
         }
     }
 
-    fn call_user(&mut self, f: u32, after: u32) {
+    /// Calls user predicate `pred` (functor `f`) with `self.args`: selects
+    /// its clauses by the first argument and tries the first (leaving a
+    /// choicepoint for the others).
+    ///
+    /// A clause whose body is one last call of a user predicate (`app/3`'s
+    /// second clause) makes that call here, in a loop, instead of going back
+    /// to the main loop with the body in the goal register: the same steps
+    /// in the same order (its arguments built, the environment freed, the
+    /// inference counted), less the round trip. The main loop's safe point
+    /// comes first: when the heap has reached the collector's threshold or a
+    /// walker ran into a limit, the body is left in the goal register.
+    fn call_user(&mut self, mut pred: &'d Pred, mut f: u32, after: u32) -> Result<()> {
         let db = self.db;
-        let pred = &db.preds[f as usize];
-        let lid = match self.args.first() {
-            None => 0,
-            Some(&a) => match self.deref(a) {
-                Cell::Lis(_) => pred.index.lis,
-                Cell::Ref(_) => 0,
-                c => pred.index.select(self.key(c)),
-            },
-        };
-        let list = &pred.index.lists[lid as usize];
-        match list.len() {
-            0 => self.failing = true,
-            1 => {
-                let cutb = self.cps.len() as u32;
-                if !self.try_clause(f, list[0], cutb, after) {
+        loop {
+            // (writing the dereferenced first argument back, to spare the
+            // head its walk, made nrev slower: the head then loads as one
+            // 16-byte value what was just stored as two scalars, see BENCH.md)
+            let lid = match self.args.first() {
+                None => 0,
+                Some(&a) => match self.deref(a) {
+                    Cell::Lis(_) => pred.index.lis,
+                    Cell::Ref(_) => 0,
+                    c => pred.index.select(self.key(c)),
+                },
+            };
+            let list = &pred.index.lists[lid as usize];
+            let cutb = self.cps.len() as u32;
+            match list.len() {
+                0 => {
                     self.failing = true;
+                    return Ok(());
+                }
+                1 => {}
+                _ => {
+                    let off = self.argstack.len() as u32;
+                    self.argstack.extend_from_slice(&self.args);
+                    self.push_cp(
+                        Alt::Clauses {
+                            pred: f,
+                            list: lid,
+                            pos: 1,
+                            args: off,
+                        },
+                        after,
+                    );
                 }
             }
-            _ => {
-                let cutb = self.cps.len() as u32;
-                let off = self.argstack.len() as u32;
-                self.argstack.extend_from_slice(&self.args);
-                self.push_cp(
-                    Alt::Clauses {
-                        pred: f,
-                        list: lid,
-                        pos: 1,
-                        args: off,
-                    },
-                    after,
-                );
-                if !self.try_clause(f, list[0], cutb, after) {
-                    self.failing = true;
-                }
+            if !self.try_clause(&pred.clauses[list[0] as usize], cutb, after) {
+                self.failing = true;
+                return Ok(());
             }
+            // a body of one last call of a user predicate: make it here
+            let Some((s, env, _, next)) = self.body else {
+                return Ok(());
+            };
+            let (g, at) = match db.seqs[s as usize][..] {
+                [Goal::CallLast(g, at)] => (g, at),
+                _ => return Ok(()),
+            };
+            let Some(p) = db.preds.get(g as usize) else {
+                return Ok(());
+            };
+            if p.kind != PredKind::User
+                || self.heap.len() >= self.gc_at
+                || self.interrupt.get().is_some()
+            {
+                return Ok(());
+            }
+            self.body = None;
+            let arity = db.functors[g as usize].1;
+            self.build_args(at, arity, env);
+            if self.eb <= env {
+                self.envs.truncate(env as usize);
+            }
+            self.count_step()?;
+            debug_assert_eq!(next, after);
+            pred = p;
+            f = g;
         }
     }
 
     #[inline(always)]
-    fn try_clause(&mut self, f: u32, ci: u32, cutb: u32, after: u32) -> bool {
+    fn try_clause(&mut self, c: &'d CompiledClause, cutb: u32, after: u32) -> bool {
         let db = self.db;
-        let c = &db.preds[f as usize].clauses[ci as usize];
         let env = self.envs.len() as u32;
-        self.envs
-            .resize(self.envs.len() + c.nvars as usize, Cell::Unset);
+        let slots = (env + c.nvars) as usize;
+        if c.firsts == 0 {
+            self.envs.resize(slots, Cell::Unset);
+        }
         let n = self.args.len();
         let head = &db.code[c.head as usize..c.head as usize + n];
         for (i, &node) in head.iter().enumerate() {
-            let a = self.args[i];
             let t = c.head + i as u32;
             // The first four arms repeat `head_simple` on purpose: matched
             // here, ahead of the list and structure arms, nrev runs ~15%
             // faster (0.62x against 0.53x SWI when they are left to the
             // fallback), though `head_simple` is inlined either way.
+            //
+            // Each arm reads the argument register itself, by its parts
+            // where it can: `build_args` has just written it as two scalars,
+            // and loading it whole (one 16-byte load) would stall on store
+            // forwarding (see BENCH.md).
             let ok = match node {
                 T::Void => true,
                 T::First(v) => {
-                    self.envs[(env + v) as usize] = a;
+                    debug_assert_eq!(self.envs.len(), (env + v) as usize);
+                    match self.args[i] {
+                        Cell::Ref(x) => self.envs.push(Cell::Ref(x)),
+                        Cell::Lis(x) => self.envs.push(Cell::Lis(x)),
+                        Cell::Str(x) => self.envs.push(Cell::Str(x)),
+                        Cell::Atom(x) => self.envs.push(Cell::Atom(x)),
+                        Cell::Int(x) => self.envs.push(Cell::Int(x)),
+                        other => self.envs.push(other),
+                    }
                     true
                 }
                 T::Var(v) => {
+                    let a = self.args[i];
                     let e = (env + v) as usize;
                     let old = self.envs[e];
                     if matches!(old, Cell::Unset) {
@@ -2036,7 +2105,7 @@ impl<'d> Machine<'d> {
                         self.unify(old, a)
                     }
                 }
-                T::Atom(s) => match self.deref(a) {
+                T::Atom(s) => match self.deref(self.args[i]) {
                     Cell::Atom(b) => s == b,
                     Cell::Ref(r) => {
                         self.bind(r, Cell::Atom(s));
@@ -2046,27 +2115,42 @@ impl<'d> Machine<'d> {
                 },
                 T::Lis(at) if c.flat & (1 << (i & 63)) != 0 && i < 64 => {
                     match db.code[at as usize..at as usize + 2] {
-                        [ht, tt] => self.head_flat_list(ht, tt, a, env),
+                        [ht, tt] => self.head_flat_list(ht, tt, self.args[i], env),
                         _ => false,
                     }
                 }
                 T::Str(f, at) if c.flat & (1 << (i & 63)) != 0 && i < 64 => {
                     let n = db.functors[f as usize].1;
-                    self.head_flat_struct(f, at, n, a, env)
+                    self.head_flat_struct(f, at, n, self.args[i], env)
                 }
-                T::Lis(at) => self.head_list(t, at, a, env),
-                T::Str(f, at) => self.head_struct(t, f, at, a, env),
-                other => self.head_simple(other, a, env).unwrap_or(false),
+                other => self.head_arg(other, t, self.args[i], env),
             };
             if !ok {
                 return false;
             }
+        }
+        if c.firsts != 0 {
+            // the slots the head did not push: those of the body's variables
+            self.envs.resize(slots, Cell::Unset);
         }
         match c.body {
             Some(b) => self.body = Some((b, env, cutb, after)),
             None => self.k = after,
         }
         true
+    }
+
+    /// Unifies head argument `node` (code node `t`) with cell `a`: the
+    /// arguments [`Machine::try_clause`] does not match itself (deeper
+    /// compounds, numbers, strings). Out of line, so that the common arms
+    /// keep their registers.
+    #[inline(never)]
+    fn head_arg(&mut self, node: T, t: u32, a: Cell, env: u32) -> bool {
+        match node {
+            T::Lis(at) => self.head_list(t, at, a, env),
+            T::Str(f, at) => self.head_struct(t, f, at, a, env),
+            other => self.head_simple(other, a, env).unwrap_or(false),
+        }
     }
 
     /// Backtracks to the newest choicepoint that yields an alternative;
@@ -2098,7 +2182,8 @@ impl<'d> Machine<'d> {
                     } else if let Alt::Clauses { pos: p, .. } = &mut self.cps[top].alt {
                         *p += 1;
                     }
-                    if self.try_clause(pred, ci, cutb, k) {
+                    let clause = &db.preds[pred as usize].clauses[ci as usize];
+                    if self.try_clause(clause, cutb, k) {
                         return Ok(true);
                     }
                 }

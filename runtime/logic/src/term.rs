@@ -43,8 +43,9 @@ pub(crate) enum T {
     /// Environment slot of a named variable.
     Var(u32),
     /// The first occurrence of a variable in a flat clause head (see
-    /// `CompiledClause::flat`): its slot is certainly unset there. Elsewhere
-    /// it behaves as [`T::Var`].
+    /// `CompiledClause::flat` and `CompiledClause::firsts`): its slot is the
+    /// next one of the new environment, pushed with its value. Elsewhere it
+    /// behaves as [`T::Var`].
     First(u32),
     /// An anonymous variable occurring once.
     Void,
