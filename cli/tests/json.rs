@@ -5,9 +5,11 @@
 //! Python's `json.load` reads it) with the schema version `faber_json` and
 //! the `command`; a failure's document says why (`error`, or its
 //! diagnostics). The slow commands run their cheapest cases: `eval` and
-//! `sim` one run each, one study of one seed with one held-out scene (the
-//! one learning run), whose checkpoint `faber learn --resume --json` then
-//! replays without physics for learn's success.
+//! `sim` one run each, `demo` at a given pose; `study` and `learn` on
+//! success are checked by the study test (`study.rs`) on the study it runs
+//! anyway (its rerun with nothing to do, `--status`, and `learn --resume
+//! --json` replaying a seed's checkpoint without physics), so that no
+//! learning run is made for this module alone.
 
 use crate::common::{faber, temp, text};
 use serde_json::Value;
@@ -21,7 +23,7 @@ const MISSING: &str = "no/such/file.fab";
 
 /// Runs `faber args…` and checks its standard output: one JSON document
 /// of `command`, exit `code`; a failure's document says why. The document.
-fn doc(command: &str, args: &[&str], code: i32) -> Value {
+pub(crate) fn doc(command: &str, args: &[&str], code: i32) -> Value {
     let o = faber(args);
     let out = text(&o.stdout);
     let v: Value = serde_json::from_str(&out).unwrap_or_else(|e| {
@@ -486,32 +488,11 @@ fn the_world_commands_print_one_document_with_the_hypothesis_warnings_inside() {
 }
 
 #[test]
-fn a_study_and_the_run_it_learned_print_one_document_each() {
+fn a_study_and_learn_print_one_document_when_they_fail() {
+    // Their documents on success are read by the study test
+    // (`study.rs`), on the study it has run: a run with nothing to do,
+    // `--status`, and a seed's learning replayed from its checkpoint.
     let dir = temp("json-study");
-    let study = dir.join("study");
-    let s = arg(&study);
-    let v = doc(
-        "study",
-        &[
-            "study",
-            "domains/tube_pull",
-            "--seeds",
-            "1",
-            "--held-out",
-            "1",
-            "--jobs",
-            "1",
-            "-o",
-            s,
-            "--json",
-        ],
-        0,
-    );
-    assert_eq!(v["mode"], "run");
-    let v = doc("study", &["study", "--status", s, "--json"], 0);
-    assert_eq!(v["done"], serde_json::json!([0]));
-    let v = doc("study", &["study", "--report", s, "--json"], 0);
-    assert_eq!(v["summary"]["seeds"], 1);
     doc(
         "study",
         &["study", "--status", arg(&dir.join("none")), "--json"],
@@ -531,31 +512,6 @@ fn a_study_and_the_run_it_learned_print_one_document_each() {
         1,
     );
     doc("study", &["study", "domains/tube_pull", "--json"], 2);
-
-    // The seed's run replayed from its checkpoint: no physics. The study
-    // compiled the domain's canonical path (its digest covers the names).
-    let learned = study.join("seed-0/learned.fab");
-    let domain = std::fs::canonicalize(
-        faber_tests::workspace_root().join("domains/tube_pull/tube_pull.fab"),
-    )
-    .expect("the domain");
-    let v = doc(
-        "learn",
-        &[
-            "learn",
-            arg(&domain),
-            "--seed",
-            "0",
-            "-o",
-            arg(&learned),
-            "--resume",
-            "--json",
-        ],
-        0,
-    );
-    assert!(v["trials"].as_array().is_some_and(|t| !t.is_empty()), "{v}");
-    assert_eq!(v["files"]["learned"], arg(&learned));
-    assert_eq!(v["converged"], true);
     let _ = std::fs::remove_dir_all(&dir);
 }
 

@@ -213,6 +213,28 @@ fn a_study_resumes_refuses_other_options_and_agrees_with_slurm() {
         "{curves}"
     );
 
+    // Its `--json` documents (issue 26: one document each; `json.rs`
+    // checks the failures): the run with nothing left to do, `--status`,
+    // and a seed's learning replayed from its checkpoint (no physics).
+    let v = crate::json::doc("study", &study_args(&local_s, &["--json"]), 0);
+    assert_eq!(v["mode"], "run", "{v}");
+    let v = crate::json::doc("study", &["study", "--status", &local_s, "--json"], 0);
+    assert_eq!(v["done"], serde_json::json!([0, 1, 2, 3]), "{v}");
+    let learned0 = local.join("seed-0/learned.fab");
+    let domain = std::fs::canonicalize(workspace_root().join("domains/tube_pull/tube_pull.fab"))
+        .expect("the domain");
+    let (domain_s, learned_s) = (domain.display().to_string(), learned0.display().to_string());
+    let v = crate::json::doc(
+        "learn",
+        &[
+            "learn", &domain_s, "--seed", "0", "-o", &learned_s, "--resume", "--json",
+        ],
+        0,
+    );
+    assert!(v["trials"].as_array().is_some_and(|t| !t.is_empty()), "{v}");
+    assert_eq!(v["files"]["learned"], learned_s.as_str());
+    assert_eq!(v["converged"], true);
+
     if !slurm_up() {
         return;
     }
