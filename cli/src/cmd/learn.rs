@@ -23,15 +23,19 @@ use std::time::Instant;
     faber learn domains/tube_pull --seed 3\n  \
     faber learn domains/tube_pull --seed 3 --resume\n  \
     faber learn domains/tube_pull --seed 4 --from learned/tool_pose.fab -o learned/again.fab\n  \
-    faber learn domains/tube_pull --seed 3 --places random -o out/random.fab --json > random.json\n\n\
+    faber learn domains/tube_pull --seed 3 --resume --json > run.json\n\n\
     Each trial prints one row: the trial, its medium (sim, or sim-gap: the\n\
     second simulated world that stands in for the real robot), the cube's\n\
     place, the tool, the label with the success rate over the repeats, and\n\
     what changed in hs and hg; a negative that hg cannot exclude is said\n\
     there and marked `unexplained` in OUT.fab (`faber test` names it). The\n\
     run's state is saved after every trial (OUT.checkpoint.json); --resume\n\
-    goes on from it. OUT.timeline.svg draws the trials (scene, tool, label,\n\
-    changes), OUT.log.json records them.")]
+    goes on from it (a run already ended replays its checkpoint without\n\
+    physics and writes its files again). OUT.timeline.svg draws the trials\n\
+    (scene, tool, label, changes), OUT.log.json records them. The policy\n\
+    options (--experiments, --labels, --places) say how experiments are\n\
+    chosen and labelled: `--experiments fit --places random` is the\n\
+    policy the README compares with the default.")]
 pub struct Args {
     /// The domain: a `.fab` file, or a folder holding one named after it.
     pub domain: PathBuf,

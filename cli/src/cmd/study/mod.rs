@@ -26,10 +26,9 @@ use std::path::PathBuf;
 /// Arguments of `faber study`.
 #[derive(Debug, clap::Args)]
 #[command(after_help = "Examples:\n  \
-    faber study domains/tube_pull --seeds 1 --held-out 2 -o studies/tube_pull\n  \
-    faber study --status studies/tube_pull\n  \
-    faber study --report studies/tube_pull --json\n  \
-    faber study domains/tube_pull --first 1 --seeds 1 --held-out 2 --experiments fit --places random --transfer -o studies/fit-random\n  \
+    faber study domains/tube_pull --seeds 1 --held-out 2 --experiments fit --places random --transfer -o studies/fit-random\n  \
+    faber study --status studies/fit-random\n  \
+    faber study --report studies/fit-random --json\n  \
     faber study domains/tube_pull --seeds 2 --held-out 2 -o studies/slurm --slurm --partition debug --time 1:00:00\n\n\
     The README's studies are larger (`--seeds 25 --held-out 100`, or 100\n\
     seeds): each seed is a learning run.\n\n\
