@@ -493,7 +493,10 @@ pub fn error_diagnostic(
         let dist = faber_compiler::check::edit_distance(name, n);
         // a predicate of the same arity first, then the nearest, then by name
         let key = (dist, u32::from(a != arity), n);
-        if dist <= 2 && dist < name.chars().count() && best.is_none_or(|b| key < b) {
+        // At most a third of the name's letters changed (as rustc's
+        // suggestions): `foo` is no misspelt `not`, `lenght` is `length`.
+        let len = name.chars().count();
+        if dist <= 2 && dist < len && dist * 3 <= len.max(3) && best.is_none_or(|b| key < b) {
             best = Some(key);
         }
     }
