@@ -201,7 +201,7 @@ fn perception_prints_a_state_and_a_scene_that_check_and_the_scene_runs() {
         text(&checked.stderr)
     );
 
-    std::fs::create_dir_all(dir.join("perceived")).expect("temp folder");
+    // Into a folder that does not exist yet: it is made.
     let file = dir.join("perceived/scene.fab");
     let scene = faber(&[
         "perceive",

@@ -94,12 +94,22 @@ pub fn database(path: &Path, d: &ir::Domain) -> Result<Database, Exit> {
     })
 }
 
-/// A command's output: to `path` (`-o FILE`) atomically, saying `wrote
-/// FILE` on standard error, or else (no `-o`, or `-o -`) to standard
+/// A command's output: to `path` (`-o FILE`) atomically (its folder made
+/// when missing), saying `wrote FILE` on standard error, or else (no `-o`, or `-o -`) to standard
 /// output, ending in a newline.
 pub fn write_output(path: Option<&Path>, text: &str) -> Result<(), Error> {
     match path.filter(|p| *p != Path::new("-")) {
         Some(p) => {
+            // The folder is made if it is missing, as `learn` and `demo`
+            // make theirs.
+            if let Some(dir) = p.parent().filter(|d| !d.as_os_str().is_empty())
+                && !dir.exists()
+            {
+                std::fs::create_dir_all(dir).map_err(|error| Error::Io {
+                    path: dir.to_path_buf(),
+                    error,
+                })?;
+            }
             faber_driver::write_atomic(p, text)?;
             eprintln!("wrote {}", p.display());
         }
