@@ -38,6 +38,16 @@ fn top_level(dir: &Path) -> Command {
     c
 }
 
+/// The top level in `dir` with its three streams piped (no terminal).
+fn piped(dir: &Path) -> std::process::Child {
+    top_level(dir)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("faber starts")
+}
+
 /// Waits (at most [`TIMEOUT`]) until process `pid` has used 0.3 s more
 /// CPU than when called: a runaway goal is running, rather than the
 /// goals before it or the wait for input (a fixed sleep raced with a
@@ -107,12 +117,7 @@ fn interrupt(pid: u32) {
 fn the_top_level_on_a_pipe_answers_one_at_a_time_and_survives_ctrl_c() {
     let dir = temp("repl-pipe");
     programs(&dir);
-    let mut child = top_level(&dir)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("faber starts");
+    let mut child = piped(&dir);
     let mut stdin = child.stdin.take().expect("stdin");
     let mut stdout = child.stdout.take().expect("stdout");
     let mut stderr = child.stderr.take().expect("stderr");
@@ -164,12 +169,7 @@ fn the_top_level_on_a_pipe_answers_one_at_a_time_and_survives_ctrl_c() {
 fn the_top_level_on_a_pipe_ends_at_the_end_of_input() {
     let dir = temp("repl-eof");
     programs(&dir);
-    let mut child = top_level(&dir)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("faber starts");
+    let mut child = piped(&dir);
     let mut stdin = child.stdin.take().expect("stdin");
     // `true` has no bindings; a goal with no answers; an unfinished goal
     // at the end of input is still answered; the reply to a waiting answer

@@ -350,18 +350,18 @@ pub(super) fn load_state(
     db: &mut Database,
     domain: Option<&ir::Domain>,
 ) -> Result<Option<StateIndex>, Exit> {
-    let Some(path) = &args.state else {
-        let Some(d) = domain.filter(|d| !d.states.is_empty()) else {
-            return Ok(None);
-        };
-        let state = super::named_state(d, args.state_name.as_deref())
-            .map_err(|what| fail_usage(args, format!("{}: {what}", args.file.display())))?;
-        return StateIndex::from_state(db, state, &d.symbols)
-            .map(Some)
-            .map_err(|e| fail_usage(args, format!("{}: {e}", args.file.display())));
+    let compiled;
+    let (d, path) = match &args.state {
+        Some(path) => {
+            compiled = compile(args, path)?;
+            (&compiled, path)
+        }
+        None => match domain.filter(|d| !d.states.is_empty()) {
+            Some(d) => (d, &args.file),
+            None => return Ok(None),
+        },
     };
-    let d = compile(args, path)?;
-    let state = super::named_state(&d, args.state_name.as_deref())
+    let state = super::named_state(d, args.state_name.as_deref())
         .map_err(|what| fail_usage(args, format!("{}: {what}", path.display())))?;
     StateIndex::from_state(db, state, &d.symbols)
         .map(Some)

@@ -501,8 +501,6 @@ pub fn knocked(
             .find(|t| t.parts.iter().any(|p| p.object == o))
             .map_or(o, |t| t.name)
     };
-    let centre =
-        |e: &faber_compiler::ir::Extent| ((e.xmin + e.xmax) / 2.0, (e.ymin + e.ymax) / 2.0);
     let mut moved: Vec<(faber_compiler::ir::Symbol, f64)> = vec![];
     for (o, e) in &after.extents {
         let Some((_, was)) = before.extents.iter().find(|(b, _)| b == o) else {
@@ -512,7 +510,7 @@ pub fn knocked(
         if named.contains(&whole) || named.contains(o) {
             continue;
         }
-        let ((x0, y0), (x1, y1)) = (centre(was), centre(e));
+        let ([x0, y0], [x1, y1]) = (was.centre(), e.centre());
         let m = (x1 - x0).hypot(y1 - y0);
         match moved.iter_mut().find(|(w, _)| *w == whole) {
             Some((_, best)) => *best = best.max(m),
