@@ -123,17 +123,9 @@ impl Drop for Lock {
     }
 }
 
-/// Whether process `pid` runs (a zombie, killed but not yet reaped, does
-/// not).
+/// Whether process `pid` runs ([`faber_driver::process_runs`]).
 pub fn alive(pid: u32) -> bool {
-    match std::fs::read_to_string(format!("/proc/{pid}/stat")) {
-        // `pid (comm) S …`: the state follows the last `)`.
-        Ok(stat) => stat
-            .rsplit_once(')')
-            .and_then(|(_, rest)| rest.trim_start().chars().next())
-            .is_some_and(|state| state != 'Z' && state != 'X'),
-        Err(_) => false,
-    }
+    faber_driver::process_runs(pid)
 }
 
 /// The lock of a run writing `out` (`OUT.lock`, holding its pid).

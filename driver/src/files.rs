@@ -378,6 +378,19 @@ fn write_via_temporary(
     prepared.commit()
 }
 
+/// Whether process `pid` runs, by `/proc` (a zombie, killed but not yet
+/// reaped, does not); false where there is no `/proc`.
+pub fn process_runs(pid: u32) -> bool {
+    match std::fs::read_to_string(format!("/proc/{pid}/stat")) {
+        // `pid (comm) S …`: the state follows the last `)`.
+        Ok(stat) => stat
+            .rsplit_once(')')
+            .and_then(|(_, rest)| rest.trim_start().chars().next())
+            .is_some_and(|state| state != 'Z' && state != 'X'),
+        Err(_) => false,
+    }
+}
+
 /// Removes the temporary files a killed writer left beside `path` (its
 /// link target): `.NAME.faber-tmp-PID-N` whose process `PID` no longer
 /// runs. A write that is killed (SIGKILL, a power cut) between creating its
@@ -412,13 +425,9 @@ pub fn remove_stale_temporaries(path: &Path) -> usize {
         else {
             continue;
         };
-        let running = pid == std::process::id()
-            || std::fs::read_to_string(format!("/proc/{pid}/stat")).is_ok_and(|stat| {
-                stat.rsplit_once(')')
-                    .and_then(|(_, rest)| rest.trim_start().chars().next())
-                    .is_some_and(|state| state != 'Z' && state != 'X')
-            });
-        if !running && std::fs::remove_file(e.path()).is_ok() {
+        if !(pid == std::process::id() || process_runs(pid))
+            && std::fs::remove_file(e.path()).is_ok()
+        {
             removed += 1;
         }
     }

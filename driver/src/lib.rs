@@ -27,8 +27,8 @@ mod load;
 pub mod robot;
 
 pub use files::{
-    FsLoader, add_source, fab_files, remove_stale_temporaries, use_target, write_atomic,
-    write_atomic_set,
+    FsLoader, add_source, fab_files, process_runs, remove_stale_temporaries, use_target,
+    write_atomic, write_atomic_set,
 };
 pub use load::{Loaded, compile_file, is_pddl, load_problem};
 pub use robot::{domain_file, robot_path, robot_urdf};
