@@ -62,7 +62,7 @@ pub fn writable(out: &Path, checkpoint: &Path) -> Result<(), String> {
         .write(true)
         .create_new(true)
         .open(&probe)
-        .map_err(|e| format!("cannot write in {}: {e}", dir.display()))?;
+        .map_err(|e| format!("cannot write in {}", faber_driver::io_message(&dir, &e)))?;
     let _ = std::fs::remove_file(&probe);
     Ok(())
 }
@@ -110,7 +110,7 @@ impl Lock {
                     // The process that held it is gone.
                     let _ = std::fs::remove_file(&path);
                 }
-                Err(e) => return Err(format!("{}: {e}", path.display())),
+                Err(e) => return Err(faber_driver::io_message(&path, &e)),
             }
         }
         Err(format!("{}: cannot take the lock", path.display()))
@@ -747,7 +747,7 @@ impl Saver {
 
 /// Reads the checkpoint at `path`.
 pub fn read_checkpoint(path: &Path) -> Result<Checkpoint, String> {
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let text = std::fs::read_to_string(path).map_err(|e| faber_driver::io_message(path, &e))?;
     serde_json::from_str(&text).map_err(|e| format!("{}: not a checkpoint: {e}", path.display()))
 }
 

@@ -255,7 +255,7 @@ fn go(args: &Args) -> Result<Exit, Exit> {
         && !parent.as_os_str().is_empty()
     {
         std::fs::create_dir_all(parent)
-            .map_err(|e| super::usage(format!("{}: {e}", parent.display())))?;
+            .map_err(|e| super::usage(faber_driver::io_message(parent, &e)))?;
     }
     learning::writable(output, &checkpoint).map_err(super::usage)?;
     let _lock = learning::Lock::take(output).map_err(super::usage)?;

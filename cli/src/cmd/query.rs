@@ -137,7 +137,7 @@ pub(super) fn load(args: &QueryArgs) -> Result<(Database, Option<ir::Domain>), E
         ));
     }
     let text = std::fs::read_to_string(&args.file)
-        .map_err(|e| fail_usage(args, format!("{}: {e}", args.file.display())))?;
+        .map_err(|e| fail_usage(args, faber_driver::io_message(&args.file, &e)))?;
     let mut sources = SourceMap::new();
     let file = sources.add(args.file.display().to_string(), text);
     let mut db = Database::new();

@@ -303,7 +303,7 @@ pub fn write_images(
         return Err(super::super::usage("--image: the scene has no camera"));
     }
     std::fs::create_dir_all(dir)
-        .map_err(|e| super::super::usage(format!("{}: {e}", dir.display())))?;
+        .map_err(|e| super::super::usage(faber_driver::io_message(dir, &e)))?;
     let views = [
         (
             "before.png",

@@ -167,8 +167,8 @@ impl Folder {
         let file = dir.join("study.json");
         let text = std::fs::read_to_string(&file).map_err(|e| {
             format!(
-                "{}: {e} (is {} a study folder?)",
-                file.display(),
+                "{} (is {} a study folder?)",
+                faber_driver::io_message(&file, &e),
                 dir.display()
             )
         })?;
