@@ -174,9 +174,15 @@ fn label_word(l: Option<Label>) -> &'static str {
 /// the causes of its failed repeats in words (`failed 2 of 5: no pose
 /// after the pick-up (step 2)`, as `faber study` words a held-out
 /// failure), the negatives it left unexplained and what perception
-/// doubted.
+/// doubted; first, a tool the experiment turned to a yaw no example shows.
 pub fn notes(r: &TrialRecord) -> Vec<String> {
-    let mut out = clause_notes("hs", r.hs_diff.as_ref(), &r.hs_change);
+    let mut out: Vec<String> = r
+        .outcome
+        .turned
+        .map(|y| format!("turned to yaw {y}: no tool fits at a yaw an example shows"))
+        .into_iter()
+        .collect();
+    out.extend(clause_notes("hs", r.hs_diff.as_ref(), &r.hs_change));
     out.extend(clause_notes("hg", r.hg_diff.as_ref(), &r.hg_change));
     out.extend(failures(r));
     out.extend(not_excluded(r.trial, &r.unexplained));

@@ -572,6 +572,91 @@ fn push_channel_converges_centred_on_the_block_and_its_file_passes_faber_test() 
 }
 
 #[test]
+fn side_drag_learns_turned_hooks_that_drag_the_cube_sideways_and_its_file_passes_faber_test() {
+    // The domain's own learning block (seed 1): tools lying and placed at
+    // the teacher's yaw 270, dragged out of the slot with `slide`. The left
+    // hooks serve the back places and the right hooks the front ones; the
+    // stick and the 8 cm hook cannot be placed and are never taken.
+    let dir = temp("learn-drag");
+    let out = dir.join("drag.fab");
+    let run = faber(&["learn", "domains/side_drag", "-o", arg(&out)]);
+    assert!(run.status.success(), "converges: {}", text(&run.stderr));
+    let table = text(&run.stdout);
+    assert!(table.contains("sim: 10 trials, converged"), "{table}");
+    assert!(table.contains("sim-gap: 6 trials, converged"), "{table}");
+    for never in [" stick ", " hook_l8 "] {
+        assert!(!table.contains(never), "{never} is never taken: {table}");
+    }
+    let learned = std::fs::read_to_string(&out).expect("the learned file");
+    let hs = &learned[learned.find("hs:").expect("an hs")..];
+    assert!(hs.contains("touching(Hook, Cube, left)"), "{learned}");
+    // Every pose the trials ran was at the teacher's yaw, but those of
+    // trial 7: no offered tool fit at 270, so the experiment turned the
+    // right hook to 90 (the arm reaches the pose), and the hand met the
+    // slot: a negative no literal separates, marked as such.
+    let turned: Vec<&str> = table
+        .lines()
+        .filter(|l| l.contains("turned to yaw"))
+        .collect();
+    assert_eq!(turned.len(), 1, "{table}");
+    assert!(turned[0].trim_start().starts_with("7  sim "), "{table}");
+    assert!(turned[0].contains("turned to yaw 90"), "{table}");
+    let log: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.join("drag.fab.log.json")).expect("the trial log"),
+    )
+    .expect("JSON");
+    let mut yaws: Vec<(u64, f64)> = vec![];
+    for t in log.as_array().expect("trials") {
+        let n = t["trial"].as_u64().unwrap_or(0);
+        for r in t["outcome"]["repeats"].as_array().into_iter().flatten() {
+            if let Some(y) = r["pose"][2].as_f64() {
+                yaws.push((n, y));
+            }
+        }
+    }
+    assert!(yaws.len() >= 40, "{yaws:?}");
+    for (trial, yaw) in &yaws {
+        let want = if *trial == 7 { 90.0 } else { 270.0 };
+        assert!((yaw - want).abs() < 1e-9, "trial {trial}: {yaws:?}");
+    }
+    let test = faber(&["test", arg(&out)]);
+    assert!(test.status.success(), "{}", text(&test.stdout));
+    assert!(
+        text(&test.stdout)
+            .contains("15 examples: 14 agree with their labels, 1 disagrees as marked unexplained"),
+        "{}",
+        text(&test.stdout)
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn deep_tube_keeps_what_the_teachers_handle_reached_and_its_file_passes_faber_test() {
+    // The domain's own learning block (seed 1), with `std::reach`: the
+    // teacher's long handle reaches out of the tube's front end, so hs
+    // keeps `reaches_out(Handle, Tube)`, and the solver, keeping the most
+    // literals, takes a handle that reaches out where one is offered.
+    let dir = temp("learn-deep");
+    let out = dir.join("deep.fab");
+    let run = faber(&["learn", "domains/deep_tube", "-o", arg(&out)]);
+    assert!(run.status.success(), "converges: {}", text(&run.stderr));
+    let table = text(&run.stdout);
+    assert!(table.contains("sim: 6 trials, converged"), "{table}");
+    assert!(table.contains("sim-gap: 9 trials, converged"), "{table}");
+    let learned = std::fs::read_to_string(&out).expect("the learned file");
+    let hs = &learned[learned.find("hs:").expect("an hs")..];
+    assert!(hs.contains("reaches_out(Handle, Tube)"), "{learned}");
+    let test = faber(&["test", arg(&out)]);
+    assert!(test.status.success(), "{}", text(&test.stdout));
+    assert!(
+        text(&test.stdout).contains("14 examples: all agree with their labels"),
+        "{}",
+        text(&test.stdout)
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
 fn a_trial_whose_look_doubted_a_tool_says_so_and_does_not_pick_it_up() {
     // The twin domain, seed 1: in trial 4 (right_front) the README's run
     // takes hook_n3; here perception cannot tell it from hook_w5, leaves

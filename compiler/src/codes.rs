@@ -211,9 +211,11 @@ ones not shown then come into view."#,
         explanation: r#"A `use` names a module that does not exist. `use std::NAME;` loads a
 module of faber's standard library, which has `std::geometry` (extents,
 sides, ends and the spatial relations), `std::tools` (the structural
-predicates of tools), `std::gripper` (the standard gripper actions) and
-`std::fit` (how a part sits on an object: `aligned`). Any other path with `::` is an error; a file is used by its path in
-quotes, `use "file.fab";`.
+predicates of tools), `std::gripper` (the standard gripper actions),
+`std::fit` (how a part sits on an object: `aligned`) and `std::reach`
+(whether a tool reaches out of a container: `reaches_out`). Any other
+path with `::` is an error; a file is used by its path in quotes,
+`use "file.fab";`.
 
 Erroneous example:
 

@@ -9,6 +9,8 @@
 //! - `gripper`: `pick_up`, `release`, `move_to` and their behaviours;
 //! - `fit`: how a part sits on the object it acts on (`aligned`), for the
 //!   domains that use it;
+//! - `reach`: whether a tool reaches out of the container that holds the
+//!   object it acts on (`reaches_out`), for the domains that use it;
 //! - `lists`: list predicates in Edinburgh syntax, which the engine loads
 //!   into every database (and the checker knows without a `use`).
 
@@ -18,6 +20,7 @@ pub const MODULES: &[(&str, &str)] = &[
     ("tools", include_str!("../tools.fab")),
     ("gripper", include_str!("../gripper.fab")),
     ("fit", include_str!("../fit.fab")),
+    ("reach", include_str!("../reach.fab")),
 ];
 
 /// The source of `std::lists`, the engine's list library.

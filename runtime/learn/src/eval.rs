@@ -179,7 +179,7 @@ pub fn evaluate(
                 let mut d = scenario.trial_domain(scene, t);
                 d.symbols = learner.symbols.clone();
                 let mut b = worlds.backend(medium);
-                let (rep, _) = run::attempt(&d, scenario, &hyp, b.as_mut(), record.seed)
+                let (rep, _) = run::attempt(&d, scenario, &hyp, b.as_mut(), record.seed, None)
                     .map_err(RunError::World)?;
                 record.success = rep.success;
                 record.stop = rep.stop;

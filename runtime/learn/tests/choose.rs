@@ -183,3 +183,72 @@ fn of_equally_similar_tools_the_one_placed_with_more_room_is_chosen() {
         Some("hook_w3")
     );
 }
+
+/// A world that says the arm can or cannot reach every pose, and does
+/// nothing else: what [`run::choose_turned`] asks of the world it looked at.
+struct Reach(Option<bool>);
+
+impl faber_world::Backend for Reach {
+    fn reset(&mut self, _: &ir::Scene, _: u64) -> Result<(), faber_world::WorldError> {
+        Ok(())
+    }
+    fn observe(&mut self) -> Result<ir::State, faber_world::WorldError> {
+        Err(faber_world::WorldError::NotReset)
+    }
+    fn perform(
+        &mut self,
+        _: &faber_world::Call,
+    ) -> Result<faber_world::CallOutcome, faber_world::WorldError> {
+        Err(faber_world::WorldError::NotReset)
+    }
+    fn behaviours(&self) -> Vec<String> {
+        vec![]
+    }
+    fn reachable(&self, _: Symbol, _: [f64; 3]) -> Option<bool> {
+        self.0
+    }
+}
+
+#[test]
+fn a_tool_that_fits_only_turned_is_turned_where_the_arm_reaches() {
+    let (d, mut bg, mut h) = tube_pull();
+    // hg asks the hook to be in the tube's right half, behind the cube;
+    // only left hooks are offered, and none fits at the teacher's yaw 0.
+    h.hg = hg_of(&bg, &h, &["in_tube_side", "touching"]);
+    assert_eq!(choose(&d, &mut bg, &h, &["hook_n4", "hook_w2"]), None);
+    let options = run::execute_options(7, None);
+    assert_eq!(
+        run::unseen_yaws(bg.domain(), &h, &options),
+        vec![90.0, 180.0, 270.0]
+    );
+    let offered = [sym(&d, "hook_n4"), sym(&d, "hook_w2")];
+    let ranked = select::ranked(&mut bg, &h.hs, &h.hg, &offered).expect("engine");
+    let mut state = d.demos[0].state.clone();
+    state
+        .extents
+        .retain(|(o, _)| ["bench", "tube", "cube"].contains(&d.symbols.name(*o)));
+    state.extents.extend(on_table(&d, &offered));
+    let learner = bg.domain().clone();
+    let turned = |reach: Option<bool>| {
+        run::choose_turned(
+            &learner,
+            &h,
+            &ranked,
+            &d.scenes[0],
+            &state,
+            sym(&d, "cube"),
+            &options,
+            &Reach(reach),
+        )
+        .map(|(t, y)| (d.symbols.name(t).to_string(), y))
+    };
+    // Turned half round, a left hook's hook points right, at the handle's
+    // near end: behind the cube with the handle out of the tube's back.
+    let (tool, yaw) = turned(Some(true)).expect("a turned tool");
+    assert!(["hook_n4", "hook_w2"].contains(&tool.as_str()), "{tool}");
+    assert_eq!(yaw, 180.0);
+    // A world that cannot say is tried as one that can.
+    assert_eq!(turned(None).map(|(_, y)| y), Some(180.0));
+    // Where the arm cannot take it there, it is not turned.
+    assert_eq!(turned(Some(false)), None);
+}

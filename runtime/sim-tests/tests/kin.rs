@@ -102,3 +102,25 @@ fn the_chain_carries_the_urdfs_velocity_and_effort_limits() {
         ]
     );
 }
+
+/// `Backend::reachable`, which the learner asks before it turns a tool to
+/// a yaw no example shows: in tube_pull, a left hook turned half round to
+/// serve the tube's right half lies with its handle out of the tube's back
+/// end, and its grip (0.1 m from the handle's front end, now the far one)
+/// is beyond the arm; at the teacher's yaw, where the teacher's hook lay,
+/// the arm takes it.
+#[test]
+fn the_simulated_arm_cannot_take_a_hook_turned_half_round_behind_the_cube() {
+    use faber_world::Backend;
+    let d = faber_tests::compile_shipped("domains/tube_pull/tube_pull.fab");
+    let mut sim = faber_sim::sim::Sim::new(
+        d.clone(),
+        Some(crate::common::urdf()),
+        faber_sim::sim::Options::default(),
+    );
+    let hook = crate::common::sym(&d, "hook_n4");
+    assert_eq!(sim.reachable(hook, [0.015, 0.95, 180.0]), None, "not reset");
+    sim.reset(&d.scenes[0], 1).expect("reset");
+    assert_eq!(sim.reachable(hook, [0.015, 0.95, 180.0]), Some(false));
+    assert_eq!(sim.reachable(hook, [0.015, 0.562, 0.0]), Some(true));
+}

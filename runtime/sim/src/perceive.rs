@@ -1355,6 +1355,21 @@ fn measure_hook(
     }
 }
 
+/// How far a tool's handle misses the handle seen (`handle`, measured on
+/// the image), in the templates' units: the cells by which the
+/// definition's handle is longer or shorter than the one seen, each
+/// counted as a cell of the wrong level (half a pixel of darkness), over
+/// the seen handle's width. A template pays what its tool misses by more
+/// than the tool of the nearest length (the naming in `detect`): tools
+/// of one handle length pay nothing, and two hooks alike on handles of 25
+/// and 50 cm are told apart by their lengths.
+fn handle_miss(model: &CameraModel, z: f64, handle: &WRect, p: &ToolPrior) -> f64 {
+    let m = 1.0 / model.pixels_per_metre(z);
+    let miss = ((handle.s[1] - handle.s[0]) - p.handle.1.length).abs() / m;
+    let width = (handle.t[1] - handle.t[0]).max(0.0) / m;
+    0.5 * miss * width
+}
+
 /// The scene's tool `p` tried at a seen handle (`seen`, its silhouette on
 /// the plane of its top at `z`, and `handle`, its footprint; `height` the
 /// tool's): its hook's footprint placed at each end of the handle on the
@@ -1365,7 +1380,8 @@ fn measure_hook(
 /// mask (other tools' handles and hooks) counts as table, and a cell far
 /// brighter than the table on the smoothed image (a taller object hiding
 /// the hook) as nothing. The hook is tried at each end, slid up to
-/// [`SLIDE`] pixels along the handle; the best is kept.
+/// [`SLIDE`] pixels along the handle; the best is kept. A tool that is not
+/// simple is scored by all its parts ([`template_parts`]).
 fn template(
     (raw, smooth): (&GrayImage, &GrayImage),
     model: &CameraModel,

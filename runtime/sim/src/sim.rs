@@ -115,6 +115,10 @@ pub const LOOK_APART: f64 = 0.06;
 pub const HELD_SEARCH: f64 = 0.05;
 /// The tool point's height over the table when carrying (metres).
 pub const CARRY: f64 = 0.16;
+/// How far `slide` raises the held tool before it moves (metres): a tool
+/// dragged sideways on the table, held near one end, is turned in the
+/// hand by the friction at its far end.
+pub const SLIDE_HOVER: f64 = 0.02;
 /// The fingertips' height over a handle's bottom when grasping.
 pub const TIP_CLEARANCE: f64 = 0.004;
 /// How far the fingertips reach past the tool point (metres).
@@ -930,6 +934,9 @@ impl Sim {
                 let o = self.object(call, 0)?;
                 let dx = number_arg(call, 1, &name, -1.0, 1.0)?;
                 let dy = number_arg(call, 2, &name, -1.0, 1.0)?;
+                // Raised off the table first: dragged sideways on it, the
+                // tool's far end would turn it in the hand.
+                self.straight(o, Vector3::new(0.0, 0.0, SLIDE_HOVER))?;
                 self.straight(o, Vector3::new(dx, dy, 0.0))
             }
             "lift" => {
@@ -1219,5 +1226,27 @@ impl Backend for Sim {
 
     fn actuator_noise(&self) -> Option<f64> {
         Some(self.options.noise.position)
+    }
+
+    /// By the arm's kinematics from where it stands: the hand pointing
+    /// down over the grip (GRASP_FROM_FRONT from the handle's front end at
+    /// that yaw), at the carrying height and lowered to a handle on the
+    /// table. What a plan's moves do after the placement is not asked.
+    fn reachable(&self, tool: Symbol, pose: [f64; 3]) -> Option<bool> {
+        let w = self.world.as_ref()?;
+        let robot = w.robot.as_ref()?;
+        let bar = self.handle_bar(tool)?;
+        let [x, y, yaw] = pose;
+        // The handle's axis points from its front end to its back end.
+        let (s, c) = yaw.to_radians().sin_cos();
+        let back = bar.length / 2.0 - GRASP_FROM_FRONT;
+        let (gx, gy) = (x + s * back, y - c * back);
+        let seed = w.arm_q();
+        Some([CARRY, TIP_CLEARANCE + TIP_BELOW_TCP].iter().all(|&z| {
+            robot
+                .chain
+                .solve(&down_at(Vector3::new(gx, gy, z), yaw), &seed)
+                .is_some()
+        }))
     }
 }

@@ -165,6 +165,11 @@ pub enum YawFailure {
     /// The program failed on constraints it had solved before (a numerical
     /// failure of the simplex, not a geometric one).
     Unsolved,
+    /// No literal kept puts the tool anywhere: every spatial literal was
+    /// dropped, or none binds a part of this tool (a hypothesis about a
+    /// hook, for a tool without one). A pose from nothing but the table's
+    /// bounds would send the arm nowhere a person meant.
+    Unplaced,
     /// A part cannot be kept out of an obstacle.
     Collision {
         /// The part's object.
@@ -271,10 +276,7 @@ fn solve_at(
         }
         dropped.push((i, reason));
     }
-    let start = match at {
-        Some(c) => c,
-        None => centre(&[], margin).ok_or(YawFailure::Unsolved)?,
-    };
+    let start = at.ok_or(YawFailure::Unplaced)?;
     let (c, separated) = separate(problem, &parts, &kept, (margin, clearance), start)?;
     Ok(Solution {
         yaw,

@@ -6,7 +6,7 @@
 
 use faber_compiler::ir::{self, Domain, Term};
 use faber_solve::{
-    Infeasible, Options, Problem, Reason, Solution, holds_at, literal_text, obstacles,
+    Infeasible, Options, Problem, Reason, Solution, YawFailure, holds_at, literal_text, obstacles,
     spatial_literals,
 };
 
@@ -146,13 +146,29 @@ fn the_literal_dropped_is_the_later_in_the_seeded_order() {
 fn a_literal_about_other_objects_is_checked_against_the_state() {
     let d = tube_pull();
     let hs = vec![
+        atom(&d, "in_tube", &["hook_n3_hook", "tube"]),
         atom(&d, "in_tube", &["cube", "tube"]),
         atom(&d, "behind", &["cube", "tube"]),
     ];
     let p = problem(&d, vec![], hs);
     let s = solved(&p, &Options::default());
-    assert!(s.kept.contains(&0), "{s:?}");
-    assert_eq!(s.dropped, vec![(1, Reason::FalseInState)]);
+    assert!(s.kept.contains(&1), "{s:?}");
+    assert_eq!(s.dropped, vec![(2, Reason::FalseInState)]);
+}
+
+#[test]
+fn a_hypothesis_that_says_nothing_of_the_tools_parts_places_it_nowhere() {
+    // Only literals about the cube: no pose of the tool is better than
+    // another, and the table's bounds are no place to send the arm.
+    let d = tube_pull();
+    let hs = vec![atom(&d, "in_tube", &["cube", "tube"])];
+    let p = problem(&d, vec![], hs);
+    let e = faber_solve::solve(&p, &Options::default()).expect_err("no pose");
+    assert!(!e.yaws.is_empty());
+    assert!(
+        e.yaws.iter().all(|(_, f)| *f == YawFailure::Unplaced),
+        "{e:?}"
+    );
 }
 
 #[test]

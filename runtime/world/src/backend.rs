@@ -193,6 +193,15 @@ pub trait Backend {
     fn observation_warnings(&self) -> Vec<String> {
         vec![]
     }
+    /// Whether the arm can take `tool` to `pose` (its handle's centre x, y
+    /// in metres and its yaw in degrees, as the solver gives it): the hand
+    /// over the tool's grip and lowered there, within the arm's joint
+    /// limits, as the world stands after the last [`Backend::reset`].
+    /// `None` when the backend cannot tell; the learner then tries.
+    fn reachable(&self, tool: Symbol, pose: [f64; 3]) -> Option<bool> {
+        let _ = (tool, pose);
+        None
+    }
 }
 
 /// Checks that `backend` implements every behaviour `domain` declares: the

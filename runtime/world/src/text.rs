@@ -80,6 +80,9 @@ impl fmt::Display for Named<'_, Halt> {
                             format!("yaw {yaw}: hg literal {literal} cannot hold")
                         }
                         faber_solve::YawFailure::Unsolved => format!("yaw {yaw}: the LP failed"),
+                        faber_solve::YawFailure::Unplaced => {
+                            format!("yaw {yaw}: no literal kept says where the tool goes")
+                        }
                         faber_solve::YawFailure::Collision { part, obstacle } => {
                             format!("yaw {yaw}: {} cannot keep out of {obstacle}", d.name(*part))
                         }

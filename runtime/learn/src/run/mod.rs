@@ -54,7 +54,8 @@ mod trial;
 
 pub use policy::{Experiments, Labels, Places, Policy, label_of, next_place, tally};
 pub use trial::{
-    MOVED, Repeat, Stop, TrialOutcome, attempt, choose_tool, execute_options, placeable, read_stop,
+    MOVED, Repeat, Stop, TrialOutcome, attempt, choose_tool, choose_turned, execute_options,
+    placeable, read_stop, unseen_yaws,
 };
 
 use crate::scenario::{Scenario, ScenarioError};

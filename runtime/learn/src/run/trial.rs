@@ -142,6 +142,12 @@ pub struct TrialOutcome {
     /// left out of the state, so it is not chosen.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub warnings: Vec<String>,
+    /// The yaw the experiment turned the tool to (degrees), when no yaw
+    /// the hypothesis' examples show let an offered tool be placed and
+    /// another of the solver's candidates did, within the arm's reach
+    /// ([`choose_turned`]); None when the tool was placed at a seen yaw.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub turned: Option<f64>,
 }
 
 /// How the learner's plans are executed with `seed`: a tool is placed at
@@ -149,7 +155,8 @@ pub struct TrialOutcome {
 /// those of the experiments that succeeded, read among the solver's
 /// candidates; `faber_world::yaw`), so the yaw is what the demonstration
 /// showed, not a convention of the runtime's. Trying other yaws than the
-/// examples' is not built. The solver keeps parts from walls by the
+/// examples' is the experiment's choice when none of those places a tool
+/// ([`choose_turned`]), not the executive's. The solver keeps parts from walls by the
 /// clearance of `actuator_noise` (the world's, [`faber_world::clearance_for`]),
 /// as the executive will when it runs the plan in that world.
 pub fn execute_options(seed: u64, actuator_noise: Option<f64>) -> faber_world::Options {
@@ -260,6 +267,7 @@ pub fn attempt(
     hypothesis: &Hypothesis,
     backend: &mut dyn Backend,
     seed: u64,
+    turned: Option<f64>,
 ) -> Result<(Repeat, Option<State>), WorldError> {
     let failed = |stop: Stop| {
         Ok((
@@ -293,7 +301,10 @@ pub fn attempt(
             });
         }
     };
-    let options = execute_options(seed, backend.actuator_noise());
+    let mut options = execute_options(seed, backend.actuator_noise());
+    if let Some(yaw) = turned {
+        turn_to(&mut options, yaw);
+    }
     let trace: Trace = faber_world::execute(
         d,
         problem,
@@ -407,6 +418,7 @@ pub(super) fn physics(
             repeats: vec![],
             state: None,
             warnings: vec![],
+            turned: None,
         });
     };
     // The situation as the robot sees it before it acts, and the
@@ -417,14 +429,16 @@ pub(super) fn physics(
         .and_then(|()| look.observe());
     let noise = look.actuator_noise();
     let warnings = look.observation_warnings();
-    let Some((hyp, tool)) =
-        experiment_tool(setup, bg, hyp, (&situation, noise), cube, t).map_err(RunError::Learn)?
+    let Some((hyp, tool, turned)) =
+        experiment_tool(setup, bg, hyp, (&situation, noise), cube, t, look.as_ref())
+            .map_err(RunError::Learn)?
     else {
         return Ok(TrialOutcome {
             tool: None,
             repeats: vec![],
             state: None,
             warnings,
+            turned: None,
         });
     };
     let hyp = &hyp;
@@ -442,7 +456,7 @@ pub(super) fn physics(
         .map(|j| {
             let mut b = worlds.backend(t.medium);
             let seed = mix(setup.seed, u64::from(t.trial), 100 + u64::from(j));
-            attempt(&d, scenario, hyp, b.as_mut(), seed)
+            attempt(&d, scenario, hyp, b.as_mut(), seed, turned)
         })
         .collect::<Result<_, _>>()
         .map_err(RunError::World)?;
@@ -455,12 +469,17 @@ pub(super) fn physics(
         repeats: results.into_iter().map(|(r, _)| r).collect(),
         state,
         warnings,
+        turned,
     })
 }
 
 /// The experiment in the `situation` seen: the hypothesis carried with the
 /// trial's guess (then, with `fit`, the others in turn) and the tool
-/// chosen for it; None when no offered tool fits any guess tried.
+/// chosen for it, at a yaw its examples show; when none fits so, in a
+/// simulator's trial, a tool turned to another of the solver's yaws that
+/// `look` (the world the situation was seen in) can reach
+/// ([`choose_turned`]), with that yaw.
+/// None when no offered tool fits any guess tried at any yaw.
 fn experiment_tool(
     setup: &Setup,
     bg: &mut Background,
@@ -468,7 +487,8 @@ fn experiment_tool(
     (situation, noise): (&Result<State, faber_world::WorldError>, Option<f64>),
     cube: Symbol,
     t: Trial,
-) -> Result<Option<(Hypothesis, Symbol)>, LearnError> {
+    look: &dyn Backend,
+) -> Result<Option<(Hypothesis, Symbol, Option<f64>)>, LearnError> {
     let guesses: Vec<Option<usize>> = match (situation, t.guess) {
         (Ok(_), Some(g)) if t.fit => (0..experiment::GUESSES).map(|k| Some(g + k)).collect(),
         (Ok(_), Some(g)) => vec![Some(g)],
@@ -476,6 +496,7 @@ fn experiment_tool(
     };
     let first = mix(setup.seed, u64::from(t.trial), 100);
     let mut tried: Vec<(Clause, Clause)> = vec![];
+    let mut hyps: Vec<Hypothesis> = vec![];
     for g in guesses {
         let h = match (situation, g) {
             (Ok(state), Some(g)) => experiment::carry(bg, hyp, cube, state, g)?.0,
@@ -490,8 +511,101 @@ fn experiment_tool(
         let seen = situation.as_ref().ok();
         let options = execute_options(first, noise);
         if let Some(tool) = choose_tool(bg, &h, t.offered, t.scene, seen, cube, &options)? {
-            return Ok(Some((h, tool)));
+            return Ok(Some((h, tool, None)));
+        }
+        hyps.push(h);
+    }
+    // Turning is an experiment of the simulator's trials: in the world a
+    // tool is tried only at a yaw an example has shown.
+    let (Ok(state), Medium::Sim) = (situation, t.medium) else {
+        return Ok(None);
+    };
+    for h in hyps {
+        let options = execute_options(first, noise);
+        let ranked = select::ranked(bg, &h.hs, &h.hg, t.offered)?;
+        let turned = choose_turned(
+            bg.domain(),
+            &h,
+            &ranked,
+            t.scene,
+            state,
+            cube,
+            &options,
+            look,
+        );
+        if let Some((tool, yaw)) = turned {
+            return Ok(Some((h, tool, Some(yaw))));
         }
     }
     Ok(None)
+}
+
+/// `options` with the solver's candidates cut to `yaw` alone, whatever
+/// the examples show: an experiment that turned its tool.
+fn turn_to(options: &mut faber_world::Options, yaw: f64) {
+    options.seen_yaws = false;
+    options.solver.yaws = vec![yaw];
+}
+
+/// The yaws a tool is turned to when none of those `hyp`'s examples (or
+/// the domain's demonstrations) show lets a tool be placed: the solver's
+/// other candidates, in their order.
+pub fn unseen_yaws(d: &Domain, hyp: &Hypothesis, options: &faber_world::Options) -> Vec<f64> {
+    let candidates = &options.solver.yaws;
+    let mut seen = faber_world::yaw::example_yaws(d, hyp, candidates);
+    if seen.is_empty() {
+        seen = faber_world::yaw::demo_yaws(d, candidates);
+    }
+    candidates
+        .iter()
+        .copied()
+        .filter(|y| !seen.contains(y))
+        .collect()
+}
+
+/// The experiment that turns its tool: at each unseen yaw in turn
+/// ([`unseen_yaws`]), the tool [`placeable`] chooses among `ranked` with
+/// the solver's candidates cut to that yaw, if `look` does not say the arm
+/// cannot take it there ([`Backend::reachable`]: a pose the arm cannot
+/// reach would only teach that the arm is short). A yaw that succeeds
+/// becomes a yaw an example shows, so later trials place tools at it as
+/// at the teacher's. `d` is the learner's domain.
+#[allow(clippy::too_many_arguments)]
+pub fn choose_turned(
+    d: &Domain,
+    hyp: &Hypothesis,
+    ranked: &[(Symbol, usize)],
+    scene: &Scene,
+    state: &State,
+    cube: Symbol,
+    options: &faber_world::Options,
+    look: &dyn Backend,
+) -> Option<(Symbol, f64)> {
+    for yaw in unseen_yaws(d, hyp, options) {
+        let mut turned = options.clone();
+        turn_to(&mut turned, yaw);
+        // Each tool in rank order: the best one the arm cannot reach must
+        // not hide one it can.
+        let mut left: Vec<(Symbol, usize)> = ranked.to_vec();
+        while let Some(tool) = placeable(d, hyp, &left, scene, state, cube, &turned) {
+            let pose = d
+                .tools
+                .iter()
+                .find(|x| x.name == tool)
+                .and_then(|def| {
+                    let handle = def.parts.first()?.object;
+                    let atom =
+                        Term::Compound(hyp.concept, vec![Term::Atom(handle), Term::Atom(cube)]);
+                    faber_world::pose_for(d, scene, hyp, atom, def, state.clone(), &turned).ok()
+                })
+                .map(|p| [p.solution.x, p.solution.y, p.solution.yaw]);
+            match pose {
+                Some(pose) if look.reachable(tool, pose) != Some(false) => {
+                    return Some((tool, yaw));
+                }
+                _ => left.retain(|(t, _)| *t != tool),
+            }
+        }
+    }
+    None
 }

@@ -313,12 +313,24 @@ fn name_tools(
                 .flat_map(|(_, (o, h))| std::iter::once(o.silhouette).chain(h.iter().copied()))
                 .collect();
             let t = &seen[k];
+            // A tool whose handle is longer or shorter than the one seen
+            // pays for what it misses beyond the nearest tool's length.
+            let misses: Vec<f64> = priors
+                .tools
+                .iter()
+                .map(|p| super::handle_miss(model, top, &t.handle_rect, p))
+                .collect();
+            let least = misses.iter().copied().fold(f64::INFINITY, f64::min);
             let templates = priors
                 .tools
                 .iter()
-                .map(|p| {
+                .zip(&misses)
+                .map(|(p, miss)| {
                     let at = (t.silhouette, t.handle_rect);
-                    template((raw, img.0), model, (top, height), at, t.levels, p, &masks)
+                    let mut tpl =
+                        template((raw, img.0), model, (top, height), at, t.levels, p, &masks);
+                    tpl.score -= miss - least;
+                    tpl
                 })
                 .collect();
             seen[k].templates = templates;
