@@ -495,3 +495,25 @@ fn tools_are_named_by_their_templates_and_walls_by_their_twins() {
         assert!(mean <= 0.002, "seed {seed}: mean {:.2} mm", mean * 1e3);
     }
 }
+
+#[test]
+fn hooks_alike_on_handles_of_three_lengths_are_named_by_their_lengths() {
+    // deep_tube's six tools: one hook each, the same 5 cm hook to either
+    // side, on handles of 22, 35 and 45 cm. Their hooks cannot tell them
+    // apart; the handle's measured length must (each was named with a
+    // margin of 0 and left out before the templates paid for it).
+    let d = faber_tests::compile_shipped("domains/deep_tube/deep_tube.fab");
+    let s = d.scenes[0].clone();
+    for seed in 1..=3 {
+        let (_, p) = view(&d, &s, seed);
+        let p = p.expect("a view");
+        let what = format!("seed {seed}");
+        assert!(
+            p.warnings.iter().all(|w| !w.contains("margin")),
+            "{what}: {:?}",
+            p.warnings
+        );
+        let mean = assert_named(&d, &s, &p, &[], &what);
+        assert!(mean < 0.005, "{what}: mean error {:.1} mm", mean * 1e3);
+    }
+}
