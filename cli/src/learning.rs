@@ -252,7 +252,12 @@ fn failures(r: &TrialRecord) -> Option<String> {
 fn in_doubt(warnings: &[String]) -> Option<String> {
     let mut names: Vec<&str> = vec![];
     for w in warnings {
-        let name = w.split('`').nth(1).unwrap_or(w.as_str());
+        // A handle no tool could be named for has no name: its place.
+        let name = w
+            .split('`')
+            .nth(1)
+            .or_else(|| w.split(" could not be named").next())
+            .unwrap_or(w.as_str());
         if !names.contains(&name) {
             names.push(name);
         }
@@ -787,4 +792,24 @@ pub fn write_results(
         (output, text.as_bytes()),
     ])
     .map_err(|e| e.to_string())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::in_doubt;
+
+    #[test]
+    fn what_perception_doubted_is_named_by_its_object_or_its_place() {
+        let w = |s: &str| s.to_string();
+        assert_eq!(in_doubt(&[]), None);
+        assert_eq!(
+            in_doubt(&[
+                w("`hook_n3` is named with a margin of 0.4 (below 2): another tool of the scene fits the image almost as well, so it is left out of the state"),
+                w("`hook_n3` was not found"),
+                w("a handle at (-0.098, 0.606) could not be named as any tool of the scene"),
+            ])
+            .as_deref(),
+            Some("perception in doubt, left out: hook_n3, a handle at (-0.098, 0.606)")
+        );
+    }
 }
