@@ -156,9 +156,10 @@ pub struct TrialOutcome {
 /// candidates; `faber_world::yaw`), so the yaw is what the demonstration
 /// showed, not a convention of the runtime's. Trying other yaws than the
 /// examples' is the experiment's choice when none of those places a tool
-/// ([`choose_turned`]), not the executive's. The solver keeps parts from walls by the
-/// clearance of `actuator_noise` (the world's, [`faber_world::clearance_for`]),
-/// as the executive will when it runs the plan in that world.
+/// ([`choose_turned`]), not the executive's. The solver keeps parts from
+/// walls by the clearance of `actuator_noise` (the world's,
+/// [`faber_world::clearance_for`]), as the executive will when it runs the
+/// plan in that world.
 pub fn execute_options(seed: u64, actuator_noise: Option<f64>) -> faber_world::Options {
     faber_world::Options {
         seed,
