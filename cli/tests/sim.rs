@@ -7,7 +7,8 @@
 //! takes 1–3 s in the dev profile, so there are few. A trial succeeds
 //! when the problem's goal holds: with two cubes in the tube and a goal
 //! that names the second, pulling the second out succeeds and pulling only
-//! the first out fails.
+//! the first out fails. On side_drag, a hook turned to yaw 270 slides the
+//! cube sideways out of its slot.
 
 use crate::common::{faber, json, temp, text, variant_domain};
 use faber_tests::workspace_root;
@@ -340,4 +341,48 @@ fn the_goal_names_the_second_cube_and_only_its_coming_out_succeeds() {
         "{left}"
     );
     assert_eq!(code, Some(1), "{left}");
+}
+
+#[test]
+fn a_turned_hook_slides_the_cube_sideways_out_of_the_slot() {
+    // side_drag (seed 0): the right hook at yaw 270, its handle behind the
+    // cube at the far front place, slid 26 cm to the left: every behaviour
+    // completes and the cube comes out of the slot's left end, as seen and
+    // truly. The left hook at the same place (its hook pointing away from
+    // the robot) has no room in front of the cube and drags nothing.
+    // Without the slide's hover the right hook was turned in the hand and
+    // blocked (timeout, the cube not out: checked).
+    let run = |tool: &str| {
+        json(&faber(&[
+            "sim",
+            "domains/side_drag",
+            "--tool",
+            tool,
+            "--place",
+            "far_front",
+            "--json",
+        ]))
+    };
+    let r5 = run("hook_r5");
+    let calls: Vec<(String, String)> = r5["steps"]
+        .as_array()
+        .expect("steps")
+        .iter()
+        .flat_map(|s| s["calls"].as_array().cloned().unwrap_or_default())
+        .map(|c| {
+            let f = |k: &str| c[k].as_str().unwrap_or_default().to_string();
+            (f("call"), f("outcome"))
+        })
+        .collect();
+    assert_eq!(calls.len(), 3, "{r5}");
+    assert!(calls[1].0.ends_with(", 270))"), "placed turned: {calls:?}");
+    assert!(
+        calls[2].0.starts_with("slide(hook_r5, -0.26, 0)"),
+        "{calls:?}"
+    );
+    assert!(calls.iter().all(|(_, o)| o == "completed"), "{calls:?}");
+    assert_eq!(r5["goal"]["seen"]["achieved"], true, "{r5}");
+    assert_eq!(r5["goal"]["true"]["achieved"], true, "{r5}");
+    let l5 = run("hook_l5");
+    assert_eq!(l5["goal"]["true"]["achieved"], false, "{l5}");
 }
