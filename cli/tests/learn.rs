@@ -550,25 +550,59 @@ fn push_channel_converges_centred_on_the_block_and_its_file_passes_faber_test() 
     // push the block out; `std::fit`'s `aligned` keeps the handle square on
     // the block's face, so a hook (whose hook would reach into a wall) is
     // never placed.
-    let dir = temp("learn-push");
-    let out = dir.join("push.fab");
-    let run = faber(&["learn", "domains/push_channel", "-o", arg(&out)]);
-    assert!(run.status.success(), "converges: {}", text(&run.stderr));
-    let table = text(&run.stdout);
+    let run = learn_shipped("push_channel");
+    let (table, learned) = (&run.table, &run.learned);
     assert!(table.contains("sim: 4 trials, converged"), "{table}");
     assert!(!table.contains(" hook_"), "no hook is tried: {table}");
-    let learned = std::fs::read_to_string(&out).expect("the learned file");
-    let hs = &learned[learned.find("hs:").expect("an hs")..];
+    let hs = run.hs();
     assert!(hs.contains("aligned(Handle, Block)"), "{learned}");
     assert!(hs.contains("touching(Handle, Block, front)"), "{learned}");
-    let test = faber(&["test", arg(&out)]);
-    assert!(test.status.success(), "{}", text(&test.stdout));
-    assert!(
-        text(&test.stdout).contains("all agree with their labels"),
-        "{}",
-        text(&test.stdout)
-    );
-    let _ = std::fs::remove_dir_all(&dir);
+    run.faber_test_says("all agree with their labels");
+}
+
+/// A shipped domain's own learning block (`domains/NAME`, its seed), learned
+/// into a folder of its own, which it removes when dropped; the run must
+/// converge.
+struct Learned {
+    dir: PathBuf,
+    out: PathBuf,
+    table: String,
+    learned: String,
+}
+
+fn learn_shipped(name: &str) -> Learned {
+    let dir = temp(&format!("learn-{name}"));
+    let out = dir.join(format!("{name}.fab"));
+    let run = faber(&["learn", &format!("domains/{name}"), "-o", arg(&out)]);
+    assert!(run.status.success(), "converges: {}", text(&run.stderr));
+    let learned = std::fs::read_to_string(&out).expect("the learned file");
+    Learned {
+        table: text(&run.stdout),
+        learned,
+        dir,
+        out,
+    }
+}
+
+impl Learned {
+    /// The learned file from its hs on.
+    fn hs(&self) -> &str {
+        &self.learned[self.learned.find("hs:").expect("an hs")..]
+    }
+
+    /// `faber test` on the learned file passes and says `line`.
+    fn faber_test_says(&self, line: &str) {
+        let test = faber(&["test", arg(&self.out)]);
+        let out = text(&test.stdout);
+        assert!(test.status.success(), "{out}");
+        assert!(out.contains(line), "{out}");
+    }
+}
+
+impl Drop for Learned {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.dir);
+    }
 }
 
 #[test]
@@ -577,19 +611,14 @@ fn side_drag_learns_turned_hooks_that_drag_the_cube_sideways_and_its_file_passes
     // the teacher's yaw 270, dragged out of the slot with `slide`. The left
     // hooks serve the back places and the right hooks the front ones; the
     // stick and the 8 cm hook cannot be placed and are never taken.
-    let dir = temp("learn-drag");
-    let out = dir.join("drag.fab");
-    let run = faber(&["learn", "domains/side_drag", "-o", arg(&out)]);
-    assert!(run.status.success(), "converges: {}", text(&run.stderr));
-    let table = text(&run.stdout);
+    let run = learn_shipped("side_drag");
+    let (table, learned) = (&run.table, &run.learned);
     assert!(table.contains("sim: 10 trials, converged"), "{table}");
     assert!(table.contains("sim-gap: 6 trials, converged"), "{table}");
     for never in [" stick ", " hook_l8 "] {
         assert!(!table.contains(never), "{never} is never taken: {table}");
     }
-    let learned = std::fs::read_to_string(&out).expect("the learned file");
-    let hs = &learned[learned.find("hs:").expect("an hs")..];
-    assert!(hs.contains("touching(Hook, Cube, left)"), "{learned}");
+    assert!(run.hs().contains("touching(Hook, Cube, left)"), "{learned}");
     // Every pose the trials ran was at the teacher's yaw, but those of
     // trial 7: no offered tool fit at 270, so the experiment turned the
     // right hook to 90 (the arm reaches the pose), and the hand met the
@@ -602,7 +631,7 @@ fn side_drag_learns_turned_hooks_that_drag_the_cube_sideways_and_its_file_passes
     assert!(turned[0].trim_start().starts_with("7  sim "), "{table}");
     assert!(turned[0].contains("turned to yaw 90"), "{table}");
     let log: serde_json::Value = serde_json::from_str(
-        &std::fs::read_to_string(dir.join("drag.fab.log.json")).expect("the trial log"),
+        &std::fs::read_to_string(run.dir.join("side_drag.fab.log.json")).expect("the trial log"),
     )
     .expect("JSON");
     let mut yaws: Vec<(u64, f64)> = vec![];
@@ -619,15 +648,9 @@ fn side_drag_learns_turned_hooks_that_drag_the_cube_sideways_and_its_file_passes
         let want = if *trial == 7 { 90.0 } else { 270.0 };
         assert!((yaw - want).abs() < 1e-9, "trial {trial}: {yaws:?}");
     }
-    let test = faber(&["test", arg(&out)]);
-    assert!(test.status.success(), "{}", text(&test.stdout));
-    assert!(
-        text(&test.stdout)
-            .contains("15 examples: 14 agree with their labels, 1 disagrees as marked unexplained"),
-        "{}",
-        text(&test.stdout)
+    run.faber_test_says(
+        "15 examples: 14 agree with their labels, 1 disagrees as marked unexplained",
     );
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
@@ -636,24 +659,12 @@ fn deep_tube_keeps_what_the_teachers_handle_reached_and_its_file_passes_faber_te
     // teacher's long handle reaches out of the tube's front end, so hs
     // keeps `reaches_out(Handle, Tube)`, and the solver, keeping the most
     // literals, takes a handle that reaches out where one is offered.
-    let dir = temp("learn-deep");
-    let out = dir.join("deep.fab");
-    let run = faber(&["learn", "domains/deep_tube", "-o", arg(&out)]);
-    assert!(run.status.success(), "converges: {}", text(&run.stderr));
-    let table = text(&run.stdout);
+    let run = learn_shipped("deep_tube");
+    let (table, learned) = (&run.table, &run.learned);
     assert!(table.contains("sim: 6 trials, converged"), "{table}");
     assert!(table.contains("sim-gap: 9 trials, converged"), "{table}");
-    let learned = std::fs::read_to_string(&out).expect("the learned file");
-    let hs = &learned[learned.find("hs:").expect("an hs")..];
-    assert!(hs.contains("reaches_out(Handle, Tube)"), "{learned}");
-    let test = faber(&["test", arg(&out)]);
-    assert!(test.status.success(), "{}", text(&test.stdout));
-    assert!(
-        text(&test.stdout).contains("14 examples: all agree with their labels"),
-        "{}",
-        text(&test.stdout)
-    );
-    let _ = std::fs::remove_dir_all(&dir);
+    assert!(run.hs().contains("reaches_out(Handle, Tube)"), "{learned}");
+    run.faber_test_says("14 examples: all agree with their labels");
 }
 
 #[test]

@@ -127,12 +127,7 @@ fn go(args: &Args) -> Result<Exit, Exit> {
     let d = scenario.domain();
     let state = look(d, tool, &args.tool, &mut sim)?;
     let text = source(args, &path, &scenario, tool, action, &state);
-    if let Some(parent) = args.output.parent()
-        && !parent.as_os_str().is_empty()
-    {
-        std::fs::create_dir_all(parent)
-            .map_err(|e| super::usage(faber_driver::io_message(parent, &e)))?;
-    }
+    super::make_folder_of(&args.output).map_err(super::usage)?;
     write_atomic(&args.output, &text).map_err(super::usage)?;
     eprintln!("wrote {}", args.output.display());
     if args.json {

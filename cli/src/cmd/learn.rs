@@ -251,12 +251,7 @@ fn go(args: &Args) -> Result<Exit, Exit> {
     } else {
         None
     };
-    if let Some(parent) = output.parent()
-        && !parent.as_os_str().is_empty()
-    {
-        std::fs::create_dir_all(parent)
-            .map_err(|e| super::usage(faber_driver::io_message(parent, &e)))?;
-    }
+    super::make_folder_of(output).map_err(super::usage)?;
     learning::writable(output, &checkpoint).map_err(super::usage)?;
     let _lock = learning::Lock::take(output).map_err(super::usage)?;
     let columns = Columns::of(&scenario, &teacher_tool);

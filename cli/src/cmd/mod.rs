@@ -100,16 +100,7 @@ pub fn database(path: &Path, d: &ir::Domain) -> Result<Database, Exit> {
 pub fn write_output(path: Option<&Path>, text: &str) -> Result<(), Error> {
     match path.filter(|p| *p != Path::new("-")) {
         Some(p) => {
-            // The folder is made if it is missing, as `learn` and `demo`
-            // make theirs.
-            if let Some(dir) = p.parent().filter(|d| !d.as_os_str().is_empty())
-                && !dir.exists()
-            {
-                std::fs::create_dir_all(dir).map_err(|error| Error::Io {
-                    path: dir.to_path_buf(),
-                    error,
-                })?;
-            }
+            make_folder_of(p)?;
             faber_driver::write_atomic(p, text)?;
             eprintln!("wrote {}", p.display());
         }
@@ -117,6 +108,18 @@ pub fn write_output(path: Option<&Path>, text: &str) -> Result<(), Error> {
         None => println!("{text}"),
     }
     Ok(())
+}
+
+/// Makes the folder `path` is to be written into when it is missing (every
+/// command that writes a file: `write_output`, `learn`, `demo`).
+pub fn make_folder_of(path: &Path) -> Result<(), Error> {
+    match path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        Some(dir) if !dir.exists() => std::fs::create_dir_all(dir).map_err(|error| Error::Io {
+            path: dir.to_path_buf(),
+            error,
+        }),
+        _ => Ok(()),
+    }
 }
 
 /// The state named `name` (`--state-name`), or the file's first state.

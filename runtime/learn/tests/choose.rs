@@ -234,21 +234,24 @@ fn a_tool_that_fits_only_turned_is_turned_where_the_arm_reaches() {
             &learner,
             &h,
             &ranked,
-            &d.scenes[0],
-            &state,
-            sym(&d, "cube"),
+            (&d.scenes[0], &state, sym(&d, "cube")),
             &options,
             &Reach(reach),
         )
-        .map(|(t, y)| (d.symbols.name(t).to_string(), y))
+        .map(|(t, pose)| (d.symbols.name(t).to_string(), pose))
     };
     // Turned half round, a left hook's hook points right, at the handle's
-    // near end: behind the cube with the handle out of the tube's back.
-    let (tool, yaw) = turned(Some(true)).expect("a turned tool");
+    // near end: behind the cube with the handle out of the tube's back
+    // (its centre 0.95 m out, where `kin.rs` asks the simulated arm).
+    let (tool, [x, y, yaw]) = turned(Some(true)).expect("a turned tool");
     assert!(["hook_n4", "hook_w2"].contains(&tool.as_str()), "{tool}");
     assert_eq!(yaw, 180.0);
+    assert!(
+        (x - 0.015).abs() < 0.01 && (y - 0.95).abs() < 0.01,
+        "({x}, {y})"
+    );
     // A world that cannot say is tried as one that can.
-    assert_eq!(turned(None).map(|(_, y)| y), Some(180.0));
+    assert_eq!(turned(None).map(|(_, [.., y])| y), Some(180.0));
     // Where the arm cannot take it there, it is not turned.
     assert_eq!(turned(Some(false)), None);
 }

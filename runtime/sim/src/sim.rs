@@ -730,7 +730,7 @@ impl Sim {
         let seen = self.locate(object, None)?;
         let axis = seen.rotation * Vector3::y();
         let yaw = axis_yaw([axis.x, axis.y]);
-        let at = seen.translation.vector - axis * (bar.length / 2.0 - GRASP_FROM_FRONT);
+        let at = grip_point(seen.translation.vector, axis, &bar);
         let bottom = seen.translation.z - bar.height / 2.0;
         let (x, y, yaw) = self.noisy(at.x, at.y, yaw);
         let z = bottom + TIP_CLEARANCE + TIP_BELOW_TCP;
@@ -949,6 +949,13 @@ impl Sim {
             )),
         }
     }
+}
+
+/// Where the hand takes a handle whose centre is `centre` and whose axis
+/// (from its front end to its back end) is `axis`: [`GRASP_FROM_FRONT`]
+/// from its front end, by the definition's length `bar`.
+fn grip_point(centre: Vector3<f64>, axis: Vector3<f64>, bar: &faber_ir::ir::Bar) -> Vector3<f64> {
+    centre - axis * (bar.length / 2.0 - GRASP_FROM_FRONT)
 }
 
 /// Argument `i` of `call` (behaviour `name`): a finite number from `lo` to
@@ -1237,15 +1244,13 @@ impl Backend for Sim {
         let robot = w.robot.as_ref()?;
         let bar = self.handle_bar(tool)?;
         let [x, y, yaw] = pose;
-        // The handle's axis points from its front end to its back end.
-        let (s, c) = yaw.to_radians().sin_cos();
-        let back = bar.length / 2.0 - GRASP_FROM_FRONT;
-        let (gx, gy) = (x + s * back, y - c * back);
+        let axis = planar_iso(0.0, 0.0, 0.0, yaw).rotation * Vector3::y();
+        let grip = grip_point(Vector3::new(x, y, 0.0), axis, &bar);
         let seed = w.arm_q();
         Some([CARRY, TIP_CLEARANCE + TIP_BELOW_TCP].iter().all(|&z| {
             robot
                 .chain
-                .solve(&down_at(Vector3::new(gx, gy, z), yaw), &seed)
+                .solve(&down_at(Vector3::new(grip.x, grip.y, z), yaw), &seed)
                 .is_some()
         }))
     }

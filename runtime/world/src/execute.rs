@@ -354,10 +354,7 @@ pub fn pose_for(
         ..options.solver.clone()
     };
     if options.seen_yaws {
-        let mut seen = crate::yaw::example_yaws(d, hypothesis, &opts.yaws);
-        if seen.is_empty() {
-            seen = crate::yaw::demo_yaws(d, &opts.yaws);
-        }
+        let seen = crate::yaw::seen_yaws(d, hypothesis, &opts.yaws);
         if !seen.is_empty() {
             opts.yaws = seen;
         }

@@ -32,6 +32,18 @@ pub fn example_yaws(d: &Domain, hypothesis: &Hypothesis, candidates: &[f64]) -> 
     )
 }
 
+/// The yaws a tool is placed at by `hypothesis` among `candidates`: its
+/// positive examples' ([`example_yaws`]), or when none shows its tool the
+/// domain's demonstrations' ([`demo_yaws`]); empty when neither does.
+pub fn seen_yaws(d: &Domain, hypothesis: &Hypothesis, candidates: &[f64]) -> Vec<f64> {
+    let seen = example_yaws(d, hypothesis, candidates);
+    if seen.is_empty() {
+        demo_yaws(d, candidates)
+    } else {
+        seen
+    }
+}
+
 /// The distinct yaws of `d`'s demonstrations (the tool of each one's action
 /// in its state), in the domain's order.
 pub fn demo_yaws(d: &Domain, candidates: &[f64]) -> Vec<f64> {

@@ -214,10 +214,24 @@ pub fn placeable(
     cube: Symbol,
     options: &faber_world::Options,
 ) -> Option<Symbol> {
+    placed(d, hyp, ranked, (scene, state, cube), options, &|_, _| true).map(|(t, _)| t)
+}
+
+/// [`placeable`]'s choice with its solved pose, among the tools whose pose
+/// `accept` takes (the turned experiment's reach: [`choose_turned`]); each
+/// tool is solved once.
+fn placed(
+    d: &Domain,
+    hyp: &Hypothesis,
+    ranked: &[(Symbol, usize)],
+    (scene, state, cube): (&Scene, &State, Symbol),
+    options: &faber_world::Options,
+    accept: &dyn Fn(Symbol, &faber_world::SolvedPose) -> bool,
+) -> Option<(Symbol, faber_world::SolvedPose)> {
     // (score, literals kept, slack) of the best so far, compared in turn.
-    let mut best: Option<(Symbol, (usize, usize, f64))> = None;
+    let mut best: Option<(Symbol, (usize, usize, f64), faber_world::SolvedPose)> = None;
     for &(t, score) in ranked {
-        if best.is_some_and(|(_, b)| score < b.0) {
+        if best.as_ref().is_some_and(|(_, b, _)| score < b.0) {
             break;
         }
         let Some(tool) = d.tools.iter().find(|x| x.name == t) else {
@@ -243,15 +257,18 @@ pub fn placeable(
         let Ok(p) = faber_world::pose_for(d, scene, hyp, atom, tool, state.clone(), options) else {
             continue;
         };
+        if !accept(t, &p) {
+            continue;
+        }
         let key = (score, p.solution.kept.len(), p.solution.slack);
-        let better = best.is_none_or(|(_, b)| {
+        let better = best.as_ref().is_none_or(|(_, b, _)| {
             (key.0, key.1) > (b.0, b.1) || ((key.0, key.1) == (b.0, b.1) && key.2 > b.2 + 1e-9)
         });
         if better {
-            best = Some((t, key));
+            best = Some((t, key, p));
         }
     }
-    best.map(|(t, _)| t)
+    best.map(|(t, _, p)| (t, p))
 }
 
 /// Runs one attempt (a repeat of a trial): plans `scenario`'s problem in
@@ -496,6 +513,7 @@ fn experiment_tool(
         _ => vec![None],
     };
     let first = mix(setup.seed, u64::from(t.trial), 100);
+    let options = execute_options(first, noise);
     let mut tried: Vec<(Clause, Clause)> = vec![];
     let mut hyps: Vec<Hypothesis> = vec![];
     for g in guesses {
@@ -510,7 +528,6 @@ fn experiment_tool(
         }
         tried.push(carried);
         let seen = situation.as_ref().ok();
-        let options = execute_options(first, noise);
         if let Some(tool) = choose_tool(bg, &h, t.offered, t.scene, seen, cube, &options)? {
             return Ok(Some((h, tool, None)));
         }
@@ -522,19 +539,16 @@ fn experiment_tool(
         return Ok(None);
     };
     for h in hyps {
-        let options = execute_options(first, noise);
         let ranked = select::ranked(bg, &h.hs, &h.hg, t.offered)?;
         let turned = choose_turned(
             bg.domain(),
             &h,
             &ranked,
-            t.scene,
-            state,
-            cube,
+            (t.scene, state, cube),
             &options,
             look,
         );
-        if let Some((tool, yaw)) = turned {
+        if let Some((tool, [_, _, yaw])) = turned {
             return Ok(Some((h, tool, Some(yaw))));
         }
     }
@@ -553,10 +567,7 @@ fn turn_to(options: &mut faber_world::Options, yaw: f64) {
 /// other candidates, in their order.
 pub fn unseen_yaws(d: &Domain, hyp: &Hypothesis, options: &faber_world::Options) -> Vec<f64> {
     let candidates = &options.solver.yaws;
-    let mut seen = faber_world::yaw::example_yaws(d, hyp, candidates);
-    if seen.is_empty() {
-        seen = faber_world::yaw::demo_yaws(d, candidates);
-    }
+    let seen = faber_world::yaw::seen_yaws(d, hyp, candidates);
     candidates
         .iter()
         .copied()
@@ -566,47 +577,26 @@ pub fn unseen_yaws(d: &Domain, hyp: &Hypothesis, options: &faber_world::Options)
 
 /// The experiment that turns its tool: at each unseen yaw in turn
 /// ([`unseen_yaws`]), the tool [`placeable`] chooses among `ranked` with
-/// the solver's candidates cut to that yaw, if `look` does not say the arm
-/// cannot take it there ([`Backend::reachable`]: a pose the arm cannot
-/// reach would only teach that the arm is short). A yaw that succeeds
-/// becomes a yaw an example shows, so later trials place tools at it as
-/// at the teacher's. `d` is the learner's domain.
-#[allow(clippy::too_many_arguments)]
+/// the solver's candidates cut to that yaw, among those `look` does not
+/// say the arm cannot take there ([`Backend::reachable`]: a pose the arm
+/// cannot reach would only teach that the arm is short); with its pose
+/// (x, y, yaw). A yaw that succeeds becomes a yaw an example shows, so
+/// later trials place tools at it as at the teacher's. `d` is the
+/// learner's domain.
 pub fn choose_turned(
     d: &Domain,
     hyp: &Hypothesis,
     ranked: &[(Symbol, usize)],
-    scene: &Scene,
-    state: &State,
-    cube: Symbol,
+    situation: (&Scene, &State, Symbol),
     options: &faber_world::Options,
     look: &dyn Backend,
-) -> Option<(Symbol, f64)> {
-    for yaw in unseen_yaws(d, hyp, options) {
+) -> Option<(Symbol, [f64; 3])> {
+    let pose = |p: &faber_world::SolvedPose| [p.solution.x, p.solution.y, p.solution.yaw];
+    let reached =
+        |t: Symbol, p: &faber_world::SolvedPose| look.reachable(t, pose(p)) != Some(false);
+    unseen_yaws(d, hyp, options).into_iter().find_map(|yaw| {
         let mut turned = options.clone();
         turn_to(&mut turned, yaw);
-        // Each tool in rank order: the best one the arm cannot reach must
-        // not hide one it can.
-        let mut left: Vec<(Symbol, usize)> = ranked.to_vec();
-        while let Some(tool) = placeable(d, hyp, &left, scene, state, cube, &turned) {
-            let pose = d
-                .tools
-                .iter()
-                .find(|x| x.name == tool)
-                .and_then(|def| {
-                    let handle = def.parts.first()?.object;
-                    let atom =
-                        Term::Compound(hyp.concept, vec![Term::Atom(handle), Term::Atom(cube)]);
-                    faber_world::pose_for(d, scene, hyp, atom, def, state.clone(), &turned).ok()
-                })
-                .map(|p| [p.solution.x, p.solution.y, p.solution.yaw]);
-            match pose {
-                Some(pose) if look.reachable(tool, pose) != Some(false) => {
-                    return Some((tool, yaw));
-                }
-                _ => left.retain(|(t, _)| *t != tool),
-            }
-        }
-    }
-    None
+        placed(d, hyp, ranked, situation, &turned, &reached).map(|(t, p)| (t, pose(&p)))
+    })
 }

@@ -303,6 +303,20 @@ fn name_tools(
     let mut names = vec![];
     let measured = |t: &ToolSeen| vec![t.measured.map_or(t.handle_rect, |h| h.rect)];
     let mut hooks: Vec<Vec<WRect>> = seen.iter().map(measured).collect();
+    // What each tool's handle length misses at each seen handle, beyond
+    // the nearest tool's: a template pays it (the same in both passes).
+    let misses: Vec<Vec<f64>> = seen
+        .iter()
+        .map(|t| {
+            let miss: Vec<f64> = priors
+                .tools
+                .iter()
+                .map(|p| super::handle_miss(model, top, &t.handle_rect, p))
+                .collect();
+            let least = miss.iter().copied().fold(f64::INFINITY, f64::min);
+            miss.iter().map(|m| m - least).collect()
+        })
+        .collect();
     for _ in 0..2 {
         for k in 0..seen.len() {
             let masks: Vec<WRect> = seen
@@ -313,23 +327,15 @@ fn name_tools(
                 .flat_map(|(_, (o, h))| std::iter::once(o.silhouette).chain(h.iter().copied()))
                 .collect();
             let t = &seen[k];
-            // A tool whose handle is longer or shorter than the one seen
-            // pays for what it misses beyond the nearest tool's length.
-            let misses: Vec<f64> = priors
-                .tools
-                .iter()
-                .map(|p| super::handle_miss(model, top, &t.handle_rect, p))
-                .collect();
-            let least = misses.iter().copied().fold(f64::INFINITY, f64::min);
             let templates = priors
                 .tools
                 .iter()
-                .zip(&misses)
+                .zip(&misses[k])
                 .map(|(p, miss)| {
                     let at = (t.silhouette, t.handle_rect);
                     let mut tpl =
                         template((raw, img.0), model, (top, height), at, t.levels, p, &masks);
-                    tpl.score -= miss - least;
+                    tpl.score -= miss;
                     tpl
                 })
                 .collect();
