@@ -26,7 +26,7 @@ use crate::progress::{progress, progressln};
 use crate::setup::{self, world_error};
 use faber_compiler::ir::{Domain, Hypothesis, Scene, State};
 use faber_learn::scenario::Scenario;
-use faber_sim::sim::{Options as SimOptions, Sim};
+use faber_sim::sim::{GripModel, Options as SimOptions, Sim};
 use faber_world::{Backend, Call, CallOutcome, Halt, Pose, Shown, Trace, WorldError};
 use report::{ShownStep, TrialReport};
 use std::path::PathBuf;
@@ -38,7 +38,8 @@ use std::time::Instant;
     faber sim domains/tube_pull --seed 3\n  \
     faber sim domains/tube_pull --tool hook_n3 --place right_back --image out/\n  \
     faber sim domains/tube_pull --seed 3 --svg pose.svg\n  \
-    faber sim domains/tube_pull --tool hook_n3 --pose 0.015,0.562,0 --json\n\n\
+    faber sim domains/tube_pull --tool hook_n3 --pose 0.015,0.562,0 --json\n  \
+    faber sim domains/tube_pull --tool hook_n3 --pose 0.007,0.570,0 --grip friction\n\n\
     The hypothesis for each `solve` argument comes from --hypothesis, else\n\
     the domain's own `hypothesis` items, else expected/final.fab beside the\n\
     domain. The wall time is printed last, on its own line.")]
@@ -81,6 +82,13 @@ pub struct Args {
     /// perception's errors from the physics').
     #[arg(long)]
     pub no_perception: bool,
+    /// How a grasp holds the tool: `welded` (a fixed joint once both
+    /// fingers touch it: the default, and what `learn`, `eval` and `study`
+    /// use) or `friction` (the pads' friction: the tool can slip and turn
+    /// in the hand, the grip is lost when the pads touch nothing of it, the
+    /// placement is lowered as a guarded move on the wrist's load).
+    #[arg(long, value_name = "welded|friction", default_value = "welded", value_parser = ["welded", "friction"])]
+    pub grip: String,
     /// Print one JSON object instead of the report.
     #[arg(long)]
     pub json: bool,
@@ -144,6 +152,11 @@ fn trial(args: &Args) -> Result<Exit, Exit> {
         .map_err(super::usage)?;
     let options = SimOptions {
         perceive: !args.no_perception,
+        grip: if args.grip == "friction" {
+            GripModel::Friction
+        } else {
+            GripModel::Welded
+        },
         ..SimOptions::default()
     };
     let mut sim = Sim::new(d.clone(), urdf.clone(), options);

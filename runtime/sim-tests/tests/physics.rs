@@ -4,7 +4,7 @@
 
 use crate::common::{cube_out, extent, scene_at, sym, trial, urdf};
 use faber_compiler::ir::{Domain, Scene};
-use faber_sim::sim::{Options, Sim};
+use faber_sim::sim::{GripModel, Options, Sim};
 use faber_world::{Arg, Backend, Call, CallOutcome, Failure, Pose};
 
 fn final_domain() -> Domain {
@@ -63,6 +63,17 @@ fn by_hand(d: &Domain, scene: &Scene, tool: &str, pose: Pose) -> (Vec<CallOutcom
         perceive: false,
         ..Options::default()
     };
+    by_hand_with(d, scene, options, tool, pose)
+}
+
+/// [`by_hand`] with these options.
+fn by_hand_with(
+    d: &Domain,
+    scene: &Scene,
+    options: Options,
+    tool: &str,
+    pose: Pose,
+) -> (Vec<CallOutcome>, Sim) {
     let mut sim = Sim::new(d.clone(), Some(urdf()), options);
     sim.reset(scene, 5).expect("reset");
     let t = Arg::Object(sym(d, tool));
@@ -341,4 +352,145 @@ fn a_hand_that_passes_close_to_the_tube_without_pressing_on_it_goes_on() {
     );
     let (out, c) = cube_out(&sim, &d);
     assert!(out, "the cube comes out: {c:?}");
+}
+
+/// [`by_hand`] with the grasp held by the pads' friction
+/// (`GripModel::Friction`), the cube at `place` made `mass` kilograms and
+/// `friction` rough.
+fn by_hand_by_friction(
+    d: &Domain,
+    place: &str,
+    (mass, friction): (f64, f64),
+    tool: &str,
+    pose: Pose,
+) -> (Vec<CallOutcome>, Sim) {
+    let mut scene = scene_at(d, place);
+    let cube = sym(d, "cube");
+    for p in scene.placements.iter_mut().filter(|p| p.object == cube) {
+        p.mass = Some(mass);
+        p.friction = friction;
+    }
+    let options = Options {
+        perceive: false,
+        grip: GripModel::Friction,
+        ..Options::default()
+    };
+    by_hand_with(d, &scene, options, tool, pose)
+}
+
+/// How far the held tool has turned and slid in the pads since the grasp
+/// (degrees, metres).
+fn slipped(sim: &Sim) -> (f64, f64) {
+    let g = sim
+        .world()
+        .and_then(|w| w.grip())
+        .expect("the hand holds the tool by friction");
+    (g.turned, g.slid)
+}
+
+#[test]
+fn a_grasp_held_by_friction_slips_when_the_hook_pulls_hard() {
+    let d = final_domain();
+    // hook_n3 6 mm behind the cube at right_back and 8 mm left of it,
+    // pulled back 0.3 m: the cube (0.1 kg) comes out and the tool stays
+    // where the fingers took it; made 10 kg and rough (friction 1), the
+    // cube resists with about 100 N at the hook, 3.5 cm off the handle's
+    // axis: more than the pads' friction holds (about 70 N along the
+    // handle, 0.7 N·m about the approach axis, at the fingers' 50 N each),
+    // and the tool turns in the hand (seed 5 pinned).
+    let pose = Pose {
+        x: 0.007,
+        y: 0.570,
+        yaw: 0.0,
+    };
+    let (light, sim) = by_hand_by_friction(&d, "right_back", (0.1, 0.5), "hook_n3", pose);
+    assert!(
+        light.iter().all(|o| *o == CallOutcome::Completed),
+        "{light:?}"
+    );
+    let (turned, slid) = slipped(&sim);
+    assert!(turned < 1.0 && slid < 0.002, "held: {turned}° {slid} m");
+    assert!(cube_out(&sim, &d).0, "the light cube comes out");
+    let (heavy, sim) = by_hand_by_friction(&d, "right_back", (10.0, 1.0), "hook_n3", pose);
+    assert_eq!(heavy[..2], [CallOutcome::Completed, CallOutcome::Completed]);
+    let (turned, slid) = slipped(&sim);
+    assert!(
+        turned > 5.0,
+        "the tool turns in the hand: {turned}° ({slid} m), {heavy:?}"
+    );
+    assert!(!cube_out(&sim, &d).0, "the heavy cube stays");
+}
+
+#[test]
+fn a_tool_out_of_the_fingers_is_a_lost_grip() {
+    let d = final_domain();
+    let scene = scene_at(&d, "right_back");
+    let options = Options {
+        perceive: false,
+        grip: GripModel::Friction,
+        ..Options::default()
+    };
+    let mut sim = Sim::new(d.clone(), Some(urdf()), options);
+    sim.reset(&scene, 5).expect("reset");
+    let t = Arg::Object(sym(&d, "hook_n3"));
+    assert_eq!(
+        perform(&mut sim, &d, "grasp", vec![t.clone()]),
+        CallOutcome::Completed
+    );
+    // The tool moved 0.3 m along its handle, out from between the pads:
+    // they touch nothing of it, and the next motion says so.
+    sim.slip(0.0, 0.3, 0.0).expect("held");
+    assert_eq!(
+        perform(&mut sim, &d, "pull_back", vec![t, Arg::Number(0.05)]),
+        CallOutcome::Failed(Failure::LostGrip)
+    );
+    assert!(sim.world().and_then(|w| w.grip()).is_some_and(|g| g.lost));
+}
+
+#[test]
+fn a_hook_held_by_friction_that_brushes_the_wall_still_pulls_the_cube_out() {
+    let d = final_domain();
+    // hook_n5's 7.5 cm hook from the handle's left face: with the handle's
+    // centre at x -0.0055 the hook's tip is commanded to x -0.0905, half a
+    // millimetre into the left wall (x -0.1..-0.09), the handle 9.5 mm
+    // from the cube and the hook 6 mm behind it. The lowering feels the
+    // hook meet the wall's top, presses less than its bound, slides down
+    // the wall's face, and the pull goes on (seed 5 pinned).
+    let pose = Pose {
+        x: -0.0055,
+        y: 0.568,
+        yaw: 0.0,
+    };
+    let tip = pose.x - 0.01 - 0.075;
+    assert!(tip < -0.09, "the commanded tip is in the wall: {tip}");
+    let (outcomes, sim) = by_hand_by_friction(&d, "left_back", (0.1, 0.5), "hook_n5", pose);
+    assert!(
+        outcomes.iter().all(|o| *o == CallOutcome::Completed),
+        "the motions complete: {outcomes:?}"
+    );
+    let (out, c) = cube_out(&sim, &d);
+    assert!(out, "the cube comes out: {c:?}");
+}
+
+#[test]
+fn a_tool_held_by_friction_lowered_onto_the_cube_jams_on_it() {
+    let d = final_domain();
+    // hook_n3's hook over the cube's back half (its near edge 1.5 cm in
+    // front of the cube's back face): the lowering meets the cube's top,
+    // presses on it harder than its bound, and stops (seed 5 pinned). With
+    // the weld the hook pushed the cube aside.
+    let pose = Pose {
+        x: 0.007,
+        y: 0.547,
+        yaw: 0.0,
+    };
+    let (outcomes, _) = by_hand_by_friction(&d, "right_back", (0.1, 0.5), "hook_n3", pose);
+    assert_eq!(outcomes[0], CallOutcome::Completed, "{outcomes:?}");
+    assert_eq!(
+        outcomes[1],
+        CallOutcome::Failed(Failure::Jammed {
+            against: "`cube`".into()
+        }),
+        "{outcomes:?}"
+    );
 }

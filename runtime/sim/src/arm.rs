@@ -11,7 +11,8 @@
 //! acceleration-based position motors (stiffness 10⁴, damping 400: they
 //! settled 45° steps in about 0.2 s without overshoot; `../shared`'s
 //! SIM-NOTES measured them), the fingers force-based (a squeeze capped at
-//! [`GRIP_FORCE`]).
+//! [`GRIP_FORCE`] with the weld, at the URDF's effort limit with the
+//! friction grip, [`crate::grip`]).
 
 use crate::kin::{DOF, Target};
 use crate::world::{Robot, SimScene};
@@ -28,8 +29,12 @@ pub const TURN: f64 = 0.05;
 pub const ARM_MOTOR: (f32, f32) = (10_000.0, 400.0);
 /// The finger motors' stiffness (N/m) and damping.
 pub const FINGER_MOTOR: (f32, f32) = (2000.0, 50.0);
-/// The fingers' squeeze (N).
+/// The fingers' squeeze with the weld (N).
 pub const GRIP_FORCE: f32 = 20.0;
+/// The finger motors' stiffness (N/m) and damping with the friction grip:
+/// stiff enough that a finger stalled on a handle squeezes at its effort
+/// limit.
+pub const FINGER_SQUEEZE: (f32, f32) = (20_000.0, 200.0);
 /// How near the tool point must settle to the end of a motion (metres).
 pub const SETTLED: f64 = 0.004;
 
@@ -206,19 +211,19 @@ impl SimScene {
     /// Drives the fingers toward `closing` (0 open … the stroke closed).
     pub(crate) fn set_fingers(&mut self, closing: f64) {
         let Some(r) = &self.robot else { return };
+        let (motor, effort) = if self.friction_grip {
+            (FINGER_SQUEEZE, r.finger_effort as f32)
+        } else {
+            (FINGER_MOTOR, GRIP_FORCE)
+        };
         for h in r.fingers {
             if let Some((mb, id)) = self.physics.multibody_joints.get_mut(h)
                 && let Some(link) = mb.link_mut(id)
             {
                 let d = &mut link.joint.data;
                 d.set_motor_model(JointAxis::LinX, MotorModel::ForceBased);
-                d.set_motor_position(
-                    JointAxis::LinX,
-                    closing as f32,
-                    FINGER_MOTOR.0,
-                    FINGER_MOTOR.1,
-                );
-                d.set_motor_max_force(JointAxis::LinX, GRIP_FORCE);
+                d.set_motor_position(JointAxis::LinX, closing as f32, motor.0, motor.1);
+                d.set_motor_max_force(JointAxis::LinX, effort);
             }
         }
     }
@@ -390,8 +395,21 @@ impl SimScene {
         speed: f64,
         during: &mut dyn FnMut(&SimScene) -> Option<Failure>,
     ) -> Result<(), Failure> {
+        self.follow_until(path, speed, during, &mut |_| false)
+            .map(|_| ())
+    }
+
+    /// [`SimScene::follow`], stopped early, and well, when `done` says so
+    /// (a guarded move: checked with `during`): true when it stopped so.
+    pub(crate) fn follow_until(
+        &mut self,
+        path: &[[f64; DOF]],
+        speed: f64,
+        during: &mut dyn FnMut(&SimScene) -> Option<Failure>,
+        done: &mut dyn FnMut(&SimScene) -> bool,
+    ) -> Result<bool, Failure> {
         let Some(&last) = path.last() else {
-            return Ok(());
+            return Ok(false);
         };
         let per = ((SPACING / speed) / crate::world::DT).ceil().max(1.0) as usize;
         // No joint faster than its URDF velocity limit: a waypoint whose
@@ -422,10 +440,14 @@ impl SimScene {
                 }
                 self.set_arm_targets(&t);
                 self.step();
-                if self.steps.is_multiple_of(CHECK_EVERY)
-                    && let Some(f) = during(self)
-                {
-                    return Err(f);
+                if self.steps.is_multiple_of(CHECK_EVERY) {
+                    if let Some(f) = during(self) {
+                        return Err(f);
+                    }
+                    if done(self) {
+                        self.stop_here();
+                        return Ok(true);
+                    }
                 }
             }
             prev = *q;
@@ -439,19 +461,43 @@ impl SimScene {
             if let Some(f) = during(self) {
                 return Err(f);
             }
+            if done(self) {
+                self.stop_here();
+                return Ok(true);
+            }
             let now = self.tcp().map(|t| t.translation.vector).unwrap_or(goal);
             if (now - goal).norm() < SETTLED {
-                return Ok(());
+                return Ok(false);
             }
         }
         // Pressed against what it rests on, or sagging under a load, the
         // hand may stay a little off its goal; far off, it is blocked.
         let now = self.tcp().map(|t| t.translation.vector).unwrap_or(goal);
         if (now - goal).norm() < BLOCKED {
-            Ok(())
+            Ok(false)
         } else {
             Err(Failure::Timeout)
         }
+    }
+
+    /// Where the tool point was last told to go (the kinematics of the
+    /// last command, as the encoders count), or where it is when nothing
+    /// was commanded since the reset. A move relative to it keeps the arm's
+    /// sag as it is; relative to where the sagging arm is, each move would
+    /// add the sag again.
+    pub(crate) fn commanded_tcp(&self) -> Option<Isometry3<f64>> {
+        match (&self.robot, self.actuation.last) {
+            (Some(r), Some(q)) => Some(r.chain.tcp(&q)),
+            _ => self.tcp(),
+        }
+    }
+
+    /// Stops the arm where its encoders say it is (a guarded move that
+    /// felt what it was feeling for): the motors' targets, streamed ahead
+    /// of the arm, would otherwise go on pressing it toward them.
+    fn stop_here(&mut self) {
+        let q = self.arm_q();
+        self.set_arm_targets(&q);
     }
 
     /// Holds the arm at the end of `path` until the tool point is within

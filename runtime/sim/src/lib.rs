@@ -19,6 +19,7 @@
 
 mod arm;
 pub mod camera;
+mod grip;
 pub mod kin;
 pub mod look;
 pub mod perceive;
@@ -27,7 +28,8 @@ pub mod transit;
 pub mod world;
 pub mod worlds;
 
+pub use grip::GripState;
 pub use perceive::{Perceived, PerceptionError, perceive};
-pub use sim::{Options, PRIMITIVES, Realism, Sim};
+pub use sim::{GripModel, Options, PRIMITIVES, Realism, Sim};
 pub use world::{DT, SOLVER_ITERATIONS};
 pub use worlds::SimWorlds;

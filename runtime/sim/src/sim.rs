@@ -6,23 +6,31 @@
 //! - `grasp(o)`: look at the scene, open the fingers, come down over the
 //!   handle where the camera sees it, 0.1 m from its front end as its
 //!   definition measures it, close; the tool is held only when both
-//!   fingers touch it, and then a fixed joint holds it rigidly to the hand
-//!   (as Gazebo's grasp plugin does: a simplification the README states);
-//!   else the grasp missed. Then lift to the carrying height. The robot
-//!   believes the tool where it saw it, against the tool point where the
-//!   fingers closed.
+//!   fingers touch it, else the grasp missed. It is then held by a fixed
+//!   joint to the hand (as Gazebo's grasp plugin does: the default, a
+//!   simplification the README states), or with [`GripModel::Friction`]
+//!   by the pads' friction at the URDF's effort ([`crate::grip`]: it can
+//!   slip and turn in the hand under a load the friction does not hold,
+//!   and the grip is lost when the pads touch nothing of it). Then lift to
+//!   the carrying height. The robot believes the tool where it saw it,
+//!   against the tool point where the fingers closed.
 //! - `place_tool(t, pose)` and `move_held(o, pose)`: the in-hand view
 //!   first (carry the tool to the nearest place where the camera sees it
 //!   clear of the rest, [`crate::look`], look, and believe what is seen:
 //!   a grasp that shifted or turned the tool is corrected here), then carry
 //!   it over its target at the carrying height, turn it to the target's
-//!   yaw, correct once for the arm's sag by its encoders and the pose seen
-//!   in the hand, and lower it to rest on the table at the target. What a
-//!   fixed obstacle (a tube's wall, a box without mass) does to the tool on
-//!   the way down is the contact's: a hook that brushes a wall slides past
-//!   it; a tool pressed into one deeper than [`JAM_DEPTH`], or resting on
-//!   one so that the lowering cannot finish, fails as `Jammed`. A tool the
-//!   camera does not find fails as `NotSeen`.
+//!   yaw, correct for the arm's sag by its encoders and the pose seen in
+//!   the hand, and lower it onto the table at the target. With the weld:
+//!   one correction, and a tool pressed into a fixed obstacle deeper than
+//!   [`JAM_DEPTH`], or resting on one so that the lowering cannot finish,
+//!   fails as `Jammed` (a hook that brushes a wall slides past it). With
+//!   the friction grip: up to [`CORRECTIONS`] corrections relative to
+//!   where the arm was told to go, and a guarded lowering on the wrist's
+//!   load: a change of [`TOUCHDOWN`] near the table is the tool landing
+//!   (it is raised [`LANDED_HOVER`] off it), and above the table a tool
+//!   pressed on what it meets harder than [`PRESSED`], or into a fixed
+//!   obstacle deeper than [`JAM_DEPTH`], fails as `Jammed` against what it
+//!   touches. A tool the camera does not find fails as `NotSeen`.
 //! - `pull_back(t, d)`: draw the held tool toward the robot (−y) by `d`
 //!   metres along the table.
 //! - `open_hand(o)`: open the fingers, let go, lift the hand.
@@ -165,6 +173,22 @@ pub struct Options {
     /// where it is seen (else trust the pose seen before the grasp: tests
     /// show what the view is worth).
     pub in_hand_view: bool,
+    /// How a grasp holds the tool: welded to the hand (the default, for
+    /// now) or by the pads' friction ([`crate::grip`]), with the placement
+    /// lowered as a guarded move on the wrist's load.
+    pub grip: GripModel,
+}
+
+/// How a grasp holds the tool ([`Options::grip`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum GripModel {
+    /// A fixed joint between hand and tool once both fingers touch it, as
+    /// Gazebo's grasp plugin does: the tool cannot slip.
+    #[default]
+    Welded,
+    /// The pads' friction ([`crate::grip`]): the tool can slip and turn in
+    /// the hand, and the grip is lost when the pads touch nothing of it.
+    Friction,
 }
 
 /// What breaks sim-to-real transfer, as settings of a world: each zero (or
@@ -227,6 +251,7 @@ impl Default for Options {
             solver_iterations: None,
             real: Realism::default(),
             in_hand_view: true,
+            grip: GripModel::Welded,
         }
     }
 }
@@ -235,7 +260,8 @@ impl Default for Options {
 #[derive(Debug, Clone)]
 struct Held {
     object: Symbol,
-    joint: ImpulseJointHandle,
+    /// The weld, with [`GripModel::Welded`].
+    joint: Option<ImpulseJointHandle>,
     collider: ColliderHandle,
     /// The tool's frame in the tool point's frame.
     tool_in_tcp: Isometry3<f64>,
@@ -314,12 +340,18 @@ impl Sim {
         let (w, _, _) = self.parts()?;
         let hand = w.robot.as_ref().map(|r| r.hand).ok_or(Failure::LostGrip)?;
         let body = w.body(held.object).ok_or(Failure::LostGrip)?.body;
-        w.physics.impulse_joints.remove(held.joint, true);
+        if let Some(j) = held.joint {
+            w.physics.impulse_joints.remove(j, true);
+        }
         let moved = iso(w.physics.bodies[body].position()) * planar_iso(dx, dy, 0.0, dyaw);
         w.physics.bodies[body].set_position(pose(&moved), true);
-        let joint = weld(w, hand, body);
-        if let Some(h) = self.held.as_mut() {
-            h.joint = joint;
+        if held.joint.is_some() {
+            let joint = weld(w, hand, body);
+            if let Some(h) = self.held.as_mut() {
+                h.joint = Some(joint);
+            }
+        } else {
+            w.regrip_here();
         }
         Ok(())
     }
@@ -677,8 +709,13 @@ impl Sim {
                 }
                 continue;
             };
-            if let Err(f) = w.follow(&path, SPEED, &mut arm_free(d, held_c)) {
-                return Some(Err(f));
+            // Short of the place (the arm sagging far out under the tool),
+            // with the friction grip the look is made from where the arm
+            // is.
+            match w.follow(&path, SPEED, &mut arm_free(d, held_c)) {
+                Ok(()) => {}
+                Err(Failure::Timeout) if w.friction_grip => {}
+                Err(f) => return Some(Err(f)),
             }
             w.settle(&path, 0.0005, 1.0);
             looks += 1;
@@ -764,18 +801,25 @@ impl Sim {
             w.wait(0.3);
             return Err(Failure::MissedGrasp);
         }
-        let hand = w
-            .robot
-            .as_ref()
-            .map(|r| r.hand)
-            .ok_or(Failure::MissedGrasp)?;
-        let jh = weld(w, hand, body.body);
+        let joint = if w.friction_grip {
+            if !w.take_grip(body.body, &body.colliders, bar.height) {
+                return Err(Failure::MissedGrasp);
+            }
+            None
+        } else {
+            let hand = w
+                .robot
+                .as_ref()
+                .map(|r| r.hand)
+                .ok_or(Failure::MissedGrasp)?;
+            Some(weld(w, hand, body.body))
+        };
         // What the robot believes it holds: the tool where it was seen,
         // against the tool point where the fingers closed (encoders).
         let tcp = w.tcp().ok_or(Failure::MissedGrasp)?;
         self.held = Some(Held {
             object,
-            joint: jh,
+            joint,
             collider: body.collider,
             tool_in_tcp: tcp.inverse() * seen,
         });
@@ -830,49 +874,149 @@ impl Sim {
         let over = w.plan_transit(&carry, held_c)?.path;
         w.follow(&over, SPEED, &mut arm_free(d, held_c))?;
         w.settle(&over, 0.0005, 1.0);
-        // The arm sags and lags under the tool's load: correct once for the
+        if !w.friction_grip {
+            // The weld: the placement as it was before the friction grip.
+            // The arm sags and lags under the tool's load: correct once for the
+            // tool's pose error against where it should be, by the encoders
+            // and the tool's pose in the hand as last seen.
+            let now = w.tcp().ok_or(Failure::LostGrip)?;
+            let actual = now * held.tool_in_tcp;
+            let desired = tool_at(CARRY + lift);
+            let err = desired.translation.vector - actual.translation.vector;
+            let turn = desired.rotation * actual.rotation.inverse();
+            let yaw_err = turn.euler_angles().2;
+            let correct = |t: crate::kin::Target| crate::kin::Target {
+                position: t.position + Vector3::new(err.x, err.y, 0.0),
+                rotation: UnitQuaternion::from_axis_angle(&Vector3::z_axis(), yaw_err) * t.rotation,
+            };
+            let (w, d, held_c) = self.parts()?;
+            let here = crate::kin::Target {
+                position: now.translation.vector,
+                rotation: now.rotation,
+            };
+            let fix = w.plan_path(&[correct(here)])?;
+            w.follow(&fix, SLOW, &mut arm_free(d, held_c))?;
+            // Straight down onto the table. What a fixed obstacle (a tube's
+            // wall, a box without mass) does to the tool is the physics': a
+            // hook that brushes a wall slides past it; one pressed into it
+            // (deeper than JAM_DEPTH) or resting on it, so that the lowering
+            // cannot finish, is jammed.
+            let path = w.plan_path(&[correct(tcp_for(&held.tool_in_tcp, rest_z))])?;
+            let fixed = fixed_obstacles(w);
+            let parts = body.colliders.clone();
+            let lowered = w.follow(&path, SLOW, &mut |w: &SimScene| {
+                arm_free(d, held_c)(w).or_else(|| {
+                    against(w, &parts, &fixed, JAM_DEPTH).map(|o| Failure::Jammed {
+                        against: o.to_string(),
+                    })
+                })
+            });
+            return match lowered {
+                Err(Failure::Timeout) => Err(against(w, &parts, &fixed, 0.0).map_or(
+                    Failure::Timeout,
+                    |o| Failure::Jammed {
+                        against: o.to_string(),
+                    },
+                )),
+                other => other,
+            };
+        }
+        // The arm sags and lags under the tool's load: correct for the
         // tool's pose error against where it should be, by the encoders
-        // and the tool's pose in the hand as last seen.
-        let now = w.tcp().ok_or(Failure::LostGrip)?;
-        let actual = now * held.tool_in_tcp;
+        // and the tool's pose in the hand as last seen, until it is within
+        // CORRECTED (at most CORRECTIONS times), each correction held
+        // until the arm has caught up with it.
         let desired = tool_at(CARRY + lift);
-        let err = desired.translation.vector - actual.translation.vector;
-        let turn = desired.rotation * actual.rotation.inverse();
-        let yaw_err = turn.euler_angles().2;
+        let (mut shift, mut yaw_shift) = (Vector3::zeros(), 0.0);
+        for _ in 0..CORRECTIONS {
+            let now = w.tcp().ok_or(Failure::LostGrip)?;
+            let actual = now * held.tool_in_tcp;
+            let err = desired.translation.vector - actual.translation.vector;
+            let yaw_err = (desired.rotation * actual.rotation.inverse())
+                .euler_angles()
+                .2;
+            if err.xy().norm() < CORRECTED.0 && yaw_err.abs() < CORRECTED.1.to_radians() {
+                break;
+            }
+            // The arm is told where to go, and sags from there: the
+            // correction adds to what it was told.
+            shift += Vector3::new(err.x, err.y, 0.0);
+            yaw_shift += yaw_err;
+            let told = crate::kin::Target {
+                position: carry.position + shift,
+                rotation: UnitQuaternion::from_axis_angle(&Vector3::z_axis(), yaw_shift)
+                    * carry.rotation,
+            };
+            let fix = w.plan_path(&[told])?;
+            w.follow(&fix, SLOW, &mut arm_free(d, held_c))?;
+            w.settle(&fix, 0.0005, 0.5);
+        }
         let correct = |t: crate::kin::Target| crate::kin::Target {
-            position: t.position + Vector3::new(err.x, err.y, 0.0),
-            rotation: UnitQuaternion::from_axis_angle(&Vector3::z_axis(), yaw_err) * t.rotation,
+            position: t.position + shift,
+            rotation: UnitQuaternion::from_axis_angle(&Vector3::z_axis(), yaw_shift) * t.rotation,
         };
-        let (w, d, held_c) = self.parts()?;
-        let here = crate::kin::Target {
-            position: now.translation.vector,
-            rotation: now.rotation,
-        };
-        let fix = w.plan_path(&[correct(here)])?;
-        w.follow(&fix, SLOW, &mut arm_free(d, held_c))?;
-        // Straight down onto the table. What a fixed obstacle (a tube's
-        // wall, a box without mass) does to the tool is the physics': a
-        // hook that brushes a wall slides past it; one pressed into it
-        // (deeper than JAM_DEPTH) or resting on it, so that the lowering
-        // cannot finish, is jammed.
-        let path = w.plan_path(&[correct(tcp_for(&held.tool_in_tcp, rest_z))])?;
+        // Straight down onto the table, a guarded move: the wrist feels
+        // the tool's load against what it was in free air. A change of
+        // TOUCHDOWN near the table is the tool landing: the lowering stops
+        // there. Above the table, the tool has met something: it goes on
+        // while the change stays under PRESSED (a hook brushing a wall or
+        // an edge slides past it, as the contacts make it), and stops
+        // jammed when it is pressed harder (the tool rests on it), or when
+        // pressed into a fixed obstacle deeper than JAM_DEPTH.
+        let rest = correct(tcp_for(&held.tool_in_tcp, rest_z));
         let fixed = fixed_obstacles(w);
         let parts = body.colliders.clone();
-        let lowered = w.follow(&path, SLOW, &mut |w: &SimScene| {
-            arm_free(d, held_c)(w).or_else(|| {
-                against(w, &parts, &fixed, JAM_DEPTH).map(|o| Failure::Jammed {
-                    against: o.to_string(),
+        let path = w.plan_path(&[rest])?;
+        let settled = (GUARD_SETTLE / crate::world::DT / crate::arm::CHECK_EVERY as f64) as usize;
+        let (mut free, mut checks) = (None, 0);
+        let near = |w: &SimScene| {
+            w.tcp()
+                .is_some_and(|t| t.translation.z - rest.position.z <= STOPPED_HIGH)
+        };
+        let lowered = w.follow_until(
+            &path,
+            SLOW,
+            &mut |w: &SimScene| {
+                arm_free(d, held_c)(w).or_else(|| {
+                    against(w, &parts, &fixed, JAM_DEPTH).map(|o| Failure::Jammed {
+                        against: o.to_string(),
+                    })
                 })
-            })
-        });
+            },
+            &mut |w: &SimScene| {
+                // The load once the arm moves steadily down: its start is
+                // not a touch.
+                checks += 1;
+                if checks <= settled {
+                    free = w.wrist_load();
+                    return false;
+                }
+                let change = load_change(free, w.wrist_load());
+                if near(w) {
+                    change.0 > TOUCHDOWN.0 || change.1 > TOUCHDOWN.1
+                } else {
+                    change.0 > PRESSED.0 || change.1 > PRESSED.1
+                }
+            },
+        );
+        let jammed = |w: &SimScene| Failure::Jammed {
+            against: touched_by(w, &parts, d).unwrap_or_else(|| "something".into()),
+        };
         match lowered {
-            Err(Failure::Timeout) => Err(against(w, &parts, &fixed, 0.0).map_or(
-                Failure::Timeout,
-                |o| Failure::Jammed {
-                    against: o.to_string(),
-                },
-            )),
-            other => other,
+            Err(Failure::Timeout) => Err(jammed(w)),
+            Ok(true) if !near(w) => Err(jammed(w)),
+            // Landed: raised off the table by as much as a lowering that
+            // meets nothing stops above it, so that what follows drags
+            // only what the tool acts on.
+            Ok(true) => {
+                let now = w.commanded_tcp().ok_or(Failure::LostGrip)?;
+                let up = w.plan_path(&[crate::kin::Target {
+                    position: now.translation.vector + Vector3::new(0.0, 0.0, LANDED_HOVER),
+                    rotation: now.rotation,
+                }])?;
+                w.follow(&up, SLOW, &mut arm_free(d, held_c))
+            }
+            other => other.map(|_| ()),
         }
     }
 
@@ -881,7 +1025,15 @@ impl Sim {
     fn straight(&mut self, object: Symbol, by: Vector3<f64>) -> Result<(), Failure> {
         self.held(object)?;
         let (w, d, held_c) = self.parts()?;
-        let now = w.tcp().ok_or(Failure::LostGrip)?;
+        // With the friction grip, from where the arm was told to be (its
+        // sag kept as it is: from where it sags to, each move would add
+        // it again and press a landed tool into the table).
+        let now = if w.friction_grip {
+            w.commanded_tcp()
+        } else {
+            w.tcp()
+        }
+        .ok_or(Failure::LostGrip)?;
         let end = now.translation.vector + by;
         let path = w.plan_path(&[crate::kin::Target {
             position: end,
@@ -894,7 +1046,10 @@ impl Sim {
         let held = self.held(object)?;
         let (w, _, _) = self.parts()?;
         w.set_fingers(0.0);
-        w.physics.impulse_joints.remove(held.joint, true);
+        if let Some(j) = held.joint {
+            w.physics.impulse_joints.remove(j, true);
+        }
+        w.release_grip();
         w.wait(0.3);
         self.held = None;
         let (w, d, held_c) = self.parts()?;
@@ -970,6 +1125,67 @@ fn number_arg(call: &Call, i: usize, name: &str, lo: f64, hi: f64) -> Result<f64
     }
 }
 
+/// How much the load on the wrist may change while a held tool is lowered
+/// near the table before the tool counts as having landed: a force along
+/// the approach axis (N) and a torque about the pads' axes (N·m). The
+/// tool's weight is about 1 N; the pads slip at about 0.5 N·m
+/// ([`crate::grip`]).
+pub const TOUCHDOWN: (f64, f64) = (0.5, 0.1);
+
+/// How far a tool that landed is raised off the table (metres): the 2 mm
+/// above its nominal height a lowering that meets nothing ends at.
+pub const LANDED_HOVER: f64 = 0.002;
+
+/// How far above its resting height a lowered tool may be and still count
+/// as near the table (metres): a landing there ends the lowering; higher,
+/// what the tool meets is something else (a tube's wall is 8 cm high).
+pub const STOPPED_HIGH: f64 = 0.015;
+
+/// How many times a placement corrects the held tool's pose over its
+/// target before lowering it, and how near is near enough (metres,
+/// degrees).
+pub const CORRECTIONS: usize = 3;
+/// See [`CORRECTIONS`].
+pub const CORRECTED: (f64, f64) = (0.0015, 0.5);
+
+/// How long a lowering moves before its wrist load is the one a touch is
+/// felt against (seconds): the arm's start is not a touch.
+pub const GUARD_SETTLE: f64 = 0.1;
+
+/// How hard a held tool lowered above the table may press on what it
+/// meets and go on down (N along the approach axis, N·m about the pads'
+/// axes): under the pads' slip (about 0.5 N·m, [`crate::grip`]) at a lever
+/// of 0.3 m.
+pub const PRESSED: (f64, f64) = (1.5, 0.3);
+
+/// How much the wrist's load `now` differs from `free` (free air): the
+/// force along the approach axis (N) and the largest torque (N·m).
+fn load_change(free: Option<[f64; 6]>, now: Option<[f64; 6]>) -> (f64, f64) {
+    let (Some(a), Some(b)) = (free, now) else {
+        return (0.0, 0.0);
+    };
+    let torque = (3..6).map(|i| (b[i] - a[i]).abs()).fold(0.0, f64::max);
+    ((b[2] - a[2]).abs(), torque)
+}
+
+/// What one of `parts` touches, other than the table and the hand: an
+/// obstacle's name for a trial's log (a wall, a fixed box, an object).
+fn touched_by(w: &SimScene, parts: &[ColliderHandle], domain: &Domain) -> Option<String> {
+    if let Some(o) = against(w, parts, &fixed_obstacles(w), 0.0) {
+        return Some(o.to_string());
+    }
+    w.bodies
+        .iter()
+        .filter(|b| matches!(b.kind, Kind::Box | Kind::Tool))
+        .filter(|b| !b.colliders.iter().any(|c| parts.contains(c)))
+        .find(|b| {
+            b.colliders
+                .iter()
+                .any(|o| parts.iter().any(|p| w.touching(*p, *o)))
+        })
+        .map(|b| format!("`{}`", domain.name(b.object)))
+}
+
 /// Holds `tool` rigidly to `hand` where it is now (the simulator's grasp:
 /// a fixed joint, as Gazebo's grasp plugin does; the physics' own state,
 /// not anything the robot knows).
@@ -1033,12 +1249,16 @@ fn against(
 
 /// A check, after every step of a motion, that stops it when the arm
 /// (other than its fingers) presses on an object other than the held one
-/// ([`SimScene::arm_contact`]).
+/// ([`SimScene::arm_contact`]), or when the pads have let the held tool go
+/// (`LostGrip`, a contact fact: [`crate::grip`]).
 fn arm_free<'a>(
     domain: &'a Domain,
     held: Option<ColliderHandle>,
 ) -> impl FnMut(&SimScene) -> Option<Failure> + 'a {
     move |w: &SimScene| {
+        if held.is_some() && w.grip_lost() {
+            return Some(Failure::LostGrip);
+        }
         w.arm_contact(held).map(|(link, o)| Failure::Collision {
             with: format!("{} (the arm's {link})", domain.name(o)),
         })
@@ -1129,6 +1349,9 @@ impl Backend for Sim {
                     BuildError::Placement(m) => m,
                 })
             })?;
+        if self.options.grip == GripModel::Friction {
+            world.hold_by_friction();
+        }
         if let Some(n) = self.options.solver_iterations {
             world.physics.integration_parameters.num_solver_iterations = n.max(1);
         }

@@ -32,6 +32,15 @@ pub const DT: f64 = 1.0 / 240.0;
 /// another count.
 pub const SOLVER_ITERATIONS: usize = 2;
 
+/// How near two colliders must come before rapier predicts their contact
+/// with the friction grip (metres; rapier's default, kept with the weld,
+/// is 2 cm). A predicted contact is a plane through
+/// the nearest features: at a box's edge, the plane of the edge, which a
+/// hook lowered past the edge 3 mm away met and was held by (rapier
+/// applied 1.75 N across the gap). At 1/240 s steps nothing here moves 2
+/// mm in a step but a falling tool.
+pub const PREDICTION: f64 = 0.002;
+
 /// What an object is in the physics.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Kind {
@@ -93,6 +102,8 @@ pub struct Robot {
     pub(crate) colliders: Vec<(String, ColliderHandle)>,
     /// Each finger's stroke limit (metres).
     pub(crate) finger_stroke: f64,
+    /// The fingers' effort limit (N), from the URDF.
+    pub(crate) finger_effort: f64,
     /// The colliders that move with the arm, each with the index of the
     /// arm joint whose frame carries it (a finger's, the hand's: the last);
     /// the links before the first arm joint stand still.
@@ -115,6 +126,12 @@ pub struct SimScene {
     pub(crate) stepping: std::time::Duration,
     /// How the arm's joints differ from their commands.
     pub(crate) actuation: crate::arm::Actuation,
+    /// The hand's grip on a tool by friction, when it holds one that way
+    /// ([`crate::grip`]).
+    pub(crate) grip: Option<crate::grip::Grip>,
+    /// Whether grasps hold by the pads' friction ([`SimScene::hold_by_friction`])
+    /// or by a weld.
+    pub(crate) friction_grip: bool,
 }
 
 /// How the objects of a built world differ from their definitions.
@@ -317,6 +334,8 @@ impl SimScene {
             steps: 0,
             stepping: std::time::Duration::ZERO,
             actuation: crate::arm::Actuation::default(),
+            grip: None,
+            friction_grip: false,
         };
         // One step with zero time settles the multibody's bookkeeping
         // (its degrees of freedom are counted right only after it).
@@ -340,9 +359,29 @@ impl SimScene {
     pub fn step(&mut self) {
         self.apply_due_targets();
         self.steps += 1;
+        self.update_grip();
         let t0 = std::time::Instant::now();
         self.physics.step();
         self.stepping += t0.elapsed();
+        self.follow_slip();
+    }
+
+    /// From now on, grasps hold by the pads' friction ([`crate::grip`]),
+    /// not by a weld: the fingers squeeze at the URDF's effort, the pads'
+    /// contact friction is nought (the grip model's friction is counted
+    /// once), and rapier predicts contacts within [`PREDICTION`].
+    pub fn hold_by_friction(&mut self) {
+        self.friction_grip = true;
+        self.physics
+            .integration_parameters
+            .normalized_prediction_distance = PREDICTION as f32;
+        let Some(r) = &self.robot else { return };
+        for c in r.finger_colliders {
+            if let Some(c) = self.physics.colliders.get_mut(c) {
+                c.set_friction(0.0);
+                c.set_friction_combine_rule(CoefficientCombineRule::Min);
+            }
+        }
     }
 
     /// The step's length (seconds) and the solver's iterations per step.
@@ -485,6 +524,11 @@ fn insert_robot(
         .iter()
         .find(|j| j.name == FINGER_JOINTS[0])
         .map_or(0.04, |j| j.limit.upper);
+    let finger_effort = urdf
+        .joints
+        .iter()
+        .find(|j| j.name == FINGER_JOINTS[0])
+        .map_or(20.0, |j| j.limit.effort);
     Ok(Robot {
         chain,
         joints,
@@ -493,6 +537,7 @@ fn insert_robot(
         hand,
         colliders,
         finger_stroke,
+        finger_effort,
         moving,
     })
 }
