@@ -1,5 +1,6 @@
 //! The hold of a grasp: the friction of the fingers' pads on the tool,
-//! capped by what the pads' contacts press.
+//! capped by what the pads' contacts press (with
+//! [`crate::sim::GripModel::Friction`]; the default is a weld).
 //!
 //! The fingers close on the handle with the URDF's effort limit, and
 //! rapier's contacts between the pads and the handle give the normal
@@ -21,10 +22,10 @@
 //! N the sum of the two pads' normal forces, μ the friction rapier would
 //! combine for a pad (1.0) and the tool (its material's), w the pad's
 //! width along the handle and h the height where pad and handle overlap.
-//! Under the caps the constraint is a stiff spring (the tool stays within
-//! [`ELASTIC`] of where the fingers took it); over them the tool slips:
-//! the constraint's anchor follows the tool, so that a slipped tool stays
-//! where it slipped to, as under static friction. The grip is lost, a
+//! Under the caps the constraint is a stiff spring (static friction: the
+//! tool stays where the fingers took it); once an axis's force reaches its
+//! cap the tool slips, and the constraint's anchor follows it to within
+//! [`ELASTIC`], so that a slipped tool stays where it slipped to. The grip is lost, a
 //! contact fact, when a pad has touched nothing of the tool for
 //! [`LOST_AFTER`] steps.
 //!
@@ -44,8 +45,8 @@ pub const PAD_FRICTION: f64 = 1.0;
 /// The stiffness (1/s²) and damping (1/s) of the constraint under its
 /// caps.
 pub const HOLD: (f32, f32) = (100_000.0, 600.0);
-/// How far the tool may move in the pads before it counts as slipped
-/// (metres, radians): the spring's give under its caps.
+/// The give a slipping tool keeps (metres, radians): the anchor follows
+/// it to within this, and what it moves beyond counts as slipped.
 pub const ELASTIC: (f64, f64) = (0.0005, 0.005);
 /// The fraction of a cap at which the constraint's force counts as at it
 /// (the tool then slips).
