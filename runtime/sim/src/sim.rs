@@ -27,7 +27,7 @@
 //!   the friction grip: up to [`CORRECTIONS`] corrections relative to
 //!   where the arm was told to go, and a guarded lowering on the wrist's
 //!   load: a change of [`TOUCHDOWN`] near the table is the tool landing
-//!   (it is raised [`LANDED_HOVER`] off it), and above the table a tool
+//!   (the arm stops there), and above the table a tool
 //!   pressed on what it meets harder than [`PRESSED`], or into a fixed
 //!   obstacle deeper than [`JAM_DEPTH`], fails as `Jammed` against what it
 //!   touches. A tool the camera does not find fails as `NotSeen`.
@@ -874,95 +874,64 @@ impl Sim {
         let over = w.plan_transit(&carry, held_c)?.path;
         w.follow(&over, SPEED, &mut arm_free(d, held_c))?;
         w.settle(&over, 0.0005, 1.0);
-        if !w.friction_grip {
-            // The weld: the placement as it was before the friction grip.
-            // The arm sags and lags under the tool's load: correct once for the
-            // tool's pose error against where it should be, by the encoders
-            // and the tool's pose in the hand as last seen.
-            let now = w.tcp().ok_or(Failure::LostGrip)?;
-            let actual = now * held.tool_in_tcp;
-            let desired = tool_at(CARRY + lift);
-            let err = desired.translation.vector - actual.translation.vector;
-            let turn = desired.rotation * actual.rotation.inverse();
-            let yaw_err = turn.euler_angles().2;
-            let correct = |t: crate::kin::Target| crate::kin::Target {
-                position: t.position + Vector3::new(err.x, err.y, 0.0),
-                rotation: UnitQuaternion::from_axis_angle(&Vector3::z_axis(), yaw_err) * t.rotation,
-            };
-            let (w, d, held_c) = self.parts()?;
-            let here = crate::kin::Target {
-                position: now.translation.vector,
-                rotation: now.rotation,
-            };
-            let fix = w.plan_path(&[correct(here)])?;
-            w.follow(&fix, SLOW, &mut arm_free(d, held_c))?;
-            // Straight down onto the table. What a fixed obstacle (a tube's
-            // wall, a box without mass) does to the tool is the physics': a
-            // hook that brushes a wall slides past it; one pressed into it
-            // (deeper than JAM_DEPTH) or resting on it, so that the lowering
-            // cannot finish, is jammed.
-            let path = w.plan_path(&[correct(tcp_for(&held.tool_in_tcp, rest_z))])?;
-            let fixed = fixed_obstacles(w);
-            let parts = body.colliders.clone();
-            let lowered = w.follow(&path, SLOW, &mut |w: &SimScene| {
-                arm_free(d, held_c)(w).or_else(|| {
-                    against(w, &parts, &fixed, JAM_DEPTH).map(|o| Failure::Jammed {
-                        against: o.to_string(),
-                    })
-                })
-            });
-            return match lowered {
-                Err(Failure::Timeout) => Err(against(w, &parts, &fixed, 0.0).map_or(
-                    Failure::Timeout,
-                    |o| Failure::Jammed {
-                        against: o.to_string(),
-                    },
-                )),
-                other => other,
-            };
-        }
         // The arm sags and lags under the tool's load: correct for the
-        // tool's pose error against where it should be, by the encoders
-        // and the tool's pose in the hand as last seen, until it is within
-        // CORRECTED (at most CORRECTIONS times), each correction held
-        // until the arm has caught up with it.
+        // tool's pose error against where it should be, by the encoders and
+        // the tool's pose in the hand as last seen. With the weld, once,
+        // from where the arm is; with the friction grip until within
+        // CORRECTED (at most CORRECTIONS times), each added to where the arm
+        // was told to go (it sags from there: from where it sags to, each
+        // correction would add the sag again) and held until the arm has
+        // caught up.
+        let friction = w.friction_grip;
         let desired = tool_at(CARRY + lift);
         let (mut shift, mut yaw_shift) = (Vector3::zeros(), 0.0);
-        for _ in 0..CORRECTIONS {
+        for _ in 0..if friction { CORRECTIONS } else { 1 } {
             let now = w.tcp().ok_or(Failure::LostGrip)?;
             let actual = now * held.tool_in_tcp;
             let err = desired.translation.vector - actual.translation.vector;
             let yaw_err = (desired.rotation * actual.rotation.inverse())
                 .euler_angles()
                 .2;
-            if err.xy().norm() < CORRECTED.0 && yaw_err.abs() < CORRECTED.1.to_radians() {
+            if friction && err.xy().norm() < CORRECTED.0 && yaw_err.abs() < CORRECTED.1.to_radians()
+            {
                 break;
             }
-            // The arm is told where to go, and sags from there: the
-            // correction adds to what it was told.
             shift += Vector3::new(err.x, err.y, 0.0);
             yaw_shift += yaw_err;
+            let from = if friction {
+                carry
+            } else {
+                crate::kin::Target {
+                    position: now.translation.vector,
+                    rotation: now.rotation,
+                }
+            };
             let told = crate::kin::Target {
-                position: carry.position + shift,
+                position: from.position + shift,
                 rotation: UnitQuaternion::from_axis_angle(&Vector3::z_axis(), yaw_shift)
-                    * carry.rotation,
+                    * from.rotation,
             };
             let fix = w.plan_path(&[told])?;
             w.follow(&fix, SLOW, &mut arm_free(d, held_c))?;
-            w.settle(&fix, 0.0005, 0.5);
+            if friction {
+                w.settle(&fix, 0.0005, 0.5);
+            }
         }
         let correct = |t: crate::kin::Target| crate::kin::Target {
             position: t.position + shift,
             rotation: UnitQuaternion::from_axis_angle(&Vector3::z_axis(), yaw_shift) * t.rotation,
         };
-        // Straight down onto the table, a guarded move: the wrist feels
-        // the tool's load against what it was in free air. A change of
-        // TOUCHDOWN near the table is the tool landing: the lowering stops
-        // there. Above the table, the tool has met something: it goes on
-        // while the change stays under PRESSED (a hook brushing a wall or
-        // an edge slides past it, as the contacts make it), and stops
-        // jammed when it is pressed harder (the tool rests on it), or when
-        // pressed into a fixed obstacle deeper than JAM_DEPTH.
+        // Straight down onto the table. What the tool meets on the way is
+        // the physics': a hook that brushes a wall slides past it; one
+        // pressed into a fixed obstacle deeper than JAM_DEPTH is jammed.
+        // With the weld, a lowering that cannot finish is jammed on the
+        // fixed obstacle it rests on. With the friction grip it is a guarded
+        // move: the wrist feels the tool's load against what it was in free
+        // air; a change of TOUCHDOWN near the table is the tool landing (the
+        // arm stops there); above the table the tool goes on while the
+        // change stays under PRESSED (a hook brushing a wall or an edge
+        // slides past it) and is jammed on what it touches when pressed
+        // harder.
         let rest = correct(tcp_for(&held.tool_in_tcp, rest_z));
         let fixed = fixed_obstacles(w);
         let parts = body.colliders.clone();
@@ -984,6 +953,9 @@ impl Sim {
                 })
             },
             &mut |w: &SimScene| {
+                if !friction {
+                    return false;
+                }
                 // The load once the arm moves steadily down: its start is
                 // not a touch.
                 checks += 1;
@@ -999,23 +971,18 @@ impl Sim {
                 }
             },
         );
-        let jammed = |w: &SimScene| Failure::Jammed {
-            against: touched_by(w, &parts, d).unwrap_or_else(|| "something".into()),
+        let jammed = |w: &SimScene| match (friction, against(w, &parts, &fixed, 0.0)) {
+            (_, Some(o)) => Failure::Jammed {
+                against: o.to_string(),
+            },
+            (false, None) => Failure::Timeout,
+            (true, None) => Failure::Jammed {
+                against: touched_by(w, &parts, d).unwrap_or_else(|| "something".into()),
+            },
         };
         match lowered {
             Err(Failure::Timeout) => Err(jammed(w)),
             Ok(true) if !near(w) => Err(jammed(w)),
-            // Landed: raised off the table by as much as a lowering that
-            // meets nothing stops above it, so that what follows drags
-            // only what the tool acts on.
-            Ok(true) => {
-                let now = w.commanded_tcp().ok_or(Failure::LostGrip)?;
-                let up = w.plan_path(&[crate::kin::Target {
-                    position: now.translation.vector + Vector3::new(0.0, 0.0, LANDED_HOVER),
-                    rotation: now.rotation,
-                }])?;
-                w.follow(&up, SLOW, &mut arm_free(d, held_c))
-            }
             other => other.map(|_| ()),
         }
     }
@@ -1132,10 +1099,6 @@ fn number_arg(call: &Call, i: usize, name: &str, lo: f64, hi: f64) -> Result<f64
 /// ([`crate::grip`]).
 pub const TOUCHDOWN: (f64, f64) = (0.5, 0.1);
 
-/// How far a tool that landed is raised off the table (metres): the 2 mm
-/// above its nominal height a lowering that meets nothing ends at.
-pub const LANDED_HOVER: f64 = 0.002;
-
 /// How far above its resting height a lowered tool may be and still count
 /// as near the table (metres): a landing there ends the lowering; higher,
 /// what the tool meets is something else (a tube's wall is 8 cm high).
@@ -1168,12 +1131,9 @@ fn load_change(free: Option<[f64; 6]>, now: Option<[f64; 6]>) -> (f64, f64) {
     ((b[2] - a[2]).abs(), torque)
 }
 
-/// What one of `parts` touches, other than the table and the hand: an
-/// obstacle's name for a trial's log (a wall, a fixed box, an object).
+/// The object one of `parts` touches (the cube, a tool lying on the
+/// table), for a trial's log.
 fn touched_by(w: &SimScene, parts: &[ColliderHandle], domain: &Domain) -> Option<String> {
-    if let Some(o) = against(w, parts, &fixed_obstacles(w), 0.0) {
-        return Some(o.to_string());
-    }
     w.bodies
         .iter()
         .filter(|b| matches!(b.kind, Kind::Box | Kind::Tool))
